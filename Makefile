@@ -1,0 +1,55 @@
+# Thin wrapper over scripts/setup, the CMake presets and ctest. The two commands of the README:
+#   make verify   setup, release build, the default verification run (writes results/)
+#   make test     setup, release build, every CI test (unit, regression, verification), then the
+#                 unit tests again under AddressSanitizer + UBSan
+JOBS ?= $(shell nproc)
+# CI (CI=true in the environment) builds with -Werror.
+WERROR := $(if $(CI),ON,OFF)
+RESULTS ?= results
+
+.PHONY: all setup build build-asan verify test test-asan format format-check bench clean
+
+all: build
+
+setup:
+	@scripts/setup
+
+# Configure once per preset (re-running CMake is left to the build, which does it when needed).
+build/release/CMakeCache.txt: | setup
+	cmake --preset release -DGRAINWAVE_WERROR=$(WERROR)
+build/asan/CMakeCache.txt: | setup
+	cmake --preset asan -DGRAINWAVE_WERROR=$(WERROR)
+build/bench/CMakeCache.txt: | setup
+	cmake --preset bench
+
+build: setup build/release/CMakeCache.txt
+	cmake --build --preset release -j $(JOBS)
+
+build-asan: setup build/asan/CMakeCache.txt
+	cmake --build --preset asan -j $(JOBS)
+
+# The default verification run. Until the suites exist (`grainwave verify`), this runs every
+# verification-labelled test (DEM and models against exact answers) and writes a JUnit report.
+verify: build
+	@mkdir -p $(RESULTS)
+	ctest --preset release -L verification -j $(JOBS) --output-junit $(CURDIR)/$(RESULTS)/verification.xml
+	@echo "verify: report written to $(RESULTS)/verification.xml"
+
+test: build
+	ctest --preset release -j $(JOBS)
+	$(MAKE) --no-print-directory test-asan
+
+test-asan: build-asan
+	ctest --preset asan -j $(JOBS)
+
+format:
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+format-check:
+	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror && echo "format: clean"
+
+bench: setup build/bench/CMakeCache.txt
+	cmake --build --preset bench -j $(JOBS)
+
+clean:
+	rm -rf build

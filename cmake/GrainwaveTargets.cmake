@@ -1,0 +1,45 @@
+# Common compile options and the helpers every module folder uses.
+include_guard(GLOBAL)
+
+add_library(grainwave_options INTERFACE)
+target_compile_options(grainwave_options INTERFACE -Wall -Wextra -Wpedantic)
+if(GRAINWAVE_WERROR)
+  target_compile_options(grainwave_options INTERFACE -Werror)
+endif()
+if(GRAINWAVE_SANITIZE)
+  target_compile_options(grainwave_options INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(grainwave_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(GRAINWAVE_NATIVE)
+  target_compile_options(grainwave_options INTERFACE -march=native)
+endif()
+target_include_directories(grainwave_options INTERFACE ${PROJECT_SOURCE_DIR})
+
+# grainwave_module(NAME dem LIBS ...): library grainwave_<NAME> (alias grainwave::<NAME>) from
+# every .cpp in the module folder (top level and subfolders), headers included as "<NAME>/x.hpp".
+function(grainwave_module)
+  cmake_parse_arguments(M "" "NAME" "LIBS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_library(grainwave_${M_NAME} STATIC ${sources})
+  add_library(grainwave::${M_NAME} ALIAS grainwave_${M_NAME})
+  target_link_libraries(grainwave_${M_NAME} PUBLIC grainwave_options ${M_LIBS})
+endfunction()
+
+# grainwave_test(FILE test_x.cpp LABELS unit LIBS grainwave::dem): one GoogleTest executable per
+# test file, each test case registered with ctest under the given labels.
+function(grainwave_test)
+  cmake_parse_arguments(T "" "FILE;TIMEOUT" "LABELS;LIBS" ${ARGN})
+  get_filename_component(stem ${T_FILE} NAME_WE)
+  get_filename_component(dir ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(target ${dir}_${stem})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  add_executable(${target} ${T_FILE})
+  target_link_libraries(${target} PRIVATE grainwave_options ${T_LIBS} GTest::gtest_main)
+  gtest_discover_tests(${target}
+    TEST_PREFIX "${dir}."
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()

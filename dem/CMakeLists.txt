@@ -1,0 +1,1 @@
+grainwave_module(NAME dem LIBS Eigen3::Eigen OpenMP::OpenMP_CXX)

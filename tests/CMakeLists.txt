@@ -1,0 +1,7 @@
+# GoogleTest suites, one folder per module. Labels: unit (ms), regression (small runs vs stored
+# numbers), verification (vs analytic results), long (kept out of CI).
+add_subdirectory(dem)
+add_subdirectory(analytic)
+add_subdirectory(signal)
+add_subdirectory(verification)
+add_subdirectory(reports)

@@ -1,0 +1,1 @@
+grainwave_test(FILE test_dependencies.cpp LABELS unit LIBS grainwave::reports)

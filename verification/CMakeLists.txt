@@ -1,0 +1,17 @@
+# Library: suites, runner, cross-checks, units. Executable `grainwave`: one file per subcommand in
+# cli/, each registering itself, so adding a command touches no shared file.
+file(GLOB lib_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(grainwave_verification STATIC ${lib_sources})
+add_library(grainwave::verification ALIAS grainwave_verification)
+target_link_libraries(grainwave_verification PUBLIC grainwave_options grainwave::dem
+  grainwave::analytic grainwave::signal yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(grainwave ${cli_sources} ${GRAINWAVE_GIT_INFO_CPP})
+add_dependencies(grainwave grainwave_git_info)
+target_link_libraries(grainwave PRIVATE grainwave::verification grainwave::reports CLI11::CLI11)
+target_compile_definitions(grainwave PRIVATE
+  GRAINWAVE_VERSION="${PROJECT_VERSION}"
+  GRAINWAVE_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  GRAINWAVE_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
+set_target_properties(grainwave PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,40 @@
+#pragma once
+// Subcommands of `grainwave`. Each lives in its own file in this folder and registers itself:
+//
+//   namespace { const grainwave::cli::Registration kPick{"pick", "picks arrivals in a CSV",
+//       [](CLI::App& sub) { ...add options...; return [&]() -> int { ...run...; }; }}; }
+//
+// The setup function adds options to the subcommand and returns the action run after parsing.
+// Exit codes: 0 success, 1 a run that failed, 2 bad usage or bad input (throw UsageError).
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grainwave::cli {
+
+// Bad input from the user (a value, a file): printed as "grainwave CMD: message", exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using Action = std::function<int()>;
+using Setup = std::function<Action(CLI::App&)>;
+
+struct Command {
+  std::string name;
+  std::string summary;
+  Setup setup;
+};
+
+// All registered commands, sorted by name (static registration order is unspecified).
+std::vector<Command> registered_commands();
+
+struct Registration {
+  Registration(std::string name, std::string summary, Setup setup);
+};
+
+}  // namespace grainwave::cli

@@ -1,0 +1,26 @@
+#pragma once
+// Physical quantities given as text with units ("20 MPa", "0.5 mm", "600 kHz"), parsed once into
+// SI. A bare number is taken as already in SI. Used by case files, suites and the command line.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace grainwave::verification {
+
+enum class Dimension { dimensionless, length, pressure, time, frequency, density, velocity };
+
+// Thrown for text that is not a number with an allowed unit; what() lists the allowed units.
+class UnitError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Parses `text` as a quantity of the given dimension and returns it in SI units.
+double parse_quantity(std::string_view text, Dimension dimension);
+
+// The unit symbols accepted for a dimension, e.g. "Pa, kPa, MPa, GPa" (for messages and help).
+std::string allowed_units(Dimension dimension);
+
+std::string_view dimension_name(Dimension dimension);
+
+}  // namespace grainwave::verification
