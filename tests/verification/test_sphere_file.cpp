@@ -1,0 +1,80 @@
+// Imported specimens: `x y z r` files are read exactly, and malformed ones are refused with the
+// line number.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "verification/sphere_file.hpp"
+
+namespace gv = grainwave::verification;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    gv::read_sphere_file(path);
+  } catch (const gv::SphereFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SphereFile, ReadsHeaderBoxAndSpheres) {
+  const auto path = write_file("ok.txt",
+                               "# L 1.0e-2 N 2 Zpp 5.9 p_int 7e5\n"
+                               "1e-3 2e-3 3e-3 5e-4\n"
+                               "\n"
+                               "# a comment between spheres\n"
+                               "5e-3 5e-3 5e-3 6e-4  # trailing comment\n");
+  const gv::SphereSet s = gv::read_sphere_file(path);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_TRUE(s.box_from_file);
+  EXPECT_DOUBLE_EQ(s.box.hi[2], 1e-2);
+  EXPECT_DOUBLE_EQ(s.x[0], 1e-3);
+  EXPECT_DOUBLE_EQ(s.r[1], 6e-4);
+}
+
+TEST(SphereFile, BoxFromCallerOrFromTheSpheres) {
+  const auto path = write_file("nobox.txt", "0 0 0 1\n4 0 0 1\n");
+  const gv::SphereSet s = gv::read_sphere_file(path);
+  EXPECT_FALSE(s.box_from_file);
+  EXPECT_DOUBLE_EQ(s.box.lo[0], -1.0);
+  EXPECT_DOUBLE_EQ(s.box.hi[0], 5.0);
+  const gv::AxisBox given{{-2, -2, -2}, {6, 2, 2}};
+  EXPECT_DOUBLE_EQ(gv::read_sphere_file(path, given).box.hi[0], 6.0);
+}
+
+TEST(SphereFile, ReadsTheBenchmarkPacking) {
+  const gv::SphereSet s = gv::read_sphere_file(GRAINWAVE_SHARED_DIR "/data/bench/pack_4500.txt");
+  EXPECT_EQ(s.size(), 4500u);
+  EXPECT_TRUE(s.box_from_file);
+  EXPECT_NEAR(s.box.hi[0], 3.161810357055e-02, 1e-15);
+}
+
+TEST(SphereFile, RejectsMalformedLinesWithTheirLineNumber) {
+  EXPECT_NE(error_of(write_file("cols.txt", "0 0 0 1\n1 2 3\n")).find("cols.txt:2: expected 4"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_file("nan.txt", "# x\n0 nan 0 1\n")).find("nan.txt:2: column y"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_file("neg.txt", "0 0 0 -1\n")).find("neg.txt:1: radius must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_file("txt.txt", "0 0 zero 1\n")).find("txt.txt:1: column z"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_file("out.txt", "# L 1 N 2\n0.5 0.5 0.5 0.1\n# c\n0.5 1.5 0.5 0.1\n"))
+                .find("out.txt:4: sphere 2 has its centre outside the box: y"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_file("count.txt", "# L 1 N 3\n0.5 0.5 0.5 0.1\n")).find("declares N 3"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_file("empty.txt", "# nothing\n")).find("no spheres"), std::string::npos);
+  EXPECT_NE(error_of("/nonexistent/file.txt").find("cannot open"), std::string::npos);
+}
