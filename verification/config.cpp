@@ -1,0 +1,256 @@
+#include "verification/config.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace grainwave::verification {
+namespace {
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
+  return s;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(const std::string& file, int line, const std::string& key,
+                         const std::string& what)
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " +
+                         (key.empty() ? "" : "key '" + key + "': ") + what),
+      file_(file),
+      line_(line),
+      key_(key) {}
+
+bool Bounds::contains(double v) const {
+  const bool above = lo_open ? v > lo : v >= lo;
+  const bool below = hi_open ? v < hi : v <= hi;
+  return above && below;
+}
+
+std::string Bounds::describe() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi) {
+    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
+           format_number(hi) + (hi_open ? ")" : "]");
+  }
+  if (has_lo) return (lo_open ? "> " : ">= ") + format_number(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + format_number(hi);
+  return "any number";
+}
+
+ConfigSection::ConfigSection(YAML::Node node, std::shared_ptr<const std::string> file,
+                             std::string prefix)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      prefix_(std::move(prefix)),
+      asked_(std::make_shared<std::set<std::string>>()) {}
+
+ConfigSection ConfigSection::load_string(const std::string& text, const std::string& name) {
+  auto file = std::make_shared<const std::string>(name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) {
+    throw ConfigError(name, 1, "", "expected a map of `key: value` entries at the top level");
+  }
+  return ConfigSection(root, file, "");
+}
+
+ConfigSection ConfigSection::load_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, 0, "", "cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_string(buffer.str(), path);
+}
+
+bool ConfigSection::has(std::string_view key) const {
+  asked_->insert(std::string(key));
+  return static_cast<bool>(node_[std::string(key)]);
+}
+
+int ConfigSection::line() const {
+  const YAML::Mark m = node_.Mark();
+  return m.is_null() ? 0 : m.line + 1;
+}
+
+int ConfigSection::line(std::string_view key) const {
+  const YAML::Node n = node_[std::string(key)];
+  if (!n) return line();
+  // For a scalar value the mark is on the value, which shares the key's line.
+  const YAML::Mark m = n.Mark();
+  return m.is_null() ? line() : m.line + 1;
+}
+
+std::string ConfigSection::path(std::string_view key) const {
+  return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+}
+
+void ConfigSection::fail(std::string_view key, const std::string& what) const {
+  throw ConfigError(*file_, line(key), key.empty() ? prefix_ : path(key), what);
+}
+
+YAML::Node ConfigSection::scalar(std::string_view key) const {
+  asked_->insert(std::string(key));
+  const YAML::Node n = node_[std::string(key)];
+  if (!n) fail(key, "missing (required)");
+  if (!n.IsScalar()) fail(key, "expected a single value, not a list or map");
+  return n;
+}
+
+double ConfigSection::quantity(std::string_view key, Dimension d, Bounds bounds) const {
+  const std::string text = scalar(key).Scalar();
+  double v = 0.0;
+  try {
+    v = parse_quantity(text, d);
+  } catch (const UnitError& e) {
+    fail(key, e.what());
+  }
+  if (!bounds.contains(v)) {
+    fail(key, "value '" + text + "' must be " + bounds.describe() +
+                  (d == Dimension::dimensionless ? "" : " (SI)"));
+  }
+  return v;
+}
+
+double ConfigSection::quantity(std::string_view key, Dimension d, double fallback,
+                               Bounds bounds) const {
+  if (!has(key)) return fallback;
+  return quantity(key, d, bounds);
+}
+
+std::vector<double> ConfigSection::quantity_list(std::string_view key, Dimension d,
+                                                 Bounds bounds) const {
+  asked_->insert(std::string(key));
+  const YAML::Node n = node_[std::string(key)];
+  if (!n) fail(key, "missing (required)");
+  if (!n.IsSequence()) fail(key, "expected a list such as [2 MPa, 5 MPa]");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string text = n[i].Scalar();
+    const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
+    double v = 0.0;
+    try {
+      v = parse_quantity(text, d);
+    } catch (const UnitError& e) {
+      throw ConfigError(*file_, n[i].Mark().line + 1, path(where), e.what());
+    }
+    if (!bounds.contains(v)) {
+      throw ConfigError(*file_, n[i].Mark().line + 1, path(where),
+                        "value '" + text + "' must be " + bounds.describe());
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+long ConfigSection::integer(std::string_view key, long lo, long hi) const {
+  const std::string text = scalar(key).Scalar();
+  long v = 0;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || ptr != text.data() + text.size()) {
+    fail(key, "'" + text + "' is not a whole number");
+  }
+  if (v < lo || v > hi) {
+    fail(key,
+         "value " + text + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+long ConfigSection::integer(std::string_view key, long fallback, long lo, long hi) const {
+  if (!has(key)) return fallback;
+  return integer(key, lo, hi);
+}
+
+bool ConfigSection::flag(std::string_view key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const std::string text = scalar(key).Scalar();
+  if (text == "true" || text == "yes" || text == "on") return true;
+  if (text == "false" || text == "no" || text == "off") return false;
+  fail(key, "'" + text + "' is not a flag; allowed: true, false");
+}
+
+std::string ConfigSection::text(std::string_view key) const {
+  return scalar(key).Scalar();
+}
+
+std::string ConfigSection::text(std::string_view key, std::string fallback) const {
+  if (!has(key)) return fallback;
+  return text(key);
+}
+
+std::string ConfigSection::choice(std::string_view key,
+                                  const std::vector<std::string>& allowed) const {
+  const std::string v = text(key);
+  for (const std::string& a : allowed) {
+    if (a == v) return v;
+  }
+  fail(key, "unknown value '" + v + "'; allowed: " + join(allowed));
+}
+
+std::string ConfigSection::choice(std::string_view key, const std::vector<std::string>& allowed,
+                                  std::string fallback) const {
+  if (!has(key)) return fallback;
+  return choice(key, allowed);
+}
+
+ConfigSection ConfigSection::section(std::string_view key) const {
+  asked_->insert(std::string(key));
+  const YAML::Node n = node_[std::string(key)];
+  if (!n) fail(key, "missing (required section)");
+  if (!n.IsMap()) fail(key, "expected a section of `key: value` entries");
+  return ConfigSection(n, file_, path(key));
+}
+
+std::optional<ConfigSection> ConfigSection::optional_section(std::string_view key) const {
+  if (!has(key)) return std::nullopt;
+  return section(key);
+}
+
+std::vector<ConfigSection> ConfigSection::sections(std::string_view key) const {
+  asked_->insert(std::string(key));
+  const YAML::Node n = node_[std::string(key)];
+  if (!n) fail(key, "missing (required list)");
+  if (!n.IsSequence()) fail(key, "expected a list of sections (`- key: value`)");
+  std::vector<ConfigSection> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsMap()) {
+      throw ConfigError(*file_, n[i].Mark().line + 1, path(key) + "." + std::to_string(i),
+                        "expected a section of `key: value` entries");
+    }
+    out.push_back(ConfigSection(n[i], file_, path(key) + "." + std::to_string(i)));
+  }
+  return out;
+}
+
+std::vector<std::string> ConfigSection::keys() const {
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
+void ConfigSection::reject_unknown_keys() const {
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!asked_->count(k)) {
+      std::vector<std::string> allowed(asked_->begin(), asked_->end());
+      throw ConfigError(*file_, kv.first.Mark().line + 1, path(k),
+                        "unknown key; allowed here: " + join(allowed));
+    }
+  }
+}
+
+}  // namespace grainwave::verification

@@ -1,0 +1,95 @@
+#pragma once
+// Reading case files and suites (YAML) so that every mistake is reported before anything runs,
+// naming the file, the line, the key, the value given and what is allowed.
+//
+// A parse function asks a ConfigSection for every key it understands (each with its dimension,
+// bounds or allowed values, and a default where one exists), then calls reject_unknown_keys():
+// whatever the file holds beyond what was asked is an error listing the keys that are allowed.
+#include <yaml-cpp/yaml.h>
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "verification/units.hpp"
+
+namespace grainwave::verification {
+
+// what() reads "FILE:LINE: key 'a.b': problem".
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(const std::string& file, int line, const std::string& key, const std::string& what);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+// Closed or open numeric bounds, for messages like "must be > 0" or "must be in [0, 1)".
+struct Bounds {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  static Bounds positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static Bounds non_negative() { return {0.0, std::numeric_limits<double>::infinity()}; }
+  static Bounds open_unit() { return {0.0, 1.0, true, true}; }
+  bool contains(double v) const;
+  std::string describe() const;  // "> 0", "in (0, 1)", ...
+};
+
+class ConfigSection {
+ public:
+  static ConfigSection load_file(const std::string& path);
+  static ConfigSection load_string(const std::string& text, const std::string& name);
+
+  bool has(std::string_view key) const;
+  // Quantities with units ("10 MPa"); a bare number is SI.
+  double quantity(std::string_view key, Dimension dimension, Bounds bounds = {}) const;
+  double quantity(std::string_view key, Dimension dimension, double fallback,
+                  Bounds bounds = {}) const;
+  std::vector<double> quantity_list(std::string_view key, Dimension dimension,
+                                    Bounds bounds = {}) const;
+  long integer(std::string_view key, long fallback, long lo, long hi) const;
+  long integer(std::string_view key, long lo, long hi) const;
+  bool flag(std::string_view key, bool fallback) const;
+  std::string text(std::string_view key) const;
+  std::string text(std::string_view key, std::string fallback) const;
+  std::string choice(std::string_view key, const std::vector<std::string>& allowed) const;
+  std::string choice(std::string_view key, const std::vector<std::string>& allowed,
+                     std::string fallback) const;
+  ConfigSection section(std::string_view key) const;
+  std::optional<ConfigSection> optional_section(std::string_view key) const;
+  std::vector<ConfigSection> sections(std::string_view key) const;  // a list of maps
+
+  // Throws for the first key of this section that no call above asked for.
+  void reject_unknown_keys() const;
+
+  // The keys present in the file, in file order (for sections keyed by user names).
+  std::vector<std::string> keys() const;
+  const std::string& file() const { return *file_; }
+  int line() const;                              // 1-based line of this section
+  int line(std::string_view key) const;          // 1-based line of a key (or of the section)
+  std::string path(std::string_view key) const;  // dotted key path, e.g. "path.stages.0.rate"
+  [[noreturn]] void fail(std::string_view key, const std::string& what) const;
+
+ private:
+  ConfigSection(YAML::Node node, std::shared_ptr<const std::string> file, std::string prefix);
+  YAML::Node scalar(std::string_view key) const;  // the key's node, which must be a scalar
+
+  YAML::Node node_;
+  std::shared_ptr<const std::string> file_;
+  std::string prefix_;
+  std::shared_ptr<std::set<std::string>> asked_;
+};
+
+}  // namespace grainwave::verification
