@@ -7,7 +7,9 @@
 
 namespace grainwave::reports {
 
-std::string gnuplot_path() { return GRAINWAVE_GNUPLOT; }
+std::string gnuplot_path() {
+  return GRAINWAVE_GNUPLOT;
+}
 
 std::string dependency_versions() {
   const std::string command = "'" + gnuplot_path() + "' --version 2>/dev/null";

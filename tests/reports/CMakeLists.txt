@@ -1,1 +1,2 @@
 grainwave_test(FILE test_dependencies.cpp LABELS unit LIBS grainwave::reports)
+grainwave_test(FILE test_report.cpp LABELS unit LIBS grainwave::reports)

@@ -1,0 +1,33 @@
+#pragma once
+// Report figures: each is rendered by gnuplot to SVG and ships with the .csv data and the .gp
+// script behind it, so a user can restyle it (edit the .gp, run `gnuplot NAME.gp`).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grainwave::reports {
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  std::string style = "linespoints";  // gnuplot `with` style: lines, points, linespoints
+  bool right_axis = false;            // plot against the y2 axis
+};
+
+struct Figure {
+  std::string name;  // file stem: NAME.csv, NAME.gp, NAME.svg
+  std::string title;
+  std::string x_label, y_label, y2_label;
+  bool log_x = false, log_y = false;
+  std::vector<Series> series;
+};
+
+struct RenderedFigure {
+  std::filesystem::path csv, script, svg;
+};
+
+// Writes NAME.csv (one x,y column pair per series, blank where a series is shorter), NAME.gp
+// and NAME.svg into `dir`. Throws std::runtime_error if gnuplot fails (its message included).
+RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& dir);
+
+}  // namespace grainwave::reports
