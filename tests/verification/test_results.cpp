@@ -1,0 +1,65 @@
+// The results schema: checks pass or fail by their stated rule and round-trip through
+// checks.json; stage tables round-trip exactly through CSV.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "verification/results.hpp"
+
+namespace gv = grainwave::verification;
+
+TEST(Check, PassRules) {
+  gv::Check c{"lattice.vp", "fcc", "Vp (m/s)", 2750.0, 2739.0, gv::Check::Kind::relative, 0.01, ""};
+  EXPECT_TRUE(c.pass());  // 0.40 % off, 1 % allowed
+  c.measured = 2770.0;    // 1.13 % off
+  EXPECT_FALSE(c.pass());
+  c.kind = gv::Check::Kind::at_least;
+  c.expected = 0.95;
+  c.tolerance = 0.0;
+  c.measured = 0.949;
+  EXPECT_FALSE(c.pass());
+  c.measured = 0.95;
+  EXPECT_TRUE(c.pass());
+  c.kind = gv::Check::Kind::at_most;
+  c.expected = 0.005;
+  c.measured = 0.0049;
+  EXPECT_TRUE(c.pass());
+  c.measured = std::numeric_limits<double>::quiet_NaN();  // nothing measured is a failure
+  EXPECT_FALSE(c.pass());
+  EXPECT_EQ(c.expectation(), "≤ 0.005");
+}
+
+TEST(Check, RoundTripsThroughChecksJson) {
+  const auto file = std::filesystem::path(::testing::TempDir()) / "res" / "checks.json";
+  std::vector<gv::Check> in{
+      {"a", "case1", "K (GPa)", 4.93, 4.94, gv::Check::Kind::relative, 0.01, "K_dyn vs EMT"},
+      {"b", "case2", "R2", std::numeric_limits<double>::quiet_NaN(), 0.95,
+       gv::Check::Kind::at_least, 0.0, "1/P linear"}};
+  gv::write_checks(file, in);
+  const auto out = gv::read_checks(file);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].detail, "K_dyn vs EMT");
+  EXPECT_DOUBLE_EQ(out[0].measured, 4.93);
+  EXPECT_TRUE(out[0].pass());
+  EXPECT_TRUE(std::isnan(out[1].measured));
+  EXPECT_FALSE(out[1].pass());
+}
+
+TEST(StageTable, RoundTripsExactlyWithBlanksForNotMeasured) {
+  gv::StageTable t({"stage", "sigma_m_MPa", "K_static_GPa"});
+  t.add_row({0, 0.1, std::numeric_limits<double>::quiet_NaN()});
+  t.add_row({1, 1.0 / 3.0, 2.718281828459045});
+  const std::string csv = t.to_csv();
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "stage,sigma_m_MPa,K_static_GPa");
+  EXPECT_NE(csv.find("\n0,0.10000000000000001,\n"), std::string::npos) << csv;
+  const gv::StageTable back = gv::StageTable::from_csv(csv, "stages.csv");
+  EXPECT_EQ(back.rows(), 2u);
+  EXPECT_EQ(back.column("sigma_m_MPa")[1], 1.0 / 3.0);  // bitwise
+  EXPECT_TRUE(std::isnan(back.column("K_static_GPa")[0]));
+  EXPECT_THROW(back.column("nope"), std::out_of_range);
+  EXPECT_THROW(t.add_row({1, 2}), std::invalid_argument);
+  EXPECT_THROW(gv::StageTable::from_csv("a,b\n1,x\n", "s.csv"), std::runtime_error);
+  EXPECT_THROW(gv::StageTable::from_csv("a,b\n1,2,3\n", "s.csv"), std::runtime_error);
+}

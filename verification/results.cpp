@@ -1,0 +1,235 @@
+#include "verification/results.hpp"
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "verification/atomic_file.hpp"
+
+namespace grainwave::verification {
+namespace {
+
+constexpr const char* kind_name(Check::Kind k) {
+  switch (k) {
+    case Check::Kind::relative:
+      return "relative";
+    case Check::Kind::absolute:
+      return "absolute";
+    case Check::Kind::at_least:
+      return "at_least";
+    case Check::Kind::at_most:
+      return "at_most";
+  }
+  return "relative";
+}
+
+Check::Kind kind_from(const std::string& s) {
+  if (s == "relative") return Check::Kind::relative;
+  if (s == "absolute") return Check::Kind::absolute;
+  if (s == "at_least") return Check::Kind::at_least;
+  if (s == "at_most") return Check::Kind::at_most;
+  throw std::runtime_error("check kind '" + s +
+                           "' unknown; allowed: relative, absolute, at_least, at_most");
+}
+
+std::string slurp(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+bool Check::pass() const {
+  if (!std::isfinite(measured)) return false;
+  switch (kind) {
+    case Kind::relative:
+      return std::abs(measured - expected) <= tolerance * std::abs(expected);
+    case Kind::absolute:
+      return std::abs(measured - expected) <= tolerance;
+    case Kind::at_least:
+      return measured >= expected - tolerance;
+    case Kind::at_most:
+      return measured <= expected + tolerance;
+  }
+  return false;
+}
+
+std::string Check::expectation() const {
+  switch (kind) {
+    case Kind::relative:
+      return fmt::format("{:.6g} ± {:.3g} %", expected, 100.0 * tolerance);
+    case Kind::absolute:
+      return fmt::format("{:.6g} ± {:.3g}", expected, tolerance);
+    case Kind::at_least:
+      return fmt::format("≥ {:.6g}", expected - tolerance);
+    case Kind::at_most:
+      return fmt::format("≤ {:.6g}", expected + tolerance);
+  }
+  return "";
+}
+
+nlohmann::json to_json(const Check& c) {
+  // NaN is not JSON: a measurement that failed to come out is written as null.
+  nlohmann::json measured = std::isfinite(c.measured) ? nlohmann::json(c.measured) : nullptr;
+  return {{"id", c.id},
+          {"case", c.case_name},
+          {"quantity", c.quantity},
+          {"measured", measured},
+          {"expected", c.expected},
+          {"kind", kind_name(c.kind)},
+          {"tolerance", c.tolerance},
+          {"pass", c.pass()},
+          {"expectation", c.expectation()},
+          {"detail", c.detail}};
+}
+
+Check check_from_json(const nlohmann::json& j) {
+  try {
+    Check c;
+    c.id = j.at("id").get<std::string>();
+    c.case_name = j.at("case").get<std::string>();
+    c.quantity = j.at("quantity").get<std::string>();
+    c.measured = j.at("measured").is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                            : j.at("measured").get<double>();
+    c.expected = j.at("expected").get<double>();
+    c.kind = kind_from(j.at("kind").get<std::string>());
+    c.tolerance = j.at("tolerance").get<double>();
+    c.detail = j.value("detail", "");
+    return c;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("malformed check entry: ") + e.what());
+  }
+}
+
+void write_checks(const std::filesystem::path& file, const std::vector<Check>& checks) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const Check& c : checks) all.push_back(to_json(c));
+  write_file_atomically(file, all.dump(2) + "\n");
+}
+
+std::vector<Check> read_checks(const std::filesystem::path& file) {
+  nlohmann::json all;
+  try {
+    all = nlohmann::json::parse(slurp(file));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(file.string() + ": not valid JSON: " + e.what());
+  }
+  if (!all.is_array()) throw std::runtime_error(file.string() + ": expected a list of checks");
+  std::vector<Check> out;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    try {
+      out.push_back(check_from_json(all[i]));
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(file.string() + ": entry " + std::to_string(i) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+StageTable::StageTable(std::vector<std::string> columns) : columns_(std::move(columns)) {
+  for (const auto& c : columns_) {
+    if (c.empty() || c.find_first_of(",\"\n") != std::string::npos) {
+      throw std::invalid_argument("stage table: column name '" + c +
+                                  "' is empty or has , \" or newline");
+    }
+  }
+}
+
+void StageTable::add_row(const std::vector<double>& values) {
+  if (values.size() != columns_.size()) {
+    throw std::invalid_argument("stage table: row of " + std::to_string(values.size()) +
+                                " values for " + std::to_string(columns_.size()) + " columns");
+  }
+  rows_.push_back(values);
+}
+
+bool StageTable::has_column(const std::string& name) const {
+  for (const auto& c : columns_) {
+    if (c == name) return true;
+  }
+  return false;
+}
+
+std::vector<double> StageTable::column(const std::string& name) const {
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    if (columns_[k] != name) continue;
+    std::vector<double> out;
+    out.reserve(rows_.size());
+    for (const auto& r : rows_) out.push_back(r[k]);
+    return out;
+  }
+  throw std::out_of_range("stage table has no column '" + name + "'");
+}
+
+std::string StageTable::to_csv() const {
+  std::string s;
+  for (std::size_t k = 0; k < columns_.size(); ++k) s.append(k ? "," : "").append(columns_[k]);
+  s += "\n";
+  for (const auto& r : rows_) {
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      if (k) s += ",";
+      if (std::isfinite(r[k])) s += fmt::format("{:.17g}", r[k]);  // blank = not measured
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+StageTable StageTable::from_csv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(source + ": empty stage table");
+  std::vector<std::string> columns;
+  {
+    std::stringstream header(line);
+    std::string name;
+    while (std::getline(header, name, ',')) columns.push_back(name);
+  }
+  StageTable t(columns);
+  std::size_t line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::size_t start = 0;
+    while (start <= line.size()) {
+      const std::size_t end = std::min(line.find(',', start), line.size());
+      const std::string cell = line.substr(start, end - start);
+      double v = std::numeric_limits<double>::quiet_NaN();
+      if (!cell.empty()) {
+        auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+        if (ec != std::errc() || ptr != cell.data() + cell.size()) {
+          throw std::runtime_error(source + ":" + std::to_string(line_no) + ": '" + cell +
+                                   "' is not a number");
+        }
+      }
+      row.push_back(v);
+      start = end + 1;
+    }
+    if (row.size() != columns.size()) {
+      throw std::runtime_error(source + ":" + std::to_string(line_no) + ": " +
+                               std::to_string(row.size()) + " values for " +
+                               std::to_string(columns.size()) + " columns");
+    }
+    t.add_row(row);
+  }
+  return t;
+}
+
+StageTable StageTable::read(const std::filesystem::path& file) {
+  return from_csv(slurp(file), file.string());
+}
+
+void StageTable::write(const std::filesystem::path& file) const {
+  write_file_atomically(file, to_csv());
+}
+
+}  // namespace grainwave::verification

@@ -1,0 +1,55 @@
+#pragma once
+// The results folder (DESIGN.md "Results folder"): the schema that `verification` writes and
+// `reports` reads. Column names carry their units (`sigma_z_MPa`, `E_static_GPa`).
+//
+//   DIR/manifest.json        provenance: version, commit, suite, seeds, threads, timings
+//   DIR/checks.json          [{id, case, quantity, measured, expected, tolerance, pass, detail}]
+//   DIR/<case>/stages.csv    one row per stage
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace grainwave::verification {
+
+// One cross-check: a measured number against an expectation with a tolerance.
+struct Check {
+  std::string id;  // e.g. "lattice-waves.vp"
+  std::string case_name;
+  std::string quantity;  // what was measured, with unit: "Vp (m/s)"
+  double measured = 0.0;
+  double expected = 0.0;
+  // How `measured` is compared with `expected`.
+  enum class Kind { relative, absolute, at_least, at_most } kind = Kind::relative;
+  double tolerance = 0.0;
+  std::string detail;  // a sentence saying what the check means
+  bool pass() const;
+  std::string expectation() const;  // "2739 ± 1 %", "≥ 0.95", ...
+};
+
+nlohmann::json to_json(const Check& check);
+Check check_from_json(const nlohmann::json& j);  // throws std::runtime_error on a bad entry
+
+void write_checks(const std::filesystem::path& file, const std::vector<Check>& checks);
+std::vector<Check> read_checks(const std::filesystem::path& file);
+
+// A table of numbers with named columns, written as CSV (%.17g, so values round-trip).
+class StageTable {
+ public:
+  explicit StageTable(std::vector<std::string> columns);
+  void add_row(const std::vector<double>& values);  // one value per column; NaN = not measured
+  const std::vector<std::string>& columns() const { return columns_; }
+  std::size_t rows() const { return rows_.size(); }
+  std::vector<double> column(const std::string& name) const;  // throws if unknown
+  bool has_column(const std::string& name) const;
+  std::string to_csv() const;
+  static StageTable from_csv(const std::string& text, const std::string& source);
+  static StageTable read(const std::filesystem::path& file);
+  void write(const std::filesystem::path& file) const;  // atomically
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> rows_;
+};
+
+}  // namespace grainwave::verification
