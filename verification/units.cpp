@@ -31,13 +31,20 @@ std::pair<const Unit*, std::size_t> as_span(const std::array<Unit, N>& units) {
 
 std::pair<const Unit*, std::size_t> units_of(Dimension d) {
   switch (d) {
-    case Dimension::length: return as_span(kLength);
-    case Dimension::pressure: return as_span(kPressure);
-    case Dimension::time: return as_span(kTime);
-    case Dimension::frequency: return as_span(kFrequency);
-    case Dimension::density: return as_span(kDensity);
-    case Dimension::velocity: return as_span(kVelocity);
-    case Dimension::dimensionless: return as_span(kDimensionless);
+    case Dimension::length:
+      return as_span(kLength);
+    case Dimension::pressure:
+      return as_span(kPressure);
+    case Dimension::time:
+      return as_span(kTime);
+    case Dimension::frequency:
+      return as_span(kFrequency);
+    case Dimension::density:
+      return as_span(kDensity);
+    case Dimension::velocity:
+      return as_span(kVelocity);
+    case Dimension::dimensionless:
+      return as_span(kDimensionless);
   }
   return as_span(kDimensionless);
 }
@@ -52,13 +59,20 @@ std::string_view trim(std::string_view s) {
 
 std::string_view dimension_name(Dimension d) {
   switch (d) {
-    case Dimension::length: return "length";
-    case Dimension::pressure: return "pressure";
-    case Dimension::time: return "time";
-    case Dimension::frequency: return "frequency";
-    case Dimension::density: return "density";
-    case Dimension::velocity: return "velocity";
-    case Dimension::dimensionless: return "dimensionless";
+    case Dimension::length:
+      return "length";
+    case Dimension::pressure:
+      return "pressure";
+    case Dimension::time:
+      return "time";
+    case Dimension::frequency:
+      return "frequency";
+    case Dimension::density:
+      return "density";
+    case Dimension::velocity:
+      return "velocity";
+    case Dimension::dimensionless:
+      return "dimensionless";
   }
   return "dimensionless";
 }

@@ -1,6 +1,6 @@
 // The engine reports the Eigen it was compiled with.
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 #include "dem/dependencies.hpp"
 

@@ -1,6 +1,6 @@
 // The `grainwave` command: version, help, and the registered subcommands (see command.hpp).
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <exception>

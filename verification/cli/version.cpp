@@ -1,7 +1,7 @@
 #include "verification/cli/version.hpp"
 
-#include <CLI/Version.hpp>
 #include <fmt/core.h>
+#include <CLI/Version.hpp>
 
 #include <nlohmann/json.hpp>
 #include <string>
