@@ -1,0 +1,57 @@
+#pragma once
+// Column names of DIR/<case>/stages.csv — one row per stage of a stress path. The name carries
+// the unit (MPa, GPa, m_s = m/s); strains are plain fractions; compression is positive. Writers
+// and the report use these constants, never spelled-out strings. A column may be absent (no
+// probe on that path) and a cell blank (not measured at that stage).
+#include <string>
+
+namespace grainwave::verification::columns {
+
+// --- where the stage is
+inline constexpr const char* kStage = "stage";
+inline constexpr const char* kTime = "time_s";
+inline constexpr const char* kStep = "step";
+// --- stresses from the plates (force / current area) and from the Love–Weber average
+inline constexpr const char* kSigmaX = "sigma_x_MPa";
+inline constexpr const char* kSigmaY = "sigma_y_MPa";
+inline constexpr const char* kSigmaZ = "sigma_z_MPa";
+inline constexpr const char* kSigmaMean = "sigma_m_MPa";
+inline constexpr const char* kSigmaXInternal = "sigma_x_internal_MPa";
+inline constexpr const char* kSigmaYInternal = "sigma_y_internal_MPa";
+inline constexpr const char* kSigmaZInternal = "sigma_z_internal_MPa";
+// --- strains from the plate positions
+inline constexpr const char* kEpsX = "eps_x";
+inline constexpr const char* kEpsY = "eps_y";
+inline constexpr const char* kEpsZ = "eps_z";
+inline constexpr const char* kEpsV = "eps_v";
+// --- static tangent moduli (eqs 14, 17, 18, 21, 22)
+inline constexpr const char* kKStatic = "K_static_GPa";
+inline constexpr const char* kEStatic = "E_static_GPa";
+inline constexpr const char* kNuStatic = "nu_static";
+inline constexpr const char* kHStatic = "H_static_GPa";
+inline constexpr const char* kNuStaticUniaxial = "nu_static_uniaxial";
+// --- dynamic moduli (eqs 15, 19, 20, 23) from the reference picker, and P (eq 24)
+inline constexpr const char* kVp = "Vp_m_s";
+inline constexpr const char* kVs = "Vs_m_s";
+inline constexpr const char* kKDynamic = "K_dynamic_GPa";
+inline constexpr const char* kGDynamic = "G_dynamic_GPa";
+inline constexpr const char* kEDynamic = "E_dynamic_GPa";
+inline constexpr const char* kNuDynamic = "nu_dynamic";
+inline constexpr const char* kHDynamic = "H_dynamic_GPa";
+inline constexpr const char* kNonElasticCompliance = "P_per_GPa";
+inline constexpr const char* kInverseP = "inv_P_GPa";
+// Velocities per picker: "Vp_m_s@first-peak", "Vs_m_s@cross-correlation", ...
+inline std::string velocity_by_picker(const char* velocity_column, const std::string& picker) {
+  return std::string(velocity_column) + "@" + picker;
+}
+// --- micro-scale diagnostics
+inline constexpr const char* kCoordination = "coordination";
+inline constexpr const char* kRattlers = "rattlers";
+inline constexpr const char* kCracksTensile = "cracks_tensile";
+inline constexpr const char* kCracksCompressive = "cracks_compressive";
+inline constexpr const char* kCracksShear = "cracks_shear";
+inline constexpr const char* kPlasticIndicator = "eps_c_pz";  // eq (16)
+inline constexpr const char* kUnbalancedForce = "unbalanced_force_ratio";
+inline constexpr const char* kKineticEnergy = "kinetic_energy_J";
+
+}  // namespace grainwave::verification::columns
