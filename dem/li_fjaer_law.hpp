@@ -1,0 +1,406 @@
+#pragma once
+// The Li & Fjær (2012) contact law for weak sandstones: unbonded, bonded and broken contacts.
+//
+// L. Li & E. Fjær, J. Geophys. Res. 117, B05206 (2012), eqs (1)-(13), as reconstructed in
+// physics.md §1 (every [I] choice below is a switch in Params). Units SI; compression positive:
+// u_n > 0 is overlap, F_n > 0 compression; δ = u_n − u_n,p is the elastic overlap.
+//
+// Geometry of a contact: r_s = min(r_1, r_2), A_b = π r_s² (bond area),
+//   k_c       = a_k       G_s π r_s² / ((r_1 + r_2)(1 − ν_s))    (after eq 2)   [N/m²]
+//   k_cbroken = a_kbroken G_s π r_s² / ((r_1 + r_2)(1 − ν_s))    (eq 10)        [N/m²]
+//   k_b       = E_b π r_s² / (r_1 + r_2)                          (bond spring)  [N/m]
+// A wall (r_2 = +∞) counts as a grain of the particle's own radius (r_2 := r_1) [I].
+//
+// Unbonded (closed crack, cohesionless contact):
+//   (1)  F_n = k_c δ²  (δ > 0), 0 otherwise
+//   (3)  Δu_n,p = f_p(F_n) Δu_n  for Δu_n > 0,  f_p = p_b + (p_a − p_b)/(p_c F_n + 1)
+//   (4)  ΔF_s = −(k_c δ / b_ub) Δu_s  (δ > 0), 0 otherwise
+//   (5)  |F_s| ≤ f_ub F_n  (Coulomb slip, direction kept)
+// Bonded (cemented contact):
+//   (6)  F_n = k_c δ² + k_b δ  (δ > 0),  k_b δ  (δ ≤ 0, the cement alone in tension)
+//   (7)  Δu_n,p = p_b Δu_n  if |F_n| increases (tension or compression), 0 otherwise
+//   (8a) ΔF_s = −(1 − h_p)(k_c δ⁺ + k_b)/b_b Δu_s  if |F_s| grows
+//   (8b) ΔF_s = −(k_c δ⁺ + k_b)/b_b Δu_s          if |F_s| shrinks       (δ⁺ = max(δ, 0))
+//        ΔM  = −(r_s²/4) k_b Δθ_b   (= −k̄_b Ī Δθ_b, k̄_b = E_b/(r_1 + r_2), Ī = π r_s⁴/4)
+//   (9)  fails when σ_n ≤ −s_t (tensile), σ_n ≥ s_c (compressive), τ ≥ C + f_b σ_n (shear),
+//        σ_n = F_n / A_b, τ = |F_s| / A_b (averages; the moment does not enter)
+// Broken (closed crack with some rotational resistance):
+//   (10) F_n = k_cbroken δ²  (δ > 0), 0 otherwise; u_n,p keeps evolving with eq (3)
+//   (11) ΔF_s = −(k_cbroken δ / b_broken) Δu_s  (δ > 0), 0 otherwise
+//   (12) ΔM = −h_w (r_s²/4) k_cbroken δ Δθ_b  (u_n ≥ u_n,p), M = 0 otherwise
+//   (13) |F_s| ≤ f_broken F_n
+// Transitions: bond() makes any contact bonded with u_n,p := u_n (zero force, genesis §1.5);
+// eq (9) makes a bonded contact broken; an unbonded or broken pair that separates (u_n < 0) is
+// deleted (delete_contact), and a later touch starts a fresh unbonded contact (History{}).
+//
+// Incremental update of one step, in this order (the tests integrate the same equations):
+//   1. normal: the plastic increment is taken with the force F_n of the previous step (explicit,
+//      first order in the step) and applied to the "loading part" of Δu_n, then F_n from δ;
+//   2. shear: stiffness from the new δ, objective F_s rotated by the engine beforehand;
+//   3. moment; 4. bond failure on the new F_n and F_s; on failure the broken-state forces.
+// The returned tangent stiffnesses are the elastic (unloading) ones of physics.md §7.1: they set
+// the critical time step; on plastic loading the normal tangent is lower, (1 − f_p) k_n.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <span>
+
+#include "dem/contact_law.hpp"
+
+namespace grainwave::dem {
+
+// ---- [I] switches of physics.md §1; the first value of each is the recommended default -------
+
+// Eq (3), the numerator of the plastic fraction lost in the extraction.
+//   difference: f_p = p_b + (p_a − p_b)/(p_c F_n + 1)   (p_a at first touch → p_b under load)
+//   product:    f_p = p_b + p_a p_b/(p_c F_n + 1)       (the literal print: 0.57 → 0.3)
+enum class PlasticFractionReading : std::uint8_t { difference, product };
+
+// Eq (3) while a gap closes (u_n < u_n,p, no force yet).
+//   loaded_only: only the part of Δu_n with δ > 0 is plastic (plasticity accrues under load)
+//   literal:     every Δu_n > 0 is plastic, even with the gap open
+enum class GapPlasticity : std::uint8_t { loaded_only, literal };
+
+// Eq (7), when the bonded contact deforms plastically.
+//   magnitude_increasing: |F_n| grows, judged with the elastic trial force of the step; in a
+//                         step that crosses F_n = 0 only the part beyond zero counts
+//   literal:              "ΔF_n Δu_n > 0", i.e. every non-zero increment (no hysteresis)
+enum class BondedPlasticityCondition : std::uint8_t { magnitude_increasing, literal };
+
+// The bending moment at the instant a bond fails (F_n is recomputed from eq 10 and F_s is kept
+// but capped by eq 13 in both cases).
+//   reset: M = 0;   keep: M carried into the broken state and evolved by eq (12)
+enum class MomentAtFailure : std::uint8_t { reset, keep };
+
+// Bending laws after (8b) and (12).
+//   consistent: ΔM = −(r_s²/4) k_b Δθ  and  ΔM = −h_w (r_s²/4) k_cbroken δ Δθ   (N·m)
+//   literal:    ΔM = −(π/4) r_s⁴ k_b Δθ and ΔM = −(π/4) h_w r_s⁴ k_cbroken Δθ, numbers in SI
+//               (the printed forms, one and two lengths too many)
+enum class BendingLaw : std::uint8_t { consistent, literal };
+
+// Eq (16), ε_c,pz = (1/n) Σ u_n,p/(r_1 + r_2) · P: P = |Δz|/Δl as printed (single) or
+// (Δz/Δl)² (squared, a contact-strain projection). The diagnostic lives in the engine.
+enum class PlasticStrainProjection : std::uint8_t { single, squared };
+
+// Value names of each switch, indexed by the enum value (parameter table, case files).
+template <class Choice>
+inline constexpr std::array<const char*, 0> kChoiceNames{};
+template <>
+inline constexpr std::array<const char*, 2> kChoiceNames<PlasticFractionReading>{"difference",
+                                                                                 "product"};
+template <>
+inline constexpr std::array<const char*, 2> kChoiceNames<GapPlasticity>{"loaded_only", "literal"};
+template <>
+inline constexpr std::array<const char*, 2> kChoiceNames<BondedPlasticityCondition>{
+    "magnitude_increasing", "literal"};
+template <>
+inline constexpr std::array<const char*, 2> kChoiceNames<MomentAtFailure>{"reset", "keep"};
+template <>
+inline constexpr std::array<const char*, 2> kChoiceNames<BendingLaw>{"consistent", "literal"};
+template <>
+inline constexpr std::array<const char*, 2> kChoiceNames<PlasticStrainProjection>{"single",
+                                                                                  "squared"};
+
+// ---- The parameter table: every parameter declared once -------------------------------------
+//
+// REAL(name, SI unit, default, tag, meaning), FLAG(name, default, tag, meaning),
+// CHOICE(name, enum type, default value, tag, meaning). Tags: P = stated in the paper (Table 1),
+// I = inferred in physics.md (§0, §1, §2). This list generates the members of
+// LiFjaerLaw::Params and the table LiFjaerLaw::parameters() behind `grainwave params li-fjaer`.
+#define GRAINWAVE_LI_FJAER_PARAMETERS(REAL, FLAG, CHOICE)                                         \
+  REAL(a_k, "1/m", 1.5e5, "I",                                                                    \
+       "grain-contact stiffness constant, eq (1): k_c = a_k G_s pi r_s^2/((r_1+r_2)(1-nu_s)); "   \
+       "a_k r_mean = 75 for r_mean = 0.5 mm (physics.md 2.4)")                                    \
+  REAL(a_kbroken, "1/m", 1.5e5, "I",                                                              \
+       "closed-crack stiffness constant, eq (10): k_cbroken like k_c; default a_k, range 0.3-1 "  \
+       "a_k")                                                                                     \
+  REAL(G_s, "Pa", 41e9, "P", "shear modulus of the grain material")                               \
+  REAL(nu_s, "-", 0.1, "P", "Poisson ratio of the grain material")                                \
+  REAL(E_b, "Pa", 4e9, "P", "Young's modulus of the cement: k_b = E_b pi r_s^2/(r_1+r_2)")        \
+  REAL(b_ub, "-", 5.0, "P", "unbonded shear stiffness divisor, eq (4): k_s = k_c delta/b_ub")     \
+  REAL(b_b, "-", 2.0, "P", "bonded shear stiffness divisor, eq (8): k_s = (k_c delta+k_b)/b_b")   \
+  REAL(b_broken, "-", 8.0, "P", "broken shear stiffness divisor, eq (11)")                        \
+  REAL(p_a, "-", 0.9, "P", "plastic fraction at first touch, eq (3)")                             \
+  REAL(p_b, "-", 0.3, "P",                                                                        \
+       "asymptotic plastic fraction, eq (3); constant plastic fraction of bonds, eq (7)")         \
+  REAL(p_c, "1/N", 0.15, "P",                                                                     \
+       "force scale of the plastic fraction, eq (3): transition at 1/p_c (unit inferred)")        \
+  REAL(h_p, "-", 0.1, "P", "plastic fraction of a growing bonded shear increment, eq (8a)")       \
+  REAL(h_w, "-", 0.1, "P", "bending reduction factor of a broken contact, eq (12)")               \
+  REAL(f_ub, "-", 0.3, "P", "friction coefficient of unbonded contacts, eq (5)")                  \
+  REAL(f_broken, "-", 0.1, "P", "friction coefficient of broken contacts, eq (13)")               \
+  REAL(s_t, "Pa", 5e6, "I", "bond tensile strength, eq (9): fails at sigma_n <= -s_t")            \
+  REAL(s_c, "Pa", 100e6, "I", "bond compressive strength, eq (9): fails at sigma_n >= s_c")       \
+  REAL(C, "Pa", 10e6, "I", "bond cohesion, eq (9): fails at tau >= C + f_b sigma_n")              \
+  REAL(f_b, "-", 0.6, "I", "bond friction coefficient, eq (9)")                                   \
+  REAL(bond_gap_tolerance, "-", 1e-6, "I",                                                        \
+       "bonding step: pairs with a gap <= this times r_s are bonded (physics.md 1.5: 1e-6-1e-3)") \
+  CHOICE(plastic_fraction_reading, PlasticFractionReading, difference, "I",                       \
+         "eq (3) numerator: (p_a - p_b) or the literal p_a p_b")                                  \
+  CHOICE(gap_plasticity, GapPlasticity, loaded_only, "I",                                         \
+         "eq (3) while a gap closes: plastic only where delta > 0, or on every approach")         \
+  CHOICE(bonded_plasticity_condition, BondedPlasticityCondition, magnitude_increasing, "I",       \
+         "eq (7): plastic when |F_n| grows (elastic trial force), or the literal dF_n du_n > 0")  \
+  CHOICE(moment_at_failure, MomentAtFailure, reset, "I",                                          \
+         "bending moment when a bond fails (F_n from eq 10, F_s capped by eq 13 in both cases)")  \
+  CHOICE(bending_law, BendingLaw, consistent, "I",                                                \
+         "bending laws after eq (8b) and eq (12): dimensionally consistent, or as printed")       \
+  CHOICE(plastic_strain_projection, PlasticStrainProjection, single, "I",                         \
+         "eq (16) diagnostic eps_c,pz: |dz|/dl as printed, or (dz/dl)^2")                         \
+  FLAG(freeze_plasticity, false, "I",                                                             \
+       "no u_n,p increments (eqs 3, 7) and no h_p reduction (eq 8a): elastic wave probes")
+
+// One row of a law's parameter table. `Params` is the law's parameter struct.
+template <class Params>
+struct ParameterInfo {
+  enum class Kind : std::uint8_t { real, flag, choice };
+  const char* name;
+  const char* unit;  // SI unit of a real ("-" if dimensionless); "" for flags and choices
+  const char* tag;   // "P" stated in the paper, "I" inferred (physics.md)
+  const char* meaning;
+  Kind kind;
+  double Params::*real;                  // kind == real
+  bool Params::*flag;                    // kind == flag
+  std::span<const char* const> choices;  // kind == choice: value names, index = enum value
+  int (*get_choice)(const Params&);      // kind == choice
+  void (*set_choice)(Params&, int);      // kind == choice
+};
+
+struct LiFjaerLaw {
+  struct Params {
+#define GRAINWAVE_DECLARE_REAL(name, unit, value, tag, doc) double name = value;
+#define GRAINWAVE_DECLARE_FLAG(name, value, tag, doc) bool name = value;
+#define GRAINWAVE_DECLARE_CHOICE(name, type, value, tag, doc) type name = type::value;
+    GRAINWAVE_LI_FJAER_PARAMETERS(GRAINWAVE_DECLARE_REAL, GRAINWAVE_DECLARE_FLAG,
+                                  GRAINWAVE_DECLARE_CHOICE)
+#undef GRAINWAVE_DECLARE_REAL
+#undef GRAINWAVE_DECLARE_FLAG
+#undef GRAINWAVE_DECLARE_CHOICE
+  };
+
+  enum class State : std::uint8_t { unbonded = 0, bonded = 1, broken = 2 };
+
+  // Default-constructed = a fresh unbonded contact.
+  struct History {
+    Vec3 shear_force = Vec3::Zero();  // F_s on j, in the contact plane
+    Vec3 moment = Vec3::Zero();       // bending moment M on j
+    double plastic_overlap = 0.0;     // u_n,p
+    double normal_force = 0.0;        // F_n of the last step (eq 3's f_p, eq 7's test)
+    State state = State::unbonded;
+  };
+
+  static constexpr const char* kName = "li-fjaer";
+
+  static ContactResponse compute(const ContactKinematics& k, const Params& p, History& h);
+
+  // Bonds keep the contact while the gap is open; unbonded and broken pairs are deleted.
+  static bool persists(const History& h) {
+    return h.state == State::bonded;
+  }
+
+  // Bonding step of specimen genesis (physics.md §1.5): the contact becomes bonded with
+  // u_n,p := u_n, so that every force is zero at this moment (also for a small gap, u_n < 0).
+  static void bond(History& h, const ContactKinematics& k) {
+    h = History{};
+    h.state = State::bonded;
+    h.plastic_overlap = k.overlap;
+  }
+
+  // Whether the bonding step bonds a pair with this overlap: touching, or a gap within
+  // bond_gap_tolerance · r_s.
+  static bool within_bond_tolerance(double overlap, double radius_i, double radius_j,
+                                    const Params& p) {
+    return overlap >= -p.bond_gap_tolerance * std::min(radius_i, radius_j);
+  }
+
+  // The parameter table (every parameter of Params once, in declaration order).
+  static std::span<const ParameterInfo<Params>> parameters();
+};
+
+// ---- Implementation (inline: the per-contact hot loop) ---------------------------------------
+
+namespace li_fjaer_detail {
+
+// Eq (3): the plastic fraction f_p(F_n) of an overlap increase of an unbonded or broken contact.
+inline double plastic_fraction(double normal_force, const LiFjaerLaw::Params& p) {
+  const double numerator = p.plastic_fraction_reading == PlasticFractionReading::difference
+                               ? p.p_a - p.p_b
+                               : p.p_a * p.p_b;
+  return p.p_b + numerator / (p.p_c * normal_force + 1.0);
+}
+
+// Eq (3) for an unbonded or broken contact: the plastic overlap increment of the step, with the
+// force of the previous step. Under `loaded_only` the plastic part is that of the increment that
+// happens at δ > 0: clamp(u_n − u_n,p, 0, Δu_n) (all of Δu_n once the contact is loaded).
+inline double grain_plastic_increment(double overlap, double overlap_increment,
+                                      const LiFjaerLaw::History& h, const LiFjaerLaw::Params& p) {
+  if (p.freeze_plasticity || overlap_increment <= 0.0) return 0.0;
+  const double loaded_part = p.gap_plasticity == GapPlasticity::literal
+                                 ? overlap_increment
+                                 : std::min(overlap_increment, overlap - h.plastic_overlap);
+  if (loaded_part <= 0.0) return 0.0;
+  return plastic_fraction(h.normal_force, p) * loaded_part;
+}
+
+// Eq (6): the bonded normal force at elastic overlap δ.
+inline double bonded_normal_force(double delta, double k_c, double k_b) {
+  return delta > 0.0 ? (k_c * delta + k_b) * delta : k_b * delta;
+}
+
+// Eq (7): the plastic overlap increment of a bonded contact. The trial force is the elastic
+// force with u_n,p unchanged; |F_n| grows if it has the sign of the previous force (or that was
+// zero) and a larger magnitude; a step that crosses zero is plastic only beyond zero (δ_trial).
+inline double bond_plastic_increment(double delta_trial, double overlap_increment, double k_c,
+                                     double k_b, const LiFjaerLaw::History& h,
+                                     const LiFjaerLaw::Params& p) {
+  if (p.freeze_plasticity) return 0.0;
+  if (p.bonded_plasticity_condition == BondedPlasticityCondition::literal) {
+    return p.p_b * overlap_increment;
+  }
+  const double trial_force = bonded_normal_force(delta_trial, k_c, k_b);
+  const double old_force = h.normal_force;
+  if (old_force * trial_force < 0.0) return p.p_b * delta_trial;
+  return std::abs(trial_force) > std::abs(old_force) ? p.p_b * overlap_increment : 0.0;
+}
+
+// Bending stiffness of a bond (after eq 8b) and of a closed broken contact (eq 12), dM/dθ.
+inline double bond_bending_stiffness(double r_small, double k_b, const LiFjaerLaw::Params& p) {
+  const double r2 = r_small * r_small;
+  return p.bending_law == BendingLaw::consistent ? 0.25 * r2 * k_b
+                                                 : 0.25 * std::numbers::pi * r2 * r2 * k_b;
+}
+inline double crack_bending_stiffness(double r_small, double k_cbroken, double delta_plus,
+                                      const LiFjaerLaw::Params& p) {
+  const double r2 = r_small * r_small;
+  return p.bending_law == BendingLaw::consistent
+             ? 0.25 * p.h_w * r2 * k_cbroken * delta_plus
+             : 0.25 * std::numbers::pi * p.h_w * r2 * r2 * k_cbroken;
+}
+
+// Eqs (5) and (13): rescale F_s to at most `limit` (≥ 0), direction kept.
+inline void coulomb_slip(Vec3& shear_force, double limit) {
+  const double squared = shear_force.squaredNorm();
+  if (squared > limit * limit) shear_force *= limit / std::sqrt(squared);
+}
+
+}  // namespace li_fjaer_detail
+
+inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Params& p,
+                                           History& h) {
+  using namespace li_fjaer_detail;
+  ContactResponse out;
+
+  // An unbonded or broken pair that has separated keeps no history.
+  if (h.state != State::bonded && k.overlap < 0.0) {
+    h = History{};
+    out.delete_contact = true;
+    return out;
+  }
+
+  // Contact geometry: r_s, A_b and the factor π r_s²/(r_1 + r_2) of k_c, k_cbroken and k_b.
+  const double r_small = std::min(k.radius_i, k.radius_j);
+  const double r_sum = std::isfinite(k.radius_j) ? k.radius_i + k.radius_j : 2.0 * k.radius_i;
+  const double bond_area = std::numbers::pi * r_small * r_small;
+  const double area_per_length = bond_area / r_sum;
+  const double grain_factor = p.G_s * area_per_length / (1.0 - p.nu_s);
+
+  double normal_force = 0.0;
+  if (h.state == State::bonded) {
+    const double k_c = p.a_k * grain_factor;
+    const double k_b = p.E_b * area_per_length;
+
+    // Eqs (6), (7): plastic overlap, then the bonded normal force.
+    const double delta_trial = k.overlap - h.plastic_overlap;
+    h.plastic_overlap += bond_plastic_increment(delta_trial, k.overlap_increment, k_c, k_b, h, p);
+    const double delta = k.overlap - h.plastic_overlap;
+    const double delta_plus = std::max(delta, 0.0);
+    normal_force = bonded_normal_force(delta, k_c, k_b);
+
+    // Eqs (8a), (8b): the shear increment, reduced by (1 − h_p) while |F_s| grows.
+    const double shear_stiffness = (k_c * delta_plus + k_b) / p.b_b;
+    Vec3 shear_increment = -shear_stiffness * k.shear_increment;
+    if (!p.freeze_plasticity &&
+        (h.shear_force + shear_increment).squaredNorm() > h.shear_force.squaredNorm()) {
+      shear_increment *= 1.0 - p.h_p;
+    }
+    h.shear_force += shear_increment;
+
+    // Bond bending moment (after eq 8b).
+    const double bending_stiffness = bond_bending_stiffness(r_small, k_b, p);
+    h.moment -= bending_stiffness * k.bend_increment;
+
+    out.normal_stiffness = delta > 0.0 ? 2.0 * k_c * delta + k_b : k_b;
+    out.shear_stiffness = shear_stiffness;
+    out.bending_stiffness = bending_stiffness;
+
+    // Eq (9): bond failure on the average stresses, compared as forces on A_b.
+    const double shear_squared = h.shear_force.squaredNorm();
+    const double shear_strength = p.C * bond_area + p.f_b * normal_force;
+    if (normal_force <= -p.s_t * bond_area) {
+      out.failure = BondFailure::tensile;
+    } else if (normal_force >= p.s_c * bond_area) {
+      out.failure = BondFailure::compressive;
+    } else if (shear_strength <= 0.0 || shear_squared >= shear_strength * shear_strength) {
+      out.failure = BondFailure::shear;
+    }
+
+    if (out.failure != BondFailure::none) {
+      out.failure_normal_stress = normal_force / bond_area;
+      out.failure_shear_stress = std::sqrt(shear_squared) / bond_area;
+      h.state = State::broken;
+      // Broken at once: F_n from eq (10), F_s kept but capped by eq (13), M per the switch and
+      // eq (12) (zero while the crack is open).
+      const double k_cbroken = p.a_kbroken * grain_factor;
+      normal_force = k_cbroken * delta_plus * delta_plus;
+      coulomb_slip(h.shear_force, p.f_broken * normal_force);
+      if (p.moment_at_failure == MomentAtFailure::reset || delta < 0.0) h.moment.setZero();
+      out.normal_stiffness = 2.0 * k_cbroken * delta_plus;
+      out.shear_stiffness = k_cbroken * delta_plus / p.b_broken;
+      out.bending_stiffness = crack_bending_stiffness(r_small, k_cbroken, delta_plus, p);
+      if (k.overlap < 0.0) {
+        // The crack opened past contact in the same step: the contact goes, the crack stays.
+        h = History{};
+        out.delete_contact = true;
+        out.normal_force = 0.0;
+        return out;
+      }
+    }
+  } else {
+    const bool broken = h.state == State::broken;
+    const double k_grain = (broken ? p.a_kbroken : p.a_k) * grain_factor;  // k_c or k_cbroken
+
+    // Eqs (3), (1)/(10): plastic overlap, then the quadratic normal force.
+    h.plastic_overlap += grain_plastic_increment(k.overlap, k.overlap_increment, h, p);
+    const double delta = k.overlap - h.plastic_overlap;
+    const double delta_plus = std::max(delta, 0.0);
+    normal_force = k_grain * delta_plus * delta_plus;
+
+    // Eqs (4)/(11) and the Coulomb limits (5)/(13).
+    const double shear_stiffness = k_grain * delta_plus / (broken ? p.b_broken : p.b_ub);
+    h.shear_force -= shear_stiffness * k.shear_increment;
+    coulomb_slip(h.shear_force, (broken ? p.f_broken : p.f_ub) * normal_force);
+
+    // Eq (12) for a broken contact; an unbonded contact carries no moment.
+    double bending_stiffness = 0.0;
+    if (broken && delta >= 0.0) {
+      bending_stiffness = crack_bending_stiffness(r_small, k_grain, delta_plus, p);
+      h.moment -= bending_stiffness * k.bend_increment;
+    } else {
+      h.moment.setZero();
+    }
+
+    out.normal_stiffness = 2.0 * k_grain * delta_plus;
+    out.shear_stiffness = shear_stiffness;
+    out.bending_stiffness = bending_stiffness;
+  }
+
+  h.normal_force = normal_force;
+  out.normal_force = normal_force;
+  out.force_on_j = normal_force * k.normal + h.shear_force;
+  out.moment_on_j = h.moment;
+  return out;
+}
+
+}  // namespace grainwave::dem
