@@ -1,2 +1,3 @@
 grainwave_test(FILE test_dependencies.cpp LABELS unit LIBS grainwave::reports)
 grainwave_test(FILE test_report.cpp LABELS unit LIBS grainwave::reports)
+grainwave_test(FILE test_results_report.cpp LABELS unit LIBS grainwave::reports)
