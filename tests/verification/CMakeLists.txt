@@ -8,3 +8,4 @@ target_compile_definitions(verification_test_sphere_file PRIVATE
   GRAINWAVE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 grainwave_test(FILE test_config.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_results.cpp LABELS unit LIBS grainwave::verification)
+grainwave_test(FILE test_contact_law_check.cpp LABELS verification LIBS grainwave::verification)
