@@ -313,10 +313,6 @@ TEST(LiFjaerBonding, ZeroForceRightAfterBonding) {
     EXPECT_EQ(out.failure, grainwave::dem::BondFailure::none);
     EXPECT_TRUE(LiFjaerLaw::persists(h));
   }
-  // The tolerance of the bonding step is relative to r_s.
-  EXPECT_TRUE(LiFjaerLaw::within_bond_tolerance(0.0, kRadiusI, kRadiusJ, p));
-  EXPECT_TRUE(LiFjaerLaw::within_bond_tolerance(-0.9e-6 * kRadiusI, kRadiusI, kRadiusJ, p));
-  EXPECT_FALSE(LiFjaerLaw::within_bond_tolerance(-1.1e-6 * kRadiusI, kRadiusI, kRadiusJ, p));
 }
 
 // State transitions (§1.4): an unbonded or broken pair that separates is deleted; a bond persists

@@ -41,7 +41,7 @@ TEST(LiFjaerParams, Table1AndDerivedDefaultsWithUnits) {
       {"h_w", {0.1, "-", "P"}},      {"f_ub", {0.3, "-", "P"}},
       {"f_broken", {0.1, "-", "P"}}, {"s_t", {5e6, "Pa", "I"}},
       {"s_c", {100e6, "Pa", "I"}},   {"C", {10e6, "Pa", "I"}},
-      {"f_b", {0.6, "-", "I"}},      {"bond_gap_tolerance", {1e-6, "-", "I"}},
+      {"f_b", {0.6, "-", "I"}},
   };
   const Params defaults;
   for (const auto& [name, e] : expected) {
@@ -88,7 +88,7 @@ TEST(LiFjaerParams, TableRowsAreUniqueDocumentedAndBoundToTheMembers) {
     EXPECT_GT(std::string(info.meaning).size(), 10u) << info.name;
     EXPECT_TRUE(std::string(info.tag) == "P" || std::string(info.tag) == "I") << info.name;
   }
-  EXPECT_EQ(names.size(), 27u);
+  EXPECT_EQ(names.size(), 26u);
 
   Params p;
   p.*row("s_t").real = 7e6;
