@@ -191,7 +191,27 @@ struct LiFjaerLaw {
 
   static constexpr const char* kName = "li-fjaer";
 
-  static ContactResponse compute(const ContactKinematics& k, const Params& p, History& h);
+  // The constants of a run, derived from Params once (the engine's optional `prepare` hook), so
+  // that a contact costs one division. Stiffness and strength factors multiply r_s² or
+  // r_s²/(r_1 + r_2) of the contact.
+  struct Prepared {
+    double grain_stiffness;  // a_k G_s π/(1 − ν_s):        k_c = this · r_s²/(r_1 + r_2)
+    double crack_stiffness;  // a_kbroken G_s π/(1 − ν_s):  k_cbroken likewise
+    double bond_stiffness;   // E_b π:                      k_b likewise
+    double inv_b_ub, inv_b_b, inv_b_broken;
+    double p_b, p_c, fraction_numerator;  // eq (3): f_p = p_b + numerator/(p_c F_n + 1)
+    double shear_growth_factor;           // 1 − h_p (eq 8a), 1 with plasticity frozen
+    double h_w, f_ub, f_broken, f_b;
+    double tensile_strength, compressive_strength, cohesion;  // π s_t, π s_c, π C (× r_s²)
+    bool freeze_plasticity, literal_gap_plasticity, literal_bonded_condition, keep_moment,
+        literal_bending;
+  };
+  static Prepared prepare(const Params& p);
+
+  static ContactResponse compute(const ContactKinematics& k, const Params& p, History& h) {
+    return compute(k, prepare(p), h);
+  }
+  static ContactResponse compute(const ContactKinematics& k, const Prepared& p, History& h);
 
   // Bonds keep the contact while the gap is open; unbonded and broken pairs are deleted.
   static bool persists(const History& h) {
@@ -214,27 +234,47 @@ struct LiFjaerLaw {
 
 // ---- Implementation (inline: the per-contact hot loop) ---------------------------------------
 
-namespace li_fjaer_detail {
-
-// Eq (3): the plastic fraction f_p(F_n) of an overlap increase of an unbonded or broken contact.
-inline double plastic_fraction(double normal_force, const LiFjaerLaw::Params& p) {
-  const double numerator = p.plastic_fraction_reading == PlasticFractionReading::difference
-                               ? p.p_a - p.p_b
-                               : p.p_a * p.p_b;
-  return p.p_b + numerator / (p.p_c * normal_force + 1.0);
+inline LiFjaerLaw::Prepared LiFjaerLaw::prepare(const Params& p) {
+  const double pi = std::numbers::pi;
+  const double grain = p.G_s * pi / (1.0 - p.nu_s);
+  return {p.a_k * grain,
+          p.a_kbroken * grain,
+          p.E_b * pi,
+          1.0 / p.b_ub,
+          1.0 / p.b_b,
+          1.0 / p.b_broken,
+          p.p_b,
+          p.p_c,
+          p.plastic_fraction_reading == PlasticFractionReading::difference ? p.p_a - p.p_b
+                                                                           : p.p_a * p.p_b,
+          p.freeze_plasticity ? 1.0 : 1.0 - p.h_p,
+          p.h_w,
+          p.f_ub,
+          p.f_broken,
+          p.f_b,
+          pi * p.s_t,
+          pi * p.s_c,
+          pi * p.C,
+          p.freeze_plasticity,
+          p.gap_plasticity == GapPlasticity::literal,
+          p.bonded_plasticity_condition == BondedPlasticityCondition::literal,
+          p.moment_at_failure == MomentAtFailure::keep,
+          p.bending_law == BendingLaw::literal};
 }
+
+namespace li_fjaer_detail {
 
 // Eq (3) for an unbonded or broken contact: the plastic overlap increment of the step, with the
 // force of the previous step. Under `loaded_only` the plastic part is that of the increment that
 // happens at δ > 0: clamp(u_n − u_n,p, 0, Δu_n) (all of Δu_n once the contact is loaded).
 inline double grain_plastic_increment(double overlap, double overlap_increment,
-                                      const LiFjaerLaw::History& h, const LiFjaerLaw::Params& p) {
+                                      const LiFjaerLaw::History& h, const LiFjaerLaw::Prepared& p) {
   if (p.freeze_plasticity || overlap_increment <= 0.0) return 0.0;
-  const double loaded_part = p.gap_plasticity == GapPlasticity::literal
+  const double loaded_part = p.literal_gap_plasticity
                                  ? overlap_increment
                                  : std::min(overlap_increment, overlap - h.plastic_overlap);
   if (loaded_part <= 0.0) return 0.0;
-  return plastic_fraction(h.normal_force, p) * loaded_part;
+  return (p.p_b + p.fraction_numerator / (p.p_c * h.normal_force + 1.0)) * loaded_part;
 }
 
 // Eq (6): the bonded normal force at elastic overlap δ.
@@ -247,29 +287,24 @@ inline double bonded_normal_force(double delta, double k_c, double k_b) {
 // zero) and a larger magnitude; a step that crosses zero is plastic only beyond zero (δ_trial).
 inline double bond_plastic_increment(double delta_trial, double overlap_increment, double k_c,
                                      double k_b, const LiFjaerLaw::History& h,
-                                     const LiFjaerLaw::Params& p) {
+                                     const LiFjaerLaw::Prepared& p) {
   if (p.freeze_plasticity) return 0.0;
-  if (p.bonded_plasticity_condition == BondedPlasticityCondition::literal) {
-    return p.p_b * overlap_increment;
-  }
+  if (p.literal_bonded_condition) return p.p_b * overlap_increment;
   const double trial_force = bonded_normal_force(delta_trial, k_c, k_b);
   const double old_force = h.normal_force;
   if (old_force * trial_force < 0.0) return p.p_b * delta_trial;
   return std::abs(trial_force) > std::abs(old_force) ? p.p_b * overlap_increment : 0.0;
 }
 
-// Bending stiffness of a bond (after eq 8b) and of a closed broken contact (eq 12), dM/dθ.
-inline double bond_bending_stiffness(double r_small, double k_b, const LiFjaerLaw::Params& p) {
-  const double r2 = r_small * r_small;
-  return p.bending_law == BendingLaw::consistent ? 0.25 * r2 * k_b
-                                                 : 0.25 * std::numbers::pi * r2 * r2 * k_b;
+// Bending stiffness dM/dθ of a bond (after eq 8b) and of a closed broken contact (eq 12).
+inline double bond_bending_stiffness(double r_small2, double k_b, const LiFjaerLaw::Prepared& p) {
+  return p.literal_bending ? 0.25 * std::numbers::pi * r_small2 * r_small2 * k_b
+                           : 0.25 * r_small2 * k_b;
 }
-inline double crack_bending_stiffness(double r_small, double k_cbroken, double delta_plus,
-                                      const LiFjaerLaw::Params& p) {
-  const double r2 = r_small * r_small;
-  return p.bending_law == BendingLaw::consistent
-             ? 0.25 * p.h_w * r2 * k_cbroken * delta_plus
-             : 0.25 * std::numbers::pi * p.h_w * r2 * r2 * k_cbroken;
+inline double crack_bending_stiffness(double r_small2, double k_cbroken, double delta_plus,
+                                      const LiFjaerLaw::Prepared& p) {
+  return p.literal_bending ? 0.25 * std::numbers::pi * p.h_w * r_small2 * r_small2 * k_cbroken
+                           : 0.25 * p.h_w * r_small2 * k_cbroken * delta_plus;
 }
 
 // Eqs (5) and (13): rescale F_s to at most `limit` (≥ 0), direction kept.
@@ -280,7 +315,7 @@ inline void coulomb_slip(Vec3& shear_force, double limit) {
 
 }  // namespace li_fjaer_detail
 
-inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Params& p,
+inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Prepared& p,
                                            History& h) {
   using namespace li_fjaer_detail;
   ContactResponse out;
@@ -292,17 +327,16 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Par
     return out;
   }
 
-  // Contact geometry: r_s, A_b and the factor π r_s²/(r_1 + r_2) of k_c, k_cbroken and k_b.
+  // Contact geometry: r_s² and r_s²/(r_1 + r_2), the factors of A_b, k_c, k_cbroken and k_b.
   const double r_small = std::min(k.radius_i, k.radius_j);
   const double r_sum = std::isfinite(k.radius_j) ? k.radius_i + k.radius_j : 2.0 * k.radius_i;
-  const double bond_area = std::numbers::pi * r_small * r_small;
-  const double area_per_length = bond_area / r_sum;
-  const double grain_factor = p.G_s * area_per_length / (1.0 - p.nu_s);
+  const double r_small2 = r_small * r_small;
+  const double area_per_length = r_small2 / r_sum;
 
   double normal_force = 0.0;
   if (h.state == State::bonded) {
-    const double k_c = p.a_k * grain_factor;
-    const double k_b = p.E_b * area_per_length;
+    const double k_c = p.grain_stiffness * area_per_length;
+    const double k_b = p.bond_stiffness * area_per_length;
 
     // Eqs (6), (7): plastic overlap, then the bonded normal force.
     const double delta_trial = k.overlap - h.plastic_overlap;
@@ -312,46 +346,46 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Par
     normal_force = bonded_normal_force(delta, k_c, k_b);
 
     // Eqs (8a), (8b): the shear increment, reduced by (1 − h_p) while |F_s| grows.
-    const double shear_stiffness = (k_c * delta_plus + k_b) / p.b_b;
+    const double shear_stiffness = (k_c * delta_plus + k_b) * p.inv_b_b;
     Vec3 shear_increment = -shear_stiffness * k.shear_increment;
-    if (!p.freeze_plasticity &&
-        (h.shear_force + shear_increment).squaredNorm() > h.shear_force.squaredNorm()) {
-      shear_increment *= 1.0 - p.h_p;
+    if ((h.shear_force + shear_increment).squaredNorm() > h.shear_force.squaredNorm()) {
+      shear_increment *= p.shear_growth_factor;
     }
     h.shear_force += shear_increment;
 
     // Bond bending moment (after eq 8b).
-    const double bending_stiffness = bond_bending_stiffness(r_small, k_b, p);
+    const double bending_stiffness = bond_bending_stiffness(r_small2, k_b, p);
     h.moment -= bending_stiffness * k.bend_increment;
 
     out.normal_stiffness = delta > 0.0 ? 2.0 * k_c * delta + k_b : k_b;
     out.shear_stiffness = shear_stiffness;
     out.bending_stiffness = bending_stiffness;
 
-    // Eq (9): bond failure on the average stresses, compared as forces on A_b.
+    // Eq (9): bond failure on the average stresses, compared as forces on A_b = π r_s².
     const double shear_squared = h.shear_force.squaredNorm();
-    const double shear_strength = p.C * bond_area + p.f_b * normal_force;
-    if (normal_force <= -p.s_t * bond_area) {
+    const double shear_strength = p.cohesion * r_small2 + p.f_b * normal_force;
+    if (normal_force <= -p.tensile_strength * r_small2) {
       out.failure = BondFailure::tensile;
-    } else if (normal_force >= p.s_c * bond_area) {
+    } else if (normal_force >= p.compressive_strength * r_small2) {
       out.failure = BondFailure::compressive;
     } else if (shear_strength <= 0.0 || shear_squared >= shear_strength * shear_strength) {
       out.failure = BondFailure::shear;
     }
 
-    if (out.failure != BondFailure::none) {
+    if (out.failure != BondFailure::none) [[unlikely]] {
+      const double bond_area = std::numbers::pi * r_small2;
       out.failure_normal_stress = normal_force / bond_area;
       out.failure_shear_stress = std::sqrt(shear_squared) / bond_area;
       h.state = State::broken;
       // Broken at once: F_n from eq (10), F_s kept but capped by eq (13), M per the switch and
       // eq (12) (zero while the crack is open).
-      const double k_cbroken = p.a_kbroken * grain_factor;
+      const double k_cbroken = p.crack_stiffness * area_per_length;
       normal_force = k_cbroken * delta_plus * delta_plus;
       coulomb_slip(h.shear_force, p.f_broken * normal_force);
-      if (p.moment_at_failure == MomentAtFailure::reset || delta < 0.0) h.moment.setZero();
+      if (!p.keep_moment || delta < 0.0) h.moment.setZero();
       out.normal_stiffness = 2.0 * k_cbroken * delta_plus;
-      out.shear_stiffness = k_cbroken * delta_plus / p.b_broken;
-      out.bending_stiffness = crack_bending_stiffness(r_small, k_cbroken, delta_plus, p);
+      out.shear_stiffness = k_cbroken * delta_plus * p.inv_b_broken;
+      out.bending_stiffness = crack_bending_stiffness(r_small2, k_cbroken, delta_plus, p);
       if (k.overlap < 0.0) {
         // The crack opened past contact in the same step: the contact goes, the crack stays.
         h = History{};
@@ -362,7 +396,8 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Par
     }
   } else {
     const bool broken = h.state == State::broken;
-    const double k_grain = (broken ? p.a_kbroken : p.a_k) * grain_factor;  // k_c or k_cbroken
+    // k_c (eq 1) or k_cbroken (eq 10)
+    const double k_grain = (broken ? p.crack_stiffness : p.grain_stiffness) * area_per_length;
 
     // Eqs (3), (1)/(10): plastic overlap, then the quadratic normal force.
     h.plastic_overlap += grain_plastic_increment(k.overlap, k.overlap_increment, h, p);
@@ -371,14 +406,14 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Par
     normal_force = k_grain * delta_plus * delta_plus;
 
     // Eqs (4)/(11) and the Coulomb limits (5)/(13).
-    const double shear_stiffness = k_grain * delta_plus / (broken ? p.b_broken : p.b_ub);
+    const double shear_stiffness = k_grain * delta_plus * (broken ? p.inv_b_broken : p.inv_b_ub);
     h.shear_force -= shear_stiffness * k.shear_increment;
     coulomb_slip(h.shear_force, (broken ? p.f_broken : p.f_ub) * normal_force);
 
     // Eq (12) for a broken contact; an unbonded contact carries no moment.
     double bending_stiffness = 0.0;
     if (broken && delta >= 0.0) {
-      bending_stiffness = crack_bending_stiffness(r_small, k_grain, delta_plus, p);
+      bending_stiffness = crack_bending_stiffness(r_small2, k_grain, delta_plus, p);
       h.moment -= bending_stiffness * k.bend_increment;
     } else {
       h.moment.setZero();
