@@ -1,0 +1,158 @@
+#include "signal/trace_csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace grainwave::signal {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
+    s.remove_suffix(1);
+  }
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+  return s;
+}
+
+std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', begin);
+    fields.push_back(trim(line.substr(begin, comma - begin)));
+    if (comma == std::string_view::npos) break;
+    begin = comma + 1;
+  }
+  return fields;
+}
+
+bool parse_number(std::string_view text, double& value) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  return ec == std::errc{} && ptr == end;
+}
+
+std::string where(const std::string& path, std::size_t line) {
+  return path + ":" + std::to_string(line) + ": ";
+}
+
+std::string column_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) s += ", ";
+    s += std::to_string(i + 1) + " '" + names[i] + "'";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::size_t TraceTable::column(std::string_view name_or_position, std::string_view role) const {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name_or_position) return i;
+  }
+  std::size_t position = 0;
+  const char* end = name_or_position.data() + name_or_position.size();
+  const auto [ptr, ec] = std::from_chars(name_or_position.data(), end, position);
+  if (ec == std::errc{} && ptr == end && position >= 1 && position <= names.size()) {
+    return position - 1;
+  }
+  throw TraceFileError(where(path, 1) + "no " + std::string(role) + " column '" +
+                       std::string(name_or_position) + "' in the header; columns are " +
+                       column_list(names) + " (give a name or a position)");
+}
+
+TraceTable read_trace_table(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw TraceFileError(path + ": cannot open the file");
+  TraceTable table;
+  table.path = path;
+  std::string line;
+  std::size_t number = 0;
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string_view text = trim(line);
+    if (text.empty() || text.front() == '#') continue;
+    const std::vector<std::string_view> fields = split(text);
+    if (!have_header) {
+      double ignored = 0.0;
+      if (parse_number(fields.front(), ignored)) {
+        throw TraceFileError(where(path, number) +
+                             "the first row is numbers; a header row of column names is needed "
+                             "(e.g. time_s,source,receiver)");
+      }
+      if (fields.size() < 2) {
+        throw TraceFileError(where(path, number) +
+                             "the header has one column; a time column and at least one signal "
+                             "column are needed");
+      }
+      for (std::string_view f : fields) {
+        if (f.empty())
+          throw TraceFileError(where(path, number) + "empty column name in the header");
+        for (const std::string& seen : table.names) {
+          if (seen == f) {
+            throw TraceFileError(where(path, number) + "column name '" + std::string(f) +
+                                 "' appears twice in the header");
+          }
+        }
+        table.names.emplace_back(f);
+      }
+      table.columns.resize(table.names.size());
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != table.names.size()) {
+      throw TraceFileError(where(path, number) + std::to_string(fields.size()) +
+                           " fields, but the header has " + std::to_string(table.names.size()));
+    }
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      double value = 0.0;
+      if (!parse_number(fields[c], value) || !std::isfinite(value)) {
+        throw TraceFileError(where(path, number) + "column '" + table.names[c] + "': '" +
+                             std::string(fields[c]) + "' is not a finite number");
+      }
+      table.columns[c].push_back(value);
+    }
+    table.lines.push_back(number);
+  }
+  if (!have_header) throw TraceFileError(path + ": empty file; expected a header row and samples");
+  if (table.rows() < kMinSamples) {
+    const std::size_t at = table.rows() ? table.lines.back() : number;
+    throw TraceFileError(where(path, at) + "only " + std::to_string(table.rows()) +
+                         (table.rows() == 1 ? " sample" : " samples") +
+                         "; a trace needs at least " + std::to_string(kMinSamples));
+  }
+  return table;
+}
+
+TimeAxis uniform_time_axis(const TraceTable& table, std::size_t time_column) {
+  const std::vector<double>& t = table.columns.at(time_column);
+  const std::string& name = table.names[time_column];
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (!(t[i] > t[i - 1])) {
+      std::ostringstream s;
+      s << where(table.path, table.lines[i]) << "time column '" << name << "' is not increasing ("
+        << t[i] << " after " << t[i - 1] << " on line " << table.lines[i - 1] << ")";
+      throw TraceFileError(s.str());
+    }
+  }
+  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double step = t[i] - t[i - 1];
+    if (std::abs(step - dt) > 0.01 * dt) {
+      std::ostringstream s;
+      s << where(table.path, table.lines[i]) << "time step " << step << " s (from line "
+        << table.lines[i - 1] << ") differs from the mean step " << dt
+        << " s by more than 1 %; traces must be uniformly sampled";
+      throw TraceFileError(s.str());
+    }
+  }
+  return {t.front(), dt};
+}
+
+}  // namespace grainwave::signal

@@ -1,0 +1,43 @@
+#pragma once
+// Trace files: CSV with a header row of column names, then one row per sample; a time column in
+// seconds and one or more signal columns (a lab's ultrasonic traces, or the DEM's receiver
+// records). Blank lines and lines starting with '#' are skipped. Every problem is reported as a
+// TraceFileError whose message starts "FILE:LINE:".
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace grainwave::signal {
+
+class TraceFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TraceTable {
+  std::string path;
+  std::vector<std::string> names;            // header, one per column
+  std::vector<std::vector<double>> columns;  // columns[c][row], all finite
+  std::vector<std::size_t> lines;            // file line of each row (1-based)
+
+  std::size_t rows() const { return lines.size(); }
+  // A column by header name, or by 1-based position ("2"); `role` names it in the error
+  // ("time", "source", "receiver"), which lists the columns there are.
+  std::size_t column(std::string_view name_or_position, std::string_view role) const;
+};
+
+// Reads and checks the file: a header of >= 2 distinct names, every row with one finite number
+// per column, at least kMinSamples rows.
+inline constexpr std::size_t kMinSamples = 4;
+TraceTable read_trace_table(const std::string& path);
+
+// The time column as a uniform axis: strictly increasing, every step within 1 % of the mean step.
+struct TimeAxis {
+  double start;  // s
+  double dt;     // s
+};
+TimeAxis uniform_time_axis(const TraceTable& table, std::size_t time_column);
+
+}  // namespace grainwave::signal

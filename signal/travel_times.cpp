@@ -1,0 +1,104 @@
+#include "signal/travel_times.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace grainwave::signal {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+Pick single_trace_pick(Method method, std::span<const double> x, double dt,
+                       const PickOptions& options) {
+  switch (method) {
+    case Method::first_peak:
+      return first_peak(x, dt, options);
+    case Method::threshold:
+      return threshold_onset(x, dt, options);
+    case Method::aic:
+      return aic_onset(x, dt, options);
+    case Method::sta_lta:
+      return sta_lta_trigger(x, dt, options);
+    case Method::envelope_peak:
+      return envelope_peak(x, dt, options);
+    case Method::cross_correlation:
+      break;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string_view method_name(Method method) {
+  switch (method) {
+    case Method::first_peak:
+      return "first-peak";
+    case Method::threshold:
+      return "threshold";
+    case Method::aic:
+      return "aic";
+    case Method::sta_lta:
+      return "sta-lta";
+    case Method::cross_correlation:
+      return "cross-correlation";
+    case Method::envelope_peak:
+      return "envelope-peak";
+  }
+  return "";
+}
+
+std::optional<Method> parse_method(std::string_view name) {
+  for (Method m : kAllMethods) {
+    if (method_name(m) == name) return m;
+  }
+  return std::nullopt;
+}
+
+std::string method_names() {
+  std::string s;
+  for (Method m : kAllMethods) {
+    if (!s.empty()) s += ", ";
+    s += method_name(m);
+  }
+  return s;
+}
+
+std::vector<TravelTime> travel_times(std::span<const double> source,
+                                     std::span<const double> receiver, double dt, double distance,
+                                     const TravelTimeOptions& options) {
+  PickOptions pick = options.pick;
+  if (options.polarity_from_first_motion) {
+    pick.polarity = first_motion_polarity(source.empty() ? receiver : source);
+  }
+  std::vector<TravelTime> out;
+  out.reserve(options.methods.size());
+  for (Method method : options.methods) {
+    TravelTime t{method, kNaN, kNaN, 0.0, kNaN, kNaN};
+    if (method == Method::cross_correlation) {
+      if (!source.empty()) {
+        const Pick delay = cross_correlation_delay(source, receiver, dt, pick);
+        t.travel_time = delay.time;
+        t.quality = delay.quality;
+      }
+    } else {
+      const Pick at_receiver = single_trace_pick(method, receiver, dt, pick);
+      t.receiver_time = at_receiver.time;
+      if (source.empty()) {
+        t.travel_time = at_receiver.time;
+        t.quality = at_receiver.quality;
+      } else {
+        const Pick at_source = single_trace_pick(method, source, dt, pick);
+        t.source_time = at_source.time;
+        t.travel_time = at_receiver.time - at_source.time;
+        t.quality = std::min(at_source.quality, at_receiver.quality);
+      }
+    }
+    if (std::isnan(t.travel_time)) t.quality = 0.0;
+    if (distance > 0.0 && t.travel_time > 0.0) t.velocity = distance / t.travel_time;
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace grainwave::signal
