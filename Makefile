@@ -28,12 +28,12 @@ build: setup build/release/CMakeCache.txt
 build-asan: setup build/asan/CMakeCache.txt
 	cmake --build --preset asan -j $(JOBS)
 
-# The default verification run. Until the suites exist (`grainwave verify`), this runs every
-# verification-labelled test (DEM and models against exact answers) and writes a JUnit report.
+# The default verification run: `grainwave verify SUITE` writes results/SUITE/ (manifest.json,
+# checks.json, one folder per case) and the report results/SUITE/report/index.html + report.md.
+# SUITE defaults to the only suite that exists so far; `grainwave list` names them all.
+SUITE ?= contact-laws
 verify: build
-	@mkdir -p $(RESULTS)
-	ctest --preset release -L verification -j $(JOBS) --output-junit $(CURDIR)/$(RESULTS)/verification.xml
-	@echo "verify: report written to $(RESULTS)/verification.xml"
+	build/release/grainwave verify $(SUITE) --out $(RESULTS)/$(SUITE)
 
 test: build
 	ctest --preset release -j $(JOBS)

@@ -104,6 +104,21 @@ const std::vector<FigureRule>& figure_rules() {
        {},
        "1/P (GPa)",
        ""},
+      // Single-contact loops of the contact-laws suite (verification/contact_loops_case.cpp).
+      {"normal_force",
+       "Normal force vs normal displacement, DEM law and exact (Fig 6)",
+       "u_n_um",
+       {"F_n_N", "F_n_reference_N"},
+       {},
+       "F_n (N)",
+       ""},
+      {"shear_force",
+       "Shear force vs shear displacement, DEM law and exact",
+       "u_s_um",
+       {"F_s_N", "F_s_reference_N"},
+       {},
+       "F_s (N)",
+       ""},
   };
   return rules;
 }
@@ -185,46 +200,74 @@ ReportSummary render_results_report(const fs::path& dir) {
     doc.sections.push_back(std::move(s));
   }
 
-  // One section per case folder holding a stages.csv, in name order.
+  // One section per case folder (a case.json or a stages.csv), in name order; every table in
+  // it (stages.csv first) gets the figures whose columns it has.
   std::vector<fs::path> cases;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.is_directory() && fs::exists(entry.path() / "stages.csv"))
+    if (entry.is_directory() &&
+        (fs::exists(entry.path() / "stages.csv") || fs::exists(entry.path() / "case.json"))) {
       cases.push_back(entry.path());
+    }
   }
   std::sort(cases.begin(), cases.end());
   for (const fs::path& case_dir : cases) {
     const std::string name = case_dir.filename().string();
-    const verification::StageTable table = [&] {
-      try {
-        return verification::StageTable::read(case_dir / "stages.csv");
-      } catch (const std::exception& e) {
-        throw ResultsFolderError(e.what());
-      }
-    }();
     Section s{"Case " + name, {}};
-    s.blocks.push_back(
-        Paragraph{fmt::format("{} stages; data: {}/stages.csv.", table.rows(), name)});
-    for (const FigureRule& rule : figure_rules()) {
-      if (!table.has_column(rule.x)) continue;
-      const auto x = table.column(rule.x);
-      Figure f;
-      f.name = name + "_" + rule.stem;
-      f.title = rule.title;
-      f.x_label = rule.x;
-      f.y_label = rule.y_label;
-      f.y2_label = rule.y2_label;
-      auto add = [&](const char* column, bool right) {
-        if (!table.has_column(column)) return;
-        const auto y = table.column(column);
-        if (finite_count(y) < 2) return;
-        f.series.push_back({column, x, y, "linespoints", right});
-      };
-      for (const char* c : rule.y) add(c, false);
-      if (f.series.empty()) continue;  // the right axis alone does not make the figure
-      for (const char* c : rule.y2) add(c, true);
-      const RenderedFigure r = render_figure(f, figure_dir);
-      s.blocks.push_back(FigureBlock{r.svg, rule.title});
-      summary.figures++;
+    std::vector<fs::path> tables;
+    for (const auto& entry : fs::directory_iterator(case_dir)) {
+      if (entry.is_regular_file() && entry.path().extension() == ".csv")
+        tables.push_back(entry.path());
+    }
+    std::sort(tables.begin(), tables.end(), [](const fs::path& a, const fs::path& b) {
+      const bool sa = a.filename() == "stages.csv", sb = b.filename() == "stages.csv";
+      return sa != sb ? sa : a < b;
+    });
+    if (fs::exists(case_dir / "case.json")) {
+      try {
+        const auto record = nlohmann::json::parse(slurp(case_dir / "case.json"));
+        std::string text = fmt::format("Kind {}, seed {}, {}, {:.1f} s.", record.value("kind", "?"),
+                                       record.value("seed", 0), record.value("status", "?"),
+                                       record.value("seconds", 0.0));
+        if (!record.value("error", "").empty()) text += " Error: " + record.value("error", "");
+        s.blocks.push_back(Paragraph{text});
+      } catch (const nlohmann::json::exception& e) {
+        throw ResultsFolderError((case_dir / "case.json").string() + ": " + e.what());
+      }
+    }
+    for (const fs::path& file : tables) {
+      const verification::StageTable table = [&] {
+        try {
+          return verification::StageTable::read(file);
+        } catch (const std::exception& e) {
+          throw ResultsFolderError(e.what());
+        }
+      }();
+      const std::string stem = file.stem().string();
+      s.blocks.push_back(
+          Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});
+      for (const FigureRule& rule : figure_rules()) {
+        if (!table.has_column(rule.x)) continue;
+        const auto x = table.column(rule.x);
+        Figure f;
+        f.name = stem == "stages" ? name + "_" + rule.stem : name + "_" + stem + "_" + rule.stem;
+        f.title = rule.title;
+        f.x_label = rule.x;
+        f.y_label = rule.y_label;
+        f.y2_label = rule.y2_label;
+        auto add = [&](const char* column, bool right) {
+          if (!table.has_column(column)) return;
+          const auto y = table.column(column);
+          if (finite_count(y) < 2) return;
+          f.series.push_back({column, x, y, "lines", right});
+        };
+        for (const char* c : rule.y) add(c, false);
+        if (f.series.empty()) continue;  // the right axis alone does not make the figure
+        for (const char* c : rule.y2) add(c, true);
+        const RenderedFigure r = render_figure(f, figure_dir);
+        s.blocks.push_back(FigureBlock{
+            r.svg, std::string(rule.title) + " — " + name + "/" + file.filename().string()});
+        summary.figures++;
+      }
     }
     doc.sections.push_back(std::move(s));
     summary.cases++;

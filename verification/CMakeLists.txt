@@ -1,14 +1,21 @@
 # Library: suites, runner, cross-checks, units. Executable `grainwave`: one file per subcommand in
 # cli/, each registering itself, so adding a command touches no shared file.
+include(EmbedSuites)
+set(embedded_suites_cpp ${PROJECT_BINARY_DIR}/generated/embedded_suites.cpp)
+grainwave_embed_suites(${embedded_suites_cpp})
+
 file(GLOB lib_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(grainwave_verification STATIC ${lib_sources})
+add_library(grainwave_verification STATIC ${lib_sources} ${embedded_suites_cpp}
+  ${GRAINWAVE_GIT_INFO_CPP})
 add_library(grainwave::verification ALIAS grainwave_verification)
+add_dependencies(grainwave_verification grainwave_git_info)
 target_link_libraries(grainwave_verification PUBLIC grainwave_options grainwave::dem
   grainwave::analytic grainwave::signal yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(grainwave_verification PRIVATE
+  GRAINWAVE_VERSION_STRING="${PROJECT_VERSION}")
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(grainwave ${cli_sources} ${GRAINWAVE_GIT_INFO_CPP})
-add_dependencies(grainwave grainwave_git_info)
+add_executable(grainwave ${cli_sources})
 target_link_libraries(grainwave PRIVATE grainwave::verification grainwave::reports CLI11::CLI11)
 target_compile_definitions(grainwave PRIVATE
   GRAINWAVE_VERSION="${PROJECT_VERSION}"

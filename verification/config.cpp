@@ -236,6 +236,10 @@ std::vector<ConfigSection> ConfigSection::sections(std::string_view key) const {
   return out;
 }
 
+std::string ConfigSection::dump() const {
+  return YAML::Dump(node_);
+}
+
 std::vector<std::string> ConfigSection::keys() const {
   std::vector<std::string> out;
   for (const auto& kv : node_) out.push_back(kv.first.Scalar());

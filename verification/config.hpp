@@ -74,6 +74,8 @@ class ConfigSection {
   // Throws for the first key of this section that no call above asked for.
   void reject_unknown_keys() const;
 
+  // The section re-emitted as YAML (canonical form), e.g. to hash what a case was run with.
+  std::string dump() const;
   // The keys present in the file, in file order (for sections keyed by user names).
   std::vector<std::string> keys() const;
   const std::string& file() const { return *file_; }

@@ -1,0 +1,103 @@
+// Suites: validated before anything runs (unknown keys, kinds, quantities, tolerances), run in
+// parallel with their checks evaluated, and resumable.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "verification/suite.hpp"
+
+namespace gv = grainwave::verification;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kSuite = R"(suite: tiny
+description: two contact-loop cases
+cases:
+  - name: a
+    kind: contact-loops
+    steps_per_segment: 200
+    checks:
+      - id: a.normal
+        quantity: max_normal_force_error
+        at_most: 0.05
+        detail: coarse steps, loose bound
+  - name: b
+    kind: contact-loops
+    steps_per_segment: 50
+    law_parameters:
+      s_t: 4 MPa
+    checks:
+      - id: b.normal
+        quantity: max_normal_force_error
+        at_most: 1e-9
+        detail: impossible at 50 steps, must fail
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    gv::parse_suite(gv::ConfigSection::load_string(text, "s.yaml"));
+  } catch (const gv::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+}  // namespace
+
+TEST(Suite, EmbeddedSuitesParse) {
+  const auto names = gv::embedded_suite_names();
+  ASSERT_FALSE(names.empty());
+  for (const auto& n : names) EXPECT_NO_THROW(gv::load_embedded_suite(n)) << n;
+  EXPECT_THROW(gv::load_embedded_suite("no-such-suite"), std::invalid_argument);
+}
+
+TEST(Suite, MistakesAreRefusedBeforeAnythingRuns) {
+  EXPECT_NE(error_of(replace(kSuite, "    steps_per_segment: 200", "    step_per_segment: 200"))
+                .find("s.yaml:6: key 'cases.0.step_per_segment': unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kSuite, "kind: contact-loops", "kind: contact-loop"))
+                .find("unknown value 'contact-loop'; allowed: contact-loops"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kSuite, "quantity: max_normal_force_error", "quantity: speed"))
+                .find("key 'cases.0.checks.0.quantity': unknown value 'speed'"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(replace(kSuite, "s_t: 4 MPa", "s_t: 4 mm")).find("key 'cases.1.law_parameters.s_t'"),
+      std::string::npos);
+  EXPECT_NE(error_of(replace(kSuite, "s_t: 4 MPa", "s_tt: 4 MPa")).find("unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kSuite, "        at_most: 0.05",
+                             "        at_most: 0.05\n        at_least: 0"))
+                .find("exactly one of equals, at_least, at_most"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kSuite, "  - name: b", "  - name: a")).find("duplicate case name"),
+            std::string::npos);
+}
+
+TEST(Suite, RunsCasesEvaluatesChecksAndResumes) {
+  const gv::Suite suite = gv::parse_suite(gv::ConfigSection::load_string(kSuite, "s.yaml"));
+  const fs::path out = fs::path(::testing::TempDir()) / "suite_run";
+  fs::remove_all(out);
+  gv::SuiteOptions options{out, 2, false, false};
+  const gv::SuiteResult r = gv::run_suite(suite, options);
+  ASSERT_EQ(r.checks.size(), 2u);
+  EXPECT_TRUE(r.checks[0].pass());
+  EXPECT_FALSE(r.checks[1].pass());  // shown, not hidden
+  EXPECT_FALSE(r.all_passed());
+  EXPECT_TRUE(fs::exists(out / "manifest.json"));
+  EXPECT_TRUE(fs::exists(out / "checks.json"));
+  EXPECT_TRUE(fs::exists(out / "a" / "loop1.csv"));
+
+  options.resume = true;
+  const gv::SuiteResult again = gv::run_suite(suite, options);
+  EXPECT_TRUE(again.cases[0].resumed);
+  EXPECT_TRUE(again.cases[1].resumed);
+  EXPECT_EQ(again.checks[0].measured, r.checks[0].measured);  // bitwise
+}

@@ -1,0 +1,109 @@
+// `grainwave verify [SUITE] [--out DIR] [--threads N] [--resume]` and `grainwave list`.
+#include <unistd.h>
+
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "reports/results_report.hpp"
+#include "verification/cli/command.hpp"
+#include "verification/config.hpp"
+#include "verification/suite.hpp"
+
+namespace grainwave::cli {
+namespace {
+
+namespace gv = grainwave::verification;
+
+// An embedded suite by name, or a suite file by path.
+gv::Suite load(const std::string& name_or_file) {
+  try {
+    if (name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml")) {
+      return gv::load_suite_file(name_or_file);
+    }
+    return gv::load_embedded_suite(name_or_file);
+  } catch (const gv::ConfigError& e) {
+    throw UsageError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+const Registration kVerify{
+    "verify",
+    "run a verification suite (DEM beside the reference models), write results, checks.json and "
+    "the report; exit 0 only if every check passes",
+    [](CLI::App& sub) -> Action {
+      struct Options {
+        std::string suite = "quick";
+        std::string out;
+        int threads = 0;
+        bool resume = false;
+      };
+      auto o = std::make_shared<Options>();
+      sub.add_option("SUITE", o->suite,
+                     "embedded suite name (see `grainwave list`) or a .yaml file")
+          ->capture_default_str();
+      sub.add_option("--out", o->out, "results folder (default results/<suite>)");
+      sub.add_option("--threads", o->threads, "total threads (default: all cores)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_flag("--resume", o->resume, "keep the cases an interrupted run completed");
+      return [o]() -> int {
+        const gv::Suite suite = load(o->suite);
+        gv::SuiteOptions options;
+        options.out_dir = o->out.empty() ? std::filesystem::path("results") / suite.name
+                                         : std::filesystem::path(o->out);
+        options.threads = o->threads;
+        options.resume = o->resume;
+        options.terminal = ::isatty(::fileno(stderr)) != 0;
+        fmt::print("verify: suite {} ({} cases) -> {}\n", suite.name, suite.cases.size(),
+                   options.out_dir.string());
+        const gv::SuiteResult result = gv::run_suite(suite, options);
+        int failed = 0;
+        for (const gv::Check& c : result.checks) {
+          const bool ok = c.pass();
+          failed += !ok;
+          fmt::print("  {} {:<40} {:<22} measured {:<12.6g} expected {}\n", ok ? "pass" : "FAIL",
+                     c.id, c.case_name, c.measured, c.expectation());
+        }
+        const auto report = grainwave::reports::render_results_report(options.out_dir);
+        fmt::print("verify: {} of {} checks passed; report {}\n", result.checks.size() - failed,
+                   result.checks.size(), report.html.string());
+        return result.all_passed() ? 0 : 1;
+      };
+    }};
+
+const Registration kList{
+    "list", "list the embedded suites and their cases, with expected run time",
+    [](CLI::App& sub) -> Action {
+      auto dump = std::make_shared<std::string>();
+      sub.add_option("--dump", *dump, "print the YAML of suite NAME (to edit and run as a file)");
+      return [dump]() -> int {
+        if (!dump->empty()) {
+          try {
+            std::cout << gv::embedded_suite_text(*dump);
+          } catch (const std::invalid_argument& e) {
+            throw UsageError(e.what());
+          }
+          return 0;
+        }
+        for (const std::string& name : gv::embedded_suite_names()) {
+          const gv::Suite s = load(name);
+          double seconds = 0.0;
+          for (const auto& c : s.cases) seconds += c.expected_seconds;
+          fmt::print("{}  ({} cases, about {:.0f} s on 2 cores)\n  {}\n", s.name, s.cases.size(),
+                     seconds, s.description);
+          for (const auto& c : s.cases) {
+            fmt::print("    {:<28} {:<18} {} checks\n", c.name, c.kind, c.checks.size());
+          }
+        }
+        return 0;
+      };
+    }};
+
+}  // namespace
+}  // namespace grainwave::cli

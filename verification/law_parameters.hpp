@@ -1,0 +1,51 @@
+#pragma once
+// Case files and suites override contact-law parameters by name, through the law's single
+// parameter table (dem::ParameterInfo): the table decides which keys exist, their units and
+// their allowed values, so a new parameter needs no parsing code.
+//
+//   law_parameters:
+//     a_k: 2.0e5          # 1/m
+//     s_t: 4 MPa          # units accepted where the table's unit is Pa
+//     moment_at_failure: keep
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dem/li_fjaer_law.hpp"
+#include "verification/config.hpp"
+
+namespace grainwave::verification {
+
+// Reads every key of `section` into `params`; an unknown key, a bad unit or value, or a choice
+// outside the table's names is a ConfigError naming file, line and key. Reals must be finite;
+// those with a unit other than "-" must be >= 0.
+template <class Params>
+void read_law_parameters(const ConfigSection& section,
+                         std::span<const dem::ParameterInfo<Params>> table, Params& params) {
+  using Kind = typename dem::ParameterInfo<Params>::Kind;
+  for (const auto& info : table) {
+    if (!section.has(info.name)) continue;
+    switch (info.kind) {
+      case Kind::real: {
+        const std::string unit = info.unit;
+        const Dimension d = unit == "Pa" ? Dimension::pressure : Dimension::dimensionless;
+        params.*info.real = section.quantity(info.name, d, Bounds::non_negative());
+        break;
+      }
+      case Kind::flag:
+        params.*info.flag = section.flag(info.name, params.*info.flag);
+        break;
+      case Kind::choice: {
+        const std::vector<std::string> names(info.choices.begin(), info.choices.end());
+        const std::string value = section.choice(info.name, names);
+        for (std::size_t i = 0; i < names.size(); ++i) {
+          if (names[i] == value) info.set_choice(params, static_cast<int>(i));
+        }
+        break;
+      }
+    }
+  }
+  section.reject_unknown_keys();
+}
+
+}  // namespace grainwave::verification

@@ -1,0 +1,308 @@
+#include "verification/suite.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "verification/atomic_file.hpp"
+#include "verification/case_kinds.hpp"
+
+namespace grainwave::verification {
+
+// Generated at build time from verification/suites/*.yaml (cmake/EmbedSuites.cmake).
+const std::vector<std::pair<std::string, std::string>>& embedded_suite_table();
+const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
+
+namespace {
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+std::string hex(std::uint64_t v) {
+  return fmt::format("{:016x}", v);
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+CheckSpec parse_check(const ConfigSection& c, const CaseKind& kind) {
+  CheckSpec s;
+  s.id = c.text("id");
+  s.quantity = c.choice("quantity", kind.quantities);
+  s.detail = c.text("detail");
+  const bool eq = c.has("equals"), lo = c.has("at_least"), hi = c.has("at_most");
+  if (int(eq) + int(lo) + int(hi) != 1) {
+    c.fail("", "check '" + s.id + "' needs exactly one of equals, at_least, at_most");
+  }
+  const Bounds nonneg = Bounds::non_negative();
+  if (eq) {
+    s.expected = c.quantity("equals", Dimension::dimensionless);
+    const bool rel = c.has("relative"), abs = c.has("absolute");
+    if (rel == abs) c.fail("equals", "give exactly one tolerance: relative or absolute");
+    s.kind = rel ? Check::Kind::relative : Check::Kind::absolute;
+    s.tolerance = c.quantity(rel ? "relative" : "absolute", Dimension::dimensionless, nonneg);
+  } else {
+    s.kind = lo ? Check::Kind::at_least : Check::Kind::at_most;
+    s.expected = c.quantity(lo ? "at_least" : "at_most", Dimension::dimensionless);
+    s.tolerance = 0.0;
+  }
+  c.reject_unknown_keys();
+  return s;
+}
+
+}  // namespace
+
+// ---- progress ------------------------------------------------------------------------------
+
+Progress::Progress(bool terminal) : terminal_(terminal) {}
+
+void Progress::update(const std::string& case_name, const std::string& message) {
+  std::lock_guard lock(mutex_);
+  if (!terminal_) {
+    std::fprintf(stderr, "[%s] %s\n", case_name.c_str(), message.c_str());
+    return;
+  }
+  status_[case_name] = message;
+  std::string text;
+  for (const auto& [name, m] : status_) text += (text.empty() ? "" : " | ") + name + ": " + m;
+  if (text.size() > 200) text = text.substr(0, 197) + "...";
+  std::fprintf(stderr, "\r\033[K%s", text.c_str());
+  std::fflush(stderr);
+}
+
+void Progress::line(const std::string& text) {
+  std::lock_guard lock(mutex_);
+  if (terminal_) std::fprintf(stderr, "\r\033[K");
+  std::fprintf(stderr, "%s\n", text.c_str());
+}
+
+void Progress::finish() {
+  std::lock_guard lock(mutex_);
+  if (terminal_) std::fprintf(stderr, "\r\033[K");
+  std::fflush(stderr);
+}
+
+// ---- kinds ---------------------------------------------------------------------------------
+
+const std::vector<CaseKind>& case_kinds() {
+  static const std::vector<CaseKind> kinds = all_case_kinds();
+  return kinds;
+}
+
+// ---- parsing -------------------------------------------------------------------------------
+
+Suite parse_suite(const ConfigSection& root) {
+  Suite suite;
+  suite.name = root.text("suite");
+  suite.description = root.text("description", "");
+  suite.source = root.file();
+  std::vector<std::string> kind_names;
+  for (const CaseKind& k : case_kinds()) kind_names.push_back(k.name);
+  std::sort(kind_names.begin(), kind_names.end());
+  std::vector<std::string> seen;
+  for (const ConfigSection& c : root.sections("cases")) {
+    SuiteCase sc;
+    sc.name = c.text("name");
+    if (sc.name.empty() || sc.name.find_first_of("/\\ ") != std::string::npos) {
+      c.fail("name", "case names are folder names: no spaces or slashes");
+    }
+    if (std::find(seen.begin(), seen.end(), sc.name) != seen.end()) {
+      c.fail("name", "duplicate case name '" + sc.name + "'");
+    }
+    seen.push_back(sc.name);
+    sc.kind = c.choice("kind", kind_names);
+    sc.seed = static_cast<std::uint64_t>(c.integer("seed", 1, 0, std::numeric_limits<long>::max()));
+    const CaseKind& kind = *std::find_if(case_kinds().begin(), case_kinds().end(),
+                                         [&](const CaseKind& k) { return k.name == sc.kind; });
+    for (const ConfigSection& check : c.sections("checks"))
+      sc.checks.push_back(parse_check(check, kind));
+    sc.run = kind.prepare(c);
+    sc.expected_seconds = kind.expected_seconds;
+    c.reject_unknown_keys();
+    sc.config_text = c.dump();
+    suite.cases.push_back(std::move(sc));
+  }
+  root.reject_unknown_keys();
+  return suite;
+}
+
+Suite load_suite_file(const std::filesystem::path& file) {
+  return parse_suite(ConfigSection::load_file(file.string()));
+}
+
+std::vector<std::string> embedded_suite_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, text] : embedded_suite_table()) names.push_back(name);
+  return names;
+}
+
+const std::string& embedded_suite_text(const std::string& name) {
+  for (const auto& [n, text] : embedded_suite_table()) {
+    if (n == name) return text;
+  }
+  std::string all;
+  for (const auto& n : embedded_suite_names()) all += (all.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("no suite named '" + name + "'; embedded suites: " + all);
+}
+
+Suite load_embedded_suite(const std::string& name) {
+  return parse_suite(ConfigSection::load_string(embedded_suite_text(name), name + ".yaml"));
+}
+
+// ---- running -------------------------------------------------------------------------------
+
+bool SuiteResult::all_passed() const {
+  for (const auto& c : cases) {
+    if (!c.completed) return false;
+  }
+  for (const auto& c : checks) {
+    if (!c.pass()) return false;
+  }
+  return true;
+}
+
+SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
+  namespace fs = std::filesystem;
+  const int cores =
+      options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()));
+  const int workers = std::clamp(int(suite.cases.size()), 1, cores);
+  const int threads_per_case = std::max(1, cores / workers);
+  fs::create_directories(options.out_dir);
+  Progress progress(options.terminal);
+  const auto suite_start = std::chrono::steady_clock::now();
+  const std::string started = utc_now();
+
+  SuiteResult result;
+  result.cases.resize(suite.cases.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < suite.cases.size(); i = next++) {
+      const SuiteCase& sc = suite.cases[i];
+      CaseResult& r = result.cases[i];
+      r.name = sc.name;
+      const fs::path dir = options.out_dir / sc.name;
+      const fs::path record = dir / "case.json";
+      const std::string hash = hex(fnv1a(suite.name + "|" + sc.config_text));
+      // Resume: a case completed earlier with the same configuration is not run again.
+      if (options.resume && fs::exists(record)) {
+        try {
+          std::ifstream in(record);
+          const auto j = nlohmann::json::parse(in);
+          if (j.at("status") == "completed" && j.at("hash") == hash) {
+            for (const auto& [k, v] : j.at("measurements").items()) {
+              r.measurements[k] =
+                  v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+            }
+            r.completed = r.resumed = true;
+            r.seconds = j.value("seconds", 0.0);
+            progress.line(fmt::format("[{}] completed earlier, resumed", sc.name));
+            continue;
+          }
+        } catch (const std::exception&) {
+          // An unreadable record means the case runs again.
+        }
+      }
+      fs::create_directories(dir);
+      CaseContext ctx{dir, threads_per_case, sc.seed, &progress, sc.name};
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        progress.update(sc.name, "running");
+        r.measurements = sc.run(ctx);
+        r.completed = true;
+      } catch (const std::exception& e) {
+        r.error = e.what();
+        progress.line(fmt::format("[{}] FAILED: {}", sc.name, r.error));
+      }
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      nlohmann::json m = nlohmann::json::object();
+      for (const auto& [k, v] : r.measurements)
+        m[k] = std::isfinite(v) ? nlohmann::json(v) : nullptr;
+      write_file_atomically(record, nlohmann::json{{"case", sc.name},
+                                                   {"kind", sc.kind},
+                                                   {"seed", sc.seed},
+                                                   {"hash", hash},
+                                                   {"status", r.completed ? "completed" : "failed"},
+                                                   {"error", r.error},
+                                                   {"seconds", r.seconds},
+                                                   {"threads", threads_per_case},
+                                                   {"measurements", m}}
+                                            .dump(2) +
+                                        "\n");
+      if (r.completed) {
+        progress.line(fmt::format("[{}] done in {:.1f} s", sc.name, r.seconds));
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+
+  // Checks, in suite order; a case that did not complete fails its checks (measured = NaN).
+  for (std::size_t i = 0; i < suite.cases.size(); ++i) {
+    const SuiteCase& sc = suite.cases[i];
+    const CaseResult& r = result.cases[i];
+    for (const CheckSpec& spec : sc.checks) {
+      Check c;
+      c.id = spec.id;
+      c.case_name = sc.name;
+      c.quantity = spec.quantity;
+      const auto it = r.measurements.find(spec.quantity);
+      c.measured = r.completed && it != r.measurements.end()
+                       ? it->second
+                       : std::numeric_limits<double>::quiet_NaN();
+      c.expected = spec.expected;
+      c.kind = spec.kind;
+      c.tolerance = spec.tolerance;
+      c.detail = r.completed ? spec.detail : spec.detail + " (case failed: " + r.error + ")";
+      result.checks.push_back(c);
+    }
+  }
+  write_checks(options.out_dir / "checks.json", result.checks);
+
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
+  nlohmann::json cases = nlohmann::json::array();
+  for (std::size_t i = 0; i < suite.cases.size(); ++i) {
+    cases.push_back({{"name", suite.cases[i].name},
+                     {"kind", suite.cases[i].kind},
+                     {"seed", suite.cases[i].seed},
+                     {"completed", result.cases[i].completed},
+                     {"resumed", result.cases[i].resumed},
+                     {"seconds", result.cases[i].seconds}});
+  }
+  write_file_atomically(options.out_dir / "manifest.json",
+                        nlohmann::json{{"suite", suite.name},
+                                       {"description", suite.description},
+                                       {"source", suite.source},
+                                       {"version", GRAINWAVE_VERSION_STRING},
+                                       {"commit", git_commit()},
+                                       {"threads", cores},
+                                       {"started", started},
+                                       {"wall_seconds", total},
+                                       {"cases", cases}}
+                                .dump(2) +
+                            "\n");
+  return result;
+}
+
+}  // namespace grainwave::verification

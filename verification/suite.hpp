@@ -1,0 +1,133 @@
+#pragma once
+// Verification suites: a YAML file of cases, each of a registered kind, each with the checks
+// (quantity, expectation, tolerance) that its measurements must pass. Suites ship inside the
+// executable (verification/suites/*.yaml, embedded at build time) and can be dumped for editing.
+//
+//   suite: contact-laws
+//   description: ...
+//   cases:
+//     - name: fig6-loops
+//       kind: contact-loops          # a registered CaseKind
+//       ...kind-specific keys...
+//       checks:
+//         - id: contact.normal-error
+//           quantity: max_normal_force_error   # a measurement the kind reports
+//           at_most: 2e-3                      # or: equals + relative|absolute, at_least
+//           detail: one sentence saying what it means
+//
+// Everything is validated before anything runs (unknown keys, bad units, impossible values,
+// unknown kinds or quantities), so a mistake costs no computation.
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "verification/config.hpp"
+#include "verification/results.hpp"
+
+namespace grainwave::verification {
+
+// What a running case may tell the user (one updating line on a terminal, plain lines else).
+class Progress {
+ public:
+  explicit Progress(bool terminal);
+  void update(const std::string& case_name, const std::string& message);
+  void line(const std::string& text);  // a permanent line
+  void finish();
+
+ private:
+  bool terminal_;
+  std::mutex mutex_;
+  std::map<std::string, std::string> status_;
+};
+
+struct CaseContext {
+  std::filesystem::path out_dir;  // DIR/<case>/, created
+  int threads = 1;
+  std::uint64_t seed = 1;
+  Progress* progress = nullptr;
+  std::string case_name;
+  void report(const std::string& message) const {
+    if (progress) progress->update(case_name, message);
+  }
+};
+
+// Measurements of one case: quantity name → value (NaN if it could not be measured).
+using Measurements = std::map<std::string, double>;
+
+// A prepared case: validated configuration, ready to run.
+using CaseRun = std::function<Measurements(const CaseContext&)>;
+
+struct CaseKind {
+  std::string name;
+  std::string summary;
+  std::vector<std::string> quantities;  // what it measures (checks may only name these)
+  // Reads and validates the kind-specific keys (call reject_unknown_keys() is done by the
+  // suite after `checks`), returning the run. Throws ConfigError.
+  std::function<CaseRun(const ConfigSection&)> prepare;
+  double expected_seconds = 0.0;  // rough wall time on 2 cores, for `grainwave list`
+};
+
+// Every case kind, as listed in verification/case_kinds.hpp (an explicit list: static
+// self-registration would be dropped by the linker from a static library).
+const std::vector<CaseKind>& case_kinds();
+
+struct CheckSpec {
+  std::string id, quantity, detail;
+  Check::Kind kind = Check::Kind::relative;
+  double expected = 0.0, tolerance = 0.0;
+};
+
+struct SuiteCase {
+  std::string name, kind;
+  std::uint64_t seed = 1;
+  std::vector<CheckSpec> checks;
+  CaseRun run;
+  double expected_seconds = 0.0;
+  std::string config_text;  // the case's YAML, for its hash (resume)
+};
+
+struct Suite {
+  std::string name, description, source;
+  std::vector<SuiteCase> cases;
+};
+
+// Parses and validates a suite. Throws ConfigError naming file, line and key.
+Suite parse_suite(const ConfigSection& root);
+Suite load_suite_file(const std::filesystem::path& file);
+// An embedded suite by name; throws std::invalid_argument listing the available names.
+Suite load_embedded_suite(const std::string& name);
+std::vector<std::string> embedded_suite_names();
+const std::string& embedded_suite_text(const std::string& name);
+
+struct SuiteOptions {
+  std::filesystem::path out_dir;
+  int threads = 0;  // total; 0 = hardware concurrency
+  bool resume = false;
+  bool terminal = false;  // progress as one updating line
+};
+
+struct CaseResult {
+  std::string name;
+  bool completed = false;
+  bool resumed = false;  // taken from a previous run
+  std::string error;     // why it did not complete
+  double seconds = 0.0;
+  Measurements measurements;
+};
+
+struct SuiteResult {
+  std::vector<CaseResult> cases;
+  std::vector<Check> checks;
+  bool all_passed() const;
+};
+
+// Runs the cases (in parallel when cores allow), evaluates every check, writes
+// DIR/manifest.json, DIR/checks.json and DIR/<case>/case.json. A case that fails numerically is
+// reported and its checks fail; the others continue.
+SuiteResult run_suite(const Suite& suite, const SuiteOptions& options);
+
+}  // namespace grainwave::verification
