@@ -25,7 +25,7 @@ struct PickOptions {
   int polarity = +1;
   // First peak: the first lobe (run between zero crossings) reaching this fraction of the
   // trace's largest value and noise_factor times its noise RMS; its maximum is the pick.
-  double peak_min_fraction = 0.5;
+  double peak_min_fraction = 0.2;
   double noise_factor = 5.0;
   // Threshold onset: the last crossing, before the first peak, of this fraction of the first
   // peak's amplitude, raised to threshold_noise_factor x noise RMS where noise is larger.

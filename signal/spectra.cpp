@@ -224,13 +224,16 @@ PhaseVelocityCurve phase_velocity(std::span<const double> source, std::span<cons
     point.group_delay = bulk.time - turn[lo + i] / bin_width;
     point.group_velocity = distance / point.group_delay;
     point.coherence = coherence[lo + i];
+    const double coh = std::clamp(point.coherence, 1e-12, 1.0);
+    point.uncertainty =
+        std::sqrt((1.0 - coh) / (2.0 * coh)) / std::abs(w[i] * distance / point.phase_velocity);
   }
   // Over less than a wavelength or so a phase error of a few mrad is a large velocity error (it is
   // divided by the travel in radians): such low frequencies are trimmed off as well.
   auto arrives = [&](const PhaseVelocityPoint& p) {
     const double wavelengths = p.frequency * distance / p.phase_velocity;
     return p.group_delay > 0.0 && p.group_delay <= latest_arrival && p.phase_velocity > 0.0 &&
-           wavelengths >= options.min_wavelengths;
+           wavelengths >= options.min_wavelengths && p.uncertainty <= options.max_uncertainty;
   };
   std::size_t first = 0, end = count;
   while (first < end && !arrives(points[first])) ++first;

@@ -44,14 +44,16 @@ std::vector<double> band_pass(std::span<const double> x, double dt, double f_low
 // dominates. The band is the contiguous run of bins around the cross-spectrum's peak where the
 // coherence is at least min_coherence and both amplitude spectra are at least
 // min_relative_amplitude of their maxima, trimmed at its ends to frequencies whose distance spans
-// at least min_wavelengths wavelengths and whose group delay lies within 90 % of the record
-// (less the source's duration) — later energy is cut off by the record's end.
+// at least min_wavelengths wavelengths, whose group delay lies within 90 % of the record
+// (less the source's duration) — later energy is cut off by the record's end — and whose
+// uncertainty is at most max_uncertainty.
 struct PhaseVelocityOptions {
   int pad_factor = 4;
   int smoothing_bins = 8;  // half-width, in padded bins
   double min_coherence = 0.9;
   double min_relative_amplitude = 0.05;
-  double min_wavelengths = 1.0;  // the distance must span at least this many wavelengths
+  double min_wavelengths = 1.0;   // the distance must span at least this many wavelengths
+  double max_uncertainty = 0.01;  // relative 1-sigma of V_phase from the coherence
 };
 struct PhaseVelocityPoint {
   double frequency;       // Hz
@@ -59,6 +61,9 @@ struct PhaseVelocityPoint {
   double group_delay;     // s
   double group_velocity;  // m/s (distance / group delay)
   double coherence;       // 0 .. 1
+  // Relative 1-sigma of phase_velocity from the phase scatter that the coherence implies,
+  // sqrt((1 - coh) / (2 coh)) / (w tau_phase) (Bendat & Piersol, one spectral estimate).
+  double uncertainty;
 };
 struct PhaseVelocityCurve {
   std::vector<PhaseVelocityPoint> points;  // the high-coherence band only, ascending frequency

@@ -14,7 +14,7 @@ double duration(const Wavelet& w) {
     case WaveletKind::hann_tone_burst:
       return w.cycles / w.frequency;
     case WaveletKind::ricker:
-      return 2.0 / w.frequency;
+      return 3.0 / w.frequency;
   }
   return 0.0;
 }
@@ -31,7 +31,7 @@ double evaluate(const Wavelet& w, double t) {
       return std::cos(2.0 * kPi * w.frequency * (local - 0.5 * length)) * 0.5 *
              (1.0 - std::cos(2.0 * kPi * local / length));
     case WaveletKind::ricker: {
-      const double a = kPi * w.frequency * (local - 1.0 / w.frequency);
+      const double a = kPi * w.frequency * (local - 1.5 / w.frequency);
       return (1.0 - 2.0 * a * a) * std::exp(-a * a);
     }
   }
@@ -51,7 +51,7 @@ double peak_time(const Wavelet& w) {
     case WaveletKind::hann_tone_burst:
       return w.onset + 0.5 * duration(w);
     case WaveletKind::ricker:
-      return w.onset + 1.0 / w.frequency;
+      return w.onset + 1.5 / w.frequency;
   }
   return w.onset;
 }

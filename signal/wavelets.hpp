@@ -6,9 +6,9 @@
 //                      0 <= t' <= 1/f; first peak at t' = 1/(4f)
 //   Hann tone burst:   cos(2 pi f (t' - D/2)) * 0.5 (1 - cos(2 pi t' / D)), D = cycles / f:
 //                      symmetric about its centre, where it peaks
-//   Ricker:            (1 - 2 (pi f s)^2) exp(-(pi f s)^2), s = t' - 1/f; centred one period
-//                      after the onset (its amplitude there is exp(-pi^2) = 5e-5), peak
-//                      frequency f, lasting 2/f
+//   Ricker:            (1 - 2 (pi f s)^2) exp(-(pi f s)^2), s = t' - 1.5/f; centred 1.5 periods
+//                      after the onset (where it is 1e-8 of its peak), peak frequency f,
+//                      lasting 3/f
 // with t' = t - onset.
 #include <cstddef>
 #include <vector>

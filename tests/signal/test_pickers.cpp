@@ -137,12 +137,14 @@ namespace {
 // 40 dB, per wavelet in the order of kWavelets and per method in the order of kAllMethods
 // (first-peak, threshold, aic, sta-lta, cross-correlation, envelope-peak). About 1.5x the
 // values DelayAccuracyTable measures; cross-correlation is held to the 1 % (noise-free)
-// and to 1.5 % at 40 dB, just above the Cramer-Rao bound of ~1 %.
+// and to 1.5 % at 40 dB, just above the Cramer-Rao bound of ~1 %. The 3-cycle burst's first
+// peak, with the default 20 % minimum fraction, is the carrier peak before the centre (0.29 of
+// the maximum), on the rising Hann slope: noisier than the centre peak.
 constexpr double kNoiseFreeBound[3][6] = {{1, 20, 80, 25, 1, 15},  // single-cycle sine
-                                          {1, 1, 80, 10, 1, 1},    // Hann burst
+                                          {3, 1, 80, 10, 1, 1},    // Hann burst
                                           {5, 4, 100, 8, 1, 1}};   // Ricker
 constexpr double k40dBRmsBound[3][6] = {
-    {17, 20, 40, 30, 1.5, 80}, {15, 4, 800, 35, 1.5, 130}, {24, 65, 600, 45, 1.5, 55}};
+    {17, 20, 40, 30, 1.5, 80}, {33, 42, 800, 35, 1.5, 130}, {24, 65, 2100, 45, 1.5, 55}};
 
 }  // namespace
 
@@ -233,17 +235,17 @@ TEST(SignalPickers, NegativePolarityPicksTroughs) {
   EXPECT_NEAR(first_peak(x, kDt).time, w.onset + 0.75 / kFrequency, 0.01 * kDt);
 }
 
-TEST(SignalPickers, FirstPeakSkipsAPrecursorBelowHalfTheMaximumAndNoise) {
-  // A 0.3-amplitude precursor, then the main arrival: the first peak is the main one.
+TEST(SignalPickers, FirstPeakSkipsAPrecursorBelowTheMinimumFraction) {
+  // A 0.15-amplitude precursor, then the main arrival: the first peak is the main one.
   Wavelet precursor = source_wavelet(WaveletKind::single_cycle_sine);
   Wavelet main = precursor;
   main.onset += 20e-6;
   std::vector<double> x = sample(main, kDt, kSamples);
   const std::vector<double> early = sample(precursor, kDt, kSamples);
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.3 * early[i];
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.15 * early[i];
   EXPECT_NEAR(first_peak(x, kDt).time, peak_time(main), 0.01 * kDt);
   PickOptions low;
-  low.peak_min_fraction = 0.2;
+  low.peak_min_fraction = 0.1;
   EXPECT_NEAR(first_peak(x, kDt, low).time, peak_time(precursor), 0.01 * kDt);
 }
 

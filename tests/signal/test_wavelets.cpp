@@ -30,8 +30,10 @@ TEST(SignalWavelets, ToneBurstAndRickerAreSymmetricAboutTheirPeak) {
     }
   }
   const Wavelet ricker{WaveletKind::ricker, 1e6, 3, 0.0};
-  // Zero crossings of the Ricker at +-1/(pi f sqrt 2) from its centre.
-  EXPECT_NEAR(evaluate(ricker, 1e-6 + 1.0 / (std::numbers::pi * 1e6 * std::sqrt(2.0))), 0.0, 1e-12);
+  // Zero crossings of the Ricker at +-1/(pi f sqrt 2) from its centre, 1.5 periods in.
+  EXPECT_DOUBLE_EQ(peak_time(ricker), 1.5e-6);
+  EXPECT_NEAR(evaluate(ricker, 1.5e-6 + 1.0 / (std::numbers::pi * 1e6 * std::sqrt(2.0))), 0.0,
+              1e-12);
   EXPECT_THROW(duration(Wavelet{WaveletKind::ricker, 0.0, 3, 0.0}), std::invalid_argument);
 }
 
