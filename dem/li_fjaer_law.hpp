@@ -187,7 +187,12 @@ struct LiFjaerLaw {
     double plastic_overlap = 0.0;     // u_n,p
     double normal_force = 0.0;        // F_n of the last step (eq 3's f_p, eq 7's test)
     State state = State::unbonded;
+    // Explicit, zeroed padding: the engine stores and hashes histories by their bytes
+    // (snapshots, state_hash), so no byte may be indeterminate.
+    std::array<std::uint8_t, 7> padding{};
   };
+  static_assert(sizeof(History) == 2 * sizeof(Vec3) + 3 * sizeof(double),
+                "History must have no implicit padding");
 
   static constexpr const char* kName = "li-fjaer";
 
