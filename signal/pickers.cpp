@@ -164,15 +164,18 @@ Pick aic_onset(std::span<const double> x, double dt, const PickOptions& options)
   const std::vector<double> y = signed_copy(x, options.polarity);
   const PeakSample peak = first_peak_sample(y, options);
   if (!peak.found) return {};
-  const std::size_t n = peak.index + 1;
-  if (n < 4) return {};
+  // A pulse that starts at the first sample (a DEM source) leaves no noise part: the window is
+  // then led by zeros, the trace taken as zero before it starts, to at least 8 samples.
+  const std::size_t lead = peak.index + 1 < 8 ? 8 - (peak.index + 1) : 0;
+  const std::size_t n = lead + peak.index + 1;
   // Prefix sums give each part's variance in O(1).
   std::vector<double> sum(n + 1, 0.0), square(n + 1, 0.0);
   double largest_square = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    sum[i + 1] = sum[i] + y[i];
-    square[i + 1] = square[i] + y[i] * y[i];
-    largest_square = std::max(largest_square, y[i] * y[i]);
+    const double v = i < lead ? 0.0 : y[i - lead];
+    sum[i + 1] = sum[i] + v;
+    square[i + 1] = square[i] + v * v;
+    largest_square = std::max(largest_square, v * v);
   }
   // A variance floor far below any real one keeps log() finite on noise-free data.
   const double floor = 1e-30 * largest_square + std::numeric_limits<double>::min();
@@ -194,7 +197,7 @@ Pick aic_onset(std::span<const double> x, double dt, const PickOptions& options)
   const double noise_power = variance(0, best) - floor;
   const double signal_power = (square[n] - square[best]) / static_cast<double>(n - best);
   const double quality = signal_power > 0.0 ? std::max(0.0, 1.0 - noise_power / signal_power) : 0.0;
-  return {(static_cast<double>(best) - 0.5) * dt, quality};
+  return {(static_cast<double>(best) - static_cast<double>(lead) - 0.5) * dt, quality};
 }
 
 Pick sta_lta_trigger(std::span<const double> x, double dt, const PickOptions& options) {

@@ -141,17 +141,19 @@ TimeAxis uniform_time_axis(const TraceTable& table, std::size_t time_column) {
       throw TraceFileError(s.str());
     }
   }
-  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  // Each step is checked against the first (a jump shows where it happens); dt is the mean.
+  const double first = t[1] - t[0];
   for (std::size_t i = 1; i < t.size(); ++i) {
     const double step = t[i] - t[i - 1];
-    if (std::abs(step - dt) > 0.01 * dt) {
+    if (std::abs(step - first) > 0.01 * first) {
       std::ostringstream s;
       s << where(table.path, table.lines[i]) << "time step " << step << " s (from line "
-        << table.lines[i - 1] << ") differs from the mean step " << dt
+        << table.lines[i - 1] << ") differs from the first step " << first
         << " s by more than 1 %; traces must be uniformly sampled";
       throw TraceFileError(s.str());
     }
   }
+  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   return {t.front(), dt};
 }
 

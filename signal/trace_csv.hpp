@@ -33,7 +33,8 @@ struct TraceTable {
 inline constexpr std::size_t kMinSamples = 4;
 TraceTable read_trace_table(const std::string& path);
 
-// The time column as a uniform axis: strictly increasing, every step within 1 % of the mean step.
+// The time column as a uniform axis: strictly increasing, every step within 1 % of the first;
+// dt is the mean step.
 struct TimeAxis {
   double start;  // s
   double dt;     // s

@@ -1,0 +1,122 @@
+// `grainwave pick` on the hand-written tests/signal/data/hand_trace.csv (500 kHz single-cycle
+// sine, receiver 30 samples = 6 us later over 12 mm: 2000 m/s) and on bad files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string command = std::string("'") + GRAINWAVE_EXE + "' pick " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, ""};
+  std::string out;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) out += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+const std::string kHandTrace =
+    std::string(GRAINWAVE_SOURCE_DIR) + "/tests/signal/data/hand_trace.csv";
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+TEST(SignalPickCli, PrintsEveryMethodOnAHandWrittenTrace) {
+  const Result r = run("'" + kHandTrace + "' --distance '12 mm'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"first-peak", "threshold", "aic", "sta-lta", "cross-correlation",
+                           "envelope-peak", "distance 0.012 m", "source 'source'"}) {
+    EXPECT_TRUE(contains(r.output, name)) << name << " missing in:\n" << r.output;
+  }
+}
+
+TEST(SignalPickCli, JsonGivesTravelTimeVelocityAndQualityPerMethod) {
+  const Result r = run("'" + kHandTrace + "' --distance 0.012 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json picks = nlohmann::json::parse(r.output);
+  ASSERT_TRUE(picks.is_array());
+  ASSERT_EQ(picks.size(), 6u);
+  for (const nlohmann::json& p : picks) {
+    ASSERT_TRUE(p.contains("method") && p.contains("travel_time_s") && p.contains("quality"));
+    EXPECT_NEAR(p["velocity_m_s"].get<double>(), 2000.0, 20.0) << p.dump();
+    EXPECT_NEAR(p["travel_time_s"].get<double>() * p["velocity_m_s"].get<double>(), 0.012, 1e-9);
+  }
+  EXPECT_EQ(picks[0]["method"], "first-peak");
+}
+
+TEST(SignalPickCli, SpectralAddsThePhaseVelocityCurve) {
+  const Result r = run("'" + kHandTrace +
+                       "' --distance '1.2 cm' --json --spectral --method "
+                       "first-peak,cross-correlation");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json out = nlohmann::json::parse(r.output);
+  ASSERT_EQ(out["picks"].size(), 2u);
+  ASSERT_GT(out["phase_velocity"].size(), 10u);
+  for (const nlohmann::json& p : out["phase_velocity"]) {
+    EXPECT_NEAR(p["phase_velocity_m_s"].get<double>(), 2000.0, 10.0) << p.dump();
+    EXPECT_GE(p["coherence"].get<double>(), 0.9);
+    EXPECT_GT(p["frequency_Hz"].get<double>(), 0.0);
+  }
+}
+
+TEST(SignalPickCli, ReceiverAloneGivesArrivalTimesWithoutVelocities) {
+  const Result r = run("'" + kHandTrace + "' --source none --receiver receiver --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json picks = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(picks[0]["travel_time_s"].get<double>(), 6.5e-6, 0.02e-6);  // 6 us + 1/(4f)
+  EXPECT_TRUE(picks[0]["velocity_m_s"].is_null());
+  EXPECT_TRUE(picks[4]["travel_time_s"].is_null());  // cross-correlation needs a source
+}
+
+TEST(SignalPickCli, BadInputExitsTwoWithAClearMessage) {
+  struct Case {
+    std::string args;
+    std::string message;
+  };
+  const std::string backwards =
+      write_file("cli_backwards.csv", "t,s,r\n0,0,0\n2e-7,1,0\n1e-7,0,1\n3e-7,0,0\n");
+  const std::string nan =
+      write_file("cli_nan.csv", "t,s,r\n0,0,0\n1e-7,1,NaN\n2e-7,0,1\n3e-7,0,0\n");
+  const std::string one = write_file("cli_one.csv", "t,s,r\n0,0,0\n");
+  const std::string no_signal = write_file("cli_time_only.csv", "time_s\n0\n1e-7\n2e-7\n3e-7\n");
+  const Case cases[] = {
+      {"/no/such/file.csv", "/no/such/file.csv: cannot open"},
+      {"'" + kHandTrace + "' --time clock", "hand_trace.csv:1: no time column 'clock'"},
+      {"'" + kHandTrace + "' --receiver 7", "no receiver column '7'"},
+      {"'" + backwards + "'", "cli_backwards.csv:4: time column 't' is not increasing"},
+      {"'" + nan + "'", "cli_nan.csv:3: column 'r': 'NaN' is not a finite number"},
+      {"'" + one + "'", "cli_one.csv:2: only 1 sample"},
+      {"'" + no_signal + "'", "cli_time_only.csv:1: the header has one column"},
+      {"'" + kHandTrace + "' --distance '12 parsec'", "--distance"},
+      {"'" + kHandTrace + "' --distance -1", "--distance must be positive"},
+      {"'" + kHandTrace + "' --method peak", "unknown method 'peak'; allowed: first-peak"},
+      {"'" + kHandTrace + "' --spectral", "--spectral needs a source column and --distance"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, c.message)) << c.args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "grainwave pick: ")) << r.output;
+  }
+}
