@@ -70,7 +70,8 @@ double solve_increasing(const std::function<double(double)>& g, double lo, doubl
 struct ExactLoading {
   double A, B, a;
   double overlap(double delta) const {
-    return delta / B + (1.0 - A / B) * std::atan(delta * std::sqrt(B * a / A)) / std::sqrt(A * B * a);
+    return delta / B +
+           (1.0 - A / B) * std::atan(delta * std::sqrt(B * a / A)) / std::sqrt(A * B * a);
   }
   double rate(double delta) const {  // du/dδ
     const double x = a * delta * delta;
