@@ -230,14 +230,14 @@ PhaseVelocityCurve phase_velocity(std::span<const double> source, std::span<cons
   }
   // Over less than a wavelength or so a phase error of a few mrad is a large velocity error (it is
   // divided by the travel in radians): such low frequencies are trimmed off as well.
-  auto arrives = [&](const PhaseVelocityPoint& p) {
+  auto reliable = [&](const PhaseVelocityPoint& p) {
     const double wavelengths = p.frequency * distance / p.phase_velocity;
     return p.group_delay > 0.0 && p.group_delay <= latest_arrival && p.phase_velocity > 0.0 &&
            wavelengths >= options.min_wavelengths && p.uncertainty <= options.max_uncertainty;
   };
   std::size_t first = 0, end = count;
-  while (first < end && !arrives(points[first])) ++first;
-  while (end > first && !arrives(points[end - 1])) --end;
+  while (first < end && !reliable(points[first])) ++first;
+  while (end > first && !reliable(points[end - 1])) --end;
   curve.points.assign(points.begin() + static_cast<std::ptrdiff_t>(first),
                       points.begin() + static_cast<std::ptrdiff_t>(end));
   return curve;
