@@ -1,1 +1,5 @@
 # Benchmarks: grainwave-bench (whole-run engine timings) is defined here with the engine.
+# Never run as tests; see README.md beside this file.
+add_executable(grainwave-bench grainwave_bench.cpp)
+target_link_libraries(grainwave-bench PRIVATE grainwave_options grainwave::dem)
+set_target_properties(grainwave-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,180 @@
+// grainwave-bench: whole-run engine timings on the standard case of BENCH.md.
+//
+//   grainwave-bench engine --law hertz-mindlin --packing FILE --steps 2000 --threads T [--json]
+//                          [--warmup 300] [--bonded]
+//
+// Reads a packing (`# L <edge> N <count> ...` then `x y z r` per line), builds six fixed walls on
+// the box faces, density 2650 kg/m³, Hertz–Mindlin E = 10 GPa, ν = 0.2, μ = 0.3, e = 0.5 for
+// particles and walls, dt = 2e-7 s, skin 0.1 mm, no damping, no gravity. Warm-up steps are
+// untimed; the figure is N × steps / seconds of the timed steps only.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem/simulation.hpp"
+
+namespace {
+
+using grainwave::dem::Vec3;
+
+struct Packing {
+  double edge = 0.0;
+  std::vector<Vec3> centre;
+  std::vector<double> radius;
+};
+
+Packing read_packing(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot open packing " + file);
+  Packing p;
+  std::string line;
+  long count = -1;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::istringstream is(line);
+    if (line[0] == '#') {
+      std::string key;
+      is.ignore(1);
+      while (is >> key) {
+        if (key == "L")
+          is >> p.edge;
+        else if (key == "N")
+          is >> count;
+        else {
+          std::string value;
+          is >> value;
+        }
+      }
+      continue;
+    }
+    double x, y, z, r;
+    if (!(is >> x >> y >> z >> r))
+      throw std::runtime_error(file + ":" + std::to_string(line_no) + ": expected 'x y z r'");
+    p.centre.emplace_back(x, y, z);
+    p.radius.push_back(r);
+  }
+  if (!(p.edge > 0.0)) throw std::runtime_error(file + ": header has no box edge 'L'");
+  if (count >= 0 && count != static_cast<long>(p.radius.size()))
+    throw std::runtime_error(file + ": header says N " + std::to_string(count) + ", file has " +
+                             std::to_string(p.radius.size()) + " spheres");
+  return p;
+}
+
+long peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss * 1024L;
+}
+
+int usage(const char* msg) {
+  std::cerr << "grainwave-bench: " << msg << "\n"
+            << "usage: grainwave-bench engine --law NAME --packing FILE [--steps 2000] "
+               "[--threads 1] [--warmup 300] [--bonded] [--json]\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace grainwave::dem;
+  if (argc < 2 || std::string(argv[1]) != "engine") return usage("the only benchmark is 'engine'");
+  std::string law = "hertz-mindlin", packing_file;
+  long steps = 2000, warmup = 300;
+  int threads = 1;
+  bool json = false, bonded = false;
+  for (int a = 2; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++a];
+    };
+    try {
+      if (arg == "--law")
+        law = value();
+      else if (arg == "--packing")
+        packing_file = value();
+      else if (arg == "--steps")
+        steps = std::stol(value());
+      else if (arg == "--warmup")
+        warmup = std::stol(value());
+      else if (arg == "--threads")
+        threads = std::stoi(value());
+      else if (arg == "--json")
+        json = true;
+      else if (arg == "--bonded")
+        bonded = true;
+      else
+        return usage(("unknown option " + arg).c_str());
+    } catch (const std::exception& e) {
+      return usage(e.what());
+    }
+  }
+  if (packing_file.empty()) return usage("--packing FILE is required");
+  if (steps <= 0 || warmup < 0 || threads <= 0) return usage("steps, threads must be > 0");
+  try {
+    const long rss_before = peak_rss_bytes();
+    const Packing p = read_packing(packing_file);
+    Model model;
+    model.radius = p.radius;
+    model.density.assign(p.radius.size(), 2650.0);
+    model.box.lo = Vec3::Zero();
+    model.box.hi = Vec3::Constant(p.edge);
+    model.skin = 1e-4;
+    model.pair_law = law_by_name<PairLaw>(law);
+    HertzMindlinLaw::Params hm{10e9, 0.2, 0.3, 0.5};
+    if (auto* c = std::get_if<LawChoice<HertzMindlinLaw>>(&model.pair_law)) c->params = hm;
+    model.wall_law = LawChoice<HertzMindlinLaw>{hm};
+    Simulation sim(std::move(model), p.centre);
+    sim.set_threads(threads);
+    sim.controls().fixed_timestep = 2e-7;
+    sim.controls().track_energy = false;
+    if (bonded) {
+      try {
+        sim.bond_touching_pairs(0.0);
+      } catch (const std::logic_error& e) {
+        return usage(e.what());
+      }
+    }
+    sim.run(warmup);
+    const auto rebuilds_before = sim.state().rebuilds;
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.run(steps);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(t1 - t0).count();
+    const double n = static_cast<double>(sim.size());
+    const double rate = n * steps / seconds;
+    const long rss = peak_rss_bytes();
+    const double cpp = sim.contacts_per_particle();
+    const long rebuilds = static_cast<long>(sim.state().rebuilds - rebuilds_before);
+    if (json) {
+      std::printf(
+          "{\"benchmark\": \"engine\", \"law\": \"%s\", \"bonded\": %s, \"particles\": %ld, "
+          "\"steps\": %ld, \"threads\": %d, \"seconds\": %.6f, \"particle_steps_per_s\": %.6e, "
+          "\"contacts_per_particle\": %.4f, \"peak_rss_bytes\": %ld, "
+          "\"state_bytes_per_particle\": %.1f, \"rss_growth_bytes_per_particle\": %.1f, "
+          "\"rebuilds_timed\": %ld}\n",
+          law.c_str(), bonded ? "true" : "false", static_cast<long>(n), steps, threads, seconds,
+          rate, cpp, rss, double(sim.state_bytes()) / n, double(rss - rss_before) / n, rebuilds);
+    } else {
+      std::printf(
+          "engine %s%s: %ld particles, %ld steps, %d thread(s): %.3f s, %.3e particle-steps/s, "
+          "%.3f contacts/particle, peak RSS %.1f MB (%.0f B/particle state), %ld rebuild(s)\n",
+          law.c_str(), bonded ? " (bonded)" : "", static_cast<long>(n), steps, threads, seconds,
+          rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "grainwave-bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,355 @@
+#pragma once
+// Internal to the engine (included by simulation.cpp only): the law-specific kernels.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "dem/simulation.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace grainwave::dem {
+
+// Particles are processed in fixed chunks; per-chunk partial sums are added in chunk order, so
+// reductions do not depend on the number of threads.
+inline constexpr int kChunk = 256;
+
+// Rotates a stored contact vector (shear force or bending moment) with the contact frame:
+// projection onto the new contact plane, then the rigid spin `twist` (rad) about the normal;
+// the magnitude is kept, so a rigid-body rotation of the pair changes no force magnitude.
+inline void rotate_with_contact(Vec3& f, const Vec3& n, double twist) {
+  const double mag2 = f.squaredNorm();
+  if (mag2 == 0.0) return;
+  Vec3 g = f - f.dot(n) * n;
+  g += twist * n.cross(g);
+  const double g2 = g.squaredNorm();
+  if (!(g2 > 0.0)) {
+    f.setZero();
+    return;
+  }
+  // Rescale to the old magnitude: sqrt(mag2 / g2). q = g2 / mag2 differs from 1 by O(θ²) per
+  // step, so 1.5 − q/2 (one Newton step of 1/sqrt q from 1) is exact to O((q − 1)²) ≈ 1e-16;
+  // far from 1 (a contact plane turned by more than ~1e-4 rad in one step) take the sqrt.
+  const double q = g2 / mag2;
+  const double scale = std::abs(q - 1.0) < 1e-8 ? 1.5 - 0.5 * q : 1.0 / std::sqrt(q);
+  f = g * scale;
+}
+
+struct ChunkSums {
+  double elastic = 0, friction = 0, viscous = 0;
+};
+
+template <class PL, class WL>
+struct Kernels {
+  using PH = typename PL::History;
+  using WH = typename WL::History;
+
+  // Threads for a loop over `chunks` chunks: never more threads than chunks (results do not
+  // depend on the count, and idle threads only cost synchronisation).
+  static int thread_count(const Simulation& s, int chunks) {
+#ifdef _OPENMP
+    const int requested = s.threads_ > 0 ? s.threads_ : omp_get_max_threads();
+    return std::max(1, std::min(requested, chunks));
+#else
+    (void)chunks;
+    (void)s;
+    return 1;
+#endif
+  }
+
+  // Contact forces of every pair and wall contact at the current positions. Writes the force
+  // and torque on j per pair slot, the i-side resultant into State::force/torque, per wall slot
+  // the force on the wall and k_n.
+  template <bool kEnergy, bool kStiffness>
+  [[gnu::flatten]] static void contact_pass(Simulation& s, const typename PL::Params& pair_params,
+                                            const typename WL::Params& wall_params,
+                                            std::vector<PH>& ph, std::vector<WH>& wh,
+                                            std::vector<ChunkSums>& sums) {
+    State& st = s.state_;
+    // Local copies: nothing in the loop can alias them, so derived constants hoist.
+    const auto pp = prepared_params<PL>(pair_params);
+    const auto wp = prepared_params<WL>(wall_params);
+    const int n = static_cast<int>(st.id.size());
+    const int chunks = (n + kChunk - 1) / kChunk;
+    const double dt = st.dt;
+    const Vec3* x = st.position.data();
+    const Vec3* v = st.velocity.data();
+    const Vec3* w = st.spin.data();
+    const double* r = st.radius.data();
+    const double* inv_m = st.inverse_mass.data();
+    const std::int32_t* ps = st.pair_start.data();
+    const std::int32_t* pj = st.pair_j.data();
+    std::uint8_t* pa = st.pair_active.data();
+    double* po = st.pair_overlap.data();
+    PH* hist = ph.data();
+    Vec3* fj = s.pair_force_j_.data();
+    Vec3* tj = s.pair_torque_j_.data();
+    double* pkn = s.pair_kn_.data();
+    double* pkt = s.pair_kt_.data();
+    double* pkb = s.pair_kb_.data();
+    const std::int32_t* ws = st.wall_start.data();
+    const std::uint8_t* wof = st.wall_of.data();
+    std::uint8_t* wa = st.wall_active.data();
+    double* wo = st.wall_overlap.data();
+    WH* whist = wh.data();
+    Vec3* wf = s.wall_force_on_wall_.data();
+    double* wkn = s.wall_kn_.data();
+    double* wkt = s.wall_kt_.data();
+    Vec3* f_out = st.force.data();
+    Vec3* t_out = st.torque.data();
+    const std::array<double, kWallCount> wall_pos = st.wall_position;
+    std::array<double, kWallCount> wall_vel;
+    for (int k = 0; k < kWallCount; ++k) wall_vel[k] = st.wall_control[k].velocity;
+
+#pragma omp parallel for schedule(static) num_threads(thread_count(s, chunks))
+    for (int c = 0; c < chunks; ++c) {
+      ChunkSums cs;
+      const int end = std::min(n, (c + 1) * kChunk);
+      for (int i = c * kChunk; i < end; ++i) {
+        const Vec3 xi = x[i];
+        const Vec3 vi = v[i];
+        const Vec3 wi = w[i];
+        const double ri = r[i];
+        const double inv_mi = inv_m[i];
+        Vec3 fi = Vec3::Zero();
+        Vec3 ti = Vec3::Zero();
+        // --- particle pairs (i, j > i) ---
+        for (int k = ps[i]; k < ps[i + 1]; ++k) {
+          const int j = pj[k];
+          const Vec3 d = x[j] - xi;
+          const double dist2 = d.squaredNorm();
+          const double rsum = ri + r[j];
+          if (!pa[k] && dist2 >= rsum * rsum) {
+            fj[k].setZero();
+            tj[k].setZero();
+            if constexpr (kStiffness) pkn[k] = pkt[k] = pkb[k] = 0.0;
+            continue;
+          }
+          const double dist = std::sqrt(dist2);
+          const Vec3 nrm = d / dist;
+          const double u = rsum - dist;
+          PH& h = hist[k];
+          if (!pa[k]) {
+            h = PH{};
+            pa[k] = 1;
+            po[k] = 0.0;
+          } else if (u <= 0.0 && !PL::persists(h)) {
+            h = PH{};
+            pa[k] = 0;
+            po[k] = 0.0;
+            fj[k].setZero();
+            tj[k].setZero();
+            if constexpr (kStiffness) pkn[k] = pkt[k] = pkb[k] = 0.0;
+            continue;
+          }
+          const double li = ri - 0.5 * u;
+          const double lj = r[j] - 0.5 * u;
+          const Vec3 wj = w[j];
+          // Velocity of j's contact point relative to i's.
+          const Vec3 vrel = v[j] - vi - (lj * wj + li * wi).cross(nrm);
+          const double vn = vrel.dot(nrm);
+          const Vec3 vt = vrel - vn * nrm;
+          const double twist = 0.5 * (wi + wj).dot(nrm) * dt;
+          rotate_with_contact(h.shear_force, nrm, twist);
+          if constexpr (law_uses_moment<PL>()) rotate_with_contact(h.moment, nrm, twist);
+          ContactKinematics kin;
+          kin.normal = nrm;
+          kin.overlap = u;
+          kin.overlap_increment = u - po[k];
+          kin.shear_increment = vt * dt;
+          const Vec3 dtheta = (wj - wi) * dt;
+          kin.bend_increment = dtheta - dtheta.dot(nrm) * nrm;
+          kin.normal_velocity = -vn;
+          kin.shear_velocity = vt;
+          kin.radius_i = ri;
+          kin.radius_j = r[j];
+          kin.effective_mass = 1.0 / (inv_mi + inv_m[j]);
+          kin.dt = dt;
+          const ContactResponse resp = PL::compute(kin, pp, h);
+          po[k] = u;
+          if constexpr (kEnergy) {
+            if constexpr (LawWithElasticEnergy<PL>)
+              cs.elastic += PL::elastic_energy(kin, pair_params, h);
+            cs.friction += resp.friction_dissipation;
+            cs.viscous += resp.viscous_dissipation;
+          }
+          if constexpr (kStiffness) {
+            pkn[k] = resp.normal_stiffness;
+            pkt[k] = resp.shear_stiffness;
+            pkb[k] = resp.bending_stiffness;
+          }
+          if (resp.delete_contact) {
+            h = PH{};
+            pa[k] = 0;
+            po[k] = 0.0;
+          }
+          const Vec3 force = resp.force_on_j;
+          const Vec3 nxf = nrm.cross(force);
+          fj[k] = force;
+          tj[k] = resp.moment_on_j - lj * nxf;
+          fi -= force;
+          ti -= li * nxf + resp.moment_on_j;
+        }
+        // --- walls (wall = j, radius +inf) ---
+        for (int k = ws[i]; k < ws[i + 1]; ++k) {
+          const int wall = wof[k];
+          const int axis = wall >> 1;
+          const bool is_max = wall & 1;
+          const double centre_gap = is_max ? wall_pos[wall] - xi[axis] : xi[axis] - wall_pos[wall];
+          const double u = ri - centre_gap;
+          WH& h = whist[k];
+          if (!wa[k]) {
+            if (u <= 0.0) {
+              wf[k].setZero();
+              wkn[k] = 0.0;
+              if constexpr (kStiffness) wkt[k] = 0.0;
+              continue;
+            }
+            h = WH{};
+            wa[k] = 1;
+            wo[k] = 0.0;
+          } else if (u <= 0.0 && !WL::persists(h)) {
+            h = WH{};
+            wa[k] = 0;
+            wo[k] = 0.0;
+            wf[k].setZero();
+            wkn[k] = 0.0;
+            if constexpr (kStiffness) wkt[k] = 0.0;
+            continue;
+          }
+          Vec3 nrm = Vec3::Zero();
+          nrm[axis] = is_max ? 1.0 : -1.0;
+          const double li = ri - 0.5 * u;
+          Vec3 vwall = Vec3::Zero();
+          vwall[axis] = wall_vel[wall];
+          const Vec3 vrel = vwall - vi - li * wi.cross(nrm);
+          const double vn = vrel.dot(nrm);
+          const Vec3 vt = vrel - vn * nrm;
+          // The wall neither tilts nor spins: the contact frame is fixed, nothing to rotate.
+          ContactKinematics kin;
+          kin.normal = nrm;
+          kin.overlap = u;
+          kin.overlap_increment = u - wo[k];
+          kin.shear_increment = vt * dt;
+          kin.bend_increment = -(wi * dt - (wi * dt).dot(nrm) * nrm);
+          kin.normal_velocity = -vn;
+          kin.shear_velocity = vt;
+          kin.radius_i = ri;
+          kin.radius_j = std::numeric_limits<double>::infinity();
+          kin.effective_mass = 1.0 / inv_mi;
+          kin.dt = dt;
+          const ContactResponse resp = WL::compute(kin, wp, h);
+          wo[k] = u;
+          if constexpr (kEnergy) {
+            if constexpr (LawWithElasticEnergy<WL>)
+              cs.elastic += WL::elastic_energy(kin, wall_params, h);
+            cs.friction += resp.friction_dissipation;
+            cs.viscous += resp.viscous_dissipation;
+          }
+          if constexpr (kStiffness) wkt[k] = resp.shear_stiffness;
+          wkn[k] = resp.normal_stiffness + resp.normal_damping / dt;
+          if (resp.delete_contact) {
+            h = WH{};
+            wa[k] = 0;
+            wo[k] = 0.0;
+          }
+          const Vec3 force = resp.force_on_j;
+          wf[k] = force;
+          fi -= force;
+          ti -= li * nrm.cross(force) + resp.moment_on_j;
+        }
+        f_out[i] = fi;
+        t_out[i] = ti;
+      }
+      sums[c] = cs;
+    }
+  }
+
+  // --- rebuild support --------------------------------------------------------------------
+  // A contact that must survive the rebuild, keyed by the ids of its two bodies.
+  struct OldContact {
+    std::int32_t id_a, id_b;  // id_a < id_b (pairs); (particle id, wall) for walls
+    std::int32_t slot;
+    bool i_is_a;  // the stored orientation had i = id_a
+    bool keep;    // persists(): keep even out of neighbour range
+  };
+
+  static void collect_old_pairs(const State& st, const std::vector<PH>& ph,
+                                std::vector<OldContact>& out) {
+    const int n = static_cast<int>(st.id.size());
+    for (int i = 0; i < n; ++i)
+      for (int k = st.pair_start[i]; k < st.pair_start[i + 1]; ++k) {
+        if (!st.pair_active[k]) continue;
+        const std::int32_t a = st.id[i], b = st.id[st.pair_j[k]];
+        out.push_back({std::min(a, b), std::max(a, b), k, a < b, PL::persists(ph[k])});
+      }
+  }
+  static void collect_old_walls(const State& st, const std::vector<WH>& wh,
+                                std::vector<OldContact>& out) {
+    const int n = static_cast<int>(st.id.size());
+    for (int i = 0; i < n; ++i)
+      for (int k = st.wall_start[i]; k < st.wall_start[i + 1]; ++k) {
+        if (!st.wall_active[k]) continue;
+        out.push_back({st.id[i], st.wall_of[k], k, true, WL::persists(wh[k])});
+      }
+  }
+  // new slot → (old slot or −1, swap sides)
+  template <class H, class L>
+  static std::vector<H> remap(const std::vector<H>& old, const std::vector<std::int32_t>& from,
+                              const std::vector<std::uint8_t>& swap) {
+    std::vector<H> out(from.size());
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      if (from[k] < 0) continue;
+      out[k] = old[from[k]];
+      if (swap[k]) swap_history_sides<L>(out[k]);
+    }
+    return out;
+  }
+
+  // Bond every pair with gap <= tolerance.
+  static int bond_pass(Simulation& s, std::vector<PH>& ph, double tolerance) {
+    State& st = s.state_;
+    int bonded = 0;
+    if constexpr (LawWithBond<PL>) {
+      const int n = static_cast<int>(st.id.size());
+      for (int i = 0; i < n; ++i)
+        for (int k = st.pair_start[i]; k < st.pair_start[i + 1]; ++k) {
+          const int j = st.pair_j[k];
+          const Vec3 d = st.position[j] - st.position[i];
+          const double dist = d.norm();
+          const double u = st.radius[i] + st.radius[j] - dist;
+          if (-u > tolerance) continue;
+          ContactKinematics kin;
+          kin.normal = d / dist;
+          kin.overlap = u;
+          kin.overlap_increment = 0.0;
+          kin.shear_increment = Vec3::Zero();
+          kin.bend_increment = Vec3::Zero();
+          kin.normal_velocity = 0.0;
+          kin.shear_velocity = Vec3::Zero();
+          kin.radius_i = st.radius[i];
+          kin.radius_j = st.radius[j];
+          kin.effective_mass = 1.0 / (st.inverse_mass[i] + st.inverse_mass[j]);
+          kin.dt = st.dt;
+          if (!st.pair_active[k]) ph[k] = PH{};
+          PL::bond(ph[k], kin);
+          st.pair_active[k] = 1;
+          st.pair_overlap[k] = u;
+          ++bonded;
+        }
+    } else {
+      (void)s;
+      (void)ph;
+      (void)tolerance;
+      throw std::logic_error(std::string("bond_touching_pairs: the contact law '") + PL::kName +
+                             "' has no bond() hook");
+    }
+    return bonded;
+  }
+};
+
+}  // namespace grainwave::dem

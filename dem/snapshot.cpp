@@ -1,0 +1,443 @@
+// Snapshots: the full State as bytes (file or memory), versioned and checksummed; state hash.
+//
+// File layout (little-endian, as written by this machine):
+//   "GRAINWAVE-SNAPSHOT" | u32 format version | u64 model hash | u64 payload bytes |
+//   payload | u64 checksum of the payload
+// The payload is every State field in a fixed order (arrays as u64 count + raw elements) plus the
+// last step's per-contact forces, so measurements right after a restore equal those before.
+#include <cstring>
+#include <fstream>
+#include <type_traits>
+
+#include "dem/simulation.hpp"
+
+namespace grainwave::dem {
+
+namespace {
+
+constexpr char kMagic[] = "GRAINWAVE-SNAPSHOT";
+constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
+constexpr std::uint32_t kFormatVersion = 1;
+
+// Arrays of Eigen vectors and law histories are copied by their bytes: they are plain doubles
+// (Eigen::Vector3d is three doubles without padding), though not formally trivially copyable.
+// 64-bit hash over 8-byte words (FNV-style multiply, then a final avalanche): fast enough to
+// hash a whole state every few steps, and any changed bit changes the result.
+std::uint64_t hash_bytes(const unsigned char* data, std::size_t size,
+                         std::uint64_t h = 0x9e3779b97f4a7c15ull) {
+  std::size_t i = 0;
+  for (; i + 8 <= size; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, data + i, 8);
+    h = (h ^ word) * 0x100000001b3ull;
+    h ^= h >> 29;
+  }
+  for (; i < size; ++i) h = (h ^ data[i]) * 0x100000001b3ull;
+  h ^= size;
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
+  return h;
+}
+
+class Writer {
+ public:
+  explicit Writer(std::vector<unsigned char>& out) : out_(out) {}
+  template <class T>
+  void put(const T& value) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&value);
+    out_.insert(out_.end(), p, p + sizeof(T));
+  }
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    put<std::uint64_t>(v.size());
+    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+    out_.insert(out_.end(), p, p + v.size() * sizeof(T));
+  }
+  void put_string(std::string_view s) {
+    put<std::uint64_t>(s.size());
+    out_.insert(out_.end(), s.begin(), s.end());
+  }
+
+ private:
+  std::vector<unsigned char>& out_;
+};
+
+class Reader {
+ public:
+  Reader(const unsigned char* data, std::size_t size) : data_(data), size_(size) {}
+  template <class T>
+  T get() {
+    need(sizeof(T));
+    T value;
+    std::memcpy(static_cast<void*>(&value), data_ + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return value;
+  }
+  template <class T>
+  void get_vector(std::vector<T>& v) {
+    const auto count = get<std::uint64_t>();
+    if (count > (size_ - pos_) / std::max<std::size_t>(sizeof(T), 1))
+      throw SnapshotError("snapshot is truncated or corrupt (array larger than the data)");
+    v.resize(count);
+    std::memcpy(static_cast<void*>(v.data()), data_ + pos_, count * sizeof(T));
+    pos_ += count * sizeof(T);
+  }
+  std::string get_string() {
+    const auto count = get<std::uint64_t>();
+    need(count);
+    std::string s(reinterpret_cast<const char*>(data_ + pos_), count);
+    pos_ += count;
+    return s;
+  }
+  std::size_t remaining() const { return size_ - pos_; }
+
+ private:
+  void need(std::size_t n) const {
+    if (n > size_ - pos_)
+      throw SnapshotError("snapshot is truncated or corrupt (unexpected end of data)");
+  }
+  const unsigned char* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+};
+
+template <class T>
+void hash_value(std::uint64_t& h, const T& v) {
+  h = hash_bytes(reinterpret_cast<const unsigned char*>(&v), sizeof(T), h);
+}
+
+}  // namespace
+
+std::uint64_t Model::hash() const {
+  std::uint64_t h = hash_bytes(reinterpret_cast<const unsigned char*>(radius.data()),
+                               radius.size() * sizeof(double));
+  h = hash_bytes(reinterpret_cast<const unsigned char*>(density.data()),
+                 density.size() * sizeof(double), h);
+  hash_value(h, box.lo);
+  hash_value(h, box.hi);
+  for (bool b : wall_present) hash_value(h, static_cast<std::uint8_t>(b));
+  hash_value(h, skin);
+  auto hash_law = [&](const auto& law) {
+    std::visit(
+        [&](const auto& c) {
+          using L = typename std::decay_t<decltype(c)>::Law;
+          const std::string_view name = L::kName;
+          h = hash_bytes(reinterpret_cast<const unsigned char*>(name.data()), name.size(), h);
+          // Parameter structs of plain doubles (the laws' Params) hash by their bytes.
+          hash_value(h, c.params);
+        },
+        law);
+  };
+  hash_law(pair_law);
+  hash_law(wall_law);
+  return h;
+}
+
+void Simulation::serialize(std::vector<unsigned char>& out) const {
+  const State& st = state_;
+  Writer w(out);
+  w.put_vector(st.id);
+  w.put_vector(st.index_of);
+  w.put_vector(st.position);
+  w.put_vector(st.velocity);
+  w.put_vector(st.spin);
+  w.put_vector(st.force);
+  w.put_vector(st.torque);
+  w.put_vector(st.reference_position);
+  w.put_vector(st.radius);
+  w.put_vector(st.mass);
+  w.put_vector(st.inverse_mass);
+  w.put_vector(st.inverse_inertia);
+  w.put_vector(st.group_of);
+  w.put_vector(st.pair_start);
+  w.put_vector(st.pair_j);
+  w.put_vector(st.pair_active);
+  w.put_vector(st.pair_overlap);
+  std::visit(
+      [&](const auto& a) {
+        using L = typename std::decay_t<decltype(a)>::Law;
+        // Histories are plain fixed-size data (Vec3s and scalars): stored by their bytes.
+        static_assert(std::is_standard_layout_v<typename L::History>);
+        w.put_string(L::kName);
+        w.put_vector(a.history);
+      },
+      st.pair_history);
+  w.put_vector(st.incoming_start);
+  w.put_vector(st.incoming_slot);
+  w.put_vector(st.wall_start);
+  w.put_vector(st.wall_of);
+  w.put_vector(st.wall_active);
+  w.put_vector(st.wall_overlap);
+  std::visit(
+      [&](const auto& a) {
+        using L = typename std::decay_t<decltype(a)>::Law;
+        w.put_string(L::kName);
+        w.put_vector(a.history);
+      },
+      st.wall_history);
+  for (int k = 0; k < kWallCount; ++k) {
+    w.put(st.wall_position[k]);
+    w.put(st.wall_reference_position[k]);
+    const WallControl& c = st.wall_control[k];
+    w.put(static_cast<std::uint8_t>(c.mode));
+    w.put(c.velocity);
+    w.put(c.target_stress);
+    w.put(c.relaxation);
+    w.put(c.max_velocity);
+    w.put(st.wall_force[k]);
+    w.put(st.wall_stiffness[k]);
+    w.put(st.wall_contacts[k]);
+  }
+  w.put(st.strain_reference.lo);
+  w.put(st.strain_reference.hi);
+  w.put(st.time);
+  w.put(st.dt);
+  w.put(st.first_auto_dt);
+  w.put(st.step);
+  w.put(st.rebuilds);
+  w.put(static_cast<std::uint8_t>(st.rebuild_needed));
+  w.put(static_cast<std::uint8_t>(st.masses_scaled));
+  const Controls& c = st.controls;
+  w.put(c.local_damping);
+  w.put(c.fixed_timestep);
+  w.put(c.timestep_safety);
+  w.put(c.timestep_interval);
+  w.put(c.min_timestep);
+  w.put(static_cast<std::uint8_t>(c.density_scaling));
+  w.put(c.scaled_timestep);
+  w.put(static_cast<std::uint8_t>(c.track_energy));
+  const EnergyBudget& e = st.energy;
+  w.put(e.kinetic);
+  w.put(e.elastic);
+  w.put(e.damping);
+  w.put(e.friction);
+  w.put(e.viscous);
+  w.put(e.boundary_work);
+  w.put<std::uint64_t>(st.groups.size());
+  for (const GroupState& g : st.groups) {
+    w.put_vector(g.ids);
+    w.put(static_cast<std::uint8_t>(g.prescribed));
+    w.put(g.velocity);
+  }
+  // Last step's contact forces (measurements).
+  w.put_vector(pair_force_j_);
+  w.put_vector(pair_torque_j_);
+  w.put_vector(wall_force_on_wall_);
+  w.put_vector(wall_kn_);
+}
+
+void Simulation::deserialize(const unsigned char* data, std::size_t size) {
+  Reader r(data, size);
+  State st;
+  r.get_vector(st.id);
+  r.get_vector(st.index_of);
+  r.get_vector(st.position);
+  r.get_vector(st.velocity);
+  r.get_vector(st.spin);
+  r.get_vector(st.force);
+  r.get_vector(st.torque);
+  r.get_vector(st.reference_position);
+  r.get_vector(st.radius);
+  r.get_vector(st.mass);
+  r.get_vector(st.inverse_mass);
+  r.get_vector(st.inverse_inertia);
+  r.get_vector(st.group_of);
+  r.get_vector(st.pair_start);
+  r.get_vector(st.pair_j);
+  r.get_vector(st.pair_active);
+  r.get_vector(st.pair_overlap);
+  st.pair_history = state_.pair_history;  // the model's law
+  std::visit(
+      [&](auto& a) {
+        using L = typename std::decay_t<decltype(a)>::Law;
+        const std::string name = r.get_string();
+        if (name != L::kName)
+          throw SnapshotError("snapshot was written with pair law '" + name +
+                              "', this model uses '" + L::kName + "'");
+        r.get_vector(a.history);
+      },
+      st.pair_history);
+  r.get_vector(st.incoming_start);
+  r.get_vector(st.incoming_slot);
+  r.get_vector(st.wall_start);
+  r.get_vector(st.wall_of);
+  r.get_vector(st.wall_active);
+  r.get_vector(st.wall_overlap);
+  st.wall_history = state_.wall_history;
+  std::visit(
+      [&](auto& a) {
+        using L = typename std::decay_t<decltype(a)>::Law;
+        const std::string name = r.get_string();
+        if (name != L::kName)
+          throw SnapshotError("snapshot was written with wall law '" + name +
+                              "', this model uses '" + L::kName + "'");
+        r.get_vector(a.history);
+      },
+      st.wall_history);
+  for (int k = 0; k < kWallCount; ++k) {
+    st.wall_position[k] = r.get<double>();
+    st.wall_reference_position[k] = r.get<double>();
+    WallControl& c = st.wall_control[k];
+    c.mode = static_cast<WallMode>(r.get<std::uint8_t>());
+    c.velocity = r.get<double>();
+    c.target_stress = r.get<double>();
+    c.relaxation = r.get<double>();
+    c.max_velocity = r.get<double>();
+    st.wall_force[k] = r.get<Vec3>();
+    st.wall_stiffness[k] = r.get<double>();
+    st.wall_contacts[k] = r.get<int>();
+  }
+  st.strain_reference.lo = r.get<Vec3>();
+  st.strain_reference.hi = r.get<Vec3>();
+  st.time = r.get<double>();
+  st.dt = r.get<double>();
+  st.first_auto_dt = r.get<double>();
+  st.step = r.get<std::int64_t>();
+  st.rebuilds = r.get<std::int64_t>();
+  st.rebuild_needed = r.get<std::uint8_t>() != 0;
+  st.masses_scaled = r.get<std::uint8_t>() != 0;
+  Controls& c = st.controls;
+  c.local_damping = r.get<double>();
+  c.fixed_timestep = r.get<double>();
+  c.timestep_safety = r.get<double>();
+  c.timestep_interval = r.get<int>();
+  c.min_timestep = r.get<double>();
+  c.density_scaling = r.get<std::uint8_t>() != 0;
+  c.scaled_timestep = r.get<double>();
+  c.track_energy = r.get<std::uint8_t>() != 0;
+  EnergyBudget& e = st.energy;
+  e.kinetic = r.get<double>();
+  e.elastic = r.get<double>();
+  e.damping = r.get<double>();
+  e.friction = r.get<double>();
+  e.viscous = r.get<double>();
+  e.boundary_work = r.get<double>();
+  const auto groups = r.get<std::uint64_t>();
+  if (groups > r.remaining()) throw SnapshotError("snapshot is truncated or corrupt (group count)");
+  st.groups.resize(groups);
+  for (GroupState& g : st.groups) {
+    r.get_vector(g.ids);
+    g.prescribed = r.get<std::uint8_t>() != 0;
+    g.velocity = r.get<Vec3>();
+  }
+  std::vector<Vec3> force_j, torque_j, wall_force;
+  std::vector<double> wall_kn;
+  r.get_vector(force_j);
+  r.get_vector(torque_j);
+  r.get_vector(wall_force);
+  r.get_vector(wall_kn);
+  if (r.remaining() != 0) throw SnapshotError("snapshot has trailing data (corrupt)");
+  // Consistency with the model.
+  const std::size_t n = model_.size();
+  const std::size_t pairs = st.pair_j.size(), walls = st.wall_of.size();
+  const bool ok =
+      st.id.size() == n && st.index_of.size() == n && st.position.size() == n &&
+      st.velocity.size() == n && st.spin.size() == n && st.force.size() == n &&
+      st.torque.size() == n && st.reference_position.size() == n && st.radius.size() == n &&
+      st.mass.size() == n && st.inverse_mass.size() == n && st.inverse_inertia.size() == n &&
+      st.group_of.size() == n && st.pair_start.size() == n + 1 &&
+      st.incoming_start.size() == n + 1 && st.wall_start.size() == n + 1 &&
+      st.pair_active.size() == pairs && st.pair_overlap.size() == pairs &&
+      st.incoming_slot.size() == pairs && st.wall_active.size() == walls &&
+      st.wall_overlap.size() == walls && force_j.size() == pairs && torque_j.size() == pairs &&
+      wall_force.size() == walls && wall_kn.size() == walls &&
+      std::visit([&](const auto& a) { return a.history.size() == pairs; }, st.pair_history) &&
+      std::visit([&](const auto& a) { return a.history.size() == walls; }, st.wall_history);
+  if (!ok) throw SnapshotError("snapshot does not match this model (array sizes differ)");
+  state_ = std::move(st);
+  pair_force_j_ = std::move(force_j);
+  pair_torque_j_ = std::move(torque_j);
+  wall_force_on_wall_ = std::move(wall_force);
+  wall_kn_ = std::move(wall_kn);
+  pair_kn_.assign(pairs, 0.0);
+  pair_kt_.assign(pairs, 0.0);
+  pair_kb_.assign(pairs, 0.0);
+  wall_kt_.assign(walls, 0.0);
+}
+
+std::uint64_t Simulation::state_hash() const {
+  std::vector<unsigned char> bytes;
+  serialize(bytes);
+  return hash_bytes(bytes.data(), bytes.size());
+}
+
+Snapshot Simulation::snapshot() const {
+  std::vector<unsigned char> payload;
+  serialize(payload);
+  const std::uint64_t model_hash = model_.hash();
+  const std::uint64_t payload_size = payload.size();
+  const std::uint64_t checksum = hash_bytes(payload.data(), payload.size());
+  Snapshot s;
+  s.bytes.resize(kMagicSize + sizeof kFormatVersion + 3 * sizeof(std::uint64_t) + payload.size());
+  unsigned char* p = s.bytes.data();
+  auto append = [&p](const void* src, std::size_t n) {
+    if (n > 0) std::memcpy(p, src, n);
+    p += n;
+  };
+  append(kMagic, kMagicSize);
+  append(&kFormatVersion, sizeof kFormatVersion);
+  append(&model_hash, sizeof model_hash);
+  append(&payload_size, sizeof payload_size);
+  append(payload.data(), payload.size());
+  append(&checksum, sizeof checksum);
+  return s;
+}
+
+void Simulation::restore(const Snapshot& snapshot) {
+  const auto& b = snapshot.bytes;
+  const std::size_t header = kMagicSize + sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t);
+  if (b.size() < kMagicSize || std::memcmp(b.data(), kMagic, kMagicSize) != 0)
+    throw SnapshotError("not a grainwave snapshot (bad magic bytes)");
+  if (b.size() < header + sizeof(std::uint64_t))
+    throw SnapshotError("snapshot is truncated (shorter than its header)");
+  Reader r(b.data() + kMagicSize, header - kMagicSize);
+  const auto version = r.get<std::uint32_t>();
+  const auto model_hash = r.get<std::uint64_t>();
+  const auto payload = r.get<std::uint64_t>();
+  if (version != kFormatVersion)
+    throw SnapshotError("snapshot format version " + std::to_string(version) +
+                        "; this build reads version " + std::to_string(kFormatVersion));
+  if (payload != b.size() - header - sizeof(std::uint64_t))
+    throw SnapshotError("snapshot is truncated or has extra bytes (payload " +
+                        std::to_string(payload) + " bytes, file holds " +
+                        std::to_string(b.size() - header - sizeof(std::uint64_t)) + ")");
+  std::uint64_t checksum;
+  std::memcpy(&checksum, b.data() + header + payload, sizeof checksum);
+  if (checksum != hash_bytes(b.data() + header, payload))
+    throw SnapshotError("snapshot checksum mismatch: the data is corrupt");
+  if (model_hash != model_.hash())
+    throw SnapshotError(
+        "snapshot belongs to another model (model hash differs: particles, box, "
+        "walls, laws or skin changed)");
+  deserialize(b.data() + header, payload);
+}
+
+void Simulation::save_snapshot(const std::filesystem::path& file) const {
+  const Snapshot s = snapshot();
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw SnapshotError("cannot write snapshot " + tmp.string());
+    out.write(reinterpret_cast<const char*>(s.bytes.data()),
+              static_cast<std::streamsize>(s.bytes.size()));
+    if (!out) throw SnapshotError("writing snapshot " + tmp.string() + " failed");
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+void Simulation::load_snapshot(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SnapshotError("cannot open snapshot " + file.string());
+  Snapshot s;
+  s.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  try {
+    restore(s);
+  } catch (const SnapshotError& e) {
+    throw SnapshotError("snapshot " + file.string() + ": " + e.what());
+  }
+}
+
+}  // namespace grainwave::dem
