@@ -61,7 +61,7 @@ std::size_t TraceTable::column(std::string_view name_or_position, std::string_vi
   if (ec == std::errc{} && ptr == end && position >= 1 && position <= names.size()) {
     return position - 1;
   }
-  throw TraceFileError(where(path, 1) + "no " + std::string(role) + " column '" +
+  throw TraceFileError(where(path, header_line) + "no " + std::string(role) + " column '" +
                        std::string(name_or_position) + "' in the header; columns are " +
                        column_list(names) + " (give a name or a position)");
 }
@@ -103,6 +103,7 @@ TraceTable read_trace_table(const std::string& path) {
         table.names.emplace_back(f);
       }
       table.columns.resize(table.names.size());
+      table.header_line = number;
       have_header = true;
       continue;
     }

@@ -21,6 +21,7 @@ struct TraceTable {
   std::vector<std::string> names;            // header, one per column
   std::vector<std::vector<double>> columns;  // columns[c][row], all finite
   std::vector<std::size_t> lines;            // file line of each row (1-based)
+  std::size_t header_line = 1;
 
   std::size_t rows() const { return lines.size(); }
   // A column by header name, or by 1-based position ("2"); `role` names it in the error

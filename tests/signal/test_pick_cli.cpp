@@ -102,7 +102,7 @@ TEST(SignalPickCli, BadInputExitsTwoWithAClearMessage) {
   const std::string no_signal = write_file("cli_time_only.csv", "time_s\n0\n1e-7\n2e-7\n3e-7\n");
   const Case cases[] = {
       {"/no/such/file.csv", "/no/such/file.csv: cannot open"},
-      {"'" + kHandTrace + "' --time clock", "hand_trace.csv:1: no time column 'clock'"},
+      {"'" + kHandTrace + "' --time clock", "hand_trace.csv:4: no time column 'clock'"},
       {"'" + kHandTrace + "' --receiver 7", "no receiver column '7'"},
       {"'" + backwards + "'", "cli_backwards.csv:4: time column 't' is not increasing"},
       {"'" + nan + "'", "cli_nan.csv:3: column 'r': 'NaN' is not a finite number"},

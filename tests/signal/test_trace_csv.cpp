@@ -51,7 +51,7 @@ TEST(SignalTraceCsv, ReadsColumnsSkippingCommentsBlankLinesAndCarriageReturns) {
     table.column("time", "time");
     FAIL() << "no error";
   } catch (const TraceFileError& e) {
-    EXPECT_TRUE(contains(e.what(), ":1: no time column 'time'")) << e.what();
+    EXPECT_TRUE(contains(e.what(), ":2: no time column 'time'")) << e.what();
     EXPECT_TRUE(contains(e.what(), "1 't', 2 'src', 3 'rcv'")) << e.what();
   }
 }
