@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -81,4 +82,12 @@ TEST(SignalFft, PlansCanBeCreatedAndUsedFromManyThreads) {
   }
   for (std::thread& th : threads) th.join();
   for (double e : errors) EXPECT_LT(e, 1e-12);
+}
+
+TEST(SignalFft, WisdomRoundTripsThroughAFile) {
+  RealFft planned(96, PlanRigor::measure);
+  const std::string path = ::testing::TempDir() + "/grainwave_fftw_wisdom";
+  EXPECT_TRUE(export_wisdom(path));
+  EXPECT_TRUE(import_wisdom(path));
+  EXPECT_FALSE(import_wisdom(::testing::TempDir() + "/no_such_wisdom_file"));
 }
