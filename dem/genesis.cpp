@@ -1,0 +1,326 @@
+#include "dem/genesis.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace grainwave::dem {
+
+double porosity(const std::vector<double>& radius, const Box& box);
+
+namespace {
+
+// [0, 1) from 53 random bits: the same numbers with every standard library.
+double uniform01(std::mt19937_64& rng) {
+  return double(rng() >> 11) * 0x1.0p-53;
+}
+
+double sphere_volume(double r) {
+  return 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("genesis: " + what);
+}
+
+void validate(const GenesisParams& p) {
+  require(p.count >= 2, "count must be >= 2");
+  require(p.radius_min > 0.0 && std::isfinite(p.radius_min), "radius_min must be > 0");
+  require(p.radius_max >= p.radius_min && std::isfinite(p.radius_max),
+          "radius_max must be >= radius_min");
+  require(p.porosity > 0.0 && p.porosity < 1.0, "porosity must be in (0, 1)");
+  require(p.aspect > 0.0, "aspect must be > 0");
+  require(p.density > 0.0, "density must be > 0");
+  require(p.stress > 0.0, "stress must be > 0");
+  require(p.normal_stiffness > 0.0, "normal_stiffness must be > 0");
+  require(p.shear_ratio >= 0.0, "shear_ratio must be >= 0");
+  require(p.friction >= 0.0, "friction must be >= 0");
+  require(p.friction_step > 0.0 && p.friction_step < 1.0, "friction_step must be in (0, 1)");
+  require(p.porosity_band > 0.0, "porosity_band must be > 0");
+  require(p.initial_radius_factor > 0.0 && p.initial_radius_factor <= 1.0,
+          "initial_radius_factor must be in (0, 1]");
+  require(p.expansion_stages >= 1, "expansion_stages must be >= 1");
+  require(p.expansion_solid_fraction > 0.0 && p.expansion_solid_fraction < 0.6,
+          "expansion_solid_fraction must be in (0, 0.6)");
+  require(p.local_damping >= 0.0 && p.local_damping < 1.0, "local_damping must be in [0, 1)");
+  require(p.unbalanced_force_ratio > 0.0, "unbalanced_force_ratio must be > 0");
+  require(p.wall_step_fraction > 0.0, "wall_step_fraction must be > 0");
+  require(p.floater_iterations >= 0, "floater_iterations must be >= 0");
+  require(p.floater_growth >= 0.0 && p.floater_growth < 0.5, "floater_growth must be in [0, 0.5)");
+  require(p.max_steps_per_phase > 0, "max_steps_per_phase must be > 0");
+}
+
+Box scaled_box(const Box& box, double factor) {
+  const Vec3 centre = 0.5 * (box.lo + box.hi);
+  const Vec3 half = 0.5 * factor * (box.hi - box.lo);
+  return {centre - half, centre + half};
+}
+
+// Random sequential placement without overlap, inside the box, of spheres of the given radii
+// (largest first, so that the hardest ones are placed while there is room).
+std::vector<Vec3> place_randomly(const std::vector<double>& radius, const Box& box,
+                                 std::mt19937_64& rng) {
+  const std::size_t n = radius.size();
+  const double r_max = *std::max_element(radius.begin(), radius.end());
+  const double cell = 2.0 * r_max;
+  std::array<int, 3> cells{};
+  for (int a = 0; a < 3; ++a)
+    cells[a] = std::max(1, static_cast<int>((box.hi[a] - box.lo[a]) / cell));
+  auto cell_of = [&](const Vec3& x, int a) {
+    const double t = (x[a] - box.lo[a]) / (box.hi[a] - box.lo[a]);
+    return std::clamp(static_cast<int>(t * cells[a]), 0, cells[a] - 1);
+  };
+  std::unordered_map<long, std::vector<std::int32_t>> grid;
+  auto key = [&](int i, int j, int k) { return (long(i) * cells[1] + j) * cells[2] + k; };
+  std::vector<std::int32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::int32_t>(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::int32_t a, std::int32_t b) { return radius[a] > radius[b]; });
+  std::vector<Vec3> position(n, Vec3::Zero());
+  for (std::int32_t id : order) {
+    const double r = radius[id];
+    bool placed = false;
+    for (int attempt = 0; attempt < 20000 && !placed; ++attempt) {
+      Vec3 x;
+      for (int a = 0; a < 3; ++a)
+        x[a] = box.lo[a] + r + uniform01(rng) * (box.hi[a] - box.lo[a] - 2.0 * r);
+      const int ci = cell_of(x, 0), cj = cell_of(x, 1), ck = cell_of(x, 2);
+      bool free = true;
+      for (int i = std::max(0, ci - 1); free && i <= std::min(cells[0] - 1, ci + 1); ++i)
+        for (int j = std::max(0, cj - 1); free && j <= std::min(cells[1] - 1, cj + 1); ++j)
+          for (int k = std::max(0, ck - 1); free && k <= std::min(cells[2] - 1, ck + 1); ++k) {
+            const auto it = grid.find(key(i, j, k));
+            if (it == grid.end()) continue;
+            for (std::int32_t other : it->second)
+              if ((position[other] - x).norm() < r + radius[other]) {
+                free = false;
+                break;
+              }
+          }
+      if (free) {
+        position[id] = x;
+        grid[key(ci, cj, ck)].push_back(id);
+        placed = true;
+      }
+    }
+    if (!placed)
+      throw std::runtime_error("genesis: random placement found no room for particle " +
+                               std::to_string(id) + " (lower initial_radius_factor)");
+  }
+  return position;
+}
+
+std::vector<Vec3> positions_of(const Simulation& sim) {
+  std::vector<Vec3> x(sim.size());
+  for (std::size_t id = 0; id < sim.size(); ++id) x[id] = sim.position(static_cast<int>(id));
+  return x;
+}
+
+Simulation linear_simulation(const std::vector<double>& radius, const std::vector<Vec3>& position,
+                             const Box& box, double friction, const GenesisParams& p) {
+  Model model;
+  model.radius = radius;
+  model.density.assign(radius.size(), p.density);
+  model.box = box;
+  LawChoice<LinearLaw> law;
+  law.params.normal_stiffness = p.normal_stiffness;
+  law.params.shear_stiffness = p.shear_ratio * p.normal_stiffness;
+  law.params.friction_coefficient = friction;
+  model.pair_law = law;
+  LawChoice<LinearLaw> wall;  // frictionless vessel
+  wall.params.normal_stiffness = p.normal_stiffness;
+  model.wall_law = wall;
+  model.skin = 0.25 * p.radius_min;
+  Simulation sim(std::move(model), position);
+  sim.set_threads(p.threads);
+  sim.controls().local_damping = p.local_damping;
+  sim.controls().track_energy = false;
+  return sim;
+}
+
+// Servo all six walls to σ_0 until every wall is within 1 % of it and the unbalanced-force ratio
+// is below the criterion. Returns the steps taken.
+std::int64_t equilibrate(Simulation& sim, const GenesisParams& p, const std::string& phase) {
+  const double dt = sim.timestep();
+  const double cap = p.wall_step_fraction * p.radius_min / dt;
+  for (int w = 0; w < kWallCount; ++w) sim.set_wall_servo(static_cast<Wall>(w), p.stress, 0.5, cap);
+  const std::int64_t start = sim.step_count();
+  const int check = 100;
+  double worst = 0.0, ratio = 0.0;
+  while (sim.step_count() - start < p.max_steps_per_phase) {
+    sim.run(check);
+    worst = 0.0;
+    for (int w = 0; w < kWallCount; ++w)
+      worst =
+          std::max(worst, std::abs(sim.wall_stress(static_cast<Wall>(w)) - p.stress) / p.stress);
+    if (worst > 0.01) continue;
+    ratio = sim.unbalanced_force_ratio();
+    if (ratio < p.unbalanced_force_ratio) {
+      if (p.progress) {
+        std::ostringstream os;
+        os << "genesis: " << phase << " done in " << sim.step_count() - start << " steps, porosity "
+           << porosity(sim.model().radius, sim.wall_box()) << ", unbalanced-force ratio " << ratio;
+        p.progress(os.str());
+      }
+      return sim.step_count() - start;
+    }
+  }
+  std::ostringstream os;
+  os << "genesis: " << phase << " did not reach equilibrium in " << p.max_steps_per_phase
+     << " steps (worst wall stress error " << worst * 100 << " %, unbalanced-force ratio " << ratio
+     << ")";
+  throw std::runtime_error(os.str());
+}
+
+}  // namespace
+
+Vec3 specimen_size(int count, double radius_min, double radius_max, double porosity,
+                   double aspect) {
+  const double mean_r3 =
+      radius_max > radius_min
+          ? (std::pow(radius_max, 4) - std::pow(radius_min, 4)) / (4.0 * (radius_max - radius_min))
+          : radius_min * radius_min * radius_min;
+  const double solid = count * 4.0 / 3.0 * std::numbers::pi * mean_r3;
+  const double lateral = std::cbrt(solid / ((1.0 - porosity) * aspect));
+  return {lateral, lateral, aspect * lateral};
+}
+
+double porosity(const std::vector<double>& radius, const Box& box) {
+  double solid = 0.0;
+  for (double r : radius) solid += sphere_volume(r);
+  return 1.0 - solid / (box.hi - box.lo).prod();
+}
+
+std::vector<std::int32_t> floaters(const Simulation& sim, int min_contacts) {
+  std::vector<int> count(sim.size(), 0);
+  for (const ContactInfo& c : sim.contacts()) {
+    if (!(c.force_on_j.squaredNorm() > 0.0)) continue;
+    ++count[c.id_i];
+    if (c.id_j >= 0) ++count[c.id_j];
+  }
+  std::vector<std::int32_t> out;
+  for (std::size_t id = 0; id < count.size(); ++id)
+    if (count[id] < min_contacts) out.push_back(static_cast<std::int32_t>(id));
+  return out;
+}
+
+Specimen generate_specimen(const GenesisParams& p) {
+  validate(p);
+  std::mt19937_64 rng(p.seed);
+  std::vector<double> radius(p.count);
+  for (double& r : radius) r = p.radius_min + uniform01(rng) * (p.radius_max - p.radius_min);
+
+  const Vec3 size = specimen_size(p.count, p.radius_min, p.radius_max, p.porosity, p.aspect);
+  const Box target{Vec3::Zero(), size};
+  // The expansion box: the target box enlarged so that the full radii fill only
+  // expansion_solid_fraction of it (unjammed); the servo then closes it to σ_0.
+  const double solid_fraction = 1.0 - p.porosity;
+  const double enlarge = std::max(1.0, std::cbrt(solid_fraction / p.expansion_solid_fraction));
+  const Box vessel = scaled_box(target, enlarge);
+
+  // Placement at reduced size, then radius expansion in stages with fixed walls.
+  std::vector<double> reduced(radius);
+  for (double& r : reduced) r *= p.initial_radius_factor;
+  std::vector<Vec3> position = place_randomly(reduced, vessel, rng);
+  std::int64_t steps = 0;
+  for (int stage = 1; stage <= p.expansion_stages; ++stage) {
+    const double factor = p.initial_radius_factor +
+                          (1.0 - p.initial_radius_factor) * double(stage) / p.expansion_stages;
+    std::vector<double> grown(radius);
+    for (double& r : grown) r *= factor;
+    Simulation sim = linear_simulation(grown, position, vessel, 0.0, p);
+    sim.run(1000);
+    steps += sim.step_count();
+    position = positions_of(sim);
+  }
+
+  // σ_0 by servo, then friction tuning towards the target porosity.
+  double friction = p.friction;
+  Simulation sim = linear_simulation(radius, position, vessel, friction, p);
+  steps += equilibrate(sim, p, "installing the isotropic stress");
+  while (p.tune_friction && friction > 0.0 &&
+         porosity(radius, sim.wall_box()) > p.porosity + p.porosity_band) {
+    friction *= p.friction_step;
+    if (friction < 0.01) friction = 0.0;
+    const Box walls = sim.wall_box();
+    sim = linear_simulation(radius, positions_of(sim), walls, friction, p);
+    steps += equilibrate(sim, p, "friction tuning");
+  }
+
+  // Floater reduction.
+  GenesisStats stats;
+  std::vector<std::int32_t> floating = floaters(sim);
+  stats.floaters_before_reduction = static_cast<int>(floating.size());
+  for (int iteration = 0; iteration < p.floater_iterations && !floating.empty(); ++iteration) {
+    for (std::int32_t id : floating) radius[id] *= 1.0 + p.floater_growth;
+    const Box walls = sim.wall_box();
+    sim = linear_simulation(radius, positions_of(sim), walls, friction, p);
+    steps += equilibrate(sim, p, "floater reduction");
+    floating = floaters(sim);
+  }
+
+  Specimen out;
+  out.radius = radius;
+  out.position = positions_of(sim);
+  out.density = p.density;
+  out.box = sim.wall_box();
+  const Coordination z = sim.coordination(2);
+  stats.porosity = porosity(radius, out.box);
+  stats.coordination = z.mean;
+  stats.mechanical_coordination = z.mechanical;
+  stats.floaters = static_cast<int>(floating.size());
+  stats.locked_in_stress = sim.love_weber_stress().trace() / 3.0;
+  for (int a = 0; a < 3; ++a) stats.wall_stress[a] = sim.wall_stresses()[a];
+  stats.unbalanced_force_ratio = sim.unbalanced_force_ratio();
+  stats.friction_used = friction;
+  stats.steps = steps + sim.step_count();
+  stats.size = out.box.hi - out.box.lo;
+  out.stats = stats;
+  return out;
+}
+
+Simulation make_bonded_simulation(const Specimen& specimen, const PairLaw& pair_law,
+                                  const WallLaw& wall_law, double gap_tolerance, int* bonds,
+                                  double skin) {
+  if (specimen.radius.empty() || specimen.radius.size() != specimen.position.size())
+    throw std::invalid_argument("make_bonded_simulation: specimen has " +
+                                std::to_string(specimen.radius.size()) + " radii and " +
+                                std::to_string(specimen.position.size()) + " positions");
+  Model model;
+  model.radius = specimen.radius;
+  model.density.assign(specimen.radius.size(), specimen.density);
+  // Walls just touching the outermost spheres: no wall force at the start.
+  Box touching{Vec3::Constant(std::numeric_limits<double>::infinity()),
+               Vec3::Constant(-std::numeric_limits<double>::infinity())};
+  double r_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < specimen.radius.size(); ++i) {
+    const double r = specimen.radius[i];
+    touching.lo = touching.lo.cwiseMin(specimen.position[i] - Vec3::Constant(r));
+    touching.hi = touching.hi.cwiseMax(specimen.position[i] + Vec3::Constant(r));
+    r_min = std::min(r_min, r);
+  }
+  // A hair of clearance (1e-9 r_min) so that rounding leaves no wall overlap at all.
+  touching.lo -= Vec3::Constant(1e-9 * r_min);
+  touching.hi += Vec3::Constant(1e-9 * r_min);
+  model.box = touching;
+  model.pair_law = pair_law;
+  model.wall_law = wall_law;
+  model.skin = skin > 0.0 ? skin : 0.25 * r_min;
+  if (!(gap_tolerance < model.skin))
+    throw std::invalid_argument("make_bonded_simulation: gap tolerance must be below the skin");
+  Simulation sim(std::move(model), specimen.position);
+  const bool bondable = std::visit(
+      [](const auto& choice) { return LawWithBond<typename std::decay_t<decltype(choice)>::Law>; },
+      pair_law);
+  const int n = bondable ? sim.bond_touching_pairs(gap_tolerance) : 0;
+  if (bonds) *bonds = n;
+  return sim;
+}
+
+}  // namespace grainwave::dem

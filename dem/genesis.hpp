@@ -1,0 +1,111 @@
+#pragma once
+// Specimen genesis (Li & Fjær 2012 §2; physics.md §1.5, §6.5): a bonded-sphere specimen made the
+// way the paper made it.
+//
+//   1. radii uniform in [r_min, r_max]; the square cuboid box (z = long axis, aspect × lateral)
+//      follows from the count and the target porosity: N (4/3)π⟨r³⟩ = (1 − φ) V;
+//   2. random non-overlapping placement at reduced size (radius factor `initial_radius_factor`);
+//   3. radius expansion in stages, each relaxed with local damping, into a box enlarged so that
+//      the solid fraction stays below jamming (`expansion_solid_fraction`);
+//   4. the isotropic stress σ_0 (0.1 MPa) installed by servo-controlled walls with the linear law;
+//   5. porosity: with zero friction a random packing jams near φ ≈ 0.36, below the paper's 0.39,
+//      so with `tune_friction` the packing is first made with friction `friction` and the
+//      friction is then lowered step by step (each step re-equilibrated at σ_0) until the
+//      porosity is within `porosity_band` above the target (the "friction tuning" used by YADE
+//      and PFC users); without it the packing uses `friction` throughout (0: the literal recipe);
+//   6. floaters (fewer than 3 load-bearing contacts) reduced by enlarging their radii slightly and
+//      re-equilibrating, a few times;
+//   7. relaxation until every wall is within 1 % of σ_0 and the unbalanced-force ratio is below
+//      `unbalanced_force_ratio`.
+// make_bonded_simulation() then switches to the chosen contact law: walls placed just touching
+// the outermost spheres and every touching pair bonded with u_n,p := u_n, so that every force is
+// zero at that moment.
+//
+// Deterministic from the seed: the random numbers come from std::mt19937_64 mapped to [0, 1) by
+// hand (not std::uniform_real_distribution, whose output differs between standard libraries),
+// and the engine is bitwise reproducible for any thread count.
+// Units SI; compression positive.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dem/simulation.hpp"
+
+namespace grainwave::dem {
+
+struct GenesisParams {
+  int count = 4509;
+  double radius_min = 0.40e-3;  // m
+  double radius_max = 0.60e-3;  // m
+  double porosity = 0.39;       // target apparent porosity of the box
+  double aspect = 2.0;          // z length / lateral side
+  double density = 3310.0;      // element density (kg/m³)
+  std::uint64_t seed = 1;
+  // Packing.
+  double stress = 0.1e6;          // σ_0 installed by the servo (Pa)
+  double normal_stiffness = 2e6;  // linear law k_n (N/m); k_s = shear_ratio k_n
+  double shear_ratio = 1.0;
+  double friction = 0.0;  // packing friction (the start value when tuning)
+  bool tune_friction = false;
+  double friction_step = 0.7;    // friction multiplier between tuning steps
+  double porosity_band = 0.005;  // tuning stops at porosity ≤ target + band
+  double initial_radius_factor = 0.5;
+  int expansion_stages = 8;
+  double expansion_solid_fraction = 0.50;  // solid fraction reached by the radius expansion
+  double local_damping = 0.7;
+  double unbalanced_force_ratio = 1e-2;  // equilibrium criterion (with walls within 1 % of σ_0)
+  double wall_step_fraction = 2e-4;      // servo speed cap: this × r_min per step
+  int floater_iterations = 2;
+  double floater_growth = 0.02;  // relative radius increase of a floater per iteration
+  std::int64_t max_steps_per_phase = 400000;
+  int threads = 0;
+  // Called after every equilibration with a line saying where genesis is (for long runs).
+  std::function<void(const std::string&)> progress;
+};
+
+// What genesis reports (physics.md §1.5 "genesis statistics").
+struct GenesisStats {
+  double porosity = 0.0;                 // 1 − V_solid / V_box at σ_0
+  double coordination = 0.0;             // 2C/N, load-bearing pair contacts at σ_0
+  double mechanical_coordination = 0.0;  // contacts per non-rattler (pairs + walls)
+  int floaters = 0;                      // particles with < 3 load-bearing contacts, at the end
+  int floaters_before_reduction = 0;
+  double locked_in_stress = 0.0;    // mean Love–Weber stress of the packing at σ_0 (Pa)
+  Vec3 wall_stress = Vec3::Zero();  // per axis, at the end of genesis (Pa)
+  double unbalanced_force_ratio = 0.0;
+  double friction_used = 0.0;  // packing friction at the end of tuning
+  std::int64_t steps = 0;      // engine steps of the whole genesis
+  Vec3 size = Vec3::Zero();    // box edge lengths at σ_0 (m)
+};
+
+struct Specimen {
+  std::vector<double> radius;  // by particle id (m)
+  std::vector<Vec3> position;  // by particle id (m)
+  double density = 3310.0;     // kg/m³
+  Box box;                     // wall box at the end of genesis
+  GenesisStats stats;
+};
+
+// Box edge lengths (lateral, lateral, axial) for N spheres with radii uniform in
+// [r_min, r_max] at porosity φ: N (4/3)π⟨r³⟩ = (1 − φ) aspect L³ (physics.md §2.3).
+Vec3 specimen_size(int count, double radius_min, double radius_max, double porosity, double aspect);
+
+// Throws std::invalid_argument naming the bad parameter; std::runtime_error if a phase does not
+// converge within max_steps_per_phase (naming the phase and the residual).
+Specimen generate_specimen(const GenesisParams& params);
+
+// 1 − Σ(4/3)π r³ / V_box.
+double porosity(const std::vector<double>& radius, const Box& box);
+
+// Particles with fewer than `min_contacts` load-bearing contacts (pairs and walls), by id.
+std::vector<std::int32_t> floaters(const Simulation& sim, int min_contacts = 3);
+
+// The specimen as a simulation with the chosen laws: walls placed just touching the outermost
+// spheres (so that no wall force remains) and, if the pair law has a bond() hook, every pair
+// with gap ≤ gap_tolerance (m) bonded at zero force. Returns the number of bonds in `bonds`.
+Simulation make_bonded_simulation(const Specimen& specimen, const PairLaw& pair_law,
+                                  const WallLaw& wall_law, double gap_tolerance, int* bonds,
+                                  double skin = 0.0);
+
+}  // namespace grainwave::dem

@@ -1,0 +1,189 @@
+#pragma once
+// Laboratory stress paths on the six-plate cell (Li & Fjær 2012 §3; physics.md §6.4).
+//
+// A path is a list of segments. In a segment every axis is either
+//   stress-controlled: both plates servo-held at a target stress, which ramps from the previous
+//                      target at a set rate (Pa/s) or jumps (rate 0); or
+//   strain-controlled: both plates move symmetrically at a set strain rate (1/s, compression
+//                      positive; 0 = plates fixed, as the lateral plates of uniaxial compaction).
+// A segment ends when its stop criterion on the driving axis is met: a strain, a stress, a strain
+// past the peak of the differential stress, or — for an all-stress segment — when every target
+// is reached and held (stress within `settle_tolerance`, unbalanced-force ratio below
+// `settle_unbalanced_ratio`). Unload–reload cycles can be inserted on the driving axis of a
+// strain-controlled segment at chosen strains or stresses.
+//
+// The path samples the plate stresses and strains every `sample_interval` steps (the record the
+// static moduli are fitted on) and raises a stage every Δε or Δσ, calling a callback with the
+// simulation, so that measurements and dynamic probes attach to stages.
+//
+// Strains of stop criteria and cycles (until_strain, past_peak_strain, Cycle::at_strain) count
+// from the start of their segment, so a triaxial segment's 1.5 % is the axial strain of the
+// deviatoric loading. Recorded strains are from the plate positions relative to the strain
+// reference of the simulation (the path resets it at its start: strains are zero at the start of
+// the path); stresses from the plates. Compression positive. SI units.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "dem/simulation.hpp"
+
+namespace grainwave::dem {
+
+inline constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+
+enum class AxisMode : std::uint8_t { stress, strain_rate };
+
+struct AxisProgram {
+  AxisMode mode = AxisMode::stress;
+  double stress = 0.0;       // stress mode: final target (Pa)
+  double stress_rate = 0.0;  // stress mode: ramp rate of the target (Pa/s, > 0); 0: a jump
+  double strain_rate = 0.0;  // strain mode: dε/dt (1/s); compression > 0; 0 = fixed plates
+  static AxisProgram hold_stress(double stress, double rate = 0.0) {
+    return {AxisMode::stress, stress, rate, 0.0};
+  }
+  static AxisProgram strain(double rate) { return {AxisMode::strain_rate, 0.0, 0.0, rate}; }
+};
+
+// An unload–reload cycle on the driving axis: at the first loading sample where the axis strain
+// reaches at_strain (or its stress reaches at_stress) the plates reverse until the axis stress
+// has fallen by unload_by, then reload at the loading rate until the reversal strain is regained.
+struct Cycle {
+  double at_strain = kUnset;
+  double at_stress = kUnset;
+  double unload_by = 0.0;  // Pa, > 0
+};
+
+struct Segment {
+  std::string name;
+  std::array<AxisProgram, 3> axes{};
+  int drive_axis = 2;                // the axis of stop criteria, peak and cycles
+  double until_strain = kUnset;      // stop at this drive-axis strain
+  double until_stress = kUnset;      // stop at this drive-axis stress
+  double past_peak_strain = kUnset;  // stop this far (strain) past the peak differential stress
+  std::vector<Cycle> cycles;
+  std::int64_t max_steps = 50'000'000;  // a segment that does not end is a failure
+};
+
+// Stages: every `every` of the stage coordinate — a strain (drive-axis strain, or ε_v in an
+// all-stress segment) or a stress (drive-axis stress, or σ_m in an all-stress segment).
+struct StageRule {
+  enum class Measure : std::uint8_t { strain, stress } measure = Measure::strain;
+  double every = 1e-3;
+};
+
+struct PathControls {
+  int sample_interval = 20;         // steps between record samples
+  double servo_relaxation = 0.5;    // α_s of physics.md §6.4
+  double servo_max_velocity = 0.1;  // m/s
+  double settle_tolerance = 0.005;  // all-stress segments: |σ − target| / target
+  double settle_unbalanced_ratio = 1e-2;
+  double servo_error_floor = 1e5;  // Pa: relative servo errors use max(|target|, this)
+};
+
+enum class Branch : std::uint8_t { loading = 0, unloading = 1, reloading = 2 };
+
+struct Sample {
+  double time = 0.0;
+  std::int64_t step = 0;
+  Vec3 stress = Vec3::Zero();  // plates, per axis (Pa)
+  Vec3 strain = Vec3::Zero();
+  Vec3 target = Vec3::Zero();  // servo targets (NaN for strain-controlled axes)
+  int segment = 0;
+  Branch branch = Branch::loading;
+  double mean_stress() const { return stress.mean(); }
+  double volumetric_strain() const { return strain.sum(); }
+};
+
+// A reversal of an unload–reload cycle: record indices where unloading and reloading started
+// and where the reload regained the reversal strain (or the path ended).
+struct Reversal {
+  int segment = 0;
+  std::size_t unload_start = 0, reload_start = 0, reload_end = 0;
+};
+
+struct SegmentSummary {
+  std::string name;
+  std::size_t first_sample = 0, last_sample = 0;  // [first, last] in the record
+  double peak_differential_stress = kUnset;       // drive σ − mean of the other two (Pa)
+  std::size_t peak_sample = 0;
+  double max_strain_rate = 0.0;  // largest |dε_a/dt| between samples (1/s)
+  double max_servo_error = 0.0;  // over the segment, relative (see PathControls)
+  std::int64_t steps = 0;
+  double wall_seconds = 0.0;
+};
+
+struct StageEvent {
+  int stage = 0;
+  int segment = 0;
+  const Segment* segment_spec = nullptr;
+  std::size_t sample = 0;    // record index of the stage
+  double servo_error = 0.0;  // max relative servo error since the previous stage
+  bool segment_end = false;
+};
+
+class StressPath {
+ public:
+  using StageCallback = std::function<void(Simulation&, const StageEvent&)>;
+
+  StressPath(std::vector<Segment> segments, StageRule stages, PathControls controls = {});
+
+  // Runs every segment; calls on_stage at each stage (and at the end of each segment).
+  // Throws std::runtime_error for a segment that does not end within its max_steps, and lets
+  // SimulationFailure through.
+  void run(Simulation& sim, const StageCallback& on_stage = {});
+
+  const std::vector<Sample>& record() const { return record_; }
+  const std::vector<Reversal>& reversals() const { return reversals_; }
+  const std::vector<SegmentSummary>& summaries() const { return summaries_; }
+  const std::vector<Segment>& segments() const { return segments_; }
+
+ private:
+  void sample(Simulation& sim, int segment, Branch branch, const Vec3& target);
+
+  std::vector<Segment> segments_;
+  StageRule stages_;
+  PathControls controls_;
+  std::vector<Sample> record_;
+  std::vector<Reversal> reversals_;
+  std::vector<SegmentSummary> summaries_;
+};
+
+// The paper's programmes (stress rate Pa/s, strain rate 1/s, compression positive).
+Segment hydrostatic_segment(double stress, double stress_rate);
+// Hydrostatic to σ_h, then axial strain rate with lateral plates servo-held at σ_h.
+std::vector<Segment> triaxial_path(double confining_stress, double stress_rate, double strain_rate,
+                                   double until_strain, double past_peak_strain = kUnset);
+// Hydrostatic to σ_0, then lateral plates fixed and axial strain increased.
+std::vector<Segment> uniaxial_strain_path(double initial_stress, double stress_rate,
+                                          double strain_rate, double until_strain);
+
+// Bonds of a Li–Fjær simulation by state (0 for other laws): every bond failure (eq 9) turns a
+// bonded contact into a broken one or deletes it, and no bond forms after genesis, so
+// initial − bonded is the number of cracks.
+struct BondCounts {
+  int bonded = 0;
+  int broken_in_contact = 0;  // broken contacts still touching
+  int unbonded_in_contact = 0;
+};
+BondCounts count_bonds(const Simulation& sim);
+
+// 2 C / N with C the pair contacts in the contact list: touching pairs and every bond (a bond
+// under no load is a contact too, unlike Simulation::coordination(), which counts load-bearing
+// contacts only). The paper's coordination number (§5.1: it rises slightly under hydrostatic
+// loading).
+double contact_coordination(const Simulation& sim);
+
+// Eq (16): ε_c,pz = (1/n) Σ_contacts u_n,p/(r_1 + r_2) · P over the n pair contacts in the
+// contact list, P = |Δz|/Δl (printed form) or (Δz/Δl)² (squared = true); Δl the centre distance,
+// Δz its z component. 0 for laws without a plastic overlap or without contacts.
+double plastic_deformation_indicator(const Simulation& sim, bool squared = false);
+
+// Inertial number I = ε̇ d̄ sqrt(ρ / P) (physics.md §6.5): ρ the (possibly scaled) density of
+// the elements, P the mean stress; quasi-static when ≪ 1e-3.
+double inertial_number(double strain_rate, double mean_diameter, double density,
+                       double mean_stress);
+
+}  // namespace grainwave::dem

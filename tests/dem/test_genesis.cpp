@@ -1,0 +1,131 @@
+// Specimen genesis (physics.md §1.5, §2.3, §6.5): geometry, porosity, bonding at zero force,
+// determinism from the seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "dem/genesis.hpp"
+
+using namespace grainwave::dem;
+
+namespace {
+
+// A small specimen: in a box only ~4 diameters wide the wall layers loosen the packing (a
+// frictionless 120-sphere packing ends near φ ≈ 0.47, against ≈ 0.36 in bulk), so the target here
+// is above that, and friction tuning (packing friction lowered from 0.5 until φ ≤ target + band)
+// has to bring the porosity down to it.
+GenesisParams small(std::uint64_t seed) {
+  GenesisParams p;
+  p.count = 120;
+  p.porosity = 0.485;
+  p.friction = 0.5;
+  p.tune_friction = true;
+  p.seed = seed;
+  p.threads = 1;
+  p.floater_iterations = 1;
+  p.unbalanced_force_ratio = 2e-2;
+  return p;
+}
+
+const Specimen& specimen_a() {
+  static const Specimen s = generate_specimen(small(7));
+  return s;
+}
+
+}  // namespace
+
+TEST(Genesis, SpecimenSizeFollowsFromCountAndPorosity) {
+  // physics.md §2.3: 4509 spheres, radii 0.40–0.60 mm, φ = 0.39 → 12.6 × 12.6 × 25.3 mm.
+  const Vec3 size = specimen_size(4509, 0.40e-3, 0.60e-3, 0.39, 2.0);
+  EXPECT_NEAR(size[0], 12.6e-3, 0.05e-3);
+  EXPECT_NEAR(size[2], 25.3e-3, 0.1e-3);
+  EXPECT_DOUBLE_EQ(size[2], 2.0 * size[0]);
+  // The defining relation N (4/3)π⟨r³⟩ = (1 − φ) V, with ⟨r³⟩ = (b⁴ − a⁴)/(4(b − a)).
+  const double mean_r3 = (std::pow(0.6e-3, 4) - std::pow(0.4e-3, 4)) / (4 * 0.2e-3);
+  EXPECT_NEAR(4509 * 4.0 / 3.0 * std::numbers::pi * mean_r3, 0.61 * size.prod(), 1e-15);
+}
+
+TEST(Genesis, RejectsBadParameters) {
+  GenesisParams p = small(1);
+  p.radius_min = 0.7e-3;  // > radius_max
+  EXPECT_THROW(generate_specimen(p), std::invalid_argument);
+  p = small(1);
+  p.radius_min = -1e-3;
+  EXPECT_THROW(generate_specimen(p), std::invalid_argument);
+  p = small(1);
+  p.porosity = 1.2;
+  EXPECT_THROW(generate_specimen(p), std::invalid_argument);
+}
+
+TEST(Genesis, ReachesTargetPorosityAndIsotropicStress) {
+  const Specimen& s = specimen_a();
+  ASSERT_EQ(s.radius.size(), 120u);
+  EXPECT_NEAR(s.stats.porosity, 0.485, 0.01);
+  EXPECT_LT(s.stats.friction_used, 0.5);  // the tuning acted
+  EXPECT_NEAR(s.stats.porosity, porosity(s.radius, s.box), 1e-12);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(s.stats.wall_stress[a], 0.1e6, 0.01 * 0.1e6);
+  // The Love–Weber stress of the packing agrees with the plates (within the wall-layer error).
+  EXPECT_NEAR(s.stats.locked_in_stress, 0.1e6, 0.1 * 0.1e6);
+  EXPECT_LT(s.stats.unbalanced_force_ratio, 2e-2);
+  EXPECT_GT(s.stats.coordination, 2.5);  // pairs only; wall contacts not counted
+  // Radii stay in [r_min, r_max] up to the floater growth.
+  for (double r : s.radius) {
+    EXPECT_GE(r, 0.40e-3);
+    EXPECT_LE(r, 0.60e-3 * 1.02 + 1e-15);
+  }
+}
+
+TEST(Genesis, BondsEveryTouchingPairAtZeroForce) {
+  const Specimen& s = specimen_a();
+  int bonds = 0;
+  const double tolerance = 1e-6 * 0.40e-3;
+  Simulation sim = make_bonded_simulation(s, LawChoice<LiFjaerLaw>{}, LawChoice<HertzMindlinLaw>{},
+                                          tolerance, &bonds);
+  // Every pair with gap <= tolerance, counted independently of the engine.
+  int touching = 0;
+  for (std::size_t i = 0; i < s.radius.size(); ++i)
+    for (std::size_t j = i + 1; j < s.radius.size(); ++j)
+      if ((s.position[j] - s.position[i]).norm() - s.radius[i] - s.radius[j] <= tolerance)
+        ++touching;
+  EXPECT_GT(touching, 100);
+  EXPECT_EQ(bonds, touching);
+  sim.evaluate_forces();
+  const auto contacts = sim.contacts();
+  int pair_contacts = 0;
+  for (const ContactInfo& c : contacts) {
+    EXPECT_EQ(c.force_on_j.norm(), 0.0) << "contact " << c.id_i << "-" << c.id_j;
+    if (c.id_j >= 0) ++pair_contacts;
+  }
+  EXPECT_EQ(pair_contacts, touching);
+  for (int w = 0; w < kWallCount; ++w) EXPECT_EQ(sim.wall_stress(static_cast<Wall>(w)), 0.0);
+  // Bonded state, u_n,p = u_n.
+  const auto& histories = std::get<HistoryArray<LiFjaerLaw>>(sim.state().pair_history).history;
+  int bonded = 0;
+  for (std::size_t k = 0; k < histories.size(); ++k)
+    if (sim.state().pair_active[k]) {
+      EXPECT_EQ(histories[k].state, LiFjaerLaw::State::bonded);
+      EXPECT_EQ(histories[k].plastic_overlap, sim.state().pair_overlap[k]);
+      ++bonded;
+    }
+  EXPECT_EQ(bonded, touching);
+}
+
+TEST(Genesis, SameSeedSameSpecimenDifferentSeedDifferent) {
+  const Specimen& a = specimen_a();
+  const Specimen again = generate_specimen(small(7));
+  ASSERT_EQ(again.radius.size(), a.radius.size());
+  for (std::size_t i = 0; i < a.radius.size(); ++i) {
+    EXPECT_EQ(again.radius[i], a.radius[i]);
+    EXPECT_EQ(again.position[i], a.position[i]);
+  }
+  EXPECT_EQ(again.stats.porosity, a.stats.porosity);
+  GenesisParams other = small(8);
+  other.floater_iterations = 0;
+  other.unbalanced_force_ratio = 5e-2;
+  const Specimen b = generate_specimen(other);
+  int same = 0;
+  for (std::size_t i = 0; i < a.radius.size(); ++i) same += b.radius[i] == a.radius[i];
+  EXPECT_EQ(same, 0);
+  EXPECT_GT((b.position[0] - a.position[0]).norm(), 1e-6);
+}

@@ -1,0 +1,153 @@
+// Laboratory stress paths on a small bonded specimen (physics.md §6.4; paper §3, §5.1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/genesis.hpp"
+#include "dem/stress_path.hpp"
+
+using namespace grainwave::dem;
+
+namespace {
+
+const Specimen& specimen() {
+  static const Specimen s = [] {
+    GenesisParams p;
+    p.count = 120;
+    p.porosity = 0.45;
+    p.seed = 3;
+    p.threads = 1;
+    p.floater_iterations = 0;
+    p.unbalanced_force_ratio = 2e-2;
+    return generate_specimen(p);
+  }();
+  return s;
+}
+
+// The specimen bonded with the default Li–Fjær parameters, quasi-static controls.
+Simulation bonded(int* bonds = nullptr) {
+  Simulation sim = make_bonded_simulation(specimen(), LawChoice<LiFjaerLaw>{},
+                                          LawChoice<HertzMindlinLaw>{}, 1e-6 * 0.4e-3, bonds);
+  sim.set_threads(1);
+  sim.controls().local_damping = 0.7;
+  sim.controls().track_energy = false;
+  sim.controls().density_scaling = true;
+  sim.controls().scaled_timestep = 1e-6;
+  return sim;
+}
+
+}  // namespace
+
+TEST(StressPath, RejectsIncompleteSegments) {
+  Segment s;
+  s.name = "open-ended";
+  s.axes = {AxisProgram::hold_stress(1e6), AxisProgram::hold_stress(1e6), AxisProgram::strain(0.1)};
+  EXPECT_THROW(StressPath({s}, StageRule{}), std::invalid_argument);  // no stop criterion
+  s.until_strain = 0.01;
+  s.cycles.push_back(Cycle{});  // neither at_strain nor at_stress
+  EXPECT_THROW(StressPath({s}, StageRule{}), std::invalid_argument);
+  EXPECT_THROW(StressPath({}, StageRule{}), std::invalid_argument);
+}
+
+TEST(StressPath, InertialNumber) {
+  // I = ε̇ d sqrt(ρ/P) (physics.md §6.5).
+  EXPECT_NEAR(inertial_number(0.2, 1e-3, 3310.0, 5e6), 0.2 * 1e-3 * std::sqrt(3310.0 / 5e6), 1e-18);
+}
+
+TEST(StressPath, HydrostaticTo15MPaBreaksNoBondAndCoordinationDoesNotFall) {
+  int bonds = 0;
+  Simulation sim = bonded(&bonds);
+  ASSERT_GT(bonds, 100);
+  StressPath path({hydrostatic_segment(15e6, 15e6 / 0.015)},
+                  StageRule{StageRule::Measure::stress, 1e6});
+  std::vector<double> coordination;
+  std::vector<double> servo_error;
+  path.run(sim, [&](Simulation& s, const StageEvent& ev) {
+    coordination.push_back(contact_coordination(s));
+    servo_error.push_back(ev.servo_error);
+  });
+  ASSERT_GE(coordination.size(), 14u);
+  const Sample& end = path.record().back();
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(end.stress[a], 15e6, 0.005 * 15e6);
+  // Paper §5.1: no bond breaks in the hydrostatic test to 15 MPa.
+  EXPECT_EQ(count_bonds(sim).bonded, bonds);
+  // Coordination rises slightly (§1.7), never falls (from the first loaded stage on).
+  for (std::size_t i = 1; i < coordination.size(); ++i)
+    EXPECT_GE(coordination[i], coordination[0] - 1e-12) << "stage " << i;
+  // Servo holds the ramped stress within 1 % between stages once above 1 MPa.
+  for (std::size_t i = 2; i < servo_error.size(); ++i) EXPECT_LT(servo_error[i], 0.01) << i;
+  // Eq (16): plastic overlap has accrued in compression.
+  EXPECT_GT(plastic_deformation_indicator(sim), 0.0);
+}
+
+TEST(StressPath, TriaxialHoldsConfinementAndPassesThePeak) {
+  Simulation sim = bonded();
+  const double sigma_h = 2e6;
+  StressPath path(triaxial_path(sigma_h, 2e6 / 0.004, 0.2, 0.03, 0.004),
+                  StageRule{StageRule::Measure::strain, 1e-3});
+  std::vector<StageEvent> stages;
+  path.run(sim, [&](Simulation&, const StageEvent& ev) { stages.push_back(ev); });
+  ASSERT_EQ(path.summaries().size(), 2u);
+  const SegmentSummary& tri = path.summaries()[1];
+  // The lateral plates hold σ_h within 1 % at every sample of the triaxial segment.
+  for (std::size_t i = tri.first_sample + 1; i <= tri.last_sample; ++i) {
+    EXPECT_NEAR(path.record()[i].stress[0], sigma_h, 0.01 * sigma_h) << i;
+    EXPECT_NEAR(path.record()[i].stress[1], sigma_h, 0.01 * sigma_h) << i;
+  }
+  for (const StageEvent& ev : stages)
+    if (ev.segment == 1) {
+      EXPECT_LT(ev.servo_error, 0.01);
+    }
+  // A peak was found and passed by the stated strain.
+  EXPECT_GT(tri.peak_differential_stress, 2e6);
+  const double origin = path.record()[tri.first_sample].strain[2];
+  const double peak_strain = path.record()[tri.peak_sample].strain[2];
+  EXPECT_GE(path.record()[tri.last_sample].strain[2] - peak_strain, 0.004 - 1e-4);
+  EXPECT_GT(peak_strain - origin, 0.0);
+  EXPECT_LT(path.record()[tri.last_sample].stress[2], sigma_h + tri.peak_differential_stress);
+  // Bonds broke on the way (the specimen failed).
+  EXPECT_GT(count_bonds(sim).broken_in_contact + count_bonds(sim).unbonded_in_contact, 0);
+}
+
+TEST(StressPath, UniaxialStrainKeepsLateralPlatesFixed) {
+  Simulation sim = bonded();
+  StressPath path(uniaxial_strain_path(1e6, 1e6 / 0.002, 0.2, 0.003),
+                  StageRule{StageRule::Measure::strain, 1e-3});
+  path.run(sim);
+  const SegmentSummary& seg = path.summaries()[1];
+  const Sample& start = path.record()[seg.first_sample];
+  const Sample& end = path.record()[seg.last_sample];
+  EXPECT_EQ(end.strain[0], start.strain[0]);
+  EXPECT_EQ(end.strain[1], start.strain[1]);
+  EXPECT_NEAR(end.strain[2] - start.strain[2], 0.003, 1e-4);
+  // Lateral stress grows with the axial one (σ_h/σ_v between 0 and 1).
+  EXPECT_GT(end.stress[0], start.stress[0]);
+  EXPECT_LT(end.stress[0] - start.stress[0], end.stress[2] - start.stress[2]);
+}
+
+TEST(StressPath, UnloadingRightAfterReversalIsStifferThanLoading) {
+  Simulation sim = bonded();
+  auto segments = triaxial_path(2e6, 2e6 / 0.004, 0.2, 0.004);
+  segments[1].cycles.push_back(Cycle{0.002, kUnset, 1.5e6});
+  StressPath path(segments, StageRule{StageRule::Measure::strain, 1e-3});
+  path.run(sim);
+  ASSERT_EQ(path.reversals().size(), 1u);
+  const Reversal& r = path.reversals()[0];
+  const auto& rec = path.record();
+  ASSERT_GT(r.reload_start, r.unload_start + 3);
+  // Secant slopes of σ_z–ε_z over equal stress drops just before and just after the reversal.
+  const double dsigma = 0.5e6;
+  std::size_t before = r.unload_start, after = r.unload_start;
+  while (before > 0 && rec[r.unload_start].stress[2] - rec[before].stress[2] < dsigma) --before;
+  while (after < r.reload_start && rec[r.unload_start].stress[2] - rec[after].stress[2] < dsigma)
+    ++after;
+  const double loading = (rec[r.unload_start].stress[2] - rec[before].stress[2]) /
+                         (rec[r.unload_start].strain[2] - rec[before].strain[2]);
+  const double unloading = (rec[r.unload_start].stress[2] - rec[after].stress[2]) /
+                           (rec[r.unload_start].strain[2] - rec[after].strain[2]);
+  EXPECT_GT(loading, 0.0);
+  EXPECT_GT(unloading, 1.05 * loading);
+  // Reloading regains the reversal strain and the path continues to its end.
+  EXPECT_GE(rec[r.reload_end].strain[2], rec[r.unload_start].strain[2]);
+  EXPECT_EQ(rec[r.unload_start].branch, Branch::unloading);
+}
