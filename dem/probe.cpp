@@ -1,0 +1,343 @@
+#include "dem/probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace grainwave::dem {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("probe: " + what);
+}
+
+// Sets freeze_plasticity on the pair law if it has the switch; returns whether it has.
+bool set_freeze_plasticity(Simulation& sim, bool on) {
+  PairLaw law = sim.model().pair_law;
+  bool has_switch = false;
+  std::visit(
+      [&](auto& choice) {
+        if constexpr (requires { choice.params.freeze_plasticity; }) {
+          has_switch = true;
+          choice.params.freeze_plasticity = on;
+        }
+      },
+      law);
+  if (has_switch) sim.set_pair_law(law);
+  return has_switch;
+}
+
+// Puts the simulation back where it was: the pair law first (the snapshot checks the model hash).
+class RestoreGuard {
+ public:
+  explicit RestoreGuard(Simulation& sim)
+      : sim_(sim), law_(sim.model().pair_law), snapshot_(sim.snapshot()) {}
+  RestoreGuard(const RestoreGuard&) = delete;
+  RestoreGuard& operator=(const RestoreGuard&) = delete;
+  ~RestoreGuard() {
+    sim_.set_pair_law(law_);
+    sim_.restore(snapshot_);
+  }
+
+ private:
+  Simulation& sim_;
+  PairLaw law_;
+  Snapshot snapshot_;
+};
+
+void hold_walls(Simulation& sim) {
+  for (int w = 0; w < kWallCount; ++w) sim.set_wall_velocity(static_cast<Wall>(w), 0.0);
+}
+
+struct SettleOutcome {
+  int steps = 0;
+  double force_ratio = 0.0;
+};
+
+// Quasi-static relaxation with true masses and the automatic time step.
+SettleOutcome settle(Simulation& sim, double damping, int min_steps, int max_steps,
+                     double force_ratio) {
+  Controls& c = sim.controls();
+  c.local_damping = damping;
+  c.density_scaling = false;
+  c.fixed_timestep = 0.0;
+  c.timestep_interval = 10;  // the true-mass Δt is known right after the masses change
+  SettleOutcome out;
+  for (out.steps = 0; out.steps < max_steps;) {
+    sim.run(10);
+    out.steps += 10;
+    out.force_ratio = sim.unbalanced_force_ratio();
+    if (out.steps >= min_steps && out.force_ratio <= force_ratio) break;
+  }
+  return out;
+}
+
+int other_axis(int axis, int k) {
+  return (axis + k) % 3;
+}
+
+}  // namespace
+
+double local_damping_for_quality(double quality_factor) {
+  if (!(quality_factor > 0.0) || std::isinf(quality_factor)) return 0.0;
+  return std::tanh(kPi / (2.0 * quality_factor));
+}
+
+double mean_diameter(const Simulation& sim) {
+  const auto& r = sim.model().radius;
+  double sum = 0.0;
+  for (double ri : r) sum += ri;
+  return r.empty() ? 0.0 : 2.0 * sum / double(r.size());
+}
+
+double specimen_density(const Simulation& sim) {
+  const Model& m = sim.model();
+  double mass = 0.0;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    mass += 4.0 / 3.0 * kPi * m.radius[i] * m.radius[i] * m.radius[i] * m.density[i];
+  const Box b = sim.wall_box();
+  const Vec3 size = b.hi - b.lo;
+  return mass / (size[0] * size[1] * size[2]);
+}
+
+Transducers make_transducers(const Simulation& sim, const TransducerOptions& o) {
+  require(o.axis >= 0 && o.axis <= 2,
+          "transducer axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(o.axis));
+  const double d = mean_diameter(sim);
+  const double thickness = o.slab_thickness > 0.0 ? o.slab_thickness : 2.0 * d;
+  const double margin = o.lateral_margin > 0.0 ? o.lateral_margin : d;
+  const Box box = sim.wall_box();
+  const int a = o.axis;
+  const double length = box.hi[a] - box.lo[a];
+  const double t_centre = box.lo[a] + o.transmitter_position * length;
+  const double r_centre = box.lo[a] + o.receiver_position * length;
+  auto inside = [&](double c) {
+    return c - 0.5 * thickness >= box.lo[a] && c + 0.5 * thickness <= box.hi[a];
+  };
+  require(inside(t_centre), "transmitter_position " + std::to_string(o.transmitter_position) +
+                                " puts the transmitter slab outside the specimen");
+  require(inside(r_centre), "receiver_position " + std::to_string(o.receiver_position) +
+                                " puts the receiver slab outside the specimen");
+  require(std::abs(r_centre - t_centre) >= thickness,
+          "transmitter and receiver slabs overlap (positions " +
+              std::to_string(o.transmitter_position) + ", " + std::to_string(o.receiver_position) +
+              ", slab_thickness " + std::to_string(thickness) + " m)");
+
+  Transducers t;
+  t.axis = a;
+  const int b = other_axis(a, 1), c = other_axis(a, 2);
+  for (int id = 0; id < static_cast<int>(sim.size()); ++id) {
+    const Vec3 x = sim.position(id);
+    if (x[b] < box.lo[b] + margin || x[b] > box.hi[b] - margin) continue;
+    if (x[c] < box.lo[c] + margin || x[c] > box.hi[c] - margin) continue;
+    if (std::abs(x[a] - t_centre) <= 0.5 * thickness) t.transmitter.push_back(id);
+    if (std::abs(x[a] - r_centre) <= 0.5 * thickness) t.receiver.push_back(id);
+  }
+  require(!t.transmitter.empty() && !t.receiver.empty(),
+          "a transducer slab holds no element (slab_thickness " + std::to_string(thickness) +
+              " m, lateral_margin " + std::to_string(margin) + " m)");
+  auto centroid = [&](const std::vector<std::int32_t>& ids) {
+    double s = 0.0;
+    for (auto id : ids) s += sim.position(id)[a];
+    return s / double(ids.size());
+  };
+  t.transmitter_plane = centroid(t.transmitter);
+  t.receiver_plane = centroid(t.receiver);
+  t.distance = std::abs(t.receiver_plane - t.transmitter_plane);
+  const bool forward = t.receiver_plane > t.transmitter_plane;
+  double front =
+      forward ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  for (auto id : t.transmitter)
+    front = forward ? std::max(front, sim.position(id)[a]) : std::min(front, sim.position(id)[a]);
+  t.front_distance = std::abs(t.receiver_plane - front);
+  return t;
+}
+
+ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
+  require(!o.axes.empty(), "no probe axis given");
+  for (int a : o.axes)
+    require(a >= 0 && a <= 2, "probe axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(a));
+  require(o.p_frequency > 0.0 && o.s_frequency > 0.0, "pulse frequencies must be > 0");
+  require(o.strain_amplitude > 0.0, "strain_amplitude must be > 0");
+  require(o.steps_per_period >= 20, "steps_per_period must be >= 20 (physics.md §7.1), got " +
+                                        std::to_string(o.steps_per_period));
+  require(o.record_factor >= 1.0, "record_factor must be >= 1");
+  require(o.onset_fraction > 0.0 && o.onset_fraction < 1.0, "onset_fraction must be in (0, 1)");
+
+  ProbeResult result;
+  result.quality_factor = o.quality_factor;
+  result.local_damping = local_damping_for_quality(o.quality_factor);
+  result.density = specimen_density(sim);
+  const double diameter = mean_diameter(sim);
+
+  RestoreGuard guard(sim);
+  hold_walls(sim);
+  result.plasticity_frozen = o.freeze_plasticity && set_freeze_plasticity(sim, true);
+
+  // Transducers of the held stage, as groups of the (restored-afterwards) state.
+  std::vector<std::array<int, 2>> groups;
+  for (int a : o.axes) {
+    TransducerOptions to = o.transducers;
+    to.axis = a;
+    result.transducers.push_back(make_transducers(sim, to));
+    groups.push_back({sim.define_group(result.transducers.back().transmitter),
+                      sim.define_group(result.transducers.back().receiver)});
+  }
+
+  const SettleOutcome settled =
+      settle(sim, o.settle_damping, o.settle_min_steps, o.settle_max_steps, o.settle_force_ratio);
+  result.settle_steps = settled.steps;
+  result.settle_force_ratio = settled.force_ratio;
+  result.critical_timestep = sim.state().dt;
+  double total_mass = 0.0;
+  for (int id = 0; id < static_cast<int>(sim.size()); ++id) total_mass += sim.mass(id);
+  result.background_velocity = std::sqrt(2.0 * sim.kinetic_energy() / total_mass);
+  const double f_max = o.shear_waves ? std::max(o.p_frequency, o.s_frequency) : o.p_frequency;
+  result.timestep = std::min(result.critical_timestep, 1.0 / (f_max * o.steps_per_period));
+  const Snapshot held = sim.snapshot();
+
+  bool first = true;
+  for (std::size_t ai = 0; ai < o.axes.size(); ++ai) {
+    const int a = o.axes[ai];
+    std::vector<PulseDirection> directions{{a, a}};
+    if (o.shear_waves) {
+      directions.push_back({a, other_axis(a, 1)});
+      directions.push_back({a, other_axis(a, 2)});
+    }
+    for (const PulseDirection& dir : directions) {
+      if (!first) sim.restore(held);
+      first = false;
+      Controls& c = sim.controls();
+      c.local_damping = result.local_damping;
+      c.density_scaling = false;
+      c.fixed_timestep = result.timestep;
+      c.track_energy = o.track_slip;
+
+      ProbeTrace tr;
+      tr.direction = dir;
+      tr.frequency = dir.is_p() ? o.p_frequency : o.s_frequency;
+      tr.amplitude = o.strain_amplitude * diameter * kPi * tr.frequency;
+      tr.dt = result.timestep;
+      tr.distance = result.transducers[ai].distance;
+      tr.front_distance = result.transducers[ai].front_distance;
+      tr.onset_time = std::numeric_limits<double>::quiet_NaN();
+      tr.contacts_before = sim.contact_count();
+      const double slip_before = sim.energy().friction;
+      const int transmitter = groups[ai][0], receiver = groups[ai][1];
+      const int cross_a = other_axis(dir.polarization, 1),
+                cross_b = other_axis(dir.polarization, 2);
+      const double period = 1.0 / tr.frequency;
+      const double omega = 2.0 * kPi * tr.frequency;
+      const double onset_level = o.onset_fraction * tr.amplitude;
+      bool prescribed = false;
+
+      for (int k = 0; k < o.max_record_steps; ++k) {
+        // Leapfrog: the velocity set for this step is v_{k+½}, at (k + ½) Δt.
+        const double t_mid = (k + 0.5) * tr.dt;
+        double v_source = 0.0;
+        if (t_mid < period) {
+          v_source = tr.amplitude * std::sin(omega * t_mid);
+          Vec3 v = Vec3::Zero();
+          v[dir.polarization] = v_source;
+          sim.prescribe_velocity(transmitter, v);
+          prescribed = true;
+        } else if (prescribed) {
+          sim.release_group(transmitter);
+          prescribed = false;
+        }
+        sim.step();
+        const Vec3 v_rx = sim.mean_velocity(receiver);
+        tr.source.push_back(v_source);
+        tr.receiver.push_back(v_rx[dir.polarization]);
+        tr.receiver_cross_a.push_back(v_rx[cross_a]);
+        tr.receiver_cross_b.push_back(v_rx[cross_b]);
+        tr.peak_receiver_velocity =
+            std::max(tr.peak_receiver_velocity, std::abs(v_rx[dir.polarization]));
+        if (std::isnan(tr.onset_time) && std::abs(v_rx[dir.polarization]) >= onset_level)
+          tr.onset_time = t_mid;
+        const double elapsed = (k + 1) * tr.dt;
+        if (!std::isnan(tr.onset_time) && elapsed >= o.record_factor * tr.onset_time + 2.0 * period)
+          break;
+      }
+      if (prescribed) sim.release_group(transmitter);
+      tr.contacts_after = sim.contact_count();
+      tr.slip_work = sim.energy().friction - slip_before;
+      result.traces.push_back(std::move(tr));
+    }
+  }
+  return result;  // the guard restores the law and the state of the call
+}
+
+TangentResult elastic_tangent(Simulation& sim, const TangentOptions& o) {
+  require(o.axis >= 0 && o.axis <= 2, "tangent axis must be 0, 1 or 2");
+  require(o.strain_increment != 0.0 && std::abs(o.strain_increment) < 1e-2,
+          "strain_increment must be non-zero and small");
+  require(o.load_steps > 0, "load_steps must be > 0");
+  TangentResult out;
+  out.axis = o.axis;
+  const int a = o.axis;
+  RestoreGuard guard(sim);
+  hold_walls(sim);
+  if (o.freeze_plasticity) set_freeze_plasticity(sim, true);
+
+  settle(sim, o.damping, o.relax_min_steps, o.relax_max_steps, o.relax_force_ratio);
+  const Box box = sim.wall_box();
+  const double margin = o.interior_margin > 0.0 ? o.interior_margin : 1.5 * mean_diameter(sim);
+  std::vector<std::int32_t> interior;
+  std::vector<double> x0;
+  for (int id = 0; id < static_cast<int>(sim.size()); ++id) {
+    const Vec3 x = sim.position(id);
+    if (((x - box.lo).array() > margin).all() && ((box.hi - x).array() > margin).all()) {
+      interior.push_back(id);
+      x0.push_back(x[a]);
+    }
+  }
+  require(interior.size() >= 2, "no interior elements for the tangent strain fit");
+  const Vec3 sigma0 = sim.wall_stresses();
+  const Vec3 wall_strain0 = sim.wall_strain();
+
+  // Both plates of the axis move inward by ε L / 2 at constant speed, then stop.
+  const double dt = sim.state().dt;
+  sim.controls().fixed_timestep = dt;
+  const double speed = o.strain_increment * (box.hi[a] - box.lo[a]) / (2.0 * o.load_steps * dt);
+  sim.set_wall_velocity(static_cast<Wall>(2 * a), speed);
+  sim.set_wall_velocity(static_cast<Wall>(2 * a + 1), -speed);
+  sim.run(o.load_steps);
+  hold_walls(sim);
+  const SettleOutcome relaxed =
+      settle(sim, o.damping, o.relax_min_steps, o.relax_max_steps, o.relax_force_ratio);
+  out.relax_steps = relaxed.steps;
+  out.force_ratio = relaxed.force_ratio;
+
+  // Least-squares slope of the displacement along the axis against the position along it.
+  double mean_x = 0.0, mean_u = 0.0;
+  std::vector<double> u(interior.size());
+  for (std::size_t i = 0; i < interior.size(); ++i) {
+    u[i] = sim.position(interior[i])[a] - x0[i];
+    mean_x += x0[i];
+    mean_u += u[i];
+  }
+  mean_x /= double(interior.size());
+  mean_u /= double(interior.size());
+  double sxx = 0.0, sxu = 0.0;
+  for (std::size_t i = 0; i < interior.size(); ++i) {
+    sxx += (x0[i] - mean_x) * (x0[i] - mean_x);
+    sxu += (x0[i] - mean_x) * (u[i] - mean_u);
+  }
+  require(sxx > 0.0, "interior elements span no length along the tangent axis");
+  out.strain = -sxu / sxx;  // compression positive
+  out.wall_strain = sim.wall_strain()[a] - wall_strain0[a];
+  const Vec3 sigma1 = sim.wall_stresses();
+  for (int b = 0; b < 3; ++b) {
+    out.stress_increment[b] = sigma1[b] - sigma0[b];
+    out.stiffness[b] = out.stress_increment[b] / out.strain;
+  }
+  return out;
+}
+
+}  // namespace grainwave::dem

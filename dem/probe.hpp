@@ -1,0 +1,167 @@
+#pragma once
+// Dynamic probes: numerical transducers inside the specimen (Li & Fjær 2012 §3; physics.md §1.7,
+// §6.2, §6.7, §7.1) and the elastic tangent check.
+//
+// A probe is non-destructive: it snapshots the simulation, holds every wall where it is (velocity
+// 0), settles the specimen with quasi-static damping and true masses, switches to dynamic mode
+// (local damping α = tanh(π / (2Q)) from a target Q, true masses, never density scaling, a fixed
+// Δt of at least steps_per_period steps per period of the pulse, freeze_plasticity on where the
+// pair law has it), fires one single-cycle sine velocity pulse per direction and records the
+// source velocity and the receiver's mean velocity at every step, then restores the snapshot: the
+// loading path is bitwise the same with and without probes. Picking is not done here (the engine
+// records raw traces; verification/dynamic_probe.hpp calls the signal module).
+//
+// Transducers: all elements whose centres lie in two slabs normal to the propagation axis (the
+// transmitter and the receiver), inside the specimen, and farther than lateral_margin from the
+// lateral walls. Travel distance = distance between the two groups' centroid planes.
+//
+// Pulse: v(t) = v0 sin(2π f t) for 0 <= t <= 1/f on the transmitter (along the axis for P, along
+// one of the two transverse axes for S), then released. The amplitude comes from a strain
+// amplitude ε over one mean element diameter d̄: the transmitter's largest displacement 2 v0/ω is
+// ε d̄, so v0 = ε d̄ π f. Because the wave strain v0/V = ε π d̄/λ is below ε for any wavelength
+// λ > π d̄, the default ε = 1e-5 keeps contact deformations ~1e-2 of the static overlaps (δ/2r ~
+// 1e-3) while the pulse stays ~100 times above the residual motion of a settled specimen:
+// nothing slips or yields. Each trace reports the slip work and contact losses it caused.
+//
+// Conventions: SI units; compression positive; times of trace samples are (k + ½) Δt from the
+// pulse start (the leapfrog velocities are half-step values), the same for source and receiver.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "dem/simulation.hpp"
+
+namespace grainwave::dem {
+
+struct TransducerOptions {
+  int axis = 2;  // propagation axis: 0 = x, 1 = y, 2 = z
+  // Slab centres as fractions of the wall-box length along the axis (0 = low wall).
+  double transmitter_position = 0.25;
+  double receiver_position = 0.75;
+  double slab_thickness = 0.0;  // m; 0: two mean element diameters (physics.md §6.7)
+  double lateral_margin = 0.0;  // m from the lateral walls; 0: one mean element diameter
+};
+
+struct Transducers {
+  int axis = 2;
+  std::vector<std::int32_t> transmitter, receiver;  // particle ids
+  double transmitter_plane = 0.0;                   // centroid coordinates along the axis (m)
+  double receiver_plane = 0.0;
+  double distance = 0.0;  // |receiver_plane − transmitter_plane| (m)
+  // Distance from the transmitter's front face (its element centre nearest the receiver) to the
+  // receiver's centroid plane: a thick, rigidly driven transmitter radiates from its front face,
+  // so `distance` over-estimates the path by up to half the slab thickness (report, not default).
+  double front_distance = 0.0;
+};
+
+// The transducer groups of the current configuration. std::invalid_argument naming the option if
+// the slabs overlap, leave the specimen or hold no element.
+Transducers make_transducers(const Simulation& sim, const TransducerOptions& options);
+
+// One pulse: propagation axis and polarization axis (equal for P).
+struct PulseDirection {
+  int axis = 2;
+  int polarization = 2;
+  bool is_p() const { return axis == polarization; }
+};
+
+struct ProbeOptions {
+  std::vector<int> axes{2};  // every axis gets a P and two S (both polarizations) pulses
+  bool shear_waves = true;
+  TransducerOptions transducers;  // its axis is replaced by each entry of `axes`
+  double p_frequency = 600e3;     // Hz (the paper)
+  double s_frequency = 400e3;     // Hz (the paper)
+  double strain_amplitude = 1e-5;
+  // Target quality factor of the dynamic phase (physics.md §6.2: Q = 20–50 for dry sandstone at
+  // ultrasonic frequencies); α = tanh(π / (2Q)). <= 0: no damping (α = 0).
+  double quality_factor = 30.0;
+  bool freeze_plasticity = true;  // where the pair law has the switch
+  int steps_per_period = 20;      // at least, of the highest pulse frequency (physics.md §7.1)
+  // Settling before the snapshot of the held stage: local damping, true masses, automatic Δt,
+  // until the unbalanced-force ratio is below settle_force_ratio (checked every 10 steps).
+  double settle_damping = 0.7;
+  int settle_min_steps = 20;
+  int settle_max_steps = 4000;
+  double settle_force_ratio = 1e-4;
+  // Record length: until record_factor × the receiver's onset time + 2 pulse periods, where the
+  // onset is when the receiver first reaches onset_fraction of v0; at most max_record_steps.
+  double record_factor = 3.0;
+  double onset_fraction = 0.05;
+  int max_record_steps = 40000;
+  bool track_slip = true;  // energy bookkeeping during the record (slip work), ~10 % cost
+};
+
+// The raw record of one pulse.
+struct ProbeTrace {
+  PulseDirection direction;
+  double frequency = 0.0;  // Hz
+  double amplitude = 0.0;  // v0 (m/s)
+  double dt = 0.0;         // sample interval = time step (s)
+  double distance = 0.0;   // travel distance, centroid planes (m)
+  double front_distance = 0.0;
+  std::vector<double> source;    // prescribed transmitter velocity along the polarization (m/s)
+  std::vector<double> receiver;  // receiver mean velocity along the polarization (m/s)
+  // Receiver mean velocity along the other two axes (cross-talk, mode conversion).
+  std::vector<double> receiver_cross_a, receiver_cross_b;
+  double onset_time = 0.0;  // s; NaN if the receiver never reached onset_fraction of v0
+  // Non-destructiveness / linearity diagnostics of the pulse.
+  double slip_work = 0.0;  // Coulomb slip energy dissipated during the record (J)
+  int contacts_before = 0, contacts_after = 0;
+  double peak_receiver_velocity = 0.0;  // max |receiver| (m/s)
+};
+
+struct ProbeResult {
+  std::vector<Transducers> transducers;  // one per axis, order of options.axes
+  std::vector<ProbeTrace> traces;        // per axis: P, then S along (axis+1)%3, (axis+2)%3
+  double local_damping = 0.0;            // α of the dynamic phase
+  double quality_factor = 0.0;
+  double timestep = 0.0;           // Δt of the dynamic phase (s)
+  double critical_timestep = 0.0;  // automatic (true-mass) Δt at the held stage (s)
+  int settle_steps = 0;
+  double settle_force_ratio = 0.0;   // unbalanced-force ratio after settling
+  double background_velocity = 0.0;  // RMS particle speed after settling (m/s): the noise
+  double density = 0.0;              // specimen density: true particle mass / box volume
+  bool plasticity_frozen = false;    // the pair law had freeze_plasticity and it was set
+};
+
+// Fires the probes and restores the simulation to its state at the call (bitwise: same
+// state_hash()). Throws std::invalid_argument for bad options, SimulationFailure from the engine
+// (the simulation is restored before rethrowing).
+ProbeResult probe(Simulation& sim, const ProbeOptions& options = {});
+
+// Mean element diameter and specimen density (true masses over the wall-box volume).
+double mean_diameter(const Simulation& sim);
+double specimen_density(const Simulation& sim);
+
+// α = tanh(π / (2Q)) (physics.md §6.2); 0 for Q <= 0 or infinite.
+double local_damping_for_quality(double quality_factor);
+
+// Elastic tangent check (physics.md §1.7): at the same stage, a tiny static strain increment
+// along `axis` with every wall held and plasticity frozen, relaxed to equilibrium; the tangent
+// stiffnesses are the wall-stress increments over the strain increment of the particles' own
+// affine fit (interior elements only, so wall-contact compliance does not enter). For the P-wave
+// axis this is the uniaxial-strain modulus C_aa, the long-wavelength limit of ρ V_p² (eq 23).
+struct TangentOptions {
+  int axis = 2;
+  double strain_increment = 1e-5;  // compression > 0
+  int load_steps = 200;            // the walls move during this many steps
+  double damping = 0.7;
+  int relax_min_steps = 200;
+  int relax_max_steps = 20000;
+  double relax_force_ratio = 1e-5;
+  bool freeze_plasticity = true;
+  double interior_margin = 0.0;  // m from every wall for the strain fit; 0: 1.5 mean diameters
+};
+struct TangentResult {
+  int axis = 2;
+  double strain = 0.0;                       // affine-fit strain increment along the axis
+  double wall_strain = 0.0;                  // from the plate positions (includes wall contacts)
+  std::array<double, 3> stress_increment{};  // wall-stress increments of the three axes (Pa)
+  std::array<double, 3> stiffness{};         // stress_increment / strain: C_aa, and C_ba for b != a
+  int relax_steps = 0;
+  double force_ratio = 0.0;
+};
+// Restores the simulation afterwards (same state_hash()).
+TangentResult elastic_tangent(Simulation& sim, const TangentOptions& options = {});
+
+}  // namespace grainwave::dem
