@@ -312,10 +312,14 @@ inline double crack_bending_stiffness(double r_small2, double k_cbroken, double 
                            : 0.25 * p.h_w * r_small2 * k_cbroken * delta_plus;
 }
 
-// Eqs (5) and (13): rescale F_s to at most `limit` (≥ 0), direction kept.
-inline void coulomb_slip(Vec3& shear_force, double limit) {
+// Eqs (5) and (13): rescale F_s to at most `limit` (≥ 0), direction kept. Returns the work
+// dissipated by the slip, limit × (|F_s trial| − limit)/k_s (0 without a shear stiffness).
+inline double coulomb_slip(Vec3& shear_force, double limit, double shear_stiffness = 0.0) {
   const double squared = shear_force.squaredNorm();
-  if (squared > limit * limit) shear_force *= limit / std::sqrt(squared);
+  if (squared <= limit * limit) return 0.0;
+  const double magnitude = std::sqrt(squared);
+  shear_force *= limit / magnitude;
+  return shear_stiffness > 0.0 ? limit * (magnitude - limit) / shear_stiffness : 0.0;
 }
 
 }  // namespace li_fjaer_detail
@@ -413,7 +417,8 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
     // Eqs (4)/(11) and the Coulomb limits (5)/(13).
     const double shear_stiffness = k_grain * delta_plus * (broken ? p.inv_b_broken : p.inv_b_ub);
     h.shear_force -= shear_stiffness * k.shear_increment;
-    coulomb_slip(h.shear_force, (broken ? p.f_broken : p.f_ub) * normal_force);
+    out.friction_dissipation =
+        coulomb_slip(h.shear_force, (broken ? p.f_broken : p.f_ub) * normal_force, shear_stiffness);
 
     // Eq (12) for a broken contact; an unbonded contact carries no moment.
     double bending_stiffness = 0.0;

@@ -225,6 +225,13 @@ TEST(LiFjaerSlip, CoulombLimitsAtFubFnAndFbrokenFn) {
       const double expected = std::min(stick, friction * normal);
       EXPECT_NEAR(h.shear_force.norm(), expected, 1e-12 * normal) << "step " << s;
       EXPECT_LE(h.shear_force.norm(), friction * normal * (1 + 1e-15));
+      // Once sliding, each step slips by Δu_s at the limit: the work f F_n Δu_s is dissipated.
+      if (stick - k * delta / b_s * du_s > friction * normal) {
+        EXPECT_NEAR(out.friction_dissipation, friction * normal * du_s, 1e-9 * normal * du_s);
+      }
+      if (stick <= friction * normal) {
+        EXPECT_EQ(out.friction_dissipation, 0.0);
+      }
       slipping += stick > friction * normal;
     }
     EXPECT_GT(slipping, 100);
