@@ -8,6 +8,7 @@
 // particles and walls, dt = 2e-7 s, skin 0.1 mm, no damping, no gravity. Warm-up steps are
 // untimed; the figure is N × steps / seconds of the timed steps only.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <chrono>
 #include <cstdio>
@@ -74,6 +75,14 @@ long peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss * 1024L;
+}
+
+// CPU time of the whole process (all threads): on a shared machine the wall-clock figure also
+// measures the neighbours; N × steps / cpu_seconds × threads shows what the code itself does.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
 int usage(const char* msg) {
@@ -147,9 +156,11 @@ int main(int argc, char** argv) {
     }
     sim.run(warmup);
     const auto rebuilds_before = sim.state().rebuilds;
+    const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(steps);
     const auto t1 = std::chrono::steady_clock::now();
+    const double cpu = cpu_seconds() - c0;
     const double seconds = std::chrono::duration<double>(t1 - t0).count();
     const double n = static_cast<double>(sim.size());
     const double rate = n * steps / seconds;
@@ -162,15 +173,17 @@ int main(int argc, char** argv) {
           "\"steps\": %ld, \"threads\": %d, \"seconds\": %.6f, \"particle_steps_per_s\": %.6e, "
           "\"contacts_per_particle\": %.4f, \"peak_rss_bytes\": %ld, "
           "\"state_bytes_per_particle\": %.1f, \"rss_growth_bytes_per_particle\": %.1f, "
-          "\"rebuilds_timed\": %ld}\n",
+          "\"rebuilds_timed\": %ld, \"cpu_seconds\": %.6f}\n",
           law.c_str(), bonded ? "true" : "false", static_cast<long>(n), steps, threads, seconds,
-          rate, cpp, rss, double(sim.state_bytes()) / n, double(rss - rss_before) / n, rebuilds);
+          rate, cpp, rss, double(sim.state_bytes()) / n, double(rss - rss_before) / n, rebuilds,
+          cpu);
     } else {
       std::printf(
           "engine %s%s: %ld particles, %ld steps, %d thread(s): %.3f s, %.3e particle-steps/s, "
-          "%.3f contacts/particle, peak RSS %.1f MB (%.0f B/particle state), %ld rebuild(s)\n",
+          "%.3f contacts/particle, peak RSS %.1f MB (%.0f B/particle state), %ld rebuild(s), "
+          "%.3f s CPU\n",
           law.c_str(), bonded ? " (bonded)" : "", static_cast<long>(n), steps, threads, seconds,
-          rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds);
+          rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds, cpu);
     }
   } catch (const std::exception& e) {
     std::cerr << "grainwave-bench: " << e.what() << "\n";

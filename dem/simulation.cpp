@@ -467,7 +467,9 @@ void Simulation::do_step(bool integrate) {
                                (ctl.density_scaling && !st.masses_scaled));
   const int n = static_cast<int>(st.id.size());
   const int chunks = (n + kChunk - 1) / kChunk;
-  std::vector<ChunkSums> sums(chunks);  // small, one per 256 particles
+  // Per-chunk partial sums (reused: no allocation in the step loop).
+  std::vector<ChunkSums>& sums = chunk_sums_;
+  sums.assign(chunks, ChunkSums{});
   const bool energy = ctl.track_energy && integrate;
   if (st.masses_scaled && !ctl.density_scaling) {
     apply_true_masses();
@@ -540,7 +542,7 @@ void Simulation::do_step(bool integrate) {
   double next_dt = st.dt;
   int stiffest = -1;
   if (stiffness_step) {
-    particle_k_trans_.resize(n);
+    particle_critical_dt_.resize(n);
     double dt_min = std::numeric_limits<double>::infinity();
     const double safety = ctl.timestep_safety;
     const bool scaling = ctl.density_scaling && ctl.scaled_timestep > 0.0;
@@ -596,7 +598,7 @@ void Simulation::do_step(bool integrate) {
       double dt_i = std::numeric_limits<double>::infinity();
       if (kt_max > 0.0) dt_i = std::sqrt(2.0 * st.mass[i] / kt_max);
       if (kr_max > 0.0) dt_i = std::min(dt_i, std::sqrt(2.0 / (st.inverse_inertia[i] * kr_max)));
-      particle_k_trans_[i] = dt_i;
+      particle_critical_dt_[i] = dt_i;
       dt_min = std::min(dt_min, dt_i);
     }
     if (auto_dt && !scaling && std::isfinite(dt_min)) {
@@ -605,7 +607,7 @@ void Simulation::do_step(bool integrate) {
       const double floor = ctl.min_timestep > 0.0 ? ctl.min_timestep : 1e-4 * st.first_auto_dt;
       if (next_dt < floor) {
         for (int i = 0; i < n; ++i)
-          if (particle_k_trans_[i] == dt_min) {
+          if (particle_critical_dt_[i] == dt_min) {
             stiffest = i;
             break;
           }
@@ -618,10 +620,14 @@ void Simulation::do_step(bool integrate) {
   const double alpha = ctl.local_damping;
   double max_disp2 = 0.0;
   int bad = n, escaped = n;
-  std::vector<double> kinetic(chunks, 0.0), damping(chunks, 0.0);
+  std::vector<double>& kinetic = chunk_kinetic_;
+  std::vector<double>& damping = chunk_damping_;
+  kinetic.assign(chunks, 0.0);
+  damping.assign(chunks, 0.0);
   std::array<double, kWallCount> wall_pos = st.wall_position;
   std::array<bool, kWallCount> present = model_.wall_present;
-  std::vector<Vec3> group_velocity(st.groups.size());
+  std::vector<Vec3>& group_velocity = group_velocity_;
+  group_velocity.resize(st.groups.size());
   for (std::size_t g = 0; g < st.groups.size(); ++g) group_velocity[g] = st.groups[g].velocity;
 #pragma omp parallel for schedule(static)                                    \
     num_threads(Kernels <LinearLaw, LinearLaw>::thread_count(*this, chunks)) \

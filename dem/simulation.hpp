@@ -115,6 +115,11 @@ struct GroupState {
   Vec3 velocity = Vec3::Zero();
 };
 
+// Per-chunk partial sums of the contact pass (energy bookkeeping).
+struct ChunkSums {
+  double elastic = 0, friction = 0, viscous = 0;
+};
+
 // Contact list storage: one slot per neighbour pair (i < j by index), CSR by i.
 template <class L>
 struct HistoryArray {
@@ -356,8 +361,10 @@ class Simulation {
   std::vector<Vec3> wall_force_on_wall_;
   std::vector<double> wall_kn_;
   std::vector<double> pair_kn_, pair_kt_, pair_kb_, wall_kt_;
-  std::vector<double> chunk_sums_;
-  std::vector<double> particle_k_trans_, particle_k_rot_;
+  std::vector<ChunkSums> chunk_sums_;
+  std::vector<double> chunk_kinetic_, chunk_damping_;
+  std::vector<Vec3> group_velocity_;
+  std::vector<double> particle_critical_dt_;
   bool want_stiffness_ = false;
 };
 

@@ -39,10 +39,6 @@ inline void rotate_with_contact(Vec3& f, const Vec3& n, double twist) {
   f = g * scale;
 }
 
-struct ChunkSums {
-  double elastic = 0, friction = 0, viscous = 0;
-};
-
 template <class PL, class WL>
 struct Kernels {
   using PH = typename PL::History;
@@ -130,7 +126,7 @@ struct Kernels {
             continue;
           }
           const double dist = std::sqrt(dist2);
-          const Vec3 nrm = d / dist;
+          const Vec3 nrm = d * (1.0 / dist);  // one division, not three
           const double u = rsum - dist;
           PH& h = hist[k];
           if (!pa[k]) {
