@@ -1,8 +1,8 @@
 #include "analytic/contact_laws.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace grainwave::analytic {
 namespace {

@@ -12,8 +12,6 @@
 //                                       k_n = 2 k_c δ + k_b = sqrt(k_b² + 4 k_c F) (δ > 0), k_b (δ
 //                                       ≤ 0) k_s = (k_c δ + k_b)/b_b (δ > 0), k_b/b_b (δ ≤ 0),
 //                                       times (1 − h_p) while |F_s| grows (eq 8a)
-#include <algorithm>
-
 namespace grainwave::analytic {
 
 // ---- Hertz–Mindlin ---------------------------------------------------------------------------

@@ -2,3 +2,9 @@ foreach(test dependencies contact_laws plastic_overlap effective_medium physics_
         fits)
   grainwave_test(FILE test_${test}.cpp LABELS unit LIBS grainwave::analytic)
 endforeach()
+
+# The `grainwave emt` and `grainwave fjaer` commands, run as a user would.
+grainwave_test(FILE test_cli_models.cpp LABELS unit LIBS grainwave::analytic
+               nlohmann_json::nlohmann_json)
+target_compile_definitions(analytic_test_cli_models PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>")
+add_dependencies(analytic_test_cli_models grainwave)

@@ -1,0 +1,168 @@
+// `grainwave emt` and `grainwave fjaer`: numbers agree with the library, --json has the
+// documented keys, bad input exits 2 with a message naming the problem.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "analytic/effective_medium.hpp"
+
+namespace ga = grainwave::analytic;
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+Result run(const std::string& args, bool merge_stderr = true) {
+  const std::string command =
+      std::string("'") + GRAINWAVE_EXE + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, ""};
+  std::string out;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) out += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+const std::string kPack =
+    " --porosity 0.39 --coordination 6 --grain-shear '41 GPa' --grain-poisson 0.1";
+
+}  // namespace
+
+TEST(CliEmt, JsonMatchesTheLibrary) {
+  const Result r = run("emt --model hertz-mindlin" + kPack +
+                           " --pressure '1 MPa' --pressure-to '30 MPa' --points 4 --json",
+                       false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j.size(), 4u);
+  const ga::GrainProperties grain{41e9, 0.1, 2650.0};  // the documented default density
+  const ga::PackProperties pack{0.39, ga::Coordination::constant(6.0)};
+  for (const auto& row : j) {
+    for (const char* key : {"pressure_Pa", "K_Pa", "G_Pa", "nu", "Vp_m_s", "Vs_m_s"}) {
+      ASSERT_TRUE(row.contains(key)) << key;
+    }
+    const double p = row["pressure_Pa"].get<double>();
+    const auto m = ga::effective_moduli(ga::HertzMindlin{}, grain, pack, p);
+    EXPECT_NEAR(row["K_Pa"].get<double>(), m.bulk_modulus, 1e-9 * m.bulk_modulus);
+    EXPECT_NEAR(row["G_Pa"].get<double>(), m.shear_modulus, 1e-9 * m.shear_modulus);
+    EXPECT_NEAR(row["Vp_m_s"].get<double>(), m.vp, 1e-9 * m.vp);
+  }
+  EXPECT_DOUBLE_EQ(j[3]["pressure_Pa"].get<double>(), 30e6);
+}
+
+TEST(CliEmt, EveryModelRunsAndPrintsATable) {
+  for (const char* model :
+       {"hertz-mindlin", "walton-rough", "walton-smooth", "power2", "power2-bonded"}) {
+    const Result r = run(std::string("emt --model ") + model + kPack +
+                         " --grain-density '3310 kg/m3' --pressure '10 MPa' --exponents");
+    EXPECT_EQ(r.exit_code, 0) << model << r.output;
+    EXPECT_NE(r.output.find("Vp_m_s"), std::string::npos) << r.output;
+  }
+  const Result digby =
+      run("emt --model digby" + kPack + " --bond-radius-ratio 0.02 --pressure 1e7");
+  EXPECT_EQ(digby.exit_code, 0) << digby.output;
+  // Grain bulk modulus instead of the Poisson ratio (quartz 37 / 44 GPa).
+  const Result quartz =
+      run("emt --model walton-smooth --porosity 0.36 --coordination 9 --grain-bulk '37 GPa' "
+          "--grain-shear '44 GPa' --pressure '20 MPa'");
+  EXPECT_EQ(quartz.exit_code, 0) << quartz.output;
+}
+
+TEST(CliEmt, BadInputExitsTwoWithAClearMessage) {
+  struct Case {
+    std::string args, expect;
+  };
+  const std::vector<Case> cases{
+      {"emt --model hertz-mindlin --porosity 1.2 --coordination 6 --grain-shear 41e9 "
+       "--grain-poisson 0.1 --pressure 1e6",
+       "porosity"},
+      {"emt --model hertz-mindlin" + kPack + " --pressure '-1 MPa'", "negative"},
+      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --grain-shear 41e9 "
+       "--grain-poisson 0.5 --pressure 1e6",
+       "Poisson"},
+      {"emt --model hertz" + kPack + " --pressure 1e6", "hertz"},
+      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --pressure 1e6 "
+       "--grain-poisson 0.1",
+       "--grain-shear"},
+      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --grain-shear 41e9 "
+       "--pressure 1e6",
+       "--grain-bulk"},
+      {"emt --model digby" + kPack + " --pressure 1e6", "--bond-radius-ratio"},
+      {"emt --model hertz-mindlin" + kPack + " --pressure '10 mm'", "pressure"},
+      {"emt --model hertz-mindlin" + kPack + " --pressure 1e6 --a-k 1e5", "--a-k"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
+  }
+}
+
+TEST(CliFjaer, TriaxialJsonHasPeakAndSummary) {
+  const Result r = run(
+      "fjaer --path triaxial --confining '5 MPa' --to 2% --stop-at-peak --points 20 --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j["peaks"].size(), 1u);
+  EXPECT_GT(j["peaks"][0]["sigma_z_Pa"].get<double>(), 5e6);
+  EXPECT_GT(j["summary"]["E50_Pa"].get<double>(), 0.0);
+  const auto& last = j["samples"].back();
+  EXPECT_EQ(last["event"], "peak");
+  EXPECT_NEAR(last["q"].get<double>(), 1.0, 1e-6);
+  EXPECT_TRUE(j["samples"][0]["K_static_Pa"].is_null());  // not defined on a triaxial leg
+}
+
+TEST(CliFjaer, HydrostaticCycleTextAndEmtTable) {
+  const Result r =
+      run("fjaer --path hydrostatic --initial-stress '0.5 MPa' "
+          "--to '15 MPa,8 MPa,20 MPa' --points 5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("reversal"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("virgin"), std::string::npos) << r.output;
+  // E_d, ν_d from the JSON that `grainwave emt` prints.
+  const std::string table = testing::TempDir() + "emt_table.json";
+  const Result emt =
+      run("emt --model power2-bonded --porosity 0.39 --coordination 5 "
+          "--grain-shear '41 GPa' --grain-poisson 0.1 --pressure 0 "
+          "--pressure-to '30 MPa' --points 31 --json > '" +
+              table + "'",
+          false);
+  ASSERT_EQ(emt.exit_code, 0);
+  const Result f =
+      run("fjaer --path uniaxial-strain --initial-stress '5 MPa' --to 0.5% "
+          "--dynamic-table '" +
+              table + "' --json",
+          false);
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  const nlohmann::json j = nlohmann::json::parse(f.output);
+  EXPECT_EQ(j["samples"].back()["eps_x"].get<double>(), 0.0);
+}
+
+TEST(CliFjaer, BadInputExitsTwo) {
+  struct Case {
+    std::string args, expect;
+  };
+  const std::vector<Case> cases{
+      {"fjaer --path shear --initial-stress 1e6 --to 1e7", "shear"},
+      {"fjaer --path hydrostatic --to 1e7", "--initial-stress"},
+      {"fjaer --path hydrostatic --initial-stress 1e6 --to '10 mm'", "pressure"},
+      {"fjaer --path triaxial --initial-stress 5e6 --to 5%", "stress fell to zero"},
+      {"fjaer --path triaxial --initial-stress 5e6 --to 1% --dynamic-table /no/such/file",
+       "cannot open"},
+      {"fjaer --path hydrostatic --initial-stress 1e6 --to 1e7 --stop-at-peak", "strain"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
+  }
+}

@@ -1,0 +1,365 @@
+// `grainwave fjaer`: Fjær's elastic / non-elastic model along a laboratory stress path
+// (analytic/fjaer_model.hpp, physics.md §4): stresses, strains, static and dynamic moduli, P, 1/P.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analytic/fjaer_model.hpp"
+#include "verification/cli/command.hpp"
+#include "verification/units.hpp"
+
+namespace grainwave::cli {
+namespace {
+
+using verification::Dimension;
+
+struct FjaerArguments {
+  std::string path;
+  std::string initial_stress;
+  std::vector<std::string> targets;
+  int points = 50;
+  bool stop_at_peak = false;
+  std::string inv_p0 = "1 GPa", p1 = "2300", d = "350", beta_d = "1.5", nu_a = "0", kappa_u = "1";
+  std::string sigma_ref = "mean";
+  bool no_term_a = false, no_term_b = false;
+  std::string e0 = "3 GPa", e1 = "2.2 GPa", e_exponent = "0.5", nu_d = "0.18";
+  std::string dynamic_table;
+  std::string solver = "cvode";
+  bool json = false;
+  CLI::App* app = nullptr;
+};
+
+double quantity(const std::string& option, const std::string& text, Dimension d) {
+  try {
+    return verification::parse_quantity(text, d);
+  } catch (const verification::UnitError& e) {
+    throw UsageError(option + ": " + e.what());
+  }
+}
+
+// Axial strain as a fraction or in percent ("1.5%").
+double strain(const std::string& text) {
+  std::string t = text;
+  while (!t.empty() && t.back() == ' ') t.pop_back();
+  const bool percent = !t.empty() && t.back() == '%';
+  if (percent) t.pop_back();
+  return quantity("--to", t, Dimension::dimensionless) * (percent ? 0.01 : 1.0);
+}
+
+// A table of dynamic moduli: the JSON `grainwave emt --json` prints, or a CSV with a header
+// naming the stress, E and ν columns with their units.
+analytic::DynamicModuli read_table(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw UsageError("--dynamic-table: cannot open '" + file + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::vector<double> stress, e, nu;
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '[') {
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(text);
+      for (const auto& row : j) {
+        const double k = row.at("K_Pa").get<double>();
+        const double g = row.at("G_Pa").get<double>();
+        stress.push_back(row.at("pressure_Pa").get<double>());
+        e.push_back(9.0 * k * g / (3.0 * k + g));
+        nu.push_back((3.0 * k - 2.0 * g) / (2.0 * (3.0 * k + g)));
+      }
+    } catch (const nlohmann::json::exception& ex) {
+      throw UsageError("--dynamic-table " + file +
+                       ": expected the JSON of `grainwave emt --json` "
+                       "([{pressure_Pa, K_Pa, G_Pa, ...}]): " +
+                       ex.what());
+    }
+  } else {
+    // CSV: header with one stress column (sigma_m_Pa, sigma_m_MPa, pressure_Pa, pressure_MPa),
+    // one E column (E_dynamic_Pa, E_dynamic_GPa) and one nu column (nu_dynamic).
+    std::istringstream lines(text);
+    std::string line;
+    std::getline(lines, line);
+    std::vector<std::string> names;
+    std::istringstream header(line);
+    for (std::string cell; std::getline(header, cell, ',');) {
+      while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
+      while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
+      names.push_back(cell);
+    }
+    int is = -1, ie = -1, inu = -1;
+    double s_scale = 1.0, e_scale = 1.0;
+    for (int i = 0; i < static_cast<int>(names.size()); ++i) {
+      const std::string& n = names[static_cast<std::size_t>(i)];
+      if (n == "sigma_m_Pa" || n == "pressure_Pa") is = i;
+      if (n == "sigma_m_MPa" || n == "pressure_MPa") is = i, s_scale = 1e6;
+      if (n == "E_dynamic_Pa") ie = i;
+      if (n == "E_dynamic_GPa") ie = i, e_scale = 1e9;
+      if (n == "nu_dynamic") inu = i;
+    }
+    if (is < 0 || ie < 0 || inu < 0) {
+      throw UsageError("--dynamic-table " + file +
+                       ": the CSV header needs a stress column (sigma_m_Pa, sigma_m_MPa, "
+                       "pressure_Pa or pressure_MPa), E_dynamic_Pa or E_dynamic_GPa, and "
+                       "nu_dynamic");
+    }
+    int line_number = 1;
+    while (std::getline(lines, line)) {
+      ++line_number;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      std::vector<std::string> cells;
+      std::istringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      auto cell = [&](int i, double scale) {
+        try {
+          return std::stod(cells.at(static_cast<std::size_t>(i))) * scale;
+        } catch (const std::exception&) {
+          throw UsageError(fmt::format("--dynamic-table {} line {}: column '{}' is not a number",
+                                       file, line_number, names[static_cast<std::size_t>(i)]));
+        }
+      };
+      stress.push_back(cell(is, s_scale));
+      e.push_back(cell(ie, e_scale));
+      nu.push_back(cell(inu, 1.0));
+    }
+  }
+  try {
+    return analytic::DynamicModuli::table(stress, e, nu);
+  } catch (const std::invalid_argument& ex) {
+    throw UsageError("--dynamic-table " + file + ": " + ex.what());
+  }
+}
+
+analytic::LegKind leg_kind(const std::string& name) {
+  if (name == "hydrostatic") return analytic::LegKind::hydrostatic;
+  if (name == "triaxial") return analytic::LegKind::triaxial;
+  return analytic::LegKind::uniaxial_strain;
+}
+
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+int run_fjaer(const FjaerArguments& a) {
+  auto given = [&](const char* option) { return a.app->count(option) > 0; };
+  const analytic::LegKind kind = leg_kind(a.path);
+  const bool hydrostatic = kind == analytic::LegKind::hydrostatic;
+
+  analytic::FjaerParameters par;
+  par.inv_p0 = quantity("--inv-P0", a.inv_p0, Dimension::pressure);
+  par.p1 = quantity("--P1", a.p1, Dimension::dimensionless);
+  par.d = quantity("--D", a.d, Dimension::dimensionless) * 1e3;  // √MPa → √Pa
+  par.beta_d = quantity("--beta-d", a.beta_d, Dimension::dimensionless);
+  par.nu_a = quantity("--nu-a", a.nu_a, Dimension::dimensionless);
+  par.kappa_u = quantity("--kappa-u", a.kappa_u, Dimension::dimensionless);
+  par.sigma_ref = a.sigma_ref == "axial" ? analytic::FjaerParameters::ReferenceStress::axial
+                                         : analytic::FjaerParameters::ReferenceStress::mean;
+  par.term_a = !a.no_term_a;
+  par.term_b = !a.no_term_b;
+
+  const bool formula_given =
+      given("--E0") || given("--E1") || given("--E-exponent") || given("--nu-d");
+  if (formula_given && given("--dynamic-table")) {
+    throw UsageError(
+        "give either the E_d formula (--E0, --E1, --E-exponent, --nu-d) or "
+        "--dynamic-table, not both");
+  }
+  analytic::DynamicModuli dynamic =
+      given("--dynamic-table")
+          ? read_table(a.dynamic_table)
+          : analytic::DynamicModuli::power_law(
+                quantity("--E0", a.e0, Dimension::pressure),
+                quantity("--E1", a.e1, Dimension::pressure), 1e6,
+                quantity("--E-exponent", a.e_exponent, Dimension::dimensionless),
+                quantity("--nu-d", a.nu_d, Dimension::dimensionless));
+
+  const double start = quantity("--initial-stress", a.initial_stress, Dimension::pressure);
+  if (start < 0.0) throw UsageError("--initial-stress must not be negative");
+  if (a.points < 1) throw UsageError("--points must be at least 1");
+  if (a.stop_at_peak && hydrostatic) {
+    throw UsageError("--stop-at-peak applies to the strain-controlled paths only");
+  }
+  analytic::FjaerPath path{{start, std::nullopt}, {}};
+  for (const std::string& t : a.targets) {
+    const double target = hydrostatic ? quantity("--to", t, Dimension::pressure) : strain(t);
+    if (hydrostatic && target < 0.0) throw UsageError("--to: stresses must not be negative");
+    analytic::Leg leg{kind, target, a.points};
+    leg.stop_at_peak = a.stop_at_peak;
+    path.legs.push_back(leg);
+  }
+  analytic::FjaerSolverOptions options;
+  if (a.solver == "rk4") options.method = analytic::FjaerSolverOptions::Method::rk4;
+
+  analytic::FjaerResult result;
+  std::optional<analytic::TriaxialSummary> summary;
+  try {
+    const analytic::FjaerModel model(par, dynamic);
+    result = model.run(path, options);
+    // E_50, ν_50 are defined for one monotonic triaxial loading from the start.
+    if (kind == analytic::LegKind::triaxial && path.legs.size() == 1 && path.legs[0].target > 0 &&
+        !result.peaks.empty()) {
+      summary = analytic::triaxial_summary(model, start, path.legs[0].target, options);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  } catch (const std::domain_error& e) {
+    throw UsageError(e.what());
+  }
+
+  if (a.json) {
+    nlohmann::json samples = nlohmann::json::array();
+    for (const auto& s : result.samples) {
+      samples.push_back({{"leg", s.leg},
+                         {"event", analytic::event_name(s.event)},
+                         {"sigma_z_Pa", s.sigma_z},
+                         {"sigma_x_Pa", s.sigma_x},
+                         {"sigma_m_Pa", s.sigma_m},
+                         {"eps_z", s.eps_z},
+                         {"eps_x", s.eps_x},
+                         {"eps_v", s.eps_v},
+                         {"gamma", s.gamma},
+                         {"E_dynamic_Pa", s.e_dynamic},
+                         {"nu_dynamic", s.nu_dynamic},
+                         {"K_dynamic_Pa", s.k_dynamic},
+                         {"H_dynamic_Pa", s.h_dynamic},
+                         {"K_static_Pa", number_or_null(s.k_static)},
+                         {"E_static_Pa", number_or_null(s.e_static)},
+                         {"H_static_Pa", number_or_null(s.h_static)},
+                         {"nu_static", number_or_null(s.nu_static)},
+                         {"P_per_Pa", s.p},
+                         {"inv_P_Pa", s.inv_p},
+                         {"q", s.q},
+                         {"chi_a", s.chi_a},
+                         {"chi_b", s.chi_b}});
+    }
+    nlohmann::json peaks = nlohmann::json::array();
+    for (const auto& p : result.peaks) {
+      peaks.push_back({{"leg", p.leg},
+                       {"sigma_z_Pa", p.sigma_z},
+                       {"sigma_x_Pa", p.sigma_x},
+                       {"eps_z", p.eps_z},
+                       {"eps_x", p.eps_x}});
+    }
+    nlohmann::json out{{"path", a.path},
+                       {"parameters",
+                        {{"inv_P0_Pa", par.inv_p0},
+                         {"P1", par.p1},
+                         {"D_sqrt_Pa", par.d},
+                         {"beta_d", par.beta_d},
+                         {"nu_a", par.nu_a},
+                         {"kappa_u", par.kappa_u},
+                         {"sigma_ref", a.sigma_ref},
+                         {"term_a", par.term_a},
+                         {"term_b", par.term_b}}},
+                       {"samples", samples},
+                       {"peaks", peaks}};
+    if (summary) out["summary"] = {{"E50_Pa", summary->e50}, {"nu50", summary->nu50}};
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+
+  std::cout << fmt::format(
+      "# Fjaer model, {} path from {:g} MPa: 1/P0 = {:g} GPa, P1 = {:g}, D = {:g} sqrt(MPa), "
+      "beta_d = {:g}{}{}\n",
+      a.path, start / 1e6, par.inv_p0 / 1e9, par.p1, par.d / 1e3, par.beta_d,
+      par.term_a ? "" : ", term (a) off", par.term_b ? "" : ", term (b) off");
+  auto event = [](const analytic::FjaerSample& s) { return analytic::event_name(s.event); };
+  if (hydrostatic) {
+    std::cout << fmt::format("{:>3} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>6}\n", "leg",
+                             "event", "sigma_MPa", "eps_v_%", "Kd_GPa", "Ks_GPa", "P_1/GPa",
+                             "1/P_GPa", "chi_a");
+    for (const auto& s : result.samples) {
+      std::cout << fmt::format(
+          "{:>3} {:>8} {:>9.4g} {:>9.4f} {:>9.4g} {:>9.4g} {:>9.4g} {:>9.4g} {:>6.3f}\n", s.leg,
+          event(s), s.sigma_m / 1e6, 100 * s.eps_v, s.k_dynamic / 1e9, s.k_static / 1e9, s.p * 1e9,
+          s.inv_p / 1e9, s.chi_a);
+    }
+  } else {
+    const bool triaxial = kind == analytic::LegKind::triaxial;
+    std::cout << fmt::format("{:>3} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7} {:>7} {:>6}\n",
+                             "leg", "event", "eps_z_%", "sz_MPa", triaxial ? "eps_x_%" : "sx_MPa",
+                             triaxial ? "Ed_GPa" : "Hd_GPa", triaxial ? "Es_GPa" : "Hs_GPa",
+                             "1/P_GPa", "nu_d", "nu_s", "q");
+    for (const auto& s : result.samples) {
+      std::cout << fmt::format(
+          "{:>3} {:>8} {:>9.4f} {:>9.4g} {:>9.4g} {:>9.4g} {:>9.4g} {:>9.4g} {:>7.3f} {:>7.3f} "
+          "{:>6.3f}\n",
+          s.leg, event(s), 100 * s.eps_z, s.sigma_z / 1e6,
+          triaxial ? 100 * s.eps_x : s.sigma_x / 1e6, (triaxial ? s.e_dynamic : s.h_dynamic) / 1e9,
+          (triaxial ? s.e_static : s.h_static) / 1e9, s.inv_p / 1e9, s.nu_dynamic, s.nu_static,
+          s.q);
+    }
+  }
+  for (const auto& p : result.peaks) {
+    std::cout << fmt::format("# peak on leg {}: sigma_z = {:.4g} MPa at eps_z = {:.4f} %\n", p.leg,
+                             p.sigma_z / 1e6, 100 * p.eps_z);
+  }
+  if (summary) {
+    std::cout << fmt::format(
+        "# E_50 = {:.4g} GPa, nu_50 = {:.4f} (tangents at half the peak "
+        "differential stress)\n",
+        summary->e50 / 1e9, summary->nu50);
+  }
+  return 0;
+}
+
+const Registration kFjaer{
+    "fjaer",
+    "Fjaer's elastic/non-elastic model along a hydrostatic, triaxial or uniaxial-strain path: "
+    "stress, strain, static and dynamic moduli, P and 1/P",
+    [](CLI::App& sub) -> Action {
+      auto a = std::make_shared<FjaerArguments>();
+      a->app = &sub;
+      sub.add_option("--path", a->path,
+                     "hydrostatic (stress-controlled), triaxial or "
+                     "uniaxial-strain (axial-strain-controlled)")
+          ->required()
+          ->check(CLI::IsMember({"hydrostatic", "triaxial", "uniaxial-strain"}));
+      sub.add_option("--initial-stress,--confining", a->initial_stress,
+                     "hydrostatic stress at the start (strains zero there); the confining stress "
+                     "of a triaxial test, e.g. \"5 MPa\"")
+          ->required();
+      sub.add_option("--to", a->targets,
+                     "leg targets in order (repeat or comma-separate): stresses for hydrostatic "
+                     "(\"15 MPa\"), axial strains otherwise (\"1%\" or 0.01); a reversal "
+                     "unloads or reloads")
+          ->required()
+          ->delimiter(',');
+      sub.add_option("--points", a->points, "output points per leg (default 50)");
+      sub.add_flag("--stop-at-peak", a->stop_at_peak,
+                   "end a strain-controlled loading leg at its first peak");
+      sub.add_option("--inv-P0", a->inv_p0, "1/P_0, intercept of 1/P (default 1 GPa)");
+      sub.add_option("--P1", a->p1, "P_1, slope of 1/P vs sigma_ref (default 2300)");
+      sub.add_option("--D", a->d, "D of term (b) in sqrt(MPa) (default 350)");
+      sub.add_option("--beta-d", a->beta_d, "lateral/axial ratio of term (b) (default 1.5)");
+      sub.add_option("--nu-a", a->nu_a, "Poisson-like ratio of term (a) (default 0)");
+      sub.add_option("--kappa-u", a->kappa_u, "unloading pick-up rate of the memory (default 1)");
+      sub.add_option("--sigma-ref", a->sigma_ref, "stress of 1/P(sigma): mean (default) or axial")
+          ->check(CLI::IsMember({"mean", "axial"}));
+      sub.add_flag("--no-term-a", a->no_term_a, "switch off the non-elastic term (a)");
+      sub.add_flag("--no-term-b", a->no_term_b, "switch off the non-elastic term (b)");
+      sub.add_option("--E0", a->e0,
+                     "E_d = E0 + E1 (sigma_m / 1 MPa)^n: E0 (default 3 GPa, physics.md 4.5)");
+      sub.add_option("--E1", a->e1, "E1 (default 2.2 GPa)");
+      sub.add_option("--E-exponent", a->e_exponent, "n (default 0.5)");
+      sub.add_option("--nu-d", a->nu_d, "dynamic Poisson ratio (default 0.18)");
+      sub.add_option("--dynamic-table", a->dynamic_table,
+                     "E_d, nu_d vs sigma_m from a file instead: the output of `grainwave emt "
+                     "--json`, or a CSV with columns sigma_m_MPa (or _Pa, pressure_MPa, "
+                     "pressure_Pa), E_dynamic_GPa (or _Pa), nu_dynamic");
+      sub.add_option("--solver", a->solver, "cvode (default) or rk4 (fixed step, cross-check)")
+          ->check(CLI::IsMember({"cvode", "rk4"}));
+      sub.add_flag("--json", a->json,
+                   "print {path, parameters, samples: [{leg, event, sigma_z_Pa, ..., chi_b}], "
+                   "peaks, summary}");
+      return [a]() { return run_fjaer(*a); };
+    }};
+
+}  // namespace
+}  // namespace grainwave::cli
