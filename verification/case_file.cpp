@@ -1,0 +1,348 @@
+#include "verification/case_file.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "verification/law_parameters.hpp"
+
+namespace grainwave::verification {
+
+namespace {
+
+const std::vector<std::string> kPathTypes{"hydrostatic", "triaxial", "uniaxial-strain", "general"};
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t");
+  const auto e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+// "500 MPa/s", "5 MPa/ms": a stress per time, in Pa/s.
+double stress_rate(const ConfigSection& s, const std::string& key) {
+  const std::string text = s.text(key);
+  const auto slash = text.rfind('/');
+  if (slash == std::string::npos)
+    s.fail(key, "'" + text + "' is not a stress rate; write e.g. '500 MPa/s' (stress: " +
+                    allowed_units(Dimension::pressure) +
+                    "; time: " + allowed_units(Dimension::time) + ")");
+  try {
+    const double stress = parse_quantity(trim(text.substr(0, slash)), Dimension::pressure);
+    const double time = parse_quantity("1 " + trim(text.substr(slash + 1)), Dimension::time);
+    const double rate = stress / time;
+    if (!(rate > 0.0) || !std::isfinite(rate)) s.fail(key, "must be > 0, got '" + text + "'");
+    return rate;
+  } catch (const UnitError& e) {
+    s.fail(key, e.what());
+  }
+}
+
+// "0.2 /s", "0.2/s", "2e-4 /ms" or a bare number (1/s).
+double strain_rate(const ConfigSection& s, const std::string& key, Bounds bounds) {
+  const std::string text = s.text(key);
+  const auto slash = text.rfind('/');
+  double rate = 0.0;
+  try {
+    if (slash == std::string::npos) {
+      rate = parse_quantity(text, Dimension::dimensionless);
+    } else {
+      const std::string head = trim(text.substr(0, slash));
+      rate = (head.empty() ? 1.0 : parse_quantity(head, Dimension::dimensionless)) /
+             parse_quantity("1 " + trim(text.substr(slash + 1)), Dimension::time);
+    }
+  } catch (const UnitError& e) {
+    s.fail(key, "'" + text + "' is not a strain rate; write e.g. '0.2 /s' (" + e.what() + ")");
+  }
+  if (!bounds.contains(rate)) s.fail(key, "must be " + bounds.describe() + ", got '" + text + "'");
+  return rate;
+}
+
+// Reads the parameters of a law section other than `name` into the law choice.
+template <class Variant>
+Variant read_law(const ConfigSection& s, const std::vector<std::string>& allowed,
+                 const std::string& fallback) {
+  const std::string name = s.choice("name", allowed, fallback);
+  Variant law = dem::law_by_name<Variant>(name);
+  std::visit(
+      [&](auto& choice) {
+        using L = typename std::decay_t<decltype(choice)>::Law;
+        auto& p = choice.params;
+        if constexpr (std::is_same_v<L, dem::LinearLaw>) {
+          p.normal_stiffness = s.quantity("normal_stiffness", Dimension::dimensionless,
+                                          p.normal_stiffness, Bounds::positive());
+          p.shear_stiffness = s.quantity("shear_stiffness", Dimension::dimensionless,
+                                         p.shear_stiffness, Bounds::non_negative());
+          p.friction_coefficient = s.quantity("friction_coefficient", Dimension::dimensionless,
+                                              p.friction_coefficient, Bounds::non_negative());
+          p.restitution = s.quantity("restitution", Dimension::dimensionless, p.restitution,
+                                     Bounds{0.0, 1.0, true, false});
+          s.reject_unknown_keys();
+        } else if constexpr (std::is_same_v<L, dem::HertzMindlinLaw>) {
+          p.youngs_modulus = s.quantity("youngs_modulus", Dimension::pressure, p.youngs_modulus,
+                                        Bounds::positive());
+          p.poisson_ratio = s.quantity("poisson_ratio", Dimension::dimensionless, p.poisson_ratio,
+                                       Bounds{-1.0, 0.5, true, true});
+          p.friction_coefficient = s.quantity("friction_coefficient", Dimension::dimensionless,
+                                              p.friction_coefficient, Bounds::non_negative());
+          p.restitution = s.quantity("restitution", Dimension::dimensionless, p.restitution,
+                                     Bounds{0.0, 1.0, true, false});
+          s.reject_unknown_keys();
+        } else {
+          read_law_parameters(s, L::parameters(), p);  // rejects unknown keys itself
+        }
+      },
+      law);
+  return law;
+}
+
+dem::AxisProgram read_axis(const ConfigSection& s) {
+  if (s.has("strain_rate")) {
+    const double rate = strain_rate(s, "strain_rate", Bounds{});
+    s.reject_unknown_keys();
+    return dem::AxisProgram::strain(rate);
+  }
+  const double stress = s.quantity("stress", Dimension::pressure, Bounds::non_negative());
+  const double rate = s.has("stress_rate") ? stress_rate(s, "stress_rate") : 0.0;
+  s.reject_unknown_keys();
+  return dem::AxisProgram::hold_stress(stress, rate);
+}
+
+std::vector<dem::Cycle> read_cycles(const ConfigSection& s) {
+  std::vector<dem::Cycle> out;
+  if (!s.has("cycles")) return out;
+  for (const ConfigSection& c : s.sections("cycles")) {
+    dem::Cycle cycle;
+    if (c.has("at_strain") == c.has("at_stress"))
+      c.fail("at_strain", "give exactly one of at_strain, at_stress");
+    if (c.has("at_strain"))
+      cycle.at_strain = c.quantity("at_strain", Dimension::dimensionless, Bounds::positive());
+    else
+      cycle.at_stress = c.quantity("at_stress", Dimension::pressure, Bounds::positive());
+    cycle.unload_by = c.quantity("unload_by", Dimension::pressure, Bounds::positive());
+    c.reject_unknown_keys();
+    out.push_back(cycle);
+  }
+  return out;
+}
+
+void read_stops(const ConfigSection& s, dem::Segment& seg) {
+  if (s.has("until_strain"))
+    seg.until_strain = s.quantity("until_strain", Dimension::dimensionless, Bounds::positive());
+  if (s.has("until_stress"))
+    seg.until_stress = s.quantity("until_stress", Dimension::pressure, Bounds::positive());
+  if (s.has("past_peak_strain"))
+    seg.past_peak_strain =
+        s.quantity("past_peak_strain", Dimension::dimensionless, Bounds::positive());
+  seg.cycles = read_cycles(s);
+}
+
+void read_path(const ConfigSection& s, CaseSpec& c) {
+  c.path_type = s.choice("type", kPathTypes);
+  if (c.path_type == "general") {
+    for (const ConfigSection& g : s.sections("segments")) {
+      dem::Segment seg;
+      seg.name = g.text("name", "segment-" + std::to_string(c.segments.size()));
+      const char* axes[3] = {"x", "y", "z"};
+      for (int a = 0; a < 3; ++a) seg.axes[a] = read_axis(g.section(axes[a]));
+      const std::string drive = g.choice("drive_axis", {"x", "y", "z"}, "z");
+      seg.drive_axis = drive[0] - 'x';
+      read_stops(g, seg);
+      const bool strain_controlled = std::any_of(seg.axes.begin(), seg.axes.end(), [](auto& a) {
+        return a.mode == dem::AxisMode::strain_rate;
+      });
+      if (strain_controlled && std::isnan(seg.until_strain) && std::isnan(seg.until_stress) &&
+          std::isnan(seg.past_peak_strain))
+        g.fail("until_strain",
+               "a strain-controlled segment needs until_strain, until_stress or past_peak_strain");
+      if (!seg.cycles.empty() && seg.axes[seg.drive_axis].mode != dem::AxisMode::strain_rate)
+        g.fail("cycles", "unload-reload cycles need a strain-controlled drive axis");
+      g.reject_unknown_keys();
+      c.segments.push_back(seg);
+    }
+    if (c.segments.empty()) s.fail("segments", "a general path needs at least one segment");
+    s.reject_unknown_keys();
+    return;
+  }
+  const double stress = s.quantity("stress", Dimension::pressure, Bounds::positive());
+  const double rate = stress_rate(s, "stress_rate");
+  if (c.path_type == "hydrostatic") {
+    c.segments = {dem::hydrostatic_segment(stress, rate)};
+  } else {
+    const double srate = strain_rate(s, "strain_rate", Bounds::positive());
+    dem::Segment seg;
+    read_stops(s, seg);
+    if (std::isnan(seg.until_strain) && std::isnan(seg.past_peak_strain))
+      s.fail("until_strain", "give until_strain or past_peak_strain (axial strain of the loading)");
+    if (c.path_type == "triaxial") {
+      c.segments = dem::triaxial_path(stress, rate, srate, seg.until_strain, seg.past_peak_strain);
+      c.confining_stress = stress;
+    } else {
+      c.segments = dem::uniaxial_strain_path(stress, rate, srate, seg.until_strain);
+      c.segments[1].past_peak_strain = seg.past_peak_strain;
+    }
+    c.segments[1].until_stress = seg.until_stress;
+    c.segments[1].cycles = seg.cycles;
+  }
+  s.reject_unknown_keys();
+}
+
+void read_specimen(const ConfigSection& s, CaseSpec& c) {
+  const std::string source = s.choice("source", {"generate", "import"}, "generate");
+  c.bond_gap_tolerance = s.quantity("bond_gap_tolerance", Dimension::dimensionless,
+                                    c.bond_gap_tolerance, Bounds{0.0, 0.1});
+  if (source == "import") {
+    c.source = CaseSpec::Source::import;
+    std::filesystem::path f = s.text("file");
+    if (f.is_relative()) f = std::filesystem::path(s.file()).parent_path() / f;
+    c.import_file = f.string();
+    c.import_density = s.quantity("density", Dimension::density, 3310.0, Bounds::positive());
+    if (auto box = s.optional_section("box")) {
+      const auto lo = box->quantity_list("lo", Dimension::length);
+      const auto hi = box->quantity_list("hi", Dimension::length);
+      if (lo.size() != 3) box->fail("lo", "needs three lengths [x, y, z]");
+      if (hi.size() != 3) box->fail("hi", "needs three lengths [x, y, z]");
+      AxisBox b;
+      for (int a = 0; a < 3; ++a) {
+        b.lo[a] = lo[a];
+        b.hi[a] = hi[a];
+        if (!(hi[a] > lo[a])) box->fail("hi", "must exceed lo on every axis");
+      }
+      box->reject_unknown_keys();
+      c.import_box = b;
+    }
+    s.reject_unknown_keys();
+    return;
+  }
+  dem::GenesisParams& g = c.genesis;
+  g.count = static_cast<int>(s.integer("count", g.count, 2, 10'000'000));
+  g.radius_min = s.quantity("radius_min", Dimension::length, g.radius_min, Bounds::positive());
+  g.radius_max = s.quantity("radius_max", Dimension::length, g.radius_max, Bounds::positive());
+  if (g.radius_min > g.radius_max)
+    s.fail(s.has("radius_max") ? "radius_max" : "radius_min",
+           "radius_min must not exceed radius_max");
+  g.porosity = s.quantity("porosity", Dimension::dimensionless, g.porosity, Bounds::open_unit());
+  g.aspect = s.quantity("aspect", Dimension::dimensionless, g.aspect, Bounds::positive());
+  g.density = s.quantity("density", Dimension::density, g.density, Bounds::positive());
+  g.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, 1L << 62));
+  if (auto gen = s.optional_section("genesis")) {
+    g.stress = gen->quantity("stress", Dimension::pressure, g.stress, Bounds::positive());
+    g.normal_stiffness = gen->quantity("normal_stiffness", Dimension::dimensionless,
+                                       g.normal_stiffness, Bounds::positive());
+    g.friction =
+        gen->quantity("friction", Dimension::dimensionless, g.friction, Bounds::non_negative());
+    g.tune_friction = gen->flag("tune_friction", g.tune_friction);
+    g.unbalanced_force_ratio = gen->quantity("unbalanced_force_ratio", Dimension::dimensionless,
+                                             g.unbalanced_force_ratio, Bounds::positive());
+    g.floater_iterations =
+        static_cast<int>(gen->integer("floater_iterations", g.floater_iterations, 0, 100));
+    gen->reject_unknown_keys();
+  }
+  s.reject_unknown_keys();
+}
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// Everything that makes a generated specimen, %.17g, with the generator's version.
+std::string describe_genesis(const dem::GenesisParams& g) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "genesis-v1 count=%d r=[%.17g,%.17g] porosity=%.17g aspect=%.17g density=%.17g "
+                "seed=%llu stress=%.17g kn=%.17g shear_ratio=%.17g friction=%.17g tune=%d "
+                "step=%.17g band=%.17g r0=%.17g stages=%d fexp=%.17g damping=%.17g ufr=%.17g "
+                "wall=%.17g floaters=%d growth=%.17g",
+                g.count, g.radius_min, g.radius_max, g.porosity, g.aspect, g.density,
+                static_cast<unsigned long long>(g.seed), g.stress, g.normal_stiffness,
+                g.shear_ratio, g.friction, g.tune_friction ? 1 : 0, g.friction_step,
+                g.porosity_band, g.initial_radius_factor, g.expansion_stages,
+                g.expansion_solid_fraction, g.local_damping, g.unbalanced_force_ratio,
+                g.wall_step_fraction, g.floater_iterations, g.floater_growth);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<std::string> path_types() {
+  return kPathTypes;
+}
+
+CaseSpec read_case(const ConfigSection& root) {
+  CaseSpec c;
+  c.file = root.file();
+  c.name = root.text("name", std::filesystem::path(root.file()).stem().string());
+  read_specimen(root.section("specimen"), c);
+
+  const auto pair_names = dem::law_names<dem::PairLaw>();
+  const auto wall_names = dem::law_names<dem::WallLaw>();
+  const std::string default_law =
+      std::find(pair_names.begin(), pair_names.end(), "li-fjaer") != pair_names.end()
+          ? "li-fjaer"
+          : pair_names.front();
+  if (auto law = root.optional_section("law"))
+    c.pair_law = read_law<dem::PairLaw>(*law, pair_names, default_law);
+  else
+    c.pair_law = dem::law_by_name<dem::PairLaw>(default_law);
+  if (auto wall = root.optional_section("wall_law"))
+    c.wall_law = read_law<dem::WallLaw>(*wall, wall_names, "hertz-mindlin");
+
+  read_path(root.section("path"), c);
+
+  if (auto st = root.optional_section("stages")) {
+    if (st->has("every_strain") == st->has("every_stress"))
+      st->fail("every_strain", "give exactly one of every_strain, every_stress");
+    if (st->has("every_strain")) {
+      c.stages.measure = dem::StageRule::Measure::strain;
+      c.stages.every = st->quantity("every_strain", Dimension::dimensionless, Bounds::positive());
+    } else {
+      c.stages.measure = dem::StageRule::Measure::stress;
+      c.stages.every = st->quantity("every_stress", Dimension::pressure, Bounds::positive());
+    }
+    st->reject_unknown_keys();
+  } else if (c.path_type == "hydrostatic") {
+    c.stages = {dem::StageRule::Measure::stress, 1e6};
+  }
+
+  if (auto n = root.optional_section("numerics")) {
+    c.local_damping = n->quantity("local_damping", Dimension::dimensionless, c.local_damping,
+                                  Bounds{0.0, 1.0, false, true});
+    c.density_scaling = n->flag("density_scaling", c.density_scaling);
+    c.scaled_timestep =
+        n->quantity("scaled_timestep", Dimension::time, c.scaled_timestep, Bounds::positive());
+    c.path_controls.sample_interval = static_cast<int>(
+        n->integer("sample_interval", c.path_controls.sample_interval, 1, 1'000'000));
+    c.path_controls.servo_relaxation =
+        n->quantity("servo_relaxation", Dimension::dimensionless, c.path_controls.servo_relaxation,
+                    Bounds::open_unit());
+    c.path_controls.servo_max_velocity =
+        n->quantity("servo_max_velocity", Dimension::velocity, c.path_controls.servo_max_velocity,
+                    Bounds::positive());
+    c.moduli_strain_window = n->quantity("moduli_strain_window", Dimension::dimensionless,
+                                         c.moduli_strain_window, Bounds::positive());
+    c.moduli_stress_window = n->quantity("moduli_stress_window", Dimension::pressure,
+                                         c.moduli_stress_window, Bounds::positive());
+    n->reject_unknown_keys();
+  }
+  root.reject_unknown_keys();
+
+  if (c.source == CaseSpec::Source::generate) {
+    c.specimen_description = describe_genesis(c.genesis);
+  } else {
+    // The file itself is hashed by the cache when it is read; here its name.
+    c.specimen_description = "import " + c.import_file;
+  }
+  c.specimen_hash = fnv1a(c.specimen_description);
+  return c;
+}
+
+CaseSpec read_case_file(const std::string& path) {
+  return read_case(ConfigSection::load_file(path));
+}
+
+}  // namespace grainwave::verification

@@ -1,0 +1,81 @@
+#pragma once
+// The case file of `grainwave run` (YAML): a specimen, a contact law, a stress path, stages and
+// numerics. Every key is read through ConfigSection (units, bounds, allowed values), so a bad
+// file fails before anything runs, naming file, line and key. Example:
+//
+//   name: triaxial-5MPa
+//   specimen:
+//     source: generate            # generate | import
+//     count: 4509
+//     radius_min: 0.40 mm
+//     radius_max: 0.60 mm
+//     porosity: 0.39
+//     aspect: 2
+//     density: 3310 kg/m3
+//     seed: 1
+//     bond_gap_tolerance: 1e-6    # pairs with gap <= this x r_min are bonded
+//     genesis: {stress: 0.1 MPa, friction: 0, tune_friction: false}
+//   #  source: import, file: packing.txt (x y z r per line, metres), density: 2650 kg/m3
+//   law: {name: li-fjaer, s_t: 5 MPa}     # li-fjaer | hertz-mindlin | linear, + its parameters
+//   wall_law: {name: hertz-mindlin}
+//   path:
+//     type: triaxial              # hydrostatic | triaxial | uniaxial-strain | general
+//     stress: 5 MPa               # hydrostatic target / confining / initial stress
+//     stress_rate: 500 MPa/s
+//     strain_rate: 0.2 /s
+//     until_strain: 0.015
+//     cycles: [{at_strain: 0.004, unload_by: 3 MPa}]
+//   stages: {every_strain: 0.001}  # or every_stress: 1 MPa
+//   numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+//
+// A general path lists segments; each axis x, y, z is {stress: .., stress_rate: ..} or
+// {strain_rate: ..}, with drive_axis, until_strain / until_stress / past_peak_strain and cycles.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dem/genesis.hpp"
+#include "dem/stress_path.hpp"
+#include "verification/config.hpp"
+#include "verification/sphere_file.hpp"
+
+namespace grainwave::verification {
+
+struct CaseSpec {
+  std::string name;
+  std::string file;
+  // Specimen.
+  enum class Source { generate, import } source = Source::generate;
+  dem::GenesisParams genesis;
+  std::string import_file;            // resolved relative to the case file
+  std::optional<AxisBox> import_box;  // else from the file header or the spheres
+  double import_density = 3310.0;
+  // Laws.
+  dem::PairLaw pair_law;
+  dem::WallLaw wall_law;
+  double bond_gap_tolerance = 1e-6;  // specimen.bond_gap_tolerance: bond gap / smallest radius
+  // Path.
+  std::string path_type;
+  std::vector<dem::Segment> segments;
+  double confining_stress = 0.0;  // σ_h for E_50 / ν_50 (triaxial)
+  dem::StageRule stages;
+  dem::PathControls path_controls;
+  // Numerics.
+  double local_damping = 0.7;
+  bool density_scaling = true;
+  double scaled_timestep = 1e-6;
+  double moduli_strain_window = 5e-4;  // half window of the local fits in strain
+  double moduli_stress_window = 1e6;   // half window in stress (eq 21)
+  std::uint64_t specimen_hash = 0;     // of everything that makes the specimen
+  std::string specimen_description;    // the canonical text behind the hash
+};
+
+// Throws ConfigError (file, line, key) for any bad entry, SphereFileError for a bad import.
+CaseSpec read_case(const ConfigSection& root);
+CaseSpec read_case_file(const std::string& path);
+
+// The path types and law names a case accepts (for messages and help).
+std::vector<std::string> path_types();
+
+}  // namespace grainwave::verification

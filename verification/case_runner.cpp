@@ -1,0 +1,337 @@
+#include "verification/case_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "verification/atomic_file.hpp"
+#include "verification/moduli.hpp"
+#include "verification/results.hpp"
+#include "verification/specimen_cache.hpp"
+#include "verification/stage_columns.hpp"
+
+namespace grainwave::verification {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMPa = 1e6, kGPa = 1e9;
+
+// Columns of this runner beyond stage_columns.hpp.
+constexpr const char* kSegment = "segment";
+constexpr const char* kCracksTotal = "cracks_total";
+constexpr const char* kBonds = "bonds";
+constexpr const char* kServoError = "servo_error";
+constexpr const char* kLoadBearingCoordination = "coordination_load_bearing";
+
+struct StageRow {
+  dem::StageEvent event;
+  Eigen::Matrix3d internal;
+  double coordination, load_bearing, rattlers, bonds, plastic, unbalanced, kinetic;
+};
+
+dem::Specimen import_specimen(const CaseSpec& spec) {
+  const SphereSet set = read_sphere_file(spec.import_file, spec.import_box);
+  dem::Specimen s;
+  s.density = spec.import_density;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    s.position.emplace_back(set.x[i], set.y[i], set.z[i]);
+    s.radius.push_back(set.r[i]);
+  }
+  for (int a = 0; a < 3; ++a) {
+    s.box.lo[a] = set.box.lo[a];
+    s.box.hi[a] = set.box.hi[a];
+  }
+  s.stats.porosity = dem::porosity(s.radius, s.box);
+  s.stats.size = s.box.hi - s.box.lo;
+  return s;
+}
+
+// The contiguous run of samples around `i` in the same segment and branch: local fits never mix
+// a loading and an unloading branch.
+std::pair<std::size_t, std::size_t> branch_range(const std::vector<dem::Sample>& rec,
+                                                 std::size_t i) {
+  std::size_t first = i, last = i + 1;
+  while (first > 0 && rec[first - 1].segment == rec[i].segment &&
+         rec[first - 1].branch == rec[i].branch)
+    --first;
+  while (last < rec.size() && rec[last].segment == rec[i].segment &&
+         rec[last].branch == rec[i].branch)
+    ++last;
+  return {first, last};
+}
+
+double slope_or_nan(const std::vector<double>& x, const std::vector<double>& y, double x0,
+                    double window, std::pair<std::size_t, std::size_t> range) {
+  try {
+    return local_slope(x, y, x0, window, 2, range.first, range.second).slope;
+  } catch (const std::invalid_argument&) {
+    return kNaN;
+  }
+}
+
+bool stress_axis(const dem::Segment& s, int a) {
+  return s.axes[a].mode == dem::AxisMode::stress;
+}
+
+}  // namespace
+
+nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  auto log = [&](const std::string& m) {
+    if (options.log) options.log(m);
+  };
+
+  // --- specimen ------------------------------------------------------------------------------
+  dem::Specimen specimen;
+  bool generated = false;
+  if (spec.source == CaseSpec::Source::generate) {
+    dem::GenesisParams g = spec.genesis;
+    g.threads = options.threads;
+    g.progress = log;
+    specimen = cached_specimen(options.cache, spec.specimen_hash, spec.specimen_description, g,
+                               &generated);
+    log(generated ? "specimen generated and cached" : "specimen from the cache");
+  } else {
+    specimen = import_specimen(spec);
+  }
+  const double genesis_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  double r_min = std::numeric_limits<double>::infinity(), r_sum = 0.0, solid = 0.0;
+  for (double r : specimen.radius) {
+    r_min = std::min(r_min, r);
+    r_sum += r;
+    solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  int bonds = 0;
+  dem::Simulation sim = dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
+                                                    spec.bond_gap_tolerance * r_min, &bonds);
+  sim.set_threads(options.threads);
+  sim.controls().local_damping = spec.local_damping;
+  sim.controls().track_energy = false;
+  sim.controls().density_scaling = spec.density_scaling;
+  sim.controls().scaled_timestep = spec.density_scaling ? spec.scaled_timestep : 0.0;
+  log("bonded " + std::to_string(bonds) + " pairs; running the path");
+
+  // --- path ----------------------------------------------------------------------------------
+  std::vector<StageRow> rows;
+  dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
+  const auto path_started = std::chrono::steady_clock::now();
+  path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
+    StageRow row;
+    row.event = ev;
+    row.internal = s.love_weber_stress();
+    row.coordination = dem::contact_coordination(s);
+    const dem::Coordination z = s.coordination(2);
+    row.load_bearing = z.mean;
+    row.rattlers = z.rattlers;
+    row.bonds = dem::count_bonds(s).bonded;
+    row.plastic = dem::plastic_deformation_indicator(s);
+    row.unbalanced = s.unbalanced_force_ratio();
+    row.kinetic = s.kinetic_energy();
+    rows.push_back(row);
+    log("stage " + std::to_string(ev.stage) + " (" + ev.segment_spec->name + ")");
+  });
+  const double path_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - path_started).count();
+
+  // --- moduli --------------------------------------------------------------------------------
+  const auto& rec = path.record();
+  const std::size_t n = rec.size();
+  std::vector<double> ex(n), ey(n), ez(n), ev(n), eh(n), sx(n), sy(n), sz(n), sm(n), sh(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ex[i] = rec[i].strain[0];
+    ey[i] = rec[i].strain[1];
+    ez[i] = rec[i].strain[2];
+    ev[i] = rec[i].volumetric_strain();
+    eh[i] = 0.5 * (ex[i] + ey[i]);
+    sx[i] = rec[i].stress[0];
+    sy[i] = rec[i].stress[1];
+    sz[i] = rec[i].stress[2];
+    sm[i] = rec[i].mean_stress();
+    sh[i] = 0.5 * (sx[i] + sy[i]);
+  }
+  namespace c = columns;
+  StageTable table({c::kStage,
+                    c::kTime,
+                    c::kStep,
+                    kSegment,
+                    c::kSigmaX,
+                    c::kSigmaY,
+                    c::kSigmaZ,
+                    c::kSigmaMean,
+                    c::kSigmaXInternal,
+                    c::kSigmaYInternal,
+                    c::kSigmaZInternal,
+                    c::kEpsX,
+                    c::kEpsY,
+                    c::kEpsZ,
+                    c::kEpsV,
+                    c::kKStatic,
+                    c::kEStatic,
+                    c::kNuStatic,
+                    c::kHStatic,
+                    c::kNuStaticUniaxial,
+                    c::kCoordination,
+                    kLoadBearingCoordination,
+                    c::kRattlers,
+                    kBonds,
+                    c::kCracksTensile,
+                    c::kCracksCompressive,
+                    c::kCracksShear,
+                    kCracksTotal,
+                    c::kPlasticIndicator,
+                    c::kUnbalancedForce,
+                    c::kKineticEnergy,
+                    kServoError});
+  const double w = spec.moduli_strain_window;
+  for (const StageRow& row : rows) {
+    const std::size_t i = row.event.sample;
+    const dem::Segment& seg = *row.event.segment_spec;
+    const auto range = branch_range(rec, i);
+    double K = kNaN, E = kNaN, nu = kNaN, H = kNaN, nu_u = kNaN;
+    const bool lateral_stress = stress_axis(seg, 0) && stress_axis(seg, 1);
+    const bool lateral_fixed = !stress_axis(seg, 0) && !stress_axis(seg, 1) &&
+                               seg.axes[0].strain_rate == 0.0 && seg.axes[1].strain_rate == 0.0;
+    if (lateral_stress && stress_axis(seg, 2)) {
+      K = slope_or_nan(ev, sm, ev[i], w, range) / kGPa;  // eq (14)
+    } else if (lateral_stress) {
+      E = slope_or_nan(ez, sz, ez[i], w, range) / kGPa;  // eq (17)
+      nu = -slope_or_nan(ez, eh, ez[i], w, range);       // eq (18)
+    } else if (lateral_fixed) {
+      H = slope_or_nan(ez, sz, ez[i], w, range) / kGPa;  // eq (22)
+      const double s = slope_or_nan(sz, sh, sz[i], spec.moduli_stress_window, range);
+      nu_u = s / (1.0 + s);  // eq (21): Δσ_h / (Δσ_h + Δσ_v)
+    }
+    table.add_row({double(row.event.stage),
+                   rec[i].time,
+                   double(rec[i].step),
+                   double(row.event.segment),
+                   sx[i] / kMPa,
+                   sy[i] / kMPa,
+                   sz[i] / kMPa,
+                   sm[i] / kMPa,
+                   row.internal(0, 0) / kMPa,
+                   row.internal(1, 1) / kMPa,
+                   row.internal(2, 2) / kMPa,
+                   ex[i],
+                   ey[i],
+                   ez[i],
+                   ev[i],
+                   K,
+                   E,
+                   nu,
+                   H,
+                   nu_u,
+                   row.coordination,
+                   row.load_bearing,
+                   row.rattlers,
+                   row.bonds,
+                   kNaN,
+                   kNaN,
+                   kNaN,
+                   double(bonds) - row.bonds,
+                   row.plastic,
+                   row.unbalanced,
+                   row.kinetic,
+                   row.event.servo_error});
+  }
+  StageTable record({c::kTime, c::kStep, kSegment, c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kEpsX,
+                     c::kEpsY, c::kEpsZ, "branch"});
+  for (std::size_t i = 0; i < n; ++i)
+    record.add_row({rec[i].time, double(rec[i].step), double(rec[i].segment), sx[i] / kMPa,
+                    sy[i] / kMPa, sz[i] / kMPa, ex[i], ey[i], ez[i], double(rec[i].branch)});
+
+  // --- summary -------------------------------------------------------------------------------
+  double mass = 0.0;
+  for (std::size_t id = 0; id < sim.size(); ++id) mass += sim.mass(static_cast<int>(id));
+  const double effective_density = mass / solid;
+  const double mean_diameter = 2.0 * r_sum / double(specimen.radius.size());
+  nlohmann::json segments = nlohmann::json::array();
+  for (std::size_t k = 0; k < path.summaries().size(); ++k) {
+    const dem::SegmentSummary& su = path.summaries()[k];
+    const dem::Segment& seg = spec.segments[k];
+    const dem::Sample& a = rec[su.first_sample];
+    const dem::Sample& b = rec[su.last_sample];
+    double rate = 0.0;
+    if (b.time > a.time)
+      for (int ax = 0; ax < 3; ++ax)
+        rate = std::max(rate, std::abs(b.strain[ax] - a.strain[ax]) / (b.time - a.time));
+    nlohmann::json j = {
+        {"name", su.name},
+        {"steps", su.steps},
+        {"wall_seconds", su.wall_seconds},
+        {"strain_rate_per_s", rate},
+        {"inertial_number",
+         dem::inertial_number(rate, mean_diameter, effective_density, b.mean_stress())},
+        {"max_servo_error", su.max_servo_error},
+        {"end_stress_MPa", {b.stress[0] / kMPa, b.stress[1] / kMPa, b.stress[2] / kMPa}},
+        {"end_strain", {b.strain[0], b.strain[1], b.strain[2]}}};
+    if (!stress_axis(seg, seg.drive_axis)) {
+      j["peak_differential_stress_MPa"] = su.peak_differential_stress / kMPa;
+      j["peak_axial_stress_MPa"] = rec[su.peak_sample].stress[seg.drive_axis] / kMPa;
+      j["peak_axial_strain"] =
+          rec[su.peak_sample].strain[seg.drive_axis] - a.strain[seg.drive_axis];
+      if (stress_axis(seg, 0) && stress_axis(seg, 1) && seg.drive_axis == 2 && seg.cycles.empty()) {
+        const std::size_t f = su.first_sample, l = su.last_sample + 1;
+        std::vector<double> z(ez.begin() + f, ez.begin() + l), h(eh.begin() + f, eh.begin() + l),
+            s(sz.begin() + f, sz.begin() + l);
+        try {
+          const TriaxialSummary t = summarize_triaxial(z, h, s, seg.axes[0].stress, w);
+          j["E50_GPa"] = t.e50 / kGPa;
+          j["nu50"] = t.nu50;
+          j["eps_z50"] = t.eps_z50 - a.strain[2];
+        } catch (const std::exception& e) {
+          j["E50_error"] = e.what();
+        }
+      }
+    }
+    segments.push_back(j);
+  }
+  const dem::GenesisStats& st = specimen.stats;
+  nlohmann::json summary = {
+      {"case", spec.name},
+      {"case_file", spec.file},
+      {"path", spec.path_type},
+      {"threads", options.threads},
+      {"specimen",
+       {{"source", spec.source == CaseSpec::Source::generate ? "generate" : "import"},
+        {"hash", specimen_cache_entry("", spec.specimen_hash).string()},
+        {"from_cache", spec.source == CaseSpec::Source::generate && !generated},
+        {"count", specimen.radius.size()},
+        {"porosity", st.porosity},
+        {"coordination", st.coordination},
+        {"mechanical_coordination", st.mechanical_coordination},
+        {"floaters", st.floaters},
+        {"floaters_before_reduction", st.floaters_before_reduction},
+        {"locked_in_stress_MPa", st.locked_in_stress / kMPa},
+        {"packing_friction", st.friction_used},
+        {"genesis_steps", st.steps},
+        {"size_mm", {st.size[0] * 1e3, st.size[1] * 1e3, st.size[2] * 1e3}},
+        {"bonds", bonds},
+        {"genesis_or_load_seconds", genesis_seconds}}},
+      {"numerics",
+       {{"local_damping", spec.local_damping},
+        {"density_scaling", spec.density_scaling},
+        {"timestep_s", sim.timestep()},
+        {"effective_density_kg_m3", effective_density},
+        {"moduli_strain_half_window", w},
+        {"moduli_stress_half_window_MPa", spec.moduli_stress_window / kMPa}}},
+      {"segments", segments},
+      {"bonds_at_end", dem::count_bonds(sim).bonded},
+      {"cracks_total", bonds - dem::count_bonds(sim).bonded},
+      {"steps", sim.step_count()},
+      {"path_seconds", path_seconds},
+      {"total_seconds",
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()}};
+
+  std::filesystem::create_directories(options.out);
+  table.write(options.out / "stages.csv");
+  record.write(options.out / "record.csv");
+  write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace grainwave::verification

@@ -1,0 +1,31 @@
+# A small version of triaxial-5MPa.yaml (200 elements, for a quick look and for CI): in a box
+# only ~5 diameters wide the wall layers keep the frictionless packing near porosity 0.46, so
+# that is the target here. Same law, path and numerics as the full case.
+name: triaxial-5MPa-small
+specimen:
+  source: generate
+  count: 200
+  radius_min: 0.40 mm
+  radius_max: 0.60 mm
+  porosity: 0.46
+  aspect: 2
+  density: 3310 kg/m3
+  seed: 1
+  genesis: {unbalanced_force_ratio: 0.02}
+law:
+  name: li-fjaer
+wall_law:
+  name: hertz-mindlin
+path:
+  type: triaxial
+  stress: 5 MPa
+  stress_rate: 1000 MPa/s
+  strain_rate: 0.4 /s
+  until_strain: 0.015
+stages:
+  every_strain: 0.001
+numerics:
+  local_damping: 0.7
+  density_scaling: true
+  scaled_timestep: 1 us
+  moduli_strain_window: 0.0005

@@ -1,0 +1,96 @@
+// `grainwave run CASE.yaml [--out DIR] [--threads N] [--cache DIR]`: one case file (specimen +
+// stress path + stages), results in DIR (stages.csv, record.csv, summary.json).
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "dem/simulation.hpp"
+#include "verification/case_file.hpp"
+#include "verification/case_runner.hpp"
+#include "verification/cli/command.hpp"
+#include "verification/config.hpp"
+
+namespace grainwave::cli {
+
+namespace {
+
+namespace gv = grainwave::verification;
+
+const Registration kRun{
+    "run", "run one case file: specimen (generated and cached, or imported), stress path, stages",
+    [](CLI::App& sub) -> Action {
+      struct Options {
+        std::string file;
+        std::string out;
+        std::string cache = "results/specimens";
+        int threads = 0;
+        bool quiet = false;
+      };
+      auto o = std::make_shared<Options>();
+      sub.add_option("CASE", o->file, "case file (.yaml)")->required();
+      sub.add_option("--out", o->out, "results folder (default results/<case name>)");
+      sub.add_option("--threads", o->threads, "engine threads (default: all cores)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--cache", o->cache, "specimen cache folder")->capture_default_str();
+      sub.add_flag("--quiet", o->quiet, "no progress lines");
+      return [o]() -> int {
+        gv::CaseSpec spec;
+        try {
+          spec = gv::read_case_file(o->file);
+        } catch (const gv::ConfigError& e) {
+          throw UsageError(e.what());
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(o->file + ": " + e.what());
+        }
+        gv::RunOptions options;
+        options.out = o->out.empty() ? std::filesystem::path("results") / spec.name
+                                     : std::filesystem::path(o->out);
+        options.cache = o->cache;
+        options.threads = o->threads;
+        if (!o->quiet) options.log = [](const std::string& m) { fmt::print(stderr, "  {}\n", m); };
+        fmt::print("run: case {} ({}) -> {}\n", spec.name, spec.path_type, options.out.string());
+        nlohmann::json summary;
+        try {
+          summary = gv::run_case(spec, options);
+        } catch (const gv::SphereFileError& e) {
+          throw UsageError(e.what());
+        } catch (const dem::SimulationFailure& e) {
+          fmt::print(stderr, "run: case {} failed: {}\n", spec.name, e.what());
+          return 1;
+        } catch (const std::runtime_error& e) {
+          fmt::print(stderr, "run: case {} failed: {}\n", spec.name, e.what());
+          return 1;
+        }
+        const auto& sp = summary["specimen"];
+        fmt::print(
+            "run: specimen {} spheres, porosity {:.4f}, coordination {:.3f}, floaters {}, "
+            "locked-in stress {:.4g} MPa, bonds {}{}\n",
+            sp["count"].get<std::size_t>(), sp["porosity"].get<double>(),
+            sp["coordination"].get<double>(), sp["floaters"].get<int>(),
+            sp["locked_in_stress_MPa"].get<double>(), sp["bonds"].get<int>(),
+            sp["from_cache"].get<bool>() ? " (cached)" : "");
+        for (const auto& s : summary["segments"]) {
+          std::string extra;
+          if (s.contains("peak_differential_stress_MPa"))
+            extra += fmt::format(", peak q {:.4g} MPa at eps {:.4g}",
+                                 s["peak_differential_stress_MPa"].get<double>(),
+                                 s["peak_axial_strain"].get<double>());
+          if (s.contains("E50_GPa"))
+            extra += fmt::format(", E50 {:.4g} GPa, nu50 {:.3f}", s["E50_GPa"].get<double>(),
+                                 s["nu50"].get<double>());
+          fmt::print("run: segment {}: {} steps, {:.1f} s, inertial number {:.2g}{}\n",
+                     s["name"].get<std::string>(), s["steps"].get<long>(),
+                     s["wall_seconds"].get<double>(), s["inertial_number"].get<double>(), extra);
+        }
+        fmt::print("run: {} cracks; path {:.1f} s, total {:.1f} s\n",
+                   summary["cracks_total"].get<int>(), summary["path_seconds"].get<double>(),
+                   summary["total_seconds"].get<double>());
+        return 0;
+      };
+    }};
+
+}  // namespace
+
+}  // namespace grainwave::cli

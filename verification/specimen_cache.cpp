@@ -1,0 +1,122 @@
+#include "verification/specimen_cache.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "verification/atomic_file.hpp"
+
+namespace grainwave::verification {
+
+namespace {
+
+std::string g17(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+nlohmann::json vec(const dem::Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
+dem::Vec3 vec(const nlohmann::json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
+
+}  // namespace
+
+std::filesystem::path specimen_cache_entry(const std::filesystem::path& cache, std::uint64_t hash) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+  return cache / buf;
+}
+
+void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
+                           const std::string& description, const dem::Specimen& s) {
+  const auto dir = specimen_cache_entry(cache, hash);
+  std::ostringstream spheres;
+  spheres << "# grainwave specimen: x y z r (m); box lo " << g17(s.box.lo[0]) << ' '
+          << g17(s.box.lo[1]) << ' ' << g17(s.box.lo[2]) << " hi " << g17(s.box.hi[0]) << ' '
+          << g17(s.box.hi[1]) << ' ' << g17(s.box.hi[2]) << '\n';
+  for (std::size_t i = 0; i < s.radius.size(); ++i)
+    spheres << g17(s.position[i][0]) << ' ' << g17(s.position[i][1]) << ' ' << g17(s.position[i][2])
+            << ' ' << g17(s.radius[i]) << '\n';
+  const dem::GenesisStats& st = s.stats;
+  nlohmann::json j = {{"description", description},
+                      {"count", s.radius.size()},
+                      {"density", s.density},
+                      {"box_lo", vec(s.box.lo)},
+                      {"box_hi", vec(s.box.hi)},
+                      {"porosity", st.porosity},
+                      {"coordination", st.coordination},
+                      {"mechanical_coordination", st.mechanical_coordination},
+                      {"floaters", st.floaters},
+                      {"floaters_before_reduction", st.floaters_before_reduction},
+                      {"locked_in_stress_Pa", st.locked_in_stress},
+                      {"wall_stress_Pa", vec(st.wall_stress)},
+                      {"unbalanced_force_ratio", st.unbalanced_force_ratio},
+                      {"friction_used", st.friction_used},
+                      {"steps", st.steps},
+                      {"size_m", vec(st.size)}};
+  // Spheres first: an entry counts as present only once its genesis.json exists.
+  write_file_atomically(dir / "specimen.txt", spheres.str());
+  write_file_atomically(dir / "genesis.json", j.dump(2) + "\n");
+}
+
+std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& cache,
+                                                  std::uint64_t hash,
+                                                  const std::string& description) {
+  const auto dir = specimen_cache_entry(cache, hash);
+  std::ifstream meta(dir / "genesis.json");
+  std::ifstream spheres(dir / "specimen.txt");
+  if (!meta || !spheres) return std::nullopt;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(meta);
+    if (j.at("description").get<std::string>() != description) return std::nullopt;
+    dem::Specimen s;
+    s.density = j.at("density").get<double>();
+    s.box.lo = vec(j.at("box_lo"));
+    s.box.hi = vec(j.at("box_hi"));
+    dem::GenesisStats& st = s.stats;
+    st.porosity = j.at("porosity").get<double>();
+    st.coordination = j.at("coordination").get<double>();
+    st.mechanical_coordination = j.at("mechanical_coordination").get<double>();
+    st.floaters = j.at("floaters").get<int>();
+    st.floaters_before_reduction = j.at("floaters_before_reduction").get<int>();
+    st.locked_in_stress = j.at("locked_in_stress_Pa").get<double>();
+    st.wall_stress = vec(j.at("wall_stress_Pa"));
+    st.unbalanced_force_ratio = j.at("unbalanced_force_ratio").get<double>();
+    st.friction_used = j.at("friction_used").get<double>();
+    st.steps = j.at("steps").get<std::int64_t>();
+    st.size = vec(j.at("size_m"));
+    std::string line;
+    while (std::getline(spheres, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream in(line);
+      double x, y, z, r;
+      if (!(in >> x >> y >> z >> r)) return std::nullopt;
+      s.position.emplace_back(x, y, z);
+      s.radius.push_back(r);
+    }
+    if (s.radius.size() != j.at("count").get<std::size_t>()) return std::nullopt;
+    return s;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+dem::Specimen cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
+                              const std::string& description, const dem::GenesisParams& params,
+                              bool* generated) {
+  if (auto s = load_cached_specimen(cache, hash, description)) {
+    if (generated) *generated = false;
+    return *s;
+  }
+  dem::Specimen s = dem::generate_specimen(params);
+  store_cached_specimen(cache, hash, description, s);
+  if (generated) *generated = true;
+  return s;
+}
+
+}  // namespace grainwave::verification
