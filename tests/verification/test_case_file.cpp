@@ -1,0 +1,154 @@
+// Case files of `grainwave run`: every path type parses; bad files fail with file, line and key.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "verification/case_file.hpp"
+#include "verification/config.hpp"
+
+using namespace grainwave::verification;
+
+namespace {
+
+const char* kGood = R"(name: t
+specimen:
+  count: 200
+  radius_min: 0.4 mm
+  radius_max: 0.6 mm
+  porosity: 0.45
+  seed: 3
+law:
+  name: li-fjaer
+  s_t: 4 MPa
+path:
+  type: triaxial
+  stress: 2 MPa
+  stress_rate: 500 MPa/s
+  strain_rate: 0.2 /s
+  until_strain: 0.01
+  cycles:
+    - at_strain: 0.004
+      unload_by: 1 MPa
+stages:
+  every_strain: 0.0005
+numerics:
+  scaled_timestep: 1 us
+)";
+
+CaseSpec parse(const std::string& text) {
+  return read_case(ConfigSection::load_string(text, "case.yaml"));
+}
+
+// The ConfigError of a bad case file.
+ConfigError error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return ConfigError("", 0, "", "");
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(CaseFile, ReadsATriaxialCase) {
+  const CaseSpec c = parse(kGood);
+  EXPECT_EQ(c.name, "t");
+  EXPECT_EQ(c.genesis.count, 200);
+  EXPECT_DOUBLE_EQ(c.genesis.radius_min, 0.4e-3);
+  EXPECT_EQ(c.path_type, "triaxial");
+  ASSERT_EQ(c.segments.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.segments[0].axes[0].stress, 2e6);
+  EXPECT_DOUBLE_EQ(c.segments[0].axes[0].stress_rate, 500e6);
+  EXPECT_DOUBLE_EQ(c.segments[1].axes[2].strain_rate, 0.2);
+  EXPECT_DOUBLE_EQ(c.segments[1].until_strain, 0.01);
+  ASSERT_EQ(c.segments[1].cycles.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.segments[1].cycles[0].unload_by, 1e6);
+  EXPECT_DOUBLE_EQ(c.stages.every, 5e-4);
+  EXPECT_DOUBLE_EQ(c.scaled_timestep, 1e-6);
+  const auto& law = std::get<grainwave::dem::LawChoice<grainwave::dem::LiFjaerLaw>>(c.pair_law);
+  EXPECT_DOUBLE_EQ(law.params.s_t, 4e6);
+  EXPECT_DOUBLE_EQ(c.confining_stress, 2e6);
+}
+
+TEST(CaseFile, SpecimenHashFollowsEverythingThatMakesIt) {
+  const CaseSpec a = parse(kGood);
+  EXPECT_EQ(parse(kGood).specimen_hash, a.specimen_hash);
+  EXPECT_NE(parse(replace(kGood, "seed: 3", "seed: 4")).specimen_hash, a.specimen_hash);
+  EXPECT_NE(parse(replace(kGood, "porosity: 0.45", "porosity: 0.46")).specimen_hash,
+            a.specimen_hash);
+  // The law and the path do not change the specimen.
+  EXPECT_EQ(parse(replace(kGood, "s_t: 4 MPa", "s_t: 3 MPa")).specimen_hash, a.specimen_hash);
+  EXPECT_EQ(parse(replace(kGood, "stress: 2 MPa", "stress: 5 MPa")).specimen_hash, a.specimen_hash);
+}
+
+TEST(CaseFile, ReadsHydrostaticUniaxialAndGeneralPaths) {
+  std::string h = replace(kGood, "type: triaxial", "type: hydrostatic");
+  h = replace(h, "  strain_rate: 0.2 /s\n  until_strain: 0.01\n", "");
+  h = replace(h, "  cycles:\n    - at_strain: 0.004\n      unload_by: 1 MPa\n", "");
+  EXPECT_EQ(parse(h).segments.size(), 1u);
+  const CaseSpec u = parse(replace(kGood, "type: triaxial", "type: uniaxial-strain"));
+  EXPECT_EQ(u.segments[1].axes[0].mode, grainwave::dem::AxisMode::strain_rate);
+  EXPECT_EQ(u.segments[1].axes[0].strain_rate, 0.0);
+  const std::string general = R"(specimen: {count: 100}
+path:
+  type: general
+  segments:
+    - name: squeeze
+      x: {stress: 1 MPa, stress_rate: 100 MPa/s}
+      y: {stress: 2 MPa}
+      z: {strain_rate: 0.1 /s}
+      until_stress: 5 MPa
+)";
+  const CaseSpec g = parse(general);
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_EQ(g.segments[0].name, "squeeze");
+  EXPECT_DOUBLE_EQ(g.segments[0].axes[1].stress, 2e6);
+  EXPECT_DOUBLE_EQ(g.segments[0].until_stress, 5e6);
+}
+
+TEST(CaseFile, UnknownKeyNamesFileLineAndKey) {
+  const ConfigError e = error_of(replace(kGood, "  seed: 3\n", "  seed: 3\n  colour: red\n"));
+  EXPECT_EQ(e.file(), "case.yaml");
+  EXPECT_EQ(e.line(), 8);
+  EXPECT_EQ(e.key(), "specimen.colour");
+  EXPECT_NE(std::string(e.what()).find("radius_min"), std::string::npos);  // the allowed keys
+}
+
+TEST(CaseFile, NegativeRadiusNamesFileLineAndKey) {
+  const ConfigError e = error_of(replace(kGood, "radius_min: 0.4 mm", "radius_min: -0.4 mm"));
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_EQ(e.key(), "specimen.radius_min");
+  EXPECT_NE(std::string(e.what()).find("> 0"), std::string::npos);
+}
+
+TEST(CaseFile, MinimumRadiusAboveMaximumNamesTheKey) {
+  const ConfigError e = error_of(replace(kGood, "radius_min: 0.4 mm", "radius_min: 0.7 mm"));
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.key(), "specimen.radius_max");
+  EXPECT_NE(std::string(e.what()).find("radius_min must not exceed radius_max"), std::string::npos);
+}
+
+TEST(CaseFile, UnknownPathListsTheAllowedOnes) {
+  const ConfigError e = error_of(replace(kGood, "type: triaxial", "type: brazilian"));
+  EXPECT_EQ(e.line(), 12);
+  EXPECT_EQ(e.key(), "path.type");
+  const std::string what = e.what();
+  for (const char* allowed : {"hydrostatic", "triaxial", "uniaxial-strain", "general"})
+    EXPECT_NE(what.find(allowed), std::string::npos) << what;
+}
+
+TEST(CaseFile, BadRatesAndLawParametersAreRejected) {
+  EXPECT_EQ(error_of(replace(kGood, "500 MPa/s", "500 MPa")).key(), "path.stress_rate");
+  EXPECT_EQ(error_of(replace(kGood, "0.2 /s", "fast")).key(), "path.strain_rate");
+  EXPECT_EQ(error_of(replace(kGood, "s_t: 4 MPa", "s_t: 4 mm")).key(), "law.s_t");
+  EXPECT_EQ(error_of(replace(kGood, "name: li-fjaer", "name: glue")).key(), "law.name");
+  EXPECT_EQ(error_of(replace(kGood, "  until_strain: 0.01\n", "")).key(), "path.until_strain");
+}
