@@ -12,3 +12,4 @@ grainwave_test(FILE test_contact_law_check.cpp LABELS verification LIBS grainwav
 grainwave_test(FILE test_dynamic_probe_lattice.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_suite.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_case_file.cpp LABELS unit LIBS grainwave::verification)
+grainwave_test(FILE test_case_run.cpp LABELS unit LIBS grainwave::verification)
