@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -165,4 +166,36 @@ TEST(CliFjaer, BadInputExitsTwo) {
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
   }
+}
+
+TEST(CliFjaer, CsvTableOfDynamicModuli) {
+  // The indicative formula written as a CSV table gives the same path as the formula itself.
+  const std::string csv = testing::TempDir() + "dynamic.csv";
+  {
+    std::ofstream out(csv);
+    out << "sigma_m_MPa,E_dynamic_GPa,nu_dynamic\n";
+    for (int i = 0; i <= 160; ++i) {
+      const double s = 0.25 * i;
+      out << s << "," << 3.0 + 2.2 * std::sqrt(s) << ",0.18\n";
+    }
+  }
+  const Result tabled =
+      run("fjaer --path triaxial --confining '5 MPa' --to 0.5% --points 5 "
+          "--dynamic-table '" +
+              csv + "' --json",
+          false);
+  const Result formula =
+      run("fjaer --path triaxial --confining '5 MPa' --to 0.5% --points 5 --json", false);
+  ASSERT_EQ(tabled.exit_code, 0) << tabled.output;
+  ASSERT_EQ(formula.exit_code, 0) << formula.output;
+  const double a = nlohmann::json::parse(tabled.output)["samples"].back()["sigma_z_Pa"];
+  const double b = nlohmann::json::parse(formula.output)["samples"].back()["sigma_z_Pa"];
+  EXPECT_NEAR(a, b, 1e-4 * b);
+  // A header without the needed columns is rejected, naming them.
+  const std::string bad = testing::TempDir() + "bad.csv";
+  std::ofstream(bad) << "stress,E\n1,2\n";
+  const Result r =
+      run("fjaer --path triaxial --confining 5e6 --to 0.5% --dynamic-table '" + bad + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("nu_dynamic"), std::string::npos) << r.output;
 }
