@@ -127,7 +127,6 @@ struct FitProblem {
   std::vector<std::vector<std::vector<std::size_t>>> observations_by_leg;  // [record][leg]
   FjaerParameters base;
   const DynamicModuli* dynamic;
-  std::array<bool, 4> free;
   std::vector<int> free_index;  // parameter index of each fit variable
   std::array<double, 4> scale;  // fit variable = parameter / scale
   FjaerSolverOptions options;
@@ -216,7 +215,6 @@ FjaerFit fit_fjaer(std::span<const FjaerRecord> records, const FjaerParameters& 
   problem.records = records;
   problem.base = initial;
   problem.dynamic = &dynamic;
-  problem.free = free;
   problem.options = options;
   problem.options.relative_tolerance = std::min(options.relative_tolerance, 1e-11);
   const std::array<double, 4> start{initial.inv_p0, initial.p1, initial.d, initial.beta_d};

@@ -80,6 +80,7 @@ class DynamicModuli {
   Function f_;
 };
 
+// Defaults: the indicative Castlegate values of physics.md §4.5.
 struct FjaerParameters {
   enum class ReferenceStress { mean, axial };
   double inv_p0 = 1e9;   // 1/P_0 [Pa]
@@ -91,9 +92,6 @@ struct FjaerParameters {
   ReferenceStress sigma_ref = ReferenceStress::mean;
   bool term_a = true;
   bool term_b = true;
-
-  // physics.md §4.5 indicative Castlegate values (these defaults).
-  static FjaerParameters castlegate_indicative() { return {}; }
 };
 
 enum class LegKind { hydrostatic, triaxial, uniaxial_strain };
