@@ -3,3 +3,7 @@
 add_executable(grainwave-bench grainwave_bench.cpp)
 target_link_libraries(grainwave-bench PRIVATE grainwave_options grainwave::dem)
 set_target_properties(grainwave-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# grainwave-probe-bench: wall cost of one dynamic probe (P + two S) at 4509 elements.
+add_executable(grainwave-probe-bench probe_bench.cpp)
+target_link_libraries(grainwave-probe-bench PRIVATE grainwave_options grainwave::dem)
+set_target_properties(grainwave-probe-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

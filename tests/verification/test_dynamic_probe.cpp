@@ -1,0 +1,115 @@
+// Dynamic probe analysis (verification/dynamic_probe.hpp) on a small bonded random specimen:
+// amplitude independence of the picked velocities, stages.csv values from the moduli of
+// verification/moduli.hpp (eqs 15, 19, 20, 23, 24; the formulas themselves are tested against
+// hand values in test_moduli.cpp), trace files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "tests/dem/test_probe_specimen.hpp"
+#include "verification/dynamic_probe.hpp"
+#include "verification/moduli.hpp"
+#include "verification/results.hpp"
+#include "verification/stage_columns.hpp"
+
+#if defined(GRAINWAVE_WITH_LI_FJAER)
+namespace {
+
+namespace gv = grainwave::verification;
+namespace gs = grainwave::signal;
+using grainwave::dem::Simulation;
+
+// 6 × 6 × 14 bonded spheres under 1 MPa, probed along z (transducers at 1/4 and 3/4).
+Simulation& specimen() {
+  static Simulation sim = grainwave::dem::probe_testing::bonded_specimen(6, 6, 14, 504, 1e6, 1500);
+  return sim;
+}
+
+gv::DynamicMeasurement measure(double strain_amplitude) {
+  gv::DynamicProbeOptions o;
+  o.probe.strain_amplitude = strain_amplitude;
+  o.probe.settle_max_steps = 3000;
+  o.probe.settle_force_ratio = 1e-5;
+  return gv::measure_dynamic(specimen(), o);
+}
+
+const gv::DynamicMeasurement& reference() {
+  static const gv::DynamicMeasurement m = measure(1e-5);
+  return m;
+}
+
+TEST(DynamicProbe, HalvingTheAmplitudeChangesVelocitiesByLessThanHalfAPercent) {
+  const gv::DynamicMeasurement& full = reference();
+  const gv::DynamicMeasurement half = measure(0.5e-5);
+  const gv::AxisModuli* a = full.find(2, gs::Method::first_peak);
+  const gv::AxisModuli* b = half.find(2, gs::Method::first_peak);
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  std::printf("Vp %.2f / %.2f m/s, Vs %.2f (%.2f, %.2f) / %.2f m/s, density %.1f kg/m3\n", a->vp,
+              b->vp, a->vs, a->vs_polarization_a, a->vs_polarization_b, b->vs, full.density);
+  ASSERT_TRUE(std::isfinite(a->vp) && std::isfinite(a->vs));
+  EXPECT_LT(std::abs(b->vp / a->vp - 1.0), 0.005);
+  EXPECT_LT(std::abs(b->vs_polarization_a / a->vs_polarization_a - 1.0), 0.005);
+  EXPECT_LT(std::abs(b->vs_polarization_b / a->vs_polarization_b - 1.0), 0.005);
+  // Nothing slipped or broke; the wave strain is far below the contact strains.
+  for (const auto& p : full.pulses) {
+    EXPECT_EQ(p.contacts_lost, 0);
+    EXPECT_LT(p.wave_strain, 1e-4);
+    std::printf("  %s along %d pol %d: slip work %.3g J, wave strain %.3g\n",
+                p.direction.is_p() ? "P" : "S", p.direction.axis, p.direction.polarization,
+                p.slip_work, p.wave_strain);
+  }
+  EXPECT_TRUE(full.probe.plasticity_frozen);
+}
+
+TEST(DynamicProbe, StageValuesAreTheModuliOfThePickedVelocities) {
+  const gv::DynamicMeasurement& m = reference();
+  const double k_static = 1e9;
+  const auto values = gv::dynamic_stage_values(m, 2, gs::Method::first_peak, k_static);
+  std::map<std::string, double> v(values.begin(), values.end());
+  const gv::AxisModuli* a = m.find(2, gs::Method::first_peak);
+  ASSERT_NE(a, nullptr);
+  namespace c = gv::columns;
+  const double rho = m.density;
+  EXPECT_EQ(v.at(c::kVp), a->vp);
+  EXPECT_EQ(v.at(c::kVs), 0.5 * (a->vs_polarization_a + a->vs_polarization_b));
+  EXPECT_DOUBLE_EQ(v.at(c::kKDynamic), gv::bulk_modulus_dynamic(rho, a->vp, a->vs) / 1e9);
+  EXPECT_DOUBLE_EQ(v.at(c::kEDynamic), gv::young_modulus_dynamic(rho, a->vp, a->vs) / 1e9);
+  EXPECT_DOUBLE_EQ(v.at(c::kNuDynamic), gv::poisson_ratio_dynamic(a->vp, a->vs));
+  EXPECT_DOUBLE_EQ(v.at(c::kHDynamic), gv::oedometric_modulus_dynamic(rho, a->vp) / 1e9);
+  EXPECT_DOUBLE_EQ(v.at(c::kNonElasticCompliance),
+                   gv::nonelastic_compliance(k_static, a->bulk) * 1e9);
+  // One Vp and one Vs column per picker.
+  for (gs::Method method : gs::kAllMethods) {
+    const std::string name(gs::method_name(method));
+    EXPECT_EQ(v.count(c::velocity_by_picker(c::kVp, name)), 1u) << name;
+    EXPECT_EQ(v.count(c::velocity_by_picker(c::kVs, name)), 1u) << name;
+  }
+  // Without K_static there is no P column.
+  const auto no_p = gv::dynamic_stage_values(m, 2, gs::Method::first_peak);
+  for (const auto& [name, value] : no_p) EXPECT_NE(name, c::kNonElasticCompliance);
+}
+
+TEST(DynamicProbe, TracesAreWrittenPerPulse) {
+  const gv::DynamicMeasurement& m = reference();
+  const auto dir = std::filesystem::temp_directory_path() / "grainwave_test_dynamic_probe";
+  std::filesystem::remove_all(dir);
+  const auto files = gv::write_traces(m.probe, dir, "stage003");
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[0].filename(), "stage003_P_zz.csv");
+  EXPECT_EQ(files[1].filename(), "stage003_S_zx.csv");
+  EXPECT_EQ(files[2].filename(), "stage003_S_zy.csv");
+  const gv::StageTable t = gv::StageTable::read(files[0]);
+  EXPECT_EQ(t.rows(), m.probe.traces[0].receiver.size());
+  const auto receiver = t.column("receiver_m_s");
+  EXPECT_EQ(receiver[10], m.probe.traces[0].receiver[10]);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+#endif
