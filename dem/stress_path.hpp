@@ -75,10 +75,10 @@ struct StageRule {
 };
 
 struct PathControls {
-  int sample_interval = 20;         // steps between record samples
-  double servo_relaxation = 0.5;    // α_s of physics.md §6.4
-  double servo_max_velocity = 0.1;  // m/s
-  double settle_tolerance = 0.005;  // all-stress segments: |σ − target| / target
+  int sample_interval = 20;          // steps between record samples
+  double servo_relaxation = 0.5;     // α_s of physics.md §6.4
+  double servo_max_velocity = 0.05;  // m/s (a hydrostatic ramp of 1 GPa/s needs ~0.01)
+  double settle_tolerance = 0.005;   // all-stress segments: |σ − target| / target
   double settle_unbalanced_ratio = 1e-2;
   double servo_error_floor = 1e5;  // Pa: relative servo errors use max(|target|, this)
 };
