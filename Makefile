@@ -14,18 +14,19 @@ all: build
 setup:
 	@scripts/setup
 
-# Configure once per preset (re-running CMake is left to the build, which does it when needed).
-build/release/CMakeCache.txt: | setup
+# Configure once per preset (re-running CMake is left to the build, which does it when needed);
+# the generated Makefile is the mark, so a configure that failed half-way runs again.
+build/release/Makefile: | setup
 	cmake --preset release -DGRAINWAVE_WERROR=$(WERROR)
-build/asan/CMakeCache.txt: | setup
+build/asan/Makefile: | setup
 	cmake --preset asan -DGRAINWAVE_WERROR=$(WERROR)
-build/bench/CMakeCache.txt: | setup
+build/bench/Makefile: | setup
 	cmake --preset bench
 
-build: setup build/release/CMakeCache.txt
+build: setup build/release/Makefile
 	cmake --build --preset release -j $(JOBS)
 
-build-asan: setup build/asan/CMakeCache.txt
+build-asan: setup build/asan/Makefile
 	cmake --build --preset asan -j $(JOBS)
 
 # The default verification run: `grainwave verify SUITE` writes results/SUITE/ (manifest.json,
@@ -48,7 +49,7 @@ format:
 format-check:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror && echo "format: clean"
 
-bench: setup build/bench/CMakeCache.txt
+bench: setup build/bench/Makefile
 	cmake --build --preset bench -j $(JOBS)
 
 clean:

@@ -1,6 +1,4 @@
 #pragma once
-// NOTE TO ENGINEERS WORKING IN THIS CHECKOUT NOW: read /work/main/WORKING_AGREEMENT.md first
-// (git rules, your own build folder, clang-format, the 23:00 UTC deadline). Lead, 20:58 UTC.
 // The contract between the engine and a contact law.
 //
 // A law is a struct with

@@ -15,4 +15,3 @@ grainwave_test(FILE test_dynamic_probe.cpp LABELS unit LIBS grainwave::verificat
 grainwave_test(FILE test_case_file.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_case_run.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_case_rate.cpp LABELS verification LIBS grainwave::verification)
-grainwave_test(FILE test_case_rate.cpp LABELS verification LIBS grainwave::verification)
