@@ -3,10 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <memory>
 #include <stdexcept>
 
 #include "reports/dependencies.hpp"
@@ -100,16 +97,9 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
   // gnuplot runs in the figure folder so the script's relative paths work when re-run by hand.
   const std::string command = "cd '" + dir.string() + "' && '" + gnuplot_path() + "' '" +
                               out.script.filename().string() + "' 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) throw std::runtime_error("cannot run gnuplot for figure " + figure.name);
-  std::string messages;
-  std::array<char, 256> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe.get())) {
-    messages += buffer.data();
-  }
-  const int status = pclose(pipe.release());
-  if (status != 0 || !std::filesystem::exists(out.svg)) {
-    throw std::runtime_error("gnuplot failed on " + out.script.string() + ": " + messages);
+  const CommandOutput run = run_command(command);
+  if (run.status != 0 || !std::filesystem::exists(out.svg)) {
+    throw std::runtime_error("gnuplot failed on " + out.script.string() + ": " + run.text);
   }
   return out;
 }
