@@ -26,8 +26,9 @@ build/bench/Makefile: | setup
 build: setup build/release/Makefile
 	cmake --build --preset release -j $(JOBS)
 
+# Only what the sanitizer run needs: the unit-test executables (the unit-tests target).
 build-asan: setup build/asan/Makefile
-	cmake --build --preset asan -j $(JOBS)
+	cmake --build --preset asan -j $(JOBS) --target unit-tests
 
 # The default verification run: `grainwave verify SUITE` writes results/SUITE/ (manifest.json,
 # checks.json, one folder per case) and the report results/SUITE/report/index.html + report.md.

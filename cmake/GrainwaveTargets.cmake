@@ -42,4 +42,8 @@ function(grainwave_test)
     TEST_PREFIX "${dir}."
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
+  # The sanitizer run (make test-asan) builds only the executables of unit tests.
+  if("unit" IN_LIST T_LABELS)
+    add_dependencies(unit-tests ${target})
+  endif()
 endfunction()

@@ -160,7 +160,9 @@ struct State {
   std::array<double, kWallCount> wall_position{};
   std::array<double, kWallCount> wall_reference_position{};  // at the last rebuild
   std::array<WallControl, kWallCount> wall_control{};
-  std::array<Vec3, kWallCount> wall_force{};        // force of the particles on each wall
+  // Force of the particles on each wall (Eigen vectors are not zeroed by {}: spelled out).
+  std::array<Vec3, kWallCount> wall_force{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+                                          Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   std::array<double, kWallCount> wall_stiffness{};  // Σ (k_n + γ_n/Δt) of its contacts
   std::array<int, kWallCount> wall_contacts{};
   Box strain_reference;  // wall positions at which strains are zero

@@ -54,9 +54,7 @@ TEST(StressPath, InertialNumber) {
   EXPECT_NEAR(inertial_number(0.2, 1e-3, 3310.0, 5e6), 0.2 * 1e-3 * std::sqrt(3310.0 / 5e6), 1e-18);
 }
 
-// DISABLED (fails at HEAD, see the closing note of the session): with the servo cap of 0.05 m/s
-// (commit 86d335b) a particle escapes through a wall at step 30997.
-TEST(StressPath, DISABLED_HydrostaticTo15MPaBreaksNoBondAndCoordinationDoesNotFall) {
+TEST(StressPath, HydrostaticTo15MPaBreaksNoBondAndCoordinationDoesNotFall) {
   int bonds = 0;
   Simulation sim = bonded(&bonds);
   ASSERT_GT(bonds, 100);
@@ -127,9 +125,7 @@ TEST(StressPath, UniaxialStrainKeepsLateralPlatesFixed) {
   EXPECT_LT(end.stress[0] - start.stress[0], end.stress[2] - start.stress[2]);
 }
 
-// DISABLED (fails at HEAD, see the closing note of the session): with the servo cap of 0.05 m/s
-// (commit 86d335b) a particle escapes through a wall at step 18390.
-TEST(StressPath, DISABLED_UnloadingRightAfterReversalIsStifferThanLoading) {
+TEST(StressPath, UnloadingRightAfterReversalIsStifferThanLoading) {
   Simulation sim = bonded();
   auto segments = triaxial_path(2e6, 2e6 / 0.004, 0.2, 0.004);
   segments[1].cycles.push_back(Cycle{0.002, kUnset, 1.5e6});
