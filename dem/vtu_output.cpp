@@ -9,19 +9,30 @@
 
 namespace grainwave::dem {
 
-namespace {
-
 // Write to file.tmp, then rename: readers never see half a file.
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
+void write_file_atomically(const std::filesystem::path& file, std::string_view text) {
   const std::filesystem::path tmp = file.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    if (!out)
+      throw std::runtime_error("cannot write " + file.string() + " (via " + tmp.string() + ")");
     out << text;
-    if (!out) throw std::runtime_error("writing " + tmp.string() + " failed");
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp);
+      throw std::runtime_error("writing " + file.string() + " failed");
+    }
   }
-  std::filesystem::rename(tmp, file);
+  std::error_code error;
+  std::filesystem::rename(tmp, file, error);
+  if (error) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + file.string() + ": " +
+                             error.message());
+  }
 }
+
+namespace {
 
 void begin(std::ostringstream& os, std::size_t points, std::size_t cells) {
   os << std::setprecision(17);
@@ -97,7 +108,7 @@ void Simulation::write_particles_vtu(const std::filesystem::path& file) const {
   scalars(os, "Int32", "id", id);
   os << "</PointData>\n";
   end(os);
-  write_atomically(file, os.str());
+  write_file_atomically(file, os.str());
 }
 
 void Simulation::write_contacts_vtu(const std::filesystem::path& file) const {
@@ -128,7 +139,7 @@ void Simulation::write_contacts_vtu(const std::filesystem::path& file) const {
   scalars(os, "Int32", "id_j", id_j);  // −1 − wall for wall contacts
   os << "</CellData>\n";
   end(os);
-  write_atomically(file, os.str());
+  write_file_atomically(file, os.str());
 }
 
 PvdSeries::PvdSeries(std::filesystem::path pvd_file) : file_(std::move(pvd_file)) {}
@@ -145,7 +156,7 @@ void PvdSeries::add(double time, const std::filesystem::path& vtu_file) {
   for (const auto& [t, f] : entries_)
     os << "<DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
   os << "</Collection>\n</VTKFile>\n";
-  write_atomically(file_, os.str());
+  write_file_atomically(file_, os.str());
 }
 
 }  // namespace grainwave::dem

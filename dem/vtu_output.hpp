@@ -3,9 +3,14 @@
 // files themselves are written by Simulation::write_particles_vtu / write_contacts_vtu.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grainwave::dem {
+
+// Writes `text` to file.tmp, then renames it to `file`: readers never see half a file. Throws
+// std::runtime_error naming `file` on failure. Shared by the VTU, PVD and strain-slice writers.
+void write_file_atomically(const std::filesystem::path& file, std::string_view text);
 
 class PvdSeries {
  public:
