@@ -7,3 +7,7 @@ set_target_properties(grainwave-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJ
 add_executable(grainwave-probe-bench probe_bench.cpp)
 target_link_libraries(grainwave-probe-bench PRIVATE grainwave_options grainwave::dem)
 set_target_properties(grainwave-probe-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# grainwave-strain-bench: wall cost of one local strain slice (paper Fig 16) at 4509 elements.
+add_executable(grainwave-strain-bench strain_slice_bench.cpp)
+target_link_libraries(grainwave-strain-bench PRIVATE grainwave_options grainwave::dem)
+set_target_properties(grainwave-strain-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
