@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/QR>
+
 #include "dem/strain_field.hpp"
 #include "dem_test_support.hpp"
 
@@ -247,8 +249,55 @@ TEST(StrainField, AffineCompressionAndShearRecoveredExactly) {
     }
 }
 
+// For a non-affine field the gradient, the fitted displacement and D²_min are those of the
+// weighted least-squares problem as documented (w = r³ exp(−2 d²/R²) within R, slab only), solved
+// here independently by QR of the weighted design matrix [1, X].
+TEST(StrainField, NonAffineFitMatchesAnIndependentLeastSquaresSolve) {
+  const Cloud cloud = random_cloud(4509, 29);
+  std::vector<Vec3> current;
+  for (const Vec3& x : cloud.reference)
+    current.push_back(x + 1e-4 * Vec3(std::sin(300 * x.z()), std::cos(250 * x.x()) * x.y() / 0.01,
+                                      -std::sin(200 * x.x() + 100 * x.z())));
+  const StrainSliceOptions o = zox_mid_slice(cloud.box, 7, 13, 2.5e-3);
+  const StrainSlice slice = local_strain_slice(cloud.reference, current, cloud.radii, o);
+  for (int k : {0, 6, 12})
+    for (int i : {0, 3, 6}) {
+      const Vec3 g(slice.cell_x(i), o.y, slice.cell_z(k));
+      std::vector<int> near;
+      for (std::size_t p = 0; p < cloud.reference.size(); ++p)
+        if (std::abs(cloud.reference[p].y() - o.y) <= o.half_thickness &&
+            (cloud.reference[p] - g).norm() <= o.radius)
+          near.push_back(static_cast<int>(p));
+      const int n = static_cast<int>(near.size());
+      Eigen::MatrixXd design(n, 4);
+      Eigen::MatrixXd rhs(n, 3);
+      Eigen::VectorXd weight(n);
+      for (int m = 0; m < n; ++m) {
+        const int p = near[m];
+        const Vec3 dx = cloud.reference[p] - g;
+        weight[m] =
+            std::pow(cloud.radii[p], 3) * std::exp(-2.0 * dx.squaredNorm() / (o.radius * o.radius));
+        const double root = std::sqrt(weight[m]);
+        design.row(m) << root, root * dx.transpose();
+        rhs.row(m) = root * (current[p] - cloud.reference[p]).transpose();
+      }
+      const Eigen::MatrixXd solution = design.colPivHouseholderQr().solve(rhs);  // 4 × 3
+      const Eigen::Matrix3d gradient = solution.bottomRows(3).transpose();
+      const Vec3 at_g = solution.row(0).transpose();
+      const Eigen::MatrixXd residual = design * solution - rhs;
+      const double d2min = residual.squaredNorm() / weight.sum();
+      const StrainCell& c = slice.at(i, k);
+      EXPECT_EQ(c.count, n);
+      EXPECT_LT(max_abs(c.strain + 0.5 * (gradient + gradient.transpose())), 1e-12);
+      EXPECT_LT((c.displacement - at_g).norm(), 1e-15);
+      EXPECT_NEAR(c.d2min, d2min, 1e-9 * d2min);
+      EXPECT_GT(d2min, 0.0);
+    }
+}
+
 // Upper half compressed axially by e, lower half at rest (continuous displacement): cells more
-// than R from the boundary see exactly e or 0; each column's ε_v crosses e/2 within R of it.
+// than R from the boundary see exactly e or 0 and no non-affine residual; each column's ε_v
+// crosses e/2 within R of the boundary, where D²_min is positive.
 TEST(StrainField, StepInVolumetricStrainSitsAtTheBoundary) {
   const Cloud cloud = random_cloud(4509, 11);
   const double e = 0.01, z_step = 0.55 * cloud.box.hi.z();
@@ -269,6 +318,13 @@ TEST(StrainField, StepInVolumetricStrainSitsAtTheBoundary) {
       if (z > z_step + radius) {
         EXPECT_NEAR(eps_v, e, 1e-12) << i << ' ' << k;
         EXPECT_NEAR(slice.at(i, k).strain(2, 2), e, 1e-12);
+      }
+      // The kink is the only non-affine part of the field: D²_min sees it and nothing else.
+      if (std::abs(z - z_step) > radius) {
+        EXPECT_LT(slice.at(i, k).d2min, 1e-30);
+      }
+      if (std::abs(z - z_step) < 0.25 * radius) {
+        EXPECT_GT(slice.at(i, k).d2min, 1e-14);
       }
       EXPECT_GT(eps_v, -0.25 * e);
       EXPECT_LT(eps_v, 1.25 * e);
@@ -518,6 +574,7 @@ TEST(StrainField, FromSimulationStates) {
   gt::Pack pack = gt::jittered_lattice(12, 1.1e-3, 0.4e-3, 0.5e-3, 0.2e-3, 5);
   gt::no_walls(pack.model);
   Simulation reference(pack.model, pack.positions);
+  reference.rebuild_neighbours();  // re-sorts the storage order: ids must still map
   const std::vector<Vec3> stored = positions_by_id(reference);
   ASSERT_EQ(stored.size(), pack.positions.size());
   for (std::size_t id = 0; id < stored.size(); ++id) EXPECT_EQ(stored[id], pack.positions[id]);
@@ -527,6 +584,7 @@ TEST(StrainField, FromSimulationStates) {
   a << 0.002, 0.0, 0.001, 0.0, 0.002, 0.0, -0.0005, 0.0, -0.01;
   for (std::size_t id = 0; id < stored.size(); ++id)
     current.set_position(static_cast<int>(id), stored[id] + a * stored[id]);
+  current.rebuild_neighbours();
   const StrainSliceOptions o = zox_mid_slice(current.model().box, 6, 6, 3e-3);
   const Eigen::Matrix3d expected = -0.5 * (a + a.transpose());
   for (const StrainSlice& slice :
