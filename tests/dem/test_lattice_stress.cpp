@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "dem/lattice.hpp"
 #include "dem/simulation.hpp"
 #include "dem_test_support.hpp"
 
@@ -20,51 +21,16 @@ namespace {
 constexpr double kR = 0.5e-3;
 constexpr double kKn = 1e7, kKt = 3e6;
 
-struct Lattice {
-  std::vector<Vec3> sites;       // undeformed
-  std::vector<Vec3> neighbours;  // nearest-neighbour vectors of a site
-  double site_volume;            // volume per site (undeformed)
-  std::vector<int> interior;     // ids whose every neighbour exists
-};
-
-// FCC: cube edge a_c = √2 d; SC: a = d, with d the neighbour distance.
-Lattice make_lattice(bool fcc, int cells, double d) {
-  Lattice l;
-  const double a = fcc ? std::sqrt(2.0) * d : d;
-  std::vector<Vec3> basis = {Vec3::Zero()};
-  if (fcc) basis = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
-  for (int k = 0; k < cells; ++k)
-    for (int j = 0; j < cells; ++j)
-      for (int i = 0; i < cells; ++i)
-        for (const Vec3& b : basis) l.sites.push_back(a * (Vec3(i, j, k) + b));
-  if (fcc) {
-    for (int s1 : {-1, 1})
-      for (int s2 : {-1, 1}) {
-        l.neighbours.push_back(0.5 * a * Vec3(s1, s2, 0));
-        l.neighbours.push_back(0.5 * a * Vec3(s1, 0, s2));
-        l.neighbours.push_back(0.5 * a * Vec3(0, s1, s2));
-      }
-  } else {
-    for (int ax = 0; ax < 3; ++ax)
-      for (int s : {-1, 1}) {
-        Vec3 v = Vec3::Zero();
-        v[ax] = s * a;
-        l.neighbours.push_back(v);
-      }
-  }
-  l.site_volume = a * a * a / basis.size();
-  const double lo = 1.01 * a, hi = (cells - 1) * a - 0.01 * a;  // a full shell inside
-  for (std::size_t s = 0; s < l.sites.size(); ++s)
-    if ((l.sites[s].array() > lo).all() && (l.sites[s].array() < hi).all())
-      l.interior.push_back(static_cast<int>(s));
-  return l;
-}
-
 void check_lattice(bool fcc) {
   const double overlap0 = 2e-9;  // pre-compression so that every neighbour is in contact
   const double d = 2 * kR - overlap0;
-  const Lattice lat = make_lattice(fcc, fcc ? 5 : 7, d);
-  ASSERT_FALSE(lat.interior.empty());
+  const int cells = fcc ? 5 : 7;
+  const Lattice lat =
+      make_lattice({fcc ? CubicLattice::face_centred_cubic : CubicLattice::simple_cubic,
+                    {cells, cells, cells},
+                    d});
+  const std::vector<std::int32_t> interior = lat.interior(lat.cube_edge);  // a full shell inside
+  ASSERT_FALSE(interior.empty());
   // Compression-positive strain (x = (I − ε) x0), with a shear part.
   Eigen::Matrix3d eps;
   eps << 1.0e-6, 0.3e-6, -0.2e-6, 0.3e-6, -0.4e-6, 0.5e-6, -0.2e-6, 0.5e-6, 0.7e-6;
@@ -87,8 +53,8 @@ void check_lattice(bool fcc) {
   for (std::size_t s = 0; s < lat.sites.size(); ++s)
     sim.set_velocity(static_cast<int>(s), -(eps * lat.sites[s]) / dt);
   sim.evaluate_forces();
-  const double volume = lat.interior.size() * lat.site_volume * deform.determinant();
-  const Eigen::Matrix3d sigma = sim.love_weber_stress(lat.interior, volume);
+  const double volume = interior.size() * lat.site_volume * deform.determinant();
+  const Eigen::Matrix3d sigma = sim.love_weber_stress(interior, volume);
 
   // (1) Exact affine value: σ = (1/v) Σ_nb (l/2) ⊗ F_on_nb, F = k_n u n − k_t Δs.
   Eigen::Matrix3d exact = Eigen::Matrix3d::Zero();
@@ -107,7 +73,7 @@ void check_lattice(bool fcc) {
                                                          << exact;
 
   // (2) Elastic constants (physics.md §7.4 (e): SC; (f): FCC), increment over the pre-stress.
-  const double a = fcc ? std::sqrt(2.0) * d : d;
+  const double a = lat.cube_edge;
   const double c11 = fcc ? 2 * (kKn + kKt) / a : kKn / a;
   const double c12 = fcc ? (kKn - kKt) / a : 0.0;
   const double c44 = fcc ? (kKn + kKt) / a : kKt / (2 * a);

@@ -18,6 +18,7 @@
 #include <numbers>
 #include <vector>
 
+#include "dem/lattice.hpp"
 #include "dem/simulation.hpp"
 #include "dem_test_support.hpp"
 
@@ -29,35 +30,19 @@ constexpr double kR = 0.5e-3;
 constexpr double kD0 = 2 * kR;  // neighbour distance: spheres exactly touching
 constexpr double kDt = 1e-7;
 
-struct Lattice {
-  std::vector<Vec3> sites;
-  std::vector<std::int32_t> interior;  // sites whose 12 neighbours all exist
-};
-
 Lattice fcc(int cells) {
-  Lattice l;
-  const double a = std::sqrt(2.0) * kD0;
-  const Vec3 basis[] = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
-  for (int k = 0; k < cells; ++k)
-    for (int j = 0; j < cells; ++j)
-      for (int i = 0; i < cells; ++i)
-        for (const Vec3& b : basis) l.sites.push_back(a * (Vec3(i, j, k) + b));
-  const double lo = 0.99 * a, hi = (cells - 1) * a - 0.49 * a;  // all 12 neighbours inside
-  for (std::size_t s = 0; s < l.sites.size(); ++s) {
-    if ((l.sites[s].array() > lo).all() && (l.sites[s].array() < hi).all())
-      l.interior.push_back(static_cast<std::int32_t>(s));
-  }
-  return l;
+  return make_lattice({CubicLattice::face_centred_cubic, {cells, cells, cells}, kD0});
 }
 
 // The lattice in the engine, pair law Li–Fjær, no walls; bonded at zero force if asked.
 struct LatticeRun {
   Lattice lattice = fcc(3);
   Simulation sim;
-  double strain = 0.0;  // linear compressive strain ε of the lattice
+  AffineLatticeLoading loading;
 
-  LatticeRun(const LiFjaerLaw::Params& p, bool bonded) : sim(model(p), lattice.sites) {
-    sim.controls().fixed_timestep = kDt;
+  LatticeRun(const LiFjaerLaw::Params& p, bool bonded)
+      : sim(model(p), lattice.sites),
+        loading(sim, lattice, lattice.interior(lattice.cube_edge), kDt) {
     if (bonded) {
       EXPECT_EQ(sim.bond_touching_pairs(1e-9 * kR), touching_pairs());
     }
@@ -81,21 +66,8 @@ struct LatticeRun {
     return n;
   }
 
-  // Moves the lattice affinely to strain ε (velocities of that step, spins 0), evaluates the
-  // forces and returns the pressure of the interior sites.
-  double pressure_at(double eps) {
-    for (std::size_t s = 0; s < lattice.sites.size(); ++s) {
-      const int id = static_cast<int>(s);
-      sim.set_position(id, (1.0 - eps) * lattice.sites[s]);
-      sim.set_velocity(id, -(eps - strain) * lattice.sites[s] / kDt);
-      sim.set_spin(id, Vec3::Zero());
-    }
-    strain = eps;
-    sim.evaluate_forces();
-    const double d = kD0 * (1.0 - eps);
-    const double volume = lattice.interior.size() * d * d * d / std::sqrt(2.0);
-    return sim.love_weber_stress(lattice.interior, volume).trace() / 3.0;
-  }
+  // Pressure of the interior sites (all 12 neighbours present) at linear strain ε.
+  double pressure_at(double eps) { return loading.pressure_at(eps); }
 };
 
 struct Constants {

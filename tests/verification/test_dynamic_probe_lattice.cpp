@@ -14,6 +14,8 @@
 #include <numbers>
 #include <vector>
 
+#include "analytic/lattice.hpp"
+#include "dem/lattice.hpp"
 #include "dem/probe.hpp"
 #include "signal/fft.hpp"
 #include "signal/pickers.hpp"
@@ -21,13 +23,11 @@
 
 namespace {
 
-using grainwave::dem::LawChoice;
-using grainwave::dem::LinearLaw;
-using grainwave::dem::Model;
 using grainwave::dem::Simulation;
 using grainwave::dem::Vec3;
 namespace gv = grainwave::verification;
 namespace gs = grainwave::signal;
+namespace ga = grainwave::analytic;
 constexpr double kPi = std::numbers::pi;
 double kNaN() {
   return std::numeric_limits<double>::quiet_NaN();
@@ -35,7 +35,7 @@ double kNaN() {
 
 // The example lattice of physics.md §7.4 (f): k_n = 1e7 N/m, k_t = 3e6 N/m, R = 0.5 mm,
 // ρ_s = 3310 kg/m³, pre-compressed by an overlap of 1e-4 of the diameter and held by six
-// frictionless linear walls.
+// frictionless linear walls (dem/lattice.hpp); exact speeds from analytic/lattice.hpp.
 struct FccLattice {
   double radius = 0.5e-3;
   double density = 3310.0;
@@ -44,75 +44,31 @@ struct FccLattice {
   double wall_stiffness_factor = 1.0;  // k_wall / k_n
   double mass() const { return 4.0 / 3.0 * kPi * radius * radius * radius * density; }
   double neighbour_distance() const { return 2.0 * radius * (1.0 - 1e-4); }
+  ga::Fcc100Waves waves() const { return {kn, kt, mass(), neighbour_distance()}; }
   double cube() const { return std::sqrt(2.0) * neighbour_distance(); }
-  double plane_spacing() const { return 0.5 * cube(); }
-  // [100]: planes a_c/2 apart, inter-plane stiffness per particle K_p = 2 (k_n + k_t).
-  double omega_c() const { return 2.0 * std::sqrt(2.0 * (kn + kt) / mass()); }
-  double f_c() const { return omega_c() / (2.0 * kPi); }
-  double v_longitudinal() const { return cube() * std::sqrt((kn + kt) / (2.0 * mass())); }
-  double v_transverse() const { return 0.5 * cube() * std::sqrt((kn + kt) / mass()); }
-  double v_phase_longitudinal(double f) const {
-    const double w = 2.0 * kPi * f;
-    return 0.5 * plane_spacing() * w / std::asin(w / omega_c());
-  }
-  double v_group_longitudinal(double f) const {
-    const double x = 2.0 * kPi * f / omega_c();
-    return v_longitudinal() * std::sqrt(1.0 - x * x);
-  }
+  double plane_spacing() const { return waves().plane_spacing(); }
+  double omega_c() const { return waves().cutoff_angular_frequency(); }
+  double f_c() const { return waves().cutoff_frequency(); }
+  double v_longitudinal() const { return waves().longitudinal_velocity(); }
+  double v_transverse() const { return waves().transverse_velocity(); }
+  double v_phase_longitudinal(double f) const { return waves().longitudinal_phase_velocity(f); }
+  double v_group_longitudinal(double f) const { return waves().longitudinal_group_velocity(f); }
 
-  // Lateral faces: a face particle lacks some of the neighbours in the adjacent (100) planes,
-  // so a plane wave polarized along `polarization` would run slower in the surface layer and
-  // drag the interior. Each lateral-surface particle gets the density that keeps its
-  // acceleration in the plane wave equal to the interior's: the fraction of the plane-wave
-  // stiffness Σ_j (k_n n_j,pol² + k_t (1 − n_j,pol²)) over the next-plane neighbours it has
-  // (lateral_faces: the lateral axes whose surfaces are corrected).
+  // nx × ny × nz cubes; lateral surfaces marked in `corrected` get the plane-wave density
+  // correction for waves along x polarized along `polarization`.
   Simulation build(int nx, int ny, int nz, int polarization, std::array<bool, 3> corrected) const {
-    Model model;
-    std::vector<Vec3> positions;
-    const double a = cube();
-    const Vec3 basis[4] = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
-    const Vec3 max_site(nx - 0.5, ny - 0.5, nz - 0.5);
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-          for (const Vec3& b : basis) {
-            const Vec3 site = Vec3(i, j, k) + b;
-            positions.push_back(a * site);
-            double all = 0.0, present = 0.0;
-            for (int sx : {-1, 1})
-              for (int lateral : {1, 2})
-                for (int sl : {-1, 1}) {
-                  Vec3 offset(0.5 * sx, 0, 0);
-                  offset[lateral] = 0.5 * sl;
-                  const Vec3 n = offset.normalized();
-                  const double w = kn * n[polarization] * n[polarization] +
-                                   kt * (1.0 - n[polarization] * n[polarization]);
-                  const Vec3 other = site + offset;
-                  all += w;
-                  const bool missing =
-                      corrected[lateral] &&
-                      (other[lateral] < -1e-9 || other[lateral] > max_site[lateral] + 1e-9);
-                  if (!missing) present += w;
-                }
-            model.density.push_back(density * present / all);
-          }
-    model.radius.assign(positions.size(), radius);
-    LawChoice<LinearLaw> law;
-    law.params.normal_stiffness = kn;
-    law.params.shear_stiffness = kt;
-    law.params.friction_coefficient = 10.0;  // no slip at these amplitudes
-    model.pair_law = law;
-    LawChoice<LinearLaw> wall;
-    wall.params.normal_stiffness = wall_stiffness_factor * kn;
-    model.wall_law = wall;
-    // A face particle lacks four neighbours pressing it outwards with 2√2 k_n δ0 in total;
-    // the wall carries that with its own overlap.
-    const double overlap = 2.0 * radius - neighbour_distance();
-    const double wall_overlap = 2.0 * std::sqrt(2.0) * overlap / wall_stiffness_factor;
-    model.box.lo = Vec3::Constant(-(radius - wall_overlap));
-    model.box.hi = a * max_site + Vec3::Constant(radius - wall_overlap);
-    model.skin = 0.2 * radius;
-    return Simulation(std::move(model), positions);
+    const grainwave::dem::Lattice lattice = grainwave::dem::make_lattice(
+        {grainwave::dem::CubicLattice::face_centred_cubic, {nx, ny, nz}, neighbour_distance()});
+    grainwave::dem::LinearLatticeBlock block;
+    block.radius = radius;
+    block.density = density;
+    block.normal_stiffness = kn;
+    block.shear_stiffness = kt;
+    block.wall_stiffness_factor = wall_stiffness_factor;
+    block.propagation_axis = 0;
+    block.polarization = polarization;
+    block.plane_wave_faces = corrected;
+    return grainwave::dem::make_linear_lattice_block(lattice, block);
   }
 };
 
