@@ -168,6 +168,7 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
                                         std::to_string(o.steps_per_period));
   require(o.record_factor >= 1.0, "record_factor must be >= 1");
   require(o.onset_fraction > 0.0 && o.onset_fraction < 1.0, "onset_fraction must be in (0, 1)");
+  require(o.min_velocity > 0.0, "min_velocity must be > 0");
 
   ProbeResult result;
   result.quality_factor = o.quality_factor;
@@ -234,6 +235,9 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
       const double period = 1.0 / tr.frequency;
       const double omega = 2.0 * kPi * tr.frequency;
       const double onset_level = o.onset_fraction * tr.amplitude;
+      // A strongly attenuated arrival may never reach onset_level: the record then ends as if
+      // the wave had arrived at min_velocity.
+      const double slowest_record = o.record_factor * tr.distance / o.min_velocity + 2.0 * period;
       bool prescribed = false;
 
       for (int k = 0; k < o.max_record_steps; ++k) {
@@ -263,6 +267,7 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
         const double elapsed = (k + 1) * tr.dt;
         if (!std::isnan(tr.onset_time) && elapsed >= o.record_factor * tr.onset_time + 2.0 * period)
           break;
+        if (elapsed >= slowest_record) break;
       }
       if (prescribed) sim.release_group(transmitter);
       tr.contacts_after = sim.contact_count();

@@ -87,6 +87,10 @@ struct ProbeOptions {
   // onset is when the receiver first reaches onset_fraction of v0; at most max_record_steps.
   double record_factor = 3.0;
   double onset_fraction = 0.05;
+  // Nor longer than the record of a wave arriving at min_velocity (m/s: far below the S velocity
+  // of any bonded or stressed packing, ~1000 m/s in the paper's specimen), which bounds the cost
+  // when the arrival stays below onset_fraction (strong attenuation at low stress).
+  double min_velocity = 300.0;
   int max_record_steps = 40000;
   bool track_slip = true;  // energy bookkeeping during the record (slip work), ~10 % cost
 };

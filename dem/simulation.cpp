@@ -470,6 +470,7 @@ void Simulation::do_step(bool integrate) {
   // Per-chunk partial sums (reused: no allocation in the step loop).
   std::vector<ChunkSums>& sums = chunk_sums_;
   sums.assign(chunks, ChunkSums{});
+  if (chunk_cracks_.size() < static_cast<std::size_t>(chunks)) chunk_cracks_.resize(chunks);
   const bool energy = ctl.track_energy && integrate;
   if (st.masses_scaled && !ctl.density_scaling) {
     apply_true_masses();
@@ -504,6 +505,12 @@ void Simulation::do_step(bool integrate) {
         }
       },
       model_.pair_law, model_.wall_law, st.pair_history, st.wall_history);
+
+  // Bond failures of this pass, in chunk order.
+  for (std::vector<Crack>& found : chunk_cracks_) {
+    for (const Crack& crack : found) st.cracks.record(crack);
+    found.clear();
+  }
 
   // 2. Wall resultants (fixed order), servo velocities.
   for (int w = 0; w < kWallCount; ++w) {

@@ -37,6 +37,7 @@
 #include <Eigen/Geometry>
 
 #include "dem/contact_law.hpp"
+#include "dem/crack_log.hpp"
 #include "dem/law_registry.hpp"
 
 namespace grainwave::dem {
@@ -166,6 +167,8 @@ struct State {
   std::array<double, kWallCount> wall_stiffness{};  // Σ (k_n + γ_n/Δt) of its contacts
   std::array<int, kWallCount> wall_contacts{};
   Box strain_reference;  // wall positions at which strains are zero
+  // --- bond failures (eq 9) of the run, in the engine's fixed chunk order -------------------
+  CrackLog cracks;
   // --- time ---------------------------------------------------------------------------------
   double time = 0.0;
   double dt = 0.0;
@@ -321,6 +324,9 @@ class Simulation {
   double unbalanced_force_ratio() const;
   std::vector<ContactInfo> contacts() const;
   int contact_count() const;
+  // Every bond failure so far (eq 9), with time, step, mode, position, pair and stresses; counts
+  // by mode are CrackLog::counts(). Part of the state: snapshots carry it.
+  const CrackLog& crack_log() const { return state_.cracks; }
   double contacts_per_particle() const { return 2.0 * contact_count() / double(size()); }
   // Re-evaluates contact forces at the current positions without advancing time or moving
   // anything (histories advance as at the start of a step). For tests and measurements.
@@ -364,6 +370,9 @@ class Simulation {
   std::vector<double> wall_kn_;
   std::vector<double> pair_kn_, pair_kt_, pair_kb_, wall_kt_;
   std::vector<ChunkSums> chunk_sums_;
+  // Bond failures of one contact pass, per particle chunk; merged in chunk order into
+  // State::cracks, so the log does not depend on the thread count.
+  std::vector<std::vector<Crack>> chunk_cracks_;
   std::vector<double> chunk_kinetic_, chunk_damping_;
   std::vector<Vec3> group_velocity_;
   std::vector<double> particle_critical_dt_;

@@ -178,6 +178,22 @@ struct Kernels {
             pkt[k] = resp.shear_stiffness;
             pkb[k] = resp.bending_stiffness;
           }
+          if constexpr (LawWithBond<PL>) {
+            if (resp.failure != BondFailure::none) [[unlikely]] {
+              Crack crack;
+              crack.time = st.time;
+              crack.step = st.step;
+              crack.mode = resp.failure;
+              crack.position = xi + li * nrm;
+              crack.normal = nrm;
+              crack.particle_i = static_cast<std::uint64_t>(st.id[i]);
+              crack.particle_j = static_cast<std::uint64_t>(st.id[j]);
+              crack.radius = std::min(ri, r[j]);
+              crack.normal_stress = resp.failure_normal_stress;
+              crack.shear_stress = resp.failure_shear_stress;
+              s.chunk_cracks_[c].push_back(crack);
+            }
+          }
           if (resp.delete_contact) {
             h = PH{};
             pa[k] = 0;

@@ -17,7 +17,7 @@ namespace {
 
 constexpr char kMagic[] = "GRAINWAVE-SNAPSHOT";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 2;  // 2: the crack log
 
 // Arrays of Eigen vectors and law histories are copied by their bytes: they are plain doubles
 // (Eigen::Vector3d is three doubles without padding), though not formally trivially copyable.
@@ -222,6 +222,20 @@ void Simulation::serialize(std::vector<unsigned char>& out) const {
     w.put(static_cast<std::uint8_t>(g.prescribed));
     w.put(g.velocity);
   }
+  // The crack log, field by field (a Crack has padding bytes, which must not reach the hash).
+  w.put<std::uint64_t>(st.cracks.size());
+  for (const Crack& k : st.cracks.cracks()) {
+    w.put(k.time);
+    w.put(k.step);
+    w.put(static_cast<std::uint8_t>(k.mode));
+    w.put(k.position);
+    w.put(k.normal);
+    w.put(k.particle_i);
+    w.put(k.particle_j);
+    w.put(k.radius);
+    w.put(k.normal_stress);
+    w.put(k.shear_stress);
+  }
   // Last step's contact forces (measurements).
   w.put_vector(pair_force_j_);
   w.put_vector(pair_torque_j_);
@@ -322,6 +336,25 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
     r.get_vector(g.ids);
     g.prescribed = r.get<std::uint8_t>() != 0;
     g.velocity = r.get<Vec3>();
+  }
+  const auto cracks = r.get<std::uint64_t>();
+  if (cracks > r.remaining()) throw SnapshotError("snapshot is truncated or corrupt (crack count)");
+  for (std::uint64_t c = 0; c < cracks; ++c) {
+    Crack k;
+    k.time = r.get<double>();
+    k.step = r.get<std::int64_t>();
+    const auto mode = r.get<std::uint8_t>();
+    if (mode > static_cast<std::uint8_t>(BondFailure::shear))
+      throw SnapshotError("snapshot is truncated or corrupt (crack mode)");
+    k.mode = static_cast<BondFailure>(mode);
+    k.position = r.get<Vec3>();
+    k.normal = r.get<Vec3>();
+    k.particle_i = r.get<std::uint64_t>();
+    k.particle_j = r.get<std::uint64_t>();
+    k.radius = r.get<double>();
+    k.normal_stress = r.get<double>();
+    k.shear_stress = r.get<double>();
+    st.cracks.record(k);
   }
   std::vector<Vec3> force_j, torque_j, wall_force;
   std::vector<double> wall_kn;

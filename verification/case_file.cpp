@@ -1,5 +1,6 @@
 #include "verification/case_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -267,6 +268,39 @@ std::string describe_genesis(const dem::GenesisParams& g) {
   return buf;
 }
 
+// probes: {every, axes, shear_waves, p_frequency, s_frequency, strain_amplitude, quality_factor,
+// freeze_plasticity, reference_picker, traces}.
+void read_probes(const ConfigSection& s, CaseSpec& c) {
+  c.probe_every = static_cast<int>(s.integer("every", 1, 0, 1'000'000));
+  dem::ProbeOptions& p = c.probe.probe;
+  const std::string axes = s.text("axes", "z");
+  p.axes.clear();
+  for (char ch : axes) {
+    const auto at = std::string("xyz").find(ch);
+    const int axis = static_cast<int>(at);
+    if (at == std::string::npos || std::find(p.axes.begin(), p.axes.end(), axis) != p.axes.end())
+      s.fail("axes", "'" + axes + "': give each of x, y, z at most once (e.g. z or xyz)");
+    p.axes.push_back(axis);
+  }
+  if (p.axes.empty()) s.fail("axes", "give at least one of x, y, z");
+  p.shear_waves = s.flag("shear_waves", p.shear_waves);
+  p.p_frequency =
+      s.quantity("p_frequency", Dimension::frequency, p.p_frequency, Bounds::positive());
+  p.s_frequency =
+      s.quantity("s_frequency", Dimension::frequency, p.s_frequency, Bounds::positive());
+  p.strain_amplitude = s.quantity("strain_amplitude", Dimension::dimensionless, p.strain_amplitude,
+                                  Bounds{0.0, 1e-2, true, false});
+  p.quality_factor = s.quantity("quality_factor", Dimension::dimensionless, p.quality_factor,
+                                Bounds::non_negative());
+  p.freeze_plasticity = s.flag("freeze_plasticity", p.freeze_plasticity);
+  std::vector<std::string> pickers;
+  for (signal::Method m : signal::kAllMethods) pickers.emplace_back(signal::method_name(m));
+  c.reference_picker = *signal::parse_method(
+      s.choice("reference_picker", pickers, std::string(signal::method_name(c.reference_picker))));
+  c.write_probe_traces = s.flag("traces", c.write_probe_traces);
+  s.reject_unknown_keys();
+}
+
 }  // namespace
 
 std::vector<std::string> path_types() {
@@ -329,6 +363,7 @@ CaseSpec read_case(const ConfigSection& root) {
                                          c.moduli_stress_window, Bounds::positive());
     n->reject_unknown_keys();
   }
+  if (auto pr = root.optional_section("probes")) read_probes(*pr, c);
   root.reject_unknown_keys();
 
   if (c.source == CaseSpec::Source::generate) {

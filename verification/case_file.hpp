@@ -27,6 +27,17 @@
 //     cycles: [{at_strain: 0.004, unload_by: 3 MPa}]
 //   stages: {every_strain: 0.001}  # or every_stress: 1 MPa
 //   numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+//   probes:                        # dynamic probes at stages (verification/dynamic_probe.hpp)
+//     every: 1                     # every n-th stage (the stage at a segment's end always)
+//     axes: z                      # propagation axes, any of x, y, z (e.g. xyz)
+//     shear_waves: true            # two S polarizations per axis besides P
+//     p_frequency: 600 kHz
+//     s_frequency: 400 kHz
+//     strain_amplitude: 1e-5
+//     quality_factor: 30
+//     freeze_plasticity: true
+//     reference_picker: first-peak  # the picker of Vp, Vs and the moduli columns
+//     traces: true                 # write traces/<stage>_<P|S>_<axes>.csv
 //
 // A general path lists segments; each axis x, y, z is {stress: .., stress_rate: ..} or
 // {strain_rate: ..}, with drive_axis, until_strain / until_stress / past_peak_strain and cycles.
@@ -38,6 +49,7 @@
 #include "dem/genesis.hpp"
 #include "dem/stress_path.hpp"
 #include "verification/config.hpp"
+#include "verification/dynamic_probe.hpp"
 #include "verification/sphere_file.hpp"
 
 namespace grainwave::verification {
@@ -67,8 +79,13 @@ struct CaseSpec {
   double scaled_timestep = 1e-6;
   double moduli_strain_window = 5e-4;  // half window of the local fits in strain
   double moduli_stress_window = 1e6;   // half window in stress (eq 21)
-  std::uint64_t specimen_hash = 0;     // of everything that makes the specimen
-  std::string specimen_description;    // the canonical text behind the hash
+  // Dynamic probes: none when probe_every == 0.
+  int probe_every = 0;
+  DynamicProbeOptions probe;
+  signal::Method reference_picker = signal::Method::first_peak;
+  bool write_probe_traces = true;
+  std::uint64_t specimen_hash = 0;   // of everything that makes the specimen
+  std::string specimen_description;  // the canonical text behind the hash
 };
 
 // Throws ConfigError (file, line, key) for any bad entry, SphereFileError for a bad import.

@@ -1,9 +1,14 @@
 #include "verification/case_runner.hpp"
 
+#include <fmt/core.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <optional>
 
 #include "verification/atomic_file.hpp"
 #include "verification/moduli.hpp"
@@ -24,12 +29,22 @@ constexpr const char* kCracksTotal = "cracks_total";
 constexpr const char* kBonds = "bonds";
 constexpr const char* kServoError = "servo_error";
 constexpr const char* kLoadBearingCoordination = "coordination_load_bearing";
+constexpr const char* kProbeSeconds = "probe_wall_seconds";
+constexpr const char* kAxisNames[] = {"x", "y", "z"};
 
 struct StageRow {
   dem::StageEvent event;
   Eigen::Matrix3d internal;
   double coordination, load_bearing, rattlers, bonds, plastic, unbalanced, kinetic;
+  dem::CrackCounts cracks;
+  std::unique_ptr<DynamicMeasurement> dynamic;  // traces dropped once written
+  double probe_seconds = 0.0;
 };
+
+// The axis whose Vp, Vs and moduli fill the main dynamic columns: z (the paper's) if probed.
+int primary_axis(const std::vector<int>& axes) {
+  return std::find(axes.begin(), axes.end(), 2) != axes.end() ? 2 : axes.front();
+}
 
 dem::Specimen import_specimen(const CaseSpec& spec) {
   const SphereSet set = read_sphere_file(spec.import_file, spec.import_box);
@@ -117,6 +132,9 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
 
   // --- path ----------------------------------------------------------------------------------
   std::vector<StageRow> rows;
+  double probe_seconds = 0.0;
+  int probes = 0;
+  if (spec.probe_every > 0) std::filesystem::create_directories(options.out);
   dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
   const auto path_started = std::chrono::steady_clock::now();
   path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
@@ -131,7 +149,32 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     row.plastic = dem::plastic_deformation_indicator(s);
     row.unbalanced = s.unbalanced_force_ratio();
     row.kinetic = s.kinetic_energy();
-    rows.push_back(row);
+    row.cracks = s.crack_log().counts();
+    if (spec.probe_every > 0 && (ev.stage % spec.probe_every == 0 || ev.segment_end)) {
+      const auto probe_started = std::chrono::steady_clock::now();
+      DynamicMeasurement m = measure_dynamic(s, spec.probe);
+      row.probe_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - probe_started).count();
+      probe_seconds += row.probe_seconds;
+      ++probes;
+      std::size_t record_steps = 0;
+      for (const dem::ProbeTrace& t : m.probe.traces) record_steps += t.receiver.size();
+      log(
+          fmt::format("stage {}: probe {:.2f} s (settle {} steps, {} pulses, {} record steps, "
+                      "dt {:.3g} s)",
+                      ev.stage, row.probe_seconds, m.probe.settle_steps, m.probe.traces.size(),
+                      record_steps, m.probe.timestep));
+      if (spec.write_probe_traces)
+        write_traces(m.probe, options.out, fmt::format("stage{:03d}", ev.stage));
+      for (dem::ProbeTrace& t : m.probe.traces) {
+        t.source = {};
+        t.receiver = {};
+        t.receiver_cross_a = {};
+        t.receiver_cross_b = {};
+      }
+      row.dynamic = std::make_unique<DynamicMeasurement>(std::move(m));
+    }
+    rows.push_back(std::move(row));
     log("stage " + std::to_string(ev.stage) + " (" + ev.segment_spec->name + ")");
   });
   const double path_seconds =
@@ -154,38 +197,43 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     sh[i] = 0.5 * (sx[i] + sy[i]);
   }
   namespace c = columns;
-  StageTable table({c::kStage,
-                    c::kTime,
-                    c::kStep,
-                    kSegment,
-                    c::kSigmaX,
-                    c::kSigmaY,
-                    c::kSigmaZ,
-                    c::kSigmaMean,
-                    c::kSigmaXInternal,
-                    c::kSigmaYInternal,
-                    c::kSigmaZInternal,
-                    c::kEpsX,
-                    c::kEpsY,
-                    c::kEpsZ,
-                    c::kEpsV,
-                    c::kKStatic,
-                    c::kEStatic,
-                    c::kNuStatic,
-                    c::kHStatic,
-                    c::kNuStaticUniaxial,
-                    c::kCoordination,
-                    kLoadBearingCoordination,
-                    c::kRattlers,
-                    kBonds,
-                    c::kCracksTensile,
-                    c::kCracksCompressive,
-                    c::kCracksShear,
-                    kCracksTotal,
-                    c::kPlasticIndicator,
-                    c::kUnbalancedForce,
-                    c::kKineticEnergy,
-                    kServoError});
+  std::vector<std::string> base_columns({c::kStage,
+                                         c::kTime,
+                                         c::kStep,
+                                         kSegment,
+                                         c::kSigmaX,
+                                         c::kSigmaY,
+                                         c::kSigmaZ,
+                                         c::kSigmaMean,
+                                         c::kSigmaXInternal,
+                                         c::kSigmaYInternal,
+                                         c::kSigmaZInternal,
+                                         c::kEpsX,
+                                         c::kEpsY,
+                                         c::kEpsZ,
+                                         c::kEpsV,
+                                         c::kKStatic,
+                                         c::kEStatic,
+                                         c::kNuStatic,
+                                         c::kHStatic,
+                                         c::kNuStaticUniaxial,
+                                         c::kCoordination,
+                                         kLoadBearingCoordination,
+                                         c::kRattlers,
+                                         kBonds,
+                                         c::kCracksTensile,
+                                         c::kCracksCompressive,
+                                         c::kCracksShear,
+                                         kCracksTotal,
+                                         c::kPlasticIndicator,
+                                         c::kUnbalancedForce,
+                                         c::kKineticEnergy,
+                                         kServoError,
+                                         kProbeSeconds});
+  std::vector<std::vector<double>> base_rows;
+  // Dynamic columns (named by the measurement: per picker, per axis) in first-seen order.
+  std::vector<std::vector<std::pair<std::string, double>>> dynamic_rows;
+  std::vector<std::string> dynamic_columns;
   const double w = spec.moduli_strain_window;
   for (const StageRow& row : rows) {
     const std::size_t i = row.event.sample;
@@ -205,38 +253,75 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       const double s = slope_or_nan(sz, sh, sz[i], spec.moduli_stress_window, range);
       nu_u = s / (1.0 + s);  // eq (21): Δσ_h / (Δσ_h + Δσ_v)
     }
-    table.add_row({double(row.event.stage),
-                   rec[i].time,
-                   double(rec[i].step),
-                   double(row.event.segment),
-                   sx[i] / kMPa,
-                   sy[i] / kMPa,
-                   sz[i] / kMPa,
-                   sm[i] / kMPa,
-                   row.internal(0, 0) / kMPa,
-                   row.internal(1, 1) / kMPa,
-                   row.internal(2, 2) / kMPa,
-                   ex[i],
-                   ey[i],
-                   ez[i],
-                   ev[i],
-                   K,
-                   E,
-                   nu,
-                   H,
-                   nu_u,
-                   row.coordination,
-                   row.load_bearing,
-                   row.rattlers,
-                   row.bonds,
-                   kNaN,
-                   kNaN,
-                   kNaN,
-                   double(bonds) - row.bonds,
-                   row.plastic,
-                   row.unbalanced,
-                   row.kinetic,
-                   row.event.servo_error});
+    base_rows.push_back({double(row.event.stage),
+                         rec[i].time,
+                         double(rec[i].step),
+                         double(row.event.segment),
+                         sx[i] / kMPa,
+                         sy[i] / kMPa,
+                         sz[i] / kMPa,
+                         sm[i] / kMPa,
+                         row.internal(0, 0) / kMPa,
+                         row.internal(1, 1) / kMPa,
+                         row.internal(2, 2) / kMPa,
+                         ex[i],
+                         ey[i],
+                         ez[i],
+                         ev[i],
+                         K,
+                         E,
+                         nu,
+                         H,
+                         nu_u,
+                         row.coordination,
+                         row.load_bearing,
+                         row.rattlers,
+                         row.bonds,
+                         double(row.cracks.tensile),
+                         double(row.cracks.compressive),
+                         double(row.cracks.shear),
+                         double(row.cracks.total()),
+                         row.plastic,
+                         row.unbalanced,
+                         row.kinetic,
+                         row.event.servo_error,
+                         row.dynamic ? row.probe_seconds : kNaN});
+    std::vector<std::pair<std::string, double>> dyn;
+    if (row.dynamic) {
+      const int primary = primary_axis(spec.probe.probe.axes);
+      dyn = dynamic_stage_values(*row.dynamic, primary, spec.reference_picker,
+                                 std::isfinite(K) ? std::optional<double>(K * kGPa) : std::nullopt);
+      // The other probed axes: their Vp and Vs from the reference picker (anisotropy).
+      for (int a : spec.probe.probe.axes) {
+        if (a == primary) continue;
+        if (const AxisModuli* m = row.dynamic->find(a, spec.reference_picker)) {
+          dyn.emplace_back(fmt::format("Vp_{}_m_s", kAxisNames[a]), m->vp);
+          dyn.emplace_back(fmt::format("Vs_{}_m_s", kAxisNames[a]), m->vs);
+        }
+      }
+      for (const PulseMeasurement& pm : row.dynamic->pulses)
+        dyn.emplace_back(
+            fmt::format("wave_strain_{}_{}{}", pm.direction.is_p() ? "P" : "S",
+                        kAxisNames[pm.direction.axis], kAxisNames[pm.direction.polarization]),
+            pm.wave_strain);
+      for (const auto& [name, value] : dyn)
+        if (std::find(dynamic_columns.begin(), dynamic_columns.end(), name) ==
+            dynamic_columns.end())
+          dynamic_columns.push_back(name);
+    }
+    dynamic_rows.push_back(std::move(dyn));
+  }
+  std::vector<std::string> all_columns = base_columns;
+  all_columns.insert(all_columns.end(), dynamic_columns.begin(), dynamic_columns.end());
+  StageTable table(all_columns);
+  for (std::size_t r = 0; r < base_rows.size(); ++r) {
+    std::vector<double> values = base_rows[r];
+    values.resize(all_columns.size(), kNaN);
+    for (const auto& [name, value] : dynamic_rows[r]) {
+      const auto at = std::find(dynamic_columns.begin(), dynamic_columns.end(), name);
+      values[base_columns.size() + (at - dynamic_columns.begin())] = value;
+    }
+    table.add_row(values);
   }
   StageTable record({c::kTime, c::kStep, kSegment, c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kEpsX,
                      c::kEpsY, c::kEpsZ, "branch"});
@@ -321,7 +406,16 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         {"moduli_stress_half_window_MPa", spec.moduli_stress_window / kMPa}}},
       {"segments", segments},
       {"bonds_at_end", dem::count_bonds(sim).bonded},
-      {"cracks_total", bonds - dem::count_bonds(sim).bonded},
+      {"cracks_total", sim.crack_log().size()},
+      {"cracks_by_mode",
+       {{"tensile", sim.crack_log().counts().tensile},
+        {"compressive", sim.crack_log().counts().compressive},
+        {"shear", sim.crack_log().counts().shear}}},
+      {"probes",
+       {{"count", probes},
+        {"wall_seconds_total", probe_seconds},
+        {"wall_seconds_mean", probes > 0 ? probe_seconds / probes : 0.0},
+        {"reference_picker", std::string(signal::method_name(spec.reference_picker))}}},
       {"steps", sim.step_count()},
       {"path_seconds", path_seconds},
       {"total_seconds",
@@ -330,6 +424,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   std::filesystem::create_directories(options.out);
   table.write(options.out / "stages.csv");
   record.write(options.out / "record.csv");
+  dem::write_cracks_vtu(sim.crack_log(), (options.out / "cracks.vtu").string());
   write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
   return summary;
 }

@@ -10,6 +10,7 @@
 
 #include "dem/crack_log.hpp"
 #include "dem/li_fjaer_law.hpp"
+#include "dem/simulation.hpp"
 
 namespace {
 
@@ -138,4 +139,58 @@ TEST(LiFjaerCrackLog, WritesCracksAsVtuVertices) {
   std::filesystem::remove(path);
   EXPECT_THROW(grainwave::dem::write_cracks_vtu(log, "/nonexistent-dir/cracks.vtu"),
                std::runtime_error);
+}
+
+// Eq (9) inside the engine: a bonded pair pulled apart fails in tension once; the engine logs it
+// with the pair, the step, the contact point and σ_n = −s_t, and snapshots carry the log.
+TEST(LiFjaerCrackLog, EngineLogsTheFailureOfAPulledBond) {
+  using namespace grainwave::dem;
+  const LiFjaerLaw::Params p;
+  Model m;
+  m.radius = {kRadius, kRadius};
+  m.density = {2650.0, 2650.0};
+  m.box.lo = Vec3::Constant(-1.0);
+  m.box.hi = Vec3::Constant(1.0);
+  m.wall_present.fill(false);
+  m.pair_law = LawChoice<LiFjaerLaw>{p};
+  m.skin = 0.1 * kRadius;
+  std::vector<Vec3> x = {Vec3::Zero(), Vec3(0.0, 0.0, 2.0 * kRadius)};
+  Simulation sim(m, x);
+  constexpr double kDt = 1e-8;
+  sim.controls().fixed_timestep = kDt;
+  ASSERT_EQ(sim.bond_touching_pairs(1e-12), 1);
+  const Snapshot before = sim.snapshot();
+  // Pull j away along z by 1 nm per evaluation until well past failure.
+  std::int64_t failed_at = -1;
+  for (int s = 1; s <= 2000 && failed_at < 0; ++s) {
+    x[1].z() += 1e-9;
+    sim.set_position(1, x[1]);
+    sim.set_velocity(1, Vec3(0.0, 0.0, 1e-9 / kDt));
+    sim.evaluate_forces();
+    if (sim.crack_log().size() > 0) failed_at = s;
+  }
+  ASSERT_GT(failed_at, 0) << "the bond never failed";
+  ASSERT_EQ(sim.crack_log().size(), 1u);
+  const Crack& c = sim.crack_log().cracks()[0];
+  EXPECT_EQ(c.mode, BondFailure::tensile);
+  EXPECT_EQ(std::min(c.particle_i, c.particle_j), 0u);
+  EXPECT_EQ(std::max(c.particle_i, c.particle_j), 1u);
+  EXPECT_NEAR(c.normal_stress, -p.s_t, 0.02 * p.s_t);  // within one increment of the threshold
+  EXPECT_NEAR(c.position.z(), 0.5 * x[1].z(), 1e-9);   // the middle of the (negative) overlap
+  EXPECT_NEAR(std::abs(c.normal.z()), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(c.radius, kRadius);
+  EXPECT_EQ(sim.crack_log().counts().tensile, 1u);
+  // More pulling breaks nothing more.
+  x[1].z() += 1e-7;
+  sim.set_position(1, x[1]);
+  sim.evaluate_forces();
+  EXPECT_EQ(sim.crack_log().size(), 1u);
+  // The log is part of the state: a snapshot keeps it, restoring an earlier one drops it.
+  const Snapshot after = sim.snapshot();
+  sim.restore(before);
+  EXPECT_EQ(sim.crack_log().size(), 0u);
+  sim.restore(after);
+  ASSERT_EQ(sim.crack_log().size(), 1u);
+  EXPECT_EQ(sim.crack_log().cracks()[0].step, c.step);
+  EXPECT_EQ(sim.crack_log().counts().tensile, 1u);
 }

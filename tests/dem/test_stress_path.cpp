@@ -81,7 +81,8 @@ TEST(StressPath, HydrostaticTo15MPaBreaksNoBondAndCoordinationDoesNotFall) {
 }
 
 TEST(StressPath, TriaxialHoldsConfinementAndPassesThePeak) {
-  Simulation sim = bonded();
+  int bonds = 0;
+  Simulation sim = bonded(&bonds);
   const double sigma_h = 2e6;
   StressPath path(triaxial_path(sigma_h, 2e6 / 0.004, 0.2, 0.03, 0.004),
                   StageRule{StageRule::Measure::strain, 1e-3});
@@ -105,8 +106,11 @@ TEST(StressPath, TriaxialHoldsConfinementAndPassesThePeak) {
   EXPECT_GE(path.record()[tri.last_sample].strain[2] - peak_strain, 0.004 - 1e-4);
   EXPECT_GT(peak_strain - origin, 0.0);
   EXPECT_LT(path.record()[tri.last_sample].stress[2], sigma_h + tri.peak_differential_stress);
-  // Bonds broke on the way (the specimen failed).
+  // Bonds broke on the way (the specimen failed), and the engine logged every failure (eq 9):
+  // no bond forms after genesis, so the log holds initial − bonded cracks.
   EXPECT_GT(count_bonds(sim).broken_in_contact + count_bonds(sim).unbonded_in_contact, 0);
+  EXPECT_EQ(sim.crack_log().size(), std::size_t(bonds - count_bonds(sim).bonded));
+  EXPECT_EQ(sim.crack_log().counts().total(), sim.crack_log().size());
 }
 
 TEST(StressPath, UniaxialStrainKeepsLateralPlatesFixed) {

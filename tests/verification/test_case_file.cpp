@@ -152,3 +152,23 @@ TEST(CaseFile, BadRatesAndLawParametersAreRejected) {
   EXPECT_EQ(error_of(replace(kGood, "name: li-fjaer", "name: glue")).key(), "law.name");
   EXPECT_EQ(error_of(replace(kGood, "  until_strain: 0.01\n", "")).key(), "path.until_strain");
 }
+
+TEST(CaseFile, ProbesSectionIsReadAndBadEntriesAreRejected) {
+  const CaseSpec c = parse(std::string(kGood) +
+                           "probes: {every: 3, axes: xz, p_frequency: 500 kHz, "
+                           "reference_picker: cross-correlation, traces: false}\n");
+  EXPECT_EQ(c.probe_every, 3);
+  EXPECT_EQ(c.probe.probe.axes, (std::vector<int>{0, 2}));
+  EXPECT_DOUBLE_EQ(c.probe.probe.p_frequency, 500e3);
+  EXPECT_EQ(c.reference_picker, grainwave::signal::Method::cross_correlation);
+  EXPECT_FALSE(c.write_probe_traces);
+  EXPECT_EQ(parse(kGood).probe_every, 0);  // no section: no probes
+  EXPECT_EQ(error_of(std::string(kGood) + "probes: {axes: zz}\n").key(), "probes.axes");
+  EXPECT_EQ(error_of(std::string(kGood) + "probes: {axes: w}\n").key(), "probes.axes");
+  EXPECT_EQ(error_of(std::string(kGood) + "probes: {p_frequency: 600 kPa}\n").key(),
+            "probes.p_frequency");
+  const ConfigError picker = error_of(std::string(kGood) + "probes: {reference_picker: guess}\n");
+  EXPECT_EQ(picker.key(), "probes.reference_picker");
+  EXPECT_NE(std::string(picker.what()).find("sta-lta"), std::string::npos);  // the allowed ones
+  EXPECT_EQ(error_of(std::string(kGood) + "probes: {colour: red}\n").key(), "probes.colour");
+}

@@ -77,3 +77,62 @@ TEST(CaseRun, HydrostaticCaseWritesStagesWithBulkModulusAndCachesTheSpecimen) {
   EXPECT_EQ(again.column(columns::kSigmaZ), table.column(columns::kSigmaZ));
   std::filesystem::remove_all(dir);
 }
+
+// Probes at stages (issue 7): Vp, Vs and the dynamic moduli (eqs 15, 19, 20, 23, 24) per stage
+// and per picker in stages.csv, traces in traces/, and the loading path bitwise the same as
+// without probes (a probe restores its snapshot).
+TEST(CaseRun, ProbesAtStagesAddDynamicColumnsAndLeaveThePathUnchanged) {
+  const auto dir = std::filesystem::temp_directory_path() / "grainwave-test-case-run-probes";
+  std::filesystem::remove_all(dir);
+  // 300 elements: the smallest specimen whose transducer slabs (two diameters thick, a quarter
+  // of the length from the plates) hold enough elements for stable picks.
+  const std::string plain_text = R"(name: probed-hydrostatic
+specimen: {count: 300, porosity: 0.46, seed: 11, genesis: {unbalanced_force_ratio: 0.02}}
+path: {type: hydrostatic, stress: 4 MPa, stress_rate: 1000 MPa/s}
+stages: {every_stress: 0.5 MPa}
+numerics: {scaled_timestep: 1 us}
+)";
+  const std::string probed_text = plain_text + "probes: {every: 2, axes: z}\n";
+  const CaseSpec plain = read_case(ConfigSection::load_string(plain_text, "plain.yaml"));
+  const CaseSpec probed = read_case(ConfigSection::load_string(probed_text, "probed.yaml"));
+  ASSERT_EQ(probed.probe_every, 2);
+  RunOptions options;
+  options.cache = dir / "cache";
+  options.threads = 1;
+  options.out = dir / "plain";
+  run_case(plain, options);
+  options.out = dir / "probed";
+  const nlohmann::json summary = run_case(probed, options);
+
+  const StageTable a = StageTable::read(dir / "plain" / "stages.csv");
+  const StageTable b = StageTable::read(dir / "probed" / "stages.csv");
+  EXPECT_EQ(a.column(columns::kSigmaZ), b.column(columns::kSigmaZ));
+  EXPECT_EQ(a.column(columns::kEpsV), b.column(columns::kEpsV));
+  EXPECT_FALSE(a.has_column(columns::kVp));
+
+  const auto vp = b.column(columns::kVp), vs = b.column(columns::kVs);
+  const auto kd = b.column(columns::kKDynamic), ks = b.column(columns::kKStatic);
+  const auto inv_p = b.column(columns::kInverseP);
+  ASSERT_TRUE(b.has_column(columns::velocity_by_picker(columns::kVp, "cross-correlation")));
+  int probed_stages = 0;
+  double first_vp = 0.0, last_vp = 0.0;
+  for (std::size_t i = 0; i < b.rows(); ++i) {
+    if (!std::isfinite(vp[i])) continue;
+    ++probed_stages;
+    EXPECT_GT(vp[i], vs[i]) << i;
+    EXPECT_GT(vs[i], 0.0) << i;
+    if (std::isfinite(ks[i])) {
+      // Paper §5.1: the static bulk modulus is below the dynamic one at every stage; eq (24).
+      EXPECT_LT(ks[i], kd[i]) << i;
+      EXPECT_NEAR(inv_p[i], 3.0 / (1.0 / ks[i] - 1.0 / kd[i]), 1e-9 * inv_p[i]) << i;
+    }
+    if (first_vp == 0.0) first_vp = vp[i];
+    last_vp = vp[i];
+  }
+  EXPECT_GE(probed_stages, 4);
+  EXPECT_EQ(summary["probes"]["count"].get<int>(), probed_stages);
+  EXPECT_GT(last_vp, first_vp);  // stiffer under stress
+  EXPECT_TRUE(std::filesystem::exists(dir / "probed" / "traces" / "stage000_P_zz.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "probed" / "traces" / "stage000_S_zx.csv"));
+  std::filesystem::remove_all(dir);
+}
