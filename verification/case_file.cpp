@@ -364,6 +364,14 @@ CaseSpec read_case(const ConfigSection& root) {
     n->reject_unknown_keys();
   }
   if (auto pr = root.optional_section("probes")) read_probes(*pr, c);
+  if (auto sl = root.optional_section("strain_slice")) {
+    c.strain_slice_nx = static_cast<int>(sl->integer("nx", c.strain_slice_nx, 0, 10'000));
+    c.strain_slice_nz = static_cast<int>(sl->integer("nz", c.strain_slice_nz, 1, 10'000));
+    c.strain_slice_radius_diameters =
+        sl->quantity("radius_diameters", Dimension::dimensionless, c.strain_slice_radius_diameters,
+                     Bounds::positive());
+    sl->reject_unknown_keys();
+  }
   root.reject_unknown_keys();
 
   if (c.source == CaseSpec::Source::generate) {

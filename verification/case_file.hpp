@@ -27,6 +27,7 @@
 //     cycles: [{at_strain: 0.004, unload_by: 3 MPa}]
 //   stages: {every_strain: 0.001}  # or every_stress: 1 MPa
 //   numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+//   strain_slice: {nx: 20, nz: 40, radius_diameters: 2.5}  # Fig 16, per segment; nx: 0 = off
 //   probes:                        # dynamic probes at stages (verification/dynamic_probe.hpp)
 //     every: 1                     # every n-th stage (the stage at a segment's end always)
 //     axes: z                      # propagation axes, any of x, y, z (e.g. xyz)
@@ -84,8 +85,11 @@ struct CaseSpec {
   DynamicProbeOptions probe;
   signal::Method reference_picker = signal::Method::first_peak;
   bool write_probe_traces = true;
-  std::uint64_t specimen_hash = 0;   // of everything that makes the specimen
-  std::string specimen_description;  // the canonical text behind the hash
+  // Fig 16 strain slice at each segment end (strain_slice: {nx, nz, radius_diameters}); nx 0: off.
+  int strain_slice_nx = 20, strain_slice_nz = 40;
+  double strain_slice_radius_diameters = 2.5;  // averaging radius in mean element diameters
+  std::uint64_t specimen_hash = 0;             // of everything that makes the specimen
+  std::string specimen_description;            // the canonical text behind the hash
 };
 
 // Throws ConfigError (file, line, key) for any bad entry, SphereFileError for a bad import.

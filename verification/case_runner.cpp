@@ -10,6 +10,8 @@
 #include <numbers>
 #include <optional>
 
+#include "dem/probe.hpp"
+#include "dem/strain_field.hpp"
 #include "verification/atomic_file.hpp"
 #include "verification/moduli.hpp"
 #include "verification/results.hpp"
@@ -134,7 +136,13 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   std::vector<StageRow> rows;
   double probe_seconds = 0.0;
   int probes = 0;
-  if (spec.probe_every > 0) std::filesystem::create_directories(options.out);
+  std::filesystem::create_directories(options.out);
+  // Fig 16: the local volumetric strain of each segment in the mid ZOX slice, relative to the
+  // segment's start (reference positions and box taken there).
+  std::vector<dem::Vec3> slice_reference = dem::positions_by_id(sim);
+  dem::Box slice_box = sim.wall_box();
+  const double slice_radius = spec.strain_slice_radius_diameters * dem::mean_diameter(sim);
+  std::vector<std::string> slice_files;
   dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
   const auto path_started = std::chrono::steady_clock::now();
   path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
@@ -173,6 +181,17 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         t.receiver_cross_b = {};
       }
       row.dynamic = std::make_unique<DynamicMeasurement>(std::move(m));
+    }
+    if (ev.segment_end && spec.strain_slice_nx > 0) {
+      const dem::StrainSlice slice = dem::local_strain_slice(
+          slice_reference, s,
+          dem::zox_mid_slice(slice_box, spec.strain_slice_nx, spec.strain_slice_nz, slice_radius));
+      const std::string stem = fmt::format("strain_slice_{}_{}", ev.segment, ev.segment_spec->name);
+      dem::write_strain_slice_vtu(slice, options.out / (stem + ".vtu"));
+      dem::write_strain_slice_csv(slice, options.out / (stem + ".csv"));
+      slice_files.push_back(stem + ".csv");
+      slice_reference = dem::positions_by_id(s);
+      slice_box = s.wall_box();
     }
     rows.push_back(std::move(row));
     log("stage " + std::to_string(ev.stage) + " (" + ev.segment_spec->name + ")");
@@ -416,6 +435,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         {"wall_seconds_total", probe_seconds},
         {"wall_seconds_mean", probes > 0 ? probe_seconds / probes : 0.0},
         {"reference_picker", std::string(signal::method_name(spec.reference_picker))}}},
+      {"strain_slices", slice_files},
       {"steps", sim.step_count()},
       {"path_seconds", path_seconds},
       {"total_seconds",

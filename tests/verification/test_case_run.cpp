@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
@@ -68,6 +70,33 @@ TEST(CaseRun, HydrostaticCaseWritesStagesWithBulkModulusAndCachesTheSpecimen) {
   EXPECT_EQ(cracks.back(), 0.0);
   EXPECT_TRUE(std::filesystem::exists(options.out / "summary.json"));
   EXPECT_TRUE(std::filesystem::exists(options.out / "record.csv"));
+  // Fig 16's slice of the segment: hydrostatic compression shows as a positive local ε_v whose
+  // mean over the slice is the order of the plates' ε_v.
+  const auto slice_file = options.out / "strain_slice_0_hydrostatic.csv";
+  ASSERT_TRUE(std::filesystem::exists(slice_file));
+  EXPECT_TRUE(std::filesystem::exists(options.out / "strain_slice_0_hydrostatic.vtu"));
+  std::ifstream slice(slice_file);
+  std::string line;
+  std::getline(slice, line);
+  ASSERT_EQ(line.rfind("x_m,z_m,eps_v,", 0), 0u) << line;
+  int cells = 0, finite_cells = 0;
+  double sum = 0.0;
+  while (std::getline(slice, line)) {
+    ++cells;
+    std::stringstream fields(line);
+    std::string x, z, ev;
+    std::getline(fields, x, ',');
+    std::getline(fields, z, ',');
+    std::getline(fields, ev, ',');
+    if (ev == "nan") continue;
+    ++finite_cells;
+    sum += std::stod(ev);
+  }
+  EXPECT_EQ(cells, 20 * 40);
+  ASSERT_GT(finite_cells, 0);
+  const double plates_eps_v = table.column(columns::kEpsV).back();
+  EXPECT_GT(sum / finite_cells, 0.3 * plates_eps_v);
+  EXPECT_LT(sum / finite_cells, 1.5 * plates_eps_v);
 
   // Second run: the specimen comes from the cache, the results are identical.
   options.out = dir / "again";
