@@ -10,9 +10,19 @@ namespace grainwave::verification {
 // contact-loops: one Li–Fjær contact through load/unload/reload loops and failure, DEM law vs
 // exact reference (verification/contact_law_check.hpp).
 CaseKind contact_loops_case_kind();
+// lattice-waves: a P shot along [100] through an FCC block of linear springs, every picker vs the
+// exact long-wave velocity (physics.md §7.4 (f), (h)).
+CaseKind lattice_waves_case_kind();
+// lattice-hydrostatic: FCC under hydrostatic load, Li–Fjær or Hertz–Mindlin, P, K_static and
+// K_dynamic vs exact (physics.md §7.4 (g)).
+CaseKind lattice_hydrostatic_case_kind();
+// lattice-scaling: FCC from 1 to 30 MPa, log–log slopes of V and K_dyn vs 1/6 (Hertz), 1/4
+// (power-2).
+CaseKind lattice_scaling_case_kind();
 
 inline std::vector<CaseKind> all_case_kinds() {
-  return {contact_loops_case_kind()};
+  return {contact_loops_case_kind(), lattice_waves_case_kind(), lattice_hydrostatic_case_kind(),
+          lattice_scaling_case_kind()};
 }
 
 }  // namespace grainwave::verification

@@ -1,0 +1,142 @@
+// Case kind `lattice-waves` (cross-check 2): the transducer method on an FCC block of linear
+// springs along [100] at low f/f_c (physics.md §7.4 (f), (h); §6.7), every picker's P velocity
+// against the exact long-wave V_L = a_c sqrt((k_n + k_t)/(2m)).
+//
+// The block (dem/lattice.hpp): cells[0] cubes along x, pre-compressed, held by six walls
+// k_wall = wall_stiffness_factor × k_n (a plane P wave needs zero lateral strain; soft walls let
+// the cross-section breathe), lateral surface densities corrected for the plane P wave;
+// one-plane transducers on (100) planes `transmitter_plane` and `receiver_plane` over the whole
+// cross-section, no damping (α = 0).
+//
+// S waves are not measured: a transverse plane wave in a finite block with walls is not the
+// lattice's exact transverse mode (the free-slip walls and the corrected surfaces do not make
+// the lateral faces periodic), and the S picks were not within 1 % of V_T; they need lateral
+// periodicity, which the engine does not have.
+//
+//   kind: lattice-waves
+//   cells: [55, 2, 2]
+//   radius: 0.5 mm
+//   density: 3310 kg/m3
+//   normal_stiffness: 1e7          # N/m
+//   shear_stiffness: 3e6           # N/m
+//   precompression: 1e-4           # overlap / diameter
+//   wall_stiffness_factor: 100
+//   frequency_ratio: 0.1           # f / f_c, f_c the [100] longitudinal cut-off
+//   transmitter_plane: 40          # (100) planes counted from x = 0
+//   receiver_plane: 70
+//   settle_force_ratio: 1e-5
+#include <fmt/core.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "analytic/lattice.hpp"
+#include "dem/lattice.hpp"
+#include "verification/case_kinds.hpp"
+#include "verification/dynamic_probe.hpp"
+#include "verification/results.hpp"
+
+namespace grainwave::verification {
+
+namespace {
+
+std::string picker_quantity(signal::Method method) {
+  std::string name(signal::method_name(method));
+  for (char& ch : name)
+    if (ch == '-') ch = '_';
+  return "vp_relative_error_" + name;
+}
+
+}  // namespace
+
+CaseKind lattice_waves_case_kind() {
+  CaseKind kind;
+  kind.name = "lattice-waves";
+  kind.summary =
+      "P wave shot along [100] through an FCC block of linear springs, every picker vs the exact "
+      "long-wave velocity (physics.md 7.4 f, h)";
+  kind.quantities = {"vp_relative_error", "distance_planes", "wave_strain", "slip_work"};
+  for (signal::Method m : signal::kAllMethods) kind.quantities.push_back(picker_quantity(m));
+  kind.expected_seconds = 20.0;
+  kind.prepare = [](const ConfigSection& c) -> CaseRun {
+    std::array<int, 3> cells{55, 2, 2};
+    if (c.has("cells")) {
+      const std::vector<double> v = c.quantity_list("cells", Dimension::dimensionless);
+      if (v.size() != 3) c.fail("cells", "three numbers of cubes, along x, y, z");
+      for (int a = 0; a < 3; ++a) {
+        if (v[a] < 1 || v[a] > 1000 || v[a] != std::round(v[a]))
+          c.fail("cells", "whole numbers of cubes in [1, 1000]");
+        cells[a] = static_cast<int>(v[a]);
+      }
+    }
+    dem::LinearLatticeBlock block;
+    block.radius = c.quantity("radius", Dimension::length, 0.5e-3, Bounds::positive());
+    block.density = c.quantity("density", Dimension::density, 3310.0, Bounds::positive());
+    block.normal_stiffness =
+        c.quantity("normal_stiffness", Dimension::dimensionless, 1e7, Bounds::positive());
+    block.shear_stiffness =
+        c.quantity("shear_stiffness", Dimension::dimensionless, 3e6, Bounds::non_negative());
+    block.wall_stiffness_factor =
+        c.quantity("wall_stiffness_factor", Dimension::dimensionless, 100.0, Bounds::positive());
+    block.plane_wave_faces = {false, true, true};
+    const double precompression =
+        c.quantity("precompression", Dimension::dimensionless, 1e-4, Bounds{0.0, 0.01, true});
+    const double frequency_ratio =
+        c.quantity("frequency_ratio", Dimension::dimensionless, 0.1, Bounds{0.0, 0.9, true});
+    const int planes = 2 * cells[0];
+    const int transmitter = static_cast<int>(c.integer("transmitter_plane", 40, 1, planes - 2));
+    const int receiver =
+        static_cast<int>(c.integer("receiver_plane", 70, transmitter + 1, planes - 2));
+    const double settle_ratio =
+        c.quantity("settle_force_ratio", Dimension::dimensionless, 1e-5, Bounds::positive());
+    return [=](const CaseContext& ctx) -> Measurements {
+      const double d = 2.0 * block.radius * (1.0 - precompression);
+      const dem::Lattice lattice =
+          dem::make_lattice({dem::CubicLattice::face_centred_cubic, cells, d});
+      dem::Simulation sim = dem::make_linear_lattice_block(lattice, block);
+      sim.set_threads(ctx.threads);
+      const double r = block.radius;
+      const double mass = 4.0 / 3.0 * std::numbers::pi * r * r * r * block.density;
+      const analytic::Fcc100Waves exact{block.normal_stiffness, block.shear_stiffness, mass, d};
+
+      const double lo = sim.model().box.lo[0], hi = sim.model().box.hi[0];
+      const double s = exact.plane_spacing();
+      DynamicProbeOptions o;
+      o.probe.axes = {0};
+      o.probe.shear_waves = false;
+      o.probe.p_frequency = frequency_ratio * exact.cutoff_frequency();
+      o.probe.quality_factor = 0.0;  // α = 0
+      o.probe.settle_force_ratio = settle_ratio;
+      o.probe.settle_max_steps = 40000;
+      o.probe.record_factor = 2.5;
+      o.probe.transducers.transmitter_position = (transmitter * s - lo) / (hi - lo);
+      o.probe.transducers.receiver_position = (receiver * s - lo) / (hi - lo);
+      o.probe.transducers.slab_thickness = 0.5 * s;  // one (100) plane
+      o.probe.transducers.lateral_margin = 0.05 * lattice.cube_edge;
+      ctx.report(fmt::format("P shot at f/f_c = {:.2g}", frequency_ratio));
+      const DynamicMeasurement m = measure_dynamic(sim, o);
+      write_traces(m.probe, ctx.out_dir, "lattice");
+
+      const PulseMeasurement& pulse = m.pulses.at(0);
+      const double v0 = exact.longitudinal_velocity();
+      Measurements out{{"distance_planes", pulse.distance / s},
+                       {"wave_strain", pulse.wave_strain},
+                       {"slip_work", pulse.slip_work}};
+      StageTable picks({"picker", "Vp_m_s", "Vp_exact_m_s"});
+      for (signal::Method method : signal::kAllMethods) {
+        const auto* pick = pulse.pick(method);
+        const double v = pick ? pick->velocity : std::numeric_limits<double>::quiet_NaN();
+        out[picker_quantity(method)] = std::abs(v / v0 - 1.0);
+        picks.add_row({double(static_cast<int>(method)), v, v0});
+      }
+      picks.write(ctx.out_dir / "picks.csv");
+      out["vp_relative_error"] = out[picker_quantity(signal::Method::first_peak)];
+      return out;
+    };
+  };
+  return kind;
+}
+
+}  // namespace grainwave::verification

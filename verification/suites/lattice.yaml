@@ -1,0 +1,141 @@
+# The exact lattice cases (physics.md §7.4 (f)–(h)): a P shot through an FCC block of linear
+# springs (cross-check 2) and FCC hydrostatic compression with the paper's law and with
+# Hertz–Mindlin (static and dynamic bulk moduli).
+suite: lattice
+description: >-
+  Exact FCC lattice cases: the transducer method along [100] at f/f_c = 0.1 against the exact
+  long-wave P velocity (S not measured: a finite walled block is not the lattice's transverse
+  mode), and hydrostatic compression to 15 MPa with the Li–Fjær law (bonded, unbonded) and
+  Hertz–Mindlin, P, K_static and K_dynamic against the exact affine answers.
+cases:
+  - name: fcc-p-wave
+    kind: lattice-waves
+    cells: [55, 2, 2]
+    radius: 0.5 mm
+    density: 3310 kg/m3
+    normal_stiffness: 1e7
+    shear_stiffness: 3e6
+    precompression: 1e-4
+    wall_stiffness_factor: 100
+    frequency_ratio: 0.1
+    transmitter_plane: 40
+    receiver_plane: 70
+    settle_force_ratio: 1e-5
+    checks:
+      - id: lattice-waves.vp
+        quantity: vp_relative_error
+        at_most: 0.01
+        detail: >-
+          First-peak Vp (the reference picker) within 1 % of V_L = a_c sqrt((k_n + k_t)/(2m)) at
+          f/f_c = 0.1 over 30 planes (physics.md §7.4 (f), (h)).
+      - id: lattice-waves.vp-threshold
+        quantity: vp_relative_error_threshold
+        at_most: 0.01
+        detail: The threshold (onset) pick within 1 % of V_L.
+      - id: lattice-waves.vp-cross-correlation
+        quantity: vp_relative_error_cross_correlation
+        at_most: 0.01
+        detail: The cross-correlation pick within 1 % of V_L.
+      - id: lattice-waves.distance
+        quantity: distance_planes
+        equals: 30
+        absolute: 1e-6
+        detail: The transducers sit on the planes asked for (travel distance 30 plane spacings).
+      - id: lattice-waves.no-slip
+        quantity: slip_work
+        at_most: 0
+        detail: The pulse is linear and elastic; no contact slips.
+  - name: fcc-hydrostatic-bonded
+    kind: lattice-hydrostatic
+    law: li-fjaer-bonded
+    pressure: 15 MPa
+    load_steps: 4000
+    radius: 0.5 mm
+    cells: 3
+    checks:
+      - id: lattice-hydrostatic.bonded.pressure
+        quantity: pressure_relative_error
+        at_most: 1e-9
+        detail: >-
+          P = 2√2 F/d² along the exact path δ = (1 − p_b) d0 ε (eqs 6, 7): the constant plastic
+          fraction makes the engine's update exact per step.
+      - id: lattice-hydrostatic.bonded.k-static
+        quantity: k_static_relative_error
+        at_most: 1e-4
+        detail: Secant of the last loading step against the exact loading tangent, (1 − p_b) k_n.
+      - id: lattice-hydrostatic.bonded.k-dynamic
+        quantity: k_dynamic_relative_error
+        at_most: 1e-5
+        detail: Small elastic unloading step against (2√2/3)(k_n d0/d² + 2F d0/d³).
+      - id: lattice-hydrostatic.bonded.k-ratio
+        quantity: k_ratio_error
+        at_most: 1e-3
+        detail: K_static/K_dynamic = 1 − p_b up to the initial-force term 2F/(k_n d).
+      - id: lattice-hydrostatic.bonded.physics-md
+        quantity: k_dynamic_physics_md_deviation
+        at_most: 0.02
+        detail: >-
+          physics.md's K_dyn = √2 k_n/(3R) drops the geometric factor (d0/d)²(1 + 2F/(k_n d)): it
+          is good to this much at 15 MPa.
+      - id: lattice-hydrostatic.bonded.no-failure
+        quantity: bond_failures
+        at_most: 0
+        detail: No bond breaks on the way to 15 MPa.
+  - name: fcc-hydrostatic-unbonded
+    kind: lattice-hydrostatic
+    law: li-fjaer-unbonded
+    pressure: 15 MPa
+    load_steps: 4000
+    radius: 0.5 mm
+    cells: 3
+    checks:
+      - id: lattice-hydrostatic.unbonded.pressure
+        quantity: pressure_relative_error
+        at_most: 1e-3
+        detail: >-
+          P against the exact path dδ/du = 1 − f_p(F) (eq 3, RK4); the engine's explicit update
+          takes f_p at the previous step's force, a first-order error in the step.
+      - id: lattice-hydrostatic.unbonded.k-static
+        quantity: k_static_relative_error
+        at_most: 1e-4
+        detail: >-
+          Secant of the last loading step against the loading tangent (1 − f_p(F)) k_n at the
+          step's middle, f_p at the previous force (the explicit eq 3).
+      - id: lattice-hydrostatic.unbonded.k-dynamic
+        quantity: k_dynamic_relative_error
+        at_most: 1e-5
+        detail: Small elastic unloading step against (2√2/3)(k_n d0/d² + 2F d0/d³), k_n = 2 sqrt(k_c F).
+      - id: lattice-hydrostatic.unbonded.k-ratio
+        quantity: k_ratio_error
+        at_most: 1e-3
+        detail: K_static/K_dynamic = 1 − f_p(F) up to the initial-force term.
+      - id: lattice-hydrostatic.unbonded.physics-md
+        quantity: k_dynamic_physics_md_deviation
+        at_most: 0.02
+        detail: physics.md's K_dyn = √2 k_n/(3R) without the geometric factor, at 15 MPa.
+  - name: fcc-hydrostatic-hertz
+    kind: lattice-hydrostatic
+    law: hertz-mindlin
+    youngs_modulus: 70 GPa
+    poisson_ratio: 0.2
+    pressure: 15 MPa
+    load_steps: 4000
+    radius: 0.5 mm
+    cells: 3
+    checks:
+      - id: lattice-hydrostatic.hertz.pressure
+        quantity: pressure_relative_error
+        at_most: 1e-9
+        detail: P = 2√2 F/d² with the Hertz force at δ = d0 ε.
+      - id: lattice-hydrostatic.hertz.k-static
+        quantity: k_static_relative_error
+        at_most: 1e-4
+        detail: Elastic law, so the loading secant is the exact tangent at the step's middle.
+      - id: lattice-hydrostatic.hertz.k-dynamic
+        quantity: k_dynamic_relative_error
+        at_most: 1e-5
+        detail: Small unloading step against (2√2/3)(k_n d0/d² + 2F d0/d³), k_n = 2E* a.
+      - id: lattice-hydrostatic.hertz.physics-md
+        quantity: k_dynamic_physics_md_deviation
+        at_most: 0.02
+        detail: physics.md's K_dyn = √2 k_n/(3R) without the geometric factor, at 15 MPa.
