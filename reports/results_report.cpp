@@ -119,6 +119,22 @@ const std::vector<FigureRule>& figure_rules() {
        {},
        "F_s (N)",
        ""},
+      // Exact lattice cases (verification/lattice_*_case.cpp); their y columns are their own, so
+      // these figures appear only for their tables.
+      {"lattice_log_velocities",
+       "log10 V vs log10 sigma_m (lattice scaling; slope = exponent)",
+       "log10_sigma_m_MPa",
+       {"log10_Vp_m_s", "log10_Vp_exact_m_s", "log10_Vs_m_s", "log10_Vs_exact_m_s"},
+       {},
+       "log10 V (m/s)",
+       ""},
+      {"lattice_pressure",
+       "Lattice mean stress vs volumetric strain, DEM and exact",
+       col::kEpsV,
+       {"sigma_m_dem_MPa", "sigma_m_exact_MPa"},
+       {},
+       "sigma_m (MPa)",
+       ""},
   };
   return rules;
 }

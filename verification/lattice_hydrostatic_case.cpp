@@ -73,7 +73,7 @@ CaseKind lattice_hydrostatic_case_kind() {
           law.overlap_for_force(f_target) / (d0 * (1.0 - law.plastic_fraction(f_target)));
       const double de = strain_estimate / steps;
       ctx.report(fmt::format("loading to {:.3g} MPa", 1e-6 * target));
-      StageTable table({columns::kEpsV, columns::kSigmaMean, "sigma_m_exact_MPa"});
+      StageTable table({columns::kEpsV, "sigma_m_dem_MPa", "sigma_m_exact_MPa"});
       double pressure = 0.0, previous = 0.0, strain = 0.0, delta_exact = 0.0;
       int step = 0;
       while (pressure < target) {

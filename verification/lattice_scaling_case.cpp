@@ -138,7 +138,9 @@ CaseKind lattice_scaling_case_kind() {
           {dem::CubicLattice::face_centred_cubic, {cells, cells, cells}, 2.0 * radius});
       const Probe probe{lattice, law, radius, density};
       StageTable table({columns::kSigmaMean, columns::kVp, columns::kVs, columns::kKDynamic,
-                        "Vp_exact_m_s", "Vs_exact_m_s", "K_dynamic_exact_GPa", "eps"});
+                        "Vp_exact_m_s", "Vs_exact_m_s", "K_dynamic_exact_GPa", "eps",
+                        "log10_sigma_m_MPa", "log10_Vp_m_s", "log10_Vp_exact_m_s", "log10_Vs_m_s",
+                        "log10_Vs_exact_m_s"});
       std::vector<double> p, vp, vs, k;
       double worst_velocity = 0.0, worst_k = 0.0;
       for (double target : stresses) {
@@ -146,7 +148,9 @@ CaseKind lattice_scaling_case_kind() {
         const double strain = probe.strain_for(target);
         const LatticeState s = probe.measure(strain);
         table.add_row({1e-6 * s.pressure, s.vp, s.vs, 1e-9 * s.k_dynamic, s.vp_exact, s.vs_exact,
-                       1e-9 * s.k_dynamic_exact, strain});
+                       1e-9 * s.k_dynamic_exact, strain, std::log10(1e-6 * s.pressure),
+                       std::log10(s.vp), std::log10(s.vp_exact), std::log10(s.vs),
+                       std::log10(s.vs_exact)});
         p.push_back(s.pressure);
         vp.push_back(s.vp);
         vs.push_back(s.vs);
