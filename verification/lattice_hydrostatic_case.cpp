@@ -62,6 +62,7 @@ CaseKind lattice_hydrostatic_case_kind() {
       const double d0 = 2.0 * radius;  // spheres exactly touching at ε = 0
       const dem::Lattice lattice =
           dem::make_lattice({dem::CubicLattice::face_centred_cubic, {cells, cells, cells}, d0});
+      // The density plays no part: nothing is integrated, every site is placed.
       dem::Simulation sim = make_lattice_simulation(lattice, radius, 2650.0, law.pair_law);
       dem::AffineLatticeLoading loading(sim, lattice, lattice.interior(lattice.cube_edge));
       if (law.bonded) sim.bond_touching_pairs(1e-9 * radius);

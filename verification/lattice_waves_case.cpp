@@ -8,10 +8,13 @@
 // one-plane transducers on (100) planes `transmitter_plane` and `receiver_plane` over the whole
 // cross-section, no damping (α = 0).
 //
-// S waves are not measured: a transverse plane wave in a finite block with walls is not the
-// lattice's exact transverse mode (the free-slip walls and the corrected surfaces do not make
-// the lateral faces periodic), and the S picks were not within 1 % of V_T; they need lateral
-// periodicity, which the engine does not have.
+// S waves are not measured. The walls are one law for all six faces: stiff enough for the P
+// wave (100 k_n), the walls normal to an S polarization pin the transverse motion of the surface
+// particles and nothing arrives (no pick; measured); soft (0.01 k_n), they need overlaps of
+// hundreds of δ0 and the block does not settle (residual motion ≈ the pulse amplitude) and the
+// first-peak S pick comes out at 0.87 V_T. An exact S shot needs lateral periodicity (the engine
+// has none) or a much wider block (not tried: a 10 × 10-cube cross-section over 55 cubes is
+// 22 000 particles, not a fast case).
 //
 //   kind: lattice-waves
 //   cells: [55, 2, 2]
@@ -27,6 +30,7 @@
 //   settle_force_ratio: 1e-5
 #include <fmt/core.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
