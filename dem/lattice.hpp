@@ -52,7 +52,9 @@ Lattice make_lattice(const LatticeGeometry& geometry);
 
 // A block of linear springs (normal k_n, tangential k_t, no slip) pre-compressed by the overlap
 // 2R − d and held by six frictionless linear walls whose overlaps carry the force of the
-// neighbours a face particle lacks.
+// neighbours a face particle lacks. Interior and face particles start in equilibrium; edge and
+// corner particles do not (a neighbour beyond one face also pushed along the other face, which
+// no wall replaces), so settle the block before a probe.
 struct LinearLatticeBlock {
   double radius = 0.5e-3;
   double density = 3310.0;  // ρ_s (kg/m³)

@@ -8,3 +8,4 @@ grainwave_test(FILE test_cli_models.cpp LABELS unit LIBS grainwave::analytic
                nlohmann_json::nlohmann_json)
 target_compile_definitions(analytic_test_cli_models PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>")
 add_dependencies(analytic_test_cli_models grainwave)
+grainwave_test(FILE test_lattice.cpp LABELS unit LIBS grainwave::analytic)
