@@ -19,10 +19,13 @@ CaseKind lattice_hydrostatic_case_kind();
 // lattice-scaling: FCC from 1 to 30 MPa, log–log slopes of V and K_dyn vs 1/6 (Hertz), 1/4
 // (power-2).
 CaseKind lattice_scaling_case_kind();
+// stress-path: a DEM case (specimen, law, stress path, stages, probes) with the measurements of
+// the paper's observations (verification/stress_path_case.cpp).
+CaseKind stress_path_case_kind();
 
 inline std::vector<CaseKind> all_case_kinds() {
   return {contact_loops_case_kind(), lattice_waves_case_kind(), lattice_hydrostatic_case_kind(),
-          lattice_scaling_case_kind()};
+          lattice_scaling_case_kind(), stress_path_case_kind()};
 }
 
 }  // namespace grainwave::verification

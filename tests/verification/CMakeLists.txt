@@ -16,3 +16,5 @@ grainwave_test(FILE test_dynamic_probe.cpp LABELS regression LIBS grainwave::ver
 grainwave_test(FILE test_case_file.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_case_run.cpp LABELS regression LIBS grainwave::verification)
 grainwave_test(FILE test_case_rate.cpp LABELS verification LIBS grainwave::verification)
+grainwave_test(FILE test_stress_path_case.cpp LABELS regression LIBS grainwave::verification)
+grainwave_test(FILE test_case_rate_full.cpp LABELS long TIMEOUT 7200 LIBS grainwave::verification)

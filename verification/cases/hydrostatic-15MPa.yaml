@@ -27,3 +27,7 @@ numerics:
   density_scaling: true
   scaled_timestep: 1 us
   moduli_strain_window: 0.0005
+# The paper's transducers at every stage: P at 600 kHz and two S at 400 kHz along z.
+probes:
+  every: 1
+  axes: z

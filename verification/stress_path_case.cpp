@@ -1,0 +1,234 @@
+// Case kind `stress-path`: one DEM case (specimen, law, stress path, stages, probes; the schema of
+// `grainwave run` case files, verification/case_file.hpp) run inside a suite, with the
+// measurements that the paper's observations are checked on (cross-checks 5 and 6):
+//
+//   kind: stress-path
+//   case:                       # a case file's content, inline
+//     specimen: {...}
+//     path: {type: hydrostatic, stress: 15 MPa, ...}
+//     probes: {every: 1}
+//
+// Specimens are cached in the suite's folder (DIR/specimens/), so each is generated once.
+// Quantities (NaN where the path or the probes do not give them):
+//   k_static_below_dynamic_fraction  stages with K_static < K_dynamic / stages with both
+//   inv_p_r_squared, inv_p_slope     the linear fit of 1/P (eq 24) against σ_m (GPa, per MPa)
+//   coordination_change              last − first stage (contact coordination)
+//   cracks_total, cracks_tensile, cracks_compressive, cracks_shear, bonds
+//   vp_first, vp_last, vs_first, vs_last  (m/s, reference picker)
+//   vp_stress_exponent, vs_stress_exponent  log–log fit of V against σ_m over the probed stages
+//   peak_axial_stress_MPa, peak_differential_stress_MPa, E50_GPa, nu50  (last segment)
+//   e_static_at_peak_over_max        E_static at the stage nearest the peak (of those that have
+//                                    it) over its largest value in the segment
+//   e_dynamic_at_peak_over_max       likewise for E_dynamic (the probed stage nearest the peak)
+//   e_gap_growth                     (E_dyn − E_stat) at the peak over the same at the first
+//                                    stage of the segment with both
+//   nu_static_over_dynamic_start, nu_static_over_dynamic_at_peak
+//   crack_onset_axial_strain         segment axial strain at which the cracks pass 1 % of bonds
+//   probe_seconds_mean, path_seconds
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "analytic/fits.hpp"
+#include "verification/case_file.hpp"
+#include "verification/case_kinds.hpp"
+#include "verification/case_runner.hpp"
+#include "verification/results.hpp"
+#include "verification/stage_columns.hpp"
+
+namespace grainwave::verification {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<double> column_or_nan(const StageTable& t, const std::string& name) {
+  return t.has_column(name) ? t.column(name) : std::vector<double>(t.rows(), kNaN);
+}
+
+double ratio(double a, double b) {
+  return std::isfinite(a) && std::isfinite(b) && b != 0.0 ? a / b : kNaN;
+}
+
+// The measurements of a finished run from its stages.csv and summary.
+Measurements measure(const StageTable& t, const nlohmann::json& summary) {
+  namespace c = columns;
+  Measurements m;
+  const std::size_t n = t.rows();
+  const auto segment = t.column("segment");
+  const auto sm = t.column(c::kSigmaMean), ez = t.column(c::kEpsZ);
+  const auto ks = t.column(c::kKStatic), es = t.column(c::kEStatic), nus = t.column(c::kNuStatic);
+  const auto kd = column_or_nan(t, c::kKDynamic), ed = column_or_nan(t, c::kEDynamic),
+             nud = column_or_nan(t, c::kNuDynamic), vp = column_or_nan(t, c::kVp),
+             vs = column_or_nan(t, c::kVs), inv_p = column_or_nan(t, c::kInverseP);
+  const auto cracks = t.column("cracks_total"), coordination = t.column(c::kCoordination);
+
+  // Hydrostatic-type observations (paper §5.1, §6).
+  int both = 0, below = 0;
+  std::vector<double> p_x, p_y, v_sigma, v_p, v_s;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::isfinite(ks[i]) && std::isfinite(kd[i])) {
+      ++both;
+      below += ks[i] < kd[i];
+    }
+    if (std::isfinite(inv_p[i]) && inv_p[i] > 0.0) {
+      p_x.push_back(sm[i]);
+      p_y.push_back(inv_p[i]);
+    }
+    if (std::isfinite(vp[i]) && std::isfinite(vs[i]) && sm[i] > 0.0) {
+      v_sigma.push_back(sm[i]);
+      v_p.push_back(vp[i]);
+      v_s.push_back(vs[i]);
+    }
+  }
+  m["k_static_below_dynamic_fraction"] = both > 0 ? double(below) / both : kNaN;
+  m["inv_p_r_squared"] = kNaN;
+  m["inv_p_slope"] = kNaN;
+  if (p_x.size() >= 3) {
+    const analytic::LinearFit f = analytic::fit_linear(p_x, p_y);
+    m["inv_p_r_squared"] = f.r_squared;
+    m["inv_p_slope"] = f.slope;
+  }
+  m["vp_first"] = v_p.empty() ? kNaN : v_p.front();
+  m["vp_last"] = v_p.empty() ? kNaN : v_p.back();
+  m["vs_first"] = v_s.empty() ? kNaN : v_s.front();
+  m["vs_last"] = v_s.empty() ? kNaN : v_s.back();
+  m["vp_stress_exponent"] = kNaN;
+  m["vs_stress_exponent"] = kNaN;
+  if (v_sigma.size() >= 3) {
+    m["vp_stress_exponent"] = analytic::fit_power_law(v_sigma, v_p).exponent;
+    m["vs_stress_exponent"] = analytic::fit_power_law(v_sigma, v_s).exponent;
+  }
+  m["coordination_change"] = n > 0 ? coordination.back() - coordination.front() : kNaN;
+  const nlohmann::json& by_mode = summary["cracks_by_mode"];
+  m["cracks_total"] = summary["cracks_total"].get<double>();
+  m["cracks_tensile"] = by_mode["tensile"].get<double>();
+  m["cracks_compressive"] = by_mode["compressive"].get<double>();
+  m["cracks_shear"] = by_mode["shear"].get<double>();
+  const double bonds = summary["specimen"]["bonds"].get<double>();
+  m["bonds"] = bonds;
+
+  // Deviatoric observations on the last segment (paper §5.2, §5.3).
+  const nlohmann::json& last = summary["segments"].back();
+  auto value = [&](const char* key) {
+    return last.contains(key) && last[key].is_number() ? last[key].get<double>() : kNaN;
+  };
+  m["peak_axial_stress_MPa"] = value("peak_axial_stress_MPa");
+  m["peak_differential_stress_MPa"] = value("peak_differential_stress_MPa");
+  m["E50_GPa"] = value("E50_GPa");
+  m["nu50"] = value("nu50");
+  const double last_segment = double(summary["segments"].size() - 1);
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < n; ++i)
+    if (segment[i] == last_segment) rows.push_back(i);
+  m["e_static_at_peak_over_max"] = kNaN;
+  m["e_dynamic_at_peak_over_max"] = kNaN;
+  m["e_gap_growth"] = kNaN;
+  m["nu_static_over_dynamic_start"] = kNaN;
+  m["nu_static_over_dynamic_at_peak"] = kNaN;
+  m["crack_onset_axial_strain"] = kNaN;
+  const double peak_strain = value("peak_axial_strain");
+  if (!rows.empty() && std::isfinite(peak_strain)) {
+    // Segment strains count from the segment's start: the previous segment's end (0 at the start
+    // of the path).
+    const std::size_t k = summary["segments"].size() - 1;
+    const double origin = k > 0 ? summary["segments"][k - 1]["end_strain"][2].get<double>() : 0.0;
+    // The stage nearest the peak among those where `has` holds (probes may skip stages).
+    auto nearest_peak = [&](auto has) -> std::optional<std::size_t> {
+      std::optional<std::size_t> best;
+      for (std::size_t i : rows)
+        if (has(i) && (!best || std::abs(ez[i] - origin - peak_strain) <
+                                    std::abs(ez[*best] - origin - peak_strain)))
+          best = i;
+      return best;
+    };
+    auto all_finite = [&](std::size_t i) {
+      return std::isfinite(es[i]) && std::isfinite(ed[i]) && std::isfinite(nus[i]) &&
+             std::isfinite(nud[i]);
+    };
+    double es_max = -1.0, ed_max = -1.0;
+    for (std::size_t i : rows) {
+      if (std::isfinite(es[i])) es_max = std::max(es_max, es[i]);
+      if (std::isfinite(ed[i])) ed_max = std::max(ed_max, ed[i]);
+    }
+    if (auto i = nearest_peak([&](std::size_t k) { return std::isfinite(es[k]); }); i && es_max > 0)
+      m["e_static_at_peak_over_max"] = es[*i] / es_max;
+    if (auto i = nearest_peak([&](std::size_t k) { return std::isfinite(ed[k]); }); i && ed_max > 0)
+      m["e_dynamic_at_peak_over_max"] = ed[*i] / ed_max;
+    if (auto p = nearest_peak(all_finite)) {
+      m["nu_static_over_dynamic_at_peak"] = ratio(nus[*p], nud[*p]);
+      for (std::size_t i : rows)
+        if (all_finite(i)) {
+          m["e_gap_growth"] = ratio(ed[*p] - es[*p], ed[i] - es[i]);
+          m["nu_static_over_dynamic_start"] = ratio(nus[i], nud[i]);
+          break;
+        }
+    }
+    const double before = cracks[rows.front()];
+    for (std::size_t i : rows)
+      if (cracks[i] - before >= 0.01 * bonds) {
+        m["crack_onset_axial_strain"] = ez[i] - origin;
+        break;
+      }
+  }
+  m["probe_seconds_mean"] = summary["probes"]["count"].get<int>() > 0
+                                ? summary["probes"]["wall_seconds_mean"].get<double>()
+                                : kNaN;
+  m["path_seconds"] = summary["path_seconds"].get<double>();
+  return m;
+}
+
+}  // namespace
+
+CaseKind stress_path_case_kind() {
+  CaseKind kind;
+  kind.name = "stress-path";
+  kind.summary = "a DEM case (specimen, law, stress path, stages, probes) with the paper's checks";
+  kind.quantities = {"k_static_below_dynamic_fraction",
+                     "inv_p_r_squared",
+                     "inv_p_slope",
+                     "coordination_change",
+                     "cracks_total",
+                     "cracks_tensile",
+                     "cracks_compressive",
+                     "cracks_shear",
+                     "bonds",
+                     "vp_first",
+                     "vp_last",
+                     "vs_first",
+                     "vs_last",
+                     "vp_stress_exponent",
+                     "vs_stress_exponent",
+                     "peak_axial_stress_MPa",
+                     "peak_differential_stress_MPa",
+                     "E50_GPa",
+                     "nu50",
+                     "e_static_at_peak_over_max",
+                     "e_dynamic_at_peak_over_max",
+                     "e_gap_growth",
+                     "nu_static_over_dynamic_start",
+                     "nu_static_over_dynamic_at_peak",
+                     "crack_onset_axial_strain",
+                     "probe_seconds_mean",
+                     "path_seconds"};
+  kind.expected_seconds = 60.0;
+  kind.prepare = [](const ConfigSection& c) -> CaseRun {
+    const CaseSpec spec = read_case(c.section("case"));
+    return [spec](const CaseContext& ctx) -> Measurements {
+      RunOptions options;
+      options.out = ctx.out_dir;
+      options.cache = (ctx.out_dir / "..").lexically_normal() / "specimens";
+      options.threads = ctx.threads;
+      options.log = [&ctx](const std::string& message) { ctx.report(message); };
+      const nlohmann::json summary = run_case(spec, options);
+      return measure(StageTable::read(ctx.out_dir / "stages.csv"), summary);
+    };
+  };
+  return kind;
+}
+
+}  // namespace grainwave::verification

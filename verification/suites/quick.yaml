@@ -1,0 +1,203 @@
+# The default of `make verify`: the paper's default specimen (4509 elements) through the
+# hydrostatic path to 15 MPa and the triaxial path at 5 MPa past the peak, with the transducers
+# at stages (cross-checks 5 and 6), beside the fast exact cases.
+suite: quick
+description: >-
+  Li & Fjær (2012) on the default specimen: hydrostatic loading to 15 MPa with P and S probes
+  every 1 MPa (paper §5.1, §6) and the 5 MPa triaxial test to 1.5 % axial strain with probes
+  every 0.2 % (§5.2); the checks are the paper's observations. Beside them the fast exact cases: the FCC P shot, FCC hydrostatic compression with the bonded Li–Fjær law, and the single-contact law loops of Fig 6.
+cases:
+  - name: hydrostatic-15MPa
+    kind: stress-path
+    case:
+      name: hydrostatic-15MPa
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: hydrostatic, stress: 15 MPa, stress_rate: 1000 MPa/s}
+      stages: {every_stress: 1 MPa}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      probes: {every: 1, axes: z}
+    checks:
+      - id: hydrostatic.k-static-below-dynamic
+        quantity: k_static_below_dynamic_fraction
+        equals: 1
+        absolute: 0
+        detail: >-
+          Paper §5.1: the static bulk modulus (eq 14, local fit of σ_m against ε_v) is below the
+          dynamic one (eq 15 from the first-peak Vp and Vs) at every probed stage.
+      - id: hydrostatic.no-bond-breaks
+        quantity: cracks_total
+        equals: 0
+        absolute: 0
+        detail: Paper §5.1 - no bond breaks in the hydrostatic test to 15 MPa.
+      - id: hydrostatic.coordination-rises
+        quantity: coordination_change
+        at_least: 0
+        detail: Paper §5.1 - the coordination number rises slightly under hydrostatic loading.
+      - id: hydrostatic.inverse-p-linear
+        quantity: inv_p_r_squared
+        at_least: 0.95
+        detail: >-
+          Paper §6, Fig 19: 1/P (eq 24) is linear in σ_m - the premise of Fjær's model
+          (R² of the least-squares line over the probed stages).
+      - id: hydrostatic.vp-rises
+        quantity: vp_stress_exponent
+        at_least: 0
+        detail: >-
+          Vp rises with stress; the fitted exponent of Vp ∝ σ_m^n is reported beside the lab
+          value 1/4 and Hertz's 1/6 (cross-check 3).
+  - name: triaxial-5MPa
+    kind: stress-path
+    case:
+      name: triaxial-5MPa
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+             until_strain: 0.015}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+                 moduli_strain_window: 0.0005}
+      probes: {every: 2, axes: z}
+    checks:
+      - id: triaxial.e-static-vanishes-at-peak
+        quantity: e_static_at_peak_over_max
+        at_most: 0.2
+        detail: >-
+          Paper §5.2, Figs 12-15: the static Young's modulus (eq 17) falls towards zero at the
+          peak stress (here: at most 20 % of its largest value at the stage nearest the peak).
+      - id: triaxial.e-dynamic-stays
+        quantity: e_dynamic_at_peak_over_max
+        at_least: 0.5
+        detail: >-
+          Paper §5.2: the dynamic Young's modulus (eq 19) stays at 50 % or more of its maximum
+          at the peak - waves see the intact grain contacts, the static test the cracking.
+      - id: triaxial.gap-grows
+        quantity: e_gap_growth
+        at_least: 1
+        detail: The E_dynamic - E_static gap at the peak is larger than at the start of loading.
+      - id: triaxial.nu-static-exceeds-dynamic
+        quantity: nu_static_over_dynamic_at_peak
+        at_least: 1.5
+        detail: >-
+          Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
+          than the dynamic one (eq 20).
+      - id: triaxial.cracks
+        quantity: cracks_total
+        at_least: 1
+        detail: Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
+# The fast exact cases (as in the lattice and contact-laws suites).
+  - name: fcc-p-wave
+    kind: lattice-waves
+    cells: [55, 2, 2]
+    radius: 0.5 mm
+    density: 3310 kg/m3
+    normal_stiffness: 1e7
+    shear_stiffness: 3e6
+    precompression: 1e-4
+    wall_stiffness_factor: 100
+    frequency_ratio: 0.1
+    transmitter_plane: 40
+    receiver_plane: 70
+    settle_force_ratio: 1e-5
+    checks:
+      - id: lattice-waves.vp
+        quantity: vp_relative_error
+        at_most: 0.01
+        detail: >-
+          First-peak Vp (the reference picker) within 1 % of V_L = a_c sqrt((k_n + k_t)/(2m)) at
+          f/f_c = 0.1 over 30 planes (physics.md §7.4 (f), (h)).
+      - id: lattice-waves.vp-threshold
+        quantity: vp_relative_error_threshold
+        at_most: 0.01
+        detail: The threshold (onset) pick within 1 % of V_L.
+      - id: lattice-waves.vp-cross-correlation
+        quantity: vp_relative_error_cross_correlation
+        at_most: 0.01
+        detail: The cross-correlation pick within 1 % of V_L.
+      - id: lattice-waves.distance
+        quantity: distance_planes
+        equals: 30
+        absolute: 1e-6
+        detail: The transducers sit on the planes asked for (travel distance 30 plane spacings).
+      - id: lattice-waves.no-slip
+        quantity: slip_work
+        at_most: 0
+        detail: The pulse is linear and elastic; no contact slips.
+  - name: fcc-hydrostatic-bonded
+    kind: lattice-hydrostatic
+    law: li-fjaer-bonded
+    pressure: 15 MPa
+    load_steps: 4000
+    radius: 0.5 mm
+    cells: 3
+    checks:
+      - id: lattice-hydrostatic.bonded.pressure
+        quantity: pressure_relative_error
+        at_most: 1e-9
+        detail: >-
+          P = 2√2 F/d² along the exact path δ = (1 − p_b) d0 ε (eqs 6, 7): the constant plastic
+          fraction makes the engine's update exact per step.
+      - id: lattice-hydrostatic.bonded.k-static
+        quantity: k_static_relative_error
+        at_most: 1e-4
+        detail: Secant of the last loading step against the exact loading tangent, (1 − p_b) k_n.
+      - id: lattice-hydrostatic.bonded.k-dynamic
+        quantity: k_dynamic_relative_error
+        at_most: 1e-5
+        detail: Small elastic unloading step against (2√2/3)(k_n d0/d² + 2F d0/d³).
+      - id: lattice-hydrostatic.bonded.k-ratio
+        quantity: k_ratio_error
+        at_most: 1e-3
+        detail: K_static/K_dynamic = 1 − p_b up to the initial-force term 2F/(k_n d).
+      - id: lattice-hydrostatic.bonded.physics-md
+        quantity: k_dynamic_physics_md_deviation
+        at_most: 0.02
+        detail: >-
+          physics.md's K_dyn = √2 k_n/(3R) drops the geometric factor (d0/d)²(1 + 2F/(k_n d)): it
+          is good to this much at 15 MPa.
+      - id: lattice-hydrostatic.bonded.no-failure
+        quantity: bond_failures
+        at_most: 0
+        detail: No bond breaks on the way to 15 MPa.
+  - name: fig6-loops
+    kind: contact-loops
+    radius: 0.5 mm
+    steps_per_segment: 2000
+    checks:
+      - id: contact-laws.normal-force
+        quantity: max_normal_force_error
+        at_most: 2e-3
+        detail: >-
+          Largest |F_n(DEM) - F_n(exact)| over the normal loops, relative to the largest force;
+          the explicit plastic update is first order in the step, so this is the step's error.
+      - id: contact-laws.shear-force
+        quantity: max_shear_force_error
+        at_most: 1e-9
+        detail: At constant overlap the shear laws (eqs 4, 5, 8, 11, 13) are exact per step.
+      - id: contact-laws.states
+        quantity: state_mismatches
+        at_most: 2
+        detail: The DEM and the reference agree on the contact state at (nearly) every step.
+      - id: contact-laws.all-states
+        quantity: states_visited
+        equals: 3
+        absolute: 0
+        detail: The loops pass through the unbonded, bonded and broken states.
