@@ -8,7 +8,8 @@
 //     path: {type: hydrostatic, stress: 15 MPa, ...}
 //     probes: {every: 1}
 //
-// Specimens are cached in the suite's folder (DIR/specimens/), so each is generated once.
+// Specimens are cached in the suite's folder (DIR/specimens/) and generated in the suite's
+// warm-up with every core, so each is generated once.
 // Quantities (NaN where the path or the probes do not give them):
 //   k_static_below_dynamic_fraction  stages with K_static < K_dynamic / stages with both
 //   inv_p_r_squared, inv_p_slope     the linear fit of 1/P (eq 24) against σ_m (GPa, per MPa)
@@ -38,6 +39,7 @@
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/results.hpp"
+#include "verification/specimen_cache.hpp"
 #include "verification/stage_columns.hpp"
 
 namespace grainwave::verification {
@@ -216,12 +218,23 @@ CaseKind stress_path_case_kind() {
                      "probe_seconds_mean",
                      "path_seconds"};
   kind.expected_seconds = 60.0;
+  kind.warms_up = true;  // genesis of shared specimens with every core
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
     const CaseSpec spec = read_case(c.section("case"));
     return [spec](const CaseContext& ctx) -> Measurements {
+      const auto cache = (ctx.out_dir / "..").lexically_normal() / "specimens";
+      if (ctx.warm_up) {  // the specimen, once for every case of the suite that uses it
+        if (spec.source == CaseSpec::Source::generate) {
+          dem::GenesisParams g = spec.genesis;
+          g.threads = ctx.threads;
+          g.progress = [&ctx](const std::string& message) { ctx.report(message); };
+          cached_specimen(cache, spec.specimen_hash, spec.specimen_description, g);
+        }
+        return {};
+      }
       RunOptions options;
       options.out = ctx.out_dir;
-      options.cache = (ctx.out_dir / "..").lexically_normal() / "specimens";
+      options.cache = cache;
       options.threads = ctx.threads;
       options.log = [&ctx](const std::string& message) { ctx.report(message); };
       const nlohmann::json summary = run_case(spec, options);

@@ -136,6 +136,7 @@ Suite parse_suite(const ConfigSection& root) {
       sc.checks.push_back(parse_check(check, kind));
     sc.run = kind.prepare(c);
     sc.expected_seconds = kind.expected_seconds;
+    sc.warms_up = kind.warms_up;
     c.reject_unknown_keys();
     sc.config_text = c.dump();
     suite.cases.push_back(std::move(sc));
@@ -192,6 +193,19 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
 
   SuiteResult result;
   result.cases.resize(suite.cases.size());
+  // Warm-up: shared inputs (a specimen several cases use) made once, with every core. A failure
+  // here is not reported: the case's own run meets it again and reports it.
+  for (const SuiteCase& sc : suite.cases) {
+    if (!sc.warms_up) continue;
+    const fs::path dir = options.out_dir / sc.name;
+    fs::create_directories(dir);
+    CaseContext ctx{dir, cores, sc.seed, &progress, sc.name, true};
+    try {
+      progress.update(sc.name, "preparing");
+      sc.run(ctx);
+    } catch (const std::exception&) {
+    }
+  }
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < suite.cases.size(); i = next++) {

@@ -50,6 +50,9 @@ struct CaseContext {
   std::uint64_t seed = 1;
   Progress* progress = nullptr;
   std::string case_name;
+  // Set for the warm-up call of kinds that have one (CaseKind::warms_up): prepare what several
+  // cases share (specimens) with all the suite's cores, measure nothing.
+  bool warm_up = false;
   void report(const std::string& message) const {
     if (progress) progress->update(case_name, message);
   }
@@ -69,6 +72,9 @@ struct CaseKind {
   // suite after `checks`), returning the run. Throws ConfigError.
   std::function<CaseRun(const ConfigSection&)> prepare;
   double expected_seconds = 0.0;  // rough wall time on 2 cores, for `grainwave list`
+  // The run understands CaseContext::warm_up: the suite calls it so, one case at a time with
+  // every core, before the cases run in parallel (each on a share of the cores).
+  bool warms_up = false;
 };
 
 // Every case kind, as listed in verification/case_kinds.hpp (an explicit list: static
@@ -87,6 +93,7 @@ struct SuiteCase {
   std::vector<CheckSpec> checks;
   CaseRun run;
   double expected_seconds = 0.0;
+  bool warms_up = false;
   std::string config_text;  // the case's YAML, for its hash (resume)
 };
 

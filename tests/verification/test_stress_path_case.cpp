@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "verification/results.hpp"
@@ -70,6 +72,10 @@ TEST(StressPathCase, SmallTriaxialRunsMeasuresAndCachesItsSpecimen) {
   EXPECT_TRUE(fs::exists(out / "small-triaxial" / "stages.csv"));
   EXPECT_TRUE(fs::exists(out / "small-triaxial" / "cracks.vtu"));
   EXPECT_FALSE(fs::is_empty(out / "specimens"));
+  // The suite's warm-up made the specimen (with every core), so the case read it from the cache.
+  std::ifstream summary_file(out / "small-triaxial" / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  EXPECT_TRUE(summary["specimen"]["from_cache"].get<bool>());
   fs::remove_all(out);
 }
 
