@@ -32,8 +32,9 @@ build-asan: setup build/asan/Makefile
 
 # The default verification run: `grainwave verify SUITE` writes results/SUITE/ (manifest.json,
 # checks.json, one folder per case) and the report results/SUITE/report/index.html + report.md.
-# SUITE defaults to the only suite that exists so far; `grainwave list` names them all.
-SUITE ?= contact-laws
+# SUITE defaults to quick (the paper's default specimen with probes + the fast exact cases);
+# `grainwave list` names them all.
+SUITE ?= quick
 verify: build
 	build/release/grainwave verify $(SUITE) --out $(RESULTS)/$(SUITE)
 

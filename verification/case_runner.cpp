@@ -318,6 +318,10 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
           dyn.emplace_back(fmt::format("Vs_{}_m_s", kAxisNames[a]), m->vs);
         }
       }
+      // Probe diagnostics: the residual motion the pulse competes with, and how well the held
+      // stage settled (near failure cracking keeps the specimen moving).
+      dyn.emplace_back("probe_background_velocity_m_s", row.dynamic->probe.background_velocity);
+      dyn.emplace_back("probe_settle_force_ratio", row.dynamic->probe.settle_force_ratio);
       for (const PulseMeasurement& pm : row.dynamic->pulses)
         dyn.emplace_back(
             fmt::format("wave_strain_{}_{}{}", pm.direction.is_p() ? "P" : "S",
