@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   if (steps <= 0 || warmup < 0 || threads <= 0) return usage("steps, threads must be > 0");
   try {
     const long rss_before = peak_rss_bytes();
-    const Packing p = read_packing(packing_file);
+    Packing p = read_packing(packing_file);
     Model model;
     model.radius = p.radius;
     model.density.assign(p.radius.size(), 2650.0);
@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
     if (auto* c = std::get_if<LawChoice<HertzMindlinLaw>>(&model.pair_law)) c->params = hm;
     model.wall_law = LawChoice<HertzMindlinLaw>{hm};
     Simulation sim(std::move(model), p.centre);
+    p = Packing{};  // the file's copy is not engine memory: keep it out of peak_rss_bytes
     sim.set_threads(threads);
     sim.controls().fixed_timestep = 2e-7;
     sim.controls().track_energy = false;

@@ -255,6 +255,14 @@ void Simulation::rebuild_neighbours() {
     new_start[i + 1] = static_cast<std::int32_t>(new_j.size());
   }
   const std::size_t pairs = new_j.size();
+  // Peak memory (the benchmark's bytes per particle is a peak RSS): the rebuild holds old and
+  // new contact arrays at once, so every temporary goes as soon as it is used, and the slot
+  // list keeps its size, not the 8-per-particle guess it was reserved with.
+  auto release = [](auto& v) { std::decay_t<decltype(v)>().swap(v); };
+  release(extra);
+  release(cell_start);
+  release(cell_particles);
+  new_j.shrink_to_fit();
 
   // Match new slots to old contacts: both lists sorted by key, one merge.
   std::vector<std::int32_t> from(pairs, -1);
@@ -287,6 +295,7 @@ void Simulation::rebuild_neighbours() {
       }
     }
   }
+  release(old_pairs);
   std::vector<std::uint8_t> new_active(pairs, 0);
   std::vector<double> new_overlap(pairs, 0.0);
   for (std::size_t k = 0; k < pairs; ++k)
@@ -339,6 +348,14 @@ void Simulation::rebuild_neighbours() {
       new_wall_active[k] = st.wall_active[wall_from[k]];
       new_wall_overlap[k] = st.wall_overlap[wall_from[k]];
     }
+  release(old_walls);
+  // The step scratch is rewritten by the next contact pass (and zeroed below): drop it before
+  // the histories are remapped, so it never coexists with two copies of them.
+  release(pair_force_j_);
+  release(pair_torque_j_);
+  release(pair_kn_);
+  release(pair_kt_);
+  release(pair_kb_);
 
   std::visit(
       [&](auto& ph, auto& wh) {
@@ -373,12 +390,9 @@ void Simulation::rebuild_neighbours() {
   // Scratch sized once per rebuild (never in the step loop).
   pair_force_j_.assign(pairs, Vec3::Zero());
   pair_torque_j_.assign(pairs, Vec3::Zero());
-  pair_kn_.assign(pairs, 0.0);
-  pair_kt_.assign(pairs, 0.0);
-  pair_kb_.assign(pairs, 0.0);
   wall_force_on_wall_.assign(wall_slots, Vec3::Zero());
   wall_kn_.assign(wall_slots, 0.0);
-  wall_kt_.assign(wall_slots, 0.0);
+  Kernels<LinearLaw, LinearLaw>::size_stiffness_scratch(*this);
 
   st.reference_position = st.position;
   st.wall_reference_position = st.wall_position;
@@ -477,34 +491,188 @@ void Simulation::do_step(bool integrate) {
     st.masses_scaled = false;
   }
 
-  // 1. Contact forces.
-  std::visit(
-      [&](const auto& pl, const auto& wl, auto& ph, auto& wh) {
-        using PL = typename std::decay_t<decltype(pl)>::Law;
-        using WL = typename std::decay_t<decltype(wl)>::Law;
-        using PHA = std::decay_t<decltype(ph)>;
-        using WHA = std::decay_t<decltype(wh)>;
-        if constexpr (std::is_same_v<typename PHA::Law, PL> &&
-                      std::is_same_v<typename WHA::Law, WL>) {
-          using K = Kernels<PL, WL>;
-          if (energy) {
-            if (stiffness_step)
-              K::template contact_pass<true, true>(*this, pl.params, wl.params, ph.history,
-                                                   wh.history, sums);
-            else
-              K::template contact_pass<true, false>(*this, pl.params, wl.params, ph.history,
-                                                    wh.history, sums);
-          } else {
-            if (stiffness_step)
-              K::template contact_pass<false, true>(*this, pl.params, wl.params, ph.history,
-                                                    wh.history, sums);
-            else
-              K::template contact_pass<false, false>(*this, pl.params, wl.params, ph.history,
+  // 1., 3., 4. in one parallel region per step: each region costs a fork and a join (a wake-up
+  // and a barrier of every thread), and at 4 500 particles a step takes well under a millisecond,
+  // so two or three regions per step ate most of the second thread's gain. The loops inside are
+  // worksharing loops over the same fixed chunks and particles, so results do not change. Crack
+  // log, wall resultants and servo (2.) run after the region: the integration reads none of them.
+  double next_dt = st.dt;
+  int stiffest = -1;
+  double dt_min = std::numeric_limits<double>::infinity();
+  const double safety = ctl.timestep_safety;
+  const bool scaling = ctl.density_scaling && ctl.scaled_timestep > 0.0;
+  if (stiffness_step) {
+    particle_critical_dt_.resize(n);
+    // Allocates only on the first such step after the controls switched to an automatic Δt.
+    if (pair_kn_.size() != st.pair_j.size() || wall_kt_.size() != st.wall_of.size())
+      Kernels<LinearLaw, LinearLaw>::size_stiffness_scratch(*this);
+  }
+  const double dt = st.dt;
+  const double alpha = ctl.local_damping;
+  double max_disp2 = 0.0;
+  int bad = n, escaped = n;
+  std::vector<double>& kinetic = chunk_kinetic_;
+  std::vector<double>& damping = chunk_damping_;
+  kinetic.assign(chunks, 0.0);
+  damping.assign(chunks, 0.0);
+  std::array<double, kWallCount> wall_pos = st.wall_position;
+  std::array<bool, kWallCount> present = model_.wall_present;
+  std::vector<Vec3>& group_velocity = group_velocity_;
+  group_velocity.resize(st.groups.size());
+  for (std::size_t g = 0; g < st.groups.size(); ++g) group_velocity[g] = st.groups[g].velocity;
+  Vec3 low, high;  // escape bounds of the integration
+  for (int a = 0; a < 3; ++a) {
+    low[a] = present[2 * a] ? wall_pos[2 * a] : -std::numeric_limits<double>::infinity();
+    high[a] = present[2 * a + 1] ? wall_pos[2 * a + 1] : std::numeric_limits<double>::infinity();
+  }
+#pragma omp parallel num_threads(Kernels <LinearLaw, LinearLaw>::thread_count(*this, chunks))
+  {
+    // 1. Contact forces (a worksharing loop inside Kernels::contact_pass).
+    std::visit(
+        [&](const auto& pl, const auto& wl, auto& ph, auto& wh) {
+          using PL = typename std::decay_t<decltype(pl)>::Law;
+          using WL = typename std::decay_t<decltype(wl)>::Law;
+          using PHA = std::decay_t<decltype(ph)>;
+          using WHA = std::decay_t<decltype(wh)>;
+          if constexpr (std::is_same_v<typename PHA::Law, PL> &&
+                        std::is_same_v<typename WHA::Law, WL>) {
+            using K = Kernels<PL, WL>;
+            if (energy) {
+              if (stiffness_step)
+                K::template contact_pass<true, true>(*this, pl.params, wl.params, ph.history,
                                                      wh.history, sums);
+              else
+                K::template contact_pass<true, false>(*this, pl.params, wl.params, ph.history,
+                                                      wh.history, sums);
+            } else {
+              if (stiffness_step)
+                K::template contact_pass<false, true>(*this, pl.params, wl.params, ph.history,
+                                                      wh.history, sums);
+              else
+                K::template contact_pass<false, false>(*this, pl.params, wl.params, ph.history,
+                                                       wh.history, sums);
+            }
+          }
+        },
+        model_.pair_law, model_.wall_law, st.pair_history, st.wall_history);
+
+    // 3. Critical time step from the stiffnesses of this force evaluation (physics.md §6.3,
+    // §7.1).
+    if (stiffness_step) {
+#pragma omp single
+      {
+        if (scaling) {
+          apply_true_masses();
+          st.masses_scaled = true;
+        }
+      }
+#pragma omp for schedule(static) reduction(min : dt_min)
+      for (int i = 0; i < n; ++i) {
+        Vec3 kt = Vec3::Zero(), kr = Vec3::Zero();
+        auto add = [&](const Vec3& nrm, double kn, double ks, double kb) {
+          const double l = st.radius[i];
+          for (int a = 0; a < 3; ++a) {
+            const double n2 = nrm[a] * nrm[a];
+            kt[a] += kn * n2 + ks * (1.0 - n2);
+            kr[a] += (ks * l * l + kb) * (1.0 - n2);
+          }
+        };
+        for (int k = st.pair_start[i]; k < st.pair_start[i + 1]; ++k)
+          if (pair_kn_[k] > 0.0 || pair_kt_[k] > 0.0)
+            add((st.position[st.pair_j[k]] - st.position[i]).normalized(), pair_kn_[k], pair_kt_[k],
+                pair_kb_[k]);
+        for (int q = st.incoming_start[i]; q < st.incoming_start[i + 1]; ++q) {
+          const int k = st.incoming_slot[q];
+          if (pair_kn_[k] > 0.0 || pair_kt_[k] > 0.0) {
+            int owner =
+                static_cast<int>(std::upper_bound(st.pair_start.begin(), st.pair_start.end(), k) -
+                                 st.pair_start.begin()) -
+                1;
+            add((st.position[owner] - st.position[i]).normalized(), pair_kn_[k], pair_kt_[k],
+                pair_kb_[k]);
           }
         }
-      },
-      model_.pair_law, model_.wall_law, st.pair_history, st.wall_history);
+        for (int k = st.wall_start[i]; k < st.wall_start[i + 1]; ++k)
+          if (wall_kn_[k] > 0.0) {
+            Vec3 nrm = Vec3::Zero();
+            nrm[st.wall_of[k] >> 1] = 1.0;
+            add(nrm, wall_kn_[k], wall_kt_[k], 0.0);
+          }
+        const double kt_max = kt.maxCoeff(), kr_max = kr.maxCoeff();
+        if (scaling) {
+          // Give the body the mass for which its own critical step is scaled_timestep / safety.
+          const double target = ctl.scaled_timestep / safety;
+          const double m = std::max(st.mass[i], 0.5 * kt_max * target * target);
+          const double inertia =
+              std::max(1.0 / st.inverse_inertia[i], 0.5 * kr_max * target * target);
+          st.mass[i] = m;
+          st.inverse_mass[i] = 1.0 / m;
+          st.inverse_inertia[i] = 1.0 / inertia;
+        }
+        double dt_i = std::numeric_limits<double>::infinity();
+        if (kt_max > 0.0) dt_i = std::sqrt(2.0 * st.mass[i] / kt_max);
+        if (kr_max > 0.0) dt_i = std::min(dt_i, std::sqrt(2.0 / (st.inverse_inertia[i] * kr_max)));
+        particle_critical_dt_[i] = dt_i;
+        dt_min = std::min(dt_min, dt_i);
+      }
+    }
+    // 4. Gather (fixed order) and integrate.
+#pragma omp for schedule(static) reduction(max : max_disp2) reduction(min : bad, escaped)
+    for (int c = 0; c < chunks; ++c) {
+      double ke = 0.0, dw = 0.0;
+      const int end = std::min(n, (c + 1) * kChunk);
+      for (int p = c * kChunk; p < end; ++p) {
+        Vec3 f = st.force[p];
+        Vec3 t = st.torque[p];
+        for (int q = st.incoming_start[p]; q < st.incoming_start[p + 1]; ++q) {
+          const int k = st.incoming_slot[q];
+          f += pair_force_j_[k];
+          t += pair_torque_j_[k];
+        }
+        st.force[p] = f;
+        st.torque[p] = t;
+        if (!integrate) continue;
+        const double inv_m = st.inverse_mass[p];
+        const double inv_i = st.inverse_inertia[p];
+        const Vec3 v_old = st.velocity[p];
+        const Vec3 w_old = st.spin[p];
+        Vec3 v_new, w_new;
+        Vec3 fd = Vec3::Zero(), td = Vec3::Zero();
+        if (alpha > 0.0) {
+          // Cundall: −α |F_k| sign(v_k), v_k the on-step estimate v_{n−½} + a Δt/2.
+          const Vec3 v_on = v_old + 0.5 * dt * inv_m * f;
+          const Vec3 w_on = w_old + 0.5 * dt * inv_i * t;
+          for (int a = 0; a < 3; ++a) {
+            fd[a] = -alpha * std::abs(f[a]) * sign(v_on[a]);
+            td[a] = -alpha * std::abs(t[a]) * sign(w_on[a]);
+          }
+        }
+        if (st.group_of[p] != 0)
+          v_new = group_velocity[st.group_of[p] - 1];
+        else
+          v_new = v_old + dt * inv_m * (f + fd);
+        w_new = w_old + dt * inv_i * (t + td);
+        const Vec3 x_new = st.position[p] + dt * v_new;
+        if (energy) {
+          const Vec3 v_mid = 0.5 * (v_old + v_new);
+          const Vec3 w_mid = 0.5 * (w_old + w_new);
+          ke += 0.5 * (v_mid.squaredNorm() / inv_m + w_mid.squaredNorm() / inv_i);
+          dw -= (fd.dot(v_mid) + td.dot(w_mid)) * dt;
+        }
+        st.velocity[p] = v_new;
+        st.spin[p] = w_new;
+        st.position[p] = x_new;
+        if (!(x_new.allFinite() && v_new.allFinite() && w_new.allFinite())) bad = std::min(bad, p);
+        // Through a wall <=> x < low or x > high on an axis (x − wall < 0 <=> x < wall exactly in
+        // IEEE arithmetic), absent walls at ±∞: two vector compares instead of six branches.
+        if ((x_new.array() < low.array()).any() || (x_new.array() > high.array()).any())
+          escaped = std::min(escaped, p);
+        max_disp2 = std::max(max_disp2, (x_new - st.reference_position[p]).squaredNorm());
+      }
+      kinetic[c] = ke;
+      damping[c] = dw;
+    }
+  }
 
   // Bond failures of this pass, in chunk order.
   for (std::vector<Crack>& found : chunk_cracks_) {
@@ -545,69 +713,7 @@ void Simulation::do_step(bool integrate) {
     wc.velocity = (w & 1) ? outward : -outward;
   }
 
-  // 3. Critical time step from the stiffnesses of this force evaluation (physics.md §6.3, §7.1).
-  double next_dt = st.dt;
-  int stiffest = -1;
   if (stiffness_step) {
-    particle_critical_dt_.resize(n);
-    double dt_min = std::numeric_limits<double>::infinity();
-    const double safety = ctl.timestep_safety;
-    const bool scaling = ctl.density_scaling && ctl.scaled_timestep > 0.0;
-    if (scaling) {
-      apply_true_masses();
-      st.masses_scaled = true;
-    }
-#pragma omp parallel for schedule(static)                                                  \
-    num_threads(Kernels <LinearLaw, LinearLaw>::thread_count(*this, chunks)) reduction(min \
-                                                                                       : dt_min)
-    for (int i = 0; i < n; ++i) {
-      Vec3 kt = Vec3::Zero(), kr = Vec3::Zero();
-      auto add = [&](const Vec3& nrm, double kn, double ks, double kb) {
-        const double l = st.radius[i];
-        for (int a = 0; a < 3; ++a) {
-          const double n2 = nrm[a] * nrm[a];
-          kt[a] += kn * n2 + ks * (1.0 - n2);
-          kr[a] += (ks * l * l + kb) * (1.0 - n2);
-        }
-      };
-      for (int k = st.pair_start[i]; k < st.pair_start[i + 1]; ++k)
-        if (pair_kn_[k] > 0.0 || pair_kt_[k] > 0.0)
-          add((st.position[st.pair_j[k]] - st.position[i]).normalized(), pair_kn_[k], pair_kt_[k],
-              pair_kb_[k]);
-      for (int q = st.incoming_start[i]; q < st.incoming_start[i + 1]; ++q) {
-        const int k = st.incoming_slot[q];
-        if (pair_kn_[k] > 0.0 || pair_kt_[k] > 0.0) {
-          int owner =
-              static_cast<int>(std::upper_bound(st.pair_start.begin(), st.pair_start.end(), k) -
-                               st.pair_start.begin()) -
-              1;
-          add((st.position[owner] - st.position[i]).normalized(), pair_kn_[k], pair_kt_[k],
-              pair_kb_[k]);
-        }
-      }
-      for (int k = st.wall_start[i]; k < st.wall_start[i + 1]; ++k)
-        if (wall_kn_[k] > 0.0) {
-          Vec3 nrm = Vec3::Zero();
-          nrm[st.wall_of[k] >> 1] = 1.0;
-          add(nrm, wall_kn_[k], wall_kt_[k], 0.0);
-        }
-      const double kt_max = kt.maxCoeff(), kr_max = kr.maxCoeff();
-      if (scaling) {
-        // Give the body the mass for which its own critical step is scaled_timestep / safety.
-        const double target = ctl.scaled_timestep / safety;
-        const double m = std::max(st.mass[i], 0.5 * kt_max * target * target);
-        const double inertia =
-            std::max(1.0 / st.inverse_inertia[i], 0.5 * kr_max * target * target);
-        st.mass[i] = m;
-        st.inverse_mass[i] = 1.0 / m;
-        st.inverse_inertia[i] = 1.0 / inertia;
-      }
-      double dt_i = std::numeric_limits<double>::infinity();
-      if (kt_max > 0.0) dt_i = std::sqrt(2.0 * st.mass[i] / kt_max);
-      if (kr_max > 0.0) dt_i = std::min(dt_i, std::sqrt(2.0 / (st.inverse_inertia[i] * kr_max)));
-      particle_critical_dt_[i] = dt_i;
-      dt_min = std::min(dt_min, dt_i);
-    }
     if (auto_dt && !scaling && std::isfinite(dt_min)) {
       next_dt = safety * dt_min;
       if (st.first_auto_dt == 0.0) st.first_auto_dt = next_dt;
@@ -622,80 +728,6 @@ void Simulation::do_step(bool integrate) {
     }
   }
 
-  // 4. Gather (fixed order) and integrate.
-  const double dt = st.dt;
-  const double alpha = ctl.local_damping;
-  double max_disp2 = 0.0;
-  int bad = n, escaped = n;
-  std::vector<double>& kinetic = chunk_kinetic_;
-  std::vector<double>& damping = chunk_damping_;
-  kinetic.assign(chunks, 0.0);
-  damping.assign(chunks, 0.0);
-  std::array<double, kWallCount> wall_pos = st.wall_position;
-  std::array<bool, kWallCount> present = model_.wall_present;
-  std::vector<Vec3>& group_velocity = group_velocity_;
-  group_velocity.resize(st.groups.size());
-  for (std::size_t g = 0; g < st.groups.size(); ++g) group_velocity[g] = st.groups[g].velocity;
-#pragma omp parallel for schedule(static)                                    \
-    num_threads(Kernels <LinearLaw, LinearLaw>::thread_count(*this, chunks)) \
-        reduction(max                                                        \
-                  : max_disp2) reduction(min                                 \
-                                         : bad, escaped)
-  for (int c = 0; c < chunks; ++c) {
-    double ke = 0.0, dw = 0.0;
-    const int end = std::min(n, (c + 1) * kChunk);
-    for (int p = c * kChunk; p < end; ++p) {
-      Vec3 f = st.force[p];
-      Vec3 t = st.torque[p];
-      for (int q = st.incoming_start[p]; q < st.incoming_start[p + 1]; ++q) {
-        const int k = st.incoming_slot[q];
-        f += pair_force_j_[k];
-        t += pair_torque_j_[k];
-      }
-      st.force[p] = f;
-      st.torque[p] = t;
-      if (!integrate) continue;
-      const double inv_m = st.inverse_mass[p];
-      const double inv_i = st.inverse_inertia[p];
-      const Vec3 v_old = st.velocity[p];
-      const Vec3 w_old = st.spin[p];
-      Vec3 v_new, w_new;
-      Vec3 fd = Vec3::Zero(), td = Vec3::Zero();
-      if (alpha > 0.0) {
-        // Cundall: −α |F_k| sign(v_k), v_k the on-step estimate v_{n−½} + a Δt/2.
-        const Vec3 v_on = v_old + 0.5 * dt * inv_m * f;
-        const Vec3 w_on = w_old + 0.5 * dt * inv_i * t;
-        for (int a = 0; a < 3; ++a) {
-          fd[a] = -alpha * std::abs(f[a]) * sign(v_on[a]);
-          td[a] = -alpha * std::abs(t[a]) * sign(w_on[a]);
-        }
-      }
-      if (st.group_of[p] != 0)
-        v_new = group_velocity[st.group_of[p] - 1];
-      else
-        v_new = v_old + dt * inv_m * (f + fd);
-      w_new = w_old + dt * inv_i * (t + td);
-      const Vec3 x_new = st.position[p] + dt * v_new;
-      if (energy) {
-        const Vec3 v_mid = 0.5 * (v_old + v_new);
-        const Vec3 w_mid = 0.5 * (w_old + w_new);
-        ke += 0.5 * (v_mid.squaredNorm() / inv_m + w_mid.squaredNorm() / inv_i);
-        dw -= (fd.dot(v_mid) + td.dot(w_mid)) * dt;
-      }
-      st.velocity[p] = v_new;
-      st.spin[p] = w_new;
-      st.position[p] = x_new;
-      if (!(x_new.allFinite() && v_new.allFinite() && w_new.allFinite())) bad = std::min(bad, p);
-      for (int w = 0; w < kWallCount; ++w) {
-        if (!present[w]) continue;
-        const double s = (w & 1) ? wall_pos[w] - x_new[w >> 1] : x_new[w >> 1] - wall_pos[w];
-        if (s < 0.0) escaped = std::min(escaped, p);
-      }
-      max_disp2 = std::max(max_disp2, (x_new - st.reference_position[p]).squaredNorm());
-    }
-    kinetic[c] = ke;
-    damping[c] = dw;
-  }
   if (!integrate) return;
 
   // 5. Walls move; bookkeeping.

@@ -101,7 +101,9 @@ struct Kernels {
     std::array<double, kWallCount> wall_vel;
     for (int k = 0; k < kWallCount; ++k) wall_vel[k] = st.wall_control[k].velocity;
 
-#pragma omp parallel for schedule(static) num_threads(thread_count(s, chunks))
+      // Orphaned worksharing loop: do_step() opens one parallel region per step for the contact
+      // pass, the time-step pass and the integration (one fork/join instead of two or three).
+#pragma omp for schedule(static)
     for (int c = 0; c < chunks; ++c) {
       ChunkSums cs;
       const int end = std::min(n, (c + 1) * kChunk);
@@ -282,6 +284,22 @@ struct Kernels {
   }
 
   // --- rebuild support --------------------------------------------------------------------
+  static void size_stiffness_scratch(Simulation& s) {
+    // The tangent stiffnesses per slot (24 B per pair) are written and read only on the steps that
+    // re-estimate the time step; with a fixed Δt and no density scaling they are not held at all.
+    // Every slot is written in the contact pass before it is read, so the contents never matter.
+    const Controls& ctl = s.state_.controls;
+    const bool needed = !(ctl.fixed_timestep > 0.0) || ctl.density_scaling;
+    const std::size_t pairs = needed ? s.state_.pair_j.size() : 0;
+    const std::size_t walls = needed ? s.state_.wall_of.size() : 0;
+    for (std::vector<double>* v : {&s.pair_kn_, &s.pair_kt_, &s.pair_kb_}) {
+      v->assign(pairs, 0.0);
+      if (!needed) v->shrink_to_fit();
+    }
+    s.wall_kt_.assign(walls, 0.0);
+    if (!needed) s.wall_kt_.shrink_to_fit();
+  }
+
   // A contact that must survive the rebuild, keyed by the ids of its two bodies.
   struct OldContact {
     std::int32_t id_a, id_b;  // id_a < id_b (pairs); (particle id, wall) for walls
