@@ -41,6 +41,7 @@
 #include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
 #include "verification/stage_columns.hpp"
+#include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
 
@@ -56,8 +57,9 @@ double ratio(double a, double b) {
   return std::isfinite(a) && std::isfinite(b) && b != 0.0 ? a / b : kNaN;
 }
 
-// The measurements of a finished run from its stages.csv and summary.
-Measurements measure(const StageTable& t, const nlohmann::json& summary) {
+}  // namespace
+
+Measurements stress_path_measurements(const StageTable& t, const nlohmann::json& summary) {
   namespace c = columns;
   Measurements m;
   const std::size_t n = t.rows();
@@ -184,8 +186,6 @@ Measurements measure(const StageTable& t, const nlohmann::json& summary) {
   return m;
 }
 
-}  // namespace
-
 CaseKind stress_path_case_kind() {
   CaseKind kind;
   kind.name = "stress-path";
@@ -238,7 +238,7 @@ CaseKind stress_path_case_kind() {
       options.threads = ctx.threads;
       options.log = [&ctx](const std::string& message) { ctx.report(message); };
       const nlohmann::json summary = run_case(spec, options);
-      return measure(StageTable::read(ctx.out_dir / "stages.csv"), summary);
+      return stress_path_measurements(StageTable::read(ctx.out_dir / "stages.csv"), summary);
     };
   };
   return kind;
