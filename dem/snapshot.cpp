@@ -82,7 +82,9 @@ class Reader {
     if (count > (size_ - pos_) / std::max<std::size_t>(sizeof(T), 1))
       throw SnapshotError("snapshot is truncated or corrupt (array larger than the data)");
     v.resize(count);
-    std::memcpy(static_cast<void*>(v.data()), data_ + pos_, count * sizeof(T));
+    // An empty vector's data() may be null, and memcpy with a null pointer is undefined even for
+    // zero bytes.
+    if (count > 0) std::memcpy(static_cast<void*>(v.data()), data_ + pos_, count * sizeof(T));
     pos_ += count * sizeof(T);
   }
   std::string get_string() {
