@@ -171,7 +171,7 @@ TEST(LiFjaerCrackLog, EngineLogsTheFailureOfAPulledBond) {
   }
   ASSERT_GT(failed_at, 0) << "the bond never failed";
   ASSERT_EQ(sim.crack_log().size(), 1u);
-  const Crack& c = sim.crack_log().cracks()[0];
+  const Crack c = sim.crack_log().cracks()[0];  // a copy: restore() below replaces the log
   EXPECT_EQ(c.mode, BondFailure::tensile);
   EXPECT_EQ(std::min(c.particle_i, c.particle_j), 0u);
   EXPECT_EQ(std::max(c.particle_i, c.particle_j), 1u);
