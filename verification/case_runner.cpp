@@ -254,6 +254,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   std::vector<std::vector<std::pair<std::string, double>>> dynamic_rows;
   std::vector<std::string> dynamic_columns;
   const double w = spec.moduli_strain_window;
+  const int primary = spec.probe_every > 0 ? primary_axis(spec.probe.probe.axes) : 2;
   for (const StageRow& row : rows) {
     const std::size_t i = row.event.sample;
     const dem::Segment& seg = *row.event.segment_spec;
@@ -307,7 +308,6 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                          row.dynamic ? row.probe_seconds : kNaN});
     std::vector<std::pair<std::string, double>> dyn;
     if (row.dynamic) {
-      const int primary = primary_axis(spec.probe.probe.axes);
       dyn = dynamic_stage_values(*row.dynamic, primary, spec.reference_picker,
                                  std::isfinite(K) ? std::optional<double>(K * kGPa) : std::nullopt);
       // The other probed axes: their Vp and Vs from the reference picker (anisotropy).

@@ -2,6 +2,9 @@
 // The quasi-static rate check (physics.md §6.5, the paper's own criterion) shared by the small
 // (verification) and the full-size (long) tests: the shipped triaxial numerics (density scaling
 // to a 1 us step) at a strain rate and at half of it.
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -44,6 +47,18 @@ inline RateComparison compare_rates(const std::string& specimen, const std::file
               peak_slow, e50_fast, e50_slow, fast["inertial_number"].get<double>());
   return {std::abs(peak_fast - peak_slow) / peak_slow, std::abs(e50_fast - e50_slow) / e50_slow,
           fast["inertial_number"].get<double>()};
+}
+
+// The check itself: halving 0.2 /s changes the peak by < 2 % and E_50 by < 3 %, and the loading
+// is quasi-static (inertial number < 1e-3). `dir` is a scratch folder, removed afterwards.
+inline void expect_quasi_static(const std::string& specimen, const std::filesystem::path& dir,
+                                int threads) {
+  std::filesystem::remove_all(dir);
+  const RateComparison r = compare_rates(specimen, dir, threads);
+  EXPECT_LT(r.peak_change, 0.02);
+  EXPECT_LT(r.e50_change, 0.03);
+  EXPECT_LT(r.inertial_number, 1e-3);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace grainwave::verification::testing
