@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -239,6 +240,14 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
       // the wave had arrived at min_velocity.
       const double slowest_record = o.record_factor * tr.distance / o.min_velocity + 2.0 * period;
       bool prescribed = false;
+      const double drift = std::abs(sim.mean_velocity(receiver)[dir.polarization]);
+      tr.background_subtracted = o.subtract_background == BackgroundSubtraction::always ||
+                                 (o.subtract_background == BackgroundSubtraction::automatic &&
+                                  (!(settled.force_ratio <= o.settle_force_ratio) ||
+                                   drift > o.background_fraction * tr.amplitude));
+      // The silent twin: the held state without the pulse, stepped in lockstep.
+      std::optional<Simulation> silent;
+      if (tr.background_subtracted) silent.emplace(sim);
 
       for (int k = 0; k < o.max_record_steps; ++k) {
         // Leapfrog: the velocity set for this step is v_{k+½}, at (k + ½) Δt.
@@ -249,13 +258,24 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
           Vec3 v = Vec3::Zero();
           v[dir.polarization] = v_source;
           sim.prescribe_velocity(transmitter, v);
+          // The twin's transmitter is held at rest meanwhile: both systems then carry the same
+          // constraints, and their difference is exactly the response to the pulse (linear
+          // limit); a free twin transmitter would leave its drift out of the pulsed one.
+          if (silent) silent->prescribe_velocity(transmitter, Vec3::Zero());
           prescribed = true;
         } else if (prescribed) {
           sim.release_group(transmitter);
+          if (silent) silent->release_group(transmitter);
           prescribed = false;
         }
         sim.step();
-        const Vec3 v_rx = sim.mean_velocity(receiver);
+        Vec3 v_rx = sim.mean_velocity(receiver);
+        if (silent) {
+          silent->step();
+          const Vec3 v_bg = silent->mean_velocity(receiver);
+          tr.receiver_background.push_back(v_bg[dir.polarization]);
+          v_rx -= v_bg;
+        }
         tr.source.push_back(v_source);
         tr.receiver.push_back(v_rx[dir.polarization]);
         tr.receiver_cross_a.push_back(v_rx[cross_a]);

@@ -23,6 +23,12 @@
 // 1e-3) while the pulse stays ~100 times above the residual motion of a settled specimen:
 // nothing slips or yields. Each trace reports the slip work and contact losses it caused.
 //
+// Background: near failure a held specimen keeps moving (bonds keep breaking, the settle does not
+// reach its force ratio) and the receiver's own drift can exceed the onset level before any wave
+// arrives, which ends the record early and makes every picker fire on the drift. A silent twin —
+// a copy of the held state stepped in lockstep without the pulse — records that motion, and the
+// trace is the difference, sample by sample (the pulse is small: superposition holds).
+//
 // Conventions: SI units; compression positive; times of trace samples are (k + ½) Δt from the
 // pulse start (the leapfrog velocities are half-step values), the same for source and receiver.
 #include <array>
@@ -65,6 +71,13 @@ struct PulseDirection {
   bool is_p() const { return axis == polarization; }
 };
 
+enum class BackgroundSubtraction : std::uint8_t {
+  automatic,  // when the settle missed settle_force_ratio or the receiver drifts at the held
+              // state faster than background_fraction of the pulse amplitude
+  always,
+  never
+};
+
 struct ProbeOptions {
   std::vector<int> axes{2};  // every axis gets a P and two S (both polarizations) pulses
   bool shear_waves = true;
@@ -93,6 +106,8 @@ struct ProbeOptions {
   double min_velocity = 300.0;
   int max_record_steps = 40000;
   bool track_slip = true;  // energy bookkeeping during the record (slip work), ~10 % cost
+  BackgroundSubtraction subtract_background = BackgroundSubtraction::automatic;
+  double background_fraction = 0.005;  // automatic: receiver drift / v0 above which to subtract
 };
 
 // The raw record of one pulse.
@@ -104,9 +119,14 @@ struct ProbeTrace {
   double distance = 0.0;   // travel distance, centroid planes (m)
   double front_distance = 0.0;
   std::vector<double> source;    // prescribed transmitter velocity along the polarization (m/s)
-  std::vector<double> receiver;  // receiver mean velocity along the polarization (m/s)
+  std::vector<double> receiver;  // receiver mean velocity along the polarization (m/s), minus
+                                 // the silent twin's where background_subtracted
   // Receiver mean velocity along the other two axes (cross-talk, mode conversion).
   std::vector<double> receiver_cross_a, receiver_cross_b;
+  // The silent twin's receiver velocity along the polarization (m/s), subtracted from
+  // `receiver` (and its cross components from theirs); empty when not subtracted.
+  bool background_subtracted = false;
+  std::vector<double> receiver_background;
   double onset_time = 0.0;  // s; NaN if the receiver never reached onset_fraction of v0
   // Non-destructiveness / linearity diagnostics of the pulse.
   double slip_work = 0.0;  // Coulomb slip energy dissipated during the record (J)

@@ -269,7 +269,7 @@ std::string describe_genesis(const dem::GenesisParams& g) {
 }
 
 // probes: {every, axes, shear_waves, p_frequency, s_frequency, strain_amplitude, quality_factor,
-// freeze_plasticity, reference_picker, traces}.
+// freeze_plasticity, background, reference_picker, traces}.
 void read_probes(const ConfigSection& s, CaseSpec& c) {
   c.probe_every = static_cast<int>(s.integer("every", 1, 0, 1'000'000));
   dem::ProbeOptions& p = c.probe.probe;
@@ -293,6 +293,10 @@ void read_probes(const ConfigSection& s, CaseSpec& c) {
   p.quality_factor = s.quantity("quality_factor", Dimension::dimensionless, p.quality_factor,
                                 Bounds::non_negative());
   p.freeze_plasticity = s.flag("freeze_plasticity", p.freeze_plasticity);
+  const std::string background = s.choice("background", {"auto", "always", "never"}, "auto");
+  p.subtract_background = background == "always"  ? dem::BackgroundSubtraction::always
+                          : background == "never" ? dem::BackgroundSubtraction::never
+                                                  : dem::BackgroundSubtraction::automatic;
   std::vector<std::string> pickers;
   for (signal::Method m : signal::kAllMethods) pickers.emplace_back(signal::method_name(m));
   c.reference_picker = *signal::parse_method(

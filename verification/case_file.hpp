@@ -37,6 +37,7 @@
 //     strain_amplitude: 1e-5
 //     quality_factor: 30
 //     freeze_plasticity: true
+//     background: auto             # subtract a silent twin's receiver drift: auto|always|never
 //     reference_picker: first-peak  # the picker of Vp, Vs and the moduli columns
 //     traces: true                 # write traces/<stage>_<P|S>_<axes>.csv
 //

@@ -179,6 +179,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         t.receiver = {};
         t.receiver_cross_a = {};
         t.receiver_cross_b = {};
+        t.receiver_background = {};
       }
       row.dynamic = std::make_unique<DynamicMeasurement>(std::move(m));
     }
@@ -322,6 +323,10 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       // stage settled (near failure cracking keeps the specimen moving).
       dyn.emplace_back("probe_background_velocity_m_s", row.dynamic->probe.background_velocity);
       dyn.emplace_back("probe_settle_force_ratio", row.dynamic->probe.settle_force_ratio);
+      int subtracted = 0;
+      for (const dem::ProbeTrace& t : row.dynamic->probe.traces)
+        subtracted += t.background_subtracted;
+      dyn.emplace_back("probe_background_subtracted_pulses", subtracted);
       for (const PulseMeasurement& pm : row.dynamic->pulses)
         dyn.emplace_back(
             fmt::format("wave_strain_{}_{}{}", pm.direction.is_p() ? "P" : "S",

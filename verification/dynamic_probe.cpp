@@ -125,11 +125,14 @@ std::vector<std::filesystem::path> write_traces(const dem::ProbeResult& probe,
   const std::filesystem::path folder = dir / "traces";
   std::filesystem::create_directories(folder);
   for (const dem::ProbeTrace& tr : probe.traces) {
-    StageTable table(
-        {"time_s", "source_m_s", "receiver_m_s", "receiver_cross_a_m_s", "receiver_cross_b_m_s"});
+    // receiver_background_m_s: the silent twin's drift already subtracted from receiver_m_s
+    // (0 where the probe did not subtract one).
+    StageTable table({"time_s", "source_m_s", "receiver_m_s", "receiver_cross_a_m_s",
+                      "receiver_cross_b_m_s", "receiver_background_m_s"});
     for (std::size_t k = 0; k < tr.receiver.size(); ++k)
       table.add_row({(k + 0.5) * tr.dt, tr.source[k], tr.receiver[k], tr.receiver_cross_a[k],
-                     tr.receiver_cross_b[k]});
+                     tr.receiver_cross_b[k],
+                     tr.background_subtracted ? tr.receiver_background[k] : 0.0});
     const std::string name = stage + "_" + (tr.direction.is_p() ? "P" : "S") + "_" +
                              kAxisNames[tr.direction.axis] + kAxisNames[tr.direction.polarization] +
                              ".csv";

@@ -118,6 +118,60 @@ TEST(Probe, PulseIsOneSineCycleWithAtLeastTwentyStepsPerPeriod) {
   EXPECT_EQ(r.traces[1].frequency, 400e3);
 }
 
+// A specimen still moving when the pulse fires (near failure): the silent twin's receiver drift
+// is subtracted. On linear springs without damping superposition holds, so the subtracted trace
+// of a kicked column equals the quiet column's trace; unsubtracted, the kick spoils the record.
+TEST(Probe, BackgroundOfAMovingSpecimenIsSubtracted) {
+  ProbeOptions o;
+  o.axes = {2};
+  o.shear_waves = false;
+  o.quality_factor = 0.0;  // Cundall damping is not linear in v: superposition needs α = 0
+  o.settle_damping = 0.0;  // keep the kick through the settle
+  o.settle_min_steps = 20;
+  o.settle_max_steps = 20;
+  o.transducers.slab_thickness = 1.2e-3;
+  o.transducers.lateral_margin = 0.1e-3;
+  o.max_record_steps = 600;
+  // Fixed-length records (max_record_steps), so the traces compare sample by sample.
+  o.record_factor = 1e9;
+  o.min_velocity = 1e-3;
+  auto record = [&](bool kick, BackgroundSubtraction mode) {
+    Simulation sim = column();
+    sim.controls().local_damping = 0.7;  // at rest first: the column starts out of equilibrium
+    for (int k = 0; k < 100 && !(k > 0 && sim.unbalanced_force_ratio() < 1e-9); ++k) sim.run(100);
+    if (kick)
+      for (int id = 0; id < static_cast<int>(sim.size()); ++id)
+        if (std::abs(sim.position(id).z() - 9e-3) < 1.6e-3) sim.set_velocity(id, {0, 0, 4e-3});
+    ProbeOptions with = o;
+    with.subtract_background = mode;
+    return probe(sim, with).traces[0];
+  };
+  const ProbeTrace quiet = record(false, BackgroundSubtraction::never);
+  const ProbeTrace kicked = record(true, BackgroundSubtraction::always);
+  const ProbeTrace raw = record(true, BackgroundSubtraction::never);
+  const ProbeTrace automatic = record(true, BackgroundSubtraction::automatic);
+  ASSERT_EQ(quiet.receiver.size(), 600u);
+  ASSERT_EQ(kicked.receiver.size(), 600u);
+  EXPECT_FALSE(quiet.background_subtracted);
+  EXPECT_TRUE(quiet.receiver_background.empty());
+  EXPECT_TRUE(kicked.background_subtracted);
+  EXPECT_EQ(kicked.receiver_background.size(), 600u);
+  EXPECT_TRUE(automatic.background_subtracted);  // the settle missed its force ratio
+  double peak = 0.0, subtracted_error = 0.0, raw_error = 0.0, drift = 0.0;
+  for (std::size_t k = 0; k < quiet.receiver.size(); ++k) {
+    peak = std::max(peak, std::abs(quiet.receiver[k]));
+    subtracted_error = std::max(subtracted_error, std::abs(kicked.receiver[k] - quiet.receiver[k]));
+    raw_error = std::max(raw_error, std::abs(raw.receiver[k] - quiet.receiver[k]));
+    drift = std::max(drift, std::abs(kicked.receiver_background[k]));
+    EXPECT_EQ(automatic.receiver[k], kicked.receiver[k]);
+  }
+  EXPECT_GT(drift, 0.1 * peak);  // the kick is large against the arriving pulse
+  EXPECT_GT(raw_error, 0.1 * peak);
+  // The wall contacts are Hertzian, not linear: their small non-linearity bounds the agreement
+  // (measured 3.6e-5 of the peak, against 0.18 without the twin's transmitter held at rest).
+  EXPECT_LT(subtracted_error, 2e-4 * peak);
+}
+
 TEST(Probe, BadOptionsAreRejected) {
   Simulation sim = column();
   ProbeOptions o;

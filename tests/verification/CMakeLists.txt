@@ -13,6 +13,9 @@ grainwave_test(FILE test_dynamic_probe_lattice.cpp LABELS verification LIBS grai
 grainwave_test(FILE test_suite.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_lattice_cases.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_dynamic_probe.cpp LABELS regression LIBS grainwave::verification)
+grainwave_test(FILE test_probe_amplitude.cpp LABELS verification LIBS grainwave::verification)
+target_compile_definitions(verification_test_probe_amplitude PRIVATE
+  GRAINWAVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 grainwave_test(FILE test_case_file.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_case_run.cpp LABELS regression LIBS grainwave::verification)
 grainwave_test(FILE test_case_rate.cpp LABELS verification LIBS grainwave::verification)
