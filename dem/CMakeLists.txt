@@ -2,8 +2,9 @@ grainwave_module(NAME dem LIBS Eigen3::Eigen OpenMP::OpenMP_CXX)
 # sqrt/log need not set errno in the engine: lets the compiler emit sqrt inline and hoist
 # loop-invariant maths out of the contact loop (results are unchanged: IEEE sqrt either way).
 target_compile_options(grainwave_dem PRIVATE -fno-math-errno)
-# The Li–Fjær law plugs into the registry once its header exists (dem/li_fjaer_law.hpp).
+# The Li–Fjær law (dem/li_fjaer_law.hpp) is registered in the engine unless switched off (an
+# engine-only build with the linear and Hertz–Mindlin laws).
 option(GRAINWAVE_WITH_LI_FJAER "Register the Li-Fjaer law (dem/li_fjaer_law.hpp) in the engine" ON)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/li_fjaer_law.hpp AND GRAINWAVE_WITH_LI_FJAER)
+if(GRAINWAVE_WITH_LI_FJAER)
   target_compile_definitions(grainwave_dem PUBLIC GRAINWAVE_WITH_LI_FJAER=1)
 endif()

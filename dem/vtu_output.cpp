@@ -9,29 +9,6 @@
 
 namespace grainwave::dem {
 
-// Write to file.tmp, then rename: readers never see half a file.
-void write_file_atomically(const std::filesystem::path& file, std::string_view text) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out)
-      throw std::runtime_error("cannot write " + file.string() + " (via " + tmp.string() + ")");
-    out << text;
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("writing " + file.string() + " failed");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(tmp, file, error);
-  if (error) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + file.string() + ": " +
-                             error.message());
-  }
-}
-
 namespace {
 
 void begin(std::ostringstream& os, std::size_t points, std::size_t cells) {

@@ -6,11 +6,9 @@
 #include <string_view>
 #include <vector>
 
-namespace grainwave::dem {
+#include "dem/atomic_file.hpp"
 
-// Writes `text` to file.tmp, then renames it to `file`: readers never see half a file. Throws
-// std::runtime_error naming `file` on failure. Shared by the VTU, PVD and strain-slice writers.
-void write_file_atomically(const std::filesystem::path& file, std::string_view text);
+namespace grainwave::dem {
 
 class PvdSeries {
  public:

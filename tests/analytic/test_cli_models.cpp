@@ -1,36 +1,24 @@
 // `grainwave emt` and `grainwave fjaer`: numbers agree with the library, --json has the
 // documented keys, bad input exits 2 with a message naming the problem.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "analytic/effective_medium.hpp"
 
+#include "tests/cli_support.hpp"
+
 namespace ga = grainwave::analytic;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
+using Result = grainwave::testing::CliResult;
 
 Result run(const std::string& args, bool merge_stderr = true) {
-  const std::string command =
-      std::string("'") + GRAINWAVE_EXE + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, ""};
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return grainwave::testing::run_grainwave(args, merge_stderr);
 }
 
 const std::string kPack =

@@ -1,30 +1,19 @@
 // `grainwave pick` on the hand-written tests/signal/data/hand_trace.csv (500 kHz single-cycle
 // sine, receiver 30 samples = 6 us later over 12 mm: 2000 m/s) and on bad files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/cli_support.hpp"
+
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
+using Result = grainwave::testing::CliResult;
 
 Result run(const std::string& args) {
-  const std::string command = std::string("'") + GRAINWAVE_EXE + "' pick " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, ""};
-  std::string out;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return grainwave::testing::run_grainwave("pick " + args);
 }
 
 const std::string kHandTrace =

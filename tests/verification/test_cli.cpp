@@ -1,28 +1,16 @@
 // The `grainwave` executable: --version names the linked libraries; bad usage exits 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
-#include <memory>
 #include <string>
+
+#include "tests/cli_support.hpp"
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
+using Result = grainwave::testing::CliResult;
 
 Result run(const std::string& args) {
-  const std::string command = std::string("'") + GRAINWAVE_EXE + "' " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, ""};
-  std::string out;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return grainwave::testing::run_grainwave(args);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "verification/atomic_file.hpp"
+#include "dem/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace grainwave::verification {
+namespace grainwave::dem {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
@@ -34,4 +34,4 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   }
 }
 
-}  // namespace grainwave::verification
+}  // namespace grainwave::dem

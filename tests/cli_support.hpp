@@ -1,0 +1,30 @@
+#pragma once
+// Runs the `grainwave` executable (GRAINWAVE_EXE, a compile definition of the CLI tests) with
+// arguments through the shell and returns its exit code and output.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace grainwave::testing {
+
+struct CliResult {
+  int exit_code;
+  std::string output;
+};
+
+// stderr is merged into `output` unless merge_stderr is false (then discarded).
+inline CliResult run_grainwave(const std::string& args, bool merge_stderr = true) {
+  const std::string command =
+      std::string("'") + GRAINWAVE_EXE + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, ""};
+  std::string out;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) out += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace grainwave::testing

@@ -1,0 +1,55 @@
+// Atomic result files (dem/atomic_file.hpp): the content lands whole, parent folders are made,
+// a failure names the path and leaves no temporary file behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "dem/atomic_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(AtomicFile, WritesTheWholeContentAndReplacesTheOldFile) {
+  const fs::path dir = fs::temp_directory_path() / "grainwave-test-atomic-file";
+  fs::remove_all(dir);
+  const fs::path file = dir / "a" / "b" / "table.csv";
+  grainwave::dem::write_file_atomically(file, "x,y\n1,2\n");
+  EXPECT_EQ(slurp(file), "x,y\n1,2\n");
+  grainwave::dem::write_file_atomically(file, "x\n");
+  EXPECT_EQ(slurp(file), "x\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(file.parent_path())) ++entries;
+  EXPECT_EQ(entries, 1);  // no temporary left beside it
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, FailureNamesThePathAndLeavesNoTemporary) {
+  const fs::path dir = fs::temp_directory_path() / "grainwave-test-atomic-file-fail";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "occupied";
+  fs::create_directories(target / "child");  // a non-empty folder cannot be renamed over
+  try {
+    grainwave::dem::write_file_atomically(target, "data");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("occupied"), std::string::npos) << e.what();
+  }
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);  // just the folder that was there
+  fs::remove_all(dir);
+}
+
+}  // namespace
