@@ -132,16 +132,19 @@ Transducers make_transducers(const Simulation& sim, const TransducerOptions& o) 
   Transducers t;
   t.axis = a;
   const int b = other_axis(a, 1), c = other_axis(a, 2);
+  const double margin_b = o.axis_margin[b] >= 0.0 ? o.axis_margin[b] : margin;
+  const double margin_c = o.axis_margin[c] >= 0.0 ? o.axis_margin[c] : margin;
   for (int id = 0; id < static_cast<int>(sim.size()); ++id) {
     const Vec3 x = sim.position(id);
-    if (x[b] < box.lo[b] + margin || x[b] > box.hi[b] - margin) continue;
-    if (x[c] < box.lo[c] + margin || x[c] > box.hi[c] - margin) continue;
+    if (x[b] < box.lo[b] + margin_b || x[b] > box.hi[b] - margin_b) continue;
+    if (x[c] < box.lo[c] + margin_c || x[c] > box.hi[c] - margin_c) continue;
     if (std::abs(x[a] - t_centre) <= 0.5 * thickness) t.transmitter.push_back(id);
     if (std::abs(x[a] - r_centre) <= 0.5 * thickness) t.receiver.push_back(id);
   }
   require(!t.transmitter.empty() && !t.receiver.empty(),
           "a transducer slab holds no element (slab_thickness " + std::to_string(thickness) +
-              " m, lateral_margin " + std::to_string(margin) + " m)");
+              " m, lateral margins " + std::to_string(margin_b) + ", " + std::to_string(margin_c) +
+              " m)");
   auto centroid = [&](const std::vector<std::int32_t>& ids) {
     double s = 0.0;
     for (auto id : ids) s += sim.position(id)[a];

@@ -46,6 +46,9 @@ struct TransducerOptions {
   double receiver_position = 0.75;
   double slab_thickness = 0.0;  // m; 0: two mean element diameters (physics.md §6.7)
   double lateral_margin = 0.0;  // m from the lateral walls; 0: one mean element diameter
+  // Per global axis (x, y, z): a margin >= 0 here replaces lateral_margin for the walls of that
+  // axis (e.g. a plane shear wave in a block wide along its polarization only).
+  std::array<double, 3> axis_margin{-1.0, -1.0, -1.0};
 };
 
 struct Transducers {

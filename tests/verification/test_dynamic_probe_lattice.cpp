@@ -128,6 +128,7 @@ gv::DynamicMeasurement shoot(const FccLattice& lat, Simulation& sim, const Geome
   o.probe.transducers.receiver_position = ((g.first_plane + g.planes) * s - lo) / (hi - lo);
   o.probe.transducers.slab_thickness = 0.5 * s;  // one (100) plane
   o.probe.transducers.lateral_margin = g.margin_cubes * lat.cube();
+  if (env("MARGINZ", -1) >= 0) o.probe.transducers.axis_margin[2] = env("MARGINZ", 0) * lat.cube();
   return gv::measure_dynamic(sim, o);
 }
 
@@ -215,27 +216,34 @@ TEST(DynamicProbeLattice, LongWavePVelocityWithinOnePercent) {
   EXPECT_LE(m.probe.timestep, 1.0 / (0.1 * p.lat.f_c() * 20));
 }
 
-// DISABLED (fails at HEAD, see the closing note of the session): the spectral V_phase assertion
-// (line 285) is off beyond its tolerance; never seen to pass after its last edit.
-TEST(DynamicProbeLattice,
-     DISABLED_DispersiveFirstPeakMatchesSameRuleReferenceAndSpectrumFollowsVPhase) {
+// physics.md §7.4 (h): in the dispersive regime the first-peak pick is compared with a reference
+// made with the same source and the same pick rule (the recorded source propagated through the
+// exact dispersion of the leapfrog lattice), not with the group/phase bracket. Measured: −0.09 %
+// at f/f_c = 0.3, +0.22 % at 0.5.
+TEST(DynamicProbeLattice, DispersiveFirstPeakMatchesTheSameRuleReference) {
   PLattice& p = PLattice::shared();
   for (double f_ratio : {0.3, 0.5}) {
     const auto m = p.shoot_p(f_ratio);
     const auto& pulse = m.pulses[0];
     const auto& tr = m.probe.traces[0];
     const double reference = reference_first_peak_velocity(p.lat, tr.source, tr.dt, tr.distance);
-    const double v0 = p.lat.v_longitudinal();
-    print_row(f_ratio, pulse, v0, reference);
+    print_row(f_ratio, pulse, p.lat.v_longitudinal(), reference);
     const auto* first = pulse.pick(gs::Method::first_peak);
     ASSERT_NE(first, nullptr);
     EXPECT_NEAR(first->velocity / reference, 1.0, 0.005) << "f/f_c = " << f_ratio;
-    const double f = f_ratio * p.lat.f_c();
-    std::printf("  f/fc %.2f: V_phase %.1f V_group %.1f first-peak %.1f\n", f_ratio,
-                p.lat.v_phase_longitudinal(f), p.lat.v_group_longitudinal(f), first->velocity);
-    // Spectral phase velocity in the coherent band up to 0.35 f_c against the exact V_phase(f):
-    // measured deviations stay below 1.2 %, hence the 1.5 % bound. Above 0.35 f_c (the band
-    // reaches 0.44 f_c) the estimate falls below V_phase by up to 3.8 %: not asserted.
+  }
+}
+
+// DISABLED (fails): the spectral phase velocity against the exact V_phase(f) of the lattice. For
+// the f/f_c = 0.3 pulse it stays within 1.15 % over 0.11–0.35 f_c; for the 0.5 pulse it falls
+// below V_phase by 1.7–3.8 % at 0.10–0.15 f_c (the weak low-frequency tail of that pulse's
+// spectrum in a record cut at 2.5 × the onset time), and above 0.35 f_c by up to 3.8 % for both.
+// The estimator's band selection, not the lattice, is the suspect; not resolved.
+TEST(DynamicProbeLattice, DISABLED_SpectralPhaseVelocityFollowsVPhase) {
+  PLattice& p = PLattice::shared();
+  for (double f_ratio : {0.3, 0.5}) {
+    const auto m = p.shoot_p(f_ratio);
+    const auto& pulse = m.pulses[0];
     int compared = 0;
     double worst = 0.0;
     for (const auto& q : pulse.phase.points) {
@@ -245,12 +253,8 @@ TEST(DynamicProbeLattice,
       worst = std::max(worst, std::abs(q.phase_velocity / exact - 1.0));
       ++compared;
     }
-    std::printf("  spectral phase velocity: largest deviation from exact V_phase %.2f %%\n",
-                100.0 * worst);
-    std::printf(
-        "  spectral phase velocity: %d points in band %.3g..%.3g f_c\n", compared,
-        pulse.phase.points.empty() ? 0.0 : pulse.phase.points.front().frequency / p.lat.f_c(),
-        pulse.phase.points.empty() ? 0.0 : pulse.phase.points.back().frequency / p.lat.f_c());
+    std::printf("  f/f_c %.2f: spectral phase velocity, largest deviation from V_phase %.2f %%\n",
+                f_ratio, 100.0 * worst);
     EXPECT_GE(compared, 3);
   }
 }
