@@ -25,13 +25,26 @@
 //                                    stage of the segment with both
 //   nu_static_over_dynamic_start, nu_static_over_dynamic_at_peak
 //   crack_onset_axial_strain         segment axial strain at which the cracks pass 1 % of bonds
+//   nu_uniaxial_static_below_dynamic_fraction  last-segment stages with ν_static (eq 21) <
+//                                    ν_dynamic (eq 20) / those with both (uniaxial strain, §5.3)
+//   sigma_h_slope_late_over_early    last segment: slope of the least-squares line of σ_h against
+//                                    σ_z over the second half of its stages over that of the first
+//                                    half (< 1: the path bends over, Fig 17)
+//   unloading_stiffening             mean M_static/M_dynamic over the stages of unloading branches
+//                                    over the same ratio at the last virgin-loading stage before
+//                                    the first of them; M is K (eqs 14, 15), E (17, 19) or H (22,
+//                                    23), whichever the stage has. A stage unloads when its ε_z is
+//                                    below the previous stage's; it is virgin when ε_z is at or
+//                                    above every earlier stage's (Fjær's memory rule, ¶18)
 //   probe_seconds_mean, path_seconds
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "analytic/fits.hpp"
@@ -55,6 +68,70 @@ std::vector<double> column_or_nan(const StageTable& t, const std::string& name) 
 
 double ratio(double a, double b) {
   return std::isfinite(a) && std::isfinite(b) && b != 0.0 ? a / b : kNaN;
+}
+
+// Stages of the last segment of a uniaxial-strain path (eq 21 vs eq 20, the σ_h–σ_z path) and of
+// unload–reload cycles anywhere on the path.
+void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::size_t>& last_rows,
+                                 Measurements& m) {
+  namespace c = columns;
+  const auto nus = column_or_nan(t, c::kNuStaticUniaxial), nud = column_or_nan(t, c::kNuDynamic);
+  int both = 0, below = 0;
+  for (std::size_t i : last_rows) {
+    if (std::isfinite(nus[i]) && std::isfinite(nud[i])) {
+      ++both;
+      below += nus[i] < nud[i];
+    }
+  }
+  m["nu_uniaxial_static_below_dynamic_fraction"] = both > 0 ? double(below) / both : kNaN;
+
+  m["sigma_h_slope_late_over_early"] = kNaN;
+  const auto sx = column_or_nan(t, c::kSigmaX), sy = column_or_nan(t, c::kSigmaY),
+             sz = column_or_nan(t, c::kSigmaZ);
+  std::vector<double> h, z;
+  for (std::size_t i : last_rows) {
+    if (std::isfinite(sx[i]) && std::isfinite(sy[i]) && std::isfinite(sz[i])) {
+      h.push_back(0.5 * (sx[i] + sy[i]));
+      z.push_back(sz[i]);
+    }
+  }
+  if (h.size() >= 4) {
+    // Halves of the stages; with an odd count the middle stage belongs to both.
+    const std::size_t half = (h.size() + 1) / 2, second = h.size() / 2;
+    const std::span<const double> zs(z), hs(h);
+    const double early = analytic::fit_linear(zs.first(half), hs.first(half)).slope;
+    const double late = analytic::fit_linear(zs.subspan(second), hs.subspan(second)).slope;
+    m["sigma_h_slope_late_over_early"] = ratio(late, early);
+  }
+
+  // Static over dynamic modulus per stage: K, E or H, whichever the stage has with its pair.
+  const std::size_t n = t.rows();
+  const auto ez = t.column(c::kEpsZ);
+  const std::array<std::pair<std::vector<double>, std::vector<double>>, 3> pairs{
+      {{column_or_nan(t, c::kKStatic), column_or_nan(t, c::kKDynamic)},
+       {column_or_nan(t, c::kEStatic), column_or_nan(t, c::kEDynamic)},
+       {column_or_nan(t, c::kHStatic), column_or_nan(t, c::kHDynamic)}}};
+  auto static_over_dynamic = [&](std::size_t i) {
+    for (const auto& [s, d] : pairs)
+      if (std::isfinite(s[i]) && std::isfinite(d[i]) && d[i] != 0.0) return s[i] / d[i];
+    return kNaN;
+  };
+  double virgin_ratio = kNaN, unloading_sum = 0.0, max_strain = -1e300;
+  int unloading = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool unloads = i > 0 && ez[i] < ez[i - 1];
+    const bool virgin = ez[i] >= max_strain;
+    max_strain = std::max(max_strain, ez[i]);
+    const double r = static_over_dynamic(i);
+    if (!std::isfinite(r)) continue;
+    if (unloads) {
+      unloading_sum += r;
+      ++unloading;
+    } else if (virgin && unloading == 0) {
+      virgin_ratio = r;
+    }
+  }
+  m["unloading_stiffening"] = unloading > 0 ? ratio(unloading_sum / unloading, virgin_ratio) : kNaN;
 }
 
 }  // namespace
@@ -179,6 +256,7 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
         break;
       }
   }
+  measure_uniaxial_and_cycles(t, rows, m);
   m["probe_seconds_mean"] = summary["probes"]["count"].get<int>() > 0
                                 ? summary["probes"]["wall_seconds_mean"].get<double>()
                                 : kNaN;
@@ -215,6 +293,9 @@ CaseKind stress_path_case_kind() {
                      "nu_static_over_dynamic_start",
                      "nu_static_over_dynamic_at_peak",
                      "crack_onset_axial_strain",
+                     "nu_uniaxial_static_below_dynamic_fraction",
+                     "sigma_h_slope_late_over_early",
+                     "unloading_stiffening",
                      "probe_seconds_mean",
                      "path_seconds"};
   kind.expected_seconds = 60.0;

@@ -1,7 +1,8 @@
 // The stress-path kind's measurements (verification/stress_path_case.hpp) on a synthetic
 // stages table whose answers are known by construction: the paper's observations of §5.1–5.2
 // as numbers (K_static vs K_dynamic, 1/P linearity, V–σ exponents, E and ν static vs dynamic at
-// the peak, crack onset).
+// the peak, crack onset) and of §5.3 and the cycles (uniaxial-strain ν, the σ_h–σ_z bend-over,
+// static moduli on unloading).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,4 +102,55 @@ TEST(StressPathMeasurements, WithoutProbesTheDynamicQuantitiesAreNaN) {
   EXPECT_TRUE(std::isnan(m.at("e_dynamic_at_peak_over_max")));
   EXPECT_TRUE(std::isnan(m.at("peak_axial_stress_MPa")));  // no deviatoric segment
   EXPECT_TRUE(std::isnan(m.at("probe_seconds_mean")));
+}
+
+TEST(StressPathMeasurements, UniaxialStrainPoissonRatiosAndTheBendOver) {
+  // Compaction stages (segment 1): σ_h rises at 0.5 per MPa of σ_z over the first three stages
+  // and at 0.25 over the last three (the middle one is in both halves): the path bends over,
+  // late/early = 0.5. ν_static (eq 21) is below ν_dynamic at two of the three probed stages.
+  gv::StageTable t({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean, c::kEpsZ,
+                    c::kKStatic, c::kEStatic, c::kNuStatic, c::kNuStaticUniaxial, c::kNuDynamic,
+                    c::kCoordination, "cracks_total"});
+  t.add_row({0, 10, 10, 10, 10, 0.003, 1, kNaN, kNaN, kNaN, kNaN, 5, 0});
+  struct R {
+    double sz, sh, nus, nud;
+  };
+  for (const R& r : {R{10, 10, 0.30, 0.25}, R{12, 11, kNaN, kNaN}, R{14, 12, 0.20, 0.25},
+                     R{16, 12.5, kNaN, 0.25}, R{18, 13, 0.15, 0.26}})
+    t.add_row({1, r.sh, r.sh, r.sz, (r.sz + 2 * r.sh) / 3, 0.003 + r.sz * 1e-4, kNaN, kNaN, kNaN,
+               r.nus, r.nud, 5, 0});
+  const gv::Measurements m = gv::stress_path_measurements(t, summary());
+  EXPECT_DOUBLE_EQ(m.at("nu_uniaxial_static_below_dynamic_fraction"), 2.0 / 3.0);
+  EXPECT_NEAR(m.at("sigma_h_slope_late_over_early"), 0.5, 1e-12);
+  EXPECT_TRUE(std::isnan(m.at("unloading_stiffening")));  // no unloading stage
+}
+
+TEST(StressPathMeasurements, UnloadingStiffeningOnAHydrostaticAndATriaxialCycle) {
+  // Hydrostatic cycle (K pairs): virgin ratios 0.4, 0.5, 0.6, unloading 0.9 and 0.96, reloading
+  // 0.95 (below the previous ε_z maximum: not virgin), virgin again 0.65. Stiffening =
+  // mean(0.9, 0.96) / 0.6 (the last virgin stage before the unloading).
+  gv::StageTable h({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kKDynamic, c::kEStatic,
+                    c::kNuStatic, c::kCoordination, "cracks_total"});
+  struct R {
+    double segment, ez, ratio;
+  };
+  for (const R& r : {R{0, 0.001, 0.4}, R{0, 0.002, 0.5}, R{0, 0.003, 0.6}, R{1, 0.0025, 0.9},
+                     R{1, 0.002, 0.96}, R{2, 0.0025, 0.95}, R{2, 0.0035, 0.65}})
+    h.add_row({r.segment, 1000 * r.ez, r.ez, 2 * r.ratio, 2, kNaN, kNaN, 5, 0});
+  nlohmann::json s = summary();
+  s["segments"] = nlohmann::json::array({{{"end_strain", {0, 0, 0.003}}},
+                                         {{"end_strain", {0, 0, 0.002}}},
+                                         {{"end_strain", {0, 0, 0.0035}}}});
+  EXPECT_NEAR(gv::stress_path_measurements(h, s).at("unloading_stiffening"),
+              0.5 * (0.9 + 0.96) / 0.6, 1e-12);
+
+  // Triaxial cycle inside one segment (E pairs; the stage without a probe is skipped):
+  // virgin 0.5 then 0.45 (last before unloading), unloading 0.9, reload, virgin.
+  gv::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic, c::kEDynamic,
+                    c::kNuStatic, c::kCoordination, "cracks_total"});
+  for (const R& r : {R{1, 0.001, 0.5}, R{1, 0.002, 0.45}, R{1, 0.003, kNaN}, R{1, 0.0022, 0.9},
+                     R{1, 0.0031, 0.4}})
+    t.add_row({r.segment, 10, r.ez, kNaN, 4 * r.ratio, 4, 0.2, 5, 0});
+  EXPECT_NEAR(gv::stress_path_measurements(t, summary()).at("unloading_stiffening"), 0.9 / 0.45,
+              1e-12);
 }
