@@ -141,6 +141,9 @@ Suite parse_suite(const ConfigSection& root) {
     sc.config_text = c.dump();
     suite.cases.push_back(std::move(sc));
   }
+  std::map<std::string, std::string> kinds;
+  for (const SuiteCase& sc : suite.cases) kinds[sc.name] = sc.kind;
+  suite.comparisons = parse_comparisons(root, kinds);
   root.reject_unknown_keys();
   return suite;
 }
@@ -291,6 +294,11 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
       result.checks.push_back(c);
     }
   }
+  std::map<std::string, std::string> failed;
+  for (const CaseResult& r : result.cases)
+    if (!r.completed) failed[r.name] = r.error;
+  for (Check& c : evaluate_comparisons(suite.comparisons, options.out_dir, failed))
+    result.checks.push_back(std::move(c));
   write_checks(options.out_dir / "checks.json", result.checks);
 
   const double total =

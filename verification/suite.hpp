@@ -14,6 +14,7 @@
 //           quantity: max_normal_force_error   # a measurement the kind reports
 //           at_most: 2e-3                      # or: equals + relative|absolute, at_least
 //           detail: one sentence saying what it means
+//   comparisons: [...]                       # checks across cases (cross_case_checks.hpp)
 //
 // Everything is validated before anything runs (unknown keys, bad units, impossible values,
 // unknown kinds or quantities), so a mistake costs no computation.
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "verification/config.hpp"
+#include "verification/cross_case_checks.hpp"
 #include "verification/results.hpp"
 
 namespace grainwave::verification {
@@ -100,6 +102,7 @@ struct SuiteCase {
 struct Suite {
   std::string name, description, source;
   std::vector<SuiteCase> cases;
+  std::vector<ComparisonSpec> comparisons;  // checks across cases (cross_case_checks.hpp)
 };
 
 // Parses and validates a suite. Throws ConfigError naming file, line and key.

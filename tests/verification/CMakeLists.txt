@@ -19,3 +19,4 @@ grainwave_test(FILE test_case_rate.cpp LABELS verification LIBS grainwave::verif
 grainwave_test(FILE test_stress_path_case.cpp LABELS regression LIBS grainwave::verification)
 grainwave_test(FILE test_stress_path_measurements.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_case_rate_full.cpp LABELS long TIMEOUT 7200 LIBS grainwave::verification)
+grainwave_test(FILE test_cross_case_checks.cpp LABELS unit LIBS grainwave::verification)

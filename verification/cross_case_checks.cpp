@@ -1,0 +1,446 @@
+#include "verification/cross_case_checks.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "analytic/fjaer_model.hpp"
+#include "verification/case_kinds.hpp"
+#include "verification/stage_columns.hpp"
+#include "verification/stress_path_case.hpp"
+
+namespace grainwave::verification {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMPa = 1e6, kGPa = 1e9;
+
+// The stage columns a ratio_at_equal comparison may name.
+const std::vector<std::string>& comparable_columns() {
+  namespace c = columns;
+  static const std::vector<std::string> names{
+      c::kSigmaX,      c::kSigmaY,   c::kSigmaZ,   c::kSigmaMean, c::kEpsX,
+      c::kEpsY,        c::kEpsZ,     c::kEpsV,     c::kVp,        c::kVs,
+      c::kKDynamic,    c::kGDynamic, c::kEDynamic, c::kNuDynamic, c::kHDynamic,
+      c::kKStatic,     c::kEStatic,  c::kHStatic,  c::kNuStatic,  c::kNuStaticUniaxial,
+      c::kCoordination};
+  return names;
+}
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::string name;
+  std::istringstream in(text);
+  while (in >> name) {
+    while (!name.empty() && name.back() == ',') name.pop_back();
+    if (!name.empty()) out.push_back(name);
+  }
+  return out;
+}
+
+std::size_t cases_needed(const std::string& measure) {
+  if (measure == "ratio" || measure == "difference" || measure == "ratio_at_equal") return 2;
+  if (measure == "fjaer_prediction_error") return 3;
+  return 0;  // two or more
+}
+
+// Rows of the last segment.
+std::vector<std::size_t> last_segment_rows(const StressPathResult& r) {
+  const auto segment = r.stages.column("segment");
+  const double last = double(r.summary.at("segments").size() - 1);
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < segment.size(); ++i)
+    if (segment[i] == last) rows.push_back(i);
+  return rows;
+}
+
+double quantity_of(const StressPathResult& r, const std::string& quantity) {
+  const Measurements m = stress_path_measurements(r.stages, r.summary);
+  const auto it = m.find(quantity);
+  return it == m.end() ? kNaN : it->second;
+}
+
+// σ_3 of a triaxial case: the lateral stress at the end of its last segment (servo-held).
+double lateral_stress(const StressPathResult& r) {
+  const auto& s = r.summary.at("segments").back().at("end_stress_MPa");
+  return 0.5 * (s[0].get<double>() + s[1].get<double>()) * kMPa;
+}
+
+double linear_interpolation(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  const auto hi = std::lower_bound(x.begin(), x.end(), at);
+  if (hi == x.begin()) return y.front();
+  if (hi == x.end()) return y.back();
+  const std::size_t j = std::size_t(hi - x.begin());
+  const double t = (at - x[j - 1]) / (x[j] - x[j - 1]);
+  return y[j - 1] + t * (y[j] - y[j - 1]);
+}
+
+// (x, y) of a case's last segment where both are finite, sorted by x (duplicates dropped).
+std::pair<std::vector<double>, std::vector<double>> sorted_pairs(const StressPathResult& r,
+                                                                 const std::string& x_column,
+                                                                 const std::string& y_column) {
+  if (!r.stages.has_column(x_column) || !r.stages.has_column(y_column))
+    throw std::runtime_error("stages.csv has no column " +
+                             (r.stages.has_column(x_column) ? y_column : x_column));
+  const auto xs = r.stages.column(x_column), ys = r.stages.column(y_column);
+  std::vector<std::pair<double, double>> p;
+  for (std::size_t i : last_segment_rows(r))
+    if (std::isfinite(xs[i]) && std::isfinite(ys[i])) p.emplace_back(xs[i], ys[i]);
+  std::sort(p.begin(), p.end());
+  std::vector<double> x, y;
+  for (const auto& [a, b] : p) {
+    if (!x.empty() && a <= x.back()) continue;
+    x.push_back(a);
+    y.push_back(b);
+  }
+  return {x, y};
+}
+
+double ratio_at_equal(const ComparisonSpec& spec, const StressPathResult& a,
+                      const StressPathResult& b, std::string& note) {
+  const auto [xa, ya] = sorted_pairs(a, spec.at_equal, spec.column);
+  const auto [xb, yb] = sorted_pairs(b, spec.at_equal, spec.column);
+  if (xa.size() < 2) throw std::runtime_error("fewer than two stages with both columns");
+  double sum = 0.0, lo = kNaN, hi = kNaN;
+  int n = 0;
+  for (std::size_t i = 0; i < xb.size(); ++i) {
+    if (xb[i] < xa.front() || xb[i] > xa.back()) continue;
+    const double r = yb[i] / linear_interpolation(xa, ya, xb[i]);
+    sum += r;
+    ++n;
+    lo = n == 1 ? r : std::min(lo, r);
+    hi = n == 1 ? r : std::max(hi, r);
+  }
+  if (n == 0) throw std::runtime_error("the two cases share no range of " + spec.at_equal);
+  note = fmt::format("{} stages in the common range of {}; ratio from {:.4g} to {:.4g}", n,
+                     spec.at_equal, lo, hi);
+  return sum / n;
+}
+
+analytic::MohrCoulombFit mohr_coulomb(const std::vector<StressPathResult>& cases) {
+  std::vector<double> s3, s1;
+  for (const StressPathResult& r : cases) {
+    s3.push_back(lateral_stress(r));
+    s1.push_back(quantity_of(r, "peak_axial_stress_MPa") * kMPa);
+    if (!std::isfinite(s1.back())) throw std::runtime_error("a case has no peak axial stress");
+  }
+  return analytic::fit_mohr_coulomb(s3, s1);
+}
+
+}  // namespace
+
+// ---- parsing -------------------------------------------------------------------------------
+
+std::vector<ComparisonSpec> parse_comparisons(
+    const ConfigSection& root, const std::map<std::string, std::string>& case_kinds) {
+  std::vector<ComparisonSpec> out;
+  if (!root.has("comparisons")) return out;
+  const std::vector<std::string>& quantities = stress_path_case_kind().quantities;
+  std::vector<std::string> ids;
+  for (const ConfigSection& c : root.sections("comparisons")) {
+    ComparisonSpec s;
+    s.id = c.text("id");
+    if (std::find(ids.begin(), ids.end(), s.id) != ids.end())
+      c.fail("id", "duplicate comparison id '" + s.id + "'");
+    ids.push_back(s.id);
+    s.measure = c.choice("measure", kComparisonMeasures);
+    s.detail = c.text("detail");
+    s.cases = split_names(c.text("cases"));
+    for (const std::string& name : s.cases) {
+      const auto it = case_kinds.find(name);
+      if (it == case_kinds.end()) {
+        std::string all;
+        for (const auto& [n, k] : case_kinds) all += (all.empty() ? "" : ", ") + n;
+        c.fail("cases", "unknown case '" + name + "'; the suite's cases: " + all);
+      }
+      if (it->second != "stress-path")
+        c.fail("cases", "case '" + name + "' is of kind " + it->second +
+                            "; comparisons take stress-path cases");
+    }
+    const std::size_t need = cases_needed(s.measure);
+    if (need > 0 && s.cases.size() != need)
+      c.fail("cases",
+             fmt::format("measure {} compares exactly {} cases (\"cases: a, b\"), {} given",
+                         s.measure, need, s.cases.size()));
+    if (need == 0 && s.cases.size() < 2)
+      c.fail("cases", "measure " + s.measure + " needs two or more cases (\"cases: a, b, c\")");
+    if (s.measure == "ratio" || s.measure == "difference" || s.measure == "rising" ||
+        s.measure == "falling")
+      s.quantity = c.choice("quantity", quantities);
+    if (s.measure == "ratio_at_equal") {
+      s.column = c.choice("column", comparable_columns());
+      s.at_equal = c.choice("at_equal", comparable_columns());
+    }
+    const bool eq = c.has("equals"), lo = c.has("at_least"), hi = c.has("at_most");
+    if (int(eq) + int(lo) + int(hi) != 1)
+      c.fail("", "comparison '" + s.id + "' needs exactly one of equals, at_least, at_most");
+    if (eq) {
+      s.expected = c.quantity("equals", Dimension::dimensionless);
+      const bool rel = c.has("relative"), abs = c.has("absolute");
+      if (rel == abs) c.fail("equals", "give exactly one tolerance: relative or absolute");
+      s.kind = rel ? Check::Kind::relative : Check::Kind::absolute;
+      s.tolerance = c.quantity(rel ? "relative" : "absolute", Dimension::dimensionless,
+                               Bounds::non_negative());
+    } else {
+      s.kind = lo ? Check::Kind::at_least : Check::Kind::at_most;
+      s.expected = c.quantity(lo ? "at_least" : "at_most", Dimension::dimensionless);
+    }
+    c.reject_unknown_keys();
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// ---- evaluation ----------------------------------------------------------------------------
+
+StressPathResult StressPathResult::read(const std::filesystem::path& case_dir) {
+  const auto summary_file = case_dir / "summary.json";
+  std::ifstream in(summary_file);
+  if (!in) throw std::runtime_error("cannot read " + summary_file.string());
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(summary_file.string() + ": " + e.what());
+  }
+  return {StageTable::read(case_dir / "stages.csv"), std::move(summary)};
+}
+
+double comparison_value(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
+                        std::string& note) {
+  const std::string& m = spec.measure;
+  if (m == "ratio" || m == "difference" || m == "rising" || m == "falling") {
+    std::vector<double> q;
+    for (const StressPathResult& r : cases) q.push_back(quantity_of(r, spec.quantity));
+    for (std::size_t i = 0; i < q.size(); ++i)
+      note += fmt::format("{}{} = {:.5g}", i ? ", " : "", spec.cases[i], q[i]);
+    if (m == "ratio") return q[1] / q[0];
+    if (m == "difference") return q[1] - q[0];
+    double step = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < q.size(); ++i)
+      step = std::min(step, m == "rising" ? q[i + 1] - q[i] : q[i] - q[i + 1]);
+    return std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); }) ? step : kNaN;
+  }
+  if (m == "ratio_at_equal") return ratio_at_equal(spec, cases[0], cases[1], note);
+  if (m == "mohr_coulomb_friction_angle_deg" || m == "mohr_coulomb_cohesion_MPa") {
+    const analytic::MohrCoulombFit f = mohr_coulomb(cases);
+    note = fmt::format(
+        "fit over {} peaks: cohesion {:.3g} ± {:.2g} MPa, friction angle {:.3g} ± {:.2g}°, UCS "
+        "{:.3g} MPa, N_phi {:.3g}, R² {:.4f}",
+        f.n, f.cohesion / kMPa, f.cohesion_error / kMPa,
+        f.friction_angle * 180.0 / std::numbers::pi,
+        f.friction_angle_error * 180.0 / std::numbers::pi, f.ucs / kMPa, f.n_phi, f.r_squared);
+    return m == "mohr_coulomb_cohesion_MPa" ? f.cohesion / kMPa
+                                            : f.friction_angle * 180.0 / std::numbers::pi;
+  }
+  if (m == "fjaer_prediction_error") {
+    const FjaerPrediction p = predict_triaxial_with_fjaer(cases[0], cases[1], cases[2]);
+    const auto& v = p.fit.values;
+    note = fmt::format(
+        "fit ({}, {} iterations): 1/P_0 {:.3g} GPa, P_1 {:.4g}, D {:.4g} √MPa, β_d {:.3g}; "
+        "predicted peak σ_z {:.4g} MPa vs DEM {:.4g} MPa over {} stages",
+        p.fit.status, p.fit.iterations, v[0] / kGPa, v[1], v[2] / std::sqrt(kMPa), v[3],
+        p.peak_axial_stress_model / kMPa, p.peak_axial_stress_dem / kMPa, p.axial_strain.size());
+    return p.relative_rms_error;
+  }
+  throw std::logic_error("unknown comparison measure " + m);
+}
+
+std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& comparisons,
+                                        const std::filesystem::path& results_dir,
+                                        const std::map<std::string, std::string>& failed) {
+  std::vector<Check> out;
+  std::map<std::string, StressPathResult> loaded;
+  for (const ComparisonSpec& spec : comparisons) {
+    Check c;
+    c.id = spec.id;
+    for (const std::string& name : spec.cases)
+      c.case_name += (c.case_name.empty() ? "" : ", ") + name;
+    c.quantity = spec.quantity.empty()              ? spec.measure
+                 : spec.measure == "ratio_at_equal" ? spec.measure
+                                                    : spec.quantity + " (" + spec.measure + ")";
+    if (spec.measure == "ratio_at_equal")
+      c.quantity = spec.column + " ratio at equal " + spec.at_equal;
+    c.expected = spec.expected;
+    c.kind = spec.kind;
+    c.tolerance = spec.tolerance;
+    c.measured = kNaN;
+    c.detail = spec.detail;
+    std::string problem;
+    for (const std::string& name : spec.cases) {
+      if (const auto f = failed.find(name); f != failed.end()) {
+        problem = "case " + name + " did not complete: " + f->second;
+        break;
+      }
+    }
+    if (problem.empty()) {
+      try {
+        std::vector<StressPathResult> cases;
+        for (const std::string& name : spec.cases) {
+          auto it = loaded.find(name);
+          if (it == loaded.end())
+            it = loaded.emplace(name, StressPathResult::read(results_dir / name)).first;
+          cases.push_back(it->second);
+        }
+        std::string note;
+        c.measured = comparison_value(spec, cases, note);
+        if (!note.empty()) c.detail += " [" + note + "]";
+      } catch (const std::exception& e) {
+        problem = e.what();
+      }
+    }
+    if (!problem.empty()) c.detail += " (not measured: " + problem + ")";
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// ---- cross-check 8 ---------------------------------------------------------------------------
+
+namespace {
+
+struct Deviatoric {
+  double confining;                       // Pa
+  std::vector<double> eps_z, eps_h;       // from the segment's start
+  std::vector<double> sigma_z, e_static;  // Pa
+  double peak_strain, peak_stress;
+};
+
+// The deviatoric (last) segment of a triaxial case up to and including its peak.
+Deviatoric deviatoric_to_peak(const StressPathResult& r) {
+  namespace c = columns;
+  const auto& segments = r.summary.at("segments");
+  if (segments.size() < 2) throw std::runtime_error("not a triaxial case (one segment)");
+  const auto& last = segments.back();
+  if (!last.contains("peak_axial_strain"))
+    throw std::runtime_error("the last segment has no peak (not strain-driven)");
+  const auto& origin = segments[segments.size() - 2].at("end_strain");
+  const double oz = origin[2].get<double>(),
+               oh = 0.5 * (origin[0].get<double>() + origin[1].get<double>());
+  Deviatoric d;
+  d.confining = lateral_stress(r);
+  d.peak_strain = last.at("peak_axial_strain").get<double>();
+  d.peak_stress = last.at("peak_axial_stress_MPa").get<double>() * kMPa;
+  const auto ez = r.stages.column(c::kEpsZ), ex = r.stages.column(c::kEpsX),
+             ey = r.stages.column(c::kEpsY), sz = r.stages.column(c::kSigmaZ),
+             es = r.stages.column(c::kEStatic);
+  for (std::size_t i : last_segment_rows(r)) {
+    const double strain = ez[i] - oz;
+    if (strain <= 0.0 || strain > d.peak_strain * (1.0 + 1e-9)) continue;
+    if (!d.eps_z.empty() && strain <= d.eps_z.back()) continue;
+    d.eps_z.push_back(strain);
+    d.eps_h.push_back(0.5 * (ex[i] + ey[i]) - oh);
+    d.sigma_z.push_back(sz[i] * kMPa);
+    d.e_static.push_back(es[i] * kGPa);
+  }
+  if (d.eps_z.size() < 3) throw std::runtime_error("fewer than three stages before the peak");
+  return d;
+}
+
+double largest_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+}  // namespace
+
+FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
+                                            const StressPathResult& calibration,
+                                            const StressPathResult& target) {
+  namespace c = columns;
+  namespace ga = analytic;
+  // Dynamic moduli: the hydrostatic test's probes, interpolated in σ_m — what a laboratory would
+  // have measured before the triaxial tests.
+  const auto sm = hydrostatic.stages.column(c::kSigmaMean);
+  if (!hydrostatic.stages.has_column(c::kEDynamic) || !hydrostatic.stages.has_column(c::kNuDynamic))
+    throw std::runtime_error("the hydrostatic case has no dynamic moduli (no probes)");
+  const auto ed = hydrostatic.stages.column(c::kEDynamic),
+             nud = hydrostatic.stages.column(c::kNuDynamic);
+  std::vector<double> table_s, table_e, table_nu;
+  for (std::size_t i = 0; i < sm.size(); ++i) {
+    if (!std::isfinite(ed[i]) || !std::isfinite(nud[i])) continue;
+    if (!table_s.empty() && sm[i] * kMPa <= table_s.back()) continue;
+    table_s.push_back(sm[i] * kMPa);
+    table_e.push_back(ed[i] * kGPa);
+    table_nu.push_back(nud[i]);
+  }
+  if (table_s.size() < 3) throw std::runtime_error("fewer than three probed hydrostatic stages");
+  const ga::DynamicModuli dynamic = ga::DynamicModuli::table(table_s, table_e, table_nu);
+
+  // Calibration record 1: the hydrostatic test, strains from its first stage, (ε_z, ε_h) at σ_m.
+  ga::FjaerRecord hydro;
+  {
+    const auto ez = hydrostatic.stages.column(c::kEpsZ), ex = hydrostatic.stages.column(c::kEpsX),
+               ey = hydrostatic.stages.column(c::kEpsY);
+    const double s0 = sm.front() * kMPa, z0 = ez.front(), h0 = 0.5 * (ex.front() + ey.front());
+    std::vector<double> r1, r2;
+    double last = s0;
+    for (std::size_t i = 1; i < sm.size(); ++i) {
+      if (sm[i] * kMPa <= last) continue;  // a monotonic record (the loading path)
+      last = sm[i] * kMPa;
+      hydro.observations.push_back({0, last, ez[i] - z0, 0.5 * (ex[i] + ey[i]) - h0});
+      r1.push_back(ez[i] - z0);
+      r2.push_back(0.5 * (ex[i] + ey[i]) - h0);
+    }
+    if (hydro.observations.size() < 3)
+      throw std::runtime_error("fewer than three hydrostatic stages");
+    hydro.path = ga::FjaerPath{{s0, std::nullopt}, {ga::Leg{ga::LegKind::hydrostatic, last}}};
+    // Weights: 1 % of each response's range, so that both responses and both tests count.
+    hydro.noise_1 = 0.01 * largest_abs(r1);
+    hydro.noise_2 = 0.01 * largest_abs(r2);
+  }
+  // Calibration record 2: the calibration triaxial test to its peak, (σ_z, ε_h) at ε_z.
+  ga::FjaerRecord triax;
+  {
+    const Deviatoric d = deviatoric_to_peak(calibration);
+    for (std::size_t i = 0; i < d.eps_z.size(); ++i)
+      triax.observations.push_back({0, d.eps_z[i], d.sigma_z[i], d.eps_h[i]});
+    triax.path = ga::FjaerPath{{d.confining, std::nullopt},
+                               {ga::Leg{ga::LegKind::triaxial, d.eps_z.back()}}};
+    triax.noise_1 = 0.01 * largest_abs(d.sigma_z);
+    triax.noise_2 = 0.01 * std::max(largest_abs(d.eps_h), 1e-6);
+  }
+  if (!(hydro.noise_1 > 0.0 && hydro.noise_2 > 0.0 && triax.noise_1 > 0.0))
+    throw std::runtime_error("a calibration record does not move");
+  const std::vector<ga::FjaerRecord> records{hydro, triax};
+  FjaerPrediction p;
+  p.fit = ga::fit_fjaer(records, ga::FjaerParameters{}, dynamic);
+
+  // Prediction: the target test's E_static at its stages up to the peak.
+  const Deviatoric d = deviatoric_to_peak(target);
+  const ga::FjaerModel model(p.fit.parameters, dynamic);
+  ga::Leg leg{ga::LegKind::triaxial, d.eps_z.back()};
+  leg.output_at = d.eps_z;
+  const ga::FjaerResult result = model.run(ga::FjaerPath{{d.confining, std::nullopt}, {leg}});
+  std::vector<double> model_e;
+  for (const ga::FjaerSample& s : result.samples)
+    if (s.event == ga::FjaerEvent::none) model_e.push_back(s.e_static);
+  if (model_e.size() != d.eps_z.size())
+    throw std::runtime_error("the model did not reach every stage of the predicted test");
+  double sum = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < d.eps_z.size(); ++i) {
+    if (!std::isfinite(d.e_static[i])) continue;
+    p.axial_strain.push_back(d.eps_z[i]);
+    p.e_static_dem.push_back(d.e_static[i]);
+    p.e_static_model.push_back(model_e[i]);
+    sum += (model_e[i] - d.e_static[i]) * (model_e[i] - d.e_static[i]);
+    largest = std::max(largest, d.e_static[i]);
+  }
+  if (p.axial_strain.empty() || !(largest > 0.0))
+    throw std::runtime_error("the predicted test has no positive E_static before its peak");
+  p.relative_rms_error = std::sqrt(sum / double(p.axial_strain.size())) / largest;
+  p.peak_axial_stress_dem = d.peak_stress;
+  const ga::TriaxialSummary t = ga::triaxial_summary(model, d.confining, 0.05);
+  p.peak_axial_stress_model = t.peak_found ? t.peak.sigma_z : kNaN;
+  return p;
+}
+
+}  // namespace grainwave::verification

@@ -1,0 +1,102 @@
+#pragma once
+// Cross-case checks (issue 9, cross-checks 6-9): observations of the paper that compare tests
+// with each other — trends with confinement, the effect of the initial stress, the Mohr–Coulomb
+// envelope of the peaks, Fjær's model calibrated on some tests predicting another. A suite lists
+// them after its cases:
+//
+//   comparisons:
+//     - id: triaxial.crack-onset-later
+//       measure: ratio                  # see kComparisonMeasures below
+//       quantity: crack_onset_axial_strain
+//       cases: [triaxial-2MPa, triaxial-15MPa]
+//       at_least: 1                     # or equals + relative|absolute, at_most (as case checks)
+//       detail: one sentence saying what it means
+//
+// Measures (q = a `stress-path` quantity of each listed case, in list order):
+//   ratio            q(b) / q(a)                       two cases
+//   difference       q(b) − q(a)                       two cases
+//   rising           min over successive cases of q(i+1) − q(i)   (> 0: rises along the list)
+//   falling          min over successive cases of q(i) − q(i+1)   (> 0: falls along the list)
+//   ratio_at_equal   mean over the last-segment stages of b of column(b)/column(a), with a's
+//                    column interpolated linearly in `at_equal` (a stage column) and only where
+//                    b's at_equal lies within a's range: e.g. Vs at equal axial stress (Fig 18)
+//   mohr_coulomb_friction_angle_deg, mohr_coulomb_cohesion_MPa
+//                    least squares σ_1,peak = UCS + N_φ σ_3 over the cases (analytic/fits.hpp):
+//                    σ_1 the peak axial stress, σ_3 the lateral stress at the end of the last
+//                    segment (servo-held); the detail reports both parameters and UCS
+//   fjaer_prediction_error
+//                    cases [hydrostatic, calibration triaxial, predicted triaxial]: Fjær's model
+//                    (physics.md §4) with the hydrostatic test's dynamic moduli, its 1/P_0, P_1, D,
+//                    β_d fitted on the hydrostatic and the calibration test, predicts the third
+//                    test's E_static (eq 17) up to its peak: RMS(E_model − E_DEM) / max E_DEM
+//
+// The checks are evaluated from the results folder (DIR/<case>/stages.csv and summary.json), so
+// they work on resumed cases too. A case that did not complete fails every comparison naming it.
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analytic/fits.hpp"
+#include "verification/config.hpp"
+#include "verification/results.hpp"
+
+namespace grainwave::verification {
+
+inline const std::vector<std::string> kComparisonMeasures{"ratio",
+                                                          "difference",
+                                                          "rising",
+                                                          "falling",
+                                                          "ratio_at_equal",
+                                                          "mohr_coulomb_friction_angle_deg",
+                                                          "mohr_coulomb_cohesion_MPa",
+                                                          "fjaer_prediction_error"};
+
+struct ComparisonSpec {
+  std::string id, measure, quantity, column, at_equal, detail;
+  std::vector<std::string> cases;
+  Check::Kind kind = Check::Kind::at_least;
+  double expected = 0.0, tolerance = 0.0;
+};
+
+// Reads the suite's `comparisons` list (empty if absent). `case_kinds` maps each case name of the
+// suite to its kind; comparisons may only name `stress-path` cases. Throws ConfigError (file,
+// line, key) for unknown keys, measures, quantities, columns or case names.
+std::vector<ComparisonSpec> parse_comparisons(const ConfigSection& root,
+                                              const std::map<std::string, std::string>& case_kinds);
+
+// One finished `stress-path` case as stored in its results folder.
+struct StressPathResult {
+  StageTable stages;
+  nlohmann::json summary;
+  static StressPathResult read(const std::filesystem::path& case_dir);
+};
+
+// Evaluates the comparisons from DIR/<case>/; `failed` maps the cases that did not complete to
+// their error. One Check per comparison (case = the case names joined by ", ").
+std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& comparisons,
+                                        const std::filesystem::path& results_dir,
+                                        const std::map<std::string, std::string>& failed);
+
+// The measure of one comparison on loaded cases (in the comparison's order); `note` receives the
+// numbers behind it (for the check's detail). Throws std::runtime_error when it cannot be taken.
+double comparison_value(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
+                        std::string& note);
+
+// Cross-check 8: Fjær's model calibrated on a hydrostatic test and a triaxial test of the DEM,
+// predicting another triaxial test's E_static curve.
+struct FjaerPrediction {
+  analytic::FjaerFit fit;
+  std::vector<double> axial_strain;      // the predicted test's deviatoric stages to its peak
+  std::vector<double> e_static_dem;      // Pa
+  std::vector<double> e_static_model;    // Pa
+  double relative_rms_error = 0.0;       // RMS(E_model − E_DEM) / max E_DEM
+  double peak_axial_stress_dem = 0.0;    // Pa
+  double peak_axial_stress_model = 0.0;  // Pa (NaN if the model peaks beyond 5 % strain)
+};
+FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
+                                            const StressPathResult& calibration,
+                                            const StressPathResult& target);
+
+}  // namespace grainwave::verification

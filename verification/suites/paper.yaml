@@ -1,0 +1,521 @@
+# The paper's whole programme (Li & Fjær 2012 §5) on the default specimen (4509 elements; the
+# specimen block is the quick suite's, so the specimen is generated once and shared): hydrostatic
+# loading to 15 MPa, triaxial tests at 2, 5 and 15 MPa to 1.5 % axial strain (past the peak),
+# uniaxial compaction from 5 and 10 MPa, unload-reload cycles on the hydrostatic and the 5 MPa
+# triaxial paths; P and S probes along z at stages. Case checks are the paper's single-test
+# observations (issue 9 cross-checks 5-7), `comparisons` those that need several cases (6, 7, 8, 9;
+# verification/cross_case_checks.hpp). Tolerances are stated here and nowhere else.
+suite: paper
+description: >-
+  Li & Fjær (2012) §5 on the default specimen: hydrostatic to 15 MPa, triaxial at 2, 5 and
+  15 MPa past the peak, uniaxial compaction from 5 and 10 MPa, unload-reload cycles on the
+  hydrostatic and 5 MPa triaxial paths, probes at stages; the paper's observations per test,
+  across tests (confinement trends, initial-stress effect), Castlegate calibration bands with the
+  Mohr-Coulomb fit, and Fjær's model calibrated on two tests predicting a third.
+cases:
+  - name: hydrostatic-15MPa
+    kind: stress-path
+    case:
+      name: hydrostatic-15MPa
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: hydrostatic, stress: 15 MPa, stress_rate: 1000 MPa/s}
+      stages: {every_stress: 1 MPa}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      probes: {every: 1, axes: z}
+    checks:
+      - id: hydrostatic.k-static-below-dynamic
+        quantity: k_static_below_dynamic_fraction
+        equals: 1
+        absolute: 0
+        detail: >-
+          Paper §5.1: the static bulk modulus (eq 14, local fit of σ_m against ε_v) is below the
+          dynamic one (eq 15 from the first-peak Vp and Vs) at every probed stage.
+      - id: hydrostatic.no-bond-breaks
+        quantity: cracks_total
+        equals: 0
+        absolute: 0
+        detail: >-
+          Paper §5.1: no bond breaks in the hydrostatic test to 15 MPa.
+      - id: hydrostatic.coordination-rises
+        quantity: coordination_change
+        at_least: 0
+        detail: >-
+          Paper §5.1: the coordination number rises slightly under hydrostatic loading.
+      - id: hydrostatic.inverse-p-linear
+        quantity: inv_p_r_squared
+        at_least: 0.95
+        detail: >-
+          Paper §6, Fig 19: 1/P (eq 24) is linear in σ_m - the premise of Fjær's model (R² of the
+          least-squares line over the probed stages).
+      - id: hydrostatic.vp-rises
+        quantity: vp_stress_exponent
+        at_least: 0
+        detail: >-
+          Vp rises with stress; the fitted exponent of Vp ∝ σ_m^n is reported beside the lab value
+          1/4 and Hertz's 1/6 (cross-check 3).
+  - name: hydrostatic-cycle
+    kind: stress-path
+    case:
+      name: hydrostatic-cycle
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path:
+        type: general
+        segments:
+          - name: load
+            x: {stress: 10 MPa, stress_rate: 1000 MPa/s}
+            y: {stress: 10 MPa, stress_rate: 1000 MPa/s}
+            z: {stress: 10 MPa, stress_rate: 1000 MPa/s}
+          - name: unload
+            x: {stress: 6 MPa, stress_rate: 1000 MPa/s}
+            y: {stress: 6 MPa, stress_rate: 1000 MPa/s}
+            z: {stress: 6 MPa, stress_rate: 1000 MPa/s}
+          - name: reload
+            x: {stress: 15 MPa, stress_rate: 1000 MPa/s}
+            y: {stress: 15 MPa, stress_rate: 1000 MPa/s}
+            z: {stress: 15 MPa, stress_rate: 1000 MPa/s}
+      stages: {every_stress: 1 MPa}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      probes: {every: 1, axes: z}
+    checks:
+      - id: hydrostatic-cycle.unloading-stiffens
+        quantity: unloading_stiffening
+        at_least: 1.3
+        detail: >-
+          Paper ¶18 (Fjær's stress-history rule, physics.md §4.4): on unloading the non-elastic
+          strain drops to zero, so K_static/K_dynamic on the unloading branch rises towards 1 from its
+          virgin value (≤ 0.75 by §4.5, hence a factor ≥ 1.3): mean ratio on unloading over the ratio at
+          the last virgin stage before it.
+      - id: hydrostatic-cycle.no-bond-breaks
+        quantity: cracks_total
+        equals: 0
+        absolute: 0
+        detail: >-
+          No bond breaks on the hydrostatic cycle either (paper §5.1).
+  - name: triaxial-2MPa
+    kind: stress-path
+    case:
+      name: triaxial-2MPa
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+             until_strain: 0.015}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+                 moduli_strain_window: 0.0005}
+      probes: {every: 2, axes: z}
+    checks:
+      - id: triaxial-2MPa.e-static-vanishes-at-peak
+        quantity: e_static_at_peak_over_max
+        at_most: 0.2
+        detail: >-
+          Paper §5.2, Figs 12-15: the static Young's modulus (eq 17) falls towards zero at the
+          peak stress (at most 20 % of its largest value at the stage nearest the peak).
+      - id: triaxial-2MPa.e-dynamic-stays
+        quantity: e_dynamic_at_peak_over_max
+        at_least: 0.5
+        detail: >-
+          Paper §5.2: the dynamic Young's modulus (eq 19) stays at 50 % or more of its maximum at
+          the peak.
+      - id: triaxial-2MPa.gap-grows
+        quantity: e_gap_growth
+        at_least: 1
+        detail: >-
+          Paper §5.2: the E_dynamic - E_static gap at the peak is larger than at the start of the
+          deviatoric loading.
+      - id: triaxial-2MPa.nu-equal-at-start
+        quantity: nu_static_over_dynamic_start
+        equals: 1
+        relative: 0.25
+        detail: >-
+          Paper ¶72: ν_static and ν_dynamic are almost equal at the start of the deviatoric loading
+          (ratio at the first stage with both, within 25 %).
+      - id: triaxial-2MPa.nu-static-exceeds-dynamic
+        quantity: nu_static_over_dynamic_at_peak
+        at_least: 1.5
+        detail: >-
+          Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
+          than the dynamic one (eq 20).
+      - id: triaxial-2MPa.cracks
+        quantity: cracks_total
+        at_least: 1
+        detail: >-
+          Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
+      - id: calibration.peak-2MPa
+        quantity: peak_axial_stress_MPa
+        equals: 23
+        absolute: 2.5
+        detail: >-
+          Cross-check 9: peak axial stress at σ_3 = 2 MPa in the Castlegate target band 23 ± 2.5 MPa
+          (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
+          not retrievable).
+      - id: calibration.e50-2MPa
+        quantity: E50_GPa
+        equals: 5.5
+        absolute: 1.5
+        detail: >-
+          Figs 8-9: E_50 (tangent at 50 % of the peak differential stress) in the indicative
+          Castlegate band 5.5 ± 1.5 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
+          that model and lab E_50 do not agree well).
+      - id: calibration.nu50-2MPa
+        quantity: nu50
+        equals: 0.3
+        absolute: 0.05
+        detail: >-
+          Fig 9: ν_50 in the indicative Castlegate band 0.3 ± 0.05 (physics.md §5.2 [I]; the paper
+          reports that model and lab ν_50 do not agree well).
+  - name: triaxial-5MPa
+    kind: stress-path
+    case:
+      name: triaxial-5MPa
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+             until_strain: 0.015}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+                 moduli_strain_window: 0.0005}
+      probes: {every: 2, axes: z}
+    checks:
+      - id: triaxial-5MPa.e-static-vanishes-at-peak
+        quantity: e_static_at_peak_over_max
+        at_most: 0.2
+        detail: >-
+          Paper §5.2, Figs 12-15: the static Young's modulus (eq 17) falls towards zero at the
+          peak stress (at most 20 % of its largest value at the stage nearest the peak).
+      - id: triaxial-5MPa.e-dynamic-stays
+        quantity: e_dynamic_at_peak_over_max
+        at_least: 0.5
+        detail: >-
+          Paper §5.2: the dynamic Young's modulus (eq 19) stays at 50 % or more of its maximum at
+          the peak.
+      - id: triaxial-5MPa.gap-grows
+        quantity: e_gap_growth
+        at_least: 1
+        detail: >-
+          Paper §5.2: the E_dynamic - E_static gap at the peak is larger than at the start of the
+          deviatoric loading.
+      - id: triaxial-5MPa.nu-equal-at-start
+        quantity: nu_static_over_dynamic_start
+        equals: 1
+        relative: 0.25
+        detail: >-
+          Paper ¶72: ν_static and ν_dynamic are almost equal at the start of the deviatoric loading
+          (ratio at the first stage with both, within 25 %).
+      - id: triaxial-5MPa.nu-static-exceeds-dynamic
+        quantity: nu_static_over_dynamic_at_peak
+        at_least: 1.5
+        detail: >-
+          Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
+          than the dynamic one (eq 20).
+      - id: triaxial-5MPa.cracks
+        quantity: cracks_total
+        at_least: 1
+        detail: >-
+          Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
+      - id: calibration.peak-5MPa
+        quantity: peak_axial_stress_MPa
+        equals: 33
+        absolute: 3.5
+        detail: >-
+          Cross-check 9: peak axial stress at σ_3 = 5 MPa in the Castlegate target band 33 ± 3.5 MPa
+          (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
+          not retrievable).
+      - id: calibration.e50-5MPa
+        quantity: E50_GPa
+        equals: 6.5
+        absolute: 1.5
+        detail: >-
+          Figs 8-9: E_50 (tangent at 50 % of the peak differential stress) in the indicative
+          Castlegate band 6.5 ± 1.5 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
+          that model and lab E_50 do not agree well).
+      - id: calibration.nu50-5MPa
+        quantity: nu50
+        equals: 0.25
+        absolute: 0.05
+        detail: >-
+          Fig 9: ν_50 in the indicative Castlegate band 0.25 ± 0.05 (physics.md §5.2 [I]; the paper
+          reports that model and lab ν_50 do not agree well).
+  - name: triaxial-15MPa
+    kind: stress-path
+    case:
+      name: triaxial-15MPa
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 15 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+             until_strain: 0.015}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+                 moduli_strain_window: 0.0005}
+      probes: {every: 2, axes: z}
+    checks:
+      - id: triaxial-15MPa.e-static-vanishes-at-peak
+        quantity: e_static_at_peak_over_max
+        at_most: 0.2
+        detail: >-
+          Paper §5.2, Figs 12-15: the static Young's modulus (eq 17) falls towards zero at the
+          peak stress (at most 20 % of its largest value at the stage nearest the peak).
+      - id: triaxial-15MPa.e-dynamic-stays
+        quantity: e_dynamic_at_peak_over_max
+        at_least: 0.5
+        detail: >-
+          Paper §5.2: the dynamic Young's modulus (eq 19) stays at 50 % or more of its maximum at
+          the peak.
+      - id: triaxial-15MPa.gap-grows
+        quantity: e_gap_growth
+        at_least: 1
+        detail: >-
+          Paper §5.2: the E_dynamic - E_static gap at the peak is larger than at the start of the
+          deviatoric loading.
+      - id: triaxial-15MPa.nu-equal-at-start
+        quantity: nu_static_over_dynamic_start
+        equals: 1
+        relative: 0.25
+        detail: >-
+          Paper ¶72: ν_static and ν_dynamic are almost equal at the start of the deviatoric loading
+          (ratio at the first stage with both, within 25 %).
+      - id: triaxial-15MPa.nu-static-exceeds-dynamic
+        quantity: nu_static_over_dynamic_at_peak
+        at_least: 1.5
+        detail: >-
+          Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
+          than the dynamic one (eq 20).
+      - id: triaxial-15MPa.cracks
+        quantity: cracks_total
+        at_least: 1
+        detail: >-
+          Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
+      - id: calibration.peak-15MPa
+        quantity: peak_axial_stress_MPa
+        equals: 60
+        absolute: 8
+        detail: >-
+          Cross-check 9: peak axial stress at σ_3 = 15 MPa in the Castlegate target band 60 ± 8 MPa
+          (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
+          not retrievable).
+      - id: calibration.e50-15MPa
+        quantity: E50_GPa
+        equals: 9
+        absolute: 2
+        detail: >-
+          Figs 8-9: E_50 (tangent at 50 % of the peak differential stress) in the indicative
+          Castlegate band 9 ± 2 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
+          that model and lab E_50 do not agree well).
+      - id: calibration.nu50-15MPa
+        quantity: nu50
+        equals: 0.2
+        absolute: 0.05
+        detail: >-
+          Fig 9: ν_50 in the indicative Castlegate band 0.2 ± 0.05 (physics.md §5.2 [I]; the paper
+          reports that model and lab ν_50 do not agree well).
+  - name: triaxial-5MPa-cycle
+    kind: stress-path
+    case:
+      name: triaxial-5MPa-cycle
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+             until_strain: 0.01, cycles: [{at_strain: 0.004, unload_by: 12 MPa}]}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+                 moduli_strain_window: 0.0005}
+      probes: {every: 1, axes: z}
+    checks:
+      - id: triaxial-cycle.unloading-stiffens
+        quantity: unloading_stiffening
+        at_least: 1.3
+        detail: >-
+          Paper ¶18 (physics.md §4.4): on unloading from 0.4 % axial strain the non-elastic strain
+          drops to zero, so E_static/E_dynamic on the unloading branch rises towards 1 from its virgin
+          value (factor ≥ 1.3, as for the hydrostatic cycle).
+  - name: uniaxial-5MPa
+    kind: stress-path
+    case:
+      name: uniaxial-5MPa
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: uniaxial-strain, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+             until_strain: 0.01}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+                 moduli_strain_window: 0.0005}
+      probes: {every: 2, axes: z}
+    checks:
+      - id: uniaxial-5MPa.nu-static-below-dynamic
+        quantity: nu_uniaxial_static_below_dynamic_fraction
+        equals: 1
+        absolute: 0
+        detail: >-
+          Paper §5.3, Figs 14-15: in uniaxial compaction the static Poisson ratio (eq 21,
+          Δσ_h/(Δσ_h + Δσ_v)) is below the dynamic one (eq 20) at every probed compaction stage.
+  - name: uniaxial-10MPa
+    kind: stress-path
+    case:
+      name: uniaxial-10MPa
+      specimen:
+        count: 4509
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.39
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.03}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: uniaxial-strain, stress: 10 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+             until_strain: 0.01}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+                 moduli_strain_window: 0.0005}
+      probes: {every: 2, axes: z}
+    checks:
+      - id: uniaxial-10MPa.nu-static-below-dynamic
+        quantity: nu_uniaxial_static_below_dynamic_fraction
+        equals: 1
+        absolute: 0
+        detail: >-
+          Paper §5.3, Figs 14-15: in uniaxial compaction the static Poisson ratio (eq 21,
+          Δσ_h/(Δσ_h + Δσ_v)) is below the dynamic one (eq 20) at every probed compaction stage.
+      - id: uniaxial-10MPa.stress-path-bends-over
+        quantity: sigma_h_slope_late_over_early
+        at_most: 0.9
+        detail: >-
+          Paper ¶77, Fig 17: the σ_h-σ_z path of the 10 MPa start bends over at high stress -
+          the slope dσ_h/dσ_z over the second half of the compaction is at least 10 % below that
+          over the first half (compactive local failure reduces the lateral response).
+# Checks across cases (verification/cross_case_checks.hpp: measures, how each is taken).
+comparisons:
+  - id: triaxial.crack-onset-later-with-confinement
+    measure: ratio
+    quantity: crack_onset_axial_strain
+    cases: triaxial-2MPa, triaxial-15MPa
+    at_least: 1
+    detail: >-
+      Paper ¶74: the onset of microcracking (here: the deviatoric strain where the cracks pass
+      1 % of the bonds) comes later at 15 MPa than at 2 MPa confinement (0.7 % vs 0.5 % in the
+      paper): onset at 15 MPa over onset at 2 MPa.
+  - id: triaxial.peak-rises-with-confinement
+    measure: rising
+    quantity: peak_axial_stress_MPa
+    cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
+    at_least: 0
+    detail: >-
+      Paper Fig 8 (physics.md §5.2): the peak axial stress rises with the confining stress (smallest rise
+      between successive confinements, MPa).
+  - id: triaxial.e50-rises-with-confinement
+    measure: rising
+    quantity: E50_GPa
+    cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
+    at_least: 0
+    detail: >-
+      Paper Fig 9 (physics.md §5.2): E_50 (tangent Young's modulus at 50 % of the peak differential stress)
+      rises with the confining stress, in the model as in the lab (smallest rise, GPa).
+  - id: triaxial.nu50-falls-with-confinement
+    measure: falling
+    quantity: nu50
+    cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
+    at_least: 0
+    detail: >-
+      Paper Fig 9 (physics.md §5.2): ν_50 falls with the confining stress, in the model as in the lab
+      (smallest fall between successive confinements).
+  - id: uniaxial.vs-higher-for-higher-initial-stress
+    measure: ratio_at_equal
+    column: Vs_m_s
+    at_equal: sigma_z_MPa
+    cases: uniaxial-5MPa, uniaxial-10MPa
+    at_least: 1
+    detail: >-
+      Paper ¶78, Fig 18: at the same axial stress the compaction from 10 MPa has the higher
+      S-wave velocity (mean Vs(10 MPa start) / Vs(5 MPa start) over the compaction stages at a
+      common σ_z, the 5 MPa case interpolated in σ_z).
+  - id: calibration.mohr-coulomb-friction-angle
+    measure: mohr_coulomb_friction_angle_deg
+    cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
+    equals: 32.5
+    absolute: 2.5
+    detail: >-
+      Cross-check 9: friction angle of the least-squares Mohr-Coulomb line σ_1 = UCS + N_φ σ_3
+      through the three peaks, against the 30-35° of the Castlegate target bands (physics.md
+      §5.2), degrees.
+  - id: calibration.mohr-coulomb-cohesion
+    measure: mohr_coulomb_cohesion_MPa
+    cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
+    equals: 4.5
+    absolute: 0.7
+    detail: >-
+      Cross-check 9: cohesion c = UCS/(2 sqrt(N_φ)) of the same fit, against the Castlegate
+      estimate (UCS 16.5 ± 1.5 MPa with φ 30-35°: c 3.9-5.2 MPa; physics.md §5.2), MPa.
+  - id: fjaer.predicts-triaxial-5MPa
+    measure: fjaer_prediction_error
+    cases: hydrostatic-15MPa, triaxial-2MPa, triaxial-5MPa
+    at_most: 0.25
+    detail: >-
+      Cross-check 8: Fjær's model (physics.md §4) with the hydrostatic test's dynamic moduli and
+      1/P_0, P_1, D, β_d fitted on the hydrostatic and the 2 MPa triaxial tests predicts the 5 MPa
+      triaxial E_static curve up to the peak: RMS(E_model − E_DEM) over the DEM's largest
+      E_static, at most 25 %.
