@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -156,6 +158,110 @@ std::string fmt_value(double v) {
   return std::isfinite(v) ? fmt::format("{:.6g}", v) : "—";
 }
 
+// Figs 8-9 of the paper: peak axial stress, E_50 and ν_50 of the triaxial cases against their
+// confining stress, with the calibration band of each (a check of equals ± tolerance on that
+// case and quantity, e.g. the Castlegate targets of physics.md §5.2) as band limits. Empty when
+// the folder has fewer than two triaxial cases.
+struct TriaxialPoint {
+  std::string name;
+  double confining, peak, e50, nu50;
+};
+
+std::optional<Section> confinement_section(const std::vector<fs::path>& case_dirs,
+                                           const std::vector<verification::Check>& checks,
+                                           const fs::path& figure_dir, ReportSummary& summary) {
+  std::vector<TriaxialPoint> points;
+  for (const fs::path& d : case_dirs) {
+    if (!fs::exists(d / "summary.json")) continue;
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(slurp(d / "summary.json"));
+    } catch (const nlohmann::json::exception& e) {
+      throw ResultsFolderError((d / "summary.json").string() + ": " + e.what());
+    }
+    if (j.value("path", "") != "triaxial" || !j.contains("segments") || j["segments"].empty())
+      continue;
+    const auto& last = j["segments"].back();
+    auto number = [&](const char* key) {
+      return last.contains(key) && last[key].is_number() ? last[key].get<double>()
+                                                         : std::numeric_limits<double>::quiet_NaN();
+    };
+    if (!last.contains("end_stress_MPa")) continue;
+    const auto& s = last["end_stress_MPa"];
+    points.push_back({d.filename().string(), 0.5 * (s[0].get<double>() + s[1].get<double>()),
+                      number("peak_axial_stress_MPa"), number("E50_GPa"), number("nu50")});
+  }
+  if (points.size() < 2) return std::nullopt;
+  std::sort(points.begin(), points.end(), [](const TriaxialPoint& a, const TriaxialPoint& b) {
+    return a.confining < b.confining;
+  });
+  Section section{"Strength and moduli vs confinement (Figs 8-9)", {}};
+  section.blocks.push_back(Paragraph{
+      "The triaxial cases' peak axial stress, E_50 and ν_50 against their confining stress; "
+      "the band limits are the calibration checks of each case (expected ± tolerance)."});
+  struct Panel {
+    const char* stem;
+    const char* title;
+    const char* quantity;
+    const char* label;
+    double TriaxialPoint::*value;
+  };
+  const Panel panels[] = {
+      {"confinement_peak_stress", "Peak axial stress vs confining stress (Fig 8)",
+       "peak_axial_stress_MPa", "peak sigma_z (MPa)", &TriaxialPoint::peak},
+      {"confinement_e50", "E_50 vs confining stress (Fig 9)", "E50_GPa", "E_50 (GPa)",
+       &TriaxialPoint::e50},
+      {"confinement_nu50", "nu_50 vs confining stress (Fig 9)", "nu50", "nu_50",
+       &TriaxialPoint::nu50}};
+  for (const Panel& panel : panels) {
+    Figure f;
+    f.name = panel.stem;
+    f.title = panel.title;
+    f.x_label = "confining stress sigma_3 (MPa)";
+    f.y_label = panel.label;
+    Series dem{"DEM", {}, {}, "linespoints"}, low{"band low", {}, {}, "linespoints"},
+        high{"band high", {}, {}, "linespoints"};
+    for (const TriaxialPoint& p : points) {
+      if (std::isfinite(p.*panel.value)) {
+        dem.x.push_back(p.confining);
+        dem.y.push_back(p.*panel.value);
+      }
+      for (const verification::Check& c : checks) {
+        if (c.case_name != p.name || c.quantity != panel.quantity) continue;
+        if (c.kind != verification::Check::Kind::absolute &&
+            c.kind != verification::Check::Kind::relative)
+          continue;
+        const double half = c.kind == verification::Check::Kind::absolute
+                                ? c.tolerance
+                                : c.tolerance * std::abs(c.expected);
+        low.x.push_back(p.confining);
+        low.y.push_back(c.expected - half);
+        high.x.push_back(p.confining);
+        high.y.push_back(c.expected + half);
+        break;
+      }
+    }
+    if (dem.x.size() < 2 && low.x.empty()) continue;
+    f.series.push_back(dem);
+    if (!low.x.empty()) {
+      f.series.push_back(low);
+      f.series.push_back(high);
+    }
+    const RenderedFigure r = render_figure(f, figure_dir);
+    section.blocks.push_back(FigureBlock{r.svg, panel.title});
+    summary.figures++;
+  }
+  Table t{"Triaxial cases",
+          {"case", "sigma_3 (MPa)", "peak sigma_z (MPa)", "E_50 (GPa)", "nu_50"},
+          {},
+          {}};
+  for (const TriaxialPoint& p : points)
+    t.rows.push_back(
+        {p.name, fmt_value(p.confining), fmt_value(p.peak), fmt_value(p.e50), fmt_value(p.nu50)});
+  section.blocks.push_back(t);
+  return section;
+}
+
 }  // namespace
 
 ReportSummary render_results_report(const fs::path& dir) {
@@ -189,8 +295,8 @@ ReportSummary render_results_report(const fs::path& dir) {
 
   // Checks first: what was expected, what came out.
   const fs::path checks_file = dir / "checks.json";
+  std::vector<verification::Check> checks;
   if (fs::exists(checks_file)) {
-    std::vector<verification::Check> checks;
     try {
       checks = verification::read_checks(checks_file);
     } catch (const std::runtime_error& e) {
@@ -226,6 +332,8 @@ ReportSummary render_results_report(const fs::path& dir) {
     }
   }
   std::sort(cases.begin(), cases.end());
+  if (auto s = confinement_section(cases, checks, figure_dir, summary))
+    doc.sections.push_back(std::move(*s));
   for (const fs::path& case_dir : cases) {
     const std::string name = case_dir.filename().string();
     Section s{"Case " + name, {}};

@@ -34,7 +34,8 @@ std::string stress_path_case(const std::string& name) {
       law: {name: li-fjaer}
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
              until_strain: 0.01}
-    checks: [{id: )" + name + R"(.bonds, quantity: bonds, at_least: 0, detail: d}]
+    checks: [{id: )" +
+         name + R"(.bonds, quantity: bonds, at_least: 0, detail: d}]
 )";
 }
 
