@@ -262,6 +262,45 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
   return section;
 }
 
+// The curves behind cross-case checks (DIR/comparisons/<check id>.csv, verification/
+// cross_case_checks.hpp): each drawn against its first column, e.g. Fjær's predicted E_static
+// beside the DEM's (cross-check 8).
+std::optional<Section> comparison_curves_section(const fs::path& dir, const fs::path& figure_dir,
+                                                 ReportSummary& summary) {
+  if (!fs::is_directory(dir)) return std::nullopt;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().extension() == ".csv")
+      files.push_back(entry.path());
+  if (files.empty()) return std::nullopt;
+  std::sort(files.begin(), files.end());
+  Section section{"Curves behind the cross-case checks", {}};
+  for (const fs::path& file : files) {
+    const verification::StageTable table = [&] {
+      try {
+        return verification::StageTable::read(file);
+      } catch (const std::exception& e) {
+        throw ResultsFolderError(e.what());
+      }
+    }();
+    const auto& names = table.columns();
+    if (names.size() < 2) continue;
+    Figure f;
+    f.name = "comparison_" + file.stem().string();
+    f.title = "Check " + file.stem().string();
+    f.x_label = names[0];
+    f.y_label = names.size() == 2 ? names[1] : "";
+    const auto x = table.column(names[0]);
+    for (std::size_t k = 1; k < names.size(); ++k)
+      f.series.push_back({names[k], x, table.column(names[k]), "linespoints"});
+    const RenderedFigure r = render_figure(f, figure_dir);
+    section.blocks.push_back(
+        FigureBlock{r.svg, f.title + " — comparisons/" + file.filename().string()});
+    summary.figures++;
+  }
+  return section;
+}
+
 }  // namespace
 
 ReportSummary render_results_report(const fs::path& dir) {
@@ -333,6 +372,8 @@ ReportSummary render_results_report(const fs::path& dir) {
   }
   std::sort(cases.begin(), cases.end());
   if (auto s = confinement_section(cases, checks, figure_dir, summary))
+    doc.sections.push_back(std::move(*s));
+  if (auto s = comparison_curves_section(dir / "comparisons", figure_dir, summary))
     doc.sections.push_back(std::move(*s));
   for (const fs::path& case_dir : cases) {
     const std::string name = case_dir.filename().string();

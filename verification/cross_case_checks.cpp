@@ -214,7 +214,7 @@ StressPathResult StressPathResult::read(const std::filesystem::path& case_dir) {
 }
 
 double comparison_value(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
-                        std::string& note) {
+                        std::string& note, std::optional<StageTable>* curves) {
   const std::string& m = spec.measure;
   if (m == "ratio" || m == "difference" || m == "rising" || m == "falling") {
     std::vector<double> q;
@@ -248,6 +248,12 @@ double comparison_value(const ComparisonSpec& spec, const std::vector<StressPath
         "predicted peak σ_z {:.4g} MPa vs DEM {:.4g} MPa over {} stages",
         p.fit.status, p.fit.iterations, v[0] / kGPa, v[1], v[2] / std::sqrt(kMPa), v[3],
         p.peak_axial_stress_model / kMPa, p.peak_axial_stress_dem / kMPa, p.axial_strain.size());
+    if (curves) {
+      StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
+      for (std::size_t i = 0; i < p.axial_strain.size(); ++i)
+        t.add_row({p.axial_strain[i], p.e_static_dem[i] / kGPa, p.e_static_model[i] / kGPa});
+      *curves = std::move(t);
+    }
     return p.relative_rms_error;
   }
   throw std::logic_error("unknown comparison measure " + m);
@@ -290,8 +296,13 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
           cases.push_back(it->second);
         }
         std::string note;
-        c.measured = comparison_value(spec, cases, note);
+        std::optional<StageTable> curves;
+        c.measured = comparison_value(spec, cases, note, &curves);
         if (!note.empty()) c.detail += " [" + note + "]";
+        if (curves) {
+          std::filesystem::create_directories(results_dir / "comparisons");
+          curves->write(results_dir / "comparisons" / (spec.id + ".csv"));
+        }
       } catch (const std::exception& e) {
         problem = e.what();
       }

@@ -32,9 +32,12 @@
 //
 // The checks are evaluated from the results folder (DIR/<case>/stages.csv and summary.json), so
 // they work on resumed cases too. A case that did not complete fails every comparison naming it.
+// Curves behind a comparison go to DIR/comparisons/<id>.csv (first column the abscissa), which
+// the report draws: the Fjær prediction's E_static(ε_z) beside the DEM's.
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,9 +83,10 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
                                         const std::map<std::string, std::string>& failed);
 
 // The measure of one comparison on loaded cases (in the comparison's order); `note` receives the
-// numbers behind it (for the check's detail). Throws std::runtime_error when it cannot be taken.
+// numbers behind it (for the check's detail), `curves` (if given) the table behind it, if any.
+// Throws std::runtime_error when it cannot be taken.
 double comparison_value(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
-                        std::string& note);
+                        std::string& note, std::optional<StageTable>* curves = nullptr);
 
 // Cross-check 8: Fjær's model calibrated on a hydrostatic test and a triaxial test of the DEM,
 // predicting another triaxial test's E_static curve.

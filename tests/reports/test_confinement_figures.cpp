@@ -1,5 +1,6 @@
-// The report's Figs 8-9: peak axial stress, E_50 and ν_50 of the triaxial cases against their
-// confining stress, each beside the calibration band its checks give (expected ± tolerance).
+// The report's Figs 8-9 and the curves behind cross-case checks. Figs 8-9: peak axial stress, E_50
+// and ν_50 of the triaxial cases against their confining stress, each beside the calibration band
+// its checks give (expected ± tolerance).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -86,5 +87,24 @@ TEST(ConfinementFigures, NoneWithFewerThanTwoTriaxialCases) {
   gv::write_checks(dir / "checks.json", {});
   gr::render_results_report(dir);
   EXPECT_FALSE(fs::exists(dir / "report" / "figures" / "confinement_peak_stress.svg"));
+  fs::remove_all(dir);
+}
+
+TEST(ComparisonCurves, EachCsvDrawnAgainstItsFirstColumn) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "comparison_curves";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "comparisons");
+  gv::write_checks(dir / "checks.json", {{"fjaer.predicts", "h, t2, t5", "fjaer_prediction_error",
+                                          0.1, 0.25, gv::Check::Kind::at_most, 0, "predicts"}});
+  gv::StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
+  t.add_row({0.001, 5.0, 5.5});
+  t.add_row({0.002, 3.0, 3.25});
+  t.write(dir / "comparisons" / "fjaer.predicts.csv");
+  gr::render_results_report(dir);
+  const fs::path figures = dir / "report" / "figures";
+  ASSERT_TRUE(fs::exists(figures / "comparison_fjaer.predicts.svg"));
+  const std::string csv = slurp(figures / "comparison_fjaer.predicts.csv");
+  EXPECT_NE(csv.find("3.25"), std::string::npos) << csv;
+  EXPECT_NE(slurp(dir / "report" / "report.md").find("Check fjaer.predicts"), std::string::npos);
   fs::remove_all(dir);
 }
