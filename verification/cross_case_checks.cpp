@@ -245,9 +245,11 @@ double comparison_value(const ComparisonSpec& spec, const std::vector<StressPath
     const auto& v = p.fit.values;
     note = fmt::format(
         "fit ({}, {} iterations): 1/P_0 {:.3g} GPa, P_1 {:.4g}, D {:.4g} √MPa, β_d {:.3g}; "
-        "predicted peak σ_z {:.4g} MPa vs DEM {:.4g} MPa over {} stages",
+        "predicted peak σ_z {:.4g} MPa vs DEM {:.4g} MPa; {} stages, {} past the model's collapse "
+        "(σ_z → 0) counted with E_model = 0",
         p.fit.status, p.fit.iterations, v[0] / kGPa, v[1], v[2] / std::sqrt(kMPa), v[3],
-        p.peak_axial_stress_model / kMPa, p.peak_axial_stress_dem / kMPa, p.axial_strain.size());
+        p.peak_axial_stress_model / kMPa, p.peak_axial_stress_dem / kMPa, p.axial_strain.size(),
+        p.stages_beyond_model);
     if (curves) {
       StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
       for (std::size_t i = 0; i < p.axial_strain.size(); ++i)
@@ -428,14 +430,24 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
   // Prediction: the target test's E_static at its stages up to the peak.
   const Deviatoric d = deviatoric_to_peak(target);
   const ga::FjaerModel model(p.fit.parameters, dynamic);
-  ga::Leg leg{ga::LegKind::triaxial, d.eps_z.back()};
-  leg.output_at = d.eps_z;
-  const ga::FjaerResult result = model.run(ga::FjaerPath{{d.confining, std::nullopt}, {leg}});
+  // The model softens without bound past its peak; if it peaks well before the DEM its axial
+  // stress reaches zero (its domain ends) before the DEM's last stages. Those stages count with
+  // E_model = 0 (the model specimen has failed), and the detail says how many.
   std::vector<double> model_e;
-  for (const ga::FjaerSample& s : result.samples)
-    if (s.event == ga::FjaerEvent::none) model_e.push_back(s.e_static);
-  if (model_e.size() != d.eps_z.size())
-    throw std::runtime_error("the model did not reach every stage of the predicted test");
+  for (std::size_t reach = d.eps_z.size(); reach > 0 && model_e.empty(); --reach) {
+    ga::Leg leg{ga::LegKind::triaxial, d.eps_z[reach - 1]};
+    leg.output_at.assign(d.eps_z.begin(), d.eps_z.begin() + std::ptrdiff_t(reach));
+    try {
+      const ga::FjaerResult result = model.run(ga::FjaerPath{{d.confining, std::nullopt}, {leg}});
+      for (const ga::FjaerSample& s : result.samples)
+        if (s.event == ga::FjaerEvent::none) model_e.push_back(s.e_static);
+    } catch (const std::domain_error&) {
+      model_e.clear();
+    }
+  }
+  if (model_e.empty()) throw std::runtime_error("the calibrated model fails at the first stage");
+  p.stages_beyond_model = int(d.eps_z.size() - model_e.size());
+  model_e.resize(d.eps_z.size(), 0.0);
   double sum = 0.0, largest = 0.0;
   for (std::size_t i = 0; i < d.eps_z.size(); ++i) {
     if (!std::isfinite(d.e_static[i])) continue;

@@ -28,7 +28,9 @@
 //                    cases [hydrostatic, calibration triaxial, predicted triaxial]: Fjær's model
 //                    (physics.md §4) with the hydrostatic test's dynamic moduli, its 1/P_0, P_1, D,
 //                    β_d fitted on the hydrostatic and the calibration test, predicts the third
-//                    test's E_static (eq 17) up to its peak: RMS(E_model − E_DEM) / max E_DEM
+//                    test's E_static (eq 17) up to its peak: RMS(E_model − E_DEM) / max E_DEM;
+//                    stages past the model's collapse (its σ_z → 0 when it peaks much earlier)
+//                    count with E_model = 0
 //
 // The checks are evaluated from the results folder (DIR/<case>/stages.csv and summary.json), so
 // they work on resumed cases too. A case that did not complete fails every comparison naming it.
@@ -98,6 +100,7 @@ struct FjaerPrediction {
   double relative_rms_error = 0.0;       // RMS(E_model − E_DEM) / max E_DEM
   double peak_axial_stress_dem = 0.0;    // Pa
   double peak_axial_stress_model = 0.0;  // Pa (NaN if the model peaks beyond 5 % strain)
+  int stages_beyond_model = 0;  // DEM stages past the model's collapse (σ_z → 0): E_model = 0
 };
 FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
                                             const StressPathResult& calibration,

@@ -275,18 +275,24 @@ TEST(CrossCaseChecks, FjaerCalibratedOnItsOwnOutputPredictsItsOwnThirdTest) {
   EXPECT_LT(p.relative_rms_error, 0.01);
   EXPECT_NEAR(p.peak_axial_stress_model, p.peak_axial_stress_dem, 0.01 * p.peak_axial_stress_dem);
 
-  // A curve the model does not predict is seen: against a DEM twice as stiff the error is large.
-  gv::StressPathResult wrong = t5;
-  gv::StageTable w(wrong.stages.columns());
-  const auto es = wrong.stages.column(c::kEStatic);
-  for (std::size_t r = 0; r < wrong.stages.rows(); ++r) {
-    std::vector<double> row;
-    for (const std::string& col : wrong.stages.columns())
-      row.push_back(col == c::kEStatic ? 2.0 * es[r] : wrong.stages.column(col)[r]);
-    w.add_row(row);
-  }
-  const gv::FjaerPrediction off =
-      gv::predict_triaxial_with_fjaer(hydrostatic, t2, gv::StressPathResult{w, t5.summary});
+  // A test the model does not predict is seen: a target with half the true D peaks about twice
+  // as late; the calibrated model collapses (σ_z → 0) before that peak, and its
+  // stages past the collapse count with E_model = 0.
+  ga::FjaerParameters late = truth;
+  late.d = truth.d / 2.0;
+  const ga::FjaerModel late_model(late, dynamic);
+  const ga::TriaxialSummary lt = ga::triaxial_summary(late_model, 5e6, 0.1);
+  ASSERT_TRUE(lt.peak_found);
+  std::vector<Row> rows;
+  for (const ga::FjaerSample& s :
+       late_model.run(ga::FjaerPath::triaxial(5e6, {lt.peak.eps_z}, 20)).samples)
+    if (s.event == ga::FjaerEvent::none)
+      rows.push_back({s.eps_z, s.sigma_z / 1e6, s.eps_x, s.e_static / 1e9, 0});
+  const gv::FjaerPrediction off = gv::predict_triaxial_with_fjaer(
+      hydrostatic, t2,
+      triaxial(5, rows, lt.peak.sigma_z / 1e6, lt.e50 / 1e9, lt.nu50, lt.peak.eps_z));
+  EXPECT_GT(off.stages_beyond_model, 0);
+  EXPECT_EQ(off.e_static_model.back(), 0.0);
   EXPECT_GT(off.relative_rms_error, 0.2);
 }
 

@@ -1,6 +1,7 @@
 # The paper's whole programme (Li & Fjær 2012 §5) on the default specimen (4509 elements; the
 # specimen block is the quick suite's, so the specimen is generated once and shared): hydrostatic
-# loading to 15 MPa, triaxial tests at 2, 5 and 15 MPa to 1.5 % axial strain (past the peak),
+# loading to 15 MPa, triaxial tests at 2 and 5 MPa to 1.5 % axial strain (past the peak) and at
+# 15 MPa to 0.5 % past its peak (at most 2.5 %: the peak comes later at high confinement),
 # uniaxial compaction from 5 and 10 MPa, unload-reload cycles on the hydrostatic and the 5 MPa
 # triaxial paths; P and S probes along z at stages. Case checks are the paper's single-test
 # observations (issue 9 cross-checks 5-7), `comparisons` those that need several cases (6, 7, 8, 9;
@@ -101,7 +102,8 @@ cases:
         quantity: unloading_stiffening
         at_least: 1.3
         detail: >-
-          Paper ¶18 (Fjær's stress-history rule, physics.md §4.4): on unloading the non-elastic
+          Paper ¶18 (Fjær's stress-history rule from laboratory tests, physics.md §4.4; the paper
+          itself runs no cycle): on unloading the non-elastic
           strain drops to zero, so K_static/K_dynamic on the unloading branch rises towards 1 from its
           virgin value (≤ 0.75 by §4.5, hence a factor ≥ 1.3): mean ratio on unloading over the ratio at
           the last virgin stage before it.
@@ -289,7 +291,7 @@ cases:
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path: {type: triaxial, stress: 15 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
-             until_strain: 0.015}
+             until_strain: 0.025, past_peak_strain: 0.005}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
@@ -370,7 +372,7 @@ cases:
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
-             until_strain: 0.01, cycles: [{at_strain: 0.004, unload_by: 12 MPa}]}
+             until_strain: 0.01, cycles: [{at_strain: 0.004, unload_by: 8 MPa}]}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
