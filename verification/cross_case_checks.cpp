@@ -90,9 +90,12 @@ std::pair<std::vector<double>, std::vector<double>> sorted_pairs(const StressPat
     throw std::runtime_error("stages.csv has no column " +
                              (r.stages.has_column(x_column) ? y_column : x_column));
   const auto xs = r.stages.column(x_column), ys = r.stages.column(y_column);
+  const auto nud = r.stages.has_column(columns::kNuDynamic) ? r.stages.column(columns::kNuDynamic)
+                                                            : std::vector<double>(xs.size(), kNaN);
   std::vector<std::pair<double, double>> p;
   for (std::size_t i : last_segment_rows(r))
-    if (std::isfinite(xs[i]) && std::isfinite(ys[i])) p.emplace_back(xs[i], ys[i]);
+    if (std::isfinite(xs[i]) && std::isfinite(ys[i]) && admissible_dynamic(nud[i]))
+      p.emplace_back(xs[i], ys[i]);
   std::sort(p.begin(), p.end());
   std::vector<double> x, y;
   for (const auto& [a, b] : p) {
@@ -246,10 +249,12 @@ double comparison_value(const ComparisonSpec& spec, const std::vector<StressPath
     note = fmt::format(
         "fit ({}, {} iterations): 1/P_0 {:.3g} GPa, P_1 {:.4g}, D {:.4g} √MPa, β_d {:.3g}; "
         "predicted peak σ_z {:.4g} MPa vs DEM {:.4g} MPa; {} stages, {} past the model's collapse "
-        "(σ_z → 0) counted with E_model = 0",
+        "(σ_z → 0) counted with E_model = 0; with D set by q = 1 at the calibration peak ({:.4g} "
+        "√MPa) instead the error is {:.3g}",
         p.fit.status, p.fit.iterations, v[0] / kGPa, v[1], v[2] / std::sqrt(kMPa), v[3],
         p.peak_axial_stress_model / kMPa, p.peak_axial_stress_dem / kMPa, p.axial_strain.size(),
-        p.stages_beyond_model);
+        p.stages_beyond_model, p.peak_matched_d / std::sqrt(kMPa),
+        p.peak_matched_relative_rms_error);
     if (curves) {
       StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
       for (std::size_t i = 0; i < p.axial_strain.size(); ++i)
@@ -357,6 +362,38 @@ Deviatoric deviatoric_to_peak(const StressPathResult& r) {
   return d;
 }
 
+// Starting values for the calibration from the data themselves, so that the model neither
+// collapses (σ_z → 0, outside its domain) before the calibration test's peak nor starts far from
+// the DEM's compliance: 1/P_0, P_1 from the line of eq (24)'s 1/P against σ_m over the
+// hydrostatic stages (physics.md §4.2), D from q = D γ / sqrt(σ_m) = 1 at the calibration peak.
+analytic::FjaerParameters initial_parameters(const StressPathResult& hydrostatic,
+                                             const StressPathResult& calibration) {
+  namespace c = columns;
+  analytic::FjaerParameters p;
+  const auto sm = hydrostatic.stages.column(c::kSigmaMean);
+  const auto ks = hydrostatic.stages.column(c::kKStatic);
+  if (hydrostatic.stages.has_column(c::kKDynamic)) {
+    const auto kd = hydrostatic.stages.column(c::kKDynamic);
+    std::vector<double> x, y;
+    for (std::size_t i = 0; i < sm.size(); ++i) {
+      if (!std::isfinite(ks[i]) || !std::isfinite(kd[i]) || !(kd[i] > ks[i]) || !(ks[i] > 0))
+        continue;
+      x.push_back(sm[i] * kMPa);
+      y.push_back(analytic::inverse_p_from_moduli(ks[i] * kGPa, kd[i] * kGPa));
+    }
+    if (x.size() >= 3) {
+      const analytic::LinearFit f = analytic::fit_linear(x, y);
+      p.p1 = std::max(f.slope, 1.0);
+      p.inv_p0 = f.intercept > 0.0 ? f.intercept : 0.1 * *std::min_element(y.begin(), y.end());
+    }
+  }
+  const Deviatoric d = deviatoric_to_peak(calibration);
+  const double gamma = d.eps_z.back() - d.eps_h.back();
+  const double mean = (d.sigma_z.back() + 2.0 * d.confining) / 3.0;
+  if (gamma > 0.0 && mean > 0.0) p.d = std::sqrt(mean) / gamma;
+  return p;
+}
+
 double largest_abs(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -379,7 +416,7 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
              nud = hydrostatic.stages.column(c::kNuDynamic);
   std::vector<double> table_s, table_e, table_nu;
   for (std::size_t i = 0; i < sm.size(); ++i) {
-    if (!std::isfinite(ed[i]) || !std::isfinite(nud[i])) continue;
+    if (!std::isfinite(ed[i]) || !std::isfinite(nud[i]) || !admissible_dynamic(nud[i])) continue;
     if (!table_s.empty() && sm[i] * kMPa <= table_s.back()) continue;
     table_s.push_back(sm[i] * kMPa);
     table_e.push_back(ed[i] * kGPa);
@@ -414,55 +451,90 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
   ga::FjaerRecord triax;
   {
     const Deviatoric d = deviatoric_to_peak(calibration);
+    // Axial response only: the lateral strain would pull D and β_d towards whatever reproduces
+    // the DEM's early ν_static, far below ν_dynamic (¶72; the model's own early ν_static is
+    // ν_d E_s/E_d, physics.md §4.2), at the cost of the σ_z–ε_z curve that is predicted here.
     for (std::size_t i = 0; i < d.eps_z.size(); ++i)
-      triax.observations.push_back({0, d.eps_z[i], d.sigma_z[i], d.eps_h[i]});
+      triax.observations.push_back({0, d.eps_z[i], d.sigma_z[i], kNaN});
     triax.path = ga::FjaerPath{{d.confining, std::nullopt},
                                {ga::Leg{ga::LegKind::triaxial, d.eps_z.back()}}};
     triax.noise_1 = 0.01 * largest_abs(d.sigma_z);
-    triax.noise_2 = 0.01 * std::max(largest_abs(d.eps_h), 1e-6);
+    triax.noise_2 = 1.0;  // unused: no lateral observations
   }
   if (!(hydro.noise_1 > 0.0 && hydro.noise_2 > 0.0 && triax.noise_1 > 0.0))
     throw std::runtime_error("a calibration record does not move");
   const std::vector<ga::FjaerRecord> records{hydro, triax};
   FjaerPrediction p;
-  p.fit = ga::fit_fjaer(records, ga::FjaerParameters{}, dynamic);
+  // 1/P_0, P_1, D free; β_d (lateral/axial ratio of term b) stays at physics.md §4.5's 1.5.
+  p.fit = ga::fit_fjaer(records, initial_parameters(hydrostatic, calibration), dynamic,
+                        {true, true, true, false});
 
   // Prediction: the target test's E_static at its stages up to the peak.
   const Deviatoric d = deviatoric_to_peak(target);
-  const ga::FjaerModel model(p.fit.parameters, dynamic);
+  struct Curve {
+    std::vector<double> e;  // at d.eps_z
+    int beyond = 0;
+  };
   // The model softens without bound past its peak; if it peaks well before the DEM its axial
   // stress reaches zero (its domain ends) before the DEM's last stages. Those stages count with
   // E_model = 0 (the model specimen has failed), and the detail says how many.
-  std::vector<double> model_e;
-  for (std::size_t reach = d.eps_z.size(); reach > 0 && model_e.empty(); --reach) {
-    ga::Leg leg{ga::LegKind::triaxial, d.eps_z[reach - 1]};
-    leg.output_at.assign(d.eps_z.begin(), d.eps_z.begin() + std::ptrdiff_t(reach));
-    try {
-      const ga::FjaerResult result = model.run(ga::FjaerPath{{d.confining, std::nullopt}, {leg}});
-      for (const ga::FjaerSample& s : result.samples)
-        if (s.event == ga::FjaerEvent::none) model_e.push_back(s.e_static);
-    } catch (const std::domain_error&) {
-      model_e.clear();
+  auto predict = [&](const ga::FjaerParameters& parameters) {
+    const ga::FjaerModel model(parameters, dynamic);
+    Curve c;
+    for (std::size_t reach = d.eps_z.size(); reach > 0 && c.e.empty(); --reach) {
+      ga::Leg leg{ga::LegKind::triaxial, d.eps_z[reach - 1]};
+      leg.output_at.assign(d.eps_z.begin(), d.eps_z.begin() + std::ptrdiff_t(reach));
+      try {
+        const ga::FjaerResult result = model.run(ga::FjaerPath{{d.confining, std::nullopt}, {leg}});
+        for (const ga::FjaerSample& s : result.samples)
+          if (s.event == ga::FjaerEvent::none) c.e.push_back(s.e_static);
+      } catch (const std::domain_error&) {
+        c.e.clear();
+      }
     }
-  }
-  if (model_e.empty()) throw std::runtime_error("the calibrated model fails at the first stage");
-  p.stages_beyond_model = int(d.eps_z.size() - model_e.size());
-  model_e.resize(d.eps_z.size(), 0.0);
-  double sum = 0.0, largest = 0.0;
+    if (c.e.empty()) throw std::runtime_error("the calibrated model fails at the first stage");
+    c.beyond = int(d.eps_z.size() - c.e.size());
+    c.e.resize(d.eps_z.size(), 0.0);
+    return c;
+  };
+  double largest = 0.0;
+  for (double e : d.e_static)
+    if (std::isfinite(e)) largest = std::max(largest, e);
+  if (!(largest > 0.0))
+    throw std::runtime_error("the predicted test has no positive E_static before its peak");
+  auto rms = [&](const Curve& c) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < d.eps_z.size(); ++i)
+      if (std::isfinite(d.e_static[i])) {
+        sum += (c.e[i] - d.e_static[i]) * (c.e[i] - d.e_static[i]);
+        ++n;
+      }
+    return std::sqrt(sum / n) / largest;
+  };
+  const Curve fitted = predict(p.fit.parameters);
   for (std::size_t i = 0; i < d.eps_z.size(); ++i) {
     if (!std::isfinite(d.e_static[i])) continue;
     p.axial_strain.push_back(d.eps_z[i]);
     p.e_static_dem.push_back(d.e_static[i]);
-    p.e_static_model.push_back(model_e[i]);
-    sum += (model_e[i] - d.e_static[i]) * (model_e[i] - d.e_static[i]);
-    largest = std::max(largest, d.e_static[i]);
+    p.e_static_model.push_back(fitted.e[i]);
   }
-  if (p.axial_strain.empty() || !(largest > 0.0))
-    throw std::runtime_error("the predicted test has no positive E_static before its peak");
-  p.relative_rms_error = std::sqrt(sum / double(p.axial_strain.size())) / largest;
+  p.stages_beyond_model = fitted.beyond;
+  p.relative_rms_error = rms(fitted);
   p.peak_axial_stress_dem = d.peak_stress;
-  const ga::TriaxialSummary t = ga::triaxial_summary(model, d.confining, 0.05);
+  const ga::TriaxialSummary t =
+      ga::triaxial_summary(ga::FjaerModel(p.fit.parameters, dynamic), d.confining, 0.05);
   p.peak_axial_stress_model = t.peak_found ? t.peak.sigma_z : kNaN;
+  // The alternative a laboratory would also try: D set by q = 1 at the calibration test's peak
+  // (its starting value), 1/P_0 and P_1 as fitted.
+  ga::FjaerParameters peak_matched = p.fit.parameters;
+  peak_matched.d = initial_parameters(hydrostatic, calibration).d;
+  p.peak_matched_d = peak_matched.d;
+  try {
+    p.peak_matched_relative_rms_error = rms(predict(peak_matched));
+  } catch (const std::exception&) {
+    p.peak_matched_relative_rms_error = kNaN;
+  }
   return p;
 }
 

@@ -26,8 +26,9 @@
 //                    segment (servo-held); the detail reports both parameters and UCS
 //   fjaer_prediction_error
 //                    cases [hydrostatic, calibration triaxial, predicted triaxial]: Fjær's model
-//                    (physics.md §4) with the hydrostatic test's dynamic moduli, its 1/P_0, P_1, D,
-//                    β_d fitted on the hydrostatic and the calibration test, predicts the third
+//                    (physics.md §4) with the hydrostatic test's dynamic moduli, its 1/P_0, P_1, D
+//                    fitted on the hydrostatic test's strains and the calibration test's σ_z–ε_z
+//                    to its peak (β_d = 1.5, physics.md §4.5), predicts the third
 //                    test's E_static (eq 17) up to its peak: RMS(E_model − E_DEM) / max E_DEM;
 //                    stages past the model's collapse (its σ_z → 0 when it peaks much earlier)
 //                    count with E_model = 0
@@ -101,6 +102,9 @@ struct FjaerPrediction {
   double peak_axial_stress_dem = 0.0;    // Pa
   double peak_axial_stress_model = 0.0;  // Pa (NaN if the model peaks beyond 5 % strain)
   int stages_beyond_model = 0;  // DEM stages past the model's collapse (σ_z → 0): E_model = 0
+  // The same prediction with D from q = 1 at the calibration test's peak instead of fitted.
+  double peak_matched_d = 0.0;  // √Pa
+  double peak_matched_relative_rms_error = 0.0;
 };
 FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
                                             const StressPathResult& calibration,

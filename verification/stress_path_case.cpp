@@ -36,6 +36,9 @@
 //                                    23), whichever the stage has. A stage unloads when its ε_z is
 //                                    below the previous stage's; it is virgin when ε_z is at or
 //                                    above every earlier stage's (Fjær's memory rule, ¶18)
+//   dynamic_stages_rejected          probed stages whose ν_dynamic is outside [0, 0.5) (failed
+//   picks,
+//                                    left out of every quantity above)
 //   probe_seconds_mean, path_seconds
 #include <fmt/core.h>
 
@@ -76,9 +79,10 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
                                  Measurements& m) {
   namespace c = columns;
   const auto nus = column_or_nan(t, c::kNuStaticUniaxial), nud = column_or_nan(t, c::kNuDynamic);
+  auto admissible = [&](std::size_t i) { return admissible_dynamic(nud[i]); };
   int both = 0, below = 0;
   for (std::size_t i : last_rows) {
-    if (std::isfinite(nus[i]) && std::isfinite(nud[i])) {
+    if (std::isfinite(nus[i]) && std::isfinite(nud[i]) && admissible(i)) {
       ++both;
       below += nus[i] < nud[i];
     }
@@ -112,6 +116,7 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
        {column_or_nan(t, c::kEStatic), column_or_nan(t, c::kEDynamic)},
        {column_or_nan(t, c::kHStatic), column_or_nan(t, c::kHDynamic)}}};
   auto static_over_dynamic = [&](std::size_t i) {
+    if (!admissible(i)) return kNaN;
     for (const auto& [s, d] : pairs)
       if (std::isfinite(s[i]) && std::isfinite(d[i]) && d[i] != 0.0) return s[i] / d[i];
     return kNaN;
@@ -136,6 +141,10 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
 
 }  // namespace
 
+bool admissible_dynamic(double nu_dynamic) {
+  return !std::isfinite(nu_dynamic) || (nu_dynamic >= 0.0 && nu_dynamic < 0.5);
+}
+
 Measurements stress_path_measurements(const StageTable& t, const nlohmann::json& summary) {
   namespace c = columns;
   Measurements m;
@@ -143,9 +152,20 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   const auto segment = t.column("segment");
   const auto sm = t.column(c::kSigmaMean), ez = t.column(c::kEpsZ);
   const auto ks = t.column(c::kKStatic), es = t.column(c::kEStatic), nus = t.column(c::kNuStatic);
-  const auto kd = column_or_nan(t, c::kKDynamic), ed = column_or_nan(t, c::kEDynamic),
-             nud = column_or_nan(t, c::kNuDynamic), vp = column_or_nan(t, c::kVp),
-             vs = column_or_nan(t, c::kVs), inv_p = column_or_nan(t, c::kInverseP);
+  auto kd = column_or_nan(t, c::kKDynamic), ed = column_or_nan(t, c::kEDynamic),
+       nud = column_or_nan(t, c::kNuDynamic), vp = column_or_nan(t, c::kVp),
+       vs = column_or_nan(t, c::kVs), inv_p = column_or_nan(t, c::kInverseP);
+  // A probe whose picks give ν_dynamic outside [0, 0.5) (Vs above Vp/√2; near failure the
+  // cracking specimen's own motion can beat the pulse) measured no elastic wave: its dynamic
+  // values are left out of every quantity and counted.
+  int rejected = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!admissible_dynamic(nud[i])) {
+      ++rejected;
+      kd[i] = ed[i] = nud[i] = vp[i] = vs[i] = inv_p[i] = kNaN;
+    }
+  }
+  m["dynamic_stages_rejected"] = rejected;
   const auto cracks = t.column("cracks_total"), coordination = t.column(c::kCoordination);
 
   // Hydrostatic-type observations (paper §5.1, §6).
@@ -296,6 +316,7 @@ CaseKind stress_path_case_kind() {
                      "nu_uniaxial_static_below_dynamic_fraction",
                      "sigma_h_slope_late_over_early",
                      "unloading_stiffening",
+                     "dynamic_stages_rejected",
                      "probe_seconds_mean",
                      "path_seconds"};
   kind.expected_seconds = 60.0;

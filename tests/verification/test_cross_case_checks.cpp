@@ -227,15 +227,15 @@ TEST(CrossCaseChecks, MohrCoulombOfExactPeaks) {
 }
 
 TEST(CrossCaseChecks, FjaerCalibratedOnItsOwnOutputPredictsItsOwnThirdTest) {
-  // "DEM" results written by Fjær's model itself (physics.md §4, parameters off the defaults
-  // that the calibration starts from): a hydrostatic test with its dynamic moduli, and triaxial
-  // tests at 2 and 5 MPa to their peaks. Calibrated on the first two, the model must recover the
-  // parameters and predict the third test's E_static with (almost) no error.
+  // "DEM" results written by Fjær's model itself (physics.md §4, parameters off the defaults): a
+  // hydrostatic test with its dynamic moduli, and triaxial tests at 2 and 5 MPa to their peaks.
+  // Calibrated on the first two, the model must recover the parameters and predict the third test's
+  // E_static with (almost) no error.
   ga::FjaerParameters truth;
   truth.inv_p0 = 0.8e9;
   truth.p1 = 2600.0;
   truth.d = 320e3;
-  truth.beta_d = 1.3;
+  // β_d stays at its default (1.5) in the calibration: the truth has it.
   const ga::DynamicModuli dynamic = ga::DynamicModuli::power_law(3e9, 2.2e9, 1e6, 0.5, 0.18);
   const ga::FjaerModel model(truth, dynamic);
 
@@ -266,13 +266,17 @@ TEST(CrossCaseChecks, FjaerCalibratedOnItsOwnOutputPredictsItsOwnThirdTest) {
   const gv::StressPathResult t2 = triaxial_from_model(2e6), t5 = triaxial_from_model(5e6);
   const gv::FjaerPrediction p = gv::predict_triaxial_with_fjaer(hydrostatic, t2, t5);
   ASSERT_TRUE(p.fit.converged) << p.fit.status;
-  const std::array<double, 4> expected{truth.inv_p0, truth.p1, truth.d, truth.beta_d};
-  for (int i = 0; i < 4; ++i)
+  const std::array<double, 3> expected{truth.inv_p0, truth.p1, truth.d};
+  for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(p.fit.values[std::size_t(i)], expected[std::size_t(i)],
                 0.02 * expected[std::size_t(i)])
         << i;
   EXPECT_EQ(p.axial_strain.size(), 20u);
   EXPECT_LT(p.relative_rms_error, 0.01);
+  // At the model's own peak q = D γ / sqrt(σ_m) = 1 (physics.md §4.2): the peak-matched D is the
+  // true one, and so is its prediction.
+  EXPECT_NEAR(p.peak_matched_d, truth.d, 1e-3 * truth.d);
+  EXPECT_LT(p.peak_matched_relative_rms_error, 0.01);
   EXPECT_NEAR(p.peak_axial_stress_model, p.peak_axial_stress_dem, 0.01 * p.peak_axial_stress_dem);
 
   // A test the model does not predict is seen: a target with half the true D peaks about twice

@@ -154,3 +154,20 @@ TEST(StressPathMeasurements, UnloadingStiffeningOnAHydrostaticAndATriaxialCycle)
   EXPECT_NEAR(gv::stress_path_measurements(t, summary()).at("unloading_stiffening"), 0.9 / 0.45,
               1e-12);
 }
+
+TEST(StressPathMeasurements, ProbesWithInadmissiblePoissonRatiosAreLeftOut) {
+  // A failed pick after the peak (Vs > Vp: ν_dynamic = 2, E_dynamic = 100 GPa) would make the
+  // largest E_dynamic 100 and the peak's ratio 0.06; left out, the answers of the synthetic
+  // table stand and the rejection is counted.
+  gv::StageTable t = synthetic();
+  t.add_row({1, 10.0, 0.0085, kNaN, -1.5, 0.8, 5.3, 50, 3.0, 100.0, 2.0, 900.0, 1200.0, kNaN});
+  const gv::Measurements m = gv::stress_path_measurements(t, summary());
+  EXPECT_DOUBLE_EQ(m.at("e_dynamic_at_peak_over_max"), 0.75);
+  EXPECT_DOUBLE_EQ(m.at("dynamic_stages_rejected"), 1.0);
+  EXPECT_DOUBLE_EQ(
+      gv::stress_path_measurements(synthetic(), summary()).at("dynamic_stages_rejected"), 0.0);
+  EXPECT_TRUE(gv::admissible_dynamic(0.3));
+  EXPECT_TRUE(gv::admissible_dynamic(kNaN));  // not probed
+  EXPECT_FALSE(gv::admissible_dynamic(0.5));
+  EXPECT_FALSE(gv::admissible_dynamic(-0.1));
+}
