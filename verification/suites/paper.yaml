@@ -518,6 +518,6 @@ comparisons:
     at_most: 0.25
     detail: >-
       Cross-check 8: Fjær's model (physics.md §4) with the hydrostatic test's dynamic moduli and
-      1/P_0, P_1, D, β_d fitted on the hydrostatic and the 2 MPa triaxial tests predicts the 5 MPa
-      triaxial E_static curve up to the peak: RMS(E_model − E_DEM) over the DEM's largest
-      E_static, at most 25 %.
+      1/P_0, P_1, D fitted (β_d = 1.5) on the hydrostatic test's strains and the 2 MPa triaxial
+      σ_z-ε_z curve to its peak predicts the 5 MPa triaxial E_static curve up to the peak:
+      RMS(E_model − E_DEM) over the DEM's largest E_static, at most 25 %.
