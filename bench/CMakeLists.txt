@@ -11,3 +11,7 @@ set_target_properties(grainwave-probe-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 add_executable(grainwave-strain-bench strain_slice_bench.cpp)
 target_link_libraries(grainwave-strain-bench PRIVATE grainwave_options grainwave::dem)
 set_target_properties(grainwave-strain-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# grainwave-genesis-bench: specimen genesis phase by phase (steps, wall and CPU seconds, stats).
+add_executable(grainwave-genesis-bench genesis_bench.cpp)
+target_link_libraries(grainwave-genesis-bench PRIVATE grainwave_options grainwave::dem)
+set_target_properties(grainwave-genesis-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

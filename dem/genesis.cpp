@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -38,6 +39,9 @@ void validate(const GenesisParams& p) {
   require(p.aspect > 0.0, "aspect must be > 0");
   require(p.density > 0.0, "density must be > 0");
   require(p.stress > 0.0, "stress must be > 0");
+  require(p.compaction_stress >= 0.0 && std::isfinite(p.compaction_stress),
+          "compaction_stress must be >= 0");
+  require(p.timestep_scale >= 1.0 && p.timestep_scale <= 4.0, "timestep_scale must be in [1, 4]");
   require(p.normal_stiffness > 0.0, "normal_stiffness must be > 0");
   require(p.shear_ratio >= 0.0, "shear_ratio must be >= 0");
   require(p.friction >= 0.0, "friction must be >= 0");
@@ -141,24 +145,45 @@ Simulation linear_simulation(const std::vector<double>& radius, const std::vecto
   sim.set_threads(p.threads);
   sim.controls().local_damping = p.local_damping;
   sim.controls().track_energy = false;
+  if (p.timestep_scale > 1.0) {
+    // Density scaling (physics.md §7.3): equilibrium does not depend on the masses. The step is
+    // a multiple of the engine's starting estimate for the lightest sphere with six contacts.
+    const double r_min = *std::min_element(radius.begin(), radius.end());
+    const double m_min = p.density * sphere_volume(r_min);
+    const double k = std::max(1.0, p.shear_ratio) * p.normal_stiffness;
+    sim.controls().density_scaling = true;
+    sim.controls().scaled_timestep =
+        p.timestep_scale * sim.controls().timestep_safety * std::sqrt(2.0 * m_min / (6.0 * k));
+  }
   return sim;
 }
 
 // Servo all six walls to σ_0 until every wall is within 1 % of it and the unbalanced-force ratio
 // is below the criterion. Returns the steps taken.
-std::int64_t equilibrate(Simulation& sim, const GenesisParams& p, const std::string& phase) {
+std::int64_t equilibrate(Simulation& sim, const GenesisParams& p, const std::string& phase,
+                         double stress) {
   const double dt = sim.timestep();
   const double cap = p.wall_step_fraction * p.radius_min / dt;
-  for (int w = 0; w < kWallCount; ++w) sim.set_wall_servo(static_cast<Wall>(w), p.stress, 0.5, cap);
+  for (int w = 0; w < kWallCount; ++w) sim.set_wall_servo(static_cast<Wall>(w), stress, 0.5, cap);
   const std::int64_t start = sim.step_count();
   const int check = 100;
   double worst = 0.0, ratio = 0.0;
+  const int report_every = 20000;
   while (sim.step_count() - start < p.max_steps_per_phase) {
     sim.run(check);
+    if (p.progress && (sim.step_count() - start) % report_every == 0) {
+      double w = 0.0;
+      for (int k = 0; k < kWallCount; ++k)
+        w = std::max(w, std::abs(sim.wall_stress(static_cast<Wall>(k)) - stress) / stress);
+      std::ostringstream os;
+      os << "genesis: " << phase << ": " << sim.step_count() - start << " steps, worst wall error "
+         << w * 100 << " %, unbalanced-force ratio " << sim.unbalanced_force_ratio()
+         << ", porosity " << porosity(sim.model().radius, sim.wall_box());
+      p.progress(os.str());
+    }
     worst = 0.0;
     for (int w = 0; w < kWallCount; ++w)
-      worst =
-          std::max(worst, std::abs(sim.wall_stress(static_cast<Wall>(w)) - p.stress) / p.stress);
+      worst = std::max(worst, std::abs(sim.wall_stress(static_cast<Wall>(w)) - stress) / stress);
     if (worst > 0.01) continue;
     ratio = sim.unbalanced_force_ratio();
     if (ratio < p.unbalanced_force_ratio) {
@@ -176,6 +201,56 @@ std::int64_t equilibrate(Simulation& sim, const GenesisParams& p, const std::str
      << " steps (worst wall stress error " << worst * 100 << " %, unbalanced-force ratio " << ratio
      << ")";
   throw std::runtime_error(os.str());
+}
+
+// Enlarges each floater just enough to touch the neighbours (spheres or walls) it lacks for
+// three load-bearing contacts, by the gap to the k-th nearest surface not yet in contact plus the
+// mean overlap of the loaded pair contacts (so the new contacts carry a typical force), but by at
+// most max_growth × its radius. A fixed growth per iteration (P&C's recipe) leaves most
+// floaters floating: their cages are wider than a few per cent of a radius. Returns how many hit
+// the limit.
+int grow_floaters(const Simulation& sim, const std::vector<std::int32_t>& floating,
+                  double max_growth, std::vector<double>& radius) {
+  const std::vector<Vec3> x = positions_of(sim);
+  const Box box = sim.wall_box();
+  std::vector<int> loaded(sim.size(), 0);
+  double overlap_sum = 0.0;
+  int pairs = 0;
+  for (const ContactInfo& c : sim.contacts()) {
+    if (!(c.force_on_j.squaredNorm() > 0.0)) continue;
+    ++loaded[c.id_i];
+    if (c.id_j >= 0) {
+      ++loaded[c.id_j];
+      overlap_sum += c.overlap;
+      ++pairs;
+    }
+  }
+  const double margin = pairs > 0 ? overlap_sum / pairs : 0.0;
+  const std::vector<double> before = radius;
+  int capped = 0;
+  std::vector<double> gaps;
+  for (std::int32_t id : floating) {
+    const int missing = 4 - loaded[id];
+    if (missing <= 0) continue;
+    gaps.clear();
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      if (static_cast<std::int32_t>(j) == id) continue;
+      const double gap = (x[j] - x[id]).norm() - before[id] - before[j];
+      if (gap > 0.0) gaps.push_back(gap);
+    }
+    for (int a = 0; a < 3; ++a) {
+      gaps.push_back(x[id][a] - before[id] - box.lo[a]);
+      gaps.push_back(box.hi[a] - x[id][a] - before[id]);
+    }
+    std::erase_if(gaps, [](double g) { return !(g > 0.0); });
+    if (gaps.size() < static_cast<std::size_t>(missing)) continue;
+    std::nth_element(gaps.begin(), gaps.begin() + (missing - 1), gaps.end());
+    const double growth = gaps[missing - 1] + margin;
+    const double limit = max_growth * before[id];
+    if (growth > limit) ++capped;
+    radius[id] = before[id] + std::min(growth, limit);
+  }
+  return capped;
 }
 
 }  // namespace
@@ -210,6 +285,23 @@ std::vector<std::int32_t> floaters(const Simulation& sim, int min_contacts) {
   return out;
 }
 
+std::string genesis_description(const GenesisParams& g) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "genesis-v2 count=%d r=[%.17g,%.17g] porosity=%.17g aspect=%.17g density=%.17g "
+                "seed=%llu stress=%.17g compaction=%.17g kn=%.17g shear_ratio=%.17g "
+                "friction=%.17g tune=%d step=%.17g band=%.17g r0=%.17g stages=%d fexp=%.17g "
+                "damping=%.17g dt_scale=%.17g ufr=%.17g wall=%.17g floaters=%d growth=%.17g",
+                g.count, g.radius_min, g.radius_max, g.porosity, g.aspect, g.density,
+                static_cast<unsigned long long>(g.seed), g.stress, g.compaction_stress,
+                g.normal_stiffness, g.shear_ratio, g.friction, g.tune_friction ? 1 : 0,
+                g.friction_step, g.porosity_band, g.initial_radius_factor, g.expansion_stages,
+                g.expansion_solid_fraction, g.local_damping, g.timestep_scale,
+                g.unbalanced_force_ratio, g.wall_step_fraction, g.floater_iterations,
+                g.floater_growth);
+  return buf;
+}
+
 Specimen generate_specimen(const GenesisParams& p) {
   validate(p);
   std::mt19937_64 rng(p.seed);
@@ -228,7 +320,7 @@ Specimen generate_specimen(const GenesisParams& p) {
   std::vector<double> reduced(radius);
   for (double& r : reduced) r *= p.initial_radius_factor;
   std::vector<Vec3> position = place_randomly(reduced, vessel, rng);
-  std::int64_t steps = 0;
+  GenesisStats stats;
   for (int stage = 1; stage <= p.expansion_stages; ++stage) {
     const double factor = p.initial_radius_factor +
                           (1.0 - p.initial_radius_factor) * double(stage) / p.expansion_stages;
@@ -236,33 +328,50 @@ Specimen generate_specimen(const GenesisParams& p) {
     for (double& r : grown) r *= factor;
     Simulation sim = linear_simulation(grown, position, vessel, 0.0, p);
     sim.run(1000);
-    steps += sim.step_count();
+    stats.expansion_steps += sim.step_count();
     position = positions_of(sim);
+    if (p.progress) {
+      std::ostringstream os;
+      os << "genesis: expansion stage " << stage << "/" << p.expansion_stages << " (radius factor "
+         << factor << ") done in " << sim.step_count() << " steps, unbalanced-force ratio "
+         << sim.unbalanced_force_ratio() << ", dt " << sim.timestep();
+      p.progress(os.str());
+    }
   }
 
   // σ_0 by servo, then friction tuning towards the target porosity.
   double friction = p.friction;
   Simulation sim = linear_simulation(radius, position, vessel, friction, p);
-  steps += equilibrate(sim, p, "installing the isotropic stress");
+  // Jamming first is for the frictionless packing's creep; a frictional one jams at σ_0 at once,
+  // and compacting it would undo the porosity that friction tuning controls.
+  if (p.compaction_stress > p.stress && friction == 0.0)
+    stats.compaction_steps = equilibrate(sim, p, "compaction", p.compaction_stress);
+  stats.isotropic_stress_steps = equilibrate(sim, p, "installing the isotropic stress", p.stress);
   while (p.tune_friction && friction > 0.0 &&
          porosity(radius, sim.wall_box()) > p.porosity + p.porosity_band) {
     friction *= p.friction_step;
     if (friction < 0.01) friction = 0.0;
     const Box walls = sim.wall_box();
     sim = linear_simulation(radius, positions_of(sim), walls, friction, p);
-    steps += equilibrate(sim, p, "friction tuning");
+    stats.friction_tuning_steps += equilibrate(sim, p, "friction tuning", p.stress);
   }
 
   // Floater reduction.
-  GenesisStats stats;
   std::vector<std::int32_t> floating = floaters(sim);
   stats.floaters_before_reduction = static_cast<int>(floating.size());
   for (int iteration = 0; iteration < p.floater_iterations && !floating.empty(); ++iteration) {
-    for (std::int32_t id : floating) radius[id] *= 1.0 + p.floater_growth;
+    const int capped = grow_floaters(sim, floating, p.floater_growth, radius);
+    if (p.progress)
+      p.progress("genesis: " + std::to_string(floating.size()) + " floaters grown to touch (" +
+                 std::to_string(capped) + " of them by the largest growth)");
     const Box walls = sim.wall_box();
     sim = linear_simulation(radius, positions_of(sim), walls, friction, p);
-    steps += equilibrate(sim, p, "floater reduction");
+    stats.floater_steps += equilibrate(sim, p, "floater reduction", p.stress);
+    const std::size_t before = floating.size();
     floating = floaters(sim);
+    if (p.progress)
+      p.progress("genesis: floaters " + std::to_string(before) + " -> " +
+                 std::to_string(floating.size()));
   }
 
   Specimen out;
@@ -279,7 +388,8 @@ Specimen generate_specimen(const GenesisParams& p) {
   for (int a = 0; a < 3; ++a) stats.wall_stress[a] = sim.wall_stresses()[a];
   stats.unbalanced_force_ratio = sim.unbalanced_force_ratio();
   stats.friction_used = friction;
-  stats.steps = steps + sim.step_count();
+  stats.steps = stats.expansion_steps + stats.compaction_steps + stats.isotropic_stress_steps +
+                stats.friction_tuning_steps + stats.floater_steps;
   stats.size = out.box.hi - out.box.lo;
   out.stats = stats;
   return out;

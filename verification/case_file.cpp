@@ -237,6 +237,11 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
                                              g.unbalanced_force_ratio, Bounds::positive());
     g.floater_iterations =
         static_cast<int>(gen->integer("floater_iterations", g.floater_iterations, 0, 100));
+    // 0 and 1: the literal recipe (σ_0 alone, true masses).
+    g.compaction_stress = gen->quantity("compaction_stress", Dimension::pressure,
+                                        g.compaction_stress, Bounds::non_negative());
+    g.timestep_scale = gen->quantity("timestep_scale", Dimension::dimensionless, g.timestep_scale,
+                                     Bounds{1.0, 4.0});
     gen->reject_unknown_keys();
   }
   s.reject_unknown_keys();
@@ -251,21 +256,9 @@ std::uint64_t fnv1a(const std::string& text) {
   return h;
 }
 
-// Everything that makes a generated specimen, %.17g, with the generator's version.
+// Everything that makes a generated specimen, with the generator's version (dem/genesis.hpp).
 std::string describe_genesis(const dem::GenesisParams& g) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "genesis-v1 count=%d r=[%.17g,%.17g] porosity=%.17g aspect=%.17g density=%.17g "
-                "seed=%llu stress=%.17g kn=%.17g shear_ratio=%.17g friction=%.17g tune=%d "
-                "step=%.17g band=%.17g r0=%.17g stages=%d fexp=%.17g damping=%.17g ufr=%.17g "
-                "wall=%.17g floaters=%d growth=%.17g",
-                g.count, g.radius_min, g.radius_max, g.porosity, g.aspect, g.density,
-                static_cast<unsigned long long>(g.seed), g.stress, g.normal_stiffness,
-                g.shear_ratio, g.friction, g.tune_friction ? 1 : 0, g.friction_step,
-                g.porosity_band, g.initial_radius_factor, g.expansion_stages,
-                g.expansion_solid_fraction, g.local_damping, g.unbalanced_force_ratio,
-                g.wall_step_fraction, g.floater_iterations, g.floater_growth);
-  return buf;
+  return dem::genesis_description(g);
 }
 
 // probes: {every, axes, shear_waves, p_frequency, s_frequency, strain_amplitude, quality_factor,

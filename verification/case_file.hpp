@@ -14,7 +14,8 @@
 //     density: 3310 kg/m3
 //     seed: 1
 //     bond_gap_tolerance: 1e-6    # pairs with gap <= this x r_min are bonded
-//     genesis: {stress: 0.1 MPa, friction: 0, tune_friction: false}
+//     genesis: {stress: 0.1 MPa, friction: 0, tune_friction: false, compaction_stress: 3 MPa,
+//               timestep_scale: 2, unbalanced_force_ratio: 0.01, floater_iterations: 2}
 //   #  source: import, file: packing.txt (x y z r per line, metres), density: 2650 kg/m3
 //   law: {name: li-fjaer, s_t: 5 MPa}     # li-fjaer | hertz-mindlin | linear, + its parameters
 //   wall_law: {name: hertz-mindlin}

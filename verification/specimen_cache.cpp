@@ -58,6 +58,12 @@ void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t has
                       {"unbalanced_force_ratio", st.unbalanced_force_ratio},
                       {"friction_used", st.friction_used},
                       {"steps", st.steps},
+                      {"phase_steps",
+                       {{"expansion", st.expansion_steps},
+                        {"compaction", st.compaction_steps},
+                        {"isotropic_stress", st.isotropic_stress_steps},
+                        {"friction_tuning", st.friction_tuning_steps},
+                        {"floater_reduction", st.floater_steps}}},
                       {"size_m", vec(st.size)}};
   // Spheres first: an entry counts as present only once its genesis.json exists.
   write_file_atomically(dir / "specimen.txt", spheres.str());
@@ -89,6 +95,12 @@ std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& c
     st.unbalanced_force_ratio = j.at("unbalanced_force_ratio").get<double>();
     st.friction_used = j.at("friction_used").get<double>();
     st.steps = j.at("steps").get<std::int64_t>();
+    const nlohmann::json& phases = j.at("phase_steps");
+    st.expansion_steps = phases.at("expansion").get<std::int64_t>();
+    st.compaction_steps = phases.at("compaction").get<std::int64_t>();
+    st.isotropic_stress_steps = phases.at("isotropic_stress").get<std::int64_t>();
+    st.friction_tuning_steps = phases.at("friction_tuning").get<std::int64_t>();
+    st.floater_steps = phases.at("floater_reduction").get<std::int64_t>();
     st.size = vec(j.at("size_m"));
     std::string line;
     while (std::getline(spheres, line)) {

@@ -1,5 +1,5 @@
 // Specimen genesis (physics.md §1.5, §2.3, §6.5): geometry, porosity, bonding at zero force,
-// determinism from the seed.
+// floater reduction, steps by phase, the cache description, determinism from the seed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,6 +56,12 @@ TEST(Genesis, RejectsBadParameters) {
   p = small(1);
   p.porosity = 1.2;
   EXPECT_THROW(generate_specimen(p), std::invalid_argument);
+  p = small(1);
+  p.timestep_scale = 0.5;
+  EXPECT_THROW(generate_specimen(p), std::invalid_argument);
+  p = small(1);
+  p.compaction_stress = -1.0;
+  EXPECT_THROW(generate_specimen(p), std::invalid_argument);
 }
 
 TEST(Genesis, ReachesTargetPorosityAndIsotropicStress) {
@@ -69,11 +75,88 @@ TEST(Genesis, ReachesTargetPorosityAndIsotropicStress) {
   EXPECT_NEAR(s.stats.locked_in_stress, 0.1e6, 0.1 * 0.1e6);
   EXPECT_LT(s.stats.unbalanced_force_ratio, 2e-2);
   EXPECT_GT(s.stats.coordination, 2.5);  // pairs only; wall contacts not counted
-  // Radii stay in [r_min, r_max] up to the floater growth.
+  // Radii stay in [r_min, r_max] up to the floater growth (one iteration of at most 10 %).
   for (double r : s.radius) {
     EXPECT_GE(r, 0.40e-3);
-    EXPECT_LE(r, 0.60e-3 * 1.02 + 1e-15);
+    EXPECT_LE(r, 0.60e-3 * 1.10 + 1e-15);
   }
+}
+
+TEST(Genesis, FloaterReductionLeavesFewerFloaters) {
+  const Specimen& s = specimen_a();
+  ASSERT_GT(s.stats.floaters_before_reduction, 0);
+  EXPECT_LT(s.stats.floaters, s.stats.floaters_before_reduction);
+  // Only floaters grow, each by at most floater_growth: the other radii are the drawn ones.
+  GenesisParams none = small(7);
+  none.floater_iterations = 0;
+  const Specimen plain = generate_specimen(none);
+  EXPECT_EQ(plain.stats.floaters, plain.stats.floaters_before_reduction);
+  int grown = 0;
+  for (std::size_t i = 0; i < s.radius.size(); ++i) {
+    EXPECT_GE(s.radius[i], plain.radius[i]);
+    EXPECT_LE(s.radius[i], plain.radius[i] * 1.10 * (1 + 1e-15));
+    grown += s.radius[i] > plain.radius[i];
+  }
+  EXPECT_GT(grown, 0);
+  EXPECT_LE(grown, s.stats.floaters_before_reduction);
+}
+
+TEST(Genesis, StepsAreCountedByPhase) {
+  const Specimen& s = specimen_a();
+  const GenesisStats& st = s.stats;
+  EXPECT_EQ(st.expansion_steps, 8 * 1000);  // expansion_stages × 1000
+  EXPECT_EQ(st.compaction_steps, 0);        // a frictional packing is not compacted first
+  EXPECT_GT(st.isotropic_stress_steps, 0);
+  EXPECT_GT(st.friction_tuning_steps, 0);
+  EXPECT_GT(st.floater_steps, 0);
+  EXPECT_EQ(st.steps, st.expansion_steps + st.compaction_steps + st.isotropic_stress_steps +
+                          st.friction_tuning_steps + st.floater_steps);
+}
+
+TEST(Genesis, FrictionlessPackingIsJammedFirstThenUnloadedToTheIsotropicStress) {
+  // The frictionless 120-sphere packing (porosity ≈ 0.47 in this small box): jammed at 3 MPa,
+  // then at σ_0 in equilibrium; the literal recipe (σ_0 alone, true masses) stops earlier on its
+  // slow creep towards jamming, so it is a little looser, not a different packing.
+  GenesisParams p = small(7);
+  p.friction = 0.0;
+  p.tune_friction = false;
+  p.porosity = 0.47;
+  p.floater_iterations = 0;
+  const Specimen fast = generate_specimen(p);
+  EXPECT_GT(fast.stats.compaction_steps, 0);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(fast.stats.wall_stress[a], 0.1e6, 0.01 * 0.1e6);
+  EXPECT_LT(fast.stats.unbalanced_force_ratio, 2e-2);
+  EXPECT_NEAR(fast.stats.porosity, 0.47, 0.01);
+  GenesisParams literal = p;
+  literal.compaction_stress = 0.0;
+  literal.timestep_scale = 1.0;
+  const Specimen slow = generate_specimen(literal);
+  EXPECT_EQ(slow.stats.compaction_steps, 0);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(slow.stats.wall_stress[a], 0.1e6, 0.01 * 0.1e6);
+  EXPECT_LT(slow.stats.unbalanced_force_ratio, 2e-2);
+  EXPECT_GE(slow.stats.porosity, fast.stats.porosity);
+  EXPECT_NEAR(slow.stats.porosity, fast.stats.porosity, 0.01);
+  EXPECT_LT(fast.stats.steps, slow.stats.steps);
+}
+
+TEST(Genesis, DescriptionCarriesVersionAndEveryParameter) {
+  const GenesisParams p = small(7);
+  const std::string d = genesis_description(p);
+  EXPECT_EQ(d.rfind("genesis-v2 ", 0), 0u) << d;
+  EXPECT_EQ(genesis_description(small(7)), d);
+  auto differs = [&](auto change) {
+    GenesisParams q = p;
+    change(q);
+    return genesis_description(q) != d;
+  };
+  EXPECT_TRUE(differs([](GenesisParams& q) { q.seed = 8; }));
+  EXPECT_TRUE(differs([](GenesisParams& q) { q.compaction_stress = 1e6; }));
+  EXPECT_TRUE(differs([](GenesisParams& q) { q.timestep_scale = 1.0; }));
+  EXPECT_TRUE(differs([](GenesisParams& q) { q.floater_growth = 0.05; }));
+  EXPECT_TRUE(differs([](GenesisParams& q) { q.unbalanced_force_ratio = 0.03; }));
+  EXPECT_TRUE(differs([](GenesisParams& q) { q.local_damping = 0.8; }));
+  // Threads and the progress callback do not change the specimen.
+  EXPECT_FALSE(differs([](GenesisParams& q) { q.threads = 2; }));
 }
 
 TEST(Genesis, BondsEveryTouchingPairAtZeroForce) {

@@ -9,6 +9,6 @@
 
 TEST(QuasiStaticFullSize, HalvingTheStrainRateChangesPeakAndE50Little) {
   grainwave::verification::testing::expect_quasi_static(
-      "{count: 4509, porosity: 0.39, seed: 1, genesis: {unbalanced_force_ratio: 0.03}}",
+      "{count: 4509, porosity: 0.39, seed: 1}",
       std::filesystem::temp_directory_path() / "grainwave-test-case-rate-full", 2);
 }

@@ -1,13 +1,14 @@
 # A small version of triaxial-5MPa.yaml (200 elements, for a quick look and for CI): in a box
-# only ~5 diameters wide the wall layers keep the frictionless packing near porosity 0.46, so
-# that is the target here. Same law, path and numerics as the full case.
+# only ~5 diameters wide the wall layers keep the frictionless packing near porosity 0.45
+# (genesis-v2; 0.46 with genesis-v1, which stopped earlier on its creep towards jamming), so that
+# is the target here. Same law, path and numerics as the full case.
 name: triaxial-5MPa-small
 specimen:
   source: generate
   count: 200
   radius_min: 0.40 mm
   radius_max: 0.60 mm
-  porosity: 0.46
+  porosity: 0.45
   aspect: 2
   density: 3310 kg/m3
   seed: 1

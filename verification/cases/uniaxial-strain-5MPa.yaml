@@ -10,8 +10,6 @@ specimen:
   aspect: 2
   density: 3310 kg/m3
   seed: 1
-  # 4509 frictionless spheres at 0.1 MPa relax slowly: 400k steps left the ratio at 0.028
-  genesis: {unbalanced_force_ratio: 0.03}
 law:
   name: li-fjaer
 wall_law:

@@ -19,7 +19,6 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path: {type: hydrostatic, stress: 15 MPa, stress_rate: 1000 MPa/s}
@@ -67,7 +66,6 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
