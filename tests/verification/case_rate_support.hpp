@@ -39,8 +39,8 @@ struct RateComparison {
 
 inline RateComparison compare_rates(const std::string& specimen, const std::filesystem::path& dir,
                                     int threads) {
-  const nlohmann::json fast = triaxial_at_rate(specimen, "0.2 /s", dir, threads);
-  const nlohmann::json slow = triaxial_at_rate(specimen, "0.1 /s", dir, threads);
+  const nlohmann::json fast = triaxial_at_rate(specimen, "0.4 /s", dir, threads);
+  const nlohmann::json slow = triaxial_at_rate(specimen, "0.2 /s", dir, threads);
   const double peak_fast = fast["peak_axial_stress_MPa"], peak_slow = slow["peak_axial_stress_MPa"];
   const double e50_fast = fast["E50_GPa"], e50_slow = slow["E50_GPa"];
   std::printf("peak %.4f / %.4f MPa, E50 %.4f / %.4f GPa, inertial number %.2g\n", peak_fast,
@@ -49,8 +49,8 @@ inline RateComparison compare_rates(const std::string& specimen, const std::file
           fast["inertial_number"].get<double>()};
 }
 
-// The check itself: halving 0.2 /s changes the peak by < 2 % and E_50 by < 3 %, and the loading
-// is quasi-static (inertial number < 1e-3). `dir` is a scratch folder, removed afterwards.
+// The check itself: halving the shipped 0.4 /s changes the peak by < 2 % and E_50 by < 3 %, and the
+// loading is quasi-static (inertial number < 1e-3). `dir` is a scratch folder, removed afterwards.
 inline void expect_quasi_static(const std::string& specimen, const std::filesystem::path& dir,
                                 int threads) {
   std::filesystem::remove_all(dir);

@@ -1,6 +1,7 @@
 // The quasi-static check on the paper's full-size specimen (4509 elements, porosity 0.39, the
-// shipped verification/cases/triaxial-5MPa.yaml numerics): halving 0.2 /s changes the peak
-// stress by < 2 % and E_50 by < 3 %. Label long: about 2 × the triaxial-5MPa case's wall time.
+// shipped verification/cases/triaxial-5MPa.yaml numerics): halving 0.4 /s changes the peak
+// stress by < 2 % and E_50 by < 3 % (genesis-v2 specimen: peak 28.31 / 27.94 MPa, E50 4.123 /
+// 4.118 GPa). Label long: about 3 × the triaxial-5MPa case's wall time.
 #include <gtest/gtest.h>
 
 #include <filesystem>

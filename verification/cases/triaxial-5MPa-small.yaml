@@ -21,7 +21,7 @@ path:
   type: triaxial
   stress: 5 MPa
   stress_rate: 1000 MPa/s
-  strain_rate: 0.2 /s
+  strain_rate: 0.4 /s
   until_strain: 0.015
 stages:
   every_strain: 0.001

@@ -3,7 +3,8 @@
 # then axial strain at constant rate with the lateral plates servo-held at 5 MPa, to 1.5 % axial
 # strain of the deviatoric loading. Density scaling (every element's critical step = 1 us) is on;
 # tests/verification/test_case_rate.cpp checks that halving the strain rate changes peak and E50
-# by less than 2 % and 3 % on a small specimen.
+# by less than 2 % and 3 % on a small specimen, test_case_rate_full.cpp (label long) on this one:
+# 0.4 /s against 0.2 /s gave peak 28.31 / 27.94 MPa (+1.3 %), E50 4.123 / 4.118 GPa (+0.1 %).
 name: triaxial-5MPa
 specimen:
   source: generate
@@ -22,7 +23,7 @@ path:
   type: triaxial
   stress: 5 MPa
   stress_rate: 1000 MPa/s
-  strain_rate: 0.2 /s
+  strain_rate: 0.4 /s
   until_strain: 0.015
 stages:
   every_strain: 0.001
