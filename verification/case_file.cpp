@@ -237,7 +237,7 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
                                              g.unbalanced_force_ratio, Bounds::positive());
     g.floater_iterations =
         static_cast<int>(gen->integer("floater_iterations", g.floater_iterations, 0, 100));
-    // 0 and 1: the literal recipe (σ_0 alone, true masses).
+    // compaction_stress 0 and timestep_scale 1: the literal recipe (σ_0 alone, true masses).
     g.compaction_stress = gen->quantity("compaction_stress", Dimension::pressure,
                                         g.compaction_stress, Bounds::non_negative());
     g.timestep_scale = gen->quantity("timestep_scale", Dimension::dimensionless, g.timestep_scale,
