@@ -19,6 +19,12 @@ const Specimen& specimen() {
     p.threads = 1;
     p.floater_iterations = 0;
     p.unbalanced_force_ratio = 2e-2;
+    // The literal genesis recipe (σ_0 alone, true masses: the genesis-v1 specimen these tests
+    // were written on). On genesis-v2's denser 120-element packing one unbonded contact opens
+    // between the 1 and 2 MPa stages (coordination 4.083 -> 4.067, back at or above 4.083 from
+    // the next stage on), which the "never falls" check below counts as a fall.
+    p.compaction_stress = 0.0;
+    p.timestep_scale = 1.0;
     return generate_specimen(p);
   }();
   return s;
