@@ -261,10 +261,12 @@ std::string describe_genesis(const dem::GenesisParams& g) {
   return dem::genesis_description(g);
 }
 
-// probes: {every, axes, shear_waves, p_frequency, s_frequency, strain_amplitude, quality_factor,
-// freeze_plasticity, reference_picker, traces}.
+// probes: {every, from_segment, axes, shear_waves, p_frequency, s_frequency, strain_amplitude,
+// quality_factor, freeze_plasticity, reference_picker, traces}.
 void read_probes(const ConfigSection& s, CaseSpec& c) {
   c.probe_every = static_cast<int>(s.integer("every", 1, 0, 1'000'000));
+  c.probe_from_segment =
+      static_cast<int>(s.integer("from_segment", 0, 0, static_cast<long>(c.segments.size()) - 1));
   dem::ProbeOptions& p = c.probe.probe;
   const std::string axes = s.text("axes", "z");
   p.axes.clear();

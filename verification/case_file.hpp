@@ -31,6 +31,7 @@
 //   strain_slice: {nx: 20, nz: 40, radius_diameters: 2.5}  # Fig 16, per segment; nx: 0 = off
 //   probes:                        # dynamic probes at stages (verification/dynamic_probe.hpp)
 //     every: 1                     # every n-th stage (the stage at a segment's end always)
+//     from_segment: 0              # only in segments from this index on (1: a triaxial's loading)
 //     axes: z                      # propagation axes, any of x, y, z (e.g. xyz)
 //     shear_waves: true            # two S polarizations per axis besides P
 //     p_frequency: 600 kHz
@@ -81,8 +82,10 @@ struct CaseSpec {
   double scaled_timestep = 1e-6;
   double moduli_strain_window = 5e-4;  // half window of the local fits in strain
   double moduli_stress_window = 1e6;   // half window in stress (eq 21)
-  // Dynamic probes: none when probe_every == 0.
+  // Dynamic probes: none when probe_every == 0; only at stages of segments >= probe_from_segment
+  // (e.g. 1: the triaxial loading, not the hydrostatic approach to its confinement).
   int probe_every = 0;
+  int probe_from_segment = 0;
   DynamicProbeOptions probe;
   signal::Method reference_picker = signal::Method::first_peak;
   bool write_probe_traces = true;

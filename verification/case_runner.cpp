@@ -158,7 +158,8 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     row.unbalanced = s.unbalanced_force_ratio();
     row.kinetic = s.kinetic_energy();
     row.cracks = s.crack_log().counts();
-    if (spec.probe_every > 0 && (ev.stage % spec.probe_every == 0 || ev.segment_end)) {
+    if (spec.probe_every > 0 && ev.segment >= spec.probe_from_segment &&
+        (ev.stage % spec.probe_every == 0 || ev.segment_end)) {
       const auto probe_started = std::chrono::steady_clock::now();
       DynamicMeasurement m = measure_dynamic(s, spec.probe);
       row.probe_seconds =

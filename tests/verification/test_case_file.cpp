@@ -163,6 +163,11 @@ TEST(CaseFile, ProbesSectionIsReadAndBadEntriesAreRejected) {
   EXPECT_EQ(c.reference_picker, grainwave::signal::Method::cross_correlation);
   EXPECT_FALSE(c.write_probe_traces);
   EXPECT_EQ(parse(kGood).probe_every, 0);  // no section: no probes
+  EXPECT_EQ(c.probe_from_segment, 0);      // every segment unless asked
+  // The triaxial path has two segments (hydrostatic, triaxial): 1 probes the loading only.
+  EXPECT_EQ(parse(std::string(kGood) + "probes: {from_segment: 1}\n").probe_from_segment, 1);
+  EXPECT_EQ(error_of(std::string(kGood) + "probes: {from_segment: 2}\n").key(),
+            "probes.from_segment");
   EXPECT_EQ(error_of(std::string(kGood) + "probes: {axes: zz}\n").key(), "probes.axes");
   EXPECT_EQ(error_of(std::string(kGood) + "probes: {axes: w}\n").key(), "probes.axes");
   EXPECT_EQ(error_of(std::string(kGood) + "probes: {p_frequency: 600 kPa}\n").key(),

@@ -73,7 +73,8 @@ cases:
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
-      probes: {every: 2, axes: z}
+      # The checks read the triaxial loading only; the hydrostatic case probes that part.
+      probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial.e-static-vanishes-at-peak
         quantity: e_static_at_peak_over_max
