@@ -14,7 +14,8 @@
 //     density: 3310 kg/m3
 //     seed: 1
 //     bond_gap_tolerance: 1e-6    # pairs with gap <= this x r_min are bonded
-//     genesis: {stress: 0.1 MPa, friction: 0, tune_friction: false}
+//     genesis: {stress: 0.1 MPa, friction: 0, tune_friction: false, compaction_stress: 3 MPa,
+//               timestep_scale: 2, unbalanced_force_ratio: 0.01, floater_iterations: 2}
 //   #  source: import, file: packing.txt (x y z r per line, metres), density: 2650 kg/m3
 //   law: {name: li-fjaer, s_t: 5 MPa}     # li-fjaer | hertz-mindlin | linear, + its parameters
 //   wall_law: {name: hertz-mindlin}
@@ -30,6 +31,7 @@
 //   strain_slice: {nx: 20, nz: 40, radius_diameters: 2.5}  # Fig 16, per segment; nx: 0 = off
 //   probes:                        # dynamic probes at stages (verification/dynamic_probe.hpp)
 //     every: 1                     # every n-th stage (the stage at a segment's end always)
+//     from_segment: 0              # only in segments from this index on (1: a triaxial's loading)
 //     axes: z                      # propagation axes, any of x, y, z (e.g. xyz)
 //     shear_waves: true            # two S polarizations per axis besides P
 //     p_frequency: 600 kHz
@@ -81,8 +83,10 @@ struct CaseSpec {
   double scaled_timestep = 1e-6;
   double moduli_strain_window = 5e-4;  // half window of the local fits in strain
   double moduli_stress_window = 1e6;   // half window in stress (eq 21)
-  // Dynamic probes: none when probe_every == 0.
+  // Dynamic probes: none when probe_every == 0; only at stages of segments >= probe_from_segment
+  // (e.g. 1: the triaxial loading, not the hydrostatic approach to its confinement).
   int probe_every = 0;
+  int probe_from_segment = 0;
   DynamicProbeOptions probe;
   signal::Method reference_picker = signal::Method::first_peak;
   bool write_probe_traces = true;

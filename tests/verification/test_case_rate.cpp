@@ -1,5 +1,5 @@
 // Quasi-static check (physics.md §6.5, the paper's own criterion): halving the loading rate of
-// the shipped triaxial numerics (density scaling to a 1 us step, 0.2 /s; the case
+// the shipped triaxial numerics (density scaling to a 1 us step, 0.4 /s; the case
 // verification/cases/triaxial-5MPa-small.yaml) changes the peak stress by < 2 % and E_50 by
 // < 3 %, on a small specimen (the full-size check: test_case_rate_full.cpp, label long).
 #include <gtest/gtest.h>
@@ -10,6 +10,6 @@
 
 TEST(QuasiStatic, HalvingTheStrainRateChangesPeakAndE50Little) {
   grainwave::verification::testing::expect_quasi_static(
-      "{count: 200, porosity: 0.46, seed: 1, genesis: {unbalanced_force_ratio: 0.02}}",
+      "{count: 200, porosity: 0.45, seed: 1, genesis: {unbalanced_force_ratio: 0.02}}",
       std::filesystem::temp_directory_path() / "grainwave-test-case-rate", 1);
 }

@@ -5,7 +5,9 @@
 # uniaxial compaction from 5 and 10 MPa, unload-reload cycles on the hydrostatic and the 5 MPa
 # triaxial paths; P and S probes along z at stages. Case checks are the paper's single-test
 # observations (issue 9 cross-checks 5-7), `comparisons` those that need several cases (6, 7, 8, 9;
-# verification/cross_case_checks.hpp). Tolerances are stated here and nowhere else.
+# verification/cross_case_checks.hpp). Tolerances are stated here and nowhere else. Strain rate
+# 0.4 /s (as quick.yaml): at full size halving it changed the 5 MPa peak by 1.3 % and E50 by 0.1 %;
+# the triaxial tests probe their deviatoric loading only (no check reads the approach's probes).
 suite: paper
 description: >-
   Li & Fjær (2012) §5 on the default specimen: hydrostatic to 15 MPa, triaxial at 2, 5 and
@@ -26,7 +28,6 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path: {type: hydrostatic, stress: 15 MPa, stress_rate: 1000 MPa/s}
@@ -76,7 +77,6 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path:
@@ -125,15 +125,14 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
-      path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+      path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
-      probes: {every: 2, axes: z}
+      probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial-2MPa.e-static-vanishes-at-peak
         quantity: e_static_at_peak_over_max
@@ -206,15 +205,14 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
-      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
-      probes: {every: 2, axes: z}
+      probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial-5MPa.e-static-vanishes-at-peak
         quantity: e_static_at_peak_over_max
@@ -287,15 +285,14 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
-      path: {type: triaxial, stress: 15 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+      path: {type: triaxial, stress: 15 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.025, past_peak_strain: 0.005}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
-      probes: {every: 2, axes: z}
+      probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial-15MPa.e-static-vanishes-at-peak
         quantity: e_static_at_peak_over_max
@@ -368,10 +365,9 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
-      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01, cycles: [{at_strain: 0.004, unload_by: 8 MPa}]}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
@@ -397,10 +393,9 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
-      path: {type: uniaxial-strain, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+      path: {type: uniaxial-strain, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
@@ -426,10 +421,9 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
-      path: {type: uniaxial-strain, stress: 10 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+      path: {type: uniaxial-strain, stress: 10 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,

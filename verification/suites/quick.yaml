@@ -19,7 +19,6 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path: {type: hydrostatic, stress: 15 MPa, stress_rate: 1000 MPa/s}
@@ -67,15 +66,15 @@ cases:
         aspect: 2
         density: 3310 kg/m3
         seed: 1
-        genesis: {unbalanced_force_ratio: 0.03}
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
-      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
+      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
-      probes: {every: 2, axes: z}
+      # The checks read the triaxial loading only; the hydrostatic case probes that part.
+      probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial.e-static-vanishes-at-peak
         quantity: e_static_at_peak_over_max
