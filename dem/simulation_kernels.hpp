@@ -24,18 +24,29 @@ inline constexpr int kChunk = 256;
 inline void rotate_with_contact(Vec3& f, const Vec3& n, double twist) {
   const double mag2 = f.squaredNorm();
   if (mag2 == 0.0) return;
-  Vec3 g = f - f.dot(n) * n;
+  // The reciprocal depends on the stored vector only, so the division runs while the contact's
+  // geometry is still being computed, off the chain normal → g → scale → force → Coulomb test.
+  const double inv_mag2 = 1.0 / mag2;
+  const double f_n = f.dot(n);
+  Vec3 g = f - f_n * n;
   g += twist * n.cross(g);
-  const double g2 = g.squaredNorm();
-  if (!(g2 > 0.0)) {
-    f.setZero();
-    return;
+  // Rescale to the old magnitude: sqrt(mag2 / g2) with q = g2 / mag2. For a unit n, n × g ⊥ g and
+  // |n × g| = |g|, so g2 = (mag2 − f_n²)(1 + twist²): q is known without waiting for g. q differs
+  // from 1 by O(θ²) per step, so 1.5 − q/2 (one Newton step of 1/sqrt q from 1) is exact to
+  // O((q − 1)²) ≈ 1e-16; far from 1 (a contact plane turned by more than ~1e-4 rad in one step)
+  // take the sqrt of the q of the computed g.
+  const double q = (1.0 - f_n * f_n * inv_mag2) * (1.0 + twist * twist);
+  double scale;
+  if (std::abs(q - 1.0) < 1e-8) {
+    scale = 1.5 - 0.5 * q;
+  } else {
+    const double g2 = g.squaredNorm();
+    if (!(g2 > 0.0)) {
+      f.setZero();
+      return;
+    }
+    scale = 1.0 / std::sqrt(g2 * inv_mag2);
   }
-  // Rescale to the old magnitude: sqrt(mag2 / g2). q = g2 / mag2 differs from 1 by O(θ²) per
-  // step, so 1.5 − q/2 (one Newton step of 1/sqrt q from 1) is exact to O((q − 1)²) ≈ 1e-16;
-  // far from 1 (a contact plane turned by more than ~1e-4 rad in one step) take the sqrt.
-  const double q = g2 / mag2;
-  const double scale = std::abs(q - 1.0) < 1e-8 ? 1.5 - 0.5 * q : 1.0 / std::sqrt(q);
   f = g * scale;
 }
 
