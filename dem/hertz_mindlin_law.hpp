@@ -75,12 +75,16 @@ struct HertzMindlinLaw {
       r.delete_contact = true;
       return r;
     }
-    const double a = std::sqrt(effective_radius(kin.radius_i, kin.radius_j) * kin.overlap);
+    const double r_star = effective_radius(kin.radius_i, kin.radius_j);
+    const double a = std::sqrt(r_star * kin.overlap);
     const double kn = 2.0 * p.e_star * a;
     const double kt = 8.0 * p.g_star * a;
     double gamma_n = 0.0, gamma_t = 0.0;
     if (p.damping > 0.0) {
-      gamma_n = p.damping * std::sqrt(kn * kin.effective_mass);
+      // sqrt(k_n m*) = (c u_n)^{1/4} with c = (2 E* m*)² R*: two square roots of u_n in a row
+      // rather than one after the other with k_n in between (a shorter dependency chain).
+      const double two_e_m = 2.0 * p.e_star * kin.effective_mass;
+      gamma_n = p.damping * std::sqrt(std::sqrt(two_e_m * two_e_m * r_star * kin.overlap));
       gamma_t = p.shear_damping_ratio * gamma_n;
     }
     // (4/3) E* sqrt(R*) u^{3/2} = (2/3) k_n u

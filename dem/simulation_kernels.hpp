@@ -21,13 +21,15 @@ inline constexpr int kChunk = 256;
 // Rotates a stored contact vector (shear force or bending moment) with the contact frame:
 // projection onto the new contact plane, then the rigid spin `twist` (rad) about the normal;
 // the magnitude is kept, so a rigid-body rotation of the pair changes no force magnitude.
-inline void rotate_with_contact(Vec3& f, const Vec3& n, double twist) {
+// n = d / |d| with inv_dist = 1 / |d|: f · n is taken as (f · d) / |d|, so it does not wait for n.
+inline void rotate_with_contact(Vec3& f, const Vec3& n, const Vec3& d, double inv_dist,
+                                double twist) {
   const double mag2 = f.squaredNorm();
   if (mag2 == 0.0) return;
   // The reciprocal depends on the stored vector only, so the division runs while the contact's
   // geometry is still being computed, off the chain normal → g → scale → force → Coulomb test.
   const double inv_mag2 = 1.0 / mag2;
-  const double f_n = f.dot(n);
+  const double f_n = f.dot(d) * inv_dist;
   Vec3 g = f - f_n * n;
   g += twist * n.cross(g);
   // Rescale to the old magnitude: sqrt(mag2 / g2) with q = g2 / mag2. For a unit n, n × g ⊥ g and
@@ -139,7 +141,8 @@ struct Kernels {
             continue;
           }
           const double dist = std::sqrt(dist2);
-          const Vec3 nrm = d * (1.0 / dist);  // one division, not three
+          const double inv_dist = 1.0 / dist;
+          const Vec3 nrm = d * inv_dist;  // one division, not three
           const double u = rsum - dist;
           PH& h = hist[k];
           if (!pa[k]) {
@@ -162,9 +165,11 @@ struct Kernels {
           const Vec3 vrel = v[j] - vi - (lj * wj + li * wi).cross(nrm);
           const double vn = vrel.dot(nrm);
           const Vec3 vt = vrel - vn * nrm;
-          const double twist = 0.5 * (wi + wj).dot(nrm) * dt;
-          rotate_with_contact(h.shear_force, nrm, twist);
-          if constexpr (law_uses_moment<PL>()) rotate_with_contact(h.moment, nrm, twist);
+          // Projections on the normal as (· d) / |d|: they start before the normal is known.
+          const double twist = 0.5 * (wi + wj).dot(d) * inv_dist * dt;
+          rotate_with_contact(h.shear_force, nrm, d, inv_dist, twist);
+          if constexpr (law_uses_moment<PL>())
+            rotate_with_contact(h.moment, nrm, d, inv_dist, twist);
           ContactKinematics kin;
           kin.normal = nrm;
           kin.overlap = u;
