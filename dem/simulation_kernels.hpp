@@ -21,21 +21,34 @@ inline constexpr int kChunk = 256;
 // Rotates a stored contact vector (shear force or bending moment) with the contact frame:
 // projection onto the new contact plane, then the rigid spin `twist` (rad) about the normal;
 // the magnitude is kept, so a rigid-body rotation of the pair changes no force magnitude.
-inline void rotate_with_contact(Vec3& f, const Vec3& n, double twist) {
+// n = d / |d| with inv_dist = 1 / |d|: f · n is taken as (f · d) / |d|, so it does not wait for n.
+inline void rotate_with_contact(Vec3& f, const Vec3& n, const Vec3& d, double inv_dist,
+                                double twist) {
   const double mag2 = f.squaredNorm();
   if (mag2 == 0.0) return;
-  Vec3 g = f - f.dot(n) * n;
+  // The reciprocal depends on the stored vector only, so the division runs while the contact's
+  // geometry is still being computed, off the chain normal → g → scale → force → Coulomb test.
+  const double inv_mag2 = 1.0 / mag2;
+  const double f_n = f.dot(d) * inv_dist;
+  Vec3 g = f - f_n * n;
   g += twist * n.cross(g);
-  const double g2 = g.squaredNorm();
-  if (!(g2 > 0.0)) {
-    f.setZero();
-    return;
+  // Rescale to the old magnitude: sqrt(mag2 / g2) with q = g2 / mag2. For a unit n, n × g ⊥ g and
+  // |n × g| = |g|, so g2 = (mag2 − f_n²)(1 + twist²): q is known without waiting for g. q differs
+  // from 1 by O(θ²) per step, so 1.5 − q/2 (one Newton step of 1/sqrt q from 1) is exact to
+  // O((q − 1)²) ≈ 1e-16; far from 1 (a contact plane turned by more than ~1e-4 rad in one step)
+  // take the sqrt of the q of the computed g.
+  const double q = (1.0 - f_n * f_n * inv_mag2) * (1.0 + twist * twist);
+  double scale;
+  if (std::abs(q - 1.0) < 1e-8) {
+    scale = 1.5 - 0.5 * q;
+  } else {
+    const double g2 = g.squaredNorm();
+    if (!(g2 > 0.0)) {
+      f.setZero();
+      return;
+    }
+    scale = 1.0 / std::sqrt(g2 * inv_mag2);
   }
-  // Rescale to the old magnitude: sqrt(mag2 / g2). q = g2 / mag2 differs from 1 by O(θ²) per
-  // step, so 1.5 − q/2 (one Newton step of 1/sqrt q from 1) is exact to O((q − 1)²) ≈ 1e-16;
-  // far from 1 (a contact plane turned by more than ~1e-4 rad in one step) take the sqrt.
-  const double q = g2 / mag2;
-  const double scale = std::abs(q - 1.0) < 1e-8 ? 1.5 - 0.5 * q : 1.0 / std::sqrt(q);
   f = g * scale;
 }
 
@@ -128,7 +141,8 @@ struct Kernels {
             continue;
           }
           const double dist = std::sqrt(dist2);
-          const Vec3 nrm = d * (1.0 / dist);  // one division, not three
+          const double inv_dist = 1.0 / dist;
+          const Vec3 nrm = d * inv_dist;  // one division, not three
           const double u = rsum - dist;
           PH& h = hist[k];
           if (!pa[k]) {
@@ -151,9 +165,11 @@ struct Kernels {
           const Vec3 vrel = v[j] - vi - (lj * wj + li * wi).cross(nrm);
           const double vn = vrel.dot(nrm);
           const Vec3 vt = vrel - vn * nrm;
-          const double twist = 0.5 * (wi + wj).dot(nrm) * dt;
-          rotate_with_contact(h.shear_force, nrm, twist);
-          if constexpr (law_uses_moment<PL>()) rotate_with_contact(h.moment, nrm, twist);
+          // Projections on the normal as (· d) / |d|: they start before the normal is known.
+          const double twist = 0.5 * (wi + wj).dot(d) * inv_dist * dt;
+          rotate_with_contact(h.shear_force, nrm, d, inv_dist, twist);
+          if constexpr (law_uses_moment<PL>())
+            rotate_with_contact(h.moment, nrm, d, inv_dist, twist);
           ContactKinematics kin;
           kin.normal = nrm;
           kin.overlap = u;
