@@ -11,7 +11,13 @@
 namespace grainwave::dem {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  if (path.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    if (ec)
+      throw std::runtime_error("cannot write " + path.string() + ": cannot create folder " +
+                               path.parent_path().string() + ": " + ec.message());
+  }
   const std::filesystem::path temp =
       path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
   std::FILE* f = std::fopen(temp.c_str(), "wb");

@@ -470,13 +470,18 @@ TEST(StrainField, VtuIsWellFormedWithOneQuadPerCell) {
   }
   std::filesystem::remove(path);
 
+  // A parent that is a regular file cannot become a folder (not even for root).
+  const std::filesystem::path blocker =
+      std::filesystem::temp_directory_path() / "grainwave-slice-blocker-vtu";
+  { std::ofstream(blocker) << "file"; }
   try {
-    write_strain_slice_vtu(slice, "/nonexistent-dir/slice.vtu");
+    write_strain_slice_vtu(slice, blocker / "slice.vtu");
     FAIL() << "no exception";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("/nonexistent-dir/slice.vtu"), std::string::npos)
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("grainwave-slice-blocker-vtu"), std::string::npos)
         << error.what();
   }
+  std::filesystem::remove(blocker);
 }
 
 // The CSV: the header, then nx·nz rows with x fastest, NaN cells written as "nan".
@@ -515,13 +520,18 @@ TEST(StrainField, CsvHasOneRowPerCell) {
     }
   EXPECT_EQ(rows.back()[2], "nan");  // the right-hand cells are outside the cloud
   std::filesystem::remove(path);
+  // A parent that is a regular file cannot become a folder (not even for root).
+  const std::filesystem::path blocker =
+      std::filesystem::temp_directory_path() / "grainwave-slice-blocker-csv";
+  { std::ofstream(blocker) << "file"; }
   try {
-    write_strain_slice_csv(slice, "/nonexistent-dir/slice.csv");
+    write_strain_slice_csv(slice, blocker / "slice.csv");
     FAIL() << "no exception";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("/nonexistent-dir/slice.csv"), std::string::npos)
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("grainwave-slice-blocker-csv"), std::string::npos)
         << error.what();
   }
+  std::filesystem::remove(blocker);
 }
 
 // Each bad option, and mismatched or bad particle data, throws std::invalid_argument naming it.
