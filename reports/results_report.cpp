@@ -149,6 +149,15 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// A results table; a table that does not parse makes the folder not a results folder.
+verification::StageTable read_table(const fs::path& file) {
+  try {
+    return verification::StageTable::read(file);
+  } catch (const std::exception& e) {
+    throw ResultsFolderError(e.what());
+  }
+}
+
 int finite_count(const std::vector<double>& v) {
   return static_cast<int>(
       std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
@@ -276,13 +285,7 @@ std::optional<Section> comparison_curves_section(const fs::path& dir, const fs::
   std::sort(files.begin(), files.end());
   Section section{"Curves behind the cross-case checks", {}};
   for (const fs::path& file : files) {
-    const verification::StageTable table = [&] {
-      try {
-        return verification::StageTable::read(file);
-      } catch (const std::exception& e) {
-        throw ResultsFolderError(e.what());
-      }
-    }();
+    const verification::StageTable table = read_table(file);
     const auto& names = table.columns();
     if (names.size() < 2) continue;
     Figure f;
@@ -400,13 +403,7 @@ ReportSummary render_results_report(const fs::path& dir) {
       }
     }
     for (const fs::path& file : tables) {
-      const verification::StageTable table = [&] {
-        try {
-          return verification::StageTable::read(file);
-        } catch (const std::exception& e) {
-          throw ResultsFolderError(e.what());
-        }
-      }();
+      const verification::StageTable table = read_table(file);
       const std::string stem = file.stem().string();
       s.blocks.push_back(
           Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});

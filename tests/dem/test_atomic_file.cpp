@@ -8,26 +8,22 @@
 #include <string>
 
 #include "dem/atomic_file.hpp"
+#include "tests/file_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using grainwave::testing::read_text;
 
 TEST(AtomicFile, WritesTheWholeContentAndReplacesTheOldFile) {
   const fs::path dir = fs::temp_directory_path() / "grainwave-test-atomic-file";
   fs::remove_all(dir);
   const fs::path file = dir / "a" / "b" / "table.csv";
   grainwave::dem::write_file_atomically(file, "x,y\n1,2\n");
-  EXPECT_EQ(slurp(file), "x,y\n1,2\n");
+  EXPECT_EQ(read_text(file), "x,y\n1,2\n");
   grainwave::dem::write_file_atomically(file, "x\n");
-  EXPECT_EQ(slurp(file), "x\n");
+  EXPECT_EQ(read_text(file), "x\n");
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(file.parent_path())) ++entries;
   EXPECT_EQ(entries, 1);  // no temporary left beside it

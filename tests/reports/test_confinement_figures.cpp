@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "reports/results_report.hpp"
+#include "tests/file_support.hpp"
 #include "verification/results.hpp"
 
 namespace fs = std::filesystem;
@@ -16,12 +17,7 @@ namespace gv = grainwave::verification;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using grainwave::testing::read_text;
 
 void triaxial_case(const fs::path& dir, const std::string& name, double confining, double peak,
                    double e50, double nu50) {
@@ -65,16 +61,16 @@ TEST(ConfinementFigures, PointsAndBandsPerTriaxialCase) {
   ASSERT_TRUE(fs::exists(figures / "confinement_nu50.svg"));
   EXPECT_TRUE(fs::exists(figures / "confinement_peak_stress.gp"));
   // The DEM points in confinement order, then the bands: 23 ± 2.5 at 2 MPa, 64 ± 12.5 % at 15.
-  const std::string peak = slurp(figures / "confinement_peak_stress.csv");
+  const std::string peak = read_text(figures / "confinement_peak_stress.csv");
   EXPECT_LT(peak.find("21.25"), peak.find("30.5"));
   EXPECT_LT(peak.find("30.5"), peak.find("55.5"));
   EXPECT_NE(peak.find("20.5"), std::string::npos) << peak;
   EXPECT_NE(peak.find("25.5"), std::string::npos) << peak;
   EXPECT_NE(peak.find(",56,"), std::string::npos) << peak;
   EXPECT_NE(peak.find(",72\n"), std::string::npos) << peak;
-  const std::string nu = slurp(figures / "confinement_nu50.csv");
+  const std::string nu = read_text(figures / "confinement_nu50.csv");
   EXPECT_EQ(nu.find("band"), std::string::npos) << nu;  // no band from the at_least check
-  const std::string md = slurp(dir / "report" / "report.md");
+  const std::string md = read_text(dir / "report" / "report.md");
   EXPECT_NE(md.find("Strength and moduli vs confinement"), std::string::npos);
   EXPECT_GE(r.figures, 3);
   fs::remove_all(dir);
@@ -103,8 +99,9 @@ TEST(ComparisonCurves, EachCsvDrawnAgainstItsFirstColumn) {
   gr::render_results_report(dir);
   const fs::path figures = dir / "report" / "figures";
   ASSERT_TRUE(fs::exists(figures / "comparison_fjaer.predicts.svg"));
-  const std::string csv = slurp(figures / "comparison_fjaer.predicts.csv");
+  const std::string csv = read_text(figures / "comparison_fjaer.predicts.csv");
   EXPECT_NE(csv.find("3.25"), std::string::npos) << csv;
-  EXPECT_NE(slurp(dir / "report" / "report.md").find("Check fjaer.predicts"), std::string::npos);
+  EXPECT_NE(read_text(dir / "report" / "report.md").find("Check fjaer.predicts"),
+            std::string::npos);
   fs::remove_all(dir);
 }

@@ -8,18 +8,14 @@
 
 #include "reports/document.hpp"
 #include "reports/figure.hpp"
+#include "tests/file_support.hpp"
 
 namespace gr = grainwave::reports;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using grainwave::testing::read_text;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / name;
@@ -44,12 +40,12 @@ gr::Figure velocity_figure() {
 TEST(Figure, WritesCsvScriptAndSvg) {
   const fs::path dir = fresh_dir("fig");
   const gr::RenderedFigure r = gr::render_figure(velocity_figure(), dir);
-  const std::string csv = slurp(r.csv);
+  const std::string csv = read_text(r.csv);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "Vp DEM x,Vp DEM y,Vs_ it's EMT x,Vs_ it's EMT y");
   EXPECT_NE(csv.find("\n1,1400,1,930\n"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n10,2300,,\n"), std::string::npos) << csv;  // shorter series is blank
-  EXPECT_NE(slurp(r.script).find("'Vs, it''s EMT'"), std::string::npos);
-  const std::string svg = slurp(r.svg);
+  EXPECT_NE(read_text(r.script).find("'Vs, it''s EMT'"), std::string::npos);
+  const std::string svg = read_text(r.svg);
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("Vp DEM"), std::string::npos);
   // The script re-renders by hand from its own folder.
@@ -77,12 +73,12 @@ TEST(Report, HtmlIsSelfContainedAndMarkdownLinksFigures) {
   doc.sections.push_back({"Velocities", {gr::FigureBlock{fig.svg, "Velocities vs stress"}}});
   gr::write_report(doc, dir);
 
-  const std::string html = slurp(dir / "index.html");
+  const std::string html = read_text(dir / "index.html");
   EXPECT_NE(html.find("<svg"), std::string::npos);   // figure inlined
   EXPECT_EQ(html.find("<?xml"), std::string::npos);  // prolog dropped
   EXPECT_NE(html.find("K &lt; 5 &amp; G &gt; 1"), std::string::npos);
   EXPECT_NE(html.find("<tr class=\"fail\"><td>a|b</td>"), std::string::npos);
-  const std::string md = slurp(dir / "report.md");
+  const std::string md = read_text(dir / "report.md");
   EXPECT_NE(md.find("| a\\|b | 1 | <2> | FAIL |"), std::string::npos) << md;
   EXPECT_NE(md.find("](figures/velocities.svg)"), std::string::npos) << md;
 }

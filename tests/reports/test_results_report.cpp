@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "reports/results_report.hpp"
+#include "tests/file_support.hpp"
 #include "verification/results.hpp"
 #include "verification/stage_columns.hpp"
 
@@ -17,12 +18,7 @@ namespace col = grainwave::verification::columns;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using grainwave::testing::read_text;
 
 fs::path fresh(const std::string& name) {
   const fs::path d = fs::path(::testing::TempDir()) / name;
@@ -54,15 +50,16 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
   EXPECT_EQ(r.checks, 2);
   EXPECT_EQ(r.failed_checks, 1);
   EXPECT_EQ(r.figures, 2);  // bulk moduli (Fig 11a) and velocities (Fig 18); nothing else exists
-  const std::string html = slurp(r.html);
+  const std::string html = read_text(r.html);
   EXPECT_NE(html.find("grainwave report: quick"), std::string::npos);
   EXPECT_NE(html.find("<tr class=\"fail\"><td>hydro.r2</td>"), std::string::npos);
   EXPECT_NE(html.find("P and S velocities vs mean stress (Fig 18)"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "hydrostatic_velocities.gp"));
   EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "hydrostatic_velocities.csv"));
-  EXPECT_NE(slurp(r.markdown).find("| hydro.r2 | hydrostatic | R2 of 1/P | 0.9 | ≥ 0.95 | FAIL |"),
-            std::string::npos)
-      << slurp(r.markdown);
+  EXPECT_NE(
+      read_text(r.markdown).find("| hydro.r2 | hydrostatic | R2 of 1/P | 0.9 | ≥ 0.95 | FAIL |"),
+      std::string::npos)
+      << read_text(r.markdown);
 }
 
 TEST(ResultsReport, RefusesFoldersThatAreNotResults) {

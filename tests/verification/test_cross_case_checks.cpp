@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "analytic/fjaer_model.hpp"
+#include "tests/verification/suite_test_support.hpp"
 #include "verification/cross_case_checks.hpp"
 #include "verification/stage_columns.hpp"
 #include "verification/suite.hpp"
@@ -57,19 +58,8 @@ const char* kRatio = R"(  - id: onset
     detail: later onset
 )";
 
-std::string error_of(const std::string& text) {
-  try {
-    gv::parse_suite(gv::ConfigSection::load_string(text, "s.yaml"));
-  } catch (const gv::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  s.replace(s.find(from), from.size(), to);
-  return s;
-}
+using grainwave::verification::testing::error_of;
+using grainwave::verification::testing::replace;
 
 // A triaxial result: a hydrostatic segment to `confining`, then deviatoric stages (ε_z from the
 // segment start, σ_z, ε_h, E_static; cracks), with the summary's peak, E_50, ν_50.

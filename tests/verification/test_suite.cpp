@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/verification/suite_test_support.hpp"
 #include "verification/suite.hpp"
 
 namespace gv = grainwave::verification;
@@ -35,19 +36,8 @@ cases:
         detail: impossible at 50 steps, must fail
 )";
 
-std::string error_of(const std::string& text) {
-  try {
-    gv::parse_suite(gv::ConfigSection::load_string(text, "s.yaml"));
-  } catch (const gv::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  s.replace(s.find(from), from.size(), to);
-  return s;
-}
+using grainwave::verification::testing::error_of;
+using grainwave::verification::testing::replace;
 
 }  // namespace
 
