@@ -15,19 +15,29 @@ setup:
 	@scripts/setup
 
 # Configure once per preset (re-running CMake is left to the build, which does it when needed);
-# the generated Makefile is the mark, so a configure that failed half-way runs again.
-build/release/Makefile: | setup
+# the generated build.ninja is the mark, so a configure that failed half-way runs again. Ninja,
+# not Make: it schedules compiles across target boundaries, so both cores stay busy while the
+# engine's largest files compile.
+# A folder configured earlier with another generator (Unix Makefiles before) is reconfigured.
+forget_other_generator = @if [ -f build/$(1)/CMakeCache.txt ] && \
+  ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$$' build/$(1)/CMakeCache.txt; then \
+  echo "build/$(1): configured for another generator; configuring again for Ninja"; \
+  rm -rf build/$(1)/CMakeCache.txt build/$(1)/CMakeFiles; fi
+build/release/build.ninja: | setup
+	$(call forget_other_generator,release)
 	cmake --preset release -DGRAINWAVE_WERROR=$(WERROR)
-build/asan/Makefile: | setup
+build/asan/build.ninja: | setup
+	$(call forget_other_generator,asan)
 	cmake --preset asan -DGRAINWAVE_WERROR=$(WERROR)
-build/bench/Makefile: | setup
+build/bench/build.ninja: | setup
+	$(call forget_other_generator,bench)
 	cmake --preset bench
 
-build: setup build/release/Makefile
+build: setup build/release/build.ninja
 	cmake --build --preset release -j $(JOBS)
 
 # Only what the sanitizer run needs: the unit-test executables (the unit-tests target).
-build-asan: setup build/asan/Makefile
+build-asan: setup build/asan/build.ninja
 	cmake --build --preset asan -j $(JOBS) --target unit-tests
 
 # The default verification run: `grainwave verify SUITE` writes results/SUITE/ (manifest.json,
@@ -51,7 +61,7 @@ format:
 format-check:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror && echo "format: clean"
 
-bench: setup build/bench/Makefile
+bench: setup build/bench/build.ninja
 	cmake --build --preset bench -j $(JOBS)
 
 clean:

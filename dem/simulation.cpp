@@ -11,6 +11,13 @@
 
 namespace grainwave::dem {
 
+// Compiled in dem/contact_pass_<law>.cpp.
+GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, LinearLaw)
+GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, HertzMindlinLaw)
+#if defined(GRAINWAVE_WITH_LI_FJAER)
+GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, LiFjaerLaw)
+#endif
+
 namespace {
 
 double sphere_mass(double radius, double density) {

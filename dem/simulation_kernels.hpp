@@ -14,6 +14,15 @@
 
 namespace grainwave::dem {
 
+// The contact pass is flattened (every call inlined into the loop) for speed. The sanitizer
+// build leaves it unflattened: instrumented and flattened, the Li–Fjær pass alone takes ~3 CPU
+// minutes to compile (~1 without), and the checks do not depend on the inlining.
+#if defined(__SANITIZE_ADDRESS__)
+#define GRAINWAVE_FLATTEN
+#else
+#define GRAINWAVE_FLATTEN [[gnu::flatten]]
+#endif
+
 // Particles are processed in fixed chunks; per-chunk partial sums are added in chunk order, so
 // reductions do not depend on the number of threads.
 inline constexpr int kChunk = 256;
@@ -74,10 +83,10 @@ struct Kernels {
   // and torque on j per pair slot, the i-side resultant into State::force/torque, per wall slot
   // the force on the wall and k_n.
   template <bool kEnergy, bool kStiffness>
-  [[gnu::flatten]] static void contact_pass(Simulation& s, const typename PL::Params& pair_params,
-                                            const typename WL::Params& wall_params,
-                                            std::vector<PH>& ph, std::vector<WH>& wh,
-                                            std::vector<ChunkSums>& sums) {
+  GRAINWAVE_FLATTEN static void contact_pass(Simulation& s, const typename PL::Params& pair_params,
+                                             const typename WL::Params& wall_params,
+                                             std::vector<PH>& ph, std::vector<WH>& wh,
+                                             std::vector<ChunkSums>& sums) {
     State& st = s.state_;
     // Local copies: nothing in the loop can alias them, so derived constants hoist.
     const auto pp = prepared_params<PL>(pair_params);
@@ -397,5 +406,23 @@ struct Kernels {
     return bonded;
   }
 };
+
+// contact_pass is the flattened hot loop: the costliest code of the engine to compile (minutes
+// under the sanitizers). Each pair law's instances live in their own translation unit
+// (dem/contact_pass_<law>.cpp), declared extern in simulation.cpp, so a parallel build compiles
+// them side by side instead of in one serial simulation.cpp.
+#define GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, ENERGY, STIFFNESS)          \
+  PREFIX template void Kernels<PL, WL>::contact_pass<ENERGY, STIFFNESS>(            \
+      Simulation&, const PL::Params&, const WL::Params&, std::vector<PL::History>&, \
+      std::vector<WL::History>&, std::vector<ChunkSums>&);
+#define GRAINWAVE_CONTACT_PASS_WALL_LAW(PREFIX, PL, WL)        \
+  GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, true, true)  \
+  GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, true, false) \
+  GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, false, true) \
+  GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, false, false)
+// Every wall law of WallLaw (dem/law_registry.hpp) for pair law PL.
+#define GRAINWAVE_CONTACT_PASS_PAIR_LAW(PREFIX, PL)      \
+  GRAINWAVE_CONTACT_PASS_WALL_LAW(PREFIX, PL, LinearLaw) \
+  GRAINWAVE_CONTACT_PASS_WALL_LAW(PREFIX, PL, HertzMindlinLaw)
 
 }  // namespace grainwave::dem

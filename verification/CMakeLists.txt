@@ -22,3 +22,7 @@ target_compile_definitions(grainwave PRIVATE
   GRAINWAVE_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GRAINWAVE_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 set_target_properties(grainwave PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The command-line front end only parses options and calls the libraries: -O1 cuts the cost of
+# compiling its header-only dependencies (CLI11, fmt, nlohmann/json) by a third (-O3: 26 CPU s for
+# cli/fjaer.cpp) without slowing any run.
+target_compile_options(grainwave PRIVATE -O1)

@@ -1,0 +1,11 @@
+// The contact pass of the engine for pair law LiFjaerLaw, every wall law (see
+// GRAINWAVE_CONTACT_PASS_PAIR_LAW in dem/simulation_kernels.hpp).
+#include "dem/simulation_kernels.hpp"
+
+namespace grainwave::dem {
+
+#if defined(GRAINWAVE_WITH_LI_FJAER)
+GRAINWAVE_CONTACT_PASS_PAIR_LAW(, LiFjaerLaw)
+#endif
+
+}  // namespace grainwave::dem
