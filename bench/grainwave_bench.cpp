@@ -174,17 +174,18 @@ int main(int argc, char** argv) {
           "\"steps\": %ld, \"threads\": %d, \"seconds\": %.6f, \"particle_steps_per_s\": %.6e, "
           "\"contacts_per_particle\": %.4f, \"peak_rss_bytes\": %ld, "
           "\"state_bytes_per_particle\": %.1f, \"rss_growth_bytes_per_particle\": %.1f, "
-          "\"rebuilds_timed\": %ld, \"cpu_seconds\": %.6f}\n",
+          "\"rebuilds_timed\": %ld, \"cpu_seconds\": %.6f, \"state_hash\": \"%016llx\"}\n",
           law.c_str(), bonded ? "true" : "false", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss, double(sim.state_bytes()) / n, double(rss - rss_before) / n, rebuilds,
-          cpu);
+          cpu, static_cast<unsigned long long>(sim.state_hash()));
     } else {
       std::printf(
           "engine %s%s: %ld particles, %ld steps, %d thread(s): %.3f s, %.3e particle-steps/s, "
           "%.3f contacts/particle, peak RSS %.1f MB (%.0f B/particle state), %ld rebuild(s), "
-          "%.3f s CPU\n",
+          "%.3f s CPU, state hash %016llx\n",
           law.c_str(), bonded ? " (bonded)" : "", static_cast<long>(n), steps, threads, seconds,
-          rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds, cpu);
+          rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds, cpu,
+          static_cast<unsigned long long>(sim.state_hash()));
     }
   } catch (const std::exception& e) {
     std::cerr << "grainwave-bench: " << e.what() << "\n";

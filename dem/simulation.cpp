@@ -525,6 +525,21 @@ void Simulation::do_step(bool integrate) {
     low[a] = present[2 * a] ? wall_pos[2 * a] : -std::numeric_limits<double>::infinity();
     high[a] = present[2 * a + 1] ? wall_pos[2 * a + 1] : std::numeric_limits<double>::infinity();
   }
+  // Raw arrays for the gather and integration: through `st` every access re-reads the vectors'
+  // data pointers, which the stores of the loop might (for the compiler) have changed.
+  Vec3* const position = st.position.data();
+  Vec3* const velocity = st.velocity.data();
+  Vec3* const spin = st.spin.data();
+  Vec3* const force = st.force.data();
+  Vec3* const torque = st.torque.data();
+  const Vec3* const reference_position = st.reference_position.data();
+  const Vec3* const force_j = pair_force_j_.data();
+  const Vec3* const torque_j = pair_torque_j_.data();
+  const double* const inverse_mass = st.inverse_mass.data();
+  const double* const inverse_inertia = st.inverse_inertia.data();
+  const std::uint16_t* const group_of = st.group_of.data();
+  const std::int32_t* const incoming_start = st.incoming_start.data();
+  const std::int32_t* const incoming_slot = st.incoming_slot.data();
 #pragma omp parallel num_threads(Kernels <LinearLaw, LinearLaw>::thread_count(*this, chunks))
   {
     // 1. Contact forces (a worksharing loop inside Kernels::contact_pass).
@@ -622,20 +637,20 @@ void Simulation::do_step(bool integrate) {
       double ke = 0.0, dw = 0.0;
       const int end = std::min(n, (c + 1) * kChunk);
       for (int p = c * kChunk; p < end; ++p) {
-        Vec3 f = st.force[p];
-        Vec3 t = st.torque[p];
-        for (int q = st.incoming_start[p]; q < st.incoming_start[p + 1]; ++q) {
-          const int k = st.incoming_slot[q];
-          f += pair_force_j_[k];
-          t += pair_torque_j_[k];
+        Vec3 f = force[p];
+        Vec3 t = torque[p];
+        for (int q = incoming_start[p]; q < incoming_start[p + 1]; ++q) {
+          const int k = incoming_slot[q];
+          f += force_j[k];
+          t += torque_j[k];
         }
-        st.force[p] = f;
-        st.torque[p] = t;
+        force[p] = f;
+        torque[p] = t;
         if (!integrate) continue;
-        const double inv_m = st.inverse_mass[p];
-        const double inv_i = st.inverse_inertia[p];
-        const Vec3 v_old = st.velocity[p];
-        const Vec3 w_old = st.spin[p];
+        const double inv_m = inverse_mass[p];
+        const double inv_i = inverse_inertia[p];
+        const Vec3 v_old = velocity[p];
+        const Vec3 w_old = spin[p];
         Vec3 v_new, w_new;
         Vec3 fd = Vec3::Zero(), td = Vec3::Zero();
         if (alpha > 0.0) {
@@ -647,27 +662,27 @@ void Simulation::do_step(bool integrate) {
             td[a] = -alpha * std::abs(t[a]) * sign(w_on[a]);
           }
         }
-        if (st.group_of[p] != 0)
-          v_new = group_velocity[st.group_of[p] - 1];
+        if (group_of[p] != 0)
+          v_new = group_velocity[group_of[p] - 1];
         else
           v_new = v_old + dt * inv_m * (f + fd);
         w_new = w_old + dt * inv_i * (t + td);
-        const Vec3 x_new = st.position[p] + dt * v_new;
+        const Vec3 x_new = position[p] + dt * v_new;
         if (energy) {
           const Vec3 v_mid = 0.5 * (v_old + v_new);
           const Vec3 w_mid = 0.5 * (w_old + w_new);
           ke += 0.5 * (v_mid.squaredNorm() / inv_m + w_mid.squaredNorm() / inv_i);
           dw -= (fd.dot(v_mid) + td.dot(w_mid)) * dt;
         }
-        st.velocity[p] = v_new;
-        st.spin[p] = w_new;
-        st.position[p] = x_new;
+        velocity[p] = v_new;
+        spin[p] = w_new;
+        position[p] = x_new;
         if (!(x_new.allFinite() && v_new.allFinite() && w_new.allFinite())) bad = std::min(bad, p);
         // Through a wall <=> x < low or x > high on an axis (x − wall < 0 <=> x < wall exactly in
         // IEEE arithmetic), absent walls at ±∞: two vector compares instead of six branches.
         if ((x_new.array() < low.array()).any() || (x_new.array() > high.array()).any())
           escaped = std::min(escaped, p);
-        max_disp2 = std::max(max_disp2, (x_new - st.reference_position[p]).squaredNorm());
+        max_disp2 = std::max(max_disp2, (x_new - reference_position[p]).squaredNorm());
       }
       kinetic[c] = ke;
       damping[c] = dw;
