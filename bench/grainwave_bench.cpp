@@ -85,6 +85,23 @@ double cpu_seconds() {
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+// FNV-1a over the bytes of every particle's position, velocity and spin, by id: equal for two
+// builds whose runs are bitwise identical in the motion, even if the contact storage changed
+// (state_hash covers the whole State, contact histories included).
+unsigned long long motion_hash(const grainwave::dem::Simulation& sim) {
+  unsigned long long h = 0xcbf29ce484222325ull;
+  auto add = [&](const Vec3& v) {
+    const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+    for (std::size_t k = 0; k < sizeof(double) * 3; ++k) h = (h ^ b[k]) * 0x100000001b3ull;
+  };
+  for (int id = 0; id < static_cast<int>(sim.size()); ++id) {
+    add(sim.position(id));
+    add(sim.velocity(id));
+    add(sim.spin(id));
+  }
+  return h;
+}
+
 int usage(const char* msg) {
   std::cerr << "grainwave-bench: " << msg << "\n"
             << "usage: grainwave-bench engine --law NAME --packing FILE [--steps 2000] "
@@ -174,18 +191,19 @@ int main(int argc, char** argv) {
           "\"steps\": %ld, \"threads\": %d, \"seconds\": %.6f, \"particle_steps_per_s\": %.6e, "
           "\"contacts_per_particle\": %.4f, \"peak_rss_bytes\": %ld, "
           "\"state_bytes_per_particle\": %.1f, \"rss_growth_bytes_per_particle\": %.1f, "
-          "\"rebuilds_timed\": %ld, \"cpu_seconds\": %.6f, \"state_hash\": \"%016llx\"}\n",
+          "\"rebuilds_timed\": %ld, \"cpu_seconds\": %.6f, \"state_hash\": \"%016llx\", "
+          "\"motion_hash\": \"%016llx\"}\n",
           law.c_str(), bonded ? "true" : "false", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss, double(sim.state_bytes()) / n, double(rss - rss_before) / n, rebuilds,
-          cpu, static_cast<unsigned long long>(sim.state_hash()));
+          cpu, static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim));
     } else {
       std::printf(
           "engine %s%s: %ld particles, %ld steps, %d thread(s): %.3f s, %.3e particle-steps/s, "
           "%.3f contacts/particle, peak RSS %.1f MB (%.0f B/particle state), %ld rebuild(s), "
-          "%.3f s CPU, state hash %016llx\n",
+          "%.3f s CPU, state hash %016llx, motion hash %016llx\n",
           law.c_str(), bonded ? " (bonded)" : "", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds, cpu,
-          static_cast<unsigned long long>(sim.state_hash()));
+          static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim));
     }
   } catch (const std::exception& e) {
     std::cerr << "grainwave-bench: " << e.what() << "\n";

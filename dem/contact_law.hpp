@@ -4,6 +4,8 @@
 // A law is a struct with
 //   struct Params  { ... };                  // what does not change during a run (SI units)
 //   struct History { Vec3 shear_force; Vec3 moment; ...law-specific scalars... };
+//       (no `moment` in a law with kUsesMoment = false: a slot's history is read and written
+//       every step, so a field that is always zero only costs memory traffic)
 //   static constexpr const char* kName;      // registry name, e.g. "hertz-mindlin"
 //   static ContactResponse compute(const ContactKinematics&, const Params&, History&);
 //   static bool persists(const History&);    // keep the contact while the gap is open (bonds)
@@ -16,7 +18,7 @@
 //       stored elastic energy (J), for the energy budget
 //   static void swap_sides(History&);   // the engine swapped i and j (re-ordering); the default
 //       negates shear_force and moment, which is right for any history of scalars plus these two
-//   static constexpr bool kUsesMoment;  // false: the engine skips rotating History::moment
+//   static constexpr bool kUsesMoment;  // false: History has no moment, M = 0 (default true)
 //   static Prepared prepare(const Params&);  // with compute(kin, const Prepared&, History&):
 //       constants derived once per step rather than once per contact
 //

@@ -32,7 +32,6 @@ struct HertzMindlinLaw {
   };
   struct History {
     Vec3 shear_force = Vec3::Zero();  // elastic shear force on j (N)
-    Vec3 moment = Vec3::Zero();       // unused (always 0), part of the contract
   };
   static constexpr const char* kName = "hertz-mindlin";
   static constexpr bool kUsesMoment = false;

@@ -83,7 +83,7 @@ void swap_history_sides(typename L::History& h) {
     L::swap_sides(h);
   } else {
     h.shear_force = -h.shear_force;
-    h.moment = -h.moment;
+    if constexpr (law_uses_moment<L>()) h.moment = -h.moment;
   }
 }
 

@@ -28,7 +28,6 @@ struct LinearLaw {
   };
   struct History {
     Vec3 shear_force = Vec3::Zero();  // elastic shear force on j (N)
-    Vec3 moment = Vec3::Zero();       // unused (always 0), part of the contract
   };
   static constexpr const char* kName = "linear";
   static constexpr bool kUsesMoment = false;

@@ -17,7 +17,9 @@ namespace {
 
 constexpr char kMagic[] = "GRAINWAVE-SNAPSHOT";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
-constexpr std::uint32_t kFormatVersion = 2;  // 2: the crack log
+// 2: the crack log; 3: Hertz–Mindlin and linear histories without the unused moment (24 B less
+// per contact slot), so a version-2 file of those laws would be misread: refused by version.
+constexpr std::uint32_t kFormatVersion = 3;
 
 // Arrays of Eigen vectors and law histories are copied by their bytes: they are plain doubles
 // (Eigen::Vector3d is three doubles without padding), though not formally trivially copyable.
