@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -58,23 +59,34 @@ void hold_walls(Simulation& sim) {
 struct SettleOutcome {
   int steps = 0;
   double force_ratio = 0.0;
+  bool quiet = true;  // the `quiet` predicate held at the end
 };
 
-// Quasi-static relaxation with true masses and the automatic time step.
+// Quasi-static relaxation with true masses and the automatic time step, until the unbalanced-force
+// ratio is at most force_ratio (checked every 10 steps). With a `quiet` predicate, the relaxation
+// goes on for up to quiet_steps steps past the first time the force ratio is met, until the
+// predicate holds too (ending, as always, on a step that meets the force ratio).
 SettleOutcome settle(Simulation& sim, double damping, int min_steps, int max_steps,
-                     double force_ratio) {
+                     double force_ratio, const std::function<bool()>& quiet = {},
+                     int quiet_steps = 0) {
   Controls& c = sim.controls();
   c.local_damping = damping;
   c.density_scaling = false;
   c.fixed_timestep = 0.0;
   c.timestep_interval = 10;  // the true-mass Δt is known right after the masses change
   SettleOutcome out;
+  int force_met_at = -1;
   for (out.steps = 0; out.steps < max_steps;) {
     sim.run(10);
     out.steps += 10;
     out.force_ratio = sim.unbalanced_force_ratio();
-    if (out.steps >= min_steps && out.force_ratio <= force_ratio) break;
+    if (out.steps < min_steps || !(out.force_ratio <= force_ratio)) continue;
+    if (force_met_at < 0) force_met_at = out.steps;
+    if (!quiet) break;
+    out.quiet = quiet();
+    if (out.quiet || out.steps - force_met_at >= quiet_steps) break;
   }
+  if (quiet) out.quiet = quiet();
   return out;
 }
 
@@ -194,17 +206,55 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
                       sim.define_group(result.transducers.back().receiver)});
   }
 
+  // Pulse amplitudes: v0 = ε d̄ π f.
+  const double p_amplitude = o.strain_amplitude * diameter * kPi * o.p_frequency;
+  const double s_amplitude = o.strain_amplitude * diameter * kPi * o.s_frequency;
+  // The receivers are quiet when none drifts along a polarization faster than background_fraction
+  // of that pulse's amplitude: the automatic criterion for the silent twin below. Settling a few
+  // hundred steps longer is cheaper than a twin, which doubles the cost of every record it serves.
+  auto receivers_quiet = [&] {
+    for (std::size_t ai = 0; ai < o.axes.size(); ++ai) {
+      const Vec3 v = sim.mean_velocity(groups[ai][1]);
+      for (int b = 0; b < 3; ++b) {
+        const bool is_p = b == o.axes[ai];
+        if (!is_p && !o.shear_waves) continue;
+        if (std::abs(v[b]) > o.background_fraction * (is_p ? p_amplitude : s_amplitude))
+          return false;
+      }
+    }
+    return true;
+  };
+  const bool settle_quiet =
+      o.subtract_background == BackgroundSubtraction::automatic && o.settle_quiet_steps > 0;
   const SettleOutcome settled =
-      settle(sim, o.settle_damping, o.settle_min_steps, o.settle_max_steps, o.settle_force_ratio);
+      settle(sim, o.settle_damping, o.settle_min_steps, o.settle_max_steps, o.settle_force_ratio,
+             settle_quiet ? std::function<bool()>(receivers_quiet) : std::function<bool()>(),
+             o.settle_quiet_steps);
   result.settle_steps = settled.steps;
   result.settle_force_ratio = settled.force_ratio;
+  result.settle_quiet = settled.quiet;
   result.critical_timestep = sim.state().dt;
   double total_mass = 0.0;
   for (int id = 0; id < static_cast<int>(sim.size()); ++id) total_mass += sim.mass(id);
   result.background_velocity = std::sqrt(2.0 * sim.kinetic_energy() / total_mass);
-  const double f_max = o.shear_waves ? std::max(o.p_frequency, o.s_frequency) : o.p_frequency;
-  result.timestep = std::min(result.critical_timestep, 1.0 / (f_max * o.steps_per_period));
+  // Each pulse gets its own Δt: steps_per_period of its own period, never above the true-mass
+  // critical step (the S pulse's longer period then needs fewer steps).
+  const double p_timestep =
+      std::min(result.critical_timestep, 1.0 / (o.p_frequency * o.steps_per_period));
+  const double s_timestep =
+      std::min(result.critical_timestep, 1.0 / (o.s_frequency * o.steps_per_period));
+  result.timestep = o.shear_waves ? std::min(p_timestep, s_timestep) : p_timestep;
   const Snapshot held = sim.snapshot();
+
+  // The silent twin: the held state without the pulse, stepped in lockstep, its transmitter held
+  // at rest while the pulse lasts (hold_period). Both S pulses of an axis hold it equally long,
+  // so one twin and its record serve both (the record is extended when the second is longer).
+  struct SilentTwin {
+    std::optional<Simulation> sim;
+    double hold_period = 0.0;
+    bool held = false;
+    std::vector<Vec3> receiver;  // its receiver mean velocity at every step
+  };
 
   bool first = true;
   for (std::size_t ai = 0; ai < o.axes.size(); ++ai) {
@@ -214,20 +264,21 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
       directions.push_back({a, other_axis(a, 1)});
       directions.push_back({a, other_axis(a, 2)});
     }
+    SilentTwin twin;
     for (const PulseDirection& dir : directions) {
       if (!first) sim.restore(held);
       first = false;
       Controls& c = sim.controls();
       c.local_damping = result.local_damping;
       c.density_scaling = false;
-      c.fixed_timestep = result.timestep;
+      c.fixed_timestep = dir.is_p() ? p_timestep : s_timestep;
       c.track_energy = o.track_slip;
 
       ProbeTrace tr;
       tr.direction = dir;
       tr.frequency = dir.is_p() ? o.p_frequency : o.s_frequency;
-      tr.amplitude = o.strain_amplitude * diameter * kPi * tr.frequency;
-      tr.dt = result.timestep;
+      tr.amplitude = dir.is_p() ? p_amplitude : s_amplitude;
+      tr.dt = c.fixed_timestep;
       tr.distance = result.transducers[ai].distance;
       tr.front_distance = result.transducers[ai].front_distance;
       tr.onset_time = std::numeric_limits<double>::quiet_NaN();
@@ -248,9 +299,32 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
                                  (o.subtract_background == BackgroundSubtraction::automatic &&
                                   (!(settled.force_ratio <= o.settle_force_ratio) ||
                                    drift > o.background_fraction * tr.amplitude));
-      // The silent twin: the held state without the pulse, stepped in lockstep.
-      std::optional<Simulation> silent;
-      if (tr.background_subtracted) silent.emplace(sim);
+      if (tr.background_subtracted && !(twin.sim && twin.hold_period == period)) {
+        twin.sim.emplace(sim);
+        twin.hold_period = period;
+        twin.held = false;
+        twin.receiver.clear();
+      }
+      // The twin's receiver velocity at step k (stepping it on first use).
+      auto background = [&](int k) {
+        while (static_cast<int>(twin.receiver.size()) <= k) {
+          const double t = (twin.receiver.size() + 0.5) * tr.dt;
+          // The twin's transmitter is held at rest meanwhile: both systems then carry the same
+          // constraints, and their difference is exactly the response to the pulse (linear
+          // limit); a free twin transmitter would leave its drift out of the pulsed one.
+          if (t < period) {
+            twin.sim->prescribe_velocity(transmitter, Vec3::Zero());
+            twin.held = true;
+          } else if (twin.held) {
+            twin.sim->release_group(transmitter);
+            twin.held = false;
+          }
+          twin.sim->step();
+          ++result.silent_twin_steps;
+          twin.receiver.push_back(twin.sim->mean_velocity(receiver));
+        }
+        return twin.receiver[k];
+      };
 
       for (int k = 0; k < o.max_record_steps; ++k) {
         // Leapfrog: the velocity set for this step is v_{k+½}, at (k + ½) Δt.
@@ -261,21 +335,15 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
           Vec3 v = Vec3::Zero();
           v[dir.polarization] = v_source;
           sim.prescribe_velocity(transmitter, v);
-          // The twin's transmitter is held at rest meanwhile: both systems then carry the same
-          // constraints, and their difference is exactly the response to the pulse (linear
-          // limit); a free twin transmitter would leave its drift out of the pulsed one.
-          if (silent) silent->prescribe_velocity(transmitter, Vec3::Zero());
           prescribed = true;
         } else if (prescribed) {
           sim.release_group(transmitter);
-          if (silent) silent->release_group(transmitter);
           prescribed = false;
         }
         sim.step();
         Vec3 v_rx = sim.mean_velocity(receiver);
-        if (silent) {
-          silent->step();
-          const Vec3 v_bg = silent->mean_velocity(receiver);
+        if (tr.background_subtracted) {
+          const Vec3 v_bg = background(k);
           tr.receiver_background.push_back(v_bg[dir.polarization]);
           v_rx -= v_bg;
         }

@@ -5,11 +5,12 @@
 // A probe is non-destructive: it snapshots the simulation, holds every wall where it is (velocity
 // 0), settles the specimen with quasi-static damping and true masses, switches to dynamic mode
 // (local damping α = tanh(π / (2Q)) from a target Q, true masses, never density scaling, a fixed
-// Δt of at least steps_per_period steps per period of the pulse, freeze_plasticity on where the
-// pair law has it), fires one single-cycle sine velocity pulse per direction and records the
-// source velocity and the receiver's mean velocity at every step, then restores the snapshot: the
-// loading path is bitwise the same with and without probes. Picking is not done here (the engine
-// records raw traces; verification/dynamic_probe.hpp calls the signal module).
+// Δt of at least steps_per_period steps per period of each pulse and at most the critical step,
+// freeze_plasticity on where the pair law has it), fires one single-cycle sine velocity pulse per
+// direction and records the source velocity and the receiver's mean velocity at every step, then
+// restores the snapshot: the loading path is bitwise the same with and without probes. Picking is
+// not done here (the engine records raw traces; verification/dynamic_probe.hpp calls the signal
+// module).
 //
 // Transducers: all elements whose centres lie in two slabs normal to the propagation axis (the
 // transmitter and the receiver), inside the specimen, and farther than lateral_margin from the
@@ -27,7 +28,9 @@
 // reach its force ratio) and the receiver's own drift can exceed the onset level before any wave
 // arrives, which ends the record early and makes every picker fire on the drift. A silent twin —
 // a copy of the held state stepped in lockstep without the pulse — records that motion, and the
-// trace is the difference, sample by sample (the pulse is small: superposition holds).
+// trace is the difference, sample by sample (the pulse is small: superposition holds). The two S
+// pulses of an axis share one twin (same held state, same hold of the transmitter). On a settled
+// stage the settle's drift criterion (settle_quiet_steps) makes the twin unnecessary.
 //
 // Conventions: SI units; compression positive; times of trace samples are (k + ½) Δt from the
 // pulse start (the leapfrog velocities are half-step values), the same for source and receiver.
@@ -92,17 +95,25 @@ struct ProbeOptions {
   // ultrasonic frequencies); α = tanh(π / (2Q)). <= 0: no damping (α = 0).
   double quality_factor = 30.0;
   bool freeze_plasticity = true;  // where the pair law has the switch
-  int steps_per_period = 20;      // at least, of the highest pulse frequency (physics.md §7.1)
+  int steps_per_period = 20;      // at least, of each pulse's frequency (physics.md §7.1)
   // Settling before the snapshot of the held stage: local damping, true masses, automatic Δt,
   // until the unbalanced-force ratio is below settle_force_ratio (checked every 10 steps).
   double settle_damping = 0.7;
   int settle_min_steps = 20;
   int settle_max_steps = 4000;
   double settle_force_ratio = 1e-4;
+  // With automatic background subtraction, the settle goes on for up to this many steps past the
+  // force ratio until every receiver drifts along every pulse polarization by at most
+  // background_fraction of that pulse's amplitude (the twin's criterion): on a settled stage a
+  // few dozen steps spare the silent twin, which costs as many steps as the record it serves.
+  int settle_quiet_steps = 400;
   // Record length: until record_factor × the receiver's onset time + 2 pulse periods, where the
   // onset is when the receiver first reaches onset_fraction of v0; at most max_record_steps.
   double record_factor = 3.0;
-  double onset_fraction = 0.05;
+  // 1 %: twice the drift a quiet receiver may have (background_fraction); at 5 % the P arrival
+  // of the default specimen at 5 MPa (peak ~5 % of v0 at 13 mm) was missed, and the record ran
+  // to the min_velocity bound (1598 instead of 240 steps).
+  double onset_fraction = 0.01;
   // Nor longer than the record of a wave arriving at min_velocity (m/s: far below the S velocity
   // of any bonded or stressed packing, ~1000 m/s in the paper's specimen), which bounds the cost
   // when the arrival stays below onset_fraction (strong attenuation at low stress).
@@ -142,10 +153,12 @@ struct ProbeResult {
   std::vector<ProbeTrace> traces;        // per axis: P, then S along (axis+1)%3, (axis+2)%3
   double local_damping = 0.0;            // α of the dynamic phase
   double quality_factor = 0.0;
-  double timestep = 0.0;           // Δt of the dynamic phase (s)
+  double timestep = 0.0;           // the shortest Δt of the dynamic phase (s); per pulse: trace dt
   double critical_timestep = 0.0;  // automatic (true-mass) Δt at the held stage (s)
   int settle_steps = 0;
   double settle_force_ratio = 0.0;   // unbalanced-force ratio after settling
+  bool settle_quiet = true;          // the receivers met the drift criterion after settling
+  int silent_twin_steps = 0;         // engine steps of the silent twins (background subtraction)
   double background_velocity = 0.0;  // RMS particle speed after settling (m/s): the noise
   double density = 0.0;              // specimen density: true particle mass / box volume
   bool plasticity_frozen = false;    // the pair law had freeze_plasticity and it was set

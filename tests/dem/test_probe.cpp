@@ -2,6 +2,7 @@
 // (Li & Fjær 2012 §3; physics.md §6.2, §6.7, §7.1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -98,8 +99,10 @@ TEST(Probe, PulseIsOneSineCycleWithAtLeastTwentyStepsPerPeriod) {
       1e-9 * 3310.0);
   for (const ProbeTrace& tr : r.traces) {
     const double period = 1.0 / tr.frequency;
+    // Each pulse its own Δt: 20 steps per its own period, capped by the critical step.
     EXPECT_LE(tr.dt, period / 20.0 * (1 + 1e-12));
-    EXPECT_EQ(tr.dt, r.timestep);
+    EXPECT_EQ(tr.dt, std::min(r.critical_timestep, 1.0 / (tr.frequency * 20)));
+    EXPECT_GE(tr.dt, r.timestep);
     // v0 = ε d̄ π f with ε = 1e-5, d̄ = 1 mm.
     EXPECT_NEAR(tr.amplitude, 1e-5 * 1e-3 * std::numbers::pi * tr.frequency, 1e-12);
     double peak = 0.0;
@@ -114,6 +117,7 @@ TEST(Probe, PulseIsOneSineCycleWithAtLeastTwentyStepsPerPeriod) {
     EXPECT_EQ(tr.source.size(), tr.receiver.size());
     EXPECT_GT(tr.peak_receiver_velocity, 0.0);
   }
+  EXPECT_EQ(r.timestep, r.traces[0].dt);  // the shortest: the P pulse's
   EXPECT_EQ(r.traces[0].frequency, 600e3);
   EXPECT_EQ(r.traces[1].frequency, 400e3);
 }
