@@ -59,7 +59,6 @@ void hold_walls(Simulation& sim) {
 struct SettleOutcome {
   int steps = 0;
   double force_ratio = 0.0;
-  bool quiet = true;  // the `quiet` predicate held at the end
 };
 
 // Quasi-static relaxation with true masses and the automatic time step, until the unbalanced-force
@@ -83,10 +82,8 @@ SettleOutcome settle(Simulation& sim, double damping, int min_steps, int max_ste
     if (out.steps < min_steps || !(out.force_ratio <= force_ratio)) continue;
     if (force_met_at < 0) force_met_at = out.steps;
     if (!quiet) break;
-    out.quiet = quiet();
-    if (out.quiet || out.steps - force_met_at >= quiet_steps) break;
+    if (quiet() || out.steps - force_met_at >= quiet_steps) break;
   }
-  if (quiet) out.quiet = quiet();
   return out;
 }
 
@@ -146,12 +143,20 @@ Transducers make_transducers(const Simulation& sim, const TransducerOptions& o) 
   const int b = other_axis(a, 1), c = other_axis(a, 2);
   const double margin_b = o.axis_margin[b] >= 0.0 ? o.axis_margin[b] : margin;
   const double margin_c = o.axis_margin[c] >= 0.0 ? o.axis_margin[c] : margin;
+  const double rx_margin_b =
+      o.receiver_axis_margin[b] >= 0.0 ? o.receiver_axis_margin[b] : margin_b;
+  const double rx_margin_c =
+      o.receiver_axis_margin[c] >= 0.0 ? o.receiver_axis_margin[c] : margin_c;
+  auto within = [&](const Vec3& x, double mb, double mc) {
+    return x[b] >= box.lo[b] + mb && x[b] <= box.hi[b] - mb && x[c] >= box.lo[c] + mc &&
+           x[c] <= box.hi[c] - mc;
+  };
   for (int id = 0; id < static_cast<int>(sim.size()); ++id) {
     const Vec3 x = sim.position(id);
-    if (x[b] < box.lo[b] + margin_b || x[b] > box.hi[b] - margin_b) continue;
-    if (x[c] < box.lo[c] + margin_c || x[c] > box.hi[c] - margin_c) continue;
-    if (std::abs(x[a] - t_centre) <= 0.5 * thickness) t.transmitter.push_back(id);
-    if (std::abs(x[a] - r_centre) <= 0.5 * thickness) t.receiver.push_back(id);
+    if (std::abs(x[a] - t_centre) <= 0.5 * thickness && within(x, margin_b, margin_c))
+      t.transmitter.push_back(id);
+    if (std::abs(x[a] - r_centre) <= 0.5 * thickness && within(x, rx_margin_b, rx_margin_c))
+      t.receiver.push_back(id);
   }
   require(!t.transmitter.empty() && !t.receiver.empty(),
           "a transducer slab holds no element (slab_thickness " + std::to_string(thickness) +
@@ -176,6 +181,7 @@ Transducers make_transducers(const Simulation& sim, const TransducerOptions& o) 
 
 ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
   require(!o.axes.empty(), "no probe axis given");
+  require(o.compressional_waves || o.shear_waves, "neither P nor S pulses asked for");
   for (int a : o.axes)
     require(a >= 0 && a <= 2, "probe axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(a));
   require(o.p_frequency > 0.0 && o.s_frequency > 0.0, "pulse frequencies must be > 0");
@@ -217,7 +223,7 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
       const Vec3 v = sim.mean_velocity(groups[ai][1]);
       for (int b = 0; b < 3; ++b) {
         const bool is_p = b == o.axes[ai];
-        if (!is_p && !o.shear_waves) continue;
+        if (is_p ? !o.compressional_waves : !o.shear_waves) continue;
         if (std::abs(v[b]) > o.background_fraction * (is_p ? p_amplitude : s_amplitude))
           return false;
       }
@@ -232,7 +238,7 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
              o.settle_quiet_steps);
   result.settle_steps = settled.steps;
   result.settle_force_ratio = settled.force_ratio;
-  result.settle_quiet = settled.quiet;
+  result.settle_quiet = receivers_quiet();
   result.critical_timestep = sim.state().dt;
   double total_mass = 0.0;
   for (int id = 0; id < static_cast<int>(sim.size()); ++id) total_mass += sim.mass(id);
@@ -243,7 +249,9 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
       std::min(result.critical_timestep, 1.0 / (o.p_frequency * o.steps_per_period));
   const double s_timestep =
       std::min(result.critical_timestep, 1.0 / (o.s_frequency * o.steps_per_period));
-  result.timestep = o.shear_waves ? std::min(p_timestep, s_timestep) : p_timestep;
+  result.timestep = !o.shear_waves           ? p_timestep
+                    : !o.compressional_waves ? s_timestep
+                                             : std::min(p_timestep, s_timestep);
   const Snapshot held = sim.snapshot();
 
   // The silent twin: the held state without the pulse, stepped in lockstep, its transmitter held
@@ -259,7 +267,8 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
   bool first = true;
   for (std::size_t ai = 0; ai < o.axes.size(); ++ai) {
     const int a = o.axes[ai];
-    std::vector<PulseDirection> directions{{a, a}};
+    std::vector<PulseDirection> directions;
+    if (o.compressional_waves) directions.push_back({a, a});
     if (o.shear_waves) {
       directions.push_back({a, other_axis(a, 1)});
       directions.push_back({a, other_axis(a, 2)});

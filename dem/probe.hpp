@@ -52,6 +52,9 @@ struct TransducerOptions {
   // Per global axis (x, y, z): a margin >= 0 here replaces lateral_margin for the walls of that
   // axis (e.g. a plane shear wave in a block wide along its polarization only).
   std::array<double, 3> axis_margin{-1.0, -1.0, -1.0};
+  // Per global axis, for the receiver only (>= 0 replaces the margin above): a receiver confined
+  // to the middle of a wide transmitter (a plane wave whose edge diffraction arrives late).
+  std::array<double, 3> receiver_axis_margin{-1.0, -1.0, -1.0};
 };
 
 struct Transducers {
@@ -85,7 +88,8 @@ enum class BackgroundSubtraction : std::uint8_t {
 };
 
 struct ProbeOptions {
-  std::vector<int> axes{2};  // every axis gets a P and two S (both polarizations) pulses
+  std::vector<int> axes{2};         // every axis gets a P and two S (both polarizations) pulses
+  bool compressional_waves = true;  // the P pulse of every axis
   bool shear_waves = true;
   TransducerOptions transducers;  // its axis is replaced by each entry of `axes`
   double p_frequency = 600e3;     // Hz (the paper)
@@ -150,8 +154,9 @@ struct ProbeTrace {
 
 struct ProbeResult {
   std::vector<Transducers> transducers;  // one per axis, order of options.axes
-  std::vector<ProbeTrace> traces;        // per axis: P, then S along (axis+1)%3, (axis+2)%3
-  double local_damping = 0.0;            // α of the dynamic phase
+  // Per axis: P (if compressional_waves), then S along (axis+1)%3, (axis+2)%3 (if shear_waves).
+  std::vector<ProbeTrace> traces;
+  double local_damping = 0.0;  // α of the dynamic phase
   double quality_factor = 0.0;
   double timestep = 0.0;           // the shortest Δt of the dynamic phase (s); per pulse: trace dt
   double critical_timestep = 0.0;  // automatic (true-mass) Δt at the held stage (s)

@@ -68,6 +68,12 @@ TEST(Probe, TransducersAreSlabsNormalToTheAxisAwayFromTheWalls) {
     EXPECT_GT(x.x(), 0.6e-3);
     EXPECT_LT(x.x(), 3.4e-3);
   }
+  // A receiver margin of its own: the receiver spans the whole width along x, the transmitter not.
+  TransducerOptions wide = o;
+  wide.receiver_axis_margin[0] = 0.0;
+  const Transducers w = make_transducers(sim, wide);
+  EXPECT_EQ(w.transmitter, t.transmitter);
+  EXPECT_EQ(w.receiver.size(), 2u * 4u * 2u);  // 2 layers × 4 columns along x × 2 along y
   // Bad options name what is wrong.
   o.receiver_position = 0.3;
   EXPECT_THROW(make_transducers(sim, o), std::invalid_argument);
@@ -176,6 +182,71 @@ TEST(Probe, BackgroundOfAMovingSpecimenIsSubtracted) {
   EXPECT_LT(subtracted_error, 2e-4 * peak);
 }
 
+// A stage still ringing when the force ratio is met: the settle goes on until the receiver is
+// quiet (drift <= background_fraction of v0), and the silent twin is then not needed; without
+// that wait the drift makes the automatic mode run the twin.
+TEST(Probe, SettleWaitsForAQuietReceiverInsteadOfRunningTheTwin) {
+  ProbeOptions o;
+  o.axes = {2};
+  o.shear_waves = false;
+  o.settle_force_ratio = 1.0;  // met at once: only the receiver's drift keeps the settle going
+  o.settle_damping = 0.1;      // light: the kick rings for a few hundred steps
+  o.settle_min_steps = 10;
+  o.transducers.slab_thickness = 1.2e-3;
+  o.transducers.lateral_margin = 0.1e-3;
+  o.max_record_steps = 300;
+  auto run = [&](int quiet_steps) {
+    Simulation sim = column();
+    sim.controls().local_damping = 0.7;
+    for (int k = 0; k < 100 && !(k > 0 && sim.unbalanced_force_ratio() < 1e-9); ++k) sim.run(100);
+    for (int id = 0; id < static_cast<int>(sim.size()); ++id)
+      if (std::abs(sim.position(id).z() - 9e-3) < 1.6e-3) sim.set_velocity(id, {0, 0, 4e-3});
+    ProbeOptions with = o;
+    with.settle_quiet_steps = quiet_steps;
+    return probe(sim, with);
+  };
+  const ProbeResult waited = run(4000);
+  const ProbeResult hurried = run(0);
+  EXPECT_TRUE(waited.settle_quiet);
+  EXPECT_FALSE(waited.traces[0].background_subtracted);
+  EXPECT_EQ(waited.silent_twin_steps, 0);
+  EXPECT_GT(waited.settle_steps, hurried.settle_steps);
+  EXPECT_EQ(hurried.settle_steps, o.settle_min_steps);
+  EXPECT_FALSE(hurried.settle_quiet);
+  EXPECT_TRUE(hurried.traces[0].background_subtracted);
+  EXPECT_EQ(hurried.silent_twin_steps, static_cast<int>(hurried.traces[0].receiver.size()));
+}
+
+// Both S pulses of an axis hold the twin's transmitter equally long: one twin serves both (its
+// record is as long as the longer of the two), and the pulsed traces are those without a twin.
+TEST(Probe, BothShearPulsesShareOneSilentTwin) {
+  ProbeOptions o;
+  o.axes = {2};
+  o.compressional_waves = false;
+  o.transducers.slab_thickness = 1.2e-3;
+  o.transducers.lateral_margin = 0.1e-3;
+  o.max_record_steps = 400;
+  Simulation sim = column();
+  o.subtract_background = BackgroundSubtraction::always;
+  const ProbeResult with = probe(sim, o);
+  o.subtract_background = BackgroundSubtraction::never;
+  const ProbeResult without = probe(sim, o);
+  ASSERT_EQ(with.traces.size(), 2u);
+  EXPECT_FALSE(with.traces[0].direction.is_p());
+  const std::size_t longer =
+      std::max(with.traces[0].receiver.size(), with.traces[1].receiver.size());
+  EXPECT_EQ(with.silent_twin_steps, static_cast<int>(longer));
+  for (int p = 0; p < 2; ++p) {
+    const ProbeTrace &a = with.traces[p], &b = without.traces[p];
+    ASSERT_EQ(a.receiver_background.size(), a.receiver.size());
+    double peak = 0.0;
+    for (double v : b.receiver) peak = std::max(peak, std::abs(v));
+    const std::size_t n = std::min(a.receiver.size(), b.receiver.size());
+    for (std::size_t k = 0; k < n; ++k)
+      EXPECT_NEAR(a.receiver[k] + a.receiver_background[k], b.receiver[k], 1e-12 * peak);
+  }
+}
+
 TEST(Probe, BadOptionsAreRejected) {
   Simulation sim = column();
   ProbeOptions o;
@@ -186,6 +257,10 @@ TEST(Probe, BadOptionsAreRejected) {
   EXPECT_THROW(probe(sim, o), std::invalid_argument);
   o = {};
   o.strain_amplitude = 0.0;
+  EXPECT_THROW(probe(sim, o), std::invalid_argument);
+  o = {};
+  o.compressional_waves = false;
+  o.shear_waves = false;
   EXPECT_THROW(probe(sim, o), std::invalid_argument);
 }
 

@@ -129,6 +129,10 @@ gv::DynamicMeasurement shoot(const FccLattice& lat, Simulation& sim, const Geome
   o.probe.transducers.slab_thickness = 0.5 * s;  // one (100) plane
   o.probe.transducers.lateral_margin = g.margin_cubes * lat.cube();
   if (env("MARGINZ", -1) >= 0) o.probe.transducers.axis_margin[2] = env("MARGINZ", 0) * lat.cube();
+  if (env("RMARGINY", -1) >= 0)
+    o.probe.transducers.receiver_axis_margin[1] = env("RMARGINY", 0) * lat.cube();
+  o.probe.compressional_waves = env("P", 1) != 0;
+  o.probe.record_factor = env("RECORD", 3.0);
   return gv::measure_dynamic(sim, o);
 }
 
