@@ -183,6 +183,11 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
   require(!o.axes.empty(), "no probe axis given");
   require(o.compressional_waves || o.shear_waves, "neither P nor S pulses asked for");
   for (int a : o.axes)
+    require(!o.shear_waves || o.shear_polarization < 0 ||
+                (o.shear_polarization <= 2 && o.shear_polarization != a),
+            "shear_polarization must be -1 (both) or an axis across every probe axis, got " +
+                std::to_string(o.shear_polarization));
+  for (int a : o.axes)
     require(a >= 0 && a <= 2, "probe axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(a));
   require(o.p_frequency > 0.0 && o.s_frequency > 0.0, "pulse frequencies must be > 0");
   require(o.strain_amplitude > 0.0, "strain_amplitude must be > 0");
@@ -223,7 +228,9 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
       const Vec3 v = sim.mean_velocity(groups[ai][1]);
       for (int b = 0; b < 3; ++b) {
         const bool is_p = b == o.axes[ai];
-        if (is_p ? !o.compressional_waves : !o.shear_waves) continue;
+        if (is_p ? !o.compressional_waves
+                 : !o.shear_waves || (o.shear_polarization >= 0 && b != o.shear_polarization))
+          continue;
         if (std::abs(v[b]) > o.background_fraction * (is_p ? p_amplitude : s_amplitude))
           return false;
       }
@@ -269,10 +276,10 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
     const int a = o.axes[ai];
     std::vector<PulseDirection> directions;
     if (o.compressional_waves) directions.push_back({a, a});
-    if (o.shear_waves) {
-      directions.push_back({a, other_axis(a, 1)});
-      directions.push_back({a, other_axis(a, 2)});
-    }
+    if (o.shear_waves)
+      for (int k : {1, 2})
+        if (o.shear_polarization < 0 || o.shear_polarization == other_axis(a, k))
+          directions.push_back({a, other_axis(a, k)});
     SilentTwin twin;
     for (const PulseDirection& dir : directions) {
       if (!first) sim.restore(held);

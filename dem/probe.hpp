@@ -91,6 +91,7 @@ struct ProbeOptions {
   std::vector<int> axes{2};         // every axis gets a P and two S (both polarizations) pulses
   bool compressional_waves = true;  // the P pulse of every axis
   bool shear_waves = true;
+  int shear_polarization = -1;    // >= 0: only the S pulse polarized along this axis
   TransducerOptions transducers;  // its axis is replaced by each entry of `axes`
   double p_frequency = 600e3;     // Hz (the paper)
   double s_frequency = 400e3;     // Hz (the paper)

@@ -1,22 +1,29 @@
 // Case kind `lattice-waves` (cross-check 2): the transducer method on an FCC block of linear
-// springs along [100] at low f/f_c (physics.md §7.4 (f), (h); §6.7), every picker's P velocity
-// against the exact long-wave V_L = a_c sqrt((k_n + k_t)/(2m)).
+// springs along [100] at low f/f_c (physics.md §7.4 (f), (h); §6.7), every picker's velocity
+// against the exact long-wave speeds V_L = a_c sqrt((k_n + k_t)/(2m)) (wave: p) or
+// V_T = (a_c/2) sqrt((k_n + k_t)/m) = V_L/√2 (wave: s).
 //
 // The block (dem/lattice.hpp): cells[0] cubes along x, pre-compressed, held by six walls
-// k_wall = wall_stiffness_factor × k_n (a plane P wave needs zero lateral strain; soft walls let
-// the cross-section breathe), lateral surface densities corrected for the plane P wave;
-// one-plane transducers on (100) planes `transmitter_plane` and `receiver_plane` over the whole
-// cross-section, no damping (α = 0).
+// k_wall = wall_stiffness_factor × k_n; one-plane transducers on (100) planes
+// `transmitter_plane` and `receiver_plane`, no damping (α = 0).
 //
-// S waves are not measured. The walls are one law for all six faces: stiff enough for the P
-// wave (100 k_n), the walls normal to an S polarization pin the transverse motion of the surface
-// particles and nothing arrives (no pick; measured); soft (0.01 k_n), they need overlaps of
-// hundreds of δ0 and the block does not settle (residual motion ≈ the pulse amplitude) and the
-// first-peak S pick comes out at 0.87 V_T. An exact S shot needs lateral periodicity (the engine
-// has none) or a much wider block (not tried: a 10 × 10-cube cross-section over 55 cubes is
-// 22 000 particles, not a fast case).
+// P: a thin block (a plane P wave needs zero lateral strain: stiff walls, 100 k_n; soft walls let
+// the cross-section breathe), lateral surface densities corrected for the plane P wave,
+// transducers over the whole cross-section.
+//
+// S, polarized along y: the frictionless walls normal to z are exact mirrors of a y-polarized
+// plane wave (it has no z motion and slips freely along them), so the block is thin along z
+// (surface densities corrected for that polarization). The walls normal to y pin the y motion
+// of their particles (no pick at all when they bound a thin block); the block is wide along y
+// instead, the transmitter spans its width and the receiver only the middle
+// 2 × receiver_half_width cubes, so the waves diffracted at the transmitter's ends reach it after
+// the first peak. A 40 × 52 × 2 block (16 640 particles) gave +0.47 % (first peak), 36 × 36 × 2
+// +1.7 %: the diffracted P wave from ends W cubes aside arrives at √(L² + W²)/V_L, before the S
+// first peak at ≈ L/V_T + T/4 unless W ≳ 25 cubes for L = 15 cubes at f/f_c = 0.1.
+// The engine has no lateral periodicity, which would make the block exact at any width.
 //
 //   kind: lattice-waves
+//   wave: p                        # p | s
 //   cells: [55, 2, 2]
 //   radius: 0.5 mm
 //   density: 3310 kg/m3
@@ -27,6 +34,7 @@
 //   frequency_ratio: 0.1           # f / f_c, f_c the [100] longitudinal cut-off
 //   transmitter_plane: 40          # (100) planes counted from x = 0
 //   receiver_plane: 70
+//   receiver_half_width: 2         # s only: cubes each side of the middle along y
 //   settle_force_ratio: 1e-5
 #include <fmt/core.h>
 
@@ -46,11 +54,11 @@ namespace grainwave::verification {
 
 namespace {
 
-std::string picker_quantity(signal::Method method) {
+std::string picker_quantity(signal::Method method, bool shear = false) {
   std::string name(signal::method_name(method));
   for (char& ch : name)
     if (ch == '-') ch = '_';
-  return "vp_relative_error_" + name;
+  return (shear ? "vs_relative_error_" : "vp_relative_error_") + name;
 }
 
 }  // namespace
@@ -59,12 +67,17 @@ CaseKind lattice_waves_case_kind() {
   CaseKind kind;
   kind.name = "lattice-waves";
   kind.summary =
-      "P wave shot along [100] through an FCC block of linear springs, every picker vs the exact "
-      "long-wave velocity (physics.md 7.4 f, h)";
-  kind.quantities = {"vp_relative_error", "distance_planes", "wave_strain", "slip_work"};
-  for (signal::Method m : signal::kAllMethods) kind.quantities.push_back(picker_quantity(m));
+      "P or S wave shot along [100] through an FCC block of linear springs, every picker vs the "
+      "exact long-wave velocity (physics.md 7.4 f, h)";
+  kind.quantities = {"vp_relative_error", "vs_relative_error", "distance_planes", "wave_strain",
+                     "slip_work"};
+  for (signal::Method m : signal::kAllMethods) {
+    kind.quantities.push_back(picker_quantity(m));
+    kind.quantities.push_back(picker_quantity(m, true));
+  }
   kind.expected_seconds = 20.0;
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
+    const bool shear = c.choice("wave", {"p", "s"}, "p") == "s";
     std::array<int, 3> cells{55, 2, 2};
     if (c.has("cells")) {
       const std::vector<double> v = c.quantity_list("cells", Dimension::dimensionless);
@@ -84,7 +97,9 @@ CaseKind lattice_waves_case_kind() {
         c.quantity("shear_stiffness", Dimension::dimensionless, 3e6, Bounds::non_negative());
     block.wall_stiffness_factor =
         c.quantity("wall_stiffness_factor", Dimension::dimensionless, 100.0, Bounds::positive());
-    block.plane_wave_faces = {false, true, true};
+    // P: both lateral face pairs corrected; S (y): the mirror faces normal to z only.
+    block.polarization = shear ? 1 : 0;
+    block.plane_wave_faces = {false, !shear, true};
     const double precompression =
         c.quantity("precompression", Dimension::dimensionless, 1e-4, Bounds{0.0, 0.01, true});
     const double frequency_ratio =
@@ -95,6 +110,10 @@ CaseKind lattice_waves_case_kind() {
         static_cast<int>(c.integer("receiver_plane", 70, transmitter + 1, planes - 2));
     const double settle_ratio =
         c.quantity("settle_force_ratio", Dimension::dimensionless, 1e-5, Bounds::positive());
+    const double receiver_half_width =
+        shear ? c.quantity("receiver_half_width", Dimension::dimensionless, 2.0,
+                           Bounds{0.0, 0.5 * cells[1], true, false})
+              : 0.0;
     return [=](const CaseContext& ctx) -> Measurements {
       const double d = 2.0 * block.radius * (1.0 - precompression);
       const dem::Lattice lattice =
@@ -109,8 +128,11 @@ CaseKind lattice_waves_case_kind() {
       const double s = exact.plane_spacing();
       DynamicProbeOptions o;
       o.probe.axes = {0};
-      o.probe.shear_waves = false;
+      o.probe.compressional_waves = !shear;
+      o.probe.shear_waves = shear;
+      o.probe.shear_polarization = 1;
       o.probe.p_frequency = frequency_ratio * exact.cutoff_frequency();
+      o.probe.s_frequency = o.probe.p_frequency;
       o.probe.quality_factor = 0.0;  // α = 0
       o.probe.settle_force_ratio = settle_ratio;
       o.probe.settle_max_steps = 40000;
@@ -119,24 +141,32 @@ CaseKind lattice_waves_case_kind() {
       o.probe.transducers.receiver_position = (receiver * s - lo) / (hi - lo);
       o.probe.transducers.slab_thickness = 0.5 * s;  // one (100) plane
       o.probe.transducers.lateral_margin = 0.05 * lattice.cube_edge;
-      ctx.report(fmt::format("P shot at f/f_c = {:.2g}", frequency_ratio));
+      if (shear) {
+        const double width = sim.model().box.hi[1] - sim.model().box.lo[1];
+        o.probe.transducers.receiver_axis_margin[1] =
+            0.5 * width - receiver_half_width * lattice.cube_edge;
+        o.probe.record_factor = 3.0;
+      }
+      ctx.report(fmt::format("{} shot at f/f_c = {:.2g}", shear ? "S" : "P", frequency_ratio));
       const DynamicMeasurement m = measure_dynamic(sim, o);
       write_traces(m.probe, ctx.out_dir, "lattice");
 
       const PulseMeasurement& pulse = m.pulses.at(0);
-      const double v0 = exact.longitudinal_velocity();
+      const double v0 = shear ? exact.transverse_velocity() : exact.longitudinal_velocity();
       Measurements out{{"distance_planes", pulse.distance / s},
                        {"wave_strain", pulse.wave_strain},
                        {"slip_work", pulse.slip_work}};
-      StageTable picks({"picker", "Vp_m_s", "Vp_exact_m_s"});
+      StageTable picks(shear ? std::vector<std::string>{"picker", "Vs_m_s", "Vs_exact_m_s"}
+                             : std::vector<std::string>{"picker", "Vp_m_s", "Vp_exact_m_s"});
       for (signal::Method method : signal::kAllMethods) {
         const auto* pick = pulse.pick(method);
         const double v = pick ? pick->velocity : std::numeric_limits<double>::quiet_NaN();
-        out[picker_quantity(method)] = std::abs(v / v0 - 1.0);
+        out[picker_quantity(method, shear)] = std::abs(v / v0 - 1.0);
         picks.add_row({double(static_cast<int>(method)), v, v0});
       }
       picks.write(ctx.out_dir / "picks.csv");
-      out["vp_relative_error"] = out[picker_quantity(signal::Method::first_peak)];
+      out[shear ? "vs_relative_error" : "vp_relative_error"] =
+          out[picker_quantity(signal::Method::first_peak, shear)];
       return out;
     };
   };

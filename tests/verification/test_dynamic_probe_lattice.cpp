@@ -220,6 +220,51 @@ TEST(DynamicProbeLattice, LongWavePVelocityWithinOnePercent) {
   EXPECT_LE(m.probe.timestep, 1.0 / (0.1 * p.lat.f_c() * 20));
 }
 
+// The S wave along [100], polarized along y (C44: V_T = (a_c/2) sqrt((k_n + k_t)/m) = V_L/√2).
+// The frictionless walls normal to z are mirrors of a y-polarized plane wave, so 2 cubes along z
+// suffice (surface densities corrected for that polarization); the walls normal to y pin the
+// y motion, so the block is 52 cubes wide along y, the transmitter spans the width and the
+// receiver only the middle 4 cubes: the waves diffracted at the transmitter's ends then arrive
+// after the first peak (36 cubes wide: +1.7 %). Transducers on planes 24 and 54 (the end walls
+// 12 and 13 cubes away), k_wall = k_n.
+TEST(DynamicProbeLattice, LongWaveSVelocityWithinOnePercent) {
+  FccLattice lat;
+  lat.wall_stiffness_factor = 1.0;
+  const Geometry g{40, 52, 2, 24, 30, 0.05};
+  Simulation sim = lat.build(g.nx, g.ny, g.nz, 1, {false, false, true});
+  sim.set_threads(2);
+  const double lo = sim.model().box.lo[0], hi = sim.model().box.hi[0];
+  const double s = lat.plane_spacing();
+  gv::DynamicProbeOptions o;
+  o.probe.axes = {0};
+  o.probe.compressional_waves = false;
+  o.probe.shear_polarization = 1;
+  o.probe.s_frequency = 0.1 * lat.f_c();
+  o.probe.quality_factor = 0.0;  // α = 0
+  o.probe.settle_force_ratio = 1e-5;
+  o.probe.settle_max_steps = 20000;
+  o.probe.transducers.transmitter_position = (g.first_plane * s - lo) / (hi - lo);
+  o.probe.transducers.receiver_position = ((g.first_plane + g.planes) * s - lo) / (hi - lo);
+  o.probe.transducers.slab_thickness = 0.5 * s;  // one (100) plane
+  o.probe.transducers.lateral_margin = g.margin_cubes * lat.cube();
+  const double width = sim.model().box.hi[1] - sim.model().box.lo[1];
+  o.probe.transducers.receiver_axis_margin[1] = 0.5 * width - 2.0 * lat.cube();
+  const auto m = gv::measure_dynamic(sim, o);
+  ASSERT_EQ(m.pulses.size(), 1u);
+  const auto& pulse = m.pulses[0];
+  EXPECT_EQ(pulse.direction.polarization, 1);
+  EXPECT_NEAR(pulse.distance, 30 * s, 1e-3 * s);
+  // The receiver is the middle of the transmitter's width.
+  EXPECT_LT(m.probe.transducers[0].receiver.size(), m.probe.transducers[0].transmitter.size() / 5);
+  const double exact = lat.v_transverse();
+  EXPECT_NEAR(exact, lat.v_longitudinal() / std::sqrt(2.0), 1e-9 * exact);
+  print_row(0.1, pulse, exact, kNaN());
+  const auto* first = pulse.pick(gs::Method::first_peak);
+  ASSERT_NE(first, nullptr);
+  EXPECT_NEAR(first->velocity / exact, 1.0, 0.01);
+  EXPECT_EQ(m.probe.traces[0].slip_work, 0.0);
+}
+
 // physics.md §7.4 (h): in the dispersive regime the first-peak pick is compared with a reference
 // made with the same source and the same pick rule (the recorded source propagated through the
 // exact dispersion of the leapfrog lattice), not with the group/phase bracket. Measured: −0.09 %

@@ -177,10 +177,18 @@ TEST(LatticeCases, BadKeysAreRefusedWithFileLineAndKey) {
   e = error_of(kScaling, "[1 MPa, 3 MPa, 10 MPa, 30 MPa]\n    checks:\n      - {id: h.vp",
                "[1 MPa, 30 MPa, 10 MPa, 3 MPa]\n    checks:\n      - {id: h.vp");
   EXPECT_TRUE(has(e, "s.yaml:7: key 'cases.0.stresses'") && has(e, "increasing")) << e;
+  e = error_of(kWaves, "frequency_ratio: 0.1", "frequency_ratio: 0.1\n    wave: q");
+  EXPECT_TRUE(has(e, "key 'cases.0.wave'") && has(e, "p") && has(e, "s")) << e;
+  // The receiver's half width is an S-wave key (a P shot's transducers span the section).
+  e = error_of(kWaves, "frequency_ratio: 0.1", "frequency_ratio: 0.1\n    receiver_half_width: 1");
+  EXPECT_TRUE(has(e, "key 'cases.0.receiver_half_width': unknown key")) << e;
+  e = error_of(kWaves, "frequency_ratio: 0.1",
+               "frequency_ratio: 0.1\n    wave: s\n    receiver_half_width: 1.5");
+  EXPECT_TRUE(has(e, "key 'cases.0.receiver_half_width'")) << e;  // cells [55, 2, 2]: at most 1
   e = error_of(kWaves, "cells: [55, 2, 2]", "cells: [55, 2]");
   EXPECT_TRUE(has(e, "s.yaml:5: key 'cases.0.cells'")) << e;
   e = error_of(kWaves, "receiver_plane: 70", "receiver_plane: 30");
   EXPECT_TRUE(has(e, "key 'cases.0.receiver_plane'")) << e;
-  e = error_of(kWaves, "quantity: distance_planes", "quantity: vs_relative_error");
-  EXPECT_TRUE(has(e, "key 'cases.0.checks.2.quantity': unknown value 'vs_relative_error'")) << e;
+  e = error_of(kWaves, "quantity: distance_planes", "quantity: vt_relative_error");
+  EXPECT_TRUE(has(e, "key 'cases.0.checks.2.quantity': unknown value 'vt_relative_error'")) << e;
 }

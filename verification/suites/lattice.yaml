@@ -4,8 +4,9 @@
 suite: lattice
 description: >-
   Exact FCC lattice cases: the transducer method along [100] at f/f_c = 0.1 against the exact
-  long-wave P velocity (S not measured: a finite walled block is not the lattice's transverse
-  mode), and hydrostatic compression to 15 MPa with the Li–Fjær law (bonded, unbonded) and
+  long-wave P and S velocities (S polarized along y in a block thin along z, whose frictionless
+  z walls are mirrors of the plane wave, and wide along y, the receiver in its middle), and
+  hydrostatic compression to 15 MPa with the Li–Fjær law (bonded, unbonded) and
   Hertz–Mindlin, P, K_static and K_dynamic against the exact affine answers.
 cases:
   - name: fcc-p-wave
@@ -42,6 +43,39 @@ cases:
         absolute: 1e-6
         detail: The transducers sit on the planes asked for (travel distance 30 plane spacings).
       - id: lattice-waves.no-slip
+        quantity: slip_work
+        at_most: 0
+        detail: The pulse is linear and elastic; no contact slips.
+  - name: fcc-s-wave
+    kind: lattice-waves
+    wave: s
+    cells: [40, 52, 2]
+    radius: 0.5 mm
+    density: 3310 kg/m3
+    normal_stiffness: 1e7
+    shear_stiffness: 3e6
+    precompression: 1e-4
+    wall_stiffness_factor: 1
+    frequency_ratio: 0.1
+    transmitter_plane: 24
+    receiver_plane: 54
+    receiver_half_width: 2
+    settle_force_ratio: 1e-5
+    checks:
+      - id: lattice-waves.vs
+        quantity: vs_relative_error
+        at_most: 0.01
+        detail: >-
+          First-peak Vs (polarization y) within 1 % of V_T = (a_c/2) sqrt((k_n + k_t)/m) = V_L/√2
+          at f/f_c = 0.1 over 30 planes (physics.md §7.4 (f), (h)); the receiver spans the middle
+          4 of 52 cubes, so the waves diffracted at the transmitter's ends arrive after the first
+          peak (+1.7 % on a 36-cube-wide block).
+      - id: lattice-waves.s-distance
+        quantity: distance_planes
+        equals: 30
+        absolute: 1e-6
+        detail: The transducers sit on the planes asked for (travel distance 30 plane spacings).
+      - id: lattice-waves.s-no-slip
         quantity: slip_work
         at_most: 0
         detail: The pulse is linear and elastic; no contact slips.
