@@ -3,6 +3,7 @@
 //
 //   grainwave-probe-bench [--threads N] [--repeats R] [--stress PA]
 //                         [--specimen genesis|stand-in] [--cache FILE] [--build-steps S]
+//                         [--settle-quiet-steps N] [--onset-fraction F]
 //
 // genesis (default): the paper's default specimen (dem::GenesisParams defaults, 4509 elements, the
 // specimen of the quick suite), bonded with the Li–Fjær law, Hertz–Mindlin walls, taken along the
@@ -15,6 +16,7 @@
 // (coordination 3.2, never reaches its servo stress, rattlers keep an RMS speed above the pulse
 // amplitude, the arrival never reaches the onset level), kept for comparison with earlier figures.
 //
+// --settle-quiet-steps and --onset-fraction override those ProbeOptions (for comparisons).
 // Prints the specimen, then per repeat the settle and record step counts, every pulse's record,
 // onset and whether the silent twin ran, and the wall and process CPU seconds of the probe.
 #include <algorithm>
@@ -134,7 +136,7 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "unknown option %s (allowed: --threads, --repeats, --stress, --specimen, "
-                   "--cache, --build-steps)\n",
+                   "--cache, --build-steps, --settle-quiet-steps, --onset-fraction)\n",
                    argv[i]);
       return 2;
     }
