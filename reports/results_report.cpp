@@ -32,6 +32,9 @@ struct FigureRule {
   std::vector<const char*> y2;  // on the right axis
   const char* y_label;
   const char* y2_label;
+  // Set: the rule draws only from the table of this stem, and that table only from such rules
+  // (its columns share names with stages.csv, whose figures it would repeat).
+  const char* table = nullptr;
 };
 
 const std::vector<FigureRule>& figure_rules() {
@@ -130,6 +133,25 @@ const std::vector<FigureRule>& figure_rules() {
        {},
        "log10 V (m/s)",
        ""},
+      // Random packs of the scaling suite (verification/pack_scaling_case.cpp): DEM, EMT with the
+      // DEM's own Z(σ), φ(σ), and the fitted lines (slope = the DEM exponent).
+      {"pack_log_velocities",
+       "log10 V vs log10 sigma_m (random pack: DEM, EMT with the DEM's Z, fitted lines)",
+       "log10_sigma_m_MPa",
+       {"log10_Vp_m_s", "log10_Vp_fit_m_s", "log10_Vp_emt_m_s", "log10_Vs_m_s", "log10_Vs_fit_m_s",
+        "log10_Vs_emt_m_s"},
+       {},
+       "log10 V (m/s)",
+       "",
+       "pack_scaling"},
+      {"pack_affine_moduli",
+       "Dynamic and affine (contact-list) moduli vs mean stress (cross-check 4)",
+       col::kSigmaMean,
+       {col::kKDynamic, col::kKAffine, col::kGDynamic, col::kGAffine},
+       {col::kCoordinationInterior},
+       "modulus (GPa)",
+       "coordination number",
+       "pack_scaling"},
       {"lattice_pressure",
        "Lattice mean stress vs volumetric strain, DEM and exact",
        col::kEpsV,
@@ -407,7 +429,11 @@ ReportSummary render_results_report(const fs::path& dir) {
       const std::string stem = file.stem().string();
       s.blocks.push_back(
           Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});
+      const bool claimed =
+          std::any_of(figure_rules().begin(), figure_rules().end(),
+                      [&](const FigureRule& r) { return r.table != nullptr && stem == r.table; });
       for (const FigureRule& rule : figure_rules()) {
+        if (rule.table ? stem != rule.table : claimed) continue;
         if (!table.has_column(rule.x)) continue;
         const auto x = table.column(rule.x);
         Figure f;

@@ -192,6 +192,7 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
   const std::string source = s.choice("source", {"generate", "import"}, "generate");
   c.bond_gap_tolerance = s.quantity("bond_gap_tolerance", Dimension::dimensionless,
                                     c.bond_gap_tolerance, Bounds{0.0, 0.1});
+  c.bond_pairs = s.flag("bonds", c.bond_pairs);
   if (source == "import") {
     c.source = CaseSpec::Source::import;
     std::filesystem::path f = s.text("file");

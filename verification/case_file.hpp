@@ -14,6 +14,7 @@
 //     density: 3310 kg/m3
 //     seed: 1
 //     bond_gap_tolerance: 1e-6    # pairs with gap <= this x r_min are bonded
+//     bonds: true                 # false: an unbonded pack (the law's unbonded state)
 //     genesis: {stress: 0.1 MPa, friction: 0, tune_friction: false, compaction_stress: 3 MPa,
 //               timestep_scale: 2, unbalanced_force_ratio: 0.01, floater_iterations: 2}
 //   #  source: import, file: packing.txt (x y z r per line, metres), density: 2650 kg/m3
@@ -71,6 +72,7 @@ struct CaseSpec {
   dem::PairLaw pair_law;
   dem::WallLaw wall_law;
   double bond_gap_tolerance = 1e-6;  // specimen.bond_gap_tolerance: bond gap / smallest radius
+  bool bond_pairs = true;            // specimen.bonds: false leaves the pack unbonded
   // Path.
   std::string path_type;
   std::vector<dem::Segment> segments;

@@ -22,10 +22,17 @@ CaseKind lattice_scaling_case_kind();
 // stress-path: a DEM case (specimen, law, stress path, stages, probes) with the measurements of
 // the paper's observations (verification/stress_path_case.cpp).
 CaseKind stress_path_case_kind();
+// pack-scaling: an unbonded random pack (Hertz–Mindlin or power-2) probed through hydrostatic
+// stages: V–σ exponents vs EMT with the DEM's own Z(σ), K_dyn and G_dyn vs the affine estimate
+// of its contact list (cross-checks 3 and 4).
+CaseKind pack_scaling_case_kind();
+// determinism: 1 vs n threads and snapshot round trips (memory, file) end on the same State hash
+// under a bond-breaking load (cross-check 10).
+CaseKind determinism_case_kind();
 
 inline std::vector<CaseKind> all_case_kinds() {
-  return {contact_loops_case_kind(), lattice_waves_case_kind(), lattice_hydrostatic_case_kind(),
-          lattice_scaling_case_kind(), stress_path_case_kind()};
+  return {contact_loops_case_kind(),   lattice_waves_case_kind(), lattice_hydrostatic_case_kind(),
+          lattice_scaling_case_kind(), stress_path_case_kind(),   pack_scaling_case_kind()};
 }
 
 }  // namespace grainwave::verification

@@ -12,6 +12,7 @@
 
 #include "dem/probe.hpp"
 #include "dem/strain_field.hpp"
+#include "verification/affine_contacts.hpp"
 #include "verification/atomic_file.hpp"
 #include "verification/moduli.hpp"
 #include "verification/results.hpp"
@@ -33,11 +34,16 @@ constexpr const char* kServoError = "servo_error";
 constexpr const char* kLoadBearingCoordination = "coordination_load_bearing";
 constexpr const char* kProbeSeconds = "probe_wall_seconds";
 constexpr const char* kAxisNames[] = {"x", "y", "z"};
+// The interior columns (porosity, coordination, affine moduli) leave out this many mean element
+// diameters next to every wall, where the packing is layered (verification/affine_contacts.hpp).
+constexpr double kInteriorMarginDiameters = 2.0;
 
 struct StageRow {
   dem::StageEvent event;
   Eigen::Matrix3d internal;
   double coordination, load_bearing, rattlers, bonds, plastic, unbalanced, kinetic;
+  double porosity;
+  InteriorPacking interior;
   dem::CrackCounts cracks;
   std::unique_ptr<DynamicMeasurement> dynamic;  // traces dropped once written
   double probe_seconds = 0.0;
@@ -92,6 +98,22 @@ bool stress_axis(const dem::Segment& s, int a) {
   return s.axes[a].mode == dem::AxisMode::stress;
 }
 
+// The specimen with the case's laws, bonded (make_bonded_simulation) or, with specimen.bonds
+// false, as an unbonded pack: the same walls and skin, the pairs left in the law's unbonded
+// state (a Li–Fjær pack with p_a = p_b = 0 is the paper's power-2 law, eq 1).
+dem::Simulation make_case_simulation(const dem::Specimen& specimen, const CaseSpec& spec,
+                                     double r_min, int* bonds) {
+  if (spec.bond_pairs)
+    return dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
+                                       spec.bond_gap_tolerance * r_min, bonds);
+  // Hertz–Mindlin has no bond() hook: placed with it, nothing is bonded.
+  const dem::Simulation placed = dem::make_bonded_simulation(
+      specimen, dem::LawChoice<dem::HertzMindlinLaw>{}, spec.wall_law, 0.0, bonds);
+  dem::Model model = placed.model();
+  model.pair_law = spec.pair_law;
+  return dem::Simulation(std::move(model), specimen.position);
+}
+
 }  // namespace
 
 nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
@@ -123,8 +145,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   }
   int bonds = 0;
-  dem::Simulation sim = dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
-                                                    spec.bond_gap_tolerance * r_min, &bonds);
+  dem::Simulation sim = make_case_simulation(specimen, spec, r_min, &bonds);
   sim.set_threads(options.threads);
   sim.controls().local_damping = spec.local_damping;
   sim.controls().track_energy = false;
@@ -158,6 +179,10 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     row.unbalanced = s.unbalanced_force_ratio();
     row.kinetic = s.kinetic_energy();
     row.cracks = s.crack_log().counts();
+    const dem::Box box = s.wall_box();
+    const double box_volume = (box.hi - box.lo).prod();
+    row.porosity = 1.0 - solid / box_volume;
+    row.interior = measure_interior(s, kInteriorMarginDiameters * dem::mean_diameter(s));
     if (spec.probe_every > 0 && ev.segment >= spec.probe_from_segment &&
         (ev.stage % spec.probe_every == 0 || ev.segment_end)) {
       const auto probe_started = std::chrono::steady_clock::now();
@@ -250,7 +275,12 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                                          c::kUnbalancedForce,
                                          c::kKineticEnergy,
                                          kServoError,
-                                         kProbeSeconds});
+                                         kProbeSeconds,
+                                         c::kPorosity,
+                                         c::kPorosityInterior,
+                                         c::kCoordinationInterior,
+                                         c::kKAffine,
+                                         c::kGAffine});
   std::vector<std::vector<double>> base_rows;
   // Dynamic columns (named by the measurement: per picker, per axis) in first-seen order.
   std::vector<std::vector<std::pair<std::string, double>>> dynamic_rows;
@@ -307,7 +337,12 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                          row.unbalanced,
                          row.kinetic,
                          row.event.servo_error,
-                         row.dynamic ? row.probe_seconds : kNaN});
+                         row.dynamic ? row.probe_seconds : kNaN,
+                         row.porosity,
+                         row.interior.porosity,
+                         row.interior.coordination,
+                         row.interior.affine.bulk_modulus / kGPa,
+                         row.interior.affine.shear_modulus / kGPa});
     std::vector<std::pair<std::string, double>> dyn;
     if (row.dynamic) {
       dyn = dynamic_stage_values(*row.dynamic, primary, spec.reference_picker,

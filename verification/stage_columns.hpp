@@ -53,5 +53,13 @@ inline constexpr const char* kCracksShear = "cracks_shear";
 inline constexpr const char* kPlasticIndicator = "eps_c_pz";  // eq (16)
 inline constexpr const char* kUnbalancedForce = "unbalanced_force_ratio";
 inline constexpr const char* kKineticEnergy = "kinetic_energy_J";
+// --- the packing: porosity of the wall box; porosity, pair coordination and the affine (Voigt)
+// moduli of the contact list inside the box shrunk by two mean diameters on every side
+// (verification/affine_contacts.hpp)
+inline constexpr const char* kPorosity = "porosity";
+inline constexpr const char* kPorosityInterior = "porosity_interior";
+inline constexpr const char* kCoordinationInterior = "coordination_interior";
+inline constexpr const char* kKAffine = "K_affine_GPa";
+inline constexpr const char* kGAffine = "G_affine_GPa";
 
 }  // namespace grainwave::verification::columns

@@ -36,6 +36,9 @@
 //                                    23), whichever the stage has. A stage unloads when its ε_z is
 //                                    below the previous stage's; it is virgin when ε_z is at or
 //                                    above every earlier stage's (Fjær's memory rule, ¶18)
+//   k_dynamic_affine_deviation       largest |K_dyn/K_affine − 1| over the probed stages with
+//                                    K_static (all-stress segments; cross-check 4)
+//   g_affine_over_dynamic_min        smallest G_affine/G_dyn over the same stages
 //   dynamic_stages_rejected          probed stages whose ν_dynamic is outside [0, 0.5) (failed
 //   picks,
 //                                    left out of every quantity above)
@@ -205,6 +208,23 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
     m["vs_stress_exponent"] = analytic::fit_power_law(v_sigma, v_s).exponent;
   }
   m["coordination_change"] = n > 0 ? coordination.back() - coordination.front() : kNaN;
+  // Cross-check 4: the probed moduli against the affine estimate of each stage's contact list
+  // (verification/affine_contacts.hpp), on the stages with K_static (all-stress segments).
+  {
+    const auto k_aff = column_or_nan(t, c::kKAffine), g_aff = column_or_nan(t, c::kGAffine),
+               gd = column_or_nan(t, c::kGDynamic);
+    double worst = kNaN, g_min = kNaN;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(ks[i])) continue;
+      const double k_ratio = ratio(kd[i], k_aff[i]);
+      if (std::isfinite(k_ratio) && !(std::abs(k_ratio - 1.0) <= worst))
+        worst = std::abs(k_ratio - 1.0);
+      const double g_ratio = std::isfinite(kd[i]) ? ratio(g_aff[i], gd[i]) : kNaN;
+      if (std::isfinite(g_ratio) && !(g_ratio >= g_min)) g_min = g_ratio;
+    }
+    m["k_dynamic_affine_deviation"] = worst;
+    m["g_affine_over_dynamic_min"] = g_min;
+  }
   const nlohmann::json& by_mode = summary["cracks_by_mode"];
   m["cracks_total"] = summary["cracks_total"].get<double>();
   m["cracks_tensile"] = by_mode["tensile"].get<double>();
@@ -292,6 +312,8 @@ CaseKind stress_path_case_kind() {
                      "inv_p_r_squared",
                      "inv_p_slope",
                      "coordination_change",
+                     "k_dynamic_affine_deviation",
+                     "g_affine_over_dynamic_min",
                      "cracks_total",
                      "cracks_tensile",
                      "cracks_compressive",

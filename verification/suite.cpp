@@ -137,6 +137,7 @@ Suite parse_suite(const ConfigSection& root) {
     sc.run = kind.prepare(c);
     sc.expected_seconds = kind.expected_seconds;
     sc.warms_up = kind.warms_up;
+    sc.note = kind.note;
     c.reject_unknown_keys();
     sc.config_text = c.dump();
     suite.cases.push_back(std::move(sc));
@@ -291,6 +292,10 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
       c.kind = spec.kind;
       c.tolerance = spec.tolerance;
       c.detail = r.completed ? spec.detail : spec.detail + " (case failed: " + r.error + ")";
+      if (r.completed && sc.note) {
+        const std::string note = sc.note(spec.quantity, r.measurements);
+        if (!note.empty()) c.detail += " [" + note + "]";
+      }
       result.checks.push_back(c);
     }
   }

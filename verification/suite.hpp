@@ -77,6 +77,9 @@ struct CaseKind {
   // The run understands CaseContext::warm_up: the suite calls it so, one case at a time with
   // every core, before the cases run in parallel (each on a share of the cores).
   bool warms_up = false;
+  // Optional: the numbers behind a check of `quantity` (e.g. both exponents a difference is
+  // made of), appended in brackets to the check's sentence.
+  std::function<std::string(const std::string& quantity, const Measurements&)> note;
 };
 
 // Every case kind, as listed in verification/case_kinds.hpp (an explicit list: static
@@ -96,6 +99,7 @@ struct SuiteCase {
   CaseRun run;
   double expected_seconds = 0.0;
   bool warms_up = false;
+  std::function<std::string(const std::string& quantity, const Measurements&)> note;
   std::string config_text;  // the case's YAML, for its hash (resume)
 };
 

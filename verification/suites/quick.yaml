@@ -54,6 +54,19 @@ cases:
         detail: >-
           Vp rises with stress; the fitted exponent of Vp ∝ σ_m^n is reported beside the lab
           value 1/4 and Hertz's 1/6 (cross-check 3).
+      - id: hydrostatic.k-dynamic-vs-affine
+        quantity: k_dynamic_affine_deviation
+        at_most: 0.3
+        detail: >-
+          Cross-check 4: K_dyn (eq 15) within 30 % of K_affine = (1/9V) Σ_c k_n |l_c|² of the
+          stage's own contact list (the law's tangent k_n, bonded contacts with k_b; Walton 1987)
+          at every probed stage; the largest |K_dyn/K_affine − 1|.
+      - id: hydrostatic.g-affine-above-dynamic
+        quantity: g_affine_over_dynamic_min
+        at_least: 1
+        detail: >-
+          Cross-check 4: G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) above G_dyn = ρ Vs² at
+          every probed stage (the non-affine softening); the smallest ratio.
   - name: triaxial-5MPa
     kind: stress-path
     case:
@@ -200,3 +213,50 @@ cases:
         equals: 3
         absolute: 0
         detail: The loops pass through the unbonded, bonded and broken states.
+# Numerics (cross-check 10): bitwise reproducibility on a small bonded specimen under a load that
+# breaks bonds.
+  - name: determinism
+    kind: determinism
+    case:
+      name: determinism
+      specimen:
+        count: 200
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.45
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.02}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: hydrostatic, stress: 5 MPa, stress_rate: 1000 MPa/s}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+    stress: 5 MPa
+    strain_rate: 2  # 1/s
+    steps: 8000
+    threads: 2
+    checks:
+      - id: numerics.thread-count
+        quantity: thread_hash_mismatch
+        equals: 0
+        absolute: 0
+        detail: >-
+          The full engine state (positions, velocities, contacts and histories, cracks, walls,
+          energies) after 8000 steps is bitwise the same on 1 and on 2 threads.
+      - id: numerics.snapshot
+        quantity: snapshot_hash_mismatch
+        equals: 0
+        absolute: 0
+        detail: >-
+          A run snapshotted in memory at step 4000 and restored into a fresh simulation ends on
+          the state of the uninterrupted run.
+      - id: numerics.snapshot-file
+        quantity: snapshot_file_hash_mismatch
+        equals: 0
+        absolute: 0
+        detail: The same through a snapshot file.
+      - id: numerics.determinism-covers-cracks
+        quantity: cracks
+        at_least: 1
+        detail: Bonds break during the run, so the comparisons cover the crack log and broken contacts.

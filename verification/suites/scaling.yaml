@@ -1,15 +1,22 @@
-# Velocity–stress scaling (cross-check 3). Lattice half only: FCC lattices of Hertz–Mindlin and
-# power-2 contacts, whose exponents are exact. The random-pack half (unbonded packs probed from 1
-# to 30 MPa, DEM exponent vs the EMT exponent with the DEM's own Z(σ), lab value 1/4) is not here
-# yet.
+# Velocity–stress scaling (cross-check 3) and EMT magnitude (cross-check 4).
+# Lattice half: FCC lattices of Hertz–Mindlin and power-2 contacts, whose exponents are exact.
+# Random-pack half: unbonded packs of the same two laws (1500 elements, genesis-v2, one specimen
+# shared by both) probed at 1, 2, 5, 10, 20, 30 MPa; their exponents against the EMT exponents
+# of the same stages with the DEM's own coordination number Z(σ) and porosity φ(σ), beside the
+# fixed-Z EMT (1/6, 1/4) and the lab value 1/4; K_dyn and G_dyn against the affine estimate of
+# each stage's contact list. Probe frequencies are below the paper's 600/400 kHz: these packs
+# are slower (Vp ~ 1 km/s at 1 MPa for Hertz quartz), and a pulse near the pack's cut-off
+# frequency picks a dispersed, slower velocity at low stress, which would bias the exponent up.
 suite: scaling
 description: >-
   FCC lattices of Hertz–Mindlin (E = 70 GPa, ν = 0.2) and power-2 (the Li–Fjær unbonded state
-  with p_a = p_b = 0) contacts at hydrostatic stresses from 1 to 30 MPa; long-wave [100] Vp, Vs
+  with p_a = p_b = 0) contacts at hydrostatic stresses from 1 to 30 MPa: long-wave [100] Vp, Vs
   from the engine's tangent C11, C44 and K_dyn from its hydrostatic tangent; fitted log–log
-  exponents against exactly 1/6 (Hertz) and 1/4 (power-2). The random-pack half of the
-  cross-check (unbonded packs against EMT with the DEM's own coordination number) is not in this
-  suite yet.
+  exponents against exactly 1/6 (Hertz) and 1/4 (power-2). Unbonded random packs of the same
+  two laws (quartz grains, G_s = 41 GPa, ν_s = 0.1, friction 0.3) probed at six hydrostatic
+  stages from 1 to 30 MPa: fitted Vp, Vs and K_dyn exponents against effective-medium theory
+  with the DEM's own Z(σ) and φ(σ), and K_dyn, G_dyn against the affine (Voigt) estimate of
+  the pack's own contact list.
 cases:
   - name: fcc-hertz-mindlin
     kind: lattice-scaling
@@ -74,3 +81,168 @@ cases:
         quantity: max_k_dynamic_relative_error
         at_most: 1e-5
         detail: K_dyn against the exact hydrostatic tangent (2√2/3)(k_n d0/d² + 2F d0/d³).
+  - name: pack-hertz-mindlin
+    kind: pack-scaling
+    case:
+      name: pack-hertz-mindlin
+      specimen: &pack-specimen
+        count: 1500
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.40
+        aspect: 2
+        density: 2650 kg/m3
+        seed: 1
+        bonds: false
+      law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,
+            friction_coefficient: 0.3}
+      wall_law: {name: hertz-mindlin}
+      path:
+        type: general
+        segments:
+          - {name: 1MPa, x: &s1 {stress: 1 MPa, stress_rate: 1000 MPa/s}, y: *s1, z: *s1}
+          - {name: 2MPa, x: &s2 {stress: 2 MPa, stress_rate: 1000 MPa/s}, y: *s2, z: *s2}
+          - {name: 5MPa, x: &s5 {stress: 5 MPa, stress_rate: 1000 MPa/s}, y: *s5, z: *s5}
+          - {name: 10MPa, x: &s10 {stress: 10 MPa, stress_rate: 1000 MPa/s}, y: *s10, z: *s10}
+          - {name: 20MPa, x: &s20 {stress: 20 MPa, stress_rate: 1000 MPa/s}, y: *s20, z: *s20}
+          - {name: 30MPa, x: &s30 {stress: 30 MPa, stress_rate: 1000 MPa/s}, y: *s30, z: *s30}
+      stages: {every_stress: 1000 MPa}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      strain_slice: {nx: 0}
+      probes: {every: 1, axes: z, shear_waves: true, p_frequency: 300 kHz, s_frequency: 200 kHz}
+    checks:
+      - id: scaling.pack-hertz.all-stages-probed
+        quantity: stages_probed
+        equals: 6
+        absolute: 0
+        detail: Every stage (1, 2, 5, 10, 20, 30 MPa) gave an admissible Vp and Vs pick.
+      - id: scaling.pack-hertz.coordination-rises
+        quantity: coordination_exponent
+        at_least: 0
+        detail: >-
+          The premise of the comparison: the pack's coordination number Z = 2 × pair contacts / N
+          rises with stress (new contacts form as the overlaps grow).
+      - id: scaling.pack-hertz.vp-above-fixed-z
+        quantity: vp_exponent_above_fixed_z
+        at_least: 0
+        detail: >-
+          The known random-pack result: the DEM Vp exponent exceeds the fixed-Z EMT one
+          (1/6), because Z rises with stress.
+      - id: scaling.pack-hertz.vp-exponent-vs-emt
+        quantity: vp_exponent_emt_error
+        at_most: 0.02
+        detail: >-
+          Cross-check 3: |DEM Vp exponent − the Hertz–Mindlin (no slip) EMT exponent with the DEM's own Z(σ) and
+          φ(σ)| over the six stages. 0.02 (~10 % of the exponent) is what the Z(σ) correction is
+          expected to leave: the non-affine softening of G, which relaxes as Z grows, raises the
+          DEM's exponent further, and through 4G/3 in the P modulus it reaches Vp too.
+      - id: scaling.pack-hertz.vp-emt-tracks-better
+        quantity: vp_exponent_emt_gain
+        at_least: 0
+        detail: >-
+          The EMT with the DEM's Z(σ) is nearer the DEM Vp exponent than the fixed-Z EMT
+          (|n_DEM − n_fixed| − |n_DEM − n_Z(σ)| ≥ 0).
+      - id: scaling.pack-hertz.k-exponent-vs-emt
+        quantity: k_exponent_emt_error
+        at_most: 0.04
+        detail: >-
+          |DEM K_dyn exponent − EMT-with-Z(σ) K exponent| (twice the velocity tolerance): the bulk
+          modulus carries no non-affine softening in EMT terms, so Z(σ) should account for it.
+      - id: scaling.pack-hertz.vs-exponent-not-below-emt
+        quantity: vs_exponent_minus_emt
+        at_least: -0.02
+        detail: >-
+          The DEM Vs exponent is not below the EMT-with-Z(σ) one by more than 0.02: the
+          non-affine softening of G lessens as the pack stiffens, so if anything the DEM's Vs
+          exponent is the higher.
+      - id: scaling.pack-hertz.k-dynamic-vs-affine
+        quantity: k_dynamic_affine_deviation
+        at_most: 0.3
+        detail: >-
+          Cross-check 4: K_dyn (eq 15, probe) within 30 % of K_affine = (1/9V) Σ_c k_n |l_c|² of
+          the stage's own contact list (Walton 1987; verification/affine_contacts.hpp) at every
+          stage; the largest |K_dyn/K_affine − 1|.
+      - id: scaling.pack-hertz.g-affine-above-dynamic
+        quantity: g_affine_over_dynamic_min
+        at_least: 1
+        detail: >-
+          Cross-check 4: G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) is above G_dyn = ρ Vs² at
+          every stage (the known non-affine softening); the smallest ratio.
+  - name: pack-power-2
+    kind: pack-scaling
+    case:
+      name: pack-power-2
+      specimen: *pack-specimen
+      law: {name: li-fjaer, p_a: 0, p_b: 0}
+      wall_law: {name: hertz-mindlin}
+      path:
+        type: general
+        segments:
+          - {name: 1MPa, x: &s1 {stress: 1 MPa, stress_rate: 1000 MPa/s}, y: *s1, z: *s1}
+          - {name: 2MPa, x: &s2 {stress: 2 MPa, stress_rate: 1000 MPa/s}, y: *s2, z: *s2}
+          - {name: 5MPa, x: &s5 {stress: 5 MPa, stress_rate: 1000 MPa/s}, y: *s5, z: *s5}
+          - {name: 10MPa, x: &s10 {stress: 10 MPa, stress_rate: 1000 MPa/s}, y: *s10, z: *s10}
+          - {name: 20MPa, x: &s20 {stress: 20 MPa, stress_rate: 1000 MPa/s}, y: *s20, z: *s20}
+          - {name: 30MPa, x: &s30 {stress: 30 MPa, stress_rate: 1000 MPa/s}, y: *s30, z: *s30}
+      stages: {every_stress: 1000 MPa}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      strain_slice: {nx: 0}
+      probes: {every: 1, axes: z, shear_waves: true, p_frequency: 500 kHz, s_frequency: 330 kHz}
+    checks:
+      - id: scaling.pack-power-2.all-stages-probed
+        quantity: stages_probed
+        equals: 6
+        absolute: 0
+        detail: Every stage (1, 2, 5, 10, 20, 30 MPa) gave an admissible Vp and Vs pick.
+      - id: scaling.pack-power-2.coordination-rises
+        quantity: coordination_exponent
+        at_least: 0
+        detail: >-
+          The premise of the comparison: the pack's coordination number Z = 2 × pair contacts / N
+          rises with stress (new contacts form as the overlaps grow).
+      - id: scaling.pack-power-2.vp-above-fixed-z
+        quantity: vp_exponent_above_fixed_z
+        at_least: 0
+        detail: >-
+          The known random-pack result: the DEM Vp exponent exceeds the fixed-Z EMT one
+          (1/4), because Z rises with stress.
+      - id: scaling.pack-power-2.vp-exponent-vs-emt
+        quantity: vp_exponent_emt_error
+        at_most: 0.02
+        detail: >-
+          Cross-check 3: |DEM Vp exponent − the power-2 EMT exponent with the DEM's own Z(σ) and
+          φ(σ)| over the six stages. 0.02 (~10 % of the exponent) is what the Z(σ) correction is
+          expected to leave: the non-affine softening of G, which relaxes as Z grows, raises the
+          DEM's exponent further, and through 4G/3 in the P modulus it reaches Vp too.
+      - id: scaling.pack-power-2.vp-emt-tracks-better
+        quantity: vp_exponent_emt_gain
+        at_least: 0
+        detail: >-
+          The EMT with the DEM's Z(σ) is nearer the DEM Vp exponent than the fixed-Z EMT
+          (|n_DEM − n_fixed| − |n_DEM − n_Z(σ)| ≥ 0).
+      - id: scaling.pack-power-2.k-exponent-vs-emt
+        quantity: k_exponent_emt_error
+        at_most: 0.04
+        detail: >-
+          |DEM K_dyn exponent − EMT-with-Z(σ) K exponent| (twice the velocity tolerance): the bulk
+          modulus carries no non-affine softening in EMT terms, so Z(σ) should account for it.
+      - id: scaling.pack-power-2.vs-exponent-not-below-emt
+        quantity: vs_exponent_minus_emt
+        at_least: -0.02
+        detail: >-
+          The DEM Vs exponent is not below the EMT-with-Z(σ) one by more than 0.02: the
+          non-affine softening of G lessens as the pack stiffens, so if anything the DEM's Vs
+          exponent is the higher.
+      - id: scaling.pack-power-2.k-dynamic-vs-affine
+        quantity: k_dynamic_affine_deviation
+        at_most: 0.3
+        detail: >-
+          Cross-check 4: K_dyn (eq 15, probe) within 30 % of K_affine = (1/9V) Σ_c k_n |l_c|² of
+          the stage's own contact list (Walton 1987; verification/affine_contacts.hpp) at every
+          stage; the largest |K_dyn/K_affine − 1|.
+      - id: scaling.pack-power-2.g-affine-above-dynamic
+        quantity: g_affine_over_dynamic_min
+        at_least: 1
+        detail: >-
+          Cross-check 4: G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) is above G_dyn = ρ Vs² at
+          every stage (the known non-affine softening); the smallest ratio.

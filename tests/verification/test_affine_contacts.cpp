@@ -1,0 +1,218 @@
+// The affine estimate of a packing from its own contact list (verification/affine_contacts.hpp;
+// cross-check 4): on an FCC lattice, where the affine answer is exact (physics.md §7.4 (f)), the
+// engine's contact list gives every contact the law's exact tangent k_n, k_t at its overlap, and
+// the Voigt tensor of the list is the lattice's long-wave C11 = ρ V_L², C44 = ρ V_T² and its bulk
+// modulus K = (2√2/3) k_n / d (§7.4 (g) without the initial-force term). And the pack-scaling
+// measurements (cross-check 3): DEM data made from the EMT with a rising Z(σ) has no exponent
+// error, its fixed-Z EMT exponent is exactly 1/6 (Hertz) or 1/4 (power-2), and the ratios of
+// check 4 and the rejected stages are what was put in.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "analytic/contact_laws.hpp"
+#include "analytic/effective_medium.hpp"
+#include "analytic/lattice.hpp"
+#include "dem/lattice.hpp"
+#include "verification/affine_contacts.hpp"
+#include "verification/lattice_case_support.hpp"
+#include "verification/pack_scaling_case.hpp"
+#include "verification/stage_columns.hpp"
+
+namespace ga = grainwave::analytic;
+namespace gd = grainwave::dem;
+namespace gv = grainwave::verification;
+
+namespace {
+
+constexpr double kRadius = 0.5e-3, kDensity = 2650.0;
+
+struct LatticeFixture {
+  gd::Lattice lattice =
+      gd::make_lattice({gd::CubicLattice::face_centred_cubic, {4, 4, 4}, 2.0 * kRadius});
+};
+
+// The lattice compressed by ε on every axis, the engine's contact list, and the analytic pair
+// response at the overlap 2R − d.
+void expect_exact_affine(const gd::PairLaw& law, const ga::ContactResponse& exact, double strain) {
+  LatticeFixture f;
+  gd::Simulation sim = gv::make_lattice_simulation(f.lattice, kRadius, kDensity, law);
+  gd::AffineLatticeLoading loading(sim, f.lattice, f.lattice.interior(f.lattice.cube_edge));
+  ASSERT_GT(loading.pressure_at(strain), 0.0);
+  const double d = f.lattice.geometry.neighbour_distance * (1.0 - strain);
+  const auto contacts = gv::pair_contact_stiffnesses(sim);
+  ASSERT_FALSE(contacts.empty());
+  for (const ga::AffineContact& c : contacts) {
+    EXPECT_NEAR(c.k_n / exact.normal_stiffness, 1.0, 1e-9);
+    EXPECT_NEAR(c.k_t / exact.shear_stiffness, 1.0, 1e-9);
+    EXPECT_NEAR(c.length / d, 1.0, 1e-12);
+  }
+  // A cube of FCC cells holds the six <110> bond directions equally often, so the list over the
+  // volume its contacts fill in the bulk (24 per cubic cell a³) is the bulk's affine tensor.
+  const double a = std::numbers::sqrt2 * d;
+  const double volume = double(contacts.size()) * a * a * a / 24.0;
+  const ga::AffineEstimate e = ga::affine_estimate(contacts, volume);
+  const double mass = 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3) * kDensity;
+  const double rho = ga::fcc_density(mass, d);
+  const ga::Fcc100Waves waves{exact.normal_stiffness, exact.shear_stiffness, mass, d};
+  EXPECT_NEAR(e.stiffness(0, 0) / (rho * std::pow(waves.longitudinal_velocity(), 2)), 1.0, 1e-9);
+  EXPECT_NEAR(e.stiffness(3, 3) / (rho * std::pow(waves.transverse_velocity(), 2)), 1.0, 1e-9);
+  const double k_exact = 2.0 * std::numbers::sqrt2 / 3.0 * exact.normal_stiffness / d;
+  EXPECT_NEAR(e.bulk_modulus / k_exact, 1.0, 1e-9);
+  // The measurement leaves the contacts as they were: the same list again.
+  const auto again = gv::pair_contact_stiffnesses(sim);
+  ASSERT_EQ(again.size(), contacts.size());
+  EXPECT_EQ(again.front().k_n, contacts.front().k_n);
+}
+
+}  // namespace
+
+TEST(AffineContacts, FccHertzMindlinIsExact) {
+  gd::HertzMindlinLaw::Params p;
+  p.youngs_modulus = 70e9;
+  p.poisson_ratio = 0.2;
+  p.friction_coefficient = 10.0;
+  const double strain = 2e-4;
+  const auto pair = ga::HertzPair::identical(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio)),
+                                             p.poisson_ratio, kRadius);
+  const double overlap = 2.0 * kRadius * strain;
+  expect_exact_affine(
+      gd::LawChoice<gd::HertzMindlinLaw>{p},
+      {ga::hertz_normal_force(pair, overlap), ga::hertz_normal_stiffness(pair, overlap),
+       ga::mindlin_tangential_stiffness(pair, overlap)},
+      strain);
+}
+
+TEST(AffineContacts, FccPowerTwoIsExact) {
+  gd::LiFjaerLaw::Params p;
+  p.p_a = p.p_b = 0.0;  // eq (1) made elastic
+  const double strain = 2e-4;
+  const double k_c = gd::LiFjaerLaw::prepare(p).grain_stiffness * kRadius / 2.0;
+  const ga::Power2UnbondedContact contact{k_c, p.b_ub};
+  expect_exact_affine(gd::LawChoice<gd::LiFjaerLaw>{p}, contact.at(2.0 * kRadius * strain), strain);
+}
+
+TEST(AffineContacts, DefaultVolumeIsTheWallBox) {
+  // Two touching spheres pressed together between walls: K_affine = k_n l² / (9 V_box).
+  gd::Model m;
+  m.radius = {kRadius, kRadius};
+  m.density = {kDensity, kDensity};
+  m.box.lo = gd::Vec3(-2.0 * kRadius, -kRadius, -kRadius);
+  m.box.hi = gd::Vec3(2.0 * kRadius, kRadius, kRadius);
+  m.pair_law = gd::LawChoice<gd::LinearLaw>{};
+  const double l = 2.0 * kRadius - 1e-6;
+  gd::Simulation sim(m, {gd::Vec3(-0.5 * l, 0, 0), gd::Vec3(0.5 * l, 0, 0)});
+  sim.evaluate_forces();
+  const auto contacts = gv::pair_contact_stiffnesses(sim);
+  ASSERT_EQ(contacts.size(), 1u);
+  const double volume = 4.0 * kRadius * 2.0 * kRadius * 2.0 * kRadius;
+  const ga::AffineEstimate e = gv::contact_list_affine_estimate(sim);
+  EXPECT_NEAR(e.bulk_modulus, contacts[0].k_n * l * l / (9.0 * volume), 1e-9 * e.bulk_modulus);
+  EXPECT_NEAR(e.shear_modulus, (contacts[0].k_n + 1.5 * contacts[0].k_t) * l * l / (15.0 * volume),
+              1e-9 * e.shear_modulus);
+}
+
+TEST(AffineContacts, InteriorOfAnFccBlockIsTheBulk) {
+  // A 6-cell FCC block (sites at multiples of a/2, contact midpoints at multiples of a/4) in a
+  // box of absent walls from −3a/8 to 45a/8: a margin of one cube edge a leaves the region
+  // [5a/8, 37a/8], whose faces fall between site planes and between midpoint planes, so it holds
+  // exactly the bulk's share of spheres and contacts. There every sphere has its 12 neighbours,
+  // the porosity is FCC's 1 − π/(3√2) and the affine bulk modulus is (2√2/3) k_n/d.
+  LatticeFixture f;
+  f.lattice = gd::make_lattice({gd::CubicLattice::face_centred_cubic, {6, 6, 6}, 2.0 * kRadius});
+  gd::Model m;
+  m.radius.assign(f.lattice.sites.size(), kRadius);
+  m.density.assign(f.lattice.sites.size(), kDensity);
+  const double a = f.lattice.cube_edge;
+  m.box.lo = gd::Vec3::Constant(-0.375 * a);
+  m.box.hi = gd::Vec3::Constant(5.625 * a);
+  m.wall_present.fill(false);
+  gd::HertzMindlinLaw::Params p;
+  p.youngs_modulus = 70e9;
+  m.pair_law = gd::LawChoice<gd::HertzMindlinLaw>{p};
+  m.skin = 0.05 * kRadius;
+  gd::Simulation sim(m, f.lattice.sites);
+  gd::AffineLatticeLoading loading(sim, f.lattice, f.lattice.interior(f.lattice.cube_edge));
+  const double strain = 2e-4;
+  ASSERT_GT(loading.pressure_at(strain), 0.0);
+  const gv::InteriorPacking in = gv::measure_interior(sim, a);
+  EXPECT_EQ(in.particles, 256);  // 4 per cell, (4a)³
+  EXPECT_DOUBLE_EQ(in.coordination, 12.0);
+  const double d = f.lattice.geometry.neighbour_distance * (1.0 - strain);
+  const auto pair = ga::HertzPair::identical(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio)),
+                                             p.poisson_ratio, kRadius);
+  const double k_n = ga::hertz_normal_stiffness(pair, 2.0 * kRadius - d);
+  // The region is the undeformed one (the walls do not move) and the sites moved by ε, so the
+  // contacts of the undeformed region fill a volume (1 − ε)³ times smaller than it.
+  const double fcc = 1.0 - std::numbers::pi / (3.0 * std::numbers::sqrt2);
+  EXPECT_NEAR(in.porosity, fcc, 1e-12);
+  const double shrink = std::pow(1.0 - strain, 3);
+  EXPECT_NEAR(in.affine.bulk_modulus / (shrink * 2.0 * std::numbers::sqrt2 / 3.0 * k_n / d), 1.0,
+              1e-9);
+  EXPECT_THROW(gv::measure_interior(sim, 3.0 * a), std::invalid_argument);
+}
+
+namespace {
+
+// A stages table whose DEM columns are the EMT's own with Z(σ) = 5 + 0.6 ln(σ/1 MPa) and a
+// falling porosity: the DEM "is" the EMT with its own Z(σ).
+gv::StageTable emt_stages(const ga::EmtModel& model, const ga::GrainProperties& grain,
+                          bool with_failed_pick) {
+  namespace c = gv::columns;
+  gv::StageTable t({c::kSigmaMean, c::kCoordinationInterior, c::kPorosityInterior, c::kKAffine,
+                    c::kGAffine, c::kVp, c::kVs, c::kKDynamic, c::kGDynamic, c::kNuDynamic});
+  for (double s : {1.0, 2.0, 5.0, 10.0, 20.0, 30.0}) {
+    const double z = 5.0 + 0.6 * std::log(s), phi = 0.40 - 0.002 * std::log(s);
+    const ga::EffectiveModuli e =
+        ga::effective_moduli(model, grain, {phi, ga::Coordination::constant(z)}, s * 1e6);
+    t.add_row({s, z, phi, e.bulk_modulus / 1.2e9, 2.0 * e.shear_modulus / 1e9, e.vp, e.vs,
+               e.bulk_modulus / 1e9, e.shear_modulus / 1e9, e.poisson_ratio});
+  }
+  if (with_failed_pick) t.add_row({40.0, 9.0, 0.39, 1.0, 1.0, 1000.0, 900.0, 1.0, 1.0, 0.6});
+  return t;
+}
+
+}  // namespace
+
+TEST(PackScaling, EmtDataHasNoExponentErrorAndFixedZGivesTheTheory) {
+  const ga::GrainProperties grain{41e9, 0.1, 2650.0};
+  const auto csv = std::filesystem::temp_directory_path() / "grainwave_pack_scaling_test.csv";
+  const ga::EmtModel hertz = ga::HertzMindlin{1.0};
+  const gv::Measurements m =
+      gv::pack_scaling_measurements(emt_stages(hertz, grain, true), hertz, grain, csv);
+  EXPECT_EQ(m.at("stages_probed"), 6.0);
+  EXPECT_EQ(m.at("dynamic_stages_rejected"), 1.0);
+  EXPECT_NEAR(m.at("vp_exponent_emt_error"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at("vs_exponent_minus_emt"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at("k_exponent_emt_error"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at("vp_exponent_emt_fixed_z"), 1.0 / 6.0, 1e-12);
+  EXPECT_NEAR(m.at("vs_exponent_emt_fixed_z"), 1.0 / 6.0, 1e-12);
+  // A rising Z raises the exponent above the fixed-Z theory, and the EMT with Z(σ) tracks it.
+  EXPECT_GT(m.at("vp_exponent_above_fixed_z"), 0.02);
+  EXPECT_NEAR(m.at("vp_exponent_emt_gain"), m.at("vp_exponent_above_fixed_z"), 1e-12);
+  EXPECT_GT(m.at("coordination_exponent"), 0.0);
+  EXPECT_NEAR(m.at("k_dynamic_affine_deviation"), 0.2, 1e-12);
+  EXPECT_NEAR(m.at("g_affine_over_dynamic_min"), 2.0, 1e-12);
+  EXPECT_NEAR(m.at("g_affine_over_dynamic_max"), 2.0, 1e-12);
+  const gv::StageTable out = gv::StageTable::read(csv);
+  EXPECT_EQ(out.rows(), 6u);
+  EXPECT_TRUE(out.has_column("log10_Vp_emt_m_s"));
+  const std::string note = gv::pack_scaling_note("vp_exponent_emt_error", m);
+  EXPECT_NE(note.find("lab 1/4"), std::string::npos) << note;
+  EXPECT_NE(note.find("EMT with the DEM's Z"), std::string::npos) << note;
+  std::filesystem::remove(csv);
+}
+
+TEST(PackScaling, PowerTwoFixedZExponentIsOneQuarter) {
+  const ga::GrainProperties grain{41e9, 0.1, 2650.0};
+  const auto csv = std::filesystem::temp_directory_path() / "grainwave_pack_scaling_test2.csv";
+  const ga::EmtModel power2 = ga::Power2Unbonded{1.5e5, 0.5e-3, 5.0};
+  const gv::Measurements m =
+      gv::pack_scaling_measurements(emt_stages(power2, grain, false), power2, grain, csv);
+  EXPECT_NEAR(m.at("vp_exponent_emt_fixed_z"), 0.25, 1e-12);
+  EXPECT_NEAR(m.at("vp_exponent_emt_error"), 0.0, 1e-12);
+  EXPECT_EQ(m.at("dynamic_stages_rejected"), 0.0);
+  std::filesystem::remove(csv);
+}
