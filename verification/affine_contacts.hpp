@@ -33,11 +33,14 @@ std::vector<analytic::AffineContact> pair_contact_stiffnesses(const dem::Simulat
 analytic::AffineEstimate contact_list_affine_estimate(const dem::Simulation& sim,
                                                       double volume = 0.0);
 
-// The packing inside the wall box shrunk by `margin` (m) on every side:
-//   particles     spheres whose centre is inside
-//   coordination  their pair contacts per sphere (contacts counted at both ends)
-//   porosity      1 − Σ (4/3)π r³ over those spheres / V_region
-//   affine        the sums above over the contacts whose midpoint is inside, over V_region
+// The packing inside the wall box shrunk by `margin` (m) on every side, each sphere weighted by
+// the fraction of its volume inside (exact per axis; the product over the axes, so approximate
+// only for spheres on an edge of the region) and each contact by the fraction of its branch
+// vector inside:
+//   particles     spheres wholly inside
+//   coordination  pair contacts per sphere, volume-weighted
+//   porosity      1 − (solid volume inside) / V_region
+//   affine        the sums above, branch-weighted, over V_region
 // std::invalid_argument if the margin leaves no region.
 struct InteriorPacking {
   int particles = 0;

@@ -32,7 +32,8 @@ CaseKind determinism_case_kind();
 
 inline std::vector<CaseKind> all_case_kinds() {
   return {contact_loops_case_kind(),   lattice_waves_case_kind(), lattice_hydrostatic_case_kind(),
-          lattice_scaling_case_kind(), stress_path_case_kind(),   pack_scaling_case_kind()};
+          lattice_scaling_case_kind(), stress_path_case_kind(),   pack_scaling_case_kind(),
+          determinism_case_kind()};
 }
 
 }  // namespace grainwave::verification

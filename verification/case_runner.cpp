@@ -359,6 +359,14 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       // stage settled (near failure cracking keeps the specimen moving).
       dyn.emplace_back("probe_background_velocity_m_s", row.dynamic->probe.background_velocity);
       dyn.emplace_back("probe_settle_force_ratio", row.dynamic->probe.settle_force_ratio);
+      // The travel distance of the primary axis (centroid planes, what the velocities use) and
+      // from the transmitter's front face (dem/probe.hpp: a thick driven slab radiates from it).
+      for (const dem::ProbeTrace& t : row.dynamic->probe.traces)
+        if (t.direction.axis == primary && t.direction.is_p()) {
+          dyn.emplace_back("probe_distance_m", t.distance);
+          dyn.emplace_back("probe_front_distance_m", t.front_distance);
+          break;
+        }
       int subtracted = 0;
       for (const dem::ProbeTrace& t : row.dynamic->probe.traces)
         subtracted += t.background_subtracted;

@@ -101,8 +101,10 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
     return t.has_column(name) ? t.column(name) : std::vector<double>(t.rows(), kNaN);
   };
   const auto vp = optional(c::kVp), vs = optional(c::kVs), k_dyn = optional(c::kKDynamic),
-             g_dyn = optional(c::kGDynamic), nu_dyn = optional(c::kNuDynamic);
-  std::vector<double> s, zs, ps, dvp, dvs, evp, evs, fvp, fvs, kd, ek, kr, gr;
+             g_dyn = optional(c::kGDynamic), nu_dyn = optional(c::kNuDynamic),
+             distance = optional("probe_distance_m"),
+             front_distance = optional("probe_front_distance_m");
+  std::vector<double> s, zs, ps, dvp, dvs, evp, evs, fvp, fvs, kd, ek, kr, gr, kr_front, gr_front;
   std::vector<std::size_t> rows;
   int rejected = 0;
   for (std::size_t i = 0; i < t.rows(); ++i) {
@@ -126,6 +128,10 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
     ek.push_back(e.bulk_modulus);
     kr.push_back(k_dyn[i] / k_aff[i]);
     gr.push_back(g_aff[i] / g_dyn[i]);
+    // The same with the path from the transmitter's front face: every velocity × front/centroid.
+    const double shorter = std::pow(front_distance[i] / distance[i], 2);
+    kr_front.push_back(kr.back() * shorter);
+    gr_front.push_back(gr.back() / shorter);
   }
   // The textbook EMT: Z and φ held at the first probed stage's.
   for (std::size_t k = 0; k < s.size(); ++k) {
@@ -170,6 +176,10 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
   m["k_dynamic_affine_deviation"] = worst;
   m["g_affine_over_dynamic_min"] = finite_min(gr);
   m["g_affine_over_dynamic_max"] = finite_max(gr);
+  m["k_dynamic_over_affine_front_min"] = finite_min(kr_front);
+  m["k_dynamic_over_affine_front_max"] = finite_max(kr_front);
+  m["g_affine_over_dynamic_front_min"] = finite_min(gr_front);
+  m["g_affine_over_dynamic_front_max"] = finite_max(gr_front);
 
   // The table behind the log V – log σ figure (with the fitted lines through the centroids).
   StageTable out({c::kSigmaMean,
@@ -253,13 +263,17 @@ std::string pack_scaling_note(const std::string& quantity, const Measurements& m
     return fmt::format("K_dyn exponent: DEM {:.4f}, EMT with the DEM's Z(σ), φ(σ) {:.4f}; {}",
                        v("k_exponent"), v("k_exponent_emt"), coordination);
   if (quantity.rfind("k_dynamic", 0) == 0)
-    return fmt::format("K_dyn/K_affine from {:.3f} to {:.3f} over {:.0f} probed stages",
-                       v("k_dynamic_over_affine_min"), v("k_dynamic_over_affine_max"),
-                       v("stages_probed"));
+    return fmt::format(
+        "K_dyn/K_affine from {:.3f} to {:.3f} over {:.0f} probed stages; {:.3f} to {:.3f} with "
+        "the travel path from the transmitter's front face instead of its centroid",
+        v("k_dynamic_over_affine_min"), v("k_dynamic_over_affine_max"), v("stages_probed"),
+        v("k_dynamic_over_affine_front_min"), v("k_dynamic_over_affine_front_max"));
   if (quantity.rfind("g_affine", 0) == 0)
-    return fmt::format("G_affine/G_dyn from {:.3f} to {:.3f} over {:.0f} probed stages",
-                       v("g_affine_over_dynamic_min"), v("g_affine_over_dynamic_max"),
-                       v("stages_probed"));
+    return fmt::format(
+        "G_affine/G_dyn from {:.3f} to {:.3f} over {:.0f} probed stages; {:.3f} to {:.3f} with "
+        "the travel path from the transmitter's front face",
+        v("g_affine_over_dynamic_min"), v("g_affine_over_dynamic_max"), v("stages_probed"),
+        v("g_affine_over_dynamic_front_min"), v("g_affine_over_dynamic_front_max"));
   if (quantity.rfind("coordination", 0) == 0) return coordination;
   return {};
 }
@@ -296,7 +310,11 @@ CaseKind pack_scaling_case_kind() {
                      "k_dynamic_over_affine_max",
                      "k_dynamic_affine_deviation",
                      "g_affine_over_dynamic_min",
-                     "g_affine_over_dynamic_max"};
+                     "g_affine_over_dynamic_max",
+                     "k_dynamic_over_affine_front_min",
+                     "k_dynamic_over_affine_front_max",
+                     "g_affine_over_dynamic_front_min",
+                     "g_affine_over_dynamic_front_max"};
   kind.expected_seconds = 120.0;
   kind.warms_up = true;
   kind.note = pack_scaling_note;
