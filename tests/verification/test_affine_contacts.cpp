@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "analytic/contact_laws.hpp"
@@ -20,6 +22,7 @@
 #include "verification/lattice_case_support.hpp"
 #include "verification/pack_scaling_case.hpp"
 #include "verification/stage_columns.hpp"
+#include "verification/stress_path_case.hpp"
 
 namespace ga = grainwave::analytic;
 namespace gd = grainwave::dem;
@@ -216,4 +219,33 @@ TEST(PackScaling, PowerTwoFixedZExponentIsOneQuarter) {
   EXPECT_NEAR(m.at("vp_exponent_emt_error"), 0.0, 1e-12);
   EXPECT_EQ(m.at("dynamic_stages_rejected"), 0.0);
   std::filesystem::remove(csv);
+}
+
+TEST(StressPathAffineCheck, KAndGAgainstTheContactListOnAllStressStages) {
+  // Cross-check 4 on a stress-path case: only stages with K_static (all-stress segments) and a
+  // probe count; a stage rejected for its ν_dynamic is left out.
+  namespace c = gv::columns;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  gv::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic, c::kNuStatic,
+                    c::kCoordination, "cracks_total", c::kKDynamic, c::kGDynamic, c::kNuDynamic,
+                    c::kKAffine, c::kGAffine});
+  t.add_row({0, 1.0, 0.001, 1.0, nan, nan, 5.0, 0, 2.0, 1.0, 0.25, 2.5, 1.5});  // 0.8, 1.5
+  t.add_row({0, 2.0, 0.002, 1.2, nan, nan, 5.1, 0, 3.0, 1.2, 0.25, 2.4, 1.5});  // 1.25, 1.25
+  t.add_row({0, 3.0, 0.003, 1.4, nan, nan, 5.2, 0, 9.0, 9.0, 0.45, 1.0, 1.0});  // (probe ok)
+  t.add_row({0, 4.0, 0.004, 1.5, nan, nan, 5.2, 0, 9.0, 9.0, 0.70, 1.0, 1.0});  // rejected
+  t.add_row({1, 5.0, 0.005, nan, 2.0, 0.2, 5.2, 0, nan, 9.0, 0.25, 1.0, 1.0});  // deviatoric
+  const nlohmann::json summary = nlohmann::json::parse(R"({
+    "cracks_total": 0, "cracks_by_mode": {"tensile": 0, "compressive": 0, "shear": 0},
+    "specimen": {"bonds": 10}, "segments": [{"end_strain": [0, 0, 0.004]},
+    {"end_strain": [0, 0, 0.005]}], "probes": {"count": 5, "wall_seconds_mean": 1},
+    "path_seconds": 1})");
+  const gv::Measurements m = gv::stress_path_measurements(t, summary);
+  EXPECT_NEAR(m.at("k_dynamic_affine_deviation"), 8.0, 1e-12);  // stage 3: 9 / 1
+  EXPECT_NEAR(m.at("g_affine_over_dynamic_min"), 1.0 / 9.0, 1e-12);
+  t = gv::StageTable(t.columns());
+  t.add_row({0, 1.0, 0.001, 1.0, nan, nan, 5.0, 0, 2.0, 1.0, 0.25, 2.5, 1.5});
+  t.add_row({0, 2.0, 0.002, 1.2, nan, nan, 5.1, 0, 3.0, 1.2, 0.25, 2.4, 1.5});
+  const gv::Measurements two = gv::stress_path_measurements(t, summary);
+  EXPECT_NEAR(two.at("k_dynamic_affine_deviation"), 0.25, 1e-12);
+  EXPECT_NEAR(two.at("g_affine_over_dynamic_min"), 1.25, 1e-12);
 }

@@ -2,11 +2,23 @@
 # Lattice half: FCC lattices of Hertz–Mindlin and power-2 contacts, whose exponents are exact.
 # Random-pack half: unbonded packs of the same two laws (1500 elements, genesis-v2, one specimen
 # shared by both) probed at 1, 2, 5, 10, 20, 30 MPa; their exponents against the EMT exponents
-# of the same stages with the DEM's own coordination number Z(σ) and porosity φ(σ), beside the
-# fixed-Z EMT (1/6, 1/4) and the lab value 1/4; K_dyn and G_dyn against the affine estimate of
-# each stage's contact list. Probe frequencies are below the paper's 600/400 kHz: these packs
-# are slower (Vp ~ 1 km/s at 1 MPa for Hertz quartz), and a pulse near the pack's cut-off
-# frequency picks a dispersed, slower velocity at low stress, which would bias the exponent up.
+# of the same stages with the DEM's own coordination number Z(σ) and porosity φ(σ) (of the
+# interior, two diameters from every wall: stages.csv coordination_interior, porosity_interior),
+# beside the fixed-Z EMT (exactly 1/6, 1/4) and the lab value 1/4; K_dyn and G_dyn against the
+# affine estimate of each stage's own contact list.
+#
+# Probe frequencies. The packs are slow (Vp ≈ 1 km/s at 1 MPa for the Hertz quartz pack, 1.6
+# km/s for power-2) and the path between the transducers is only ~9 mm (9 diameters). The
+# frequencies put the P wavelength between ~3.5 and ~6 diameters on the Hertz pack (300 kHz)
+# and the power-2 pack (500 kHz): shorter and the pulse is in the scattering regime; longer and
+# the path is under 1.5 wavelengths. On the Hertz pack the picked Vp at 2 MPa was 1066, 1151 and
+# 1192 m/s at 150, 300 and 600 kHz (the exponent 0.150, 0.156, 0.168): the picks depend on the
+# frequency, so these packs are not in the long-wave regime that EMT and the affine (Voigt) bound
+# describe. Tolerances were set from the physics before the runs and are not widened:
+#   |n_DEM − n_EMT,Z(σ)| ≤ 0.02 for Vp (≈ 10 % of the exponent: what the non-affine softening
+#   of G, relaxing as Z grows, may add through 4G/3 in the P modulus), 0.04 for K_dyn (twice);
+#   Vs not below EMT-with-Z by more than 0.02 (non-affine softening lessens with stress);
+#   K_dyn within 30 % of K_affine (the issue's expectation), G_affine ≥ G_dyn (Voigt bound).
 suite: scaling
 description: >-
   FCC lattices of Hertz–Mindlin (E = 70 GPa, ν = 0.2) and power-2 (the Li–Fjær unbonded state
