@@ -182,7 +182,14 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     const dem::Box box = s.wall_box();
     const double box_volume = (box.hi - box.lo).prod();
     row.porosity = 1.0 - solid / box_volume;
-    row.interior = measure_interior(s, kInteriorMarginDiameters * dem::mean_diameter(s));
+    // A specimen too small for the margin (a few diameters wide) has no interior: NaN columns.
+    const double margin = kInteriorMarginDiameters * dem::mean_diameter(s);
+    if ((box.hi - box.lo).minCoeff() > 2.0 * margin) {
+      row.interior = measure_interior(s, margin);
+    } else {
+      row.interior.porosity = row.interior.coordination = kNaN;
+      row.interior.affine.bulk_modulus = row.interior.affine.shear_modulus = kNaN;
+    }
     if (spec.probe_every > 0 && ev.segment >= spec.probe_from_segment &&
         (ev.stage % spec.probe_every == 0 || ev.segment_end)) {
       const auto probe_started = std::chrono::steady_clock::now();
