@@ -25,7 +25,7 @@
 
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
-#include "verification/specimen_cache.hpp"
+#include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
 
@@ -84,12 +84,7 @@ CaseKind determinism_case_kind() {
     d.steps = static_cast<int>(c.integer("steps", d.steps, 2, 10'000'000));
     d.threads = static_cast<int>(c.integer("threads", d.threads, 2, 256));
     return [d](const CaseContext& ctx) -> Measurements {
-      const auto cache = (ctx.out_dir / "..").lexically_normal() / "specimens";
-      dem::GenesisParams g = d.spec.genesis;
-      g.threads = ctx.threads;
-      g.progress = [&ctx](const std::string& message) { ctx.report(message); };
-      const dem::Specimen specimen =
-          cached_specimen(cache, d.spec.specimen_hash, d.spec.specimen_description, g);
+      const dem::Specimen specimen = suite_specimen(d.spec, ctx);
       if (ctx.warm_up) return {};
       const int half = d.steps / 2;
 

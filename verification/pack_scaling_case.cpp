@@ -35,7 +35,6 @@
 #include "verification/lattice_case_support.hpp"
 #include "verification/pack_scaling_case.hpp"
 #include "verification/results.hpp"
-#include "verification/specimen_cache.hpp"
 #include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
@@ -242,7 +241,7 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
 
 // The numbers behind a check's quantity, for its sentence in checks.json and the report.
 std::string pack_scaling_note(const std::string& quantity, const Measurements& m) {
-  auto v = [&](const char* key) {
+  auto v = [&](const std::string& key) {
     const auto it = m.find(key);
     return it == m.end() ? kNaN : it->second;
   };
@@ -262,18 +261,18 @@ std::string pack_scaling_note(const std::string& quantity, const Measurements& m
   if (quantity.rfind("k_exponent", 0) == 0)
     return fmt::format("K_dyn exponent: DEM {:.4f}, EMT with the DEM's Z(σ), φ(σ) {:.4f}; {}",
                        v("k_exponent"), v("k_exponent_emt"), coordination);
+  // A ratio's range over the probed stages, with the centroid and the front-face travel path.
+  auto ratio_range = [&](const char* label, const std::string& key, const char* front) {
+    return fmt::format(
+        "{} from {:.3f} to {:.3f} over {:.0f} probed stages; {:.3f} to {:.3f} with the travel "
+        "path from the transmitter's front face{}",
+        label, v(key + "_min"), v(key + "_max"), v("stages_probed"), v(key + "_front_min"),
+        v(key + "_front_max"), front);
+  };
   if (quantity.rfind("k_dynamic", 0) == 0)
-    return fmt::format(
-        "K_dyn/K_affine from {:.3f} to {:.3f} over {:.0f} probed stages; {:.3f} to {:.3f} with "
-        "the travel path from the transmitter's front face instead of its centroid",
-        v("k_dynamic_over_affine_min"), v("k_dynamic_over_affine_max"), v("stages_probed"),
-        v("k_dynamic_over_affine_front_min"), v("k_dynamic_over_affine_front_max"));
+    return ratio_range("K_dyn/K_affine", "k_dynamic_over_affine", " instead of its centroid");
   if (quantity.rfind("g_affine", 0) == 0)
-    return fmt::format(
-        "G_affine/G_dyn from {:.3f} to {:.3f} over {:.0f} probed stages; {:.3f} to {:.3f} with "
-        "the travel path from the transmitter's front face",
-        v("g_affine_over_dynamic_min"), v("g_affine_over_dynamic_max"), v("stages_probed"),
-        v("g_affine_over_dynamic_front_min"), v("g_affine_over_dynamic_front_max"));
+    return ratio_range("G_affine/G_dyn", "g_affine_over_dynamic", "");
   if (quantity.rfind("coordination", 0) == 0) return coordination;
   return {};
 }
@@ -323,20 +322,11 @@ CaseKind pack_scaling_case_kind() {
     if (spec.probe_every <= 0) c.fail("case", "pack-scaling needs probes (probes: {every: 1})");
     const PackTheory theory = theory_of(spec, c);
     return [spec, theory](const CaseContext& ctx) -> Measurements {
-      const auto cache = (ctx.out_dir / "..").lexically_normal() / "specimens";
       if (ctx.warm_up) {
-        dem::GenesisParams g = spec.genesis;
-        g.threads = ctx.threads;
-        g.progress = [&ctx](const std::string& message) { ctx.report(message); };
-        cached_specimen(cache, spec.specimen_hash, spec.specimen_description, g);
+        suite_specimen(spec, ctx);
         return {};
       }
-      RunOptions options;
-      options.out = ctx.out_dir;
-      options.cache = cache;
-      options.threads = ctx.threads;
-      options.log = [&ctx](const std::string& message) { ctx.report(message); };
-      run_case(spec, options);
+      run_case_in_suite(spec, ctx);
       return pack_scaling_measurements(StageTable::read(ctx.out_dir / "stages.csv"), theory.model,
                                        theory.grain, ctx.out_dir / "pack_scaling.csv");
     };

@@ -304,6 +304,29 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   return m;
 }
 
+namespace {
+std::filesystem::path suite_specimen_cache(const CaseContext& ctx) {
+  return (ctx.out_dir / "..").lexically_normal() / "specimens";
+}
+}  // namespace
+
+dem::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx) {
+  dem::GenesisParams g = spec.genesis;
+  g.threads = ctx.threads;
+  g.progress = [&ctx](const std::string& message) { ctx.report(message); };
+  return cached_specimen(suite_specimen_cache(ctx), spec.specimen_hash, spec.specimen_description,
+                         g);
+}
+
+nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx) {
+  RunOptions options;
+  options.out = ctx.out_dir;
+  options.cache = suite_specimen_cache(ctx);
+  options.threads = ctx.threads;
+  options.log = [&ctx](const std::string& message) { ctx.report(message); };
+  return run_case(spec, options);
+}
+
 CaseKind stress_path_case_kind() {
   CaseKind kind;
   kind.name = "stress-path";
@@ -346,22 +369,11 @@ CaseKind stress_path_case_kind() {
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
     const CaseSpec spec = read_case(c.section("case"));
     return [spec](const CaseContext& ctx) -> Measurements {
-      const auto cache = (ctx.out_dir / "..").lexically_normal() / "specimens";
       if (ctx.warm_up) {  // the specimen, once for every case of the suite that uses it
-        if (spec.source == CaseSpec::Source::generate) {
-          dem::GenesisParams g = spec.genesis;
-          g.threads = ctx.threads;
-          g.progress = [&ctx](const std::string& message) { ctx.report(message); };
-          cached_specimen(cache, spec.specimen_hash, spec.specimen_description, g);
-        }
+        if (spec.source == CaseSpec::Source::generate) suite_specimen(spec, ctx);
         return {};
       }
-      RunOptions options;
-      options.out = ctx.out_dir;
-      options.cache = cache;
-      options.threads = ctx.threads;
-      options.log = [&ctx](const std::string& message) { ctx.report(message); };
-      const nlohmann::json summary = run_case(spec, options);
+      const nlohmann::json summary = run_case_in_suite(spec, ctx);
       return stress_path_measurements(StageTable::read(ctx.out_dir / "stages.csv"), summary);
     };
   };

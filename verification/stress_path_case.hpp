@@ -3,6 +3,8 @@
 // finished run's stages.csv and summary.json: the quantities its suite checks name.
 #include <nlohmann/json.hpp>
 
+#include "dem/genesis.hpp"
+#include "verification/case_file.hpp"
 #include "verification/results.hpp"
 #include "verification/suite.hpp"
 
@@ -16,5 +18,12 @@ namespace grainwave::verification {
 bool admissible_dynamic(double nu_dynamic);
 
 Measurements stress_path_measurements(const StageTable& stages, const nlohmann::json& summary);
+
+// What every case kind built on run_case() shares: the suite's specimen cache (DIR/specimens,
+// beside the case folders, so cases with the same specimen generate it once), the specimen of a
+// generated CaseSpec from it (made with the context's threads and progress if missing), and the
+// run of the case into ctx.out_dir with that cache (run_case()'s summary).
+dem::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx);
+nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx);
 
 }  // namespace grainwave::verification
