@@ -268,7 +268,8 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
     std::optional<Simulation> sim;
     double hold_period = 0.0;
     bool held = false;
-    std::vector<Vec3> receiver;  // its receiver mean velocity at every step
+    std::vector<Vec3> receiver;     // its receiver mean velocity at every step
+    std::vector<Vec3> transmitter;  // its transmitter mean velocity at every step
   };
 
   bool first = true;
@@ -320,8 +321,10 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
         twin.hold_period = period;
         twin.held = false;
         twin.receiver.clear();
+        twin.transmitter.clear();
       }
-      // The twin's receiver velocity at step k (stepping it on first use).
+      // The twin's receiver velocity at step k (stepping it on first use; its transmitter's
+      // velocity at that step is then twin.transmitter[k]).
       auto background = [&](int k) {
         while (static_cast<int>(twin.receiver.size()) <= k) {
           const double t = (twin.receiver.size() + 0.5) * tr.dt;
@@ -338,6 +341,7 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
           twin.sim->step();
           ++result.silent_twin_steps;
           twin.receiver.push_back(twin.sim->mean_velocity(receiver));
+          twin.transmitter.push_back(twin.sim->mean_velocity(transmitter));
         }
         return twin.receiver[k];
       };
@@ -358,12 +362,15 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
         }
         sim.step();
         Vec3 v_rx = sim.mean_velocity(receiver);
+        double v_tx = sim.mean_velocity(transmitter)[dir.polarization];
         if (tr.background_subtracted) {
           const Vec3 v_bg = background(k);
           tr.receiver_background.push_back(v_bg[dir.polarization]);
           v_rx -= v_bg;
+          v_tx -= twin.transmitter[k][dir.polarization];
         }
         tr.source.push_back(v_source);
+        tr.transmitter.push_back(v_tx);
         tr.receiver.push_back(v_rx[dir.polarization]);
         tr.receiver_cross_a.push_back(v_rx[cross_a]);
         tr.receiver_cross_b.push_back(v_rx[cross_b]);

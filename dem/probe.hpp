@@ -137,7 +137,11 @@ struct ProbeTrace {
   double dt = 0.0;         // sample interval = time step (s)
   double distance = 0.0;   // travel distance, centroid planes (m)
   double front_distance = 0.0;
-  std::vector<double> source;    // prescribed transmitter velocity along the polarization (m/s)
+  std::vector<double> source;  // prescribed transmitter velocity along the polarization (m/s)
+  // The transmitter's actual mean velocity along the polarization (m/s): the prescribed pulse,
+  // then its free motion once released (the lattice's dispersive tail and the back wall's echo
+  // pass through it). Minus the silent twin's where background_subtracted.
+  std::vector<double> transmitter;
   std::vector<double> receiver;  // receiver mean velocity along the polarization (m/s), minus
                                  // the silent twin's where background_subtracted
   // Receiver mean velocity along the other two axes (cross-talk, mode conversion).

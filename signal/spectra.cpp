@@ -158,7 +158,9 @@ PhaseVelocityCurve phase_velocity(std::span<const double> source, std::span<cons
     coherence[k] = denominator > 0.0 ? std::norm(sum) / denominator : 0.0;
   }
 
-  // The band: contiguous bins around the cross-spectrum peak that pass every criterion.
+  // The band: the run of contiguous bins passing every criterion that carries the most
+  // cross-spectral amplitude (usually the one around the cross-spectrum's peak; when the peak
+  // itself is incoherent, e.g. a pulse near the lattice cut-off, the strongest coherent run).
   const double max_s = std::sqrt(*std::max_element(power_s.begin() + 1, power_s.end()));
   const double max_r = std::sqrt(*std::max_element(power_r.begin() + 1, power_r.end()));
   auto usable = [&](std::size_t k) {
@@ -166,15 +168,23 @@ PhaseVelocityCurve phase_velocity(std::span<const double> source, std::span<cons
            std::sqrt(power_s[k]) >= options.min_relative_amplitude * max_s &&
            std::sqrt(power_r[k]) >= options.min_relative_amplitude * max_r;
   };
-  std::size_t peak = 1;
-  for (std::size_t k = 1; k < bins; ++k) {
-    if (std::abs(cross[k]) > std::abs(cross[peak])) peak = k;
+  std::size_t lo = 0, hi = 0;
+  double strongest = -1.0;
+  for (std::size_t k = 1; k < bins;) {
+    if (!usable(k)) {
+      ++k;
+      continue;
+    }
+    const std::size_t start = k;
+    double amplitude = 0.0;
+    for (; k < bins && usable(k); ++k) amplitude += std::abs(cross[k]);
+    if (amplitude > strongest) {
+      strongest = amplitude;
+      lo = start;
+      hi = k - 1;
+    }
   }
-  if (!usable(peak)) return curve;
-  std::size_t lo = peak, hi = peak;
-  while (lo > 1 && usable(lo - 1)) --lo;
-  while (hi + 1 < bins && usable(hi + 1)) ++hi;
-  if (hi - lo + 1 < 3) return curve;
+  if (strongest < 0.0 || hi - lo + 1 < 3) return curve;
 
   // Unwrap psi over the band, then fix its 2 pi branch so that a straight line through the
   // lowest third of the band meets w = 0 within (-pi, pi]: psi -> 0 as w -> 0.
@@ -215,7 +225,9 @@ PhaseVelocityCurve phase_velocity(std::span<const double> source, std::span<cons
     emitted += source[last] * source[last];
     ++last;
   }
-  const double latest_arrival = 0.9 * record - static_cast<double>(last) * dt;
+  const double duration =
+      options.source_duration > 0.0 ? options.source_duration : static_cast<double>(last) * dt;
+  const double latest_arrival = 0.9 * record - duration;
   std::vector<PhaseVelocityPoint> points(count);
   for (std::size_t i = 0; i < count; ++i) {
     PhaseVelocityPoint& point = points[i];

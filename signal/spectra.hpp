@@ -41,12 +41,15 @@ std::vector<double> band_pass(std::span<const double> x, double dt, double f_low
 // Then V_phase = distance / (tau_0 - psi / w) and the group delay tau_group = tau_0 - d psi / dw.
 // Coherence is the magnitude-squared coherence with the spectra smoothed over
 // +-smoothing_bins bins: ~1 where the receiver is the source's linear response, lower where noise
-// dominates. The band is the contiguous run of bins around the cross-spectrum's peak where the
-// coherence is at least min_coherence and both amplitude spectra are at least
-// min_relative_amplitude of their maxima, trimmed at its ends to frequencies whose distance spans
-// at least min_wavelengths wavelengths, whose group delay lies within 90 % of the record
-// (less the source's duration) — later energy is cut off by the record's end — and whose
-// uncertainty is at most max_uncertainty.
+// dominates. The band is the contiguous run of bins where the coherence is at least
+// min_coherence and both amplitude spectra are at least min_relative_amplitude of their maxima
+// (of several such runs, the one carrying the most cross-spectral amplitude), trimmed at its ends
+// to frequencies whose distance spans at least min_wavelengths wavelengths, whose group delay lies
+// within 90 % of the record (less the source's duration) — later energy is cut off by the record's
+// end — and whose uncertainty is at most max_uncertainty. The source's duration is source_duration
+// if given, else the time by which the source trace has emitted 99 % of its energy: give it when
+// the near trace is a point of the medium that keeps moving after the pulse (a released
+// transducer).
 struct PhaseVelocityOptions {
   int pad_factor = 4;
   int smoothing_bins = 8;  // half-width, in padded bins
@@ -54,6 +57,7 @@ struct PhaseVelocityOptions {
   double min_relative_amplitude = 0.05;
   double min_wavelengths = 1.0;   // the distance must span at least this many wavelengths
   double max_uncertainty = 0.01;  // relative 1-sigma of V_phase from the coherence
+  double source_duration = 0.0;   // s; 0: from the source trace's energy
 };
 struct PhaseVelocityPoint {
   double frequency;       // Hz

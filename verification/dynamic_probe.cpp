@@ -1,7 +1,10 @@
 #include "verification/dynamic_probe.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <vector>
 
 #include "verification/moduli.hpp"
 #include "verification/results.hpp"
@@ -17,6 +20,34 @@ double velocity_of(const PulseMeasurement* p, signal::Method method) {
   if (p == nullptr) return kNaN;
   const signal::TravelTime* t = p->pick(method);
   return t ? t->velocity : kNaN;
+}
+
+// The phase velocity between the transmitter and the receiver, two points of the medium: it
+// needs the transmitter's actual motion, since once released the transmitter keeps moving (the
+// lattice's dispersive tail rings at it, the back wall's echo passes through it) and that motion
+// reaches the receiver too. Against the prescribed pulse alone the phase of the frequencies the
+// pulse carries little of is biased (FCC lattice, 0.5 f_c pulse: 3.3 % low at 0.1 f_c). The
+// transmitter's motion is ended where it could no longer reach the receiver within the record
+// (record end less the arrival time), with a half-cosine taper over the half arrival time before
+// (a sharp cut leaves a ±0.5 % ripple in V(f)), so that the receiver record holds the response to
+// nearly all of it; the pulse's own duration sets the record-end trim of the band.
+signal::PhaseVelocityCurve spectral_phase_velocity(const dem::ProbeTrace& tr,
+                                                   signal::PhaseVelocityOptions options) {
+  std::vector<double> near = tr.transmitter.empty() ? tr.source : tr.transmitter;
+  if (!tr.transmitter.empty() && std::isfinite(tr.onset_time)) {
+    const double end = static_cast<double>(tr.receiver.size()) * tr.dt - tr.onset_time;
+    const double start = end - 0.5 * tr.onset_time;
+    for (std::size_t k = 0; k < near.size(); ++k) {
+      const double t = (static_cast<double>(k) + 0.5) * tr.dt;
+      if (t >= end)
+        near[k] = 0.0;
+      else if (t > start)
+        near[k] *= 0.5 * (1.0 + std::cos(std::numbers::pi * (t - start) / (end - start)));
+    }
+  }
+  if (options.source_duration <= 0.0 && tr.frequency > 0.0)
+    options.source_duration = 1.0 / tr.frequency;
+  return signal::phase_velocity(near, tr.receiver, tr.dt, tr.distance, options);
 }
 
 }  // namespace
@@ -43,8 +74,7 @@ DynamicMeasurement analyse_probe(dem::ProbeResult probe, const DynamicProbeOptio
     pm.distance = tr.distance;
     pm.picks =
         signal::travel_times(tr.source, tr.receiver, tr.dt, tr.distance, options.travel_times);
-    pm.phase =
-        signal::phase_velocity(tr.source, tr.receiver, tr.dt, tr.distance, options.phase_velocity);
+    pm.phase = spectral_phase_velocity(tr, options.phase_velocity);
     const double v_first = velocity_of(&pm, signal::Method::first_peak);
     pm.wave_strain = std::isfinite(v_first) ? tr.peak_receiver_velocity / v_first : kNaN;
     pm.slip_work = tr.slip_work;
@@ -127,11 +157,13 @@ std::vector<std::filesystem::path> write_traces(const dem::ProbeResult& probe,
   for (const dem::ProbeTrace& tr : probe.traces) {
     // receiver_background_m_s: the silent twin's drift already subtracted from receiver_m_s
     // (0 where the probe did not subtract one).
-    StageTable table({"time_s", "source_m_s", "receiver_m_s", "receiver_cross_a_m_s",
-                      "receiver_cross_b_m_s", "receiver_background_m_s"});
+    // transmitter_m_s after receiver_m_s: `grainwave pick` takes the two columns after the time
+    // as source and receiver.
+    StageTable table({"time_s", "source_m_s", "receiver_m_s", "transmitter_m_s",
+                      "receiver_cross_a_m_s", "receiver_cross_b_m_s", "receiver_background_m_s"});
     for (std::size_t k = 0; k < tr.receiver.size(); ++k)
-      table.add_row({(k + 0.5) * tr.dt, tr.source[k], tr.receiver[k], tr.receiver_cross_a[k],
-                     tr.receiver_cross_b[k],
+      table.add_row({(k + 0.5) * tr.dt, tr.source[k], tr.receiver[k], tr.transmitter[k],
+                     tr.receiver_cross_a[k], tr.receiver_cross_b[k],
                      tr.background_subtracted ? tr.receiver_background[k] : 0.0});
     const std::string name = stage + "_" + (tr.direction.is_p() ? "P" : "S") + "_" +
                              kAxisNames[tr.direction.axis] + kAxisNames[tr.direction.polarization] +

@@ -74,7 +74,8 @@ std::vector<std::pair<std::string, double>> dynamic_stage_values(
     std::optional<double> k_static = std::nullopt);
 
 // Writes DIR/traces/<stage>_<P|S>_<axis><polarization>.csv (time_s, source_m_s, receiver_m_s,
-// receiver_cross_a_m_s, receiver_cross_b_m_s), atomically; returns the files written.
+// transmitter_m_s, receiver_cross_a_m_s, receiver_cross_b_m_s, receiver_background_m_s),
+// atomically; returns the files written.
 std::vector<std::filesystem::path> write_traces(const dem::ProbeResult& probe,
                                                 const std::filesystem::path& dir,
                                                 const std::string& stage);

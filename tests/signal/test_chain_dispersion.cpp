@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,75 @@ TEST(SignalChainDispersion, SpectralPhaseVelocityWithNoiseAt40dB) {
     EXPECT_GT(in_band, 20u);
     EXPECT_LT(worst, 0.005) << "f/f_c " << row.f_over_fc;
     EXPECT_LT(worst_sigmas, 5.0) << "f/f_c " << row.f_over_fc;  // the uncertainty is honest
+  }
+}
+
+// A near trace that keeps moving after its pulse, like a released transducer in a lattice: weak
+// ringing just below the cut-off (40 tones of seeded phase over 0.85–0.98 f_c, RMS 3 % of the
+// pulse's amplitude) follows the cycle, and the far trace is the chain's response to all of it.
+// The trace's 99 % energy time is then at the record's end, which trims the whole band off; the
+// pulse's duration, given as source_duration, restores the band, which follows the dispersion.
+TEST(SignalChainDispersion, SourceDurationForANearTraceThatKeepsMoving) {
+  const Chain chain;
+  const double spacings = 100.0;
+  Shot shot = exact_shot(0.3, spacings);
+  const double period = 1.0 / shot.f;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
+  constexpr int kTones = 40;
+  for (int j = 0; j < kTones; ++j) {
+    const double f = (0.85 + 0.13 * j / (kTones - 1)) * chain.f_c(), phi = phase(rng);
+    for (std::size_t k = 0; k < shot.source.size(); ++k) {
+      const double t = (static_cast<double>(k) + 0.5) * shot.dt;
+      if (t > period)
+        shot.source[k] += 0.03 * std::sqrt(2.0 / kTones) *
+                          std::sin(2.0 * std::numbers::pi * f * (t - period) + phi);
+    }
+  }
+  shot.receiver =
+      propagate_through_chain(shot.source, shot.dt, chain, spacings, 8 * shot.source.size());
+  const std::size_t by_energy =
+      phase_velocity(shot.source, shot.receiver, shot.dt, spacings).points.size();
+  PhaseVelocityOptions o;
+  o.source_duration = period;
+  const PhaseVelocityCurve curve = phase_velocity(shot.source, shot.receiver, shot.dt, spacings, o);
+  EXPECT_LT(by_energy, 5u);
+  ASSERT_GT(curve.points.size(), 20u);
+  EXPECT_LT(curve.points.front().frequency, 0.6 * shot.f);
+  EXPECT_GT(curve.points.back().frequency, 1.2 * shot.f);
+  for (const PhaseVelocityPoint& p : curve.points)
+    EXPECT_NEAR(p.phase_velocity / chain.phase_velocity(p.frequency), 1.0, 0.005) << p.frequency;
+}
+
+// An interfering burst at the spectrum's peak frequency (in the far trace only: 0.3 of its
+// largest amplitude, a Gaussian envelope of 3 periods at 60 % of the record) makes the bins around
+// the peak incoherent; the band is then the coherent run that carries the most cross-spectral
+// amplitude, beside the burst's, and still follows the dispersion.
+TEST(SignalChainDispersion, IncoherentPeakLeavesTheStrongestCoherentRun) {
+  const Chain chain;
+  const double spacings = 100.0;
+  Shot shot = exact_shot(0.3, spacings);
+  const auto spectrum = amplitude_spectrum(shot.source, shot.dt);
+  std::size_t peak = 1;
+  for (std::size_t k = 1; k < spectrum.amplitude.size(); ++k)
+    if (spectrum.amplitude[k] > spectrum.amplitude[peak]) peak = k;
+  const double burst_f = spectrum.frequency[peak];
+  double largest = 0.0;
+  for (double v : shot.receiver) largest = std::max(largest, std::abs(v));
+  const double centre = 0.6 * shot.dt * double(shot.receiver.size()), width = 3.0 / burst_f;
+  for (std::size_t k = 0; k < shot.receiver.size(); ++k) {
+    const double t = (double(k) + 0.5) * shot.dt, x = (t - centre) / width;
+    shot.receiver[k] +=
+        0.3 * largest * std::exp(-x * x) * std::sin(2.0 * std::numbers::pi * burst_f * t);
+  }
+  const PhaseVelocityCurve curve = phase_velocity(shot.source, shot.receiver, shot.dt, spacings);
+  ASSERT_GE(curve.points.size(), 3u);
+  const bool below =
+      curve.points.back().frequency<burst_f, above = curve.points.front().frequency> burst_f;
+  EXPECT_TRUE(below || above) << "the band must not hold the burst's frequency";
+  for (const PhaseVelocityPoint& p : curve.points) {
+    EXPECT_NEAR(p.phase_velocity / chain.phase_velocity(p.frequency), 1.0, 0.005) << p.frequency;
+    EXPECT_GE(p.coherence, 0.9);
   }
 }
 

@@ -84,7 +84,27 @@ TEST(DynamicProbe, TracesAreWrittenPerPulse) {
   EXPECT_EQ(t.rows(), m.probe.traces[0].receiver.size());
   const auto receiver = t.column("receiver_m_s");
   EXPECT_EQ(receiver[10], m.probe.traces[0].receiver[10]);
+  EXPECT_EQ(t.column("transmitter_m_s")[10], m.probe.traces[0].transmitter[10]);
   std::filesystem::remove_all(dir);
+}
+
+// The transmitter trace is the group's actual motion: the prescribed cycle while it lasts, then
+// its free motion once released (not zero: its neighbours keep moving).
+TEST(DynamicProbe, TransmitterTraceIsThePulseThenTheFreeMotion) {
+  const gv::DynamicMeasurement& m = reference();
+  for (const grainwave::dem::ProbeTrace& tr : m.probe.traces) {
+    ASSERT_EQ(tr.transmitter.size(), tr.source.size());
+    const double period = 1.0 / tr.frequency;
+    double after = 0.0;
+    for (std::size_t k = 0; k < tr.source.size(); ++k) {
+      const double t = (double(k) + 0.5) * tr.dt;
+      if (t < period)
+        EXPECT_NEAR(tr.transmitter[k], tr.source[k], 1e-12 * tr.amplitude) << k;
+      else
+        after = std::max(after, std::abs(tr.transmitter[k]));
+    }
+    EXPECT_GT(after, 1e-3 * tr.amplitude);
+  }
 }
 
 }  // namespace

@@ -283,25 +283,36 @@ TEST(DynamicProbeLattice, DispersiveFirstPeakMatchesTheSameRuleReference) {
   }
 }
 
-// DISABLED (fails): the spectral phase velocity against the exact V_phase(f) of the lattice. For
-// the f/f_c = 0.3 pulse it stays within 1.15 % over 0.11–0.35 f_c; for the 0.5 pulse it falls
-// below V_phase by 1.7–3.8 % at 0.10–0.15 f_c (the weak low-frequency tail of that pulse's
-// spectrum in a record cut at 2.5 × the onset time), and above 0.35 f_c by up to 3.8 % for both.
-// The estimator's band selection, not the lattice, is the suspect; not resolved.
-TEST(DynamicProbeLattice, DISABLED_SpectralPhaseVelocityFollowsVPhase) {
+// The spectral phase velocity (transmitter's actual motion against the receiver's,
+// verification/dynamic_probe.cpp) against the exact V_phase(f) of the lattice up to 0.35 f_c,
+// where V_phase is 2 % below the long-wave speed. Measured: within 1.27 % (0.3 f_c pulse) and
+// 1.24 % (0.5 f_c pulse) over 0.11–0.35 f_c. The residual is the block's, not the estimator's: the
+// cross-spectral phase of the recorded source propagated exactly through the lattice dispersion,
+// cut at the record's end, is within 0.12 % of V_phase there; the DEM block falls below V_phase by
+// 0.3 % at 0.1 f_c growing to 1.3 % at 0.34 f_c on this 2 × 2-cube cross-section and by half that
+// on a 4 × 4 one (the lateral-face spheres lack neighbours: they rotate and press on the walls). At
+// the top of the band the curve is closer to V_phase than to the long-wave speed: it follows the
+// dispersion.
+TEST(DynamicProbeLattice, SpectralPhaseVelocityFollowsVPhase) {
   PLattice& p = PLattice::shared();
   for (double f_ratio : {0.3, 0.5}) {
     const auto m = p.shoot_p(f_ratio);
     const auto& pulse = m.pulses[0];
     int compared = 0;
     double worst = 0.0;
+    const gs::PhaseVelocityPoint* top = nullptr;
     for (const auto& q : pulse.phase.points) {
       if (q.frequency > 0.35 * p.lat.f_c()) continue;
       const double exact = p.lat.v_phase_longitudinal(q.frequency);
       EXPECT_NEAR(q.phase_velocity / exact, 1.0, 0.015) << "f = " << q.frequency;
       worst = std::max(worst, std::abs(q.phase_velocity / exact - 1.0));
       ++compared;
+      top = &q;
     }
+    ASSERT_NE(top, nullptr);
+    EXPECT_GE(top->frequency, 0.3 * p.lat.f_c());
+    EXPECT_LT(std::abs(top->phase_velocity / p.lat.v_phase_longitudinal(top->frequency) - 1.0),
+              std::abs(top->phase_velocity / p.lat.v_longitudinal() - 1.0));
     std::printf("  f/f_c %.2f: spectral phase velocity, largest deviation from V_phase %.2f %%\n",
                 f_ratio, 100.0 * worst);
     EXPECT_GE(compared, 3);
