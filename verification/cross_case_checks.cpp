@@ -48,6 +48,7 @@ std::vector<std::string> split_names(const std::string& text) {
 std::size_t cases_needed(const std::string& measure) {
   if (measure == "ratio" || measure == "difference" || measure == "ratio_at_equal") return 2;
   if (measure == "fjaer_prediction_error") return 3;
+  if (measure == "fjaer_hydrostatic_fit") return 1;
   return 0;  // two or more
 }
 
@@ -243,6 +244,24 @@ double comparison_value(const ComparisonSpec& spec, const std::vector<StressPath
     return m == "mohr_coulomb_cohesion_MPa" ? f.cohesion / kMPa
                                             : f.friction_angle * 180.0 / std::numbers::pi;
   }
+  if (m == "fjaer_hydrostatic_fit") {
+    const FjaerHydrostaticFit f = fit_fjaer_on_hydrostatic(cases[0]);
+    const auto& v = f.fit.values;
+    const auto& e = f.fit.errors;
+    note = fmt::format(
+        "fit ({}, {} iterations) over {} stages: 1/P_0 {:.3g} ± {:.2g} GPa, P_1 {:.4g} ± {:.2g}; "
+        "K_static RMS misfit {:.3g} of the DEM's",
+        f.fit.status, f.fit.iterations, f.sigma_m.size(), v[0] / kGPa, e[0] / kGPa, v[1], e[1],
+        f.k_static_relative_rms);
+    if (curves) {
+      // K_static: the volumetric strains agree within the line width; their slopes show the misfit.
+      StageTable t({"sigma_m_MPa", "K_static_DEM_GPa", "K_static_Fjaer_GPa"});
+      for (std::size_t i = 0; i < f.sigma_m.size(); ++i)
+        t.add_row({f.sigma_m[i] / kMPa, f.k_static_dem[i] / kGPa, f.k_static_model[i] / kGPa});
+      *curves = std::move(t);
+    }
+    return f.relative_rms_error;
+  }
   if (m == "fjaer_prediction_error") {
     const FjaerPrediction p = predict_triaxial_with_fjaer(cases[0], cases[1], cases[2]);
     const auto& v = p.fit.values;
@@ -362,12 +381,70 @@ Deviatoric deviatoric_to_peak(const StressPathResult& r) {
   return d;
 }
 
+double largest_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+// Dynamic moduli: the hydrostatic test's probes, interpolated in σ_m — what a laboratory would
+// have measured before the triaxial tests.
+analytic::DynamicModuli hydrostatic_dynamic_moduli(const StressPathResult& hydrostatic) {
+  namespace c = columns;
+  const auto sm = hydrostatic.stages.column(c::kSigmaMean);
+  if (!hydrostatic.stages.has_column(c::kEDynamic) || !hydrostatic.stages.has_column(c::kNuDynamic))
+    throw std::runtime_error("the hydrostatic case has no dynamic moduli (no probes)");
+  const auto ed = hydrostatic.stages.column(c::kEDynamic),
+             nud = hydrostatic.stages.column(c::kNuDynamic);
+  std::vector<double> table_s, table_e, table_nu;
+  for (std::size_t i = 0; i < sm.size(); ++i) {
+    if (!std::isfinite(ed[i]) || !std::isfinite(nud[i]) || !admissible_dynamic(nud[i])) continue;
+    if (!table_s.empty() && sm[i] * kMPa <= table_s.back()) continue;
+    table_s.push_back(sm[i] * kMPa);
+    table_e.push_back(ed[i] * kGPa);
+    table_nu.push_back(nud[i]);
+  }
+  if (table_s.size() < 3) throw std::runtime_error("fewer than three probed hydrostatic stages");
+  return analytic::DynamicModuli::table(table_s, table_e, table_nu);
+}
+
+// The hydrostatic test as a calibration record: strains from its first stage over its loading
+// stages (a monotonic record), observed as the mean strain ε_v / 3 at σ_m. The model is
+// isotropic: under hydrostatic stress its ε_z = ε_h = ε_v / 3. The DEM specimen is not (its ε_z
+// is about 2/3 of its ε_h), and a fit on both would split the difference between two strains the
+// model cannot tell apart (measured on the paper suite's hydrostatic test: ε_v 13 % low, K_static
+// 16 % off); the volumetric strain is what it can reproduce (0.4 %, 3.7 %).
+analytic::FjaerRecord hydrostatic_record(const StressPathResult& hydrostatic) {
+  namespace c = columns;
+  namespace ga = analytic;
+  const auto sm = hydrostatic.stages.column(c::kSigmaMean);
+  const auto ez = hydrostatic.stages.column(c::kEpsZ), ex = hydrostatic.stages.column(c::kEpsX),
+             ey = hydrostatic.stages.column(c::kEpsY);
+  ga::FjaerRecord hydro;
+  const double s0 = sm.front() * kMPa;
+  std::vector<double> means;
+  double last = s0;
+  for (std::size_t i = 1; i < sm.size(); ++i) {
+    if (sm[i] * kMPa <= last) continue;
+    last = sm[i] * kMPa;
+    const double mean = (ez[i] - ez.front() + ex[i] - ex.front() + ey[i] - ey.front()) / 3.0;
+    hydro.observations.push_back({0, last, mean, kNaN});
+    means.push_back(mean);
+  }
+  if (hydro.observations.size() < 3)
+    throw std::runtime_error("fewer than three hydrostatic stages");
+  hydro.path = ga::FjaerPath{{s0, std::nullopt}, {ga::Leg{ga::LegKind::hydrostatic, last}}};
+  // Weight: 1 % of the response's range, so that both tests count where a triaxial record joins.
+  hydro.noise_1 = 0.01 * largest_abs(means);
+  hydro.noise_2 = 1.0;  // unused: no second response
+  return hydro;
+}
+
 // Starting values for the calibration from the data themselves, so that the model neither
 // collapses (σ_z → 0, outside its domain) before the calibration test's peak nor starts far from
 // the DEM's compliance: 1/P_0, P_1 from the line of eq (24)'s 1/P against σ_m over the
 // hydrostatic stages (physics.md §4.2), D from q = D γ / sqrt(σ_m) = 1 at the calibration peak.
-analytic::FjaerParameters initial_parameters(const StressPathResult& hydrostatic,
-                                             const StressPathResult& calibration) {
+analytic::FjaerParameters hydrostatic_initial_parameters(const StressPathResult& hydrostatic) {
   namespace c = columns;
   analytic::FjaerParameters p;
   const auto sm = hydrostatic.stages.column(c::kSigmaMean);
@@ -387,6 +464,12 @@ analytic::FjaerParameters initial_parameters(const StressPathResult& hydrostatic
       p.inv_p0 = f.intercept > 0.0 ? f.intercept : 0.1 * *std::min_element(y.begin(), y.end());
     }
   }
+  return p;
+}
+
+analytic::FjaerParameters initial_parameters(const StressPathResult& hydrostatic,
+                                             const StressPathResult& calibration) {
+  analytic::FjaerParameters p = hydrostatic_initial_parameters(hydrostatic);
   const Deviatoric d = deviatoric_to_peak(calibration);
   const double gamma = d.eps_z.back() - d.eps_h.back();
   const double mean = (d.sigma_z.back() + 2.0 * d.confining) / 3.0;
@@ -394,59 +477,68 @@ analytic::FjaerParameters initial_parameters(const StressPathResult& hydrostatic
   return p;
 }
 
-double largest_abs(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
-}
-
 }  // namespace
+
+FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic) {
+  namespace c = columns;
+  namespace ga = analytic;
+  const ga::DynamicModuli dynamic = hydrostatic_dynamic_moduli(hydrostatic);
+  const ga::FjaerRecord record = hydrostatic_record(hydrostatic);
+  FjaerHydrostaticFit f;
+  // Only 1/P_0 and P_1: a hydrostatic path has no deviatoric strain to fit D or β_d on.
+  const std::array<ga::FjaerRecord, 1> records{record};
+  f.fit = ga::fit_fjaer(records, hydrostatic_initial_parameters(hydrostatic), dynamic,
+                        {true, true, false, false});
+  ga::Leg leg{ga::LegKind::hydrostatic, record.path.legs[0].target};
+  for (const auto& o : record.observations) leg.output_at.push_back(o.control);
+  const ga::FjaerResult result =
+      ga::FjaerModel(f.fit.parameters, dynamic).run(ga::FjaerPath{record.path.start, {leg}});
+  std::vector<double> model_eps_v, model_k;
+  for (const ga::FjaerSample& sample : result.samples)
+    if (sample.event == ga::FjaerEvent::none) {
+      model_eps_v.push_back(sample.eps_v);
+      model_k.push_back(sample.k_static);
+    }
+  if (model_eps_v.size() != record.observations.size())
+    throw std::runtime_error(fmt::format("the fitted model gives {} of the {} stages",
+                                         model_eps_v.size(), record.observations.size()));
+  // The DEM's K_static at the same stages (eq 14), by σ_m.
+  const auto sm = hydrostatic.stages.column(c::kSigmaMean),
+             ks = hydrostatic.stages.column(c::kKStatic);
+  double largest = 0.0, sum = 0.0, k_sum = 0.0;
+  int k_n = 0;
+  for (std::size_t i = 0; i < record.observations.size(); ++i) {
+    const auto& o = record.observations[i];
+    const double dem = 3.0 * o.response_1;  // ε_v
+    double k_dem = kNaN;
+    for (std::size_t j = 0; j < sm.size(); ++j)
+      if (sm[j] * kMPa == o.control) k_dem = ks[j] * kGPa;
+    f.sigma_m.push_back(o.control);
+    f.eps_v_dem.push_back(dem);
+    f.eps_v_model.push_back(model_eps_v[i]);
+    f.k_static_dem.push_back(k_dem);
+    f.k_static_model.push_back(model_k[i]);
+    largest = std::max(largest, std::abs(dem));
+    sum += (model_eps_v[i] - dem) * (model_eps_v[i] - dem);
+    if (std::isfinite(k_dem) && k_dem > 0.0) {
+      k_sum += (model_k[i] / k_dem - 1.0) * (model_k[i] / k_dem - 1.0);
+      ++k_n;
+    }
+  }
+  if (!(largest > 0.0)) throw std::runtime_error("the hydrostatic test does not compact");
+  f.relative_rms_error = std::sqrt(sum / double(f.sigma_m.size())) / largest;
+  f.k_static_relative_rms = k_n > 0 ? std::sqrt(k_sum / k_n) : kNaN;
+  return f;
+}
 
 FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
                                             const StressPathResult& calibration,
                                             const StressPathResult& target) {
   namespace c = columns;
   namespace ga = analytic;
-  // Dynamic moduli: the hydrostatic test's probes, interpolated in σ_m — what a laboratory would
-  // have measured before the triaxial tests.
-  const auto sm = hydrostatic.stages.column(c::kSigmaMean);
-  if (!hydrostatic.stages.has_column(c::kEDynamic) || !hydrostatic.stages.has_column(c::kNuDynamic))
-    throw std::runtime_error("the hydrostatic case has no dynamic moduli (no probes)");
-  const auto ed = hydrostatic.stages.column(c::kEDynamic),
-             nud = hydrostatic.stages.column(c::kNuDynamic);
-  std::vector<double> table_s, table_e, table_nu;
-  for (std::size_t i = 0; i < sm.size(); ++i) {
-    if (!std::isfinite(ed[i]) || !std::isfinite(nud[i]) || !admissible_dynamic(nud[i])) continue;
-    if (!table_s.empty() && sm[i] * kMPa <= table_s.back()) continue;
-    table_s.push_back(sm[i] * kMPa);
-    table_e.push_back(ed[i] * kGPa);
-    table_nu.push_back(nud[i]);
-  }
-  if (table_s.size() < 3) throw std::runtime_error("fewer than three probed hydrostatic stages");
-  const ga::DynamicModuli dynamic = ga::DynamicModuli::table(table_s, table_e, table_nu);
-
-  // Calibration record 1: the hydrostatic test, strains from its first stage, (ε_z, ε_h) at σ_m.
-  ga::FjaerRecord hydro;
-  {
-    const auto ez = hydrostatic.stages.column(c::kEpsZ), ex = hydrostatic.stages.column(c::kEpsX),
-               ey = hydrostatic.stages.column(c::kEpsY);
-    const double s0 = sm.front() * kMPa, z0 = ez.front(), h0 = 0.5 * (ex.front() + ey.front());
-    std::vector<double> r1, r2;
-    double last = s0;
-    for (std::size_t i = 1; i < sm.size(); ++i) {
-      if (sm[i] * kMPa <= last) continue;  // a monotonic record (the loading path)
-      last = sm[i] * kMPa;
-      hydro.observations.push_back({0, last, ez[i] - z0, 0.5 * (ex[i] + ey[i]) - h0});
-      r1.push_back(ez[i] - z0);
-      r2.push_back(0.5 * (ex[i] + ey[i]) - h0);
-    }
-    if (hydro.observations.size() < 3)
-      throw std::runtime_error("fewer than three hydrostatic stages");
-    hydro.path = ga::FjaerPath{{s0, std::nullopt}, {ga::Leg{ga::LegKind::hydrostatic, last}}};
-    // Weights: 1 % of each response's range, so that both responses and both tests count.
-    hydro.noise_1 = 0.01 * largest_abs(r1);
-    hydro.noise_2 = 0.01 * largest_abs(r2);
-  }
+  const ga::DynamicModuli dynamic = hydrostatic_dynamic_moduli(hydrostatic);
+  // Calibration record 1: the hydrostatic test.
+  const ga::FjaerRecord hydro = hydrostatic_record(hydrostatic);
   // Calibration record 2: the calibration triaxial test to its peak, (σ_z, ε_h) at ε_z.
   ga::FjaerRecord triax;
   {

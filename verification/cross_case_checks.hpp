@@ -32,6 +32,12 @@
 //                    test's E_static (eq 17) up to its peak: RMS(E_model − E_DEM) / max E_DEM;
 //                    stages past the model's collapse (its σ_z → 0 when it peaks much earlier)
 //                    count with E_model = 0
+//   fjaer_hydrostatic_fit
+//                    one hydrostatic case (cross-check 5): Fjær's model with the case's dynamic
+//                    moduli and 1/P_0, P_1 fitted on its (ε_z, ε_h) against σ_m (D at its
+//                    physics.md §4.5 default, β_d = 1.5: no deviatoric strain to fit them on):
+//                    RMS(ε_v,model − ε_v,DEM) over the largest |ε_v,DEM| of the loading stages;
+//                    the detail gives the fitted parameters and the K_static misfit
 //
 // The checks are evaluated from the results folder (DIR/<case>/stages.csv and summary.json), so
 // they work on resumed cases too. A case that did not complete fails every comparison naming it.
@@ -57,6 +63,7 @@ inline const std::vector<std::string> kComparisonMeasures{"ratio",
                                                           "ratio_at_equal",
                                                           "mohr_coulomb_friction_angle_deg",
                                                           "mohr_coulomb_cohesion_MPa",
+                                                          "fjaer_hydrostatic_fit",
                                                           "fjaer_prediction_error"};
 
 struct ComparisonSpec {
@@ -106,6 +113,17 @@ struct FjaerPrediction {
   double peak_matched_d = 0.0;  // √Pa
   double peak_matched_relative_rms_error = 0.0;
 };
+// Cross-check 5: Fjær's model fitted on the hydrostatic test alone (1/P_0, P_1 free).
+struct FjaerHydrostaticFit {
+  analytic::FjaerFit fit;
+  std::vector<double> sigma_m;                       // Pa, the loading stages after the first
+  std::vector<double> eps_v_dem, eps_v_model;        // from the first stage
+  std::vector<double> k_static_dem, k_static_model;  // Pa (NaN where the DEM has none)
+  double relative_rms_error = 0.0;     // RMS(ε_v,model − ε_v,DEM) / max |ε_v,DEM|
+  double k_static_relative_rms = 0.0;  // RMS(K_model/K_DEM − 1) over the stages with K_DEM
+};
+FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic);
+
 FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
                                             const StressPathResult& calibration,
                                             const StressPathResult& target);

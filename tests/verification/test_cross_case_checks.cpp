@@ -5,6 +5,7 @@
 // third test (cross-check 8: the error must vanish).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -288,6 +289,35 @@ TEST(CrossCaseChecks, FjaerCalibratedOnItsOwnOutputPredictsItsOwnThirdTest) {
   EXPECT_GT(off.stages_beyond_model, 0);
   EXPECT_EQ(off.e_static_model.back(), 0.0);
   EXPECT_GT(off.relative_rms_error, 0.2);
+}
+
+// Cross-check 5: a hydrostatic "DEM" test written by Fjær's model, made anisotropic as the DEM
+// specimen is (ε_z = 0.7 ε_m, ε_h = 1.15 ε_m: the same ε_v). Fitted on it, the model recovers
+// 1/P_0 and P_1 and its volumetric strain and K_static; a fit on ε_z and ε_h apart could not.
+TEST(CrossCaseChecks, FjaerFittedOnAnAnisotropicHydrostaticTestRecoversItsParameters) {
+  ga::FjaerParameters truth;
+  truth.inv_p0 = 0.8e9;
+  truth.p1 = 2600.0;
+  const ga::DynamicModuli dynamic = ga::DynamicModuli::power_law(3e9, 2.2e9, 1e6, 0.5, 0.18);
+  const ga::FjaerModel model(truth, dynamic);
+  gv::StageTable h({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean, c::kEpsX,
+                    c::kEpsY, c::kEpsZ, c::kKStatic, c::kEDynamic, c::kNuDynamic});
+  const ga::ElasticPair d0 = dynamic(1e6, 1e6);
+  h.add_row({0, 1, 1, 1, 1, 0, 0, 0, kNaN, d0.youngs_modulus / 1e9, d0.poisson_ratio});
+  for (const ga::FjaerSample& s : model.run(ga::FjaerPath::hydrostatic(1e6, {15e6}, 14)).samples) {
+    if (s.event != ga::FjaerEvent::none) continue;
+    const double mean = s.eps_v / 3.0;
+    h.add_row({0, s.sigma_x / 1e6, s.sigma_x / 1e6, s.sigma_z / 1e6, s.sigma_m / 1e6, 1.15 * mean,
+               1.15 * mean, 0.7 * mean, s.k_static / 1e9, s.e_dynamic / 1e9, s.nu_dynamic});
+  }
+  const gv::FjaerHydrostaticFit f =
+      gv::fit_fjaer_on_hydrostatic(gv::StressPathResult{h, nlohmann::json::object()});
+  ASSERT_TRUE(f.fit.converged) << f.fit.status;
+  EXPECT_NEAR(f.fit.values[0], truth.inv_p0, 0.01 * truth.inv_p0);
+  EXPECT_NEAR(f.fit.values[1], truth.p1, 0.01 * truth.p1);
+  EXPECT_EQ(f.sigma_m.size(), 14u);
+  EXPECT_LT(f.relative_rms_error, 1e-3);
+  EXPECT_LT(f.k_static_relative_rms, 0.01);
 }
 
 TEST(CrossCaseChecks, EvaluatedFromTheResultsFolderAndAFailedCaseFailsIt) {

@@ -446,6 +446,14 @@ cases:
           over the first half (compactive local failure reduces the lateral response).
 # Checks across cases (verification/cross_case_checks.hpp: measures, how each is taken).
 comparisons:
+  - id: hydrostatic.fjaer-model-fits
+    measure: fjaer_hydrostatic_fit
+    cases: hydrostatic-15MPa
+    at_most: 0.05
+    detail: >-
+      Cross-check 5: Fjær's model (physics.md §4) with this test's dynamic moduli and 1/P_0, P_1
+      fitted on its axial and lateral strains against σ_m reproduces the DEM's compaction: RMS of
+      the volumetric-strain misfit over the largest volumetric strain, at most 5 %.
   - id: triaxial.crack-onset-later-with-confinement
     measure: ratio
     quantity: crack_onset_axial_strain

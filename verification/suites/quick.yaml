@@ -260,3 +260,13 @@ cases:
         quantity: cracks
         at_least: 1
         detail: Bonds break during the run, so the comparisons cover the crack log and broken contacts.
+# Checks across cases (verification/cross_case_checks.hpp: measures, how each is taken).
+comparisons:
+  - id: hydrostatic.fjaer-model-fits
+    measure: fjaer_hydrostatic_fit
+    cases: hydrostatic-15MPa
+    at_most: 0.05
+    detail: >-
+      Cross-check 5: Fjær's model (physics.md §4) with this test's dynamic moduli and 1/P_0, P_1
+      fitted on its axial and lateral strains against σ_m reproduces the DEM's compaction: RMS of
+      the volumetric-strain misfit over the largest volumetric strain, at most 5 %.
