@@ -479,6 +479,35 @@ analytic::FjaerParameters initial_parameters(const StressPathResult& hydrostatic
 
 }  // namespace
 
+// A start inside the model's domain. D from q = 1 at the calibration test's peak uses the DEM's
+// strains; the model, straining differently, may collapse (σ_z → 0) before that peak, and the
+// fit cannot move from a start where every residual is the out-of-domain constant (GSL stops at
+// its first iteration: paper suite, D = 348 √MPa). D is lowered in steps of 0.8 (a later
+// failure) until the model runs through every record.
+analytic::FjaerParameters feasible_start(analytic::FjaerParameters p,
+                                         const analytic::DynamicModuli& dynamic,
+                                         const std::vector<analytic::FjaerRecord>& records) {
+  auto runs = [&](const analytic::FjaerParameters& q) {
+    try {
+      const analytic::FjaerModel model(q, dynamic);
+      for (const analytic::FjaerRecord& r : records) {
+        analytic::FjaerPath path = r.path;
+        for (analytic::Leg& leg : path.legs) leg.output_at.clear();
+        for (const auto& o : r.observations)
+          path.legs[std::size_t(o.leg)].output_at.push_back(o.control);
+        for (analytic::Leg& leg : path.legs)
+          if (leg.output_at.empty()) leg.samples = 1;
+        model.run(path);
+      }
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  for (int k = 0; k < 30 && !runs(p); ++k) p.d *= 0.8;
+  return p;
+}
+
 FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic) {
   namespace c = columns;
   namespace ga = analytic;
@@ -558,8 +587,9 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
   const std::vector<ga::FjaerRecord> records{hydro, triax};
   FjaerPrediction p;
   // 1/P_0, P_1, D free; β_d (lateral/axial ratio of term b) stays at physics.md §4.5's 1.5.
-  p.fit = ga::fit_fjaer(records, initial_parameters(hydrostatic, calibration), dynamic,
-                        {true, true, true, false});
+  p.fit = ga::fit_fjaer(
+      records, feasible_start(initial_parameters(hydrostatic, calibration), dynamic, records),
+      dynamic, {true, true, true, false});
 
   // Prediction: the target test's E_static at its stages up to the peak.
   const Deviatoric d = deviatoric_to_peak(target);
