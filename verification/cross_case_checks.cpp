@@ -479,11 +479,6 @@ analytic::FjaerParameters initial_parameters(const StressPathResult& hydrostatic
 
 }  // namespace
 
-// A start inside the model's domain. D from q = 1 at the calibration test's peak uses the DEM's
-// strains; the model, straining differently, may collapse (σ_z → 0) before that peak, and the
-// fit cannot move from a start where every residual is the out-of-domain constant (GSL stops at
-// its first iteration: paper suite, D = 348 √MPa). D is lowered in steps of 0.8 (a later
-// failure) until the model runs through every record.
 analytic::FjaerParameters feasible_start(analytic::FjaerParameters p,
                                          const analytic::DynamicModuli& dynamic,
                                          const std::vector<analytic::FjaerRecord>& records) {

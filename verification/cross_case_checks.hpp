@@ -113,6 +113,15 @@ struct FjaerPrediction {
   double peak_matched_d = 0.0;  // √Pa
   double peak_matched_relative_rms_error = 0.0;
 };
+// A start for fit_fjaer inside the model's domain: D from q = 1 at the calibration test's peak
+// uses the DEM's strains, and the model, straining differently, may collapse (σ_z → 0) before
+// that peak; from a start where every residual is the out-of-domain constant the fit cannot move
+// (GSL stops at its first iteration: the paper suite, D = 348 √MPa). D is lowered in steps of
+// 0.8 (a later failure) until the model runs through every record, at most 30 times.
+analytic::FjaerParameters feasible_start(analytic::FjaerParameters initial,
+                                         const analytic::DynamicModuli& dynamic,
+                                         const std::vector<analytic::FjaerRecord>& records);
+
 // Cross-check 5: Fjær's model fitted on the hydrostatic test alone (1/P_0, P_1 free).
 struct FjaerHydrostaticFit {
   analytic::FjaerFit fit;

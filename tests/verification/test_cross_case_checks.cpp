@@ -320,6 +320,31 @@ TEST(CrossCaseChecks, FjaerFittedOnAnAnisotropicHydrostaticTestRecoversItsParame
   EXPECT_LT(f.k_static_relative_rms, 0.01);
 }
 
+// A calibration start outside the model's domain (D three times the truth: the model collapses
+// before the record's peak) is moved inside by lowering D; a start inside is kept.
+TEST(CrossCaseChecks, FjaerStartOutsideTheDomainIsMovedInside) {
+  ga::FjaerParameters truth;
+  truth.inv_p0 = 0.8e9;
+  truth.p1 = 2600.0;
+  truth.d = 320e3;
+  const ga::DynamicModuli dynamic = ga::DynamicModuli::power_law(3e9, 2.2e9, 1e6, 0.5, 0.18);
+  const ga::TriaxialSummary t = ga::triaxial_summary(ga::FjaerModel(truth, dynamic), 2e6, 0.05);
+  ASSERT_TRUE(t.peak_found);
+  ga::FjaerRecord record;
+  record.path = ga::FjaerPath{{2e6, std::nullopt}, {ga::Leg{ga::LegKind::triaxial, t.peak.eps_z}}};
+  for (int i = 1; i <= 5; ++i)
+    record.observations.push_back({0, t.peak.eps_z * i / 5.0, 1e6, kNaN});
+  const std::vector<ga::FjaerRecord> records{record};
+  EXPECT_EQ(gv::feasible_start(truth, dynamic, records).d, truth.d);
+  ga::FjaerParameters strong = truth;
+  strong.d = 3.0 * truth.d;
+  EXPECT_THROW(ga::FjaerModel(strong, dynamic).run(record.path), std::domain_error);
+  const ga::FjaerParameters moved = gv::feasible_start(strong, dynamic, records);
+  EXPECT_LT(moved.d, strong.d);
+  EXPECT_GE(moved.d, 0.8 * truth.d);  // the first D in the domain, not far below it
+  EXPECT_NO_THROW(ga::FjaerModel(moved, dynamic).run(record.path));
+}
+
 TEST(CrossCaseChecks, EvaluatedFromTheResultsFolderAndAFailedCaseFailsIt) {
   const fs::path dir = fs::temp_directory_path() / "grainwave_cross_case_test";
   fs::remove_all(dir);
