@@ -26,6 +26,24 @@ function(grainwave_module)
   target_link_libraries(grainwave_${M_NAME} PUBLIC grainwave_options ${M_LIBS})
 endfunction()
 
+# One precompiled header for every test executable: GoogleTest, nlohmann/json, Eigen, fmt and
+# the standard headers the tests use. They take ~4 s of parsing per test file (a third to a half
+# of its compile), eighty times per build. Every test gets the same usage requirements as this
+# target (OpenMP, the header-only libraries), so that GCC accepts the header in each of them
+# (-Winvalid-pch says so when it does not: the file then compiles without it, only slower).
+if(GRAINWAVE_BUILD_TESTS)
+  add_library(grainwave_test_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/test_pch.cpp)
+  add_library(grainwave_test_pch_deps INTERFACE)
+  target_link_libraries(grainwave_test_pch_deps INTERFACE grainwave_options GTest::gtest
+                        nlohmann_json::nlohmann_json Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
+  target_compile_options(grainwave_test_pch_deps INTERFACE -Winvalid-pch)
+  target_link_libraries(grainwave_test_pch PRIVATE grainwave_test_pch_deps)
+  target_precompile_headers(grainwave_test_pch PRIVATE
+    <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry> <fmt/core.h>
+    <algorithm> <array> <cmath> <filesystem> <fstream> <limits> <map> <memory> <numbers>
+    <sstream> <string> <vector>)
+endif()
+
 # grainwave_test(FILE test_x.cpp LABELS unit LIBS grainwave::dem): one GoogleTest executable per
 # test file, each test case registered with ctest under the given labels.
 function(grainwave_test)
@@ -37,7 +55,9 @@ function(grainwave_test)
     set(T_TIMEOUT 600)
   endif()
   add_executable(${target} ${T_FILE})
-  target_link_libraries(${target} PRIVATE grainwave_options ${T_LIBS} GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE grainwave_options ${T_LIBS} GTest::gtest_main
+                        grainwave_test_pch_deps)
+  target_precompile_headers(${target} REUSE_FROM grainwave_test_pch)
   gtest_discover_tests(${target}
     TEST_PREFIX "${dir}."
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}

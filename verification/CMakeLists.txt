@@ -13,6 +13,10 @@ target_link_libraries(grainwave_verification PUBLIC grainwave_options grainwave:
   grainwave::analytic grainwave::signal yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(grainwave_verification PRIVATE
   GRAINWAVE_VERSION_STRING="${PROJECT_VERSION}")
+# The header-only libraries nearly every file here parses (~3 s a file).
+target_precompile_headers(grainwave_verification PRIVATE
+  <nlohmann/json.hpp> <fmt/core.h> <Eigen/Core> <Eigen/Geometry>
+  <algorithm> <cmath> <filesystem> <limits> <map> <string> <vector>)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(grainwave ${cli_sources})
@@ -26,3 +30,4 @@ set_target_properties(grainwave PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 # compiling its header-only dependencies (CLI11, fmt, nlohmann/json) by a third (-O3: 26 CPU s for
 # cli/fjaer.cpp) without slowing any run.
 target_compile_options(grainwave PRIVATE -O1)
+target_precompile_headers(grainwave PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/core.h>)
