@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dem/byte_stream.hpp"
+
 namespace grainwave::dem {
 
 namespace {
@@ -69,71 +71,112 @@ void StressPath::sample(Simulation& sim, int segment, Branch branch, const Vec3&
   record_.push_back(s);
 }
 
-void StressPath::run(Simulation& sim, const StageCallback& on_stage) {
+void StressPath::run(Simulation& sim, const StageCallback& on_stage,
+                     const ResumePointCallback& after_stage) {
   record_.clear();
   reversals_.clear();
   summaries_.clear();
+  progress_ = Progress{};
   sim.reset_strain_reference();
   const Box reference = sim.wall_box();
-  const Vec3 length = reference.hi - reference.lo;
+  progress_.length = reference.hi - reference.lo;
   // Servo targets carry over from segment to segment; they start at the present plate stresses.
-  Vec3 target = sim.wall_stresses();
-  int stage = 0;
-  sample(sim, 0, Branch::loading, target);
+  progress_.target = sim.wall_stresses();
+  sample(sim, 0, Branch::loading, progress_.target);
+  advance(sim, on_stage, after_stage);
+}
 
-  for (int si = 0; si < static_cast<int>(segments_.size()); ++si) {
+void StressPath::resume(Simulation& sim, const StageCallback& on_stage,
+                        const ResumePointCallback& after_stage) {
+  if (!resumable_) throw std::logic_error("StressPath::resume: no state was restored");
+  // The wall controls are the simulation's (restored with it): nothing is set again here.
+  advance(sim, on_stage, after_stage);
+}
+
+double StressPath::stage_coordinate(const Sample& s) const {
+  // Drive-axis strain / stress, or ε_v / σ_m in an all-stress segment.
+  const Segment& seg = segments_[progress_.segment];
+  const bool stress_only = all_stress(seg);
+  if (stages_.measure == StageRule::Measure::strain)
+    return stress_only ? s.volumetric_strain() : s.strain[seg.drive_axis];
+  return stress_only ? s.mean_stress() : s.stress[seg.drive_axis];
+}
+
+void StressPath::apply_controls(Simulation& sim) const {
+  const Progress& p = progress_;
+  const Segment& seg = segments_[p.segment];
+  for (int a = 0; a < 3; ++a) {
+    const AxisProgram& program = seg.axes[a];
+    const Wall lo = static_cast<Wall>(2 * a), hi = static_cast<Wall>(2 * a + 1);
+    if (program.mode == AxisMode::stress) {
+      sim.set_wall_servo(lo, p.target[a], controls_.servo_relaxation, controls_.servo_max_velocity);
+      sim.set_wall_servo(hi, p.target[a], controls_.servo_relaxation, controls_.servo_max_velocity);
+    } else {
+      double rate = program.strain_rate;
+      if (a == seg.drive_axis && p.branch == Branch::unloading) rate = -rate;
+      // ε = (L0 − L)/L0: each plate moves inwards at ε̇ L0 / 2.
+      const double v = 0.5 * rate * p.length[a];
+      sim.set_wall_velocity(lo, v);
+      sim.set_wall_velocity(hi, -v);
+    }
+  }
+}
+
+void StressPath::begin_segment(Simulation& sim) {
+  Progress& p = progress_;
+  const Segment& seg = segments_[p.segment];
+  p.in_segment = true;
+  p.summary = SegmentSummary{};
+  p.summary.name = seg.name;
+  p.summary.first_sample = record_.size() - 1;
+  p.start_step = sim.step_count();
+  // Strains of the stop criteria and cycles count from the start of the segment.
+  p.strain_origin = record_.back().strain[seg.drive_axis];
+  p.last_stage_coordinate = stage_coordinate(record_.back());
+  p.servo_error_since_stage = 0.0;
+  p.branch = Branch::loading;
+  p.next_cycle = 0;
+  p.reversal_strain = p.reversal_stress = 0.0;
+  p.reversal = Reversal{};
+  p.peak = -std::numeric_limits<double>::infinity();
+  p.peak_strain = 0.0;
+  apply_controls(sim);
+}
+
+void StressPath::end_segment(const Simulation& sim) {
+  Progress& p = progress_;
+  const Segment& seg = segments_[p.segment];
+  if (p.branch != Branch::loading) {  // the path ended inside a cycle
+    if (p.reversal.reload_start == 0) p.reversal.reload_start = record_.size() - 1;
+    p.reversal.reload_end = record_.size() - 1;
+    reversals_.push_back(p.reversal);
+  }
+  // Targets of strain-controlled axes carry over as their present stress.
+  for (int a = 0; a < 3; ++a)
+    if (seg.axes[a].mode != AxisMode::stress) p.target[a] = record_.back().stress[a];
+  p.summary.last_sample = record_.size() - 1;
+  p.summary.peak_differential_stress = p.peak;
+  p.summary.steps = sim.step_count() - p.start_step;
+  summaries_.push_back(p.summary);
+  ++p.segment;
+  p.in_segment = false;
+}
+
+void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
+                         const ResumePointCallback& after_stage) {
+  Progress& p = progress_;
+  while (p.segment < static_cast<int>(segments_.size())) {
+    if (!p.in_segment) begin_segment(sim);
+    const int si = p.segment;
     const Segment& seg = segments_[si];
-    const auto wall_clock = std::chrono::steady_clock::now();
-    SegmentSummary summary;
-    summary.name = seg.name;
-    summary.first_sample = record_.size() - 1;
     const bool stress_only = all_stress(seg);
     const int d = seg.drive_axis;
-    const std::int64_t start_step = sim.step_count();
-    // Strains of the stop criteria and cycles count from the start of the segment.
-    const double strain_origin = record_.back().strain[d];
-
-    // Stage coordinate: drive-axis strain / stress, or ε_v / σ_m in an all-stress segment.
-    auto stage_coordinate = [&](const Sample& s) {
-      if (stages_.measure == StageRule::Measure::strain)
-        return stress_only ? s.volumetric_strain() : s.strain[d];
-      return stress_only ? s.mean_stress() : s.stress[d];
-    };
-    double last_stage_coordinate = stage_coordinate(record_.back());
-    double servo_error_since_stage = 0.0;
-
-    // Cycle state.
-    Branch branch = Branch::loading;
-    std::size_t next_cycle = 0;
-    double reversal_strain = 0.0, reversal_stress = 0.0;
-    Reversal reversal;
-    double peak = -std::numeric_limits<double>::infinity();
-    double peak_strain = 0.0;
-
-    auto set_controls = [&]() {
-      for (int a = 0; a < 3; ++a) {
-        const AxisProgram& p = seg.axes[a];
-        const Wall lo = static_cast<Wall>(2 * a), hi = static_cast<Wall>(2 * a + 1);
-        if (p.mode == AxisMode::stress) {
-          sim.set_wall_servo(lo, target[a], controls_.servo_relaxation,
-                             controls_.servo_max_velocity);
-          sim.set_wall_servo(hi, target[a], controls_.servo_relaxation,
-                             controls_.servo_max_velocity);
-        } else {
-          double rate = p.strain_rate;
-          if (a == d && branch == Branch::unloading) rate = -rate;
-          // ε = (L0 − L)/L0: each plate moves inwards at ε̇ L0 / 2.
-          const double v = 0.5 * rate * length[a];
-          sim.set_wall_velocity(lo, v);
-          sim.set_wall_velocity(hi, -v);
-        }
-      }
-    };
-    set_controls();
+    // The segment's wall time leaves out after_stage (checkpoints).
+    auto wall_clock = std::chrono::steady_clock::now();
 
     bool done = false;
     while (!done) {
-      if (sim.step_count() - start_step > seg.max_steps) {
+      if (sim.step_count() - p.start_step > seg.max_steps) {
         std::ostringstream os;
         os << "stress path segment '" << seg.name << "' did not end within " << seg.max_steps
            << " steps (drive-axis strain " << sim.wall_strain()[d] << ", stress "
@@ -144,126 +187,293 @@ void StressPath::run(Simulation& sim, const StageCallback& on_stage) {
       for (int i = 0; i < controls_.sample_interval; ++i) {
         bool changed = false;
         for (int a = 0; a < 3; ++a) {
-          const AxisProgram& p = seg.axes[a];
-          if (p.mode != AxisMode::stress || target[a] == p.stress) continue;
-          if (p.stress_rate == 0.0) {
-            target[a] = p.stress;
+          const AxisProgram& program = seg.axes[a];
+          if (program.mode != AxisMode::stress || p.target[a] == program.stress) continue;
+          if (program.stress_rate == 0.0) {
+            p.target[a] = program.stress;
           } else {
-            const double step = p.stress_rate * sim.timestep();
-            target[a] = p.stress > target[a] ? std::min(p.stress, target[a] + step)
-                                             : std::max(p.stress, target[a] - step);
+            const double step = program.stress_rate * sim.timestep();
+            p.target[a] = program.stress > p.target[a]
+                              ? std::min(program.stress, p.target[a] + step)
+                              : std::max(program.stress, p.target[a] - step);
           }
           changed = true;
         }
-        if (changed) set_controls();
+        if (changed) apply_controls(sim);
         sim.step();
       }
-      Vec3 shown = target;
+      Vec3 shown = p.target;
       for (int a = 0; a < 3; ++a)
         if (seg.axes[a].mode != AxisMode::stress) shown[a] = kUnset;
-      sample(sim, si, branch, shown);
+      sample(sim, si, p.branch, shown);
       const Sample& now = record_.back();
       const Sample& before = record_[record_.size() - 2];
       if (now.time > before.time)
         for (int a = 0; a < 3; ++a)
-          summary.max_strain_rate =
-              std::max(summary.max_strain_rate,
+          p.summary.max_strain_rate =
+              std::max(p.summary.max_strain_rate,
                        std::abs(now.strain[a] - before.strain[a]) / (now.time - before.time));
 
       // Servo error of the stress-controlled axes.
       double servo_error = 0.0;
       bool settled = true;
       for (int a = 0; a < 3; ++a) {
-        const AxisProgram& p = seg.axes[a];
-        if (p.mode != AxisMode::stress) continue;
-        const double scale = std::max(std::abs(target[a]), controls_.servo_error_floor);
-        const double err = std::abs(now.stress[a] - target[a]) / scale;
+        const AxisProgram& program = seg.axes[a];
+        if (program.mode != AxisMode::stress) continue;
+        const double scale = std::max(std::abs(p.target[a]), controls_.servo_error_floor);
+        const double err = std::abs(now.stress[a] - p.target[a]) / scale;
         servo_error = std::max(servo_error, err);
-        if (target[a] != p.stress || err > controls_.settle_tolerance) settled = false;
+        if (p.target[a] != program.stress || err > controls_.settle_tolerance) settled = false;
       }
-      servo_error_since_stage = std::max(servo_error_since_stage, servo_error);
-      summary.max_servo_error = std::max(summary.max_servo_error, servo_error);
+      p.servo_error_since_stage = std::max(p.servo_error_since_stage, servo_error);
+      p.summary.max_servo_error = std::max(p.summary.max_servo_error, servo_error);
 
       // Peak of the differential stress on loading branches.
       const double q = differential(now.stress, d);
-      if (branch == Branch::loading && q > peak) {
-        peak = q;
-        peak_strain = now.strain[d];
-        summary.peak_sample = record_.size() - 1;
+      if (p.branch == Branch::loading && q > p.peak) {
+        p.peak = q;
+        p.peak_strain = now.strain[d];
+        p.summary.peak_sample = record_.size() - 1;
       }
 
       // Unload–reload cycles.
       if (!stress_only) {
-        if (branch == Branch::loading && next_cycle < seg.cycles.size()) {
-          const Cycle& c = seg.cycles[next_cycle];
-          const bool reached = is_set(c.at_strain) ? now.strain[d] - strain_origin >= c.at_strain
+        if (p.branch == Branch::loading && p.next_cycle < seg.cycles.size()) {
+          const Cycle& c = seg.cycles[p.next_cycle];
+          const bool reached = is_set(c.at_strain) ? now.strain[d] - p.strain_origin >= c.at_strain
                                                    : now.stress[d] >= c.at_stress;
           if (reached) {
-            branch = Branch::unloading;
-            reversal_strain = now.strain[d];
-            reversal_stress = now.stress[d];
-            reversal = Reversal{si, record_.size() - 1, 0, 0};
+            p.branch = Branch::unloading;
+            p.reversal_strain = now.strain[d];
+            p.reversal_stress = now.stress[d];
+            p.reversal = Reversal{si, record_.size() - 1, 0, 0};
             record_.back().branch = Branch::unloading;
-            set_controls();
+            apply_controls(sim);
           }
-        } else if (branch == Branch::unloading &&
-                   now.stress[d] <= reversal_stress - seg.cycles[next_cycle].unload_by) {
-          branch = Branch::reloading;
-          reversal.reload_start = record_.size() - 1;
-          set_controls();
-        } else if (branch == Branch::reloading && now.strain[d] >= reversal_strain) {
-          branch = Branch::loading;
-          reversal.reload_end = record_.size() - 1;
-          reversals_.push_back(reversal);
-          ++next_cycle;
-          set_controls();
+        } else if (p.branch == Branch::unloading &&
+                   now.stress[d] <= p.reversal_stress - seg.cycles[p.next_cycle].unload_by) {
+          p.branch = Branch::reloading;
+          p.reversal.reload_start = record_.size() - 1;
+          apply_controls(sim);
+        } else if (p.branch == Branch::reloading && now.strain[d] >= p.reversal_strain) {
+          p.branch = Branch::loading;
+          p.reversal.reload_end = record_.size() - 1;
+          reversals_.push_back(p.reversal);
+          ++p.next_cycle;
+          apply_controls(sim);
         }
       }
 
       // Stop criteria.
       if (stress_only) {
         done = settled && sim.unbalanced_force_ratio() < controls_.settle_unbalanced_ratio;
-      } else if (branch == Branch::loading) {
-        if (is_set(seg.until_strain) && now.strain[d] - strain_origin >= seg.until_strain)
+      } else if (p.branch == Branch::loading) {
+        if (is_set(seg.until_strain) && now.strain[d] - p.strain_origin >= seg.until_strain)
           done = true;
         if (is_set(seg.until_stress) && now.stress[d] >= seg.until_stress) done = true;
-        if (is_set(seg.past_peak_strain) && now.strain[d] - peak_strain >= seg.past_peak_strain)
+        if (is_set(seg.past_peak_strain) && now.strain[d] - p.peak_strain >= seg.past_peak_strain)
           done = true;
       }
 
       // Stages.
       const double coordinate = stage_coordinate(now);
-      if (done || std::abs(coordinate - last_stage_coordinate) >= stages_.every) {
-        last_stage_coordinate = coordinate;
+      if (done || std::abs(coordinate - p.last_stage_coordinate) >= stages_.every) {
+        p.last_stage_coordinate = coordinate;
         if (on_stage) {
           StageEvent ev;
-          ev.stage = stage;
+          ev.stage = p.stage;
           ev.segment = si;
           ev.segment_spec = &seg;
           ev.sample = record_.size() - 1;
-          ev.servo_error = servo_error_since_stage;
+          ev.servo_error = p.servo_error_since_stage;
           ev.segment_end = done;
           on_stage(sim, ev);
         }
-        ++stage;
-        servo_error_since_stage = 0.0;
+        ++p.stage;
+        p.servo_error_since_stage = 0.0;
+        p.summary.wall_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock).count();
+        if (done) end_segment(sim);
+        if (after_stage) after_stage(sim);
+        wall_clock = std::chrono::steady_clock::now();
       }
     }
-    if (branch != Branch::loading) {  // the path ended inside a cycle
-      if (reversal.reload_start == 0) reversal.reload_start = record_.size() - 1;
-      reversal.reload_end = record_.size() - 1;
-      reversals_.push_back(reversal);
-    }
-    // Targets of strain-controlled axes carry over as their present stress.
-    for (int a = 0; a < 3; ++a)
-      if (seg.axes[a].mode != AxisMode::stress) target[a] = record_.back().stress[a];
-    summary.last_sample = record_.size() - 1;
-    summary.peak_differential_stress = peak;
-    summary.steps = sim.step_count() - start_step;
-    summary.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock).count();
-    summaries_.push_back(summary);
   }
+}
+
+// ---- saved state ---------------------------------------------------------------------------
+
+namespace {
+
+// 1: the first layout.
+constexpr std::uint32_t kPathStateVersion = 1;
+
+void put_summary(ByteWriter& w, const SegmentSummary& s) {
+  w.put_string(s.name);
+  w.put_size(s.first_sample);
+  w.put_size(s.last_sample);
+  w.put(s.peak_differential_stress);
+  w.put_size(s.peak_sample);
+  w.put(s.max_strain_rate);
+  w.put(s.max_servo_error);
+  w.put(s.steps);
+  w.put(s.wall_seconds);
+}
+
+SegmentSummary get_summary(ByteReader& r) {
+  SegmentSummary s;
+  s.name = r.get_string();
+  s.first_sample = r.get<std::uint64_t>();
+  s.last_sample = r.get<std::uint64_t>();
+  s.peak_differential_stress = r.get<double>();
+  s.peak_sample = r.get<std::uint64_t>();
+  s.max_strain_rate = r.get<double>();
+  s.max_servo_error = r.get<double>();
+  s.steps = r.get<std::int64_t>();
+  s.wall_seconds = r.get<double>();
+  return s;
+}
+
+void put_reversal(ByteWriter& w, const Reversal& v) {
+  w.put<std::int32_t>(v.segment);
+  w.put_size(v.unload_start);
+  w.put_size(v.reload_start);
+  w.put_size(v.reload_end);
+}
+
+Reversal get_reversal(ByteReader& r) {
+  Reversal v;
+  v.segment = r.get<std::int32_t>();
+  v.unload_start = r.get<std::uint64_t>();
+  v.reload_start = r.get<std::uint64_t>();
+  v.reload_end = r.get<std::uint64_t>();
+  return v;
+}
+
+Branch get_branch(ByteReader& r) {
+  const auto b = r.get<std::uint8_t>();
+  if (b > static_cast<std::uint8_t>(Branch::reloading))
+    throw SnapshotError("stress path state is corrupt (branch " + std::to_string(b) + ")");
+  return static_cast<Branch>(b);
+}
+
+}  // namespace
+
+std::vector<unsigned char> StressPath::save_state() const {
+  std::vector<unsigned char> out;
+  ByteWriter w(out);
+  w.put(kPathStateVersion);
+  w.put_size(segments_.size());
+  w.put_size(record_.size());
+  for (const Sample& s : record_) {
+    w.put(s.time);
+    w.put(s.step);
+    w.put(s.stress);
+    w.put(s.strain);
+    w.put(s.target);
+    w.put<std::int32_t>(s.segment);
+    w.put(static_cast<std::uint8_t>(s.branch));
+  }
+  w.put_size(reversals_.size());
+  for (const Reversal& v : reversals_) put_reversal(w, v);
+  w.put_size(summaries_.size());
+  for (const SegmentSummary& s : summaries_) put_summary(w, s);
+  const Progress& p = progress_;
+  w.put<std::int32_t>(p.segment);
+  w.put_bool(p.in_segment);
+  w.put<std::int32_t>(p.stage);
+  w.put(p.length);
+  w.put(p.target);
+  put_summary(w, p.summary);
+  w.put(p.start_step);
+  w.put(p.strain_origin);
+  w.put(p.last_stage_coordinate);
+  w.put(p.servo_error_since_stage);
+  w.put(static_cast<std::uint8_t>(p.branch));
+  w.put_size(p.next_cycle);
+  w.put(p.reversal_strain);
+  w.put(p.reversal_stress);
+  put_reversal(w, p.reversal);
+  w.put(p.peak);
+  w.put(p.peak_strain);
+  return out;
+}
+
+void StressPath::restore_state(const std::vector<unsigned char>& bytes) {
+  ByteReader r(bytes.data(), bytes.size());
+  auto corrupt = [](const std::string& what) {
+    throw SnapshotError("stress path state is corrupt (" + what + ")");
+  };
+  const auto version = r.get<std::uint32_t>();
+  if (version != kPathStateVersion)
+    throw SnapshotError("stress path state of format version " + std::to_string(version) +
+                        "; this build reads version " + std::to_string(kPathStateVersion));
+  const std::size_t segments = r.get<std::uint64_t>();
+  if (segments != segments_.size())
+    throw SnapshotError("stress path state of a path with " + std::to_string(segments) +
+                        " segments; this path has " + std::to_string(segments_.size()));
+  // Bytes per sample: 2 scalars, 3 vectors, segment and branch.
+  std::vector<Sample> record(r.get_size(2 * 8 + 3 * sizeof(Vec3) + 4 + 1));
+  for (Sample& s : record) {
+    s.time = r.get<double>();
+    s.step = r.get<std::int64_t>();
+    s.stress = r.get<Vec3>();
+    s.strain = r.get<Vec3>();
+    s.target = r.get<Vec3>();
+    s.segment = r.get<std::int32_t>();
+    s.branch = get_branch(r);
+    if (s.segment < 0 || s.segment >= static_cast<int>(segments)) corrupt("sample segment");
+  }
+  if (record.empty()) corrupt("empty record");
+  auto check_sample = [&](std::size_t i) {
+    if (i >= record.size()) corrupt("record index out of range");
+  };
+  std::vector<Reversal> reversals(r.get_size(4 + 3 * 8));
+  for (Reversal& v : reversals) {
+    v = get_reversal(r);
+    check_sample(v.unload_start);
+    check_sample(v.reload_start);
+    check_sample(v.reload_end);
+  }
+  std::vector<SegmentSummary> summaries(r.get_size(1));
+  for (SegmentSummary& s : summaries) {
+    s = get_summary(r);
+    check_sample(s.first_sample);
+    check_sample(s.last_sample);
+    check_sample(s.peak_sample);
+  }
+  Progress p;
+  p.segment = r.get<std::int32_t>();
+  p.in_segment = r.get_bool();
+  p.stage = r.get<std::int32_t>();
+  p.length = r.get<Vec3>();
+  p.target = r.get<Vec3>();
+  p.summary = get_summary(r);
+  p.start_step = r.get<std::int64_t>();
+  p.strain_origin = r.get<double>();
+  p.last_stage_coordinate = r.get<double>();
+  p.servo_error_since_stage = r.get<double>();
+  p.branch = get_branch(r);
+  p.next_cycle = r.get<std::uint64_t>();
+  p.reversal_strain = r.get<double>();
+  p.reversal_stress = r.get<double>();
+  p.reversal = get_reversal(r);
+  p.peak = r.get<double>();
+  p.peak_strain = r.get<double>();
+  if (r.remaining() != 0) corrupt("trailing data");
+  if (p.segment < 0 || p.segment > static_cast<int>(segments) ||
+      (p.in_segment && p.segment == static_cast<int>(segments)) || p.stage < 0)
+    corrupt("segment or stage out of range");
+  if (summaries.size() != static_cast<std::size_t>(p.segment)) corrupt("segment summaries");
+  if (p.in_segment &&
+      (p.next_cycle > segments_[p.segment].cycles.size() ||
+       (p.branch != Branch::loading && p.next_cycle == segments_[p.segment].cycles.size())))
+    corrupt("cycle index");
+  record_ = std::move(record);
+  reversals_ = std::move(reversals);
+  summaries_ = std::move(summaries);
+  progress_ = p;
+  resumable_ = true;
 }
 
 Segment hydrostatic_segment(double stress, double stress_rate) {

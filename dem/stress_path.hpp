@@ -16,6 +16,10 @@
 // static moduli are fitted on) and raises a stage every Δε or Δσ, calling a callback with the
 // simulation, so that measurements and dynamic probes attach to stages.
 //
+// A path can be saved after any stage and continued later (save_state / restore_state /
+// resume, with a snapshot of the simulation taken at the same moment): the continuation is
+// bitwise that of the uninterrupted run (verification/case_runner.hpp writes such checkpoints).
+//
 // Strains of stop criteria and cycles (until_strain, past_peak_strain, Cycle::at_strain) count
 // from the start of their segment, so a triaxial segment's 1.5 % is the axial strain of the
 // deviatoric loading. Recorded strains are from the plate positions relative to the strain
@@ -127,13 +131,33 @@ struct StageEvent {
 class StressPath {
  public:
   using StageCallback = std::function<void(Simulation&, const StageEvent&)>;
+  // Called after each stage once the path's own bookkeeping of it is done (at a segment's last
+  // stage: once the segment is closed): the moment that save_state() and a snapshot of the
+  // simulation capture for resume().
+  using ResumePointCallback = std::function<void(Simulation&)>;
 
   StressPath(std::vector<Segment> segments, StageRule stages, PathControls controls = {});
 
-  // Runs every segment; calls on_stage at each stage (and at the end of each segment).
-  // Throws std::runtime_error for a segment that does not end within its max_steps, and lets
-  // SimulationFailure through.
-  void run(Simulation& sim, const StageCallback& on_stage = {});
+  // Runs every segment; calls on_stage at each stage (and at the end of each segment), then
+  // after_stage. Throws std::runtime_error for a segment that does not end within its max_steps,
+  // and lets SimulationFailure (and whatever the callbacks throw) through.
+  void run(Simulation& sim, const StageCallback& on_stage = {},
+           const ResumePointCallback& after_stage = {});
+  // Continues from the state of restore_state(), on a simulation restored from the snapshot
+  // taken at the same resume point: the stages after it, as run() would have reached them.
+  // std::logic_error if no state was restored.
+  void resume(Simulation& sim, const StageCallback& on_stage = {},
+              const ResumePointCallback& after_stage = {});
+
+  // The path's state at the last resume point (during after_stage: that stage's), as bytes:
+  // record, reversals, closed segments' summaries and everything the running segment keeps
+  // (servo targets, branch and cycle, peak, stage coordinate, stage number).
+  std::vector<unsigned char> save_state() const;
+  // Throws SnapshotError for truncated or corrupt data or the state of a path with another
+  // number of segments; the path is then unchanged.
+  void restore_state(const std::vector<unsigned char>& bytes);
+  // The number of the next stage: 0 before run(), the stage after the last completed one.
+  int next_stage() const { return progress_.stage; }
 
   const std::vector<Sample>& record() const { return record_; }
   const std::vector<Reversal>& reversals() const { return reversals_; }
@@ -141,7 +165,35 @@ class StressPath {
   const std::vector<Segment>& segments() const { return segments_; }
 
  private:
+  // Everything the path keeps from one stage to the next besides the record, the reversals and
+  // the closed segments' summaries.
+  struct Progress {
+    int segment = 0;             // the segment running, or the next to start
+    bool in_segment = false;     // false: `segment` has not started
+    int stage = 0;               // the next stage's number
+    Vec3 length = Vec3::Zero();  // plate distances at the start of the path
+    Vec3 target = Vec3::Zero();  // servo targets; carry over from segment to segment
+    // The running segment.
+    SegmentSummary summary;
+    std::int64_t start_step = 0;
+    double strain_origin = 0.0;  // drive-axis strain at its start
+    double last_stage_coordinate = 0.0;
+    double servo_error_since_stage = 0.0;
+    Branch branch = Branch::loading;
+    std::size_t next_cycle = 0;
+    double reversal_strain = 0.0, reversal_stress = 0.0;
+    Reversal reversal;
+    double peak = -std::numeric_limits<double>::infinity();  // differential stress, loading
+    double peak_strain = 0.0;
+  };
+
   void sample(Simulation& sim, int segment, Branch branch, const Vec3& target);
+  void advance(Simulation& sim, const StageCallback& on_stage,
+               const ResumePointCallback& after_stage);
+  void begin_segment(Simulation& sim);
+  void end_segment(const Simulation& sim);
+  void apply_controls(Simulation& sim) const;
+  double stage_coordinate(const Sample& s) const;
 
   std::vector<Segment> segments_;
   StageRule stages_;
@@ -149,6 +201,8 @@ class StressPath {
   std::vector<Sample> record_;
   std::vector<Reversal> reversals_;
   std::vector<SegmentSummary> summaries_;
+  Progress progress_;
+  bool resumable_ = false;  // restore_state() was called
 };
 
 // The paper's programmes (stress rate Pa/s, strain rate 1/s, compression positive).

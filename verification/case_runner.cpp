@@ -3,13 +3,18 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
 
+#include "dem/byte_stream.hpp"
 #include "dem/probe.hpp"
 #include "dem/strain_field.hpp"
 #include "verification/affine_contacts.hpp"
@@ -20,6 +25,8 @@
 #include "verification/stage_columns.hpp"
 
 namespace grainwave::verification {
+
+const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
 
 namespace {
 
@@ -38,15 +45,22 @@ constexpr const char* kAxisNames[] = {"x", "y", "z"};
 // diameters next to every wall, where the packing is layered (verification/affine_contacts.hpp).
 constexpr double kInteriorMarginDiameters = 2.0;
 
+// What the end of the run needs of a stage: plain values (a checkpoint carries them).
 struct StageRow {
   dem::StageEvent event;
-  Eigen::Matrix3d internal;
-  double coordination, load_bearing, rattlers, bonds, plastic, unbalanced, kinetic;
-  double porosity;
-  InteriorPacking interior;
+  dem::Vec3 internal_normal = dem::Vec3::Zero();  // Love–Weber stress, diagonal (Pa)
+  double coordination = 0, load_bearing = 0, rattlers = 0, bonds = 0, plastic = 0, unbalanced = 0,
+         kinetic = 0;
+  double porosity = 0, interior_porosity = 0, interior_coordination = 0, affine_bulk = 0,
+         affine_shear = 0;
   dem::CrackCounts cracks;
-  std::unique_ptr<DynamicMeasurement> dynamic;  // traces dropped once written
+  bool probed = false;
   double probe_seconds = 0.0;
+  // The probe's moduli per axis and picker: dynamic_stage_values() of them is made at the end,
+  // when K_static (for P, eq 24) is known from the record around the stage.
+  std::vector<AxisModuli> moduli;
+  // The probe's columns that do not depend on K_static, in column order.
+  std::vector<std::pair<std::string, double>> probe_cells;
 };
 
 // The axis whose Vp, Vs and moduli fill the main dynamic columns: z (the paper's) if probed.
@@ -114,13 +128,284 @@ dem::Simulation make_case_simulation(const dem::Specimen& specimen, const CaseSp
   return dem::Simulation(std::move(model), specimen.position);
 }
 
+// A probe's stages.csv cells that do not depend on K_static, in column order after
+// dynamic_stage_values(): the other probed axes' Vp and Vs, and the probe diagnostics.
+std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement& m,
+                                                        const CaseSpec& spec) {
+  std::vector<std::pair<std::string, double>> cells;
+  const int primary = primary_axis(spec.probe.probe.axes);
+  // The other probed axes: their Vp and Vs from the reference picker (anisotropy).
+  for (int a : spec.probe.probe.axes) {
+    if (a == primary) continue;
+    if (const AxisModuli* am = m.find(a, spec.reference_picker)) {
+      cells.emplace_back(fmt::format("Vp_{}_m_s", kAxisNames[a]), am->vp);
+      cells.emplace_back(fmt::format("Vs_{}_m_s", kAxisNames[a]), am->vs);
+    }
+  }
+  // Probe diagnostics: the residual motion the pulse competes with, and how well the held
+  // stage settled (near failure cracking keeps the specimen moving).
+  cells.emplace_back("probe_background_velocity_m_s", m.probe.background_velocity);
+  cells.emplace_back("probe_settle_force_ratio", m.probe.settle_force_ratio);
+  // The travel distance of the primary axis (centroid planes, what the velocities use) and
+  // from the transmitter's front face (dem/probe.hpp: a thick driven slab radiates from it).
+  for (const dem::ProbeTrace& t : m.probe.traces)
+    if (t.direction.axis == primary && t.direction.is_p()) {
+      cells.emplace_back("probe_distance_m", t.distance);
+      cells.emplace_back("probe_front_distance_m", t.front_distance);
+      break;
+    }
+  int subtracted = 0;
+  for (const dem::ProbeTrace& t : m.probe.traces) subtracted += t.background_subtracted;
+  cells.emplace_back("probe_background_subtracted_pulses", subtracted);
+  for (const PulseMeasurement& pm : m.pulses)
+    cells.emplace_back(
+        fmt::format("wave_strain_{}_{}{}", pm.direction.is_p() ? "P" : "S",
+                    kAxisNames[pm.direction.axis], kAxisNames[pm.direction.polarization]),
+        pm.wave_strain);
+  return cells;
+}
+
+// ---- checkpoints ----------------------------------------------------------------------------
+//
+// DIR/checkpoint.bin: "GRAINWAVE-CASE-CHECKPOINT" | u32 format version | identity (config key,
+// initial state hash, build) | the runner's state | the path's state (StressPath::save_state) |
+// the engine snapshot | u64 FNV-1a of every byte before it.
+
+constexpr char kCheckpointMagic[] = "GRAINWAVE-CASE-CHECKPOINT";
+constexpr std::size_t kCheckpointMagicSize = sizeof(kCheckpointMagic) - 1;
+// 1: the first layout.
+constexpr std::uint32_t kCheckpointVersion = 1;
+
+struct CheckpointIdentity {
+  std::string config_key;
+  // The bonded specimen before the path: its state_hash() and its model's hash (radii, laws and
+  // their parameters, walls).
+  std::uint64_t initial_state = 0, model = 0;
+  std::string build;  // version and commit of the program
+};
+
+// Everything the runner keeps from stage to stage besides the engine and the path.
+struct RunnerState {
+  bool specimen_from_cache = false;
+  double genesis_seconds = 0.0;
+  // Wall times up to the last checkpoint, summed over the sessions of an interrupted case.
+  double path_seconds = 0.0, total_seconds = 0.0;
+  int probes = 0;
+  double probe_seconds = 0.0;
+  int checkpoints = 0;  // written, the one being written included
+  double checkpoint_seconds = 0.0;
+  // Fig 16: the segment's reference positions (by id) and box, and the slices written.
+  std::vector<dem::Vec3> slice_reference;
+  dem::Box slice_box;
+  std::vector<std::string> slice_files;
+  std::vector<StageRow> rows;
+};
+
+struct Checkpoint {
+  CheckpointIdentity identity;
+  RunnerState runner;
+  std::vector<unsigned char> path_state;
+  dem::Snapshot snapshot;
+};
+
+// The row's scalar columns, for writing and reading them in one order.
+template <class Row>
+auto row_scalars(Row& r) {
+  return std::array{&r.coordination,      &r.load_bearing,
+                    &r.rattlers,          &r.bonds,
+                    &r.plastic,           &r.unbalanced,
+                    &r.kinetic,           &r.porosity,
+                    &r.interior_porosity, &r.interior_coordination,
+                    &r.affine_bulk,       &r.affine_shear};
+}
+
+template <class Moduli>
+auto moduli_scalars(Moduli& m) {
+  return std::array{&m.vp,    &m.vs,    &m.vs_polarization_a, &m.vs_polarization_b, &m.bulk,
+                    &m.shear, &m.young, &m.poisson,           &m.oedometric};
+}
+
+void put_row(dem::ByteWriter& w, const StageRow& r) {
+  w.put<std::int32_t>(r.event.stage);
+  w.put<std::int32_t>(r.event.segment);
+  w.put_size(r.event.sample);
+  w.put(r.event.servo_error);
+  w.put_bool(r.event.segment_end);
+  w.put(r.internal_normal);
+  for (const double* v : row_scalars(r)) w.put(*v);
+  w.put_size(r.cracks.tensile);
+  w.put_size(r.cracks.compressive);
+  w.put_size(r.cracks.shear);
+  w.put_bool(r.probed);
+  w.put(r.probe_seconds);
+  w.put_size(r.moduli.size());
+  for (const AxisModuli& m : r.moduli) {
+    w.put<std::int32_t>(m.axis);
+    w.put<std::int32_t>(static_cast<std::int32_t>(m.method));
+    for (const double* v : moduli_scalars(m)) w.put(*v);
+  }
+  w.put_size(r.probe_cells.size());
+  for (const auto& [name, value] : r.probe_cells) {
+    w.put_string(name);
+    w.put(value);
+  }
+}
+
+StageRow get_row(dem::ByteReader& r) {
+  StageRow row;
+  row.event.stage = r.get<std::int32_t>();
+  row.event.segment = r.get<std::int32_t>();
+  row.event.sample = r.get<std::uint64_t>();
+  row.event.servo_error = r.get<double>();
+  row.event.segment_end = r.get_bool();
+  row.internal_normal = r.get<dem::Vec3>();
+  for (double* v : row_scalars(row)) *v = r.get<double>();
+  row.cracks.tensile = r.get<std::uint64_t>();
+  row.cracks.compressive = r.get<std::uint64_t>();
+  row.cracks.shear = r.get<std::uint64_t>();
+  row.probed = r.get_bool();
+  row.probe_seconds = r.get<double>();
+  row.moduli.resize(r.get_size(8 + 9 * 8));
+  for (AxisModuli& m : row.moduli) {
+    m.axis = r.get<std::int32_t>();
+    const auto method = r.get<std::int32_t>();
+    if (m.axis < 0 || m.axis > 2 || method < 0 ||
+        method >= static_cast<std::int32_t>(std::size(signal::kAllMethods)))
+      throw dem::SnapshotError("corrupt stage row (axis or picker out of range)");
+    m.method = static_cast<signal::Method>(method);
+    for (double* v : moduli_scalars(m)) *v = r.get<double>();
+  }
+  row.probe_cells.resize(r.get_size(16));
+  for (auto& [name, value] : row.probe_cells) {
+    name = r.get_string();
+    value = r.get<double>();
+  }
+  return row;
+}
+
+std::vector<unsigned char> encode_checkpoint(const CheckpointIdentity& id, const RunnerState& run,
+                                             const std::vector<unsigned char>& path_state,
+                                             const dem::Snapshot& snapshot) {
+  std::vector<unsigned char> out;
+  out.reserve(snapshot.bytes.size() + path_state.size() + 4096);
+  dem::ByteWriter w(out);
+  for (std::size_t i = 0; i < kCheckpointMagicSize; ++i) w.put(kCheckpointMagic[i]);
+  w.put(kCheckpointVersion);
+  w.put_string(id.config_key);
+  w.put(id.initial_state);
+  w.put(id.model);
+  w.put_string(id.build);
+  w.put_bool(run.specimen_from_cache);
+  for (double v : {run.genesis_seconds, run.path_seconds, run.total_seconds}) w.put(v);
+  w.put<std::int32_t>(run.probes);
+  w.put(run.probe_seconds);
+  w.put<std::int32_t>(run.checkpoints);
+  w.put(run.checkpoint_seconds);
+  w.put_vector(run.slice_reference);
+  w.put(run.slice_box.lo);
+  w.put(run.slice_box.hi);
+  w.put_size(run.slice_files.size());
+  for (const std::string& f : run.slice_files) w.put_string(f);
+  w.put_size(run.rows.size());
+  for (const StageRow& row : run.rows) put_row(w, row);
+  w.put_bytes(path_state);
+  w.put_bytes(snapshot.bytes);
+  w.put(dem::fnv1a_bytes(out.data(), out.size()));
+  return out;
+}
+
+// Throws dem::SnapshotError saying what is wrong.
+Checkpoint decode_checkpoint(const std::vector<unsigned char>& bytes) {
+  if (bytes.size() < kCheckpointMagicSize + sizeof(std::uint64_t) ||
+      std::memcmp(bytes.data(), kCheckpointMagic, kCheckpointMagicSize) != 0)
+    throw dem::SnapshotError("not a grainwave case checkpoint (bad magic bytes)");
+  const std::size_t body = bytes.size() - sizeof(std::uint64_t);
+  std::uint64_t checksum;
+  std::memcpy(&checksum, bytes.data() + body, sizeof checksum);
+  if (checksum != dem::fnv1a_bytes(bytes.data(), body))
+    throw dem::SnapshotError("checksum mismatch: the file is truncated or corrupt");
+  dem::ByteReader r(bytes.data() + kCheckpointMagicSize, body - kCheckpointMagicSize);
+  const auto version = r.get<std::uint32_t>();
+  if (version != kCheckpointVersion)
+    throw dem::SnapshotError(fmt::format("checkpoint format version {}; this build reads {}",
+                                         version, kCheckpointVersion));
+  Checkpoint c;
+  c.identity.config_key = r.get_string();
+  c.identity.initial_state = r.get<std::uint64_t>();
+  c.identity.model = r.get<std::uint64_t>();
+  c.identity.build = r.get_string();
+  RunnerState& run = c.runner;
+  run.specimen_from_cache = r.get_bool();
+  for (double* v : {&run.genesis_seconds, &run.path_seconds, &run.total_seconds})
+    *v = r.get<double>();
+  run.probes = r.get<std::int32_t>();
+  run.probe_seconds = r.get<double>();
+  run.checkpoints = r.get<std::int32_t>();
+  run.checkpoint_seconds = r.get<double>();
+  run.slice_reference = r.get_vector<dem::Vec3>();
+  run.slice_box.lo = r.get<dem::Vec3>();
+  run.slice_box.hi = r.get<dem::Vec3>();
+  run.slice_files.resize(r.get_size(8));
+  for (std::string& f : run.slice_files) f = r.get_string();
+  run.rows.resize(r.get_size(64));
+  for (StageRow& row : run.rows) row = get_row(r);
+  c.path_state = r.get_bytes();
+  c.snapshot.bytes = r.get_bytes();
+  if (r.remaining() != 0) throw dem::SnapshotError("trailing data (corrupt)");
+  return c;
+}
+
+std::vector<unsigned char> read_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw dem::SnapshotError("cannot open it");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Why a checkpoint cannot continue this run, or empty.
+std::string identity_mismatch(const CheckpointIdentity& found, const CheckpointIdentity& want) {
+  if (found.config_key != want.config_key) return "it is of another case configuration";
+  if (found.initial_state != want.initial_state || found.model != want.model)
+    return "it is of another specimen, bonding or contact law (the initial engine state differs)";
+  if (found.build != want.build)
+    return "it was written by " + found.build + ", this is " + want.build;
+  return {};
+}
+
+// Leftovers of checkpoint writes that were killed before their rename.
+void remove_checkpoint_temporaries(const std::filesystem::path& out) {
+  const std::string prefix = checkpoint_file(out).filename().string() + ".tmp.";
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(out, ec))
+    if (entry.path().filename().string().starts_with(prefix))
+      std::filesystem::remove(entry.path(), ec);
+}
+
 }  // namespace
 
+std::filesystem::path checkpoint_file(const std::filesystem::path& out) {
+  return out / "checkpoint.bin";
+}
+
 nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
+  namespace fs = std::filesystem;
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
   auto log = [&](const std::string& m) {
     if (options.log) options.log(m);
   };
+  auto announce = [&](const std::string& m) {
+    if (options.announce)
+      options.announce(m);
+    else
+      log(m);
+  };
+  const bool checkpoints = !options.config_key.empty();
+  if (options.resume && !checkpoints)
+    throw std::invalid_argument("run_case: resume needs RunOptions::config_key");
+  const fs::path checkpoint = checkpoint_file(options.out);
 
   // --- specimen ------------------------------------------------------------------------------
   dem::Specimen specimen;
@@ -135,8 +420,9 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   } else {
     specimen = import_specimen(spec);
   }
-  const double genesis_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  RunnerState run;
+  run.specimen_from_cache = spec.source == CaseSpec::Source::generate && !generated;
+  run.genesis_seconds = seconds_since(started);
 
   double r_min = std::numeric_limits<double>::infinity(), r_sum = 0.0, solid = 0.0;
   for (double r : specimen.radius) {
@@ -154,22 +440,69 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   log("bonded " + std::to_string(bonds) + " pairs; running the path");
 
   // --- path ----------------------------------------------------------------------------------
-  std::vector<StageRow> rows;
-  double probe_seconds = 0.0;
-  int probes = 0;
   std::filesystem::create_directories(options.out);
   // Fig 16: the local volumetric strain of each segment in the mid ZOX slice, relative to the
   // segment's start (reference positions and box taken there).
-  std::vector<dem::Vec3> slice_reference = dem::positions_by_id(sim);
-  dem::Box slice_box = sim.wall_box();
+  run.slice_reference = dem::positions_by_id(sim);
+  run.slice_box = sim.wall_box();
   const double slice_radius = spec.strain_slice_radius_diameters * dem::mean_diameter(sim);
-  std::vector<std::string> slice_files;
   dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
-  const auto path_started = std::chrono::steady_clock::now();
-  path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
+
+  // --- resume --------------------------------------------------------------------------------
+  const CheckpointIdentity identity{
+      options.config_key, sim.state_hash(), sim.model().hash(),
+      fmt::format("grainwave {} ({})", GRAINWAVE_VERSION_STRING, git_commit())};
+  bool resumed = false;
+  if (checkpoints && fs::exists(checkpoint)) {
+    const std::string fresh = fmt::format("case {} starts from the first stage", spec.name);
+    if (!options.resume) {
+      announce(fmt::format("checkpoint {} of an earlier run is not used without --resume; {}",
+                           checkpoint.string(), fresh));
+    } else {
+      try {
+        Checkpoint c = decode_checkpoint(read_bytes(checkpoint));
+        if (const std::string why = identity_mismatch(c.identity, identity); !why.empty()) {
+          announce(
+              fmt::format("checkpoint {} is not used: {}; {}", checkpoint.string(), why, fresh));
+        } else {
+          // Restored into copies first: an error leaves this run's fresh start untouched.
+          dem::StressPath restored_path = path;
+          restored_path.restore_state(c.path_state);
+          for (const StageRow& row : c.runner.rows)
+            if (row.event.segment < 0 ||
+                row.event.segment >= static_cast<int>(restored_path.segments().size()) ||
+                row.event.sample >= restored_path.record().size())
+              throw dem::SnapshotError("stage rows do not match the stress path");
+          if (c.runner.slice_reference.size() != sim.size())
+            throw dem::SnapshotError("strain-slice reference of another specimen");
+          sim.restore(c.snapshot);
+          path = std::move(restored_path);
+          run = std::move(c.runner);
+          for (StageRow& row : run.rows)
+            row.event.segment_spec = &path.segments()[row.event.segment];
+          resumed = true;
+          announce(fmt::format("resumed at stage {} of case {} (checkpoint {})", path.next_stage(),
+                               spec.name, checkpoint.string()));
+        }
+      } catch (const std::exception& e) {
+        announce(fmt::format("checkpoint {} is unreadable ({}); {}", checkpoint.string(), e.what(),
+                             fresh));
+      }
+    }
+  } else if (options.resume) {
+    log(fmt::format("no checkpoint in {}: case {} starts from the first stage",
+                    options.out.string(), spec.name));
+  }
+  // Wall times of earlier sessions (a resumed case) plus this one's.
+  const auto path_started = Clock::now();
+  const double path_seconds_before = run.path_seconds, total_seconds_before = run.total_seconds;
+  auto path_seconds = [&] { return path_seconds_before + seconds_since(path_started); };
+  auto total_seconds = [&] { return total_seconds_before + seconds_since(started); };
+
+  auto on_stage = [&](dem::Simulation& s, const dem::StageEvent& ev) {
     StageRow row;
     row.event = ev;
-    row.internal = s.love_weber_stress();
+    row.internal_normal = s.love_weber_stress().diagonal();
     row.coordination = dem::contact_coordination(s);
     const dem::Coordination z = s.coordination(2);
     row.load_bearing = z.mean;
@@ -185,19 +518,22 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     // A specimen too small for the margin (a few diameters wide) has no interior: NaN columns.
     const double margin = kInteriorMarginDiameters * dem::mean_diameter(s);
     if ((box.hi - box.lo).minCoeff() > 2.0 * margin) {
-      row.interior = measure_interior(s, margin);
+      const InteriorPacking interior = measure_interior(s, margin);
+      row.interior_porosity = interior.porosity;
+      row.interior_coordination = interior.coordination;
+      row.affine_bulk = interior.affine.bulk_modulus;
+      row.affine_shear = interior.affine.shear_modulus;
     } else {
-      row.interior.porosity = row.interior.coordination = kNaN;
-      row.interior.affine.bulk_modulus = row.interior.affine.shear_modulus = kNaN;
+      row.interior_porosity = row.interior_coordination = kNaN;
+      row.affine_bulk = row.affine_shear = kNaN;
     }
     if (spec.probe_every > 0 && ev.segment >= spec.probe_from_segment &&
         (ev.stage % spec.probe_every == 0 || ev.segment_end)) {
-      const auto probe_started = std::chrono::steady_clock::now();
-      DynamicMeasurement m = measure_dynamic(s, spec.probe);
-      row.probe_seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - probe_started).count();
-      probe_seconds += row.probe_seconds;
-      ++probes;
+      const auto probe_started = Clock::now();
+      const DynamicMeasurement m = measure_dynamic(s, spec.probe);
+      row.probe_seconds = seconds_since(probe_started);
+      run.probe_seconds += row.probe_seconds;
+      ++run.probes;
       std::size_t record_steps = 0;
       for (const dem::ProbeTrace& t : m.probe.traces) record_steps += t.receiver.size();
       log(
@@ -207,31 +543,51 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                       record_steps, m.probe.timestep));
       if (spec.write_probe_traces)
         write_traces(m.probe, options.out, fmt::format("stage{:03d}", ev.stage));
-      for (dem::ProbeTrace& t : m.probe.traces) {
-        t.source = {};
-        t.receiver = {};
-        t.receiver_cross_a = {};
-        t.receiver_cross_b = {};
-        t.receiver_background = {};
-      }
-      row.dynamic = std::make_unique<DynamicMeasurement>(std::move(m));
+      row.probed = true;
+      row.moduli = m.moduli;
+      row.probe_cells = probe_cells(m, spec);
     }
     if (ev.segment_end && spec.strain_slice_nx > 0) {
-      const dem::StrainSlice slice = dem::local_strain_slice(
-          slice_reference, s,
-          dem::zox_mid_slice(slice_box, spec.strain_slice_nx, spec.strain_slice_nz, slice_radius));
+      const dem::StrainSlice slice =
+          dem::local_strain_slice(run.slice_reference, s,
+                                  dem::zox_mid_slice(run.slice_box, spec.strain_slice_nx,
+                                                     spec.strain_slice_nz, slice_radius));
       const std::string stem = fmt::format("strain_slice_{}_{}", ev.segment, ev.segment_spec->name);
       dem::write_strain_slice_vtu(slice, options.out / (stem + ".vtu"));
       dem::write_strain_slice_csv(slice, options.out / (stem + ".csv"));
-      slice_files.push_back(stem + ".csv");
-      slice_reference = dem::positions_by_id(s);
-      slice_box = s.wall_box();
+      run.slice_files.push_back(stem + ".csv");
+      run.slice_reference = dem::positions_by_id(s);
+      run.slice_box = s.wall_box();
     }
-    rows.push_back(std::move(row));
+    run.rows.push_back(std::move(row));
     log("stage " + std::to_string(ev.stage) + " (" + ev.segment_spec->name + ")");
-  });
-  const double path_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - path_started).count();
+  };
+  // After each stage: the checkpoint of everything so far, replacing the previous one.
+  auto after_stage = [&](dem::Simulation& s) {
+    const int stage = path.next_stage() - 1;
+    if (checkpoints) {
+      const auto write_started = Clock::now();
+      ++run.checkpoints;
+      run.path_seconds = path_seconds();
+      run.total_seconds = total_seconds();
+      const std::vector<unsigned char> bytes =
+          encode_checkpoint(identity, run, path.save_state(), s.snapshot());
+      write_file_atomically(
+          checkpoint, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+      run.checkpoint_seconds += seconds_since(write_started);
+    }
+    if (stage == options.stop_after_stage)
+      throw CaseInterrupted(
+          fmt::format("case {} stopped after stage {} (stop_after_stage){}", spec.name, stage,
+                      checkpoints ? "; continue it with resume" : ""),
+          stage);
+  };
+  if (resumed)
+    path.resume(sim, on_stage, after_stage);
+  else
+    path.run(sim, on_stage, after_stage);
+  const double path_wall_seconds = path_seconds();
+  const std::vector<StageRow>& rows = run.rows;
 
   // --- moduli --------------------------------------------------------------------------------
   const auto& rec = path.record();
@@ -320,9 +676,9 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                          sy[i] / kMPa,
                          sz[i] / kMPa,
                          sm[i] / kMPa,
-                         row.internal(0, 0) / kMPa,
-                         row.internal(1, 1) / kMPa,
-                         row.internal(2, 2) / kMPa,
+                         row.internal_normal[0] / kMPa,
+                         row.internal_normal[1] / kMPa,
+                         row.internal_normal[2] / kMPa,
                          ex[i],
                          ey[i],
                          ez[i],
@@ -344,45 +700,19 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                          row.unbalanced,
                          row.kinetic,
                          row.event.servo_error,
-                         row.dynamic ? row.probe_seconds : kNaN,
+                         row.probed ? row.probe_seconds : kNaN,
                          row.porosity,
-                         row.interior.porosity,
-                         row.interior.coordination,
-                         row.interior.affine.bulk_modulus / kGPa,
-                         row.interior.affine.shear_modulus / kGPa});
+                         row.interior_porosity,
+                         row.interior_coordination,
+                         row.affine_bulk / kGPa,
+                         row.affine_shear / kGPa});
     std::vector<std::pair<std::string, double>> dyn;
-    if (row.dynamic) {
-      dyn = dynamic_stage_values(*row.dynamic, primary, spec.reference_picker,
+    if (row.probed) {
+      DynamicMeasurement moduli;
+      moduli.moduli = row.moduli;
+      dyn = dynamic_stage_values(moduli, primary, spec.reference_picker,
                                  std::isfinite(K) ? std::optional<double>(K * kGPa) : std::nullopt);
-      // The other probed axes: their Vp and Vs from the reference picker (anisotropy).
-      for (int a : spec.probe.probe.axes) {
-        if (a == primary) continue;
-        if (const AxisModuli* m = row.dynamic->find(a, spec.reference_picker)) {
-          dyn.emplace_back(fmt::format("Vp_{}_m_s", kAxisNames[a]), m->vp);
-          dyn.emplace_back(fmt::format("Vs_{}_m_s", kAxisNames[a]), m->vs);
-        }
-      }
-      // Probe diagnostics: the residual motion the pulse competes with, and how well the held
-      // stage settled (near failure cracking keeps the specimen moving).
-      dyn.emplace_back("probe_background_velocity_m_s", row.dynamic->probe.background_velocity);
-      dyn.emplace_back("probe_settle_force_ratio", row.dynamic->probe.settle_force_ratio);
-      // The travel distance of the primary axis (centroid planes, what the velocities use) and
-      // from the transmitter's front face (dem/probe.hpp: a thick driven slab radiates from it).
-      for (const dem::ProbeTrace& t : row.dynamic->probe.traces)
-        if (t.direction.axis == primary && t.direction.is_p()) {
-          dyn.emplace_back("probe_distance_m", t.distance);
-          dyn.emplace_back("probe_front_distance_m", t.front_distance);
-          break;
-        }
-      int subtracted = 0;
-      for (const dem::ProbeTrace& t : row.dynamic->probe.traces)
-        subtracted += t.background_subtracted;
-      dyn.emplace_back("probe_background_subtracted_pulses", subtracted);
-      for (const PulseMeasurement& pm : row.dynamic->pulses)
-        dyn.emplace_back(
-            fmt::format("wave_strain_{}_{}{}", pm.direction.is_p() ? "P" : "S",
-                        kAxisNames[pm.direction.axis], kAxisNames[pm.direction.polarization]),
-            pm.wave_strain);
+      dyn.insert(dyn.end(), row.probe_cells.begin(), row.probe_cells.end());
       for (const auto& [name, value] : dyn)
         if (std::find(dynamic_columns.begin(), dynamic_columns.end(), name) ==
             dynamic_columns.end())
@@ -463,7 +793,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       {"specimen",
        {{"source", spec.source == CaseSpec::Source::generate ? "generate" : "import"},
         {"hash", specimen_cache_entry("", spec.specimen_hash).string()},
-        {"from_cache", spec.source == CaseSpec::Source::generate && !generated},
+        {"from_cache", run.specimen_from_cache},
         {"count", specimen.radius.size()},
         {"porosity", st.porosity},
         {"coordination", st.coordination},
@@ -475,7 +805,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         {"genesis_steps", st.steps},
         {"size_mm", {st.size[0] * 1e3, st.size[1] * 1e3, st.size[2] * 1e3}},
         {"bonds", bonds},
-        {"genesis_or_load_seconds", genesis_seconds}}},
+        {"genesis_or_load_seconds", run.genesis_seconds}}},
       {"numerics",
        {{"local_damping", spec.local_damping},
         {"density_scaling", spec.density_scaling},
@@ -491,21 +821,33 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         {"compressive", sim.crack_log().counts().compressive},
         {"shear", sim.crack_log().counts().shear}}},
       {"probes",
-       {{"count", probes},
-        {"wall_seconds_total", probe_seconds},
-        {"wall_seconds_mean", probes > 0 ? probe_seconds / probes : 0.0},
+       {{"count", run.probes},
+        {"wall_seconds_total", run.probe_seconds},
+        {"wall_seconds_mean", run.probes > 0 ? run.probe_seconds / run.probes : 0.0},
         {"reference_picker", std::string(signal::method_name(spec.reference_picker))}}},
-      {"strain_slices", slice_files},
+      {"strain_slices", run.slice_files},
+      {"checkpoints",
+       {{"count", run.checkpoints},
+        {"bytes_last", checkpoints && fs::exists(checkpoint) ? fs::file_size(checkpoint) : 0},
+        {"wall_seconds_total", run.checkpoint_seconds}}},
       {"steps", sim.step_count()},
-      {"path_seconds", path_seconds},
-      {"total_seconds",
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()}};
+      // The engine's full state at the end (Simulation::state_hash): equal for reruns, for any
+      // thread count and for a resumed run.
+      {"final_state_hash", fmt::format("{:016x}", sim.state_hash())},
+      {"path_seconds", path_wall_seconds},
+      {"total_seconds", total_seconds()}};
 
   std::filesystem::create_directories(options.out);
   table.write(options.out / "stages.csv");
   record.write(options.out / "record.csv");
   dem::write_cracks_vtu(sim.crack_log(), (options.out / "cracks.vtu").string());
   write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  // Completed: the results are all written, the checkpoint is no longer needed.
+  if (checkpoints) {
+    std::error_code ec;
+    fs::remove(checkpoint, ec);
+    remove_checkpoint_temporaries(options.out);
+  }
   return summary;
 }
 

@@ -14,12 +14,20 @@
 //   DIR/strain_slice_<segment>_<name>.{vtu,csv}  Fig 16's local volumetric strain in the mid
 //                     ZOX slice over each segment
 //   DIR/summary.json  genesis statistics, bonds, cracks by mode, per-segment peak, E_50 / ν_50,
-//                     inertial number, probe count and cost, steps and wall time
+//                     inertial number, probe count and cost, checkpoint count, size and cost,
+//                     steps, the final engine state hash, wall times
+//   DIR/checkpoint.bin  while the case runs (RunOptions::config_key set): the state after the
+//                     last completed stage — engine snapshot, stress path, the stages' rows and
+//                     probe results, the case's identity — replaced atomically after every stage,
+//                     removed when the case completes, kept when it fails or is interrupted.
+//                     With RunOptions::resume the case continues from the stage after it, and the
+//                     results are bitwise those of an uninterrupted run (wall times aside).
 // Compression positive; stresses in MPa and moduli in GPa in the CSV files (column names carry
 // the units), SI in summary.json unless the key names a unit.
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "verification/case_file.hpp"
@@ -31,9 +39,34 @@ struct RunOptions {
   std::filesystem::path cache;  // specimen cache folder
   int threads = 0;              // OpenMP threads of the engine (0: default)
   std::function<void(const std::string&)> log;
+  // Messages that must stay visible (resumed, checkpoint ignored and why); `log` if unset.
+  std::function<void(const std::string&)> announce;
+  // The identity of the case's configuration (e.g. a hash of its YAML text and seed). A
+  // checkpoint is used only under the same key, the same specimen and bonds (the initial engine
+  // state's hash) and the same build; otherwise the case starts afresh and says why. Empty: no
+  // checkpoints are written or read.
+  std::string config_key;
+  // Continue from DIR/checkpoint.bin if it is this case's (needs config_key). An unreadable or
+  // foreign checkpoint is reported (naming the file) and the case runs from its first stage.
+  bool resume = false;
+  // Stop by throwing CaseInterrupted once this stage's checkpoint is written (−1: run to the
+  // end): a long case split into shorter runs (a batch job's time limit), continued with resume.
+  int stop_after_stage = -1;
 };
 
-// Returns the summary (also written to DIR/summary.json). Throws on a failed run.
+// The checkpoint file of a case's results folder.
+std::filesystem::path checkpoint_file(const std::filesystem::path& out);
+
+// A run stopped at RunOptions::stop_after_stage (its checkpoint written).
+class CaseInterrupted : public std::runtime_error {
+ public:
+  CaseInterrupted(const std::string& what, int stage) : std::runtime_error(what), stage(stage) {}
+  int stage;
+};
+
+// Returns the summary (also written to DIR/summary.json). Throws on a failed run (the checkpoint
+// of the last completed stage stays), CaseInterrupted at stop_after_stage, std::invalid_argument
+// for resume without a config_key.
 nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options);
 
 }  // namespace grainwave::verification

@@ -324,6 +324,10 @@ nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx) {
   options.cache = suite_specimen_cache(ctx);
   options.threads = ctx.threads;
   options.log = [&ctx](const std::string& message) { ctx.report(message); };
+  options.announce = [&ctx](const std::string& message) { ctx.note(message); };
+  options.config_key = ctx.config_key;  // stage checkpoints, and --resume from them
+  options.resume = ctx.resume;
+  options.stop_after_stage = ctx.stop_after_stage;
   return run_case(spec, options);
 }
 

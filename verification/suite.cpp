@@ -17,6 +17,7 @@
 
 #include "verification/atomic_file.hpp"
 #include "verification/case_kinds.hpp"
+#include "verification/case_runner.hpp"
 
 namespace grainwave::verification {
 
@@ -239,12 +240,25 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
         }
       }
       fs::create_directories(dir);
-      CaseContext ctx{dir, threads_per_case, sc.seed, &progress, sc.name};
+      CaseContext ctx{dir,
+                      threads_per_case,
+                      sc.seed,
+                      &progress,
+                      sc.name,
+                      false,
+                      options.resume,
+                      fmt::format("{}-seed{}", hash, sc.seed),
+                      options.stop_after_stage};
       const auto start = std::chrono::steady_clock::now();
+      bool interrupted = false;
       try {
         progress.update(sc.name, "running");
         r.measurements = sc.run(ctx);
         r.completed = true;
+      } catch (const CaseInterrupted& e) {  // SuiteOptions::stop_after_stage: not a failure
+        r.error = e.what();
+        interrupted = true;
+        progress.line(fmt::format("[{}] {}", sc.name, r.error));
       } catch (const std::exception& e) {
         r.error = e.what();
         progress.line(fmt::format("[{}] FAILED: {}", sc.name, r.error));
@@ -257,7 +271,9 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
                                                    {"kind", sc.kind},
                                                    {"seed", sc.seed},
                                                    {"hash", hash},
-                                                   {"status", r.completed ? "completed" : "failed"},
+                                                   {"status", r.completed   ? "completed"
+                                                              : interrupted ? "interrupted"
+                                                                            : "failed"},
                                                    {"error", r.error},
                                                    {"seconds", r.seconds},
                                                    {"threads", threads_per_case},

@@ -55,8 +55,20 @@ struct CaseContext {
   // Set for the warm-up call of kinds that have one (CaseKind::warms_up): prepare what several
   // cases share (specimens) with all the suite's cores, measure nothing.
   bool warm_up = false;
+  // --resume: a kind that writes stage checkpoints (run_case) continues from its checkpoint.
+  bool resume = false;
+  // The identity of the case's configuration (suite, the case's YAML, seed): a checkpoint written
+  // under another is not used. Empty: the case writes no checkpoints.
+  std::string config_key{};
+  // Stop a checkpointing case once this stage's checkpoint is written (RunOptions::
+  // stop_after_stage; −1: never).
+  int stop_after_stage = -1;
   void report(const std::string& message) const {
     if (progress) progress->update(case_name, message);
+  }
+  // A message that stays on the terminal (above the updating status line).
+  void note(const std::string& message) const {
+    if (progress) progress->line("[" + case_name + "] " + message);
   }
 };
 
@@ -120,8 +132,14 @@ const std::string& embedded_suite_text(const std::string& name);
 struct SuiteOptions {
   std::filesystem::path out_dir;
   int threads = 0;  // total; 0 = hardware concurrency
+  // Keep the cases an interrupted run completed (same configuration), and continue the others
+  // from their last completed stage (case_runner.hpp's checkpoints).
   bool resume = false;
   bool terminal = false;  // progress as one updating line
+  // Stop each case that writes stage checkpoints once this stage's is written (−1: never): the
+  // case is reported as not completed, and a run with resume continues it. Splits a long suite
+  // into sessions (a batch job's time limit).
+  int stop_after_stage = -1;
 };
 
 struct CaseResult {

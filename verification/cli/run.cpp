@@ -1,11 +1,15 @@
-// `grainwave run CASE.yaml [--out DIR] [--threads N] [--cache DIR]`: one case file (specimen +
-// stress path + stages), results in DIR (stages.csv, record.csv, summary.json).
+// `grainwave run CASE.yaml [--out DIR] [--threads N] [--cache DIR] [--resume]`: one case file
+// (specimen + stress path + stages), results in DIR (stages.csv, record.csv, summary.json); a
+// checkpoint after every stage, which --resume continues an interrupted run from.
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 
+#include "dem/byte_stream.hpp"
 #include "dem/simulation.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
@@ -27,6 +31,7 @@ const Registration kRun{
         std::string cache = "results/specimens";
         int threads = 0;
         bool quiet = false;
+        bool resume = false;
       };
       auto o = std::make_shared<Options>();
       sub.add_option("CASE", o->file, "case file (.yaml)")->required();
@@ -35,6 +40,8 @@ const Registration kRun{
           ->check(CLI::NonNegativeNumber);
       sub.add_option("--cache", o->cache, "specimen cache folder")->capture_default_str();
       sub.add_flag("--quiet", o->quiet, "no progress lines");
+      sub.add_flag("--resume", o->resume,
+                   "continue an interrupted run of this case from its last completed stage");
       return [o]() -> int {
         gv::CaseSpec spec;
         try {
@@ -49,7 +56,19 @@ const Registration kRun{
                                      : std::filesystem::path(o->out);
         options.cache = o->cache;
         options.threads = o->threads;
+        options.resume = o->resume;
+        // The case file's text is the configuration a checkpoint must belong to (the specimen
+        // and bonds are checked by the runner).
+        {
+          std::ifstream in(o->file, std::ios::binary);
+          const std::string text{std::istreambuf_iterator<char>(in),
+                                 std::istreambuf_iterator<char>()};
+          options.config_key = fmt::format(
+              "case-file-{:016x}",
+              dem::fnv1a_bytes(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
+        }
         if (!o->quiet) options.log = [](const std::string& m) { fmt::print(stderr, "  {}\n", m); };
+        options.announce = [](const std::string& m) { fmt::print(stderr, "run: {}\n", m); };
         fmt::print("run: case {} ({}) -> {}\n", spec.name, spec.path_type, options.out.string());
         nlohmann::json summary;
         try {

@@ -51,7 +51,9 @@ const Registration kVerify{
       sub.add_option("--out", o->out, "results folder (default results/<suite>)");
       sub.add_option("--threads", o->threads, "total threads (default: all cores)")
           ->check(CLI::NonNegativeNumber);
-      sub.add_flag("--resume", o->resume, "keep the cases an interrupted run completed");
+      sub.add_flag("--resume", o->resume,
+                   "keep the cases an interrupted run completed and continue the others from "
+                   "their last completed stage");
       return [o]() -> int {
         const gv::Suite suite = load(o->suite);
         gv::SuiteOptions options;

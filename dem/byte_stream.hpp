@@ -1,0 +1,115 @@
+#pragma once
+// Plain binary writing and reading of saved states (the stress path's state between stages, the
+// case runner's checkpoints): values by their bytes (little-endian, as written by this machine),
+// arrays and strings as a u64 count followed by their elements. Doubles round-trip bitwise.
+// A reader that runs past the end of its data throws SnapshotError: a truncated or corrupt file.
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "dem/simulation.hpp"
+
+namespace grainwave::dem {
+
+class ByteWriter {
+ public:
+  explicit ByteWriter(std::vector<unsigned char>& out) : out_(out) {}
+  template <class T>
+  void put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T> || std::is_same_v<T, Vec3>);
+    append(&value, sizeof(T));
+  }
+  void put_bool(bool b) { put<std::uint8_t>(b ? 1 : 0); }
+  void put_size(std::size_t n) { put<std::uint64_t>(n); }
+  void put_string(std::string_view s) {
+    put_size(s.size());
+    append(s.data(), s.size());
+  }
+  void put_bytes(const std::vector<unsigned char>& bytes) {
+    put_size(bytes.size());
+    append(bytes.data(), bytes.size());
+  }
+  // Vectors of plain elements (doubles, Vec3s) by their bytes.
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    put_size(v.size());
+    append(v.data(), v.size() * sizeof(T));
+  }
+
+ private:
+  // resize + memcpy rather than insert: GCC 12 warns falsely (-Wstringop-overflow) on inserting
+  // a few bytes at the end of a vector it has just grown.
+  void append(const void* data, std::size_t n) {
+    if (n == 0) return;
+    const std::size_t at = out_.size();
+    out_.resize(at + n);
+    std::memcpy(out_.data() + at, data, n);
+  }
+  std::vector<unsigned char>& out_;
+};
+
+class ByteReader {
+ public:
+  ByteReader(const unsigned char* data, std::size_t size) : data_(data), size_(size) {}
+  template <class T>
+  T get() {
+    need(sizeof(T));
+    T value;
+    std::memcpy(static_cast<void*>(&value), data_ + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return value;
+  }
+  bool get_bool() { return get<std::uint8_t>() != 0; }
+  // A count of elements of `element_size` bytes each that must fit in the remaining data.
+  std::size_t get_size(std::size_t element_size = 1) {
+    const auto n = get<std::uint64_t>();
+    if (n > remaining() / std::max<std::size_t>(element_size, 1))
+      throw SnapshotError("truncated or corrupt data (a count larger than the data)");
+    return static_cast<std::size_t>(n);
+  }
+  std::string get_string() {
+    const std::size_t n = get_size();
+    std::string s(reinterpret_cast<const char*>(data_ + pos_), n);
+    pos_ += n;
+    return s;
+  }
+  std::vector<unsigned char> get_bytes() {
+    const std::size_t n = get_size();
+    std::vector<unsigned char> b(data_ + pos_, data_ + pos_ + n);
+    pos_ += n;
+    return b;
+  }
+  template <class T>
+  std::vector<T> get_vector() {
+    const std::size_t n = get_size(sizeof(T));
+    std::vector<T> v(n);
+    // An empty vector's data() may be null, and memcpy with a null pointer is undefined even for
+    // zero bytes.
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), data_ + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+    return v;
+  }
+  std::size_t remaining() const { return size_ - pos_; }
+  std::size_t position() const { return pos_; }
+
+ private:
+  void need(std::size_t n) const {
+    if (n > size_ - pos_) throw SnapshotError("truncated or corrupt data (unexpected end)");
+  }
+  const unsigned char* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+};
+
+// FNV-1a over the bytes: a checksum that any changed byte changes.
+inline std::uint64_t fnv1a_bytes(const unsigned char* data, std::size_t size,
+                                 std::uint64_t h = 1469598103934665603ull) {
+  for (std::size_t i = 0; i < size; ++i) h = (h ^ data[i]) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace grainwave::dem
