@@ -10,7 +10,6 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
-#include <memory>
 #include <numbers>
 #include <optional>
 
@@ -574,7 +573,10 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
           encode_checkpoint(identity, run, path.save_state(), s.snapshot());
       write_file_atomically(
           checkpoint, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-      run.checkpoint_seconds += seconds_since(write_started);
+      const double write_seconds = seconds_since(write_started);
+      run.checkpoint_seconds += write_seconds;
+      log(fmt::format("stage {}: checkpoint {:.2f} MB in {:.3f} s", stage, bytes.size() / 1e6,
+                      write_seconds));
     }
     if (stage == options.stop_after_stage)
       throw CaseInterrupted(
