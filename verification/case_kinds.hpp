@@ -29,11 +29,21 @@ CaseKind pack_scaling_case_kind();
 // determinism: 1 vs n threads and snapshot round trips (memory, file) end on the same State hash
 // under a bond-breaking load (cross-check 10).
 CaseKind determinism_case_kind();
+// rate-check: the case at its strain rate and at a fraction of it: peak stress, E_50 and stage
+// stresses unchanged, inertial numbers reported (quasi-static loading; cross-check 10).
+CaseKind rate_check_case_kind();
+// probe-invariance: the stress path with and without dynamic probes at its stages ends on the
+// same State hash with bitwise the same stage stresses (cross-check 10).
+CaseKind probe_invariance_case_kind();
+// energy-balance: boundary work = Δ(kinetic + elastic) + damping + friction + viscous losses over
+// a stress path (cross-check 10).
+CaseKind energy_balance_case_kind();
 
 inline std::vector<CaseKind> all_case_kinds() {
   return {contact_loops_case_kind(),   lattice_waves_case_kind(), lattice_hydrostatic_case_kind(),
           lattice_scaling_case_kind(), stress_path_case_kind(),   pack_scaling_case_kind(),
-          determinism_case_kind()};
+          determinism_case_kind(),     rate_check_case_kind(),    probe_invariance_case_kind(),
+          energy_balance_case_kind()};
 }
 
 }  // namespace grainwave::verification

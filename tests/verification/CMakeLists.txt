@@ -24,3 +24,4 @@ grainwave_test(FILE test_stress_path_measurements.cpp LABELS unit LIBS grainwave
 grainwave_test(FILE test_case_rate_full.cpp LABELS long TIMEOUT 7200 LIBS grainwave::verification)
 grainwave_test(FILE test_cross_case_checks.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_affine_contacts.cpp LABELS unit LIBS grainwave::verification)
+grainwave_test(FILE test_numerics_cases.cpp LABELS verification LIBS grainwave::verification)

@@ -260,3 +260,135 @@ cases:
         quantity: cracks
         at_least: 1
         detail: Bonds break during the run, so the comparisons cover the crack log and broken contacts.
+# Numerics (cross-check 10): quasi-static loading, non-destructive probes and the energy budget,
+# on the determinism case's specimen (one genesis for all four).
+  - name: rate-check
+    kind: rate-check
+    case:
+      name: rate-check
+      specimen:
+        count: 200
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.45
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.02}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
+             until_strain: 0.015}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+                 moduli_strain_window: 0.0005}
+      strain_slice: {nx: 0}
+    rate_factor: 0.5
+    checks:
+      - id: numerics.rate-peak
+        quantity: peak_change
+        at_most: 0.02
+        detail: >-
+          Quasi-static loading (physics.md §6.5): the 5 MPa triaxial test at the suite's 0.4 /s
+          and at 0.2 /s (density scaling to a 1 us step, as in every triaxial case) reach peak
+          axial stresses within 2 % of each other.
+      - id: numerics.rate-e50
+        quantity: e50_change
+        at_most: 0.03
+        detail: E_50 of the two runs within 3 % of each other.
+      - id: numerics.rate-stress-at-strain
+        quantity: stress_at_strain_change
+        at_most: 0.02
+        detail: >-
+          At every stage strain of the deviatoric loading up to the peak the two runs' axial
+          stresses differ by at most 2 % of the peak (the slower run's record interpolated in
+          ε_z; past the peak, where the stress follows the timing of crack avalanches, the
+          difference is reported as stress_at_strain_change_post_peak in case.json).
+      - id: numerics.inertial-number
+        quantity: inertial_number
+        at_most: 1e-3
+        detail: >-
+          The inertial number I = ε̇ d̄ sqrt(ρ/σ_m) of the deviatoric loading at 0.4 /s, with the
+          scaled density the dynamics see, is below the DEM practice's 1e-3 for quasi-static flow.
+  - name: probe-invariance
+    kind: probe-invariance
+    case:
+      name: probe-invariance
+      specimen:
+        count: 200
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.45
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.02}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
+             until_strain: 0.004}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      probes: {every: 1, axes: z}
+    checks:
+      - id: numerics.probes-leave-path-unchanged
+        quantity: final_hash_mismatch
+        equals: 0
+        absolute: 0
+        detail: >-
+          Probes are non-destructive (dem/probe.hpp): the 2 MPa triaxial path with P and S probes
+          at every stage ends on bitwise the same engine state (State hash) as without them.
+      - id: numerics.probes-leave-stages-unchanged
+        quantity: stage_stress_mismatches
+        equals: 0
+        absolute: 0
+        detail: Every stage's plate stresses and strains are bitwise those of the run without probes.
+      - id: numerics.probes-leave-record-unchanged
+        quantity: record_mismatches
+        equals: 0
+        absolute: 0
+        detail: So is every sample of the stress-strain record the static moduli are fitted on.
+      - id: numerics.probes-fired
+        quantity: pulses_arrived
+        at_least: 3
+        detail: >-
+          The comparison covers real probes: pulses were fired and reached the receiver (at least
+          the P and both S pulses of one stage).
+  - name: energy-balance-hertz-mindlin
+    kind: energy-balance
+    case:
+      name: energy-balance-hertz-mindlin
+      specimen:
+        count: 200
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.45
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.02}
+        bonds: false
+      law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,
+            friction_coefficient: 0.3, restitution: 0.5}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
+             until_strain: 0.01}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+    checks:
+      - id: numerics.energy-balance
+        quantity: energy_balance_error
+        at_most: 0.01
+        detail: >-
+          Unbonded Hertz-Mindlin pack (friction 0.3, restitution 0.5), hydrostatic to 2 MPa and
+          triaxial to 1 % axial strain: the work of the walls equals Δ(kinetic + elastic) +
+          local damping + Coulomb slip + dashpot losses, each accumulated by the engine, within
+          1 % of the work.
+      - id: numerics.energy-balance-stages
+        quantity: energy_balance_error_max
+        at_most: 0.01
+        detail: The same at every stage once the walls have done 10 % of the final work.
+      - id: numerics.energy-balance-covers-slip
+        quantity: friction_fraction
+        at_least: 0.01
+        detail: Coulomb slip takes a part of the work, so the balance covers the friction term.

@@ -1,0 +1,179 @@
+// Case kind `energy-balance` (cross-check 10, numerics): the engine's energy budget
+// (dem::EnergyBudget) closes on a loaded specimen. Over a case's stress path the work done by the
+// walls on the particles equals the change of kinetic and stored elastic energy plus what local
+// damping, Coulomb slip and the contact dashpots dissipated:
+//
+//   W_boundary = Δ(E_kinetic + E_elastic) + D_damping + D_friction + D_viscous
+//
+// Every term is accumulated by the engine independently (elastic from the laws'
+// elastic_energy(), the losses from the laws' and the integrator's own increments), so the
+// balance is a test of all of them and of the leapfrog bookkeeping. Energies are counted from
+// the end of the first step (one step with the walls at rest, the pack's initial elastic
+// energy then known).
+//
+//   energy_balance_error       |W − Δ(K + U) − D| / |W| at the end of the path
+//   energy_balance_error_max   the largest of the same at the stages with |W| >= 10 % of the
+//                              final |W| (earlier stages: too little work for a relative figure)
+//   boundary_work_J, kinetic_change_J, elastic_change_J, damping_J, friction_J, viscous_J
+//   friction_fraction, viscous_fraction, damping_fraction   each loss over W (which terms the
+//                              check exercised)
+//   stages, steps
+//
+//   kind: energy-balance
+//   case: {...a case file: specimen (generated), law, wall_law, path, stages, numerics...}
+//
+// Only laws with stored elastic energy (hertz-mindlin, linear) for pairs and walls: the Li–Fjær
+// law reports its slip work but not its stored energy nor its plastic and bond-failure losses,
+// so a balance with it would not close by construction, and the kind refuses it.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <variant>
+
+#include "dem/law_registry.hpp"
+#include "dem/stress_path.hpp"
+#include "verification/case_file.hpp"
+#include "verification/case_kinds.hpp"
+#include "verification/stress_path_case.hpp"
+
+namespace grainwave::verification {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+template <class Variant>
+bool has_elastic_energy(const Variant& law) {
+  return std::visit(
+      [](const auto& choice) {
+        using L = typename std::decay_t<decltype(choice)>::Law;
+        return dem::LawWithElasticEnergy<L>;
+      },
+      law);
+}
+
+// The specimen with the case's laws and numerics, energy tracked.
+dem::Simulation energy_simulation(const CaseSpec& spec, const dem::Specimen& specimen,
+                                  int threads) {
+  double r_min = std::numeric_limits<double>::infinity();
+  for (double r : specimen.radius) r_min = std::min(r_min, r);
+  dem::Simulation sim = [&] {
+    if (spec.bond_pairs)
+      return dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
+                                         spec.bond_gap_tolerance * r_min, nullptr);
+    dem::Model model = dem::make_bonded_simulation(specimen, dem::LawChoice<dem::HertzMindlinLaw>{},
+                                                   spec.wall_law, 0.0, nullptr)
+                           .model();
+    model.pair_law = spec.pair_law;
+    return dem::Simulation(std::move(model), specimen.position);
+  }();
+  sim.set_threads(threads);
+  sim.controls().local_damping = spec.local_damping;
+  sim.controls().track_energy = true;
+  sim.controls().density_scaling = spec.density_scaling;
+  sim.controls().scaled_timestep = spec.density_scaling ? spec.scaled_timestep : 0.0;
+  return sim;
+}
+
+struct Balance {
+  double work = 0, kinetic = 0, elastic = 0, damping = 0, friction = 0, viscous = 0;
+  double error() const {
+    const double residual = work - (kinetic + elastic + damping + friction + viscous);
+    return work != 0.0 ? std::abs(residual) / std::abs(work) : kNaN;
+  }
+};
+
+Balance balance_since(const dem::EnergyBudget& start, const dem::EnergyBudget& now) {
+  return {now.boundary_work - start.boundary_work,
+          now.kinetic - start.kinetic,
+          now.elastic - start.elastic,
+          now.damping - start.damping,
+          now.friction - start.friction,
+          now.viscous - start.viscous};
+}
+
+}  // namespace
+
+CaseKind energy_balance_case_kind() {
+  CaseKind kind;
+  kind.name = "energy-balance";
+  kind.summary =
+      "energy budget closes: boundary work = Δ(kinetic + elastic) + damping + friction + viscous "
+      "losses over a stress path (laws with stored energy: hertz-mindlin, linear)";
+  kind.quantities = {"energy_balance_error",
+                     "energy_balance_error_max",
+                     "boundary_work_J",
+                     "kinetic_change_J",
+                     "elastic_change_J",
+                     "damping_J",
+                     "friction_J",
+                     "viscous_J",
+                     "friction_fraction",
+                     "viscous_fraction",
+                     "damping_fraction",
+                     "stages",
+                     "steps"};
+  kind.expected_seconds = 10.0;
+  kind.warms_up = true;
+  kind.note = [](const std::string& quantity, const Measurements& m) -> std::string {
+    if (quantity != "energy_balance_error" && quantity != "energy_balance_error_max") return {};
+    auto at = [&](const char* key) { return m.count(key) ? m.at(key) : kNaN; };
+    return fmt::format(
+        "W = {:.4g} J; ΔK = {:.3g} J, ΔU = {:.4g} J, damping {:.4g} J, friction {:.4g} J, "
+        "viscous {:.4g} J",
+        at("boundary_work_J"), at("kinetic_change_J"), at("elastic_change_J"), at("damping_J"),
+        at("friction_J"), at("viscous_J"));
+  };
+  kind.prepare = [](const ConfigSection& c) -> CaseRun {
+    const CaseSpec spec = read_case(c.section("case"));
+    if (spec.source != CaseSpec::Source::generate)
+      c.fail("case", "energy-balance needs a generated specimen (specimen.source: generate)");
+    const ConfigSection case_section = c.section("case");
+    if (!has_elastic_energy(spec.pair_law))
+      case_section.fail("law",
+                        "energy-balance needs a pair law with stored elastic energy "
+                        "(allowed: hertz-mindlin, linear); li-fjaer reports no stored "
+                        "energy nor plastic and bond-failure losses");
+    if (!has_elastic_energy(spec.wall_law))
+      case_section.fail("wall_law",
+                        "energy-balance needs a wall law with stored elastic energy "
+                        "(allowed: hertz-mindlin, linear)");
+    return [spec](const CaseContext& ctx) -> Measurements {
+      const dem::Specimen specimen = suite_specimen(spec, ctx);
+      if (ctx.warm_up) return {};
+      dem::Simulation sim = energy_simulation(spec, specimen, ctx.threads);
+      sim.step();  // walls at rest: the initial elastic energy is evaluated, no work done
+      const dem::EnergyBudget start = sim.energy();
+      dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
+      std::vector<Balance> stages;
+      path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
+        stages.push_back(balance_since(start, s.energy()));
+        ctx.report(fmt::format("stage {}: balance error {:.2e}", ev.stage, stages.back().error()));
+      });
+      const Balance end = balance_since(start, sim.energy());
+      double worst = end.error();
+      for (const Balance& b : stages)
+        if (std::abs(b.work) >= 0.1 * std::abs(end.work) && !(b.error() <= worst))
+          worst = b.error();
+      auto fraction = [&](double loss) { return end.work != 0.0 ? loss / end.work : kNaN; };
+      return Measurements{{"energy_balance_error", end.error()},
+                          {"energy_balance_error_max", worst},
+                          {"boundary_work_J", end.work},
+                          {"kinetic_change_J", end.kinetic},
+                          {"elastic_change_J", end.elastic},
+                          {"damping_J", end.damping},
+                          {"friction_J", end.friction},
+                          {"viscous_J", end.viscous},
+                          {"friction_fraction", fraction(end.friction)},
+                          {"viscous_fraction", fraction(end.viscous)},
+                          {"damping_fraction", fraction(end.damping)},
+                          {"stages", double(stages.size())},
+                          {"steps", double(sim.step_count())}};
+    };
+  };
+  return kind;
+}
+
+}  // namespace grainwave::verification

@@ -1,0 +1,165 @@
+// Case kind `probe-invariance` (cross-check 10, numerics): the dynamic probes are
+// non-destructive (dem/probe.hpp). A case's stress path is run twice on its specimen with its law
+// and numerics — once with the engine probes (dem::probe: settle, P and S pulses, restore) at the
+// probed stages of the case's `probes` section, once without — and the two runs must not differ:
+//
+//   final_hash_mismatch      the full State hash at the end of the path differs (1) or not (0)
+//   stage_stress_mismatches  stages whose plate stresses or strains differ in any bit, plus the
+//                            difference in the number of stages
+//   record_mismatches        samples of the stress–strain record (every sample_interval steps)
+//                            that differ in any bit, plus the difference in their number
+//   restore_mismatches       probed stages whose State hash after the probe is not the one
+//                            before it (the promise of dem::probe itself)
+//   probes, pulses           probes fired and pulses recorded
+//   pulses_arrived           pulses whose receiver reached its onset level (the probes really
+//                            shook the specimen)
+//   stages, steps
+//
+//   kind: probe-invariance
+//   case: {...a case file: specimen (generated), law, wall_law, path, stages, numerics, probes...}
+#include <fmt/core.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "dem/probe.hpp"
+#include "dem/stress_path.hpp"
+#include "verification/case_file.hpp"
+#include "verification/case_kinds.hpp"
+#include "verification/stress_path_case.hpp"
+
+namespace grainwave::verification {
+
+namespace {
+
+struct PathRun {
+  std::vector<std::array<double, 6>> stages;  // plate stresses and strains at each stage
+  std::vector<dem::Sample> record;
+  std::uint64_t final_hash = 0;
+  std::int64_t steps = 0;
+  int probes = 0, pulses = 0, pulses_arrived = 0, restore_mismatches = 0;
+};
+
+// The specimen with the case's laws and numerics, as verification/case_runner.cpp makes it.
+dem::Simulation case_simulation(const CaseSpec& spec, const dem::Specimen& specimen, int threads) {
+  double r_min = std::numeric_limits<double>::infinity();
+  for (double r : specimen.radius) r_min = std::min(r_min, r);
+  dem::Simulation sim = [&] {
+    if (spec.bond_pairs)
+      return dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
+                                         spec.bond_gap_tolerance * r_min, nullptr);
+    dem::Model model = dem::make_bonded_simulation(specimen, dem::LawChoice<dem::HertzMindlinLaw>{},
+                                                   spec.wall_law, 0.0, nullptr)
+                           .model();
+    model.pair_law = spec.pair_law;
+    return dem::Simulation(std::move(model), specimen.position);
+  }();
+  sim.set_threads(threads);
+  sim.controls().local_damping = spec.local_damping;
+  sim.controls().track_energy = false;
+  sim.controls().density_scaling = spec.density_scaling;
+  sim.controls().scaled_timestep = spec.density_scaling ? spec.scaled_timestep : 0.0;
+  return sim;
+}
+
+PathRun run_path(const CaseSpec& spec, const dem::Specimen& specimen, int threads, bool probe,
+                 const CaseContext& ctx) {
+  dem::Simulation sim = case_simulation(spec, specimen, threads);
+  dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
+  PathRun out;
+  path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
+    const dem::Vec3 stress = s.wall_stresses(), strain = s.wall_strain();
+    out.stages.push_back({stress[0], stress[1], stress[2], strain[0], strain[1], strain[2]});
+    if (!probe || spec.probe_every <= 0 || ev.segment < spec.probe_from_segment ||
+        !(ev.stage % spec.probe_every == 0 || ev.segment_end))
+      return;
+    ctx.report(fmt::format("stage {}: probe", ev.stage));
+    const std::uint64_t before = s.state_hash();
+    const dem::ProbeResult result = dem::probe(s, spec.probe.probe);
+    out.restore_mismatches += s.state_hash() != before;
+    ++out.probes;
+    for (const dem::ProbeTrace& t : result.traces) {
+      ++out.pulses;
+      out.pulses_arrived += std::isfinite(t.onset_time);
+    }
+  });
+  out.record = path.record();
+  out.final_hash = sim.state_hash();
+  out.steps = sim.step_count();
+  return out;
+}
+
+bool same_bits(const dem::Vec3& a, const dem::Vec3& b) {
+  return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0;
+}
+
+// Entries that differ in any bit, plus the difference in length.
+template <class T, class Same>
+double mismatches(const std::vector<T>& a, const std::vector<T>& b, Same same) {
+  const std::size_t n = std::min(a.size(), b.size());
+  double count = std::abs(double(a.size()) - double(b.size()));
+  for (std::size_t i = 0; i < n; ++i) count += !same(a[i], b[i]);
+  return count;
+}
+
+}  // namespace
+
+CaseKind probe_invariance_case_kind() {
+  CaseKind kind;
+  kind.name = "probe-invariance";
+  kind.summary =
+      "non-destructive probes: the stress path with and without probes at its stages ends on "
+      "the same State hash with bitwise the same stage stresses";
+  kind.quantities = {"final_hash_mismatch",
+                     "stage_stress_mismatches",
+                     "record_mismatches",
+                     "restore_mismatches",
+                     "probes",
+                     "pulses",
+                     "pulses_arrived",
+                     "stages",
+                     "steps"};
+  kind.expected_seconds = 15.0;
+  kind.warms_up = true;
+  kind.prepare = [](const ConfigSection& c) -> CaseRun {
+    const CaseSpec spec = read_case(c.section("case"));
+    if (spec.source != CaseSpec::Source::generate)
+      c.fail("case", "probe-invariance needs a generated specimen (specimen.source: generate)");
+    if (spec.probe_every <= 0)
+      c.fail("case", "probe-invariance needs probes (case.probes.every >= 1)");
+    return [spec](const CaseContext& ctx) -> Measurements {
+      const dem::Specimen specimen = suite_specimen(spec, ctx);
+      if (ctx.warm_up) return {};
+      ctx.report("path with probes");
+      const PathRun probed = run_path(spec, specimen, ctx.threads, true, ctx);
+      ctx.report("path without probes");
+      const PathRun plain = run_path(spec, specimen, ctx.threads, false, ctx);
+      const double stage_mismatches =
+          mismatches(probed.stages, plain.stages, [](const auto& a, const auto& b) {
+            return std::memcmp(a.data(), b.data(), sizeof(a)) == 0;
+          });
+      const double record_mismatches =
+          mismatches(probed.record, plain.record, [](const dem::Sample& a, const dem::Sample& b) {
+            return a.step == b.step && std::memcmp(&a.time, &b.time, sizeof(double)) == 0 &&
+                   same_bits(a.stress, b.stress) && same_bits(a.strain, b.strain) &&
+                   a.segment == b.segment && a.branch == b.branch;
+          });
+      return Measurements{
+          {"final_hash_mismatch", probed.final_hash == plain.final_hash ? 0.0 : 1.0},
+          {"stage_stress_mismatches", stage_mismatches},
+          {"record_mismatches", record_mismatches},
+          {"restore_mismatches", double(probed.restore_mismatches)},
+          {"probes", double(probed.probes)},
+          {"pulses", double(probed.pulses)},
+          {"pulses_arrived", double(probed.pulses_arrived)},
+          {"stages", double(probed.stages.size())},
+          {"steps", double(probed.steps)}};
+    };
+  };
+  return kind;
+}
+
+}  // namespace grainwave::verification
