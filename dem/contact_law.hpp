@@ -78,7 +78,11 @@ struct ContactResponse {
   // laws that do not report it leave 0 (the budget then shows it as unaccounted).
   double friction_dissipation = 0.0;  // Coulomb slip work
   double viscous_dissipation = 0.0;   // dashpot work
-  double normal_damping = 0.0;        // γ_n = ∂F_n/∂(approach velocity) (N s/m), for the servo
+  double plastic_dissipation = 0.0;   // work of the force on plastic displacements (Li–Fjær)
+  // Stored energy lost (> 0) or gained (< 0) as a bond fails: the jump from the bonded to the
+  // broken state's stored energy at the same displacements (Li–Fjær eq 9 → eqs 10-13).
+  double bond_failure_energy = 0.0;
+  double normal_damping = 0.0;  // γ_n = ∂F_n/∂(approach velocity) (N s/m), for the servo
 };
 
 }  // namespace grainwave::dem

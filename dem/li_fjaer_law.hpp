@@ -40,6 +40,19 @@
 //   3. moment; 4. bond failure on the new F_n and F_s; on failure the broken-state forces.
 // The returned tangent stiffnesses are the elastic (unloading) ones of physics.md §7.1: they set
 // the critical time step; on plastic loading the normal tangent is lower, (1 − f_p) k_n.
+//
+// Energy (for the engine's budget). Stored: what the elastic unloading branches at the current
+// plastic overlap give back, U = U_n + |F_s|²/(2 k_s) + |M|²/(2 k_m) with k_s, k_m the current
+// shear and bending stiffnesses and
+//   U_n = k δ⁺³/3                          unbonded, broken (eqs 1, 10; k = k_c, k_cbroken)
+//   U_n = k_c δ⁺³/3 + k_b δ²/2             bonded (eq 6; δ of either sign)
+// Dissipated per step: the force on the plastic displacements, F̄_n Δu_n,p (eqs 3, 7; F̄ the mean
+// of the step's old and new force) plus −F̄_s · h_p Δu_s while a bonded |F_s| grows (eq 8a: the
+// reduced part of the increment is plastic slip); the Coulomb slip work of eqs 5, 13; and at a
+// bond failure (eq 9) the jump of U from the bonded to the broken state at the same displacements
+// (bond_failure_energy; it can be negative: a kept F_s on the softer broken shear spring of
+// eq 11 stores more). Where k_s or k_m change with δ (eqs 4, 8, 11, 12) the incremental laws are
+// not exactly conservative, so a budget closes only up to that.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -233,6 +246,9 @@ struct LiFjaerLaw {
     h.plastic_overlap = k.overlap;
   }
 
+  // Stored elastic energy (J) of the contact after compute(): the energy budget's hook.
+  static double elastic_energy(const ContactKinematics& k, const Params& p, const History& h);
+
   // The parameter table (every parameter of Params once, in declaration order).
   static std::span<const ParameterInfo<Params>> parameters();
 };
@@ -312,6 +328,33 @@ inline double crack_bending_stiffness(double r_small2, double k_cbroken, double 
                            : 0.25 * p.h_w * r_small2 * k_cbroken * delta_plus;
 }
 
+// Stored elastic energy of a contact (see the header): the integral of its elastic unloading
+// branches at the current plastic overlap.
+inline double stored_energy(double overlap, double r_small2, double area_per_length,
+                            const LiFjaerLaw::Prepared& p, const LiFjaerLaw::History& h) {
+  const double delta = overlap - h.plastic_overlap;
+  const double delta_plus = std::max(delta, 0.0);
+  double normal = 0.0, shear_stiffness = 0.0, bending_stiffness = 0.0;
+  if (h.state == LiFjaerLaw::State::bonded) {
+    const double k_c = p.grain_stiffness * area_per_length;
+    const double k_b = p.bond_stiffness * area_per_length;
+    normal = k_c * delta_plus * delta_plus * delta_plus / 3.0 + 0.5 * k_b * delta * delta;
+    shear_stiffness = (k_c * delta_plus + k_b) * p.inv_b_b;
+    bending_stiffness = bond_bending_stiffness(r_small2, k_b, p);
+  } else {
+    const bool broken = h.state == LiFjaerLaw::State::broken;
+    const double k_grain = (broken ? p.crack_stiffness : p.grain_stiffness) * area_per_length;
+    normal = k_grain * delta_plus * delta_plus * delta_plus / 3.0;
+    shear_stiffness = k_grain * delta_plus * (broken ? p.inv_b_broken : p.inv_b_ub);
+    if (broken && delta >= 0.0)
+      bending_stiffness = crack_bending_stiffness(r_small2, k_grain, delta_plus, p);
+  }
+  double energy = normal;
+  if (shear_stiffness > 0.0) energy += 0.5 * h.shear_force.squaredNorm() / shear_stiffness;
+  if (bending_stiffness > 0.0) energy += 0.5 * h.moment.squaredNorm() / bending_stiffness;
+  return energy;
+}
+
 // Eqs (5) and (13): rescale F_s to at most `limit` (≥ 0), direction kept. Returns the work
 // dissipated by the slip, limit × (|F_s trial| − limit)/k_s (0 without a shear stiffness).
 inline double coulomb_slip(Vec3& shear_force, double limit, double shear_stiffness = 0.0) {
@@ -349,18 +392,27 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
 
     // Eqs (6), (7): plastic overlap, then the bonded normal force.
     const double delta_trial = k.overlap - h.plastic_overlap;
-    h.plastic_overlap += bond_plastic_increment(delta_trial, k.overlap_increment, k_c, k_b, h, p);
+    const double plastic_increment =
+        bond_plastic_increment(delta_trial, k.overlap_increment, k_c, k_b, h, p);
+    h.plastic_overlap += plastic_increment;
     const double delta = k.overlap - h.plastic_overlap;
     const double delta_plus = std::max(delta, 0.0);
     normal_force = bonded_normal_force(delta, k_c, k_b);
+    out.plastic_dissipation = 0.5 * (h.normal_force + normal_force) * plastic_increment;
 
     // Eqs (8a), (8b): the shear increment, reduced by (1 − h_p) while |F_s| grows.
     const double shear_stiffness = (k_c * delta_plus + k_b) * p.inv_b_b;
     Vec3 shear_increment = -shear_stiffness * k.shear_increment;
     if ((h.shear_force + shear_increment).squaredNorm() > h.shear_force.squaredNorm()) {
       shear_increment *= p.shear_growth_factor;
+      // Eq (8a): the part h_p Δu_s of the displacement that loads no spring is plastic slip.
+      const Vec3 old_shear = h.shear_force;
+      h.shear_force += shear_increment;
+      out.plastic_dissipation -=
+          0.5 * (old_shear + h.shear_force).dot(k.shear_increment) * (1.0 - p.shear_growth_factor);
+    } else {
+      h.shear_force += shear_increment;
     }
-    h.shear_force += shear_increment;
 
     // Bond bending moment (after eq 8b).
     const double bending_stiffness = bond_bending_stiffness(r_small2, k_b, p);
@@ -382,6 +434,7 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
     }
 
     if (out.failure != BondFailure::none) [[unlikely]] {
+      const double bonded_energy = stored_energy(k.overlap, r_small2, area_per_length, p, h);
       const double bond_area = std::numbers::pi * r_small2;
       out.failure_normal_stress = normal_force / bond_area;
       out.failure_shear_stress = std::sqrt(shear_squared) / bond_area;
@@ -400,8 +453,11 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
         h = History{};
         out.delete_contact = true;
         out.normal_force = 0.0;
+        out.bond_failure_energy = bonded_energy;
         return out;
       }
+      out.bond_failure_energy =
+          bonded_energy - stored_energy(k.overlap, r_small2, area_per_length, p, h);
     }
   } else {
     const bool broken = h.state == State::broken;
@@ -409,10 +465,12 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
     const double k_grain = (broken ? p.crack_stiffness : p.grain_stiffness) * area_per_length;
 
     // Eqs (3), (1)/(10): plastic overlap, then the quadratic normal force.
-    h.plastic_overlap += grain_plastic_increment(k.overlap, k.overlap_increment, h, p);
+    const double plastic_increment = grain_plastic_increment(k.overlap, k.overlap_increment, h, p);
+    h.plastic_overlap += plastic_increment;
     const double delta = k.overlap - h.plastic_overlap;
     const double delta_plus = std::max(delta, 0.0);
     normal_force = k_grain * delta_plus * delta_plus;
+    out.plastic_dissipation = 0.5 * (h.normal_force + normal_force) * plastic_increment;
 
     // Eqs (4)/(11) and the Coulomb limits (5)/(13).
     const double shear_stiffness = k_grain * delta_plus * (broken ? p.inv_b_broken : p.inv_b_ub);
@@ -439,6 +497,14 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
   out.force_on_j = normal_force * k.normal + h.shear_force;
   out.moment_on_j = h.moment;
   return out;
+}
+
+inline double LiFjaerLaw::elastic_energy(const ContactKinematics& k, const Params& p,
+                                         const History& h) {
+  const double r_small = std::min(k.radius_i, k.radius_j);
+  const double r_sum = std::isfinite(k.radius_j) ? k.radius_i + k.radius_j : 2.0 * k.radius_i;
+  const double r_small2 = r_small * r_small;
+  return li_fjaer_detail::stored_energy(k.overlap, r_small2, r_small2 / r_sum, prepare(p), h);
 }
 
 }  // namespace grainwave::dem

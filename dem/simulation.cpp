@@ -762,19 +762,23 @@ void Simulation::do_step(bool integrate) {
     max_wall = std::max(max_wall, std::abs(st.wall_position[w] - st.wall_reference_position[w]));
   }
   if (energy) {
-    double ke = 0, dw = 0, el = 0, fr = 0, vi = 0;
+    double ke = 0, dw = 0, el = 0, fr = 0, vi = 0, pl = 0, bf = 0;
     for (int c = 0; c < chunks; ++c) {
       ke += kinetic[c];
       dw += damping[c];
       el += sums[c].elastic;
       fr += sums[c].friction;
       vi += sums[c].viscous;
+      pl += sums[c].plastic;
+      bf += sums[c].bond_failure;
     }
     st.energy.kinetic = ke;
     st.energy.elastic = el;
     st.energy.damping += dw;
     st.energy.friction += fr;
     st.energy.viscous += vi;
+    st.energy.plastic += pl;
+    st.energy.bond_failure += bf;
   }
   const double failed_time = st.time;
   const std::int64_t failed_step = st.step;

@@ -106,6 +106,8 @@ struct EnergyBudget {
   double damping = 0.0;        // dissipated by local damping
   double friction = 0.0;       // dissipated by Coulomb slip
   double viscous = 0.0;        // dissipated by contact dashpots
+  double plastic = 0.0;        // dissipated on plastic displacements (laws that report it)
+  double bond_failure = 0.0;   // stored energy released as bonds fail (laws that report it)
   double boundary_work = 0.0;  // done by the walls on the particles
 };
 
@@ -118,7 +120,7 @@ struct GroupState {
 
 // Per-chunk partial sums of the contact pass (energy bookkeeping).
 struct ChunkSums {
-  double elastic = 0, friction = 0, viscous = 0;
+  double elastic = 0, friction = 0, viscous = 0, plastic = 0, bond_failure = 0;
 };
 
 // Contact list storage: one slot per neighbour pair (i < j by index), CSR by i.

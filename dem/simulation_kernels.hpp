@@ -199,6 +199,8 @@ struct Kernels {
               cs.elastic += PL::elastic_energy(kin, pair_params, h);
             cs.friction += resp.friction_dissipation;
             cs.viscous += resp.viscous_dissipation;
+            cs.plastic += resp.plastic_dissipation;
+            cs.bond_failure += resp.bond_failure_energy;
           }
           if constexpr (kStiffness) {
             pkn[k] = resp.normal_stiffness;
@@ -288,6 +290,8 @@ struct Kernels {
               cs.elastic += WL::elastic_energy(kin, wall_params, h);
             cs.friction += resp.friction_dissipation;
             cs.viscous += resp.viscous_dissipation;
+            cs.plastic += resp.plastic_dissipation;
+            cs.bond_failure += resp.bond_failure_energy;
           }
           if constexpr (kStiffness) wkt[k] = resp.shear_stiffness;
           wkn[k] = resp.normal_stiffness + resp.normal_damping / dt;

@@ -18,8 +18,9 @@ namespace {
 constexpr char kMagic[] = "GRAINWAVE-SNAPSHOT";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 // 2: the crack log; 3: Hertz–Mindlin and linear histories without the unused moment (24 B less
-// per contact slot), so a version-2 file of those laws would be misread: refused by version.
-constexpr std::uint32_t kFormatVersion = 3;
+// per contact slot), so a version-2 file of those laws would be misread: refused by version;
+// 4: the plastic and bond-failure energy accumulators.
+constexpr std::uint32_t kFormatVersion = 4;
 
 // Arrays of Eigen vectors and law histories are copied by their bytes: they are plain doubles
 // (Eigen::Vector3d is three doubles without padding), though not formally trivially copyable.
@@ -219,6 +220,8 @@ void Simulation::serialize(std::vector<unsigned char>& out) const {
   w.put(e.damping);
   w.put(e.friction);
   w.put(e.viscous);
+  w.put(e.plastic);
+  w.put(e.bond_failure);
   w.put(e.boundary_work);
   w.put<std::uint64_t>(st.groups.size());
   for (const GroupState& g : st.groups) {
@@ -332,6 +335,8 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
   e.damping = r.get<double>();
   e.friction = r.get<double>();
   e.viscous = r.get<double>();
+  e.plastic = r.get<double>();
+  e.bond_failure = r.get<double>();
   e.boundary_work = r.get<double>();
   const auto groups = r.get<std::uint64_t>();
   if (groups > r.remaining()) throw SnapshotError("snapshot is truncated or corrupt (group count)");

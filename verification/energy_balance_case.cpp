@@ -1,9 +1,10 @@
 // Case kind `energy-balance` (cross-check 10, numerics): the engine's energy budget
 // (dem::EnergyBudget) closes on a loaded specimen. Over a case's stress path the work done by the
 // walls on the particles equals the change of kinetic and stored elastic energy plus what local
-// damping, Coulomb slip and the contact dashpots dissipated:
+// damping, Coulomb slip, the contact dashpots, plastic displacements and bond failures took:
 //
-//   W_boundary = Δ(E_kinetic + E_elastic) + D_damping + D_friction + D_viscous
+//   W_boundary = Δ(E_kinetic + E_elastic) + D_damping + D_friction + D_viscous + D_plastic
+//                + E_bond_failure
 //
 // Every term is accumulated by the engine independently (elastic from the laws'
 // elastic_energy(), the losses from the laws' and the integrator's own increments), so the
@@ -14,17 +15,20 @@
 //   energy_balance_error       |W − Δ(K + U) − D| / |W| at the end of the path
 //   energy_balance_error_max   the largest of the same at the stages with |W| >= 10 % of the
 //                              final |W| (earlier stages: too little work for a relative figure)
-//   boundary_work_J, kinetic_change_J, elastic_change_J, damping_J, friction_J, viscous_J
-//   friction_fraction, viscous_fraction, damping_fraction   each loss over W (which terms the
-//                              check exercised)
+//   boundary_work_J, kinetic_change_J, elastic_change_J, damping_J, friction_J, viscous_J,
+//   plastic_J, bond_failure_J
+//   friction_fraction, viscous_fraction, damping_fraction, plastic_fraction,
+//   bond_failure_fraction      each term over W (which terms the check exercised)
+//   cracks                     bond failures over the path
 //   stages, steps
 //
 //   kind: energy-balance
 //   case: {...a case file: specimen (generated), law, wall_law, path, stages, numerics...}
 //
-// Only laws with stored elastic energy (hertz-mindlin, linear) for pairs and walls: the Li–Fjær
-// law reports its slip work but not its stored energy nor its plastic and bond-failure losses,
-// so a balance with it would not close by construction, and the kind refuses it.
+// Laws with stored elastic energy (elastic_energy(): hertz-mindlin, linear, li-fjaer) for pairs
+// and walls; another would leave its stored energy out, so the kind refuses it. The Li–Fjær
+// law's energies: dem/li_fjaer_law.hpp (its incremental shear and bending springs, whose
+// stiffness follows δ, are not exactly conservative: part of the residual).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -78,9 +82,11 @@ dem::Simulation energy_simulation(const CaseSpec& spec, const dem::Specimen& spe
 }
 
 struct Balance {
-  double work = 0, kinetic = 0, elastic = 0, damping = 0, friction = 0, viscous = 0;
+  double work = 0, kinetic = 0, elastic = 0, damping = 0, friction = 0, viscous = 0, plastic = 0,
+         bond_failure = 0;
   double error() const {
-    const double residual = work - (kinetic + elastic + damping + friction + viscous);
+    const double residual =
+        work - (kinetic + elastic + damping + friction + viscous + plastic + bond_failure);
     return work != 0.0 ? std::abs(residual) / std::abs(work) : kNaN;
   }
 };
@@ -91,7 +97,9 @@ Balance balance_since(const dem::EnergyBudget& start, const dem::EnergyBudget& n
           now.elastic - start.elastic,
           now.damping - start.damping,
           now.friction - start.friction,
-          now.viscous - start.viscous};
+          now.viscous - start.viscous,
+          now.plastic - start.plastic,
+          now.bond_failure - start.bond_failure};
 }
 
 }  // namespace
@@ -101,7 +109,7 @@ CaseKind energy_balance_case_kind() {
   kind.name = "energy-balance";
   kind.summary =
       "energy budget closes: boundary work = Δ(kinetic + elastic) + damping + friction + viscous "
-      "losses over a stress path (laws with stored energy: hertz-mindlin, linear)";
+      "+ plastic + bond-failure losses over a stress path";
   kind.quantities = {"energy_balance_error",
                      "energy_balance_error_max",
                      "boundary_work_J",
@@ -110,9 +118,14 @@ CaseKind energy_balance_case_kind() {
                      "damping_J",
                      "friction_J",
                      "viscous_J",
+                     "plastic_J",
+                     "bond_failure_J",
                      "friction_fraction",
                      "viscous_fraction",
                      "damping_fraction",
+                     "plastic_fraction",
+                     "bond_failure_fraction",
+                     "cracks",
                      "stages",
                      "steps"};
   kind.expected_seconds = 10.0;
@@ -122,9 +135,9 @@ CaseKind energy_balance_case_kind() {
     auto at = [&](const char* key) { return m.count(key) ? m.at(key) : kNaN; };
     return fmt::format(
         "W = {:.4g} J; ΔK = {:.3g} J, ΔU = {:.4g} J, damping {:.4g} J, friction {:.4g} J, "
-        "viscous {:.4g} J",
+        "viscous {:.4g} J, plastic {:.4g} J, bond failures {:.4g} J",
         at("boundary_work_J"), at("kinetic_change_J"), at("elastic_change_J"), at("damping_J"),
-        at("friction_J"), at("viscous_J"));
+        at("friction_J"), at("viscous_J"), at("plastic_J"), at("bond_failure_J"));
   };
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
     const CaseSpec spec = read_case(c.section("case"));
@@ -134,12 +147,11 @@ CaseKind energy_balance_case_kind() {
     if (!has_elastic_energy(spec.pair_law))
       case_section.fail("law",
                         "energy-balance needs a pair law with stored elastic energy "
-                        "(allowed: hertz-mindlin, linear); li-fjaer reports no stored "
-                        "energy nor plastic and bond-failure losses");
+                        "(allowed: hertz-mindlin, linear, li-fjaer)");
     if (!has_elastic_energy(spec.wall_law))
       case_section.fail("wall_law",
                         "energy-balance needs a wall law with stored elastic energy "
-                        "(allowed: hertz-mindlin, linear)");
+                        "(allowed: hertz-mindlin, linear, li-fjaer)");
     return [spec](const CaseContext& ctx) -> Measurements {
       const dem::Specimen specimen = suite_specimen(spec, ctx);
       if (ctx.warm_up) return {};
@@ -166,9 +178,14 @@ CaseKind energy_balance_case_kind() {
                           {"damping_J", end.damping},
                           {"friction_J", end.friction},
                           {"viscous_J", end.viscous},
+                          {"plastic_J", end.plastic},
+                          {"bond_failure_J", end.bond_failure},
                           {"friction_fraction", fraction(end.friction)},
                           {"viscous_fraction", fraction(end.viscous)},
                           {"damping_fraction", fraction(end.damping)},
+                          {"plastic_fraction", fraction(end.plastic)},
+                          {"bond_failure_fraction", fraction(end.bond_failure)},
+                          {"cracks", double(sim.crack_log().size())},
                           {"stages", double(stages.size())},
                           {"steps", double(sim.step_count())}};
     };

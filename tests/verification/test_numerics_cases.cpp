@@ -172,13 +172,21 @@ TEST(EnergyBalanceCase, HertzMindlinPackBalancesItsBoundaryWork) {
   EXPECT_NEAR(m.at("friction_fraction"), m.at("friction_J") / m.at("boundary_work_J"), 1e-12);
 }
 
-TEST(EnergyBalanceCase, RefusesTheLiFjaerLawWhichHasNoStoredEnergy) {
+TEST(EnergyBalanceCase, LiFjaerSpecimenBalancesWithPlasticAndBondFailureTerms) {
   const std::string text = gv::testing::replace(
-      kEnergySuite,
-      "{name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,\n            "
-      "friction_coefficient: 0.3, restitution: 0.5}",
-      "{name: li-fjaer}");
-  const std::string error = gv::testing::error_of(text);
-  EXPECT_NE(error.find("cases.0.case.law"), std::string::npos) << error;
-  EXPECT_NE(error.find("hertz-mindlin"), std::string::npos) << error;
+      gv::testing::replace(kEnergySuite,
+                           "{name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,\n"
+                           "            friction_coefficient: 0.3, restitution: 0.5}",
+                           "{name: li-fjaer}"),
+      ", bonds: false}", "}");
+  const gv::CaseResult r =
+      run_one(gv::testing::replace(gv::testing::replace(text, "stress: 2 MPa", "stress: 5 MPa"),
+                                   "until_strain: 0.004", "until_strain: 0.012"));
+  ASSERT_TRUE(r.completed) << r.error;
+  const gv::Measurements& m = r.measurements;
+  EXPECT_GT(m.at("cracks"), 0.0);
+  EXPECT_GT(m.at("plastic_J"), 0.0);
+  EXPECT_NE(m.at("bond_failure_J"), 0.0);
+  EXPECT_GT(m.at("elastic_change_J"), 0.0);
+  EXPECT_LT(m.at("energy_balance_error"), 0.01);
 }

@@ -261,7 +261,7 @@ cases:
         at_least: 1
         detail: Bonds break during the run, so the comparisons cover the crack log and broken contacts.
 # Numerics (cross-check 10): quasi-static loading, non-destructive probes and the energy budget,
-# on the determinism case's specimen (one genesis for all four).
+# on the determinism case's specimen (one genesis for all of them).
   - name: rate-check
     kind: rate-check
     case:
@@ -392,3 +392,44 @@ cases:
         quantity: friction_fraction
         at_least: 0.01
         detail: Coulomb slip takes a part of the work, so the balance covers the friction term.
+  - name: energy-balance-li-fjaer
+    kind: energy-balance
+    case:
+      name: energy-balance-li-fjaer
+      specimen:
+        count: 200
+        radius_min: 0.40 mm
+        radius_max: 0.60 mm
+        porosity: 0.45
+        aspect: 2
+        density: 3310 kg/m3
+        seed: 1
+        genesis: {unbalanced_force_ratio: 0.02}
+      law: {name: li-fjaer}
+      wall_law: {name: hertz-mindlin}
+      path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
+             until_strain: 0.012}
+      stages: {every_strain: 0.001}
+      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+    checks:
+      - id: numerics.energy-balance-li-fjaer
+        quantity: energy_balance_error
+        at_most: 0.01
+        detail: >-
+          The 200-element bonded specimen with the paper's law, hydrostatic to 5 MPa and triaxial to
+          1.2 % axial strain: the work of the walls equals Δ(kinetic + stored) + local
+          damping + Coulomb slip + plastic work (eqs 3, 7, 8a) + the energy released by bond
+          failures (eq 9), each accumulated by the engine (dem/li_fjaer_law.hpp), within 1 % of
+          the work.
+      - id: numerics.energy-balance-li-fjaer-stages
+        quantity: energy_balance_error_max
+        at_most: 0.01
+        detail: The same at every stage once the walls have done 10 % of the final work.
+      - id: numerics.energy-balance-li-fjaer-covers-plasticity
+        quantity: plastic_fraction
+        at_least: 0.01
+        detail: Plastic work takes a part of the boundary work, so the balance covers it.
+      - id: numerics.energy-balance-li-fjaer-covers-cracks
+        quantity: cracks
+        at_least: 1
+        detail: Bonds break on the way, so the balance covers the bond-failure term.
