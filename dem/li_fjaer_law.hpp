@@ -246,8 +246,12 @@ struct LiFjaerLaw {
     h.plastic_overlap = k.overlap;
   }
 
-  // Stored elastic energy (J) of the contact after compute(): the energy budget's hook.
-  static double elastic_energy(const ContactKinematics& k, const Params& p, const History& h);
+  // Stored elastic energy (J) of the contact after compute(): the energy budget's hook (the
+  // engine calls the Prepared form, so an energy step costs no prepare() per contact).
+  static double elastic_energy(const ContactKinematics& k, const Params& p, const History& h) {
+    return elastic_energy(k, prepare(p), h);
+  }
+  static double elastic_energy(const ContactKinematics& k, const Prepared& p, const History& h);
 
   // The parameter table (every parameter of Params once, in declaration order).
   static std::span<const ParameterInfo<Params>> parameters();
@@ -499,12 +503,12 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
   return out;
 }
 
-inline double LiFjaerLaw::elastic_energy(const ContactKinematics& k, const Params& p,
+inline double LiFjaerLaw::elastic_energy(const ContactKinematics& k, const Prepared& p,
                                          const History& h) {
   const double r_small = std::min(k.radius_i, k.radius_j);
   const double r_sum = std::isfinite(k.radius_j) ? k.radius_i + k.radius_j : 2.0 * k.radius_i;
   const double r_small2 = r_small * r_small;
-  return li_fjaer_detail::stored_energy(k.overlap, r_small2, r_small2 / r_sum, prepare(p), h);
+  return li_fjaer_detail::stored_energy(k.overlap, r_small2, r_small2 / r_sum, p, h);
 }
 
 }  // namespace grainwave::dem

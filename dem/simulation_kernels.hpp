@@ -195,7 +195,9 @@ struct Kernels {
           const ContactResponse resp = PL::compute(kin, pp, h);
           po[k] = u;
           if constexpr (kEnergy) {
-            if constexpr (LawWithElasticEnergy<PL>)
+            if constexpr (requires { PL::elastic_energy(kin, pp, h); })
+              cs.elastic += PL::elastic_energy(kin, pp, h);  // the law's Prepared form
+            else if constexpr (LawWithElasticEnergy<PL>)
               cs.elastic += PL::elastic_energy(kin, pair_params, h);
             cs.friction += resp.friction_dissipation;
             cs.viscous += resp.viscous_dissipation;
@@ -286,7 +288,9 @@ struct Kernels {
           const ContactResponse resp = WL::compute(kin, wp, h);
           wo[k] = u;
           if constexpr (kEnergy) {
-            if constexpr (LawWithElasticEnergy<WL>)
+            if constexpr (requires { WL::elastic_energy(kin, wp, h); })
+              cs.elastic += WL::elastic_energy(kin, wp, h);
+            else if constexpr (LawWithElasticEnergy<WL>)
               cs.elastic += WL::elastic_energy(kin, wall_params, h);
             cs.friction += resp.friction_dissipation;
             cs.viscous += resp.viscous_dissipation;

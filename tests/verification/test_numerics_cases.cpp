@@ -1,7 +1,6 @@
 // The numerics case kinds of cross-check 10 (rate-check, probe-invariance, energy-balance): each
-// runs through parse_suite / run_suite on a 200-element specimen (one genesis, shared through the
-// suite folder's specimen cache), its quantities are sane, and bad input is refused before
-// anything runs, naming file, line and key.
+// runs through parse_suite / run_suite on a 200-element specimen, its quantities are sane, and bad
+// input is refused before anything runs, naming file, line and key.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,17 +19,19 @@ namespace {
 const std::string kSpecimen =
     "{count: 200, porosity: 0.45, seed: 1, genesis: {unbalanced_force_ratio: 0.02}";
 
+// Each test's own suite folder (ctest runs the tests of this file in parallel processes),
+// removed before and after.
 fs::path suite_folder() {
-  return fs::temp_directory_path() / "grainwave-test-numerics-cases";
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::temp_directory_path() /
+         (std::string("grainwave-test-numerics-") + test->test_suite_name() + "-" + test->name());
 }
 
-// The suite folder (its specimen cache shared by the tests) is removed before and after.
-class SuiteFolder : public ::testing::Environment {
- public:
+class NumericsCase : public ::testing::Test {
+ protected:
   void SetUp() override { fs::remove_all(suite_folder()); }
   void TearDown() override { fs::remove_all(suite_folder()); }
 };
-const auto* const kSuiteFolder = ::testing::AddGlobalTestEnvironment(new SuiteFolder);
 
 gv::CaseResult run_one(const std::string& text) {
   const gv::Suite suite = gv::parse_suite(gv::ConfigSection::load_string(text, "s.yaml"));
@@ -95,7 +96,7 @@ cases:
 
 }  // namespace
 
-TEST(RateCheckCase, RunsBothRatesAndReportsTheirInertialNumbers) {
+TEST_F(NumericsCase, RateCheckRunsBothRatesAndReportsTheirInertialNumbers) {
   const gv::CaseResult r = run_one(kRateSuite);
   ASSERT_TRUE(r.completed) << r.error;
   const gv::Measurements& m = r.measurements;
@@ -117,7 +118,7 @@ TEST(RateCheckCase, RunsBothRatesAndReportsTheirInertialNumbers) {
   EXPECT_TRUE(fs::exists(suite_folder() / "rate" / "rate-0.5" / "record.csv"));
 }
 
-TEST(RateCheckCase, RefusesAPathWithoutAStrainControlledEnd) {
+TEST_F(NumericsCase, RateCheckRefusesAPathWithoutAStrainControlledEnd) {
   const std::string text =
       gv::testing::replace(kRateSuite,
                            "{type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: "
@@ -129,7 +130,7 @@ TEST(RateCheckCase, RefusesAPathWithoutAStrainControlledEnd) {
   EXPECT_NE(error.find("strain-controlled"), std::string::npos) << error;
 }
 
-TEST(ProbeInvarianceCase, ProbedAndUnprobedPathsAreBitwiseEqual) {
+TEST_F(NumericsCase, ProbeInvarianceProbedAndUnprobedPathsAreBitwiseEqual) {
   const gv::CaseResult r = run_one(kProbeSuite);
   ASSERT_TRUE(r.completed) << r.error;
   const gv::Measurements& m = r.measurements;
@@ -145,7 +146,7 @@ TEST(ProbeInvarianceCase, ProbedAndUnprobedPathsAreBitwiseEqual) {
   EXPECT_GT(m.at("steps"), 0.0);
 }
 
-TEST(ProbeInvarianceCase, RefusesACaseWithoutProbes) {
+TEST_F(NumericsCase, ProbeInvarianceRefusesACaseWithoutProbes) {
   const std::string text =
       gv::testing::replace(kProbeSuite, "      probes: {every: 1, axes: z}\n", "");
   const std::string error = gv::testing::error_of(text);
@@ -153,7 +154,7 @@ TEST(ProbeInvarianceCase, RefusesACaseWithoutProbes) {
   EXPECT_NE(error.find("probes"), std::string::npos) << error;
 }
 
-TEST(EnergyBalanceCase, HertzMindlinPackBalancesItsBoundaryWork) {
+TEST_F(NumericsCase, EnergyBalanceHertzMindlinPackBalancesItsBoundaryWork) {
   const gv::CaseResult r = run_one(kEnergySuite);
   ASSERT_TRUE(r.completed) << r.error;
   const gv::Measurements& m = r.measurements;
@@ -172,7 +173,7 @@ TEST(EnergyBalanceCase, HertzMindlinPackBalancesItsBoundaryWork) {
   EXPECT_NEAR(m.at("friction_fraction"), m.at("friction_J") / m.at("boundary_work_J"), 1e-12);
 }
 
-TEST(EnergyBalanceCase, LiFjaerSpecimenBalancesWithPlasticAndBondFailureTerms) {
+TEST_F(NumericsCase, EnergyBalanceLiFjaerSpecimenBalancesWithPlasticAndBondFailureTerms) {
   const std::string text = gv::testing::replace(
       gv::testing::replace(kEnergySuite,
                            "{name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,\n"
