@@ -27,3 +27,4 @@ grainwave_test(FILE test_affine_contacts.cpp LABELS unit LIBS grainwave::verific
 grainwave_test(FILE test_stress_path_resume.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_case_resume.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_suite_resume.cpp LABELS verification LIBS grainwave::verification)
+grainwave_test(FILE test_numerics_cases.cpp LABELS verification LIBS grainwave::verification)
