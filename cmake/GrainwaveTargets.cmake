@@ -58,9 +58,12 @@ function(grainwave_test)
   target_link_libraries(${target} PRIVATE grainwave_options ${T_LIBS} GTest::gtest_main
                         grainwave_test_pch_deps)
   target_precompile_headers(${target} REUSE_FROM grainwave_test_pch)
+  # ctest -j2 runs two test processes on two cores, each with two OpenMP threads: libgomp's
+  # default spin-waiting at barriers then burns the core the other process needs (two probe tests
+  # side by side took 52 s each instead of 2 s). Results do not depend on the policy.
   gtest_discover_tests(${target}
     TEST_PREFIX "${dir}."
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=passive"
     DISCOVERY_TIMEOUT 60)
   # The sanitizer run (make test-asan) builds only the executables of unit tests.
   if("unit" IN_LIST T_LABELS)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "reports/dependencies.hpp"
 #include "verification/atomic_file.hpp"
@@ -38,28 +39,38 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
   RenderedFigure out{dir / (figure.name + ".csv"), dir / (figure.name + ".gp"),
                      dir / (figure.name + ".svg")};
 
-  // Data: columns x1,y1,x2,y2,...; %.17g keeps every double exactly.
+  // Data: columns x1,y1,x2,y2,... (x,y,colour for a map series); %.17g keeps every double
+  // exactly. first_column[s]: the 1-based column of series s's x.
   std::string csv;
   std::size_t rows = 0;
+  std::vector<std::size_t> first_column;
+  std::size_t next_column = 1;
   for (std::size_t s = 0; s < figure.series.size(); ++s) {
     const Series& series = figure.series[s];
-    if (series.x.size() != series.y.size()) {
+    if (series.x.size() != series.y.size() ||
+        (!series.colour.empty() && series.colour.size() != series.x.size())) {
       throw std::invalid_argument("render_figure: series '" + series.label + "' of '" +
-                                  figure.name + "' has x and y of different lengths");
+                                  figure.name + "' has columns of different lengths");
     }
     rows = std::max(rows, series.x.size());
     const std::string label = csv_header_name(series.label);
     csv += fmt::format("{}{} x,{} y", s ? "," : "", label, label);
+    if (!series.colour.empty()) csv += fmt::format(",{} colour", label);
+    first_column.push_back(next_column);
+    next_column += series.colour.empty() ? 2 : 3;
   }
   csv += "\n";
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t s = 0; s < figure.series.size(); ++s) {
       const Series& series = figure.series[s];
+      const bool map = !series.colour.empty();
       if (s) csv += ",";
-      if (r < series.x.size() && std::isfinite(series.x[r]) && std::isfinite(series.y[r])) {
+      if (r < series.x.size() && std::isfinite(series.x[r]) && std::isfinite(series.y[r]) &&
+          (!map || std::isfinite(series.colour[r]))) {
         csv += fmt::format("{:.17g},{:.17g}", series.x[r], series.y[r]);
+        if (map) csv += fmt::format(",{:.17g}", series.colour[r]);
       } else {
-        csv += ",";
+        csv += map ? ",," : ",";
       }
     }
     csv += "\n";
@@ -79,15 +90,25 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
     gp +=
         "set y2label " + quoted(figure.y2_label) + " noenhanced\nset y2tics\nset ytics nomirror\n";
   }
+  const bool any_map = std::any_of(figure.series.begin(), figure.series.end(),
+                                   [](const Series& s) { return !s.colour.empty(); });
+  if (any_map) {
+    // gnuplot's rainbow (rgb 33,13,10): a map's low and high ends apart at a glance (Fig 16).
+    gp += "set palette rgb 33,13,10\nset cblabel " + quoted(figure.colour_label) + " noenhanced\n";
+  }
+  if (figure.equal_axes) gp += "set size ratio -1\n";
   if (figure.log_x) gp += "set logscale x\n";
   if (figure.log_y) gp += "set logscale y\n";
   gp += "set grid\nset key outside right top noenhanced\n";
   gp += "plot ";
   for (std::size_t s = 0; s < figure.series.size(); ++s) {
     const Series& series = figure.series[s];
-    gp += fmt::format("{}{} skip 1 using {}:{} with {} title {}{}", s ? ", \\\n     " : "",
-                      s ? "''" : quoted(out.csv.filename().string()), 2 * s + 1, 2 * s + 2,
-                      series.style, quoted(series.label), series.right_axis ? " axes x1y2" : "");
+    const std::size_t c = first_column[s];
+    const std::string columns = series.colour.empty() ? fmt::format("{}:{}", c, c + 1)
+                                                      : fmt::format("{}:{}:{}", c, c + 1, c + 2);
+    gp += fmt::format("{}{} skip 1 using {} with {} title {}{}", s ? ", \\\n     " : "",
+                      s ? "''" : quoted(out.csv.filename().string()), columns, series.style,
+                      quoted(series.label), series.right_axis ? " axes x1y2" : "");
   }
   gp += "\n";
 

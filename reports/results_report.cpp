@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "reports/document.hpp"
@@ -250,8 +251,9 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
     f.title = panel.title;
     f.x_label = "confining stress sigma_3 (MPa)";
     f.y_label = panel.label;
-    Series dem{"DEM", {}, {}, "linespoints"}, low{"band low", {}, {}, "linespoints"},
-        high{"band high", {}, {}, "linespoints"};
+    Series dem{"DEM", {}, {}, "linespoints", false, {}},
+        low{"band low", {}, {}, "linespoints", false, {}},
+        high{"band high", {}, {}, "linespoints", false, {}};
     for (const TriaxialPoint& p : points) {
       if (std::isfinite(p.*panel.value)) {
         dem.x.push_back(p.confining);
@@ -317,13 +319,111 @@ std::optional<Section> comparison_curves_section(const fs::path& dir, const fs::
     f.y_label = names.size() == 2 ? names[1] : "";
     const auto x = table.column(names[0]);
     for (std::size_t k = 1; k < names.size(); ++k)
-      f.series.push_back({names[k], x, table.column(names[k]), "linespoints"});
+      f.series.push_back({names[k], x, table.column(names[k]), "linespoints", false, {}});
     const RenderedFigure r = render_figure(f, figure_dir);
     section.blocks.push_back(
         FigureBlock{r.svg, f.title + " — comparisons/" + file.filename().string()});
     summary.figures++;
   }
   return section;
+}
+
+// Fig 16: the local volumetric strain over the mid ZOX slice of a segment, one point per cell
+// (DIR/<case>/strain_slice_<segment>_<name>.csv, dem/strain_field.hpp), at the segment's end.
+std::optional<FigureBlock> strain_slice_figure(const verification::StageTable& table,
+                                               const std::string& case_name,
+                                               const std::string& stem, const fs::path& figure_dir,
+                                               ReportSummary& summary) {
+  if (!table.has_column("x_m") || !table.has_column("z_m") || !table.has_column(col::kEpsV))
+    return std::nullopt;
+  Series map{
+      col::kEpsV, table.column("x_m"), table.column("z_m"), "points pt 5 ps 0.9 palette", false,
+      {}};
+  for (double& v : map.x) v *= 1e3;
+  for (double& v : map.y) v *= 1e3;
+  map.colour = table.column(col::kEpsV);
+  if (finite_count(map.colour) < 2) return std::nullopt;
+  Figure f;
+  f.name = case_name + "_" + stem;
+  f.title = "Local volumetric strain in the mid ZOX slice (Fig 16): " + stem;
+  f.x_label = "x (mm)";
+  f.y_label = "z (mm)";
+  f.colour_label = "eps_v";
+  f.equal_axes = true;
+  f.series.push_back(std::move(map));
+  const RenderedFigure r = render_figure(f, figure_dir);
+  summary.figures++;
+  return FigureBlock{r.svg, f.title + " — " + case_name + "/" + stem + ".csv"};
+}
+
+// Every picker's velocity side by side against the mean stress (stages.csv columns
+// Vp_m_s@<picker>, Vs_m_s@<picker>): where the methods agree, and which one the reference is.
+std::vector<FigureBlock> picker_figures(const verification::StageTable& table,
+                                        const std::string& case_name, const fs::path& figure_dir,
+                                        ReportSummary& summary) {
+  std::vector<FigureBlock> out;
+  if (!table.has_column(col::kSigmaMean)) return out;
+  const auto x = table.column(col::kSigmaMean);
+  for (const auto& [velocity, wave] : {std::pair{col::kVp, "P"}, std::pair{col::kVs, "S"}}) {
+    const std::string prefix = col::velocity_by_picker(velocity, "");
+    Figure f;
+    f.name = case_name + "_pickers_" + wave;
+    f.title = fmt::format("{} velocity by picker vs mean stress", wave);
+    f.x_label = col::kSigmaMean;
+    f.y_label = fmt::format("V{} (m/s)", wave == std::string("P") ? "p" : "s");
+    for (const std::string& name : table.columns()) {
+      if (name.rfind(prefix, 0) != 0) continue;
+      const auto y = table.column(name);
+      if (finite_count(y) < 1) continue;
+      f.series.push_back({name.substr(prefix.size()), x, y, "linespoints", false, {}});
+    }
+    if (f.series.size() < 2) continue;
+    const RenderedFigure r = render_figure(f, figure_dir);
+    summary.figures++;
+    out.push_back(FigureBlock{r.svg, f.title + " — " + case_name + "/stages.csv"});
+  }
+  return out;
+}
+
+// Example traces: the P pulse of the first and of the last probed stage (DIR/<case>/traces/,
+// verification/dynamic_probe.hpp): the prescribed source and the transmitter's actual motion on
+// the left axis, the receiver (a few percent of the source) on the right.
+std::vector<FigureBlock> trace_figures(const fs::path& case_dir, const std::string& case_name,
+                                       const fs::path& figure_dir, ReportSummary& summary) {
+  std::vector<FigureBlock> out;
+  const fs::path folder = case_dir / "traces";
+  if (!fs::is_directory(folder)) return out;
+  std::vector<fs::path> p_traces;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && entry.path().extension() == ".csv" &&
+        name.find("_P_") != std::string::npos)
+      p_traces.push_back(entry.path());
+  }
+  if (p_traces.empty()) return out;
+  std::sort(p_traces.begin(), p_traces.end());
+  std::vector<fs::path> shown{p_traces.front()};
+  if (p_traces.size() > 1) shown.push_back(p_traces.back());
+  for (const fs::path& file : shown) {
+    const verification::StageTable table = read_table(file);
+    if (!table.has_column("time_s") || !table.has_column("receiver_m_s")) continue;
+    auto x = table.column("time_s");
+    for (double& t : x) t *= 1e6;
+    Figure f;
+    f.name = case_name + "_trace_" + file.stem().string();
+    f.title = "Probe traces, " + file.stem().string();
+    f.x_label = "time (us)";
+    f.y_label = "transmitter velocity (m/s)";
+    f.y2_label = "receiver velocity (m/s)";
+    for (const char* c : {"source_m_s", "transmitter_m_s"})
+      if (table.has_column(c)) f.series.push_back({c, x, table.column(c), "lines", false, {}});
+    f.series.push_back({"receiver_m_s", x, table.column("receiver_m_s"), "lines", true, {}});
+    const RenderedFigure r = render_figure(f, figure_dir);
+    summary.figures++;
+    out.push_back(
+        FigureBlock{r.svg, f.title + " — " + case_name + "/traces/" + file.filename().string()});
+  }
+  return out;
 }
 
 }  // namespace
@@ -429,6 +529,14 @@ ReportSummary render_results_report(const fs::path& dir) {
       const std::string stem = file.stem().string();
       s.blocks.push_back(
           Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});
+      if (stem.rfind("strain_slice_", 0) == 0) {
+        if (auto b = strain_slice_figure(table, name, stem, figure_dir, summary))
+          s.blocks.push_back(std::move(*b));
+        continue;
+      }
+      if (stem == "stages")
+        for (FigureBlock& b : picker_figures(table, name, figure_dir, summary))
+          s.blocks.push_back(std::move(b));
       const bool claimed =
           std::any_of(figure_rules().begin(), figure_rules().end(),
                       [&](const FigureRule& r) { return r.table != nullptr && stem == r.table; });
@@ -446,7 +554,7 @@ ReportSummary render_results_report(const fs::path& dir) {
           if (!table.has_column(column)) return;
           const auto y = table.column(column);
           if (finite_count(y) < 2) return;
-          f.series.push_back({column, x, y, "lines", right});
+          f.series.push_back({column, x, y, "lines", right, {}});
         };
         for (const char* c : rule.y) add(c, false);
         if (f.series.empty()) continue;  // the right axis alone does not make the figure
@@ -457,6 +565,8 @@ ReportSummary render_results_report(const fs::path& dir) {
         summary.figures++;
       }
     }
+    for (FigureBlock& b : trace_figures(case_dir, name, figure_dir, summary))
+      s.blocks.push_back(std::move(b));
     doc.sections.push_back(std::move(s));
     summary.cases++;
   }

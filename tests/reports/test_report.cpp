@@ -30,8 +30,9 @@ gr::Figure velocity_figure() {
   f.title = "Velocities vs stress (Fig 18)";
   f.x_label = "mean stress (MPa)";
   f.y_label = "velocity (m/s)";
-  f.series.push_back({"Vp DEM", {1, 5, 10, 15}, {1400, 1950, 2300, 2540}, "linespoints", false});
-  f.series.push_back({"Vs, it's EMT", {1, 15}, {930, 1610}, "lines", false});
+  f.series.push_back(
+      {"Vp DEM", {1, 5, 10, 15}, {1400, 1950, 2300, 2540}, "linespoints", false, {}});
+  f.series.push_back({"Vs, it's EMT", {1, 15}, {930, 1610}, "lines", false, {}});
   return f;
 }
 

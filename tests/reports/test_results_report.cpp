@@ -2,6 +2,7 @@
 // case, the paper's figures for the columns that exist; bad folders are refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -60,6 +61,56 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
       read_text(r.markdown).find("| hydro.r2 | hydrostatic | R2 of 1/P | 0.9 | ≥ 0.95 | FAIL |"),
       std::string::npos)
       << read_text(r.markdown);
+}
+
+// The figures beyond the stage table's: Fig 16's strain map from a strain-slice table, the picks
+// of every method side by side, and the first and last probed stages' P traces.
+TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
+  const fs::path dir = fresh("results_maps");
+  const fs::path c = dir / "triaxial";
+  gv::StageTable stages({col::kStage, col::kSigmaMean,
+                         col::velocity_by_picker(col::kVp, "first-peak"),
+                         col::velocity_by_picker(col::kVp, "threshold"),
+                         col::velocity_by_picker(col::kVs, "first-peak"),
+                         col::velocity_by_picker(col::kVs, "threshold")});
+  for (int i = 0; i < 4; ++i)
+    stages.add_row(
+        {double(i), 5.0 + i, 2000.0 + 10 * i, 2050.0 + 10 * i, 1200.0 + 5 * i, 1250.0 + 5 * i});
+  stages.write(c / "stages.csv");
+  gv::StageTable slice({"x_m", "z_m", col::kEpsV, "count"});
+  for (int ix = 0; ix < 4; ++ix)
+    for (int iz = 0; iz < 6; ++iz)
+      slice.add_row({0.5e-3 * ix, 0.5e-3 * iz, 1e-3 * (ix + iz), 20.0});
+  slice.write(c / "strain_slice_1_triaxial.csv");
+  for (const char* stage : {"stage002", "stage004", "stage003"}) {
+    gv::StageTable trace({"time_s", "source_m_s", "receiver_m_s", "transmitter_m_s"});
+    for (int k = 0; k < 50; ++k)
+      trace.add_row({1e-7 * (k + 0.5), k < 10 ? 0.01 * std::sin(0.6 * k) : 0.0,
+                     k > 20 ? 1e-4 * std::sin(0.5 * (k - 20)) : 0.0,
+                     k < 10 ? 0.01 * std::sin(0.6 * k) : 1e-3 * std::cos(2.0 * k)});
+    trace.write(c / "traces" / (std::string(stage) + "_P_zz.csv"));
+  }
+  const gr::ReportSummary r = gr::render_results_report(dir);
+  EXPECT_EQ(r.figures, 5);  // two picker figures, the map, two traces (not the middle stage)
+  const fs::path figures = dir / "report" / "figures";
+  for (const char* f :
+       {"triaxial_pickers_P", "triaxial_pickers_S", "triaxial_strain_slice_1_triaxial",
+        "triaxial_trace_stage002_P_zz", "triaxial_trace_stage004_P_zz"})
+    EXPECT_TRUE(fs::exists(figures / (std::string(f) + ".svg"))) << f;
+  EXPECT_FALSE(fs::exists(figures / "triaxial_trace_stage003_P_zz.svg"));
+  const std::string map_csv = read_text(figures / "triaxial_strain_slice_1_triaxial.csv");
+  EXPECT_EQ(map_csv.substr(0, map_csv.find('\n')), "eps_v x,eps_v y,eps_v colour");
+  EXPECT_NE(map_csv.find("\n1.5,2.5,0.0080000000000000002\n"), std::string::npos) << map_csv;
+  const std::string map_gp = read_text(figures / "triaxial_strain_slice_1_triaxial.gp");
+  EXPECT_NE(map_gp.find("using 1:2:3 with points pt 5 ps 0.9 palette"), std::string::npos)
+      << map_gp;
+  const std::string pickers = read_text(figures / "triaxial_pickers_P.gp");
+  EXPECT_NE(pickers.find("'first-peak'"), std::string::npos) << pickers;
+  EXPECT_NE(pickers.find("'threshold'"), std::string::npos);
+  const std::string trace_gp = read_text(figures / "triaxial_trace_stage002_P_zz.gp");
+  EXPECT_NE(trace_gp.find("'receiver_m_s' axes x1y2"), std::string::npos) << trace_gp;
+  EXPECT_NE(read_text(r.html).find("Local volumetric strain in the mid ZOX slice (Fig 16)"),
+            std::string::npos);
 }
 
 TEST(ResultsReport, RefusesFoldersThatAreNotResults) {
