@@ -111,22 +111,6 @@ bool stress_axis(const dem::Segment& s, int a) {
   return s.axes[a].mode == dem::AxisMode::stress;
 }
 
-// The specimen with the case's laws, bonded (make_bonded_simulation) or, with specimen.bonds
-// false, as an unbonded pack: the same walls and skin, the pairs left in the law's unbonded
-// state (a Li–Fjær pack with p_a = p_b = 0 is the paper's power-2 law, eq 1).
-dem::Simulation make_case_simulation(const dem::Specimen& specimen, const CaseSpec& spec,
-                                     double r_min, int* bonds) {
-  if (spec.bond_pairs)
-    return dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
-                                       spec.bond_gap_tolerance * r_min, bonds);
-  // Hertz–Mindlin has no bond() hook: placed with it, nothing is bonded.
-  const dem::Simulation placed = dem::make_bonded_simulation(
-      specimen, dem::LawChoice<dem::HertzMindlinLaw>{}, spec.wall_law, 0.0, bonds);
-  dem::Model model = placed.model();
-  model.pair_law = spec.pair_law;
-  return dem::Simulation(std::move(model), specimen.position);
-}
-
 // A probe's stages.csv cells that do not depend on K_static, in column order after
 // dynamic_stage_values(): the other probed axes' Vp and Vs, and the probe diagnostics.
 std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement& m,
@@ -385,6 +369,29 @@ std::filesystem::path checkpoint_file(const std::filesystem::path& out) {
   return out / "checkpoint.bin";
 }
 
+dem::Simulation case_simulation(const dem::Specimen& specimen, const CaseSpec& spec, int threads,
+                                int* bonds) {
+  double r_min = std::numeric_limits<double>::infinity();
+  for (double r : specimen.radius) r_min = std::min(r_min, r);
+  dem::Simulation sim = [&] {
+    if (spec.bond_pairs)
+      return dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
+                                         spec.bond_gap_tolerance * r_min, bonds);
+    // Hertz–Mindlin has no bond() hook: placed with it, nothing is bonded.
+    const dem::Simulation placed = dem::make_bonded_simulation(
+        specimen, dem::LawChoice<dem::HertzMindlinLaw>{}, spec.wall_law, 0.0, bonds);
+    dem::Model model = placed.model();
+    model.pair_law = spec.pair_law;
+    return dem::Simulation(std::move(model), specimen.position);
+  }();
+  sim.set_threads(threads);
+  sim.controls().local_damping = spec.local_damping;
+  sim.controls().track_energy = false;
+  sim.controls().density_scaling = spec.density_scaling;
+  sim.controls().scaled_timestep = spec.density_scaling ? spec.scaled_timestep : 0.0;
+  return sim;
+}
+
 nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   namespace fs = std::filesystem;
   using Clock = std::chrono::steady_clock;
@@ -423,19 +430,13 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   run.specimen_from_cache = spec.source == CaseSpec::Source::generate && !generated;
   run.genesis_seconds = seconds_since(started);
 
-  double r_min = std::numeric_limits<double>::infinity(), r_sum = 0.0, solid = 0.0;
+  double r_sum = 0.0, solid = 0.0;
   for (double r : specimen.radius) {
-    r_min = std::min(r_min, r);
     r_sum += r;
     solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   }
   int bonds = 0;
-  dem::Simulation sim = make_case_simulation(specimen, spec, r_min, &bonds);
-  sim.set_threads(options.threads);
-  sim.controls().local_damping = spec.local_damping;
-  sim.controls().track_energy = false;
-  sim.controls().density_scaling = spec.density_scaling;
-  sim.controls().scaled_timestep = spec.density_scaling ? spec.scaled_timestep : 0.0;
+  dem::Simulation sim = case_simulation(specimen, spec, options.threads, &bonds);
   log("bonded " + std::to_string(bonds) + " pairs; running the path");
 
   // --- path ----------------------------------------------------------------------------------

@@ -30,6 +30,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem/simulation.hpp"
 #include "verification/case_file.hpp"
 
 namespace grainwave::verification {
@@ -63,6 +64,13 @@ class CaseInterrupted : public std::runtime_error {
   CaseInterrupted(const std::string& what, int stage) : std::runtime_error(what), stage(stage) {}
   int stage;
 };
+
+// The specimen with the case's laws and numerics (damping, density scaling; energy not tracked):
+// bonded (make_bonded_simulation) or, with specimen.bonds false, as an unbonded pack with the same
+// walls and skin, the pairs left in the law's unbonded state (a Li–Fjær pack with p_a = p_b = 0 is
+// the paper's power-2 law, eq 1). `bonds` (if given) receives the number of bonded pairs.
+dem::Simulation case_simulation(const dem::Specimen& specimen, const CaseSpec& spec, int threads,
+                                int* bonds = nullptr);
 
 // Returns the summary (also written to DIR/summary.json). Throws on a failed run (the checkpoint
 // of the last completed stage stays), CaseInterrupted at stop_after_stage, std::invalid_argument

@@ -40,6 +40,7 @@
 #include "dem/stress_path.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
+#include "verification/case_runner.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
@@ -56,29 +57,6 @@ bool has_elastic_energy(const Variant& law) {
         return dem::LawWithElasticEnergy<L>;
       },
       law);
-}
-
-// The specimen with the case's laws and numerics, energy tracked.
-dem::Simulation energy_simulation(const CaseSpec& spec, const dem::Specimen& specimen,
-                                  int threads) {
-  double r_min = std::numeric_limits<double>::infinity();
-  for (double r : specimen.radius) r_min = std::min(r_min, r);
-  dem::Simulation sim = [&] {
-    if (spec.bond_pairs)
-      return dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
-                                         spec.bond_gap_tolerance * r_min, nullptr);
-    dem::Model model = dem::make_bonded_simulation(specimen, dem::LawChoice<dem::HertzMindlinLaw>{},
-                                                   spec.wall_law, 0.0, nullptr)
-                           .model();
-    model.pair_law = spec.pair_law;
-    return dem::Simulation(std::move(model), specimen.position);
-  }();
-  sim.set_threads(threads);
-  sim.controls().local_damping = spec.local_damping;
-  sim.controls().track_energy = true;
-  sim.controls().density_scaling = spec.density_scaling;
-  sim.controls().scaled_timestep = spec.density_scaling ? spec.scaled_timestep : 0.0;
-  return sim;
 }
 
 struct Balance {
@@ -155,7 +133,8 @@ CaseKind energy_balance_case_kind() {
     return [spec](const CaseContext& ctx) -> Measurements {
       const dem::Specimen specimen = suite_specimen(spec, ctx);
       if (ctx.warm_up) return {};
-      dem::Simulation sim = energy_simulation(spec, specimen, ctx.threads);
+      dem::Simulation sim = case_simulation(specimen, spec, ctx.threads);
+      sim.controls().track_energy = true;
       sim.step();  // walls at rest: the initial elastic energy is evaluated, no work done
       const dem::EnergyBudget start = sim.energy();
       dem::StressPath path(spec.segments, spec.stages, spec.path_controls);

@@ -29,6 +29,7 @@
 #include "dem/stress_path.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
+#include "verification/case_runner.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
@@ -43,31 +44,9 @@ struct PathRun {
   int probes = 0, pulses = 0, pulses_arrived = 0, restore_mismatches = 0;
 };
 
-// The specimen with the case's laws and numerics, as verification/case_runner.cpp makes it.
-dem::Simulation case_simulation(const CaseSpec& spec, const dem::Specimen& specimen, int threads) {
-  double r_min = std::numeric_limits<double>::infinity();
-  for (double r : specimen.radius) r_min = std::min(r_min, r);
-  dem::Simulation sim = [&] {
-    if (spec.bond_pairs)
-      return dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
-                                         spec.bond_gap_tolerance * r_min, nullptr);
-    dem::Model model = dem::make_bonded_simulation(specimen, dem::LawChoice<dem::HertzMindlinLaw>{},
-                                                   spec.wall_law, 0.0, nullptr)
-                           .model();
-    model.pair_law = spec.pair_law;
-    return dem::Simulation(std::move(model), specimen.position);
-  }();
-  sim.set_threads(threads);
-  sim.controls().local_damping = spec.local_damping;
-  sim.controls().track_energy = false;
-  sim.controls().density_scaling = spec.density_scaling;
-  sim.controls().scaled_timestep = spec.density_scaling ? spec.scaled_timestep : 0.0;
-  return sim;
-}
-
 PathRun run_path(const CaseSpec& spec, const dem::Specimen& specimen, int threads, bool probe,
                  const CaseContext& ctx) {
-  dem::Simulation sim = case_simulation(spec, specimen, threads);
+  dem::Simulation sim = case_simulation(specimen, spec, threads);
   dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
   PathRun out;
   path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
