@@ -1,8 +1,9 @@
 #pragma once
-// Plain binary writing and reading of saved states (the stress path's state between stages, the
-// case runner's checkpoints): values by their bytes (little-endian, as written by this machine),
-// arrays and strings as a u64 count followed by their elements. Doubles round-trip bitwise.
-// A reader that runs past the end of its data throws SnapshotError: a truncated or corrupt file.
+// Plain binary writing and reading of saved states (engine snapshots, the stress path's state
+// between stages, the case runner's checkpoints): values by their bytes (little-endian, as written
+// by this machine), arrays and strings as a u64 count followed by their elements. Doubles
+// round-trip bitwise. A reader that runs past the end of its data throws SnapshotError: a truncated
+// or corrupt file.
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -82,6 +83,10 @@ class ByteReader {
     std::vector<unsigned char> b(data_ + pos_, data_ + pos_ + n);
     pos_ += n;
     return b;
+  }
+  template <class T>
+  void get_vector(std::vector<T>& v) {
+    v = get_vector<T>();
   }
   template <class T>
   std::vector<T> get_vector() {

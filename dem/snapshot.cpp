@@ -9,6 +9,7 @@
 #include <fstream>
 #include <type_traits>
 
+#include "dem/byte_stream.hpp"
 #include "dem/simulation.hpp"
 
 namespace grainwave::dem {
@@ -45,70 +46,6 @@ std::uint64_t hash_bytes(const unsigned char* data, std::size_t size,
   return h;
 }
 
-class Writer {
- public:
-  explicit Writer(std::vector<unsigned char>& out) : out_(out) {}
-  template <class T>
-  void put(const T& value) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&value);
-    out_.insert(out_.end(), p, p + sizeof(T));
-  }
-  template <class T>
-  void put_vector(const std::vector<T>& v) {
-    put<std::uint64_t>(v.size());
-    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-    out_.insert(out_.end(), p, p + v.size() * sizeof(T));
-  }
-  void put_string(std::string_view s) {
-    put<std::uint64_t>(s.size());
-    out_.insert(out_.end(), s.begin(), s.end());
-  }
-
- private:
-  std::vector<unsigned char>& out_;
-};
-
-class Reader {
- public:
-  Reader(const unsigned char* data, std::size_t size) : data_(data), size_(size) {}
-  template <class T>
-  T get() {
-    need(sizeof(T));
-    T value;
-    std::memcpy(static_cast<void*>(&value), data_ + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return value;
-  }
-  template <class T>
-  void get_vector(std::vector<T>& v) {
-    const auto count = get<std::uint64_t>();
-    if (count > (size_ - pos_) / std::max<std::size_t>(sizeof(T), 1))
-      throw SnapshotError("snapshot is truncated or corrupt (array larger than the data)");
-    v.resize(count);
-    // An empty vector's data() may be null, and memcpy with a null pointer is undefined even for
-    // zero bytes.
-    if (count > 0) std::memcpy(static_cast<void*>(v.data()), data_ + pos_, count * sizeof(T));
-    pos_ += count * sizeof(T);
-  }
-  std::string get_string() {
-    const auto count = get<std::uint64_t>();
-    need(count);
-    std::string s(reinterpret_cast<const char*>(data_ + pos_), count);
-    pos_ += count;
-    return s;
-  }
-  std::size_t remaining() const { return size_ - pos_; }
-
- private:
-  void need(std::size_t n) const {
-    if (n > size_ - pos_)
-      throw SnapshotError("snapshot is truncated or corrupt (unexpected end of data)");
-  }
-  const unsigned char* data_;
-  std::size_t size_;
-  std::size_t pos_ = 0;
-};
-
 template <class T>
 void hash_value(std::uint64_t& h, const T& v) {
   h = hash_bytes(reinterpret_cast<const unsigned char*>(&v), sizeof(T), h);
@@ -143,7 +80,7 @@ std::uint64_t Model::hash() const {
 
 void Simulation::serialize(std::vector<unsigned char>& out) const {
   const State& st = state_;
-  Writer w(out);
+  ByteWriter w(out);
   w.put_vector(st.id);
   w.put_vector(st.index_of);
   w.put_vector(st.position);
@@ -251,7 +188,7 @@ void Simulation::serialize(std::vector<unsigned char>& out) const {
 }
 
 void Simulation::deserialize(const unsigned char* data, std::size_t size) {
-  Reader r(data, size);
+  ByteReader r(data, size);
   State st;
   r.get_vector(st.id);
   r.get_vector(st.index_of);
@@ -435,7 +372,7 @@ void Simulation::restore(const Snapshot& snapshot) {
     throw SnapshotError("not a grainwave snapshot (bad magic bytes)");
   if (b.size() < header + sizeof(std::uint64_t))
     throw SnapshotError("snapshot is truncated (shorter than its header)");
-  Reader r(b.data() + kMagicSize, header - kMagicSize);
+  ByteReader r(b.data() + kMagicSize, header - kMagicSize);
   const auto version = r.get<std::uint32_t>();
   const auto model_hash = r.get<std::uint64_t>();
   const auto payload = r.get<std::uint64_t>();
