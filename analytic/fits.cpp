@@ -207,6 +207,20 @@ int jacobian_callback(const gsl_vector* x, void* data, gsl_matrix* jac) {
 
 }  // namespace
 
+FjaerPath observation_path(const FjaerRecord& record) {
+  FjaerPath path = record.path;
+  for (Leg& leg : path.legs) leg.output_at.clear();
+  for (const FjaerRecord::Observation& o : record.observations) {
+    require(o.leg >= 0 && o.leg < static_cast<int>(path.legs.size()),
+            "fit_fjaer: observation on a leg the path does not have");
+    path.legs[static_cast<std::size_t>(o.leg)].output_at.push_back(o.control);
+  }
+  for (Leg& leg : path.legs) {
+    if (leg.output_at.empty()) leg.samples = 1;  // a leg without data: run it, ignore it
+  }
+  return path;
+}
+
 FjaerFit fit_fjaer(std::span<const FjaerRecord> records, const FjaerParameters& initial,
                    const DynamicModuli& dynamic, std::array<bool, 4> free,
                    FjaerSolverOptions options) {
@@ -229,20 +243,11 @@ FjaerFit fit_fjaer(std::span<const FjaerRecord> records, const FjaerParameters& 
   // Outputs of every path at its observations.
   std::size_t n_observations = 0;
   for (const FjaerRecord& record : records) {
-    FjaerPath path = record.path;
-    for (Leg& leg : path.legs) leg.output_at.clear();
+    FjaerPath path = observation_path(record);
     std::vector<std::vector<std::size_t>> by_leg(path.legs.size());
-    for (std::size_t i = 0; i < record.observations.size(); ++i) {
-      const FjaerRecord::Observation& o = record.observations[i];
-      require(o.leg >= 0 && o.leg < static_cast<int>(path.legs.size()),
-              "fit_fjaer: observation on a leg the path does not have");
-      path.legs[static_cast<std::size_t>(o.leg)].output_at.push_back(o.control);
-      by_leg[static_cast<std::size_t>(o.leg)].push_back(i);
-    }
+    for (std::size_t i = 0; i < record.observations.size(); ++i)
+      by_leg[static_cast<std::size_t>(record.observations[i].leg)].push_back(i);
     problem.observations_by_leg.push_back(std::move(by_leg));
-    for (Leg& leg : path.legs) {
-      if (leg.output_at.empty()) leg.samples = 1;  // a leg without data: run it, ignore it
-    }
     require(record.noise_1 > 0.0 && record.noise_2 > 0.0, "fit_fjaer: noise must be positive");
     problem.paths.push_back(std::move(path));
     n_observations += record.observations.size();

@@ -69,6 +69,10 @@ struct FjaerRecord {
   double noise_1 = 1.0, noise_2 = 1.0;
 };
 
+// The record's path with an output at each of its observations (in the observations' order per
+// leg); a leg without observations runs with one sample. What fit_fjaer runs the model on.
+FjaerPath observation_path(const FjaerRecord& record);
+
 // Fitted: 1/P_0, P_1, D, β_d (those marked free); the others stay at their initial values.
 struct FjaerFit {
   FjaerParameters parameters;

@@ -414,7 +414,8 @@ analytic::DynamicModuli hydrostatic_dynamic_moduli(const StressPathResult& hydro
 // is about 2/3 of its ε_h), and a fit on both would split the difference between two strains the
 // model cannot tell apart (measured on the paper suite's hydrostatic test: ε_v 13 % low, K_static
 // 16 % off); the volumetric strain is what it can reproduce (0.4 %, 3.7 %).
-analytic::FjaerRecord hydrostatic_record(const StressPathResult& hydrostatic) {
+analytic::FjaerRecord hydrostatic_record(const StressPathResult& hydrostatic,
+                                         std::vector<std::size_t>* rows = nullptr) {
   namespace c = columns;
   namespace ga = analytic;
   const auto sm = hydrostatic.stages.column(c::kSigmaMean);
@@ -430,6 +431,7 @@ analytic::FjaerRecord hydrostatic_record(const StressPathResult& hydrostatic) {
     const double mean = (ez[i] - ez.front() + ex[i] - ex.front() + ey[i] - ey.front()) / 3.0;
     hydro.observations.push_back({0, last, mean, kNaN});
     means.push_back(mean);
+    if (rows) rows->push_back(i);
   }
   if (hydro.observations.size() < 3)
     throw std::runtime_error("fewer than three hydrostatic stages");
@@ -485,15 +487,7 @@ analytic::FjaerParameters feasible_start(analytic::FjaerParameters p,
   auto runs = [&](const analytic::FjaerParameters& q) {
     try {
       const analytic::FjaerModel model(q, dynamic);
-      for (const analytic::FjaerRecord& r : records) {
-        analytic::FjaerPath path = r.path;
-        for (analytic::Leg& leg : path.legs) leg.output_at.clear();
-        for (const auto& o : r.observations)
-          path.legs[std::size_t(o.leg)].output_at.push_back(o.control);
-        for (analytic::Leg& leg : path.legs)
-          if (leg.output_at.empty()) leg.samples = 1;
-        model.run(path);
-      }
+      for (const analytic::FjaerRecord& r : records) model.run(analytic::observation_path(r));
       return true;
     } catch (const std::exception&) {
       return false;
@@ -507,16 +501,15 @@ FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic
   namespace c = columns;
   namespace ga = analytic;
   const ga::DynamicModuli dynamic = hydrostatic_dynamic_moduli(hydrostatic);
-  const ga::FjaerRecord record = hydrostatic_record(hydrostatic);
+  std::vector<std::size_t> rows;  // the stage of each observation
+  const ga::FjaerRecord record = hydrostatic_record(hydrostatic, &rows);
   FjaerHydrostaticFit f;
   // Only 1/P_0 and P_1: a hydrostatic path has no deviatoric strain to fit D or β_d on.
   const std::array<ga::FjaerRecord, 1> records{record};
   f.fit = ga::fit_fjaer(records, hydrostatic_initial_parameters(hydrostatic), dynamic,
                         {true, true, false, false});
-  ga::Leg leg{ga::LegKind::hydrostatic, record.path.legs[0].target};
-  for (const auto& o : record.observations) leg.output_at.push_back(o.control);
   const ga::FjaerResult result =
-      ga::FjaerModel(f.fit.parameters, dynamic).run(ga::FjaerPath{record.path.start, {leg}});
+      ga::FjaerModel(f.fit.parameters, dynamic).run(ga::observation_path(record));
   std::vector<double> model_eps_v, model_k;
   for (const ga::FjaerSample& sample : result.samples)
     if (sample.event == ga::FjaerEvent::none) {
@@ -526,17 +519,14 @@ FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic
   if (model_eps_v.size() != record.observations.size())
     throw std::runtime_error(fmt::format("the fitted model gives {} of the {} stages",
                                          model_eps_v.size(), record.observations.size()));
-  // The DEM's K_static at the same stages (eq 14), by σ_m.
-  const auto sm = hydrostatic.stages.column(c::kSigmaMean),
-             ks = hydrostatic.stages.column(c::kKStatic);
+  // The DEM's K_static at the same stages (eq 14).
+  const auto ks = hydrostatic.stages.column(c::kKStatic);
   double largest = 0.0, sum = 0.0, k_sum = 0.0;
   int k_n = 0;
   for (std::size_t i = 0; i < record.observations.size(); ++i) {
     const auto& o = record.observations[i];
     const double dem = 3.0 * o.response_1;  // ε_v
-    double k_dem = kNaN;
-    for (std::size_t j = 0; j < sm.size(); ++j)
-      if (sm[j] * kMPa == o.control) k_dem = ks[j] * kGPa;
+    const double k_dem = ks[rows[i]] * kGPa;
     f.sigma_m.push_back(o.control);
     f.eps_v_dem.push_back(dem);
     f.eps_v_model.push_back(model_eps_v[i]);
