@@ -528,8 +528,6 @@ FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic
     const double dem = 3.0 * o.response_1;  // ε_v
     const double k_dem = ks[rows[i]] * kGPa;
     f.sigma_m.push_back(o.control);
-    f.eps_v_dem.push_back(dem);
-    f.eps_v_model.push_back(model_eps_v[i]);
     f.k_static_dem.push_back(k_dem);
     f.k_static_model.push_back(model_k[i]);
     largest = std::max(largest, std::abs(dem));

@@ -126,7 +126,6 @@ analytic::FjaerParameters feasible_start(analytic::FjaerParameters initial,
 struct FjaerHydrostaticFit {
   analytic::FjaerFit fit;
   std::vector<double> sigma_m;                       // Pa, the loading stages after the first
-  std::vector<double> eps_v_dem, eps_v_model;        // from the first stage
   std::vector<double> k_static_dem, k_static_model;  // Pa (NaN where the DEM has none)
   double relative_rms_error = 0.0;     // RMS(ε_v,model − ε_v,DEM) / max |ε_v,DEM|
   double k_static_relative_rms = 0.0;  // RMS(K_model/K_DEM − 1) over the stages with K_DEM
