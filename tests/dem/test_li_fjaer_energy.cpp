@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dem/li_fjaer_law.hpp"
+#include "tests/dem/li_fjaer_test_contact.hpp"
 
 namespace {
 
@@ -24,37 +25,7 @@ using Params = LiFjaerLaw::Params;
 using History = LiFjaerLaw::History;
 using State = LiFjaerLaw::State;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kRadiusI = 0.45e-3;  // r_s = r_i, r_1 + r_2 = 1 mm
-constexpr double kRadiusJ = 0.55e-3;
-const Vec3 kNormal = Vec3(1.0, 2.0, 2.0) / 3.0;
-const Vec3 kShearAxis = Vec3(2.0, 1.0, -2.0) / 3.0;
-const Vec3 kBendAxis = kNormal.cross(kShearAxis);
-
-// k_c, k_cbroken, k_b, r_s² of the test contact, from the formulas of physics.md §1.
-struct Constants {
-  double k_c, k_cbroken, k_b, r_s2;
-};
-Constants constants(const Params& p) {
-  const double r_s2 = kRadiusI * kRadiusI, sum = kRadiusI + kRadiusJ;
-  const double g = p.G_s * kPi * r_s2 / (sum * (1.0 - p.nu_s));
-  return {p.a_k * g, p.a_kbroken * g, p.E_b * kPi * r_s2 / sum, r_s2};
-}
-
-ContactKinematics kinematics(double overlap, double d_overlap = 0.0, double d_shear = 0.0,
-                             double d_theta = 0.0) {
-  ContactKinematics k{};
-  k.normal = kNormal;
-  k.overlap = overlap;
-  k.overlap_increment = d_overlap;
-  k.shear_increment = d_shear * kShearAxis;
-  k.bend_increment = d_theta * kBendAxis;
-  k.radius_i = kRadiusI;
-  k.radius_j = kRadiusJ;
-  k.effective_mass = 1e-6;
-  k.dt = 1e-7;
-  return k;
-}
+using namespace grainwave::dem::li_fjaer_testing;
 
 // One contact driven along straight legs between waypoints (u_n, u_s, θ): the work done on it
 // (trapezoidal: the mean of the step's old and new force times the step's displacement) and the
@@ -116,7 +87,7 @@ TEST(LiFjaerEnergy, StoredEnergyOfUnbondedAndBrokenContactsInClosedForm) {
   EXPECT_NEAR(LiFjaerLaw::elastic_energy(kinematics(u), p, h), unbonded, 1e-12 * unbonded);
   h.state = State::broken;
   h.moment = Vec3(2e-5, 0.0, 0.0);
-  const double k_m = p.h_w * c.r_s2 / 4.0 * c.k_cbroken * delta;  // eq (12)
+  const double k_m = p.h_w * c.r_s * c.r_s / 4.0 * c.k_cbroken * delta;  // eq (12)
   const double broken = c.k_cbroken * delta * delta * delta / 3.0 +
                         0.25 * p.b_broken / (2.0 * c.k_cbroken * delta) + 4e-10 / (2.0 * k_m);
   EXPECT_NEAR(LiFjaerLaw::elastic_energy(kinematics(u), p, h), broken, 1e-12 * broken);
@@ -135,7 +106,7 @@ TEST(LiFjaerEnergy, StoredEnergyOfABondInClosedFormInCompressionAndTension) {
   h.plastic_overlap = 1e-6;
   h.shear_force = Vec3(0.6, 0.0, 0.8);  // |F_s| = 1 N
   h.moment = Vec3(0.0, 3e-5, 0.0);
-  const double k_m = c.r_s2 / 4.0 * c.k_b;
+  const double k_m = c.r_s * c.r_s / 4.0 * c.k_b;
   for (double delta : {2e-6, -0.5e-6}) {
     const double dp = std::max(delta, 0.0);
     const double k_s = (c.k_c * dp + c.k_b) / p.b_b;
@@ -232,7 +203,7 @@ TEST(LiFjaerEnergy, BondBendingStoresItsWork) {
   d.history.state = State::bonded;
   d.to(0.0, 0.0, 1e-3, 300);
   const Constants c = constants(d.params);
-  EXPECT_NEAR(d.stored(), 0.5 * c.r_s2 / 4.0 * c.k_b * 1e-6, 1e-12);
+  EXPECT_NEAR(d.stored(), 0.5 * c.r_s * c.r_s / 4.0 * c.k_b * 1e-6, 1e-12);
   EXPECT_LT(std::abs(d.imbalance()), 1e-12);
 }
 
@@ -253,7 +224,7 @@ TEST(LiFjaerEnergy, Eq9TensileFailureReleasesTheBondEnergy) {
   Drive d;
   d.history.state = State::bonded;  // bonded at u_n,p = 0: tension means separation
   const Constants c = constants(d.params);
-  const double failure_delta = -d.params.s_t * kPi * c.r_s2 / c.k_b;
+  const double failure_delta = -d.params.s_t * kPi * c.r_s * c.r_s / c.k_b;
   d.to(1.5 * failure_delta, 0.0, 0.0, 3000);
   ASSERT_EQ(d.failures.size(), 1u);
   EXPECT_EQ(d.failures[0], BondFailure::tensile);
