@@ -65,6 +65,7 @@ void StressPath::sample(Simulation& sim, int segment, Branch branch, const Vec3&
   s.step = sim.step_count();
   s.stress = sim.wall_stresses();
   s.strain = sim.wall_strain();
+  if (!gauge_.empty()) s.gauge_strain = gauge_.normal_strain(sim);
   s.target = target;
   s.segment = segment;
   s.branch = branch;
@@ -78,6 +79,8 @@ void StressPath::run(Simulation& sim, const StageCallback& on_stage,
   summaries_.clear();
   progress_ = Progress{};
   sim.reset_strain_reference();
+  gauge_ =
+      is_set(controls_.gauge_margin) ? StrainGauge(sim, controls_.gauge_margin) : StrainGauge{};
   const Box reference = sim.wall_box();
   progress_.length = reference.hi - reference.lo;
   // Servo targets carry over from segment to segment; they start at the present plate stresses.
@@ -89,6 +92,8 @@ void StressPath::run(Simulation& sim, const StageCallback& on_stage,
 void StressPath::resume(Simulation& sim, const StageCallback& on_stage,
                         const ResumePointCallback& after_stage) {
   if (!resumable_) throw std::logic_error("StressPath::resume: no state was restored");
+  if (gauge_.last_id() >= static_cast<int>(sim.size()))
+    throw SnapshotError("stress path state with a strain gauge of another specimen");
   // The wall controls are the simulation's (restored with it): nothing is set again here.
   advance(sim, on_stage, after_stage);
 }
@@ -306,7 +311,7 @@ void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
 namespace {
 
 // 1: the first layout.
-constexpr std::uint32_t kPathStateVersion = 1;
+constexpr std::uint32_t kPathStateVersion = 2;  // 2: interior strain gauge
 
 void put_summary(ByteWriter& w, const SegmentSummary& s) {
   w.put_string(s.name);
@@ -370,6 +375,7 @@ std::vector<unsigned char> StressPath::save_state() const {
     w.put(s.step);
     w.put(s.stress);
     w.put(s.strain);
+    w.put(s.gauge_strain);
     w.put(s.target);
     w.put<std::int32_t>(s.segment);
     w.put(static_cast<std::uint8_t>(s.branch));
@@ -396,6 +402,7 @@ std::vector<unsigned char> StressPath::save_state() const {
   put_reversal(w, p.reversal);
   w.put(p.peak);
   w.put(p.peak_strain);
+  gauge_.save(w);
   return out;
 }
 
@@ -412,13 +419,14 @@ void StressPath::restore_state(const std::vector<unsigned char>& bytes) {
   if (segments != segments_.size())
     throw SnapshotError("stress path state of a path with " + std::to_string(segments) +
                         " segments; this path has " + std::to_string(segments_.size()));
-  // Bytes per sample: 2 scalars, 3 vectors, segment and branch.
-  std::vector<Sample> record(r.get_size(2 * 8 + 3 * sizeof(Vec3) + 4 + 1));
+  // Bytes per sample: 2 scalars, 4 vectors, segment and branch.
+  std::vector<Sample> record(r.get_size(2 * 8 + 4 * sizeof(Vec3) + 4 + 1));
   for (Sample& s : record) {
     s.time = r.get<double>();
     s.step = r.get<std::int64_t>();
     s.stress = r.get<Vec3>();
     s.strain = r.get<Vec3>();
+    s.gauge_strain = r.get<Vec3>();
     s.target = r.get<Vec3>();
     s.segment = r.get<std::int32_t>();
     s.branch = get_branch(r);
@@ -460,6 +468,7 @@ void StressPath::restore_state(const std::vector<unsigned char>& bytes) {
   p.reversal = get_reversal(r);
   p.peak = r.get<double>();
   p.peak_strain = r.get<double>();
+  StrainGauge gauge = StrainGauge::load(r);
   if (r.remaining() != 0) corrupt("trailing data");
   if (p.segment < 0 || p.segment > static_cast<int>(segments) ||
       (p.in_segment && p.segment == static_cast<int>(segments)) || p.stage < 0)
@@ -473,6 +482,7 @@ void StressPath::restore_state(const std::vector<unsigned char>& bytes) {
   reversals_ = std::move(reversals);
   summaries_ = std::move(summaries);
   progress_ = p;
+  gauge_ = std::move(gauge);
   resumable_ = true;
 }
 

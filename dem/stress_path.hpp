@@ -24,7 +24,10 @@
 // from the start of their segment, so a triaxial segment's 1.5 % is the axial strain of the
 // deviatoric loading. Recorded strains are from the plate positions relative to the strain
 // reference of the simulation (the path resets it at its start: strains are zero at the start of
-// the path); stresses from the plates. Compression positive. SI units.
+// the path); stresses from the plates. Compression positive. SI units. With a gauge margin set,
+// each sample also keeps the interior strain of a StrainGauge (dem/strain_gauge.hpp) taken at the
+// start of the path: the strain of the material away from the plates, which the stop criteria do
+// not use (they stay on the plates, as a laboratory's displacement control).
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -33,6 +36,7 @@
 #include <vector>
 
 #include "dem/simulation.hpp"
+#include "dem/strain_gauge.hpp"
 
 namespace grainwave::dem {
 
@@ -85,6 +89,9 @@ struct PathControls {
   double settle_tolerance = 0.005;   // all-stress segments: |σ − target| / target
   double settle_unbalanced_ratio = 1e-2;
   double servo_error_floor = 1e5;  // Pa: relative servo errors use max(|target|, this)
+  // Interior strain gauge: particles at least this far inside every plate at the start of the
+  // path (m); unset: no gauge (Sample::gauge_strain NaN).
+  double gauge_margin = kUnset;
 };
 
 enum class Branch : std::uint8_t { loading = 0, unloading = 1, reloading = 2 };
@@ -92,9 +99,10 @@ enum class Branch : std::uint8_t { loading = 0, unloading = 1, reloading = 2 };
 struct Sample {
   double time = 0.0;
   std::int64_t step = 0;
-  Vec3 stress = Vec3::Zero();  // plates, per axis (Pa)
-  Vec3 strain = Vec3::Zero();
-  Vec3 target = Vec3::Zero();  // servo targets (NaN for strain-controlled axes)
+  Vec3 stress = Vec3::Zero();                  // plates, per axis (Pa)
+  Vec3 strain = Vec3::Zero();                  // plates
+  Vec3 gauge_strain = Vec3::Constant(kUnset);  // interior gauge, normal components (NaN: none)
+  Vec3 target = Vec3::Zero();                  // servo targets (NaN for strain-controlled axes)
   int segment = 0;
   Branch branch = Branch::loading;
   double mean_stress() const { return stress.mean(); }
@@ -163,6 +171,8 @@ class StressPath {
   const std::vector<Reversal>& reversals() const { return reversals_; }
   const std::vector<SegmentSummary>& summaries() const { return summaries_; }
   const std::vector<Segment>& segments() const { return segments_; }
+  // The interior gauge (empty without a gauge margin, or before run()).
+  const StrainGauge& gauge() const { return gauge_; }
 
  private:
   // Everything the path keeps from one stage to the next besides the record, the reversals and
@@ -202,6 +212,7 @@ class StressPath {
   std::vector<Reversal> reversals_;
   std::vector<SegmentSummary> summaries_;
   Progress progress_;
+  StrainGauge gauge_;
   bool resumable_ = false;  // restore_state() was called
 };
 

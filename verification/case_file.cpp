@@ -361,6 +361,12 @@ CaseSpec read_case(const ConfigSection& root) {
                                          c.moduli_strain_window, Bounds::positive());
     c.moduli_stress_window = n->quantity("moduli_stress_window", Dimension::pressure,
                                          c.moduli_stress_window, Bounds::positive());
+    c.strain_measure = n->choice("strain_measure", {"interior", "plates"}, "interior") == "plates"
+                           ? CaseSpec::StrainMeasure::plates
+                           : CaseSpec::StrainMeasure::interior;
+    c.strain_measure_line = n->line("strain_measure");  // the section's if not given
+    c.gauge_margin_diameters = n->quantity("gauge_margin_diameters", Dimension::dimensionless,
+                                           c.gauge_margin_diameters, Bounds::non_negative());
     n->reject_unknown_keys();
   }
   if (auto pr = root.optional_section("probes")) read_probes(*pr, c);

@@ -85,6 +85,12 @@ struct CaseSpec {
   double scaled_timestep = 1e-6;
   double moduli_strain_window = 5e-4;  // half window of the local fits in strain
   double moduli_stress_window = 1e6;   // half window in stress (eq 21)
+  // The strain the static moduli are fitted on (numerics.strain_measure): the interior gauge of
+  // dem/strain_gauge.hpp (default; the elements at least gauge_margin_diameters mean diameters
+  // inside every plate), or the plate positions. Both are recorded when the interior allows.
+  enum class StrainMeasure { interior, plates } strain_measure = StrainMeasure::interior;
+  double gauge_margin_diameters = 2.0;
+  int strain_measure_line = 1;  // where it is (or would be) set, for run-time errors
   // Dynamic probes: none when probe_every == 0; only at stages of segments >= probe_from_segment
   // (e.g. 1: the triaxial loading, not the hydrostatic approach to its confinement).
   int probe_every = 0;

@@ -446,7 +446,27 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   run.slice_reference = dem::positions_by_id(sim);
   run.slice_box = sim.wall_box();
   const double slice_radius = spec.strain_slice_radius_diameters * dem::mean_diameter(sim);
-  dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
+  // The interior strain gauge (dem/strain_gauge.hpp): the strain the moduli are fitted on by
+  // default; recorded beside the plate strains whenever the interior is large enough.
+  dem::PathControls controls = spec.path_controls;
+  const double gauge_margin = spec.gauge_margin_diameters * dem::mean_diameter(sim);
+  if (spec.strain_measure == CaseSpec::StrainMeasure::interior) {
+    try {
+      const dem::StrainGauge probe_gauge(sim, gauge_margin);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(spec.file, spec.strain_measure_line, "numerics.strain_measure",
+                        std::string(e.what()) + " (allowed: interior, plates)");
+    }
+    controls.gauge_margin = gauge_margin;
+  } else {
+    try {
+      const dem::StrainGauge probe_gauge(sim, gauge_margin);
+      controls.gauge_margin = gauge_margin;
+    } catch (const std::invalid_argument&) {
+      // A specimen with no interior: plate strains only (the gauge columns are NaN).
+    }
+  }
+  dem::StressPath path(spec.segments, spec.stages, controls);
 
   // --- resume --------------------------------------------------------------------------------
   const CheckpointIdentity identity{
@@ -596,11 +616,16 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   const auto& rec = path.record();
   const std::size_t n = rec.size();
   std::vector<double> ex(n), ey(n), ez(n), ev(n), eh(n), sx(n), sy(n), sz(n), sm(n), sh(n);
+  // The measured strain: the interior gauge's or the plates' (numerics.strain_measure).
+  const bool interior = spec.strain_measure == CaseSpec::StrainMeasure::interior;
+  const auto measured = [&](const dem::Sample& s) -> const dem::Vec3& {
+    return interior ? s.gauge_strain : s.strain;
+  };
   for (std::size_t i = 0; i < n; ++i) {
-    ex[i] = rec[i].strain[0];
-    ey[i] = rec[i].strain[1];
-    ez[i] = rec[i].strain[2];
-    ev[i] = rec[i].volumetric_strain();
+    ex[i] = measured(rec[i])[0];
+    ey[i] = measured(rec[i])[1];
+    ez[i] = measured(rec[i])[2];
+    ev[i] = ex[i] + ey[i] + ez[i];
     eh[i] = 0.5 * (ex[i] + ey[i]);
     sx[i] = rec[i].stress[0];
     sy[i] = rec[i].stress[1];
@@ -646,7 +671,13 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                                          c::kPorosityInterior,
                                          c::kCoordinationInterior,
                                          c::kKAffine,
-                                         c::kGAffine});
+                                         c::kGAffine,
+                                         c::kEpsXPlates,
+                                         c::kEpsYPlates,
+                                         c::kEpsZPlates,
+                                         c::kEpsXInterior,
+                                         c::kEpsYInterior,
+                                         c::kEpsZInterior});
   std::vector<std::vector<double>> base_rows;
   // Dynamic columns (named by the measurement: per picker, per axis) in first-seen order.
   std::vector<std::vector<std::pair<std::string, double>>> dynamic_rows;
@@ -708,7 +739,13 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                          row.interior_porosity,
                          row.interior_coordination,
                          row.affine_bulk / kGPa,
-                         row.affine_shear / kGPa});
+                         row.affine_shear / kGPa,
+                         rec[i].strain[0],
+                         rec[i].strain[1],
+                         rec[i].strain[2],
+                         rec[i].gauge_strain[0],
+                         rec[i].gauge_strain[1],
+                         rec[i].gauge_strain[2]});
     std::vector<std::pair<std::string, double>> dyn;
     if (row.probed) {
       DynamicMeasurement moduli;
@@ -736,10 +773,13 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     table.add_row(values);
   }
   StageTable record({c::kTime, c::kStep, kSegment, c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kEpsX,
-                     c::kEpsY, c::kEpsZ, "branch"});
+                     c::kEpsY, c::kEpsZ, "branch", c::kEpsXPlates, c::kEpsYPlates, c::kEpsZPlates,
+                     c::kEpsXInterior, c::kEpsYInterior, c::kEpsZInterior});
   for (std::size_t i = 0; i < n; ++i)
     record.add_row({rec[i].time, double(rec[i].step), double(rec[i].segment), sx[i] / kMPa,
-                    sy[i] / kMPa, sz[i] / kMPa, ex[i], ey[i], ez[i], double(rec[i].branch)});
+                    sy[i] / kMPa, sz[i] / kMPa, ex[i], ey[i], ez[i], double(rec[i].branch),
+                    rec[i].strain[0], rec[i].strain[1], rec[i].strain[2], rec[i].gauge_strain[0],
+                    rec[i].gauge_strain[1], rec[i].gauge_strain[2]});
 
   // --- summary -------------------------------------------------------------------------------
   double mass = 0.0;
@@ -765,12 +805,12 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
          dem::inertial_number(rate, mean_diameter, effective_density, b.mean_stress())},
         {"max_servo_error", su.max_servo_error},
         {"end_stress_MPa", {b.stress[0] / kMPa, b.stress[1] / kMPa, b.stress[2] / kMPa}},
-        {"end_strain", {b.strain[0], b.strain[1], b.strain[2]}}};
+        {"end_strain", {measured(b)[0], measured(b)[1], measured(b)[2]}}};
     if (!stress_axis(seg, seg.drive_axis)) {
       j["peak_differential_stress_MPa"] = su.peak_differential_stress / kMPa;
       j["peak_axial_stress_MPa"] = rec[su.peak_sample].stress[seg.drive_axis] / kMPa;
       j["peak_axial_strain"] =
-          rec[su.peak_sample].strain[seg.drive_axis] - a.strain[seg.drive_axis];
+          measured(rec[su.peak_sample])[seg.drive_axis] - measured(a)[seg.drive_axis];
       if (stress_axis(seg, 0) && stress_axis(seg, 1) && seg.drive_axis == 2 && seg.cycles.empty()) {
         const std::size_t f = su.first_sample, l = su.last_sample + 1;
         std::vector<double> z(ez.begin() + f, ez.begin() + l), h(eh.begin() + f, eh.begin() + l),
@@ -779,7 +819,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
           const TriaxialSummary t = summarize_triaxial(z, h, s, seg.axes[0].stress, w);
           j["E50_GPa"] = t.e50 / kGPa;
           j["nu50"] = t.nu50;
-          j["eps_z50"] = t.eps_z50 - a.strain[2];
+          j["eps_z50"] = t.eps_z50 - measured(a)[2];
         } catch (const std::exception& e) {
           j["E50_error"] = e.what();
         }

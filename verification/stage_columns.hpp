@@ -19,11 +19,19 @@ inline constexpr const char* kSigmaMean = "sigma_m_MPa";
 inline constexpr const char* kSigmaXInternal = "sigma_x_internal_MPa";
 inline constexpr const char* kSigmaYInternal = "sigma_y_internal_MPa";
 inline constexpr const char* kSigmaZInternal = "sigma_z_internal_MPa";
-// --- strains from the plate positions
+// --- the measured strains: the interior gauge or the plates (numerics.strain_measure)
 inline constexpr const char* kEpsX = "eps_x";
 inline constexpr const char* kEpsY = "eps_y";
 inline constexpr const char* kEpsZ = "eps_z";
 inline constexpr const char* kEpsV = "eps_v";
+// The two strain measures behind eps_x..eps_v (numerics.strain_measure chooses): the plates'
+// positions and the interior gauge (dem/strain_gauge.hpp).
+inline constexpr const char* kEpsXPlates = "eps_x_plates";
+inline constexpr const char* kEpsYPlates = "eps_y_plates";
+inline constexpr const char* kEpsZPlates = "eps_z_plates";
+inline constexpr const char* kEpsXInterior = "eps_x_interior";
+inline constexpr const char* kEpsYInterior = "eps_y_interior";
+inline constexpr const char* kEpsZInterior = "eps_z_interior";
 // --- static tangent moduli (eqs 14, 17, 18, 21, 22)
 inline constexpr const char* kKStatic = "K_static_GPa";
 inline constexpr const char* kEStatic = "E_static_GPa";

@@ -15,16 +15,20 @@
 
 namespace grainwave::verification::testing {
 
-// The triaxial segment's summary of the 5 MPa test on `specimen` (a YAML flow map) at `rate`.
+// The triaxial segment's summary of the 5 MPa test on `specimen` (a YAML flow map) at `rate`, its
+// moduli on `strain_measure` (a small specimen has no interior for the gauge: "plates").
 inline nlohmann::json triaxial_at_rate(const std::string& specimen, const std::string& rate,
-                                       const std::filesystem::path& dir, int threads) {
+                                       const std::filesystem::path& dir, int threads,
+                                       const std::string& strain_measure) {
   const std::string text = "name: rate\nspecimen: " + specimen +
                            "\npath: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, "
                            "strain_rate: " +
                            rate +
                            ", until_strain: 0.015}\n"
                            "stages: {every_strain: 0.001}\n"
-                           "numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005}\n";
+                           "numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005, "
+                           "strain_measure: " +
+                           strain_measure + "}\n";
   const CaseSpec spec = read_case(ConfigSection::load_string(text, "rate.yaml"));
   RunOptions options;
   options.out = dir / rate.substr(0, 3);
@@ -38,9 +42,9 @@ struct RateComparison {
 };
 
 inline RateComparison compare_rates(const std::string& specimen, const std::filesystem::path& dir,
-                                    int threads) {
-  const nlohmann::json fast = triaxial_at_rate(specimen, "0.4 /s", dir, threads);
-  const nlohmann::json slow = triaxial_at_rate(specimen, "0.2 /s", dir, threads);
+                                    int threads, const std::string& strain_measure) {
+  const nlohmann::json fast = triaxial_at_rate(specimen, "0.4 /s", dir, threads, strain_measure);
+  const nlohmann::json slow = triaxial_at_rate(specimen, "0.2 /s", dir, threads, strain_measure);
   const double peak_fast = fast["peak_axial_stress_MPa"], peak_slow = slow["peak_axial_stress_MPa"];
   const double e50_fast = fast["E50_GPa"], e50_slow = slow["E50_GPa"];
   std::printf("peak %.4f / %.4f MPa, E50 %.4f / %.4f GPa, inertial number %.2g\n", peak_fast,
@@ -52,9 +56,9 @@ inline RateComparison compare_rates(const std::string& specimen, const std::file
 // The check itself: halving the shipped 0.4 /s changes the peak by < 2 % and E_50 by < 3 %, and the
 // loading is quasi-static (inertial number < 1e-3). `dir` is a scratch folder, removed afterwards.
 inline void expect_quasi_static(const std::string& specimen, const std::filesystem::path& dir,
-                                int threads) {
+                                int threads, const std::string& strain_measure) {
   std::filesystem::remove_all(dir);
-  const RateComparison r = compare_rates(specimen, dir, threads);
+  const RateComparison r = compare_rates(specimen, dir, threads, strain_measure);
   EXPECT_LT(r.peak_change, 0.02);
   EXPECT_LT(r.e50_change, 0.03);
   EXPECT_LT(r.inertial_number, 1e-3);

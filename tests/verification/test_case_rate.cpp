@@ -11,5 +11,5 @@
 TEST(QuasiStatic, HalvingTheStrainRateChangesPeakAndE50Little) {
   grainwave::verification::testing::expect_quasi_static(
       "{count: 200, porosity: 0.45, seed: 1, genesis: {unbalanced_force_ratio: 0.02}}",
-      std::filesystem::temp_directory_path() / "grainwave-test-case-rate", 1);
+      std::filesystem::temp_directory_path() / "grainwave-test-case-rate", 1, "plates");
 }

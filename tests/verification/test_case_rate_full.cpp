@@ -11,5 +11,5 @@
 TEST(QuasiStaticFullSize, HalvingTheStrainRateChangesPeakAndE50Little) {
   grainwave::verification::testing::expect_quasi_static(
       "{count: 4509, porosity: 0.39, seed: 1}",
-      std::filesystem::temp_directory_path() / "grainwave-test-case-rate-full", 2);
+      std::filesystem::temp_directory_path() / "grainwave-test-case-rate-full", 2, "interior");
 }

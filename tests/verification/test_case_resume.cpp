@@ -31,7 +31,7 @@ law: {name: li-fjaer}
 path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
        until_strain: 0.004, cycles: [{at_strain: 0.002, unload_by: 2 MPa}]}
 stages: {every_strain: 0.001}
-numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005}
+numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005, strain_measure: plates}
 probes: {every: 2, from_segment: 1, axes: z}
 strain_slice: {nx: 6, nz: 10}
 )";

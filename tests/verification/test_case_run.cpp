@@ -33,6 +33,7 @@ stages:
 numerics:
   scaled_timestep: 1 us
   moduli_strain_window: 0.0004
+  strain_measure: plates
 )";
 
 }  // namespace
@@ -119,7 +120,7 @@ TEST(CaseRun, ProbesAtStagesAddDynamicColumnsAndLeaveThePathUnchanged) {
 specimen: {count: 300, porosity: 0.46, seed: 11, genesis: {unbalanced_force_ratio: 0.02}}
 path: {type: hydrostatic, stress: 4 MPa, stress_rate: 1000 MPa/s}
 stages: {every_stress: 0.5 MPa}
-numerics: {scaled_timestep: 1 us}
+numerics: {scaled_timestep: 1 us, strain_measure: plates}
 )";
   const std::string probed_text = plain_text + "probes: {every: 2, axes: z}\n";
   const CaseSpec plain = read_case(ConfigSection::load_string(plain_text, "plain.yaml"));

@@ -52,7 +52,7 @@ cases:
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.003}
       stages: {every_strain: 0.001}
-      numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005}
+      numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005, strain_measure: plates}
       strain_slice: {nx: 0}
     rate_factor: 0.5
     checks:
@@ -69,7 +69,7 @@ cases:
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.002}
       stages: {every_strain: 0.001}
-      numerics: {scaled_timestep: 1 us}
+      numerics: {scaled_timestep: 1 us, strain_measure: plates}
       probes: {every: 1, axes: z}
     checks:
       - {id: p.hash, quantity: final_hash_mismatch, equals: 0, absolute: 0, detail: same end}
@@ -89,7 +89,7 @@ cases:
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.004}
       stages: {every_strain: 0.001}
-      numerics: {scaled_timestep: 1 us}
+      numerics: {scaled_timestep: 1 us, strain_measure: plates}
     checks:
       - {id: e.balance, quantity: energy_balance_error, at_most: 0.01, detail: closes}
 )";

@@ -29,7 +29,7 @@ cases:
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
              until_strain: 0.012}
       stages: {every_strain: 0.001}
-      numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005}
+      numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005, strain_measure: plates}
       probes: {every: 2, axes: z, traces: false}
     checks:
       - {id: t.cracks, quantity: cracks_total, at_least: 1, detail: bonds break}

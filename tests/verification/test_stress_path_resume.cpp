@@ -41,11 +41,14 @@ Simulation bonded() {
 }
 
 // Hydrostatic to 2 MPa, then axial loading with one unload–reload cycle; stages every 0.25 MPa
-// of the stage stress, so that the cycle's unloading raises stages too.
+// of the stage stress, so that the cycle's unloading raises stages too. With an interior strain
+// gauge (particles at least 0.3 mm inside the plates), whose reference the state must carry.
 StressPath make_path() {
   auto segments = triaxial_path(2e6, 2e6 / 0.004, 0.2, 0.003);
   segments[1].cycles.push_back(Cycle{0.0015, kUnset, 1.0e6});
-  return StressPath(segments, StageRule{StageRule::Measure::stress, 0.25e6});
+  PathControls controls;
+  controls.gauge_margin = 0.3e-3;
+  return StressPath(segments, StageRule{StageRule::Measure::stress, 0.25e6}, controls);
 }
 
 struct Interrupted {};
@@ -68,6 +71,8 @@ void expect_same_record(const std::vector<Sample>& a, const std::vector<Sample>&
     EXPECT_EQ(a[i].step, b[i].step) << i;
     EXPECT_TRUE(same(a[i].stress, b[i].stress)) << i;
     EXPECT_TRUE(same(a[i].strain, b[i].strain)) << i;
+    EXPECT_TRUE(a[i].gauge_strain.allFinite()) << i;
+    EXPECT_TRUE(same(a[i].gauge_strain, b[i].gauge_strain)) << i;
     EXPECT_TRUE(same(a[i].target, b[i].target)) << i;
     EXPECT_EQ(a[i].segment, b[i].segment) << i;
     EXPECT_EQ(a[i].branch, b[i].branch) << i;

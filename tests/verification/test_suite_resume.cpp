@@ -31,7 +31,7 @@ cases:
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.003}
       stages: {every_strain: 0.001}
-      numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005}
+      numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005, strain_measure: plates}
       probes: {every: 1, from_segment: 1, axes: z, traces: false}
     checks:
       - {id: s.peak, quantity: peak_axial_stress_MPa, at_least: 2, detail: above confinement}

@@ -1,7 +1,8 @@
 # A small version of triaxial-5MPa.yaml (200 elements, for a quick look and for CI): in a box
 # only ~5 diameters wide the wall layers keep the frictionless packing near porosity 0.45
 # (genesis-v2; 0.46 with genesis-v1, which stopped earlier on its creep towards jamming), so that
-# is the target here. Same law, path and numerics as the full case.
+# is the target here. Same law, path and numerics as the full case, except that the strain is the
+# plates': a box 5 diameters wide has no interior two diameters from every plate for the gauge.
 name: triaxial-5MPa-small
 specimen:
   source: generate
@@ -30,3 +31,4 @@ numerics:
   density_scaling: true
   scaled_timestep: 1 us
   moduli_strain_window: 0.0005
+  strain_measure: plates
