@@ -145,9 +145,12 @@ inline constexpr std::array<const char*, 2> kChoiceNames<PlasticStrainProjection
   REAL(f_ub, "-", 0.3, "P", "friction coefficient of unbonded contacts, eq (5)")                 \
   REAL(f_broken, "-", 0.1, "P", "friction coefficient of broken contacts, eq (13)")              \
   REAL(s_t, "Pa", 5e6, "I", "bond tensile strength, eq (9): fails at sigma_n <= -s_t")           \
-  REAL(s_c, "Pa", 100e6, "I", "bond compressive strength, eq (9): fails at sigma_n >= s_c")      \
-  REAL(C, "Pa", 10e6, "I", "bond cohesion, eq (9): fails at tau >= C + f_b sigma_n")             \
-  REAL(f_b, "-", 0.6, "I", "bond friction coefficient, eq (9)")                                  \
+  REAL(s_c, "Pa", 200e6, "I",                                                                    \
+       "bond compressive strength, eq (9): fails at sigma_n >= s_c; calibrated (physics.md "     \
+       "5.2)")                                                                                   \
+  REAL(C, "Pa", 9e6, "I",                                                                        \
+       "bond cohesion, eq (9): fails at tau >= C + f_b sigma_n; calibrated (physics.md 5.2)")    \
+  REAL(f_b, "-", 1.0, "I", "bond friction coefficient, eq (9); calibrated (physics.md 5.2)")     \
   CHOICE(plastic_fraction_reading, PlasticFractionReading, difference, "I",                      \
          "eq (3) numerator: (p_a - p_b) or the literal p_a p_b")                                 \
   CHOICE(gap_plasticity, GapPlasticity, loaded_only, "I",                                        \

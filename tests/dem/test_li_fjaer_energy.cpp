@@ -160,7 +160,8 @@ TEST(LiFjaerEnergy, Eq3PlasticDissipationClosesTheUnbondedLoadUnloadLoop) {
 // either sign (F_n Δu_n,p > 0 in tension too), never on unloading.
 TEST(LiFjaerEnergy, Eq7BondPlasticityDissipatesInCompressionAndTension) {
   Drive d;
-  d.params.s_t = 1e9;  // no tensile failure in this test
+  d.params.s_t = 1e9;  // no tensile failure in this test,
+  d.params.C = 1e9;    // nor the shear criterion's cut-off in tension (C + f_b σ_n ≤ 0)
   d.history.state = State::bonded;
   d.to(2e-6, 0.0, 0.0, 2000);
   const double compression = d.plastic;

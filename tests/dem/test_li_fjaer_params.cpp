@@ -40,8 +40,8 @@ TEST(LiFjaerParams, Table1AndDerivedDefaultsWithUnits) {
       {"p_c", {0.15, "1/N", "P"}},   {"h_p", {0.1, "-", "P"}},
       {"h_w", {0.1, "-", "P"}},      {"f_ub", {0.3, "-", "P"}},
       {"f_broken", {0.1, "-", "P"}}, {"s_t", {5e6, "Pa", "I"}},
-      {"s_c", {100e6, "Pa", "I"}},   {"C", {10e6, "Pa", "I"}},
-      {"f_b", {0.6, "-", "I"}},
+      {"s_c", {200e6, "Pa", "I"}},   {"C", {9e6, "Pa", "I"}},
+      {"f_b", {1.0, "-", "I"}},
   };
   const Params defaults;
   for (const auto& [name, e] : expected) {
