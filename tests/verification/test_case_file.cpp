@@ -177,3 +177,27 @@ TEST(CaseFile, ProbesSectionIsReadAndBadEntriesAreRejected) {
   EXPECT_NE(std::string(picker.what()).find("sta-lta"), std::string::npos);  // the allowed ones
   EXPECT_EQ(error_of(std::string(kGood) + "probes: {colour: red}\n").key(), "probes.colour");
 }
+
+// numerics.strain_measure: the interior gauge by default, the plates on request; anything else
+// is refused naming the allowed values, and the gauge margin must not be negative.
+TEST(CaseFile, StrainMeasureIsInteriorOrPlates) {
+  EXPECT_EQ(parse(kGood).strain_measure, CaseSpec::StrainMeasure::interior);
+  EXPECT_DOUBLE_EQ(parse(kGood).gauge_margin_diameters, 2.0);
+  const CaseSpec plates = parse(replace(kGood, "  scaled_timestep: 1 us\n",
+                                        "  scaled_timestep: 1 us\n  strain_measure: plates\n"
+                                        "  gauge_margin_diameters: 3\n"));
+  EXPECT_EQ(plates.strain_measure, CaseSpec::StrainMeasure::plates);
+  EXPECT_DOUBLE_EQ(plates.gauge_margin_diameters, 3.0);
+  EXPECT_EQ(plates.strain_measure_line, 24);
+  const ConfigError e = error_of(replace(kGood, "  scaled_timestep: 1 us\n",
+                                         "  scaled_timestep: 1 us\n  strain_measure: lvdt\n"));
+  EXPECT_EQ(e.key(), "numerics.strain_measure");
+  EXPECT_EQ(e.line(), 24);
+  const std::string what = e.what();
+  EXPECT_NE(what.find("interior"), std::string::npos) << what;
+  EXPECT_NE(what.find("plates"), std::string::npos) << what;
+  EXPECT_EQ(error_of(replace(kGood, "  scaled_timestep: 1 us\n",
+                             "  scaled_timestep: 1 us\n  gauge_margin_diameters: -1\n"))
+                .key(),
+            "numerics.gauge_margin_diameters");
+}

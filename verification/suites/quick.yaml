@@ -1,6 +1,8 @@
 # The default of `make verify`: the paper's default specimen (4509 elements) through the
 # hydrostatic path to 15 MPa and the triaxial path at 5 MPa past the peak, with the transducers
-# at stages (cross-checks 5 and 6), beside the fast exact cases.
+# at stages (cross-checks 5 and 6), beside the fast exact cases. Static moduli use the interior
+# strain gauge (numerics.strain_measure, dem/strain_gauge.hpp); the 200-element numerics cases
+# have no interior two diameters from every plate and use the plates' strain.
 suite: quick
 description: >-
   Li & Fjær (2012) on the default specimen: hydrostatic loading to 15 MPa with P and S probes
@@ -231,7 +233,7 @@ cases:
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path: {type: hydrostatic, stress: 5 MPa, stress_rate: 1000 MPa/s}
-      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
     stress: 5 MPa
     strain_rate: 2  # 1/s
     steps: 8000
@@ -280,7 +282,7 @@ cases:
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
-      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
       strain_slice: {nx: 0}
     rate_factor: 0.5
@@ -328,7 +330,7 @@ cases:
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.004}
       stages: {every_strain: 0.001}
-      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
       probes: {every: 1, axes: z}
     checks:
       - id: numerics.probes-leave-path-unchanged
@@ -374,7 +376,7 @@ cases:
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
-      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
     checks:
       - id: numerics.energy-balance
         quantity: energy_balance_error
@@ -410,7 +412,7 @@ cases:
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.012}
       stages: {every_strain: 0.001}
-      numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
     checks:
       - id: numerics.energy-balance-li-fjaer
         quantity: energy_balance_error
