@@ -410,10 +410,11 @@ analytic::DynamicModuli hydrostatic_dynamic_moduli(const StressPathResult& hydro
 
 // The hydrostatic test as a calibration record: strains from its first stage over its loading
 // stages (a monotonic record), observed as the mean strain ε_v / 3 at σ_m. The model is
-// isotropic: under hydrostatic stress its ε_z = ε_h = ε_v / 3. The DEM specimen is not (its ε_z
-// is about 2/3 of its ε_h), and a fit on both would split the difference between two strains the
-// model cannot tell apart (measured on the paper suite's hydrostatic test: ε_v 13 % low, K_static
-// 16 % off); the volumetric strain is what it can reproduce (0.4 %, 3.7 %).
+// isotropic: under hydrostatic stress its ε_z = ε_h = ε_v / 3. The plates' strains are not (their
+// ε_z is about 2/3 of ε_h: the wall layers weigh twice on the short axes), and a fit on both would
+// split the difference between two strains the model cannot tell apart (on the paper suite's
+// hydrostatic test: ε_v 13 % low, K_static 16 % off, against 0.4 % and 3.7 % on ε_v); the interior
+// gauge's are nearly isotropic (ε_x, ε_y, ε_z within 2 %), and ε_v serves both measures.
 analytic::FjaerRecord hydrostatic_record(const StressPathResult& hydrostatic,
                                          std::vector<std::size_t>* rows = nullptr) {
   namespace c = columns;

@@ -25,6 +25,9 @@
 //                                    stage of the segment with both
 //   nu_static_over_dynamic_start, nu_static_over_dynamic_at_peak
 //   crack_onset_axial_strain         segment axial strain at which the cracks pass 1 % of bonds
+//   crack_onset_axial_strain_total   the same strain counted from the start of the path (the
+//                                    hydrostatic approach included: the paper does not say which
+//                                    of the two its 0.5 % and 0.7 % are, ¶74)
 //   nu_uniaxial_static_below_dynamic_fraction  last-segment stages with ν_static (eq 21) <
 //                                    ν_dynamic (eq 20) / those with both (uniaxial strain, §5.3)
 //   sigma_h_slope_late_over_early    last segment: slope of the least-squares line of σ_h against
@@ -252,6 +255,7 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   m["nu_static_over_dynamic_start"] = kNaN;
   m["nu_static_over_dynamic_at_peak"] = kNaN;
   m["crack_onset_axial_strain"] = kNaN;
+  m["crack_onset_axial_strain_total"] = kNaN;
   const double peak_strain = value("peak_axial_strain");
   if (!rows.empty() && std::isfinite(peak_strain)) {
     // Segment strains count from the segment's start: the previous segment's end (0 at the start
@@ -293,6 +297,7 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
     for (std::size_t i : rows)
       if (cracks[i] - before >= 0.01 * bonds) {
         m["crack_onset_axial_strain"] = ez[i] - origin;
+        m["crack_onset_axial_strain_total"] = ez[i];
         break;
       }
   }
@@ -362,6 +367,7 @@ CaseKind stress_path_case_kind() {
                      "nu_static_over_dynamic_start",
                      "nu_static_over_dynamic_at_peak",
                      "crack_onset_axial_strain",
+                     "crack_onset_axial_strain_total",
                      "nu_uniaxial_static_below_dynamic_fraction",
                      "sigma_h_slope_late_over_early",
                      "unloading_stiffening",

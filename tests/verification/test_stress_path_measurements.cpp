@@ -83,6 +83,7 @@ TEST(StressPathMeasurements, TriaxialObservationsAtThePeak) {
   EXPECT_DOUBLE_EQ(m.at("e_gap_growth"), (6.0 - 0.1) / (8.0 - 4.0));
   // Cracks pass 1 % of the bonds (10) at ε_z = 0.007, 0.004 into the segment.
   EXPECT_NEAR(m.at("crack_onset_axial_strain"), 0.004, 1e-15);
+  EXPECT_DOUBLE_EQ(m.at("crack_onset_axial_strain_total"), 0.007);  // from the path's start
   EXPECT_EQ(m.at("peak_axial_stress_MPa"), 26.7);
   EXPECT_EQ(m.at("E50_GPa"), 4.0);
 }

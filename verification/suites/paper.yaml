@@ -369,7 +369,9 @@ cases:
       wall_law: {name: hertz-mindlin}
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01, cycles: [{at_strain: 0.004, unload_by: 8 MPa}]}
-      stages: {every_strain: 0.001}
+      # Stages every 2 MPa of axial stress, so that the unloading branch has stages (an 8 MPa
+      # unloading spans less than 0.1 % of strain: strain stages every 0.1 % missed it).
+      stages: {every_stress: 2 MPa}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
       probes: {every: 1, axes: z}
@@ -621,8 +623,8 @@ comparisons:
     at_most: 0.05
     detail: >-
       Cross-check 5: Fjær's model (physics.md §4) with this test's dynamic moduli and 1/P_0, P_1
-      fitted on its volumetric strain against σ_m (the model is isotropic, the specimen is not)
-      reproduces the DEM's compaction: RMS of the volumetric-strain misfit over the largest
+      fitted on its volumetric strain against σ_m (the model is isotropic, as the interior strain
+      nearly is) reproduces the DEM's compaction: RMS of the volumetric-strain misfit over the largest
       volumetric strain, at most 5 %.
   - id: triaxial.crack-onset-later-with-confinement
     measure: ratio

@@ -233,7 +233,8 @@ cases:
       law: {name: li-fjaer}
       wall_law: {name: hertz-mindlin}
       path: {type: hydrostatic, stress: 5 MPa, stress_rate: 1000 MPa/s}
-      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
+                 scaled_timestep: 1 us}
     stress: 5 MPa
     strain_rate: 2  # 1/s
     steps: 8000
@@ -282,8 +283,12 @@ cases:
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
-      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
-                 moduli_strain_window: 0.0005}
+      # E_50 is a tangent; on 200 elements its local fit is noise-limited: for the same two runs
+      # the E_50 change is 0.4, 5.9, 4.5, 2.0 and 1.0 % with half windows 0.00025, 0.0005,
+      # 0.00075, 0.001 and 0.0015 while their stresses at equal strain differ by 0.8 % of the peak.
+      # Hence the widest window here; the paper suite checks the full specimen at 0.0005 (0.4 %).
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
+                 scaled_timestep: 1 us, moduli_strain_window: 0.0015}
       strain_slice: {nx: 0}
     rate_factor: 0.5
     checks:
@@ -330,7 +335,8 @@ cases:
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.004}
       stages: {every_strain: 0.001}
-      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
+                 scaled_timestep: 1 us}
       probes: {every: 1, axes: z}
     checks:
       - id: numerics.probes-leave-path-unchanged
@@ -376,7 +382,8 @@ cases:
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
-      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
+                 scaled_timestep: 1 us}
     checks:
       - id: numerics.energy-balance
         quantity: energy_balance_error
@@ -412,7 +419,8 @@ cases:
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.012}
       stages: {every_strain: 0.001}
-      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+      numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
+                 scaled_timestep: 1 us}
     checks:
       - id: numerics.energy-balance-li-fjaer
         quantity: energy_balance_error
@@ -443,6 +451,6 @@ comparisons:
     at_most: 0.05
     detail: >-
       Cross-check 5: Fjær's model (physics.md §4) with this test's dynamic moduli and 1/P_0, P_1
-      fitted on its volumetric strain against σ_m (the model is isotropic, the specimen is not)
-      reproduces the DEM's compaction: RMS of the volumetric-strain misfit over the largest
+      fitted on its volumetric strain against σ_m (the model is isotropic, as the interior strain
+      nearly is) reproduces the DEM's compaction: RMS of the volumetric-strain misfit over the largest
       volumetric strain, at most 5 %.
