@@ -199,6 +199,24 @@ struct TriaxialPoint {
   double confining, peak, e50, nu50;
 };
 
+// What the case's static moduli were fitted on (summary.json's numerics), or nothing.
+std::string strain_measure_sentence(const fs::path& case_dir) {
+  if (!fs::exists(case_dir / "summary.json")) return "";
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(slurp(case_dir / "summary.json"));
+  } catch (const nlohmann::json::exception& e) {
+    throw ResultsFolderError((case_dir / "summary.json").string() + ": " + e.what());
+  }
+  if (!j.contains("numerics") || !j["numerics"].contains("strain_measure")) return "";
+  const auto& n = j["numerics"];
+  if (n["strain_measure"] == "plates") return " Static moduli on the plates' strain.";
+  return fmt::format(
+      " Static moduli on the interior strain gauge: {} elements at least {:.2f} mm inside every "
+      "plate (the plates' strains are in eps_*_plates).",
+      n.value("gauge_elements", 0), n.value("gauge_margin_mm", 0.0));
+}
+
 std::optional<Section> confinement_section(const std::vector<fs::path>& case_dirs,
                                            const std::vector<verification::Check>& checks,
                                            const fs::path& figure_dir, ReportSummary& summary) {
@@ -519,6 +537,7 @@ ReportSummary render_results_report(const fs::path& dir) {
                                        record.value("seed", 0), record.value("status", "?"),
                                        record.value("seconds", 0.0));
         if (!record.value("error", "").empty()) text += " Error: " + record.value("error", "");
+        text += strain_measure_sentence(case_dir);
         s.blocks.push_back(Paragraph{text});
       } catch (const nlohmann::json::exception& e) {
         throw ResultsFolderError((case_dir / "case.json").string() + ": " + e.what());

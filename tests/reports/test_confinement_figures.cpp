@@ -105,3 +105,29 @@ TEST(ComparisonCurves, EachCsvDrawnAgainstItsFirstColumn) {
             std::string::npos);
   fs::remove_all(dir);
 }
+
+// Each case's section says what its static moduli were fitted on (summary.json's numerics).
+TEST(ConfinementFigures, CaseSectionsNameTheStrainMeasure) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "strain_measure_sentence";
+  fs::remove_all(dir);
+  for (const char* name : {"gauge", "plates"}) {
+    fs::create_directories(dir / name);
+    std::ofstream(dir / name / "case.json") << R"({"kind": "stress-path", "status": "completed"})";
+  }
+  std::ofstream(dir / "gauge" / "summary.json") << nlohmann::json{
+      {"path", "hydrostatic"},
+      {"numerics",
+       {{"strain_measure", "interior"},
+        {"gauge_margin_mm", 1.9977},
+        {"gauge_elements", 1687}}}}.dump();
+  std::ofstream(dir / "plates" / "summary.json") << nlohmann::json{
+      {"path", "hydrostatic"},
+      {"numerics", {{"strain_measure", "plates"}}}}.dump();
+  gr::render_results_report(dir);
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("interior strain gauge: 1687 elements at least 2.00 mm inside every plate"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Static moduli on the plates' strain."), std::string::npos) << md;
+  fs::remove_all(dir);
+}
