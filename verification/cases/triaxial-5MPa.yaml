@@ -4,7 +4,8 @@
 # strain of the deviatoric loading. Density scaling (every element's critical step = 1 us) is on;
 # tests/verification/test_case_rate.cpp checks that halving the strain rate changes peak and E50
 # by less than 2 % and 3 % on a small specimen, test_case_rate_full.cpp (label long) on this one:
-# 0.4 /s against 0.2 /s gave peak 28.31 / 27.94 MPa (+1.3 %), E50 4.123 / 4.118 GPa (+0.1 %).
+# 0.4 /s against 0.2 /s gave peak 33.21 / 33.17 MPa (+0.1 %), E50 6.771 / 6.744 GPa (+0.4 %)
+# (the paper suite's rate-check; interior strain gauge, calibrated bond strengths).
 name: triaxial-5MPa
 specimen:
   source: generate

@@ -6,7 +6,7 @@
 # triaxial paths; P and S probes along z at stages. Case checks are the paper's single-test
 # observations (issue 9 cross-checks 5-7), `comparisons` those that need several cases (6, 7, 8, 9;
 # verification/cross_case_checks.hpp). Tolerances are stated here and nowhere else. Strain rate
-# 0.4 /s (as quick.yaml): at full size halving it changed the 5 MPa peak by 1.3 % and E50 by 0.1 %;
+# 0.4 /s (as quick.yaml): at full size halving it changed the 5 MPa peak by 0.1 % and E50 by 0.4 %;
 # the triaxial tests probe their deviatoric loading only (no check reads the approach's probes).
 suite: paper
 description: >-
