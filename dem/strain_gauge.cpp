@@ -35,13 +35,13 @@ StrainGauge::StrainGauge(const Simulation& reference, double margin, std::size_t
 }
 
 void StrainGauge::finish() {
-  total_weight_ = 0.0;
+  double total_weight = 0.0;
   centroid_.setZero();
   for (std::size_t n = 0; n < ids_.size(); ++n) {
-    total_weight_ += weights_[n];
+    total_weight += weights_[n];
     centroid_ += weights_[n] * reference_[n];
   }
-  centroid_ /= total_weight_;
+  centroid_ /= total_weight;
   Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
   for (std::size_t n = 0; n < ids_.size(); ++n) {
     const Vec3 dx = reference_[n] - centroid_;

@@ -47,14 +47,13 @@ class StrainGauge {
   static StrainGauge load(ByteReader& r);
 
  private:
-  void finish();  // weights' total and Y⁻¹ from ids_, offsets_, weights_
+  void finish();  // X̄ and Y⁻¹ from reference_ and weights_
 
   std::vector<int> ids_;          // gauge particles, ascending id
   std::vector<Vec3> reference_;   // their reference centres
   std::vector<double> weights_;   // their volumes (r³; the constant 4π/3 cancels)
   Vec3 centroid_ = Vec3::Zero();  // X̄
   Eigen::Matrix3d inverse_moment_ = Eigen::Matrix3d::Zero();  // Y⁻¹, Y = Σ w (X − X̄)(X − X̄)ᵀ
-  double total_weight_ = 0.0;
 };
 
 }  // namespace grainwave::dem

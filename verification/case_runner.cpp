@@ -450,21 +450,15 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   // default; recorded beside the plate strains whenever the interior is large enough.
   dem::PathControls controls = spec.path_controls;
   const double gauge_margin = spec.gauge_margin_diameters * dem::mean_diameter(sim);
-  if (spec.strain_measure == CaseSpec::StrainMeasure::interior) {
-    try {
-      const dem::StrainGauge probe_gauge(sim, gauge_margin);
-    } catch (const std::invalid_argument& e) {
+  const bool interior = spec.strain_measure == CaseSpec::StrainMeasure::interior;
+  try {
+    (void)dem::StrainGauge(sim, gauge_margin);  // does the specimen have such an interior?
+    controls.gauge_margin = gauge_margin;
+  } catch (const std::invalid_argument& e) {
+    if (interior)
       throw ConfigError(spec.file, spec.strain_measure_line, "numerics.strain_measure",
                         std::string(e.what()) + " (allowed: interior, plates)");
-    }
-    controls.gauge_margin = gauge_margin;
-  } else {
-    try {
-      const dem::StrainGauge probe_gauge(sim, gauge_margin);
-      controls.gauge_margin = gauge_margin;
-    } catch (const std::invalid_argument&) {
-      // A specimen with no interior: plate strains only (the gauge columns are NaN).
-    }
+    // plates: a specimen without an interior records the plates' strain only (gauge columns NaN)
   }
   dem::StressPath path(spec.segments, spec.stages, controls);
 
@@ -617,7 +611,6 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   const std::size_t n = rec.size();
   std::vector<double> ex(n), ey(n), ez(n), ev(n), eh(n), sx(n), sy(n), sz(n), sm(n), sh(n);
   // The measured strain: the interior gauge's or the plates' (numerics.strain_measure).
-  const bool interior = spec.strain_measure == CaseSpec::StrainMeasure::interior;
   const auto measured = [&](const dem::Sample& s) -> const dem::Vec3& {
     return interior ? s.gauge_strain : s.strain;
   };

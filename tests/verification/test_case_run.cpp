@@ -166,3 +166,53 @@ numerics: {scaled_timestep: 1 us, strain_measure: plates}
   EXPECT_TRUE(std::filesystem::exists(dir / "probed" / "traces" / "stage000_S_zx.csv"));
   std::filesystem::remove_all(dir);
 }
+
+// numerics.strain_measure: interior (the default) fits the static moduli on the interior strain
+// gauge (dem/strain_gauge.hpp) and keeps the plates' strains beside it; a specimen with no
+// interior is refused naming file, line, key and the allowed values.
+TEST(CaseRun, InteriorStrainGaugeFeedsTheModuliAndTheWallLayersShowInThePlates) {
+  const auto dir = std::filesystem::temp_directory_path() / "grainwave-test-case-run-gauge";
+  std::filesystem::remove_all(dir);
+  RunOptions options;
+  options.cache = dir / "cache";
+  options.threads = 1;
+  options.out = dir / "none";
+  std::string no_interior = kHydrostatic;
+  no_interior.erase(no_interior.find("  strain_measure: plates\n"));
+  try {
+    run_case(read_case(ConfigSection::load_string(no_interior, "small.yaml")), options);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "numerics.strain_measure");
+    EXPECT_EQ(e.file(), "small.yaml");
+    const std::string what = e.what();
+    EXPECT_NE(what.find("at least 50"), std::string::npos) << what;
+    EXPECT_NE(what.find("allowed: interior, plates"), std::string::npos) << what;
+  }
+
+  // 600 elements, a gauge one diameter inside the plates.
+  const CaseSpec spec = read_case(ConfigSection::load_string(R"(name: gauge
+specimen: {count: 600, porosity: 0.46, seed: 5, genesis: {unbalanced_force_ratio: 0.02}}
+path: {type: hydrostatic, stress: 4 MPa, stress_rate: 1000 MPa/s}
+stages: {every_stress: 1 MPa}
+numerics: {scaled_timestep: 1 us, gauge_margin_diameters: 1}
+)",
+                                                             "gauge.yaml"));
+  options.out = dir / "gauge";
+  const nlohmann::json summary = run_case(spec, options);
+  EXPECT_EQ(summary["numerics"]["strain_measure"], "interior");
+  EXPECT_GE(summary["numerics"]["gauge_elements"].get<int>(), 50);
+  const StageTable t = StageTable::read(options.out / "stages.csv");
+  const StageTable record = StageTable::read(options.out / "record.csv");
+  EXPECT_EQ(t.column(columns::kEpsZ), t.column(columns::kEpsZInterior));
+  EXPECT_EQ(record.column(columns::kEpsX), record.column(columns::kEpsXInterior));
+  const std::size_t last = t.rows() - 1;
+  const double interior = t.column(columns::kEpsV)[last];
+  const double plates = t.column(columns::kEpsXPlates)[last] +
+                        t.column(columns::kEpsYPlates)[last] + t.column(columns::kEpsZPlates)[last];
+  EXPECT_GT(interior, 0.0);
+  EXPECT_GT(plates, interior);  // the wall layers' compliance is in the plates' strain only
+  const auto k = t.column(columns::kKStatic);
+  EXPECT_TRUE(std::isfinite(k[last]) && k[last] > 0.0);
+  std::filesystem::remove_all(dir);
+}
