@@ -1,7 +1,8 @@
 // The quasi-static check on the paper's full-size specimen (4509 elements, porosity 0.39, the
 // shipped verification/cases/triaxial-5MPa.yaml numerics): halving 0.4 /s changes the peak
-// stress by < 2 % and E_50 by < 3 % (genesis-v2 specimen: peak 28.31 / 27.94 MPa, E50 4.123 /
-// 4.118 GPa). Label long: about 3 × the triaxial-5MPa case's wall time.
+// stress by < 2 % and E_50 by < 3 % (the paper suite's rate-check makes the same comparison: with
+// the interior strain gauge and the calibrated bond strengths peak 33.21 / 33.17 MPa, E50 6.771 /
+// 6.744 GPa). Label long: about 3 × the triaxial-5MPa case's wall time.
 #include <gtest/gtest.h>
 
 #include <filesystem>
