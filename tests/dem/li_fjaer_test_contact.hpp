@@ -30,21 +30,30 @@ inline Constants constants(const LiFjaerLaw::Params& p, double r1 = kRadiusI,
           p.a_kbroken * p.G_s * a / ((r1 + r2) * (1.0 - p.nu_s)), p.E_b * a / (r1 + r2)};
 }
 
-// One step's kinematics of the test contact: overlap, its increment, a shear increment along t
-// and a bending increment about b.
-inline ContactKinematics kinematics(double overlap, double d_overlap = 0.0, double d_shear = 0.0,
-                                    double d_theta = 0.0) {
+// One step's kinematics of a contact of radii r_i, r_j in the frame (n, t, b): overlap, its
+// increment, a shear increment along t and a bending increment about b.
+inline ContactKinematics step_kinematics(const Vec3& normal, const Vec3& shear_axis,
+                                         const Vec3& bend_axis, double r_i, double r_j,
+                                         double overlap, double d_overlap, double d_shear,
+                                         double d_theta) {
   ContactKinematics k{};
-  k.normal = kNormal;
+  k.normal = normal;
   k.overlap = overlap;
   k.overlap_increment = d_overlap;
-  k.shear_increment = d_shear * kShearAxis;
-  k.bend_increment = d_theta * kBendAxis;
-  k.radius_i = kRadiusI;
-  k.radius_j = kRadiusJ;
+  k.shear_increment = d_shear * shear_axis;
+  k.bend_increment = d_theta * bend_axis;
+  k.radius_i = r_i;
+  k.radius_j = r_j;
   k.effective_mass = 1e-6;
   k.dt = 1e-7;
   return k;
+}
+
+// The same for the test contact above.
+inline ContactKinematics kinematics(double overlap, double d_overlap = 0.0, double d_shear = 0.0,
+                                    double d_theta = 0.0) {
+  return step_kinematics(kNormal, kShearAxis, kBendAxis, kRadiusI, kRadiusJ, overlap, d_overlap,
+                         d_shear, d_theta);
 }
 
 }  // namespace grainwave::dem::li_fjaer_testing

@@ -3,13 +3,15 @@
 // eqs (5) and (13). physics.md §1.3, §7.4 (c).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "dem/li_fjaer_law.hpp"
+#include "tests/dem/li_fjaer_test_contact.hpp"
 
 namespace {
 
+namespace lt = grainwave::dem::li_fjaer_testing;
 using grainwave::dem::BondFailure;
 using grainwave::dem::ContactKinematics;
 using grainwave::dem::ContactResponse;
@@ -27,29 +29,16 @@ const Vec3 kNormal = Vec3(0.0, 0.6, 0.8);
 const Vec3 kShearAxis = Vec3(1.0, 0.0, 0.0);
 const Vec3 kBendAxis = Vec3(0.0, 0.8, -0.6);
 
-struct Constants {
-  double area, k_c, k_cbroken, k_b;
-};
+// This test's contact (its own radii and frame) through the shared builders of the law tests.
+using Constants = lt::Constants;
 Constants constants(const Params& p) {
-  const double r_s = std::min(kRadiusI, kRadiusJ), r_sum = kRadiusI + kRadiusJ;
-  const double area = std::numbers::pi * r_s * r_s;
-  const double grain = p.G_s * area / (r_sum * (1.0 - p.nu_s));
-  return {area, p.a_k * grain, p.a_kbroken * grain, p.E_b * area / r_sum};
+  return lt::constants(p, kRadiusI, kRadiusJ);
 }
 
 ContactKinematics kinematics(double overlap, double d_overlap, double d_shear = 0.0,
                              double d_theta = 0.0) {
-  ContactKinematics k{};
-  k.normal = kNormal;
-  k.overlap = overlap;
-  k.overlap_increment = d_overlap;
-  k.shear_increment = d_shear * kShearAxis;
-  k.bend_increment = d_theta * kBendAxis;
-  k.radius_i = kRadiusI;
-  k.radius_j = kRadiusJ;
-  k.effective_mass = 1e-6;
-  k.dt = 1e-7;
-  return k;
+  return lt::step_kinematics(kNormal, kShearAxis, kBendAxis, kRadiusI, kRadiusJ, overlap, d_overlap,
+                             d_shear, d_theta);
 }
 
 // The elastic overlap at which the bonded normal force is F (eq 6 inverted).
