@@ -286,9 +286,10 @@ cases:
       # E_50 is a tangent; on 200 elements its local fit is noise-limited: for the same two runs
       # the E_50 change is 0.4, 5.9, 4.5, 2.0 and 1.0 % with half windows 0.00025, 0.0005,
       # 0.00075, 0.001 and 0.0015 while their stresses at equal strain differ by 0.8 % of the peak.
-      # Hence the widest window here; the paper suite checks the full specimen at 0.0005 (0.4 %).
+      # The check keeps the window of every triaxial case (0.0005) and so can fail on that noise;
+      # the paper suite's check on the full specimen gives 0.4 %.
       numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
-                 scaled_timestep: 1 us, moduli_strain_window: 0.0015}
+                 scaled_timestep: 1 us, moduli_strain_window: 0.0005}
       strain_slice: {nx: 0}
     rate_factor: 0.5
     checks:
