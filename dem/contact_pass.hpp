@@ -5,6 +5,7 @@
 // build's compiles). simulation.cpp calls the instances; a call per step costs nothing.
 #include <vector>
 
+#include "dem/hertz_mindlin_batch.hpp"
 #include "dem/simulation_kernels.hpp"
 
 namespace grainwave::dem {
@@ -51,23 +52,60 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
   const std::array<double, kWallCount> wall_pos = st.wall_position;
   std::array<double, kWallCount> wall_vel;
   for (int k = 0; k < kWallCount; ++k) wall_vel[k] = st.wall_control[k].velocity;
+  // Hertz–Mindlin pairs go eight at a time through the AVX-512 kernel where the CPU has it.
+  [[maybe_unused]] HertzMindlinPairArrays batch{};
+  bool batched = false;
+  if constexpr (std::is_same_v<PL, HertzMindlinLaw>) {
+    static_assert(sizeof(PH) == 3 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
+    batched = s.vector_kernels_ && hertz_mindlin_batch_supported();
+    auto raw = [](auto* vec3s) {  // Vec3 arrays as 3 doubles per element (no padding)
+      using D = std::conditional_t<std::is_const_v<std::remove_pointer_t<decltype(vec3s)>>,
+                                   const double, double>;
+      return reinterpret_cast<D*>(vec3s);
+    };
+    batch = {raw(x),
+             raw(v),
+             raw(w),
+             r,
+             inv_m,
+             ps,
+             pj,
+             pa,
+             po,
+             raw(hist),
+             raw(fj),
+             raw(tj),
+             pkn,
+             pkt,
+             pkb,
+             raw(f_out),
+             raw(t_out),
+             dt,
+             pp.e_star,
+             pp.g_star,
+             pp.damping,
+             pp.friction,
+             pp.shear_damping_ratio};
+  }
 
-    // Orphaned worksharing loop: do_step() opens one parallel region per step for the contact
-    // pass, the time-step pass and the integration (one fork/join instead of two or three).
+  // Orphaned worksharing loop: do_step() opens one parallel region per step for the contact
+  // pass, the time-step pass and the integration (one fork/join instead of two or three).
 #pragma omp for schedule(static)
   for (int c = 0; c < chunks; ++c) {
     ChunkSums cs;
     const int end = std::min(n, (c + 1) * kChunk);
+    if constexpr (std::is_same_v<PL, HertzMindlinLaw>)
+      if (batched) hertz_mindlin_pair_batch<kEnergy, kStiffness>(batch, c * kChunk, end, cs);
     for (int i = c * kChunk; i < end; ++i) {
       const Vec3 xi = x[i];
       const Vec3 vi = v[i];
       const Vec3 wi = w[i];
       const double ri = r[i];
       const double inv_mi = inv_m[i];
-      Vec3 fi = Vec3::Zero();
-      Vec3 ti = Vec3::Zero();
-      // --- particle pairs (i, j > i) ---
-      for (int k = ps[i]; k < ps[i + 1]; ++k) {
+      Vec3 fi = batched ? f_out[i] : Vec3::Zero();
+      Vec3 ti = batched ? t_out[i] : Vec3::Zero();
+      // --- particle pairs (i, j > i), unless the batch kernel took them ---
+      for (int k = batched ? ps[i + 1] : ps[i]; k < ps[i + 1]; ++k) {
         const int j = pj[k];
         const Vec3 d = x[j] - xi;
         const double dist2 = d.squaredNorm();

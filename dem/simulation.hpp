@@ -258,6 +258,11 @@ class Simulation {
   // OpenMP threads for this simulation (0: OpenMP default). Results do not depend on it.
   void set_threads(int threads) { threads_ = threads; }
   int threads() const { return threads_; }
+  // Hertz–Mindlin pair contacts through the AVX-512 batch kernel (dem/hertz_mindlin_batch.hpp)
+  // where the CPU has it (default on). Off: the scalar pass. The two differ in round-off only;
+  // each is bitwise the same for any thread count.
+  void set_vector_kernels(bool on) { vector_kernels_ = on; }
+  bool vector_kernels() const { return vector_kernels_; }
 
   // Advance. Throws SimulationFailure.
   void step();
@@ -366,6 +371,7 @@ class Simulation {
   Model model_;
   State state_;
   int threads_ = 0;
+  bool vector_kernels_ = true;
   // Scratch of the step (not state: rewritten every step).
   std::vector<Vec3> pair_force_j_, pair_torque_j_;
   std::vector<Vec3> wall_force_on_wall_;

@@ -1,0 +1,135 @@
+// The AVX-512 Hertz–Mindlin pair kernel (dem/hertz_mindlin_batch.hpp) against the scalar contact
+// pass: the same forces, torques, shear histories, energies and time steps to round-off, on a
+// shaken pack where contacts form, slide, break and rebuild, and on a pair whose contact plane
+// turns fast enough for the rotation's exact rescaling branch. Thread-count identity of the
+// kernel is tests/dem/test_reproducibility.cpp (its packs use this law, so they take the kernel).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "dem/hertz_mindlin_batch.hpp"
+#include "dem/simulation.hpp"
+#include "dem_test_support.hpp"
+
+using namespace grainwave::dem;
+namespace gt = grainwave::dem::testing;
+
+namespace {
+
+// ~500 spheres of varied radii (slot runs that are not multiples of eight), damped and with
+// friction, shaken hard enough that contacts slide and come and go.
+Simulation shaken(bool vector_kernels) {
+  gt::Pack p = gt::jittered_lattice(8, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 23, 0.0);
+  p.model.pair_law = LawChoice<HertzMindlinLaw>{{10e9, 0.2, 0.3, 0.5}};
+  p.model.wall_law = LawChoice<HertzMindlinLaw>{{10e9, 0.2, 0.3, 0.5}};
+  p.model.skin = 0.02e-3;
+  Simulation sim(p.model, p.positions);
+  sim.set_vector_kernels(vector_kernels);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> g(0.0, 0.5);
+  for (int id = 0; id < static_cast<int>(sim.size()); ++id) {
+    sim.set_velocity(id, Vec3(g(rng), g(rng), g(rng)));
+    sim.set_spin(id, 200.0 * Vec3(g(rng), g(rng), g(rng)));
+  }
+  sim.controls().local_damping = 0.1;
+  sim.controls().track_energy = true;
+  sim.set_wall_servo(Wall::z_max, 2e5, 0.5, 0.5);
+  return sim;
+}
+
+double max_norm(const Simulation& s, Vec3 (Simulation::*get)(int) const) {
+  double m = 0.0;
+  for (int id = 0; id < static_cast<int>(s.size()); ++id) m = std::max(m, (s.*get)(id).norm());
+  return m;
+}
+
+double max_difference(const Simulation& a, const Simulation& b,
+                      Vec3 (Simulation::*get)(int) const) {
+  double m = 0.0;
+  for (int id = 0; id < static_cast<int>(a.size()); ++id)
+    m = std::max(m, ((a.*get)(id) - (b.*get)(id)).norm());
+  return m;
+}
+
+}  // namespace
+
+TEST(HertzMindlinBatch, MatchesTheScalarPassToRoundOff) {
+  if (!hertz_mindlin_batch_supported()) GTEST_SKIP() << "this CPU has no AVX-512 F/DQ/VL/BW";
+  Simulation scalar = shaken(false), batch = shaken(true);
+  ASSERT_FALSE(scalar.vector_kernels());
+  // One force evaluation from the same state: the contact pass alone.
+  scalar.evaluate_forces();
+  batch.evaluate_forces();
+  const double f_scale = max_norm(scalar, &Simulation::force);
+  ASSERT_GT(f_scale, 0.0);
+  EXPECT_LT(max_difference(scalar, batch, &Simulation::force), 1e-12 * f_scale);
+  const std::vector<ContactInfo> cs = scalar.contacts(), cb = batch.contacts();
+  ASSERT_EQ(cs.size(), cb.size());
+  ASSERT_GT(cs.size(), 500u);
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    ASSERT_EQ(cs[c].id_i, cb[c].id_i);
+    ASSERT_EQ(cs[c].id_j, cb[c].id_j);
+    EXPECT_NEAR(cs[c].overlap, cb[c].overlap, 1e-12 * cs[c].overlap + 1e-20);
+    EXPECT_LT((cs[c].force_on_j - cb[c].force_on_j).norm(), 1e-12 * f_scale);
+  }
+
+  // 300 steps with automatic Δt (the stiffness variant), the energy budget and neighbour
+  // rebuilds: both runs see the same contacts come and go, slide and dissipate.
+  scalar.run(300);
+  batch.run(300);
+  EXPECT_GT(scalar.state().rebuilds, 1);
+  EXPECT_EQ(scalar.state().rebuilds, batch.state().rebuilds);
+  EXPECT_EQ(scalar.contact_count(), batch.contact_count());
+  EXPECT_NEAR(scalar.timestep(), batch.timestep(), 1e-12 * scalar.timestep());
+  EXPECT_LT(max_difference(scalar, batch, &Simulation::position), 1e-10 * 1e-3);  // of r
+  EXPECT_LT(max_difference(scalar, batch, &Simulation::velocity),
+            1e-9 * max_norm(scalar, &Simulation::velocity));
+  EXPECT_LT(max_difference(scalar, batch, &Simulation::spin),
+            1e-9 * max_norm(scalar, &Simulation::spin));
+  const EnergyBudget &es = scalar.energy(), &eb = batch.energy();
+  ASSERT_GT(es.friction, 0.0);  // contacts slid
+  ASSERT_GT(es.viscous, 0.0);
+  EXPECT_NEAR(eb.friction, es.friction, 1e-9 * es.friction);
+  EXPECT_NEAR(eb.viscous, es.viscous, 1e-9 * es.viscous);
+  EXPECT_NEAR(eb.elastic, es.elastic, 1e-9 * es.elastic);
+}
+
+TEST(HertzMindlinBatch, FastTurningContactPlaneKeepsTheShearForceAsTheScalarPass) {
+  if (!hertz_mindlin_batch_supported()) GTEST_SKIP() << "this CPU has no AVX-512 F/DQ/VL/BW";
+  // Two spheres pressed together and sheared (a stored shear force), then spun about the
+  // normal so fast (twist 2e-3 rad per step) that rotate_with_contact's q departs from 1 by
+  // more than 1e-8: the branch that rescales by the root, not the one Newton step.
+  auto pair = [](bool vector_kernels) {
+    Model m;
+    m.radius = {1e-3, 0.8e-3};
+    m.density = {2650.0, 2650.0};
+    m.pair_law = LawChoice<HertzMindlinLaw>{{10e9, 0.2, 0.5, 1.0}};
+    m.wall_present.fill(false);
+    m.box.lo = Vec3::Constant(-0.01);
+    m.box.hi = Vec3::Constant(0.01);
+    Simulation s(m, {Vec3(0, 0, 0), Vec3(1.79e-3, 0, 0)});
+    s.set_vector_kernels(vector_kernels);
+    s.controls().fixed_timestep = 1e-7;
+    s.controls().track_energy = false;
+    s.set_velocity(1, Vec3(0, 0.05, 0));
+    s.run(5);
+    // About the contact normal exactly: a pure twist, no sliding of the contact points.
+    const Vec3 n = s.contacts().at(0).normal;
+    s.set_spin(0, 2e4 * n);
+    s.set_spin(1, 2e4 * n);
+    return s;
+  };
+  Simulation scalar = pair(false), batch = pair(true);
+  const double before = scalar.contacts().at(0).shear_force.norm();
+  ASSERT_GT(before, 0.0);
+  scalar.run(3);
+  batch.run(3);
+  const ContactInfo s = scalar.contacts().at(0), b = batch.contacts().at(0);
+  EXPECT_GT(s.shear_force.norm(), 0.0);
+  EXPECT_LT((s.force_on_j - b.force_on_j).norm(), 1e-12 * s.force_on_j.norm());
+  EXPECT_LT((s.shear_force - b.shear_force).norm(), 1e-12 * s.shear_force.norm());
+  // The shear force turned with the spin: it left the y axis.
+  EXPECT_GT(std::abs(b.shear_force.z()), 1e-3 * b.shear_force.norm());
+}
