@@ -57,7 +57,8 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
   bool batched = false;
   if constexpr (std::is_same_v<PL, HertzMindlinLaw>) {
     static_assert(sizeof(PH) == 3 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
-    batched = s.vector_kernels_ && hertz_mindlin_batch_supported();
+    batched = s.vector_kernels_ && hertz_mindlin_batch_supported() &&
+              s.pair_owner_.size() == st.pair_j.size();
     auto raw = [](auto* vec3s) {  // Vec3 arrays as 3 doubles per element (no padding)
       using D = std::conditional_t<std::is_const_v<std::remove_pointer_t<decltype(vec3s)>>,
                                    const double, double>;
@@ -69,6 +70,7 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
              r,
              inv_m,
              ps,
+             s.pair_owner_.data(),
              pj,
              pa,
              po,

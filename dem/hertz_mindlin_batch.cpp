@@ -194,17 +194,12 @@ void hertz_mindlin_pair_batch(const HertzMindlinPairArrays& a, int first, int la
   const __m256i three = _mm256_set1_epi32(3);
   static const Interleave interleave = make_interleave();
   const Interleave t = interleave;
-  int owner_i = first;
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     const int count = k_end - kb < 8 ? k_end - kb : 8;
     const __mmask8 lanes = static_cast<__mmask8>(count == 8 ? 0xFF : (1u << count) - 1u);
     const RunMask run = run_mask(count);
-    alignas(32) std::int32_t owner[8] = {};
-    for (int l = 0; l < count; ++l) {
-      while (ps[owner_i + 1] <= kb + l) ++owner_i;
-      owner[l] = owner_i;
-    }
-    const __m256i vi = _mm256_load_si256(reinterpret_cast<const __m256i*>(owner));
+    const std::int32_t* const owner = a.pair_owner + kb;
+    const __m256i vi = _mm256_maskz_loadu_epi32(lanes, owner);
     const __m256i vj = _mm256_maskz_loadu_epi32(lanes, a.pair_j + kb);
     const __m256i i3 = _mm256_mullo_epi32(vi, three);
     const __m256i j3 = _mm256_mullo_epi32(vj, three);

@@ -32,6 +32,7 @@ struct HertzMindlinPairArrays {
   const double* radius;        // per particle
   const double* inverse_mass;  // per particle
   const std::int32_t* pair_start;
+  const std::int32_t* pair_owner;  // particle i of each slot
   const std::int32_t* pair_j;
   std::uint8_t* pair_active;
   double* pair_overlap;

@@ -395,6 +395,7 @@ void Simulation::rebuild_neighbours() {
   }
 
   // Scratch sized once per rebuild (never in the step loop).
+  index_pair_owners();
   pair_force_j_.assign(pairs, Vec3::Zero());
   pair_torque_j_.assign(pairs, Vec3::Zero());
   wall_force_on_wall_.assign(wall_slots, Vec3::Zero());
@@ -405,6 +406,14 @@ void Simulation::rebuild_neighbours() {
   st.wall_reference_position = st.wall_position;
   st.rebuild_needed = false;
   ++st.rebuilds;
+}
+
+void Simulation::index_pair_owners() {
+  const State& st = state_;
+  pair_owner_.resize(st.pair_j.size());
+  for (std::size_t i = 0; i + 1 < st.pair_start.size(); ++i)
+    std::fill(pair_owner_.begin() + st.pair_start[i], pair_owner_.begin() + st.pair_start[i + 1],
+              static_cast<std::int32_t>(i));
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -606,10 +615,7 @@ void Simulation::do_step(bool integrate) {
         for (int q = st.incoming_start[i]; q < st.incoming_start[i + 1]; ++q) {
           const int k = st.incoming_slot[q];
           if (pair_kn_[k] > 0.0 || pair_kt_[k] > 0.0) {
-            int owner =
-                static_cast<int>(std::upper_bound(st.pair_start.begin(), st.pair_start.end(), k) -
-                                 st.pair_start.begin()) -
-                1;
+            const int owner = pair_owner_[k];
             add((st.position[owner] - st.position[i]).normalized(), pair_kn_[k], pair_kt_[k],
                 pair_kb_[k]);
           }

@@ -367,6 +367,7 @@ class Simulation {
   void estimate_timestep_now();
   void apply_true_masses();
   void do_step(bool integrate);
+  void index_pair_owners();  // pair_owner_ from State::pair_start
 
   Model model_;
   State state_;
@@ -374,6 +375,7 @@ class Simulation {
   bool vector_kernels_ = true;
   // Scratch of the step (not state: rewritten every step).
   std::vector<Vec3> pair_force_j_, pair_torque_j_;
+  std::vector<std::int32_t> pair_owner_;  // particle i of each pair slot (the batch kernels)
   std::vector<Vec3> wall_force_on_wall_;
   std::vector<double> wall_kn_;
   std::vector<double> pair_kn_, pair_kt_, pair_kb_, wall_kt_;
