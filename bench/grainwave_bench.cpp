@@ -1,12 +1,14 @@
 // grainwave-bench: whole-run engine timings on the standard case of BENCH.md.
 //
 //   grainwave-bench engine --law hertz-mindlin --packing FILE --steps 2000 --threads T [--json]
-//                          [--warmup 300] [--bonded]
+//                          [--warmup 300] [--bonded] [--kernels vector|scalar]
 //
 // Reads a packing (`# L <edge> N <count> ...` then `x y z r` per line), builds six fixed walls on
 // the box faces, density 2650 kg/m³, Hertz–Mindlin E = 10 GPa, ν = 0.2, μ = 0.3, e = 0.5 for
 // particles and walls, dt = 2e-7 s, skin 0.1 mm, no damping, no gravity. Warm-up steps are
-// untimed; the figure is N × steps / seconds of the timed steps only.
+// untimed; the figure is N × steps / seconds of the timed steps only. `--kernels scalar` times the
+// scalar contact pass where the AVX-512 Hertz–Mindlin kernel would run (Simulation::
+// set_vector_kernels); the JSON's `kernels` says which pass ran the pairs.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -20,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/hertz_mindlin_batch.hpp"
 #include "dem/simulation.hpp"
 
 namespace {
@@ -105,7 +108,7 @@ unsigned long long motion_hash(const grainwave::dem::Simulation& sim) {
 int usage(const char* msg) {
   std::cerr << "grainwave-bench: " << msg << "\n"
             << "usage: grainwave-bench engine --law NAME --packing FILE [--steps 2000] "
-               "[--threads 1] [--warmup 300] [--bonded] [--json]\n";
+               "[--threads 1] [--warmup 300] [--bonded] [--kernels vector|scalar] [--json]\n";
   return 2;
 }
 
@@ -117,7 +120,7 @@ int main(int argc, char** argv) {
   std::string law = "hertz-mindlin", packing_file;
   long steps = 2000, warmup = 300;
   int threads = 1;
-  bool json = false, bonded = false;
+  bool json = false, bonded = false, vector_kernels = true;
   for (int a = 2; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> std::string {
@@ -139,7 +142,12 @@ int main(int argc, char** argv) {
         json = true;
       else if (arg == "--bonded")
         bonded = true;
-      else
+      else if (arg == "--kernels") {
+        const std::string k = value();
+        if (k != "vector" && k != "scalar")
+          return usage(("--kernels " + k + ": allowed values are vector, scalar").c_str());
+        vector_kernels = k == "vector";
+      } else
         return usage(("unknown option " + arg).c_str());
     } catch (const std::exception& e) {
       return usage(e.what());
@@ -163,6 +171,7 @@ int main(int argc, char** argv) {
     Simulation sim(std::move(model), p.centre);
     p = Packing{};  // the file's copy is not engine memory: keep it out of peak_rss_bytes
     sim.set_threads(threads);
+    sim.set_vector_kernels(vector_kernels);
     sim.controls().fixed_timestep = 2e-7;
     sim.controls().track_energy = false;
     if (bonded) {
@@ -185,6 +194,11 @@ int main(int argc, char** argv) {
     const long rss = peak_rss_bytes();
     const double cpp = sim.contacts_per_particle();
     const long rebuilds = static_cast<long>(sim.state().rebuilds - rebuilds_before);
+    // Which pass computed the pair contacts.
+    const bool vector_pass =
+        vector_kernels && hertz_mindlin_batch_supported() &&
+        std::holds_alternative<LawChoice<HertzMindlinLaw>>(sim.model().pair_law);
+    const char* kernels = vector_pass ? "avx512" : "scalar";
     if (json) {
       std::printf(
           "{\"benchmark\": \"engine\", \"law\": \"%s\", \"bonded\": %s, \"particles\": %ld, "
@@ -192,18 +206,18 @@ int main(int argc, char** argv) {
           "\"contacts_per_particle\": %.4f, \"peak_rss_bytes\": %ld, "
           "\"state_bytes_per_particle\": %.1f, \"rss_growth_bytes_per_particle\": %.1f, "
           "\"rebuilds_timed\": %ld, \"cpu_seconds\": %.6f, \"state_hash\": \"%016llx\", "
-          "\"motion_hash\": \"%016llx\"}\n",
+          "\"motion_hash\": \"%016llx\", \"kernels\": \"%s\"}\n",
           law.c_str(), bonded ? "true" : "false", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss, double(sim.state_bytes()) / n, double(rss - rss_before) / n, rebuilds,
-          cpu, static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim));
+          cpu, static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), kernels);
     } else {
       std::printf(
           "engine %s%s: %ld particles, %ld steps, %d thread(s): %.3f s, %.3e particle-steps/s, "
           "%.3f contacts/particle, peak RSS %.1f MB (%.0f B/particle state), %ld rebuild(s), "
-          "%.3f s CPU, state hash %016llx, motion hash %016llx\n",
+          "%.3f s CPU, state hash %016llx, motion hash %016llx, %s pair kernel\n",
           law.c_str(), bonded ? " (bonded)" : "", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds, cpu,
-          static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim));
+          static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), kernels);
     }
   } catch (const std::exception& e) {
     std::cerr << "grainwave-bench: " << e.what() << "\n";
