@@ -7,7 +7,7 @@
 // the box faces, density 2650 kg/m³, Hertz–Mindlin E = 10 GPa, ν = 0.2, μ = 0.3, e = 0.5 for
 // particles and walls, dt = 2e-7 s, skin 0.1 mm, no damping, no gravity. Warm-up steps are
 // untimed; the figure is N × steps / seconds of the timed steps only. `--kernels scalar` times the
-// scalar contact pass where the AVX-512 Hertz–Mindlin kernel would run (Simulation::
+// scalar contact pass where an AVX-512 pair kernel would run (Simulation::
 // set_vector_kernels); the JSON's `kernels` says which pass ran the pairs.
 #include <sys/resource.h>
 #include <time.h>
@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/hertz_mindlin_batch.hpp"
+#include "dem/batch_kernels.hpp"
 #include "dem/simulation.hpp"
 
 namespace {
@@ -195,9 +195,12 @@ int main(int argc, char** argv) {
     const double cpp = sim.contacts_per_particle();
     const long rebuilds = static_cast<long>(sim.state().rebuilds - rebuilds_before);
     // Which pass computed the pair contacts.
+    const PairLaw& pair_law = sim.model().pair_law;
+    const auto* li_fjaer = std::get_if<LawChoice<LiFjaerLaw>>(&pair_law);
     const bool vector_pass =
-        vector_kernels && hertz_mindlin_batch_supported() &&
-        std::holds_alternative<LawChoice<HertzMindlinLaw>>(sim.model().pair_law);
+        vector_kernels && batch_kernels_supported() &&
+        (std::holds_alternative<LawChoice<HertzMindlinLaw>>(pair_law) ||
+         (li_fjaer && li_fjaer_batch_applies(LiFjaerLaw::prepare(li_fjaer->params))));
     const char* kernels = vector_pass ? "avx512" : "scalar";
     if (json) {
       std::printf(

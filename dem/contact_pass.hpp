@@ -5,7 +5,7 @@
 // build's compiles). simulation.cpp calls the instances; a call per step costs nothing.
 #include <vector>
 
-#include "dem/hertz_mindlin_batch.hpp"
+#include "dem/batch_kernels.hpp"
 #include "dem/simulation_kernels.hpp"
 
 namespace grainwave::dem {
@@ -52,52 +52,175 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
   const std::array<double, kWallCount> wall_pos = st.wall_position;
   std::array<double, kWallCount> wall_vel;
   for (int k = 0; k < kWallCount; ++k) wall_vel[k] = st.wall_control[k].velocity;
-  // Hertz–Mindlin pairs go eight at a time through the AVX-512 kernel where the CPU has it.
-  [[maybe_unused]] HertzMindlinPairArrays batch{};
-  bool batched = false;
+  // Pair contacts go eight at a time through an AVX-512 kernel where the CPU has one for the law
+  // (dem/batch_kernels.hpp); the scalar pass otherwise.
+  auto raw = [](auto* vec3s) {  // Vec3 arrays as 3 doubles per element (no padding)
+    using D = std::conditional_t<std::is_const_v<std::remove_pointer_t<decltype(vec3s)>>,
+                                 const double, double>;
+    return reinterpret_cast<D*>(vec3s);
+  };
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  [[maybe_unused]] const PairSlotArrays slots{raw(x),
+                                              raw(v),
+                                              raw(w),
+                                              r,
+                                              inv_m,
+                                              ps,
+                                              s.pair_owner_.data(),
+                                              pj,
+                                              pa,
+                                              po,
+                                              reinterpret_cast<double*>(hist),
+                                              raw(fj),
+                                              raw(tj),
+                                              pkn,
+                                              pkt,
+                                              pkb,
+                                              raw(f_out),
+                                              raw(t_out),
+                                              dt};
+  bool batched =
+      s.vector_kernels_ && batch_kernels_supported() && s.pair_owner_.size() == st.pair_j.size();
   if constexpr (std::is_same_v<PL, HertzMindlinLaw>) {
-    static_assert(sizeof(PH) == 3 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
-    batched = s.vector_kernels_ && hertz_mindlin_batch_supported() &&
-              s.pair_owner_.size() == st.pair_j.size();
-    auto raw = [](auto* vec3s) {  // Vec3 arrays as 3 doubles per element (no padding)
-      using D = std::conditional_t<std::is_const_v<std::remove_pointer_t<decltype(vec3s)>>,
-                                   const double, double>;
-      return reinterpret_cast<D*>(vec3s);
-    };
-    batch = {raw(x),
-             raw(v),
-             raw(w),
-             r,
-             inv_m,
-             ps,
-             s.pair_owner_.data(),
-             pj,
-             pa,
-             po,
-             raw(hist),
-             raw(fj),
-             raw(tj),
-             pkn,
-             pkt,
-             pkb,
-             raw(f_out),
-             raw(t_out),
-             dt,
-             pp.e_star,
-             pp.g_star,
-             pp.damping,
-             pp.friction,
-             pp.shear_damping_ratio};
+    static_assert(sizeof(PH) == 3 * sizeof(double));
+  } else if constexpr (std::is_same_v<PL, LiFjaerLaw>) {
+    batched = batched && li_fjaer_batch_applies(pp);
+  } else {
+    batched = false;
   }
 
-  // Orphaned worksharing loop: do_step() opens one parallel region per step for the contact
-  // pass, the time-step pass and the integration (one fork/join instead of two or three).
+  // One pair slot k of particle i, everything as the laws and the engine define it; subtracts the
+  // slot's force and torque from the i-side sums fi, ti. The scalar pass runs it on every slot, a
+  // batch kernel on the slots it hands back (ScalarPairSlot).
+  auto pair_slot = [&](int i, int k, Vec3& fi, Vec3& ti, ChunkSums& cs, int c) {
+    (void)c;  // the crack log's chunk (laws with bonds)
+    const Vec3 xi = x[i];
+    const Vec3 vi = v[i];
+    const Vec3 wi = w[i];
+    const double ri = r[i];
+    const double inv_mi = inv_m[i];
+    const int j = pj[k];
+    const Vec3 d = x[j] - xi;
+    const double dist2 = d.squaredNorm();
+    const double rsum = ri + r[j];
+    if (!pa[k] && dist2 >= rsum * rsum) {
+      fj[k].setZero();
+      tj[k].setZero();
+      if constexpr (kStiffness) pkn[k] = pkt[k] = pkb[k] = 0.0;
+      return;
+    }
+    const double dist = std::sqrt(dist2);
+    const double inv_dist = 1.0 / dist;
+    const Vec3 nrm = d * inv_dist;  // one division, not three
+    const double u = rsum - dist;
+    PH& h = hist[k];
+    if (!pa[k]) {
+      h = PH{};
+      pa[k] = 1;
+      po[k] = 0.0;
+    } else if (u <= 0.0 && !PL::persists(h)) {
+      h = PH{};
+      pa[k] = 0;
+      po[k] = 0.0;
+      fj[k].setZero();
+      tj[k].setZero();
+      if constexpr (kStiffness) pkn[k] = pkt[k] = pkb[k] = 0.0;
+      return;
+    }
+    const double li = ri - 0.5 * u;
+    const double lj = r[j] - 0.5 * u;
+    const Vec3 wj = w[j];
+    // Velocity of j's contact point relative to i's.
+    const Vec3 vrel = v[j] - vi - (lj * wj + li * wi).cross(nrm);
+    const double vn = vrel.dot(nrm);
+    const Vec3 vt = vrel - vn * nrm;
+    // Projections on the normal as (· d) / |d|: they start before the normal is known.
+    const double twist = 0.5 * (wi + wj).dot(d) * inv_dist * dt;
+    rotate_with_contact(h.shear_force, nrm, d, inv_dist, twist);
+    if constexpr (law_uses_moment<PL>()) rotate_with_contact(h.moment, nrm, d, inv_dist, twist);
+    ContactKinematics kin;
+    kin.normal = nrm;
+    kin.overlap = u;
+    kin.overlap_increment = u - po[k];
+    kin.shear_increment = vt * dt;
+    const Vec3 dtheta = (wj - wi) * dt;
+    kin.bend_increment = dtheta - dtheta.dot(nrm) * nrm;
+    kin.normal_velocity = -vn;
+    kin.shear_velocity = vt;
+    kin.radius_i = ri;
+    kin.radius_j = r[j];
+    kin.effective_mass = 1.0 / (inv_mi + inv_m[j]);
+    kin.dt = dt;
+    const ContactResponse resp = PL::compute(kin, pp, h);
+    po[k] = u;
+    if constexpr (kEnergy) {
+      if constexpr (requires { PL::elastic_energy(kin, pp, h); })
+        cs.elastic += PL::elastic_energy(kin, pp, h);  // the law's Prepared form
+      else if constexpr (LawWithElasticEnergy<PL>)
+        cs.elastic += PL::elastic_energy(kin, pair_params, h);
+      cs.friction += resp.friction_dissipation;
+      cs.viscous += resp.viscous_dissipation;
+      cs.plastic += resp.plastic_dissipation;
+      cs.bond_failure += resp.bond_failure_energy;
+    }
+    if constexpr (kStiffness) {
+      pkn[k] = resp.normal_stiffness;
+      pkt[k] = resp.shear_stiffness;
+      pkb[k] = resp.bending_stiffness;
+    }
+    if constexpr (LawWithBond<PL>) {
+      if (resp.failure != BondFailure::none) [[unlikely]] {
+        Crack crack;
+        crack.time = st.time;
+        crack.step = st.step;
+        crack.mode = resp.failure;
+        crack.position = xi + li * nrm;
+        crack.normal = nrm;
+        crack.particle_i = static_cast<std::uint64_t>(st.id[i]);
+        crack.particle_j = static_cast<std::uint64_t>(st.id[j]);
+        crack.radius = std::min(ri, r[j]);
+        crack.normal_stress = resp.failure_normal_stress;
+        crack.shear_stress = resp.failure_shear_stress;
+        s.chunk_cracks_[c].push_back(crack);
+      }
+    }
+    if (resp.delete_contact) {
+      h = PH{};
+      pa[k] = 0;
+      po[k] = 0.0;
+    }
+    const Vec3 force = resp.force_on_j;
+    const Vec3 nxf = nrm.cross(force);
+    fj[k] = force;
+    tj[k] = resp.moment_on_j - lj * nxf;
+    fi -= force;
+    ti -= li * nxf + resp.moment_on_j;
+  };
+
 #pragma omp for schedule(static)
   for (int c = 0; c < chunks; ++c) {
     ChunkSums cs;
     const int end = std::min(n, (c + 1) * kChunk);
-    if constexpr (std::is_same_v<PL, HertzMindlinLaw>)
-      if (batched) hertz_mindlin_pair_batch<kEnergy, kStiffness>(batch, c * kChunk, end, cs);
+    if (batched) {
+      if constexpr (std::is_same_v<PL, HertzMindlinLaw>) {
+        hertz_mindlin_pair_batch<kEnergy, kStiffness>(
+            slots, {pp.e_star, pp.g_star, pp.damping, pp.friction, pp.shear_damping_ratio},
+            c * kChunk, end, cs);
+      } else if constexpr (std::is_same_v<PL, LiFjaerLaw>) {
+        struct Context {
+          decltype(pair_slot)* slot;
+          Vec3* f_out;
+          Vec3* t_out;
+          ChunkSums* cs;
+          int c;
+        } context{&pair_slot, f_out, t_out, &cs, c};
+        const ScalarPairSlot scalar{&context, [](void* p, int k, int i) {
+                                      auto* x = static_cast<Context*>(p);
+                                      (*x->slot)(i, k, x->f_out[i], x->t_out[i], *x->cs, x->c);
+                                    }};
+        li_fjaer_pair_batch<kEnergy, kStiffness>(slots, pp, scalar, c * kChunk, end, cs);
+      }
+    }
     for (int i = c * kChunk; i < end; ++i) {
       const Vec3 xi = x[i];
       const Vec3 vi = v[i];
@@ -106,105 +229,9 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
       const double inv_mi = inv_m[i];
       Vec3 fi = batched ? f_out[i] : Vec3::Zero();
       Vec3 ti = batched ? t_out[i] : Vec3::Zero();
-      // --- particle pairs (i, j > i), unless the batch kernel took them ---
-      for (int k = batched ? ps[i + 1] : ps[i]; k < ps[i + 1]; ++k) {
-        const int j = pj[k];
-        const Vec3 d = x[j] - xi;
-        const double dist2 = d.squaredNorm();
-        const double rsum = ri + r[j];
-        if (!pa[k] && dist2 >= rsum * rsum) {
-          fj[k].setZero();
-          tj[k].setZero();
-          if constexpr (kStiffness) pkn[k] = pkt[k] = pkb[k] = 0.0;
-          continue;
-        }
-        const double dist = std::sqrt(dist2);
-        const double inv_dist = 1.0 / dist;
-        const Vec3 nrm = d * inv_dist;  // one division, not three
-        const double u = rsum - dist;
-        PH& h = hist[k];
-        if (!pa[k]) {
-          h = PH{};
-          pa[k] = 1;
-          po[k] = 0.0;
-        } else if (u <= 0.0 && !PL::persists(h)) {
-          h = PH{};
-          pa[k] = 0;
-          po[k] = 0.0;
-          fj[k].setZero();
-          tj[k].setZero();
-          if constexpr (kStiffness) pkn[k] = pkt[k] = pkb[k] = 0.0;
-          continue;
-        }
-        const double li = ri - 0.5 * u;
-        const double lj = r[j] - 0.5 * u;
-        const Vec3 wj = w[j];
-        // Velocity of j's contact point relative to i's.
-        const Vec3 vrel = v[j] - vi - (lj * wj + li * wi).cross(nrm);
-        const double vn = vrel.dot(nrm);
-        const Vec3 vt = vrel - vn * nrm;
-        // Projections on the normal as (· d) / |d|: they start before the normal is known.
-        const double twist = 0.5 * (wi + wj).dot(d) * inv_dist * dt;
-        rotate_with_contact(h.shear_force, nrm, d, inv_dist, twist);
-        if constexpr (law_uses_moment<PL>()) rotate_with_contact(h.moment, nrm, d, inv_dist, twist);
-        ContactKinematics kin;
-        kin.normal = nrm;
-        kin.overlap = u;
-        kin.overlap_increment = u - po[k];
-        kin.shear_increment = vt * dt;
-        const Vec3 dtheta = (wj - wi) * dt;
-        kin.bend_increment = dtheta - dtheta.dot(nrm) * nrm;
-        kin.normal_velocity = -vn;
-        kin.shear_velocity = vt;
-        kin.radius_i = ri;
-        kin.radius_j = r[j];
-        kin.effective_mass = 1.0 / (inv_mi + inv_m[j]);
-        kin.dt = dt;
-        const ContactResponse resp = PL::compute(kin, pp, h);
-        po[k] = u;
-        if constexpr (kEnergy) {
-          if constexpr (requires { PL::elastic_energy(kin, pp, h); })
-            cs.elastic += PL::elastic_energy(kin, pp, h);  // the law's Prepared form
-          else if constexpr (LawWithElasticEnergy<PL>)
-            cs.elastic += PL::elastic_energy(kin, pair_params, h);
-          cs.friction += resp.friction_dissipation;
-          cs.viscous += resp.viscous_dissipation;
-          cs.plastic += resp.plastic_dissipation;
-          cs.bond_failure += resp.bond_failure_energy;
-        }
-        if constexpr (kStiffness) {
-          pkn[k] = resp.normal_stiffness;
-          pkt[k] = resp.shear_stiffness;
-          pkb[k] = resp.bending_stiffness;
-        }
-        if constexpr (LawWithBond<PL>) {
-          if (resp.failure != BondFailure::none) [[unlikely]] {
-            Crack crack;
-            crack.time = st.time;
-            crack.step = st.step;
-            crack.mode = resp.failure;
-            crack.position = xi + li * nrm;
-            crack.normal = nrm;
-            crack.particle_i = static_cast<std::uint64_t>(st.id[i]);
-            crack.particle_j = static_cast<std::uint64_t>(st.id[j]);
-            crack.radius = std::min(ri, r[j]);
-            crack.normal_stress = resp.failure_normal_stress;
-            crack.shear_stress = resp.failure_shear_stress;
-            s.chunk_cracks_[c].push_back(crack);
-          }
-        }
-        if (resp.delete_contact) {
-          h = PH{};
-          pa[k] = 0;
-          po[k] = 0.0;
-        }
-        const Vec3 force = resp.force_on_j;
-        const Vec3 nxf = nrm.cross(force);
-        fj[k] = force;
-        tj[k] = resp.moment_on_j - lj * nxf;
-        fi -= force;
-        ti -= li * nxf + resp.moment_on_j;
-      }
+      // --- particle pairs (i, j > i), unless a batch kernel took them ---
+      if (!batched)
+        for (int k = ps[i]; k < ps[i + 1]; ++k) pair_slot(i, k, fi, ti, cs, c);
       // --- walls (wall = j, radius +inf) ---
       for (int k = ws[i]; k < ws[i + 1]; ++k) {
         const int wall = wof[k];

@@ -258,9 +258,9 @@ class Simulation {
   // OpenMP threads for this simulation (0: OpenMP default). Results do not depend on it.
   void set_threads(int threads) { threads_ = threads; }
   int threads() const { return threads_; }
-  // Hertz–Mindlin pair contacts through the AVX-512 batch kernel (dem/hertz_mindlin_batch.hpp)
-  // where the CPU has it (default on). Off: the scalar pass. The two differ in round-off only;
-  // each is bitwise the same for any thread count.
+  // Hertz–Mindlin and Li–Fjær pair contacts through the AVX-512 batch kernels
+  // (dem/batch_kernels.hpp) where the CPU has them (default on). Off: the scalar pass. The two
+  // differ in round-off only; each is bitwise the same for any thread count.
   void set_vector_kernels(bool on) { vector_kernels_ = on; }
   bool vector_kernels() const { return vector_kernels_; }
 

@@ -1,15 +1,17 @@
-// The AVX-512 Hertz–Mindlin pair kernel (dem/hertz_mindlin_batch.hpp) against the scalar contact
-// pass: the same forces, torques, shear histories, energies and time steps to round-off, on a
+// The AVX-512 pair kernels (dem/batch_kernels.hpp) against the scalar contact pass: the same
+// forces, torques, histories, energies, cracks and time steps to round-off. Hertz–Mindlin on a
 // shaken pack where contacts form, slide, break and rebuild, and on a pair whose contact plane
-// turns fast enough for the rotation's exact rescaling branch. Thread-count identity of the
-// kernel is tests/dem/test_reproducibility.cpp (its packs use this law, so they take the kernel).
+// turns fast enough for the rotation's exact rescaling branch; Li–Fjær on a bonded pack shaken
+// until bonds fail in all three modes' neighbourhood, so unbonded, bonded and broken contacts, new
+// contacts and failures (the scalar hand-back) all occur. Thread-count identity of the kernels:
+// tests/dem/test_reproducibility.cpp (Hertz–Mindlin packs) and the Li–Fjær test below.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-#include "dem/hertz_mindlin_batch.hpp"
+#include "dem/batch_kernels.hpp"
 #include "dem/simulation.hpp"
 #include "dem_test_support.hpp"
 
@@ -56,7 +58,7 @@ double max_difference(const Simulation& a, const Simulation& b,
 }  // namespace
 
 TEST(HertzMindlinBatch, MatchesTheScalarPassToRoundOff) {
-  if (!hertz_mindlin_batch_supported()) GTEST_SKIP() << "this CPU has no AVX-512 F/DQ/VL/BW";
+  if (!batch_kernels_supported()) GTEST_SKIP() << "this CPU has no AVX-512 F/DQ/VL/BW";
   Simulation scalar = shaken(false), batch = shaken(true);
   ASSERT_FALSE(scalar.vector_kernels());
   // One force evaluation from the same state: the contact pass alone.
@@ -97,7 +99,7 @@ TEST(HertzMindlinBatch, MatchesTheScalarPassToRoundOff) {
 }
 
 TEST(HertzMindlinBatch, FastTurningContactPlaneKeepsTheShearForceAsTheScalarPass) {
-  if (!hertz_mindlin_batch_supported()) GTEST_SKIP() << "this CPU has no AVX-512 F/DQ/VL/BW";
+  if (!batch_kernels_supported()) GTEST_SKIP() << "this CPU has no AVX-512 F/DQ/VL/BW";
   // Two spheres pressed together and sheared (a stored shear force), then spun about the
   // normal so fast (twist 2e-3 rad per step) that rotate_with_contact's q departs from 1 by
   // more than 1e-8: the branch that rescales by the root, not the one Newton step.
@@ -132,4 +134,85 @@ TEST(HertzMindlinBatch, FastTurningContactPlaneKeepsTheShearForceAsTheScalarPass
   EXPECT_LT((s.shear_force - b.shear_force).norm(), 1e-12 * s.shear_force.norm());
   // The shear force turned with the spin: it left the y axis.
   EXPECT_GT(std::abs(b.shear_force.z()), 1e-3 * b.shear_force.norm());
+}
+
+namespace {
+
+// ~500 bonded spheres (Li–Fjær defaults), shaken: bonds fail, broken and unbonded contacts slide,
+// new contacts form.
+Simulation shaken_bonded(bool vector_kernels, bool freeze = false) {
+  gt::Pack p = gt::jittered_lattice(8, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 31, 0.0);
+  LiFjaerLaw::Params law;
+  law.freeze_plasticity = freeze;
+  p.model.pair_law = LawChoice<LiFjaerLaw>{law};
+  p.model.wall_law = LawChoice<HertzMindlinLaw>{{10e9, 0.2, 0.3, 0.5}};
+  p.model.skin = 0.02e-3;
+  Simulation sim(p.model, p.positions);
+  sim.set_vector_kernels(vector_kernels);
+  sim.bond_touching_pairs(0.01e-3);
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> g(0.0, 0.3);
+  for (int id = 0; id < static_cast<int>(sim.size()); ++id) {
+    sim.set_velocity(id, Vec3(g(rng), g(rng), g(rng)));
+    sim.set_spin(id, 300.0 * Vec3(g(rng), g(rng), g(rng)));
+  }
+  sim.controls().local_damping = 0.05;
+  sim.controls().track_energy = true;
+  sim.set_wall_servo(Wall::z_max, 5e5, 0.5, 0.5);
+  return sim;
+}
+
+}  // namespace
+
+TEST(LiFjaerBatch, MatchesTheScalarPassToRoundOffThroughBondFailures) {
+  if (!batch_kernels_supported()) GTEST_SKIP() << "this CPU has no AVX-512 F/DQ/VL/BW";
+  Simulation scalar = shaken_bonded(false), batch = shaken_bonded(true);
+  scalar.evaluate_forces();
+  batch.evaluate_forces();
+  // Bonded at zero force: shake a little first so the single evaluation below has forces.
+  scalar.run(20);
+  batch.run(20);
+  const double f_scale = max_norm(scalar, &Simulation::force);
+  ASSERT_GT(f_scale, 0.0);
+  EXPECT_LT(max_difference(scalar, batch, &Simulation::force), 1e-9 * f_scale);
+  const std::vector<ContactInfo> cs = scalar.contacts(), cb = batch.contacts();
+  ASSERT_EQ(cs.size(), cb.size());
+  ASSERT_GT(cs.size(), 500u);
+
+  scalar.run(400);
+  batch.run(400);
+  const CrackCounts ks = scalar.crack_log().counts(), kb = batch.crack_log().counts();
+  ASSERT_GT(ks.total(), 20u) << "bonds must fail (the hand-back)";
+  EXPECT_EQ(ks.tensile, kb.tensile);
+  EXPECT_EQ(ks.compressive, kb.compressive);
+  EXPECT_EQ(ks.shear, kb.shear);
+  EXPECT_EQ(scalar.contact_count(), batch.contact_count());
+  EXPECT_EQ(scalar.state().rebuilds, batch.state().rebuilds);
+  EXPECT_NEAR(scalar.timestep(), batch.timestep(), 1e-9 * scalar.timestep());
+  EXPECT_LT(max_difference(scalar, batch, &Simulation::position), 1e-9 * 1e-3);  // of r
+  EXPECT_LT(max_difference(scalar, batch, &Simulation::velocity),
+            1e-6 * max_norm(scalar, &Simulation::velocity));
+  const EnergyBudget &es = scalar.energy(), &eb = batch.energy();
+  ASSERT_GT(es.plastic, 0.0);
+  ASSERT_GT(es.friction, 0.0);
+  EXPECT_NEAR(eb.plastic, es.plastic, 1e-6 * es.plastic);
+  EXPECT_NEAR(eb.friction, es.friction, 1e-6 * es.friction);
+  EXPECT_NEAR(eb.bond_failure, es.bond_failure, 1e-6 * std::abs(es.bond_failure) + 1e-15);
+  EXPECT_NEAR(eb.elastic, es.elastic, 1e-6 * es.elastic);
+}
+
+TEST(LiFjaerBatch, BitwiseTheSameForOneAndTwoThreadsAndFrozenPlasticityStaysFrozen) {
+  if (!batch_kernels_supported()) GTEST_SKIP() << "this CPU has no AVX-512 F/DQ/VL/BW";
+  Simulation one = shaken_bonded(true), two = shaken_bonded(true);
+  one.set_threads(1);
+  two.set_threads(2);
+  one.run(300);
+  two.run(300);
+  EXPECT_GT(one.crack_log().size(), 0u);
+  EXPECT_EQ(one.state_hash(), two.state_hash());
+
+  // freeze_plasticity through the kernel: no plastic work at all.
+  Simulation frozen = shaken_bonded(true, true);
+  frozen.run(200);
+  EXPECT_EQ(frozen.energy().plastic, 0.0);
 }

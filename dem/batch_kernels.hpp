@@ -1,0 +1,93 @@
+#pragma once
+// Pair contacts eight at a time (AVX-512), for the engine's contact pass: Hertz–Mindlin
+// (dem/batch_hertz_mindlin.cpp) and Li–Fjær (dem/batch_li_fjaer.cpp).
+//
+// The same equations as the laws' compute() (dem/hertz_mindlin_law.hpp, dem/li_fjaer_law.hpp)
+// and the pass's geometry and objective rotation (dem/contact_pass.hpp, rotate_with_contact),
+// written over eight pair slots in AVX-512 registers with masks instead of branches. The scalar
+// pass spends ~290 instructions per Hertz–Mindlin contact in code that no compiler vectorises
+// (3-vectors, branches); here the slots of a particle chunk are taken in slot order, eight per
+// batch whatever particle owns them, and the i-side resultants are summed slot by slot in the
+// scalar pass's order.
+//
+// Every slot is computed the same way in whichever lane it falls (the tail of a chunk is a masked
+// batch, not a scalar loop), and chunks do not depend on the thread count: results are bitwise
+// the same for any number of threads. They are not bitwise those of the scalar pass (other
+// rounding: roots and divisions from Newton-refined estimates, multiplies and adds where the
+// scalar code may fuse, and the reverse); tests/dem/test_batch_kernels.cpp holds them to it
+// within round-off.
+//
+// Rare slots go back to the scalar pass through ScalarPairSlot: in the Li–Fjær kernel a contact
+// that starts this step and a bond that fails this step (crack log, failure energy, the broken
+// state's forces). Which slots those are depends on the slot's own data only, so this keeps the
+// thread-count independence.
+//
+// Compiled for AVX-512 F/DQ/VL/BW in any build (a target pragma in the kernels' files); the
+// engine calls them only when the CPU has those (batch_kernels_supported()) and
+// Simulation::set_vector_kernels() has not switched them off.
+#include <cstdint>
+
+#include "dem/li_fjaer_law.hpp"
+
+namespace grainwave::dem {
+
+struct ChunkSums;
+
+// This CPU runs the AVX-512 kernels (F, DQ, VL, BW).
+bool batch_kernels_supported();
+
+// What the pair slots of a chunk read and write, as raw arrays. Vec3 arrays are 3 doubles per
+// element (Eigen::Vector3d has no padding).
+struct PairSlotArrays {
+  const double* position;      // 3 per particle
+  const double* velocity;      // 3 per particle, v_{n−½}
+  const double* spin;          // 3 per particle
+  const double* radius;        // per particle
+  const double* inverse_mass;  // per particle
+  const std::int32_t* pair_start;
+  const std::int32_t* pair_owner;  // particle i of each slot
+  const std::int32_t* pair_j;
+  std::uint8_t* pair_active;
+  double* pair_overlap;
+  double* history;   // the law's History per slot, as doubles (see each kernel)
+  double* force_j;   // 3 per slot: force on j
+  double* torque_j;  // 3 per slot: torque on j
+  double* kn;        // per slot (written only with stiffness)
+  double* kt;
+  double* kb;
+  double* force;   // 3 per particle: i-side resultant of the pairs (the pass adds the walls)
+  double* torque;  // 3 per particle
+  double dt;
+};
+
+// A slot handed back to the scalar pass: `run` computes everything of pair slot `slot` of
+// particle `particle` as the scalar pass does (forces, history, stiffnesses, energies, crack log)
+// and subtracts its force and torque from the particle's sums in PairSlotArrays::force/torque.
+struct ScalarPairSlot {
+  void* context;
+  void (*run)(void* context, int slot, int particle);
+};
+
+// Hertz–Mindlin: History = the stored elastic shear force (3 doubles per slot).
+struct HertzMindlinConstants {
+  double e_star, g_star, damping, friction, shear_damping_ratio;  // HertzMindlinLaw::Prepared
+};
+
+// Pair contacts of particles [first, last): writes force/torque of those particles (the i-side
+// sums of their pair slots, from zero), force_j/torque_j, histories, activity and overlap of
+// their slots, the stiffnesses with kStiffness, and adds the chunk's stored elastic energy and
+// dissipation to `sums` with kEnergy. Call only if batch_kernels_supported().
+template <bool kEnergy, bool kStiffness>
+void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstants& law, int first,
+                              int last, ChunkSums& sums);
+
+// Li–Fjær: History = LiFjaerLaw::History (9 doubles per slot: F_s, M, u_n,p, F_n, and the state
+// in the low byte of the last). The kernel follows the recommended switches of the law's
+// Params; li_fjaer_batch_applies() says whether a parameter set uses only those (others take the
+// scalar pass).
+bool li_fjaer_batch_applies(const LiFjaerLaw::Prepared& law);
+template <bool kEnergy, bool kStiffness>
+void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& law,
+                         ScalarPairSlot scalar, int first, int last, ChunkSums& sums);
+
+}  // namespace grainwave::dem

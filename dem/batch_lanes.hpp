@@ -1,0 +1,185 @@
+#pragma once
+// AVX-512 lane helpers of the batch kernels (dem/batch_*.cpp), eight doubles per register. Include
+// only after `#pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw")`: every function here is
+// inline and internal to the including kernel's translation unit, compiled for that target.
+#include <immintrin.h>
+
+#include <cstdint>
+
+#define GW_AVX512_INLINE __attribute__((always_inline)) inline
+
+namespace grainwave::dem::batch {
+
+using D8 = __m512d;
+
+struct V3 {
+  D8 x, y, z;
+};
+
+GW_AVX512_INLINE D8 add(D8 a, D8 b) {
+  return _mm512_add_pd(a, b);
+}
+GW_AVX512_INLINE D8 sub(D8 a, D8 b) {
+  return _mm512_sub_pd(a, b);
+}
+GW_AVX512_INLINE D8 mul(D8 a, D8 b) {
+  return _mm512_mul_pd(a, b);
+}
+GW_AVX512_INLINE D8 splat(double a) {
+  return _mm512_set1_pd(a);
+}
+GW_AVX512_INLINE V3 add(const V3& a, const V3& b) {
+  return {add(a.x, b.x), add(a.y, b.y), add(a.z, b.z)};
+}
+GW_AVX512_INLINE V3 sub(const V3& a, const V3& b) {
+  return {sub(a.x, b.x), sub(a.y, b.y), sub(a.z, b.z)};
+}
+GW_AVX512_INLINE V3 scale(D8 s, const V3& a) {
+  return {mul(s, a.x), mul(s, a.y), mul(s, a.z)};
+}
+// (a_x b_x + a_y b_y) + a_z b_z, the scalar code's order
+GW_AVX512_INLINE D8 dot(const V3& a, const V3& b) {
+  return add(add(mul(a.x, b.x), mul(a.y, b.y)), mul(a.z, b.z));
+}
+GW_AVX512_INLINE V3 cross(const V3& a, const V3& b) {
+  return {sub(mul(a.y, b.z), mul(a.z, b.y)), sub(mul(a.z, b.x), mul(a.x, b.z)),
+          sub(mul(a.x, b.y), mul(a.y, b.x))};
+}
+GW_AVX512_INLINE V3 select(__mmask8 m, const V3& yes, const V3& no) {
+  return {_mm512_mask_blend_pd(m, no.x, yes.x), _mm512_mask_blend_pd(m, no.y, yes.y),
+          _mm512_mask_blend_pd(m, no.z, yes.z)};
+}
+GW_AVX512_INLINE V3 zero_unless(__mmask8 m, const V3& a) {
+  const D8 z = _mm512_setzero_pd();
+  return {_mm512_mask_blend_pd(m, z, a.x), _mm512_mask_blend_pd(m, z, a.y),
+          _mm512_mask_blend_pd(m, z, a.z)};
+}
+// Element `idx` (3 doubles each) of a Vec3 array, per lane; lanes outside m read nothing (0).
+GW_AVX512_INLINE V3 gather3(__mmask8 m, __m256i idx3, const double* base) {
+  const D8 z = _mm512_setzero_pd();
+  return {_mm512_mask_i32gather_pd(z, m, idx3, base, 8),
+          _mm512_mask_i32gather_pd(z, m, idx3, base + 1, 8),
+          _mm512_mask_i32gather_pd(z, m, idx3, base + 2, 8)};
+}
+GW_AVX512_INLINE D8 gather1(__mmask8 m, __m256i idx, const double* base) {
+  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, idx, base, 8);
+}
+// 1/sqrt(x) and 1/x to about an ulp: the 14-bit estimates and two Newton steps (14 → 28 → 56
+// bits). The divider would take ~16–24 cycles per 8-lane division or root, and each contact needs
+// six of them.
+GW_AVX512_INLINE D8 rsqrt(D8 x) {
+  const D8 half_x = mul(splat(0.5), x);
+  D8 y = _mm512_rsqrt14_pd(x);
+  for (int step = 0; step < 2; ++step) y = mul(y, _mm512_fnmadd_pd(mul(half_x, y), y, splat(1.5)));
+  return y;
+}
+GW_AVX512_INLINE D8 rcp(D8 x) {
+  D8 y = _mm512_rcp14_pd(x);
+  for (int step = 0; step < 2; ++step) y = mul(y, _mm512_fnmadd_pd(x, y, splat(2.0)));
+  return y;
+}
+
+// Eight consecutive 3-double elements (24 doubles from base) to and from three lane registers,
+// by permutes and contiguous (masked) moves instead of stride-3 gathers and scatters. Element e
+// of the run is component e % 3 of lane e / 3; register b holds elements 8b .. 8b + 7.
+struct Interleave {
+  __m512i xy[3];       // for block b: lane index into (x, y) as permutex2var reads them (y: +8)
+  __m512i z[3];        // for block b: lane index into z
+  __mmask8 z_at[3];    // for block b: the positions that hold z
+  __m512i from_lo[3];  // for component c: its 8 lanes in (block 0, block 1) (block 1: +8)
+  __m512i from_hi[3];  // for component c: its lane in block 2
+  __mmask8 in_hi[3];   // for component c: the lanes that come from block 2
+};
+inline Interleave make_interleave() {
+  alignas(64) long long xy[3][8] = {}, z[3][8] = {}, lo[3][8] = {}, hi[3][8] = {};
+  unsigned z_at[3] = {}, in_hi[3] = {};
+  for (int e = 0; e < 24; ++e) {
+    const int block = e / 8, pos = e % 8, lane = e / 3, comp = e % 3;
+    if (comp == 2) {
+      z[block][pos] = lane;
+      z_at[block] |= 1u << pos;
+    } else {
+      xy[block][pos] = lane + 8 * comp;
+    }
+    if (block == 2) {
+      hi[comp][lane] = pos;
+      in_hi[comp] |= 1u << lane;
+    } else {
+      lo[comp][lane] = pos + 8 * block;
+    }
+  }
+  Interleave t;
+  for (int b = 0; b < 3; ++b) {
+    t.xy[b] = _mm512_load_si512(xy[b]);
+    t.z[b] = _mm512_load_si512(z[b]);
+    t.z_at[b] = static_cast<__mmask8>(z_at[b]);
+    t.from_lo[b] = _mm512_load_si512(lo[b]);
+    t.from_hi[b] = _mm512_load_si512(hi[b]);
+    t.in_hi[b] = static_cast<__mmask8>(in_hi[b]);
+  }
+  return t;
+}
+// The masks of the three registers for the first `count` elements (3 count doubles).
+struct RunMask {
+  __mmask8 block[3];
+};
+GW_AVX512_INLINE RunMask run_mask(int count) {
+  const unsigned bits = (1u << (3 * count)) - 1u;  // count <= 8: at most 24 bits
+  return {{static_cast<__mmask8>(bits), static_cast<__mmask8>(bits >> 8),
+           static_cast<__mmask8>(bits >> 16)}};
+}
+// The same for the lanes set in m.
+GW_AVX512_INLINE RunMask lane_run_mask(__mmask8 m) {
+  unsigned bits = 0;
+  for (int l = 0; l < 8; ++l)
+    if (m >> l & 1) bits |= 7u << (3 * l);
+  return {{static_cast<__mmask8>(bits), static_cast<__mmask8>(bits >> 8),
+           static_cast<__mmask8>(bits >> 16)}};
+}
+GW_AVX512_INLINE V3 load3(const Interleave& t, const RunMask& m, const double* base) {
+  const D8 b0 = _mm512_maskz_loadu_pd(m.block[0], base);
+  const D8 b1 = _mm512_maskz_loadu_pd(m.block[1], base + 8);
+  const D8 b2 = _mm512_maskz_loadu_pd(m.block[2], base + 16);
+  D8 c[3];
+  for (int k = 0; k < 3; ++k)
+    c[k] = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(b0, t.from_lo[k], b1), t.in_hi[k],
+                                      t.from_hi[k], b2);
+  return {c[0], c[1], c[2]};
+}
+GW_AVX512_INLINE void store3(const Interleave& t, const RunMask& m, double* base, const V3& a) {
+  for (int b = 0; b < 3; ++b) {
+    const D8 block = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(a.x, t.xy[b], a.y),
+                                                t.z_at[b], t.z[b], a.z);
+    _mm512_mask_storeu_pd(base + 8 * b, m.block[b], block);
+  }
+}
+
+// rotate_with_contact (dem/simulation_kernels.hpp) per lane: the stored vector f projected onto
+// the new contact plane (n = d / |d|, inv_dist = 1/|d|), turned by `twist` about n, rescaled to
+// its old magnitude (one Newton step of the root where the plane turned by < ~1e-4 rad, the root
+// itself beyond). Zero vectors stay zero.
+GW_AVX512_INLINE V3 rotate_with_contact(const V3& f, const V3& n, const V3& d, D8 inv_dist,
+                                        D8 twist) {
+  const D8 zero = _mm512_setzero_pd(), one = splat(1.0), half = splat(0.5);
+  const D8 mag2 = dot(f, f);
+  const __mmask8 loaded = _mm512_cmp_pd_mask(mag2, zero, _CMP_NEQ_UQ);
+  const D8 inv_mag2 = _mm512_maskz_mov_pd(loaded, rcp(mag2));  // 0 for a zero vector
+  const D8 f_n = mul(dot(f, d), inv_dist);
+  V3 g = sub(f, scale(f_n, n));
+  g = add(g, scale(twist, cross(n, g)));
+  const D8 q = mul(sub(one, mul(mul(f_n, f_n), inv_mag2)), add(one, mul(twist, twist)));
+  D8 s = sub(splat(1.5), mul(half, q));
+  const D8 q_off = _mm512_abs_pd(sub(q, one));
+  const __mmask8 far =
+      static_cast<__mmask8>(loaded & _mm512_cmp_pd_mask(q_off, splat(1e-8), _CMP_NLT_UQ));
+  if (far) [[unlikely]] {
+    const D8 g2 = dot(g, g);
+    const __mmask8 vanished =
+        static_cast<__mmask8>(far & ~_mm512_cmp_pd_mask(g2, zero, _CMP_GT_OQ));
+    s = _mm512_mask_mov_pd(s, far, rsqrt(mul(g2, inv_mag2)));
+    s = _mm512_mask_blend_pd(vanished, s, zero);
+  }
+  return scale(s, g);
+}
+
+}  // namespace grainwave::dem::batch
