@@ -42,6 +42,7 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
   const __m256i three = _mm256_set1_epi32(3);
   static const Interleave interleave = make_interleave();
   const Interleave t = interleave;
+  OwnerSums sums_i{a.force, a.torque};
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     const int count = k_end - kb < 8 ? k_end - kb : 8;
     const __mmask8 lanes = static_cast<__mmask8>(count == 8 ? 0xFF : (1u << count) - 1u);
@@ -171,12 +172,7 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
     }
     for (int l = 0; l < count; ++l) {
       if (!(contact >> l & 1)) continue;
-      double* fo = a.force + 3 * owner[l];
-      double* to = a.torque + 3 * owner[l];
-      for (int c = 0; c < 3; ++c) {
-        fo[c] -= f[c][l];
-        to[c] -= t[c][l];
-      }
+      sums_i.subtract(owner[l], f[0][l], f[1][l], f[2][l], t[0][l], t[1][l], t[2][l]);
       if constexpr (kEnergy) {
         sums.elastic += e[0][l];
         sums.friction += e[1][l];
@@ -184,6 +180,7 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
       }
     }
   }
+  sums_i.flush();
 }
 
 template void hertz_mindlin_pair_batch<true, true>(const PairSlotArrays&,

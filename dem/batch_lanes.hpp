@@ -154,6 +154,65 @@ GW_AVX512_INLINE void store3(const Interleave& t, const RunMask& m, double* base
   }
 }
 
+// The i-side sums of a chunk's particles, slot by slot in slot order: held in registers while
+// consecutive slots have the same particle (slots are sorted by it), written back when it changes,
+// so a particle's sum is the scalar pass's sequence of subtractions without a store and reload
+// per slot. flush() before anything else writes a particle's sums (a scalar hand-back).
+struct OwnerSums {
+  double* force;
+  double* torque;
+  int owner = -1;
+  double f[3] = {}, t[3] = {};
+  GW_AVX512_INLINE void flush() {
+    if (owner < 0) return;
+    for (int c = 0; c < 3; ++c) {
+      force[3 * owner + c] = f[c];
+      torque[3 * owner + c] = t[c];
+    }
+    owner = -1;
+  }
+  GW_AVX512_INLINE void subtract(int particle, double fx, double fy, double fz, double tx,
+                                 double ty, double tz) {
+    if (particle != owner) {
+      flush();
+      owner = particle;
+      for (int c = 0; c < 3; ++c) {
+        f[c] = force[3 * particle + c];
+        t[c] = torque[3 * particle + c];
+      }
+    }
+    f[0] -= fx;
+    f[1] -= fy;
+    f[2] -= fz;
+    t[0] -= tx;
+    t[1] -= ty;
+    t[2] -= tz;
+  }
+};
+
+// 8 × 8 transpose in registers (its own inverse): rows of slots ↔ one register per field.
+GW_AVX512_INLINE void transpose8(D8 (&r)[8]) {
+  const __m512i pair_lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
+  const __m512i pair_hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  const __m512i half_lo = _mm512_setr_epi64(0, 1, 2, 3, 8, 9, 10, 11);
+  const __m512i half_hi = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
+  D8 t[8], q[8];
+  for (int k = 0; k < 4; ++k) {
+    t[2 * k] = _mm512_unpacklo_pd(r[2 * k], r[2 * k + 1]);
+    t[2 * k + 1] = _mm512_unpackhi_pd(r[2 * k], r[2 * k + 1]);
+  }
+  for (int k = 0; k < 2; ++k) {  // rows 4k .. 4k + 3
+    q[4 * k] = _mm512_permutex2var_pd(t[4 * k], pair_lo, t[4 * k + 2]);
+    q[4 * k + 2] = _mm512_permutex2var_pd(t[4 * k], pair_hi, t[4 * k + 2]);
+    q[4 * k + 1] = _mm512_permutex2var_pd(t[4 * k + 1], pair_lo, t[4 * k + 3]);
+    q[4 * k + 3] = _mm512_permutex2var_pd(t[4 * k + 1], pair_hi, t[4 * k + 3]);
+  }
+  for (int c = 0; c < 4; ++c) {
+    r[c] = _mm512_permutex2var_pd(q[c], half_lo, q[c + 4]);
+    r[c + 4] = _mm512_permutex2var_pd(q[c], half_hi, q[c + 4]);
+  }
+}
+
 // rotate_with_contact (dem/simulation_kernels.hpp) per lane: the stored vector f projected onto
 // the new contact plane (n = d / |d|, inv_dist = 1/|d|), turned by `twist` about n, rescaled to
 // its old magnitude (one Newton step of the root where the plane turned by < ~1e-4 rad, the root

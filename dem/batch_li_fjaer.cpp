@@ -61,6 +61,7 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
   const __m512i broken_code = _mm512_set1_epi64(static_cast<long long>(LiFjaerLaw::State::broken));
   static const Interleave interleave = make_interleave();
   const Interleave t = interleave;
+  OwnerSums sums_i{a.force, a.torque};
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     const int count = k_end - kb < 8 ? k_end - kb : 8;
     const __mmask8 lanes = static_cast<__mmask8>(count == 8 ? 0xFF : (1u << count) - 1u);
@@ -121,11 +122,16 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
         const D8 overlap_increment = sub(u, _mm512_maskz_loadu_pd(lanes, a.pair_overlap + kb));
 
         // The history, F_s and M rotated with the contact frame.
-        auto load = [&](int c) { return _mm512_mask_i32gather_pd(zero, live, lane9, hist + c, 8); };
-        fs = rotate_with_contact({load(0), load(1), load(2)}, n, d, inv_dist, twist);
-        m = rotate_with_contact({load(3), load(4), load(5)}, n, d, inv_dist, twist);
-        up = load(6);
-        const D8 fn_old = load(7);
+        // The first 8 doubles of each slot's history, as rows, transposed to one field each.
+        D8 h[8];
+        for (int l = 0; l < 8; ++l)
+          h[l] = _mm512_maskz_loadu_pd(static_cast<__mmask8>(live >> l & 1 ? 0xFF : 0),
+                                       hist + kHistoryDoubles * l);
+        transpose8(h);
+        fs = rotate_with_contact({h[0], h[1], h[2]}, n, d, inv_dist, twist);
+        m = rotate_with_contact({h[3], h[4], h[5]}, n, d, inv_dist, twist);
+        up = h[6];
+        const D8 fn_old = h[7];
 
         // Geometry: r_s², r_s²/(r_1 + r_2).
         const D8 r_small = _mm512_min_pd(ri, rj);
@@ -249,16 +255,21 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
     store3(t, store_run, a.torque_j + 3 * kb, zero_unless(live, torque_j));
     {
       const V3 f_kept = zero_unless(live, fs), m_kept = zero_unless(live, m);
-      const D8 h[8] = {f_kept.x,
-                       f_kept.y,
-                       f_kept.z,
-                       m_kept.x,
-                       m_kept.y,
-                       m_kept.z,
-                       _mm512_maskz_mov_pd(live, up),
-                       _mm512_maskz_mov_pd(live, fn)};
-      for (int c = 0; c < 8; ++c) _mm512_mask_i32scatter_pd(hist + c, store, lane9, h[c], 8);
-      _mm512_mask_i32scatter_epi64(hist + 8, store, lane9, _mm512_maskz_mov_epi64(live, state), 8);
+      D8 h[8] = {f_kept.x,
+                 f_kept.y,
+                 f_kept.z,
+                 m_kept.x,
+                 m_kept.y,
+                 m_kept.z,
+                 _mm512_maskz_mov_pd(live, up),
+                 _mm512_maskz_mov_pd(live, fn)};
+      transpose8(h);
+      for (int l = 0; l < 8; ++l)
+        _mm512_mask_storeu_pd(hist + kHistoryDoubles * l,
+                              static_cast<__mmask8>(store >> l & 1 ? 0xFF : 0), h[l]);
+      // The state word changes only where a contact ended (to unbonded: 0).
+      const __mmask8 ended = static_cast<__mmask8>(store & was_active & ~live);
+      if (ended) _mm512_mask_i32scatter_epi64(hist + 8, ended, lane9, _mm512_setzero_si512(), 8);
     }
     _mm512_mask_storeu_pd(a.pair_overlap + kb, store, _mm512_maskz_mov_pd(live, u));
     _mm_mask_storeu_epi8(a.pair_active + kb, store, _mm_maskz_mov_epi8(live, _mm_set1_epi8(1)));
@@ -284,16 +295,12 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
     }
     for (int l = 0; l < count; ++l) {
       if (to_scalar >> l & 1) {
+        sums_i.flush();
         scalar.run(scalar.context, kb + l, owner[l]);
         continue;
       }
       if (!(live >> l & 1)) continue;
-      double* fo = a.force + 3 * owner[l];
-      double* to = a.torque + 3 * owner[l];
-      for (int c = 0; c < 3; ++c) {
-        fo[c] -= f[c][l];
-        to[c] -= tq[c][l];
-      }
+      sums_i.subtract(owner[l], f[0][l], f[1][l], f[2][l], tq[0][l], tq[1][l], tq[2][l]);
       if constexpr (kEnergy) {
         sums.elastic += e[0][l];
         sums.friction += e[1][l];
@@ -301,6 +308,7 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
       }
     }
   }
+  sums_i.flush();
 }
 
 template void li_fjaer_pair_batch<true, true>(const PairSlotArrays&, const LiFjaerLaw::Prepared&,
