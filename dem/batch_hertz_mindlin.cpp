@@ -59,7 +59,7 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
     const V3 xi = gather3(lanes, i3, a.position);
     const V3 xj = gather3(lanes, j3, a.position);
     const V3 d = sub(xj, xi);
-    const D8 dist2 = dot(d, d);
+    const D8 dist2 = dot_unfused(d, d);
     const D8 ri = gather1(lanes, vi, a.radius);
     const D8 rj = gather1(lanes, vj, a.radius);
     const D8 rsum = add(ri, rj);
@@ -74,8 +74,9 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
     D8 u = zero, kn = zero, kt = zero;
     D8 elastic = zero, friction_work = zero, viscous_work = zero;
     if (candidate) {
-      const D8 inv_dist = rsqrt(dist2);
-      const D8 dist = mul(dist2, inv_dist);
+      // |d| correctly rounded, as the scalar pass takes it: the overlap is the same to the bit.
+      const D8 dist = _mm512_sqrt_pd(dist2);
+      const D8 inv_dist = rcp(dist);
       const V3 n = scale(inv_dist, d);
       u = sub(rsum, dist);
       // A pair in range with u <= 0 ends (no history kept): HertzMindlinLaw::persists is false.

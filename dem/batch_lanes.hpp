@@ -41,6 +41,17 @@ GW_AVX512_INLINE V3 scale(D8 s, const V3& a) {
 GW_AVX512_INLINE D8 dot(const V3& a, const V3& b) {
   return add(add(mul(a.x, b.x), mul(a.y, b.y)), mul(a.z, b.z));
 }
+// The same sum with every product and sum rounded on its own (embedded-rounding forms, which the
+// compiler never fuses into an FMA): bitwise Eigen's squaredNorm() of the portable build, so
+// |d| = sqrt of it is the scalar pass's and bond()'s, and a contact bonded at u_n,p = u_n starts
+// at exactly zero force.
+GW_AVX512_INLINE D8 dot_unfused(const V3& a, const V3& b) {
+  constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  const D8 xx = _mm512_mul_round_pd(a.x, b.x, kNearest);
+  const D8 yy = _mm512_mul_round_pd(a.y, b.y, kNearest);
+  const D8 zz = _mm512_mul_round_pd(a.z, b.z, kNearest);
+  return _mm512_add_round_pd(_mm512_add_round_pd(xx, yy, kNearest), zz, kNearest);
+}
 GW_AVX512_INLINE V3 cross(const V3& a, const V3& b) {
   return {sub(mul(a.y, b.z), mul(a.z, b.y)), sub(mul(a.z, b.x), mul(a.x, b.z)),
           sub(mul(a.x, b.y), mul(a.y, b.x))};

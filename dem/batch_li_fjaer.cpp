@@ -75,7 +75,7 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
     const V3 xi = gather3(lanes, i3, a.position);
     const V3 xj = gather3(lanes, j3, a.position);
     const V3 d = sub(xj, xi);
-    const D8 dist2 = dot(d, d);
+    const D8 dist2 = dot_unfused(d, d);
     const D8 ri = gather1(lanes, vi, a.radius);
     const D8 rj = gather1(lanes, vj, a.radius);
     const D8 rsum = add(ri, rj);
@@ -98,8 +98,9 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
       state = _mm512_and_si512(state_word, state_bits);
       const __mmask8 bonded = _mm512_mask_cmpeq_epi64_mask(was_active, state, bonded_code);
       const __mmask8 broken = _mm512_mask_cmpeq_epi64_mask(was_active, state, broken_code);
-      const D8 inv_dist = rsqrt(dist2);
-      const D8 dist = mul(dist2, inv_dist);
+      // |d| correctly rounded, as the scalar pass takes it: the overlap is the same to the bit.
+      const D8 dist = _mm512_sqrt_pd(dist2);
+      const D8 inv_dist = rcp(dist);
       const V3 n = scale(inv_dist, d);
       u = sub(rsum, dist);
       // A bond persists with an open gap; an unbonded or broken pair with u <= 0 ends.
