@@ -157,13 +157,16 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
           const D8 bond_increment =
               select(crossing, mul(p_b, delta_trial),
                      _mm512_maskz_mov_pd(growing, mul(p_b, overlap_increment)));
-          const D8 loaded_part = _mm512_min_pd(overlap_increment, sub(u, up));
-          const __mmask8 plastic =
-              static_cast<__mmask8>(gt(overlap_increment, zero) & gt(loaded_part, zero));
-          const D8 fraction =
-              add(p_b, mul(splat(p.fraction_numerator), rcp(add(mul(splat(p.p_c), fn_old), one))));
-          const D8 grain_increment = _mm512_maskz_mov_pd(plastic, mul(fraction, loaded_part));
-          plastic_increment = select(bonded, bond_increment, grain_increment);
+          plastic_increment = bond_increment;
+          if (live & ~bonded) {  // any unbonded or broken contact (none in a fresh specimen)
+            const D8 loaded_part = _mm512_min_pd(overlap_increment, sub(u, up));
+            const __mmask8 plastic =
+                static_cast<__mmask8>(gt(overlap_increment, zero) & gt(loaded_part, zero));
+            const D8 fraction = add(
+                p_b, mul(splat(p.fraction_numerator), rcp(add(mul(splat(p.p_c), fn_old), one))));
+            const D8 grain_increment = _mm512_maskz_mov_pd(plastic, mul(fraction, loaded_part));
+            plastic_increment = select(bonded, bond_increment, grain_increment);
+          }
         }
         up = add(up, plastic_increment);
         const D8 delta = sub(u, up);
