@@ -122,8 +122,8 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
         const V3 shear_increment = scale(dt, vt);
         const D8 overlap_increment = sub(u, _mm512_maskz_loadu_pd(lanes, a.pair_overlap + kb));
 
-        // The history, F_s and M rotated with the contact frame.
-        // The first 8 doubles of each slot's history, as rows, transposed to one field each.
+        // The history: each slot's first 8 doubles as a row, transposed to one register per field;
+        // F_s and M rotated with the contact frame.
         D8 h[8];
         for (int l = 0; l < 8; ++l)
           h[l] = _mm512_maskz_loadu_pd(static_cast<__mmask8>(live >> l & 1 ? 0xFF : 0),
