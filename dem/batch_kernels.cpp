@@ -1,6 +1,10 @@
 // Baseline code of the batch kernels (dem/batch_kernels.hpp): whether the CPU may run them.
 #include "dem/batch_kernels.hpp"
 
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
 namespace grainwave::dem {
 
 bool batch_kernels_supported() {
@@ -10,6 +14,18 @@ bool batch_kernels_supported() {
            __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
   }();
   return supported;
+}
+
+bool vector_kernels_from_environment() {
+  const char* value = std::getenv("GRAINWAVE_PAIR_KERNELS");
+  if (value == nullptr || std::string(value) == "vector") return true;
+  if (std::string(value) == "scalar") return false;
+  throw std::invalid_argument(std::string("environment variable GRAINWAVE_PAIR_KERNELS='") + value +
+                              "': allowed values are vector, scalar");
+}
+
+const char* pair_kernels_in_use() {
+  return vector_kernels_from_environment() && batch_kernels_supported() ? "avx512" : "scalar";
 }
 
 bool li_fjaer_batch_applies(const LiFjaerLaw::Prepared& law) {

@@ -36,6 +36,15 @@ struct ChunkSums;
 // This CPU runs the AVX-512 kernels (F, DQ, VL, BW).
 bool batch_kernels_supported();
 
+// The environment's choice for new Simulations: GRAINWAVE_PAIR_KERNELS=vector (the default, also
+// when unset) or scalar, e.g. to reproduce on an AVX-512 machine, bit for bit, a run made on a
+// machine without it. Any other value: std::invalid_argument naming the variable and the allowed
+// values.
+bool vector_kernels_from_environment();
+// What a Simulation created now runs its pair contacts with, for provenance: "avx512" or
+// "scalar" (the law's own choice, li_fjaer_batch_applies(), aside).
+const char* pair_kernels_in_use();
+
 // What the pair slots of a chunk read and write, as raw arrays. Vec3 arrays are 3 doubles per
 // element (Eigen::Vector3d has no padding).
 struct PairSlotArrays {

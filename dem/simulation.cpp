@@ -7,6 +7,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "dem/batch_kernels.hpp"
 #include "dem/simulation_kernels.hpp"
 
 namespace grainwave::dem {
@@ -67,6 +68,7 @@ void Model::validate() const {
 
 Simulation::Simulation(Model model, const std::vector<Vec3>& positions) : model_(std::move(model)) {
   model_.validate();
+  vector_kernels_ = vector_kernels_from_environment();
   const std::size_t n = model_.size();
   if (positions.size() != n)
     throw std::invalid_argument("Simulation: " + std::to_string(positions.size()) +

@@ -260,7 +260,8 @@ class Simulation {
   int threads() const { return threads_; }
   // Hertz–Mindlin and Li–Fjær pair contacts through the AVX-512 batch kernels
   // (dem/batch_kernels.hpp) where the CPU has them (default on). Off: the scalar pass. The two
-  // differ in round-off only; each is bitwise the same for any thread count.
+  // differ in round-off only; each is bitwise the same for any thread count. The default comes
+  // from the environment (GRAINWAVE_PAIR_KERNELS, dem/batch_kernels.hpp).
   void set_vector_kernels(bool on) { vector_kernels_ = on; }
   bool vector_kernels() const { return vector_kernels_; }
 

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dem/batch_kernels.hpp"
 #include "verification/atomic_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -340,6 +341,7 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
                                        {"version", GRAINWAVE_VERSION_STRING},
                                        {"commit", git_commit()},
                                        {"threads", cores},
+                                       {"pair_kernels", dem::pair_kernels_in_use()},
                                        {"started", started},
                                        {"wall_seconds", total},
                                        {"cases", cases}}

@@ -9,7 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "dem/batch_kernels.hpp"
 #include "dem/simulation.hpp"
@@ -215,4 +218,32 @@ TEST(LiFjaerBatch, BitwiseTheSameForOneAndTwoThreadsAndFrozenPlasticityStaysFroz
   Simulation frozen = shaken_bonded(true, true);
   frozen.run(200);
   EXPECT_EQ(frozen.energy().plastic, 0.0);
+}
+
+TEST(PairKernels, TheEnvironmentChoosesAndABadValueIsRefusedWithTheAllowedValues) {
+  auto made = [] {
+    Model m;
+    m.radius = {1e-3, 1e-3};
+    m.density = {2650.0, 2650.0};
+    m.box.lo = Vec3::Constant(-0.01);
+    m.box.hi = Vec3::Constant(0.01);
+    return Simulation(m, {Vec3(0, 0, 0), Vec3(3e-3, 0, 0)});
+  };
+  ::unsetenv("GRAINWAVE_PAIR_KERNELS");
+  EXPECT_TRUE(made().vector_kernels());
+  ::setenv("GRAINWAVE_PAIR_KERNELS", "scalar", 1);
+  EXPECT_FALSE(made().vector_kernels());
+  EXPECT_STREQ(pair_kernels_in_use(), "scalar");
+  ::setenv("GRAINWAVE_PAIR_KERNELS", "vector", 1);
+  EXPECT_TRUE(made().vector_kernels());
+  EXPECT_STREQ(pair_kernels_in_use(), batch_kernels_supported() ? "avx512" : "scalar");
+  ::setenv("GRAINWAVE_PAIR_KERNELS", "simd", 1);
+  try {
+    made();
+    ADD_FAILURE() << "a bad GRAINWAVE_PAIR_KERNELS was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("GRAINWAVE_PAIR_KERNELS='simd'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("allowed values are vector, scalar"), std::string::npos);
+  }
+  ::unsetenv("GRAINWAVE_PAIR_KERNELS");
 }
