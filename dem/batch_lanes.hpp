@@ -1,7 +1,7 @@
 #pragma once
 // AVX-512 lane helpers of the batch kernels (dem/batch_*.cpp), eight doubles per register. Include
-// only after `#pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw")`: every function here is
-// inline and internal to the including kernel's translation unit, compiled for that target.
+// only after `#pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw")`, and only in those files:
+// every function here is inline and compiled for that target, so no baseline code may share them.
 #include <immintrin.h>
 
 #include <cstdint>
