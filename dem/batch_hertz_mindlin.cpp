@@ -25,8 +25,7 @@ template <bool kEnergy, bool kStiffness>
 void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstants& law, int first,
                               int last, ChunkSums& sums) {
   const std::int32_t* ps = a.pair_start;
-  for (int i = first; i < last; ++i)
-    for (int c = 0; c < 3; ++c) a.force[3 * i + c] = a.torque[3 * i + c] = 0.0;
+  zero_particle_sums(a, first, last);
   const int k_end = ps[last];
   const D8 zero = _mm512_setzero_pd();
   const D8 one = splat(1.0);
@@ -39,34 +38,21 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
   const D8 damping = splat(law.damping);
   const D8 shear_ratio = splat(law.shear_damping_ratio);
   const bool damped = law.damping > 0.0;
-  const __m256i three = _mm256_set1_epi32(3);
   static const Interleave interleave = make_interleave();
   const Interleave t = interleave;
   OwnerSums sums_i{a.force, a.torque};
   for (int kb = ps[first]; kb < k_end; kb += 8) {
-    const int count = k_end - kb < 8 ? k_end - kb : 8;
-    const __mmask8 lanes = static_cast<__mmask8>(count == 8 ? 0xFF : (1u << count) - 1u);
+    const SlotBatch b = load_slot_batch(a, kb, k_end);
+    const int count = b.count;
+    const __mmask8 lanes = b.lanes, was_active = b.was_active, touching = b.touching;
+    const std::int32_t* const owner = b.owner;
+    const __m256i vi = b.vi, vj = b.vj, i3 = b.i3, j3 = b.j3;
+    const V3 d = b.d;
+    const D8 dist2 = b.dist2, ri = b.ri, rj = b.rj, rsum = b.rsum;
     const RunMask run = run_mask(count);
-    const std::int32_t* const owner = a.pair_owner + kb;
-    const __m256i vi = _mm256_maskz_loadu_epi32(lanes, owner);
-    const __m256i vj = _mm256_maskz_loadu_epi32(lanes, a.pair_j + kb);
-    const __m256i i3 = _mm256_mullo_epi32(vi, three);
-    const __m256i j3 = _mm256_mullo_epi32(vj, three);
     double* const fj_out = a.force_j + 3 * kb;
     double* const tj_out = a.torque_j + 3 * kb;
     double* const hist = a.history + 3 * kb;
-
-    const V3 xi = gather3(lanes, i3, a.position);
-    const V3 xj = gather3(lanes, j3, a.position);
-    const V3 d = sub(xj, xi);
-    const D8 dist2 = dot_unfused(d, d);
-    const D8 ri = gather1(lanes, vi, a.radius);
-    const D8 rj = gather1(lanes, vj, a.radius);
-    const D8 rsum = add(ri, rj);
-    const __m128i active_bytes = _mm_maskz_loadu_epi8(lanes, a.pair_active + kb);
-    const __mmask8 was_active =
-        static_cast<__mmask8>(_mm_test_epi8_mask(active_bytes, active_bytes) & lanes);
-    const __mmask8 touching = _mm512_mask_cmp_pd_mask(lanes, dist2, mul(rsum, rsum), _CMP_LT_OQ);
     const __mmask8 candidate = was_active | touching;
 
     __mmask8 contact = 0;
@@ -159,17 +145,11 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
     if (!contact) continue;
     // i-side resultants in slot order, as the scalar pass sums them.
     alignas(64) double f[3][8], t[3][8];
-    _mm512_store_pd(f[0], force.x);
-    _mm512_store_pd(f[1], force.y);
-    _mm512_store_pd(f[2], force.z);
-    _mm512_store_pd(t[0], torque_i.x);
-    _mm512_store_pd(t[1], torque_i.y);
-    _mm512_store_pd(t[2], torque_i.z);
+    spill(force, f);
+    spill(torque_i, t);
     alignas(64) double e[3][8];
     if constexpr (kEnergy) {
-      _mm512_store_pd(e[0], elastic);
-      _mm512_store_pd(e[1], friction_work);
-      _mm512_store_pd(e[2], viscous_work);
+      spill(elastic, friction_work, viscous_work, e);
     }
     for (int l = 0; l < count; ++l) {
       if (!(contact >> l & 1)) continue;

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "dem/batch_kernels.hpp"
+
 #define GW_AVX512_INLINE __attribute__((always_inline)) inline
 
 namespace grainwave::dem::batch {
@@ -222,6 +224,55 @@ GW_AVX512_INLINE void transpose8(D8 (&r)[8]) {
     r[c] = _mm512_permutex2var_pd(q[c], half_lo, q[c + 4]);
     r[c + 4] = _mm512_permutex2var_pd(q[c], half_hi, q[c + 4]);
   }
+}
+
+// What every pair kernel reads first of the slots kb .. kb + count − 1 of a chunk: the two
+// bodies, their positions and radii, |d|² (unfused, as the scalar pass) and whether a slot was in
+// contact or now touches.
+struct SlotBatch {
+  int count;
+  __mmask8 lanes;
+  const std::int32_t* owner;  // particle i of each lane
+  __m256i vi, vj, i3, j3;     // i, j and their Vec3 offsets (3 i, 3 j)
+  V3 d;                       // x_j − x_i
+  D8 dist2, ri, rj, rsum;
+  __mmask8 was_active, touching;
+};
+GW_AVX512_INLINE SlotBatch load_slot_batch(const PairSlotArrays& a, int kb, int k_end) {
+  SlotBatch b;
+  b.count = k_end - kb < 8 ? k_end - kb : 8;
+  b.lanes = static_cast<__mmask8>(b.count == 8 ? 0xFF : (1u << b.count) - 1u);
+  b.owner = a.pair_owner + kb;
+  const __m256i three = _mm256_set1_epi32(3);
+  b.vi = _mm256_maskz_loadu_epi32(b.lanes, b.owner);
+  b.vj = _mm256_maskz_loadu_epi32(b.lanes, a.pair_j + kb);
+  b.i3 = _mm256_mullo_epi32(b.vi, three);
+  b.j3 = _mm256_mullo_epi32(b.vj, three);
+  b.d = sub(gather3(b.lanes, b.j3, a.position), gather3(b.lanes, b.i3, a.position));
+  b.dist2 = dot_unfused(b.d, b.d);
+  b.ri = gather1(b.lanes, b.vi, a.radius);
+  b.rj = gather1(b.lanes, b.vj, a.radius);
+  b.rsum = add(b.ri, b.rj);
+  const __m128i active_bytes = _mm_maskz_loadu_epi8(b.lanes, a.pair_active + kb);
+  b.was_active = static_cast<__mmask8>(_mm_test_epi8_mask(active_bytes, active_bytes) & b.lanes);
+  b.touching = _mm512_mask_cmp_pd_mask(b.lanes, b.dist2, mul(b.rsum, b.rsum), _CMP_LT_OQ);
+  return b;
+}
+
+// The i-side sums of particles [first, last) start at zero.
+GW_AVX512_INLINE void zero_particle_sums(const PairSlotArrays& a, int first, int last) {
+  for (int i = first; i < last; ++i)
+    for (int c = 0; c < 3; ++c) a.force[3 * i + c] = a.torque[3 * i + c] = 0.0;
+}
+
+// Three registers to three rows of eight doubles, for the kernels' slot-order scalar loops.
+GW_AVX512_INLINE void spill(D8 x, D8 y, D8 z, double (&out)[3][8]) {
+  _mm512_store_pd(out[0], x);
+  _mm512_store_pd(out[1], y);
+  _mm512_store_pd(out[2], z);
+}
+GW_AVX512_INLINE void spill(const V3& v, double (&out)[3][8]) {
+  spill(v.x, v.y, v.z, out);
 }
 
 // rotate_with_contact (dem/simulation_kernels.hpp) per lane: the stored vector f projected onto
