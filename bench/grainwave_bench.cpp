@@ -22,7 +22,6 @@
 #include <string>
 #include <vector>
 
-#include "dem/batch_kernels.hpp"
 #include "dem/simulation.hpp"
 
 namespace {
@@ -195,13 +194,7 @@ int main(int argc, char** argv) {
     const double cpp = sim.contacts_per_particle();
     const long rebuilds = static_cast<long>(sim.state().rebuilds - rebuilds_before);
     // Which pass computed the pair contacts.
-    const PairLaw& pair_law = sim.model().pair_law;
-    const auto* li_fjaer = std::get_if<LawChoice<LiFjaerLaw>>(&pair_law);
-    const bool vector_pass =
-        vector_kernels && batch_kernels_supported() &&
-        (std::holds_alternative<LawChoice<HertzMindlinLaw>>(pair_law) ||
-         (li_fjaer && li_fjaer_batch_applies(LiFjaerLaw::prepare(li_fjaer->params))));
-    const char* kernels = vector_pass ? "avx512" : "scalar";
+    const char* kernels = sim.pair_kernel_vectorized() ? "avx512" : "scalar";
     if (json) {
       std::printf(
           "{\"benchmark\": \"engine\", \"law\": \"%s\", \"bonded\": %s, \"particles\": %ld, "

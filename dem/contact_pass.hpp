@@ -79,15 +79,10 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
                                               raw(f_out),
                                               raw(t_out),
                                               dt};
-  bool batched =
-      s.vector_kernels_ && batch_kernels_supported() && s.pair_owner_.size() == st.pair_j.size();
-  if constexpr (std::is_same_v<PL, HertzMindlinLaw>) {
+  // Once per pass (the law's Params do not change within it).
+  const bool batched = s.pair_kernel_vectorized() && s.pair_owner_.size() == st.pair_j.size();
+  if constexpr (std::is_same_v<PL, HertzMindlinLaw>)
     static_assert(sizeof(PH) == 3 * sizeof(double));
-  } else if constexpr (std::is_same_v<PL, LiFjaerLaw>) {
-    batched = batched && li_fjaer_batch_applies(pp);
-  } else {
-    batched = false;
-  }
 
   // One pair slot k of particle i, everything as the laws and the engine define it; subtracts the
   // slot's force and torque from the i-side sums fi, ti. The scalar pass runs it on every slot, a

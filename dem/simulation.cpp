@@ -410,6 +410,16 @@ void Simulation::rebuild_neighbours() {
   ++st.rebuilds;
 }
 
+bool Simulation::pair_kernel_vectorized() const {
+  if (!vector_kernels_ || !batch_kernels_supported()) return false;
+  if (std::holds_alternative<LawChoice<HertzMindlinLaw>>(model_.pair_law)) return true;
+#if defined(GRAINWAVE_WITH_LI_FJAER)
+  if (const auto* law = std::get_if<LawChoice<LiFjaerLaw>>(&model_.pair_law))
+    return li_fjaer_batch_applies(LiFjaerLaw::prepare(law->params));
+#endif
+  return false;
+}
+
 void Simulation::index_pair_owners() {
   const State& st = state_;
   pair_owner_.resize(st.pair_j.size());

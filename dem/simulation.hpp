@@ -264,6 +264,9 @@ class Simulation {
   // from the environment (GRAINWAVE_PAIR_KERNELS, dem/batch_kernels.hpp).
   void set_vector_kernels(bool on) { vector_kernels_ = on; }
   bool vector_kernels() const { return vector_kernels_; }
+  // The pair contacts run through an AVX-512 kernel: vector kernels on, a CPU that has them, and
+  // a pair law with a kernel (Li–Fjær: the recommended switches, li_fjaer_batch_applies()).
+  bool pair_kernel_vectorized() const;
 
   // Advance. Throws SimulationFailure.
   void step();
