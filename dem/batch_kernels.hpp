@@ -1,6 +1,8 @@
 #pragma once
 // Pair contacts eight at a time (AVX-512), for the engine's contact pass: Hertz–Mindlin
-// (dem/batch_hertz_mindlin.cpp) and Li–Fjær (dem/batch_li_fjaer.cpp).
+// (dem/batch_hertz_mindlin.cpp) and Li–Fjær (dem/batch_li_fjaer.cpp); Hertz–Mindlin wall contacts
+// (dem/batch_hertz_mindlin.cpp); and the step's gather and integration eight particles at a time
+// (dem/batch_particle_step.cpp).
 //
 // The same equations as the laws' compute() (dem/hertz_mindlin_law.hpp, dem/li_fjaer_law.hpp)
 // and the pass's geometry and objective rotation (dem/contact_pass.hpp, rotate_with_contact),
@@ -38,8 +40,8 @@ bool batch_kernels_supported();
 
 // The environment's choice for new Simulations: GRAINWAVE_PAIR_KERNELS=vector (the default, also
 // when unset) or scalar, e.g. to reproduce on an AVX-512 machine, bit for bit, a run made on a
-// machine without it. Any other value: std::invalid_argument naming the variable and the allowed
-// values.
+// machine without it. It switches every kernel here (pairs, walls, particles), not only the pairs'.
+// Any other value: std::invalid_argument naming the variable and the allowed values.
 bool vector_kernels_from_environment();
 // What a Simulation created now runs its pair contacts with, for provenance: "avx512" or
 // "scalar" (the law's own choice, li_fjaer_batch_applies(), aside).
@@ -89,6 +91,73 @@ struct HertzMindlinConstants {
 template <bool kEnergy, bool kStiffness>
 void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstants& law, int first,
                               int last, ChunkSums& sums);
+
+// What the wall slots of a chunk read and write. A wall is a plane at wall_position[w] normal to
+// axis w / 2, facing the box (its outward normal, from the particle to the wall: −e for w even, +e
+// for w odd), translating at wall_velocity[w] along that axis; radius +∞, so R* = r_i, m* = m_i.
+struct WallSlotArrays {
+  const double* position;  // 3 per particle
+  const double* velocity;  // 3 per particle, v_{n−½}
+  const double* spin;      // 3 per particle
+  const double* radius;
+  const double* inverse_mass;
+  const std::int32_t* wall_start;  // per particle
+  const std::int32_t* wall_owner;  // particle of each slot
+  const std::uint8_t* wall_of;     // wall of each slot (Wall: 2 axis + is-max)
+  std::uint8_t* wall_active;
+  double* wall_overlap;
+  double* history;        // 3 per slot: the stored elastic shear force (on the wall)
+  double* force_on_wall;  // 3 per slot
+  double* kn;             // per slot: k_n + γ_n / Δt, the servo's stiffness (always written)
+  double* kt;             // per slot (written only with stiffness)
+  double* force;          // 3 per particle: the pairs' i-side sums, from which the walls are taken
+  double* torque;         // 3 per particle
+  const double* wall_position;  // 6
+  const double* wall_velocity;  // 6
+  double dt;
+};
+
+// Hertz–Mindlin wall contacts of particles [first, last), after their pair contacts: subtracts
+// each slot's force and torque from force/torque (in slot order, as the scalar pass), writes
+// force_on_wall, histories, activity, overlap and stiffnesses of their wall slots, and adds the
+// energies to `sums` with kEnergy. Call only if batch_kernels_supported().
+template <bool kEnergy, bool kStiffness>
+void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinConstants& law, int first,
+                              int last, ChunkSums& sums);
+
+// The step's gather and leapfrog of the particles (dem/simulation.cpp, Simulation::do_step 4.).
+struct ParticleStepArrays {
+  double* position;                  // 3 per particle: x_n in, x_{n+1} out
+  double* velocity;                  // 3 per particle: v_{n−½} in, v_{n+½} out
+  double* spin;                      // 3 per particle
+  double* force;                     // 3 per particle: the i-side sums in, the whole resultant out
+  double* torque;                    // 3 per particle
+  const double* reference_position;  // 3 per particle, of the neighbour list
+  const double* force_j;             // 3 per pair slot
+  const double* torque_j;            // 3 per pair slot
+  const std::int32_t* incoming_start;
+  const std::int32_t* incoming_slot;
+  const double* inverse_mass;
+  const double* inverse_inertia;
+  const std::uint16_t* group_of;  // 0, or 1 + the group whose velocity the particle takes
+  const double* group_velocity;   // 3 per group
+  double dt;
+  double local_damping;    // Cundall's α
+  double low[3], high[3];  // escape bounds (±∞ where no wall)
+};
+struct ParticleStepSums {
+  double kinetic = 0.0;    // with kEnergy, in particle order
+  double damping = 0.0;    // −(work of the local damping), with kEnergy
+  double max_disp2 = 0.0;  // max |x − x_ref|²
+  int bad;                 // the first particle with a non-finite x, v or ω (as given: none)
+  int escaped;             // the first particle outside [low, high] (as given: none)
+};
+
+// Particles [first, last): adds to force/torque the j-side forces and torques of their incoming
+// slots (in incoming order), integrates them as the scalar loop of do_step does, and updates
+// `sums`. Call only if batch_kernels_supported().
+template <bool kEnergy>
+void particle_step_batch(const ParticleStepArrays& a, int first, int last, ParticleStepSums& sums);
 
 // Li–Fjær: History = LiFjaerLaw::History (9 doubles per slot: F_s, M, u_n,p, F_n, and the state
 // in the low byte of the last). The kernel follows the recommended switches of the law's

@@ -79,10 +79,33 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
                                               raw(f_out),
                                               raw(t_out),
                                               dt};
+  [[maybe_unused]] const WallSlotArrays wall_slots{raw(x),
+                                                   raw(v),
+                                                   raw(w),
+                                                   r,
+                                                   inv_m,
+                                                   ws,
+                                                   s.wall_owner_.data(),
+                                                   wof,
+                                                   wa,
+                                                   wo,
+                                                   reinterpret_cast<double*>(whist),
+                                                   raw(wf),
+                                                   wkn,
+                                                   wkt,
+                                                   raw(f_out),
+                                                   raw(t_out),
+                                                   wall_pos.data(),
+                                                   wall_vel.data(),
+                                                   dt};
   // Once per pass (the law's Params do not change within it).
   const bool batched = s.pair_kernel_vectorized() && s.pair_owner_.size() == st.pair_j.size();
+  const bool walls_batched =
+      s.wall_kernel_vectorized() && s.wall_owner_.size() == st.wall_of.size();
   if constexpr (std::is_same_v<PL, HertzMindlinLaw>)
     static_assert(sizeof(PH) == 3 * sizeof(double));
+  if constexpr (std::is_same_v<WL, HertzMindlinLaw>)
+    static_assert(sizeof(WH) == 3 * sizeof(double));
 
   // One pair slot k of particle i, everything as the laws and the engine define it; subtracts the
   // slot's force and torque from the i-side sums fi, ti. The scalar pass runs it on every slot, a
@@ -216,7 +239,8 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
         li_fjaer_pair_batch<kEnergy, kStiffness>(slots, pp, scalar, c * kChunk, end, cs);
       }
     }
-    for (int i = c * kChunk; i < end; ++i) {
+    // The scalar pass for what no kernel took: per particle, its pairs, then its walls.
+    for (int i = c * kChunk; i < end && !(batched && walls_batched); ++i) {
       const Vec3 xi = x[i];
       const Vec3 vi = v[i];
       const Vec3 wi = w[i];
@@ -227,8 +251,8 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
       // --- particle pairs (i, j > i), unless a batch kernel took them ---
       if (!batched)
         for (int k = ps[i]; k < ps[i + 1]; ++k) pair_slot(i, k, fi, ti, cs, c);
-      // --- walls (wall = j, radius +inf) ---
-      for (int k = ws[i]; k < ws[i + 1]; ++k) {
+      // --- walls (wall = j, radius +inf), unless the wall kernel takes them ---
+      for (int k = ws[i]; k < ws[i + 1] && !walls_batched; ++k) {
         const int wall = wof[k];
         const int axis = wall >> 1;
         const bool is_max = wall & 1;
@@ -301,6 +325,13 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
       }
       f_out[i] = fi;
       t_out[i] = ti;
+    }
+    // After the chunk's pairs, as the scalar pass takes a particle's walls after its pairs.
+    if (walls_batched) {
+      if constexpr (std::is_same_v<WL, HertzMindlinLaw>)
+        hertz_mindlin_wall_batch<kEnergy, kStiffness>(
+            wall_slots, {wp.e_star, wp.g_star, wp.damping, wp.friction, wp.shear_damping_ratio},
+            c * kChunk, end, cs);
     }
     sums[c] = cs;
   }

@@ -397,7 +397,7 @@ void Simulation::rebuild_neighbours() {
   }
 
   // Scratch sized once per rebuild (never in the step loop).
-  index_pair_owners();
+  index_slot_owners();
   pair_force_j_.assign(pairs, Vec3::Zero());
   pair_torque_j_.assign(pairs, Vec3::Zero());
   wall_force_on_wall_.assign(wall_slots, Vec3::Zero());
@@ -420,12 +420,22 @@ bool Simulation::pair_kernel_vectorized() const {
   return false;
 }
 
-void Simulation::index_pair_owners() {
+bool Simulation::wall_kernel_vectorized() const {
+  return vector_kernels_ && batch_kernels_supported() &&
+         std::holds_alternative<LawChoice<HertzMindlinLaw>>(model_.wall_law);
+}
+
+void Simulation::index_slot_owners() {
   const State& st = state_;
-  pair_owner_.resize(st.pair_j.size());
-  for (std::size_t i = 0; i + 1 < st.pair_start.size(); ++i)
-    std::fill(pair_owner_.begin() + st.pair_start[i], pair_owner_.begin() + st.pair_start[i + 1],
-              static_cast<std::int32_t>(i));
+  auto index = [](const std::vector<std::int32_t>& start, std::size_t slots,
+                  std::vector<std::int32_t>& owner) {
+    owner.resize(slots);
+    for (std::size_t i = 0; i + 1 < start.size(); ++i)
+      std::fill(owner.begin() + start[i], owner.begin() + start[i + 1],
+                static_cast<std::int32_t>(i));
+  };
+  index(st.pair_start, st.pair_j.size(), pair_owner_);
+  index(st.wall_start, st.wall_of.size(), wall_owner_);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -568,6 +578,30 @@ void Simulation::do_step(bool integrate) {
   const std::uint16_t* const group_of = st.group_of.data();
   const std::int32_t* const incoming_start = st.incoming_start.data();
   const std::int32_t* const incoming_slot = st.incoming_slot.data();
+  // The same step eight particles at a time where the CPU has AVX-512 (dem/batch_kernels.hpp).
+  const bool particles_batched = integrate && vector_kernels_ && batch_kernels_supported();
+  ParticleStepArrays particle_arrays{};
+  if (particles_batched) {
+    auto raw = [](auto* vec3s) { return reinterpret_cast<double*>(vec3s); };
+    particle_arrays = {raw(position),
+                       raw(velocity),
+                       raw(spin),
+                       raw(force),
+                       raw(torque),
+                       reinterpret_cast<const double*>(reference_position),
+                       reinterpret_cast<const double*>(force_j),
+                       reinterpret_cast<const double*>(torque_j),
+                       incoming_start,
+                       incoming_slot,
+                       inverse_mass,
+                       inverse_inertia,
+                       group_of,
+                       reinterpret_cast<const double*>(group_velocity.data()),
+                       dt,
+                       alpha,
+                       {low[0], low[1], low[2]},
+                       {high[0], high[1], high[2]}};
+  }
 #pragma omp parallel num_threads(Kernels <LinearLaw, LinearLaw>::thread_count(*this, chunks))
   {
     // 1. Contact forces (a worksharing loop inside Kernels::contact_pass).
@@ -661,6 +695,21 @@ void Simulation::do_step(bool integrate) {
     for (int c = 0; c < chunks; ++c) {
       double ke = 0.0, dw = 0.0;
       const int end = std::min(n, (c + 1) * kChunk);
+      if (particles_batched) {
+        ParticleStepSums ps;
+        ps.bad = bad;
+        ps.escaped = escaped;
+        if (energy)
+          particle_step_batch<true>(particle_arrays, c * kChunk, end, ps);
+        else
+          particle_step_batch<false>(particle_arrays, c * kChunk, end, ps);
+        kinetic[c] = ps.kinetic;
+        damping[c] = ps.damping;
+        max_disp2 = std::max(max_disp2, ps.max_disp2);
+        bad = std::min(bad, ps.bad);
+        escaped = std::min(escaped, ps.escaped);
+        continue;
+      }
       for (int p = c * kChunk; p < end; ++p) {
         Vec3 f = force[p];
         Vec3 t = torque[p];

@@ -258,15 +258,18 @@ class Simulation {
   // OpenMP threads for this simulation (0: OpenMP default). Results do not depend on it.
   void set_threads(int threads) { threads_ = threads; }
   int threads() const { return threads_; }
-  // Hertz–Mindlin and Li–Fjær pair contacts through the AVX-512 batch kernels
-  // (dem/batch_kernels.hpp) where the CPU has them (default on). Off: the scalar pass. The two
-  // differ in round-off only; each is bitwise the same for any thread count. The default comes
-  // from the environment (GRAINWAVE_PAIR_KERNELS, dem/batch_kernels.hpp).
+  // Hertz–Mindlin and Li–Fjær pair contacts, Hertz–Mindlin wall contacts and the particles'
+  // gather and leapfrog through the AVX-512 batch kernels (dem/batch_kernels.hpp) where the CPU
+  // has them (default on). Off: the scalar pass. The two differ in round-off only; each is bitwise
+  // the same for any thread count. The default comes from the environment
+  // (GRAINWAVE_PAIR_KERNELS, dem/batch_kernels.hpp).
   void set_vector_kernels(bool on) { vector_kernels_ = on; }
   bool vector_kernels() const { return vector_kernels_; }
   // The pair contacts run through an AVX-512 kernel: vector kernels on, a CPU that has them, and
   // a pair law with a kernel (Li–Fjær: the recommended switches, li_fjaer_batch_applies()).
   bool pair_kernel_vectorized() const;
+  // The wall contacts do: vector kernels on, a CPU that has them, a Hertz–Mindlin wall law.
+  bool wall_kernel_vectorized() const;
 
   // Advance. Throws SimulationFailure.
   void step();
@@ -284,6 +287,7 @@ class Simulation {
   Vec3 velocity(int id) const { return state_.velocity[state_.index_of[id]]; }
   Vec3 spin(int id) const { return state_.spin[state_.index_of[id]]; }
   Vec3 force(int id) const { return state_.force[state_.index_of[id]]; }
+  Vec3 torque(int id) const { return state_.torque[state_.index_of[id]]; }
   double mass(int id) const { return state_.mass[state_.index_of[id]]; }
   void set_velocity(int id, const Vec3& v) { state_.velocity[state_.index_of[id]] = v; }
   void set_spin(int id, const Vec3& w) { state_.spin[state_.index_of[id]] = w; }
@@ -371,7 +375,7 @@ class Simulation {
   void estimate_timestep_now();
   void apply_true_masses();
   void do_step(bool integrate);
-  void index_pair_owners();  // pair_owner_ from State::pair_start
+  void index_slot_owners();  // pair_owner_, wall_owner_ from State::pair_start, wall_start
 
   Model model_;
   State state_;
@@ -380,6 +384,7 @@ class Simulation {
   // Scratch of the step (not state: rewritten every step).
   std::vector<Vec3> pair_force_j_, pair_torque_j_;
   std::vector<std::int32_t> pair_owner_;  // particle i of each pair slot (the batch kernels)
+  std::vector<std::int32_t> wall_owner_;  // particle of each wall slot (the batch kernels)
   std::vector<Vec3> wall_force_on_wall_;
   std::vector<double> wall_kn_;
   std::vector<double> pair_kn_, pair_kt_, pair_kb_, wall_kt_;

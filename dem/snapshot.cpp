@@ -335,7 +335,7 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
   pair_kt_.assign(pairs, 0.0);
   pair_kb_.assign(pairs, 0.0);
   wall_kt_.assign(walls, 0.0);
-  index_pair_owners();
+  index_slot_owners();
 }
 
 std::uint64_t Simulation::state_hash() const {

@@ -1,6 +1,8 @@
-// The AVX-512 pair kernels (dem/batch_kernels.hpp) against the scalar contact pass: the same
-// forces, torques, histories, energies, cracks and time steps to round-off. Hertz–Mindlin on a
-// shaken pack where contacts form, slide, break and rebuild, and on a pair whose contact plane
+// The AVX-512 pair, wall and particle kernels (dem/batch_kernels.hpp) against the scalar contact
+// pass and integration: the same forces, torques, histories, energies, cracks and time steps to
+// round-off. Hertz–Mindlin on a
+// shaken pack between walls (one of them servo-driven) where contacts form, slide, break and
+// rebuild, and on a pair whose contact plane
 // turns fast enough for the rotation's exact rescaling branch; Li–Fjær on a bonded pack shaken
 // until bonds fail in all three modes' neighbourhood, so unbonded, bonded and broken contacts, new
 // contacts and failures (the scalar hand-back) all occur. Thread-count identity of the kernels:
@@ -41,6 +43,8 @@ Simulation shaken(bool vector_kernels) {
   sim.controls().local_damping = 0.1;
   sim.controls().track_energy = true;
   sim.set_wall_servo(Wall::z_max, 2e5, 0.5, 0.5);
+  // A probe-like group with a prescribed velocity (the particle kernel's other branch).
+  sim.prescribe_velocity(sim.define_group({3, 40, 41, 42, 200}), Vec3(0.02, -0.01, 0.03));
   return sim;
 }
 
@@ -70,15 +74,21 @@ TEST(HertzMindlinBatch, MatchesTheScalarPassToRoundOff) {
   const double f_scale = max_norm(scalar, &Simulation::force);
   ASSERT_GT(f_scale, 0.0);
   EXPECT_LT(max_difference(scalar, batch, &Simulation::force), 1e-12 * f_scale);
+  EXPECT_LT(max_difference(scalar, batch, &Simulation::torque),
+            1e-12 * max_norm(scalar, &Simulation::torque));
   const std::vector<ContactInfo> cs = scalar.contacts(), cb = batch.contacts();
   ASSERT_EQ(cs.size(), cb.size());
   ASSERT_GT(cs.size(), 500u);
+  int wall_contacts = 0;
   for (std::size_t c = 0; c < cs.size(); ++c) {
     ASSERT_EQ(cs[c].id_i, cb[c].id_i);
     ASSERT_EQ(cs[c].id_j, cb[c].id_j);
+    wall_contacts += cs[c].id_j < 0;
     EXPECT_NEAR(cs[c].overlap, cb[c].overlap, 1e-12 * cs[c].overlap + 1e-20);
     EXPECT_LT((cs[c].force_on_j - cb[c].force_on_j).norm(), 1e-12 * f_scale);
+    EXPECT_LT((cs[c].shear_force - cb[c].shear_force).norm(), 1e-12 * f_scale);
   }
+  ASSERT_GT(wall_contacts, 50);  // the wall kernel is exercised too
 
   // 300 steps with automatic Δt (the stiffness variant), the energy budget and neighbour
   // rebuilds: both runs see the same contacts come and go, slide and dissipate.
@@ -99,6 +109,21 @@ TEST(HertzMindlinBatch, MatchesTheScalarPassToRoundOff) {
   EXPECT_NEAR(eb.friction, es.friction, 1e-9 * es.friction);
   EXPECT_NEAR(eb.viscous, es.viscous, 1e-9 * es.viscous);
   EXPECT_NEAR(eb.elastic, es.elastic, 1e-9 * es.elastic);
+  ASSERT_GT(es.damping, 0.0);  // the local damping worked
+  EXPECT_NEAR(eb.damping, es.damping, 1e-9 * es.damping);
+  EXPECT_NEAR(eb.kinetic, es.kinetic, 1e-9 * es.kinetic);
+  EXPECT_NEAR(batch.velocity(41).x(), 0.02, 1e-15);  // the group kept its velocity
+  // The walls: stresses (the servo's wall z_max moved) and their contacts.
+  for (int w = 0; w < kWallCount; ++w) {
+    const double sigma = scalar.wall_stress(static_cast<Wall>(w));
+    ASSERT_GT(std::abs(sigma), 0.0) << "wall " << w;
+    EXPECT_NEAR(batch.wall_stress(static_cast<Wall>(w)), sigma, 1e-9 * std::abs(sigma))
+        << "wall " << w;
+  }
+  EXPECT_NE(scalar.state().wall_position[static_cast<int>(Wall::z_max)],
+            shaken(false).state().wall_position[static_cast<int>(Wall::z_max)]);
+  EXPECT_NEAR(batch.state().wall_position[static_cast<int>(Wall::z_max)],
+              scalar.state().wall_position[static_cast<int>(Wall::z_max)], 1e-12 * 1e-3);
 }
 
 TEST(HertzMindlinBatch, FastTurningContactPlaneKeepsTheShearForceAsTheScalarPass) {
