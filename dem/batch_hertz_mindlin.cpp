@@ -41,7 +41,7 @@ struct Response {
   V3 force;          // on j
   V3 shear_elastic;  // the new stored shear force
   D8 kn, kt, gamma_n;
-  D8 elastic, friction_work, viscous_work;  // kEnergy only (zero otherwise)
+  D8 elastic, friction_work, viscous_work;  // kEnergy only; zero outside `contact`
 };
 template <bool kEnergy, class EffectiveMass>
 GW_AVX512_INLINE Response hertz_mindlin(const LawLanes& c, __mmask8 contact, D8 r_star, D8 u,
@@ -85,17 +85,20 @@ GW_AVX512_INLINE Response hertz_mindlin(const LawLanes& c, __mmask8 contact, D8 
   if constexpr (kEnergy) {
     // HertzMindlinLaw::elastic_energy, and the dashpot work of compute()
     const D8 kt_safe = _mm512_mask_blend_pd(contact, one, r.kt);
-    r.elastic = add(mul(mul(mul(c.elastic_factor, contact_radius), u), u),
-                    mul(mul(half, dot(r.shear_elastic, r.shear_elastic)), rcp(kt_safe)));
-    r.viscous_work = mul(add(mul(mul(gamma_n, approach), approach), mul(gamma_t, dot(vt, vt))), dt);
+    r.elastic = _mm512_maskz_mov_pd(
+        contact, add(mul(mul(mul(c.elastic_factor, contact_radius), u), u),
+                     mul(mul(half, dot(r.shear_elastic, r.shear_elastic)), rcp(kt_safe))));
+    r.viscous_work = _mm512_maskz_mov_pd(
+        contact, mul(add(mul(mul(gamma_n, approach), approach), mul(gamma_t, dot(vt, vt))), dt));
   }
   return r;
 }
 
-// The i-side sums of the lanes in `contact`, in slot order, and the energies with kEnergy.
+// The i-side sums of lanes 0 .. count − 1 in slot order (lanes not in contact hold zeros), and
+// the energies with kEnergy.
 template <bool kEnergy>
-GW_AVX512_INLINE void subtract_in_slot_order(OwnerSums& sums_i, const std::int32_t* owner,
-                                             int count, __mmask8 contact, const V3& force,
+GW_AVX512_INLINE void subtract_in_slot_order(double* force_i, double* torque_i_sums,
+                                             const std::int32_t* owner, int count, const V3& force,
                                              const V3& torque_i, const Response& r,
                                              ChunkSums& sums) {
   alignas(64) double f[3][8], t[3][8];
@@ -104,8 +107,7 @@ GW_AVX512_INLINE void subtract_in_slot_order(OwnerSums& sums_i, const std::int32
   alignas(64) double e[3][8];
   if constexpr (kEnergy) spill(r.elastic, r.friction_work, r.viscous_work, e);
   for (int l = 0; l < count; ++l) {
-    if (!(contact >> l & 1)) continue;
-    sums_i.subtract(owner[l], f[0][l], f[1][l], f[2][l], t[0][l], t[1][l], t[2][l]);
+    subtract_lane(force_i, torque_i_sums, owner[l], f, t, l);
     if constexpr (kEnergy) {
       sums.elastic += e[0][l];
       sums.friction += e[1][l];
@@ -128,7 +130,6 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
   const LawLanes c = law_lanes(law);
   static const Interleave interleave = make_interleave();
   const Interleave t = interleave;
-  OwnerSums sums_i{a.force, a.torque};
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     const SlotBatch b = load_slot_batch(a, kb, k_end);
     const int count = b.count;
@@ -191,11 +192,11 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
       _mm512_mask_storeu_pd(a.kb + kb, lanes, zero);
     }
     if (!contact) continue;
-    // i-side resultants in slot order, as the scalar pass sums them.
-    subtract_in_slot_order<kEnergy>(sums_i, b.owner, count, contact, resp.force, torque_i, resp,
+    // i-side resultants in slot order, as the scalar pass sums them (torque_i: +0 where not in
+    // contact, as (±0) + (+0) is +0).
+    subtract_in_slot_order<kEnergy>(a.force, a.torque, b.owner, count, resp.force, torque_i, resp,
                                     sums);
   }
-  sums_i.flush();
 }
 
 template <bool kEnergy, bool kStiffness>
@@ -213,7 +214,6 @@ void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinConstan
   const D8 wall_velocity = _mm512_maskz_loadu_pd(0x3F, a.wall_velocity);
   static const Interleave interleave = make_interleave();
   const Interleave t = interleave;
-  OwnerSums sums_i{a.force, a.torque};
   const __m256i three = _mm256_set1_epi32(3);
   for (int kb = ws[first]; kb < k_end; kb += 8) {
     const int count = k_end - kb < 8 ? k_end - kb : 8;
@@ -262,7 +262,7 @@ void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinConstan
       const V3 h = zero_unless(contact & was_active, load3(t, run, hist));
       auto m_eff = [&] { return rcp(gather1(contact, vi, a.inverse_mass)); };
       resp = hertz_mindlin<kEnergy>(c, contact, ri, u, m_eff, n, vn, vt, h, dt);
-      torque_i = scale(li, cross(n, resp.force));
+      torque_i = zero_unless(contact, scale(li, cross(n, resp.force)));
     }
     store3(t, run, a.force_on_wall + 3 * kb, resp.force);
     store3(t, run, hist, resp.shear_elastic);
@@ -274,10 +274,9 @@ void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinConstan
     if constexpr (kStiffness)
       _mm512_mask_storeu_pd(a.kt + kb, lanes, _mm512_maskz_mov_pd(contact, resp.kt));
     if (!contact) continue;
-    subtract_in_slot_order<kEnergy>(sums_i, owner, count, contact, resp.force, torque_i, resp,
+    subtract_in_slot_order<kEnergy>(a.force, a.torque, owner, count, resp.force, torque_i, resp,
                                     sums);
   }
-  sums_i.flush();
 }
 
 template void hertz_mindlin_pair_batch<true, true>(const PairSlotArrays&,

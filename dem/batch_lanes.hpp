@@ -167,41 +167,22 @@ GW_AVX512_INLINE void store3(const Interleave& t, const RunMask& m, double* base
   }
 }
 
-// The i-side sums of a chunk's particles, slot by slot in slot order: held in registers while
-// consecutive slots have the same particle (slots are sorted by it), written back when it changes,
-// so a particle's sum is the scalar pass's sequence of subtractions without a store and reload
-// per slot. flush() before anything else writes a particle's sums (a scalar hand-back).
-struct OwnerSums {
-  double* force;
-  double* torque;
-  int owner = -1;
-  double f[3] = {}, t[3] = {};
-  GW_AVX512_INLINE void flush() {
-    if (owner < 0) return;
-    for (int c = 0; c < 3; ++c) {
-      force[3 * owner + c] = f[c];
-      torque[3 * owner + c] = t[c];
-    }
-    owner = -1;
+// Subtracts lane l's force and torque (spilled rows) from its particle's i-side sums, in memory.
+// The kernels take every lane up to the batch's count this way, in slot order, without a test:
+// a lane not in contact holds +0, which subtracts exactly (x − (+0) = x for every x, −0
+// included). A branch on the lane's contact, or on whether the particle changed (to keep its sums
+// in registers meanwhile), is mispredicted often enough to cost 7–9 % of a Hertz–Mindlin step
+// each (bench/README.md); the store-to-load forwarding between a particle's consecutive slots
+// costs less.
+GW_AVX512_INLINE void subtract_lane(double* force, double* torque, int particle,
+                                    const double (&f)[3][8], const double (&t)[3][8], int l) {
+  double* const fo = force + 3 * particle;
+  double* const to = torque + 3 * particle;
+  for (int c = 0; c < 3; ++c) {
+    fo[c] -= f[c][l];
+    to[c] -= t[c][l];
   }
-  GW_AVX512_INLINE void subtract(int particle, double fx, double fy, double fz, double tx,
-                                 double ty, double tz) {
-    if (particle != owner) {
-      flush();
-      owner = particle;
-      for (int c = 0; c < 3; ++c) {
-        f[c] = force[3 * particle + c];
-        t[c] = torque[3 * particle + c];
-      }
-    }
-    f[0] -= fx;
-    f[1] -= fy;
-    f[2] -= fz;
-    t[0] -= tx;
-    t[1] -= ty;
-    t[2] -= tz;
-  }
-};
+}
 
 // 8 × 8 transpose in registers (its own inverse): rows of slots ↔ one register per field.
 GW_AVX512_INLINE void transpose8(D8 (&r)[8]) {

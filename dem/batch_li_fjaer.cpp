@@ -59,7 +59,6 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
   const __m512i broken_code = _mm512_set1_epi64(static_cast<long long>(LiFjaerLaw::State::broken));
   static const Interleave interleave = make_interleave();
   const Interleave t = interleave;
-  OwnerSums sums_i{a.force, a.torque};
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     const SlotBatch b = load_slot_batch(a, kb, k_end);
     const int count = b.count;
@@ -270,21 +269,22 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
     }
 
     if (!(live | to_scalar)) continue;
-    // i-side resultants and energies in slot order, as the scalar pass sums them.
+    // i-side resultants and energies in slot order, as the scalar pass sums them; lanes not live
+    // subtract and add zeros (subtract_lane), a slot handed back runs in its place.
+    const __mmask8 summed = static_cast<__mmask8>(live & ~to_scalar);
     alignas(64) double f[3][8], tq[3][8], e[3][8];
-    spill(force, f);
-    spill(torque_i, tq);
+    spill(zero_unless(summed, force), f);
+    spill(zero_unless(summed, torque_i), tq);
     if constexpr (kEnergy) {
-      spill(elastic, friction_work, plastic_work, e);
+      spill(_mm512_maskz_mov_pd(summed, elastic), _mm512_maskz_mov_pd(summed, friction_work),
+            _mm512_maskz_mov_pd(summed, plastic_work), e);
     }
     for (int l = 0; l < count; ++l) {
-      if (to_scalar >> l & 1) {
-        sums_i.flush();
+      if (to_scalar >> l & 1) [[unlikely]] {
         scalar.run(scalar.context, kb + l, owner[l]);
         continue;
       }
-      if (!(live >> l & 1)) continue;
-      sums_i.subtract(owner[l], f[0][l], f[1][l], f[2][l], tq[0][l], tq[1][l], tq[2][l]);
+      subtract_lane(a.force, a.torque, owner[l], f, tq, l);
       if constexpr (kEnergy) {
         sums.elastic += e[0][l];
         sums.friction += e[1][l];
@@ -292,7 +292,6 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
       }
     }
   }
-  sums_i.flush();
 }
 
 template void li_fjaer_pair_batch<true, true>(const PairSlotArrays&, const LiFjaerLaw::Prepared&,
