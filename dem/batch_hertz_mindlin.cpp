@@ -138,8 +138,6 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
     const V3 d = b.d;
     const D8 dist2 = b.dist2, ri = b.ri, rj = b.rj, rsum = b.rsum;
     const RunMask run = run_mask(count);
-    double* const fj_out = a.force_j + 3 * kb;
-    double* const tj_out = a.torque_j + 3 * kb;
     double* const hist = a.history + 3 * kb;
     const __mmask8 candidate = was_active | touching;
 
@@ -181,8 +179,7 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
       torque_j = sub({zero, zero, zero}, scale(lj, nxf));
       torque_i = add(scale(li, nxf), {zero, zero, zero});
     }
-    store3(t, run, fj_out, resp.force);
-    store3(t, run, tj_out, torque_j);
+    store_load_j(a, kb, count, lanes, resp.force, torque_j);
     store3(t, run, hist, resp.shear_elastic);
     _mm512_mask_storeu_pd(a.pair_overlap + kb, lanes, _mm512_maskz_mov_pd(contact, u));
     _mm_mask_storeu_epi8(a.pair_active + kb, lanes, _mm_maskz_mov_epi8(contact, _mm_set1_epi8(1)));

@@ -60,10 +60,12 @@ struct PairSlotArrays {
   const std::int32_t* pair_j;
   std::uint8_t* pair_active;
   double* pair_overlap;
-  double* history;   // the law's History per slot, as doubles (see each kernel)
-  double* force_j;   // 3 per slot: force on j
-  double* torque_j;  // 3 per slot: torque on j
-  double* kn;        // per slot (written only with stiffness)
+  double* history;  // the law's History per slot, as doubles (see each kernel)
+  // Force and torque on j, 6 doubles per slot at the slot's place in the incoming lists
+  // (incoming_position[k]), so that the gather reads a particle's in one run.
+  double* load_j;
+  const std::int32_t* incoming_position;
+  double* kn;  // per slot (written only with stiffness)
   double* kt;
   double* kb;
   double* force;   // 3 per particle: i-side resultant of the pairs (the pass adds the walls)
@@ -133,10 +135,8 @@ struct ParticleStepArrays {
   double* force;                     // 3 per particle: the i-side sums in, the whole resultant out
   double* torque;                    // 3 per particle
   const double* reference_position;  // 3 per particle, of the neighbour list
-  const double* force_j;             // 3 per pair slot
-  const double* torque_j;            // 3 per pair slot
+  const double* load_j;  // force and torque on j, 6 per incoming position (PairSlotArrays)
   const std::int32_t* incoming_start;
-  const std::int32_t* incoming_slot;
   const double* inverse_mass;
   const double* inverse_inertia;
   const std::uint16_t* group_of;  // 0, or 1 + the group whose velocity the particle takes

@@ -141,14 +141,6 @@ GW_AVX512_INLINE RunMask run_mask(int count) {
   return {{static_cast<__mmask8>(bits), static_cast<__mmask8>(bits >> 8),
            static_cast<__mmask8>(bits >> 16)}};
 }
-// The same for the lanes set in m.
-GW_AVX512_INLINE RunMask lane_run_mask(__mmask8 m) {
-  unsigned bits = 0;
-  for (int l = 0; l < 8; ++l)
-    if (m >> l & 1) bits |= 7u << (3 * l);
-  return {{static_cast<__mmask8>(bits), static_cast<__mmask8>(bits >> 8),
-           static_cast<__mmask8>(bits >> 16)}};
-}
 GW_AVX512_INLINE V3 load3(const Interleave& t, const RunMask& m, const double* base) {
   const D8 b0 = _mm512_maskz_loadu_pd(m.block[0], base);
   const D8 b1 = _mm512_maskz_loadu_pd(m.block[1], base + 8);
@@ -205,6 +197,19 @@ GW_AVX512_INLINE void transpose8(D8 (&r)[8]) {
     r[c] = _mm512_permutex2var_pd(q[c], half_lo, q[c + 4]);
     r[c + 4] = _mm512_permutex2var_pd(q[c], half_hi, q[c + 4]);
   }
+}
+
+// The force and torque on j of the lanes in m (of the slots kb ..), each as one 6-double record
+// at its slot's incoming position (PairSlotArrays::load_j).
+GW_AVX512_INLINE void store_load_j(const PairSlotArrays& a, int kb, int count, __mmask8 m,
+                                   const V3& force, const V3& torque) {
+  const D8 zero = _mm512_setzero_pd();
+  D8 rows[8] = {force.x, force.y, force.z, torque.x, torque.y, torque.z, zero, zero};
+  transpose8(rows);
+  for (int l = 0; l < count; ++l)
+    if (m >> l & 1)
+      _mm512_mask_storeu_pd(a.load_j + 6 * static_cast<std::ptrdiff_t>(a.incoming_position[kb + l]),
+                            0x3F, rows[l]);
 }
 
 // What every pair kernel reads first of the slots kb .. kb + count − 1 of a chunk: the two

@@ -57,8 +57,6 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
   const __m512i state_bits = _mm512_set1_epi64(0xFF);
   const __m512i bonded_code = _mm512_set1_epi64(static_cast<long long>(LiFjaerLaw::State::bonded));
   const __m512i broken_code = _mm512_set1_epi64(static_cast<long long>(LiFjaerLaw::State::broken));
-  static const Interleave interleave = make_interleave();
-  const Interleave t = interleave;
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     const SlotBatch b = load_slot_batch(a, kb, k_end);
     const int count = b.count;
@@ -239,9 +237,7 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
 
     // Stores of every slot the scalar pass does not take; ended and idle slots get zeros.
     const __mmask8 store = static_cast<__mmask8>(lanes & ~to_scalar);
-    const RunMask store_run = lane_run_mask(store);
-    store3(t, store_run, a.force_j + 3 * kb, zero_unless(live, force));
-    store3(t, store_run, a.torque_j + 3 * kb, zero_unless(live, torque_j));
+    store_load_j(a, kb, count, store, zero_unless(live, force), zero_unless(live, torque_j));
     {
       const V3 f_kept = zero_unless(live, fs), m_kept = zero_unless(live, m);
       D8 h[8] = {f_kept.x,

@@ -74,12 +74,8 @@ void particle_step_batch(const ParticleStepArrays& a, int first, int last, Parti
         s[3 + c] = a.torque[3 * p + c];
       }
       for (int q = a.incoming_start[p]; q < a.incoming_start[p + 1]; ++q) {
-        const double* fj = a.force_j + 3 * static_cast<std::ptrdiff_t>(a.incoming_slot[q]);
-        const double* tj = a.torque_j + 3 * static_cast<std::ptrdiff_t>(a.incoming_slot[q]);
-        for (int c = 0; c < 3; ++c) {
-          s[c] += fj[c];
-          s[3 + c] += tj[c];
-        }
+        const double* load = a.load_j + 6 * static_cast<std::ptrdiff_t>(q);
+        for (int c = 0; c < 6; ++c) s[c] += load[c];
       }
       for (int c = 0; c < 6; ++c) g[c][l] = s[c];
       grouped |= a.group_of[p] != 0;

@@ -34,8 +34,14 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
   std::uint8_t* pa = st.pair_active.data();
   double* po = st.pair_overlap.data();
   PH* hist = ph.data();
-  Vec3* fj = s.pair_force_j_.data();
-  Vec3* tj = s.pair_torque_j_.data();
+  double* load_j = s.pair_load_j_.data();
+  const std::int32_t* inc_pos = s.incoming_position_.data();
+  // Slot k's force and torque on j (6 doubles at its incoming position, see Simulation).
+  auto set_load_j = [&](int k, const Vec3& force, const Vec3& torque) {
+    double* load = load_j + 6 * static_cast<std::ptrdiff_t>(inc_pos[k]);
+    Vec3::Map(load) = force;
+    Vec3::Map(load + 3) = torque;
+  };
   double* pkn = s.pair_kn_.data();
   double* pkt = s.pair_kt_.data();
   double* pkb = s.pair_kb_.data();
@@ -71,8 +77,8 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
                                               pa,
                                               po,
                                               reinterpret_cast<double*>(hist),
-                                              raw(fj),
-                                              raw(tj),
+                                              load_j,
+                                              inc_pos,
                                               pkn,
                                               pkt,
                                               pkb,
@@ -122,8 +128,7 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
     const double dist2 = d.squaredNorm();
     const double rsum = ri + r[j];
     if (!pa[k] && dist2 >= rsum * rsum) {
-      fj[k].setZero();
-      tj[k].setZero();
+      set_load_j(k, Vec3::Zero(), Vec3::Zero());
       if constexpr (kStiffness) pkn[k] = pkt[k] = pkb[k] = 0.0;
       return;
     }
@@ -140,8 +145,7 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
       h = PH{};
       pa[k] = 0;
       po[k] = 0.0;
-      fj[k].setZero();
-      tj[k].setZero();
+      set_load_j(k, Vec3::Zero(), Vec3::Zero());
       if constexpr (kStiffness) pkn[k] = pkt[k] = pkb[k] = 0.0;
       return;
     }
@@ -209,8 +213,7 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
     }
     const Vec3 force = resp.force_on_j;
     const Vec3 nxf = nrm.cross(force);
-    fj[k] = force;
-    tj[k] = resp.moment_on_j - lj * nxf;
+    set_load_j(k, force, resp.moment_on_j - lj * nxf);
     fi -= force;
     ti -= li * nxf + resp.moment_on_j;
   };

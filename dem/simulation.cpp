@@ -360,8 +360,7 @@ void Simulation::rebuild_neighbours() {
   release(old_walls);
   // The step scratch is rewritten by the next contact pass (and zeroed below): drop it before
   // the histories are remapped, so it never coexists with two copies of them.
-  release(pair_force_j_);
-  release(pair_torque_j_);
+  release(pair_load_j_);
   release(pair_kn_);
   release(pair_kt_);
   release(pair_kb_);
@@ -398,8 +397,7 @@ void Simulation::rebuild_neighbours() {
 
   // Scratch sized once per rebuild (never in the step loop).
   index_slot_owners();
-  pair_force_j_.assign(pairs, Vec3::Zero());
-  pair_torque_j_.assign(pairs, Vec3::Zero());
+  pair_load_j_.assign(6 * pairs, 0.0);
   wall_force_on_wall_.assign(wall_slots, Vec3::Zero());
   wall_kn_.assign(wall_slots, 0.0);
   Kernels<LinearLaw, LinearLaw>::size_stiffness_scratch(*this);
@@ -436,6 +434,9 @@ void Simulation::index_slot_owners() {
   };
   index(st.pair_start, st.pair_j.size(), pair_owner_);
   index(st.wall_start, st.wall_of.size(), wall_owner_);
+  incoming_position_.resize(st.incoming_slot.size());
+  for (std::size_t q = 0; q < st.incoming_slot.size(); ++q)
+    incoming_position_[st.incoming_slot[q]] = static_cast<std::int32_t>(q);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -571,13 +572,11 @@ void Simulation::do_step(bool integrate) {
   Vec3* const force = st.force.data();
   Vec3* const torque = st.torque.data();
   const Vec3* const reference_position = st.reference_position.data();
-  const Vec3* const force_j = pair_force_j_.data();
-  const Vec3* const torque_j = pair_torque_j_.data();
+  const double* const load_j = pair_load_j_.data();
   const double* const inverse_mass = st.inverse_mass.data();
   const double* const inverse_inertia = st.inverse_inertia.data();
   const std::uint16_t* const group_of = st.group_of.data();
   const std::int32_t* const incoming_start = st.incoming_start.data();
-  const std::int32_t* const incoming_slot = st.incoming_slot.data();
   // The same step eight particles at a time where the CPU has AVX-512 (dem/batch_kernels.hpp).
   const bool particles_batched = integrate && vector_kernels_ && batch_kernels_supported();
   ParticleStepArrays particle_arrays{};
@@ -589,10 +588,8 @@ void Simulation::do_step(bool integrate) {
                        raw(force),
                        raw(torque),
                        reinterpret_cast<const double*>(reference_position),
-                       reinterpret_cast<const double*>(force_j),
-                       reinterpret_cast<const double*>(torque_j),
+                       load_j,
                        incoming_start,
-                       incoming_slot,
                        inverse_mass,
                        inverse_inertia,
                        group_of,
@@ -714,9 +711,8 @@ void Simulation::do_step(bool integrate) {
         Vec3 f = force[p];
         Vec3 t = torque[p];
         for (int q = incoming_start[p]; q < incoming_start[p + 1]; ++q) {
-          const int k = incoming_slot[q];
-          f += force_j[k];
-          t += torque_j[k];
+          f += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q));
+          t += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q) + 3);
         }
         force[p] = f;
         torque[p] = t;
@@ -860,10 +856,10 @@ void Simulation::do_step(bool integrate) {
     // Name a contact with a non-finite force if there is one.
     std::int32_t other = SimulationFailure::kNoPartner;
     for (int k = st.pair_start[bad]; k < st.pair_start[bad + 1]; ++k)
-      if (!pair_force_j_[k].allFinite()) other = st.id[st.pair_j[k]];
+      if (!pair_force_on_j(k).allFinite()) other = st.id[st.pair_j[k]];
     for (int q = st.incoming_start[bad]; q < st.incoming_start[bad + 1]; ++q) {
       const int k = st.incoming_slot[q];
-      if (!pair_force_j_[k].allFinite()) {
+      if (!pair_force_on_j(k).allFinite()) {
         const int owner =
             static_cast<int>(std::upper_bound(st.pair_start.begin(), st.pair_start.end(), k) -
                              st.pair_start.begin()) -
@@ -1054,7 +1050,7 @@ std::vector<ContactInfo> Simulation::contacts() const {
       c.normal = d / dist;
       c.overlap = st.radius[i] + st.radius[j] - dist;
       c.point = st.position[i] + (st.radius[i] - 0.5 * c.overlap) * c.normal;
-      c.force_on_j = pair_force_j_[k];
+      c.force_on_j = pair_force_on_j(k);
       c.normal_force = c.force_on_j.dot(c.normal);
       c.shear_force = c.force_on_j - c.normal_force * c.normal;
       out.push_back(c);
@@ -1084,7 +1080,7 @@ std::vector<ContactInfo> Simulation::contacts() const {
 int Simulation::contact_count() const {
   int c = 0;
   for (std::size_t k = 0; k < state_.pair_active.size(); ++k)
-    if (state_.pair_active[k] && pair_force_j_[k].squaredNorm() > 0.0) ++c;
+    if (state_.pair_active[k] && pair_force_on_j(k).squaredNorm() > 0.0) ++c;
   return c;
 }
 
@@ -1179,7 +1175,7 @@ double Simulation::unbalanced_force_ratio() const {
   int c = 0;
   for (std::size_t k = 0; k < st.pair_active.size(); ++k)
     if (st.pair_active[k]) {
-      sum_contact += pair_force_j_[k].norm();
+      sum_contact += pair_force_on_j(k).norm();
       ++c;
     }
   for (std::size_t k = 0; k < st.wall_active.size(); ++k)

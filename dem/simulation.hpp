@@ -375,14 +375,25 @@ class Simulation {
   void estimate_timestep_now();
   void apply_true_masses();
   void do_step(bool integrate);
-  void index_slot_owners();  // pair_owner_, wall_owner_ from State::pair_start, wall_start
+  // pair_owner_, wall_owner_, incoming_position_ from State::pair_start, wall_start and
+  // incoming_slot
+  void index_slot_owners();
 
   Model model_;
   State state_;
   int threads_ = 0;
   bool vector_kernels_ = true;
   // Scratch of the step (not state: rewritten every step).
-  std::vector<Vec3> pair_force_j_, pair_torque_j_;
+  // Force and torque on j of each pair slot, 6 doubles at the slot's place in the incoming lists
+  // (incoming_position_), so that the gather reads each particle's in one run.
+  std::vector<double> pair_load_j_;
+  std::vector<std::int32_t> incoming_position_;  // of each pair slot in State::incoming_slot
+  Vec3 pair_force_on_j(std::size_t k) const {
+    return Vec3::Map(pair_load_j_.data() + 6 * static_cast<std::size_t>(incoming_position_[k]));
+  }
+  Vec3 pair_torque_on_j(std::size_t k) const {
+    return Vec3::Map(pair_load_j_.data() + 6 * static_cast<std::size_t>(incoming_position_[k]) + 3);
+  }
   std::vector<std::int32_t> pair_owner_;  // particle i of each pair slot (the batch kernels)
   std::vector<std::int32_t> wall_owner_;  // particle of each wall slot (the batch kernels)
   std::vector<Vec3> wall_force_on_wall_;

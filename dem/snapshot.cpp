@@ -180,9 +180,14 @@ void Simulation::serialize(std::vector<unsigned char>& out) const {
     w.put(k.normal_stress);
     w.put(k.shear_stress);
   }
-  // Last step's contact forces (measurements).
-  w.put_vector(pair_force_j_);
-  w.put_vector(pair_torque_j_);
+  // Last step's contact forces (measurements), in slot order.
+  std::vector<Vec3> force_j(st.pair_j.size()), torque_j(force_j.size());
+  for (std::size_t k = 0; k < force_j.size(); ++k) {
+    force_j[k] = pair_force_on_j(k);
+    torque_j[k] = pair_torque_on_j(k);
+  }
+  w.put_vector(force_j);
+  w.put_vector(torque_j);
   w.put_vector(wall_force_on_wall_);
   w.put_vector(wall_kn_);
 }
@@ -327,8 +332,6 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
       std::visit([&](const auto& a) { return a.history.size() == walls; }, st.wall_history);
   if (!ok) throw SnapshotError("snapshot does not match this model (array sizes differ)");
   state_ = std::move(st);
-  pair_force_j_ = std::move(force_j);
-  pair_torque_j_ = std::move(torque_j);
   wall_force_on_wall_ = std::move(wall_force);
   wall_kn_ = std::move(wall_kn);
   pair_kn_.assign(pairs, 0.0);
@@ -336,6 +339,12 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
   pair_kb_.assign(pairs, 0.0);
   wall_kt_.assign(walls, 0.0);
   index_slot_owners();
+  pair_load_j_.resize(6 * pairs);
+  for (std::size_t k = 0; k < pairs; ++k) {
+    double* load = pair_load_j_.data() + 6 * static_cast<std::size_t>(incoming_position_[k]);
+    Vec3::Map(load) = force_j[k];
+    Vec3::Map(load + 3) = torque_j[k];
+  }
 }
 
 std::uint64_t Simulation::state_hash() const {
