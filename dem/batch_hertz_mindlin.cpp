@@ -28,7 +28,7 @@ struct LawLanes {
   D8 two_e_star, eight_g_star, friction, damping, shear_ratio, elastic_factor;
   bool damped;
 };
-LawLanes law_lanes(const HertzMindlinConstants& law) {
+LawLanes law_lanes(const HertzMindlinLaw::Prepared& law) {
   return {splat(2.0 * law.e_star), splat(8.0 * law.g_star),        splat(law.friction),
           splat(law.damping),      splat(law.shear_damping_ratio), splat(8.0 / 15.0 * law.e_star),
           law.damping > 0.0};
@@ -119,8 +119,8 @@ GW_AVX512_INLINE void subtract_in_slot_order(double* force_i, double* torque_i_s
 }  // namespace
 
 template <bool kEnergy, bool kStiffness>
-void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstants& law, int first,
-                              int last, ChunkSums& sums) {
+void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinLaw::Prepared& law,
+                              int first, int last, ChunkSums& sums) {
   const std::int32_t* ps = a.pair_start;
   zero_particle_sums(a, first, last);
   const int k_end = ps[last];
@@ -197,8 +197,8 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstan
 }
 
 template <bool kEnergy, bool kStiffness>
-void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinConstants& law, int first,
-                              int last, ChunkSums& sums) {
+void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinLaw::Prepared& law,
+                              int first, int last, ChunkSums& sums) {
   const std::int32_t* ws = a.wall_start;
   const int k_end = ws[last];
   const D8 zero = _mm512_setzero_pd();
@@ -277,29 +277,29 @@ void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinConstan
 }
 
 template void hertz_mindlin_pair_batch<true, true>(const PairSlotArrays&,
-                                                   const HertzMindlinConstants&, int, int,
+                                                   const HertzMindlinLaw::Prepared&, int, int,
                                                    ChunkSums&);
 template void hertz_mindlin_pair_batch<true, false>(const PairSlotArrays&,
-                                                    const HertzMindlinConstants&, int, int,
+                                                    const HertzMindlinLaw::Prepared&, int, int,
                                                     ChunkSums&);
 template void hertz_mindlin_pair_batch<false, true>(const PairSlotArrays&,
-                                                    const HertzMindlinConstants&, int, int,
+                                                    const HertzMindlinLaw::Prepared&, int, int,
                                                     ChunkSums&);
 template void hertz_mindlin_pair_batch<false, false>(const PairSlotArrays&,
-                                                     const HertzMindlinConstants&, int, int,
+                                                     const HertzMindlinLaw::Prepared&, int, int,
                                                      ChunkSums&);
 
 template void hertz_mindlin_wall_batch<true, true>(const WallSlotArrays&,
-                                                   const HertzMindlinConstants&, int, int,
+                                                   const HertzMindlinLaw::Prepared&, int, int,
                                                    ChunkSums&);
 template void hertz_mindlin_wall_batch<true, false>(const WallSlotArrays&,
-                                                    const HertzMindlinConstants&, int, int,
+                                                    const HertzMindlinLaw::Prepared&, int, int,
                                                     ChunkSums&);
 template void hertz_mindlin_wall_batch<false, true>(const WallSlotArrays&,
-                                                    const HertzMindlinConstants&, int, int,
+                                                    const HertzMindlinLaw::Prepared&, int, int,
                                                     ChunkSums&);
 template void hertz_mindlin_wall_batch<false, false>(const WallSlotArrays&,
-                                                     const HertzMindlinConstants&, int, int,
+                                                     const HertzMindlinLaw::Prepared&, int, int,
                                                      ChunkSums&);
 
 }  // namespace grainwave::dem

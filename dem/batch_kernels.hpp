@@ -29,6 +29,7 @@
 // Simulation::set_vector_kernels() has not switched them off.
 #include <cstdint>
 
+#include "dem/hertz_mindlin_law.hpp"
 #include "dem/li_fjaer_law.hpp"
 
 namespace grainwave::dem {
@@ -81,18 +82,16 @@ struct ScalarPairSlot {
   void (*run)(void* context, int slot, int particle);
 };
 
-// Hertz–Mindlin: History = the stored elastic shear force (3 doubles per slot).
-struct HertzMindlinConstants {
-  double e_star, g_star, damping, friction, shear_damping_ratio;  // HertzMindlinLaw::Prepared
-};
+// Hertz–Mindlin: History = the stored elastic shear force (3 doubles per slot); the law's
+// constants as HertzMindlinLaw::prepare() derives them.
 
 // Pair contacts of particles [first, last): writes force/torque of those particles (the i-side
 // sums of their pair slots, from zero), force_j/torque_j, histories, activity and overlap of
 // their slots, the stiffnesses with kStiffness, and adds the chunk's stored elastic energy and
 // dissipation to `sums` with kEnergy. Call only if batch_kernels_supported().
 template <bool kEnergy, bool kStiffness>
-void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinConstants& law, int first,
-                              int last, ChunkSums& sums);
+void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinLaw::Prepared& law,
+                              int first, int last, ChunkSums& sums);
 
 // What the wall slots of a chunk read and write. A wall is a plane at wall_position[w] normal to
 // axis w / 2, facing the box (its outward normal, from the particle to the wall: −e for w even, +e
@@ -124,8 +123,8 @@ struct WallSlotArrays {
 // force_on_wall, histories, activity, overlap and stiffnesses of their wall slots, and adds the
 // energies to `sums` with kEnergy. Call only if batch_kernels_supported().
 template <bool kEnergy, bool kStiffness>
-void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinConstants& law, int first,
-                              int last, ChunkSums& sums);
+void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinLaw::Prepared& law,
+                              int first, int last, ChunkSums& sums);
 
 // The step's gather and leapfrog of the particles (dem/simulation.cpp, Simulation::do_step 4.).
 struct ParticleStepArrays {

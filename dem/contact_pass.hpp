@@ -224,9 +224,7 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
     const int end = std::min(n, (c + 1) * kChunk);
     if (batched) {
       if constexpr (std::is_same_v<PL, HertzMindlinLaw>) {
-        hertz_mindlin_pair_batch<kEnergy, kStiffness>(
-            slots, {pp.e_star, pp.g_star, pp.damping, pp.friction, pp.shear_damping_ratio},
-            c * kChunk, end, cs);
+        hertz_mindlin_pair_batch<kEnergy, kStiffness>(slots, pp, c * kChunk, end, cs);
       } else if constexpr (std::is_same_v<PL, LiFjaerLaw>) {
         struct Context {
           decltype(pair_slot)* slot;
@@ -332,9 +330,7 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
     // After the chunk's pairs, as the scalar pass takes a particle's walls after its pairs.
     if (walls_batched) {
       if constexpr (std::is_same_v<WL, HertzMindlinLaw>)
-        hertz_mindlin_wall_batch<kEnergy, kStiffness>(
-            wall_slots, {wp.e_star, wp.g_star, wp.damping, wp.friction, wp.shear_damping_ratio},
-            c * kChunk, end, cs);
+        hertz_mindlin_wall_batch<kEnergy, kStiffness>(wall_slots, wp, c * kChunk, end, cs);
     }
     sums[c] = cs;
   }
