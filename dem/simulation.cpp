@@ -408,8 +408,12 @@ void Simulation::rebuild_neighbours() {
   ++st.rebuilds;
 }
 
+bool Simulation::kernels_available() const {
+  return vector_kernels_ && batch_kernels_supported();
+}
+
 bool Simulation::pair_kernel_vectorized() const {
-  if (!vector_kernels_ || !batch_kernels_supported()) return false;
+  if (!kernels_available()) return false;
   if (std::holds_alternative<LawChoice<HertzMindlinLaw>>(model_.pair_law)) return true;
 #if defined(GRAINWAVE_WITH_LI_FJAER)
   if (const auto* law = std::get_if<LawChoice<LiFjaerLaw>>(&model_.pair_law))
@@ -419,8 +423,7 @@ bool Simulation::pair_kernel_vectorized() const {
 }
 
 bool Simulation::wall_kernel_vectorized() const {
-  return vector_kernels_ && batch_kernels_supported() &&
-         std::holds_alternative<LawChoice<HertzMindlinLaw>>(model_.wall_law);
+  return kernels_available() && std::holds_alternative<LawChoice<HertzMindlinLaw>>(model_.wall_law);
 }
 
 void Simulation::index_slot_owners() {
@@ -578,7 +581,7 @@ void Simulation::do_step(bool integrate) {
   const std::uint16_t* const group_of = st.group_of.data();
   const std::int32_t* const incoming_start = st.incoming_start.data();
   // The same step eight particles at a time where the CPU has AVX-512 (dem/batch_kernels.hpp).
-  const bool particles_batched = integrate && vector_kernels_ && batch_kernels_supported();
+  const bool particles_batched = integrate && kernels_available();
   ParticleStepArrays particle_arrays{};
   if (particles_batched) {
     auto raw = [](auto* vec3s) { return reinterpret_cast<double*>(vec3s); };

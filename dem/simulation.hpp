@@ -375,6 +375,8 @@ class Simulation {
   void estimate_timestep_now();
   void apply_true_masses();
   void do_step(bool integrate);
+  // The vector kernels are switched on and this CPU runs them (each kernel adds its own terms).
+  bool kernels_available() const;
   // pair_owner_, wall_owner_, incoming_position_ from State::pair_start, wall_start and
   // incoming_slot
   void index_slot_owners();
