@@ -128,8 +128,7 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinLaw::Pr
   const D8 half = splat(0.5);
   const D8 dt = splat(a.dt);
   const LawLanes c = law_lanes(law);
-  static const Interleave interleave = make_interleave();
-  const Interleave t = interleave;
+  const Interleave t = interleave_table();  // a copy the loop keeps in registers
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     const SlotBatch b = load_slot_batch(a, kb, k_end);
     const int count = b.count;
@@ -209,8 +208,7 @@ void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinLaw::Pr
   const LawLanes c = law_lanes(law);
   const D8 wall_position = _mm512_maskz_loadu_pd(0x3F, a.wall_position);
   const D8 wall_velocity = _mm512_maskz_loadu_pd(0x3F, a.wall_velocity);
-  static const Interleave interleave = make_interleave();
-  const Interleave t = interleave;
+  const Interleave t = interleave_table();  // a copy the loop keeps in registers
   const __m256i three = _mm256_set1_epi32(3);
   for (int kb = ws[first]; kb < k_end; kb += 8) {
     const int count = k_end - kb < 8 ? k_end - kb : 8;

@@ -132,6 +132,12 @@ inline Interleave make_interleave() {
   }
   return t;
 }
+// The kernels' one table (built on first use).
+inline const Interleave& interleave_table() {
+  static const Interleave table = make_interleave();
+  return table;
+}
+
 // The masks of the three registers for the first `count` elements (3 count doubles).
 struct RunMask {
   __mmask8 block[3];

@@ -47,8 +47,7 @@ GW_AVX512_INLINE int first_lane(__mmask8 m) {
 
 template <bool kEnergy>
 void particle_step_batch(const ParticleStepArrays& a, int first, int last, ParticleStepSums& sums) {
-  static const Interleave interleave = make_interleave();
-  const Interleave t = interleave;
+  const Interleave t = interleave_table();  // a copy the loop keeps in registers
   const double dt_s = a.dt;
   const D8 zero = _mm512_setzero_pd();
   const D8 half = splat(0.5);
@@ -64,7 +63,9 @@ void particle_step_batch(const ParticleStepArrays& a, int first, int last, Parti
     const __mmask8 lanes = static_cast<__mmask8>(count == 8 ? 0xFF : (1u << count) - 1u);
     const RunMask run = run_mask(count);
     // The gather, particle by particle in incoming order (the scalar loop's sums), into lanes.
-    alignas(64) double g[6][8] = {};
+    alignas(64) double g[6][8];
+    for (int c = 0; c < 6; ++c)  // lanes past the last particle (the chunk's tail) read as 0
+      for (int l = count; l < 8; ++l) g[c][l] = 0.0;
     bool grouped = false;
     for (int l = 0; l < count; ++l) {
       const int p = p0 + l;

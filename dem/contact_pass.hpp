@@ -241,7 +241,8 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
       }
     }
     // The scalar pass for what no kernel took: per particle, its pairs, then its walls.
-    for (int i = c * kChunk; i < end && !(batched && walls_batched); ++i) {
+    const int scalar_end = batched && walls_batched ? c * kChunk : end;
+    for (int i = c * kChunk; i < scalar_end; ++i) {
       const Vec3 xi = x[i];
       const Vec3 vi = v[i];
       const Vec3 wi = w[i];
@@ -253,7 +254,8 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
       if (!batched)
         for (int k = ps[i]; k < ps[i + 1]; ++k) pair_slot(i, k, fi, ti, cs, c);
       // --- walls (wall = j, radius +inf), unless the wall kernel takes them ---
-      for (int k = ws[i]; k < ws[i + 1] && !walls_batched; ++k) {
+      const int walls_end = walls_batched ? ws[i] : ws[i + 1];
+      for (int k = ws[i]; k < walls_end; ++k) {
         const int wall = wof[k];
         const int axis = wall >> 1;
         const bool is_max = wall & 1;
