@@ -16,13 +16,13 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
                                                      const typename PL::Params& pair_params,
                                                      const typename WL::Params& wall_params,
                                                      std::vector<PH>& ph, std::vector<WH>& wh,
-                                                     std::vector<ChunkSums>& sums) {
+                                                     std::vector<ChunkSums>& sums,
+                                                     const ChunkHook* after_chunk) {
   State& st = s.state_;
   // Local copies: nothing in the loop can alias them, so derived constants hoist.
   const auto pp = prepared_params<PL>(pair_params);
   const auto wp = prepared_params<WL>(wall_params);
   const int n = static_cast<int>(st.id.size());
-  const int chunks = (n + kChunk - 1) / kChunk;
   const double dt = st.dt;
   const Vec3* x = st.position.data();
   const Vec3* v = st.velocity.data();
@@ -218,8 +218,8 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
     ti -= li * nxf + resp.moment_on_j;
   };
 
-#pragma omp for schedule(static)
-  for (int c = 0; c < chunks; ++c) {
+  const auto [c_first, c_last] = s.thread_block();
+  for (int c = c_first; c < c_last; ++c) {
     ChunkSums cs;
     const int end = std::min(n, (c + 1) * kChunk);
     if (batched) {
@@ -335,6 +335,7 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
         hertz_mindlin_wall_batch<kEnergy, kStiffness>(wall_slots, wp, c * kChunk, end, cs);
     }
     sums[c] = cs;
+    if (after_chunk) after_chunk->run(after_chunk->context, c, c_first);
   }
 }
 

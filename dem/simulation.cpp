@@ -440,6 +440,73 @@ void Simulation::index_slot_owners() {
   incoming_position_.resize(st.incoming_slot.size());
   for (std::size_t q = 0; q < st.incoming_slot.size(); ++q)
     incoming_position_[st.incoming_slot[q]] = static_cast<std::int32_t>(q);
+  const int n = static_cast<int>(st.id.size());
+  chunk_first_source_.resize((n + kChunk - 1) / kChunk);
+  for (int c = 0; c * kChunk < n; ++c) {
+    std::int32_t first = c * kChunk;
+    for (int p = c * kChunk; p < std::min(n, (c + 1) * kChunk); ++p)
+      for (int q = st.incoming_start[p]; q < st.incoming_start[p + 1]; ++q)
+        first = std::min(first, pair_owner_[st.incoming_slot[q]]);
+    chunk_first_source_[c] = first;
+  }
+}
+
+namespace {
+
+// The calling thread's number and its team's size (0 and 1 outside a parallel region).
+std::pair<int, int> thread_and_team() {
+#ifdef _OPENMP
+  return {omp_get_thread_num(), omp_get_num_threads()};
+#else
+  return {0, 1};
+#endif
+}
+
+// Thread t's block [first, last) of `count` items split evenly over `team` threads, in thread
+// order, the first count % team threads one more (as libgomp's schedule(static)).
+std::pair<int, int> even_block(int count, int t, int team) {
+  const int first = t * (count / team) + std::min(t, count % team);
+  return {first, first + count / team + (t < count % team ? 1 : 0)};
+}
+
+}  // namespace
+
+std::pair<int, int> Simulation::thread_block() const {
+  const auto [t, team] = thread_and_team();
+  if (thread_split_.size() == static_cast<std::size_t>(team) + 1)
+    return {thread_split_[t], thread_split_[t + 1]};
+  // A team of another size than asked for (the OpenMP runtime may give fewer threads): even
+  // blocks, which every thread of the team computes alike.
+  return even_block(thread_split_.empty() ? 0 : thread_split_.back(), t, team);
+}
+
+void Simulation::balance_threads() {
+  // Averages over ~8 steps; after a move, 8 steps' wait and a fresh start of the averages, so
+  // that one slow step (the host took a core away) does not move the split back and forth.
+  const std::size_t team = thread_load_.size();
+  if (balance_hold_ > 0) {
+    if (--balance_hold_ == 0) thread_load_ = thread_pass_seconds_;
+    return;
+  }
+  for (std::size_t t = 0; t < team; ++t)
+    thread_load_[t] += 0.125 * (thread_pass_seconds_[t] - thread_load_[t]);
+  bool moved = false;
+  for (std::size_t b = 1; b < team; ++b) {
+    const double left = thread_load_[b - 1], right = thread_load_[b];
+    const int left_chunks = thread_split_[b] - thread_split_[b - 1];
+    const int right_chunks = thread_split_[b + 1] - thread_split_[b];
+    // A chunk moved changes the difference by about two chunks' time: move only if that brings it
+    // closer to zero.
+    const double chunk_seconds = (left + right) / (left_chunks + right_chunks);
+    if (left - right > chunk_seconds && left_chunks > 1) {
+      --thread_split_[b];
+      moved = true;
+    } else if (right - left > chunk_seconds && right_chunks > 1) {
+      ++thread_split_[b];
+      moved = true;
+    }
+  }
+  if (moved) balance_hold_ = 8;
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -535,9 +602,10 @@ void Simulation::do_step(bool integrate) {
 
   // 1., 3., 4. in one parallel region per step: each region costs a fork and a join (a wake-up
   // and a barrier of every thread), and at 4 500 particles a step takes well under a millisecond,
-  // so two or three regions per step ate most of the second thread's gain. The loops inside are
-  // worksharing loops over the same fixed chunks and particles, so results do not change. Crack
-  // log, wall resultants and servo (2.) run after the region: the integration reads none of them.
+  // so two or three regions per step ate most of the second thread's gain. The loops inside go
+  // over the same fixed chunks and particles whichever thread takes them, so results do not
+  // change. Crack log, wall resultants and servo (2.) run after the region: the integration reads
+  // none of them.
   double next_dt = st.dt;
   int stiffest = -1;
   double dt_min = std::numeric_limits<double>::infinity();
@@ -551,12 +619,8 @@ void Simulation::do_step(bool integrate) {
   }
   const double dt = st.dt;
   const double alpha = ctl.local_damping;
-  double max_disp2 = 0.0;
-  int bad = n, escaped = n;
-  std::vector<double>& kinetic = chunk_kinetic_;
-  std::vector<double>& damping = chunk_damping_;
-  kinetic.assign(chunks, 0.0);
-  damping.assign(chunks, 0.0);
+  std::vector<ChunkMotion>& motion = chunk_motion_;
+  motion.assign(chunks, ChunkMotion{0.0, 0.0, 0.0, n, n, false});
   std::array<double, kWallCount> wall_pos = st.wall_position;
   std::array<bool, kWallCount> present = model_.wall_present;
   std::vector<Vec3>& group_velocity = group_velocity_;
@@ -602,9 +666,114 @@ void Simulation::do_step(bool integrate) {
                        {low[0], low[1], low[2]},
                        {high[0], high[1], high[2]}};
   }
-#pragma omp parallel num_threads(Kernels <LinearLaw, LinearLaw>::thread_count(*this, chunks))
+  // 4. Gather (fixed order) and integrate the particles of chunk c; results in motion[c].
+  auto integrate_chunk = [&](int c) {
+    ChunkMotion& cm = motion[c];
+    const int end = std::min(n, (c + 1) * kChunk);
+    if (particles_batched) {
+      ParticleStepSums ps;
+      ps.bad = n;
+      ps.escaped = n;
+      if (energy)
+        particle_step_batch<true>(particle_arrays, c * kChunk, end, ps);
+      else
+        particle_step_batch<false>(particle_arrays, c * kChunk, end, ps);
+      cm.kinetic = ps.kinetic;
+      cm.damping = ps.damping;
+      cm.max_disp2 = ps.max_disp2;
+      cm.bad = ps.bad;
+      cm.escaped = ps.escaped;
+      return;
+    }
+    double ke = 0.0, dw = 0.0, max_disp2 = 0.0;
+    int bad = n, escaped = n;
+    for (int p = c * kChunk; p < end; ++p) {
+      Vec3 f = force[p];
+      Vec3 t = torque[p];
+      for (int q = incoming_start[p]; q < incoming_start[p + 1]; ++q) {
+        f += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q));
+        t += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q) + 3);
+      }
+      force[p] = f;
+      torque[p] = t;
+      if (!integrate) continue;
+      const double inv_m = inverse_mass[p];
+      const double inv_i = inverse_inertia[p];
+      const Vec3 v_old = velocity[p];
+      const Vec3 w_old = spin[p];
+      Vec3 v_new, w_new;
+      Vec3 fd = Vec3::Zero(), td = Vec3::Zero();
+      if (alpha > 0.0) {
+        // Cundall: −α |F_k| sign(v_k), v_k the on-step estimate v_{n−½} + a Δt/2.
+        const Vec3 v_on = v_old + 0.5 * dt * inv_m * f;
+        const Vec3 w_on = w_old + 0.5 * dt * inv_i * t;
+        for (int a = 0; a < 3; ++a) {
+          fd[a] = -alpha * std::abs(f[a]) * sign(v_on[a]);
+          td[a] = -alpha * std::abs(t[a]) * sign(w_on[a]);
+        }
+      }
+      if (group_of[p] != 0)
+        v_new = group_velocity[group_of[p] - 1];
+      else
+        v_new = v_old + dt * inv_m * (f + fd);
+      w_new = w_old + dt * inv_i * (t + td);
+      const Vec3 x_new = position[p] + dt * v_new;
+      if (energy) {
+        const Vec3 v_mid = 0.5 * (v_old + v_new);
+        const Vec3 w_mid = 0.5 * (w_old + w_new);
+        ke += 0.5 * (v_mid.squaredNorm() / inv_m + w_mid.squaredNorm() / inv_i);
+        dw -= (fd.dot(v_mid) + td.dot(w_mid)) * dt;
+      }
+      velocity[p] = v_new;
+      spin[p] = w_new;
+      position[p] = x_new;
+      if (!(x_new.allFinite() && v_new.allFinite() && w_new.allFinite())) bad = std::min(bad, p);
+      // Through a wall <=> x < low or x > high on an axis (x − wall < 0 <=> x < wall exactly in
+      // IEEE arithmetic), absent walls at ±∞: two vector compares instead of six branches.
+      if ((x_new.array() < low.array()).any() || (x_new.array() > high.array()).any())
+        escaped = std::min(escaped, p);
+      max_disp2 = std::max(max_disp2, (x_new - reference_position[p]).squaredNorm());
+    }
+    cm.kinetic = ke;
+    cm.damping = dw;
+    cm.max_disp2 = max_disp2;
+    cm.bad = bad;
+    cm.escaped = escaped;
+  };
+  // Fused integration: a chunk whose particles only the calling thread's own chunks act on (see
+  // chunk_first_source_) is integrated right after its contacts, while its forces and motion are
+  // still in cache; bitwise the same, as nothing reads it afterwards. The rest (a thread's first
+  // chunks, which the previous thread's last chunks reach) waits for the barrier. Steps that
+  // estimate the time step read the positions after the pass: no fusion there.
+  const bool fused = integrate && !stiffness_step;
+  struct FusedContext {
+    decltype(integrate_chunk)* integrate;
+    ChunkMotion* motion;
+    const std::int32_t* first_source;
+  } fused_context{&integrate_chunk, motion.data(), chunk_first_source_.data()};
+  const ChunkHook fused_hook{&fused_context, [](void* context, int c, int first) {
+                               auto* f = static_cast<FusedContext*>(context);
+                               if (f->first_source[c] >= first * kChunk)
+                                 (*f->integrate)(c);
+                               else
+                                 f->motion[c].deferred = true;
+                             }};
+  const ChunkHook* const after_chunk = fused ? &fused_hook : nullptr;
+  const int threads = Kernels<LinearLaw, LinearLaw>::thread_count(*this, chunks);
+  if (thread_split_.size() != static_cast<std::size_t>(threads) + 1 ||
+      thread_split_.back() != chunks) {
+    thread_split_.assign(threads + 1, 0);  // even blocks to start with
+    for (int t = 0; t < threads; ++t) thread_split_[t + 1] = even_block(chunks, t, threads).second;
+    thread_pass_seconds_.assign(threads, 0.0);
+    thread_load_.assign(threads, 0.0);
+    balance_hold_ = 1;
+  }
+#pragma omp parallel num_threads(threads)
   {
-    // 1. Contact forces (a worksharing loop inside Kernels::contact_pass).
+#ifdef _OPENMP
+    const double pass_start = omp_get_wtime();
+#endif
+    // 1. Contact forces, each thread its block (with fusion, integrating the chunks it can).
     std::visit(
         [&](const auto& pl, const auto& wl, auto& ph, auto& wh) {
           using PL = typename std::decay_t<decltype(pl)>::Law;
@@ -617,21 +786,27 @@ void Simulation::do_step(bool integrate) {
             if (energy) {
               if (stiffness_step)
                 K::template contact_pass<true, true>(*this, pl.params, wl.params, ph.history,
-                                                     wh.history, sums);
+                                                     wh.history, sums, after_chunk);
               else
                 K::template contact_pass<true, false>(*this, pl.params, wl.params, ph.history,
-                                                      wh.history, sums);
+                                                      wh.history, sums, after_chunk);
             } else {
               if (stiffness_step)
                 K::template contact_pass<false, true>(*this, pl.params, wl.params, ph.history,
-                                                      wh.history, sums);
+                                                      wh.history, sums, after_chunk);
               else
                 K::template contact_pass<false, false>(*this, pl.params, wl.params, ph.history,
-                                                       wh.history, sums);
+                                                       wh.history, sums, after_chunk);
             }
           }
         },
         model_.pair_law, model_.wall_law, st.pair_history, st.wall_history);
+#ifdef _OPENMP
+    if (const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        t < thread_pass_seconds_.size())
+      thread_pass_seconds_[t] = omp_get_wtime() - pass_start;
+#endif
+#pragma omp barrier
 
     // 3. Critical time step from the stiffnesses of this force evaluation (physics.md §6.3,
     // §7.1).
@@ -690,76 +865,29 @@ void Simulation::do_step(bool integrate) {
         dt_min = std::min(dt_min, dt_i);
       }
     }
-    // 4. Gather (fixed order) and integrate.
-#pragma omp for schedule(static) reduction(max : max_disp2) reduction(min : bad, escaped)
-    for (int c = 0; c < chunks; ++c) {
-      double ke = 0.0, dw = 0.0;
-      const int end = std::min(n, (c + 1) * kChunk);
-      if (particles_batched) {
-        ParticleStepSums ps;
-        ps.bad = bad;
-        ps.escaped = escaped;
-        if (energy)
-          particle_step_batch<true>(particle_arrays, c * kChunk, end, ps);
-        else
-          particle_step_batch<false>(particle_arrays, c * kChunk, end, ps);
-        kinetic[c] = ps.kinetic;
-        damping[c] = ps.damping;
-        max_disp2 = std::max(max_disp2, ps.max_disp2);
-        bad = std::min(bad, ps.bad);
-        escaped = std::min(escaped, ps.escaped);
-        continue;
-      }
-      for (int p = c * kChunk; p < end; ++p) {
-        Vec3 f = force[p];
-        Vec3 t = torque[p];
-        for (int q = incoming_start[p]; q < incoming_start[p + 1]; ++q) {
-          f += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q));
-          t += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q) + 3);
-        }
-        force[p] = f;
-        torque[p] = t;
-        if (!integrate) continue;
-        const double inv_m = inverse_mass[p];
-        const double inv_i = inverse_inertia[p];
-        const Vec3 v_old = velocity[p];
-        const Vec3 w_old = spin[p];
-        Vec3 v_new, w_new;
-        Vec3 fd = Vec3::Zero(), td = Vec3::Zero();
-        if (alpha > 0.0) {
-          // Cundall: −α |F_k| sign(v_k), v_k the on-step estimate v_{n−½} + a Δt/2.
-          const Vec3 v_on = v_old + 0.5 * dt * inv_m * f;
-          const Vec3 w_on = w_old + 0.5 * dt * inv_i * t;
-          for (int a = 0; a < 3; ++a) {
-            fd[a] = -alpha * std::abs(f[a]) * sign(v_on[a]);
-            td[a] = -alpha * std::abs(t[a]) * sign(w_on[a]);
-          }
-        }
-        if (group_of[p] != 0)
-          v_new = group_velocity[group_of[p] - 1];
-        else
-          v_new = v_old + dt * inv_m * (f + fd);
-        w_new = w_old + dt * inv_i * (t + td);
-        const Vec3 x_new = position[p] + dt * v_new;
-        if (energy) {
-          const Vec3 v_mid = 0.5 * (v_old + v_new);
-          const Vec3 w_mid = 0.5 * (w_old + w_new);
-          ke += 0.5 * (v_mid.squaredNorm() / inv_m + w_mid.squaredNorm() / inv_i);
-          dw -= (fd.dot(v_mid) + td.dot(w_mid)) * dt;
-        }
-        velocity[p] = v_new;
-        spin[p] = w_new;
-        position[p] = x_new;
-        if (!(x_new.allFinite() && v_new.allFinite() && w_new.allFinite())) bad = std::min(bad, p);
-        // Through a wall <=> x < low or x > high on an axis (x − wall < 0 <=> x < wall exactly in
-        // IEEE arithmetic), absent walls at ±∞: two vector compares instead of six branches.
-        if ((x_new.array() < low.array()).any() || (x_new.array() > high.array()).any())
-          escaped = std::min(escaped, p);
-        max_disp2 = std::max(max_disp2, (x_new - reference_position[p]).squaredNorm());
-      }
-      kinetic[c] = ke;
-      damping[c] = dw;
+    // 4. Without fusion every thread integrates its own block. With it, the chunks that waited
+    // are shared out in order over all threads (else the first thread idles while the others
+    // finish theirs).
+    if (!fused) {
+      const auto [c_first, c_last] = thread_block();
+      for (int c = c_first; c < c_last; ++c) integrate_chunk(c);
+    } else {
+      int waiting = 0;
+      for (int c = 0; c < chunks; ++c) waiting += motion[c].deferred;
+      const auto [t, team] = thread_and_team();
+      const auto [w_first, w_last] = even_block(waiting, t, team);
+      for (int c = 0, rank = 0; c < chunks && rank < w_last; ++c)
+        if (motion[c].deferred && rank++ >= w_first) integrate_chunk(c);
     }
+  }
+
+  if (threads > 1) balance_threads();
+  double max_disp2 = 0.0;
+  int bad = n, escaped = n;
+  for (const ChunkMotion& cm : motion) {
+    max_disp2 = std::max(max_disp2, cm.max_disp2);
+    bad = std::min(bad, cm.bad);
+    escaped = std::min(escaped, cm.escaped);
   }
 
   // Bond failures of this pass, in chunk order.
@@ -830,8 +958,8 @@ void Simulation::do_step(bool integrate) {
   if (energy) {
     double ke = 0, dw = 0, el = 0, fr = 0, vi = 0, pl = 0, bf = 0;
     for (int c = 0; c < chunks; ++c) {
-      ke += kinetic[c];
-      dw += damping[c];
+      ke += motion[c].kinetic;
+      dw += motion[c].damping;
       el += sums[c].elastic;
       fr += sums[c].friction;
       vi += sums[c].viscous;

@@ -31,6 +31,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -121,6 +122,22 @@ struct GroupState {
 // Per-chunk partial sums of the contact pass (energy bookkeeping).
 struct ChunkSums {
   double elastic = 0, friction = 0, viscous = 0, plastic = 0, bond_failure = 0;
+};
+
+// What the contact pass calls after the contacts of each chunk it took: `run(context, chunk,
+// first)`, `first` the first chunk of the calling thread's block (do_step's fused integration).
+struct ChunkHook {
+  void* context;
+  void (*run)(void* context, int chunk, int first);
+};
+
+// One chunk's share of the integration: energies (in particle order), the largest displacement
+// since the last rebuild, the first bad and the first escaped particle (none: the particle
+// count), and whether the chunk waits for the other threads' contacts (fused integration).
+struct ChunkMotion {
+  double kinetic = 0.0, damping = 0.0, max_disp2 = 0.0;
+  int bad = 0, escaped = 0;
+  bool deferred = false;
 };
 
 // Contact list storage: one slot per neighbour pair (i < j by index), CSR by i.
@@ -377,8 +394,8 @@ class Simulation {
   void do_step(bool integrate);
   // The vector kernels are switched on and this CPU runs them (each kernel adds its own terms).
   bool kernels_available() const;
-  // pair_owner_, wall_owner_, incoming_position_ from State::pair_start, wall_start and
-  // incoming_slot
+  // pair_owner_, wall_owner_, incoming_position_, chunk_first_source_ from State::pair_start,
+  // wall_start and incoming_slot
   void index_slot_owners();
 
   Model model_;
@@ -405,7 +422,21 @@ class Simulation {
   // Bond failures of one contact pass, per particle chunk; merged in chunk order into
   // State::cracks, so the log does not depend on the thread count.
   std::vector<std::vector<Crack>> chunk_cracks_;
-  std::vector<double> chunk_kinetic_, chunk_damping_;
+  std::vector<ChunkMotion> chunk_motion_;
+  // The threads' blocks of chunks, thread t taking [thread_split_[t], thread_split_[t + 1]); the
+  // contact pass and the integration split so, so a thread integrates the particles whose
+  // contacts it computed. Moved a chunk at a time towards equal contact-pass times
+  // (balance_threads): where the split falls never changes a result, only who computes what.
+  std::vector<int> thread_split_;
+  std::vector<double> thread_pass_seconds_;  // this step's, per thread
+  std::vector<double> thread_load_;          // smoothed pass seconds per thread
+  int balance_hold_ = 0;                     // steps to wait after a move
+  std::pair<int, int> thread_block() const;
+  void balance_threads();
+  // Per chunk, the lowest particle index whose contacts act on the chunk's particles (pairs are
+  // owned by the lower index, so ≤ the chunk's first): once the chunks of particles from there
+  // on have had their contacts, nothing reads or adds to the chunk's particles any more.
+  std::vector<std::int32_t> chunk_first_source_;
   std::vector<Vec3> group_velocity_;
   std::vector<double> particle_critical_dt_;
   bool want_stiffness_ = false;

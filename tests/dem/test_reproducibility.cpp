@@ -32,6 +32,25 @@ Simulation shaken_pack(int threads, int side = 10) {
 
 }  // namespace
 
+// Any team size: the threads' blocks differ (and move with their measured times), the chunks
+// integrated in the contact pass and those that wait for the other threads differ, and energies,
+// motion and the whole state are still the one-thread run's, also on the steps that estimate the
+// time step (no fused integration there).
+TEST(Determinism, AnyThreadCountGivesTheOneThreadStateWithEnergies) {
+  Simulation one = shaken_pack(1);
+  one.controls().track_energy = true;
+  one.run(150);
+  EXPECT_GT(one.energy().kinetic, 0.0);
+  for (int threads : {2, 3, 4}) {
+    Simulation many = shaken_pack(threads);
+    many.controls().track_energy = true;
+    many.run(150);
+    EXPECT_EQ(many.state_hash(), one.state_hash()) << threads << " threads";
+    EXPECT_EQ(many.energy().kinetic, one.energy().kinetic) << threads << " threads";
+    EXPECT_EQ(many.energy().damping, one.energy().damping) << threads << " threads";
+  }
+}
+
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalStateHashes) {
   Simulation a = shaken_pack(1), b = shaken_pack(2);
   a.run(200);
