@@ -16,8 +16,7 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
                                                      const typename PL::Params& pair_params,
                                                      const typename WL::Params& wall_params,
                                                      std::vector<PH>& ph, std::vector<WH>& wh,
-                                                     std::vector<ChunkSums>& sums,
-                                                     const ChunkHook* after_chunk) {
+                                                     std::vector<ChunkSums>& sums) {
   State& st = s.state_;
   // Local copies: nothing in the loop can alias them, so derived constants hoist.
   const auto pp = prepared_params<PL>(pair_params);
@@ -335,7 +334,6 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
         hertz_mindlin_wall_batch<kEnergy, kStiffness>(wall_slots, wp, c * kChunk, end, cs);
     }
     sums[c] = cs;
-    if (after_chunk) after_chunk->run(after_chunk->context, c, c_first);
   }
 }
 

@@ -440,15 +440,6 @@ void Simulation::index_slot_owners() {
   incoming_position_.resize(st.incoming_slot.size());
   for (std::size_t q = 0; q < st.incoming_slot.size(); ++q)
     incoming_position_[st.incoming_slot[q]] = static_cast<std::int32_t>(q);
-  const int n = static_cast<int>(st.id.size());
-  chunk_first_source_.resize((n + kChunk - 1) / kChunk);
-  for (int c = 0; c * kChunk < n; ++c) {
-    std::int32_t first = c * kChunk;
-    for (int p = c * kChunk; p < std::min(n, (c + 1) * kChunk); ++p)
-      for (int q = st.incoming_start[p]; q < st.incoming_start[p + 1]; ++q)
-        first = std::min(first, pair_owner_[st.incoming_slot[q]]);
-    chunk_first_source_[c] = first;
-  }
 }
 
 namespace {
@@ -620,7 +611,7 @@ void Simulation::do_step(bool integrate) {
   const double dt = st.dt;
   const double alpha = ctl.local_damping;
   std::vector<ChunkMotion>& motion = chunk_motion_;
-  motion.assign(chunks, ChunkMotion{0.0, 0.0, 0.0, n, n, false});
+  motion.assign(chunks, ChunkMotion{0.0, 0.0, 0.0, n, n});
   std::array<double, kWallCount> wall_pos = st.wall_position;
   std::array<bool, kWallCount> present = model_.wall_present;
   std::vector<Vec3>& group_velocity = group_velocity_;
@@ -740,25 +731,6 @@ void Simulation::do_step(bool integrate) {
     cm.bad = bad;
     cm.escaped = escaped;
   };
-  // Fused integration: a chunk whose particles only the calling thread's own chunks act on (see
-  // chunk_first_source_) is integrated right after its contacts, while its forces and motion are
-  // still in cache; bitwise the same, as nothing reads it afterwards. The rest (a thread's first
-  // chunks, which the previous thread's last chunks reach) waits for the barrier. Steps that
-  // estimate the time step read the positions after the pass: no fusion there.
-  const bool fused = integrate && !stiffness_step;
-  struct FusedContext {
-    decltype(integrate_chunk)* integrate;
-    ChunkMotion* motion;
-    const std::int32_t* first_source;
-  } fused_context{&integrate_chunk, motion.data(), chunk_first_source_.data()};
-  const ChunkHook fused_hook{&fused_context, [](void* context, int c, int first) {
-                               auto* f = static_cast<FusedContext*>(context);
-                               if (f->first_source[c] >= first * kChunk)
-                                 (*f->integrate)(c);
-                               else
-                                 f->motion[c].deferred = true;
-                             }};
-  const ChunkHook* const after_chunk = fused ? &fused_hook : nullptr;
   const int threads = Kernels<LinearLaw, LinearLaw>::thread_count(*this, chunks);
   if (thread_split_.size() != static_cast<std::size_t>(threads) + 1 ||
       thread_split_.back() != chunks) {
@@ -773,7 +745,7 @@ void Simulation::do_step(bool integrate) {
 #ifdef _OPENMP
     const double pass_start = omp_get_wtime();
 #endif
-    // 1. Contact forces, each thread its block (with fusion, integrating the chunks it can).
+    // 1. Contact forces, each thread its block.
     std::visit(
         [&](const auto& pl, const auto& wl, auto& ph, auto& wh) {
           using PL = typename std::decay_t<decltype(pl)>::Law;
@@ -786,17 +758,17 @@ void Simulation::do_step(bool integrate) {
             if (energy) {
               if (stiffness_step)
                 K::template contact_pass<true, true>(*this, pl.params, wl.params, ph.history,
-                                                     wh.history, sums, after_chunk);
+                                                     wh.history, sums);
               else
                 K::template contact_pass<true, false>(*this, pl.params, wl.params, ph.history,
-                                                      wh.history, sums, after_chunk);
+                                                      wh.history, sums);
             } else {
               if (stiffness_step)
                 K::template contact_pass<false, true>(*this, pl.params, wl.params, ph.history,
-                                                      wh.history, sums, after_chunk);
+                                                      wh.history, sums);
               else
                 K::template contact_pass<false, false>(*this, pl.params, wl.params, ph.history,
-                                                       wh.history, sums, after_chunk);
+                                                       wh.history, sums);
             }
           }
         },
@@ -865,20 +837,9 @@ void Simulation::do_step(bool integrate) {
         dt_min = std::min(dt_min, dt_i);
       }
     }
-    // 4. Without fusion every thread integrates its own block. With it, the chunks that waited
-    // are shared out in order over all threads (else the first thread idles while the others
-    // finish theirs).
-    if (!fused) {
-      const auto [c_first, c_last] = thread_block();
-      for (int c = c_first; c < c_last; ++c) integrate_chunk(c);
-    } else {
-      int waiting = 0;
-      for (int c = 0; c < chunks; ++c) waiting += motion[c].deferred;
-      const auto [t, team] = thread_and_team();
-      const auto [w_first, w_last] = even_block(waiting, t, team);
-      for (int c = 0, rank = 0; c < chunks && rank < w_last; ++c)
-        if (motion[c].deferred && rank++ >= w_first) integrate_chunk(c);
-    }
+    // 4. Each thread integrates the particles whose contacts it computed.
+    const auto [c_first, c_last] = thread_block();
+    for (int c = c_first; c < c_last; ++c) integrate_chunk(c);
   }
 
   if (threads > 1) balance_threads();

@@ -124,20 +124,11 @@ struct ChunkSums {
   double elastic = 0, friction = 0, viscous = 0, plastic = 0, bond_failure = 0;
 };
 
-// What the contact pass calls after the contacts of each chunk it took: `run(context, chunk,
-// first)`, `first` the first chunk of the calling thread's block (do_step's fused integration).
-struct ChunkHook {
-  void* context;
-  void (*run)(void* context, int chunk, int first);
-};
-
 // One chunk's share of the integration: energies (in particle order), the largest displacement
-// since the last rebuild, the first bad and the first escaped particle (none: the particle
-// count), and whether the chunk waits for the other threads' contacts (fused integration).
+// since the last rebuild, the first bad and the first escaped particle (none: the particle count).
 struct ChunkMotion {
   double kinetic = 0.0, damping = 0.0, max_disp2 = 0.0;
   int bad = 0, escaped = 0;
-  bool deferred = false;
 };
 
 // Contact list storage: one slot per neighbour pair (i < j by index), CSR by i.
@@ -394,8 +385,8 @@ class Simulation {
   void do_step(bool integrate);
   // The vector kernels are switched on and this CPU runs them (each kernel adds its own terms).
   bool kernels_available() const;
-  // pair_owner_, wall_owner_, incoming_position_, chunk_first_source_ from State::pair_start,
-  // wall_start and incoming_slot
+  // pair_owner_, wall_owner_, incoming_position_ from State::pair_start, wall_start and
+  // incoming_slot
   void index_slot_owners();
 
   Model model_;
@@ -433,10 +424,6 @@ class Simulation {
   int balance_hold_ = 0;                     // steps to wait after a move
   std::pair<int, int> thread_block() const;
   void balance_threads();
-  // Per chunk, the lowest particle index whose contacts act on the chunk's particles (pairs are
-  // owned by the lower index, so ≤ the chunk's first): once the chunks of particles from there
-  // on have had their contacts, nothing reads or adds to the chunk's particles any more.
-  std::vector<std::int32_t> chunk_first_source_;
   std::vector<Vec3> group_velocity_;
   std::vector<double> particle_critical_dt_;
   bool want_stiffness_ = false;

@@ -83,15 +83,14 @@ struct Kernels {
 
   // Contact forces of every pair and wall contact at the current positions. Writes the force
   // and torque on j per pair slot, the i-side resultant into State::force/torque, per wall slot
-  // the force on the wall and k_n. Each thread takes its Simulation::thread_block and calls
-  // `after_chunk` (if not null) after each chunk. No barrier at the end: the caller has one.
+  // the force on the wall and k_n. Each thread takes its Simulation::thread_block; no barrier at
+  // the end: the caller has one.
   // Defined in dem/contact_pass.hpp, compiled per pair law in dem/contact_pass_<law>.cpp.
   template <bool kEnergy, bool kStiffness>
   GRAINWAVE_FLATTEN static void contact_pass(Simulation& s, const typename PL::Params& pair_params,
                                              const typename WL::Params& wall_params,
                                              std::vector<PH>& ph, std::vector<WH>& wh,
-                                             std::vector<ChunkSums>& sums,
-                                             const ChunkHook* after_chunk);
+                                             std::vector<ChunkSums>& sums);
 
   // --- rebuild support --------------------------------------------------------------------
   static void size_stiffness_scratch(Simulation& s) {
@@ -200,7 +199,7 @@ struct Kernels {
 #define GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, ENERGY, STIFFNESS)          \
   PREFIX template void Kernels<PL, WL>::contact_pass<ENERGY, STIFFNESS>(            \
       Simulation&, const PL::Params&, const WL::Params&, std::vector<PL::History>&, \
-      std::vector<WL::History>&, std::vector<ChunkSums>&, const ChunkHook*);
+      std::vector<WL::History>&, std::vector<ChunkSums>&);
 #define GRAINWAVE_CONTACT_PASS_WALL_LAW(PREFIX, PL, WL)        \
   GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, true, true)  \
   GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, true, false) \

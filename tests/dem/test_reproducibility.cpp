@@ -32,10 +32,8 @@ Simulation shaken_pack(int threads, int side = 10) {
 
 }  // namespace
 
-// Any team size: the threads' blocks differ (and move with their measured times), the chunks
-// integrated in the contact pass and those that wait for the other threads differ, and energies,
-// motion and the whole state are still the one-thread run's, also on the steps that estimate the
-// time step (no fused integration there).
+// Any team size: the threads' blocks differ (and move with their measured times), and energies,
+// motion and the whole state are still the one-thread run's.
 TEST(Determinism, AnyThreadCountGivesTheOneThreadStateWithEnergies) {
   Simulation one = shaken_pack(1);
   one.controls().track_energy = true;
