@@ -72,6 +72,7 @@ struct PairSlotArrays {
   double* force;   // 3 per particle: i-side resultant of the pairs (the pass adds the walls)
   double* torque;  // 3 per particle
   double dt;
+  int slot_count;  // pair slots in all (the prefetch stays inside the arrays)
 };
 
 // A slot handed back to the scalar pass: `run` computes everything of pair slot `slot` of

@@ -83,7 +83,8 @@ GRAINWAVE_FLATTEN void Kernels<PL, WL>::contact_pass(Simulation& s,
                                               pkb,
                                               raw(f_out),
                                               raw(t_out),
-                                              dt};
+                                              dt,
+                                              static_cast<int>(st.pair_j.size())};
   [[maybe_unused]] const WallSlotArrays wall_slots{raw(x),
                                                    raw(v),
                                                    raw(w),
