@@ -476,11 +476,11 @@ void Simulation::balance_threads() {
   // that one slow step (the host took a core away) does not move the split back and forth.
   const std::size_t team = thread_load_.size();
   if (balance_hold_ > 0) {
-    if (--balance_hold_ == 0) thread_load_ = thread_pass_seconds_;
+    if (--balance_hold_ == 0) thread_load_ = thread_busy_seconds_;
     return;
   }
   for (std::size_t t = 0; t < team; ++t)
-    thread_load_[t] += 0.125 * (thread_pass_seconds_[t] - thread_load_[t]);
+    thread_load_[t] += 0.125 * (thread_busy_seconds_[t] - thread_load_[t]);
   bool moved = false;
   for (std::size_t b = 1; b < team; ++b) {
     const double left = thread_load_[b - 1], right = thread_load_[b];
@@ -736,7 +736,7 @@ void Simulation::do_step(bool integrate) {
       thread_split_.back() != chunks) {
     thread_split_.assign(threads + 1, 0);  // even blocks to start with
     for (int t = 0; t < threads; ++t) thread_split_[t + 1] = even_block(chunks, t, threads).second;
-    thread_pass_seconds_.assign(threads, 0.0);
+    thread_busy_seconds_.assign(threads, 0.0);
     thread_load_.assign(threads, 0.0);
     balance_hold_ = 1;
   }
@@ -745,7 +745,8 @@ void Simulation::do_step(bool integrate) {
 #ifdef _OPENMP
     const double pass_start = omp_get_wtime();
 #endif
-    // 1. Contact forces, each thread its block.
+    // 1. Contact forces, each thread its block. Its busy time (this pass and its integration, not
+    // the waits) is what balance_threads evens out.
     std::visit(
         [&](const auto& pl, const auto& wl, auto& ph, auto& wh) {
           using PL = typename std::decay_t<decltype(pl)>::Law;
@@ -774,9 +775,9 @@ void Simulation::do_step(bool integrate) {
         },
         model_.pair_law, model_.wall_law, st.pair_history, st.wall_history);
 #ifdef _OPENMP
-    if (const auto t = static_cast<std::size_t>(omp_get_thread_num());
-        t < thread_pass_seconds_.size())
-      thread_pass_seconds_[t] = omp_get_wtime() - pass_start;
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const bool timed = thread < thread_busy_seconds_.size();
+    if (timed) thread_busy_seconds_[thread] = omp_get_wtime() - pass_start;
 #endif
 #pragma omp barrier
 
@@ -838,8 +839,14 @@ void Simulation::do_step(bool integrate) {
       }
     }
     // 4. Each thread integrates the particles whose contacts it computed.
+#ifdef _OPENMP
+    const double integration_start = omp_get_wtime();
+#endif
     const auto [c_first, c_last] = thread_block();
     for (int c = c_first; c < c_last; ++c) integrate_chunk(c);
+#ifdef _OPENMP
+    if (timed) thread_busy_seconds_[thread] += omp_get_wtime() - integration_start;
+#endif
   }
 
   if (threads > 1) balance_threads();

@@ -416,11 +416,12 @@ class Simulation {
   std::vector<ChunkMotion> chunk_motion_;
   // The threads' blocks of chunks, thread t taking [thread_split_[t], thread_split_[t + 1]); the
   // contact pass and the integration split so, so a thread integrates the particles whose
-  // contacts it computed. Moved a chunk at a time towards equal contact-pass times
-  // (balance_threads): where the split falls never changes a result, only who computes what.
+  // contacts it computed. Moved a chunk at a time towards equal busy times (contact pass and
+  // integration, balance_threads): where the split falls never changes a result, only who
+  // computes what.
   std::vector<int> thread_split_;
-  std::vector<double> thread_pass_seconds_;  // this step's, per thread
-  std::vector<double> thread_load_;          // smoothed pass seconds per thread
+  std::vector<double> thread_busy_seconds_;  // this step's, per thread
+  std::vector<double> thread_load_;          // smoothed busy seconds per thread
   int balance_hold_ = 0;                     // steps to wait after a move
   std::pair<int, int> thread_block() const;
   void balance_threads();
