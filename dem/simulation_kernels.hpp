@@ -25,8 +25,8 @@ namespace grainwave::dem {
 
 // Particles are processed in fixed chunks; per-chunk partial sums are added in chunk order, so
 // reductions do not depend on the number of threads. 128 (a multiple of the kernels' eight):
-// the threads' blocks move a chunk at a time, and at 4 500 particles 256 left two threads'
-// work up to 5 % apart.
+// the threads' blocks move a chunk at a time, and with 256 the smallest move at 4 500 particles
+// was 1/18 of the work.
 inline constexpr int kChunk = 128;
 
 // Rotates a stored contact vector (shear force or bending moment) with the contact frame:
