@@ -118,14 +118,6 @@ GW_AVX512_INLINE void subtract_in_slot_order(double* force_i, double* torque_i_s
 
 }  // namespace
 
-// At 50 000 spheres the hardware prefetchers did not keep up with the pair pass's slot streams
-// (active flags, overlaps, shear forces, partners, owners): the load of the active flags alone held
-// 6 % of the kernel's samples, 4.4 ns a particle-step against 0.2 at 4 500. Prefetched this many
-// slots ahead: Hertz–Mindlin 50 000 1.05–1.09× in five interleaved sets (128 and 256 alike, 512
-// less), 4 500 within ±2 %. The same prefetches through a helper function (a lambda per line)
-// measured 0.94–0.98×: keep them written out here.
-constexpr int kSlotsAhead = 256;
-
 template <bool kEnergy, bool kStiffness>
 void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinLaw::Prepared& law,
                               int first, int last, ChunkSums& sums) {
@@ -139,7 +131,8 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinLaw::Pr
   const Interleave t = interleave_table();  // a copy the loop keeps in registers
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     if (kb + kSlotsAhead < a.slot_count) {
-      // The slot streams kSlotsAhead slots ahead, into L1 (see kSlotsAhead).
+      // The slot streams kSlotsAhead slots ahead, into L1 (see kSlotsAhead). Written out: the
+      // same prefetches through a helper function (a lambda per line) measured 0.94–0.98×.
       const int k = kb + kSlotsAhead;
       _mm_prefetch(reinterpret_cast<const char*>(a.pair_active + k), _MM_HINT_T0);
       _mm_prefetch(reinterpret_cast<const char*>(a.pair_overlap + k), _MM_HINT_T0);

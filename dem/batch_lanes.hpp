@@ -251,6 +251,13 @@ GW_AVX512_INLINE SlotBatch load_slot_batch(const PairSlotArrays& a, int kb, int 
   return b;
 }
 
+// How far ahead the pair kernels prefetch their slot streams (active flags, overlaps, histories,
+// partners, owners). At 50 000 spheres the hardware prefetchers did not keep up with them: the
+// load of the active flags alone held 6 % of the Hertz–Mindlin kernel's samples, 4.4 ns a
+// particle-step against 0.2 at 4 500. Interleaved: Hertz–Mindlin 50 000 1.05–1.09× (five sets;
+// 128 and 256 alike, 512 less), 4 500 within ±2 %; Li–Fjær bonded 50 000 1.7×, 4 500 1.055×.
+inline constexpr int kSlotsAhead = 256;
+
 // The i-side sums of particles [first, last) start at zero.
 GW_AVX512_INLINE void zero_particle_sums(const PairSlotArrays& a, int first, int last) {
   for (int i = first; i < last; ++i)

@@ -58,6 +58,17 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
   const __m512i bonded_code = _mm512_set1_epi64(static_cast<long long>(LiFjaerLaw::State::bonded));
   const __m512i broken_code = _mm512_set1_epi64(static_cast<long long>(LiFjaerLaw::State::broken));
   for (int kb = ps[first]; kb < k_end; kb += 8) {
+    if (kb + kSlotsAhead < a.slot_count) {
+      // The slot streams kSlotsAhead slots ahead, into L1 (see kSlotsAhead).
+      const int k = kb + kSlotsAhead;
+      _mm_prefetch(reinterpret_cast<const char*>(a.pair_active + k), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(a.pair_overlap + k), _MM_HINT_T0);
+      for (int d = 0; d < 8 * kHistoryDoubles; d += 8)
+        _mm_prefetch(reinterpret_cast<const char*>(a.history + kHistoryDoubles * k + d),
+                     _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(a.pair_j + k), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(a.pair_owner + k), _MM_HINT_T0);
+    }
     const SlotBatch b = load_slot_batch(a, kb, k_end);
     const int count = b.count;
     const __mmask8 lanes = b.lanes, was_active = b.was_active, touching = b.touching;
