@@ -35,6 +35,7 @@
 namespace grainwave::dem {
 
 struct ChunkSums;
+struct ChunkMotion;
 
 // This CPU runs the AVX-512 kernels (F, DQ, VL, BW).
 bool batch_kernels_supported();
@@ -145,19 +146,11 @@ struct ParticleStepArrays {
   double local_damping;    // Cundall's α
   double low[3], high[3];  // escape bounds (±∞ where no wall)
 };
-struct ParticleStepSums {
-  double kinetic = 0.0;    // with kEnergy, in particle order
-  double damping = 0.0;    // −(work of the local damping), with kEnergy
-  double max_disp2 = 0.0;  // max |x − x_ref|²
-  int bad;                 // the first particle with a non-finite x, v or ω (as given: none)
-  int escaped;             // the first particle outside [low, high] (as given: none)
-};
-
 // Particles [first, last): adds to force/torque the j-side forces and torques of their incoming
 // slots (in incoming order), integrates them as the scalar loop of do_step does, and updates
-// `sums`. Call only if batch_kernels_supported().
+// `sums` (dem/simulation.hpp). Call only if batch_kernels_supported().
 template <bool kEnergy>
-void particle_step_batch(const ParticleStepArrays& a, int first, int last, ParticleStepSums& sums);
+void particle_step_batch(const ParticleStepArrays& a, int first, int last, ChunkMotion& sums);
 
 // Li–Fjær: History = LiFjaerLaw::History (9 doubles per slot: F_s, M, u_n,p, F_n, and the state
 // in the low byte of the last). The kernel follows the recommended switches of the law's

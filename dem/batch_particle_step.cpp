@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "dem/batch_kernels.hpp"
+#include "dem/simulation.hpp"
 
 // Everything below is AVX-512 code whatever the build's -march (see dem/batch_hertz_mindlin.cpp).
 #pragma GCC push_options
@@ -46,7 +47,7 @@ GW_AVX512_INLINE int first_lane(__mmask8 m) {
 }  // namespace
 
 template <bool kEnergy>
-void particle_step_batch(const ParticleStepArrays& a, int first, int last, ParticleStepSums& sums) {
+void particle_step_batch(const ParticleStepArrays& a, int first, int last, ChunkMotion& sums) {
   const Interleave t = interleave_table();  // a copy the loop keeps in registers
   const double dt_s = a.dt;
   const D8 zero = _mm512_setzero_pd();
@@ -153,8 +154,8 @@ void particle_step_batch(const ParticleStepArrays& a, int first, int last, Parti
   for (const double d2 : lane_max) sums.max_disp2 = std::max(sums.max_disp2, d2);
 }
 
-template void particle_step_batch<true>(const ParticleStepArrays&, int, int, ParticleStepSums&);
-template void particle_step_batch<false>(const ParticleStepArrays&, int, int, ParticleStepSums&);
+template void particle_step_batch<true>(const ParticleStepArrays&, int, int, ChunkMotion&);
+template void particle_step_batch<false>(const ParticleStepArrays&, int, int, ChunkMotion&);
 
 }  // namespace grainwave::dem
 

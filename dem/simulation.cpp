@@ -453,6 +453,15 @@ std::pair<int, int> thread_and_team() {
 #endif
 }
 
+// Wall-clock seconds, for the threads' busy times (balance_threads).
+double wall_seconds() {
+#ifdef _OPENMP
+  return omp_get_wtime();
+#else
+  return 0.0;  // one thread: nothing to balance
+#endif
+}
+
 // Thread t's block [first, last) of `count` items split evenly over `team` threads, in thread
 // order, the first count % team threads one more (as libgomp's schedule(static)).
 std::pair<int, int> even_block(int count, int t, int team) {
@@ -657,80 +666,6 @@ void Simulation::do_step(bool integrate) {
                        {low[0], low[1], low[2]},
                        {high[0], high[1], high[2]}};
   }
-  // 4. Gather (fixed order) and integrate the particles of chunk c; results in motion[c].
-  auto integrate_chunk = [&](int c) {
-    ChunkMotion& cm = motion[c];
-    const int end = std::min(n, (c + 1) * kChunk);
-    if (particles_batched) {
-      ParticleStepSums ps;
-      ps.bad = n;
-      ps.escaped = n;
-      if (energy)
-        particle_step_batch<true>(particle_arrays, c * kChunk, end, ps);
-      else
-        particle_step_batch<false>(particle_arrays, c * kChunk, end, ps);
-      cm.kinetic = ps.kinetic;
-      cm.damping = ps.damping;
-      cm.max_disp2 = ps.max_disp2;
-      cm.bad = ps.bad;
-      cm.escaped = ps.escaped;
-      return;
-    }
-    double ke = 0.0, dw = 0.0, max_disp2 = 0.0;
-    int bad = n, escaped = n;
-    for (int p = c * kChunk; p < end; ++p) {
-      Vec3 f = force[p];
-      Vec3 t = torque[p];
-      for (int q = incoming_start[p]; q < incoming_start[p + 1]; ++q) {
-        f += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q));
-        t += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q) + 3);
-      }
-      force[p] = f;
-      torque[p] = t;
-      if (!integrate) continue;
-      const double inv_m = inverse_mass[p];
-      const double inv_i = inverse_inertia[p];
-      const Vec3 v_old = velocity[p];
-      const Vec3 w_old = spin[p];
-      Vec3 v_new, w_new;
-      Vec3 fd = Vec3::Zero(), td = Vec3::Zero();
-      if (alpha > 0.0) {
-        // Cundall: −α |F_k| sign(v_k), v_k the on-step estimate v_{n−½} + a Δt/2.
-        const Vec3 v_on = v_old + 0.5 * dt * inv_m * f;
-        const Vec3 w_on = w_old + 0.5 * dt * inv_i * t;
-        for (int a = 0; a < 3; ++a) {
-          fd[a] = -alpha * std::abs(f[a]) * sign(v_on[a]);
-          td[a] = -alpha * std::abs(t[a]) * sign(w_on[a]);
-        }
-      }
-      if (group_of[p] != 0)
-        v_new = group_velocity[group_of[p] - 1];
-      else
-        v_new = v_old + dt * inv_m * (f + fd);
-      w_new = w_old + dt * inv_i * (t + td);
-      const Vec3 x_new = position[p] + dt * v_new;
-      if (energy) {
-        const Vec3 v_mid = 0.5 * (v_old + v_new);
-        const Vec3 w_mid = 0.5 * (w_old + w_new);
-        ke += 0.5 * (v_mid.squaredNorm() / inv_m + w_mid.squaredNorm() / inv_i);
-        dw -= (fd.dot(v_mid) + td.dot(w_mid)) * dt;
-      }
-      velocity[p] = v_new;
-      spin[p] = w_new;
-      position[p] = x_new;
-      if (!(x_new.allFinite() && v_new.allFinite() && w_new.allFinite())) bad = std::min(bad, p);
-      // Through a wall <=> x < low or x > high on an axis (x − wall < 0 <=> x < wall exactly in
-      // IEEE arithmetic), absent walls at ±∞: two vector compares instead of six branches.
-      if ((x_new.array() < low.array()).any() || (x_new.array() > high.array()).any())
-        escaped = std::min(escaped, p);
-      max_disp2 = std::max(max_disp2, (x_new - reference_position[p]).squaredNorm());
-    }
-    cm.kinetic = ke;
-    cm.damping = dw;
-    cm.max_disp2 = max_disp2;
-    cm.bad = bad;
-    cm.escaped = escaped;
-  };
   const int threads = Kernels<LinearLaw, LinearLaw>::thread_count(*this, chunks);
   if (thread_split_.size() != static_cast<std::size_t>(threads) + 1 ||
       thread_split_.back() != chunks) {
@@ -742,9 +677,7 @@ void Simulation::do_step(bool integrate) {
   }
 #pragma omp parallel num_threads(threads)
   {
-#ifdef _OPENMP
-    const double pass_start = omp_get_wtime();
-#endif
+    const double pass_start = wall_seconds();
     // 1. Contact forces, each thread its block. Its busy time (this pass and its integration, not
     // the waits) is what balance_threads evens out.
     std::visit(
@@ -774,11 +707,9 @@ void Simulation::do_step(bool integrate) {
           }
         },
         model_.pair_law, model_.wall_law, st.pair_history, st.wall_history);
-#ifdef _OPENMP
-    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const auto thread = static_cast<std::size_t>(thread_and_team().first);
     const bool timed = thread < thread_busy_seconds_.size();
-    if (timed) thread_busy_seconds_[thread] = omp_get_wtime() - pass_start;
-#endif
+    if (timed) thread_busy_seconds_[thread] = wall_seconds() - pass_start;
 #pragma omp barrier
 
     // 3. Critical time step from the stiffnesses of this force evaluation (physics.md §6.3,
@@ -838,15 +769,73 @@ void Simulation::do_step(bool integrate) {
         dt_min = std::min(dt_min, dt_i);
       }
     }
-    // 4. Each thread integrates the particles whose contacts it computed.
-#ifdef _OPENMP
-    const double integration_start = omp_get_wtime();
-#endif
+    // 4. Gather (fixed order) and integrate: each thread the particles whose contacts it
+    // computed, results in motion[c].
+    const double integration_start = wall_seconds();
     const auto [c_first, c_last] = thread_block();
-    for (int c = c_first; c < c_last; ++c) integrate_chunk(c);
-#ifdef _OPENMP
-    if (timed) thread_busy_seconds_[thread] += omp_get_wtime() - integration_start;
-#endif
+    for (int c = c_first; c < c_last; ++c) {
+      ChunkMotion& cm = motion[c];
+      const int end = std::min(n, (c + 1) * kChunk);
+      if (particles_batched) {
+        if (energy)
+          particle_step_batch<true>(particle_arrays, c * kChunk, end, cm);
+        else
+          particle_step_batch<false>(particle_arrays, c * kChunk, end, cm);
+        continue;
+      }
+      // Sums in locals: through cm every store to the particle arrays would reload them.
+      double ke = 0.0, dw = 0.0, max_disp2 = 0.0;
+      int bad = n, escaped = n;
+      for (int p = c * kChunk; p < end; ++p) {
+        Vec3 f = force[p];
+        Vec3 t = torque[p];
+        for (int q = incoming_start[p]; q < incoming_start[p + 1]; ++q) {
+          f += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q));
+          t += Vec3::Map(load_j + 6 * static_cast<std::ptrdiff_t>(q) + 3);
+        }
+        force[p] = f;
+        torque[p] = t;
+        if (!integrate) continue;
+        const double inv_m = inverse_mass[p];
+        const double inv_i = inverse_inertia[p];
+        const Vec3 v_old = velocity[p];
+        const Vec3 w_old = spin[p];
+        Vec3 v_new, w_new;
+        Vec3 fd = Vec3::Zero(), td = Vec3::Zero();
+        if (alpha > 0.0) {
+          // Cundall: −α |F_k| sign(v_k), v_k the on-step estimate v_{n−½} + a Δt/2.
+          const Vec3 v_on = v_old + 0.5 * dt * inv_m * f;
+          const Vec3 w_on = w_old + 0.5 * dt * inv_i * t;
+          for (int a = 0; a < 3; ++a) {
+            fd[a] = -alpha * std::abs(f[a]) * sign(v_on[a]);
+            td[a] = -alpha * std::abs(t[a]) * sign(w_on[a]);
+          }
+        }
+        if (group_of[p] != 0)
+          v_new = group_velocity[group_of[p] - 1];
+        else
+          v_new = v_old + dt * inv_m * (f + fd);
+        w_new = w_old + dt * inv_i * (t + td);
+        const Vec3 x_new = position[p] + dt * v_new;
+        if (energy) {
+          const Vec3 v_mid = 0.5 * (v_old + v_new);
+          const Vec3 w_mid = 0.5 * (w_old + w_new);
+          ke += 0.5 * (v_mid.squaredNorm() / inv_m + w_mid.squaredNorm() / inv_i);
+          dw -= (fd.dot(v_mid) + td.dot(w_mid)) * dt;
+        }
+        velocity[p] = v_new;
+        spin[p] = w_new;
+        position[p] = x_new;
+        if (!(x_new.allFinite() && v_new.allFinite() && w_new.allFinite())) bad = std::min(bad, p);
+        // Through a wall <=> x < low or x > high on an axis (x − wall < 0 <=> x < wall exactly in
+        // IEEE arithmetic), absent walls at ±∞: two vector compares instead of six branches.
+        if ((x_new.array() < low.array()).any() || (x_new.array() > high.array()).any())
+          escaped = std::min(escaped, p);
+        max_disp2 = std::max(max_disp2, (x_new - reference_position[p]).squaredNorm());
+      }
+      cm = {ke, dw, max_disp2, bad, escaped};
+    }
+    if (timed) thread_busy_seconds_[thread] += wall_seconds() - integration_start;
   }
 
   if (threads > 1) balance_threads();

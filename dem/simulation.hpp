@@ -124,11 +124,13 @@ struct ChunkSums {
   double elastic = 0, friction = 0, viscous = 0, plastic = 0, bond_failure = 0;
 };
 
-// One chunk's share of the integration: energies (in particle order), the largest displacement
-// since the last rebuild, the first bad and the first escaped particle (none: the particle count).
+// One chunk's share of the integration (the scalar loop of do_step, or particle_step_batch).
 struct ChunkMotion {
-  double kinetic = 0.0, damping = 0.0, max_disp2 = 0.0;
-  int bad = 0, escaped = 0;
+  double kinetic = 0.0;    // with energies, in particle order
+  double damping = 0.0;    // −(work of the local damping), with energies
+  double max_disp2 = 0.0;  // max |x − x_ref|² (x_ref: at the last neighbour rebuild)
+  int bad = 0;             // the first particle with a non-finite x, v or ω (none: the count)
+  int escaped = 0;         // the first particle outside the walls (none: the count)
 };
 
 // Contact list storage: one slot per neighbour pair (i < j by index), CSR by i.
