@@ -131,8 +131,10 @@ void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinLaw::Pr
   const Interleave t = interleave_table();  // a copy the loop keeps in registers
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     if (kb + kSlotsAhead < a.slot_count) {
-      // The slot streams kSlotsAhead slots ahead, into L1 (see kSlotsAhead). Written out: the
-      // same prefetches through a helper function (a lambda per line) measured 0.94–0.98×.
+      // The slot streams kSlotsAhead slots ahead, into L1 (see kSlotsAhead). Written out here and
+      // in the Li–Fjær kernel: one shared helper, an inline function or a macro, measured
+      // 0.94–0.98× at 50 000 for both kernels (4 tries, interleaved), the same instructions
+      // notwithstanding.
       const int k = kb + kSlotsAhead;
       _mm_prefetch(reinterpret_cast<const char*>(a.pair_active + k), _MM_HINT_T0);
       _mm_prefetch(reinterpret_cast<const char*>(a.pair_overlap + k), _MM_HINT_T0);

@@ -59,7 +59,8 @@ void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& p,
   const __m512i broken_code = _mm512_set1_epi64(static_cast<long long>(LiFjaerLaw::State::broken));
   for (int kb = ps[first]; kb < k_end; kb += 8) {
     if (kb + kSlotsAhead < a.slot_count) {
-      // The slot streams kSlotsAhead slots ahead, into L1 (see kSlotsAhead).
+      // The slot streams kSlotsAhead slots ahead, into L1 (see kSlotsAhead; why written out: the
+      // Hertz–Mindlin kernel's copy).
       const int k = kb + kSlotsAhead;
       _mm_prefetch(reinterpret_cast<const char*>(a.pair_active + k), _MM_HINT_T0);
       _mm_prefetch(reinterpret_cast<const char*>(a.pair_overlap + k), _MM_HINT_T0);
