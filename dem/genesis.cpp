@@ -140,6 +140,7 @@ Simulation linear_simulation(const std::vector<double>& radius, const std::vecto
   LawChoice<LinearLaw> wall;  // frictionless vessel
   wall.params.normal_stiffness = p.normal_stiffness;
   model.wall_law = wall;
+  model.size_for_wall_onset = false;  // the vessel is as stiff as the packing's contacts
   model.skin = 0.25 * p.radius_min;
   Simulation sim(std::move(model), position);
   sim.set_threads(p.threads);

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "dem/contact_law.hpp"
 
@@ -37,6 +38,15 @@ struct LinearLaw {
     if (restitution >= 1.0) return 0.0;
     const double l = std::log(restitution);
     return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+  }
+
+  // The stiffnesses (k_n, k_s) a contact has the moment it forms (optional hook). The engine
+  // counts them for bodies near a wall but not touching it when it sizes the time step and the
+  // scaled masses, which it does only every few steps: a body that touches a stiff linear plate
+  // in between would otherwise meet a spring its mass and step were not sized for. Laws whose
+  // stiffness starts at zero (Hertz-type) need no hook.
+  static std::pair<double, double> onset_stiffness(const Params& p) {
+    return {p.normal_stiffness, p.shear_stiffness};
   }
 
   // Constants derived once per step by the engine (optional `prepare` hook).

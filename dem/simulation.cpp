@@ -36,6 +36,19 @@ int sign(double v) {
   return (v > 0.0) - (v < 0.0);
 }
 
+// The wall law's stiffnesses at first touch (its onset_stiffness hook; none: zero).
+std::pair<double, double> wall_onset_stiffness(const WallLaw& law) {
+  return std::visit(
+      [](const auto& choice) -> std::pair<double, double> {
+        using L = typename std::decay_t<decltype(choice)>::Law;
+        if constexpr (requires { L::onset_stiffness(choice.params); })
+          return L::onset_stiffness(choice.params);
+        else
+          return {0.0, 0.0};
+      },
+      law);
+}
+
 }  // namespace
 
 // ------------------------------------------------------------------------------------------------
@@ -611,6 +624,9 @@ void Simulation::do_step(bool integrate) {
   double dt_min = std::numeric_limits<double>::infinity();
   const double safety = ctl.timestep_safety;
   const bool scaling = ctl.density_scaling && ctl.scaled_timestep > 0.0;
+  const std::pair<double, double> wall_onset = model_.size_for_wall_onset
+                                                   ? wall_onset_stiffness(model_.wall_law)
+                                                   : std::pair<double, double>{0.0, 0.0};
   if (stiffness_step) {
     particle_critical_dt_.resize(n);
     // Allocates only on the first such step after the controls switched to an automatic Δt.
@@ -745,12 +761,14 @@ void Simulation::do_step(bool integrate) {
                 pair_kb_[k]);
           }
         }
-        for (int k = st.wall_start[i]; k < st.wall_start[i + 1]; ++k)
-          if (wall_kn_[k] > 0.0) {
-            Vec3 nrm = Vec3::Zero();
-            nrm[st.wall_of[k] >> 1] = 1.0;
+        for (int k = st.wall_start[i]; k < st.wall_start[i + 1]; ++k) {
+          Vec3 nrm = Vec3::Zero();
+          nrm[st.wall_of[k] >> 1] = 1.0;
+          if (wall_kn_[k] > 0.0)
             add(nrm, wall_kn_[k], wall_kt_[k], 0.0);
-          }
+          else if (wall_onset.first > 0.0)  // near the wall: sized as if it touched
+            add(nrm, wall_onset.first, wall_onset.second, 0.0);
+        }
         const double kt_max = kt.maxCoeff(), kr_max = kr.maxCoeff();
         if (scaling) {
           // Give the body the mass for which its own critical step is scaled_timestep / safety.

@@ -67,6 +67,11 @@ struct Model {
   // Default wall law: Hertz–Mindlin, frictionless, undamped (E = 10 GPa, ν = 0.2).
   WallLaw wall_law = LawChoice<HertzMindlinLaw>{};
   double skin = 1e-4;  // Verlet skin (m)
+  // Size the time step and the scaled masses of a body near a wall as if it touched it, with the
+  // wall law's onset stiffness (LinearLaw::onset_stiffness): needed for plates far stiffer than
+  // the grain contacts; off where every body is already sized for the wall's stiffness (specimen
+  // genesis: its vessel has the packing law's stiffness).
+  bool size_for_wall_onset = true;
 
   std::size_t size() const { return radius.size(); }
   // Hash of everything above; a snapshot only restores into a model with the same hash.

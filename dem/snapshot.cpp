@@ -62,6 +62,7 @@ std::uint64_t Model::hash() const {
   hash_value(h, box.hi);
   for (bool b : wall_present) hash_value(h, static_cast<std::uint8_t>(b));
   hash_value(h, skin);
+  hash_value(h, static_cast<std::uint8_t>(size_for_wall_onset));
   auto hash_law = [&](const auto& law) {
     std::visit(
         [&](const auto& c) {

@@ -153,6 +153,25 @@ const std::vector<FigureRule>& figure_rules() {
        "modulus (GPa)",
        "coordination number",
        "pack_scaling"},
+      // The frozen-plasticity control (verification/elastic_control.hpp): each static/dynamic
+      // ratio of the case, of its elastic control at the same stage, and their quotient.
+      {"control_ratios_bulk",
+       "K_static/K_dynamic: the case, its elastic control (plasticity frozen), normalised",
+       col::kSigmaMean,
+       {"k_ratio", "k_ratio_control", "k_ratio_normalised"},
+       {},
+       "K_static / K_dynamic",
+       "",
+       "ratios"},
+      {"control_ratios_deviatoric",
+       "E and nu static/dynamic: the case, its elastic control (plasticity frozen), normalised",
+       col::kEpsZ,
+       {"e_ratio", "e_ratio_control", "e_ratio_normalised", "nu_ratio", "nu_ratio_control",
+        "nu_ratio_normalised", "h_ratio", "h_ratio_control", "h_ratio_normalised"},
+       {},
+       "static / dynamic",
+       "",
+       "ratios"},
       {"lattice_pressure",
        "Lattice mean stress vs volumetric strain, DEM and exact",
        col::kEpsV,
@@ -446,6 +465,36 @@ std::vector<FigureBlock> trace_figures(const fs::path& case_dir, const std::stri
 
 }  // namespace
 
+// The mean of each static/dynamic ratio over the stages of ratios.csv that have it: the case's,
+// its elastic control's (the measurement floor), and the case's normalised by the control's.
+std::optional<Paragraph> control_ratio_sentence(const verification::StageTable& ratios) {
+  std::string text;
+  for (const char* pair : {"k", "e", "nu", "h", "nu_uniaxial"}) {
+    const std::string base = std::string(pair) + "_ratio";
+    if (!ratios.has_column(base + "_normalised")) continue;
+    const auto raw = ratios.column(base), floor = ratios.column(base + "_control"),
+               normalised = ratios.column(base + "_normalised");
+    double sums[3] = {0, 0, 0};
+    int n = 0;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (!std::isfinite(normalised[i])) continue;
+      sums[0] += raw[i];
+      sums[1] += floor[i];
+      sums[2] += normalised[i];
+      ++n;
+    }
+    if (n == 0) continue;
+    text += fmt::format(" {}: {:.3f} raw, {:.3f} elastic control, {:.3f} normalised ({} stages).",
+                        base, sums[0] / n, sums[1] / n, sums[2] / n, n);
+  }
+  if (text.empty()) return std::nullopt;
+  return Paragraph{
+      "Static/dynamic ratios, mean over the stages (the elastic control is the same "
+      "path with the law's plasticity frozen: its ratio is what the measurement gives "
+      "an elastic packing)." +
+      text};
+}
+
 ReportSummary render_results_report(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw ResultsFolderError(dir.string() + ": not a folder");
   const fs::path report_dir = dir / "report";
@@ -553,6 +602,8 @@ ReportSummary render_results_report(const fs::path& dir) {
           s.blocks.push_back(std::move(*b));
         continue;
       }
+      if (stem == "ratios")
+        if (auto p = control_ratio_sentence(table)) s.blocks.push_back(std::move(*p));
       if (stem == "stages")
         for (FigureBlock& b : picker_figures(table, name, figure_dir, summary))
           s.blocks.push_back(std::move(b));

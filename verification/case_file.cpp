@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "verification/elastic_control.hpp"
 #include "verification/law_parameters.hpp"
 
 namespace grainwave::verification {
@@ -60,20 +61,22 @@ double strain_rate(const ConfigSection& s, const std::string& key, Bounds bounds
 }
 
 // Reads the parameters of a law section other than `name` into the law choice.
+// `defaults`, where given and of the chosen law, supplies the parameters the section leaves out.
 template <class Variant>
 Variant read_law(const ConfigSection& s, const std::vector<std::string>& allowed,
-                 const std::string& fallback) {
+                 const std::string& fallback, const Variant* defaults = nullptr) {
   const std::string name = s.choice("name", allowed, fallback);
   Variant law = dem::law_by_name<Variant>(name);
+  if (defaults != nullptr && defaults->index() == law.index()) law = *defaults;
   std::visit(
       [&](auto& choice) {
         using L = typename std::decay_t<decltype(choice)>::Law;
         auto& p = choice.params;
         if constexpr (std::is_same_v<L, dem::LinearLaw>) {
-          p.normal_stiffness = s.quantity("normal_stiffness", Dimension::dimensionless,
+          p.normal_stiffness = s.quantity("normal_stiffness", Dimension::stiffness,
                                           p.normal_stiffness, Bounds::positive());
-          p.shear_stiffness = s.quantity("shear_stiffness", Dimension::dimensionless,
-                                         p.shear_stiffness, Bounds::non_negative());
+          p.shear_stiffness = s.quantity("shear_stiffness", Dimension::stiffness, p.shear_stiffness,
+                                         Bounds::non_negative());
           p.friction_coefficient = s.quantity("friction_coefficient", Dimension::dimensionless,
                                               p.friction_coefficient, Bounds::non_negative());
           p.restitution = s.quantity("restitution", Dimension::dimensionless, p.restitution,
@@ -96,6 +99,16 @@ Variant read_law(const ConfigSection& s, const std::vector<std::string>& allowed
       law);
   return law;
 }
+
+}  // namespace
+
+dem::WallLaw stiff_platen() {
+  dem::LawChoice<dem::LinearLaw> platen;  // frictionless, undamped
+  platen.params.normal_stiffness = kStiffPlatenStiffness;
+  return platen;
+}
+
+namespace {
 
 dem::AxisProgram read_axis(const ConfigSection& s) {
   if (s.has("strain_rate")) {
@@ -229,8 +242,8 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
   g.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, 1L << 62));
   if (auto gen = s.optional_section("genesis")) {
     g.stress = gen->quantity("stress", Dimension::pressure, g.stress, Bounds::positive());
-    g.normal_stiffness = gen->quantity("normal_stiffness", Dimension::dimensionless,
-                                       g.normal_stiffness, Bounds::positive());
+    g.normal_stiffness = gen->quantity("normal_stiffness", Dimension::stiffness, g.normal_stiffness,
+                                       Bounds::positive());
     g.friction =
         gen->quantity("friction", Dimension::dimensionless, g.friction, Bounds::non_negative());
     g.tune_friction = gen->flag("tune_friction", g.tune_friction);
@@ -323,10 +336,16 @@ CaseSpec read_case(const ConfigSection& root) {
     c.pair_law = read_law<dem::PairLaw>(*law, pair_names, default_law);
   else
     c.pair_law = dem::law_by_name<dem::PairLaw>(default_law);
+  const dem::WallLaw platen = stiff_platen();
+  c.wall_law = platen;
   if (auto wall = root.optional_section("wall_law"))
-    c.wall_law = read_law<dem::WallLaw>(*wall, wall_names, "hertz-mindlin");
+    c.wall_law = read_law<dem::WallLaw>(*wall, wall_names, "linear", &platen);
 
   read_path(root.section("path"), c);
+  c.control_line = root.line("control");
+  c.control = root.choice("control", {"none", "elastic"}, "none") == "elastic"
+                  ? CaseSpec::Control::elastic
+                  : CaseSpec::Control::none;
 
   if (auto st = root.optional_section("stages")) {
     if (st->has("every_strain") == st->has("every_stress"))
@@ -379,6 +398,7 @@ CaseSpec read_case(const ConfigSection& root) {
     sl->reject_unknown_keys();
   }
   root.reject_unknown_keys();
+  if (c.control == CaseSpec::Control::elastic) (void)elastic_control_spec(c);  // has the switch?
 
   if (c.source == CaseSpec::Source::generate) {
     c.specimen_description = describe_genesis(c.genesis);

@@ -101,9 +101,25 @@ struct CaseSpec {
   // Fig 16 strain slice at each segment end (strain_slice: {nx, nz, radius_diameters}); nx 0: off.
   int strain_slice_nx = 20, strain_slice_nz = 40;
   double strain_slice_radius_diameters = 2.5;  // averaging radius in mean element diameters
-  std::uint64_t specimen_hash = 0;             // of everything that makes the specimen
-  std::string specimen_description;            // the canonical text behind the hash
+  // control: elastic — run the same path with the law's plasticity frozen beside the case, and
+  // report each static/dynamic ratio raw and normalised by it (verification/elastic_control.hpp).
+  enum class Control { none, elastic } control = Control::none;
+  int control_line = 1;
+  std::uint64_t specimen_hash = 0;   // of everything that makes the specimen
+  std::string specimen_description;  // the canonical text behind the hash
 };
+
+// The platens when a case file has no wall_law (and the parameters a `wall_law: {name: linear}`
+// leaves out): a frictionless linear law whose compliance is negligible against the specimen's.
+// Why linear and this stiffness: a Hertz–Mindlin plate of the grains' E = 10 GPa carries 5 N at
+// an overlap of ~10 µm (tangent ~7e5 N/m) against ~0.7 µm and ~1e7 N/m between bonded grains at
+// 5 MPa, and even at E = 200 GPa its tangent (~5e6 N/m) stays below the grains'; a linear plate
+// at 1e8 N/m is ≥ 5× the grain contacts' tangent (0.7–2.1e7 N/m for the Li–Fjær grains of
+// 0.4–0.6 mm from 1 to 30 MPa, ~5e6 N/m for Hertz–Mindlin quartz), so the plates' approach is
+// ≤ 0.05 µm per newton. Stiffer still would shorten the true-mass time step of the wave probes
+// (the wall contact adds to the stiffness of the spheres touching it).
+inline constexpr double kStiffPlatenStiffness = 1e8;  // N/m
+dem::WallLaw stiff_platen();
 
 // Throws ConfigError (file, line, key) for any bad entry, SphereFileError for a bad import.
 CaseSpec read_case(const ConfigSection& root);

@@ -148,6 +148,19 @@ std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement
   return cells;
 }
 
+// The probes' regime: f / f_c of the P and S pulses of the primary axis, with f_c = V / (π s) the
+// cut-off of a chain of grain layers s = d̄/√2 apart (the [100] (100)-plane spacing of an FCC
+// packing of diameter d̄, whose exact dispersion the lattice suite's probe-regime case checks).
+std::vector<std::pair<std::string, double>> probe_regime_cells(const DynamicMeasurement& m,
+                                                               const CaseSpec& spec,
+                                                               double mean_diameter) {
+  const AxisModuli* am = m.find(primary_axis(spec.probe.probe.axes), spec.reference_picker);
+  if (am == nullptr) return {};
+  const double s = mean_diameter / std::sqrt(2.0), pi = std::numbers::pi;
+  return {{"probe_f_over_fc_P", spec.probe.probe.p_frequency * pi * s / am->vp},
+          {"probe_f_over_fc_S", spec.probe.probe.s_frequency * pi * s / am->vs}};
+}
+
 // ---- checkpoints ----------------------------------------------------------------------------
 //
 // DIR/checkpoint.bin: "GRAINWAVE-CASE-CHECKPOINT" | u32 format version | identity (config key,
@@ -560,6 +573,8 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       row.probed = true;
       row.moduli = m.moduli;
       row.probe_cells = probe_cells(m, spec);
+      for (auto& cell : probe_regime_cells(m, spec, dem::mean_diameter(s)))
+        row.probe_cells.push_back(std::move(cell));
     }
     if (ev.segment_end && spec.strain_slice_nx > 0) {
       const dem::StrainSlice slice =

@@ -36,6 +36,15 @@
 //   receiver_plane: 70
 //   receiver_half_width: 2         # s only: cubes each side of the middle along y
 //   settle_force_ratio: 1e-5
+//   slab_planes: 1                 # (100) planes per transducer slab (the random packs' slabs
+//                                  # are two diameters thick: 3 planes)
+//
+// Beside the long-wave errors: vp_dispersion / vs_dispersion, the first-peak velocity over the
+// long-wave one less 1 (signed: what the pulse's frequency costs), and for P the cross-spectrum
+// phase velocity against the exact dispersion V_ph(f) = ω s / (2 asin(ω/ω_c)) of the chain of
+// (100) planes over the measured band (largest relative error), with the two travel distances a
+// slab transducer allows: centroid to centroid (phase_velocity_error, what the probes use) and
+// the transmitter's front face to the receiver's centroid (phase_velocity_error_front).
 #include <fmt/core.h>
 
 #include <array>
@@ -61,6 +70,20 @@ std::string picker_quantity(signal::Method method, bool shear = false) {
   return (shear ? "vs_relative_error_" : "vp_relative_error_") + name;
 }
 
+// The largest |V_ph,measured × distance_scale / V_ph,exact(f) − 1| over the measured band (NaN
+// without a band): the phase velocity is proportional to the travel distance it was computed with.
+double phase_velocity_error(const signal::PhaseVelocityCurve& curve,
+                            const analytic::Fcc100Waves& exact, double distance_scale) {
+  double worst = std::numeric_limits<double>::quiet_NaN();
+  for (const signal::PhaseVelocityPoint& p : curve.points) {
+    if (!(p.frequency < exact.cutoff_frequency())) continue;
+    const double e = std::abs(
+        p.phase_velocity * distance_scale / exact.longitudinal_phase_velocity(p.frequency) - 1.0);
+    if (!(e <= worst)) worst = e;
+  }
+  return worst;
+}
+
 }  // namespace
 
 CaseKind lattice_waves_case_kind() {
@@ -69,8 +92,16 @@ CaseKind lattice_waves_case_kind() {
   kind.summary =
       "P or S wave shot along [100] through an FCC block of linear springs, every picker vs the "
       "exact long-wave velocity (physics.md 7.4 f, h)";
-  kind.quantities = {"vp_relative_error", "vs_relative_error", "distance_planes", "wave_strain",
-                     "slip_work"};
+  kind.quantities = {"vp_relative_error",
+                     "vs_relative_error",
+                     "distance_planes",
+                     "wave_strain",
+                     "slip_work",
+                     "vp_dispersion",
+                     "vs_dispersion",
+                     "phase_velocity_error",
+                     "phase_velocity_error_front",
+                     "front_distance_planes"};
   for (signal::Method m : signal::kAllMethods) {
     kind.quantities.push_back(picker_quantity(m));
     kind.quantities.push_back(picker_quantity(m, true));
@@ -92,9 +123,9 @@ CaseKind lattice_waves_case_kind() {
     block.radius = c.quantity("radius", Dimension::length, 0.5e-3, Bounds::positive());
     block.density = c.quantity("density", Dimension::density, 3310.0, Bounds::positive());
     block.normal_stiffness =
-        c.quantity("normal_stiffness", Dimension::dimensionless, 1e7, Bounds::positive());
+        c.quantity("normal_stiffness", Dimension::stiffness, 1e7, Bounds::positive());
     block.shear_stiffness =
-        c.quantity("shear_stiffness", Dimension::dimensionless, 3e6, Bounds::non_negative());
+        c.quantity("shear_stiffness", Dimension::stiffness, 3e6, Bounds::non_negative());
     block.wall_stiffness_factor =
         c.quantity("wall_stiffness_factor", Dimension::dimensionless, 100.0, Bounds::positive());
     // P: both lateral face pairs corrected; S (y): the mirror faces normal to z only.
@@ -110,6 +141,7 @@ CaseKind lattice_waves_case_kind() {
         static_cast<int>(c.integer("receiver_plane", 70, transmitter + 1, planes - 2));
     const double settle_ratio =
         c.quantity("settle_force_ratio", Dimension::dimensionless, 1e-5, Bounds::positive());
+    const int slab_planes = static_cast<int>(c.integer("slab_planes", 1, 1, 9));
     const double receiver_half_width =
         shear ? c.quantity("receiver_half_width", Dimension::dimensionless, 2.0,
                            Bounds{0.0, 0.5 * cells[1], true, false})
@@ -139,7 +171,8 @@ CaseKind lattice_waves_case_kind() {
       o.probe.record_factor = 2.5;
       o.probe.transducers.transmitter_position = (transmitter * s - lo) / (hi - lo);
       o.probe.transducers.receiver_position = (receiver * s - lo) / (hi - lo);
-      o.probe.transducers.slab_thickness = 0.5 * s;  // one (100) plane
+      // slab_planes (100) planes: centres within ±(planes − 0.5) s / 2 of the slab centre.
+      o.probe.transducers.slab_thickness = (slab_planes - 0.5) * s;
       o.probe.transducers.lateral_margin = 0.05 * lattice.cube_edge;
       if (shear) {
         const double width = sim.model().box.hi[1] - sim.model().box.lo[1];
@@ -167,6 +200,16 @@ CaseKind lattice_waves_case_kind() {
       picks.write(ctx.out_dir / "picks.csv");
       out[shear ? "vs_relative_error" : "vp_relative_error"] =
           out[picker_quantity(signal::Method::first_peak, shear)];
+      const signal::TravelTime* first = pulse.pick(signal::Method::first_peak);
+      out[shear ? "vs_dispersion" : "vp_dispersion"] =
+          first ? first->velocity / v0 - 1.0 : std::numeric_limits<double>::quiet_NaN();
+      const double front = m.probe.traces.at(0).front_distance;
+      out["front_distance_planes"] = front / s;
+      if (!shear) {
+        out["phase_velocity_error"] = phase_velocity_error(pulse.phase, exact, 1.0);
+        out["phase_velocity_error_front"] =
+            phase_velocity_error(pulse.phase, exact, front / pulse.distance);
+      }
       return out;
     };
   };

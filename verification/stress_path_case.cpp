@@ -60,6 +60,7 @@
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
+#include "verification/elastic_control.hpp"
 #include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
 #include "verification/stage_columns.hpp"
@@ -77,6 +78,10 @@ std::vector<double> column_or_nan(const StageTable& t, const std::string& name) 
 
 double ratio(double a, double b) {
   return std::isfinite(a) && std::isfinite(b) && b != 0.0 ? a / b : kNaN;
+}
+
+bool stress_axis(const dem::Segment& s, int a) {
+  return s.axes[a].mode == dem::AxisMode::stress;
 }
 
 // Stages of the last segment of a uniaxial-strain path (eq 21 vs eq 20, the σ_h–σ_z path) and of
@@ -323,9 +328,10 @@ dem::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx) {
                          g);
 }
 
-nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx) {
+nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx,
+                                 const std::filesystem::path& out) {
   RunOptions options;
-  options.out = ctx.out_dir;
+  options.out = out.empty() ? ctx.out_dir : out;
   options.cache = suite_specimen_cache(ctx);
   options.threads = ctx.threads;
   options.log = [&ctx](const std::string& message) { ctx.report(message); };
@@ -335,6 +341,83 @@ nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx) {
   options.stop_after_stage = ctx.stop_after_stage;
   return run_case(spec, options);
 }
+
+namespace {
+// The boundary's share of the measured strains (the platens' compliance and the looser layer of
+// spheres along flat plates), from the two strain measures of stages.csv:
+//   plates_over_interior_volumetric_strain  ε_v of the plates over the interior gauge's at the
+//       last stage of the first all-stress segment (the hydrostatic loading or approach)
+//   uniaxial_lateral_over_axial  |Δε_lateral / Δε_axial| of the interior over every segment whose
+//       lateral plates are fixed (the larger lateral axis; increments from the segment's start,
+//       taken at its last stage: the secant of the whole compaction); the worst such segment
+Measurements boundary_measurements(const StageTable& t, const CaseSpec& spec) {
+  namespace c = columns;
+  Measurements m;
+  m["plates_over_interior_volumetric_strain"] = kNaN;
+  m["uniaxial_lateral_over_axial"] = kNaN;
+  const std::size_t n = t.rows();
+  if (n == 0 || !t.has_column(c::kEpsXInterior)) return m;
+  const auto segment = t.column("segment");
+  std::array<std::vector<double>, 3> plates{t.column(c::kEpsXPlates), t.column(c::kEpsYPlates),
+                                            t.column(c::kEpsZPlates)};
+  std::array<std::vector<double>, 3> gauge{t.column(c::kEpsXInterior), t.column(c::kEpsYInterior),
+                                           t.column(c::kEpsZInterior)};
+  auto last_row_of = [&](std::size_t k) -> std::optional<std::size_t> {
+    std::optional<std::size_t> last;
+    for (std::size_t i = 0; i < n; ++i)
+      if (segment[i] == double(k)) last = i;
+    return last;
+  };
+  auto all_stress = [&](const dem::Segment& seg) {
+    return std::all_of(seg.axes.begin(), seg.axes.end(),
+                       [](const dem::AxisProgram& a) { return a.mode == dem::AxisMode::stress; });
+  };
+  for (std::size_t k = 0; k < spec.segments.size(); ++k) {
+    if (!all_stress(spec.segments[k])) continue;
+    if (const auto i = last_row_of(k)) {
+      const double ev_plates = plates[0][*i] + plates[1][*i] + plates[2][*i];
+      const double ev_gauge = gauge[0][*i] + gauge[1][*i] + gauge[2][*i];
+      m["plates_over_interior_volumetric_strain"] = ratio(ev_plates, ev_gauge);
+    }
+    break;
+  }
+  double worst = kNaN;
+  for (std::size_t k = 0; k < spec.segments.size(); ++k) {
+    const dem::Segment& seg = spec.segments[k];
+    const int a = seg.drive_axis;
+    bool lateral_fixed = !stress_axis(seg, a);
+    for (int b = 0; b < 3; ++b)
+      if (b != a) lateral_fixed &= !stress_axis(seg, b) && seg.axes[b].strain_rate == 0.0;
+    const auto end = last_row_of(k);
+    if (!lateral_fixed || !end) continue;
+    const auto start = k > 0 ? last_row_of(k - 1) : std::optional<std::size_t>();
+    auto increment = [&](int b) { return gauge[b][*end] - (start ? gauge[b][*start] : 0.0); };
+    double lateral = 0.0;
+    for (int b = 0; b < 3; ++b)
+      if (b != a) lateral = std::max(lateral, std::abs(increment(b)));
+    const double r = std::abs(ratio(lateral, increment(a)));
+    if (std::isfinite(r) && !(r <= worst)) worst = r;
+  }
+  m["uniaxial_lateral_over_axial"] = worst;
+  return m;
+}
+
+// The case's frozen-plasticity control in DIR/<case>/elastic-control/ (its own checkpoints under
+// its own configuration key), and DIR/<case>/ratios.csv of the case against it.
+Measurements run_elastic_control_in_suite(const CaseSpec& spec, const StageTable& stages,
+                                          const CaseContext& ctx) {
+  CaseContext control_ctx = ctx;
+  if (!ctx.config_key.empty()) control_ctx.config_key = ctx.config_key + "/elastic-control";
+  const std::filesystem::path out = ctx.out_dir / kElasticControlFolder;
+  ctx.report("elastic control (plasticity frozen)");
+  run_case_in_suite(elastic_control_spec(spec), control_ctx, out);
+  const StageTable ratios = control_ratios(stages, StageTable::read(out / "stages.csv"));
+  ratios.write(ctx.out_dir / "ratios.csv");
+  Measurements m;
+  for (const auto& [name, value] : control_ratio_measurements(ratios, stages)) m[name] = value;
+  return m;
+}
+}  // namespace
 
 CaseKind stress_path_case_kind() {
   CaseKind kind;
@@ -373,7 +456,10 @@ CaseKind stress_path_case_kind() {
                      "unloading_stiffening",
                      "dynamic_stages_rejected",
                      "probe_seconds_mean",
-                     "path_seconds"};
+                     "path_seconds",
+                     "plates_over_interior_volumetric_strain",
+                     "uniaxial_lateral_over_axial"};
+  for (const std::string& q : control_ratio_quantities()) kind.quantities.push_back(q);
   kind.expected_seconds = 60.0;
   kind.warms_up = true;  // genesis of shared specimens with every core
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
@@ -384,7 +470,14 @@ CaseKind stress_path_case_kind() {
         return {};
       }
       const nlohmann::json summary = run_case_in_suite(spec, ctx);
-      return stress_path_measurements(StageTable::read(ctx.out_dir / "stages.csv"), summary);
+      const StageTable stages = StageTable::read(ctx.out_dir / "stages.csv");
+      Measurements m = stress_path_measurements(stages, summary);
+      for (const auto& [name, value] : boundary_measurements(stages, spec)) m[name] = value;
+      if (spec.control == CaseSpec::Control::elastic) {
+        for (const auto& [name, value] : run_elastic_control_in_suite(spec, stages, ctx))
+          m[name] = value;
+      }
+      return m;
     };
   };
   return kind;

@@ -22,8 +22,10 @@ Measurements stress_path_measurements(const StageTable& stages, const nlohmann::
 // What every case kind built on run_case() shares: the suite's specimen cache (DIR/specimens,
 // beside the case folders, so cases with the same specimen generate it once), the specimen of a
 // generated CaseSpec from it (made with the context's threads and progress if missing), and the
-// run of the case into ctx.out_dir with that cache (run_case()'s summary).
+// run of the case into ctx.out_dir (or `out`, e.g. a folder inside it) with that cache
+// (run_case()'s summary).
 dem::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx);
-nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx);
+nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx,
+                                 const std::filesystem::path& out = {});
 
 }  // namespace grainwave::verification

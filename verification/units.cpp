@@ -22,6 +22,8 @@ constexpr std::array kFrequency{Unit{"Hz", 1.0}, Unit{"kHz", 1e3}, Unit{"MHz", 1
 constexpr std::array kDensity{Unit{"kg/m3", 1.0}, Unit{"kg/m^3", 1.0}, Unit{"g/cm3", 1e3},
                               Unit{"g/cm^3", 1e3}};
 constexpr std::array kVelocity{Unit{"m/s", 1.0}, Unit{"km/s", 1e3}, Unit{"mm/s", 1e-3}};
+constexpr std::array kStiffness{Unit{"N/m", 1.0}, Unit{"kN/m", 1e3}, Unit{"MN/m", 1e6},
+                                Unit{"N/mm", 1e3}};
 constexpr std::array kDimensionless{Unit{"", 1.0}};
 
 template <std::size_t N>
@@ -43,6 +45,8 @@ std::pair<const Unit*, std::size_t> units_of(Dimension d) {
       return as_span(kDensity);
     case Dimension::velocity:
       return as_span(kVelocity);
+    case Dimension::stiffness:
+      return as_span(kStiffness);
     case Dimension::dimensionless:
       return as_span(kDimensionless);
   }
@@ -71,6 +75,8 @@ std::string_view dimension_name(Dimension d) {
       return "density";
     case Dimension::velocity:
       return "velocity";
+    case Dimension::stiffness:
+      return "stiffness";
     case Dimension::dimensionless:
       return "dimensionless";
   }

@@ -7,7 +7,17 @@
 
 namespace grainwave::verification {
 
-enum class Dimension { dimensionless, length, pressure, time, frequency, density, velocity };
+// stiffness: a contact's force per overlap (N/m), e.g. the linear law's k_n.
+enum class Dimension {
+  dimensionless,
+  length,
+  pressure,
+  time,
+  frequency,
+  density,
+  velocity,
+  stiffness
+};
 
 // Thrown for text that is not a number with an allowed unit; what() lists the allowed units.
 class UnitError : public std::invalid_argument {

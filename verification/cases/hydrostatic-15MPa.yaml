@@ -12,8 +12,9 @@ specimen:
   seed: 1
 law:
   name: li-fjaer
-wall_law:
-  name: hertz-mindlin
+wall_law:  # stiff platens (case_file.hpp: stiff_platen)
+  name: linear
+  normal_stiffness: 1e8 N/m
 path:
   type: hydrostatic
   stress: 15 MPa

@@ -16,8 +16,9 @@ specimen:
   genesis: {unbalanced_force_ratio: 0.02}
 law:
   name: li-fjaer
-wall_law:
-  name: hertz-mindlin
+wall_law:  # stiff platens (case_file.hpp: stiff_platen)
+  name: linear
+  normal_stiffness: 1e8 N/m
 path:
   type: triaxial
   stress: 5 MPa

@@ -3,6 +3,7 @@
 // checkpoint after every stage, which --resume continues an interrupted run from.
 #include <fmt/core.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -15,12 +16,41 @@
 #include "verification/case_runner.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/config.hpp"
+#include "verification/elastic_control.hpp"
+#include "verification/results.hpp"
 
 namespace grainwave::cli {
 
 namespace {
 
 namespace gv = grainwave::verification;
+
+// The case's frozen-plasticity control in OUT/elastic-control/ and OUT/ratios.csv
+// (verification/elastic_control.hpp); prints the mean ratios, raw and normalised.
+int run_control(const gv::CaseSpec& spec, gv::RunOptions options) {
+  const std::filesystem::path case_out = options.out;
+  options.out = case_out / gv::kElasticControlFolder;
+  options.config_key += "/elastic-control";
+  fmt::print("run: elastic control (plasticity frozen) -> {}\n", options.out.string());
+  try {
+    gv::run_case(gv::elastic_control_spec(spec), options);
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "run: the elastic control of case {} failed: {}\n", spec.name, e.what());
+    return 1;
+  }
+  const gv::StageTable stages = gv::StageTable::read(case_out / "stages.csv");
+  const gv::StageTable ratios =
+      gv::control_ratios(stages, gv::StageTable::read(options.out / "stages.csv"));
+  ratios.write(case_out / "ratios.csv");
+  const auto m = gv::control_ratio_measurements(ratios, stages);
+  for (const char* pair : {"k", "e", "nu", "h", "nu_uniaxial"}) {
+    const std::string at = std::string(pair) + "_ratio";
+    if (!std::isfinite(m.at(at + "_normalised_mean"))) continue;
+    fmt::print("run: {} static/dynamic mean {:.3f} raw, {:.3f} control, {:.3f} normalised\n", pair,
+               m.at(at + "_mean"), m.at(at + "_control_mean"), m.at(at + "_normalised_mean"));
+  }
+  return 0;
+}
 
 const Registration kRun{
     "run", "run one case file: specimen (generated and cached, or imported), stress path, stages",
@@ -106,6 +136,7 @@ const Registration kRun{
         fmt::print("run: {} cracks; path {:.1f} s, total {:.1f} s\n",
                    summary["cracks_total"].get<int>(), summary["path_seconds"].get<double>(),
                    summary["total_seconds"].get<double>());
+        if (spec.control == gv::CaseSpec::Control::elastic) return run_control(spec, options);
         return 0;
       };
     }};

@@ -46,6 +46,48 @@ cases:
         quantity: slip_work
         at_most: 0
         detail: The pulse is linear and elastic; no contact slips.
+  # The random-pack probes' regime (item 4 of the measurement issue): the paper's 600 kHz P pulse
+  # on the default specimen is at f/f_c ≈ 0.6 (f_c = V_p / (π s), s = d/√2 the [100] plane
+  # spacing of grains of diameter d; stages.csv probe_f_over_fc_P), its transducers are slabs
+  # two diameters (3 planes) thick, ~13 diameters (18 planes) apart. The same shot on the lattice,
+  # whose dispersion is exact.
+  - name: fcc-p-wave-probe-regime
+    kind: lattice-waves
+    cells: [55, 2, 2]
+    radius: 0.5 mm
+    density: 3310 kg/m3
+    normal_stiffness: 1e7
+    shear_stiffness: 3e6
+    precompression: 1e-4
+    wall_stiffness_factor: 100
+    frequency_ratio: 0.6
+    slab_planes: 3
+    transmitter_plane: 40
+    receiver_plane: 58
+    settle_force_ratio: 1e-5
+    checks:
+      - id: lattice-waves.probe-regime.phase-velocity
+        quantity: phase_velocity_error
+        at_most: 0.01
+        detail: >-
+          The cross-spectrum phase velocity between the two slabs (centroid distance, as the
+          probes use) within 1 % of the exact dispersion V_ph(f) = ω s / (2 asin(ω/ω_c)) over the
+          measured band: the transducer method is exact in the probes' regime too, only the
+          medium disperses (1 %, as the long-wave checks).
+      - id: lattice-waves.probe-regime.first-peak-dispersion
+        quantity: vp_dispersion
+        equals: -0.134
+        absolute: 0.066
+        detail: >-
+          The first-peak Vp at f/f_c = 0.6 over the long-wave V_L, less 1: what the probes'
+          frequency costs on a lattice. A pulse centred at f travels between the group and the
+          phase velocity of f: V_g/V_L = sqrt(1 − 0.6²) = 0.800, V_ph/V_L = 0.6/asin(0.6) =
+          0.932, i.e. −0.200 to −0.068.
+      - id: lattice-waves.probe-regime.distance
+        quantity: distance_planes
+        equals: 18
+        absolute: 1e-6
+        detail: The slab centroids are 18 plane spacings apart (13 diameters, as on the specimen).
   - name: fcc-s-wave
     kind: lattice-waves
     wave: s

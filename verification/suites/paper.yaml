@@ -19,6 +19,7 @@ cases:
   - name: hydrostatic-15MPa
     kind: stress-path
     case:
+      control: elastic  # frozen-plasticity control beside it (elastic_control.hpp)
       name: hydrostatic-15MPa
       specimen:
         count: 4509
@@ -29,12 +30,22 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: hydrostatic, stress: 15 MPa, stress_rate: 1000 MPa/s}
       stages: {every_stress: 1 MPa}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
       probes: {every: 1, axes: z}
     checks:
+      - id: numerics.hydrostatic-15MPa.plates-match-interior
+        quantity: plates_over_interior_volumetric_strain
+        equals: 1
+        relative: 0.2
+        detail: >-
+          The platens' compliance is negligible (stiff linear platens, case_file.hpp): at the end
+          of the hydrostatic loading the plates' volumetric strain is within 20 % of the interior
+          gauge's. 20 %: the looser layer of spheres along a flat plate (porosity 0.39 against
+          0.36 inside) remains and no platen removes it; with the former Hertz–Mindlin plates
+          at the grains' E the ratio was 2.4.
       - id: hydrostatic.k-static-below-dynamic
         quantity: k_static_below_dynamic_fraction
         equals: 1
@@ -78,7 +89,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path:
         type: general
         segments:
@@ -98,6 +109,16 @@ cases:
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
       probes: {every: 1, axes: z}
     checks:
+      - id: numerics.hydrostatic-cycle.plates-match-interior
+        quantity: plates_over_interior_volumetric_strain
+        equals: 1
+        relative: 0.2
+        detail: >-
+          The platens' compliance is negligible (stiff linear platens, case_file.hpp): at the end
+          of the hydrostatic loading the plates' volumetric strain is within 20 % of the interior
+          gauge's. 20 %: the looser layer of spheres along a flat plate (porosity 0.39 against
+          0.36 inside) remains and no platen removes it; with the former Hertz–Mindlin plates
+          at the grains' E the ratio was 2.4.
       - id: hydrostatic-cycle.unloading-stiffens
         quantity: unloading_stiffening
         at_least: 1.3
@@ -116,6 +137,7 @@ cases:
   - name: triaxial-2MPa
     kind: stress-path
     case:
+      control: elastic  # frozen-plasticity control beside it (elastic_control.hpp)
       name: triaxial-2MPa
       specimen:
         count: 4509
@@ -126,7 +148,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
@@ -196,6 +218,7 @@ cases:
   - name: triaxial-5MPa
     kind: stress-path
     case:
+      control: elastic  # frozen-plasticity control beside it (elastic_control.hpp)
       name: triaxial-5MPa
       specimen:
         count: 4509
@@ -206,7 +229,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
@@ -276,6 +299,7 @@ cases:
   - name: triaxial-15MPa
     kind: stress-path
     case:
+      control: elastic  # frozen-plasticity control beside it (elastic_control.hpp)
       name: triaxial-15MPa
       specimen:
         count: 4509
@@ -286,7 +310,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 15 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.025, past_peak_strain: 0.005}
       stages: {every_strain: 0.001}
@@ -366,7 +390,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01, cycles: [{at_strain: 0.004, unload_by: 8 MPa}]}
       # Stages every 2 MPa of axial stress, so that the unloading branch has stages (an 8 MPa
@@ -396,7 +420,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: uniaxial-strain, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
@@ -404,6 +428,14 @@ cases:
                  moduli_strain_window: 0.0005}
       probes: {every: 2, axes: z}
     checks:
+      - id: numerics.uniaxial-5MPa.interior-uniaxial-strain
+        quantity: uniaxial_lateral_over_axial
+        at_most: 0.02
+        detail: >-
+          A uniaxial-strain test inside the specimen, not only at its fixed plates: the interior
+          gauge's lateral strain over its axial strain across the compaction, |Δε_lat/Δε_ax| (the
+          larger lateral axis), at most 0.02 - the resolution of a lateral gauge in a laboratory
+          K0 test. With the former soft plates it was 0.13-0.14.
       - id: uniaxial-5MPa.nu-static-below-dynamic
         quantity: nu_uniaxial_static_below_dynamic_fraction
         equals: 1
@@ -424,7 +456,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: uniaxial-strain, stress: 10 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
@@ -432,6 +464,14 @@ cases:
                  moduli_strain_window: 0.0005}
       probes: {every: 2, axes: z}
     checks:
+      - id: numerics.uniaxial-10MPa.interior-uniaxial-strain
+        quantity: uniaxial_lateral_over_axial
+        at_most: 0.02
+        detail: >-
+          A uniaxial-strain test inside the specimen, not only at its fixed plates: the interior
+          gauge's lateral strain over its axial strain across the compaction, |Δε_lat/Δε_ax| (the
+          larger lateral axis), at most 0.02 - the resolution of a lateral gauge in a laboratory
+          K0 test. With the former soft plates it was 0.13-0.14.
       - id: uniaxial-10MPa.nu-static-below-dynamic
         quantity: nu_uniaxial_static_below_dynamic_fraction
         equals: 1
@@ -461,7 +501,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
@@ -508,7 +548,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.004}
       stages: {every_strain: 0.001}
@@ -553,7 +593,7 @@ cases:
         bonds: false
       law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,
             friction_coefficient: 0.3, restitution: 0.5}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
@@ -588,7 +628,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}

@@ -12,6 +12,7 @@ cases:
   - name: hydrostatic-15MPa
     kind: stress-path
     case:
+      control: elastic  # frozen-plasticity control beside it (elastic_control.hpp)
       name: hydrostatic-15MPa
       specimen:
         count: 4509
@@ -22,12 +23,22 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: hydrostatic, stress: 15 MPa, stress_rate: 1000 MPa/s}
       stages: {every_stress: 1 MPa}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
       probes: {every: 1, axes: z}
     checks:
+      - id: numerics.hydrostatic-15MPa.plates-match-interior
+        quantity: plates_over_interior_volumetric_strain
+        equals: 1
+        relative: 0.2
+        detail: >-
+          The platens' compliance is negligible (stiff linear platens, case_file.hpp): at the end
+          of the hydrostatic loading the plates' volumetric strain is within 20 % of the interior
+          gauge's. 20 %: the looser layer of spheres along a flat plate (porosity 0.39 against
+          0.36 inside) remains and no platen removes it; with the former Hertz–Mindlin plates
+          at the grains' E the ratio was 2.4.
       - id: hydrostatic.k-static-below-dynamic
         quantity: k_static_below_dynamic_fraction
         equals: 1
@@ -72,6 +83,7 @@ cases:
   - name: triaxial-5MPa
     kind: stress-path
     case:
+      control: elastic  # frozen-plasticity control beside it (elastic_control.hpp)
       name: triaxial-5MPa
       specimen:
         count: 4509
@@ -82,7 +94,7 @@ cases:
         density: 3310 kg/m3
         seed: 1
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
@@ -231,7 +243,7 @@ cases:
         seed: 1
         genesis: {unbalanced_force_ratio: 0.02}
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: hydrostatic, stress: 5 MPa, stress_rate: 1000 MPa/s}
       numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
                  scaled_timestep: 1 us}
@@ -279,7 +291,7 @@ cases:
         seed: 1
         genesis: {unbalanced_force_ratio: 0.02}
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.015}
       stages: {every_strain: 0.001}
@@ -332,7 +344,7 @@ cases:
         seed: 1
         genesis: {unbalanced_force_ratio: 0.02}
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.004}
       stages: {every_strain: 0.001}
@@ -379,7 +391,7 @@ cases:
         bonds: false
       law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,
             friction_coefficient: 0.3, restitution: 0.5}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
@@ -416,7 +428,7 @@ cases:
         seed: 1
         genesis: {unbalanced_force_ratio: 0.02}
       law: {name: li-fjaer}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.012}
       stages: {every_strain: 0.001}

@@ -108,7 +108,7 @@ cases:
         bonds: false
       law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,
             friction_coefficient: 0.3}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path:
         type: general
         segments:
@@ -186,7 +186,7 @@ cases:
       name: pack-power-2
       specimen: *pack-specimen
       law: {name: li-fjaer, p_a: 0, p_b: 0}
-      wall_law: {name: hertz-mindlin}
+      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
       path:
         type: general
         segments:
