@@ -49,7 +49,51 @@ std::string column_list(const std::vector<std::string>& names) {
   return s;
 }
 
+bool is_key_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-' || c == '@' || c == '.';
+}
+
+// "# key: value [unit]" -> the entry; nullopt for any other comment.
+std::optional<HeaderEntry> parse_header_entry(std::string_view comment, std::size_t line) {
+  comment.remove_prefix(1);  // '#'
+  comment = trim(comment);
+  const std::size_t colon = comment.find(':');
+  if (colon == 0 || colon == std::string_view::npos) return std::nullopt;
+  const std::string_view key = comment.substr(0, colon);
+  for (char c : key)
+    if (!is_key_char(c)) return std::nullopt;
+  const std::string_view rest = trim(comment.substr(colon + 1));
+  if (rest.empty()) return std::nullopt;
+  const std::size_t space = rest.find_first_of(" \t");
+  HeaderEntry e;
+  e.key = key;
+  e.value = rest.substr(0, space);
+  e.unit = space == std::string_view::npos ? std::string_view() : trim(rest.substr(space));
+  e.line = line;
+  return e;
+}
+
 }  // namespace
+
+const HeaderEntry* TraceTable::header_entry(std::string_view key) const {
+  for (const HeaderEntry& e : header)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+std::optional<double> TraceTable::header_number(std::string_view key, std::string_view unit) const {
+  const HeaderEntry* e = header_entry(key);
+  if (e == nullptr) return std::nullopt;
+  double value = 0.0;
+  if (!parse_number(e->value, value) || !std::isfinite(value))
+    throw TraceFileError(where(path, e->line) + "header '" + e->key + "': '" + e->value +
+                         "' is not a finite number");
+  if (e->unit != unit)
+    throw TraceFileError(where(path, e->line) + "header '" + e->key + "': unit '" + e->unit +
+                         "', expected '" + std::string(unit) + "' (SI, as the probe writes it)");
+  return value;
+}
 
 std::size_t TraceTable::column(std::string_view name_or_position, std::string_view role) const {
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -77,6 +121,16 @@ TraceTable read_trace_table(const std::string& path) {
   while (std::getline(in, line)) {
     ++number;
     const std::string_view text = trim(line);
+    if (!text.empty() && text.front() == '#' && !have_header) {
+      if (std::optional<HeaderEntry> e = parse_header_entry(text, number)) {
+        if (table.header_entry(e->key))
+          throw TraceFileError(where(path, number) + "header key '" + e->key +
+                               "' appears twice (first on line " +
+                               std::to_string(table.header_entry(e->key)->line) + ")");
+        table.header.push_back(std::move(*e));
+      }
+      continue;
+    }
     if (text.empty() || text.front() == '#') continue;
     const std::vector<std::string_view> fields = split(text);
     if (!have_header) {

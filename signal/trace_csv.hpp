@@ -1,9 +1,12 @@
 #pragma once
 // Trace files: CSV with a header row of column names, then one row per sample; a time column in
 // seconds and one or more signal columns (a lab's ultrasonic traces, or the DEM's receiver
-// records). Blank lines and lines starting with '#' are skipped. Every problem is reported as a
-// TraceFileError whose message starts "FILE:LINE:".
+// records). Blank lines and lines starting with '#' are skipped; before the header row, comment
+// lines of the form "# key: value [unit]" are the trace's metadata (TraceTable::header: e.g. the
+// DEM probe's distance, frequency and amplitude), other comments are ignored. Every problem is
+// reported as a TraceFileError whose message starts "FILE:LINE:".
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -16,12 +19,25 @@ class TraceFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One "# key: value [unit]" line: value is the first word after the colon, unit the rest.
+struct HeaderEntry {
+  std::string key, value, unit;
+  std::size_t line = 0;
+};
+
 struct TraceTable {
   std::string path;
   std::vector<std::string> names;            // header, one per column
   std::vector<std::vector<double>> columns;  // columns[c][row], all finite
   std::vector<std::size_t> lines;            // file line of each row (1-based)
   std::size_t header_line = 1;
+  std::vector<HeaderEntry> header;  // metadata lines before the header row, in file order
+
+  const HeaderEntry* header_entry(std::string_view key) const;  // nullptr if absent
+  // The header number `key`, which must be given in `unit` (exactly: "m", "m/s", "Hz", "" for a
+  // plain number); nullopt if absent; TraceFileError naming the line for a value that is not a
+  // finite number or a unit other than `unit`.
+  std::optional<double> header_number(std::string_view key, std::string_view unit) const;
 
   std::size_t rows() const { return lines.size(); }
   // A column by header name, or by 1-based position ("2"); `role` names it in the error

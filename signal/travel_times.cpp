@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "signal/admissibility.hpp"
+
 namespace grainwave::signal {
 namespace {
 
@@ -26,6 +28,22 @@ Pick single_trace_pick(Method method, std::span<const double> x, double dt,
       break;
   }
   return {};
+}
+
+// The trace-intrinsic rules of signal/admissibility.hpp as quality factors: the record after
+// each pick, and each pick's agreement with the median of all (as inverse travel times).
+void scale_quality_by_admissibility(std::vector<TravelTime>& picks, const PulseContext& context) {
+  std::vector<double> rates;
+  for (const TravelTime& t : picks)
+    rates.push_back(t.travel_time > 0.0 ? 1.0 / t.travel_time : kNaN);
+  const double median = picker_median(rates);
+  for (std::size_t i = 0; i < picks.size(); ++i) {
+    TravelTime& t = picks[i];
+    if (!(t.travel_time > 0.0)) continue;
+    t.quality *= record_quality(context.source_onset + t.travel_time, context.receiver_first_peak,
+                                context.record_end, context.frequency) *
+                 agreement_quality(rates[i], median);
+  }
 }
 
 }  // namespace
@@ -64,13 +82,18 @@ std::string method_names() {
   return s;
 }
 
+PickOptions pick_options_for(std::span<const double> source, std::span<const double> receiver,
+                             const TravelTimeOptions& options) {
+  PickOptions pick = options.pick;
+  if (options.polarity_from_first_motion)
+    pick.polarity = first_motion_polarity(source.empty() ? receiver : source);
+  return pick;
+}
+
 std::vector<TravelTime> travel_times(std::span<const double> source,
                                      std::span<const double> receiver, double dt, double distance,
                                      const TravelTimeOptions& options) {
-  PickOptions pick = options.pick;
-  if (options.polarity_from_first_motion) {
-    pick.polarity = first_motion_polarity(source.empty() ? receiver : source);
-  }
+  const PickOptions pick = pick_options_for(source, receiver, options);
   std::vector<TravelTime> out;
   out.reserve(options.methods.size());
   for (Method method : options.methods) {
@@ -96,8 +119,10 @@ std::vector<TravelTime> travel_times(std::span<const double> source,
     }
     if (std::isnan(t.travel_time)) t.quality = 0.0;
     if (distance > 0.0 && t.travel_time > 0.0) t.velocity = distance / t.travel_time;
+    t.snr_quality = t.quality;
     out.push_back(t);
   }
+  scale_quality_by_admissibility(out, trace_context(source, receiver, dt, options));
   return out;
 }
 

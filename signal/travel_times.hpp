@@ -30,11 +30,16 @@ std::string method_names();  // comma-separated, for messages and help
 
 struct TravelTime {
   Method method;
-  double travel_time;    // s; NaN when a trace gave no pick
-  double velocity;       // m/s, distance / travel_time; NaN without a distance or a pick
-  double quality;        // the smaller of the two traces' pick qualities (pickers.hpp)
-  double source_time;    // s from the first sample; NaN for cross-correlation / no source
-  double receiver_time;  // s from the first sample; NaN for cross-correlation
+  double travel_time;  // s; NaN when a trace gave no pick
+  double velocity;     // m/s, distance / travel_time; NaN without a distance or a pick
+  // The smaller of the two traces' pick qualities (pickers.hpp: snr_quality) times the trace's
+  // own admissibility (signal/admissibility.hpp): record_quality() of the record after the pick
+  // and agreement_quality() with the median of the pickers run, so that a pick from a cut record
+  // or one that disagrees with the others scores low however clean its trace is.
+  double quality;
+  double source_time;        // s from the first sample; NaN for cross-correlation / no source
+  double receiver_time;      // s from the first sample; NaN for cross-correlation
+  double snr_quality = 0.0;  // the smaller of the two traces' pick qualities alone
 };
 
 struct TravelTimeOptions {
@@ -43,7 +48,14 @@ struct TravelTimeOptions {
   // Take the polarity from the source's first motion (the receiver's without a source) rather
   // than pick.polarity.
   bool polarity_from_first_motion = true;
+  // The pulse's centre frequency (Hz) for the record-length factor of the quality; <= 0: the
+  // dominant frequency of the source (of the receiver without a source).
+  double frequency = 0.0;
 };
+
+// options.pick with the polarity travel_times() uses.
+PickOptions pick_options_for(std::span<const double> source, std::span<const double> receiver,
+                             const TravelTimeOptions& options);
 
 // distance in metres (<= 0: velocities are NaN). Both traces share one time axis, sample dt.
 std::vector<TravelTime> travel_times(std::span<const double> source,

@@ -12,6 +12,8 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <type_traits>
+#include <variant>
 
 #include "dem/byte_stream.hpp"
 #include "dem/probe.hpp"
@@ -44,6 +46,13 @@ constexpr const char* kAxisNames[] = {"x", "y", "z"};
 // diameters next to every wall, where the packing is layered (verification/affine_contacts.hpp).
 constexpr double kInteriorMarginDiameters = 2.0;
 
+// One pick of a probe, judged (picks.csv).
+struct PickRecord {
+  std::int32_t axis = 2, polarization = 2, method = 0;
+  double velocity = kNaN, travel_time = kNaN, quality = 0.0;
+  std::uint32_t reasons = 0;
+};
+
 // What the end of the run needs of a stage: plain values (a checkpoint carries them).
 struct StageRow {
   dem::StageEvent event;
@@ -60,6 +69,7 @@ struct StageRow {
   std::vector<AxisModuli> moduli;
   // The probe's columns that do not depend on K_static, in column order.
   std::vector<std::pair<std::string, double>> probe_cells;
+  std::vector<PickRecord> picks;  // every pulse's every pick with its verdict
 };
 
 // The axis whose Vp, Vs and moduli fill the main dynamic columns: z (the paper's) if probed.
@@ -111,8 +121,77 @@ bool stress_axis(const dem::Segment& s, int a) {
   return s.axes[a].mode == dem::AxisMode::stress;
 }
 
+// The P-wave speed of the pair law's grain material at the particle density (m/s): the bound
+// of every probe velocity (signal/admissibility.hpp); NaN for a law without a grain material.
+double grain_speed(const dem::PairLaw& law, double density) {
+  return std::visit(
+      [&](const auto& choice) -> double {
+        using Law = typename std::decay_t<decltype(choice)>::Law;
+        if constexpr (std::is_same_v<Law, dem::HertzMindlinLaw>) {
+          const auto& p = choice.params;
+          return signal::p_wave_speed(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio)),
+                                      p.poisson_ratio, density);
+        }
+#if defined(GRAINWAVE_WITH_LI_FJAER)
+        else if constexpr (std::is_same_v<Law, dem::LiFjaerLaw>) {
+          return signal::p_wave_speed(choice.params.G_s, choice.params.nu_s, density);
+        }
+#endif
+        else {
+          return kNaN;  // linear springs: no grain material
+        }
+      },
+      law);
+}
+
+// "Vs_zx" (propagation z, polarization x) or "Vp_z".
+std::string pulse_column(const dem::PulseDirection& d) {
+  return d.is_p() ? fmt::format("Vp_{}", kAxisNames[d.axis])
+                  : fmt::format("Vs_{}{}", kAxisNames[d.axis], kAxisNames[d.polarization]);
+}
+
+// Per pulse of the probed axes, from the reference picker: the S velocity of each polarization
+// (blank when inadmissible) and every pulse's verdict, 1 admissible / 0 not.
+void pulse_cells(const DynamicMeasurement& m, signal::Method reference,
+                 std::vector<std::pair<std::string, double>>& cells) {
+  for (const PulseMeasurement& pm : m.pulses) {
+    const signal::Verdict* v = pm.verdict(reference);
+    const bool admissible = v != nullptr && v->admissible();
+    if (!pm.direction.is_p())
+      cells.emplace_back(pulse_column(pm.direction) + "_m_s", admissible ? v->velocity : kNaN);
+    cells.emplace_back(pulse_column(pm.direction) + "_admissible", admissible ? 1.0 : 0.0);
+  }
+}
+
+std::vector<PickRecord> pick_records(const DynamicMeasurement& m) {
+  std::vector<PickRecord> out;
+  for (const PulseMeasurement& pm : m.pulses)
+    for (const signal::Verdict& v : pm.verdicts)
+      out.push_back({pm.direction.axis, pm.direction.polarization,
+                     static_cast<std::int32_t>(v.method), v.velocity, v.travel_time, v.quality,
+                     v.reasons});
+  return out;
+}
+
+// DIR/picks.csv: one row per stage, pulse and picker, with the verdict and its reasons.
+void write_picks(const std::vector<StageRow>& rows, const std::filesystem::path& file) {
+  auto number = [](double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : ""; };
+  std::string s = "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason\n";
+  for (const StageRow& row : rows)
+    for (const PickRecord& p : row.picks) {
+      const dem::PulseDirection d{p.axis, p.polarization};
+      s += fmt::format("{},{}_{}{},{},{},{},{},{},{}\n", row.event.stage, d.is_p() ? "P" : "S",
+                       kAxisNames[d.axis], kAxisNames[d.polarization],
+                       signal::method_name(static_cast<signal::Method>(p.method)),
+                       number(p.velocity), number(p.travel_time), number(p.quality),
+                       p.reasons == 0 ? 1 : 0, signal::reason_text(p.reasons));
+    }
+  write_file_atomically(file, s);
+}
+
 // A probe's stages.csv cells that do not depend on K_static, in column order after
-// dynamic_stage_values(): the other probed axes' Vp and Vs, and the probe diagnostics.
+// dynamic_stage_values(): the other probed axes' Vp and Vs, the pulses' verdicts, and the probe
+// diagnostics. Every velocity is an admissible one (NaN otherwise); picks.csv has them all.
 std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement& m,
                                                         const CaseSpec& spec) {
   std::vector<std::pair<std::string, double>> cells;
@@ -125,6 +204,7 @@ std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement
       cells.emplace_back(fmt::format("Vs_{}_m_s", kAxisNames[a]), am->vs);
     }
   }
+  pulse_cells(m, spec.reference_picker, cells);
   // Probe diagnostics: the residual motion the pulse competes with, and how well the held
   // stage settled (near failure cracking keeps the specimen moving).
   cells.emplace_back("probe_background_velocity_m_s", m.probe.background_velocity);
@@ -156,8 +236,8 @@ std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement
 
 constexpr char kCheckpointMagic[] = "GRAINWAVE-CASE-CHECKPOINT";
 constexpr std::size_t kCheckpointMagicSize = sizeof(kCheckpointMagic) - 1;
-// 1: the first layout.
-constexpr std::uint32_t kCheckpointVersion = 1;
+// 1: the first layout. 2: stage rows carry their picks' verdicts (PickRecord).
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 struct CheckpointIdentity {
   std::string config_key;
@@ -232,6 +312,12 @@ void put_row(dem::ByteWriter& w, const StageRow& r) {
     w.put_string(name);
     w.put(value);
   }
+  w.put_size(r.picks.size());
+  for (const PickRecord& p : r.picks) {
+    for (std::int32_t v : {p.axis, p.polarization, p.method}) w.put(v);
+    for (double v : {p.velocity, p.travel_time, p.quality}) w.put(v);
+    w.put(p.reasons);
+  }
 }
 
 StageRow get_row(dem::ByteReader& r) {
@@ -262,6 +348,16 @@ StageRow get_row(dem::ByteReader& r) {
   for (auto& [name, value] : row.probe_cells) {
     name = r.get_string();
     value = r.get<double>();
+  }
+  row.picks.resize(r.get_size(3 * 4 + 3 * 8 + 4));
+  for (PickRecord& p : row.picks) {
+    for (std::int32_t* v : {&p.axis, &p.polarization, &p.method}) *v = r.get<std::int32_t>();
+    for (double* v : {&p.velocity, &p.travel_time, &p.quality}) *v = r.get<double>();
+    p.reasons = r.get<std::uint32_t>();
+    if (p.axis < 0 || p.axis > 2 || p.polarization < 0 || p.polarization > 2 || p.method < 0 ||
+        p.method >= static_cast<std::int32_t>(std::size(signal::kAllMethods)) ||
+        (p.reasons & ~signal::kAllReasons) != 0)
+      throw dem::SnapshotError("corrupt stage row (pick out of range)");
   }
   return row;
 }
@@ -461,6 +557,8 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     // plates: a specimen without an interior records the plates' strain only (gauge columns NaN)
   }
   dem::StressPath path(spec.segments, spec.stages, controls);
+  DynamicProbeOptions probe_options = spec.probe;
+  probe_options.grain_speed = grain_speed(spec.pair_law, specimen.density);
 
   // --- resume --------------------------------------------------------------------------------
   const CheckpointIdentity identity{
@@ -544,7 +642,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     if (spec.probe_every > 0 && ev.segment >= spec.probe_from_segment &&
         (ev.stage % spec.probe_every == 0 || ev.segment_end)) {
       const auto probe_started = Clock::now();
-      const DynamicMeasurement m = measure_dynamic(s, spec.probe);
+      const DynamicMeasurement m = measure_dynamic(s, probe_options);
       row.probe_seconds = seconds_since(probe_started);
       run.probe_seconds += row.probe_seconds;
       ++run.probes;
@@ -555,11 +653,15 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                       "dt {:.3g} s)",
                       ev.stage, row.probe_seconds, m.probe.settle_steps, m.probe.traces.size(),
                       record_steps, m.probe.timestep));
-      if (spec.write_probe_traces)
-        write_traces(m.probe, options.out, fmt::format("stage{:03d}", ev.stage));
+      if (spec.write_probe_traces) {
+        const dem::Vec3 stress = path.record()[ev.sample].stress;
+        write_traces(m, options.out, fmt::format("stage{:03d}", ev.stage),
+                     {stress[0], stress[1], stress[2]});
+      }
       row.probed = true;
       row.moduli = m.moduli;
       row.probe_cells = probe_cells(m, spec);
+      row.picks = pick_records(m);
     }
     if (ev.segment_end && spec.strain_slice_nx > 0) {
       const dem::StrainSlice slice =
@@ -878,6 +980,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
 
   std::filesystem::create_directories(options.out);
   table.write(options.out / "stages.csv");
+  write_picks(rows, options.out / "picks.csv");
   record.write(options.out / "record.csv");
   dem::write_cracks_vtu(sim.crack_log(), (options.out / "cracks.vtu").string());
   write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");

@@ -4,17 +4,25 @@
 // and the dynamic moduli of Li & Fjær (2012) (eqs 15, 19, 20, 23, and 24 where K_static is known;
 // verification/moduli.hpp) with ρ = the specimen density (true masses over the box volume).
 //
+// Every pick is judged by the rules of signal/admissibility.hpp (PulseMeasurement::verdicts);
+// AxisModuli use admissible picks only: an inadmissible velocity is NaN there, Vs of an axis is
+// the mean of its admissible S polarizations, and a modulus needing a missing velocity is NaN.
 // Vs of an axis is the mean of its two S polarizations (both are kept); the moduli assume
 // isotropy, which a stressed specimen is not (physics.md §1.6), so they are per axis.
 // SI units inside; stages.csv values in the units of their column names. Compression positive.
+#include <array>
 #include <filesystem>
+#include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "dem/probe.hpp"
+#include "signal/admissibility.hpp"
 #include "signal/spectra.hpp"
+#include "signal/trace_csv.hpp"
 #include "signal/travel_times.hpp"
 
 namespace grainwave::verification {
@@ -25,16 +33,21 @@ struct PulseMeasurement {
   double frequency = 0.0;                 // Hz
   double distance = 0.0;                  // m
   std::vector<signal::TravelTime> picks;  // one per method of the options
+  std::vector<signal::Verdict> verdicts;  // one per pick, same order
+  signal::PulseContext context;           // what the verdicts were judged against
   signal::PhaseVelocityCurve phase;       // cross-spectrum phase velocity (in band only)
   // Peak receiver velocity / first-peak velocity: the wave's strain amplitude.
   double wave_strain = 0.0;
   double slip_work = 0.0;  // J, during the pulse
   int contacts_lost = 0;   // contacts before − after the pulse
-  // The first pick of `method`; nullptr if that method was not run.
+  // The first pick (verdict) of `method`; nullptr if that method was not run.
   const signal::TravelTime* pick(signal::Method method) const;
+  const signal::Verdict* verdict(signal::Method method) const;
+  // "P_zz" for the P pulse along z, "S_zx" for the S pulse along z polarized along x.
+  std::string name() const;
 };
 
-// Dynamic moduli of one axis from one picker (Pa, m/s; NaN where a pick is missing).
+// Dynamic moduli of one axis from one picker (Pa, m/s; NaN where no admissible pick).
 struct AxisModuli {
   int axis = 2;
   signal::Method method = signal::Method::first_peak;
@@ -59,6 +72,10 @@ struct DynamicProbeOptions {
   dem::ProbeOptions probe;
   signal::TravelTimeOptions travel_times;
   signal::PhaseVelocityOptions phase_velocity;
+  signal::AdmissibilityOptions admissibility;
+  // P-wave speed of the grain material (m/s; signal::p_wave_speed of the contact law's grain
+  // moduli and the particle density), the bound of every velocity; NaN: no bound.
+  double grain_speed = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Probes the simulation (non-destructively) and analyses the traces.
@@ -75,9 +92,50 @@ std::vector<std::pair<std::string, double>> dynamic_stage_values(
 
 // Writes DIR/traces/<stage>_<P|S>_<axis><polarization>.csv (time_s, source_m_s, receiver_m_s,
 // transmitter_m_s, receiver_cross_a_m_s, receiver_cross_b_m_s, receiver_background_m_s),
-// atomically; returns the files written.
-std::vector<std::filesystem::path> write_traces(const dem::ProbeResult& probe,
-                                                const std::filesystem::path& dir,
-                                                const std::string& stage);
+// atomically, each led by a header of "# key: value unit" lines (trace_header_keys() below:
+// stage, pulse, distances, stresses, frequency, dt, amplitude, grain speed, and for an S pulse
+// the admissible P velocity of each picker on its axis) from which `grainwave pick` judges the
+// trace as the stage did; returns the files written. `stresses`: σx, σy, σz (Pa); a number that
+// is not finite (not known) is left out of the header.
+inline constexpr std::array<double, 3> kUnknownStresses{std::numeric_limits<double>::quiet_NaN(),
+                                                        std::numeric_limits<double>::quiet_NaN(),
+                                                        std::numeric_limits<double>::quiet_NaN()};
+std::vector<std::filesystem::path> write_traces(
+    const DynamicMeasurement& m, const std::filesystem::path& dir, const std::string& stage,
+    const std::array<double, 3>& stresses = kUnknownStresses);
+
+// A trace header's numbers, as `grainwave pick` reads them back (signal::TraceTable::header).
+namespace trace_header {
+inline constexpr const char* kStage = "stage";
+inline constexpr const char* kPulse = "pulse";  // P_zz, S_zx, ...
+inline constexpr const char* kDistance = "distance";
+inline constexpr const char* kFrontDistance = "front_distance";
+inline constexpr const char* kFrequency = "frequency";
+inline constexpr const char* kDt = "dt";
+inline constexpr const char* kAmplitude = "amplitude";
+inline constexpr const char* kGrainSpeed = "grain_speed";
+inline constexpr const char* kPeakReceiverVelocity = "peak_receiver_velocity";
+inline constexpr const char* kSigma[] = {"sigma_x", "sigma_y", "sigma_z"};
+// "p_velocity@first-peak": the same axis' admissible P velocity by that picker (S traces).
+inline std::string p_velocity(const std::string& picker) {
+  return "p_velocity@" + picker;
+}
+}  // namespace trace_header
+
+// A trace file judged from its own header as its stage judged it (what `grainwave pick` prints):
+// the header's distance (unless `distance` > 0 replaces it, and then its front distance too),
+// frequency, amplitude, grain speed, pulse name and, for an S pulse, its axis' P velocities.
+// A plain trace without a header gets the rules that need only the traces. Throws
+// signal::TraceFileError naming the line of a bad header value.
+struct TraceJudgement {
+  std::vector<signal::TravelTime> picks;
+  signal::PulseContext context;
+  std::vector<signal::Verdict> verdicts;
+  std::string stage, pulse;  // from the header; empty for a plain trace
+};
+TraceJudgement judge_trace(const signal::TraceTable& table, std::span<const double> source,
+                           std::span<const double> receiver, double dt, double distance,
+                           signal::TravelTimeOptions options = {},
+                           const signal::AdmissibilityOptions& admissibility = {});
 
 }  // namespace grainwave::verification

@@ -149,7 +149,7 @@ CaseKind lattice_waves_case_kind() {
       }
       ctx.report(fmt::format("{} shot at f/f_c = {:.2g}", shear ? "S" : "P", frequency_ratio));
       const DynamicMeasurement m = measure_dynamic(sim, o);
-      write_traces(m.probe, ctx.out_dir, "lattice");
+      write_traces(m, ctx.out_dir, "lattice");
 
       const PulseMeasurement& pulse = m.pulses.at(0);
       const double v0 = shear ? exact.transverse_velocity() : exact.longitudinal_velocity();

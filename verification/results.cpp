@@ -186,7 +186,14 @@ std::string StageTable::to_csv() const {
 StageTable StageTable::from_csv(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(source + ": empty stage table");
+  // Leading '#' lines are a header of metadata (the probe's trace files), not the table.
+  std::size_t line_no = 1;
+  bool have = static_cast<bool>(std::getline(in, line));
+  while (have && !line.empty() && line.front() == '#') {
+    have = static_cast<bool>(std::getline(in, line));
+    ++line_no;
+  }
+  if (!have) throw std::runtime_error(source + ": empty stage table");
   std::vector<std::string> columns;
   {
     std::stringstream header(line);
@@ -194,7 +201,6 @@ StageTable StageTable::from_csv(const std::string& text, const std::string& sour
     while (std::getline(header, name, ',')) columns.push_back(name);
   }
   StageTable t(columns);
-  std::size_t line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;

@@ -43,6 +43,7 @@ class StageTable {
   std::vector<double> column(const std::string& name) const;  // throws if unknown
   bool has_column(const std::string& name) const;
   std::string to_csv() const;
+  // Leading lines starting with '#' (a trace file's metadata) are skipped.
   static StageTable from_csv(const std::string& text, const std::string& source);
   static StageTable read(const std::filesystem::path& file);
   void write(const std::filesystem::path& file) const;  // atomically

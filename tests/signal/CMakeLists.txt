@@ -5,6 +5,7 @@ grainwave_test(FILE test_pickers.cpp LABELS unit LIBS grainwave::signal)
 grainwave_test(FILE test_spectra.cpp LABELS unit LIBS grainwave::signal)
 grainwave_test(FILE test_chain_dispersion.cpp LABELS unit LIBS grainwave::signal)
 grainwave_test(FILE test_trace_csv.cpp LABELS unit LIBS grainwave::signal)
+grainwave_test(FILE test_admissibility.cpp LABELS unit LIBS grainwave::signal)
 grainwave_test(FILE test_pick_cli.cpp LABELS unit LIBS grainwave::signal)
 target_compile_definitions(signal_test_pick_cli PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>"
   GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -375,7 +375,7 @@ TEST(DynamicProbeLattice, Explore) {
   for (double ratio : {env("R1", 0.1), env("R2", 0.3), env("R3", 0.5)}) {
     if (ratio <= 0) continue;
     auto m = shoot(lat, sim, g, ratio * lat.f_c(), shear);
-    if (std::getenv("DUMP")) gv::write_traces(m.probe, std::getenv("DUMP"), "dump");
+    if (std::getenv("DUMP")) gv::write_traces(m, std::getenv("DUMP"), "dump");
     for (auto& p : m.pulses) {
       const double v0 = p.direction.is_p() ? lat.v_longitudinal() : lat.v_transverse();
       std::printf("f/fc=%.2f pol=%d L=%.4g n=%zu:", ratio, p.direction.polarization, p.distance,

@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "signal/admissibility.hpp"
 #include "signal/spectra.hpp"
 #include "signal/trace_csv.hpp"
 #include "signal/travel_times.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/dynamic_probe.hpp"
 #include "verification/units.hpp"
 
 namespace grainwave::cli {
@@ -96,9 +98,6 @@ int run_pick(const PickArguments& args) {
     }
     if (!(distance > 0.0)) throw UsageError("--distance must be positive, got " + args.distance);
   }
-  if (args.spectral && (!source || distance <= 0.0)) {
-    throw UsageError("--spectral needs a source column and --distance");
-  }
 
   TravelTimeOptions options;
   if (!args.methods.empty()) {
@@ -113,18 +112,31 @@ int run_pick(const PickArguments& args) {
   const std::vector<double> empty;
   const std::vector<double>& source_trace = source ? table.columns[*source] : empty;
   const std::vector<double>& receiver_trace = table.columns[receiver];
-  const std::vector<TravelTime> picks =
-      travel_times(source_trace, receiver_trace, axis.dt, distance, options);
+  verification::TraceJudgement judged;
+  try {
+    judged =
+        verification::judge_trace(table, source_trace, receiver_trace, axis.dt, distance, options);
+  } catch (const TraceFileError& e) {
+    throw UsageError(e.what());
+  }
+  const std::vector<Verdict>& verdicts = judged.verdicts;
+  const PulseContext& context = judged.context;
+  if (distance <= 0.0 && std::isfinite(context.distance)) distance = context.distance;
+  if (args.spectral && (!source || distance <= 0.0)) {
+    throw UsageError("--spectral needs a source column and --distance");
+  }
   PhaseVelocityCurve curve;
   if (args.spectral) curve = phase_velocity(source_trace, receiver_trace, axis.dt, distance);
 
   if (args.json) {
     nlohmann::json list = nlohmann::json::array();
-    for (const TravelTime& t : picks) {
-      list.push_back({{"method", std::string(method_name(t.method))},
-                      {"travel_time_s", number_or_null(t.travel_time)},
-                      {"velocity_m_s", number_or_null(t.velocity)},
-                      {"quality", t.quality}});
+    for (const Verdict& v : verdicts) {
+      list.push_back({{"method", std::string(method_name(v.method))},
+                      {"travel_time_s", number_or_null(v.travel_time)},
+                      {"velocity_m_s", number_or_null(v.velocity)},
+                      {"quality", v.quality},
+                      {"admissible", v.admissible()},
+                      {"reason", reason_text(v.reasons)}});
     }
     if (!args.spectral) {
       std::cout << list.dump(2) << "\n";
@@ -145,14 +157,23 @@ int run_pick(const PickArguments& args) {
   std::cout << (source ? fmt::format("source '{}'", table.names[*source])
                        : std::string("no source (times from the first sample)"));
   std::cout << fmt::format(", receiver '{}'", table.names[receiver]);
-  std::cout << (distance > 0.0 ? fmt::format(", distance {:.6g} m\n", distance)
+  std::cout << (distance > 0.0 ? fmt::format(", distance {:.6g} m{}\n", distance,
+                                             args.distance.empty() ? " (header)" : "")
                                : std::string(", no distance (no velocities)\n"));
-  std::cout << fmt::format("{:<18} {:>16} {:>15} {:>8}\n", "method", "travel time (s)",
-                           "velocity (m/s)", "quality");
-  for (const TravelTime& t : picks) {
-    std::cout << fmt::format("{:<18} {:>16} {:>15} {:>8.4f}\n", method_name(t.method),
-                             number_or_dash(t.travel_time, "{:.6e}"),
-                             number_or_dash(t.velocity, "{:.1f}"), t.quality);
+  if (!judged.pulse.empty() || !judged.stage.empty())
+    std::cout << fmt::format(
+        "probe trace: stage {}, pulse {}, frequency {} Hz, amplitude {} m/s, "
+        "grain speed {} m/s\n",
+        judged.stage.empty() ? "-" : judged.stage, judged.pulse.empty() ? "-" : judged.pulse,
+        number_or_dash(context.frequency, "{:.6g}"), number_or_dash(context.amplitude, "{:.6g}"),
+        number_or_dash(context.grain_speed, "{:.1f}"));
+  std::cout << fmt::format("{:<18} {:>16} {:>15} {:>8} {:>10}  {}\n", "method", "travel time (s)",
+                           "velocity (m/s)", "quality", "admissible", "reason");
+  for (const Verdict& v : verdicts) {
+    std::cout << fmt::format("{:<18} {:>16} {:>15} {:>8.4f} {:>10}  {}\n", method_name(v.method),
+                             number_or_dash(v.travel_time, "{:.6e}"),
+                             number_or_dash(v.velocity, "{:.1f}"), v.quality,
+                             v.admissible() ? "yes" : "no", reason_text(v.reasons));
   }
   if (args.spectral) {
     if (curve.points.empty()) {
@@ -193,14 +214,16 @@ const Registration kPick{
       sub.add_option("--receiver", args->receiver_column,
                      "receiver column (default: the next signal column)");
       sub.add_option("--distance", args->distance,
-                     "source-receiver distance, e.g. \"20 mm\" (units: " +
+                     "source-receiver distance, e.g. \"20 mm\" (default: the trace header's "
+                     "'# distance: ... m', as grainwave's probe traces have it; units: " +
                          verification::allowed_units(verification::Dimension::length) + ")");
       sub.add_option(
              "--method", args->methods,
              "pickers to run (repeat or comma-separate; default all): " + signal::method_names())
           ->delimiter(',');
       sub.add_flag("--json", args->json,
-                   "print [{method, travel_time_s, velocity_m_s, quality}]; with --spectral "
+                   "print [{method, travel_time_s, velocity_m_s, quality, admissible, reason}]; "
+                   "with --spectral "
                    "{\"picks\": [...], \"phase_velocity\": [{frequency_Hz, phase_velocity_m_s, "
                    "coherence}]}");
       sub.add_flag("--spectral", args->spectral,
