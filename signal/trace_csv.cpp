@@ -60,7 +60,8 @@ std::optional<HeaderEntry> parse_header_entry(std::string_view comment, std::siz
   comment = trim(comment);
   const std::size_t colon = comment.find(':');
   if (colon == 0 || colon == std::string_view::npos) return std::nullopt;
-  const std::string_view key = comment.substr(0, colon);
+  const std::string_view key = trim(comment.substr(0, colon));
+  if (key.empty()) return std::nullopt;
   for (char c : key)
     if (!is_key_char(c)) return std::nullopt;
   const std::string_view rest = trim(comment.substr(colon + 1));

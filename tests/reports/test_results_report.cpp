@@ -88,7 +88,13 @@ TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
       trace.add_row({1e-7 * (k + 0.5), k < 10 ? 0.01 * std::sin(0.6 * k) : 0.0,
                      k > 20 ? 1e-4 * std::sin(0.5 * (k - 20)) : 0.0,
                      k < 10 ? 0.01 * std::sin(0.6 * k) : 1e-3 * std::cos(2.0 * k)});
-    trace.write(c / "traces" / (std::string(stage) + "_P_zz.csv"));
+    const fs::path file = c / "traces" / (std::string(stage) + "_P_zz.csv");
+    trace.write(file);
+    // The probe's files lead with a "# key: value unit" header (verification::write_traces).
+    if (std::string(stage) == "stage002") {
+      const std::string body = read_text(file);
+      std::ofstream(file) << "# grainwave probe trace\n# pulse: P_zz\n# distance: 0.01 m\n" << body;
+    }
   }
   const gr::ReportSummary r = gr::render_results_report(dir);
   EXPECT_EQ(r.figures, 5);  // two picker figures, the map, two traces (not the middle stage)

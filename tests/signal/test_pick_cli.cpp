@@ -109,3 +109,34 @@ TEST(SignalPickCli, BadInputExitsTwoWithAClearMessage) {
     EXPECT_TRUE(contains(r.output, "grainwave pick: ")) << r.output;
   }
 }
+
+// A trace with a probe header: the header's distance is used, and the verdicts follow from its
+// context (here a grain speed of 1900 m/s, below the trace's 2000 m/s: nothing is admissible).
+TEST(SignalPickCli, HeaderGivesTheDistanceAndTheVerdicts) {
+  std::ifstream in(kHandTrace);
+  const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string header =
+      "# stage: stage004\n# pulse: P_zz\n# distance: 0.012 m\n# frequency: 500000 Hz\n"
+      "# amplitude: 0.951 m/s\n";
+  const std::string fast =
+      write_file("header_fast.csv", header + "# grain_speed: 1900 m/s\n" + body);
+  const Result r = run("'" + fast + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const nlohmann::json& p : nlohmann::json::parse(r.output)) {
+    EXPECT_NEAR(p["velocity_m_s"].get<double>(), 2000.0, 20.0) << p.dump();
+    EXPECT_FALSE(p["admissible"].get<bool>()) << p.dump();
+    EXPECT_TRUE(contains(p["reason"].get<std::string>(), "above_grain_speed")) << p.dump();
+    EXPECT_EQ(p["quality"].get<double>(), 0.0) << p.dump();
+  }
+  const std::string slow =
+      write_file("header_slow.csv", header + "# grain_speed: 5000 m/s\n" + body);
+  const Result ok = run("'" + slow + "'");
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_TRUE(contains(ok.output, "distance 0.012 m (header)")) << ok.output;
+  EXPECT_TRUE(contains(ok.output, "stage stage004, pulse P_zz")) << ok.output;
+  EXPECT_TRUE(contains(ok.output, "yes  ok")) << ok.output;
+  const std::string bad = write_file("header_bad.csv", "# pulse: Q_zz\n" + body);
+  const Result e = run("'" + bad + "'");
+  EXPECT_NE(e.exit_code, 0);
+  EXPECT_TRUE(contains(e.output, "header_bad.csv:1: header 'pulse': 'Q_zz'; allowed:")) << e.output;
+}

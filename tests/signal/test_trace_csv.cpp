@@ -78,3 +78,44 @@ TEST(SignalTraceCsv, BadFilesNameFileAndLine) {
   EXPECT_TRUE(contains(e, "uneven.csv:4: time step")) << e;
   EXPECT_THROW(read_trace_table(::testing::TempDir() + "/does_not_exist.csv"), TraceFileError);
 }
+
+// "# key: value unit" lines before the header row are the trace's metadata; other comments are
+// not, and a trace without any stays readable (the test above).
+TEST(SignalTraceCsv, HeaderLinesBeforeTheColumnsAreMetadata) {
+  const std::string path = write_file("header.csv",
+                                      "# grainwave probe trace\n# pulse: S_zx\n"
+                                      "# distance: 0.0125 m\n#  frequency :  400000 Hz \n"
+                                      "time_s,source,receiver\n# late: 1 m\n0,0,0\n1,1,0\n"
+                                      "2,0,1\n3,0,0\n");
+  const TraceTable t = read_trace_table(path);
+  ASSERT_EQ(t.header.size(), 3u);
+  EXPECT_EQ(t.header_entry("pulse")->value, "S_zx");
+  EXPECT_EQ(t.header_entry("pulse")->line, 2u);
+  EXPECT_EQ(t.header_number("distance", "m"), 0.0125);
+  EXPECT_EQ(t.header_number("frequency", "Hz"), 400000.0);
+  EXPECT_FALSE(t.header_number("late", "m"));  // after the column names: a plain comment
+  EXPECT_FALSE(t.header_number("amplitude", "m/s"));
+  EXPECT_EQ(t.rows(), 4u);
+}
+
+TEST(SignalTraceCsv, BadHeaderValuesNameTheirLine) {
+  const std::string path = write_file(
+      "bad_header.csv", "# distance: 12 mm\n# dt: fast s\ntime_s,r\n0,0\n1,0\n2,1\n3,0\n");
+  const TraceTable t = read_trace_table(path);
+  auto message = [&](const char* key, const char* unit) {
+    try {
+      (void)t.header_number(key, unit);
+    } catch (const TraceFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_TRUE(contains(message("distance", "m"),
+                       "bad_header.csv:1: header 'distance': unit 'mm', "
+                       "expected 'm'"))
+      << message("distance", "m");
+  EXPECT_TRUE(contains(message("dt", "s"), "bad_header.csv:2: header 'dt': 'fast' is not a finite"))
+      << message("dt", "s");
+  EXPECT_TRUE(contains(error_of("twice.csv", "# dt: 1 s\n# dt: 2 s\nt,r\n0,0\n1,0\n2,1\n3,0\n"),
+                       "twice.csv:2: header key 'dt' appears twice (first on line 1)"));
+}
