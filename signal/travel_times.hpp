@@ -35,7 +35,8 @@ struct TravelTime {
   // The smaller of the two traces' pick qualities (pickers.hpp: snr_quality) times the trace's
   // own admissibility (signal/admissibility.hpp): record_quality() of the record after the pick
   // and agreement_quality() with the median of the pickers run, so that a pick from a cut record
-  // or one that disagrees with the others scores low however clean its trace is.
+  // or one that disagrees with the others scores low however clean its trace is (with the
+  // default AdmissibilityOptions; judge_pulse() applies the rules with any).
   double quality;
   double source_time;        // s from the first sample; NaN for cross-correlation / no source
   double receiver_time;      // s from the first sample; NaN for cross-correlation
