@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -374,6 +375,36 @@ std::optional<FigureBlock> strain_slice_figure(const verification::StageTable& t
   return FigureBlock{r.svg, f.title + " — " + case_name + "/" + stem + ".csv"};
 }
 
+// picks.csv (the verdict of every pick) in one sentence: how many were admissible, and how
+// often each rule rejected one. Its text columns make it no numeric table.
+std::string picks_sentence(const fs::path& file, const std::string& case_name) {
+  std::istringstream in(slurp(file));
+  std::string line;
+  std::getline(in, line);  // the header
+  int picks = 0, rejected = 0;
+  std::map<std::string, int> by_reason;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    ++picks;
+    const std::size_t last = line.rfind(',');
+    const std::size_t admissible =
+        last == std::string::npos || last == 0 ? std::string::npos : line.rfind(',', last - 1);
+    if (admissible == std::string::npos)
+      throw ResultsFolderError(file.string() + ":" + std::to_string(picks + 1) +
+                               ": expected stage,pulse,picker,...,admissible,reason");
+    if (line.substr(admissible + 1, last - admissible - 1) == "1") continue;
+    ++rejected;
+    std::istringstream reasons(line.substr(last + 1));
+    for (std::string r; std::getline(reasons, r, '+');) ++by_reason[r];
+  }
+  std::string s = fmt::format("{}/{}: {} picks, {} inadmissible", case_name,
+                              file.filename().string(), picks, rejected);
+  std::string list;
+  for (const auto& [reason, count] : by_reason)
+    list += fmt::format("{}{} {}", list.empty() ? "" : ", ", reason, count);
+  return s + (list.empty() ? "." : " (" + list + ").");
+}
+
 // Every picker's velocity side by side against the mean stress (stages.csv columns
 // Vp_m_s@<picker>, Vs_m_s@<picker>): where the methods agree, and which one the reference is.
 std::vector<FigureBlock> picker_figures(const verification::StageTable& table,
@@ -544,6 +575,10 @@ ReportSummary render_results_report(const fs::path& dir) {
       }
     }
     for (const fs::path& file : tables) {
+      if (file.filename() == col::kPicksFile) {
+        s.blocks.push_back(Paragraph{picks_sentence(file, name)});
+        continue;
+      }
       const verification::StageTable table = read_table(file);
       const std::string stem = file.stem().string();
       s.blocks.push_back(

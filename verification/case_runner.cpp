@@ -980,7 +980,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
 
   std::filesystem::create_directories(options.out);
   table.write(options.out / "stages.csv");
-  write_picks(rows, options.out / "picks.csv");
+  write_picks(rows, options.out / c::kPicksFile);
   record.write(options.out / "record.csv");
   dem::write_cracks_vtu(sim.crack_log(), (options.out / "cracks.vtu").string());
   write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");

@@ -70,4 +70,8 @@ inline constexpr const char* kCoordinationInterior = "coordination_interior";
 inline constexpr const char* kKAffine = "K_affine_GPa";
 inline constexpr const char* kGAffine = "G_affine_GPa";
 
+// DIR/<case>/picks.csv beside stages.csv: one row per stage, pulse and picker with its verdict
+// (signal/admissibility.hpp). Text columns (pulse, picker, reason): not a numeric table.
+inline constexpr const char* kPicksFile = "picks.csv";
+
 }  // namespace grainwave::verification::columns

@@ -77,6 +77,12 @@ TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
     stages.add_row(
         {double(i), 5.0 + i, 2000.0 + 10 * i, 2050.0 + 10 * i, 1200.0 + 5 * i, 1250.0 + 5 * i});
   stages.write(c / "stages.csv");
+  // picks.csv has text columns: the report counts its verdicts instead of plotting it.
+  std::ofstream(c / col::kPicksFile)
+      << "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason\n"
+         "0,P_zz,first-peak,2000,1e-5,0.99,1,ok\n"
+         "0,S_zx,first-peak,8149,2e-6,0,0,above_grain_speed+pickers_disagree\n"
+         "0,S_zy,first-peak,,,0,0,no_pick\n";
   gv::StageTable slice({"x_m", "z_m", col::kEpsV, "count"});
   for (int ix = 0; ix < 4; ++ix)
     for (int iz = 0; iz < 6; ++iz)
@@ -117,6 +123,10 @@ TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
   EXPECT_NE(trace_gp.find("'receiver_m_s' axes x1y2"), std::string::npos) << trace_gp;
   EXPECT_NE(read_text(r.html).find("Local volumetric strain in the mid ZOX slice (Fig 16)"),
             std::string::npos);
+  EXPECT_NE(read_text(r.html).find("triaxial/picks.csv: 3 picks, 2 inadmissible "
+                                   "(above_grain_speed 1, no_pick 1, pickers_disagree 1)."),
+            std::string::npos)
+      << read_text(r.html);
 }
 
 TEST(ResultsReport, RefusesFoldersThatAreNotResults) {
