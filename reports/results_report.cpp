@@ -375,6 +375,19 @@ std::optional<FigureBlock> strain_slice_figure(const verification::StageTable& t
   return FigureBlock{r.svg, f.title + " — " + case_name + "/" + stem + ".csv"};
 }
 
+// The header of a stress-path case's picks.csv (verification/case_runner.cpp); a lattice case's
+// picks.csv is a numeric table of its own.
+constexpr const char* kVerdictHeader =
+    "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason";
+
+bool is_verdict_file(const fs::path& file) {
+  if (file.filename() != col::kPicksFile) return false;
+  std::ifstream in(file);
+  std::string header;
+  std::getline(in, header);
+  return header == kVerdictHeader;
+}
+
 // picks.csv (the verdict of every pick) in one sentence: how many were admissible, and how
 // often each rule rejected one. Its text columns make it no numeric table.
 std::string picks_sentence(const fs::path& file, const std::string& case_name) {
@@ -575,7 +588,7 @@ ReportSummary render_results_report(const fs::path& dir) {
       }
     }
     for (const fs::path& file : tables) {
-      if (file.filename() == col::kPicksFile) {
+      if (is_verdict_file(file)) {
         s.blocks.push_back(Paragraph{picks_sentence(file, name)});
         continue;
       }

@@ -173,7 +173,8 @@ std::vector<PickRecord> pick_records(const DynamicMeasurement& m) {
   return out;
 }
 
-// DIR/picks.csv: one row per stage, pulse and picker, with the verdict and its reasons.
+// DIR/picks.csv: one row per stage, pulse and picker, with the verdict and its reasons (the
+// results report knows the file by this header).
 void write_picks(const std::vector<StageRow>& rows, const std::filesystem::path& file) {
   auto number = [](double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : ""; };
   std::string s = "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason\n";

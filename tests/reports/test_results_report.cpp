@@ -45,6 +45,11 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
     t.add_row({double(i), s, 1e-4 * s, 2.0 + 0.2 * s, 3.0 + 0.25 * s, 1400 + 70 * s, 900 + 45 * s});
   }
   t.write(dir / "hydrostatic" / "stages.csv");
+  // A numeric picks.csv (a lattice case's) is a table like any other, not a verdict file.
+  gv::StageTable picks({"picker", col::kVp, "Vp_exact_m_s"});
+  picks.add_row({0.0, 2000.0, 2010.0});
+  picks.add_row({1.0, 2005.0, 2010.0});
+  picks.write(dir / "hydrostatic" / col::kPicksFile);
 
   const gr::ReportSummary r = gr::render_results_report(dir);
   EXPECT_EQ(r.cases, 1);
@@ -53,6 +58,7 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
   EXPECT_EQ(r.figures, 2);  // bulk moduli (Fig 11a) and velocities (Fig 18); nothing else exists
   const std::string html = read_text(r.html);
   EXPECT_NE(html.find("grainwave report: quick"), std::string::npos);
+  EXPECT_NE(html.find("hydrostatic/picks.csv: 2 rows."), std::string::npos) << html;
   EXPECT_NE(html.find("<tr class=\"fail\"><td>hydro.r2</td>"), std::string::npos);
   EXPECT_NE(html.find("P and S velocities vs mean stress (Fig 18)"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "hydrostatic_velocities.gp"));
@@ -77,7 +83,7 @@ TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
     stages.add_row(
         {double(i), 5.0 + i, 2000.0 + 10 * i, 2050.0 + 10 * i, 1200.0 + 5 * i, 1250.0 + 5 * i});
   stages.write(c / "stages.csv");
-  // picks.csv has text columns: the report counts its verdicts instead of plotting it.
+  // A stress-path case's picks.csv has text columns: the report counts its verdicts.
   std::ofstream(c / col::kPicksFile)
       << "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason\n"
          "0,P_zz,first-peak,2000,1e-5,0.99,1,ok\n"
