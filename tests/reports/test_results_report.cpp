@@ -45,6 +45,11 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
     t.add_row({double(i), s, 1e-4 * s, 2.0 + 0.2 * s, 3.0 + 0.25 * s, 1400 + 70 * s, 900 + 45 * s});
   }
   t.write(dir / "hydrostatic" / "stages.csv");
+  // A numeric picks.csv (a lattice case's) is a table like any other, not a verdict file.
+  gv::StageTable picks({"picker", col::kVp, "Vp_exact_m_s"});
+  picks.add_row({0.0, 2000.0, 2010.0});
+  picks.add_row({1.0, 2005.0, 2010.0});
+  picks.write(dir / "hydrostatic" / col::kPicksFile);
 
   const gr::ReportSummary r = gr::render_results_report(dir);
   EXPECT_EQ(r.cases, 1);
@@ -53,6 +58,7 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
   EXPECT_EQ(r.figures, 2);  // bulk moduli (Fig 11a) and velocities (Fig 18); nothing else exists
   const std::string html = read_text(r.html);
   EXPECT_NE(html.find("grainwave report: quick"), std::string::npos);
+  EXPECT_NE(html.find("hydrostatic/picks.csv: 2 rows."), std::string::npos) << html;
   EXPECT_NE(html.find("<tr class=\"fail\"><td>hydro.r2</td>"), std::string::npos);
   EXPECT_NE(html.find("P and S velocities vs mean stress (Fig 18)"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "hydrostatic_velocities.gp"));
@@ -77,6 +83,12 @@ TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
     stages.add_row(
         {double(i), 5.0 + i, 2000.0 + 10 * i, 2050.0 + 10 * i, 1200.0 + 5 * i, 1250.0 + 5 * i});
   stages.write(c / "stages.csv");
+  // A stress-path case's picks.csv has text columns: the report counts its verdicts.
+  std::ofstream(c / col::kPicksFile)
+      << "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason\n"
+         "0,P_zz,first-peak,2000,1e-5,0.99,1,ok\n"
+         "0,S_zx,first-peak,8149,2e-6,0,0,above_grain_speed+pickers_disagree\n"
+         "0,S_zy,first-peak,,,0,0,no_pick\n";
   gv::StageTable slice({"x_m", "z_m", col::kEpsV, "count"});
   for (int ix = 0; ix < 4; ++ix)
     for (int iz = 0; iz < 6; ++iz)
@@ -88,7 +100,13 @@ TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
       trace.add_row({1e-7 * (k + 0.5), k < 10 ? 0.01 * std::sin(0.6 * k) : 0.0,
                      k > 20 ? 1e-4 * std::sin(0.5 * (k - 20)) : 0.0,
                      k < 10 ? 0.01 * std::sin(0.6 * k) : 1e-3 * std::cos(2.0 * k)});
-    trace.write(c / "traces" / (std::string(stage) + "_P_zz.csv"));
+    const fs::path file = c / "traces" / (std::string(stage) + "_P_zz.csv");
+    trace.write(file);
+    // The probe's files lead with a "# key: value unit" header (verification::write_traces).
+    if (std::string(stage) == "stage002") {
+      const std::string body = read_text(file);
+      std::ofstream(file) << "# grainwave probe trace\n# pulse: P_zz\n# distance: 0.01 m\n" << body;
+    }
   }
   const gr::ReportSummary r = gr::render_results_report(dir);
   EXPECT_EQ(r.figures, 5);  // two picker figures, the map, two traces (not the middle stage)
@@ -111,6 +129,10 @@ TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
   EXPECT_NE(trace_gp.find("'receiver_m_s' axes x1y2"), std::string::npos) << trace_gp;
   EXPECT_NE(read_text(r.html).find("Local volumetric strain in the mid ZOX slice (Fig 16)"),
             std::string::npos);
+  EXPECT_NE(read_text(r.html).find("triaxial/picks.csv: 3 picks, 2 inadmissible "
+                                   "(above_grain_speed 1, no_pick 1, pickers_disagree 1)."),
+            std::string::npos)
+      << read_text(r.html);
 }
 
 TEST(ResultsReport, RefusesFoldersThatAreNotResults) {
