@@ -9,82 +9,21 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem/probe_support.hpp"
+
 namespace grainwave::dem {
 namespace {
+
+using detail::hold_walls;
+using detail::RestoreGuard;
+using detail::set_freeze_plasticity;
+using detail::settle;
+using detail::SettleOutcome;
 
 constexpr double kPi = std::numbers::pi;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("probe: " + what);
-}
-
-// Sets freeze_plasticity on the pair law if it has the switch; returns whether it has.
-bool set_freeze_plasticity(Simulation& sim, bool on) {
-  PairLaw law = sim.model().pair_law;
-  bool has_switch = false;
-  std::visit(
-      [&](auto& choice) {
-        if constexpr (requires { choice.params.freeze_plasticity; }) {
-          has_switch = true;
-          choice.params.freeze_plasticity = on;
-        }
-      },
-      law);
-  if (has_switch) sim.set_pair_law(law);
-  return has_switch;
-}
-
-// Puts the simulation back where it was: the pair law first (the snapshot checks the model hash).
-class RestoreGuard {
- public:
-  explicit RestoreGuard(Simulation& sim)
-      : sim_(sim), law_(sim.model().pair_law), snapshot_(sim.snapshot()) {}
-  RestoreGuard(const RestoreGuard&) = delete;
-  RestoreGuard& operator=(const RestoreGuard&) = delete;
-  ~RestoreGuard() {
-    sim_.set_pair_law(law_);
-    sim_.restore(snapshot_);
-  }
-
- private:
-  Simulation& sim_;
-  PairLaw law_;
-  Snapshot snapshot_;
-};
-
-void hold_walls(Simulation& sim) {
-  for (int w = 0; w < kWallCount; ++w) sim.set_wall_velocity(static_cast<Wall>(w), 0.0);
-}
-
-struct SettleOutcome {
-  int steps = 0;
-  double force_ratio = 0.0;
-};
-
-// Quasi-static relaxation with true masses and the automatic time step, until the unbalanced-force
-// ratio is at most force_ratio (checked every 10 steps). With a `quiet` predicate, the relaxation
-// goes on for up to quiet_steps steps past the first time the force ratio is met, until the
-// predicate holds too (ending, as always, on a step that meets the force ratio).
-SettleOutcome settle(Simulation& sim, double damping, int min_steps, int max_steps,
-                     double force_ratio, const std::function<bool()>& quiet = {},
-                     int quiet_steps = 0) {
-  Controls& c = sim.controls();
-  c.local_damping = damping;
-  c.density_scaling = false;
-  c.fixed_timestep = 0.0;
-  c.timestep_interval = 10;  // the true-mass Δt is known right after the masses change
-  SettleOutcome out;
-  int force_met_at = -1;
-  for (out.steps = 0; out.steps < max_steps;) {
-    sim.run(10);
-    out.steps += 10;
-    out.force_ratio = sim.unbalanced_force_ratio();
-    if (out.steps < min_steps || !(out.force_ratio <= force_ratio)) continue;
-    if (force_met_at < 0) force_met_at = out.steps;
-    if (!quiet) break;
-    if (quiet() || out.steps - force_met_at >= quiet_steps) break;
-  }
-  return out;
 }
 
 int other_axis(int axis, int k) {

@@ -43,6 +43,7 @@
 //     background: auto             # subtract a silent twin's receiver drift: auto|always|never
 //     reference_picker: first-peak  # the picker of Vp, Vs and the moduli columns
 //     traces: true                 # write traces/<stage>_<P|S>_<axes>.csv
+//     elastic_tangent: true        # the relaxed 6×6 stiffness too (dem/elastic_stiffness.hpp)
 //
 // A general path lists segments; each axis x, y, z is {stress: .., stress_rate: ..} or
 // {strain_rate: ..}, with drive_axis, until_strain / until_stress / past_peak_strain and cycles.
@@ -51,6 +52,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/elastic_stiffness.hpp"
 #include "dem/genesis.hpp"
 #include "dem/stress_path.hpp"
 #include "verification/config.hpp"
@@ -98,6 +100,11 @@ struct CaseSpec {
   DynamicProbeOptions probe;
   signal::Method reference_picker = signal::Method::first_peak;
   bool write_probe_traces = true;
+  // At every probed stage also the relaxed elastic stiffness (dem/elastic_stiffness.hpp): the
+  // reference the wave and static moduli are compared with (probes: {elastic_tangent: false}
+  // skips it).
+  bool elastic_tangent = true;
+  dem::StiffnessOptions stiffness;
   // Fig 16 strain slice at each segment end (strain_slice: {nx, nz, radius_diameters}); nx 0: off.
   int strain_slice_nx = 20, strain_slice_nz = 40;
   double strain_slice_radius_diameters = 2.5;  // averaging radius in mean element diameters

@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "dem/byte_stream.hpp"
+#include "dem/elastic_stiffness.hpp"
 #include "dem/probe.hpp"
 #include "dem/strain_field.hpp"
 #include "verification/affine_contacts.hpp"
@@ -145,6 +146,28 @@ std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement
         fmt::format("wave_strain_{}_{}{}", pm.direction.is_p() ? "P" : "S",
                     kAxisNames[pm.direction.axis], kAxisNames[pm.direction.polarization]),
         pm.wave_strain);
+  return cells;
+}
+
+// The relaxed elastic stiffness's stages.csv cells (dem/elastic_stiffness.hpp): the moduli along
+// the primary axis, the diagonal and the normal block of C, and the cost.
+std::vector<std::pair<std::string, double>> elastic_cells(const dem::ElasticStiffness& c,
+                                                          int primary, double seconds) {
+  namespace col = columns;
+  const dem::ElasticModuli m = c.along(primary);
+  std::vector<std::pair<std::string, double>> cells{{col::kMElastic, m.p_wave / kGPa},
+                                                    {col::kKElastic, m.bulk / kGPa},
+                                                    {col::kGElastic, m.shear / kGPa},
+                                                    {col::kEElastic, m.young / kGPa},
+                                                    {col::kNuElastic, m.poisson}};
+  for (int i = 0; i < 6; ++i)
+    cells.emplace_back(col::stiffness_component(i, i), c.stiffness(i, i) / kGPa);
+  for (auto [i, j] : {std::pair{0, 1}, {0, 2}, {1, 2}})
+    cells.emplace_back(col::stiffness_component(i, j), c.stiffness(i, j) / kGPa);
+  cells.emplace_back(col::kElasticAsymmetry, c.asymmetry);
+  cells.emplace_back(col::kElasticForceRatio, c.force_ratio);
+  cells.emplace_back(col::kElasticRelaxSteps, c.relax_steps);
+  cells.emplace_back(col::kElasticSeconds, seconds);
   return cells;
 }
 
@@ -560,6 +583,21 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       row.probed = true;
       row.moduli = m.moduli;
       row.probe_cells = probe_cells(m, spec);
+      // A specimen a few diameters wide has no interior beyond the clamped layer: no columns.
+      const std::string unfit =
+          spec.elastic_tangent ? dem::elastic_stiffness_unfit(s, spec.stiffness) : "";
+      if (!unfit.empty()) log(fmt::format("stage {}: no elastic tangent ({})", ev.stage, unfit));
+      if (spec.elastic_tangent && unfit.empty()) {
+        const auto tangent_started = Clock::now();
+        const dem::ElasticStiffness c = dem::elastic_stiffness(s, spec.stiffness);
+        const double seconds = seconds_since(tangent_started);
+        log(fmt::format(
+            "stage {}: elastic tangent {:.2f} s ({} relaxation steps, force ratio "
+            "{:.2g}{})",
+            ev.stage, seconds, c.relax_steps, c.force_ratio, c.converged ? "" : ", not converged"));
+        const auto cells = elastic_cells(c, primary_axis(spec.probe.probe.axes), seconds);
+        row.probe_cells.insert(row.probe_cells.end(), cells.begin(), cells.end());
+      }
     }
     if (ev.segment_end && spec.strain_slice_nx > 0) {
       const dem::StrainSlice slice =

@@ -69,5 +69,32 @@ inline constexpr const char* kPorosityInterior = "porosity_interior";
 inline constexpr const char* kCoordinationInterior = "coordination_interior";
 inline constexpr const char* kKAffine = "K_affine_GPa";
 inline constexpr const char* kGAffine = "G_affine_GPa";
+// --- the relaxed elastic stiffness at a probed stage (dem/elastic_stiffness.hpp): moduli along
+// the primary probe axis, then C's diagonal and normal block (Voigt xx yy zz yz xz xy,
+// engineering shears), the asymmetry ‖C − Cᵀ‖/‖C‖, the worst interior force ratio the
+// relaxations ended at, their total steps and the wall time
+inline constexpr const char* kMElastic = "M_elastic_GPa";
+inline constexpr const char* kKElastic = "K_elastic_GPa";
+inline constexpr const char* kGElastic = "G_elastic_GPa";
+inline constexpr const char* kEElastic = "E_elastic_GPa";
+inline constexpr const char* kNuElastic = "nu_elastic";
+inline constexpr const char* kElasticAsymmetry = "elastic_asymmetry";
+inline constexpr const char* kElasticForceRatio = "elastic_force_ratio";
+inline constexpr const char* kElasticRelaxSteps = "elastic_relax_steps";
+inline constexpr const char* kElasticSeconds = "elastic_wall_seconds";
+// Wall-time columns (probe_wall_seconds, elastic_wall_seconds): the only cells that differ
+// between two runs of the same case, which comparisons of stage tables skip.
+inline bool is_wall_time(const std::string& name) {
+  const std::string suffix = "_wall_seconds";
+  return name.size() >= suffix.size() &&
+         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+// "C11_GPa" .. "C66_GPa", "C12_GPa": Voigt indices i, j from 0.
+inline std::string stiffness_component(int i, int j) {
+  std::string name = "C11_GPa";
+  name[1] = static_cast<char>('1' + i);
+  name[2] = static_cast<char>('1' + j);
+  return name;
+}
 
 }  // namespace grainwave::verification::columns

@@ -1,6 +1,7 @@
 // Case files of `grainwave run`: every path type parses; bad files fail with file, line and key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "verification/case_file.hpp"
@@ -176,6 +177,17 @@ TEST(CaseFile, ProbesSectionIsReadAndBadEntriesAreRejected) {
   EXPECT_EQ(picker.key(), "probes.reference_picker");
   EXPECT_NE(std::string(picker.what()).find("sta-lta"), std::string::npos);  // the allowed ones
   EXPECT_EQ(error_of(std::string(kGood) + "probes: {colour: red}\n").key(), "probes.colour");
+}
+
+// probes.elastic_tangent: on unless switched off; anything but a flag is refused at its line.
+TEST(CaseFile, ElasticTangentIsOnByDefaultAndAFlag) {
+  EXPECT_TRUE(parse(std::string(kGood) + "probes: {every: 2}\n").elastic_tangent);
+  EXPECT_FALSE(parse(std::string(kGood) + "probes: {elastic_tangent: false}\n").elastic_tangent);
+  const std::string text = std::string(kGood) + "probes: {elastic_tangent: sometimes}\n";
+  const ConfigError e = error_of(text);
+  EXPECT_EQ(e.key(), "probes.elastic_tangent");
+  EXPECT_EQ(e.file(), "case.yaml");
+  EXPECT_EQ(e.line(), static_cast<int>(std::count(text.begin(), text.end(), '\n')));
 }
 
 // numerics.strain_measure: the interior gauge by default, the plates on request; anything else

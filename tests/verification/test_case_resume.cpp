@@ -17,6 +17,7 @@
 #include "verification/case_runner.hpp"
 #include "verification/config.hpp"
 #include "verification/results.hpp"
+#include "verification/stage_columns.hpp"
 
 namespace gv = grainwave::verification;
 namespace fs = std::filesystem;
@@ -110,7 +111,7 @@ void expect_same_stages(const fs::path& a, const fs::path& b) {
     for (const std::string& name : names) {
       const std::size_t qa = std::min(la.find(',', pa), la.size()),
                         qb = std::min(lb.find(',', pb), lb.size());
-      if (name != "probe_wall_seconds") {
+      if (!gv::columns::is_wall_time(name)) {
         EXPECT_EQ(la.substr(pa, qa - pa), lb.substr(pb, qb - pb)) << "row " << row << " " << name;
       }
       pa = qa + 1;

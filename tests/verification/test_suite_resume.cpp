@@ -14,6 +14,7 @@
 
 #include "verification/case_runner.hpp"
 #include "verification/results.hpp"
+#include "verification/stage_columns.hpp"
 #include "verification/suite.hpp"
 
 namespace gv = grainwave::verification;
@@ -86,7 +87,7 @@ TEST(SuiteResume, StoppedCaseContinuesFromItsCheckpointAndMatchesTheWholeRun) {
   ASSERT_EQ(again.rows(), stages.rows());
   ASSERT_EQ(again.columns(), stages.columns());
   for (const std::string& name : stages.columns()) {
-    if (name == "probe_wall_seconds") continue;
+    if (gv::columns::is_wall_time(name)) continue;
     const auto a = stages.column(name), b = again.column(name);
     for (std::size_t i = 0; i < a.size(); ++i)
       EXPECT_TRUE(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))) << name << " " << i;
