@@ -391,7 +391,11 @@ cases:
         bonds: false
       law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,
             friction_coefficient: 0.3, restitution: 0.5}
-      wall_law: {name: linear, normal_stiffness: 1e8 N/m}  # stiff platens
+      # Hertz–Mindlin plates here, not the stiff linear platens: on this loose pack
+      # (porosity 0.45, 11 floaters) under density scaling the linear platens stall the servo
+      # near 1.5 MPa (the bodies along the plates are sized for 1e8 N/m and move slowly); the
+      # case checks the energy bookkeeping, which the plates' law does not change.
+      wall_law: {name: hertz-mindlin}
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
       stages: {every_strain: 0.001}
