@@ -211,8 +211,22 @@ numerics: {scaled_timestep: 1 us, gauge_margin_diameters: 1}
   const double plates = t.column(columns::kEpsXPlates)[last] +
                         t.column(columns::kEpsYPlates)[last] + t.column(columns::kEpsZPlates)[last];
   EXPECT_GT(interior, 0.0);
-  EXPECT_GT(plates, interior);  // the wall layers' compliance is in the plates' strain only
+  // The default platens are stiff (case_file.hpp stiff_platen): what is left between the two
+  // measures is the looser layer along the plates, within the 20 % the suites check.
+  EXPECT_NEAR(plates / interior, 1.0, 0.2);
   const auto k = t.column(columns::kKStatic);
   EXPECT_TRUE(std::isfinite(k[last]) && k[last] > 0.0);
+
+  // Hertz–Mindlin plates at the grains' E are softer than the grain contacts: their compliance
+  // is in the plates' strain only.
+  CaseSpec soft = spec;
+  soft.wall_law = grainwave::dem::LawChoice<grainwave::dem::HertzMindlinLaw>{};
+  options.out = dir / "soft";
+  run_case(soft, options);
+  const StageTable s = StageTable::read(options.out / "stages.csv");
+  const double soft_plates = s.column(columns::kEpsXPlates)[last] +
+                             s.column(columns::kEpsYPlates)[last] +
+                             s.column(columns::kEpsZPlates)[last];
+  EXPECT_GT(soft_plates, 1.2 * s.column(columns::kEpsV)[last]);
   std::filesystem::remove_all(dir);
 }

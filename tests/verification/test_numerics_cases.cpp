@@ -77,6 +77,8 @@ cases:
       - {id: p.record, quantity: record_mismatches, equals: 0, absolute: 0, detail: same}
 )";
 
+// Hertz–Mindlin plates: the stiff linear platens do not settle this loose pack under density
+// scaling (the quick suite's energy-balance case says why).
 const std::string kEnergySuite = R"(suite: t
 cases:
   - name: energy
@@ -86,6 +88,7 @@ cases:
       specimen: )" + kSpecimen + R"(, bonds: false}
       law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,
             friction_coefficient: 0.3, restitution: 0.5}
+      wall_law: {name: hertz-mindlin}
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.004}
       stages: {every_strain: 0.001}
