@@ -4,12 +4,11 @@
 //
 // Why: a flat rigid plate orders the spheres next to it into a looser layer (on the default
 // specimen the porosity is 0.39 overall and 0.36 two diameters inside the walls), and that layer
-// plus the plate contacts is much more compliant than the material. Plate strains therefore
-// mix a boundary compliance into the static moduli: at 5 MPa hydrostatic the plates see
-// ε_v = 0.0079, the interior 0.0032, and the boundary displacement (≈ 11 µm per plate on every
-// face) falls on the short lateral axes twice as much as on the long axis, so plate strains look
-// anisotropic where the interior is not. Waves are picked inside the specimen, so the static
-// moduli that are compared with them must come from the same material.
+// plus the plate contacts is more compliant than the material. With the former soft plates
+// (Hertz–Mindlin at the grains' E) the plates saw ε_v = 0.0079 at 5 MPa hydrostatic against the
+// interior's 0.0032; with the stiff default platens the two agree within ~1 % hydrostatically,
+// but the waves are picked inside the specimen, so the static moduli compared with them come from
+// the same material.
 //
 // Method: the particles whose reference centre lies at least `margin` inside every plate of the
 // reference box are the gauge. Their best-fit affine displacement u(X) ≈ ū + H (X − X̄), by

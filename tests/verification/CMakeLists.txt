@@ -21,6 +21,7 @@ grainwave_test(FILE test_case_run.cpp LABELS regression LIBS grainwave::verifica
 grainwave_test(FILE test_case_rate.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_stress_path_case.cpp LABELS regression LIBS grainwave::verification)
 grainwave_test(FILE test_stress_path_measurements.cpp LABELS unit LIBS grainwave::verification)
+grainwave_test(FILE test_elastic_control.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_case_rate_full.cpp LABELS long TIMEOUT 7200 LIBS grainwave::verification)
 grainwave_test(FILE test_cross_case_checks.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_affine_contacts.cpp LABELS unit LIBS grainwave::verification)

@@ -230,3 +230,47 @@ numerics: {scaled_timestep: 1 us, gauge_margin_diameters: 1}
   EXPECT_GT(soft_plates, 1.2 * s.column(columns::kEpsV)[last]);
   std::filesystem::remove_all(dir);
 }
+
+// The relaxed elastic tangent (dem/elastic_stiffness.hpp) at every probed stage of a specimen with
+// an interior beyond its clamped layer: the columns are there, finite and consistent with C.
+TEST(CaseRun, ProbedStagesCarryTheRelaxedElasticTangent) {
+  const auto dir = std::filesystem::temp_directory_path() / "grainwave-test-case-run-tangent";
+  std::filesystem::remove_all(dir);
+  RunOptions options;
+  options.cache = dir / "cache";
+  options.threads = 1;
+  options.out = dir / "run";
+  const CaseSpec spec = read_case(ConfigSection::load_string(R"(name: tangent
+specimen: {count: 1500, porosity: 0.40, seed: 3, bonds: false}
+law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1, friction_coefficient: 0.3}
+path: {type: hydrostatic, stress: 4 MPa, stress_rate: 1000 MPa/s}
+stages: {every_stress: 2 MPa}
+numerics: {scaled_timestep: 1 us}
+probes: {every: 1, axes: z, p_frequency: 300 kHz, s_frequency: 200 kHz}
+)",
+                                                             "tangent.yaml"));
+  run_case(spec, options);
+  const StageTable t = StageTable::read(options.out / "stages.csv");
+  ASSERT_TRUE(t.has_column(columns::kKElastic));
+  auto c = [&](int i, int j) { return t.column(columns::stiffness_component(i, j)); };
+  const auto k = t.column(columns::kKElastic), m = t.column(columns::kMElastic),
+             g = t.column(columns::kGElastic), nu = t.column(columns::kNuElastic),
+             asym = t.column(columns::kElasticAsymmetry);
+  int measured = 0;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (!std::isfinite(k[i])) continue;
+    ++measured;
+    const double normal_block =
+        c(0, 0)[i] + c(1, 1)[i] + c(2, 2)[i] + 2.0 * (c(0, 1)[i] + c(0, 2)[i] + c(1, 2)[i]);
+    EXPECT_NEAR(k[i], normal_block / 9.0, 1e-9 * k[i]) << i;  // K = Σ C_ij (i, j ≤ 3) / 9
+    EXPECT_DOUBLE_EQ(m[i], c(2, 2)[i]) << i;                  // z is the probed axis
+    EXPECT_NEAR(g[i], 0.5 * (c(3, 3)[i] + c(4, 4)[i]), 1e-9 * g[i]) << i;  // yz, xz
+    EXPECT_GT(k[i], 0.0) << i;
+    EXPECT_GT(m[i], k[i]) << i;
+    EXPECT_GT(nu[i], 0.0) << i;
+    EXPECT_LT(nu[i], 0.5) << i;
+    EXPECT_LT(asym[i], 0.05) << i;  // a relaxed elastic network's stiffness is symmetric
+  }
+  EXPECT_EQ(measured, 3);  // stages at 0, 2 and 4 MPa
+  std::filesystem::remove_all(dir);
+}
