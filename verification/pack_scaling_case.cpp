@@ -87,6 +87,129 @@ double finite_max(const std::vector<double>& v) {
 
 }  // namespace
 
+namespace {
+
+// One series of V(σ) and K(σ) over stages, with the Z and φ of the same stages.
+struct ScalingSeries {
+  std::vector<double> s, z, phi, vp, vs, k;  // σ_m in Pa; velocities m/s; K any unit
+};
+
+// The EMT of the same stages (with the DEM's Z(σ), φ(σ), and with both held at the first stage's).
+struct EmtSeries {
+  std::vector<double> vp, vs, k, vp_fixed_z, vs_fixed_z;
+};
+
+EmtSeries emt_series(const ScalingSeries& d, const analytic::EmtModel& model,
+                     const analytic::GrainProperties& grain) {
+  EmtSeries e;  // empty for no stages
+  for (std::size_t k = 0; k < d.s.size(); ++k) {
+    const auto own = analytic::effective_moduli(
+        model, grain, {d.phi[k], analytic::Coordination::constant(d.z[k])}, d.s[k]);
+    const auto fixed = analytic::effective_moduli(
+        model, grain, {d.phi.front(), analytic::Coordination::constant(d.z.front())}, d.s[k]);
+    e.vp.push_back(own.vp);
+    e.vs.push_back(own.vs);
+    e.k.push_back(own.bulk_modulus);
+    e.vp_fixed_z.push_back(fixed.vp);
+    e.vs_fixed_z.push_back(fixed.vs);
+  }
+  return e;
+}
+
+// The exponents of a series against the EMT's. `tag` names the series in the keys: "" for the
+// waves (vp_exponent, ...), "_elastic" for the relaxed tangent (vp_elastic_exponent, ...).
+void compare_exponents(const ScalingSeries& d, const EmtSeries& e, const std::string& tag,
+                       Measurements& m) {
+  auto key = [&](const char* var, const char* rest) { return var + tag + "_exponent" + rest; };
+  const double n_vp = log_log_slope(d.s, d.vp), n_vs = log_log_slope(d.s, d.vs);
+  const double e_vp = log_log_slope(d.s, e.vp), e_vs = log_log_slope(d.s, e.vs);
+  const double fixed_vp = log_log_slope(d.s, e.vp_fixed_z);
+  m[key("vp", "")] = n_vp;
+  m[key("vs", "")] = n_vs;
+  m[key("vp", "_emt")] = e_vp;
+  m[key("vs", "_emt")] = e_vs;
+  m[key("vp", "_emt_fixed_z")] = fixed_vp;
+  m[key("vs", "_emt_fixed_z")] = log_log_slope(d.s, e.vs_fixed_z);
+  // > 0: the EMT with the DEM's Z(σ) is nearer the DEM than the fixed-Z EMT.
+  m[key("vp", "_emt_gain")] = std::abs(n_vp - fixed_vp) - std::abs(n_vp - e_vp);
+  m[key("vp", "_above_fixed_z")] = n_vp - fixed_vp;
+  m[key("k", "")] = log_log_slope(d.s, d.k);
+  m[key("k", "_emt")] = log_log_slope(d.s, e.k);
+  m[key("k", "_emt_error")] = std::abs(m[key("k", "")] - m[key("k", "_emt")]);
+  m[key("vp", "_minus_emt")] = n_vp - e_vp;
+  m[key("vs", "_minus_emt")] = n_vs - e_vs;
+  m[key("vp", "_emt_error")] = std::abs(n_vp - e_vp);
+  m[key("vp", "_minus_lab")] = n_vp - kLabExponent;
+}
+
+// The relaxed tangent's series (every stage with M_elastic, G_elastic, K_elastic): velocities
+// sqrt(M_el/ρ), sqrt(G_el/ρ) with ρ = (1 − φ) ρ_s of the interior, the region C is measured in.
+ScalingSeries relaxed_series(const StageTable& t, double grain_density) {
+  namespace c = columns;
+  ScalingSeries d;
+  if (!t.has_column(c::kMElastic)) return d;
+  const auto sm = t.column(c::kSigmaMean), z = t.column(c::kCoordinationInterior),
+             phi = t.column(c::kPorosityInterior), m_el = t.column(c::kMElastic),
+             g_el = t.column(c::kGElastic), k_el = t.column(c::kKElastic);
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (!(sm[i] > 0.0 && m_el[i] > 0.0 && g_el[i] > 0.0 && k_el[i] > 0.0)) continue;
+    const double rho = (1.0 - phi[i]) * grain_density;
+    d.s.push_back(sm[i] * 1e6);
+    d.z.push_back(z[i]);
+    d.phi.push_back(phi[i]);
+    d.vp.push_back(std::sqrt(m_el[i] * 1e9 / rho));
+    d.vs.push_back(std::sqrt(g_el[i] * 1e9 / rho));
+    d.k.push_back(k_el[i]);
+  }
+  return d;
+}
+
+}  // namespace
+
+void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements& m) {
+  namespace c = columns;
+  auto optional = [&](const char* name) {
+    return t.has_column(name) ? t.column(name) : std::vector<double>(t.rows(), kNaN);
+  };
+  const auto phi = t.column(c::kPorosityInterior), k_aff = t.column(c::kKAffine),
+             g_aff = t.column(c::kGAffine), vp = optional(c::kVp), vs = optional(c::kVs),
+             nu_dyn = optional(c::kNuDynamic), m_el = optional(c::kMElastic),
+             g_el = optional(c::kGElastic), x_p = optional("probe_f_over_fc_P"),
+             x_s = optional("probe_f_over_fc_S"), distance = optional("probe_distance_m"),
+             front = optional("probe_front_distance_m");
+  std::vector<double> p_aff, s_aff, p_aff_front, s_aff_front, p_el, s_el, p_disp, s_disp;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (!admissible_dynamic(nu_dyn[i])) continue;  // Vs > Vp/√2: neither pick is a wave
+    const double rho = (1.0 - phi[i]) * grain_density / 1e9;  // ρ V² in GPa
+    const double shorter = std::pow(front[i] / distance[i], 2);
+    const double m_wave = rho * vp[i] * vp[i], g_wave = rho * vs[i] * vs[i];
+    p_aff.push_back(m_wave / (k_aff[i] + 4.0 / 3.0 * g_aff[i]));
+    s_aff.push_back(g_wave / g_aff[i]);
+    p_aff_front.push_back(p_aff.back() * shorter);
+    s_aff_front.push_back(s_aff.back() * shorter);
+    p_el.push_back(m_wave / m_el[i]);
+    s_el.push_back(g_wave / g_el[i]);
+    // Over the lattice's group-velocity floor (1 − (f/f_c)²) of the relaxed modulus.
+    p_disp.push_back(p_el.back() / (1.0 - x_p[i] * x_p[i]));
+    s_disp.push_back(s_el.back() / (1.0 - x_s[i] * x_s[i]));
+  }
+  auto count = [](const std::vector<double>& v) {
+    return double(std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
+  };
+  m["p_modulus_stages"] = count(p_aff);
+  m["s_modulus_stages"] = count(s_aff);
+  m["p_modulus_over_affine_max"] = finite_max(p_aff);
+  m["s_modulus_over_affine_max"] = finite_max(s_aff);
+  m["p_modulus_over_affine_front_max"] = finite_max(p_aff_front);
+  m["s_modulus_over_affine_front_max"] = finite_max(s_aff_front);
+  m["p_modulus_over_elastic_min"] = finite_min(p_el);
+  m["p_modulus_over_elastic_max"] = finite_max(p_el);
+  m["s_modulus_over_elastic_min"] = finite_min(s_el);
+  m["s_modulus_over_elastic_max"] = finite_max(s_el);
+  m["p_modulus_over_dispersed_elastic_min"] = finite_min(p_disp);
+  m["s_modulus_over_dispersed_elastic_min"] = finite_min(s_disp);
+}
+
 Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtModel& model,
                                        const analytic::GrainProperties& grain,
                                        const std::filesystem::path& csv) {
@@ -102,8 +225,10 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
   const auto vp = optional(c::kVp), vs = optional(c::kVs), k_dyn = optional(c::kKDynamic),
              g_dyn = optional(c::kGDynamic), nu_dyn = optional(c::kNuDynamic),
              distance = optional("probe_distance_m"),
-             front_distance = optional("probe_front_distance_m");
-  std::vector<double> s, zs, ps, dvp, dvs, evp, evs, fvp, fvs, kd, ek, kr, gr, kr_front, gr_front;
+             front_distance = optional("probe_front_distance_m"), m_el = optional(c::kMElastic),
+             g_el = optional(c::kGElastic), k_el = optional(c::kKElastic);
+  ScalingSeries waves;
+  std::vector<double> kr, gr, kr_front, gr_front;
   std::vector<std::size_t> rows;
   int rejected = 0;
   for (std::size_t i = 0; i < t.rows(); ++i) {
@@ -113,18 +238,12 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
       continue;
     }
     rows.push_back(i);
-    const double pressure = sm[i] * 1e6;
-    const analytic::EffectiveModuli e = analytic::effective_moduli(
-        model, grain, {phi[i], analytic::Coordination::constant(z[i])}, pressure);
-    s.push_back(pressure);
-    zs.push_back(z[i]);
-    ps.push_back(phi[i]);
-    dvp.push_back(vp[i]);
-    dvs.push_back(vs[i]);
-    evp.push_back(e.vp);
-    evs.push_back(e.vs);
-    kd.push_back(k_dyn[i]);
-    ek.push_back(e.bulk_modulus);
+    waves.s.push_back(sm[i] * 1e6);
+    waves.z.push_back(z[i]);
+    waves.phi.push_back(phi[i]);
+    waves.vp.push_back(vp[i]);
+    waves.vs.push_back(vs[i]);
+    waves.k.push_back(k_dyn[i]);
     kr.push_back(k_dyn[i] / k_aff[i]);
     gr.push_back(g_aff[i] / g_dyn[i]);
     // The same with the path from the transmitter's front face: every velocity × front/centroid.
@@ -132,36 +251,19 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
     kr_front.push_back(kr.back() * shorter);
     gr_front.push_back(gr.back() / shorter);
   }
-  // The textbook EMT: Z and φ held at the first probed stage's.
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    const double pressure = s[k];
-    const analytic::EffectiveModuli e = analytic::effective_moduli(
-        model, grain, {ps.front(), analytic::Coordination::constant(zs.front())}, pressure);
-    fvp.push_back(e.vp);
-    fvs.push_back(e.vs);
-  }
+  const auto& s = waves.s;
+  const auto &zs = waves.z, &ps = waves.phi, &dvp = waves.vp, &dvs = waves.vs;
   Measurements m;
-  const double n_vp = log_log_slope(s, dvp), n_vs = log_log_slope(s, dvs);
-  const double e_vp = log_log_slope(s, evp), e_vs = log_log_slope(s, evs);
   m["stages_probed"] = double(s.size());
   m["dynamic_stages_rejected"] = rejected;
-  m["vp_exponent"] = n_vp;
-  m["vs_exponent"] = n_vs;
-  m["vp_exponent_emt"] = e_vp;
-  m["vs_exponent_emt"] = e_vs;
-  m["vp_exponent_emt_fixed_z"] = log_log_slope(s, fvp);
-  m["vs_exponent_emt_fixed_z"] = log_log_slope(s, fvs);
-  const double fixed_vp = m["vp_exponent_emt_fixed_z"];
-  // > 0: the EMT with the DEM's Z(σ) is nearer the DEM than the fixed-Z EMT.
-  m["vp_exponent_emt_gain"] = std::abs(n_vp - fixed_vp) - std::abs(n_vp - e_vp);
-  m["vp_exponent_above_fixed_z"] = n_vp - fixed_vp;
-  m["k_exponent"] = log_log_slope(s, kd);
-  m["k_exponent_emt"] = log_log_slope(s, ek);
-  m["k_exponent_emt_error"] = std::abs(m["k_exponent"] - m["k_exponent_emt"]);
-  m["vp_exponent_minus_emt"] = n_vp - e_vp;
-  m["vs_exponent_minus_emt"] = n_vs - e_vs;
-  m["vp_exponent_emt_error"] = std::abs(n_vp - e_vp);
-  m["vp_exponent_minus_lab"] = n_vp - kLabExponent;
+  const EmtSeries emt = emt_series(waves, model, grain);
+  compare_exponents(waves, emt, "", m);
+  const auto &evp = emt.vp, &evs = emt.vs, &fvp = emt.vp_fixed_z, &fvs = emt.vs_fixed_z;
+  const double n_vp = m["vp_exponent"], n_vs = m["vs_exponent"];
+  // The relaxed tangent: the static long-wave limit that EMT describes, on every stage.
+  const ScalingSeries relaxed = relaxed_series(t, grain.density);
+  m["elastic_stages"] = double(relaxed.s.size());
+  compare_exponents(relaxed, emt_series(relaxed, model, grain), "_elastic", m);
   m["coordination_first"] = zs.empty() ? kNaN : zs.front();
   m["coordination_last"] = zs.empty() ? kNaN : zs.back();
   m["coordination_exponent"] = log_log_slope(s, zs);
@@ -179,6 +281,7 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
   m["k_dynamic_over_affine_front_max"] = finite_max(kr_front);
   m["g_affine_over_dynamic_front_min"] = finite_min(gr_front);
   m["g_affine_over_dynamic_front_max"] = finite_max(gr_front);
+  wave_modulus_bounds(t, grain.density, m);
 
   // The table behind the log V – log σ figure (with the fitted lines through the centroids).
   StageTable out({c::kSigmaMean,
@@ -194,6 +297,9 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
                   c::kKAffine,
                   c::kGDynamic,
                   c::kGAffine,
+                  c::kMElastic,
+                  c::kKElastic,
+                  c::kGElastic,
                   "log10_sigma_m_MPa",
                   "log10_Vp_m_s",
                   "log10_Vs_m_s",
@@ -227,6 +333,9 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
                  k_aff[i],
                  g_dyn[i],
                  g_aff[i],
+                 m_el[i],
+                 k_el[i],
+                 g_el[i],
                  lx,
                  std::log10(dvp[k]),
                  std::log10(dvs[k]),
@@ -248,6 +357,31 @@ std::string pack_scaling_note(const std::string& quantity, const Measurements& m
   const std::string coordination = fmt::format(
       "Z {:.2f} → {:.2f} (d ln Z/d ln σ = {:.3f}), φ {:.4f} → {:.4f}", v("coordination_first"),
       v("coordination_last"), v("coordination_exponent"), v("porosity_first"), v("porosity_last"));
+  if (quantity.rfind("vp_elastic_exponent", 0) == 0)
+    return fmt::format(
+        "relaxed-tangent Vp = sqrt(M_el/ρ) exponent {:.4f}, EMT with the DEM's Z(σ), φ(σ) {:.4f}, "
+        "EMT at fixed Z {:.4f}; the waves' {:.4f}; {}",
+        v("vp_elastic_exponent"), v("vp_elastic_exponent_emt"),
+        v("vp_elastic_exponent_emt_fixed_z"), v("vp_exponent"), coordination);
+  if (quantity.rfind("vs_elastic_exponent", 0) == 0)
+    return fmt::format(
+        "relaxed-tangent Vs = sqrt(G_el/ρ) exponent {:.4f}, EMT with the DEM's Z(σ), φ(σ) {:.4f}; "
+        "the waves' {:.4f}; {}",
+        v("vs_elastic_exponent"), v("vs_elastic_exponent_emt"), v("vs_exponent"), coordination);
+  if (quantity.rfind("k_elastic_exponent", 0) == 0)
+    return fmt::format(
+        "K_elastic exponent {:.4f}, EMT with the DEM's Z(σ), φ(σ) {:.4f}; K_dyn's {:.4f}; {}",
+        v("k_elastic_exponent"), v("k_elastic_exponent_emt"), v("k_exponent"), coordination);
+  if (quantity.rfind("p_modulus", 0) == 0 || quantity.rfind("s_modulus", 0) == 0)
+    return fmt::format(
+        "ρVp²/M_affine ≤ {:.3f} ({:.3f} from the front face), ρVs²/G_affine ≤ {:.3f}; ρVp²/M_el "
+        "{:.3f} to {:.3f}, ρVs²/G_el {:.3f} to {:.3f}; over (1 − (f/f_c)²) × the relaxed: P ≥ "
+        "{:.3f}, S ≥ {:.3f}; {:.0f} P and {:.0f} S stages (ρ of the interior)",
+        v("p_modulus_over_affine_max"), v("p_modulus_over_affine_front_max"),
+        v("s_modulus_over_affine_max"), v("p_modulus_over_elastic_min"),
+        v("p_modulus_over_elastic_max"), v("s_modulus_over_elastic_min"),
+        v("s_modulus_over_elastic_max"), v("p_modulus_over_dispersed_elastic_min"),
+        v("s_modulus_over_dispersed_elastic_min"), v("p_modulus_stages"), v("s_modulus_stages"));
   if (quantity.rfind("vp_exponent", 0) == 0)
     return fmt::format(
         "Vp exponent: DEM {:.4f}, EMT with the DEM's Z(σ), φ(σ) {:.4f}, EMT at fixed Z {:.4f}, "
@@ -313,7 +447,35 @@ CaseKind pack_scaling_case_kind() {
                      "k_dynamic_over_affine_front_min",
                      "k_dynamic_over_affine_front_max",
                      "g_affine_over_dynamic_front_min",
-                     "g_affine_over_dynamic_front_max"};
+                     "g_affine_over_dynamic_front_max",
+                     "elastic_stages",
+                     "vp_elastic_exponent",
+                     "vs_elastic_exponent",
+                     "vp_elastic_exponent_emt",
+                     "vs_elastic_exponent_emt",
+                     "vp_elastic_exponent_emt_fixed_z",
+                     "vs_elastic_exponent_emt_fixed_z",
+                     "vp_elastic_exponent_minus_emt",
+                     "vs_elastic_exponent_minus_emt",
+                     "vp_elastic_exponent_emt_error",
+                     "vp_elastic_exponent_emt_gain",
+                     "vp_elastic_exponent_above_fixed_z",
+                     "vp_elastic_exponent_minus_lab",
+                     "k_elastic_exponent",
+                     "k_elastic_exponent_emt",
+                     "k_elastic_exponent_emt_error",
+                     "p_modulus_stages",
+                     "s_modulus_stages",
+                     "p_modulus_over_affine_max",
+                     "s_modulus_over_affine_max",
+                     "p_modulus_over_affine_front_max",
+                     "s_modulus_over_affine_front_max",
+                     "p_modulus_over_elastic_min",
+                     "p_modulus_over_elastic_max",
+                     "s_modulus_over_elastic_min",
+                     "s_modulus_over_elastic_max",
+                     "p_modulus_over_dispersed_elastic_min",
+                     "s_modulus_over_dispersed_elastic_min"};
   kind.expected_seconds = 120.0;
   kind.warms_up = true;
   kind.note = pack_scaling_note;

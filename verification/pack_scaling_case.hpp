@@ -10,11 +10,20 @@
 
 namespace grainwave::verification {
 
-// From a stages.csv of a probed hydrostatic pack: DEM and EMT-with-Z(σ) exponents, K_dyn /
-// K_affine and G_affine / G_dyn; writes the per-stage table to `csv`.
+// From a stages.csv of a probed hydrostatic pack: DEM (waves, and the relaxed tangent: keys
+// vp_elastic_exponent, ...) and EMT-with-Z(σ) exponents, K_dyn / K_affine, G_affine / G_dyn and
+// the wave_modulus_bounds below; writes the per-stage table to `csv`.
 Measurements pack_scaling_measurements(const StageTable& stages, const analytic::EmtModel& model,
                                        const analytic::GrainProperties& grain,
                                        const std::filesystem::path& csv);
+
+// The wave moduli ρV² (ρ = (1 − φ_interior) ρ_s: the region of K_affine, G_affine, M_elastic,
+// G_elastic) of every stage with an admissible pick against the affine upper bounds
+// M_affine = K_affine + 4/3 G_affine, G_affine and the relaxed tangent M_elastic, G_elastic:
+// p_/s_modulus_over_affine_max (and _front_max, the path from the transmitter's front face),
+// _over_elastic_min/max and _over_dispersed_elastic_min (over (1 − (f/f_c)²) × the relaxed).
+void wave_modulus_bounds(const StageTable& stages, double grain_density,
+                         Measurements& measurements);
 
 // The numbers behind a check of `quantity` (both exponents and the lab value 1/4, the ratio
 // ranges), appended to the check's sentence.

@@ -160,18 +160,24 @@ namespace {
 gv::StageTable emt_stages(const ga::EmtModel& model, const ga::GrainProperties& grain,
                           bool with_failed_pick) {
   namespace c = gv::columns;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   gv::StageTable t({c::kSigmaMean, c::kCoordinationInterior, c::kPorosityInterior, c::kKAffine,
                     c::kGAffine, c::kVp, c::kVs, c::kKDynamic, c::kGDynamic, c::kNuDynamic,
-                    "probe_distance_m", "probe_front_distance_m"});
+                    "probe_distance_m", "probe_front_distance_m", c::kMElastic, c::kKElastic,
+                    c::kGElastic});
   for (double s : {1.0, 2.0, 5.0, 10.0, 20.0, 30.0}) {
     const double z = 5.0 + 0.6 * std::log(s), phi = 0.40 - 0.002 * std::log(s);
     const ga::EffectiveModuli e =
         ga::effective_moduli(model, grain, {phi, ga::Coordination::constant(z)}, s * 1e6);
+    // The relaxed tangent is the EMT's too, softened by a constant factor (no exponent change).
+    const double m_el = 0.8 * (e.bulk_modulus + 4.0 / 3.0 * e.shear_modulus) / 1e9;
     t.add_row({s, z, phi, e.bulk_modulus / 1.2e9, 2.0 * e.shear_modulus / 1e9, e.vp, e.vs,
-               e.bulk_modulus / 1e9, e.shear_modulus / 1e9, e.poisson_ratio, 0.01, 0.009});
+               e.bulk_modulus / 1e9, e.shear_modulus / 1e9, e.poisson_ratio, 0.01, 0.009, m_el,
+               0.9 * e.bulk_modulus / 1e9, 0.7 * e.shear_modulus / 1e9});
   }
   if (with_failed_pick)
-    t.add_row({40.0, 9.0, 0.39, 1.0, 1.0, 1000.0, 900.0, 1.0, 1.0, 0.6, 0.01, 0.009});
+    t.add_row(
+        {40.0, 9.0, 0.39, 1.0, 1.0, 1000.0, 900.0, 1.0, 1.0, 0.6, 0.01, 0.009, nan, nan, nan});
   return t;
 }
 
@@ -203,10 +209,53 @@ TEST(PackScaling, EmtDataHasNoExponentErrorAndFixedZGivesTheTheory) {
   const gv::StageTable out = gv::StageTable::read(csv);
   EXPECT_EQ(out.rows(), 6u);
   EXPECT_TRUE(out.has_column("log10_Vp_emt_m_s"));
+  // The relaxed tangent's exponents are the EMT's (its stage at 40 MPa has no tangent).
+  EXPECT_EQ(m.at("elastic_stages"), 6.0);
+  EXPECT_NEAR(m.at("vp_elastic_exponent_emt_error"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at("vs_elastic_exponent_minus_emt"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at("k_elastic_exponent_emt_error"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at("vp_elastic_exponent_emt_gain"), m.at("vp_elastic_exponent_above_fixed_z"),
+              1e-12);
+  // ρ_interior = (1 − φ) ρ_s is the EMT's density, so ρVp² = K + 4G/3 = M_el / 0.8.
+  EXPECT_NEAR(m.at("p_modulus_over_elastic_min"), 1.25, 1e-9);
+  EXPECT_NEAR(m.at("s_modulus_over_elastic_max"), 1.0 / 0.7, 1e-9);
+  EXPECT_NEAR(m.at("s_modulus_over_affine_max"), 0.5, 1e-9);
   const std::string note = gv::pack_scaling_note("vp_exponent_emt_error", m);
   EXPECT_NE(note.find("lab 1/4"), std::string::npos) << note;
   EXPECT_NE(note.find("EMT with the DEM's Z"), std::string::npos) << note;
   std::filesystem::remove(csv);
+}
+
+TEST(PackScaling, WaveModuliAgainstTheAffineBoundAndTheRelaxedTangent) {
+  // ρ = (1 − 0.4) × 2500 = 1500 kg/m³ of the interior. Stage 1: ρVp² 1.5 GPa over M_affine 2
+  // and M_el 1; stage 2: 6 over 5 and 5; stage 3 (ν_dyn 0.6) is no wave; stage 4 has a P pick
+  // only.
+  namespace c = gv::columns;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  gv::StageTable t({c::kPorosityInterior, c::kKAffine, c::kGAffine, c::kVp, c::kVs, c::kNuDynamic,
+                    c::kMElastic, c::kGElastic, "probe_f_over_fc_P", "probe_f_over_fc_S",
+                    "probe_distance_m", "probe_front_distance_m"});
+  t.add_row({0.4, 1.0, 0.75, 1000.0, 500.0, 0.33, 1.0, 0.25, 0.6, 0.8, 0.01, 0.009});
+  t.add_row({0.4, 3.0, 1.5, 2000.0, 1000.0, 0.33, 5.0, 1.2, 0.5, 0.6, 0.01, 0.009});
+  t.add_row({0.4, 1.0, 1.0, 9000.0, 8000.0, 0.6, 1.0, 1.0, 0.5, 0.5, 0.01, 0.009});
+  t.add_row({0.4, 2.0, 1.5, 1000.0, nan, nan, 2.0, 1.0, 0.5, nan, 0.01, 0.009});
+  gv::Measurements m;
+  gv::wave_modulus_bounds(t, 2500.0, m);
+  EXPECT_EQ(m.at("p_modulus_stages"), 3.0);
+  EXPECT_EQ(m.at("s_modulus_stages"), 2.0);
+  EXPECT_NEAR(m.at("p_modulus_over_affine_max"), 1.2, 1e-12);
+  EXPECT_NEAR(m.at("p_modulus_over_affine_front_max"), 1.2 * 0.81, 1e-12);
+  EXPECT_NEAR(m.at("s_modulus_over_affine_max"), 1.0, 1e-12);
+  EXPECT_NEAR(m.at("p_modulus_over_elastic_min"), 0.75, 1e-12);  // stage 4: 1.5 / 2
+  EXPECT_NEAR(m.at("p_modulus_over_elastic_max"), 1.5, 1e-12);
+  EXPECT_NEAR(m.at("s_modulus_over_elastic_min"), 1.25, 1e-12);
+  EXPECT_NEAR(m.at("s_modulus_over_elastic_max"), 1.5, 1e-12);
+  // Over the group-velocity floor 1 − (f/f_c)²: 1.5/0.64, 1.2/0.75, 0.75/0.75;
+  // S 1.5/0.36, 1.25/0.64.
+  EXPECT_NEAR(m.at("p_modulus_over_dispersed_elastic_min"), 1.0, 1e-12);
+  EXPECT_NEAR(m.at("s_modulus_over_dispersed_elastic_min"), 1.25 / 0.64, 1e-12);
+  const std::string note = gv::pack_scaling_note("p_modulus_over_affine_max", m);
+  EXPECT_NE(note.find("1.200"), std::string::npos) << note;
 }
 
 TEST(PackScaling, PowerTwoFixedZExponentIsOneQuarter) {

@@ -4,8 +4,8 @@
 # shared by both) probed at 1, 2, 5, 10, 20, 30 MPa; their exponents against the EMT exponents
 # of the same stages with the DEM's own coordination number Z(σ) and porosity φ(σ) (of the
 # interior, two diameters from every wall: stages.csv coordination_interior, porosity_interior),
-# beside the fixed-Z EMT (exactly 1/6, 1/4) and the lab value 1/4; K_dyn and G_dyn against the
-# affine estimate of each stage's own contact list.
+# beside the fixed-Z EMT (exactly 1/6, 1/4) and the lab value 1/4; the wave moduli against the
+# affine estimate of each stage's own contact list and against the relaxed tangent.
 #
 # Probe frequencies. The packs are slow (Vp ≈ 1 km/s at 1 MPa for the Hertz quartz pack, 1.6
 # km/s for power-2) and the path between the transducers is only ~9 mm (9 diameters). The
@@ -14,11 +14,41 @@
 # the path is under 1.5 wavelengths. On the Hertz pack the picked Vp at 2 MPa was 1066, 1151 and
 # 1192 m/s at 150, 300 and 600 kHz (the exponent 0.150, 0.156, 0.168): the picks depend on the
 # frequency, so these packs are not in the long-wave regime that EMT and the affine (Voigt) bound
-# describe. Tolerances were set from the physics before the runs and are not widened:
-#   |n_DEM − n_EMT,Z(σ)| ≤ 0.02 for Vp (≈ 10 % of the exponent: what the non-affine softening
-#   of G, relaxing as Z grows, may add through 4G/3 in the P modulus), 0.04 for K_dyn (twice);
-#   Vs not below EMT-with-Z by more than 0.02 (non-affine softening lessens with stress);
-#   K_dyn within 30 % of K_affine (the issue's expectation), G_affine ≥ G_dyn (Voigt bound).
+# describe.
+#
+# What the comparisons read (issue 19 item 5; the reasons hold before any number):
+#  * The EMT exponents are compared with the relaxed elastic tangent of each stage (stages.csv
+#    M_elastic, K_elastic, G_elastic: the static, plasticity-frozen 6×6 stiffness of the
+#    interior; Vp_el = sqrt(M_el/ρ) with M_el = C33 along the probe axis, Vs_el = sqrt(G_el/ρ),
+#    ρ = (1 − φ_interior) ρ_s). EMT is a static long-wave theory, and the relaxed tangent is the
+#    DEM's static long-wave limit; the waves are not. At a fixed probe frequency f/f_c falls as
+#    V rises (f/f_c ∝ σ^{−n}: here from ~0.7 to ~0.35 over 1–30 MPa), so a wave exponent carries
+#    the slope of the dispersion over that range: on a lattice alone V_ph/V_L = x/asin x and
+#    V_g/V_L = sqrt(1 − x²) add +0.024 (phase) to +0.08 (group) to n between x = 0.7 and 0.35,
+#    and in a random pack the non-affine relaxation, which a wave of a few grains cannot fully
+#    follow, adds a frequency dependence of the opposite sign. Either is as large as the 0.02
+#    tolerance, so a fixed-frequency wave exponent cannot test EMT to 0.02; the wave exponents
+#    are reported beside the relaxed ones in every note. K_dyn = ρ(Vp² − 4/3 Vs²) is worse: the
+#    difference of two wave moduli in different regimes, its error amplified by M/K ≈ 1.7–2.
+#    The tolerances are the ones set before the runs, not widened: |n − n_EMT,Z(σ)| ≤ 0.02 for
+#    Vp (≈ 10 % of the exponent: the non-affine softening of G, relaxing as Z grows, reaches Vp
+#    through 4G/3), 0.04 for K (twice); Vs not below EMT-with-Z by more than 0.02.
+#  * The wave moduli M_wave = ρVp², G_wave = ρVs² (ρ of the interior: the region whose affine
+#    sums and relaxed tangent they are compared with; the transducer path lies inside it along
+#    the axis and the slabs stop one diameter from the lateral walls, where most of the box's
+#    excess porosity is) are bounded, at every stage with an admissible pick:
+#      above by the affine (Voigt) estimate M_affine = K_affine + 4/3 G_affine, G_affine: the
+#      affine field is the stiffest the contacts allow, and a wave can only relax from it; at
+#      the probes' f/f_c ≈ 0.35–0.75 the discreteness lowers, not raises, the wave moduli (the
+#      lattice's phase velocity at f/f_c = 0.6 is 7 % below the long-wave one, its group
+#      velocity 20 %, and the first-peak pick lies between: lattice-waves.probe-regime). No
+#      allowance above 1: a pick above the bound is a finding about the pick or the regime;
+#      `_front_max` gives the ratio with the path from the transmitter's front face.
+#      below by the relaxed tangent dispersed as on a lattice: ρV² ≥ (1 − (f/f_c)²) × M_el (or
+#      G_el), the group-velocity floor at the stage's own f/f_c; the relaxed modulus is the
+#      long-wave one and a pulse centred at f travels no slower than the group velocity of f.
+#    This replaces |K_dyn/K_affine − 1| ≤ 0.3: the affine estimate is a one-sided bound, and
+#    K_dyn mixes the two regimes above.
 suite: scaling
 description: >-
   FCC lattices of Hertz–Mindlin (E = 70 GPa, ν = 0.2) and power-2 (the Li–Fjær unbonded state
@@ -135,51 +165,73 @@ cases:
           The premise of the comparison: the pack's coordination number Z = 2 × pair contacts / N
           rises with stress (new contacts form as the overlaps grow).
       - id: scaling.pack-hertz.vp-above-fixed-z
-        quantity: vp_exponent_above_fixed_z
+        quantity: vp_elastic_exponent_above_fixed_z
         at_least: 0
         detail: >-
-          The known random-pack result: the DEM Vp exponent exceeds the fixed-Z EMT one
-          (1/6), because Z rises with stress.
+          The known random-pack result, a long-wave one: the DEM's Vp exponent (of the relaxed
+          tangent, sqrt(M_el/ρ)) exceeds the fixed-Z EMT one (1/6), because Z rises with stress.
       - id: scaling.pack-hertz.vp-exponent-vs-emt
-        quantity: vp_exponent_emt_error
+        quantity: vp_elastic_exponent_emt_error
         at_most: 0.02
         detail: >-
-          Cross-check 3: |DEM Vp exponent − the Hertz–Mindlin (no slip) EMT exponent with the DEM's own Z(σ) and
-          φ(σ)| over the six stages. 0.02 (~10 % of the exponent) is what the Z(σ) correction is
-          expected to leave: the non-affine softening of G, which relaxes as Z grows, raises the
-          DEM's exponent further, and through 4G/3 in the P modulus it reaches Vp too.
+          Cross-check 3: |DEM Vp exponent − the Hertz–Mindlin (no slip) EMT exponent with the
+          DEM's own Z(σ) and φ(σ)| over the stages, the DEM's from its relaxed tangent (the
+          long-wave limit EMT describes; the waves' exponent is in the note). 0.02 (~10 % of the exponent) is what
+          the Z(σ) correction is expected to leave: the non-affine softening of G, which relaxes
+          as Z grows, raises the DEM's exponent further, and through 4G/3 in M it reaches Vp.
       - id: scaling.pack-hertz.vp-emt-tracks-better
-        quantity: vp_exponent_emt_gain
+        quantity: vp_elastic_exponent_emt_gain
         at_least: 0
         detail: >-
-          The EMT with the DEM's Z(σ) is nearer the DEM Vp exponent than the fixed-Z EMT
-          (|n_DEM − n_fixed| − |n_DEM − n_Z(σ)| ≥ 0).
+          The EMT with the DEM's Z(σ) is nearer the DEM's (relaxed) Vp exponent than the fixed-Z
+          EMT (|n_DEM − n_fixed| − |n_DEM − n_Z(σ)| ≥ 0).
       - id: scaling.pack-hertz.k-exponent-vs-emt
-        quantity: k_exponent_emt_error
+        quantity: k_elastic_exponent_emt_error
         at_most: 0.04
         detail: >-
-          |DEM K_dyn exponent − EMT-with-Z(σ) K exponent| (twice the velocity tolerance): the bulk
-          modulus carries no non-affine softening in EMT terms, so Z(σ) should account for it.
+          |DEM K exponent − EMT-with-Z(σ) K exponent| (twice the velocity tolerance), the DEM's
+          from the relaxed tangent's K_elastic (isotropic strain) rather than K_dyn = ρ(Vp² −
+          4/3 Vs²), which subtracts two wave moduli of different regimes: the bulk modulus
+          carries no non-affine softening in EMT terms, so Z(σ) should account for it.
       - id: scaling.pack-hertz.vs-exponent-not-below-emt
-        quantity: vs_exponent_minus_emt
+        quantity: vs_elastic_exponent_minus_emt
         at_least: -0.02
         detail: >-
-          The DEM Vs exponent is not below the EMT-with-Z(σ) one by more than 0.02: the
-          non-affine softening of G lessens as the pack stiffens, so if anything the DEM's Vs
-          exponent is the higher.
-      - id: scaling.pack-hertz.k-dynamic-vs-affine
-        quantity: k_dynamic_affine_deviation
-        at_most: 0.3
+          The DEM's (relaxed, sqrt(G_el/ρ)) Vs exponent is not below the EMT-with-Z(σ) one by
+          more than 0.02: the non-affine softening of G lessens as the pack stiffens, so if
+          anything the DEM's Vs exponent is the higher.
+      - id: scaling.pack-hertz.p-modulus-below-affine
+        quantity: p_modulus_over_affine_max
+        at_most: 1
         detail: >-
-          Cross-check 4: K_dyn (eq 15, probe) within 30 % of K_affine = (1/9V) Σ_c k_n |l_c|² of
-          the stage's own contact list (Walton 1987; verification/affine_contacts.hpp) at every
-          stage; the largest |K_dyn/K_affine − 1|.
+          Cross-check 4: ρVp² ≤ M_affine = K_affine + 4/3 G_affine of the stage's own contact
+          list (verification/affine_contacts.hpp) at every stage with an admissible P pick, ρ of
+          the interior; the largest ratio. The affine (Voigt) field is the stiffest the contacts
+          allow and dispersion at the probes' f/f_c lowers the wave modulus further (header).
+      - id: scaling.pack-hertz.s-modulus-below-affine
+        quantity: s_modulus_over_affine_max
+        at_most: 1
+        detail: >-
+          Cross-check 4: ρVs² ≤ G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) at every stage
+          with an admissible S pick (the known non-affine softening of G); the largest ratio.
+      - id: scaling.pack-hertz.p-modulus-above-dispersed-relaxed
+        quantity: p_modulus_over_dispersed_elastic_min
+        at_least: 1
+        detail: >-
+          ρVp² ≥ (1 − (f/f_c)²) M_el at every stage with a P pick: the relaxed tangent is the
+          long-wave P modulus and a pulse centred at f travels no slower than the lattice's
+          group velocity of f (the floor of the band whose ceiling is the affine bound above).
+      - id: scaling.pack-hertz.s-modulus-above-dispersed-relaxed
+        quantity: s_modulus_over_dispersed_elastic_min
+        at_least: 1
+        detail: ρVs² ≥ (1 − (f/f_c)²) G_el at every stage with an S pick (as for P).
       - id: scaling.pack-hertz.g-affine-above-dynamic
         quantity: g_affine_over_dynamic_min
         at_least: 1
         detail: >-
           Cross-check 4: G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) is above G_dyn = ρ Vs² at
-          every stage (the known non-affine softening); the smallest ratio.
+          every stage (the known non-affine softening); the smallest ratio (ρ of the wall box, as
+          stages.csv's G_dynamic; s-modulus-below-affine is the same with the interior's).
   - name: pack-power-2
     kind: pack-scaling
     case:
@@ -213,48 +265,70 @@ cases:
           The premise of the comparison: the pack's coordination number Z = 2 × pair contacts / N
           rises with stress (new contacts form as the overlaps grow).
       - id: scaling.pack-power-2.vp-above-fixed-z
-        quantity: vp_exponent_above_fixed_z
+        quantity: vp_elastic_exponent_above_fixed_z
         at_least: 0
         detail: >-
-          The known random-pack result: the DEM Vp exponent exceeds the fixed-Z EMT one
-          (1/4), because Z rises with stress.
+          The known random-pack result, a long-wave one: the DEM's Vp exponent (of the relaxed
+          tangent, sqrt(M_el/ρ)) exceeds the fixed-Z EMT one (1/4), because Z rises with stress.
       - id: scaling.pack-power-2.vp-exponent-vs-emt
-        quantity: vp_exponent_emt_error
+        quantity: vp_elastic_exponent_emt_error
         at_most: 0.02
         detail: >-
           Cross-check 3: |DEM Vp exponent − the power-2 EMT exponent with the DEM's own Z(σ) and
-          φ(σ)| over the six stages. 0.02 (~10 % of the exponent) is what the Z(σ) correction is
-          expected to leave: the non-affine softening of G, which relaxes as Z grows, raises the
-          DEM's exponent further, and through 4G/3 in the P modulus it reaches Vp too.
+          φ(σ)| over the stages, the DEM's from its relaxed tangent (the long-wave limit EMT
+          describes; the waves' exponent is in the note). 0.02 (~10 % of the exponent) is what
+          the Z(σ) correction is expected to leave: the non-affine softening of G, which relaxes
+          as Z grows, raises the DEM's exponent further, and through 4G/3 in M it reaches Vp.
       - id: scaling.pack-power-2.vp-emt-tracks-better
-        quantity: vp_exponent_emt_gain
+        quantity: vp_elastic_exponent_emt_gain
         at_least: 0
         detail: >-
-          The EMT with the DEM's Z(σ) is nearer the DEM Vp exponent than the fixed-Z EMT
-          (|n_DEM − n_fixed| − |n_DEM − n_Z(σ)| ≥ 0).
+          The EMT with the DEM's Z(σ) is nearer the DEM's (relaxed) Vp exponent than the fixed-Z
+          EMT (|n_DEM − n_fixed| − |n_DEM − n_Z(σ)| ≥ 0).
       - id: scaling.pack-power-2.k-exponent-vs-emt
-        quantity: k_exponent_emt_error
+        quantity: k_elastic_exponent_emt_error
         at_most: 0.04
         detail: >-
-          |DEM K_dyn exponent − EMT-with-Z(σ) K exponent| (twice the velocity tolerance): the bulk
-          modulus carries no non-affine softening in EMT terms, so Z(σ) should account for it.
+          |DEM K exponent − EMT-with-Z(σ) K exponent| (twice the velocity tolerance), the DEM's
+          from the relaxed tangent's K_elastic (isotropic strain) rather than K_dyn = ρ(Vp² −
+          4/3 Vs²), which subtracts two wave moduli of different regimes: the bulk modulus
+          carries no non-affine softening in EMT terms, so Z(σ) should account for it.
       - id: scaling.pack-power-2.vs-exponent-not-below-emt
-        quantity: vs_exponent_minus_emt
+        quantity: vs_elastic_exponent_minus_emt
         at_least: -0.02
         detail: >-
-          The DEM Vs exponent is not below the EMT-with-Z(σ) one by more than 0.02: the
-          non-affine softening of G lessens as the pack stiffens, so if anything the DEM's Vs
-          exponent is the higher.
-      - id: scaling.pack-power-2.k-dynamic-vs-affine
-        quantity: k_dynamic_affine_deviation
-        at_most: 0.3
+          The DEM's (relaxed, sqrt(G_el/ρ)) Vs exponent is not below the EMT-with-Z(σ) one by
+          more than 0.02: the non-affine softening of G lessens as the pack stiffens, so if
+          anything the DEM's Vs exponent is the higher.
+      - id: scaling.pack-power-2.p-modulus-below-affine
+        quantity: p_modulus_over_affine_max
+        at_most: 1
         detail: >-
-          Cross-check 4: K_dyn (eq 15, probe) within 30 % of K_affine = (1/9V) Σ_c k_n |l_c|² of
-          the stage's own contact list (Walton 1987; verification/affine_contacts.hpp) at every
-          stage; the largest |K_dyn/K_affine − 1|.
+          Cross-check 4: ρVp² ≤ M_affine = K_affine + 4/3 G_affine of the stage's own contact
+          list (verification/affine_contacts.hpp) at every stage with an admissible P pick, ρ of
+          the interior; the largest ratio. The affine (Voigt) field is the stiffest the contacts
+          allow and dispersion at the probes' f/f_c lowers the wave modulus further (header).
+      - id: scaling.pack-power-2.s-modulus-below-affine
+        quantity: s_modulus_over_affine_max
+        at_most: 1
+        detail: >-
+          Cross-check 4: ρVs² ≤ G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) at every stage
+          with an admissible S pick (the known non-affine softening of G); the largest ratio.
+      - id: scaling.pack-power-2.p-modulus-above-dispersed-relaxed
+        quantity: p_modulus_over_dispersed_elastic_min
+        at_least: 1
+        detail: >-
+          ρVp² ≥ (1 − (f/f_c)²) M_el at every stage with a P pick: the relaxed tangent is the
+          long-wave P modulus and a pulse centred at f travels no slower than the lattice's
+          group velocity of f (the floor of the band whose ceiling is the affine bound above).
+      - id: scaling.pack-power-2.s-modulus-above-dispersed-relaxed
+        quantity: s_modulus_over_dispersed_elastic_min
+        at_least: 1
+        detail: ρVs² ≥ (1 − (f/f_c)²) G_el at every stage with an S pick (as for P).
       - id: scaling.pack-power-2.g-affine-above-dynamic
         quantity: g_affine_over_dynamic_min
         at_least: 1
         detail: >-
           Cross-check 4: G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) is above G_dyn = ρ Vs² at
-          every stage (the known non-affine softening); the smallest ratio.
+          every stage (the known non-affine softening); the smallest ratio (ρ of the wall box, as
+          stages.csv's G_dynamic; s-modulus-below-affine is the same with the interior's).
