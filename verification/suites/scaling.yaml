@@ -251,7 +251,11 @@ cases:
       stages: {every_stress: 1000 MPa}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
       strain_slice: {nx: 0}
-      probes: {every: 1, axes: z, shear_waves: true, p_frequency: 500 kHz, s_frequency: 330 kHz}
+      # S at half the P frequency: the S pulse at the P pulse's f/f_c. 2/3 (as on the Hertz pack,
+      # Vs/Vp ≈ 0.7) put it at f/f_c ≈ 1 at 1–2 MPa here, where the relaxed tangent's Vs/Vp =
+      # sqrt(G_el/M_el) is ≈ 0.5 (power-2 k_t/k_n = 0.1 and a strong non-affine softening of G):
+      # above the cut-off no S wave propagates and the pickers disagree.
+      probes: {every: 1, axes: z, shear_waves: true, p_frequency: 500 kHz, s_frequency: 250 kHz}
     checks:
       - id: scaling.pack-power-2.all-stages-probed
         quantity: stages_probed
