@@ -108,13 +108,14 @@ Transducers make_transducers(const Simulation& sim, const TransducerOptions& o) 
   };
   t.transmitter_plane = centroid(t.transmitter);
   t.receiver_plane = centroid(t.receiver);
-  t.distance = std::abs(t.receiver_plane - t.transmitter_plane);
+  t.centroid_distance = std::abs(t.receiver_plane - t.transmitter_plane);
   const bool forward = t.receiver_plane > t.transmitter_plane;
   double front =
       forward ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
   for (auto id : t.transmitter)
     front = forward ? std::max(front, sim.position(id)[a]) : std::min(front, sim.position(id)[a]);
   t.front_distance = std::abs(t.receiver_plane - front);
+  t.distance = t.front_distance;
   return t;
 }
 
@@ -237,6 +238,7 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
       tr.dt = c.fixed_timestep;
       tr.distance = result.transducers[ai].distance;
       tr.front_distance = result.transducers[ai].front_distance;
+      tr.centroid_distance = result.transducers[ai].centroid_distance;
       tr.onset_time = std::numeric_limits<double>::quiet_NaN();
       tr.contacts_before = sim.contact_count();
       const double slip_before = sim.energy().friction;

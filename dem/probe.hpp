@@ -62,11 +62,14 @@ struct Transducers {
   std::vector<std::int32_t> transmitter, receiver;  // particle ids
   double transmitter_plane = 0.0;                   // centroid coordinates along the axis (m)
   double receiver_plane = 0.0;
-  double distance = 0.0;  // |receiver_plane − transmitter_plane| (m)
-  // Distance from the transmitter's front face (its element centre nearest the receiver) to the
-  // receiver's centroid plane: a thick, rigidly driven transmitter radiates from its front face,
-  // so `distance` over-estimates the path by up to half the slab thickness (report, not default).
-  double front_distance = 0.0;
+  // The travel distance: from the transmitter's front face (its element centre nearest the
+  // receiver) to the receiver's centroid plane. A thick, rigidly driven transmitter radiates from
+  // its front face: on an FCC lattice at f/f_c = 0.6 with 3-plane slabs 18 planes apart the
+  // cross-spectrum phase velocity matches the exact dispersion within 0.4 % with this distance
+  // and is 6.3 % high with the centroid one (lattice suite, fcc-p-wave-probe-regime).
+  double distance = 0.0;
+  double front_distance = 0.0;     // the same (m), kept under its own name for the headers
+  double centroid_distance = 0.0;  // |receiver_plane − transmitter_plane| (m), for the record
 };
 
 // The transducer groups of the current configuration. std::invalid_argument naming the option if
@@ -135,9 +138,10 @@ struct ProbeTrace {
   double frequency = 0.0;  // Hz
   double amplitude = 0.0;  // v0 (m/s)
   double dt = 0.0;         // sample interval = time step (s)
-  double distance = 0.0;   // travel distance, centroid planes (m)
+  double distance = 0.0;   // travel distance: transmitter front face to receiver centroid (m)
   double front_distance = 0.0;
-  std::vector<double> source;  // prescribed transmitter velocity along the polarization (m/s)
+  double centroid_distance = 0.0;  // between the two slabs' centroid planes (m)
+  std::vector<double> source;      // prescribed transmitter velocity along the polarization (m/s)
   // The transmitter's actual mean velocity along the polarization (m/s): the prescribed pulse,
   // then its free motion once released (the lattice's dispersive tail and the back wall's echo
   // pass through it). Minus the silent twin's where background_subtracted.

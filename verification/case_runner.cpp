@@ -217,6 +217,7 @@ std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement
     if (t.direction.axis == primary && t.direction.is_p()) {
       cells.emplace_back("probe_distance_m", t.distance);
       cells.emplace_back("probe_front_distance_m", t.front_distance);
+      cells.emplace_back("probe_centroid_distance_m", t.centroid_distance);
       break;
     }
   int subtracted = 0;

@@ -43,8 +43,9 @@
 // long-wave one less 1 (signed: what the pulse's frequency costs), and for P the cross-spectrum
 // phase velocity against the exact dispersion V_ph(f) = ω s / (2 asin(ω/ω_c)) of the chain of
 // (100) planes over the measured band (largest relative error), with the two travel distances a
-// slab transducer allows: centroid to centroid (phase_velocity_error, what the probes use) and
-// the transmitter's front face to the receiver's centroid (phase_velocity_error_front).
+// slab transducer allows: the transmitter's front face to the receiver's centroid
+// (phase_velocity_error, what the probes use) and centroid to centroid
+// (phase_velocity_error_centroid).
 #include <fmt/core.h>
 
 #include <array>
@@ -100,8 +101,8 @@ CaseKind lattice_waves_case_kind() {
                      "vp_dispersion",
                      "vs_dispersion",
                      "phase_velocity_error",
-                     "phase_velocity_error_front",
-                     "front_distance_planes"};
+                     "phase_velocity_error_centroid",
+                     "centroid_distance_planes"};
   for (signal::Method m : signal::kAllMethods) {
     kind.quantities.push_back(picker_quantity(m));
     kind.quantities.push_back(picker_quantity(m, true));
@@ -203,12 +204,12 @@ CaseKind lattice_waves_case_kind() {
       const signal::TravelTime* first = pulse.pick(signal::Method::first_peak);
       out[shear ? "vs_dispersion" : "vp_dispersion"] =
           first ? first->velocity / v0 - 1.0 : std::numeric_limits<double>::quiet_NaN();
-      const double front = m.probe.traces.at(0).front_distance;
-      out["front_distance_planes"] = front / s;
+      const double centroid = m.probe.traces.at(0).centroid_distance;
+      out["centroid_distance_planes"] = centroid / s;
       if (!shear) {
         out["phase_velocity_error"] = phase_velocity_error(pulse.phase, exact, 1.0);
-        out["phase_velocity_error_front"] =
-            phase_velocity_error(pulse.phase, exact, front / pulse.distance);
+        out["phase_velocity_error_centroid"] =
+            phase_velocity_error(pulse.phase, exact, centroid / pulse.distance);
       }
       return out;
     };

@@ -61,8 +61,9 @@ TEST(Probe, TransducersAreSlabsNormalToTheAxisAwayFromTheWalls) {
   const double s = 0.999e-3;
   EXPECT_NEAR(t.transmitter_plane, 3 * s, 1e-12);
   EXPECT_NEAR(t.receiver_plane, 9 * s, 1e-12);
-  EXPECT_NEAR(t.distance, 6 * s, 1e-12);
+  EXPECT_NEAR(t.centroid_distance, 6 * s, 1e-12);
   EXPECT_NEAR(t.front_distance, 5.5 * s, 1e-12);
+  EXPECT_EQ(t.distance, t.front_distance);  // the travel distance: from the front face
   for (auto id : t.transmitter) {
     const Vec3 x = sim.position(id);
     EXPECT_GT(x.x(), 0.6e-3);
