@@ -590,7 +590,8 @@ void Simulation::evaluate_forces() {
 void Simulation::do_step(bool integrate) {
   State& st = state_;
   Controls& ctl = st.controls;
-  if (st.rebuild_needed) rebuild_neighbours();
+  const bool rebuilt = st.rebuild_needed;
+  if (rebuilt) rebuild_neighbours();
   // Time step of this step.
   if (ctl.fixed_timestep > 0.0)
     st.dt = ctl.fixed_timestep;
@@ -598,9 +599,14 @@ void Simulation::do_step(bool integrate) {
     st.dt = ctl.scaled_timestep;
   estimate_timestep_now();
   const bool auto_dt = !(ctl.fixed_timestep > 0.0);
+  // A rebuild may give a body its first slot of a wall with an onset stiffness: it is sized for
+  // it now, before it can reach the wall (a body without a slot was a skin away at the rebuild,
+  // and the next rebuild comes before it can cross that).
+  const bool new_wall_slots =
+      rebuilt && model_.size_for_wall_onset && wall_onset_stiffness(model_.wall_law).first > 0.0;
   const bool stiffness_step = integrate && (auto_dt || ctl.density_scaling) &&
                               (st.step % std::max(1, ctl.timestep_interval) == 0 ||
-                               (ctl.density_scaling && !st.masses_scaled));
+                               (ctl.density_scaling && !st.masses_scaled) || new_wall_slots);
   const int n = static_cast<int>(st.id.size());
   const int chunks = (n + kChunk - 1) / kChunk;
   // Per-chunk partial sums (reused: no allocation in the step loop).

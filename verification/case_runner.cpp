@@ -756,10 +756,20 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                       checkpoints ? "; continue it with resume" : ""),
           stage);
   };
-  if (resumed)
-    path.resume(sim, on_stage, after_stage);
-  else
-    path.run(sim, on_stage, after_stage);
+  // A numerical failure ends the path, not the results: the stages measured up to it are
+  // written (summary.json says where it failed), then the failure is rethrown and the checkpoint
+  // kept.
+  std::optional<dem::SimulationFailure> failure;
+  try {
+    if (resumed)
+      path.resume(sim, on_stage, after_stage);
+    else
+      path.run(sim, on_stage, after_stage);
+  } catch (const dem::SimulationFailure& e) {
+    failure = e;
+    announce(fmt::format("case {} failed: {}; writing the {} stages measured before it", spec.name,
+                         e.what(), run.rows.size()));
+  }
   const double path_wall_seconds = path_seconds();
   const std::vector<StageRow>& rows = run.rows;
 
@@ -1033,12 +1043,14 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       {"path_seconds", path_wall_seconds},
       {"total_seconds", total_seconds()}};
 
+  if (failure) summary["failure"] = failure->what();
   std::filesystem::create_directories(options.out);
   table.write(options.out / "stages.csv");
   write_picks(rows, options.out / c::kPicksFile);
   record.write(options.out / "record.csv");
   dem::write_cracks_vtu(sim.crack_log(), (options.out / "cracks.vtu").string());
   write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  if (failure) throw *failure;
   // Completed: the results are all written, the checkpoint is no longer needed.
   if (checkpoints) {
     std::error_code ec;

@@ -410,10 +410,17 @@ Measurements run_elastic_control_in_suite(const CaseSpec& spec, const StageTable
   if (!ctx.config_key.empty()) control_ctx.config_key = ctx.config_key + "/elastic-control";
   const std::filesystem::path out = ctx.out_dir / kElasticControlFolder;
   ctx.report("elastic control (plasticity frozen)");
-  run_case_in_suite(elastic_control_spec(spec), control_ctx, out);
+  Measurements m{{"elastic_control_failed", 0.0}};
+  try {
+    run_case_in_suite(elastic_control_spec(spec), control_ctx, out);
+  } catch (const dem::SimulationFailure& e) {
+    // Bonds still fail in the control (eq 9), and without plastic relief they fail violently
+    // past the peak: its stages up to the failure (run_case wrote them) still give the floor.
+    ctx.note(fmt::format("the elastic control failed ({}); its ratios end there", e.what()));
+    m["elastic_control_failed"] = 1.0;
+  }
   const StageTable ratios = control_ratios(stages, StageTable::read(out / "stages.csv"));
   ratios.write(ctx.out_dir / "ratios.csv");
-  Measurements m;
   for (const auto& [name, value] : control_ratio_measurements(ratios, stages)) m[name] = value;
   return m;
 }
@@ -460,6 +467,7 @@ CaseKind stress_path_case_kind() {
                      "plates_over_interior_volumetric_strain",
                      "uniaxial_lateral_over_axial"};
   for (const std::string& q : control_ratio_quantities()) kind.quantities.push_back(q);
+  kind.quantities.push_back("elastic_control_failed");
   kind.expected_seconds = 60.0;
   kind.warms_up = true;  // genesis of shared specimens with every core
   kind.prepare = [](const ConfigSection& c) -> CaseRun {

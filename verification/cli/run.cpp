@@ -34,6 +34,9 @@ int run_control(const gv::CaseSpec& spec, gv::RunOptions options) {
   fmt::print("run: elastic control (plasticity frozen) -> {}\n", options.out.string());
   try {
     gv::run_case(gv::elastic_control_spec(spec), options);
+  } catch (const dem::SimulationFailure& e) {
+    // Its stages up to the failure are written: the ratios end there.
+    fmt::print(stderr, "run: the elastic control of case {} failed: {}\n", spec.name, e.what());
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "run: the elastic control of case {} failed: {}\n", spec.name, e.what());
     return 1;
