@@ -37,6 +37,9 @@ struct FigureRule {
   // Set: the rule draws only from the table of this stem, and that table only from such rules
   // (its columns share names with stages.csv, whose figures it would repeat).
   const char* table = nullptr;
+  // Set: the figure is drawn only where this column has data (a reference the others are read
+  // against: without it the figure would repeat another).
+  const char* required = nullptr;
 };
 
 const std::vector<FigureRule>& figure_rules() {
@@ -112,14 +115,18 @@ const std::vector<FigureRule>& figure_rules() {
        {col::kKStatic, col::kKDynamic, col::kKElastic, col::kKAffine},
        {},
        "K (GPa)",
-       ""},
+       "",
+       nullptr,
+       col::kKElastic},
       {"elastic_reference_waves",
        "Wave moduli rho Vp^2, rho Vs^2 against the relaxed elastic M and G",
        col::kSigmaMean,
        {col::kHDynamic, col::kMElastic, col::kGDynamic, col::kGElastic},
        {},
        "modulus (GPa)",
-       ""},
+       "",
+       nullptr,
+       col::kMElastic},
       {"inverse_p",
        "1/P vs mean stress (Fig 19)",
        col::kSigmaMean,
@@ -677,6 +684,9 @@ ReportSummary render_results_report(const fs::path& dir) {
       for (const FigureRule& rule : figure_rules()) {
         if (rule.table ? stem != rule.table : claimed) continue;
         if (!table.has_column(rule.x)) continue;
+        if (rule.required &&
+            (!table.has_column(rule.required) || finite_count(table.column(rule.required)) < 2))
+          continue;
         const auto x = table.column(rule.x);
         Figure f;
         f.name = stem == "stages" ? name + "_" + rule.stem : name + "_" + stem + "_" + rule.stem;
