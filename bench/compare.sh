@@ -5,10 +5,10 @@
 # Usage: bench/compare.sh [--rounds R] [--size 4500|50000] [--law hertz-mindlin|li-fjaer-bonded]
 #                         [--threads T] [--peer] BENCH...
 #   BENCH: grainwave-bench executables; --peer adds bench/peers/run_liggghts.sh (Hertz–Mindlin).
-# Env: PACKINGS (default ../shared/data/bench from the repository root).
+# Env: PACKINGS (default bench/data, the packings shipped with the repository).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-PACKINGS=${PACKINGS:-$HERE/../../shared/data/bench}
+PACKINGS=${PACKINGS:-$HERE/data}
 rounds=5 size=4500 law=hertz-mindlin threads=1 peer=0
 benches=()
 while [ $# -gt 0 ]; do

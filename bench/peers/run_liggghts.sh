@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
-# One LIGGGHTS run of the standard engine benchmark (../shared/docs/BENCH.md) on one core, for
+# One LIGGGHTS run of the standard engine benchmark (bench/README.md) on one core, for
 # interleaved comparisons with grainwave-bench (bench/README.md, "Against a peer").
 # Usage: bench/peers/run_liggghts.sh N        N = 4500 or 50000
 # Needs the Debian package liggghts (LIGGGHTS-PUBLIC 3.8.0: apt-get install liggghts) and python3.
-# Env: PACKINGS (default ../shared/data/bench from the repository root), OUT (work folder, default
+# Env: PACKINGS (default bench/data, shipped with the repository), OUT (work folder, default
 # build/peers), PIN=<cpu> to pin the run with taskset.
 # Prints: liggghts N=<N> particle_steps_per_s=<x> loop_s=<t> contacts_per_particle=<z> atoms_end=<n>
 set -euo pipefail
 N=${1:?usage: run_liggghts.sh N}
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
-PACK=${PACKINGS:-$ROOT/../shared/data/bench}/pack_${N}.txt
+PACK=${PACKINGS:-$ROOT/bench/data}/pack_${N}.txt
 [ -f "$PACK" ] || { echo "run_liggghts.sh: no packing $PACK (set PACKINGS)" >&2; exit 1; }
 command -v liggghts >/dev/null || { echo "run_liggghts.sh: liggghts not found (apt-get install liggghts)" >&2; exit 1; }
 OUT=${OUT:-$ROOT/build/peers}

@@ -5,7 +5,7 @@ add_dependencies(verification_test_cli grainwave)
 grainwave_test(FILE test_moduli.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_sphere_file.cpp LABELS unit LIBS grainwave::verification)
 target_compile_definitions(verification_test_sphere_file PRIVATE
-  GRAINWAVE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  GRAINWAVE_BENCH_DATA="${PROJECT_SOURCE_DIR}/bench/data")
 grainwave_test(FILE test_config.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_results.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_contact_law_check.cpp LABELS verification LIBS grainwave::verification)

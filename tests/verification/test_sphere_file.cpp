@@ -55,7 +55,7 @@ TEST(SphereFile, BoxFromCallerOrFromTheSpheres) {
 }
 
 TEST(SphereFile, ReadsTheBenchmarkPacking) {
-  const gv::SphereSet s = gv::read_sphere_file(GRAINWAVE_SHARED_DIR "/data/bench/pack_4500.txt");
+  const gv::SphereSet s = gv::read_sphere_file(GRAINWAVE_BENCH_DATA "/pack_4500.txt");
   EXPECT_EQ(s.size(), 4500u);
   EXPECT_TRUE(s.box_from_file);
   EXPECT_NEAR(s.box.hi[0], 3.161810357055e-02, 1e-15);
