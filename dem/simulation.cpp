@@ -602,8 +602,10 @@ void Simulation::do_step(bool integrate) {
   // A rebuild may give a body its first slot of a wall with an onset stiffness: it is sized for
   // it now, before it can reach the wall (a body without a slot was a skin away at the rebuild,
   // and the next rebuild comes before it can cross that).
-  const bool new_wall_slots =
-      rebuilt && model_.size_for_wall_onset && wall_onset_stiffness(model_.wall_law).first > 0.0;
+  const std::pair<double, double> wall_onset = model_.size_for_wall_onset
+                                                   ? wall_onset_stiffness(model_.wall_law)
+                                                   : std::pair<double, double>{0.0, 0.0};
+  const bool new_wall_slots = rebuilt && wall_onset.first > 0.0;
   const bool stiffness_step = integrate && (auto_dt || ctl.density_scaling) &&
                               (st.step % std::max(1, ctl.timestep_interval) == 0 ||
                                (ctl.density_scaling && !st.masses_scaled) || new_wall_slots);
@@ -630,9 +632,7 @@ void Simulation::do_step(bool integrate) {
   double dt_min = std::numeric_limits<double>::infinity();
   const double safety = ctl.timestep_safety;
   const bool scaling = ctl.density_scaling && ctl.scaled_timestep > 0.0;
-  const std::pair<double, double> wall_onset = model_.size_for_wall_onset
-                                                   ? wall_onset_stiffness(model_.wall_law)
-                                                   : std::pair<double, double>{0.0, 0.0};
+
   if (stiffness_step) {
     particle_critical_dt_.resize(n);
     // Allocates only on the first such step after the controls switched to an automatic Δt.

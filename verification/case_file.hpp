@@ -128,6 +128,11 @@ struct CaseSpec {
 inline constexpr double kStiffPlatenStiffness = 1e8;  // N/m
 dem::WallLaw stiff_platen();
 
+// Whether a segment's axis is stress-controlled (servo) rather than strain-controlled.
+inline bool stress_axis(const dem::Segment& s, int axis) {
+  return s.axes[axis].mode == dem::AxisMode::stress;
+}
+
 // Throws ConfigError (file, line, key) for any bad entry, SphereFileError for a bad import.
 CaseSpec read_case(const ConfigSection& root);
 CaseSpec read_case_file(const std::string& path);

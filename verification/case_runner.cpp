@@ -118,10 +118,6 @@ double slope_or_nan(const std::vector<double>& x, const std::vector<double>& y, 
   }
 }
 
-bool stress_axis(const dem::Segment& s, int a) {
-  return s.axes[a].mode == dem::AxisMode::stress;
-}
-
 // The P-wave speed of the pair law's grain material at the particle density (m/s): the bound
 // of every probe velocity (signal/admissibility.hpp); NaN for a law without a grain material.
 double grain_speed(const dem::PairLaw& law, double density) {

@@ -29,18 +29,10 @@ constexpr std::array<RatioPair, 5> kPairs{{
     {"nu_uniaxial", columns::kNuStaticUniaxial, columns::kNuDynamic}  // eqs 21 / 20
 }};
 
-std::vector<double> column_or_nan(const StageTable& t, const std::string& name) {
-  return t.has_column(name) ? t.column(name) : std::vector<double>(t.rows(), kNaN);
-}
-
-double ratio(double a, double b) {
-  return std::isfinite(a) && std::isfinite(b) && b != 0.0 ? a / b : kNaN;
-}
-
 std::vector<double> pair_ratios(const StageTable& t, const RatioPair& p) {
-  const auto s = column_or_nan(t, p.static_column), d = column_or_nan(t, p.dynamic_column);
+  const auto s = t.column_or_nan(p.static_column), d = t.column_or_nan(p.dynamic_column);
   std::vector<double> r(t.rows());
-  for (std::size_t i = 0; i < r.size(); ++i) r[i] = ratio(s[i], d[i]);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = finite_ratio(s[i], d[i]);
   return r;
 }
 
@@ -92,7 +84,7 @@ StageTable control_ratios(const StageTable& case_stages, const StageTable& contr
     for (std::size_t k = 0; k < kPairs.size(); ++k) {
       const double raw = case_ratio[k][i];
       const double floor = at == control_row.end() ? kNaN : control_ratio[k][at->second];
-      row.insert(row.end(), {raw, floor, ratio(raw, floor)});
+      row.insert(row.end(), {raw, floor, finite_ratio(raw, floor)});
     }
     out.add_row(row);
   }

@@ -151,6 +151,11 @@ void StageTable::add_row(const std::vector<double>& values) {
   rows_.push_back(values);
 }
 
+std::vector<double> StageTable::column_or_nan(const std::string& name) const {
+  return has_column(name) ? column(name)
+                          : std::vector<double>(rows(), std::numeric_limits<double>::quiet_NaN());
+}
+
 bool StageTable::has_column(const std::string& name) const {
   for (const auto& c : columns_) {
     if (c == name) return true;

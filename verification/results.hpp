@@ -5,7 +5,9 @@
 //   DIR/manifest.json        provenance: version, commit, suite, seeds, threads, timings
 //   DIR/checks.json          [{id, case, quantity, measured, expected, tolerance, pass, detail}]
 //   DIR/<case>/stages.csv    one row per stage
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -34,6 +36,13 @@ void write_checks(const std::filesystem::path& file, const std::vector<Check>& c
 std::vector<Check> read_checks(const std::filesystem::path& file);
 
 // A table of numbers with named columns, written as CSV (%.17g, so values round-trip).
+// a / b where both are finite and b is non-zero; NaN otherwise (a ratio of measured cells).
+inline double finite_ratio(double a, double b) {
+  return std::isfinite(a) && std::isfinite(b) && b != 0.0
+             ? a / b
+             : std::numeric_limits<double>::quiet_NaN();
+}
+
 class StageTable {
  public:
   explicit StageTable(std::vector<std::string> columns);
@@ -42,6 +51,8 @@ class StageTable {
   std::size_t rows() const { return rows_.size(); }
   std::vector<double> column(const std::string& name) const;  // throws if unknown
   bool has_column(const std::string& name) const;
+  // The column, or NaN in every row where the table has no such column.
+  std::vector<double> column_or_nan(const std::string& name) const;
   std::string to_csv() const;
   // Leading lines starting with '#' (a trace file's metadata) are skipped.
   static StageTable from_csv(const std::string& text, const std::string& source);

@@ -72,24 +72,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::vector<double> column_or_nan(const StageTable& t, const std::string& name) {
-  return t.has_column(name) ? t.column(name) : std::vector<double>(t.rows(), kNaN);
-}
-
-double ratio(double a, double b) {
-  return std::isfinite(a) && std::isfinite(b) && b != 0.0 ? a / b : kNaN;
-}
-
-bool stress_axis(const dem::Segment& s, int a) {
-  return s.axes[a].mode == dem::AxisMode::stress;
-}
-
 // Stages of the last segment of a uniaxial-strain path (eq 21 vs eq 20, the σ_h–σ_z path) and of
 // unload–reload cycles anywhere on the path.
 void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::size_t>& last_rows,
                                  Measurements& m) {
   namespace c = columns;
-  const auto nus = column_or_nan(t, c::kNuStaticUniaxial), nud = column_or_nan(t, c::kNuDynamic);
+  const auto nus = t.column_or_nan(c::kNuStaticUniaxial), nud = t.column_or_nan(c::kNuDynamic);
   auto admissible = [&](std::size_t i) { return admissible_dynamic(nud[i]); };
   int both = 0, below = 0;
   for (std::size_t i : last_rows) {
@@ -101,8 +89,8 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
   m["nu_uniaxial_static_below_dynamic_fraction"] = both > 0 ? double(below) / both : kNaN;
 
   m["sigma_h_slope_late_over_early"] = kNaN;
-  const auto sx = column_or_nan(t, c::kSigmaX), sy = column_or_nan(t, c::kSigmaY),
-             sz = column_or_nan(t, c::kSigmaZ);
+  const auto sx = t.column_or_nan(c::kSigmaX), sy = t.column_or_nan(c::kSigmaY),
+             sz = t.column_or_nan(c::kSigmaZ);
   std::vector<double> h, z;
   for (std::size_t i : last_rows) {
     if (std::isfinite(sx[i]) && std::isfinite(sy[i]) && std::isfinite(sz[i])) {
@@ -116,16 +104,16 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
     const std::span<const double> zs(z), hs(h);
     const double early = analytic::fit_linear(zs.first(half), hs.first(half)).slope;
     const double late = analytic::fit_linear(zs.subspan(second), hs.subspan(second)).slope;
-    m["sigma_h_slope_late_over_early"] = ratio(late, early);
+    m["sigma_h_slope_late_over_early"] = finite_ratio(late, early);
   }
 
   // Static over dynamic modulus per stage: K, E or H, whichever the stage has with its pair.
   const std::size_t n = t.rows();
   const auto ez = t.column(c::kEpsZ);
   const std::array<std::pair<std::vector<double>, std::vector<double>>, 3> pairs{
-      {{column_or_nan(t, c::kKStatic), column_or_nan(t, c::kKDynamic)},
-       {column_or_nan(t, c::kEStatic), column_or_nan(t, c::kEDynamic)},
-       {column_or_nan(t, c::kHStatic), column_or_nan(t, c::kHDynamic)}}};
+      {{t.column_or_nan(c::kKStatic), t.column_or_nan(c::kKDynamic)},
+       {t.column_or_nan(c::kEStatic), t.column_or_nan(c::kEDynamic)},
+       {t.column_or_nan(c::kHStatic), t.column_or_nan(c::kHDynamic)}}};
   auto static_over_dynamic = [&](std::size_t i) {
     if (!admissible(i)) return kNaN;
     for (const auto& [s, d] : pairs)
@@ -147,7 +135,8 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
       virgin_ratio = r;
     }
   }
-  m["unloading_stiffening"] = unloading > 0 ? ratio(unloading_sum / unloading, virgin_ratio) : kNaN;
+  m["unloading_stiffening"] =
+      unloading > 0 ? finite_ratio(unloading_sum / unloading, virgin_ratio) : kNaN;
 }
 
 }  // namespace
@@ -163,9 +152,9 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   const auto segment = t.column("segment");
   const auto sm = t.column(c::kSigmaMean), ez = t.column(c::kEpsZ);
   const auto ks = t.column(c::kKStatic), es = t.column(c::kEStatic), nus = t.column(c::kNuStatic);
-  auto kd = column_or_nan(t, c::kKDynamic), ed = column_or_nan(t, c::kEDynamic),
-       nud = column_or_nan(t, c::kNuDynamic), vp = column_or_nan(t, c::kVp),
-       vs = column_or_nan(t, c::kVs), inv_p = column_or_nan(t, c::kInverseP);
+  auto kd = t.column_or_nan(c::kKDynamic), ed = t.column_or_nan(c::kEDynamic),
+       nud = t.column_or_nan(c::kNuDynamic), vp = t.column_or_nan(c::kVp),
+       vs = t.column_or_nan(c::kVs), inv_p = t.column_or_nan(c::kInverseP);
   // A probe whose picks give ν_dynamic outside [0, 0.5) (Vs above Vp/√2; near failure the
   // cracking specimen's own motion can beat the pulse) measured no elastic wave: its dynamic
   // values are left out of every quantity and counted.
@@ -219,15 +208,15 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   // Cross-check 4: the probed moduli against the affine estimate of each stage's contact list
   // (verification/affine_contacts.hpp), on the stages with K_static (all-stress segments).
   {
-    const auto k_aff = column_or_nan(t, c::kKAffine), g_aff = column_or_nan(t, c::kGAffine),
-               gd = column_or_nan(t, c::kGDynamic);
+    const auto k_aff = t.column_or_nan(c::kKAffine), g_aff = t.column_or_nan(c::kGAffine),
+               gd = t.column_or_nan(c::kGDynamic);
     double worst = kNaN, g_min = kNaN;
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::isfinite(ks[i])) continue;
-      const double k_ratio = ratio(kd[i], k_aff[i]);
+      const double k_ratio = finite_ratio(kd[i], k_aff[i]);
       if (std::isfinite(k_ratio) && !(std::abs(k_ratio - 1.0) <= worst))
         worst = std::abs(k_ratio - 1.0);
-      const double g_ratio = std::isfinite(kd[i]) ? ratio(g_aff[i], gd[i]) : kNaN;
+      const double g_ratio = std::isfinite(kd[i]) ? finite_ratio(g_aff[i], gd[i]) : kNaN;
       if (std::isfinite(g_ratio) && !(g_ratio >= g_min)) g_min = g_ratio;
     }
     m["k_dynamic_affine_deviation"] = worst;
@@ -290,11 +279,11 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
     if (auto i = nearest_peak([&](std::size_t k) { return std::isfinite(ed[k]); }); i && ed_max > 0)
       m["e_dynamic_at_peak_over_max"] = ed[*i] / ed_max;
     if (auto p = nearest_peak(all_finite)) {
-      m["nu_static_over_dynamic_at_peak"] = ratio(nus[*p], nud[*p]);
+      m["nu_static_over_dynamic_at_peak"] = finite_ratio(nus[*p], nud[*p]);
       for (std::size_t i : rows)
         if (all_finite(i)) {
-          m["e_gap_growth"] = ratio(ed[*p] - es[*p], ed[i] - es[i]);
-          m["nu_static_over_dynamic_start"] = ratio(nus[i], nud[i]);
+          m["e_gap_growth"] = finite_ratio(ed[*p] - es[*p], ed[i] - es[i]);
+          m["nu_static_over_dynamic_start"] = finite_ratio(nus[i], nud[i]);
           break;
         }
     }
@@ -377,7 +366,7 @@ Measurements boundary_measurements(const StageTable& t, const CaseSpec& spec) {
     if (const auto i = last_row_of(k)) {
       const double ev_plates = plates[0][*i] + plates[1][*i] + plates[2][*i];
       const double ev_gauge = gauge[0][*i] + gauge[1][*i] + gauge[2][*i];
-      m["plates_over_interior_volumetric_strain"] = ratio(ev_plates, ev_gauge);
+      m["plates_over_interior_volumetric_strain"] = finite_ratio(ev_plates, ev_gauge);
     }
     break;
   }
@@ -395,7 +384,7 @@ Measurements boundary_measurements(const StageTable& t, const CaseSpec& spec) {
     double lateral = 0.0;
     for (int b = 0; b < 3; ++b)
       if (b != a) lateral = std::max(lateral, std::abs(increment(b)));
-    const double r = std::abs(ratio(lateral, increment(a)));
+    const double r = std::abs(finite_ratio(lateral, increment(a)));
     if (std::isfinite(r) && !(r <= worst)) worst = r;
   }
   m["uniaxial_lateral_over_axial"] = worst;
