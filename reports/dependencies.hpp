@@ -3,13 +3,6 @@
 #include <string>
 
 namespace grainwave::reports {
-// Output of a shell command (stdout and whatever it redirects), and its exit status (−1 if it
-// could not be started). Used to run gnuplot.
-struct CommandOutput {
-  int status = -1;
-  std::string text;
-};
-CommandOutput run_command(const std::string& command);
 // Path of the gnuplot executable found when grainwave was configured.
 std::string gnuplot_path();
 // "gnuplot 5.4 patchlevel 4", or "gnuplot not runnable at PATH" if it cannot be run.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "reports/dependencies.hpp"
+#include "reports/program.hpp"
 #include "verification/atomic_file.hpp"
 
 namespace grainwave::reports {
@@ -116,9 +117,7 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
   verification::write_file_atomically(out.script, gp);
 
   // gnuplot runs in the figure folder so the script's relative paths work when re-run by hand.
-  const std::string command = "cd '" + dir.string() + "' && '" + gnuplot_path() + "' '" +
-                              out.script.filename().string() + "' 2>&1";
-  const CommandOutput run = run_command(command);
+  const ProgramOutput run = run_program({gnuplot_path(), out.script.filename().string()}, dir);
   if (run.status != 0 || !std::filesystem::exists(out.svg)) {
     throw std::runtime_error("gnuplot failed on " + out.script.string() + ": " + run.text);
   }

@@ -7,3 +7,9 @@ add_subdirectory(analytic)
 add_subdirectory(signal)
 add_subdirectory(verification)
 add_subdirectory(reports)
+
+# No shell anywhere in the product (issue 25): the binary's imported calls are checked.
+add_test(NAME NoShell.BinaryImportsNoShellCall
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:grainwave>
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_no_shell.cmake)
+set_tests_properties(NoShell.BinaryImportsNoShellCall PROPERTIES LABELS unit)

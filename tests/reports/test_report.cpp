@@ -6,8 +6,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "reports/dependencies.hpp"
 #include "reports/document.hpp"
 #include "reports/figure.hpp"
+#include "reports/program.hpp"
 #include "tests/file_support.hpp"
 
 namespace gr = grainwave::reports;
@@ -51,7 +53,7 @@ TEST(Figure, WritesCsvScriptAndSvg) {
   EXPECT_NE(svg.find("Vp DEM"), std::string::npos);
   // The script re-renders by hand from its own folder.
   fs::remove(r.svg);
-  ASSERT_EQ(std::system(("cd '" + dir.string() + "' && gnuplot velocities.gp").c_str()), 0);
+  ASSERT_EQ(gr::run_program({gr::gnuplot_path(), "velocities.gp"}, dir).status, 0);
   EXPECT_TRUE(fs::exists(r.svg));
 }
 
