@@ -141,6 +141,8 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
   result.quality_factor = o.quality_factor;
   result.local_damping = local_damping_for_quality(o.quality_factor);
   result.density = specimen_density(sim);
+  const Box box = sim.wall_box();
+  for (int a = 0; a < 3; ++a) result.box_size[a] = box.hi[a] - box.lo[a];
   const double diameter = mean_diameter(sim);
 
   RestoreGuard guard(sim);

@@ -175,7 +175,10 @@ struct ProbeResult {
   int silent_twin_steps = 0;         // engine steps of the silent twins (background subtraction)
   double background_velocity = 0.0;  // RMS particle speed after settling (m/s): the noise
   double density = 0.0;              // specimen density: true particle mass / box volume
-  bool plasticity_frozen = false;    // the pair law had freeze_plasticity and it was set
+  // Wall-to-wall size of the box at the held stage (m): the plates hold the displacement normal
+  // to them, so an S wave polarized along x travels in a guide of width box_size[0].
+  std::array<double, 3> box_size{};
+  bool plasticity_frozen = false;  // the pair law had freeze_plasticity and it was set
 };
 
 // Fires the probes and restores the simulation to its state at the call (bitwise: same

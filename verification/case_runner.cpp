@@ -216,6 +216,10 @@ std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement
       cells.emplace_back("probe_centroid_distance_m", t.centroid_distance);
       break;
     }
+  // The S waves' guide widths: the wall spacing along each polarization (dem/probe.hpp).
+  for (int a = 0; a < 3; ++a)
+    if (a != primary)
+      cells.emplace_back(fmt::format("probe_box_{}_m", kAxisNames[a]), m.probe.box_size[a]);
   int subtracted = 0;
   for (const dem::ProbeTrace& t : m.probe.traces) subtracted += t.background_subtracted;
   cells.emplace_back("probe_background_subtracted_pulses", subtracted);
@@ -237,7 +241,9 @@ std::vector<std::pair<std::string, double>> probe_regime_cells(const DynamicMeas
   if (am == nullptr) return {};
   const double s = mean_diameter / std::sqrt(2.0), pi = std::numbers::pi;
   return {{"probe_f_over_fc_P", spec.probe.probe.p_frequency * pi * s / am->vp},
-          {"probe_f_over_fc_S", spec.probe.probe.s_frequency * pi * s / am->vs}};
+          {"probe_f_over_fc_S", spec.probe.probe.s_frequency * pi * s / am->vs},
+          {"probe_frequency_P_Hz", spec.probe.probe.p_frequency},
+          {"probe_frequency_S_Hz", spec.probe.probe.s_frequency}};
 }
 
 // The relaxed elastic stiffness's stages.csv cells (dem/elastic_stiffness.hpp): the moduli along

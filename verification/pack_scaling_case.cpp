@@ -164,7 +164,29 @@ ScalingSeries relaxed_series(const StageTable& t, double grain_density) {
   return d;
 }
 
+// The S waves' guide width per stage: the mean wall spacing across the probe axis (the
+// probe_box_*_m cells; NaN where the stage has none).
+std::vector<double> s_guide_widths(const StageTable& t) {
+  std::vector<double> w(t.rows(), 0.0);
+  int n = 0;
+  for (const char* name : {"probe_box_x_m", "probe_box_y_m", "probe_box_z_m"}) {
+    if (!t.has_column(name)) continue;
+    const auto c = t.column(name);
+    for (std::size_t i = 0; i < t.rows(); ++i) w[i] += c[i];
+    ++n;
+  }
+  for (double& x : w) x = n == 2 ? x / n : kNaN;
+  return w;
+}
+
 }  // namespace
+
+double s_guide_factor(double shear_velocity, double frequency, double width) {
+  // Lowest mode of a guide whose walls hold the polarization: k² = (ω/V)² − (π/W)², so
+  // V_g / V = sqrt(1 − (V / 2fW)²); the factor on the modulus is its square.
+  const double q = shear_velocity / (2.0 * frequency * width);
+  return std::isfinite(q) ? std::max(0.0, 1.0 - q * q) : kNaN;
+}
 
 void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements& m) {
   namespace c = columns;
@@ -176,8 +198,9 @@ void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements
              nu_dyn = optional(c::kNuDynamic), m_el = optional(c::kMElastic),
              g_el = optional(c::kGElastic), x_p = optional("probe_f_over_fc_P"),
              x_s = optional("probe_f_over_fc_S"), distance = optional("probe_distance_m"),
-             front = optional("probe_front_distance_m");
-  std::vector<double> p_aff, s_aff, p_aff_front, s_aff_front, p_el, s_el, p_disp, s_disp;
+             front = optional("probe_front_distance_m"), f_s = optional("probe_frequency_S_Hz");
+  const std::vector<double> guide = s_guide_widths(t);
+  std::vector<double> p_aff, s_aff, p_aff_front, s_aff_front, p_el, s_el, p_disp, s_disp, s_guided;
   for (std::size_t i = 0; i < t.rows(); ++i) {
     if (!admissible_dynamic(nu_dyn[i])) continue;  // Vs > Vp/√2: neither pick is a wave
     const double rho = (1.0 - phi[i]) * grain_density / 1e9;  // ρ V² in GPa
@@ -191,7 +214,14 @@ void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements
     s_el.push_back(g_wave / g_el[i]);
     // Over the lattice's group-velocity floor (1 − (f/f_c)²) of the relaxed modulus.
     p_disp.push_back(p_el.back() / (1.0 - x_p[i] * x_p[i]));
-    s_disp.push_back(s_el.back() / (1.0 - x_s[i] * x_s[i]));
+    // The S floor also carries the guide's group velocity: the plates hold the displacement
+    // along the polarization at the walls (header of scaling.yaml).
+    // A stage without the guide's width (older stages.csv) keeps the stricter lattice floor;
+    // one below the guide's cut-off has no floor.
+    const double g = s_guide_factor(std::sqrt(g_el[i] / rho), f_s[i], guide[i]);
+    s_guided.push_back(g);
+    const double floor = (1.0 - x_s[i] * x_s[i]) * (std::isnan(g) ? 1.0 : g);
+    s_disp.push_back(floor > 0.0 ? s_el.back() / floor : kNaN);
   }
   auto count = [](const std::vector<double>& v) {
     return double(std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
@@ -208,6 +238,7 @@ void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements
   m["s_modulus_over_elastic_max"] = finite_max(s_el);
   m["p_modulus_over_dispersed_elastic_min"] = finite_min(p_disp);
   m["s_modulus_over_dispersed_elastic_min"] = finite_min(s_disp);
+  m["s_guide_factor_min"] = finite_min(s_guided);
 }
 
 Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtModel& model,
@@ -376,12 +407,14 @@ std::string pack_scaling_note(const std::string& quantity, const Measurements& m
     return fmt::format(
         "ρVp²/M_affine ≤ {:.3f} ({:.3f} from the front face), ρVs²/G_affine ≤ {:.3f}; ρVp²/M_el "
         "{:.3f} to {:.3f}, ρVs²/G_el {:.3f} to {:.3f}; over (1 − (f/f_c)²) × the relaxed: P ≥ "
-        "{:.3f}, S ≥ {:.3f}; {:.0f} P and {:.0f} S stages (ρ of the interior)",
+        "{:.3f}, S (× the guide's (V_g/V)² ≥ {:.3f}) ≥ {:.3f}; {:.0f} P and {:.0f} S stages (ρ of "
+        "the interior)",
         v("p_modulus_over_affine_max"), v("p_modulus_over_affine_front_max"),
         v("s_modulus_over_affine_max"), v("p_modulus_over_elastic_min"),
         v("p_modulus_over_elastic_max"), v("s_modulus_over_elastic_min"),
         v("s_modulus_over_elastic_max"), v("p_modulus_over_dispersed_elastic_min"),
-        v("s_modulus_over_dispersed_elastic_min"), v("p_modulus_stages"), v("s_modulus_stages"));
+        v("s_guide_factor_min"), v("s_modulus_over_dispersed_elastic_min"), v("p_modulus_stages"),
+        v("s_modulus_stages"));
   if (quantity.rfind("vp_exponent", 0) == 0)
     return fmt::format(
         "Vp exponent: DEM {:.4f}, EMT with the DEM's Z(σ), φ(σ) {:.4f}, EMT at fixed Z {:.4f}, "

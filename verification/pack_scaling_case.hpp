@@ -13,6 +13,10 @@ namespace grainwave::verification {
 // From a stages.csv of a probed hydrostatic pack: DEM (waves, and the relaxed tangent: keys
 // vp_elastic_exponent, ...) and EMT-with-Z(σ) exponents, K_dyn / K_affine, G_affine / G_dyn and
 // the wave_modulus_bounds below; writes the per-stage table to `csv`.
+// (V_g / V)² of the lowest S mode of a specimen whose walls, W apart, hold the displacement along
+// the polarization (the stiff plates): 1 − (V / 2fW)², 0 below the guide's cut-off V / 2W.
+double s_guide_factor(double shear_velocity, double frequency, double width);
+
 Measurements pack_scaling_measurements(const StageTable& stages, const analytic::EmtModel& model,
                                        const analytic::GrainProperties& grain,
                                        const std::filesystem::path& csv);
@@ -21,7 +25,8 @@ Measurements pack_scaling_measurements(const StageTable& stages, const analytic:
 // G_elastic) of every stage with an admissible pick against the affine upper bounds
 // M_affine = K_affine + 4/3 G_affine, G_affine and the relaxed tangent M_elastic, G_elastic:
 // p_/s_modulus_over_affine_max (and _front_max, the path from the transmitter's front face),
-// _over_elastic_min/max and _over_dispersed_elastic_min (over (1 − (f/f_c)²) × the relaxed).
+// _over_elastic_min/max and _over_dispersed_elastic_min (over (1 − (f/f_c)²) × the relaxed, and
+// for S also × s_guide_factor; s_guide_factor_min reports the smallest).
 void wave_modulus_bounds(const StageTable& stages, double grain_density,
                          Measurements& measurements);
 

@@ -258,6 +258,26 @@ TEST(PackScaling, WaveModuliAgainstTheAffineBoundAndTheRelaxedTangent) {
   EXPECT_NE(note.find("1.200"), std::string::npos) << note;
 }
 
+TEST(PackScaling, ShearFloorCarriesTheGuideOfTheHeldWalls) {
+  // V / 2fW = 1000 / (2 × 1e5 × 0.01) = 0.5: (V_g / V)² = 0.75; below the cut-off V / 2W: 0.
+  EXPECT_NEAR(gv::s_guide_factor(1000.0, 1e5, 0.01), 0.75, 1e-12);
+  EXPECT_EQ(gv::s_guide_factor(1000.0, 4e4, 0.01), 0.0);
+  // ρ = 1500 kg/m³; G_el 1.5 GPa: V_el = 1000 m/s. Stage 1: guide 0.01 × 0.01 m at 100 kHz
+  // (factor 0.75), ρVs² 0.375 GPa over 0.64 × 0.75 × 1.5; stage 2: below the cut-off.
+  namespace c = gv::columns;
+  gv::StageTable t({c::kPorosityInterior, c::kKAffine, c::kGAffine, c::kVp, c::kVs, c::kNuDynamic,
+                    c::kMElastic, c::kGElastic, "probe_f_over_fc_P", "probe_f_over_fc_S",
+                    "probe_distance_m", "probe_front_distance_m", "probe_frequency_S_Hz",
+                    "probe_box_x_m", "probe_box_y_m"});
+  t.add_row(
+      {0.4, 3.0, 2.0, 2000.0, 500.0, 0.33, 5.0, 1.5, 0.5, 0.6, 0.01, 0.01, 1e5, 0.012, 0.008});
+  t.add_row({0.4, 3.0, 2.0, 2000.0, 100.0, 0.33, 5.0, 1.5, 0.5, 0.6, 0.01, 0.01, 4e4, 0.01, 0.01});
+  gv::Measurements m;
+  gv::wave_modulus_bounds(t, 2500.0, m);
+  EXPECT_NEAR(m.at("s_guide_factor_min"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at("s_modulus_over_dispersed_elastic_min"), 0.375 / (0.64 * 0.75 * 1.5), 1e-12);
+}
+
 TEST(PackScaling, PowerTwoFixedZExponentIsOneQuarter) {
   const ga::GrainProperties grain{41e9, 0.1, 2650.0};
   const auto csv = std::filesystem::temp_directory_path() / "grainwave_pack_scaling_test2.csv";

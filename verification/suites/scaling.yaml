@@ -47,6 +47,20 @@
 #      below by the relaxed tangent dispersed as on a lattice: ρV² ≥ (1 − (f/f_c)²) × M_el (or
 #      G_el), the group-velocity floor at the stage's own f/f_c; the relaxed modulus is the
 #      long-wave one and a pulse centred at f travels no slower than the group velocity of f.
+#      For S the floor also carries the guide. The lateral plates hold the displacement normal
+#      to them, and an S wave along z polarized along x moves the grains normal to the x plates:
+#      the specimen is a wave guide of width W (the wall spacing along the polarization, stages
+#      .csv probe_box_x_m, probe_box_y_m), whose lowest mode has k² = (ω/V)² − (π/W)² and group
+#      velocity V sqrt(1 − (V/2fW)²). A P wave along z moves the grains along the frictionless
+#      plates and feels no guide. This term was missing when the check was first written and
+#      it failed (ρVs²/floor 0.966 Hertz, 0.994 power-2, both at 30 MPa, the stage of the widest
+#      V/2fW); the control that identified it: the Hertz pack probed at 100 instead of 200 kHz
+#      gave ρVs²/G_el 0.57–0.69 instead of 0.75–0.81 — slower at the lower frequency, against
+#      the lattice dispersion (which would bring it towards 1) and as the guide predicts (its
+#      factor 0.61–0.89 at 100 kHz, 0.90–0.97 at 200 kHz); friction 10 instead of 0.3 (no
+#      Coulomb slip in the wave) left the ratio at 0.75–0.79, so slip is not the cause. What is
+#      left, ρVs²/(guide × G_el) ≈ 0.81–0.86 at 200 kHz, is within the lattice floor at every
+#      stage; the floor's ≥ 1 is unchanged.
 #    This replaces |K_dyn/K_affine − 1| ≤ 0.3: the affine estimate is a one-sided bound, and
 #    K_dyn mixes the two regimes above.
 suite: scaling
@@ -224,7 +238,9 @@ cases:
       - id: scaling.pack-hertz.s-modulus-above-dispersed-relaxed
         quantity: s_modulus_over_dispersed_elastic_min
         at_least: 1
-        detail: ρVs² ≥ (1 − (f/f_c)²) G_el at every stage with an S pick (as for P).
+        detail: >-
+          ρVs² ≥ (1 − (f/f_c)²) (1 − (V_el/2fW)²) G_el at every stage with an S pick: as for P,
+          times the guide's factor (header: the plates hold the polarization at the walls).
       - id: scaling.pack-hertz.g-affine-above-dynamic
         quantity: g_affine_over_dynamic_min
         at_least: 1
@@ -251,11 +267,12 @@ cases:
       stages: {every_stress: 1000 MPa}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
       strain_slice: {nx: 0}
-      # S at half the P frequency: the S pulse at the P pulse's f/f_c. 2/3 (as on the Hertz pack,
-      # Vs/Vp ≈ 0.7) put it at f/f_c ≈ 1 at 1–2 MPa here, where the relaxed tangent's Vs/Vp =
-      # sqrt(G_el/M_el) is ≈ 0.5 (power-2 k_t/k_n = 0.1 and a strong non-affine softening of G):
-      # above the cut-off no S wave propagates and the pickers disagree.
-      probes: {every: 1, axes: z, shear_waves: true, p_frequency: 500 kHz, s_frequency: 250 kHz}
+      # S at 200 kHz, as on the Hertz pack: the relaxed tangent's Vs/Vp = sqrt(G_el/M_el) is ≈ 0.5
+      # here (power-2 k_t/k_n = 0.1 and a strong non-affine softening of G), Vs_el ≈ 630 m/s at
+      # 1 MPa. 333 kHz (2/3 of P, as on the Hertz pack) put the S pulse at f/f_c ≈ 1 at 1–2 MPa,
+      # above the cut-off, and 250 kHz at f/f_c ≈ 0.88 at 1 MPa, where the six pickers spread
+      # from 619 to 1766 m/s and no S pick was admissible; 200 kHz keeps f/f_c ≤ 0.75 at 1 MPa.
+      probes: {every: 1, axes: z, shear_waves: true, p_frequency: 500 kHz, s_frequency: 200 kHz}
     checks:
       - id: scaling.pack-power-2.all-stages-probed
         quantity: stages_probed
@@ -328,7 +345,9 @@ cases:
       - id: scaling.pack-power-2.s-modulus-above-dispersed-relaxed
         quantity: s_modulus_over_dispersed_elastic_min
         at_least: 1
-        detail: ρVs² ≥ (1 − (f/f_c)²) G_el at every stage with an S pick (as for P).
+        detail: >-
+          ρVs² ≥ (1 − (f/f_c)²) (1 − (V_el/2fW)²) G_el at every stage with an S pick: as for P,
+          times the guide's factor (header: the plates hold the polarization at the walls).
       - id: scaling.pack-power-2.g-affine-above-dynamic
         quantity: g_affine_over_dynamic_min
         at_least: 1
