@@ -276,7 +276,8 @@ std::string describe_genesis(const dem::GenesisParams& g) {
 }
 
 // probes: {every, from_segment, axes, shear_waves, p_frequency, s_frequency, strain_amplitude,
-// quality_factor, freeze_plasticity, background, reference_picker, traces, elastic_tangent}.
+// quality_factor, freeze_plasticity, background, reference_picker, traces, elastic_tangent,
+// elastic_boundary_layer}.
 void read_probes(const ConfigSection& s, CaseSpec& c) {
   c.probe_every = static_cast<int>(s.integer("every", 1, 0, 1'000'000));
   c.probe_from_segment =
@@ -312,6 +313,8 @@ void read_probes(const ConfigSection& s, CaseSpec& c) {
       s.choice("reference_picker", pickers, std::string(signal::method_name(c.reference_picker))));
   c.write_probe_traces = s.flag("traces", c.write_probe_traces);
   c.elastic_tangent = s.flag("elastic_tangent", c.elastic_tangent);
+  c.stiffness.boundary_layer = s.quantity("elastic_boundary_layer", Dimension::length,
+                                          c.stiffness.boundary_layer, Bounds::non_negative());
   s.reject_unknown_keys();
 }
 

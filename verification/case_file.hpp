@@ -44,6 +44,7 @@
 //     reference_picker: first-peak  # the picker of Vp, Vs and the moduli columns
 //     traces: true                 # write traces/<stage>_<P|S>_<axes>.csv
 //     elastic_tangent: true        # the relaxed 6×6 stiffness too (dem/elastic_stiffness.hpp)
+//     elastic_boundary_layer: 0 mm  # its clamped layer's depth; 0: 1.5 mean diameters
 //
 // A general path lists segments; each axis x, y, z is {stress: .., stress_rate: ..} or
 // {strain_rate: ..}, with drive_axis, until_strain / until_stress / past_peak_strain and cycles.

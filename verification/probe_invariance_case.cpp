@@ -1,18 +1,21 @@
 // Case kind `probe-invariance` (cross-check 10, numerics): the dynamic probes are
 // non-destructive (dem/probe.hpp). A case's stress path is run twice on its specimen with its law
 // and numerics — once with the engine probes (dem::probe: settle, P and S pulses, restore) at the
-// probed stages of the case's `probes` section, once without — and the two runs must not differ:
+// probed stages of the case's `probes` section, each followed by the relaxed elastic tangent
+// (dem/elastic_stiffness.hpp) where the case measures it, once without — and the two runs must
+// not differ:
 //
 //   final_hash_mismatch      the full State hash at the end of the path differs (1) or not (0)
 //   stage_stress_mismatches  stages whose plate stresses or strains differ in any bit, plus the
 //                            difference in the number of stages
 //   record_mismatches        samples of the stress–strain record (every sample_interval steps)
 //                            that differ in any bit, plus the difference in their number
-//   restore_mismatches       probed stages whose State hash after the probe is not the one
-//                            before it (the promise of dem::probe itself)
+//   restore_mismatches       probes and tangents whose State hash after is not the one before
+//                            (the promise of dem::probe and dem::elastic_stiffness themselves)
 //   probes, pulses           probes fired and pulses recorded
 //   pulses_arrived           pulses whose receiver reached its onset level (the probes really
 //                            shook the specimen)
+//   tangents                 relaxed tangents measured
 //   stages, steps
 //
 //   kind: probe-invariance
@@ -25,6 +28,7 @@
 #include <limits>
 #include <vector>
 
+#include "dem/elastic_stiffness.hpp"
 #include "dem/probe.hpp"
 #include "dem/stress_path.hpp"
 #include "verification/case_file.hpp"
@@ -41,8 +45,18 @@ struct PathRun {
   std::vector<dem::Sample> record;
   std::uint64_t final_hash = 0;
   std::int64_t steps = 0;
-  int probes = 0, pulses = 0, pulses_arrived = 0, restore_mismatches = 0;
+  int probes = 0, pulses = 0, pulses_arrived = 0, restore_mismatches = 0, tangents = 0;
 };
+
+// The relaxed elastic tangent of a probed stage, as the case runner measures it (case_file.hpp:
+// probes.elastic_tangent): counts it and whether it left the State hash as it found it.
+void measure_tangent(dem::Simulation& s, const CaseSpec& spec, PathRun& out) {
+  if (!spec.elastic_tangent || !dem::elastic_stiffness_unfit(s, spec.stiffness).empty()) return;
+  const std::uint64_t before = s.state_hash();
+  dem::elastic_stiffness(s, spec.stiffness);
+  out.restore_mismatches += s.state_hash() != before;
+  ++out.tangents;
+}
 
 PathRun run_path(const CaseSpec& spec, const dem::Specimen& specimen, int threads, bool probe,
                  const CaseContext& ctx) {
@@ -64,6 +78,7 @@ PathRun run_path(const CaseSpec& spec, const dem::Specimen& specimen, int thread
       ++out.pulses;
       out.pulses_arrived += std::isfinite(t.onset_time);
     }
+    measure_tangent(s, spec, out);
   });
   out.record = path.record();
   out.final_hash = sim.state_hash();
@@ -99,6 +114,7 @@ CaseKind probe_invariance_case_kind() {
                      "probes",
                      "pulses",
                      "pulses_arrived",
+                     "tangents",
                      "stages",
                      "steps"};
   kind.expected_seconds = 15.0;
@@ -134,6 +150,7 @@ CaseKind probe_invariance_case_kind() {
           {"probes", double(probed.probes)},
           {"pulses", double(probed.pulses)},
           {"pulses_arrived", double(probed.pulses_arrived)},
+          {"tangents", double(probed.tangents)},
           {"stages", double(probed.stages.size())},
           {"steps", double(probed.steps)}};
     };

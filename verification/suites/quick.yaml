@@ -350,7 +350,9 @@ cases:
       stages: {every_strain: 0.001}
       numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
                  scaled_timestep: 1 us}
-      probes: {every: 1, axes: z}
+      # The relaxed tangent too, so the invariance covers it: its clamped layer one mean
+      # diameter deep (the default 1.5 leaves ~13 interior elements of 200, under the 20 needed).
+      probes: {every: 1, axes: z, elastic_boundary_layer: 1 mm}
     checks:
       - id: numerics.probes-leave-path-unchanged
         quantity: final_hash_mismatch
@@ -358,7 +360,8 @@ cases:
         absolute: 0
         detail: >-
           Probes are non-destructive (dem/probe.hpp): the 2 MPa triaxial path with P and S probes
-          at every stage ends on bitwise the same engine state (State hash) as without them.
+          and the relaxed elastic tangent (dem/elastic_stiffness.hpp) at every stage ends on
+          bitwise the same engine state (State hash) as without them.
       - id: numerics.probes-leave-stages-unchanged
         quantity: stage_stress_mismatches
         equals: 0
@@ -375,6 +378,19 @@ cases:
         detail: >-
           The comparison covers real probes: pulses were fired and reached the receiver (at least
           the P and both S pulses of one stage).
+      - id: numerics.tangents-measured
+        quantity: tangents
+        at_least: 1
+        detail: >-
+          The comparison covers the relaxed elastic tangent too: it was measured at a probed
+          stage at least (every probed stage whose interior holds enough elements).
+      - id: numerics.probes-and-tangents-restore
+        quantity: restore_mismatches
+        equals: 0
+        absolute: 0
+        detail: >-
+          Every probe and every tangent hands the simulation back with the State hash it found
+          (the promise of dem::probe and dem::elastic_stiffness, checked where it is made).
   - name: energy-balance-hertz-mindlin
     kind: energy-balance
     case:
