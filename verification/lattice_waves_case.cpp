@@ -45,7 +45,8 @@
 // (100) planes over the measured band (largest relative error), with the two travel distances a
 // slab transducer allows: the transmitter's front face to the receiver's centroid
 // (phase_velocity_error, what the probes use) and centroid to centroid
-// (phase_velocity_error_centroid).
+// (phase_velocity_error_centroid); and for P the first-peak Vp against the same shot on the exact
+// plane chain (analytic/plane_chain.hpp): vp_chain_first_peak_error, vp_dispersion_chain.
 #include <fmt/core.h>
 
 #include <array>
@@ -55,6 +56,7 @@
 #include <string>
 
 #include "analytic/lattice.hpp"
+#include "analytic/plane_chain.hpp"
 #include "dem/lattice.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/dynamic_probe.hpp"
@@ -85,6 +87,34 @@ double phase_velocity_error(const signal::PhaseVelocityCurve& curve,
   return worst;
 }
 
+// The first-peak velocity of the same shot on the exact plane chain (analytic/plane_chain.hpp):
+// the engine's Δt, pulse and record length, the slabs' planes (centres within ±(planes − 0.5)
+// s/2 of the slab's plane) and the travel distance the probe used.
+double chain_first_peak_velocity(const dem::ProbeTrace& trace, const analytic::Fcc100Waves& exact,
+                                 int planes, int transmitter, int receiver, int slab_planes,
+                                 const DynamicProbeOptions& o) {
+  analytic::PlaneChainPulse chain;
+  chain.planes = planes + 1;
+  chain.plane_stiffness = 2.0 * (exact.normal_stiffness + exact.shear_stiffness);
+  chain.particle_mass = exact.particle_mass;
+  chain.timestep = trace.dt;
+  const int half = (slab_planes - 1) / 2;
+  for (int j = -half; j <= half; ++j) {
+    chain.transmitter.push_back(transmitter + j);
+    chain.receiver.push_back(receiver + j);
+  }
+  chain.frequency = trace.frequency;
+  chain.amplitude = trace.amplitude;
+  chain.steps = static_cast<int>(trace.source.size());
+  const analytic::PlaneChainTraces t = analytic::plane_chain_pulse(chain);
+  signal::TravelTimeOptions options = o.travel_times;
+  options.methods = {signal::Method::first_peak};
+  options.frequency = trace.frequency;
+  return signal::travel_times(t.source, t.receiver, trace.dt, trace.distance, options)
+      .at(0)
+      .velocity;
+}
+
 }  // namespace
 
 CaseKind lattice_waves_case_kind() {
@@ -102,7 +132,9 @@ CaseKind lattice_waves_case_kind() {
                      "vs_dispersion",
                      "phase_velocity_error",
                      "phase_velocity_error_centroid",
-                     "centroid_distance_planes"};
+                     "centroid_distance_planes",
+                     "vp_dispersion_chain",
+                     "vp_chain_first_peak_error"};
   for (signal::Method m : signal::kAllMethods) {
     kind.quantities.push_back(picker_quantity(m));
     kind.quantities.push_back(picker_quantity(m, true));
@@ -210,6 +242,11 @@ CaseKind lattice_waves_case_kind() {
         out["phase_velocity_error"] = phase_velocity_error(pulse.phase, exact, 1.0);
         out["phase_velocity_error_centroid"] =
             phase_velocity_error(pulse.phase, exact, centroid / pulse.distance);
+        const double v_chain = chain_first_peak_velocity(m.probe.traces.at(0), exact, planes,
+                                                         transmitter, receiver, slab_planes, o);
+        out["vp_dispersion_chain"] = v_chain / v0 - 1.0;
+        out["vp_chain_first_peak_error"] =
+            first ? std::abs(first->velocity / v_chain - 1.0) : std::nan("");
       }
       return out;
     };

@@ -9,3 +9,4 @@ grainwave_test(FILE test_cli_models.cpp LABELS unit LIBS grainwave::analytic
 target_compile_definitions(analytic_test_cli_models PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>")
 add_dependencies(analytic_test_cli_models grainwave)
 grainwave_test(FILE test_lattice.cpp LABELS unit LIBS grainwave::analytic)
+grainwave_test(FILE test_plane_chain.cpp LABELS unit LIBS grainwave::analytic grainwave::signal)

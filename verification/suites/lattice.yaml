@@ -51,6 +51,13 @@ cases:
   # spacing of grains of diameter d; stages.csv probe_f_over_fc_P), its transducers are slabs
   # two diameters (3 planes) thick, ~13 diameters (18 planes) apart. The same shot on the lattice,
   # whose dispersion is exact.
+  #
+  # The chain comparison (vp_chain_first_peak_error, below) on this block at precompression 1e-4,
+  # slab_planes 1, 30 planes: f/f_c 0.1: 1.8 %, 0.2: 0.6 %, 0.3: 0.08 %, 0.45: 0.2 %, 0.6: 0.3 %.
+  # At 0.1 (the fcc-p-wave case above, path ≈ one wavelength, the broadest first peak) the block
+  # and the chain part by more than the 1 % of an exact check, for a reason not yet found (the
+  # chain itself is converged in Δt: +2.5 % over V_L at Δt and Δt/4 alike, a waveform effect of
+  # the short path that fades to −0.3 % at 120 planes); it is reported there, not gated.
   - name: fcc-p-wave-probe-regime
     kind: lattice-waves
     cells: [55, 2, 2]
@@ -76,15 +83,23 @@ cases:
           transducer method is exact in the probes' regime too, only the medium disperses (1 %,
           as the long-wave checks). With the centroid distance the same phase velocity is 6.3 %
           high (phase_velocity_error_centroid): that is how the front face was chosen.
-      - id: lattice-waves.probe-regime.first-peak-dispersion
-        quantity: vp_dispersion
-        equals: -0.134
-        absolute: 0.066
+      - id: lattice-waves.probe-regime.first-peak-vs-chain
+        quantity: vp_chain_first_peak_error
+        at_most: 0.01
         detail: >-
-          The first-peak Vp at f/f_c = 0.6 over the long-wave V_L, less 1: what the probes'
-          frequency costs on a lattice. A pulse centred at f travels between the group and the
-          phase velocity of f: V_g/V_L = sqrt(1 − 0.6²) = 0.800, V_ph/V_L = 0.6/asin(0.6) =
-          0.932, i.e. −0.200 to −0.068.
+          The first-peak Vp at f/f_c = 0.6 against the first-peak Vp of the same shot on the
+          exact chain of (100) planes (analytic/plane_chain.hpp: the engine's Δt, the slabs'
+          planes, the release after one period, the same picker and distance), within 1 % as the
+          other exact checks: with walls that hold the cross-section the block is that chain for
+          a plane P wave (left: the pre-compression's geometric terms, O(1e-4), and the walls'
+          finite 100 k_n). This replaces a band −0.134 ± 0.066 on vp_dispersion (the first-peak
+          Vp over V_L, less 1), which assumed that a pulse centred at f travels between the group
+          (0.800 V_L) and the phase velocity (0.932 V_L) of f. It failed at −0.015: a
+          single-cycle sine is not narrow-band (its spectrum spans 0 to ~2f, and the slower
+          components near the cut-off trail the first peak rather than delay it), so no
+          single-frequency formula predicts its first peak; the chain, which carries the whole
+          spectrum through the exact dispersion, does. vp_dispersion and the chain's own
+          vp_dispersion_chain stay in the results.
       - id: lattice-waves.probe-regime.distance
         quantity: distance_planes
         equals: 17
