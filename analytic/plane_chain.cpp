@@ -9,8 +9,8 @@ namespace {
 
 void require_valid(const PlaneChainPulse& p) {
   if (p.planes < 2) throw std::invalid_argument("plane chain: at least two planes");
-  if (!(p.plane_stiffness > 0.0 && p.particle_mass > 0.0 && p.timestep > 0.0 &&
-        p.frequency > 0.0 && p.steps > 0))
+  if (!(p.plane_stiffness > 0.0 && p.particle_mass > 0.0 && p.timestep > 0.0 && p.frequency > 0.0 &&
+        p.steps > 0))
     throw std::invalid_argument(
         "plane chain: stiffness, mass, time step, frequency and steps must be > 0");
   for (const std::vector<int>* group : {&p.transmitter, &p.receiver}) {
@@ -47,9 +47,9 @@ PlaneChainTraces plane_chain_pulse(const PlaneChainPulse& p) {
     const bool pulse_on = t_mid < period;
     const double v_source = pulse_on ? p.amplitude * std::sin(omega * t_mid) : 0.0;
     for (int j = 0; j < p.planes; ++j) {
-      v[j] = pulse_on && driven[j] ? v_source
-                                   : v[j] + p.timestep * force(u, j, p.plane_stiffness) /
-                                                p.particle_mass;
+      v[j] = pulse_on && driven[j]
+                 ? v_source
+                 : v[j] + p.timestep * force(u, j, p.plane_stiffness) / p.particle_mass;
     }
     for (int j = 0; j < p.planes; ++j) u[j] += p.timestep * v[j];
     double mean = 0.0;

@@ -13,15 +13,15 @@
 namespace grainwave::analytic {
 
 struct PlaneChainPulse {
-  int planes = 0;                     // planes 0 .. planes−1, ends tied to fixed walls by k_p
-  double plane_stiffness = 0.0;       // k_p per particle (N/m)
-  double particle_mass = 0.0;         // kg
-  double timestep = 0.0;              // s
-  std::vector<int> transmitter;       // driven planes
-  std::vector<int> receiver;          // recorded planes
-  double frequency = 0.0;             // Hz: the pulse lasts one period
-  double amplitude = 0.0;             // m/s
-  int steps = 0;                      // samples recorded
+  int planes = 0;                // planes 0 .. planes−1, ends tied to fixed walls by k_p
+  double plane_stiffness = 0.0;  // k_p per particle (N/m)
+  double particle_mass = 0.0;    // kg
+  double timestep = 0.0;         // s
+  std::vector<int> transmitter;  // driven planes
+  std::vector<int> receiver;     // recorded planes
+  double frequency = 0.0;        // Hz: the pulse lasts one period
+  double amplitude = 0.0;        // m/s
+  int steps = 0;                 // samples recorded
 };
 
 struct PlaneChainTraces {

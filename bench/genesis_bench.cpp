@@ -17,6 +17,7 @@
 #include <string>
 
 #include "dem/genesis.hpp"
+#include "dem/thread_waiting.hpp"
 
 namespace {
 
@@ -27,6 +28,8 @@ double cpu_seconds() {
 }
 
 }  // namespace
+
+GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
 int main(int argc, char** argv) {
   grainwave::dem::GenesisParams p;

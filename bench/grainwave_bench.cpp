@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "dem/simulation.hpp"
+#include "dem/thread_waiting.hpp"
 
 namespace {
 
@@ -112,6 +113,8 @@ int usage(const char* msg) {
 }
 
 }  // namespace
+
+GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
 int main(int argc, char** argv) {
   using namespace grainwave::dem;

@@ -33,6 +33,7 @@
 #include "dem/genesis.hpp"
 #include "dem/probe.hpp"
 #include "dem/stress_path.hpp"
+#include "dem/thread_waiting.hpp"
 #include "tests/dem/test_probe_specimen.hpp"
 
 namespace {
@@ -106,6 +107,8 @@ dem::Simulation genesis_specimen(double stress, int threads, const std::string& 
 #endif
 
 }  // namespace
+
+GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
 int main(int argc, char** argv) {
 #if !defined(GRAINWAVE_WITH_LI_FJAER)

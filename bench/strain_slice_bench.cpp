@@ -15,6 +15,9 @@
 #include <vector>
 
 #include "dem/strain_field.hpp"
+#include "dem/thread_waiting.hpp"
+
+GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
 int main(int argc, char** argv) {
   using grainwave::dem::Vec3;

@@ -47,9 +47,8 @@ TEST(PlaneChain, LowFrequencyFirstPeakTravelsAtTheLongWaveSpeed) {
   grainwave::signal::TravelTimeOptions o;
   o.methods = {grainwave::signal::Method::first_peak};
   o.frequency = p.frequency;
-  const double v = grainwave::signal::travel_times(t.source, t.receiver, p.timestep, 119.0, o)
-                       .at(0)
-                       .velocity;
+  const double v =
+      grainwave::signal::travel_times(t.source, t.receiver, p.timestep, 119.0, o).at(0).velocity;
   EXPECT_NEAR(v / std::sqrt(p.plane_stiffness / p.particle_mass), 1.0, 0.01);
 }
 

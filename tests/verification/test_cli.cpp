@@ -37,3 +37,32 @@ TEST(Cli, UnknownSubcommandOrOptionExitsTwoWithUsage) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--no-such-option"), std::string::npos) << r.output;
 }
+
+// Idle OpenMP threads spin briefly, then sleep, by default (dem/thread_waiting.hpp: long
+// spinning falls off a cliff on a busy machine); a user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT
+// wins, and the rest of the environment reaches the program unchanged.
+TEST(Cli, ThreadsSpinBrieflyUnlessTheUserSaysOtherwise) {
+  const std::string exe = std::string("'") + GRAINWAVE_EXE + "'";
+  auto display = [&](const std::string& env) {
+    const std::string command =
+        "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose " + env + " " + exe +
+        " --version 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buffer{};
+    while (pipe && fgets(buffer.data(), static_cast<int>(buffer.size()), pipe))
+      out += buffer.data();
+    if (pipe) pclose(pipe);
+    return out;
+  };
+  const std::string by_default = display("");
+  EXPECT_NE(by_default.find("GOMP_SPINCOUNT = '300'"), std::string::npos) << by_default;
+  EXPECT_NE(by_default.find("grainwave "), std::string::npos) << by_default;
+  const std::string active = display("OMP_WAIT_POLICY=active");
+  EXPECT_NE(active.find("OMP_WAIT_POLICY = 'ACTIVE'"), std::string::npos) << active;
+  EXPECT_EQ(active.find("GOMP_SPINCOUNT = '300'"), std::string::npos) << active;
+  const std::string spin = display("GOMP_SPINCOUNT=1000");
+  EXPECT_NE(spin.find("GOMP_SPINCOUNT = '1000'"), std::string::npos) << spin;
+  // Kept: OMP_DISPLAY_ENV itself (the verbose table is there at all) and any other variable.
+  EXPECT_NE(display("OMP_NUM_THREADS=1").find("OMP_NUM_THREADS = '1'"), std::string::npos);
+}

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/thread_waiting.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/cli/version.hpp"
 
@@ -34,6 +35,8 @@ std::vector<Command> registered_commands() {
 }
 
 }  // namespace grainwave::cli
+
+GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
 int main(int argc, char** argv) {
   using namespace grainwave::cli;
