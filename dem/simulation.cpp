@@ -740,6 +740,7 @@ void Simulation::do_step(bool integrate) {
 #pragma omp single
       {
         if (scaling) {
+          if (energy) st.energy.mass_scaling -= kinetic_energy();  // at the old masses
           apply_true_masses();
           st.masses_scaled = true;
         }
@@ -791,6 +792,10 @@ void Simulation::do_step(bool integrate) {
         if (kr_max > 0.0) dt_i = std::min(dt_i, std::sqrt(2.0 / (st.inverse_inertia[i] * kr_max)));
         particle_critical_dt_[i] = dt_i;
         dt_min = std::min(dt_min, dt_i);
+      }
+      if (scaling && energy) {
+#pragma omp single
+        st.energy.mass_scaling += kinetic_energy();  // at the new ones, the same velocities
       }
     }
     // 4. Gather (fixed order) and integrate: each thread the particles whose contacts it

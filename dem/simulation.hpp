@@ -115,6 +115,9 @@ struct EnergyBudget {
   double plastic = 0.0;        // dissipated on plastic displacements (laws that report it)
   double bond_failure = 0.0;   // stored energy released as bonds fail (laws that report it)
   double boundary_work = 0.0;  // done by the walls on the particles
+  // Kinetic energy the density scaling added (or took) when it changed masses and inertias at
+  // the bodies' velocities: ½ Δm |v|² + ½ ΔI |ω|², no work done for it.
+  double mass_scaling = 0.0;
 };
 
 // A particle group (for probes: transmitter, receiver).

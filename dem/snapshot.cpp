@@ -21,7 +21,7 @@ constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 // 2: the crack log; 3: Hertz–Mindlin and linear histories without the unused moment (24 B less
 // per contact slot), so a version-2 file of those laws would be misread: refused by version;
 // 4: the plastic and bond-failure energy accumulators.
-constexpr std::uint32_t kFormatVersion = 4;
+constexpr std::uint32_t kFormatVersion = 5;
 
 // Arrays of Eigen vectors and law histories are copied by their bytes: they are plain doubles
 // (Eigen::Vector3d is three doubles without padding), though not formally trivially copyable.
@@ -161,6 +161,7 @@ void Simulation::serialize(std::vector<unsigned char>& out) const {
   w.put(e.plastic);
   w.put(e.bond_failure);
   w.put(e.boundary_work);
+  w.put(e.mass_scaling);
   w.put<std::uint64_t>(st.groups.size());
   for (const GroupState& g : st.groups) {
     w.put_vector(g.ids);
@@ -281,6 +282,7 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
   e.plastic = r.get<double>();
   e.bond_failure = r.get<double>();
   e.boundary_work = r.get<double>();
+  e.mass_scaling = r.get<double>();
   const auto groups = r.get<std::uint64_t>();
   if (groups > r.remaining()) throw SnapshotError("snapshot is truncated or corrupt (group count)");
   st.groups.resize(groups);

@@ -23,7 +23,7 @@ void default_to_bounded_spinning(int argc, char** argv, char** envp);
 
 }  // namespace grainwave::dem
 
-#define GRAINWAVE_BOUNDED_THREAD_SPINNING()                                         \
-  [[gnu::section(".preinit_array"), gnu::used]] static void (*const                \
-      grainwave_bounded_thread_spinning)(int, char**, char**) =                     \
+#define GRAINWAVE_BOUNDED_THREAD_SPINNING()                                                   \
+  [[gnu::section(".preinit_array"),                                                           \
+    gnu::used]] static void (*const grainwave_bounded_thread_spinning)(int, char**, char**) = \
       &::grainwave::dem::default_to_bounded_spinning

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace grainwave::verification {
@@ -54,6 +55,36 @@ ConfigSection::ConfigSection(YAML::Node node, std::shared_ptr<const std::string>
       prefix_(std::move(prefix)),
       asked_(std::make_shared<std::set<std::string>>()) {}
 
+namespace {
+
+// A key given twice in one map: yaml-cpp keeps both and a lookup finds the first, so the second
+// would be silently ignored. Refused with both lines, at any depth (lists included).
+void reject_duplicate_keys(const YAML::Node& node, const std::string& file,
+                           const std::string& prefix, int depth) {
+  if (depth > 64) throw ConfigError(file, node.Mark().line + 1, prefix, "nested too deeply");
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      reject_duplicate_keys(node[i], file, prefix + (prefix.empty() ? "" : ".") + std::to_string(i),
+                            depth + 1);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+    const int line = entry.first.Mark().line + 1;
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    const auto [it, fresh] = first_line.emplace(key, line);
+    if (!fresh)
+      throw ConfigError(file, line, path,
+                        "given twice (lines " + std::to_string(it->second) + " and " +
+                            std::to_string(line) + "); keep one");
+    reject_duplicate_keys(entry.second, file, path, depth + 1);
+  }
+}
+
+}  // namespace
+
 ConfigSection ConfigSection::load_string(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
   YAML::Node root;
@@ -65,6 +96,7 @@ ConfigSection ConfigSection::load_string(const std::string& text, const std::str
   if (!root.IsMap()) {
     throw ConfigError(name, 1, "", "expected a map of `key: value` entries at the top level");
   }
+  reject_duplicate_keys(root, name, "", 0);
   return ConfigSection(root, file, "");
 }
 

@@ -3,8 +3,11 @@
 // walls on the particles equals the change of kinetic and stored elastic energy plus what local
 // damping, Coulomb slip, the contact dashpots, plastic displacements and bond failures took:
 //
-//   W_boundary = Δ(E_kinetic + E_elastic) + D_damping + D_friction + D_viscous + D_plastic
-//                + E_bond_failure
+//   W_boundary + E_mass_scaling = Δ(E_kinetic + E_elastic) + D_damping + D_friction + D_viscous
+//                                 + D_plastic + E_bond_failure
+//
+// (E_mass_scaling: the kinetic energy density scaling adds when it changes masses at the bodies'
+// velocities, dem::EnergyBudget::mass_scaling; 0 without density scaling.)
 //
 // Every term is accumulated by the engine independently (elastic from the laws'
 // elastic_energy(), the losses from the laws' and the integrator's own increments), so the
@@ -16,9 +19,10 @@
 //   energy_balance_error_max   the largest of the same at the stages with |W| >= 10 % of the
 //                              final |W| (earlier stages: too little work for a relative figure)
 //   boundary_work_J, kinetic_change_J, elastic_change_J, damping_J, friction_J, viscous_J,
-//   plastic_J, bond_failure_J
+//   plastic_J, bond_failure_J, mass_scaling_J
 //   friction_fraction, viscous_fraction, damping_fraction, plastic_fraction,
-//   bond_failure_fraction      each term over W (which terms the check exercised)
+//   bond_failure_fraction,
+//   mass_scaling_fraction      each term over W (which terms the check exercised)
 //   cracks                     bond failures over the path
 //   stages, steps
 //
@@ -61,10 +65,11 @@ bool has_elastic_energy(const Variant& law) {
 
 struct Balance {
   double work = 0, kinetic = 0, elastic = 0, damping = 0, friction = 0, viscous = 0, plastic = 0,
-         bond_failure = 0;
+         bond_failure = 0, mass_scaling = 0;
   double error() const {
     const double residual =
-        work - (kinetic + elastic + damping + friction + viscous + plastic + bond_failure);
+        work + mass_scaling -
+        (kinetic + elastic + damping + friction + viscous + plastic + bond_failure);
     return work != 0.0 ? std::abs(residual) / std::abs(work) : kNaN;
   }
 };
@@ -77,7 +82,8 @@ Balance balance_since(const dem::EnergyBudget& start, const dem::EnergyBudget& n
           now.friction - start.friction,
           now.viscous - start.viscous,
           now.plastic - start.plastic,
-          now.bond_failure - start.bond_failure};
+          now.bond_failure - start.bond_failure,
+          now.mass_scaling - start.mass_scaling};
 }
 
 }  // namespace
@@ -98,11 +104,13 @@ CaseKind energy_balance_case_kind() {
                      "viscous_J",
                      "plastic_J",
                      "bond_failure_J",
+                     "mass_scaling_J",
                      "friction_fraction",
                      "viscous_fraction",
                      "damping_fraction",
                      "plastic_fraction",
                      "bond_failure_fraction",
+                     "mass_scaling_fraction",
                      "cracks",
                      "stages",
                      "steps"};
@@ -113,9 +121,11 @@ CaseKind energy_balance_case_kind() {
     auto at = [&](const char* key) { return m.count(key) ? m.at(key) : kNaN; };
     return fmt::format(
         "W = {:.4g} J; ΔK = {:.3g} J, ΔU = {:.4g} J, damping {:.4g} J, friction {:.4g} J, "
-        "viscous {:.4g} J, plastic {:.4g} J, bond failures {:.4g} J",
+        "viscous {:.4g} J, plastic {:.4g} J, bond failures {:.4g} J; density scaling's mass "
+        "changes {:.3g} J",
         at("boundary_work_J"), at("kinetic_change_J"), at("elastic_change_J"), at("damping_J"),
-        at("friction_J"), at("viscous_J"), at("plastic_J"), at("bond_failure_J"));
+        at("friction_J"), at("viscous_J"), at("plastic_J"), at("bond_failure_J"),
+        at("mass_scaling_J"));
   };
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
     const CaseSpec spec = read_case(c.section("case"));
@@ -159,11 +169,13 @@ CaseKind energy_balance_case_kind() {
                           {"viscous_J", end.viscous},
                           {"plastic_J", end.plastic},
                           {"bond_failure_J", end.bond_failure},
+                          {"mass_scaling_J", end.mass_scaling},
                           {"friction_fraction", fraction(end.friction)},
                           {"viscous_fraction", fraction(end.viscous)},
                           {"damping_fraction", fraction(end.damping)},
                           {"plastic_fraction", fraction(end.plastic)},
                           {"bond_failure_fraction", fraction(end.bond_failure)},
+                          {"mass_scaling_fraction", fraction(end.mass_scaling)},
                           {"cracks", double(sim.crack_log().size())},
                           {"stages", double(stages.size())},
                           {"steps", double(sim.step_count())}};

@@ -103,3 +103,22 @@ TEST(Config, YamlSyntaxErrorsCarryTheLine) {
   EXPECT_NE(message_of([] { ConfigSection::load_file("/no/such/case.yaml"); }).find("cannot open"),
             std::string::npos);
 }
+
+// A key given twice (the first would win silently) is refused with both lines, at the top, in a
+// nested map and in a map inside a list.
+TEST(Config, DuplicateKeysAreRefusedWithBothLines) {
+  const std::string top = message_of(
+      [] { ConfigSection::load_string("stress: 1 MPa\nrate: 2\nstress: 5 MPa\n", "dup.yaml"); });
+  EXPECT_NE(top.find("dup.yaml:3: key 'stress'"), std::string::npos) << top;
+  EXPECT_NE(top.find("lines 1 and 3"), std::string::npos) << top;
+  const std::string nested = message_of([] {
+    ConfigSection::load_string("path:\n  type: triaxial\n  type: hydrostatic\n", "dup.yaml");
+  });
+  EXPECT_NE(nested.find("key 'path.type'"), std::string::npos) << nested;
+  EXPECT_NE(nested.find("lines 2 and 3"), std::string::npos) << nested;
+  const std::string listed = message_of(
+      [] { ConfigSection::load_string("cases:\n  - name: a\n    name: b\n", "dup.yaml"); });
+  EXPECT_NE(listed.find("key 'cases.0.name'"), std::string::npos) << listed;
+  // Equal values in different maps are not duplicates.
+  EXPECT_NO_THROW(ConfigSection::load_string("x: {a: 1}\ny: {a: 1}\n", "ok.yaml"));
+}

@@ -608,9 +608,11 @@ cases:
       law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1,
             friction_coefficient: 0.3, restitution: 0.5}
       # Hertz–Mindlin plates here, not the stiff linear platens: with them this unbonded pack's
-      # balance did not close (error 5.8e4 of the boundary work at stage 9); the presumed cause,
-      # not yet shown, is density scaling re-sizing the bodies along the 1e8 N/m plates, whose
-      # kinetic energy then changes without work. The case checks the pack's bookkeeping.
+      # balance does not close (error 470, 1840, 5.5e4 of the boundary work at stages 7–9) and the
+      # run then stalls at stage 9. Not the density scaling's mass changes: with their kinetic
+      # energy booked (mass_scaling_J) the figures are the same, and that term is 4e-6 J here.
+      # An open finding about stiff plates on a loose unbonded pack; this case checks the pack's
+      # bookkeeping.
       wall_law: {name: hertz-mindlin}
       path: {type: triaxial, stress: 5 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s,
              until_strain: 0.01}
