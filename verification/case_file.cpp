@@ -1,6 +1,7 @@
 #include "verification/case_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -320,6 +321,21 @@ void read_probes(const ConfigSection& s, CaseSpec& c) {
 
 }  // namespace
 
+std::string case_name_problem(const std::string& name) {
+  if (name.empty() || name.size() > 100) return "a case name has 1 to 100 characters";
+  const bool safe = std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-';
+  });
+  if (!safe || name.front() == '.' || name.front() == '-')
+    return "'" + name +
+           "': a case name is a folder name: letters, digits, '.', '_' and '-' only, not "
+           "starting with '.' or '-'";
+  for (const char* reserved : {"report", "specimens", "checks.json", "manifest.json"})
+    if (name == reserved)
+      return "'" + name + "' is an entry of the results folder itself; choose another name";
+  return {};
+}
+
 std::vector<std::string> path_types() {
   return kPathTypes;
 }
@@ -328,6 +344,9 @@ CaseSpec read_case(const ConfigSection& root) {
   CaseSpec c;
   c.file = root.file();
   c.name = root.text("name", std::filesystem::path(root.file()).stem().string());
+  if (root.has("name"))
+    if (const std::string problem = case_name_problem(c.name); !problem.empty())
+      root.fail("name", problem);
   read_specimen(root.section("specimen"), c);
 
   const auto pair_names = dem::law_names<dem::PairLaw>();

@@ -141,4 +141,9 @@ CaseSpec read_case_file(const std::string& path);
 // The path types and law names a case accepts (for messages and help).
 std::vector<std::string> path_types();
 
+// Why `name` cannot name a case's folder in a results folder, or "" if it can: 1–100 characters
+// of A–Z a–z 0–9 . _ -, not starting with '.' or '-', and none of the results folder's own
+// entries (report, specimens, checks.json, manifest.json).
+std::string case_name_problem(const std::string& name);
+
 }  // namespace grainwave::verification

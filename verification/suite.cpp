@@ -17,6 +17,7 @@
 
 #include "dem/batch_kernels.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
 
@@ -123,9 +124,8 @@ Suite parse_suite(const ConfigSection& root) {
   for (const ConfigSection& c : root.sections("cases")) {
     SuiteCase sc;
     sc.name = c.text("name");
-    if (sc.name.empty() || sc.name.find_first_of("/\\ ") != std::string::npos) {
-      c.fail("name", "case names are folder names: no spaces or slashes");
-    }
+    if (const std::string problem = case_name_problem(sc.name); !problem.empty())
+      c.fail("name", problem);
     if (std::find(seen.begin(), seen.end(), sc.name) != seen.end()) {
       c.fail("name", "duplicate case name '" + sc.name + "'");
     }

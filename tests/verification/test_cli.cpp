@@ -36,6 +36,10 @@ TEST(Cli, UnknownSubcommandOrOptionExitsTwoWithUsage) {
   r = run("--no-such-option");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--no-such-option"), std::string::npos) << r.output;
+  // Also with --help after it, which CLI11 would answer with the top-level help and exit 0.
+  r = run("sweep --help");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown command 'sweep' (allowed: emt,"), std::string::npos) << r.output;
 }
 
 // Idle OpenMP threads spin briefly, then sleep, by default (dem/thread_waiting.hpp: long

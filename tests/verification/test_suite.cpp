@@ -69,6 +69,12 @@ TEST(Suite, MistakesAreRefusedBeforeAnythingRuns) {
             std::string::npos);
   EXPECT_NE(error_of(replace(kSuite, "  - name: b", "  - name: a")).find("duplicate case name"),
             std::string::npos);
+  // Case names are folder names inside the results folder: nothing that writes beside, over or
+  // outside it.
+  for (const std::string bad : {"\"\"", ".", "..", "../../x", "report", "specimens", "a b", "-x"}) {
+    const std::string e = error_of(replace(kSuite, "  - name: b", "  - name: " + bad));
+    EXPECT_NE(e.find("key 'cases.1.name'"), std::string::npos) << bad << ": " << e;
+  }
 }
 
 TEST(Suite, RunsCasesEvaluatesChecksAndResumes) {

@@ -56,6 +56,16 @@ int main(int argc, char** argv) {
     actions.emplace_back(sub, c.setup(*sub));
   }
 
+  // An unknown command is refused before CLI11 sees a --help after it (which it would answer
+  // with the top-level help and exit 0).
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::none_of(commands.begin(), commands.end(),
+                   [&](const Command& c) { return c.name == argv[1]; })) {
+    std::string allowed;
+    for (const Command& c : commands) allowed += (allowed.empty() ? "" : ", ") + c.name;
+    std::cerr << "grainwave: unknown command '" << argv[1] << "' (allowed: " << allowed << ")\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
