@@ -169,11 +169,17 @@ TEST_F(NumericsCase, EnergyBalanceHertzMindlinPackBalancesItsBoundaryWork) {
   EXPECT_GT(m.at("damping_J"), 0.0);
   const double sum = m.at("kinetic_change_J") + m.at("elastic_change_J") + m.at("damping_J") +
                      m.at("friction_J") + m.at("viscous_J");
-  EXPECT_NEAR(m.at("energy_balance_error"),
-              std::abs(m.at("boundary_work_J") - sum) / m.at("boundary_work_J"), 1e-12);
+  // The density scaling's mass changes add kinetic energy without work (EnergyBudget::
+  // mass_scaling): a source on the work's side, small but not zero here.
+  const double supplied = m.at("boundary_work_J") + m.at("mass_scaling_J");
+  EXPECT_NE(m.at("mass_scaling_J"), 0.0);
+  EXPECT_NEAR(m.at("energy_balance_error"), std::abs(supplied - sum) / m.at("boundary_work_J"),
+              1e-12);
   EXPECT_LT(m.at("energy_balance_error"), 0.01);
   EXPECT_GE(m.at("energy_balance_error_max"), m.at("energy_balance_error"));
   EXPECT_NEAR(m.at("friction_fraction"), m.at("friction_J") / m.at("boundary_work_J"), 1e-12);
+  EXPECT_NEAR(m.at("mass_scaling_fraction"), m.at("mass_scaling_J") / m.at("boundary_work_J"),
+              1e-12);
 }
 
 TEST_F(NumericsCase, EnergyBalanceLiFjaerSpecimenBalancesWithPlasticAndBondFailureTerms) {
