@@ -25,10 +25,10 @@ fs::path fresh_dir(const fs::path& name) {
 gr::Figure small_figure(const std::string& name) {
   gr::Figure f;
   f.name = name;
-  f.title = "t";
-  f.x_label = "x";
-  f.y_label = "y";
-  f.series.push_back({"a", {1, 2}, {3, 4}, "lines", false, {}});
+  f.title = "A figure in a hostile folder";
+  f.x_label = "strain (1)";
+  f.y_label = "stress (MPa)";
+  f.series.push_back({"series a", {1, 2}, {3, 4}, "lines", false, {}});
   return f;
 }
 
