@@ -100,6 +100,9 @@ double parse_quantity(std::string_view text, Dimension d) {
   const char* begin = t.data();
   const char* end = t.data() + t.size();
   auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range) {
+    throw UnitError("'" + std::string(text) + "' is out of range (beyond ±1.8e308)");
+  }
   if (ec != std::errc() || ptr == begin) {
     throw UnitError("'" + std::string(text) + "' is not a number with a " +
                     std::string(dimension_name(d)) + " unit; allowed: " + allowed_units(d));
@@ -111,7 +114,11 @@ double parse_quantity(std::string_view text, Dimension d) {
   if (symbol.empty()) return value;
   auto [units, n] = units_of(d);
   for (std::size_t i = 0; i < n; ++i) {
-    if (units[i].symbol == symbol) return value * units[i].to_si;
+    if (units[i].symbol != symbol) continue;
+    const double si = value * units[i].to_si;
+    if (!std::isfinite(si))
+      throw UnitError("'" + std::string(text) + "' is out of range: in SI units it overflows");
+    return si;
   }
   throw UnitError("unknown " + std::string(dimension_name(d)) + " unit '" + std::string(symbol) +
                   "' in '" + std::string(text) + "'; allowed: " + allowed_units(d));

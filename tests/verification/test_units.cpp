@@ -40,3 +40,17 @@ TEST(Units, RejectsWrongUnitAndNamesAllowedOnes) {
   EXPECT_THROW(parse_quantity("nan MPa", Dimension::pressure), UnitError);
   EXPECT_THROW(parse_quantity("0.3 x", Dimension::dimensionless), UnitError);
 }
+
+// A value that overflows, as written or once in SI units, is refused as out of range, never
+// passed on as ±inf (issue 25: `emt --pressure "1e308 GPa"` printed inf and exited 0).
+TEST(Units, OverflowIsRefusedAsOutOfRange) {
+  for (const char* text : {"1e308 GPa", "-1e308 GPa", "1e400 Pa", "1e400"}) {
+    try {
+      parse_quantity(text, Dimension::pressure);
+      ADD_FAILURE() << text << ": expected UnitError";
+    } catch (const UnitError& e) {
+      EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_DOUBLE_EQ(parse_quantity("1e300 Pa", Dimension::pressure), 1e300);
+}
