@@ -251,6 +251,8 @@ std::string strain_measure_sentence(const fs::path& case_dir) {
   } catch (const nlohmann::json::exception& e) {
     throw ResultsFolderError((case_dir / "summary.json").string() + ": " + e.what());
   }
+  if (const std::string problem = verification::summary_problem(j); !problem.empty())
+    throw ResultsFolderError((case_dir / "summary.json").string() + ": " + problem);
   if (!j.contains("numerics") || !j["numerics"].contains("strain_measure")) return "";
   const auto& n = j["numerics"];
   if (n["strain_measure"] == "plates") return " Static moduli on the plates' strain.";
@@ -272,6 +274,8 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
     } catch (const nlohmann::json::exception& e) {
       throw ResultsFolderError((d / "summary.json").string() + ": " + e.what());
     }
+    if (const std::string problem = verification::summary_problem(j); !problem.empty())
+      throw ResultsFolderError((d / "summary.json").string() + ": " + problem);
     if (j.value("path", "") != "triaxial" || !j.contains("segments") || j["segments"].empty())
       continue;
     const auto& last = j["segments"].back();

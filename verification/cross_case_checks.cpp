@@ -70,7 +70,10 @@ double quantity_of(const StressPathResult& r, const std::string& quantity) {
 
 // σ_3 of a triaxial case: the lateral stress at the end of its last segment (servo-held).
 double lateral_stress(const StressPathResult& r) {
-  const auto& s = r.summary.at("segments").back().at("end_stress_MPa");
+  const auto& segments = r.summary.at("segments");
+  if (segments.empty())
+    throw std::runtime_error("summary.json: segments: a triaxial case has some");
+  const auto& s = segments.back().at("end_stress_MPa");
   return 0.5 * (s[0].get<double>() + s[1].get<double>()) * kMPa;
 }
 
@@ -214,6 +217,8 @@ StressPathResult StressPathResult::read(const std::filesystem::path& case_dir) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(summary_file.string() + ": " + e.what());
   }
+  if (const std::string problem = summary_problem(summary); !problem.empty())
+    throw std::runtime_error(summary_file.string() + ": " + problem);
   return {StageTable::read(case_dir / "stages.csv"), std::move(summary)};
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -113,6 +114,31 @@ void write_checks(const std::filesystem::path& file, const std::vector<Check>& c
   nlohmann::json all = nlohmann::json::array();
   for (const Check& c : checks) all.push_back(to_json(c));
   write_file_atomically(file, all.dump(2) + "\n");
+}
+
+std::string summary_problem(const nlohmann::json& summary) {
+  if (!summary.is_object()) return "expected a map at the top level";
+  if (summary.contains("path") && !summary["path"].is_string()) return "path: expected a text";
+  if (summary.contains("numerics")) {
+    const nlohmann::json& n = summary["numerics"];
+    if (!n.is_object()) return "numerics: expected a map";
+    for (const char* key : {"gauge_elements", "gauge_margin_mm"})
+      if (n.contains(key) && !n[key].is_number())
+        return std::string("numerics.") + key + ": expected a number, got " + n[key].dump();
+  }
+  if (!summary.contains("segments")) return {};
+  const nlohmann::json& segments = summary["segments"];
+  if (!segments.is_array()) return "segments: expected a list";
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::string key = "segments[" + std::to_string(i) + "]";
+    if (!segments[i].is_object()) return key + ": expected a map";
+    if (!segments[i].contains("end_stress_MPa")) continue;
+    const nlohmann::json& s = segments[i]["end_stress_MPa"];
+    const bool ok = s.is_array() && s.size() == 3 &&
+                    std::all_of(s.begin(), s.end(), [](const auto& x) { return x.is_number(); });
+    if (!ok) return key + ".end_stress_MPa: expected 3 numbers, got " + s.dump();
+  }
+  return {};
 }
 
 std::vector<Check> read_checks(const std::filesystem::path& file) {

@@ -142,3 +142,32 @@ TEST(ResultsReport, RefusesFoldersThatAreNotResults) {
   std::ofstream(bad / "checks.json") << "[{\"id\": 3}]";
   EXPECT_THROW(gr::render_results_report(bad), gr::ResultsFolderError);
 }
+
+// A summary.json whose fields have the wrong shape is refused naming the file and the key (an
+// empty or short end_stress_MPa was read out of bounds: SIGSEGV or garbage).
+TEST(ResultsReport, RefusesMisshapenSummaries) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {R"({"path": "triaxial", "segments": [{"end_stress_MPa": []}]})",
+       "segments[0].end_stress_MPa"},
+      {R"({"path": "triaxial", "segments": [{}, {"end_stress_MPa": [1]}]})",
+       "segments[1].end_stress_MPa"},
+      {R"({"path": 3})", "path"},
+      {R"({"segments": {"a": 1}})", "segments"},
+      {R"({"numerics": {"gauge_elements": "many"}})", "numerics.gauge_elements"}};
+  for (const auto& [summary, key] : cases) {
+    const fs::path dir = fresh("results_misshapen");
+    gv::write_checks(dir / "checks.json",
+                     {{"a.b", "tri", "q", 1.0, 1.0, gv::Check::Kind::at_most, 0.0, "a check"}});
+    fs::create_directories(dir / "tri");
+    std::ofstream(dir / "tri" / "case.json")
+        << R"({"kind": "stress-path", "seed": 1, "status": "completed", "seconds": 1.0})";
+    std::ofstream(dir / "tri" / "summary.json") << summary;
+    try {
+      gr::render_results_report(dir);
+      ADD_FAILURE() << summary << ": expected ResultsFolderError";
+    } catch (const gr::ResultsFolderError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("tri/summary.json: " + key), std::string::npos) << m;
+    }
+  }
+}
