@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -101,6 +102,9 @@ ConfigSection ConfigSection::load_string(const std::string& text, const std::str
 }
 
 ConfigSection ConfigSection::load_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw ConfigError(path, 0, "", "not a regular file (a folder or a device): give a YAML file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path, 0, "", "cannot open file");
   std::stringstream buffer;

@@ -39,6 +39,9 @@ Check::Kind kind_from(const std::string& s) {
 }
 
 std::string slurp(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec))
+    throw std::runtime_error(file.string() + ": not a regular file (a folder or a device)");
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file.string());
   std::stringstream s;
@@ -217,11 +220,17 @@ std::string StageTable::to_csv() const {
 StageTable StageTable::from_csv(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string line;
+  // A line without its end: '\n' or "\r\n" (a table saved on Windows reads the same).
+  auto next_line = [&] {
+    if (!std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
   // Leading '#' lines are a header of metadata (the probe's trace files), not the table.
   std::size_t line_no = 1;
-  bool have = static_cast<bool>(std::getline(in, line));
+  bool have = next_line();
   while (have && !line.empty() && line.front() == '#') {
-    have = static_cast<bool>(std::getline(in, line));
+    have = next_line();
     ++line_no;
   }
   if (!have) throw std::runtime_error(source + ": empty stage table");
@@ -232,7 +241,7 @@ StageTable StageTable::from_csv(const std::string& text, const std::string& sour
     while (std::getline(header, name, ',')) columns.push_back(name);
   }
   StageTable t(columns);
-  while (std::getline(in, line)) {
+  while (next_line()) {
     ++line_no;
     if (line.empty()) continue;
     std::vector<double> row;

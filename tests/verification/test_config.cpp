@@ -122,3 +122,12 @@ TEST(Config, DuplicateKeysAreRefusedWithBothLines) {
   // Equal values in different maps are not duplicates.
   EXPECT_NO_THROW(ConfigSection::load_string("x: {a: 1}\ny: {a: 1}\n", "ok.yaml"));
 }
+
+// A folder or a device given as a case or suite file is refused as such (it read as "empty file"
+// or "expected a map").
+TEST(Config, AFolderOrDeviceIsNotACaseFile) {
+  for (const std::string& path : {std::string(::testing::TempDir()), std::string("/dev/zero")}) {
+    const std::string m = message_of([&] { ConfigSection::load_file(path); });
+    EXPECT_NE(m.find("not a regular file"), std::string::npos) << path << ": " << m;
+  }
+}

@@ -63,3 +63,24 @@ TEST(StageTable, RoundTripsExactlyWithBlanksForNotMeasured) {
   EXPECT_THROW(gv::StageTable::from_csv("a,b\n1,x\n", "s.csv"), std::runtime_error);
   EXPECT_THROW(gv::StageTable::from_csv("a,b\n1,2,3\n", "s.csv"), std::runtime_error);
 }
+
+// A table saved with CRLF line ends reads as the same table (it failed on "'' is not a
+// number"); a folder or a device given as a table is refused as not a regular file.
+TEST(StageTable, ReadsCrlfAndRefusesWhatIsNotAFile) {
+  const gv::StageTable t = gv::StageTable::from_csv("# note\r\na,b\r\n1,\r\n3,4\r\n", "s.csv");
+  EXPECT_EQ(t.columns().back(), "b");
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_TRUE(std::isnan(t.column("b")[0]));
+  EXPECT_EQ(t.column("b")[1], 4.0);
+  const std::filesystem::path folder =
+      std::filesystem::path(::testing::TempDir()) / "stages_folder" / "stages.csv";
+  std::filesystem::create_directories(folder);
+  for (const std::filesystem::path& p : {folder, std::filesystem::path("/dev/zero")}) {
+    try {
+      gv::StageTable::read(p);
+      ADD_FAILURE() << p << ": expected an error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+}
