@@ -617,7 +617,10 @@ void Simulation::do_step(bool integrate) {
   if (chunk_cracks_.size() < static_cast<std::size_t>(chunks)) chunk_cracks_.resize(chunks);
   const bool energy = ctl.track_energy && integrate;
   if (st.masses_scaled && !ctl.density_scaling) {
+    // Back to the true masses at the bodies' velocities: booked like every mass change.
+    if (energy) st.energy.mass_scaling -= kinetic_energy();
     apply_true_masses();
+    if (energy) st.energy.mass_scaling += kinetic_energy();
     st.masses_scaled = false;
   }
 

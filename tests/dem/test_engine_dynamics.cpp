@@ -45,6 +45,48 @@ TEST(EnergyBudget, UndampedRunHasNoSecularDrift) {
   EXPECT_GT(hi - lo, 0.0);  // the on-step value does fluctuate (the test can fail)
 }
 
+// Density scaling changes masses at the bodies' velocities, which changes the kinetic energy
+// without work: EnergyBudget::mass_scaling books it, so kinetic + elastic − mass_scaling carries
+// on across the switch back to the true masses (the kinetic energy then falls by ~3/4). The
+// booking takes the change at v_{n−½}, the budget's kinetic energy is on-step, so a part of order
+// Δt ω of the booked energy is left (1.8 % here); unbooked, the whole change (~160 times the
+// step-to-step wobble of the on-step energy) would be.
+TEST(EnergyBudget, DensityScalingMassChangesAreBooked) {
+  gt::Pack p = gt::jittered_lattice(3, 1.99e-3, 1e-3, 1e-3, 0.0, 1, -0.01e-3);
+  p.model.pair_law = LawChoice<LinearLaw>{{2e5, 1e5, 10.0, 1.0}};
+  p.model.wall_law = LawChoice<LinearLaw>{{2e5, 0.0, 0.0, 1.0}};
+  p.model.skin = 0.2e-3;
+  Simulation sim(p.model, p.positions);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1e-3);
+  for (int id = 0; id < 27; ++id) sim.set_velocity(id, Vec3(g(rng), g(rng), g(rng)));
+  sim.controls().timestep_safety = 0.2;
+  const double true_dt = sim.timestep();
+  sim.controls().density_scaling = true;
+  sim.controls().scaled_timestep = 2.0 * true_dt;  // masses ~4× the true ones
+  auto total = [&] {
+    const EnergyBudget& e = sim.energy();
+    return e.kinetic + e.elastic - e.mass_scaling;
+  };
+  sim.run(2000);
+  double wobble = 0.0, previous = total();
+  for (int s = 0; s < 200; ++s) {
+    sim.step();
+    wobble = std::max(wobble, std::abs(total() - previous));
+    previous = total();
+  }
+  const double booked_before = sim.energy().mass_scaling, kinetic_before = sim.energy().kinetic;
+  const double before = total();
+  sim.controls().density_scaling = false;
+  sim.step();
+  const double booked = sim.energy().mass_scaling - booked_before;
+  EXPECT_LT(booked, -0.5 * kinetic_before);    // the switch took most of the kinetic energy
+  EXPECT_GT(std::abs(booked), 20.0 * wobble);  // a change far beyond the wobble: the test can fail
+  EXPECT_LT(std::abs(total() - before), 0.05 * std::abs(booked))
+      << "before " << before << " after " << total() << " booked " << booked << " wobble "
+      << wobble;
+}
+
 // Servo walls bring a small packed box to the target stress and hold it there.
 TEST(Servo, PackedBoxReachesTargetWithoutSustainedOscillation) {
   // Nearly touching spheres (overlaps and gaps of a few µm): 0.1 MPa is a few µm of strain away.
