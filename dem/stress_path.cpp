@@ -127,9 +127,49 @@ void StressPath::apply_controls(Simulation& sim) const {
   }
 }
 
+namespace {
+
+// Refuses, before it runs, a segment whose own rates need more steps than its budget at the
+// present Δt (it would otherwise run for hours to the same max_steps failure): each stress ramp
+// takes |Δσ| / (stress_rate Δt) steps, the drive axis |until_strain| / (strain_rate Δt).
+void refuse_beyond_budget(const Segment& seg, const Vec3& target, double dt) {
+  constexpr const char* kAxes = "xyz";
+  double steps = 0.0;
+  std::ostringstream why;
+  auto consider = [&](double n, int axis, const char* key, double rate, const char* unit,
+                      const char* over, double amount) {
+    if (!(n > steps)) return;
+    steps = n;
+    why.str("");
+    why << kAxes[axis] << ": " << key << " " << rate << " " << unit << " " << over << " " << amount;
+  };
+  for (int a = 0; a < 3; ++a) {
+    const AxisProgram& program = seg.axes[a];
+    const double span = std::abs(program.stress - target[a]);
+    if (program.mode == AxisMode::stress && program.stress_rate > 0.0)
+      consider(span / (program.stress_rate * dt), a, "stress_rate", program.stress_rate, "Pa/s",
+               "over Pa", span);
+  }
+  const int d = seg.drive_axis;
+  const AxisProgram& drive = seg.axes[d];
+  if (drive.mode == AxisMode::strain_rate && drive.strain_rate != 0.0 && is_set(seg.until_strain))
+    consider(std::abs(seg.until_strain) / (std::abs(drive.strain_rate) * dt), d, "strain_rate",
+             drive.strain_rate, "/s", "to until_strain", seg.until_strain);
+  if (steps > static_cast<double>(seg.max_steps)) {
+    std::ostringstream os;
+    os << "stress path segment '" << seg.name << "' needs about " << steps
+       << " steps at Δt = " << dt << " s (" << why.str() << "), beyond its budget of "
+       << seg.max_steps << " steps; raise the rate";
+    throw std::runtime_error(os.str());
+  }
+}
+
+}  // namespace
+
 void StressPath::begin_segment(Simulation& sim) {
   Progress& p = progress_;
   const Segment& seg = segments_[p.segment];
+  refuse_beyond_budget(seg, p.target, sim.timestep());
   p.in_segment = true;
   p.summary = SegmentSummary{};
   p.summary.name = seg.name;

@@ -161,3 +161,30 @@ TEST(StressPath, UnloadingRightAfterReversalIsStifferThanLoading) {
   EXPECT_GE(rec[r.reload_end].strain[2], rec[r.unload_start].strain[2]);
   EXPECT_EQ(rec[r.unload_start].branch, Branch::unloading);
 }
+
+// A segment whose own rates need more steps than its budget is refused before it runs, naming
+// the segment, the axis and the key (a stress ramp at 1 Pa/s ran for hours, saying nothing).
+TEST(StressPath, RefusesASegmentBeyondItsStepBudgetAtOnce) {
+  Simulation sim = bonded();
+  Segment slow;
+  slow.name = "creeping";
+  slow.axes = {AxisProgram::hold_stress(1e6, 1.0), AxisProgram::hold_stress(1e6, 1.0),
+               AxisProgram::hold_stress(1e6, 1.0)};  // 1 MPa at 1 Pa/s: 1e12 steps of 1 µs
+  StressPath path({slow}, StageRule{});
+  try {
+    path.run(sim, [](Simulation&, const StageEvent&) {});
+    FAIL() << "expected the segment to be refused";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'creeping' needs about 1e+12 steps"), std::string::npos) << m;
+    EXPECT_NE(m.find("stress_rate 1 Pa/s"), std::string::npos) << m;
+  }
+  EXPECT_EQ(sim.step_count(), 0);  // refused before a step
+  Segment strain;
+  strain.name = "crawl";
+  strain.axes = {AxisProgram::hold_stress(0.0), AxisProgram::hold_stress(0.0),
+                 AxisProgram::strain(1e-9)};
+  strain.until_strain = 0.01;  // 1e13 steps
+  StressPath crawl({strain}, StageRule{});
+  EXPECT_THROW(crawl.run(sim, [](Simulation&, const StageEvent&) {}), std::runtime_error);
+}
