@@ -95,11 +95,10 @@ cases:
           finite 100 k_n). This replaces a band −0.134 ± 0.066 on vp_dispersion (the first-peak
           Vp over V_L, less 1), which assumed that a pulse centred at f travels between the group
           (0.800 V_L) and the phase velocity (0.932 V_L) of f. It failed at −0.015: a
-          single-cycle sine is not narrow-band (its spectrum spans 0 to ~2f, and the slower
-          components near the cut-off trail the first peak rather than delay it), so no
-          single-frequency formula predicts its first peak; the chain, which carries the whole
-          spectrum through the exact dispersion, does. vp_dispersion and the chain's own
-          vp_dispersion_chain stay in the results.
+          single-cycle sine is not narrow-band (its spectrum spans 0 to ~2f), so a
+          single-frequency formula need not predict its first peak; the chain carries the whole
+          spectrum through the exact dispersion (its own first peak: −0.020). vp_dispersion and
+          the chain's vp_dispersion_chain stay in the results.
       - id: lattice-waves.probe-regime.distance
         quantity: distance_planes
         equals: 17
