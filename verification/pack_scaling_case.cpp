@@ -85,10 +85,6 @@ double finite_max(const std::vector<double>& v) {
   return m;
 }
 
-}  // namespace
-
-namespace {
-
 // One series of V(σ) and K(σ) over stages, with the Z and φ of the same stages.
 struct ScalingSeries {
   std::vector<double> s, z, phi, vp, vs, k;  // σ_m in Pa; velocities m/s; K any unit
@@ -190,15 +186,14 @@ double s_guide_factor(double shear_velocity, double frequency, double width) {
 
 void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements& m) {
   namespace c = columns;
-  auto optional = [&](const char* name) {
-    return t.has_column(name) ? t.column(name) : std::vector<double>(t.rows(), kNaN);
-  };
   const auto phi = t.column(c::kPorosityInterior), k_aff = t.column(c::kKAffine),
-             g_aff = t.column(c::kGAffine), vp = optional(c::kVp), vs = optional(c::kVs),
-             nu_dyn = optional(c::kNuDynamic), m_el = optional(c::kMElastic),
-             g_el = optional(c::kGElastic), x_p = optional("probe_f_over_fc_P"),
-             x_s = optional("probe_f_over_fc_S"), distance = optional("probe_distance_m"),
-             front = optional("probe_front_distance_m"), f_s = optional("probe_frequency_S_Hz");
+             g_aff = t.column(c::kGAffine), vp = t.column_or_nan(c::kVp),
+             vs = t.column_or_nan(c::kVs), nu_dyn = t.column_or_nan(c::kNuDynamic),
+             m_el = t.column_or_nan(c::kMElastic), g_el = t.column_or_nan(c::kGElastic),
+             x_p = t.column_or_nan("probe_f_over_fc_P"), x_s = t.column_or_nan("probe_f_over_fc_S"),
+             distance = t.column_or_nan("probe_distance_m"),
+             front = t.column_or_nan("probe_front_distance_m"),
+             f_s = t.column_or_nan("probe_frequency_S_Hz");
   const std::vector<double> guide = s_guide_widths(t);
   std::vector<double> p_aff, s_aff, p_aff_front, s_aff_front, p_el, s_el, p_disp, s_disp, s_guided;
   for (std::size_t i = 0; i < t.rows(); ++i) {
@@ -215,9 +210,8 @@ void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements
     // Over the lattice's group-velocity floor (1 − (f/f_c)²) of the relaxed modulus.
     p_disp.push_back(p_el.back() / (1.0 - x_p[i] * x_p[i]));
     // The S floor also carries the guide's group velocity: the plates hold the displacement
-    // along the polarization at the walls (header of scaling.yaml).
-    // A stage without the guide's width (older stages.csv) keeps the stricter lattice floor;
-    // one below the guide's cut-off has no floor.
+    // along the polarization at the walls (header of scaling.yaml). A stage without the guide's
+    // width (older stages.csv) keeps the stricter lattice floor; one below the cut-off has none.
     const double g = s_guide_factor(std::sqrt(g_el[i] / rho), f_s[i], guide[i]);
     s_guided.push_back(g);
     const double floor = (1.0 - x_s[i] * x_s[i]) * (std::isnan(g) ? 1.0 : g);
@@ -250,14 +244,13 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
   const auto sm = t.column(c::kSigmaMean), z = t.column(c::kCoordinationInterior),
              phi = t.column(c::kPorosityInterior), k_aff = t.column(c::kKAffine),
              g_aff = t.column(c::kGAffine);
-  auto optional = [&](const char* name) {
-    return t.has_column(name) ? t.column(name) : std::vector<double>(t.rows(), kNaN);
-  };
-  const auto vp = optional(c::kVp), vs = optional(c::kVs), k_dyn = optional(c::kKDynamic),
-             g_dyn = optional(c::kGDynamic), nu_dyn = optional(c::kNuDynamic),
-             distance = optional("probe_distance_m"),
-             front_distance = optional("probe_front_distance_m"), m_el = optional(c::kMElastic),
-             g_el = optional(c::kGElastic), k_el = optional(c::kKElastic);
+  const auto vp = t.column_or_nan(c::kVp), vs = t.column_or_nan(c::kVs),
+             k_dyn = t.column_or_nan(c::kKDynamic), g_dyn = t.column_or_nan(c::kGDynamic),
+             nu_dyn = t.column_or_nan(c::kNuDynamic),
+             distance = t.column_or_nan("probe_distance_m"),
+             front_distance = t.column_or_nan("probe_front_distance_m"),
+             m_el = t.column_or_nan(c::kMElastic), g_el = t.column_or_nan(c::kGElastic),
+             k_el = t.column_or_nan(c::kKElastic);
   ScalingSeries waves;
   std::vector<double> kr, gr, kr_front, gr_front;
   std::vector<std::size_t> rows;
