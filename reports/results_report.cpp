@@ -207,12 +207,18 @@ const std::vector<FigureRule>& figure_rules() {
   return rules;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+using verification::read_text_file;
+
+// A case's summary.json, parsed and its shape checked (verification::read_summary); nothing if
+// the case has none.
+std::optional<nlohmann::json> read_summary(const fs::path& case_dir) {
+  const fs::path file = case_dir / "summary.json";
+  if (!fs::exists(file)) return std::nullopt;
+  try {
+    return verification::read_summary(file);
+  } catch (const std::runtime_error& e) {
+    throw ResultsFolderError(e.what());
+  }
 }
 
 // A results table; a table that does not parse makes the folder not a results folder.
@@ -244,15 +250,9 @@ struct TriaxialPoint {
 
 // What the case's static moduli were fitted on (summary.json's numerics), or nothing.
 std::string strain_measure_sentence(const fs::path& case_dir) {
-  if (!fs::exists(case_dir / "summary.json")) return "";
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(slurp(case_dir / "summary.json"));
-  } catch (const nlohmann::json::exception& e) {
-    throw ResultsFolderError((case_dir / "summary.json").string() + ": " + e.what());
-  }
-  if (const std::string problem = verification::summary_problem(j); !problem.empty())
-    throw ResultsFolderError((case_dir / "summary.json").string() + ": " + problem);
+  const std::optional<nlohmann::json> summary = read_summary(case_dir);
+  if (!summary) return "";
+  const nlohmann::json& j = *summary;
   if (!j.contains("numerics") || !j["numerics"].contains("strain_measure")) return "";
   const auto& n = j["numerics"];
   if (n["strain_measure"] == "plates") return " Static moduli on the plates' strain.";
@@ -267,15 +267,9 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
                                            const fs::path& figure_dir, ReportSummary& summary) {
   std::vector<TriaxialPoint> points;
   for (const fs::path& d : case_dirs) {
-    if (!fs::exists(d / "summary.json")) continue;
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(slurp(d / "summary.json"));
-    } catch (const nlohmann::json::exception& e) {
-      throw ResultsFolderError((d / "summary.json").string() + ": " + e.what());
-    }
-    if (const std::string problem = verification::summary_problem(j); !problem.empty())
-      throw ResultsFolderError((d / "summary.json").string() + ": " + problem);
+    const std::optional<nlohmann::json> summary = read_summary(d);
+    if (!summary) continue;
+    const nlohmann::json& j = *summary;
     if (j.value("path", "") != "triaxial" || !j.contains("segments") || j["segments"].empty())
       continue;
     const auto& last = j["segments"].back();
@@ -437,7 +431,7 @@ bool is_verdict_file(const fs::path& file) {
 // picks.csv (the verdict of every pick) in one sentence: how many were admissible, and how
 // often each rule rejected one. Its text columns make it no numeric table.
 std::string picks_sentence(const fs::path& file, const std::string& case_name) {
-  std::istringstream in(slurp(file));
+  std::istringstream in(read_text_file(file));
   std::string line;
   std::getline(in, line);  // the header
   int picks = 0, rejected = 0;
@@ -578,7 +572,7 @@ ReportSummary render_results_report(const fs::path& dir) {
   nlohmann::json manifest;
   if (fs::exists(manifest_file)) {
     try {
-      manifest = nlohmann::json::parse(slurp(manifest_file));
+      manifest = nlohmann::json::parse(read_text_file(manifest_file));
     } catch (const nlohmann::json::parse_error& e) {
       throw ResultsFolderError(manifest_file.string() + ": not valid JSON: " + e.what());
     }
@@ -652,7 +646,7 @@ ReportSummary render_results_report(const fs::path& dir) {
     });
     if (fs::exists(case_dir / "case.json")) {
       try {
-        const auto record = nlohmann::json::parse(slurp(case_dir / "case.json"));
+        const auto record = nlohmann::json::parse(read_text_file(case_dir / "case.json"));
         std::string text = fmt::format("Kind {}, seed {}, {}, {:.1f} s.", record.value("kind", "?"),
                                        record.value("seed", 0), record.value("status", "?"),
                                        record.value("seconds", 0.0));

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -208,17 +207,7 @@ std::vector<ComparisonSpec> parse_comparisons(
 // ---- evaluation ----------------------------------------------------------------------------
 
 StressPathResult StressPathResult::read(const std::filesystem::path& case_dir) {
-  const auto summary_file = case_dir / "summary.json";
-  std::ifstream in(summary_file);
-  if (!in) throw std::runtime_error("cannot read " + summary_file.string());
-  nlohmann::json summary;
-  try {
-    summary = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(summary_file.string() + ": " + e.what());
-  }
-  if (const std::string problem = summary_problem(summary); !problem.empty())
-    throw std::runtime_error(summary_file.string() + ": " + problem);
+  nlohmann::json summary = read_summary(case_dir / "summary.json");
   return {StageTable::read(case_dir / "stages.csv"), std::move(summary)};
 }
 

@@ -38,7 +38,9 @@ Check::Kind kind_from(const std::string& s) {
                            "' unknown; allowed: relative, absolute, at_least, at_most");
 }
 
-std::string slurp(const std::filesystem::path& file) {
+}  // namespace
+
+std::string read_text_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec))
     throw std::runtime_error(file.string() + ": not a regular file (a folder or a device)");
@@ -48,8 +50,6 @@ std::string slurp(const std::filesystem::path& file) {
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
 
 bool Check::pass() const {
   if (!std::isfinite(measured)) return false;
@@ -144,10 +144,22 @@ std::string summary_problem(const nlohmann::json& summary) {
   return {};
 }
 
+nlohmann::json read_summary(const std::filesystem::path& file) {
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(read_text_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+  if (const std::string problem = summary_problem(summary); !problem.empty())
+    throw std::runtime_error(file.string() + ": " + problem);
+  return summary;
+}
+
 std::vector<Check> read_checks(const std::filesystem::path& file) {
   nlohmann::json all;
   try {
-    all = nlohmann::json::parse(slurp(file));
+    all = nlohmann::json::parse(read_text_file(file));
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(file.string() + ": not valid JSON: " + e.what());
   }
@@ -271,7 +283,7 @@ StageTable StageTable::from_csv(const std::string& text, const std::string& sour
 }
 
 StageTable StageTable::read(const std::filesystem::path& file) {
-  return from_csv(slurp(file), file.string());
+  return from_csv(read_text_file(file), file.string());
 }
 
 void StageTable::write(const std::filesystem::path& file) const {

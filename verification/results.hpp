@@ -35,12 +35,20 @@ Check check_from_json(const nlohmann::json& j);  // throws std::runtime_error on
 void write_checks(const std::filesystem::path& file, const std::vector<Check>& checks);
 std::vector<Check> read_checks(const std::filesystem::path& file);
 
+// The whole of a text file; std::runtime_error naming it if it cannot be read or is not a
+// regular file (a folder or a device).
+std::string read_text_file(const std::filesystem::path& file);
+
 // What is wrong with a case's summary.json (verification/case_runner.cpp writes it) for its
 // readers, or "" if nothing: a map whose `path` (where present) is a text, `numerics` a map with
 // numbers for gauge_elements and gauge_margin_mm, `segments` a list of maps, and each segment's
 // `end_stress_MPa` (where present) three numbers. The answer names the key, e.g.
 // "segments[2].end_stress_MPa: expected 3 numbers, got []".
 std::string summary_problem(const nlohmann::json& summary);
+
+// A summary.json read, parsed and checked by summary_problem(); std::runtime_error "FILE: what"
+// otherwise.
+nlohmann::json read_summary(const std::filesystem::path& file);
 
 // A table of numbers with named columns, written as CSV (%.17g, so values round-trip).
 // a / b where both are finite and b is non-zero; NaN otherwise (a ratio of measured cells).
