@@ -12,10 +12,11 @@
 using namespace grainwave::dem;
 namespace gt = grainwave::dem::testing;
 
-// 27 pre-compressed spheres between six walls, random velocities, linear springs with
-// no-slip tangential springs, no damping: the windowed mean of the total energy does not drift
-// (< 1e-4 relative over 1e5 steps) while the on-step value fluctuates.
-TEST(EnergyBudget, UndampedRunHasNoSecularDrift) {
+namespace {
+
+// 27 pre-compressed spheres between six walls on linear springs (no-slip tangential springs),
+// no damping, Δt at 0.2 of the critical step, with random velocities (and spins).
+Simulation shaken_springs(bool spins) {
   gt::Pack p = gt::jittered_lattice(3, 1.99e-3, 1e-3, 1e-3, 0.0, 1, -0.01e-3);
   p.model.pair_law = LawChoice<LinearLaw>{{2e5, 1e5, 10.0, 1.0}};
   p.model.wall_law = LawChoice<LinearLaw>{{2e5, 0.0, 0.0, 1.0}};
@@ -25,9 +26,18 @@ TEST(EnergyBudget, UndampedRunHasNoSecularDrift) {
   std::normal_distribution<double> g(0.0, 1e-3);
   for (int id = 0; id < 27; ++id) {
     sim.set_velocity(id, Vec3(g(rng), g(rng), g(rng)));
-    sim.set_spin(id, Vec3(g(rng), g(rng), g(rng)) / 1e-3);
+    if (spins) sim.set_spin(id, Vec3(g(rng), g(rng), g(rng)) / 1e-3);
   }
   sim.controls().timestep_safety = 0.2;
+  return sim;
+}
+
+}  // namespace
+
+// The shaken springs: the windowed mean of the total energy does not drift
+// (< 1e-4 relative over 1e5 steps) while the on-step value fluctuates.
+TEST(EnergyBudget, UndampedRunHasNoSecularDrift) {
+  Simulation sim = shaken_springs(true);
   const int steps = 100000, window = 5000;
   double first = 0.0, last = 0.0, lo = 1e300, hi = -1e300;
   for (int s = 0; s < steps; ++s) {
@@ -52,15 +62,7 @@ TEST(EnergyBudget, UndampedRunHasNoSecularDrift) {
 // Δt ω of the booked energy is left (1.8 % here); unbooked, the whole change (~160 times the
 // step-to-step wobble of the on-step energy) would be.
 TEST(EnergyBudget, DensityScalingMassChangesAreBooked) {
-  gt::Pack p = gt::jittered_lattice(3, 1.99e-3, 1e-3, 1e-3, 0.0, 1, -0.01e-3);
-  p.model.pair_law = LawChoice<LinearLaw>{{2e5, 1e5, 10.0, 1.0}};
-  p.model.wall_law = LawChoice<LinearLaw>{{2e5, 0.0, 0.0, 1.0}};
-  p.model.skin = 0.2e-3;
-  Simulation sim(p.model, p.positions);
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> g(0.0, 1e-3);
-  for (int id = 0; id < 27; ++id) sim.set_velocity(id, Vec3(g(rng), g(rng), g(rng)));
-  sim.controls().timestep_safety = 0.2;
+  Simulation sim = shaken_springs(false);
   const double true_dt = sim.timestep();
   sim.controls().density_scaling = true;
   sim.controls().scaled_timestep = 2.0 * true_dt;  // masses ~4× the true ones

@@ -36,16 +36,28 @@ numerics:
   strain_measure: plates
 )";
 
+// A fresh (emptied) folder `name` under the system's temporary folder.
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+// One-thread run options that cache specimens in `dir` and write to its `out` subfolder.
+RunOptions one_thread_options(const std::filesystem::path& dir, const std::string& out) {
+  RunOptions options;
+  options.out = dir / out;
+  options.cache = dir / "cache";
+  options.threads = 1;
+  return options;
+}
+
 }  // namespace
 
 TEST(CaseRun, HydrostaticCaseWritesStagesWithBulkModulusAndCachesTheSpecimen) {
-  const auto dir = std::filesystem::temp_directory_path() / "grainwave-test-case-run";
-  std::filesystem::remove_all(dir);
+  const auto dir = fresh_dir("grainwave-test-case-run");
   const CaseSpec spec = read_case(ConfigSection::load_string(kHydrostatic, "small.yaml"));
-  RunOptions options;
-  options.out = dir / "out";
-  options.cache = dir / "cache";
-  options.threads = 1;
+  RunOptions options = one_thread_options(dir, "out");
   const nlohmann::json first = run_case(spec, options);
   EXPECT_FALSE(first["specimen"]["from_cache"].get<bool>());
   EXPECT_NEAR(first["specimen"]["porosity"].get<double>(), 0.485, 0.01);
@@ -112,8 +124,7 @@ TEST(CaseRun, HydrostaticCaseWritesStagesWithBulkModulusAndCachesTheSpecimen) {
 // and per picker in stages.csv, traces in traces/, and the loading path bitwise the same as
 // without probes (a probe restores its snapshot).
 TEST(CaseRun, ProbesAtStagesAddDynamicColumnsAndLeaveThePathUnchanged) {
-  const auto dir = std::filesystem::temp_directory_path() / "grainwave-test-case-run-probes";
-  std::filesystem::remove_all(dir);
+  const auto dir = fresh_dir("grainwave-test-case-run-probes");
   // 300 elements: the smallest specimen whose transducer slabs (two diameters thick, a quarter
   // of the length from the plates) hold enough elements for stable picks.
   const std::string plain_text = R"(name: probed-hydrostatic
@@ -126,10 +137,7 @@ numerics: {scaled_timestep: 1 us, strain_measure: plates}
   const CaseSpec plain = read_case(ConfigSection::load_string(plain_text, "plain.yaml"));
   const CaseSpec probed = read_case(ConfigSection::load_string(probed_text, "probed.yaml"));
   ASSERT_EQ(probed.probe_every, 2);
-  RunOptions options;
-  options.cache = dir / "cache";
-  options.threads = 1;
-  options.out = dir / "plain";
+  RunOptions options = one_thread_options(dir, "plain");
   run_case(plain, options);
   options.out = dir / "probed";
   const nlohmann::json summary = run_case(probed, options);
@@ -171,12 +179,8 @@ numerics: {scaled_timestep: 1 us, strain_measure: plates}
 // gauge (dem/strain_gauge.hpp) and keeps the plates' strains beside it; a specimen with no
 // interior is refused naming file, line, key and the allowed values.
 TEST(CaseRun, InteriorStrainGaugeFeedsTheModuliAndTheWallLayersShowInThePlates) {
-  const auto dir = std::filesystem::temp_directory_path() / "grainwave-test-case-run-gauge";
-  std::filesystem::remove_all(dir);
-  RunOptions options;
-  options.cache = dir / "cache";
-  options.threads = 1;
-  options.out = dir / "none";
+  const auto dir = fresh_dir("grainwave-test-case-run-gauge");
+  RunOptions options = one_thread_options(dir, "none");
   std::string no_interior = kHydrostatic;
   no_interior.erase(no_interior.find("  strain_measure: plates\n"));
   try {
@@ -234,12 +238,8 @@ numerics: {scaled_timestep: 1 us, gauge_margin_diameters: 1}
 // The relaxed elastic tangent (dem/elastic_stiffness.hpp) at every probed stage of a specimen with
 // an interior beyond its clamped layer: the columns are there, finite and consistent with C.
 TEST(CaseRun, ProbedStagesCarryTheRelaxedElasticTangent) {
-  const auto dir = std::filesystem::temp_directory_path() / "grainwave-test-case-run-tangent";
-  std::filesystem::remove_all(dir);
-  RunOptions options;
-  options.cache = dir / "cache";
-  options.threads = 1;
-  options.out = dir / "run";
+  const auto dir = fresh_dir("grainwave-test-case-run-tangent");
+  RunOptions options = one_thread_options(dir, "run");
   const CaseSpec spec = read_case(ConfigSection::load_string(R"(name: tangent
 specimen: {count: 1500, porosity: 0.40, seed: 3, bonds: false}
 law: {name: hertz-mindlin, youngs_modulus: 90.2 GPa, poisson_ratio: 0.1, friction_coefficient: 0.3}
