@@ -98,6 +98,10 @@ class ByteReader {
     pos_ += n * sizeof(T);
     return v;
   }
+  void skip(std::size_t n) {
+    need(n);
+    pos_ += n;
+  }
   std::size_t remaining() const { return size_ - pos_; }
   std::size_t position() const { return pos_; }
 

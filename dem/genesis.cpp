@@ -396,17 +396,11 @@ Specimen generate_specimen(const GenesisParams& p) {
   return out;
 }
 
-Simulation make_bonded_simulation(const Specimen& specimen, const PairLaw& pair_law,
-                                  const WallLaw& wall_law, double gap_tolerance, int* bonds,
-                                  double skin) {
-  if (specimen.radius.empty() || specimen.radius.size() != specimen.position.size())
-    throw std::invalid_argument("make_bonded_simulation: specimen has " +
-                                std::to_string(specimen.radius.size()) + " radii and " +
-                                std::to_string(specimen.position.size()) + " positions");
-  Model model;
-  model.radius = specimen.radius;
-  model.density.assign(specimen.radius.size(), specimen.density);
-  // Walls just touching the outermost spheres: no wall force at the start.
+namespace {
+
+// The walls just touching the outermost spheres, with a hair of clearance (1e-9 r_min) so that
+// rounding leaves no wall overlap at all.
+Box touching_box(const Specimen& specimen) {
   Box touching{Vec3::Constant(std::numeric_limits<double>::infinity()),
                Vec3::Constant(-std::numeric_limits<double>::infinity())};
   double r_min = std::numeric_limits<double>::infinity();
@@ -416,21 +410,59 @@ Simulation make_bonded_simulation(const Specimen& specimen, const PairLaw& pair_
     touching.hi = touching.hi.cwiseMax(specimen.position[i] + Vec3::Constant(r));
     r_min = std::min(r_min, r);
   }
-  // A hair of clearance (1e-9 r_min) so that rounding leaves no wall overlap at all.
   touching.lo -= Vec3::Constant(1e-9 * r_min);
   touching.hi += Vec3::Constant(1e-9 * r_min);
-  model.box = touching;
+  return touching;
+}
+
+void check_motion_sizes(const Specimen& specimen) {
+  const std::size_t n = specimen.radius.size();
+  if (!specimen.velocity.empty() && specimen.velocity.size() != n)
+    throw std::invalid_argument(
+        "make_bonded_simulation: " + std::to_string(specimen.velocity.size()) + " velocities for " +
+        std::to_string(n) + " spheres");
+  if (!specimen.spin.empty() && specimen.spin.size() != n)
+    throw std::invalid_argument("make_bonded_simulation: " + std::to_string(specimen.spin.size()) +
+                                " spins for " + std::to_string(n) + " spheres");
+}
+
+}  // namespace
+
+Simulation make_bonded_simulation(const Specimen& specimen, const PairLaw& pair_law,
+                                  const WallLaw& wall_law, double gap_tolerance, int* bonds,
+                                  double skin) {
+  if (specimen.radius.empty() || specimen.radius.size() != specimen.position.size())
+    throw std::invalid_argument("make_bonded_simulation: specimen has " +
+                                std::to_string(specimen.radius.size()) + " radii and " +
+                                std::to_string(specimen.position.size()) + " positions");
+  check_motion_sizes(specimen);
+  const bool on_box = specimen.platens == PlatenPlacement::box;
+  Model model;
+  model.radius = specimen.radius;
+  model.density.assign(specimen.radius.size(), specimen.density);
+  model.box = on_box ? specimen.box : touching_box(specimen);
+  const double r_min = *std::min_element(specimen.radius.begin(), specimen.radius.end());
   model.pair_law = pair_law;
   model.wall_law = wall_law;
   model.skin = skin > 0.0 ? skin : 0.25 * r_min;
   if (!(gap_tolerance < model.skin))
     throw std::invalid_argument("make_bonded_simulation: gap tolerance must be below the skin");
   Simulation sim(std::move(model), specimen.position);
+  for (std::size_t i = 0; i < specimen.velocity.size(); ++i)
+    sim.set_velocity(static_cast<int>(i), specimen.velocity[i]);
+  for (std::size_t i = 0; i < specimen.spin.size(); ++i)
+    sim.set_spin(static_cast<int>(i), specimen.spin[i]);
   const bool bondable = std::visit(
       [](const auto& choice) { return LawWithBond<typename std::decay_t<decltype(choice)>::Law>; },
       pair_law);
-  const int n = bondable ? sim.bond_touching_pairs(gap_tolerance) : 0;
+  const bool bonding = bondable && gap_tolerance >= 0.0;
+  if (bonding && on_box)
+    throw std::invalid_argument(
+        "make_bonded_simulation: pairs bonded at zero force cannot carry the load of platens on "
+        "the box; place the platens touching the spheres, or leave the pairs unbonded");
+  const int n = bonding ? sim.bond_touching_pairs(gap_tolerance) : 0;
   if (bonds) *bonds = n;
+  if (on_box) sim.evaluate_forces();  // the plates carry the imported overlaps from step 0
   return sim;
 }
 

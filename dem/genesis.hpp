@@ -98,11 +98,20 @@ struct GenesisStats {
   Vec3 size = Vec3::Zero();  // box edge lengths at σ_0 (m)
 };
 
+// Where make_bonded_simulation() puts the platens.
+enum class PlatenPlacement : std::uint8_t {
+  touching,  // just touching the outermost spheres: no wall force at the start (genesis)
+  box,       // on the specimen's box: the overlaps there load the plates from step 0 (imports)
+};
+
 struct Specimen {
   std::vector<double> radius;  // by particle id (m)
   std::vector<Vec3> position;  // by particle id (m)
+  std::vector<Vec3> velocity;  // by particle id (m/s); empty: at rest
+  std::vector<Vec3> spin;      // by particle id (rad/s); empty: at rest
   double density = 3310.0;     // kg/m³
-  Box box;                     // wall box at the end of genesis
+  Box box;                     // wall box at the end of genesis, or the imported file's
+  PlatenPlacement platens = PlatenPlacement::touching;
   GenesisStats stats;
 };
 
@@ -125,9 +134,13 @@ double porosity(const std::vector<double>& radius, const Box& box);
 // Particles with fewer than `min_contacts` load-bearing contacts (pairs and walls), by id.
 std::vector<std::int32_t> floaters(const Simulation& sim, int min_contacts = 3);
 
-// The specimen as a simulation with the chosen laws: walls placed just touching the outermost
-// spheres (so that no wall force remains) and, if the pair law has a bond() hook, every pair
-// with gap ≤ gap_tolerance (m) bonded at zero force. Returns the number of bonds in `bonds`.
+// The specimen as a simulation with the chosen laws: walls placed as specimen.platens says
+// (touching: just touching the outermost spheres, so that no wall force remains; box: on the
+// specimen's box, with the forces of their overlaps evaluated at once, so that wall_stresses()
+// gives the imported state's stresses before the first step), the specimen's velocities and
+// spins, and, if the pair law has a bond() hook and gap_tolerance >= 0, every pair with gap ≤
+// gap_tolerance (m) bonded at zero force. Returns the number of bonds in `bonds`. Bonding at zero
+// force against loaded plates would leave the plates unbalanced: std::invalid_argument.
 Simulation make_bonded_simulation(const Specimen& specimen, const PairLaw& pair_law,
                                   const WallLaw& wall_law, double gap_tolerance, int* bonds,
                                   double skin = 0.0);

@@ -234,6 +234,20 @@ struct Snapshot {
   std::vector<unsigned char> bytes;
 };
 
+// The spheres and plates of a snapshot, read without its model (grainwave export): by particle
+// id. `mass` is the integrator's, scaled where masses_scaled (density scaling) says so.
+struct SnapshotSpheres {
+  std::vector<Vec3> position, velocity, spin;  // m, m/s, rad/s
+  std::vector<double> radius, mass;            // m, kg
+  Box box;                                     // the six plates' positions
+  double time = 0.0;
+  std::int64_t step = 0;
+  bool masses_scaled = false;
+};
+// Throws SnapshotError for a file that is not a readable snapshot of this build's format.
+SnapshotSpheres read_snapshot_spheres(const Snapshot& snapshot);
+SnapshotSpheres read_snapshot_spheres(const std::filesystem::path& file);
+
 // One contact as seen from outside (ids, not indices).
 struct ContactInfo {
   std::int32_t id_i;  // particle

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "dem/byte_stream.hpp"
+#include "dem/law_registry.hpp"
 #include "dem/simulation.hpp"
 
 namespace grainwave::dem {
@@ -378,7 +379,16 @@ Snapshot Simulation::snapshot() const {
   return s;
 }
 
-void Simulation::restore(const Snapshot& snapshot) {
+namespace {
+
+struct Payload {
+  const unsigned char* data = nullptr;
+  std::size_t size = 0;
+  std::uint64_t model_hash = 0;
+};
+
+// The payload of a snapshot whose magic, version, size and checksum hold; SnapshotError else.
+Payload checked_payload(const Snapshot& snapshot) {
   const auto& b = snapshot.bytes;
   const std::size_t header = kMagicSize + sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t);
   if (b.size() < kMagicSize || std::memcmp(b.data(), kMagic, kMagicSize) != 0)
@@ -400,11 +410,91 @@ void Simulation::restore(const Snapshot& snapshot) {
   std::memcpy(&checksum, b.data() + header + payload, sizeof checksum);
   if (checksum != hash_bytes(b.data() + header, payload))
     throw SnapshotError("snapshot checksum mismatch: the data is corrupt");
-  if (model_hash != model_.hash())
+  return {b.data() + header, static_cast<std::size_t>(payload), model_hash};
+}
+
+// Skips a law's history array (name, then count + elements) without knowing the model.
+template <class Variant>
+void skip_history(ByteReader& r) {
+  const std::string name = r.get_string();
+  Variant law;
+  try {
+    law = law_by_name<Variant>(name);
+  } catch (const std::invalid_argument& e) {
+    throw SnapshotError(std::string("snapshot of an unknown law: ") + e.what());
+  }
+  const std::size_t element = std::visit(
+      [](const auto& c) { return sizeof(typename std::decay_t<decltype(c)>::Law::History); }, law);
+  r.skip(r.get_size(element) * element);
+}
+
+}  // namespace
+
+void Simulation::restore(const Snapshot& snapshot) {
+  const Payload p = checked_payload(snapshot);
+  if (p.model_hash != model_.hash())
     throw SnapshotError(
         "snapshot belongs to another model (model hash differs: particles, box, "
         "walls, laws or skin changed)");
-  deserialize(b.data() + header, payload);
+  deserialize(p.data, p.size);
+}
+
+SnapshotSpheres read_snapshot_spheres(const Snapshot& snapshot) {
+  const Payload p = checked_payload(snapshot);
+  ByteReader r(p.data, p.size);
+  const auto id = r.get_vector<std::int32_t>();
+  r.get_vector<std::int32_t>();  // index_of
+  const auto position = r.get_vector<Vec3>();
+  const auto velocity = r.get_vector<Vec3>();
+  const auto spin = r.get_vector<Vec3>();
+  r.get_vector<Vec3>();  // force
+  r.get_vector<Vec3>();  // torque
+  r.get_vector<Vec3>();  // reference_position
+  const auto radius = r.get_vector<double>();
+  const auto mass = r.get_vector<double>();
+  const std::size_t n = id.size();
+  if (position.size() != n || velocity.size() != n || spin.size() != n || radius.size() != n ||
+      mass.size() != n)
+    throw SnapshotError("snapshot is corrupt (particle arrays of different sizes)");
+  SnapshotSpheres out;
+  out.position.resize(n);
+  out.velocity.resize(n);
+  out.spin.resize(n);
+  out.radius.resize(n);
+  out.mass.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(id[k]);
+    if (id[k] < 0 || i >= n) throw SnapshotError("snapshot is corrupt (particle id)");
+    out.position[i] = position[k];
+    out.velocity[i] = velocity[k];
+    out.spin[i] = spin[k];
+    out.radius[i] = radius[k];
+    out.mass[i] = mass[k];
+  }
+  for (int k = 0; k < 2; ++k) r.get_vector<double>();  // inverse mass and inertia
+  r.get_vector<std::uint16_t>();                       // group_of
+  // Contact storage, skipped: pair_start, pair_j, pair_active, pair_overlap, pair histories,
+  // incoming_start, incoming_slot, wall_start, wall_of, wall_active, wall_overlap, wall histories.
+  for (int k = 0; k < 2; ++k) r.get_vector<std::int32_t>();
+  r.get_vector<std::uint8_t>();
+  r.get_vector<double>();
+  skip_history<PairLaw>(r);
+  for (int k = 0; k < 3; ++k) r.get_vector<std::int32_t>();
+  for (int k = 0; k < 2; ++k) r.get_vector<std::uint8_t>();
+  r.get_vector<double>();
+  skip_history<WallLaw>(r);
+  for (int k = 0; k < kWallCount; ++k) {
+    const double at = r.get<double>();
+    (k % 2 == 0 ? out.box.lo : out.box.hi)[k / 2] = at;
+    r.skip(sizeof(double) + 1 + 4 * sizeof(double) + sizeof(Vec3) + sizeof(double) + sizeof(int));
+  }
+  r.skip(2 * sizeof(Vec3));  // strain reference
+  out.time = r.get<double>();
+  r.skip(2 * sizeof(double));  // dt, first automatic dt
+  out.step = r.get<std::int64_t>();
+  r.skip(sizeof(std::int64_t) + 1);  // rebuilds, rebuild_needed
+  out.masses_scaled = r.get<std::uint8_t>() != 0;
+  return out;
 }
 
 void Simulation::save_snapshot(const std::filesystem::path& file) const {
@@ -420,13 +510,31 @@ void Simulation::save_snapshot(const std::filesystem::path& file) const {
   std::filesystem::rename(tmp, file);
 }
 
-void Simulation::load_snapshot(const std::filesystem::path& file) {
+namespace {
+
+Snapshot read_snapshot_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SnapshotError("cannot open snapshot " + file.string());
   Snapshot s;
   s.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return s;
+}
+
+}  // namespace
+
+void Simulation::load_snapshot(const std::filesystem::path& file) {
+  const Snapshot s = read_snapshot_file(file);
   try {
     restore(s);
+  } catch (const SnapshotError& e) {
+    throw SnapshotError("snapshot " + file.string() + ": " + e.what());
+  }
+}
+
+SnapshotSpheres read_snapshot_spheres(const std::filesystem::path& file) {
+  const Snapshot s = read_snapshot_file(file);
+  try {
+    return read_snapshot_spheres(s);
   } catch (const SnapshotError& e) {
     throw SnapshotError("snapshot " + file.string() + ": " + e.what());
   }

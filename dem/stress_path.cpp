@@ -30,10 +30,14 @@ void validate(const Segment& s) {
     if (a.mode == AxisMode::stress && !(a.stress_rate >= 0.0)) fail("stress_rate must be >= 0");
     if (!std::isfinite(a.stress) || !std::isfinite(a.strain_rate)) fail("non-finite program");
   }
-  const bool stop_given =
-      is_set(s.until_strain) || is_set(s.until_stress) || is_set(s.past_peak_strain);
-  if (!all_stress(s) && !stop_given)
-    fail("a strain-controlled segment needs until_strain, until_stress or past_peak_strain");
+  if (!all_stress(s) && !has_own_stop(s))
+    fail(
+        "a strain-controlled or hold segment needs a stop: until_strain, until_stress, "
+        "past_peak_strain, until_time, until_steps or until_quiet");
+  if (is_set(s.until_time) && !(s.until_time > 0.0)) fail("until_time must be > 0");
+  if (s.until_steps < 0) fail("until_steps must be > 0");
+  for (double bound : {s.quiet_force_ratio, s.quiet_energy_ratio})
+    if (is_set(bound) && !(bound > 0.0)) fail("an until_quiet bound must be > 0");
   if (!s.cycles.empty() && s.axes[s.drive_axis].mode != AxisMode::strain_rate)
     fail("unload-reload cycles need a strain-controlled driving axis");
   for (const Cycle& c : s.cycles) {
@@ -48,6 +52,12 @@ double differential(const Vec3& stress, int axis) {
 }
 
 }  // namespace
+
+bool has_own_stop(const Segment& s) {
+  return is_set(s.until_strain) || is_set(s.until_stress) || is_set(s.past_peak_strain) ||
+         is_set(s.until_time) || s.until_steps > 0 || is_set(s.quiet_force_ratio) ||
+         is_set(s.quiet_energy_ratio);
+}
 
 StressPath::StressPath(std::vector<Segment> segments, StageRule stages, PathControls controls)
     : segments_(std::move(segments)), stages_(stages), controls_(controls) {
@@ -86,7 +96,22 @@ void StressPath::run(Simulation& sim, const StageCallback& on_stage,
   // Servo targets carry over from segment to segment; they start at the present plate stresses.
   progress_.target = sim.wall_stresses();
   sample(sim, 0, Branch::loading, progress_.target);
+  if (stages_.at_start) raise_start_stage(sim, on_stage, after_stage);
   advance(sim, on_stage, after_stage);
+}
+
+void StressPath::raise_start_stage(Simulation& sim, const StageCallback& on_stage,
+                                   const ResumePointCallback& after_stage) {
+  if (on_stage) {
+    StageEvent ev;
+    ev.stage = progress_.stage;
+    ev.segment = 0;
+    ev.segment_spec = &segments_[0];
+    ev.sample = 0;
+    on_stage(sim, ev);
+  }
+  ++progress_.stage;
+  if (after_stage) after_stage(sim);
 }
 
 void StressPath::resume(Simulation& sim, const StageCallback& on_stage,
@@ -155,6 +180,11 @@ void refuse_beyond_budget(const Segment& seg, const Vec3& target, double dt) {
   if (drive.mode == AxisMode::strain_rate && drive.strain_rate != 0.0 && is_set(seg.until_strain))
     consider(std::abs(seg.until_strain) / (std::abs(drive.strain_rate) * dt), d, "strain_rate",
              drive.strain_rate, "/s", "to until_strain", seg.until_strain);
+  if (seg.until_steps > 0)
+    consider(static_cast<double>(seg.until_steps), d, "until_steps", 0.0, "", "steps",
+             static_cast<double>(seg.until_steps));
+  if (is_set(seg.until_time))
+    consider(seg.until_time / dt, d, "until_time", seg.until_time, "s", "at dt", dt);
   if (steps > static_cast<double>(seg.max_steps)) {
     std::ostringstream os;
     os << "stress path segment '" << seg.name << "' needs about " << steps
@@ -185,10 +215,33 @@ void StressPath::begin_segment(Simulation& sim) {
   p.reversal = Reversal{};
   p.peak = -std::numeric_limits<double>::infinity();
   p.peak_strain = 0.0;
+  // Kinetic over elastic energy needs the energy budget; results do not depend on it.
+  p.restore_energy_off = is_set(seg.quiet_energy_ratio) && !sim.controls().track_energy;
+  if (p.restore_energy_off) sim.controls().track_energy = true;
   apply_controls(sim);
 }
 
-void StressPath::end_segment(const Simulation& sim) {
+bool StressPath::stop_reached(const Simulation& sim, const Segment& seg, bool settled) const {
+  const Progress& p = progress_;
+  const Sample& now = record_.back();
+  const int d = seg.drive_axis;
+  if (!has_own_stop(seg))
+    return settled && sim.unbalanced_force_ratio() < controls_.settle_unbalanced_ratio;
+  if (is_set(seg.until_time) && now.time - record_[p.summary.first_sample].time >= seg.until_time)
+    return true;
+  if (seg.until_steps > 0 && sim.step_count() - p.start_step >= seg.until_steps) return true;
+  if (is_set(seg.quiet_force_ratio) && sim.unbalanced_force_ratio() < seg.quiet_force_ratio)
+    return true;
+  if (is_set(seg.quiet_energy_ratio) && sim.energy().elastic > 0.0 &&
+      sim.kinetic_energy() < seg.quiet_energy_ratio * sim.energy().elastic)
+    return true;
+  if (p.branch != Branch::loading) return false;  // drive-axis criteria on loading only
+  if (is_set(seg.until_strain) && now.strain[d] - p.strain_origin >= seg.until_strain) return true;
+  if (is_set(seg.until_stress) && now.stress[d] >= seg.until_stress) return true;
+  return is_set(seg.past_peak_strain) && now.strain[d] - p.peak_strain >= seg.past_peak_strain;
+}
+
+void StressPath::end_segment(Simulation& sim) {
   Progress& p = progress_;
   const Segment& seg = segments_[p.segment];
   if (p.branch != Branch::loading) {  // the path ended inside a cycle
@@ -199,6 +252,8 @@ void StressPath::end_segment(const Simulation& sim) {
   // Targets of strain-controlled axes carry over as their present stress.
   for (int a = 0; a < 3; ++a)
     if (seg.axes[a].mode != AxisMode::stress) p.target[a] = record_.back().stress[a];
+  if (p.restore_energy_off) sim.controls().track_energy = false;
+  p.restore_energy_off = false;
   p.summary.last_sample = record_.size() - 1;
   p.summary.peak_differential_stress = p.peak;
   p.summary.steps = sim.step_count() - p.start_step;
@@ -309,16 +364,7 @@ void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
         }
       }
 
-      // Stop criteria.
-      if (stress_only) {
-        done = settled && sim.unbalanced_force_ratio() < controls_.settle_unbalanced_ratio;
-      } else if (p.branch == Branch::loading) {
-        if (is_set(seg.until_strain) && now.strain[d] - p.strain_origin >= seg.until_strain)
-          done = true;
-        if (is_set(seg.until_stress) && now.stress[d] >= seg.until_stress) done = true;
-        if (is_set(seg.past_peak_strain) && now.strain[d] - p.peak_strain >= seg.past_peak_strain)
-          done = true;
-      }
+      done = stop_reached(sim, seg, settled);
 
       // Stages.
       const double coordinate = stage_coordinate(now);
@@ -351,7 +397,7 @@ void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
 namespace {
 
 // 1: the first layout.
-constexpr std::uint32_t kPathStateVersion = 2;  // 2: interior strain gauge
+constexpr std::uint32_t kPathStateVersion = 3;  // 2: interior strain gauge; 3: energy switch
 
 void put_summary(ByteWriter& w, const SegmentSummary& s) {
   w.put_string(s.name);
@@ -442,6 +488,7 @@ std::vector<unsigned char> StressPath::save_state() const {
   put_reversal(w, p.reversal);
   w.put(p.peak);
   w.put(p.peak_strain);
+  w.put_bool(p.restore_energy_off);
   gauge_.save(w);
   return out;
 }
@@ -508,6 +555,7 @@ void StressPath::restore_state(const std::vector<unsigned char>& bytes) {
   p.reversal = get_reversal(r);
   p.peak = r.get<double>();
   p.peak_strain = r.get<double>();
+  p.restore_energy_off = r.get_bool();
   StrainGauge gauge = StrainGauge::load(r);
   if (r.remaining() != 0) corrupt("trailing data");
   if (p.segment < 0 || p.segment > static_cast<int>(segments) ||

@@ -6,11 +6,15 @@
 //                      target at a set rate (Pa/s) or jumps (rate 0); or
 //   strain-controlled: both plates move symmetrically at a set strain rate (1/s, compression
 //                      positive; 0 = plates fixed, as the lateral plates of uniaxial compaction).
-// A segment ends when its stop criterion on the driving axis is met: a strain, a stress, a strain
-// past the peak of the differential stress, or — for an all-stress segment — when every target
-// is reached and held (stress within `settle_tolerance`, unbalanced-force ratio below
-// `settle_unbalanced_ratio`). Unload–reload cycles can be inserted on the driving axis of a
-// strain-controlled segment at chosen strains or stresses.
+//   hold:              both plates still (strain rate 0): relaxation at fixed platens.
+// A segment ends when its first stop criterion is met: on the driving axis a strain, a stress or
+// a strain past the peak of the differential stress; on any segment a time or a number of steps
+// since its start, or quiet (unbalanced-force ratio, or kinetic over elastic energy, below a
+// bound); an all-stress segment without any of them ends when every target is reached and held
+// (stress within `settle_tolerance`, unbalanced-force ratio below `settle_unbalanced_ratio`).
+// Unload–reload cycles can be inserted on the driving axis of a strain-controlled segment at
+// chosen strains or stresses. Stress targets ramp from the stresses the plates carry when the
+// path starts (and, for an axis that was strain-controlled, when the segment starts).
 //
 // The path samples the plate stresses and strains every `sample_interval` steps (the record the
 // static moduli are fitted on) and raises a stage every Δε or Δσ, calling a callback with the
@@ -53,6 +57,7 @@ struct AxisProgram {
     return {AxisMode::stress, stress, rate, 0.0};
   }
   static AxisProgram strain(double rate) { return {AxisMode::strain_rate, 0.0, 0.0, rate}; }
+  static AxisProgram hold() { return strain(0.0); }
 };
 
 // An unload–reload cycle on the driving axis: at the first loading sample where the axis strain
@@ -71,6 +76,12 @@ struct Segment {
   double until_strain = kUnset;      // stop at this drive-axis strain
   double until_stress = kUnset;      // stop at this drive-axis stress
   double past_peak_strain = kUnset;  // stop this far (strain) past the peak differential stress
+  double until_time = kUnset;        // stop this long (s) after the segment's start
+  std::int64_t until_steps = 0;      // stop this many steps after its start (0: not set)
+  // Quiet: stop once the unbalanced-force ratio, or the kinetic over the elastic energy (the
+  // path tracks energy during such a segment), is below the bound.
+  double quiet_force_ratio = kUnset;
+  double quiet_energy_ratio = kUnset;
   std::vector<Cycle> cycles;
   std::int64_t max_steps = 50'000'000;  // a segment that does not end is a failure
 };
@@ -80,7 +91,11 @@ struct Segment {
 struct StageRule {
   enum class Measure : std::uint8_t { strain, stress } measure = Measure::strain;
   double every = 1e-3;
+  bool at_start = false;  // also a stage at the path's start, before anything moves
 };
+
+// The segment names a stop criterion of its own (else an all-stress segment ends settled).
+bool has_own_stop(const Segment& s);
 
 struct PathControls {
   int sample_interval = 20;          // steps between record samples
@@ -195,15 +210,19 @@ class StressPath {
     Reversal reversal;
     double peak = -std::numeric_limits<double>::infinity();  // differential stress, loading
     double peak_strain = 0.0;
+    bool restore_energy_off = false;  // tracking switched on for a quiet-by-energy stop
   };
 
   void sample(Simulation& sim, int segment, Branch branch, const Vec3& target);
   void advance(Simulation& sim, const StageCallback& on_stage,
                const ResumePointCallback& after_stage);
   void begin_segment(Simulation& sim);
-  void end_segment(const Simulation& sim);
+  void end_segment(Simulation& sim);
   void apply_controls(Simulation& sim) const;
   double stage_coordinate(const Sample& s) const;
+  bool stop_reached(const Simulation& sim, const Segment& seg, bool settled) const;
+  void raise_start_stage(Simulation& sim, const StageCallback& on_stage,
+                         const ResumePointCallback& after_stage);
 
   std::vector<Segment> segments_;
   StageRule stages_;

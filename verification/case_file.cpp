@@ -111,7 +111,13 @@ dem::WallLaw stiff_platen() {
 
 namespace {
 
-dem::AxisProgram read_axis(const ConfigSection& s) {
+// An axis of a general segment: `hold` (plates still), {strain_rate: ..} or {stress: ..,
+// stress_rate: ..}.
+dem::AxisProgram read_axis(const ConfigSection& segment, const char* axis) {
+  if (!segment.is_section(axis)) {
+    if (segment.choice(axis, {"hold"}) == "hold") return dem::AxisProgram::hold();
+  }
+  const ConfigSection s = segment.section(axis);
   if (s.has("strain_rate")) {
     const double rate = strain_rate(s, "strain_rate", Bounds{});
     s.reject_unknown_keys();
@@ -149,6 +155,22 @@ void read_stops(const ConfigSection& s, dem::Segment& seg) {
   if (s.has("past_peak_strain"))
     seg.past_peak_strain =
         s.quantity("past_peak_strain", Dimension::dimensionless, Bounds::positive());
+  if (s.has("until_time"))
+    seg.until_time = s.quantity("until_time", Dimension::time, Bounds::positive());
+  if (s.has("until_steps")) seg.until_steps = s.integer("until_steps", 1, 1'000'000'000'000L);
+  if (auto q = s.optional_section("until_quiet")) {
+    if (q->has("unbalanced_force_ratio") == q->has("kinetic_energy_ratio"))
+      q->fail("unbalanced_force_ratio",
+              "give exactly one of unbalanced_force_ratio, kinetic_energy_ratio (kinetic over "
+              "elastic energy)");
+    if (q->has("unbalanced_force_ratio"))
+      seg.quiet_force_ratio =
+          q->quantity("unbalanced_force_ratio", Dimension::dimensionless, Bounds::open_unit());
+    else
+      seg.quiet_energy_ratio =
+          q->quantity("kinetic_energy_ratio", Dimension::dimensionless, Bounds::open_unit());
+    q->reject_unknown_keys();
+  }
   seg.cycles = read_cycles(s);
 }
 
@@ -159,17 +181,17 @@ void read_path(const ConfigSection& s, CaseSpec& c) {
       dem::Segment seg;
       seg.name = g.text("name", "segment-" + std::to_string(c.segments.size()));
       const char* axes[3] = {"x", "y", "z"};
-      for (int a = 0; a < 3; ++a) seg.axes[a] = read_axis(g.section(axes[a]));
+      for (int a = 0; a < 3; ++a) seg.axes[a] = read_axis(g, axes[a]);
       const std::string drive = g.choice("drive_axis", {"x", "y", "z"}, "z");
       seg.drive_axis = drive[0] - 'x';
       read_stops(g, seg);
       const bool strain_controlled = std::any_of(seg.axes.begin(), seg.axes.end(), [](auto& a) {
         return a.mode == dem::AxisMode::strain_rate;
       });
-      if (strain_controlled && std::isnan(seg.until_strain) && std::isnan(seg.until_stress) &&
-          std::isnan(seg.past_peak_strain))
+      if (strain_controlled && !dem::has_own_stop(seg))
         g.fail("until_strain",
-               "a strain-controlled segment needs until_strain, until_stress or past_peak_strain");
+               "a strain-controlled or hold segment needs a stop (allowed: until_strain, "
+               "until_stress, past_peak_strain, until_time, until_steps, until_quiet)");
       if (!seg.cycles.empty() && seg.axes[seg.drive_axis].mode != dem::AxisMode::strain_rate)
         g.fail("cycles", "unload-reload cycles need a strain-controlled drive axis");
       g.reject_unknown_keys();
@@ -206,13 +228,24 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
   const std::string source = s.choice("source", {"generate", "import"}, "generate");
   c.bond_gap_tolerance = s.quantity("bond_gap_tolerance", Dimension::dimensionless,
                                     c.bond_gap_tolerance, Bounds{0.0, 0.1});
-  c.bond_pairs = s.flag("bonds", c.bond_pairs);
-  if (source == "import") {
+  const bool imported = source == "import";
+  // An imported packing is another code's granular state: unbonded, on its own box, by default.
+  c.bond_pairs = s.flag("bonds", !imported);
+  const char* platens = imported && !c.bond_pairs ? "box" : "touching";
+  c.platens = s.choice("platens", {"touching", "box"}, platens) == "box"
+                  ? dem::PlatenPlacement::box
+                  : dem::PlatenPlacement::touching;
+  if (c.platens == dem::PlatenPlacement::box && c.bond_pairs)
+    s.fail(s.has("platens") ? "platens" : "bonds",
+           "platens: box keeps the specimen's plate load, which pairs bonded at zero force cannot "
+           "carry; set bonds: false, or platens: touching (allowed: touching, box)");
+  if (imported) {
     c.source = CaseSpec::Source::import;
     std::filesystem::path f = s.text("file");
     if (f.is_relative()) f = std::filesystem::path(s.file()).parent_path() / f;
     c.import_file = f.string();
-    c.import_density = s.quantity("density", Dimension::density, 3310.0, Bounds::positive());
+    if (s.has("density"))
+      c.import_density = s.quantity("density", Dimension::density, Bounds::positive());
     if (auto box = s.optional_section("box")) {
       const auto lo = box->quantity_list("lo", Dimension::length);
       const auto hi = box->quantity_list("hi", Dimension::length);
@@ -370,7 +403,10 @@ CaseSpec read_case(const ConfigSection& root) {
                   ? CaseSpec::Control::elastic
                   : CaseSpec::Control::none;
 
+  // An imported state is the first stage (what the specimen carries before anything moves).
+  c.stages.at_start = c.source == CaseSpec::Source::import;
   if (auto st = root.optional_section("stages")) {
+    c.stages.at_start = st->flag("at_start", c.stages.at_start);
     if (st->has("every_strain") == st->has("every_stress"))
       st->fail("every_strain", "give exactly one of every_strain, every_stress");
     if (st->has("every_strain")) {
@@ -382,7 +418,8 @@ CaseSpec read_case(const ConfigSection& root) {
     }
     st->reject_unknown_keys();
   } else if (c.path_type == "hydrostatic") {
-    c.stages = {dem::StageRule::Measure::stress, 1e6};
+    c.stages.measure = dem::StageRule::Measure::stress;
+    c.stages.every = 1e6;
   }
 
   if (auto n = root.optional_section("numerics")) {

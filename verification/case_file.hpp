@@ -17,7 +17,11 @@
 //     bonds: true                 # false: an unbonded pack (the law's unbonded state)
 //     genesis: {stress: 0.1 MPa, friction: 0, tune_friction: false, compaction_stress: 3 MPa,
 //               timestep_scale: 2, unbalanced_force_ratio: 0.01, floater_iterations: 2}
-//   #  source: import, file: packing.txt (x y z r per line, metres), density: 2650 kg/m3
+//   #  source: import, file: packing.txt (x y z r [vx vy vz [wx wy wz]] per line, SI),
+//   #  density: 2650 kg/m3 (else the file header's), box: {lo: [..], hi: [..]} (else the
+//   #  header's); an import defaults to bonds: false and platens: box (the plates start on the
+//   #  box and carry the file's overlaps); platens: touching places them as after genesis (no
+//   #  wall force at the start, the only placement for bonds: true)
 //   law: {name: li-fjaer, s_t: 5 MPa}     # li-fjaer | hertz-mindlin | linear, + its parameters
 //   wall_law: {name: hertz-mindlin}
 //   path:
@@ -27,7 +31,8 @@
 //     strain_rate: 0.2 /s
 //     until_strain: 0.015
 //     cycles: [{at_strain: 0.004, unload_by: 3 MPa}]
-//   stages: {every_strain: 0.001}  # or every_stress: 1 MPa
+//   stages: {every_strain: 0.001}  # or every_stress: 1 MPa; at_start: true (default for
+//                                  # imports): also a stage before anything moves
 //   numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
 //   strain_slice: {nx: 20, nz: 40, radius_diameters: 2.5}  # Fig 16, per segment; nx: 0 = off
 //   probes:                        # dynamic probes at stages (verification/dynamic_probe.hpp)
@@ -46,8 +51,13 @@
 //     elastic_tangent: true        # the relaxed 6×6 stiffness too (dem/elastic_stiffness.hpp)
 //     elastic_boundary_layer: 0 mm  # its clamped layer's depth; 0: 1.5 mean diameters
 //
-// A general path lists segments; each axis x, y, z is {stress: .., stress_rate: ..} or
-// {strain_rate: ..}, with drive_axis, until_strain / until_stress / past_peak_strain and cycles.
+// A general path lists segments; each axis x, y, z is {stress: .., stress_rate: ..},
+// {strain_rate: ..} or hold (plates still), with drive_axis, cycles and the stops until_strain /
+// until_stress / past_peak_strain (drive axis), until_time (e.g. 2 ms), until_steps and
+// until_quiet: {unbalanced_force_ratio: 1e-3} or {kinetic_energy_ratio: 1e-6} (kinetic over
+// elastic energy); the first one met ends the segment. A relaxation stage, e.g.:
+//     - {name: settle, x: hold, y: hold, z: hold, until_quiet: {unbalanced_force_ratio: 1e-3},
+//        until_time: 5 ms}
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -68,9 +78,12 @@ struct CaseSpec {
   // Specimen.
   enum class Source { generate, import } source = Source::generate;
   dem::GenesisParams genesis;
-  std::string import_file;            // resolved relative to the case file
-  std::optional<AxisBox> import_box;  // else from the file header or the spheres
-  double import_density = 3310.0;
+  std::string import_file;               // resolved relative to the case file
+  std::optional<AxisBox> import_box;     // else from the file header or the spheres
+  std::optional<double> import_density;  // else the file header's, else 3310 kg/m³
+  // specimen.platens: touching (genesis: no wall force at the start) or box (the specimen's box:
+  // an imported packing keeps the stresses it was left at). Default: box for unbonded imports.
+  dem::PlatenPlacement platens = dem::PlatenPlacement::touching;
   // Laws.
   dem::PairLaw pair_law;
   dem::WallLaw wall_law;

@@ -81,11 +81,14 @@ int primary_axis(const std::vector<int>& axes) {
 dem::Specimen import_specimen(const CaseSpec& spec) {
   const SphereSet set = read_sphere_file(spec.import_file, spec.import_box);
   dem::Specimen s;
-  s.density = spec.import_density;
+  s.density = spec.import_density.value_or(set.density.value_or(3310.0));
   for (std::size_t i = 0; i < set.size(); ++i) {
     s.position.emplace_back(set.x[i], set.y[i], set.z[i]);
     s.radius.push_back(set.r[i]);
   }
+  for (const auto& v : set.velocity) s.velocity.emplace_back(v[0], v[1], v[2]);
+  for (const auto& w : set.spin) s.spin.emplace_back(w[0], w[1], w[2]);
+  s.platens = spec.platens;
   for (int a = 0; a < 3; ++a) {
     s.box.lo[a] = set.box.lo[a];
     s.box.hi[a] = set.box.hi[a];
@@ -509,17 +512,10 @@ dem::Simulation case_simulation(const dem::Specimen& specimen, const CaseSpec& s
                                 int* bonds) {
   double r_min = std::numeric_limits<double>::infinity();
   for (double r : specimen.radius) r_min = std::min(r_min, r);
-  dem::Simulation sim = [&] {
-    if (spec.bond_pairs)
-      return dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law,
-                                         spec.bond_gap_tolerance * r_min, bonds);
-    // Hertz–Mindlin has no bond() hook: placed with it, nothing is bonded.
-    const dem::Simulation placed = dem::make_bonded_simulation(
-        specimen, dem::LawChoice<dem::HertzMindlinLaw>{}, spec.wall_law, 0.0, bonds);
-    dem::Model model = placed.model();
-    model.pair_law = spec.pair_law;
-    return dem::Simulation(std::move(model), specimen.position);
-  }();
+  // A negative gap tolerance bonds nothing: the law's unbonded pack.
+  const double gap = spec.bond_pairs ? spec.bond_gap_tolerance * r_min : -1.0;
+  dem::Simulation sim =
+      dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law, gap, bonds);
   sim.set_threads(threads);
   sim.controls().local_damping = spec.local_damping;
   sim.controls().track_energy = false;
@@ -559,6 +555,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     specimen = cached_specimen(options.cache, spec.specimen_hash, spec.specimen_description, g,
                                &generated);
     log(generated ? "specimen generated and cached" : "specimen from the cache");
+    specimen.platens = spec.platens;
   } else {
     specimen = import_specimen(spec);
   }
@@ -1000,6 +997,8 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         {"hash", specimen_cache_entry("", spec.specimen_hash).string()},
         {"from_cache", run.specimen_from_cache},
         {"count", specimen.radius.size()},
+        {"density_kg_m3", specimen.density},
+        {"platens", specimen.platens == dem::PlatenPlacement::box ? "box" : "touching"},
         {"porosity", st.porosity},
         {"coordination", st.coordination},
         {"mechanical_coordination", st.mechanical_coordination},
@@ -1051,6 +1050,8 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   write_picks(rows, options.out / c::kPicksFile);
   record.write(options.out / "record.csv");
   dem::write_cracks_vtu(sim.crack_log(), (options.out / "cracks.vtu").string());
+  // The end state, for `grainwave export` and for inspection (dem/snapshot.cpp).
+  sim.save_snapshot(options.out / kFinalStateFile);
   write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
   if (failure) throw *failure;
   // Completed: the results are all written, the checkpoint is no longer needed.

@@ -13,6 +13,7 @@
 //   DIR/cracks.vtu    every bond failure (eq 9) of the run
 //   DIR/strain_slice_<segment>_<name>.{vtu,csv}  Fig 16's local volumetric strain in the mid
 //                     ZOX slice over each segment
+//   DIR/final-state.snapshot  the engine's state at the end (grainwave export reads it)
 //   DIR/summary.json  genesis statistics, bonds, cracks by mode, per-segment peak, E_50 / ν_50,
 //                     inertial number, probe count and cost, checkpoint count, size and cost,
 //                     steps, the final engine state hash, wall times
@@ -34,6 +35,8 @@
 #include "verification/case_file.hpp"
 
 namespace grainwave::verification {
+
+inline constexpr const char* kFinalStateFile = "final-state.snapshot";
 
 struct RunOptions {
   std::filesystem::path out;    // results folder of the case

@@ -117,6 +117,10 @@ bool ConfigSection::has(std::string_view key) const {
   return static_cast<bool>(node_[std::string(key)]);
 }
 
+bool ConfigSection::is_section(std::string_view key) const {
+  return has(key) && node_[std::string(key)].IsMap();
+}
+
 int ConfigSection::line() const {
   const YAML::Mark m = node_.Mark();
   return m.is_null() ? 0 : m.line + 1;

@@ -53,6 +53,8 @@ class ConfigSection {
   static ConfigSection load_string(const std::string& text, const std::string& name);
 
   bool has(std::string_view key) const;
+  // The key is present and holds a section (a map), not a scalar or a list.
+  bool is_section(std::string_view key) const;
   // Quantities with units ("10 MPa"); a bare number is SI.
   double quantity(std::string_view key, Dimension dimension, Bounds bounds = {}) const;
   double quantity(std::string_view key, Dimension dimension, double fallback,

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string_view>
+
+#include "verification/atomic_file.hpp"
 
 namespace grainwave::verification {
 namespace {
@@ -33,6 +36,110 @@ bool parse_double(std::string_view token, double& value) {
   return ec == std::errc() && ptr == token.data() + token.size();
 }
 
+// The header `# L .. | xlo .. zhi .., N .., density ..` (key–value pairs); a comment whose
+// pairs do not parse is free text.
+void read_header(std::string_view comment, const std::string& path, std::size_t line_no,
+                 SphereSet& s) {
+  static constexpr std::array<const char*, 6> kFaces{"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+  std::array<std::optional<double>, 6> face;
+  const auto tokens = split(comment);
+  for (std::size_t k = 0; k + 1 < tokens.size(); k += 2) {
+    double v = 0.0;
+    if (!parse_double(tokens[k + 1], v)) break;  // free-text comment, not a header
+    if (tokens[k] == "L") {
+      if (!(v > 0.0) || !std::isfinite(v)) fail(path, line_no, "box edge L must be > 0");
+      s.box.lo = {0, 0, 0};
+      s.box.hi = {v, v, v};
+      s.box_from_file = true;
+    } else if (tokens[k] == "N") {
+      if (!(v >= 1.0) || v != std::floor(v)) fail(path, line_no, "N must be a count >= 1");
+      s.declared_count = static_cast<std::size_t>(v);
+    } else if (tokens[k] == "density") {
+      if (!(v > 0.0) || !std::isfinite(v)) fail(path, line_no, "density must be > 0 (kg/m3)");
+      s.density = v;
+    }
+    for (std::size_t f = 0; f < kFaces.size(); ++f)
+      if (tokens[k] == kFaces[f]) {
+        if (!std::isfinite(v)) fail(path, line_no, std::string(kFaces[f]) + " must be finite");
+        face[f] = v;
+      }
+  }
+  const auto given = std::count_if(face.begin(), face.end(), [](auto& f) { return f.has_value(); });
+  if (given == 0) return;
+  if (given != 6 || s.box_from_file)
+    fail(path, line_no, "a header box needs all of xlo xhi ylo yhi zlo zhi (metres), or L alone");
+  for (int a = 0; a < 3; ++a) {
+    s.box.lo[a] = *face[2 * a];
+    s.box.hi[a] = *face[2 * a + 1];
+  }
+  s.box_from_file = true;
+}
+
+// One sphere line of 4, 7 or 10 numbers, the same count as the file's first sphere line.
+void read_sphere_line(const std::vector<std::string_view>& tokens, const std::string& path,
+                      std::size_t line_no, SphereSet& s) {
+  const std::size_t first =
+      s.r.empty() ? tokens.size() : 4 + 3 * (!s.velocity.empty()) + 3 * (!s.spin.empty());
+  if ((tokens.size() != 4 && tokens.size() != 7 && tokens.size() != 10) || tokens.size() != first) {
+    fail(path, line_no,
+         "expected 4, 7 or 10 columns `x y z r [vx vy vz [wx wy wz]]` (m, m/s, rad/s), the same "
+         "on every line (" +
+             std::to_string(first) + " on the first), found " + std::to_string(tokens.size()));
+  }
+  static constexpr std::array<const char*, 10> kColumn{"x",  "y",  "z",  "r",  "vx",
+                                                       "vy", "vz", "wx", "wy", "wz"};
+  std::array<double, 10> v{};
+  for (std::size_t c = 0; c < tokens.size(); ++c) {
+    if (!parse_double(tokens[c], v[c]) || !std::isfinite(v[c])) {
+      fail(path, line_no,
+           std::string("column ") + kColumn[c] + " is not a finite number: '" +
+               std::string(tokens[c]) + "'");
+    }
+  }
+  if (!(v[3] > 0.0)) fail(path, line_no, "radius must be > 0, got " + std::string(tokens[3]));
+  s.x.push_back(v[0]);
+  s.y.push_back(v[1]);
+  s.z.push_back(v[2]);
+  s.r.push_back(v[3]);
+  if (tokens.size() >= 7) s.velocity.push_back({v[4], v[5], v[6]});
+  if (tokens.size() == 10) s.spin.push_back({v[7], v[8], v[9]});
+}
+
+AxisBox bounding_box(const SphereSet& s) {
+  AxisBox b;
+  b.lo.fill(std::numeric_limits<double>::max());
+  b.hi.fill(-std::numeric_limits<double>::max());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::array<double, 3> c{s.x[i], s.y[i], s.z[i]};
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = std::min(b.lo[a], c[a] - s.r[i]);
+      b.hi[a] = std::max(b.hi[a], c[a] + s.r[i]);
+    }
+  }
+  return b;
+}
+
+// Centres must lie inside the box (spheres may press into a wall, as in a compacted packing).
+void check_inside(const SphereSet& s, const std::vector<std::size_t>& line_of,
+                  const std::string& path) {
+  for (int a = 0; a < 3; ++a) {
+    if (!(s.box.hi[a] > s.box.lo[a]))
+      throw SphereFileError(path + ": box has zero or negative size");
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::array<double, 3> c{s.x[i], s.y[i], s.z[i]};
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] < s.box.lo[a] || c[a] > s.box.hi[a]) {
+        std::ostringstream msg;
+        msg << "sphere " << i + 1 << " has its centre outside the box: "
+            << "xyz"[a] << " = " << c[a] << " not in [" << s.box.lo[a] << ", " << s.box.hi[a]
+            << "]";
+        fail(path, line_of[i], msg.str());
+      }
+    }
+  }
+}
+
 }  // namespace
 
 SphereSet read_sphere_file(const std::string& path, const std::optional<AxisBox>& box) {
@@ -49,48 +156,16 @@ SphereSet read_sphere_file(const std::string& path, const std::optional<AxisBox>
     std::string_view line(text);
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) {
-      // The first comment line may declare the box and count: `# L <edge> N <count> ...`.
       if (!seen_header && s.r.empty()) {
         seen_header = true;
-        const auto tokens = split(line.substr(hash + 1));
-        for (std::size_t k = 0; k + 1 < tokens.size(); k += 2) {
-          double v = 0.0;
-          if (!parse_double(tokens[k + 1], v)) break;  // free-text comment, not a header
-          if (tokens[k] == "L") {
-            if (!(v > 0.0) || !std::isfinite(v)) fail(path, line_no, "box edge L must be > 0");
-            s.box.hi = {v, v, v};
-            s.box_from_file = true;
-          } else if (tokens[k] == "N") {
-            if (!(v >= 1.0) || v != std::floor(v)) fail(path, line_no, "N must be a count >= 1");
-            s.declared_count = static_cast<std::size_t>(v);
-          }
-        }
+        read_header(line.substr(hash + 1), path, line_no, s);
       }
       line = line.substr(0, hash);
     }
     const auto tokens = split(line);
     if (tokens.empty()) continue;
-    if (tokens.size() != 4) {
-      fail(path, line_no,
-           "expected 4 columns `x y z r` (metres), found " + std::to_string(tokens.size()));
-    }
-    std::array<double, 4> v{};
-    for (std::size_t c = 0; c < 4; ++c) {
-      static constexpr std::array<const char*, 4> kColumn{"x", "y", "z", "r"};
-      if (!parse_double(tokens[c], v[c]) || !std::isfinite(v[c])) {
-        fail(path, line_no,
-             std::string("column ") + kColumn[c] + " is not a finite number: '" +
-                 std::string(tokens[c]) + "'");
-      }
-    }
-    if (!(v[3] > 0.0)) {
-      fail(path, line_no, "radius must be > 0, got " + std::string(tokens[3]));
-    }
+    read_sphere_line(tokens, path, line_no, s);
     line_of.push_back(line_no);
-    s.x.push_back(v[0]);
-    s.y.push_back(v[1]);
-    s.z.push_back(v[2]);
-    s.r.push_back(v[3]);
   }
   if (s.r.empty()) throw SphereFileError(path + ": no spheres (expected lines `x y z r`)");
   if (s.declared_count && *s.declared_count != s.r.size()) {
@@ -102,36 +177,29 @@ SphereSet read_sphere_file(const std::string& path, const std::optional<AxisBox>
     s.box = *box;
     s.box_from_file = false;
   } else if (!s.box_from_file) {
-    // No box anywhere: the bounding box of the spheres themselves.
-    s.box.lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-                std::numeric_limits<double>::max()};
-    s.box.hi = {-s.box.lo[0], -s.box.lo[1], -s.box.lo[2]};
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const std::array<double, 3> c{s.x[i], s.y[i], s.z[i]};
-      for (int a = 0; a < 3; ++a) {
-        s.box.lo[a] = std::min(s.box.lo[a], c[a] - s.r[i]);
-        s.box.hi[a] = std::max(s.box.hi[a], c[a] + s.r[i]);
-      }
-    }
+    s.box = bounding_box(s);  // no box anywhere: the spheres' own
   }
-  for (int a = 0; a < 3; ++a) {
-    if (!(s.box.hi[a] > s.box.lo[a]))
-      throw SphereFileError(path + ": box has zero or negative size");
-  }
-  // Centres must lie inside the box (spheres may press into a wall, as in a compacted packing).
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const std::array<double, 3> c{s.x[i], s.y[i], s.z[i]};
-    for (int a = 0; a < 3; ++a) {
-      if (c[a] < s.box.lo[a] || c[a] > s.box.hi[a]) {
-        std::ostringstream msg;
-        msg << "sphere " << i + 1 << " has its centre outside the box: "
-            << "xyz"[a] << " = " << c[a] << " not in [" << s.box.lo[a] << ", " << s.box.hi[a]
-            << "]";
-        fail(path, line_of[i], msg.str());
-      }
-    }
-  }
+  check_inside(s, line_of, path);
   return s;
+}
+
+void write_sphere_file(const std::string& path, const SphereSet& set, double density) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "# xlo " << set.box.lo[0] << " xhi " << set.box.hi[0] << " ylo " << set.box.lo[1] << " yhi "
+     << set.box.hi[1] << " zlo " << set.box.lo[2] << " zhi " << set.box.hi[2] << " N " << set.size()
+     << " density " << density << "\n";
+  os << "# x y z r (m)" << (set.velocity.empty() ? "" : " vx vy vz (m/s)")
+     << (set.spin.empty() ? "" : " wx wy wz (rad/s)") << "\n";
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    os << set.x[i] << ' ' << set.y[i] << ' ' << set.z[i] << ' ' << set.r[i];
+    if (!set.velocity.empty())
+      os << ' ' << set.velocity[i][0] << ' ' << set.velocity[i][1] << ' ' << set.velocity[i][2];
+    if (!set.spin.empty())
+      os << ' ' << set.spin[i][0] << ' ' << set.spin[i][1] << ' ' << set.spin[i][2];
+    os << '\n';
+  }
+  write_file_atomically(path, os.str());
 }
 
 }  // namespace grainwave::verification

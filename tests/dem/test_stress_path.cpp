@@ -188,3 +188,81 @@ TEST(StressPath, RefusesASegmentBeyondItsStepBudgetAtOnce) {
   StressPath crawl({strain}, StageRule{});
   EXPECT_THROW(crawl.run(sim, [](Simulation&, const StageEvent&) {}), std::runtime_error);
 }
+
+// Hold segments and the stops any segment may have: time, steps and quiet.
+namespace {
+
+// The bonded specimen loaded hydrostatically to 2 MPa, then `hold` (plates still) until `stop`.
+StressPath loaded_then_held(const Segment& hold, Simulation& sim, int* stages = nullptr) {
+  StressPath path({hydrostatic_segment(2e6, 2e9), hold},
+                  StageRule{StageRule::Measure::stress, 1e6});
+  path.run(sim, [&](Simulation&, const StageEvent&) {
+    if (stages) ++*stages;
+  });
+  return path;
+}
+
+Segment still(const std::string& name) {
+  Segment s;
+  s.name = name;
+  s.axes = {AxisProgram::hold(), AxisProgram::hold(), AxisProgram::hold()};
+  return s;
+}
+
+}  // namespace
+
+TEST(StressPath, HoldSegmentNeedsAStopAndKeepsThePlatesStill) {
+  Segment hold = still("hold");
+  EXPECT_THROW(StressPath({hold}, StageRule{}), std::invalid_argument);
+  hold.until_steps = 400;
+  Simulation sim = bonded();
+  const StressPath path = loaded_then_held(hold, sim);
+  const SegmentSummary& held = path.summaries()[1];
+  EXPECT_EQ(held.steps, 400);
+  const Sample& a = path.record()[held.first_sample];
+  const Sample& b = path.record()[held.last_sample];
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(a.strain[k], b.strain[k]);  // platens still
+  EXPECT_GT(b.mean_stress(), 1.5e6);                                // the load is held
+}
+
+TEST(StressPath, UntilTimeEndsAHoldAfterItsDuration) {
+  Segment hold = still("hold");
+  hold.until_time = 3e-4;  // s; Δt 1 µs: 300 steps, rounded up to whole samples of 20
+  Simulation sim = bonded();
+  const StressPath path = loaded_then_held(hold, sim);
+  const SegmentSummary& held = path.summaries()[1];
+  const double duration =
+      path.record()[held.last_sample].time - path.record()[held.first_sample].time;
+  EXPECT_GE(duration, 3e-4);
+  EXPECT_LT(duration, 3e-4 + 20 * 1e-6 + 1e-12);
+}
+
+TEST(StressPath, UntilQuietEndsWhenTheForcesOrTheEnergyRatioFallBelowTheBound) {
+  for (const bool by_energy : {false, true}) {
+    Segment hold = still("settle");
+    (by_energy ? hold.quiet_energy_ratio : hold.quiet_force_ratio) = by_energy ? 1e-7 : 1e-3;
+    hold.max_steps = 200'000;
+    Simulation sim = bonded();
+    const StressPath path = loaded_then_held(hold, sim);
+    EXPECT_GT(path.summaries()[1].steps, 0);
+    if (by_energy) {
+      ASSERT_GT(sim.energy().elastic, 0.0);
+      EXPECT_LT(sim.kinetic_energy(), 1e-7 * sim.energy().elastic);
+      EXPECT_FALSE(sim.controls().track_energy);  // switched on for the segment only
+    } else {
+      EXPECT_LT(sim.unbalanced_force_ratio(), 1e-3);
+    }
+  }
+}
+
+TEST(StressPath, StartStageReportsTheStateBeforeAnythingMoves) {
+  Segment hold = still("hold");
+  hold.until_steps = 100;
+  StageRule rule{StageRule::Measure::stress, 1e6, true};
+  Simulation sim = bonded();
+  StressPath path({hold}, rule);
+  std::vector<std::int64_t> steps;
+  path.run(sim, [&](Simulation& s, const StageEvent&) { steps.push_back(s.step_count()); });
+  ASSERT_EQ(steps.size(), 2u);  // the start and the segment's end
+  EXPECT_EQ(steps[0], 0);
+}

@@ -29,3 +29,9 @@ grainwave_test(FILE test_stress_path_resume.cpp LABELS verification LIBS grainwa
 grainwave_test(FILE test_case_resume.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_suite_resume.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_numerics_cases.cpp LABELS verification LIBS grainwave::verification)
+grainwave_test(FILE test_import_state.cpp LABELS verification LIBS grainwave::verification)
+target_compile_definitions(verification_test_import_state PRIVATE
+  GRAINWAVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+grainwave_test(FILE test_specimen_export.cpp LABELS unit LIBS grainwave::verification)
+target_compile_definitions(verification_test_specimen_export PRIVATE
+  GRAINWAVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -78,3 +78,32 @@ TEST(SphereFile, RejectsMalformedLinesWithTheirLineNumber) {
   EXPECT_NE(error_of(write_file("empty.txt", "# nothing\n")).find("no spheres"), std::string::npos);
   EXPECT_NE(error_of("/nonexistent/file.txt").find("cannot open"), std::string::npos);
 }
+
+TEST(SphereFile, ReadsVelocitiesSpinsAndAHeaderBox) {
+  const auto path = write_file("motion.txt",
+                               "# xlo -1 xhi 1 ylo -2 yhi 2 zlo 0 zhi 5 N 2 density 2650\n"
+                               "0 0 1 0.5 1 2 3 4 5 6\n"
+                               "0 1 2 0.5 -1 -2 -3 -4 -5 -6\n");
+  const gv::SphereSet s = gv::read_sphere_file(path);
+  EXPECT_TRUE(s.box_from_file);
+  EXPECT_DOUBLE_EQ(s.box.lo[1], -2.0);
+  EXPECT_DOUBLE_EQ(s.box.hi[2], 5.0);
+  EXPECT_DOUBLE_EQ(*s.density, 2650.0);
+  ASSERT_EQ(s.velocity.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.velocity[1][2], -3.0);
+  EXPECT_DOUBLE_EQ(s.spin[0][0], 4.0);
+  const auto seven = write_file("seven.txt", "0 0 0 1 1 2 3\n");
+  EXPECT_EQ(gv::read_sphere_file(seven).velocity.size(), 1u);
+  EXPECT_TRUE(gv::read_sphere_file(seven).spin.empty());
+}
+
+TEST(SphereFile, RejectsMixedColumnCountsAndPartialHeaderBoxes) {
+  EXPECT_NE(error_of(write_file("mixed.txt", "0 0 0 1 1 2 3\n1 1 1 1\n"))
+                .find("mixed.txt:2: expected 4, 7 or 10 columns"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_file("five.txt", "0 0 0 1 1\n")).find("five.txt:1: expected 4, 7"),
+            std::string::npos);
+  EXPECT_NE(error_of(write_file("half.txt", "# xlo 0 xhi 1\n0.5 0.5 0.5 0.1\n"))
+                .find("half.txt:1: a header box needs all of xlo"),
+            std::string::npos);
+}
