@@ -2,9 +2,11 @@
 
 #include <string>
 
-#include "reports/program.hpp"
+#include "verification/program.hpp"
 
 namespace grainwave::reports {
+using verification::ProgramOutput;
+using verification::run_program;
 
 std::string gnuplot_path() {
   return GRAINWAVE_GNUPLOT;

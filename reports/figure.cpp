@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "reports/dependencies.hpp"
-#include "reports/program.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/program.hpp"
 
 namespace grainwave::reports {
+using verification::ProgramOutput;
+using verification::run_program;
 namespace {
 
 // gnuplot strings are single-quoted; a quote inside is doubled.

@@ -41,8 +41,9 @@ double stress_rate(const ConfigSection& s, const std::string& key) {
   }
 }
 
-// "0.2 /s", "0.2/s", "2e-4 /ms" or a bare number (1/s).
-double strain_rate(const ConfigSection& s, const std::string& key, Bounds bounds) {
+}  // namespace
+
+double read_strain_rate(const ConfigSection& s, const std::string& key, Bounds bounds) {
   const std::string text = s.text(key);
   const auto slash = text.rfind('/');
   double rate = 0.0;
@@ -60,6 +61,8 @@ double strain_rate(const ConfigSection& s, const std::string& key, Bounds bounds
   if (!bounds.contains(rate)) s.fail(key, "must be " + bounds.describe() + ", got '" + text + "'");
   return rate;
 }
+
+namespace {
 
 // Reads the parameters of a law section other than `name` into the law choice.
 // `defaults`, where given and of the chosen law, supplies the parameters the section leaves out.
@@ -119,7 +122,7 @@ dem::AxisProgram read_axis(const ConfigSection& segment, const char* axis) {
   }
   const ConfigSection s = segment.section(axis);
   if (s.has("strain_rate")) {
-    const double rate = strain_rate(s, "strain_rate", Bounds{});
+    const double rate = read_strain_rate(s, "strain_rate", Bounds{});
     s.reject_unknown_keys();
     return dem::AxisProgram::strain(rate);
   }
@@ -206,7 +209,7 @@ void read_path(const ConfigSection& s, CaseSpec& c) {
   if (c.path_type == "hydrostatic") {
     c.segments = {dem::hydrostatic_segment(stress, rate)};
   } else {
-    const double srate = strain_rate(s, "strain_rate", Bounds::positive());
+    const double srate = read_strain_rate(s, "strain_rate", Bounds::positive());
     dem::Segment seg;
     read_stops(s, seg);
     if (std::isnan(seg.until_strain) && std::isnan(seg.past_peak_strain))

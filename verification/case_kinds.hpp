@@ -38,12 +38,15 @@ CaseKind probe_invariance_case_kind();
 // energy-balance: boundary work = Δ(kinetic + elastic) + damping + friction + viscous losses over
 // a stress path (cross-check 10).
 CaseKind energy_balance_case_kind();
+// peer-comparison: grainwave against LAMMPS or LIGGGHTS from one start state under a
+// strain-controlled path (verification/peer_codes.hpp); skipped when the peer is not installed.
+CaseKind peer_comparison_case_kind();
 
 inline std::vector<CaseKind> all_case_kinds() {
-  return {contact_loops_case_kind(),   lattice_waves_case_kind(), lattice_hydrostatic_case_kind(),
-          lattice_scaling_case_kind(), stress_path_case_kind(),   pack_scaling_case_kind(),
-          determinism_case_kind(),     rate_check_case_kind(),    probe_invariance_case_kind(),
-          energy_balance_case_kind()};
+  return {contact_loops_case_kind(),   lattice_waves_case_kind(),  lattice_hydrostatic_case_kind(),
+          lattice_scaling_case_kind(), stress_path_case_kind(),    pack_scaling_case_kind(),
+          determinism_case_kind(),     rate_check_case_kind(),     probe_invariance_case_kind(),
+          energy_balance_case_kind(),  peer_comparison_case_kind()};
 }
 
 }  // namespace grainwave::verification

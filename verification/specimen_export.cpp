@@ -56,19 +56,19 @@ double run_folder_density(const std::filesystem::path& dir) {
   return specimen["density_kg_m3"].get<double>();
 }
 
-std::string lammps_data(const ExportedSpecimen& e, bool style_hint) {
+std::string lammps_data(const ExportedSpecimen& e, bool lammps) {
   const SphereSet& s = e.spheres;
   const double r_max = *std::max_element(s.r.begin(), s.r.end());
   const double pad = 4.0 * r_max;
   std::string out = fmt::format(
       "grainwave export ({}): platens xlo {:.17g} xhi {:.17g} ylo {:.17g} yhi {:.17g} zlo {:.17g} "
-      "zhi {:.17g} density {:.17g}\n\n{} atoms\n1 atom types\n\n",
+      "zhi {:.17g} density {:.17g}\n\n{} atoms\n{} atom types\n\n",
       e.provenance, s.box.lo[0], s.box.hi[0], s.box.lo[1], s.box.hi[1], s.box.lo[2], s.box.hi[2],
-      e.density, s.size());
+      e.density, s.size(), lammps ? 1 : 2);
   for (int a = 0; a < 3; ++a)
     out += fmt::format("{:.17g} {:.17g} {}lo {}hi\n", s.box.lo[a] - pad, s.box.hi[a] + pad,
                        "xyz"[a], "xyz"[a]);
-  out += style_hint ? "\nAtoms # sphere\n\n" : "\nAtoms\n\n";
+  out += lammps ? "\nAtoms # sphere\n\n" : "\nAtoms\n\n";
   for (std::size_t i = 0; i < s.size(); ++i)
     out += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2.0 * s.r[i],
                        e.density, s.x[i], s.y[i], s.z[i]);
@@ -93,7 +93,8 @@ std::vector<std::string> export_format_names() {
 ExportFormat parse_export_format(const std::string& name) {
   for (std::size_t k = 0; k < kFormats.size(); ++k)
     if (name == kFormats[k]) return static_cast<ExportFormat>(k);
-  throw std::invalid_argument("unknown export format '" + name + "' (allowed: xyzr, lammps, liggghts)");
+  throw std::invalid_argument("unknown export format '" + name +
+                              "' (allowed: xyzr, lammps, liggghts)");
 }
 
 ExportedSpecimen exported_specimen(const std::filesystem::path& source, double density) {
@@ -111,8 +112,8 @@ ExportedSpecimen exported_specimen(const std::filesystem::path& source, double d
   }
   ExportedSpecimen out;
   out.spheres = spheres_of(state);
-  out.provenance = fmt::format("{} at step {}, t = {:.6g} s", snapshot.string(), state.step,
-                               state.time);
+  out.provenance =
+      fmt::format("{} at step {}, t = {:.6g} s", snapshot.string(), state.step, state.time);
   if (density > 0.0) {
     out.density = density;
   } else if (folder) {

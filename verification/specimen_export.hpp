@@ -8,7 +8,9 @@
 //             the plate box enlarged by two largest diameters on every side, so that spheres
 //             pressing into a plate stay inside it; the plate box itself is in the title line
 //             (`platens xlo .. zhi ..`), where an input script places its walls. LAMMPS gets the
-//             `Atoms # sphere` style hint, which LIGGGHTS 3.8 does not read.
+//             `Atoms # sphere` style hint, which LIGGGHTS 3.8 does not read; LIGGGHTS two atom
+//             types, the spheres of type 1 and type 2 free for its mesh walls (a mesh needs a
+//             type of its own for its material properties).
 // Positions and radii are written with 17 significant digits: they read back bitwise.
 #include <filesystem>
 #include <string>

@@ -178,7 +178,7 @@ Suite load_embedded_suite(const std::string& name) {
 
 bool SuiteResult::all_passed() const {
   for (const auto& c : cases) {
-    if (!c.completed) return false;
+    if (!c.completed && !c.skipped) return false;
   }
   for (const auto& c : checks) {
     if (!c.pass()) return false;
@@ -256,6 +256,10 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
         progress.update(sc.name, "running");
         r.measurements = sc.run(ctx);
         r.completed = true;
+      } catch (const CaseSkipped& e) {  // cannot run here (a peer not installed): no checks
+        r.error = e.what();
+        r.skipped = true;
+        progress.line(fmt::format("[{}] {}", sc.name, r.error));
       } catch (const CaseInterrupted& e) {  // SuiteOptions::stop_after_stage: not a failure
         r.error = e.what();
         interrupted = true;
@@ -273,6 +277,7 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
                                                    {"seed", sc.seed},
                                                    {"hash", hash},
                                                    {"status", r.completed   ? "completed"
+                                                              : r.skipped   ? "skipped"
                                                               : interrupted ? "interrupted"
                                                                             : "failed"},
                                                    {"error", r.error},
@@ -296,6 +301,7 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
   for (std::size_t i = 0; i < suite.cases.size(); ++i) {
     const SuiteCase& sc = suite.cases[i];
     const CaseResult& r = result.cases[i];
+    if (r.skipped) continue;
     for (const CheckSpec& spec : sc.checks) {
       Check c;
       c.id = spec.id;
@@ -331,6 +337,7 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
                      {"kind", suite.cases[i].kind},
                      {"seed", suite.cases[i].seed},
                      {"completed", result.cases[i].completed},
+                     {"skipped", result.cases[i].skipped ? result.cases[i].error : ""},
                      {"resumed", result.cases[i].resumed},
                      {"seconds", result.cases[i].seconds}});
   }

@@ -23,6 +23,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,13 @@ struct CaseContext {
   void note(const std::string& message) const {
     if (progress) progress->line("[" + case_name + "] " + message);
   }
+};
+
+// Thrown by a case that cannot run here for a reason outside it (a peer code not installed):
+// the case is reported as skipped, with the message, and its checks are left out.
+class CaseSkipped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // Measurements of one case: quantity name → value (NaN if it could not be measured).
@@ -146,6 +154,7 @@ struct CaseResult {
   std::string name;
   bool completed = false;
   bool resumed = false;  // taken from a previous run
+  bool skipped = false;  // CaseSkipped: `error` says why; its checks are left out
   std::string error;     // why it did not complete
   double seconds = 0.0;
   Measurements measurements;

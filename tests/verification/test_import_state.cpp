@@ -31,8 +31,8 @@ strain_slice: {nx: 0}
 )";
 
 CaseSpec import_case(const std::string& path_yaml) {
-  const std::string text = "name: imported\nspecimen: {source: import, file: " + kPacking +
-                           "}\n" + kLaws + path_yaml;
+  const std::string text =
+      "name: imported\nspecimen: {source: import, file: " + kPacking + "}\n" + kLaws + path_yaml;
   return read_case(ConfigSection::load_string(text, "imported.yaml"));
 }
 

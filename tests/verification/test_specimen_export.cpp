@@ -2,6 +2,7 @@
 // with the same positions and radii — by grainwave always, by the peers where installed.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "verification/peer_codes.hpp"
+#include "verification/program.hpp"
 #include "verification/specimen_export.hpp"
 #include "verification/sphere_file.hpp"
 
@@ -58,4 +61,52 @@ TEST(SpecimenExport, UnknownFormatNamesTheAllowedOnes) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("allowed: xyzr, lammps, liggghts"), std::string::npos);
   }
+}
+
+// Round trip through the peers: each installed peer reads the exported data file and dumps what
+// it holds; positions and radii come back bitwise (17 digits). Skipped for a peer not installed.
+namespace {
+
+std::vector<std::array<double, 4>> peer_reads(Peer peer, const std::filesystem::path& dir) {
+  const bool lammps = peer == Peer::lammps;
+  write_exported_specimen(shipped(), lammps ? ExportFormat::lammps : ExportFormat::liggghts,
+                          dir / "specimen.data");
+  const std::string input =
+      lammps ? "units si\natom_style sphere\natom_modify map array\nboundary f f f\n"
+               "read_data specimen.data\nwrite_dump all custom back.dump id x y z radius modify "
+               "format float %.17g\n"
+             : "units si\natom_style sphere\natom_modify map array sort 0 0.0\nboundary f f f\n"
+               "read_data specimen.data\ndump d all custom 1 back.dump id x y z radius\n"
+               "dump_modify d format \"%d %.17g %.17g %.17g %.17g\"\nrun 0\n";
+  std::ofstream(dir / "in.back") << input;
+  const ProgramOutput out = run_program({peer_executable(peer), "-in", "in.back"}, dir);
+  EXPECT_EQ(out.status, 0) << out.text;
+  std::ifstream in(dir / "back.dump");
+  std::string line;
+  while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {
+  }
+  std::vector<std::array<double, 4>> back(shipped().spheres.size());
+  for (std::size_t id; in >> id && id >= 1 && id <= back.size();)
+    in >> back[id - 1][0] >> back[id - 1][1] >> back[id - 1][2] >> back[id - 1][3];
+  return back;
+}
+
+}  // namespace
+
+TEST(SpecimenExport, LammpsAndLiggghtsReadTheSamePositionsAndRadii) {
+  const SphereSet s = shipped().spheres;
+  int peers = 0;
+  for (Peer peer : {Peer::lammps, Peer::liggghts}) {
+    if (peer_executable(peer).empty()) continue;
+    ++peers;
+    const auto back =
+        peer_reads(peer, fresh_dir(std::string("grainwave-test-back-") + peer_name(peer)));
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      ASSERT_EQ(back[i][0], s.x[i]) << peer_name(peer) << " sphere " << i;
+      ASSERT_EQ(back[i][1], s.y[i]);
+      ASSERT_EQ(back[i][2], s.z[i]);
+      ASSERT_EQ(back[i][3], s.r[i]);
+    }
+  }
+  if (peers == 0) GTEST_SKIP() << "neither lmp (Debian lammps) nor liggghts is installed";
 }

@@ -36,8 +36,7 @@ const Registration kExport{
       auto format = std::make_shared<std::string>("xyzr");
       auto out = std::make_shared<std::string>();
       auto density = std::make_shared<std::string>();
-      sub.add_option("source", *source, "a `grainwave run` folder or a snapshot file")
-          ->required();
+      sub.add_option("source", *source, "a `grainwave run` folder or a snapshot file")->required();
       sub.add_option("--format", *format, "xyzr (grainwave), lammps or liggghts (data files)")
           ->check(CLI::IsMember(gv::export_format_names()));
       sub.add_option("--out", *out,

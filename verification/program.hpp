@@ -1,12 +1,12 @@
 #pragma once
-// Running an external program (gnuplot) without a shell: the argument vector goes to
-// posix_spawn as it is, so quotes, spaces, `$`, newlines or non-ASCII in a path are data, never
+// Running an external program (gnuplot, a peer DEM code) without a shell: the argument vector goes
+// to posix_spawn as it is, so quotes, spaces, `$`, newlines or non-ASCII in a path are data, never
 // commands (a results folder received from someone else names folders we do not choose).
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace grainwave::reports {
+namespace grainwave::verification {
 
 // The program's standard output and error (interleaved) and its exit status: the exit code, or
 // −1 if it could not be started or was killed by a signal.
@@ -21,4 +21,4 @@ struct ProgramOutput {
 ProgramOutput run_program(const std::vector<std::string>& argv,
                           const std::filesystem::path& working_dir = {});
 
-}  // namespace grainwave::reports
+}  // namespace grainwave::verification

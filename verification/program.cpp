@@ -1,4 +1,4 @@
-#include "reports/program.hpp"
+#include "verification/program.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -12,7 +12,7 @@
 
 extern char** environ;
 
-namespace grainwave::reports {
+namespace grainwave::verification {
 namespace {
 
 // Owns a posix_spawn_file_actions_t: stdin from /dev/null, stdout and stderr into the pipe's
@@ -91,4 +91,4 @@ ProgramOutput run_program(const std::vector<std::string>& argv,
   return out;
 }
 
-}  // namespace grainwave::reports
+}  // namespace grainwave::verification
