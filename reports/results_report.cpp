@@ -44,6 +44,15 @@ struct FigureRule {
 
 const std::vector<FigureRule>& figure_rules() {
   static const std::vector<FigureRule> rules{
+      // verify peers: both codes' plate stresses on one figure (verification/peer_codes.hpp).
+      {"plates",
+       "Plate stresses of grainwave and the peer code (lines of a colour pair: same plate)",
+       "strain",
+       {"sigma_z_grainwave_MPa", "sigma_z_peer_MPa", "sigma_x_grainwave_MPa", "sigma_x_peer_MPa"},
+       {},
+       "plate stress (MPa)",
+       "",
+       "curves"},
       {"stress_strain",
        "Axial stress vs axial and lateral strain (Fig 10)",
        col::kEpsZ,

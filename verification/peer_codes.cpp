@@ -17,7 +17,8 @@ namespace grainwave::verification {
 namespace {
 
 // Both inputs take every number from -var on the command line. Plates: xlo xhi ylo yhi zlo zhi.
-constexpr const char* kLammpsInput = R"(# grainwave peers: LAMMPS, Hertz-Mindlin between six moving plates
+constexpr const char* kLammpsInput =
+    R"(# grainwave peers: LAMMPS, Hertz-Mindlin between six moving plates
 units si
 atom_style sphere
 atom_modify map array
@@ -64,7 +65,8 @@ run ${steps}
 write_dump all custom ${dump} id x y z radius modify format float %.17g
 )";
 
-constexpr const char* kLiggghtsInput = R"(# grainwave peers: LIGGGHTS, Hertz-Mindlin between six moving plates
+constexpr const char* kLiggghtsInput =
+    R"(# grainwave peers: LIGGGHTS, Hertz-Mindlin between six moving plates
 units si
 hard_particles yes
 atom_style sphere
@@ -119,9 +121,11 @@ std::string plate_stl(int axis, double at, const AxisBox& box, double half) {
   const double u0 = box.lo[b] - half, u1 = box.hi[b] + half;
   const double v0 = box.lo[c] - half, v1 = box.hi[c] + half;
   std::string s = "solid plate\n";
-  for (const auto& tri : {std::array<std::string, 3>{corner(u0, v0), corner(u1, v0), corner(u1, v1)},
-                          std::array<std::string, 3>{corner(u0, v0), corner(u1, v1), corner(u0, v1)}})
-    s += "  facet normal 0 0 0\n   outer loop\n" + tri[0] + tri[1] + tri[2] + "   endloop\n  endfacet\n";
+  for (const auto& tri :
+       {std::array<std::string, 3>{corner(u0, v0), corner(u1, v0), corner(u1, v1)},
+        std::array<std::string, 3>{corner(u0, v0), corner(u1, v1), corner(u0, v1)}})
+    s += "  facet normal 0 0 0\n   outer loop\n" + tri[0] + tri[1] + tri[2] +
+         "   endloop\n  endfacet\n";
   return s + "endsolid plate\n";
 }
 
@@ -130,12 +134,25 @@ std::vector<std::string> variables(Peer peer, const PeerSetup& s) {
   const double nu = s.poisson_ratio;
   // LAMMPS's plates take E* = E/(2(1 − ν)): E/(1 + ν) gives them the particles' E/(2(1 − ν²)).
   const double wall_e = peer == Peer::lammps ? s.youngs_modulus / (1.0 + nu) : s.youngs_modulus;
-  const std::vector<std::pair<const char*, double>> values{
-      {"skin", s.skin}, {"E", s.youngs_modulus}, {"Ew", wall_e}, {"e", s.restitution},
-      {"nu", nu}, {"mu", s.grain_friction}, {"muw", s.platen_friction}, {"dt", s.timestep},
-      {"xlo", b.lo[0]}, {"xhi", b.hi[0]}, {"ylo", b.lo[1]}, {"yhi", b.hi[1]}, {"zlo", b.lo[2]},
-      {"zhi", b.hi[2]}, {"vx", s.plate_speed[0]}, {"vy", s.plate_speed[1]},
-      {"vz", s.plate_speed[2]}, {"every", double(s.every)}, {"steps", double(s.steps)}};
+  const std::vector<std::pair<const char*, double>> values{{"skin", s.skin},
+                                                           {"E", s.youngs_modulus},
+                                                           {"Ew", wall_e},
+                                                           {"e", s.restitution},
+                                                           {"nu", nu},
+                                                           {"mu", s.grain_friction},
+                                                           {"muw", s.platen_friction},
+                                                           {"dt", s.timestep},
+                                                           {"xlo", b.lo[0]},
+                                                           {"xhi", b.hi[0]},
+                                                           {"ylo", b.lo[1]},
+                                                           {"yhi", b.hi[1]},
+                                                           {"zlo", b.lo[2]},
+                                                           {"zhi", b.hi[2]},
+                                                           {"vx", s.plate_speed[0]},
+                                                           {"vy", s.plate_speed[1]},
+                                                           {"vz", s.plate_speed[2]},
+                                                           {"every", double(s.every)},
+                                                           {"steps", double(s.steps)}};
   std::vector<std::string> args;
   for (const auto& [name, v] : values) {
     args.insert(args.end(), {"-var", name, fmt::format("{:.17g}", v)});
@@ -186,8 +203,8 @@ void read_dump(const std::filesystem::path& file, std::size_t n, PeerRun& run) {
 }
 
 void write_inputs(Peer peer, const PeerSetup& s, const std::filesystem::path& dir) {
-  write_exported_specimen(s.start, peer == Peer::lammps ? ExportFormat::lammps
-                                                        : ExportFormat::liggghts,
+  write_exported_specimen(s.start,
+                          peer == Peer::lammps ? ExportFormat::lammps : ExportFormat::liggghts,
                           dir / "specimen.data");
   write_file_atomically(dir / "in.peer", peer == Peer::lammps ? kLammpsInput : kLiggghtsInput);
   if (peer != Peer::liggghts) return;
@@ -238,7 +255,8 @@ PeerRun run_peer(Peer peer, const PeerSetup& setup, const std::filesystem::path&
   PeerRun run;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   write_file_atomically(dir / "screen.peer", out.text);
-  const std::string tail = out.text.size() > 2000 ? out.text.substr(out.text.size() - 2000) : out.text;
+  const std::string tail =
+      out.text.size() > 2000 ? out.text.substr(out.text.size() - 2000) : out.text;
   if (out.status != 0)
     throw std::runtime_error(fmt::format("{} exited with {}: {}", exe, out.status, tail));
   read_thermo(out.text, setup, run);
@@ -256,7 +274,8 @@ std::array<double, 3> plate_stress(const PeerSetup& setup, const std::array<doub
   std::array<double, 3> length{}, stress{};
   for (int a = 0; a < 3; ++a) length[a] = b.hi[a] - b.lo[a] - 2.0 * setup.plate_speed[a] * time;
   for (int a = 0; a < 3; ++a)
-    stress[a] = 0.5 * (force[2 * a] + force[2 * a + 1]) / (length[(a + 1) % 3] * length[(a + 2) % 3]);
+    stress[a] =
+        0.5 * (force[2 * a] + force[2 * a + 1]) / (length[(a + 1) % 3] * length[(a + 2) % 3]);
   return stress;
 }
 

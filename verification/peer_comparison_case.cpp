@@ -98,7 +98,8 @@ PeerSetup peer_setup(const PeerCase& c, const ExportedSpecimen& start) {
     const double length = start.spheres.box.hi[a] - start.spheres.box.lo[a];
     s.plate_speed[a] = (c.isotropic || a == 2) ? 0.5 * c.strain_rate * length : 0.0;
   }
-  const auto total = static_cast<std::int64_t>(std::ceil(c.until_strain / c.strain_rate / c.timestep));
+  const auto total =
+      static_cast<std::int64_t>(std::ceil(c.until_strain / c.strain_rate / c.timestep));
   s.every = static_cast<int>(std::max<std::int64_t>(1, total / c.samples));
   s.steps = static_cast<std::int64_t>(s.every) * c.samples;
   return s;
@@ -168,7 +169,8 @@ EndState end_state(const PeerSetup& s, const PeerRun& run) {
       const double overlap = run.radius[i] + run.radius[j] - std::sqrt(d2);
       if (overlap <= 0.0) continue;
       ++contacts;
-      out.elastic_energy += energy(run.radius[i] * run.radius[j] / (run.radius[i] + run.radius[j]), overlap);
+      out.elastic_energy +=
+          energy(run.radius[i] * run.radius[j] / (run.radius[i] + run.radius[j]), overlap);
     }
   const double t = s.steps * s.timestep;
   const AxisBox& b = s.start.spheres.box;
@@ -185,8 +187,9 @@ EndState end_state(const PeerSetup& s, const PeerRun& run) {
 Measurements compare(const PeerCase& c, const PeerSetup& s, const PeerRun& gw, const PeerRun& peer,
                      const std::filesystem::path& dir) {
   double axial = 0.0, lateral = 0.0;
-  std::string csv = "strain,sigma_x_grainwave_MPa,sigma_y_grainwave_MPa,sigma_z_grainwave_MPa,"
-                    "sigma_x_peer_MPa,sigma_y_peer_MPa,sigma_z_peer_MPa\n";
+  std::string csv =
+      "strain,sigma_x_grainwave_MPa,sigma_y_grainwave_MPa,sigma_z_grainwave_MPa,"
+      "sigma_x_peer_MPa,sigma_y_peer_MPa,sigma_z_peer_MPa\n";
   std::array<double, 3> g{}, p{};
   for (std::size_t k = 0; k < gw.step.size(); ++k) {
     const double t = gw.step[k] * s.timestep;
@@ -194,9 +197,9 @@ Measurements compare(const PeerCase& c, const PeerSetup& s, const PeerRun& gw, c
     p = plate_stress(s, peer.wall_force[k], t);
     axial = std::max(axial, std::abs(p[2] / g[2] - 1.0));
     lateral = std::max(lateral, std::abs((p[0] + p[1]) / (g[0] + g[1]) - 1.0));
-    csv += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-                       c.strain_rate * t, g[0] / 1e6, g[1] / 1e6, g[2] / 1e6, p[0] / 1e6,
-                       p[1] / 1e6, p[2] / 1e6);
+    csv +=
+        fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", c.strain_rate * t,
+                    g[0] / 1e6, g[1] / 1e6, g[2] / 1e6, p[0] / 1e6, p[1] / 1e6, p[2] / 1e6);
   }
   write_file_atomically(dir / "curves.csv", csv);
   const EndState ge = end_state(s, gw), pe = end_state(s, peer);
@@ -226,7 +229,8 @@ PeerCase read_peer_case(const ConfigSection& c) {
     c.fail("case", "peer-comparison needs hertz-mindlin for law and wall_law (the peers' law)");
   p.isotropic = c.choice("path", {"uniaxial-strain", "isotropic"}) == "isotropic";
   p.strain_rate = read_strain_rate(c, "strain_rate", Bounds::positive());
-  p.until_strain = c.quantity("until_strain", Dimension::dimensionless, p.until_strain, Bounds{0.0, 0.05, true, true});
+  p.until_strain = c.quantity("until_strain", Dimension::dimensionless, p.until_strain,
+                              Bounds{0.0, 0.05, true, true});
   p.timestep = c.quantity("timestep", Dimension::time, p.timestep, Bounds::positive());
   p.samples = static_cast<int>(c.integer("samples", p.samples, 2, 10'000));
   return p;
@@ -237,13 +241,22 @@ PeerCase read_peer_case(const ConfigSection& c) {
 CaseKind peer_comparison_case_kind() {
   CaseKind kind;
   kind.name = "peer-comparison";
-  kind.summary = "grainwave against LAMMPS or LIGGGHTS from one start state: plate stresses, "
-                 "coordination, elastic energy";
-  kind.quantities = {"stress_difference_axial", "stress_difference_lateral",
-                     "coordination_difference", "elastic_energy_difference",
-                     "axial_stress_end_MPa", "peer_axial_stress_end_MPa", "coordination_end",
-                     "peer_coordination_end", "elastic_energy_end_J", "peer_elastic_energy_end_J",
-                     "grainwave_seconds", "peer_seconds", "steps"};
+  kind.summary =
+      "grainwave against LAMMPS or LIGGGHTS from one start state: plate stresses, "
+      "coordination, elastic energy";
+  kind.quantities = {"stress_difference_axial",
+                     "stress_difference_lateral",
+                     "coordination_difference",
+                     "elastic_energy_difference",
+                     "axial_stress_end_MPa",
+                     "peer_axial_stress_end_MPa",
+                     "coordination_end",
+                     "peer_coordination_end",
+                     "elastic_energy_end_J",
+                     "peer_elastic_energy_end_J",
+                     "grainwave_seconds",
+                     "peer_seconds",
+                     "steps"};
   kind.expected_seconds = 40.0;
   kind.warms_up = true;
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
@@ -251,9 +264,10 @@ CaseKind peer_comparison_case_kind() {
     return [p](const CaseContext& ctx) -> Measurements {
       if (peer_executable(p.peer).empty()) {
         if (ctx.warm_up) return {};  // nothing to prepare for a case that will be skipped
-        throw CaseSkipped(fmt::format("{} is not installed: skipped (Debian package {}; "
-                                      "scripts/setup --peers installs it)",
-                                      peer_name(p.peer), peer_package(p.peer)));
+        throw CaseSkipped(
+            fmt::format("{} is not installed: skipped (Debian package {}; "
+                        "scripts/setup --peers installs it)",
+                        peer_name(p.peer), peer_package(p.peer)));
       }
       const dem::Specimen specimen = suite_specimen(p.spec, ctx);
       if (ctx.warm_up) return {};

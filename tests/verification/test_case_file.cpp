@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "verification/case_file.hpp"
@@ -212,4 +213,36 @@ TEST(CaseFile, StrainMeasureIsInteriorOrPlates) {
                              "  scaled_timestep: 1 us\n  gauge_margin_diameters: -1\n"))
                 .key(),
             "numerics.gauge_margin_diameters");
+}
+
+TEST(CaseFile, HoldAxesAndTimeStepsAndQuietStopsAreReadAndValidated) {
+  const std::string hold = R"(specimen: {count: 100}
+path:
+  type: general
+  segments:
+    - {name: settle, x: hold, y: hold, z: hold, until_time: 2 ms, until_steps: 5000,
+       until_quiet: {kinetic_energy_ratio: 1e-6}}
+)";
+  const grainwave::dem::Segment s = parse(hold).segments.at(0);
+  EXPECT_EQ(s.axes[0].mode, grainwave::dem::AxisMode::strain_rate);
+  EXPECT_EQ(s.axes[2].strain_rate, 0.0);
+  EXPECT_DOUBLE_EQ(s.until_time, 2e-3);
+  EXPECT_EQ(s.until_steps, 5000);
+  EXPECT_DOUBLE_EQ(s.quiet_energy_ratio, 1e-6);
+  EXPECT_TRUE(std::isnan(s.quiet_force_ratio));
+
+  const ConfigError sideways = error_of(replace(hold, "x: hold", "x: sideways"));
+  EXPECT_EQ(sideways.key(), "path.segments.0.x");
+  EXPECT_NE(std::string(sideways.what()).find("hold"), std::string::npos);
+  const ConfigError both =
+      error_of(replace(hold, "{kinetic_energy_ratio: 1e-6}",
+                       "{kinetic_energy_ratio: 1e-6, unbalanced_force_ratio: 1e-3}"));
+  EXPECT_NE(std::string(both.what()).find("exactly one of"), std::string::npos);
+  const ConfigError no_stop = error_of(replace(
+      hold,
+      "until_time: 2 ms, until_steps: 5000,\n       until_quiet: {kinetic_energy_ratio: 1e-6}",
+      ""));
+  EXPECT_NE(std::string(no_stop.what()).find("needs a stop"), std::string::npos);
+  const ConfigError bad_time = error_of(replace(hold, "until_time: 2 ms", "until_time: 2 m"));
+  EXPECT_EQ(bad_time.key(), "path.segments.0.until_time");
 }
