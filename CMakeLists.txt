@@ -15,6 +15,7 @@ option(GRAINWAVE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSaniti
 option(GRAINWAVE_NATIVE "Optimise for this machine (-march=native), bench preset" OFF)
 option(GRAINWAVE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRAINWAVE_BUILD_BENCH "Build grainwave-bench" ON)
+option(GRAINWAVE_FUZZ "libFuzzer targets (clang; the fuzz preset, tests/fuzz/README.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GrainwaveDependencies)

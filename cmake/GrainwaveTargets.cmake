@@ -11,6 +11,13 @@ if(GRAINWAVE_SANITIZE)
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(grainwave_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(GRAINWAVE_FUZZ)
+  # Every library instrumented for coverage-guided fuzzing, with the sanitizers that turn silent
+  # corruption into a report; the targets themselves link -fsanitize=fuzzer (tests/fuzz/).
+  target_compile_options(grainwave_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(grainwave_options INTERFACE -fsanitize=address,undefined)
+endif()
 if(GRAINWAVE_NATIVE)
   target_compile_options(grainwave_options INTERFACE -march=native)
 endif()

@@ -8,3 +8,10 @@ option(GRAINWAVE_WITH_LI_FJAER "Register the Li-Fjaer law (dem/li_fjaer_law.hpp)
 if(GRAINWAVE_WITH_LI_FJAER)
   target_compile_definitions(grainwave_dem PUBLIC GRAINWAVE_WITH_LI_FJAER=1)
 endif()
+# The AVX-512 kernels carry `#pragma GCC target`, which clang (the fuzz preset) does not honour:
+# there the same target features come from the command line, for these files only (the CPU is
+# still checked at run time before they are called).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set_source_files_properties(batch_hertz_mindlin.cpp batch_li_fjaer.cpp batch_particle_step.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx512bw")
+endif()

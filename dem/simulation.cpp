@@ -158,26 +158,29 @@ void Simulation::rebuild_neighbours() {
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   }
+  // Cells per axis, counted in doubles (a cloud spread over 1e100 m must not overflow an int).
   std::array<int, 3> dims;
   std::int64_t total = 1;
-  for (int a = 0; a < 3; ++a) {
-    dims[a] = std::max(1, static_cast<int>((hi[a] - lo[a]) / cell) + 1);
-    total *= dims[a];
-  }
-  // A sparse, spread-out cloud would make a huge grid; coarsen (still correct, just slower).
   double cell_size = cell;
-  while (total > 8 * static_cast<std::int64_t>(n) + 64) {
-    cell_size *= 2.0;
+  auto count_cells = [&] {
     total = 1;
     for (int a = 0; a < 3; ++a) {
-      dims[a] = std::max(1, static_cast<int>((hi[a] - lo[a]) / cell_size) + 1);
+      const double cells = std::floor((hi[a] - lo[a]) / cell_size) + 1.0;
+      dims[a] = static_cast<int>(std::clamp(cells, 1.0, double(1 << 20)));
       total *= dims[a];
     }
+  };
+  count_cells();
+  // A sparse, spread-out cloud would make a huge grid; coarsen (still correct, just slower).
+  while (total > 8 * static_cast<std::int64_t>(n) + 64) {
+    cell_size *= 2.0;
+    count_cells();
   }
   auto cell_of = [&](const Vec3& x) {
     std::array<int, 3> c;
     for (int a = 0; a < 3; ++a)
-      c[a] = std::clamp(static_cast<int>((x[a] - lo[a]) / cell_size), 0, dims[a] - 1);
+      c[a] = static_cast<int>(
+          std::clamp(std::floor((x[a] - lo[a]) / cell_size), 0.0, double(dims[a] - 1)));
     return c;
   };
   auto linear = [&](const std::array<int, 3>& c) {

@@ -247,6 +247,10 @@ struct SnapshotSpheres {
 // Throws SnapshotError for a file that is not a readable snapshot of this build's format.
 SnapshotSpheres read_snapshot_spheres(const Snapshot& snapshot);
 SnapshotSpheres read_snapshot_spheres(const std::filesystem::path& file);
+// A snapshot of `payload` with a valid header and checksum, and the payload of one (tests and
+// fuzzing: an edited state re-sealed, as a careless or hostile edit would leave it).
+Snapshot seal_snapshot(const std::vector<unsigned char>& payload, std::uint64_t model_hash);
+std::vector<unsigned char> snapshot_payload(const Snapshot& snapshot);  // SnapshotError if bad
 
 // One contact as seen from outside (ids, not indices).
 struct ContactInfo {

@@ -5,6 +5,8 @@
 //   payload | u64 checksum of the payload
 // The payload is every State field in a fixed order (arrays as u64 count + raw elements) plus the
 // last step's per-contact forces, so measurements right after a restore equal those before.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <type_traits>
@@ -50,6 +52,82 @@ std::uint64_t hash_bytes(const unsigned char* data, std::size_t size,
 template <class T>
 void hash_value(std::uint64_t& h, const T& v) {
   h = hash_bytes(reinterpret_cast<const unsigned char*>(&v), sizeof(T), h);
+}
+
+// A CSR start array over n rows and `count` entries: 0 first, non-decreasing, count last.
+bool valid_starts(const std::vector<std::int32_t>& start, std::size_t count) {
+  if (start.empty() || start.front() != 0 || static_cast<std::size_t>(start.back()) != count)
+    return false;
+  return std::is_sorted(start.begin(), start.end());
+}
+
+// Index arrays the engine follows without checking (a checksum re-sealed after an edit passes
+// every size check): ids a permutation, contact lists well-formed, partners and walls in range.
+std::string index_problem(const State& st) {
+  const std::size_t n = st.id.size(), pairs = st.pair_j.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto id = st.id[k];
+    if (id < 0 || static_cast<std::size_t>(id) >= n ||
+        st.index_of[static_cast<std::size_t>(id)] != static_cast<std::int32_t>(k))
+      return "particle ids and indices are not a permutation (index " + std::to_string(k) + ")";
+  }
+  if (!valid_starts(st.pair_start, pairs)) return "pair contact starts are not a CSR index";
+  if (!valid_starts(st.incoming_start, pairs)) return "incoming contact starts are not a CSR index";
+  if (!valid_starts(st.wall_start, st.wall_of.size()))
+    return "wall contact starts are not a CSR index";
+  for (std::size_t i = 0; i < n; ++i)
+    for (auto k = st.pair_start[i]; k < st.pair_start[i + 1]; ++k) {
+      const auto j = st.pair_j[static_cast<std::size_t>(k)];
+      if (j < 0 || static_cast<std::size_t>(j) >= n || static_cast<std::size_t>(j) == i)
+        return "pair slot " + std::to_string(k) + " has partner " + std::to_string(j);
+    }
+  std::vector<std::uint8_t> listed(pairs, 0);
+  for (std::size_t j = 0; j < n; ++j)
+    for (auto q = st.incoming_start[j]; q < st.incoming_start[j + 1]; ++q) {
+      const auto k = st.incoming_slot[static_cast<std::size_t>(q)];
+      if (k < 0 || static_cast<std::size_t>(k) >= pairs || listed[static_cast<std::size_t>(k)] ||
+          st.pair_j[static_cast<std::size_t>(k)] != static_cast<std::int32_t>(j))
+        return "incoming contact list entry " + std::to_string(q) + " is wrong";
+      listed[static_cast<std::size_t>(k)] = 1;
+    }
+  for (std::uint8_t w : st.wall_of)
+    if (w >= kWallCount) return "a wall contact names wall " + std::to_string(w);
+  return {};
+}
+
+// Values the integrator divides by or steps with.
+std::string numeric_problem(const State& st) {
+  for (std::size_t i = 0; i < st.mass.size(); ++i)
+    if (!(st.mass[i] > 0.0) || !std::isfinite(st.mass[i]) || !std::isfinite(st.inverse_mass[i]) ||
+        !std::isfinite(st.inverse_inertia[i]) || !(st.radius[i] > 0.0) ||
+        !std::isfinite(st.radius[i]))
+      return "particle " + std::to_string(i) + " has a mass or radius that is not finite and > 0";
+  for (std::size_t i = 0; i < st.position.size(); ++i)
+    if (!st.position[i].allFinite() || !st.velocity[i].allFinite() || !st.spin[i].allFinite())
+      return "particle " + std::to_string(i) + " has a position or velocity that is not finite";
+  const Controls& c = st.controls;
+  constexpr std::int64_t kCounterLimit = std::int64_t{1} << 62;  // steps a run can count
+  if (st.step < 0 || st.step > kCounterLimit || st.rebuilds < 0 || st.rebuilds > kCounterLimit ||
+      !std::isfinite(st.time))
+    return "a step count or time out of range";
+  if (c.timestep_interval < 1) return "timestep_interval below 1";
+  for (double v : {st.dt, st.first_auto_dt, c.fixed_timestep, c.scaled_timestep, c.min_timestep})
+    if (!(v >= 0.0) || !std::isfinite(v)) return "a time step that is not finite and >= 0";
+  for (const WallControl& w : st.wall_control)
+    if (static_cast<std::uint8_t>(w.mode) > static_cast<std::uint8_t>(WallMode::servo))
+      return "a wall control mode out of range";
+  for (std::uint16_t g : st.group_of)
+    if (g > st.groups.size()) return "a particle in group " + std::to_string(g) + " of none";
+  for (const GroupState& g : st.groups)
+    for (auto id : g.ids)
+      if (id < 0 || static_cast<std::size_t>(id) >= st.id.size())
+        return "a group lists particle " + std::to_string(id);
+  return {};
+}
+
+std::string structural_problem(const State& st) {
+  if (std::string why = index_problem(st); !why.empty()) return why;
+  return numeric_problem(st);
 }
 
 }  // namespace
@@ -335,6 +413,8 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
       std::visit([&](const auto& a) { return a.history.size() == pairs; }, st.pair_history) &&
       std::visit([&](const auto& a) { return a.history.size() == walls; }, st.wall_history);
   if (!ok) throw SnapshotError("snapshot does not match this model (array sizes differ)");
+  if (const std::string why = structural_problem(st); !why.empty())
+    throw SnapshotError("snapshot is corrupt: " + why);
   state_ = std::move(st);
   wall_force_on_wall_ = std::move(wall_force);
   wall_kn_ = std::move(wall_kn);
@@ -360,7 +440,10 @@ std::uint64_t Simulation::state_hash() const {
 Snapshot Simulation::snapshot() const {
   std::vector<unsigned char> payload;
   serialize(payload);
-  const std::uint64_t model_hash = model_.hash();
+  return seal_snapshot(payload, model_.hash());
+}
+
+Snapshot seal_snapshot(const std::vector<unsigned char>& payload, std::uint64_t model_hash) {
   const std::uint64_t payload_size = payload.size();
   const std::uint64_t checksum = hash_bytes(payload.data(), payload.size());
   Snapshot s;
@@ -429,6 +512,11 @@ void skip_history(ByteReader& r) {
 }
 
 }  // namespace
+
+std::vector<unsigned char> snapshot_payload(const Snapshot& snapshot) {
+  const Payload p = checked_payload(snapshot);
+  return {p.data, p.data + p.size};
+}
 
 void Simulation::restore(const Snapshot& snapshot) {
   const Payload p = checked_payload(snapshot);

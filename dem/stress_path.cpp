@@ -189,7 +189,9 @@ void refuse_beyond_budget(const Segment& seg, const Vec3& target, double dt) {
     std::ostringstream os;
     os << "stress path segment '" << seg.name << "' needs about " << steps
        << " steps at Δt = " << dt << " s (" << why.str() << "), beyond its budget of "
-       << seg.max_steps << " steps; raise the rate";
+       << seg.max_steps
+       << " steps; raise the rate, or the budget (numerics.max_steps_per_segment, "
+          "grainwave run --max-steps)";
     throw std::runtime_error(os.str());
   }
 }
@@ -216,6 +218,8 @@ void StressPath::begin_segment(Simulation& sim) {
   p.peak = -std::numeric_limits<double>::infinity();
   p.peak_strain = 0.0;
   // Kinetic over elastic energy needs the energy budget; results do not depend on it.
+  p.stall_best = std::numeric_limits<double>::infinity();
+  p.stall_since = sim.step_count();
   p.restore_energy_off = is_set(seg.quiet_energy_ratio) && !sim.controls().track_energy;
   if (p.restore_energy_off) sim.controls().track_energy = true;
   apply_controls(sim);
@@ -239,6 +243,49 @@ bool StressPath::stop_reached(const Simulation& sim, const Segment& seg, bool se
   if (is_set(seg.until_strain) && now.strain[d] - p.strain_origin >= seg.until_strain) return true;
   if (is_set(seg.until_stress) && now.stress[d] >= seg.until_stress) return true;
   return is_set(seg.past_peak_strain) && now.strain[d] - p.peak_strain >= seg.past_peak_strain;
+}
+
+void StressPath::check_stall(const Simulation& sim, const Segment& seg, double servo_error) {
+  Progress& p = progress_;
+  if (!all_stress(seg) || has_own_stop(seg)) return;  // only segments that wait to settle
+  for (int a = 0; a < 3; ++a)
+    if (p.target[a] != seg.axes[a].stress) return;  // still ramping: the ramp is progress
+  // How far from settled: both the servo error and the unbalanced forces must fall below their
+  // bounds; progress is this distance falling.
+  const double ratio = sim.unbalanced_force_ratio();
+  const double distance =
+      std::max(servo_error / controls_.settle_tolerance, ratio / controls_.settle_unbalanced_ratio);
+  if (distance < 0.99 * p.stall_best) {
+    p.stall_best = distance;
+    p.stall_since = sim.step_count();
+    return;
+  }
+  if (sim.step_count() - p.stall_since <= controls_.stall_steps) return;
+  const Vec3 stress = sim.wall_stresses();
+  std::ostringstream os;
+  os << "stress path segment '" << seg.name << "' stalled: for " << controls_.stall_steps
+     << " steps neither its servo error (" << servo_error << ", settled below "
+     << controls_.settle_tolerance << ") nor its unbalanced-force ratio (" << ratio << ", below "
+     << controls_.settle_unbalanced_ratio << ") came closer (plate stresses " << stress[0] << ", "
+     << stress[1] << ", " << stress[2] << " Pa against targets " << p.target[0] << ", "
+     << p.target[1] << ", " << p.target[2]
+     << " Pa); the plates cannot reach the targets (servo_max_velocity "
+     << controls_.servo_max_velocity << " m/s, servo_relaxation " << controls_.servo_relaxation
+     << ")";
+  throw std::runtime_error(os.str());
+}
+
+// At a reversal: the unloading must end while the plates still press on the specimen.
+void StressPath::check_cycle_reachable(const Segment& seg) const {
+  const Progress& p = progress_;
+  const Cycle& c = seg.cycles[p.next_cycle];
+  if (c.unload_by < p.reversal_stress) return;
+  std::ostringstream os;
+  os << "stress path segment '" << seg.name << "', cycle " << p.next_cycle + 1 << ": unload_by "
+     << c.unload_by << " Pa is not below the drive-axis stress at the reversal ("
+     << p.reversal_stress << " Pa): the plates would leave the specimen before the unloading "
+     << "ends; give a smaller unload_by";
+  throw std::runtime_error(os.str());
 }
 
 void StressPath::end_segment(Simulation& sim) {
@@ -326,6 +373,7 @@ void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
         if (p.target[a] != program.stress || err > controls_.settle_tolerance) settled = false;
       }
       p.servo_error_since_stage = std::max(p.servo_error_since_stage, servo_error);
+      check_stall(sim, seg, servo_error);
       p.summary.max_servo_error = std::max(p.summary.max_servo_error, servo_error);
 
       // Peak of the differential stress on loading branches.
@@ -346,6 +394,7 @@ void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
             p.branch = Branch::unloading;
             p.reversal_strain = now.strain[d];
             p.reversal_stress = now.stress[d];
+            check_cycle_reachable(seg);
             p.reversal = Reversal{si, record_.size() - 1, 0, 0};
             record_.back().branch = Branch::unloading;
             apply_controls(sim);
@@ -397,7 +446,8 @@ void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
 namespace {
 
 // 1: the first layout.
-constexpr std::uint32_t kPathStateVersion = 3;  // 2: interior strain gauge; 3: energy switch
+// 2: interior strain gauge; 3: energy switch; 4: stall detection
+constexpr std::uint32_t kPathStateVersion = 4;
 
 void put_summary(ByteWriter& w, const SegmentSummary& s) {
   w.put_string(s.name);
@@ -489,6 +539,8 @@ std::vector<unsigned char> StressPath::save_state() const {
   w.put(p.peak);
   w.put(p.peak_strain);
   w.put_bool(p.restore_energy_off);
+  w.put(p.stall_best);
+  w.put(p.stall_since);
   gauge_.save(w);
   return out;
 }
@@ -556,6 +608,8 @@ void StressPath::restore_state(const std::vector<unsigned char>& bytes) {
   p.peak = r.get<double>();
   p.peak_strain = r.get<double>();
   p.restore_energy_off = r.get_bool();
+  p.stall_best = r.get<double>();
+  p.stall_since = r.get<std::int64_t>();
   StrainGauge gauge = StrainGauge::load(r);
   if (r.remaining() != 0) corrupt("trailing data");
   if (p.segment < 0 || p.segment > static_cast<int>(segments) ||

@@ -104,6 +104,11 @@ struct PathControls {
   double settle_tolerance = 0.005;   // all-stress segments: |σ − target| / target
   double settle_unbalanced_ratio = 1e-2;
   double servo_error_floor = 1e5;  // Pa: relative servo errors use max(|target|, this)
+  // A settling segment whose targets are reached but which has not come 1 % closer to settled
+  // (servo error over settle_tolerance, unbalanced-force ratio over its bound, the larger) for
+  // this many steps has stalled (e.g. plates capped at a negligible speed): a failure naming the
+  // segment and both quantities, not a run to max_steps.
+  std::int64_t stall_steps = 500'000;
   // Interior strain gauge: particles at least this far inside every plate at the start of the
   // path (m); unset: no gauge (Sample::gauge_strain NaN).
   double gauge_margin = kUnset;
@@ -211,6 +216,9 @@ class StressPath {
     double peak = -std::numeric_limits<double>::infinity();  // differential stress, loading
     double peak_strain = 0.0;
     bool restore_energy_off = false;  // tracking switched on for a quiet-by-energy stop
+    // Stall detection of a settling segment: its closest approach to settled, and when.
+    double stall_best = std::numeric_limits<double>::infinity();
+    std::int64_t stall_since = 0;
   };
 
   void sample(Simulation& sim, int segment, Branch branch, const Vec3& target);
@@ -221,6 +229,8 @@ class StressPath {
   void apply_controls(Simulation& sim) const;
   double stage_coordinate(const Sample& s) const;
   bool stop_reached(const Simulation& sim, const Segment& seg, bool settled) const;
+  void check_stall(const Simulation& sim, const Segment& seg, double servo_error);
+  void check_cycle_reachable(const Segment& seg) const;
   void raise_start_stage(Simulation& sim, const StageCallback& on_stage,
                          const ResumePointCallback& after_stage);
 

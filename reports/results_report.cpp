@@ -363,6 +363,30 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
   return section;
 }
 
+// Whether a case folder holds a completed case: a suite's case.json status, else a run's
+// summary.json (written last; a `failure` entry when the run failed), else incomplete.
+struct CaseStatus {
+  std::string word;  // completed, failed, interrupted, skipped, incomplete
+  std::string reason;
+};
+
+CaseStatus case_status(const fs::path& case_dir) {
+  try {
+    if (fs::exists(case_dir / "case.json")) {
+      const auto record = nlohmann::json::parse(read_text_file(case_dir / "case.json"));
+      return {record.value("status", "incomplete"), record.value("error", "")};
+    }
+    if (!fs::exists(case_dir / "summary.json"))
+      return {"incomplete", "no summary.json: the run did not finish"};
+    const nlohmann::json summary = verification::read_summary(case_dir / "summary.json");
+    if (summary.contains("failure") && summary["failure"].is_string())
+      return {"failed", summary["failure"].get<std::string>()};
+    return {"completed", ""};
+  } catch (const std::exception& e) {
+    return {"incomplete", e.what()};
+  }
+}
+
 // The curves behind cross-case checks (DIR/comparisons/<check id>.csv, verification/
 // cross_case_checks.hpp): each drawn against its first column, e.g. Fjær's predicted E_static
 // beside the DEM's (cross-check 8).
@@ -641,9 +665,31 @@ ReportSummary render_results_report(const fs::path& dir) {
     doc.sections.push_back(std::move(*s));
   if (auto s = comparison_curves_section(dir / "comparisons", figure_dir, summary))
     doc.sections.push_back(std::move(*s));
+  // Cases that did not complete, named at the top: their tables below are partial.
+  std::vector<std::string> unfinished;
+  for (const fs::path& case_dir : cases)
+    if (const CaseStatus st = case_status(case_dir); st.word != "completed")
+      unfinished.push_back(case_dir.filename().string() + " (" + st.word +
+                           (st.reason.empty() ? "" : ": " + st.reason) + ")");
+  if (!unfinished.empty()) {
+    std::string text = fmt::format(
+        "{} of {} cases did not complete; their results below are "
+        "partial or missing:",
+        unfinished.size(), cases.size());
+    for (const std::string& u : unfinished) text += " " + u + ";";
+    text.back() = '.';
+    doc.sections.insert(doc.sections.begin(), Section{"Cases not completed", {Paragraph{text}}});
+  }
   for (const fs::path& case_dir : cases) {
     const std::string name = case_dir.filename().string();
+    const CaseStatus status = case_status(case_dir);
     Section s{"Case " + name, {}};
+    if (status.word != "completed") {
+      s.title += " — " + status.word + ", not completed";
+      s.blocks.push_back(Paragraph{fmt::format(
+          "This case did not complete ({}{}): what follows is what it wrote before it stopped.",
+          status.word, status.reason.empty() ? "" : ": " + status.reason)});
+    }
     std::vector<fs::path> tables;
     for (const auto& entry : fs::directory_iterator(case_dir)) {
       if (entry.is_regular_file() && entry.path().extension() == ".csv")

@@ -7,6 +7,7 @@ add_subdirectory(analytic)
 add_subdirectory(signal)
 add_subdirectory(verification)
 add_subdirectory(reports)
+add_subdirectory(fuzz)
 
 # No shell anywhere in the product (issue 25): the binary's imported calls are checked.
 add_test(NAME NoShell.BinaryImportsNoShellCall

@@ -1,5 +1,7 @@
 #include "verification/case_file.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -15,6 +17,23 @@ namespace grainwave::verification {
 namespace {
 
 const std::vector<std::string> kPathTypes{"hydrostatic", "triaxial", "uniaxial-strain", "general"};
+
+// Plausibility bounds (issue 25): values outside them are not a rock-mechanics test of a granular
+// specimen, and fail hours later as an escaped particle or a segment that never ends.
+// Stresses: a laboratory cell and the engine's servo up to 1 GPa (no sandstone test goes near).
+const Bounds kLabStress{0.0, 1e9, true, false};
+// Strains of stops, cycles and stages: up to 50 % (a DEM specimen is destroyed long before).
+const Bounds kLabStrain{0.0, 0.5, true, false};
+// Grain radii from 1 µm (silt) to 10 cm (ballast); densities of real grains, 100–25 000 kg/m³.
+const Bounds kGrainRadius{1e-6, 0.1};
+const Bounds kGrainDensity{100.0, 25000.0};
+// Probe frequencies: 1 kHz (a wavelength of metres, far beyond any specimen) to 50 MHz (below a
+// 0.1 mm grain at 6 km/s).
+const Bounds kProbeFrequency{1e3, 50e6};
+// Plate speed cap: from 1 nm/s (a 1 cm specimen closes 1 % in a day) to 100 m/s (impact).
+const Bounds kServoSpeed{1e-9, 100.0};
+// The quasi-static time step with density scaling: up to 1 ms.
+const Bounds kScaledStep{0.0, 1e-3, true, false};
 
 std::string trim(std::string s) {
   const auto b = s.find_first_not_of(" \t");
@@ -126,7 +145,7 @@ dem::AxisProgram read_axis(const ConfigSection& segment, const char* axis) {
     s.reject_unknown_keys();
     return dem::AxisProgram::strain(rate);
   }
-  const double stress = s.quantity("stress", Dimension::pressure, Bounds::non_negative());
+  const double stress = s.quantity("stress", Dimension::pressure, Bounds{0.0, kLabStress.hi});
   const double rate = s.has("stress_rate") ? stress_rate(s, "stress_rate") : 0.0;
   s.reject_unknown_keys();
   return dem::AxisProgram::hold_stress(stress, rate);
@@ -140,10 +159,10 @@ std::vector<dem::Cycle> read_cycles(const ConfigSection& s) {
     if (c.has("at_strain") == c.has("at_stress"))
       c.fail("at_strain", "give exactly one of at_strain, at_stress");
     if (c.has("at_strain"))
-      cycle.at_strain = c.quantity("at_strain", Dimension::dimensionless, Bounds::positive());
+      cycle.at_strain = c.quantity("at_strain", Dimension::dimensionless, kLabStrain);
     else
-      cycle.at_stress = c.quantity("at_stress", Dimension::pressure, Bounds::positive());
-    cycle.unload_by = c.quantity("unload_by", Dimension::pressure, Bounds::positive());
+      cycle.at_stress = c.quantity("at_stress", Dimension::pressure, kLabStress);
+    cycle.unload_by = c.quantity("unload_by", Dimension::pressure, kLabStress);
     c.reject_unknown_keys();
     out.push_back(cycle);
   }
@@ -152,12 +171,11 @@ std::vector<dem::Cycle> read_cycles(const ConfigSection& s) {
 
 void read_stops(const ConfigSection& s, dem::Segment& seg) {
   if (s.has("until_strain"))
-    seg.until_strain = s.quantity("until_strain", Dimension::dimensionless, Bounds::positive());
+    seg.until_strain = s.quantity("until_strain", Dimension::dimensionless, kLabStrain);
   if (s.has("until_stress"))
-    seg.until_stress = s.quantity("until_stress", Dimension::pressure, Bounds::positive());
+    seg.until_stress = s.quantity("until_stress", Dimension::pressure, kLabStress);
   if (s.has("past_peak_strain"))
-    seg.past_peak_strain =
-        s.quantity("past_peak_strain", Dimension::dimensionless, Bounds::positive());
+    seg.past_peak_strain = s.quantity("past_peak_strain", Dimension::dimensionless, kLabStrain);
   if (s.has("until_time"))
     seg.until_time = s.quantity("until_time", Dimension::time, Bounds::positive());
   if (s.has("until_steps")) seg.until_steps = s.integer("until_steps", 1, 1'000'000'000'000L);
@@ -175,6 +193,20 @@ void read_stops(const ConfigSection& s, dem::Segment& seg) {
     q->reject_unknown_keys();
   }
   seg.cycles = read_cycles(s);
+  // A cycle the segment ends before would never run (issue 25: it was accepted silently).
+  for (std::size_t k = 0; k < seg.cycles.size(); ++k) {
+    const dem::Cycle& c = seg.cycles[k];
+    if (!std::isnan(c.at_strain) && !std::isnan(seg.until_strain) &&
+        c.at_strain >= seg.until_strain)
+      s.fail("cycles", fmt::format("cycle {} at_strain {} is not before the segment's until_strain "
+                                   "{}: it would never run",
+                                   k + 1, c.at_strain, seg.until_strain));
+    if (!std::isnan(c.at_stress) && !std::isnan(seg.until_stress) &&
+        c.at_stress >= seg.until_stress)
+      s.fail("cycles", fmt::format("cycle {} at_stress {} Pa is not below the segment's "
+                                   "until_stress {} Pa: it would never run",
+                                   k + 1, c.at_stress, seg.until_stress));
+  }
 }
 
 void read_path(const ConfigSection& s, CaseSpec& c) {
@@ -204,7 +236,7 @@ void read_path(const ConfigSection& s, CaseSpec& c) {
     s.reject_unknown_keys();
     return;
   }
-  const double stress = s.quantity("stress", Dimension::pressure, Bounds::positive());
+  const double stress = s.quantity("stress", Dimension::pressure, kLabStress);
   const double rate = stress_rate(s, "stress_rate");
   if (c.path_type == "hydrostatic") {
     c.segments = {dem::hydrostatic_segment(stress, rate)};
@@ -248,7 +280,7 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
     if (f.is_relative()) f = std::filesystem::path(s.file()).parent_path() / f;
     c.import_file = f.string();
     if (s.has("density"))
-      c.import_density = s.quantity("density", Dimension::density, Bounds::positive());
+      c.import_density = s.quantity("density", Dimension::density, kGrainDensity);
     if (auto box = s.optional_section("box")) {
       const auto lo = box->quantity_list("lo", Dimension::length);
       const auto hi = box->quantity_list("hi", Dimension::length);
@@ -268,17 +300,17 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
   }
   dem::GenesisParams& g = c.genesis;
   g.count = static_cast<int>(s.integer("count", g.count, 2, 10'000'000));
-  g.radius_min = s.quantity("radius_min", Dimension::length, g.radius_min, Bounds::positive());
-  g.radius_max = s.quantity("radius_max", Dimension::length, g.radius_max, Bounds::positive());
+  g.radius_min = s.quantity("radius_min", Dimension::length, g.radius_min, kGrainRadius);
+  g.radius_max = s.quantity("radius_max", Dimension::length, g.radius_max, kGrainRadius);
   if (g.radius_min > g.radius_max)
     s.fail(s.has("radius_max") ? "radius_max" : "radius_min",
            "radius_min must not exceed radius_max");
   g.porosity = s.quantity("porosity", Dimension::dimensionless, g.porosity, Bounds::open_unit());
-  g.aspect = s.quantity("aspect", Dimension::dimensionless, g.aspect, Bounds::positive());
-  g.density = s.quantity("density", Dimension::density, g.density, Bounds::positive());
+  g.aspect = s.quantity("aspect", Dimension::dimensionless, g.aspect, Bounds{0.1, 20.0});
+  g.density = s.quantity("density", Dimension::density, g.density, kGrainDensity);
   g.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, 1L << 62));
   if (auto gen = s.optional_section("genesis")) {
-    g.stress = gen->quantity("stress", Dimension::pressure, g.stress, Bounds::positive());
+    g.stress = gen->quantity("stress", Dimension::pressure, g.stress, kLabStress);
     g.normal_stiffness = gen->quantity("normal_stiffness", Dimension::stiffness, g.normal_stiffness,
                                        Bounds::positive());
     g.friction =
@@ -331,10 +363,8 @@ void read_probes(const ConfigSection& s, CaseSpec& c) {
   }
   if (p.axes.empty()) s.fail("axes", "give at least one of x, y, z");
   p.shear_waves = s.flag("shear_waves", p.shear_waves);
-  p.p_frequency =
-      s.quantity("p_frequency", Dimension::frequency, p.p_frequency, Bounds::positive());
-  p.s_frequency =
-      s.quantity("s_frequency", Dimension::frequency, p.s_frequency, Bounds::positive());
+  p.p_frequency = s.quantity("p_frequency", Dimension::frequency, p.p_frequency, kProbeFrequency);
+  p.s_frequency = s.quantity("s_frequency", Dimension::frequency, p.s_frequency, kProbeFrequency);
   p.strain_amplitude = s.quantity("strain_amplitude", Dimension::dimensionless, p.strain_amplitude,
                                   Bounds{0.0, 1e-2, true, false});
   p.quality_factor = s.quantity("quality_factor", Dimension::dimensionless, p.quality_factor,
@@ -414,10 +444,10 @@ CaseSpec read_case(const ConfigSection& root) {
       st->fail("every_strain", "give exactly one of every_strain, every_stress");
     if (st->has("every_strain")) {
       c.stages.measure = dem::StageRule::Measure::strain;
-      c.stages.every = st->quantity("every_strain", Dimension::dimensionless, Bounds::positive());
+      c.stages.every = st->quantity("every_strain", Dimension::dimensionless, kLabStrain);
     } else {
       c.stages.measure = dem::StageRule::Measure::stress;
-      c.stages.every = st->quantity("every_stress", Dimension::pressure, Bounds::positive());
+      c.stages.every = st->quantity("every_stress", Dimension::pressure, kLabStress);
     }
     st->reject_unknown_keys();
   } else if (c.path_type == "hydrostatic") {
@@ -430,15 +460,14 @@ CaseSpec read_case(const ConfigSection& root) {
                                   Bounds{0.0, 1.0, false, true});
     c.density_scaling = n->flag("density_scaling", c.density_scaling);
     c.scaled_timestep =
-        n->quantity("scaled_timestep", Dimension::time, c.scaled_timestep, Bounds::positive());
+        n->quantity("scaled_timestep", Dimension::time, c.scaled_timestep, kScaledStep);
     c.path_controls.sample_interval = static_cast<int>(
         n->integer("sample_interval", c.path_controls.sample_interval, 1, 1'000'000));
     c.path_controls.servo_relaxation =
         n->quantity("servo_relaxation", Dimension::dimensionless, c.path_controls.servo_relaxation,
                     Bounds::open_unit());
-    c.path_controls.servo_max_velocity =
-        n->quantity("servo_max_velocity", Dimension::velocity, c.path_controls.servo_max_velocity,
-                    Bounds::positive());
+    c.path_controls.servo_max_velocity = n->quantity(
+        "servo_max_velocity", Dimension::velocity, c.path_controls.servo_max_velocity, kServoSpeed);
     c.moduli_strain_window = n->quantity("moduli_strain_window", Dimension::dimensionless,
                                          c.moduli_strain_window, Bounds::positive());
     c.moduli_stress_window = n->quantity("moduli_stress_window", Dimension::pressure,
@@ -449,6 +478,12 @@ CaseSpec read_case(const ConfigSection& root) {
     c.strain_measure_line = n->line("strain_measure");  // the section's if not given
     c.gauge_margin_diameters = n->quantity("gauge_margin_diameters", Dimension::dimensionless,
                                            c.gauge_margin_diameters, Bounds::non_negative());
+    // The run budget: a segment needing more steps is refused before it runs, one that takes
+    // more fails; a settling segment that stops coming closer fails after stall_steps.
+    c.max_steps_per_segment =
+        n->integer("max_steps_per_segment", c.max_steps_per_segment, 1, 1'000'000'000'000L);
+    c.path_controls.stall_steps =
+        n->integer("stall_steps", c.path_controls.stall_steps, 1000, 1'000'000'000'000L);
     n->reject_unknown_keys();
   }
   if (auto pr = root.optional_section("probes")) read_probes(*pr, c);
@@ -461,6 +496,7 @@ CaseSpec read_case(const ConfigSection& root) {
     sl->reject_unknown_keys();
   }
   root.reject_unknown_keys();
+  for (dem::Segment& seg : c.segments) seg.max_steps = c.max_steps_per_segment;
   if (c.control == CaseSpec::Control::elastic) (void)elastic_control_spec(c);  // has the switch?
 
   if (c.source == CaseSpec::Source::generate) {

@@ -33,7 +33,8 @@
 //     cycles: [{at_strain: 0.004, unload_by: 3 MPa}]
 //   stages: {every_strain: 0.001}  # or every_stress: 1 MPa; at_start: true (default for
 //                                  # imports): also a stage before anything moves
-//   numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
+//   numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
+//              max_steps_per_segment: 50000000, stall_steps: 500000}  # the run budget
 //   strain_slice: {nx: 20, nz: 40, radius_diameters: 2.5}  # Fig 16, per segment; nx: 0 = off
 //   probes:                        # dynamic probes at stages (verification/dynamic_probe.hpp)
 //     every: 1                     # every n-th stage (the stage at a segment's end always)
@@ -95,6 +96,9 @@ struct CaseSpec {
   double confining_stress = 0.0;  // σ_h for E_50 / ν_50 (triaxial)
   dem::StageRule stages;
   dem::PathControls path_controls;
+  // numerics.max_steps_per_segment (grainwave run --max-steps overrides it): every segment's
+  // budget; numerics.stall_steps is path_controls.stall_steps.
+  std::int64_t max_steps_per_segment = 50'000'000;
   // Numerics.
   double local_damping = 0.7;
   bool density_scaling = true;

@@ -80,6 +80,8 @@ int primary_axis(const std::vector<int>& axes) {
 
 dem::Specimen import_specimen(const CaseSpec& spec) {
   const SphereSet set = read_sphere_file(spec.import_file, spec.import_box);
+  if (const std::string problem = packing_problem(set); !problem.empty())
+    throw SphereFileError(spec.import_file + ": " + problem);
   dem::Specimen s;
   s.density = spec.import_density.value_or(set.density.value_or(3310.0));
   for (std::size_t i = 0; i < set.size(); ++i) {
@@ -280,7 +282,7 @@ std::vector<std::pair<std::string, double>> elastic_cells(const dem::ElasticStif
 constexpr char kCheckpointMagic[] = "GRAINWAVE-CASE-CHECKPOINT";
 constexpr std::size_t kCheckpointMagicSize = sizeof(kCheckpointMagic) - 1;
 // 1: the first layout. 2: stage rows carry their picks' verdicts (PickRecord).
-constexpr std::uint32_t kCheckpointVersion = 2;
+constexpr std::uint32_t kCheckpointVersion = 3;  // 3: the outputs written so far
 
 struct CheckpointIdentity {
   std::string config_key;
@@ -304,6 +306,9 @@ struct RunnerState {
   std::vector<dem::Vec3> slice_reference;
   dem::Box slice_box;
   std::vector<std::string> slice_files;
+  // Every file written while the path runs (traces, strain slices), relative to the case folder,
+  // with its checksum: a resume needs them all, unchanged.
+  std::vector<std::pair<std::string, std::uint64_t>> outputs;
   std::vector<StageRow> rows;
 };
 
@@ -428,6 +433,11 @@ std::vector<unsigned char> encode_checkpoint(const CheckpointIdentity& id, const
   w.put(run.slice_box.hi);
   w.put_size(run.slice_files.size());
   for (const std::string& f : run.slice_files) w.put_string(f);
+  w.put_size(run.outputs.size());
+  for (const auto& [name, sum] : run.outputs) {
+    w.put_string(name);
+    w.put(sum);
+  }
   w.put_size(run.rows.size());
   for (const StageRow& row : run.rows) put_row(w, row);
   w.put_bytes(path_state);
@@ -469,6 +479,11 @@ Checkpoint decode_checkpoint(const std::vector<unsigned char>& bytes) {
   run.slice_box.hi = r.get<dem::Vec3>();
   run.slice_files.resize(r.get_size(8));
   for (std::string& f : run.slice_files) f = r.get_string();
+  run.outputs.resize(r.get_size(16));
+  for (auto& [name, sum] : run.outputs) {
+    name = r.get_string();
+    sum = r.get<std::uint64_t>();
+  }
   run.rows.resize(r.get_size(64));
   for (StageRow& row : run.rows) row = get_row(r);
   c.path_state = r.get_bytes();
@@ -491,6 +506,49 @@ std::string identity_mismatch(const CheckpointIdentity& found, const CheckpointI
   if (found.build != want.build)
     return "it was written by " + found.build + ", this is " + want.build;
   return {};
+}
+
+std::uint64_t file_checksum(const std::filesystem::path& file) {
+  const std::vector<unsigned char> bytes = read_bytes(file);
+  return dem::fnv1a_bytes(bytes.data(), bytes.size());
+}
+
+// What a resume would lack: the first output of the earlier sessions that is gone or changed.
+std::string missing_or_changed_output(const RunnerState& run, const std::filesystem::path& out) {
+  for (const auto& [name, sum] : run.outputs) {
+    const std::filesystem::path file = out / name;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) return name + " is missing";
+    if (file_checksum(file) != sum) return name + " has changed since it was written";
+  }
+  return {};
+}
+
+// A fresh start in a folder that holds an earlier run's results: those (only the files this
+// runner writes, never anything else) are removed, so that no trace or strain slice of the earlier
+// run is left beside the new one. Returns how many entries were removed.
+int remove_earlier_outputs(const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  static const std::vector<std::string> kFiles{"stages.csv",   "record.csv", columns::kPicksFile,
+                                               "summary.json", "cracks.vtu", kFinalStateFile,
+                                               "ratios.csv"};
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(out, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool slice =
+        name.starts_with("strain_slice_") && (name.ends_with(".csv") || name.ends_with(".vtu"));
+    // The elastic control's folder cleans itself when the control starts afresh.
+    const bool folder = name == "traces" && entry.is_directory();
+    if (folder)
+      fs::remove_all(entry.path(), ec);
+    else if (slice || std::find(kFiles.begin(), kFiles.end(), name) != kFiles.end())
+      fs::remove(entry.path(), ec);
+    else
+      continue;
+    ++removed;
+  }
+  return removed;
 }
 
 // Leftovers of checkpoint writes that were killed before their rename.
@@ -553,7 +611,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     g.threads = options.threads;
     g.progress = log;
     specimen = cached_specimen(options.cache, spec.specimen_hash, spec.specimen_description, g,
-                               &generated);
+                               &generated, announce);
     log(generated ? "specimen generated and cached" : "specimen from the cache");
     specimen.platens = spec.platens;
   } else {
@@ -610,7 +668,11 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     } else {
       try {
         Checkpoint c = decode_checkpoint(read_bytes(checkpoint));
-        if (const std::string why = identity_mismatch(c.identity, identity); !why.empty()) {
+        std::string why = identity_mismatch(c.identity, identity);
+        if (const std::string lack = missing_or_changed_output(c.runner, options.out);
+            why.empty() && !lack.empty())
+          why = "an output of the earlier run it relies on, " + lack;
+        if (!why.empty()) {
           announce(
               fmt::format("checkpoint {} is not used: {}; {}", checkpoint.string(), why, fresh));
         } else {
@@ -642,6 +704,10 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     log(fmt::format("no checkpoint in {}: case {} starts from the first stage",
                     options.out.string(), spec.name));
   }
+  if (!resumed)
+    if (const int n = remove_earlier_outputs(options.out); n > 0)
+      announce(fmt::format("{}: removed {} results of an earlier run (this one starts afresh)",
+                           options.out.string(), n));
   // Wall times of earlier sessions (a resumed case) plus this one's.
   const auto path_started = Clock::now();
   const double path_seconds_before = run.path_seconds, total_seconds_before = run.total_seconds;
@@ -692,8 +758,10 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                       record_steps, m.probe.timestep));
       if (spec.write_probe_traces) {
         const dem::Vec3 stress = path.record()[ev.sample].stress;
-        write_traces(m, options.out, fmt::format("stage{:03d}", ev.stage),
-                     {stress[0], stress[1], stress[2]});
+        for (const fs::path& file :
+             write_traces(m, options.out, fmt::format("stage{:03d}", ev.stage),
+                          {stress[0], stress[1], stress[2]}))
+          run.outputs.emplace_back(fs::relative(file, options.out).string(), file_checksum(file));
       }
       row.probed = true;
       row.moduli = m.moduli;
@@ -726,6 +794,8 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       dem::write_strain_slice_vtu(slice, options.out / (stem + ".vtu"));
       dem::write_strain_slice_csv(slice, options.out / (stem + ".csv"));
       run.slice_files.push_back(stem + ".csv");
+      for (const char* ext : {".vtu", ".csv"})
+        run.outputs.emplace_back(stem + ext, file_checksum(options.out / (stem + ext)));
       run.slice_reference = dem::positions_by_id(s);
       run.slice_box = s.wall_box();
     }
@@ -1052,6 +1122,17 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   dem::write_cracks_vtu(sim.crack_log(), (options.out / "cracks.vtu").string());
   // The end state, for `grainwave export` and for inspection (dem/snapshot.cpp).
   sim.save_snapshot(options.out / kFinalStateFile);
+  // Every output with its size and checksum (summary.json itself aside).
+  std::vector<std::pair<std::string, std::uint64_t>> outputs = run.outputs;
+  for (const std::string name :
+       {"stages.csv", c::kPicksFile, "record.csv", "cracks.vtu", kFinalStateFile})
+    outputs.emplace_back(name, file_checksum(options.out / name));
+  nlohmann::json listed = nlohmann::json::array();
+  for (const auto& [name, sum] : outputs)
+    listed.push_back({{"file", name},
+                      {"bytes", fs::file_size(options.out / name)},
+                      {"fnv1a", fmt::format("{:016x}", sum)}});
+  summary["outputs"] = listed;
   write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
   if (failure) throw *failure;
   // Completed: the results are all written, the checkpoint is no longer needed.

@@ -160,7 +160,7 @@ std::vector<Check> read_checks(const std::filesystem::path& file) {
   nlohmann::json all;
   try {
     all = nlohmann::json::parse(read_text_file(file));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, or a number beyond a double
     throw std::runtime_error(file.string() + ": not valid JSON: " + e.what());
   }
   if (!all.is_array()) throw std::runtime_error(file.string() + ": expected a list of checks");
@@ -252,6 +252,13 @@ StageTable StageTable::from_csv(const std::string& text, const std::string& sour
     std::string name;
     while (std::getline(header, name, ',')) columns.push_back(name);
   }
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (columns[k].empty() || columns[k].find('"') != std::string::npos)
+      throw std::runtime_error(source + ":" + std::to_string(line_no) + ": column " +
+                               std::to_string(k + 1) + " of the header has " +
+                               (columns[k].empty() ? "no name" : "a quote in its name"));
+  if (columns.empty())
+    throw std::runtime_error(source + ":" + std::to_string(line_no) + ": no columns");
   StageTable t(columns);
   while (next_line()) {
     ++line_no;

@@ -1,10 +1,13 @@
 #include "verification/specimen_cache.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dem/byte_stream.hpp"
 #include "verification/atomic_file.hpp"
 
 namespace grainwave::verification {
@@ -22,6 +25,33 @@ nlohmann::json vec(const dem::Vec3& v) {
 }
 dem::Vec3 vec(const nlohmann::json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
+
+std::string checksum(const std::string& text) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx",
+                static_cast<unsigned long long>(dem::fnv1a_bytes(
+                    reinterpret_cast<const unsigned char*>(text.data()), text.size())));
+  return buf;
+}
+
+// The spheres of specimen.txt, each finite with r > 0; false for anything else.
+bool read_spheres(const std::string& text, dem::Specimen& s) {
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    double x, y, z, r;
+    std::string extra;
+    if (!(in >> x >> y >> z >> r) || (in >> extra)) return false;
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !(r > 0.0) ||
+        !std::isfinite(r))
+      return false;
+    s.position.emplace_back(x, y, z);
+    s.radius.push_back(r);
+  }
+  return true;
 }
 
 }  // namespace
@@ -64,7 +94,8 @@ void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t has
                         {"isotropic_stress", st.isotropic_stress_steps},
                         {"friction_tuning", st.friction_tuning_steps},
                         {"floater_reduction", st.floater_steps}}},
-                      {"size_m", vec(st.size)}};
+                      {"size_m", vec(st.size)},
+                      {"spheres_fnv1a", checksum(spheres.str())}};
   // Spheres first: an entry counts as present only once its genesis.json exists.
   write_file_atomically(dir / "specimen.txt", spheres.str());
   write_file_atomically(dir / "genesis.json", j.dump(2) + "\n");
@@ -72,14 +103,23 @@ void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t has
 
 std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& cache,
                                                   std::uint64_t hash,
-                                                  const std::string& description) {
+                                                  const std::string& description,
+                                                  std::string* why) {
   const auto dir = specimen_cache_entry(cache, hash);
   std::ifstream meta(dir / "genesis.json");
-  std::ifstream spheres(dir / "specimen.txt");
-  if (!meta || !spheres) return std::nullopt;
+  std::ifstream spheres_file(dir / "specimen.txt", std::ios::binary);
+  if (!meta || !spheres_file) return std::nullopt;
+  auto unusable = [&](const std::string& what) -> std::optional<dem::Specimen> {
+    if (why) *why = "specimen cache entry " + dir.string() + " " + what;
+    return std::nullopt;
+  };
+  const std::string text{std::istreambuf_iterator<char>(spheres_file), {}};
   try {
     const nlohmann::json j = nlohmann::json::parse(meta);
-    if (j.at("description").get<std::string>() != description) return std::nullopt;
+    if (j.at("description").get<std::string>() != description)
+      return unusable("was made by another description (a hash collision)");
+    if (j.value("spheres_fnv1a", std::string()) != checksum(text))
+      return unusable("does not match its checksum (edited or damaged, or of an older build)");
     dem::Specimen s;
     s.density = j.at("density").get<double>();
     s.box.lo = vec(j.at("box_lo"));
@@ -102,29 +142,25 @@ std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& c
     st.friction_tuning_steps = phases.at("friction_tuning").get<std::int64_t>();
     st.floater_steps = phases.at("floater_reduction").get<std::int64_t>();
     st.size = vec(j.at("size_m"));
-    std::string line;
-    while (std::getline(spheres, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream in(line);
-      double x, y, z, r;
-      if (!(in >> x >> y >> z >> r)) return std::nullopt;
-      s.position.emplace_back(x, y, z);
-      s.radius.push_back(r);
-    }
-    if (s.radius.size() != j.at("count").get<std::size_t>()) return std::nullopt;
+    if (!read_spheres(text, s)) return unusable("has a sphere line that is not `x y z r`");
+    if (s.radius.size() != j.at("count").get<std::size_t>())
+      return unusable("holds another number of spheres than its genesis.json says");
     return s;
-  } catch (const std::exception&) {
-    return std::nullopt;
+  } catch (const std::exception& e) {
+    return unusable(std::string("cannot be read: ") + e.what());
   }
 }
 
 dem::Specimen cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
                               const std::string& description, const dem::GenesisParams& params,
-                              bool* generated) {
-  if (auto s = load_cached_specimen(cache, hash, description)) {
+                              bool* generated,
+                              const std::function<void(const std::string&)>& announce) {
+  std::string why;
+  if (auto s = load_cached_specimen(cache, hash, description, &why)) {
     if (generated) *generated = false;
     return *s;
   }
+  if (!why.empty() && announce) announce(why + ": generating it again");
   dem::Specimen s = dem::generate_specimen(params);
   store_cached_specimen(cache, hash, description, s);
   if (generated) *generated = true;

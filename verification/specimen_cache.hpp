@@ -5,9 +5,11 @@
 //
 //   CACHE/<16 hex digits>/specimen.txt   x y z r per sphere (%.17g: bitwise round trip), with the
 //                                        box in the header comment
-//   CACHE/<16 hex digits>/genesis.json   the description (checked on load) and the statistics
+//   CACHE/<16 hex digits>/genesis.json   the description (checked on load), the statistics and
+//                                        the checksum of specimen.txt (`spheres_fnv1a`)
 // Files are written atomically; an entry whose description differs from the request (a hash
-// collision) or that fails to parse is regenerated.
+// collision), whose spheres do not match their checksum (an edited or damaged entry) or that fails
+// to parse is not used, and cached_specimen() regenerates it and says why.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -20,16 +22,21 @@ namespace grainwave::verification {
 
 std::filesystem::path specimen_cache_entry(const std::filesystem::path& cache, std::uint64_t hash);
 
+// nullopt if there is no usable entry; `why` (if given) then says what was wrong with one that
+// exists (empty when there is none).
 std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& cache,
                                                   std::uint64_t hash,
-                                                  const std::string& description);
+                                                  const std::string& description,
+                                                  std::string* why = nullptr);
 
 void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
                            const std::string& description, const dem::Specimen& specimen);
 
-// The cached specimen, or a freshly generated one (then stored). `generated` tells which.
+// The cached specimen, or a freshly generated one (then stored). `generated` tells which; an
+// entry that was there but not usable is reported through `announce` before it is replaced.
 dem::Specimen cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
                               const std::string& description, const dem::GenesisParams& params,
-                              bool* generated = nullptr);
+                              bool* generated = nullptr,
+                              const std::function<void(const std::string&)>& announce = {});
 
 }  // namespace grainwave::verification

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string_view>
+#include <utility>
 
 #include "verification/atomic_file.hpp"
 
@@ -52,7 +55,8 @@ void read_header(std::string_view comment, const std::string& path, std::size_t 
       s.box.hi = {v, v, v};
       s.box_from_file = true;
     } else if (tokens[k] == "N") {
-      if (!(v >= 1.0) || v != std::floor(v)) fail(path, line_no, "N must be a count >= 1");
+      if (!(v >= 1.0) || !(v <= 1e9) || v != std::floor(v))
+        fail(path, line_no, "N must be a count from 1 to 1e9");
       s.declared_count = static_cast<std::size_t>(v);
     } else if (tokens[k] == "density") {
       if (!(v > 0.0) || !std::isfinite(v)) fail(path, line_no, "density must be > 0 (kg/m3)");
@@ -181,6 +185,73 @@ SphereSet read_sphere_file(const std::string& path, const std::optional<AxisBox>
   }
   check_inside(s, line_of, path);
   return s;
+}
+
+namespace {
+
+// The first pair (i < j) overlapping by more than `fraction` of the smaller radius, by a cell
+// grid of edge 2 r_max; {-1, -1} if none.
+std::pair<long, long> deep_overlap(const SphereSet& s, double fraction) {
+  const double r_max = *std::max_element(s.r.begin(), s.r.end());
+  const double cell = 2.0 * r_max;
+  std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
+  auto key = [&](std::size_t i) {
+    return std::array<long, 3>{static_cast<long>(std::floor((s.x[i] - s.box.lo[0]) / cell)),
+                               static_cast<long>(std::floor((s.y[i] - s.box.lo[1]) / cell)),
+                               static_cast<long>(std::floor((s.z[i] - s.box.lo[2]) / cell))};
+  };
+  for (std::size_t i = 0; i < s.size(); ++i) grid[key(i)].push_back(i);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto k = key(i);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (std::size_t j : it->second) {
+            if (j <= i) continue;
+            const double d = std::hypot(s.x[i] - s.x[j], s.y[i] - s.y[j], s.z[i] - s.z[j]);
+            if (s.r[i] + s.r[j] - d > fraction * std::min(s.r[i], s.r[j]))
+              return {static_cast<long>(i), static_cast<long>(j)};
+          }
+        }
+  }
+  return {-1, -1};
+}
+
+}  // namespace
+
+std::string packing_problem(const SphereSet& s) {
+  std::ostringstream why;
+  if (s.size() < 10) {
+    why << s.size() << " spheres: a packing between six plates needs at least 10";
+    return why.str();
+  }
+  const double r_max = *std::max_element(s.r.begin(), s.r.end());
+  double box = 1.0, solid = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double edge = s.box.hi[a] - s.box.lo[a];
+    box *= edge;
+    if (edge < 4.0 * r_max) {
+      why << "the box is " << edge << " m along "
+          << "xyz"[a] << ", less than two largest "
+          << "diameters (" << 4.0 * r_max << " m): a planar packing has no interior";
+      return why.str();
+    }
+  }
+  for (double r : s.r) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const auto [i, j] = deep_overlap(s, 0.1);
+  if (i >= 0) {
+    why << "spheres " << i + 1 << " and " << j + 1 << " (in file order) overlap by more than 10 % "
+        << "of the smaller radius: not a packing (overlapping spheres or wrong units?)";
+    return why.str();
+  }
+  if (solid >= box) {
+    why << "the spheres fill more than the box (porosity " << 1.0 - solid / box
+        << "): a box too small for them";
+    return why.str();
+  }
+  return {};
 }
 
 void write_sphere_file(const std::string& path, const SphereSet& set, double density) {

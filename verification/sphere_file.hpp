@@ -43,6 +43,12 @@ class SphereFileError : public std::runtime_error {
 // `box` (if given) takes precedence over the header.
 SphereSet read_sphere_file(const std::string& path, const std::optional<AxisBox>& box = {});
 
+// Why the set is not a packing a stress path can run on, or "" (issue 25: 1–3 spheres,
+// overlapping or planar packings ran, "porosity −0.81"): at least 10 spheres; no pair overlapping
+// by more than 10 % of the smaller radius (a packing's contacts overlap by 1e-4 to 1e-2 r);
+// the spheres' volume inside the box's; every box edge at least two largest diameters.
+std::string packing_problem(const SphereSet& set);
+
 // Writes a sphere file that read_sphere_file() reads back bitwise (%.17g): a header with the box
 // (xlo .. zhi), N and density, then `x y z r` per sphere, with velocity and spin columns when the
 // set has them. Throws std::runtime_error if the file cannot be written.

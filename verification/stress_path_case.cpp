@@ -314,7 +314,7 @@ dem::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx) {
   g.threads = ctx.threads;
   g.progress = [&ctx](const std::string& message) { ctx.report(message); };
   return cached_specimen(suite_specimen_cache(ctx), spec.specimen_hash, spec.specimen_description,
-                         g);
+                         g, nullptr, [&ctx](const std::string& message) { ctx.note(message); });
 }
 
 nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx,

@@ -121,6 +121,7 @@ Suite parse_suite(const ConfigSection& root) {
   for (const CaseKind& k : case_kinds()) kind_names.push_back(k.name);
   std::sort(kind_names.begin(), kind_names.end());
   std::vector<std::string> seen;
+  std::map<std::string, int> check_lines;  // every check id of the suite, with its line
   for (const ConfigSection& c : root.sections("cases")) {
     SuiteCase sc;
     sc.name = c.text("name");
@@ -134,8 +135,13 @@ Suite parse_suite(const ConfigSection& root) {
     sc.seed = static_cast<std::uint64_t>(c.integer("seed", 1, 0, std::numeric_limits<long>::max()));
     const CaseKind& kind = *std::find_if(case_kinds().begin(), case_kinds().end(),
                                          [&](const CaseKind& k) { return k.name == sc.kind; });
-    for (const ConfigSection& check : c.sections("checks"))
+    for (const ConfigSection& check : c.sections("checks")) {
       sc.checks.push_back(parse_check(check, kind));
+      const auto [at, fresh] = check_lines.emplace(sc.checks.back().id, check.line("id"));
+      if (!fresh)
+        check.fail("id", "duplicate check id '" + at->first + "' (first at line " +
+                             std::to_string(at->second) + ")");
+    }
     sc.run = kind.prepare(c);
     sc.expected_seconds = kind.expected_seconds;
     sc.warms_up = kind.warms_up;

@@ -187,3 +187,38 @@ TEST(CliFjaer, CsvTableOfDynamicModuli) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nu_dynamic"), std::string::npos) << r.output;
 }
+
+// A table cell is a plain number in its column's unit, and every row has the header's fields
+// (issue 25: "5 kPa" was read as 5 MPa, "10abc" as 10, an extra field ignored).
+TEST(CliFjaer, TableCellsThatAreNotPlainNumbersOrRowsOfAnotherWidthAreRefused) {
+  struct Bad {
+    const char* row;
+    const char* expect;
+  };
+  for (const Bad& b : {Bad{"5 kPa,10,0.2", "column 'sigma_m_MPa' is '5 kPa', not a plain number"},
+                       Bad{"10abc,10,0.2", "column 'sigma_m_MPa' is '10abc'"},
+                       Bad{"10,10,0.2,7", "line 2: 4 fields, the header has 3"}}) {
+    const std::string csv = testing::TempDir() + "bad_cell.csv";
+    std::ofstream(csv) << "sigma_m_MPa,E_dynamic_GPa,nu_dynamic\n" << b.row << "\n12,11,0.2\n";
+    const Result r =
+        run("fjaer --path hydrostatic --initial-stress '5 MPa' --to '10 MPa' "
+            "--dynamic-table '" +
+            csv + "'");
+    EXPECT_EQ(r.exit_code, 2) << b.row << "\n" << r.output;
+    EXPECT_NE(r.output.find(b.expect), std::string::npos) << b.row << "\n" << r.output;
+  }
+}
+
+// Huge point counts are refused in range words, not after std::bad_alloc (issue 25).
+TEST(CliModels, PointCountsBeyondAMillionAreRefused) {
+  for (const char* args :
+       {"emt --model hertz-mindlin --porosity 0.39 --coordination 5 --grain-shear '41 GPa' "
+        "--grain-poisson 0.1 --pressure 1e6 --pressure-to 3e7 --points 2000000000",
+        "fjaer --path hydrostatic --initial-stress 1e6 --to 1e7 --points 2000000000"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("--points"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("1000000"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
+  }
+}

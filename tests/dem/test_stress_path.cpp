@@ -266,3 +266,38 @@ TEST(StressPath, StartStageReportsTheStateBeforeAnythingMoves) {
   ASSERT_EQ(steps.size(), 2u);  // the start and the segment's end
   EXPECT_EQ(steps[0], 0);
 }
+
+// A run that stops making progress ends naming the segment and what stalled (issue 25).
+TEST(StressPath, SettlingSegmentThatStopsComingCloserFailsAsStalled) {
+  Simulation sim = bonded();
+  PathControls controls;
+  controls.servo_max_velocity = 1e-30;  // m/s: the plates cannot move
+  controls.stall_steps = 2000;
+  StressPath path({hydrostatic_segment(2e6, 0.0)}, StageRule{StageRule::Measure::stress, 1e6},
+                  controls);
+  try {
+    path.run(sim);
+    FAIL() << "a path whose plates cannot move ended";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'hydrostatic' stalled"), std::string::npos) << what;
+    EXPECT_NE(what.find("servo error"), std::string::npos) << what;
+    EXPECT_NE(what.find("servo_max_velocity 1e-30"), std::string::npos) << what;
+  }
+  EXPECT_LT(sim.step_count(), 5000);
+}
+
+TEST(StressPath, CycleThatWouldUnloadBeyondTheStressCarriedIsRefusedAtItsReversal) {
+  Simulation sim = bonded();
+  std::vector<Segment> segments = triaxial_path(1e6, 1e9, 1.0, 0.01);
+  segments[1].cycles.push_back(Cycle{0.001, kUnset, 1e12});  // unload by 1 TPa
+  StressPath path(segments, StageRule{});
+  try {
+    path.run(sim);
+    FAIL() << "the cycle ran";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cycle 1: unload_by 1e+12 Pa is not below"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -35,3 +35,8 @@ target_compile_definitions(verification_test_import_state PRIVATE
 grainwave_test(FILE test_specimen_export.cpp LABELS unit LIBS grainwave::verification)
 target_compile_definitions(verification_test_specimen_export PRIVATE
   GRAINWAVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+grainwave_test(FILE test_specimen_cache.cpp LABELS unit LIBS grainwave::verification)
+grainwave_test(FILE test_folder_lock.cpp LABELS unit LIBS grainwave::verification)
+target_compile_definitions(verification_test_folder_lock PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>"
+  GRAINWAVE_CASES_DIR="${PROJECT_SOURCE_DIR}/verification/cases")
+add_dependencies(verification_test_folder_lock grainwave)

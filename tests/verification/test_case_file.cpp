@@ -128,7 +128,8 @@ TEST(CaseFile, NegativeRadiusNamesFileLineAndKey) {
   const ConfigError e = error_of(replace(kGood, "radius_min: 0.4 mm", "radius_min: -0.4 mm"));
   EXPECT_EQ(e.line(), 4);
   EXPECT_EQ(e.key(), "specimen.radius_min");
-  EXPECT_NE(std::string(e.what()).find("> 0"), std::string::npos);
+  // A grain radius is plausible from 1 µm to 10 cm (issue 25's bounds), so also not below 0.
+  EXPECT_NE(std::string(e.what()).find("must be in [1e-06, 0.1]"), std::string::npos) << e.what();
 }
 
 TEST(CaseFile, MinimumRadiusAboveMaximumNamesTheKey) {
@@ -245,4 +246,41 @@ path:
   EXPECT_NE(std::string(no_stop.what()).find("needs a stop"), std::string::npos);
   const ConfigError bad_time = error_of(replace(hold, "until_time: 2 ms", "until_time: 2 m"));
   EXPECT_EQ(bad_time.key(), "path.segments.0.until_time");
+}
+
+// Values no laboratory test has are refused naming the key, before anything runs (issue 25).
+TEST(CaseFile, ImplausibleValuesAreRefusedNamingTheKeyAndTheRange) {
+  struct Bad {
+    const char* from;
+    const char* to;
+    const char* key;
+  };
+  for (const Bad& b :
+       {Bad{"radius_min: 0.4 mm", "radius_min: 1e300 m", "specimen.radius_min"},
+        Bad{"stress: 2 MPa", "stress: 1e6 MPa", "path.stress"},
+        Bad{"scaled_timestep: 1 us", "scaled_timestep: 1 s", "numerics.scaled_timestep"},
+        Bad{"scaled_timestep: 1 us", "scaled_timestep: 1 us\n  servo_max_velocity: 1e-30 m/s",
+            "numerics.servo_max_velocity"},
+        Bad{"until_strain: 0.01", "until_strain: 5", "path.until_strain"},
+        Bad{"numerics:\n", "probes: {p_frequency: 1000 MHz}\nnumerics:\n", "probes.p_frequency"}}) {
+    const ConfigError e = error_of(replace(kGood, b.from, b.to));
+    EXPECT_EQ(e.key(), b.key) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CaseFile, StepBudgetReachesEverySegment) {
+  const CaseSpec c = parse(replace(kGood, "scaled_timestep: 1 us",
+                                   "scaled_timestep: 1 us\n  max_steps_per_segment: 12345"));
+  ASSERT_EQ(c.segments.size(), 2u);
+  for (const auto& s : c.segments) EXPECT_EQ(s.max_steps, 12345);
+}
+
+TEST(CaseFile, CycleTheSegmentEndsBeforeIsRefused) {
+  const ConfigError e = error_of(replace(kGood, "at_strain: 0.004", "at_strain: 0.02"));
+  EXPECT_EQ(e.key(), "path.cycles");
+  EXPECT_NE(std::string(e.what()).find("cycle 1 at_strain 0.02 is not before the segment's "
+                                       "until_strain 0.01: it would never run"),
+            std::string::npos)
+      << e.what();
 }

@@ -201,6 +201,10 @@ TEST(CaseResume, StoppedAndResumedRunWritesTheUninterruptedResults) {
   nlohmann::json a = without_wall_times(reference), b = without_wall_times(resumed);
   a["specimen"].erase("from_cache");
   b["specimen"].erase("from_cache");
+  // stages.csv carries wall times (compared without them above): its size and checksum differ.
+  for (nlohmann::json* j : {&a, &b})
+    for (auto& output : (*j)["outputs"])
+      if (output["file"] == "stages.csv") output = {{"file", "stages.csv"}};
   EXPECT_EQ(a, b) << a.dump(1) << "\n" << b.dump(1);
   EXPECT_EQ(reference["final_state_hash"], resumed["final_state_hash"]);
   EXPECT_EQ(resumed["checkpoints"]["count"].get<int>(), int(stages.rows()));

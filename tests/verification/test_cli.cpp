@@ -42,6 +42,20 @@ TEST(Cli, UnknownSubcommandOrOptionExitsTwoWithUsage) {
   EXPECT_NE(r.output.find("unknown command 'sweep' (allowed: emt,"), std::string::npos) << r.output;
 }
 
+TEST(Cli, ThreadCountThatIsNotOneIsRefusedInWords) {
+  for (const char* bad : {"abc", "-3", "2.5", "100000"}) {
+    for (const char* command : {"run no-such-case.yaml", "verify contact-laws"}) {
+      const Result r = run(std::string(command) + " --threads " + bad);
+      EXPECT_EQ(r.exit_code, 2) << r.output;
+      EXPECT_NE(
+          r.output.find("is not a thread count: give a whole number from 0 (all cores) to 1024"),
+          std::string::npos)
+          << r.output;
+      EXPECT_EQ(r.output.find("1797693"), std::string::npos) << r.output;
+    }
+  }
+}
+
 // Idle OpenMP threads spin briefly, then sleep, by default (dem/thread_waiting.hpp: long
 // spinning falls off a cliff on a busy machine); a user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT
 // wins, and the rest of the environment reaches the program unchanged.

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "verification/sphere_file.hpp"
@@ -105,5 +106,34 @@ TEST(SphereFile, RejectsMixedColumnCountsAndPartialHeaderBoxes) {
             std::string::npos);
   EXPECT_NE(error_of(write_file("half.txt", "# xlo 0 xhi 1\n0.5 0.5 0.5 0.1\n"))
                 .find("half.txt:1: a header box needs all of xlo"),
+            std::string::npos);
+}
+
+// What is not a packing a stress path can run on is refused, saying why (issue 25).
+TEST(SphereFile, PackingProblemsAreNamed) {
+  auto lattice = [](int n, double spacing, double r) {
+    std::ostringstream os;
+    os << "# xlo 0 xhi " << n * spacing << " ylo 0 yhi " << n * spacing << " zlo 0 zhi "
+       << n * spacing << "\n";
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k)
+          os << (i + 0.5) * spacing << ' ' << (j + 0.5) * spacing << ' ' << (k + 0.5) * spacing
+             << ' ' << r << '\n';
+    return os.str();
+  };
+  const auto ok = gv::read_sphere_file(write_file("lattice.txt", lattice(3, 1.0, 0.5)));
+  EXPECT_EQ(gv::packing_problem(ok), "");
+  const auto few =
+      gv::read_sphere_file(write_file("few.txt", "0.5 0.5 0.5 0.5\n1.5 0.5 0.5 0.5\n"));
+  EXPECT_NE(
+      gv::packing_problem(few).find("2 spheres: a packing between six plates needs at least 10"),
+      std::string::npos);
+  const auto deep = gv::read_sphere_file(write_file("deep.txt", lattice(3, 1.0, 0.7)));
+  EXPECT_NE(gv::packing_problem(deep).find("overlap by more than 10 %"), std::string::npos);
+  std::string flat = "# xlo 0 xhi 20 ylo 0 yhi 20 zlo 0 zhi 1.2\n";
+  for (int i = 0; i < 12; ++i) flat += std::to_string(1.0 + i) + " 1 0.6 0.5\n";
+  EXPECT_NE(gv::packing_problem(gv::read_sphere_file(write_file("flat.txt", flat)))
+                .find("a planar packing has no interior"),
             std::string::npos);
 }

@@ -69,6 +69,11 @@ TEST(Suite, MistakesAreRefusedBeforeAnythingRuns) {
             std::string::npos);
   EXPECT_NE(error_of(replace(kSuite, "  - name: b", "  - name: a")).find("duplicate case name"),
             std::string::npos);
+  // Two checks of one id (issue 25: such a suite ran): refused with both lines.
+  EXPECT_NE(error_of(replace(kSuite, "id: b.normal", "id: a.normal"))
+                .find("duplicate check id 'a.normal' (first at line 8)"),
+            std::string::npos)
+      << error_of(replace(kSuite, "id: b.normal", "id: a.normal"));
   // Case names are folder names inside the results folder: nothing that writes beside, over or
   // outside it.
   for (const std::string bad : {"\"\"", ".", "..", "../../x", "report", "specimens", "a b", "-x"}) {

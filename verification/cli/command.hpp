@@ -21,6 +21,26 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// --threads: a whole number from 0 (all cores) to 1024, said so when it is not (CLI11's own
+// range check prints the largest double).
+inline CLI::Validator thread_count() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        std::size_t used = 0;
+        long n = -1;
+        try {
+          n = std::stol(value, &used);
+        } catch (const std::exception&) {
+        }
+        if (used != value.size() || n < 0 || n > 1024)
+          return "'" + value +
+                 "' is not a thread count: give a whole number from 0 (all cores) "
+                 "to 1024";
+        return {};
+      },
+      "THREADS");
+}
+
 using Action = std::function<int()>;
 using Setup = std::function<Action(CLI::App&)>;
 

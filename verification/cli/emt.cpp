@@ -252,7 +252,8 @@ const Registration kEmt{
                      "effective pressure, e.g. \"10 MPa\" (" + pressure_units + ")")
           ->required();
       sub.add_option("--pressure-to", a->pressure_to, "last pressure of a range");
-      sub.add_option("--points", a->points, "number of pressures in the range (default 11)");
+      sub.add_option("--points", a->points, "number of pressures in the range (default 11)")
+          ->check(CLI::Range(2, 1'000'000));
       sub.add_flag("--log", a->log_spacing, "space the range logarithmically");
       sub.add_option("--grain-shear", a->grain_shear, "grain shear modulus G0, e.g. \"41 GPa\"")
           ->required();

@@ -116,13 +116,26 @@ analytic::DynamicModuli read_table(const std::string& file) {
       std::vector<std::string> cells;
       std::istringstream row(line);
       for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      if (cells.size() != names.size())
+        throw UsageError(fmt::format("--dynamic-table {} line {}: {} fields, the header has {}",
+                                     file, line_number, cells.size(), names.size()));
+      // The whole cell a plain number in the column's unit ("5 kPa" or "10abc" are not).
       auto cell = [&](int i, double scale) {
+        std::string text = cells[static_cast<std::size_t>(i)];
+        while (!text.empty() && (text.back() == '\r' || text.back() == ' ')) text.pop_back();
+        std::size_t used = 0;
+        double v = 0.0;
         try {
-          return std::stod(cells.at(static_cast<std::size_t>(i))) * scale;
+          v = std::stod(text, &used);
         } catch (const std::exception&) {
-          throw UsageError(fmt::format("--dynamic-table {} line {}: column '{}' is not a number",
-                                       file, line_number, names[static_cast<std::size_t>(i)]));
+          used = 0;
         }
+        if (used == 0 || used != text.size() || !std::isfinite(v))
+          throw UsageError(fmt::format(
+              "--dynamic-table {} line {}: column '{}' is '{}', not a plain number (its unit is "
+              "the header's)",
+              file, line_number, names[static_cast<std::size_t>(i)], text));
+        return v * scale;
       };
       stress.push_back(cell(is, s_scale));
       e.push_back(cell(ie, e_scale));
@@ -331,7 +344,8 @@ const Registration kFjaer{
                      "unloads or reloads")
           ->required()
           ->delimiter(',');
-      sub.add_option("--points", a->points, "output points per leg (default 50)");
+      sub.add_option("--points", a->points, "output points per leg (default 50)")
+          ->check(CLI::Range(2, 1'000'000));
       sub.add_flag("--stop-at-peak", a->stop_at_peak,
                    "end a strain-controlled loading leg at its first peak");
       sub.add_option("--inv-P0", a->inv_p0, "1/P_0, intercept of 1/P (default 1 GPa)");

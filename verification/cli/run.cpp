@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dem/byte_stream.hpp"
@@ -17,6 +18,7 @@
 #include "verification/cli/command.hpp"
 #include "verification/config.hpp"
 #include "verification/elastic_control.hpp"
+#include "verification/folder_lock.hpp"
 #include "verification/results.hpp"
 
 namespace grainwave::cli {
@@ -65,16 +67,21 @@ const Registration kRun{
         int threads = 0;
         bool quiet = false;
         bool resume = false;
+        std::int64_t max_steps = 0;
       };
       auto o = std::make_shared<Options>();
       sub.add_option("CASE", o->file, "case file (.yaml)")->required();
       sub.add_option("--out", o->out, "results folder (default results/<case name>)");
       sub.add_option("--threads", o->threads, "engine threads (default: all cores)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(thread_count());
       sub.add_option("--cache", o->cache, "specimen cache folder")->capture_default_str();
       sub.add_flag("--quiet", o->quiet, "no progress lines");
       sub.add_flag("--resume", o->resume,
                    "continue an interrupted run of this case from its last completed stage");
+      sub.add_option("--max-steps", o->max_steps,
+                     "step budget of every segment (default: the case's "
+                     "numerics.max_steps_per_segment, 50000000)")
+          ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
       return [o]() -> int {
         gv::CaseSpec spec;
         try {
@@ -84,12 +91,20 @@ const Registration kRun{
         } catch (const std::invalid_argument& e) {
           throw UsageError(o->file + ": " + e.what());
         }
+        if (o->max_steps > 0)
+          for (auto& segment : spec.segments) segment.max_steps = o->max_steps;
         gv::RunOptions options;
         options.out = o->out.empty() ? std::filesystem::path("results") / spec.name
                                      : std::filesystem::path(o->out);
         options.cache = o->cache;
         options.threads = o->threads;
         options.resume = o->resume;
+        std::optional<gv::FolderLock> lock;
+        try {
+          lock.emplace(options.out);
+        } catch (const gv::FolderInUse& e) {
+          throw UsageError(e.what());
+        }
         // The case file's text is the configuration a checkpoint must belong to (the specimen
         // and bonds are checked by the runner).
         {

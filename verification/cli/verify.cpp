@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "reports/results_report.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/config.hpp"
+#include "verification/folder_lock.hpp"
 #include "verification/suite.hpp"
 
 namespace grainwave::cli {
@@ -50,7 +52,7 @@ const Registration kVerify{
           ->capture_default_str();
       sub.add_option("--out", o->out, "results folder (default results/<suite>)");
       sub.add_option("--threads", o->threads, "total threads (default: all cores)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(thread_count());
       sub.add_flag("--resume", o->resume,
                    "keep the cases an interrupted run completed and continue the others from "
                    "their last completed stage");
@@ -62,6 +64,12 @@ const Registration kVerify{
         options.threads = o->threads;
         options.resume = o->resume;
         options.terminal = ::isatty(::fileno(stderr)) != 0;
+        std::optional<gv::FolderLock> lock;
+        try {
+          lock.emplace(options.out_dir);
+        } catch (const gv::FolderInUse& e) {
+          throw UsageError(e.what());
+        }
         fmt::print("verify: suite {} ({} cases) -> {}\n", suite.name, suite.cases.size(),
                    options.out_dir.string());
         const gv::SuiteResult result = gv::run_suite(suite, options);
