@@ -129,7 +129,12 @@ int ConfigSection::line() const {
 int ConfigSection::line(std::string_view key) const {
   const YAML::Node n = node_[std::string(key)];
   if (!n) return line();
-  // For a scalar value the mark is on the value, which shares the key's line.
+  // An empty value is marked where the next token starts, often a later line: the key's own
+  // mark then.
+  if (n.IsNull() && node_.IsMap())
+    for (auto it = node_.begin(); it != node_.end(); ++it)
+      if (it->first.IsScalar() && it->first.Scalar() == key && !it->first.Mark().is_null())
+        return it->first.Mark().line + 1;
   const YAML::Mark m = n.Mark();
   return m.is_null() ? line() : m.line + 1;
 }
@@ -146,6 +151,7 @@ YAML::Node ConfigSection::scalar(std::string_view key) const {
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
   if (!n) fail(key, "missing (required)");
+  if (n.IsNull()) fail(key, "has no value");
   if (!n.IsScalar()) fail(key, "expected a single value, not a list or map");
   return n;
 }

@@ -15,8 +15,8 @@ FolderLock::FolderLock(const std::filesystem::path& folder) {
   const std::filesystem::path file = folder / ".grainwave.lock";
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0)
-    throw std::runtime_error(file.string() + ": cannot create the lock file: " +
-                             std::strerror(errno));
+    throw std::runtime_error(file.string() +
+                             ": cannot create the lock file: " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     char holder[64] = {};
     const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);

@@ -7,7 +7,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace gv = grainwave::verification;
   try {
-    (void)gv::read_case(gv::ConfigSection::load_string(grainwave::fuzz::text_of(data, size), "case.yaml"));
+    (void)gv::read_case(
+        gv::ConfigSection::load_string(grainwave::fuzz::text_of(data, size), "case.yaml"));
   } catch (const gv::ConfigError&) {
   } catch (const gv::SphereFileError&) {
   }

@@ -18,9 +18,8 @@ gd::Simulation small_model() {
                             0.5e-3 + 1e-3 * ((i >> 2) & 1));
     s.radius.push_back(0.5e-3);
   }
-  gd::Simulation sim = gd::make_bonded_simulation(s, gd::LawChoice<gd::LiFjaerLaw>{},
-                                                  gd::LawChoice<gd::HertzMindlinLaw>{}, 1e-9,
-                                                  nullptr);
+  gd::Simulation sim = gd::make_bonded_simulation(
+      s, gd::LawChoice<gd::LiFjaerLaw>{}, gd::LawChoice<gd::HertzMindlinLaw>{}, 1e-9, nullptr);
   sim.set_threads(1);
   return sim;
 }

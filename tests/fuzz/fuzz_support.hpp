@@ -22,8 +22,8 @@ inline std::filesystem::path as_file(const std::uint8_t* data, std::size_t size,
                                      const std::string& name) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("grainwave-fuzz-" + std::to_string(::getpid()) + "-" + name);
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data),
-                                              static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

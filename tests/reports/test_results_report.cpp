@@ -171,3 +171,27 @@ TEST(ResultsReport, RefusesMisshapenSummaries) {
     }
   }
 }
+
+// Cases that did not complete are named at the top and marked in their sections (issue 25: a
+// half-written, failed case rendered as if it were complete).
+TEST(ResultsReport, MarksCasesThatDidNotComplete) {
+  const fs::path dir = fresh("results_unfinished");
+  std::ofstream(dir / "manifest.json") << R"({"suite": "quick", "version": "0.1.0", "threads": 2})";
+  gv::write_checks(dir / "checks.json", {});
+  gv::StageTable t({col::kStage, col::kSigmaMean});
+  t.add_row({0.0, 1.0});
+  for (const char* name : {"done", "broken", "cut"}) t.write(dir / name / "stages.csv");
+  std::ofstream(dir / "done" / "case.json") << R"({"kind": "stress-path", "status": "completed"})";
+  std::ofstream(dir / "broken" / "case.json")
+      << R"({"kind": "stress-path", "status": "failed", "error": "No space left on device"})";
+  // "cut": a `grainwave run` folder without its summary.json (written last).
+  const gr::ReportSummary r = gr::render_results_report(dir);
+  const std::string html = read_text(r.html);
+  EXPECT_NE(html.find("2 of 3 cases did not complete"), std::string::npos) << html;
+  EXPECT_NE(html.find("broken (failed: No space left on device)"), std::string::npos) << html;
+  EXPECT_NE(html.find("cut (incomplete: no summary.json: the run did not finish)"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("Case broken — failed, not completed"), std::string::npos) << html;
+  EXPECT_EQ(html.find("Case done — "), std::string::npos) << html;
+}

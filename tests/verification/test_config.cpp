@@ -131,3 +131,14 @@ TEST(Config, AFolderOrDeviceIsNotACaseFile) {
     EXPECT_NE(m.find("not a regular file"), std::string::npos) << path << ": " << m;
   }
 }
+
+// An empty value is refused on its own key's line (issue 25: it reported the next line as "a
+// list or map").
+TEST(Config, EmptyValueIsRefusedAtItsKeysLine) {
+  const std::string m = message_of([] {
+    const ConfigSection root =
+        ConfigSection::load_string("path:\n  stress:\n  rate: 2\n", "empty.yaml");
+    (void)root.section("path").quantity("stress", Dimension::pressure);
+  });
+  EXPECT_NE(m.find("empty.yaml:2: key 'path.stress': has no value"), std::string::npos) << m;
+}
