@@ -606,7 +606,7 @@ ReportSummary render_results_report(const fs::path& dir) {
   if (fs::exists(manifest_file)) {
     try {
       manifest = nlohmann::json::parse(read_text_file(manifest_file));
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
       throw ResultsFolderError(manifest_file.string() + ": not valid JSON: " + e.what());
     }
     std::vector<std::string> parts;

@@ -281,3 +281,29 @@ TEST(CaseResume, CorruptCheckpointIsReportedAndTheCaseStartsAfresh) {
   EXPECT_EQ(run_interrupted(spec, o, 1), 1);
   EXPECT_TRUE(messages.contains("resumed at stage 1 of case resume-test"));
 }
+
+// A resume relies on the files the earlier sessions wrote (issue 25: with them gone, --resume
+// completed a folder that lacked them): a missing or changed one starts the case over, saying
+// which; the fresh start removes what the earlier run left.
+TEST(CaseResume, OutputsTheCheckpointReliesOnMustBeThereAndUnchanged) {
+  const gv::CaseSpec spec = case_spec();
+  const fs::path out = root() / "outputs";
+  fs::remove_all(out);
+  // Past the hydrostatic segment: its strain slice is written.
+  ASSERT_GE(run_interrupted(spec, options(out), 3), 3);
+  const fs::path slice = out / "strain_slice_0_hydrostatic.csv";
+  ASSERT_TRUE(fs::exists(slice));
+  Messages messages;
+  gv::RunOptions o = options(out, &messages);
+  o.resume = true;
+  std::ofstream(slice, std::ios::app) << "edited\n";
+  EXPECT_GE(run_interrupted(spec, o, 3), 3);
+  EXPECT_TRUE(
+      messages.contains("is not used: an output of the earlier run it relies on, "
+                        "strain_slice_0_hydrostatic.csv has changed"));
+  EXPECT_TRUE(messages.contains("removed", "results of an earlier run"));
+  messages.lines.clear();
+  fs::remove(slice);  // rewritten by the fresh start: now remove it
+  ASSERT_GE(run_interrupted(spec, o, 4), 4);
+  EXPECT_TRUE(messages.contains("strain_slice_0_hydrostatic.csv is missing"));
+}
