@@ -18,7 +18,7 @@ namespace grainwave::verification {
 
 // Reads every key of `section` into `params`; an unknown key, a bad unit or value, or a choice
 // outside the table's names is a ConfigError naming file, line and key. Reals must be finite;
-// those with a unit other than "-" must be >= 0.
+// those with a unit other than "-" must be >= 0, and those in Pa at most 10 TPa.
 template <class Params>
 void read_law_parameters(const ConfigSection& section,
                          std::span<const dem::ParameterInfo<Params>> table, Params& params) {
@@ -29,7 +29,9 @@ void read_law_parameters(const ConfigSection& section,
       case Kind::real: {
         const std::string unit = info.unit;
         const Dimension d = unit == "Pa" ? Dimension::pressure : Dimension::dimensionless;
-        params.*info.real = section.quantity(info.name, d, Bounds::non_negative());
+        // Moduli and strengths above 10 TPa (eight times diamond's modulus) are no grain's.
+        params.*info.real = section.quantity(
+            info.name, d, d == Dimension::pressure ? Bounds{0.0, 1e13} : Bounds::non_negative());
         break;
       }
       case Kind::flag:

@@ -262,7 +262,8 @@ TEST(CaseFile, ImplausibleValuesAreRefusedNamingTheKeyAndTheRange) {
         Bad{"scaled_timestep: 1 us", "scaled_timestep: 1 us\n  servo_max_velocity: 1e-30 m/s",
             "numerics.servo_max_velocity"},
         Bad{"until_strain: 0.01", "until_strain: 5", "path.until_strain"},
-        Bad{"numerics:\n", "probes: {p_frequency: 1000 MHz}\nnumerics:\n", "probes.p_frequency"}}) {
+        Bad{"numerics:\n", "probes: {p_frequency: 1000 MHz}\nnumerics:\n", "probes.p_frequency"},
+        Bad{"s_t: 4 MPa", "s_t: 1e30 GPa", "law.s_t"}}) {
     const ConfigError e = error_of(replace(kGood, b.from, b.to));
     EXPECT_EQ(e.key(), b.key) << e.what();
     EXPECT_NE(std::string(e.what()).find("must be"), std::string::npos) << e.what();
