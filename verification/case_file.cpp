@@ -349,6 +349,7 @@ std::string describe_genesis(const dem::GenesisParams& g) {
 // quality_factor, freeze_plasticity, background, reference_picker, traces, elastic_tangent,
 // elastic_boundary_layer}.
 void read_probes(const ConfigSection& s, CaseSpec& c) {
+  c.probe_line = s.line();
   c.probe_every = static_cast<int>(s.integer("every", 1, 0, 1'000'000));
   c.probe_from_segment =
       static_cast<int>(s.integer("from_segment", 0, 0, static_cast<long>(c.segments.size()) - 1));

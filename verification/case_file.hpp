@@ -115,6 +115,7 @@ struct CaseSpec {
   // (e.g. 1: the triaxial loading, not the hydrostatic approach to its confinement).
   int probe_every = 0;
   int probe_from_segment = 0;
+  int probe_line = 1;  // the probes section's line, for run-time refusals
   DynamicProbeOptions probe;
   signal::Method reference_picker = signal::Method::first_peak;
   bool write_probe_traces = true;

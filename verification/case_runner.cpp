@@ -100,6 +100,23 @@ dem::Specimen import_specimen(const CaseSpec& spec) {
   return s;
 }
 
+// A probe whose wavelength would be shorter than two grains even at the grains' own P-wave speed
+// (the fastest any wave in the specimen can travel) measures scattering, not the specimen: refused
+// before the case runs, naming the key and the limit (issue 25: a probe at 1000 MHz ran).
+void refuse_unresolvable_frequency(const CaseSpec& spec, double grain_speed, double diameter) {
+  if (spec.probe_every == 0 || !std::isfinite(grain_speed)) return;
+  const double limit = grain_speed / (2.0 * diameter);
+  for (const auto& [key, f] : {std::pair{"p_frequency", spec.probe.probe.p_frequency},
+                               std::pair{"s_frequency", spec.probe.probe.s_frequency}}) {
+    if (f <= limit) continue;
+    throw ConfigError(spec.file, spec.probe_line, std::string("probes.") + key,
+                      fmt::format("{:.4g} Hz: its wavelength would be below two mean grain "
+                                  "diameters ({:.3g} m) even at the grains' P speed ({:.4g} m/s); "
+                                  "at most {:.4g} Hz",
+                                  f, 2.0 * diameter, grain_speed, limit));
+  }
+}
+
 // The contiguous run of samples around `i` in the same segment and branch: local fits never mix
 // a loading and an unloading branch.
 std::pair<std::size_t, std::size_t> branch_range(const std::vector<dem::Sample>& rec,
@@ -654,6 +671,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   dem::StressPath path(spec.segments, spec.stages, controls);
   DynamicProbeOptions probe_options = spec.probe;
   probe_options.grain_speed = grain_speed(spec.pair_law, specimen.density);
+  refuse_unresolvable_frequency(spec, probe_options.grain_speed, dem::mean_diameter(sim));
 
   // --- resume --------------------------------------------------------------------------------
   const CheckpointIdentity identity{

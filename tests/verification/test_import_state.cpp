@@ -132,3 +132,19 @@ TEST(ImportState, HydrostaticPathStartsFromTheImportedStress) {
   EXPECT_GT(lowest, 0.99 * sigma.front());
   EXPECT_NEAR(sigma.back(), 1.2, 0.01 * 1.2);
 }
+
+// A probe frequency the specimen cannot resolve (a wavelength below two grains even at the
+// grains' own P speed) is refused before the case runs, naming the key (issue 25).
+TEST(ImportState, ProbeFrequencyBeyondTheSpecimensBandIsRefusedNamingTheKey) {
+  const CaseSpec spec = import_case(
+      "path: {type: general, segments: [{x: hold, y: hold, z: hold, until_steps: "
+      "100}]}\nprobes: {every: 1, p_frequency: 40 MHz}\n");
+  try {
+    run_imported(spec, "grainwave-test-import-frequency");
+    FAIL() << "a 40 MHz probe ran";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "probes.p_frequency");
+    EXPECT_NE(std::string(e.what()).find("below two mean grain diameters"), std::string::npos)
+        << e.what();
+  }
+}

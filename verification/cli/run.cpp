@@ -123,6 +123,8 @@ const Registration kRun{
           summary = gv::run_case(spec, options);
         } catch (const gv::SphereFileError& e) {
           throw UsageError(e.what());
+        } catch (const gv::ConfigError& e) {  // a key only the specimen can judge (exit 2)
+          throw UsageError(e.what());
         } catch (const dem::SimulationFailure& e) {
           fmt::print(stderr, "run: case {} failed: {}\n", spec.name, e.what());
           return 1;
