@@ -23,6 +23,9 @@
 //                     removed when the case completes, kept when it fails or is interrupted.
 //                     With RunOptions::resume the case continues from the stage after it, and the
 //                     results are bitwise those of an uninterrupted run (wall times aside).
+// A case that starts afresh (no usable checkpoint) first removes what an earlier run wrote into
+// DIR (only these files); summary.json lists every output with its size and checksum, and the
+// checkpoint those written so far, so that a resume whose files are gone or changed starts over.
 // Compression positive; stresses in MPa and moduli in GPa in the CSV files (column names carry
 // the units), SI in summary.json unless the key names a unit.
 #include <filesystem>
