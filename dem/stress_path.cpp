@@ -225,17 +225,16 @@ void StressPath::begin_segment(Simulation& sim) {
   apply_controls(sim);
 }
 
-bool StressPath::stop_reached(const Simulation& sim, const Segment& seg, bool settled) const {
+bool StressPath::stop_reached(const Simulation& sim, const Segment& seg, bool settled,
+                              const UnbalancedRatio& unbalanced) const {
   const Progress& p = progress_;
   const Sample& now = record_.back();
   const int d = seg.drive_axis;
-  if (!has_own_stop(seg))
-    return settled && sim.unbalanced_force_ratio() < controls_.settle_unbalanced_ratio;
+  if (!has_own_stop(seg)) return settled && unbalanced() < controls_.settle_unbalanced_ratio;
   if (is_set(seg.until_time) && now.time - record_[p.summary.first_sample].time >= seg.until_time)
     return true;
   if (seg.until_steps > 0 && sim.step_count() - p.start_step >= seg.until_steps) return true;
-  if (is_set(seg.quiet_force_ratio) && sim.unbalanced_force_ratio() < seg.quiet_force_ratio)
-    return true;
+  if (is_set(seg.quiet_force_ratio) && unbalanced() < seg.quiet_force_ratio) return true;
   if (is_set(seg.quiet_energy_ratio) && sim.energy().elastic > 0.0 &&
       sim.kinetic_energy() < seg.quiet_energy_ratio * sim.energy().elastic)
     return true;
@@ -245,14 +244,15 @@ bool StressPath::stop_reached(const Simulation& sim, const Segment& seg, bool se
   return is_set(seg.past_peak_strain) && now.strain[d] - p.peak_strain >= seg.past_peak_strain;
 }
 
-void StressPath::check_stall(const Simulation& sim, const Segment& seg, double servo_error) {
+void StressPath::check_stall(const Simulation& sim, const Segment& seg, double servo_error,
+                             const UnbalancedRatio& unbalanced) {
   Progress& p = progress_;
   if (!all_stress(seg) || has_own_stop(seg)) return;  // only segments that wait to settle
   for (int a = 0; a < 3; ++a)
     if (p.target[a] != seg.axes[a].stress) return;  // still ramping: the ramp is progress
   // How far from settled: both the servo error and the unbalanced forces must fall below their
   // bounds; progress is this distance falling.
-  const double ratio = sim.unbalanced_force_ratio();
+  const double ratio = unbalanced();
   const double distance =
       std::max(servo_error / controls_.settle_tolerance, ratio / controls_.settle_unbalanced_ratio);
   if (distance < 0.99 * p.stall_best) {
@@ -373,7 +373,13 @@ void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
         if (p.target[a] != program.stress || err > controls_.settle_tolerance) settled = false;
       }
       p.servo_error_since_stage = std::max(p.servo_error_since_stage, servo_error);
-      check_stall(sim, seg, servo_error);
+      // The unbalanced-force ratio (a pass over every particle) at most once per sample.
+      double ratio_now = kUnset;
+      const UnbalancedRatio unbalanced = [&] {
+        if (!is_set(ratio_now)) ratio_now = sim.unbalanced_force_ratio();
+        return ratio_now;
+      };
+      check_stall(sim, seg, servo_error, unbalanced);
       p.summary.max_servo_error = std::max(p.summary.max_servo_error, servo_error);
 
       // Peak of the differential stress on loading branches.
@@ -413,7 +419,7 @@ void StressPath::advance(Simulation& sim, const StageCallback& on_stage,
         }
       }
 
-      done = stop_reached(sim, seg, settled);
+      done = stop_reached(sim, seg, settled, unbalanced);
 
       // Stages.
       const double coordinate = stage_coordinate(now);

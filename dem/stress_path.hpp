@@ -228,8 +228,12 @@ class StressPath {
   void end_segment(Simulation& sim);
   void apply_controls(Simulation& sim) const;
   double stage_coordinate(const Sample& s) const;
-  bool stop_reached(const Simulation& sim, const Segment& seg, bool settled) const;
-  void check_stall(const Simulation& sim, const Segment& seg, double servo_error);
+  // The present unbalanced-force ratio, evaluated on first use in a sample.
+  using UnbalancedRatio = std::function<double()>;
+  bool stop_reached(const Simulation& sim, const Segment& seg, bool settled,
+                    const UnbalancedRatio& unbalanced) const;
+  void check_stall(const Simulation& sim, const Segment& seg, double servo_error,
+                   const UnbalancedRatio& unbalanced);
   void check_cycle_reachable(const Segment& seg) const;
   void raise_start_stage(Simulation& sim, const StageCallback& on_stage,
                          const ResumePointCallback& after_stage);

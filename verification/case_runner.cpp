@@ -24,6 +24,7 @@
 #include "verification/moduli.hpp"
 #include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
+#include "verification/specimen_export.hpp"
 #include "verification/stage_columns.hpp"
 
 namespace grainwave::verification {
@@ -82,21 +83,8 @@ dem::Specimen import_specimen(const CaseSpec& spec) {
   const SphereSet set = read_sphere_file(spec.import_file, spec.import_box);
   if (const std::string problem = packing_problem(set); !problem.empty())
     throw SphereFileError(spec.import_file + ": " + problem);
-  dem::Specimen s;
-  s.density = spec.import_density.value_or(set.density.value_or(3310.0));
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    s.position.emplace_back(set.x[i], set.y[i], set.z[i]);
-    s.radius.push_back(set.r[i]);
-  }
-  for (const auto& v : set.velocity) s.velocity.emplace_back(v[0], v[1], v[2]);
-  for (const auto& w : set.spin) s.spin.emplace_back(w[0], w[1], w[2]);
+  dem::Specimen s = specimen_of(set, spec.import_density.value_or(set.density.value_or(3310.0)));
   s.platens = spec.platens;
-  for (int a = 0; a < 3; ++a) {
-    s.box.lo[a] = set.box.lo[a];
-    s.box.hi[a] = set.box.hi[a];
-  }
-  s.stats.porosity = dem::porosity(s.radius, s.box);
-  s.stats.size = s.box.hi - s.box.lo;
   return s;
 }
 
@@ -544,11 +532,15 @@ std::string missing_or_changed_output(const RunnerState& run, const std::filesys
 // A fresh start in a folder that holds an earlier run's results: those (only the files this
 // runner writes, never anything else) are removed, so that no trace or strain slice of the earlier
 // run is left beside the new one. Returns how many entries were removed.
+// The files a completed case ends with besides summary.json (the traces and strain slices are
+// written while the path runs).
+const std::array<const char*, 5> kEndFiles{"stages.csv", columns::kPicksFile, "record.csv",
+                                           "cracks.vtu", kFinalStateFile};
+
 int remove_earlier_outputs(const std::filesystem::path& out) {
   namespace fs = std::filesystem;
-  static const std::vector<std::string> kFiles{"stages.csv",   "record.csv", columns::kPicksFile,
-                                               "summary.json", "cracks.vtu", kFinalStateFile,
-                                               "ratios.csv"};
+  std::vector<std::string> files(kEndFiles.begin(), kEndFiles.end());
+  files.insert(files.end(), {"summary.json", "ratios.csv"});  // ratios.csv: grainwave run
   int removed = 0;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(out, ec)) {
@@ -559,7 +551,7 @@ int remove_earlier_outputs(const std::filesystem::path& out) {
     const bool folder = name == "traces" && entry.is_directory();
     if (folder)
       fs::remove_all(entry.path(), ec);
-    else if (slice || std::find(kFiles.begin(), kFiles.end(), name) != kFiles.end())
+    else if (slice || std::find(files.begin(), files.end(), name) != files.end())
       fs::remove(entry.path(), ec);
     else
       continue;
@@ -1142,9 +1134,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   sim.save_snapshot(options.out / kFinalStateFile);
   // Every output with its size and checksum (summary.json itself aside).
   std::vector<std::pair<std::string, std::uint64_t>> outputs = run.outputs;
-  for (const std::string name :
-       {"stages.csv", c::kPicksFile, "record.csv", "cracks.vtu", kFinalStateFile})
-    outputs.emplace_back(name, file_checksum(options.out / name));
+  for (const char* name : kEndFiles) outputs.emplace_back(name, file_checksum(options.out / name));
   nlohmann::json listed = nlohmann::json::array();
   for (const auto& [name, sum] : outputs)
     listed.push_back({{"file", name},

@@ -66,19 +66,11 @@ ExportedSpecimen start_state(const PeerCase& c, const dem::Specimen& specimen, i
   segments.push_back(settle);
   dem::StressPath path(segments, c.spec.stages, c.spec.path_controls);
   path.run(sim);
+  dem::Specimen settled = specimen;
+  settled.position = dem::positions_by_id(sim);
+  settled.box = sim.wall_box();
   ExportedSpecimen e;
-  const std::vector<dem::Vec3> x = dem::positions_by_id(sim);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    e.spheres.x.push_back(x[i][0]);
-    e.spheres.y.push_back(x[i][1]);
-    e.spheres.z.push_back(x[i][2]);
-    e.spheres.r.push_back(specimen.radius[i]);
-  }
-  const dem::Box box = sim.wall_box();
-  for (int a = 0; a < 3; ++a) {
-    e.spheres.box.lo[a] = box.lo[a];
-    e.spheres.box.hi[a] = box.hi[a];
-  }
+  e.spheres = spheres_of(settled);
   e.density = specimen.density;
   e.provenance = "grainwave peer-comparison start state";
   return e;
@@ -107,17 +99,7 @@ PeerSetup peer_setup(const PeerCase& c, const ExportedSpecimen& start) {
 
 // Step 2 in grainwave: the same plate motion, forces sampled as the peers sample theirs.
 PeerRun grainwave_run(const PeerCase& c, const PeerSetup& s, int threads) {
-  dem::Specimen start;
-  const SphereSet& set = s.start.spheres;
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    start.position.emplace_back(set.x[i], set.y[i], set.z[i]);
-    start.radius.push_back(set.r[i]);
-  }
-  start.density = s.start.density;
-  for (int a = 0; a < 3; ++a) {
-    start.box.lo[a] = set.box.lo[a];
-    start.box.hi[a] = set.box.hi[a];
-  }
+  dem::Specimen start = specimen_of(s.start.spheres, s.start.density);
   start.platens = dem::PlatenPlacement::box;
   dem::Simulation sim =
       dem::make_bonded_simulation(start, c.spec.pair_law, c.spec.wall_law, -1.0, nullptr, s.skin);
@@ -135,11 +117,12 @@ PeerRun grainwave_run(const PeerCase& c, const PeerSetup& s, int threads) {
   for (std::int64_t step = s.every; step <= s.steps; step += s.every) {
     sim.run(s.every);
     run.step.push_back(step);
+    // The normal force of the particles on each plate (compression > 0), as the peers report.
     std::array<double, 6> f{};
-    const double t = step * s.timestep;
-    // σ = F / A: the force back from the stress with the peers' area at the same moment.
-    const std::array<double, 3> per_area = plate_stress(s, {1, 1, 1, 1, 1, 1}, t);
-    for (int w = 0; w < 6; ++w) f[w] = sim.wall_stress(static_cast<dem::Wall>(w)) / per_area[w / 2];
+    for (int w = 0; w < 6; ++w) {
+      const double along = sim.state().wall_force[w][w / 2];
+      f[w] = w % 2 == 1 ? along : -along;
+    }
     run.wall_force.push_back(f);
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

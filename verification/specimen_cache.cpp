@@ -1,6 +1,5 @@
 #include "verification/specimen_cache.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -9,6 +8,7 @@
 
 #include "dem/byte_stream.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/sphere_file.hpp"
 
 namespace grainwave::verification {
 
@@ -33,25 +33,6 @@ std::string checksum(const std::string& text) {
                 static_cast<unsigned long long>(dem::fnv1a_bytes(
                     reinterpret_cast<const unsigned char*>(text.data()), text.size())));
   return buf;
-}
-
-// The spheres of specimen.txt, each finite with r > 0; false for anything else.
-bool read_spheres(const std::string& text, dem::Specimen& s) {
-  std::istringstream lines(text);
-  std::string line;
-  while (std::getline(lines, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream in(line);
-    double x, y, z, r;
-    std::string extra;
-    if (!(in >> x >> y >> z >> r) || (in >> extra)) return false;
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !(r > 0.0) ||
-        !std::isfinite(r))
-      return false;
-    s.position.emplace_back(x, y, z);
-    s.radius.push_back(r);
-  }
-  return true;
 }
 
 }  // namespace
@@ -142,7 +123,12 @@ std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& c
     st.friction_tuning_steps = phases.at("friction_tuning").get<std::int64_t>();
     st.floater_steps = phases.at("floater_reduction").get<std::int64_t>();
     st.size = vec(j.at("size_m"));
-    if (!read_spheres(text, s)) return unusable("has a sphere line that is not `x y z r`");
+    // The spheres as any imported packing is read (SphereFileError names the line).
+    const SphereSet set = read_sphere_file((dir / "specimen.txt").string());
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      s.position.emplace_back(set.x[i], set.y[i], set.z[i]);
+      s.radius.push_back(set.r[i]);
+    }
     if (s.radius.size() != j.at("count").get<std::size_t>())
       return unusable("holds another number of spheres than its genesis.json says");
     return s;

@@ -17,21 +17,14 @@ namespace {
 
 const std::vector<std::string> kFormats{"xyzr", "lammps", "liggghts"};
 
-SphereSet spheres_of(const dem::SnapshotSpheres& s) {
-  SphereSet out;
-  for (std::size_t i = 0; i < s.radius.size(); ++i) {
-    out.x.push_back(s.position[i][0]);
-    out.y.push_back(s.position[i][1]);
-    out.z.push_back(s.position[i][2]);
-    out.r.push_back(s.radius[i]);
-    out.velocity.push_back({s.velocity[i][0], s.velocity[i][1], s.velocity[i][2]});
-    out.spin.push_back({s.spin[i][0], s.spin[i][1], s.spin[i][2]});
-  }
-  for (int a = 0; a < 3; ++a) {
-    out.box.lo[a] = s.box.lo[a];
-    out.box.hi[a] = s.box.hi[a];
-  }
-  return out;
+SphereSet snapshot_spheres(const dem::SnapshotSpheres& s) {
+  dem::Specimen specimen;
+  specimen.position = s.position;
+  specimen.radius = s.radius;
+  specimen.velocity = s.velocity;
+  specimen.spin = s.spin;
+  specimen.box = s.box;
+  return spheres_of(specimen);
 }
 
 // The one density of true masses m = ρ (4/3)π r³, or 0 if the masses do not share one.
@@ -86,6 +79,41 @@ std::string lammps_data(const ExportedSpecimen& e, bool lammps) {
 
 }  // namespace
 
+dem::Specimen specimen_of(const SphereSet& set, double density) {
+  dem::Specimen s;
+  s.density = density;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    s.position.emplace_back(set.x[i], set.y[i], set.z[i]);
+    s.radius.push_back(set.r[i]);
+  }
+  for (const auto& v : set.velocity) s.velocity.emplace_back(v[0], v[1], v[2]);
+  for (const auto& w : set.spin) s.spin.emplace_back(w[0], w[1], w[2]);
+  for (int a = 0; a < 3; ++a) {
+    s.box.lo[a] = set.box.lo[a];
+    s.box.hi[a] = set.box.hi[a];
+  }
+  s.stats.porosity = dem::porosity(s.radius, s.box);
+  s.stats.size = s.box.hi - s.box.lo;
+  return s;
+}
+
+SphereSet spheres_of(const dem::Specimen& specimen) {
+  SphereSet out;
+  for (std::size_t i = 0; i < specimen.radius.size(); ++i) {
+    out.x.push_back(specimen.position[i][0]);
+    out.y.push_back(specimen.position[i][1]);
+    out.z.push_back(specimen.position[i][2]);
+    out.r.push_back(specimen.radius[i]);
+  }
+  for (const dem::Vec3& v : specimen.velocity) out.velocity.push_back({v[0], v[1], v[2]});
+  for (const dem::Vec3& w : specimen.spin) out.spin.push_back({w[0], w[1], w[2]});
+  for (int a = 0; a < 3; ++a) {
+    out.box.lo[a] = specimen.box.lo[a];
+    out.box.hi[a] = specimen.box.hi[a];
+  }
+  return out;
+}
+
 std::vector<std::string> export_format_names() {
   return kFormats;
 }
@@ -111,7 +139,7 @@ ExportedSpecimen exported_specimen(const std::filesystem::path& source, double d
     throw std::runtime_error(e.what());
   }
   ExportedSpecimen out;
-  out.spheres = spheres_of(state);
+  out.spheres = snapshot_spheres(state);
   out.provenance =
       fmt::format("{} at step {}, t = {:.6g} s", snapshot.string(), state.step, state.time);
   if (density > 0.0) {

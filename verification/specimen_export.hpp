@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/genesis.hpp"
 #include "dem/simulation.hpp"
 #include "verification/sphere_file.hpp"
 
@@ -30,6 +31,11 @@ struct ExportedSpecimen {
   double density = 0.0;    // kg/m³ (true, not density-scaled)
   std::string provenance;  // what it came from (a line for the file's title)
 };
+
+// A sphere set as a specimen of that density (positions, radii, velocities, spins, box; the
+// porosity and size of the box in its statistics), and back (at rest when it has no motion).
+dem::Specimen specimen_of(const SphereSet& set, double density);
+SphereSet spheres_of(const dem::Specimen& specimen);
 
 // The end state of a `grainwave run` folder (its final-state.snapshot, and the true density from
 // its summary.json), or a snapshot file (the density from its masses, which needs true masses:

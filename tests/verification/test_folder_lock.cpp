@@ -7,22 +7,13 @@
 #include <vector>
 
 #include "tests/cli_support.hpp"
+#include "tests/file_support.hpp"
 #include "verification/folder_lock.hpp"
 
 namespace gv = grainwave::verification;
 
-namespace {
-
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
-}  // namespace
-
 TEST(FolderLock, SecondWriterIsRefusedNamingTheHolderUntilTheFirstEnds) {
-  const auto dir = fresh_dir("grainwave-test-lock");
+  const auto dir = grainwave::testing::empty_temp_dir("grainwave-test-lock");
   {
     const gv::FolderLock first(dir);
     try {
@@ -38,7 +29,7 @@ TEST(FolderLock, SecondWriterIsRefusedNamingTheHolderUntilTheFirstEnds) {
 }
 
 TEST(FolderLock, VerifyAndRunRefuseAFolderAnotherRunHolds) {
-  const auto dir = fresh_dir("grainwave-test-lock-cli");
+  const auto dir = grainwave::testing::empty_temp_dir("grainwave-test-lock-cli");
   const gv::FolderLock held(dir);
   const std::vector<std::string> commands{
       "verify contact-laws --out ",

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/file_support.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/config.hpp"
@@ -57,15 +58,9 @@ std::array<double, 3> static_plate_stress(const SphereSet& s) {
   return stress;
 }
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
 StageTable run_imported(const CaseSpec& spec, const std::string& folder) {
   RunOptions options;
-  options.out = fresh_dir(folder);
+  options.out = grainwave::testing::empty_temp_dir(folder);
   options.cache = options.out / "cache";
   options.threads = 1;
   run_case(spec, options);

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/file_support.hpp"
 #include "verification/specimen_cache.hpp"
 
 namespace gv = grainwave::verification;
@@ -23,16 +24,10 @@ gd::Specimen two_spheres() {
   return s;
 }
 
-std::filesystem::path fresh_cache(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
 }  // namespace
 
 TEST(SpecimenCache, EntryRoundTripsAndAnEditedOneIsRefusedSayingWhy) {
-  const auto cache = fresh_cache("grainwave-test-cache-edit");
+  const auto cache = grainwave::testing::empty_temp_dir("grainwave-test-cache-edit");
   gv::store_cached_specimen(cache, 42, "two spheres", two_spheres());
   std::string why;
   const auto back = gv::load_cached_specimen(cache, 42, "two spheres", &why);

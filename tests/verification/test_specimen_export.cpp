@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/file_support.hpp"
 #include "verification/peer_codes.hpp"
 #include "verification/program.hpp"
 #include "verification/specimen_export.hpp"
@@ -29,18 +30,11 @@ ExportedSpecimen shipped() {
   return e;
 }
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 }  // namespace
 
 TEST(SpecimenExport, XyzrReadsBackBitwiseWithBoxDensityAndMotion) {
   const ExportedSpecimen e = shipped();
-  const auto file = fresh_dir("grainwave-test-export") / "specimen.txt";
+  const auto file = grainwave::testing::empty_temp_dir("grainwave-test-export") / "specimen.txt";
   write_exported_specimen(e, ExportFormat::xyzr, file);
   const SphereSet back = read_sphere_file(file.string());
   ASSERT_EQ(back.size(), e.spheres.size());
@@ -99,8 +93,8 @@ TEST(SpecimenExport, LammpsAndLiggghtsReadTheSamePositionsAndRadii) {
   for (Peer peer : {Peer::lammps, Peer::liggghts}) {
     if (peer_executable(peer).empty()) continue;
     ++peers;
-    const auto back =
-        peer_reads(peer, fresh_dir(std::string("grainwave-test-back-") + peer_name(peer)));
+    const auto back = peer_reads(peer, grainwave::testing::empty_temp_dir(
+                                           std::string("grainwave-test-back-") + peer_name(peer)));
     for (std::size_t i = 0; i < s.size(); ++i) {
       ASSERT_EQ(back[i][0], s.x[i]) << peer_name(peer) << " sphere " << i;
       ASSERT_EQ(back[i][1], s.y[i]);
