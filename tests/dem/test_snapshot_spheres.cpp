@@ -14,8 +14,8 @@ TEST(SnapshotSpheres, ReadsWhatTheEngineHoldsByIdWithThePlates) {
                             0.5e-3 + 1e-3 * ((i >> 2) & 1));
     s.radius.push_back(0.5e-3 - 1e-6 * i);
   }
-  Simulation sim = make_bonded_simulation(s, LawChoice<LiFjaerLaw>{},
-                                          LawChoice<HertzMindlinLaw>{}, 1e-9, nullptr);
+  Simulation sim = make_bonded_simulation(s, LawChoice<LiFjaerLaw>{}, LawChoice<HertzMindlinLaw>{},
+                                          1e-9, nullptr);
   sim.set_threads(1);
   sim.set_wall_velocity(Wall::z_max, -0.01);
   sim.run(200);  // moved, with contacts and histories of both laws before the plates
