@@ -108,7 +108,8 @@ unsigned long long motion_hash(const grainwave::dem::Simulation& sim) {
 int usage(const char* msg) {
   std::cerr << "grainwave-bench: " << msg << "\n"
             << "usage: grainwave-bench engine --law NAME --packing FILE [--steps 2000] "
-               "[--threads 1] [--warmup 300] [--bonded] [--kernels vector|scalar] [--json]\n";
+               "[--threads 1] [--warmup 300] [--bonded] [--kernels vector|scalar] "
+               "[--team adaptive|fixed] [--json]\n";
   return 2;
 }
 
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
   std::string law = "hertz-mindlin", packing_file;
   long steps = 2000, warmup = 300;
   int threads = 1;
-  bool json = false, bonded = false, vector_kernels = true;
+  bool json = false, bonded = false, vector_kernels = true, adaptive_team = true;
   for (int a = 2; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> std::string {
@@ -149,6 +150,11 @@ int main(int argc, char** argv) {
         if (k != "vector" && k != "scalar")
           return usage(("--kernels " + k + ": allowed values are vector, scalar").c_str());
         vector_kernels = k == "vector";
+      } else if (arg == "--team") {
+        const std::string t = value();
+        if (t != "adaptive" && t != "fixed")
+          return usage(("--team " + t + ": allowed values are adaptive, fixed").c_str());
+        adaptive_team = t == "adaptive";
       } else
         return usage(("unknown option " + arg).c_str());
     } catch (const std::exception& e) {
@@ -174,6 +180,7 @@ int main(int argc, char** argv) {
     p = Packing{};  // the file's copy is not engine memory: keep it out of peak_rss_bytes
     sim.set_threads(threads);
     sim.set_vector_kernels(vector_kernels);
+    sim.set_adaptive_team(adaptive_team);
     sim.controls().fixed_timestep = 2e-7;
     sim.controls().track_energy = false;
     if (bonded) {
@@ -198,6 +205,8 @@ int main(int argc, char** argv) {
     const long rebuilds = static_cast<long>(sim.state().rebuilds - rebuilds_before);
     // Which pass computed the pair contacts.
     const char* kernels = sim.pair_kernel_vectorized() ? "avx512" : "scalar";
+    // The team the governor ended on, and its trials over warm-up and timed steps.
+    const TeamGovernor& team = sim.team_governor();
     if (json) {
       std::printf(
           "{\"benchmark\": \"engine\", \"law\": \"%s\", \"bonded\": %s, \"particles\": %ld, "
@@ -205,18 +214,22 @@ int main(int argc, char** argv) {
           "\"contacts_per_particle\": %.4f, \"peak_rss_bytes\": %ld, "
           "\"state_bytes_per_particle\": %.1f, \"rss_growth_bytes_per_particle\": %.1f, "
           "\"rebuilds_timed\": %ld, \"cpu_seconds\": %.6f, \"state_hash\": \"%016llx\", "
-          "\"motion_hash\": \"%016llx\", \"kernels\": \"%s\"}\n",
+          "\"motion_hash\": \"%016llx\", \"kernels\": \"%s\", \"team\": \"%s\", "
+          "\"team_at_end\": %d, \"team_trials\": %ld, \"team_moves\": %ld}\n",
           law.c_str(), bonded ? "true" : "false", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss, double(sim.state_bytes()) / n, double(rss - rss_before) / n, rebuilds,
-          cpu, static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), kernels);
+          cpu, static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), kernels,
+          adaptive_team ? "adaptive" : "fixed", team.current(), team.trials(), team.moves());
     } else {
       std::printf(
           "engine %s%s: %ld particles, %ld steps, %d thread(s): %.3f s, %.3e particle-steps/s, "
           "%.3f contacts/particle, peak RSS %.1f MB (%.0f B/particle state), %ld rebuild(s), "
-          "%.3f s CPU, state hash %016llx, motion hash %016llx, %s pair kernel\n",
+          "%.3f s CPU, state hash %016llx, motion hash %016llx, %s pair kernel, %s team (%d at "
+          "the end, %ld trials, %ld moves)\n",
           law.c_str(), bonded ? " (bonded)" : "", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds, cpu,
-          static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), kernels);
+          static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), kernels,
+          adaptive_team ? "adaptive" : "fixed", team.current(), team.trials(), team.moves());
     }
   } catch (const std::exception& e) {
     std::cerr << "grainwave-bench: " << e.what() << "\n";

@@ -496,6 +496,23 @@ std::pair<int, int> Simulation::thread_block() const {
   return even_block(thread_split_.empty() ? 0 : thread_split_.back(), t, team);
 }
 
+void Simulation::use_thread_split(int threads, int chunks) {
+  const auto fits = [&](const std::vector<int>& split) {
+    return split.size() == static_cast<std::size_t>(threads) + 1 && split.back() == chunks;
+  };
+  if (fits(thread_split_)) return;
+  // The team governor tries another team now and then: the split of the team it comes back to is
+  // kept, with its balance.
+  std::swap(thread_split_, parked_split_);
+  if (!fits(thread_split_)) {
+    thread_split_.assign(threads + 1, 0);  // even blocks to start with
+    for (int t = 0; t < threads; ++t) thread_split_[t + 1] = even_block(chunks, t, threads).second;
+  }
+  thread_busy_seconds_.assign(threads, 0.0);
+  thread_load_.assign(threads, 0.0);
+  balance_hold_ = 1;
+}
+
 void Simulation::balance_threads() {
   // Averages over ~8 steps; after a move, 8 steps' wait and a fresh start of the averages, so
   // that one slow step (the host took a core away) does not move the split back and forth.
@@ -694,15 +711,10 @@ void Simulation::do_step(bool integrate) {
                        {low[0], low[1], low[2]},
                        {high[0], high[1], high[2]}};
   }
-  const int threads = Kernels<LinearLaw, LinearLaw>::thread_count(*this, chunks);
-  if (thread_split_.size() != static_cast<std::size_t>(threads) + 1 ||
-      thread_split_.back() != chunks) {
-    thread_split_.assign(threads + 1, 0);  // even blocks to start with
-    for (int t = 0; t < threads; ++t) thread_split_[t + 1] = even_block(chunks, t, threads).second;
-    thread_busy_seconds_.assign(threads, 0.0);
-    thread_load_.assign(threads, 0.0);
-    balance_hold_ = 1;
-  }
+  const int threads =
+      team_governor_.team(Kernels<LinearLaw, LinearLaw>::thread_count(*this, chunks));
+  use_thread_split(threads, chunks);
+  const double region_start = wall_seconds();
 #pragma omp parallel num_threads(threads)
   {
     const double pass_start = wall_seconds();
@@ -873,6 +885,7 @@ void Simulation::do_step(bool integrate) {
     if (timed) thread_busy_seconds_[thread] += wall_seconds() - integration_start;
   }
 
+  team_governor_.record(wall_seconds() - region_start, !stiffness_step);
   if (threads > 1) balance_threads();
   double max_disp2 = 0.0;
   int bad = n, escaped = n;

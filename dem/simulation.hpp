@@ -40,6 +40,7 @@
 #include "dem/contact_law.hpp"
 #include "dem/crack_log.hpp"
 #include "dem/law_registry.hpp"
+#include "dem/team_governor.hpp"
 
 namespace grainwave::dem {
 
@@ -292,8 +293,12 @@ class Simulation {
   std::size_t size() const { return model_.size(); }
 
   // OpenMP threads for this simulation (0: OpenMP default). Results do not depend on it.
+  // The steps use at most this many: fewer while measured steps show a smaller team to be faster
+  // (another process busy on a core, dem/team_governor.hpp), unless set_adaptive_team(false).
   void set_threads(int threads) { threads_ = threads; }
   int threads() const { return threads_; }
+  void set_adaptive_team(bool on) { team_governor_.set_adaptive(on); }
+  const TeamGovernor& team_governor() const { return team_governor_; }
   // Hertz–Mindlin and Li–Fjær pair contacts, Hertz–Mindlin wall contacts and the particles'
   // gather and leapfrog through the AVX-512 batch kernels (dem/batch_kernels.hpp) where the CPU
   // has them (default on). Off: the scalar pass. The two differ in round-off only; each is bitwise
@@ -448,11 +453,15 @@ class Simulation {
   // integration, balance_threads): where the split falls never changes a result, only who
   // computes what.
   std::vector<int> thread_split_;
+  std::vector<int> parked_split_;            // the split of the team used before the current one
   std::vector<double> thread_busy_seconds_;  // this step's, per thread
   std::vector<double> thread_load_;          // smoothed busy seconds per thread
   int balance_hold_ = 0;                     // steps to wait after a move
   std::pair<int, int> thread_block() const;
+  // thread_split_ for a team of `threads` over `chunks` chunks: kept, the parked one, or even.
+  void use_thread_split(int threads, int chunks);
   void balance_threads();
+  TeamGovernor team_governor_;
   std::vector<Vec3> group_velocity_;
   std::vector<double> particle_critical_dt_;
   bool want_stiffness_ = false;

@@ -63,6 +63,21 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStateHashes) {
   EXPECT_NE(a.state_hash(), b.state_hash());
 }
 
+// The team governor tries a smaller team now and then (dem/team_governor.hpp): the steps of its
+// trials, and the move of the split between teams, leave the state the one-thread run's.
+TEST(Determinism, TeamTrialsLeaveTheOneThreadState) {
+  Simulation one = shaken_pack(1), two = shaken_pack(2);
+  one.set_adaptive_team(false);
+  long steps = 0;
+  while (two.team_governor().trials() < 2 && steps < 20000) {
+    two.run(100);
+    steps += 100;
+  }
+  ASSERT_GE(two.team_governor().trials(), 2) << steps << " steps";
+  one.run(steps);
+  EXPECT_EQ(two.state_hash(), one.state_hash()) << steps << " steps";
+}
+
 TEST(Snapshot, InMemoryRoundTripContinuesBitwise) {
   Simulation sim = shaken_pack(2, 6);
   sim.run(100);
