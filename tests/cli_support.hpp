@@ -15,9 +15,11 @@ struct CliResult {
 };
 
 // stderr is merged into `output` unless merge_stderr is false (then discarded).
-inline CliResult run_grainwave(const std::string& args, bool merge_stderr = true) {
-  const std::string command =
-      std::string("'") + GRAINWAVE_EXE + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+// `prefix` goes before the executable (e.g. "taskset -c 0").
+inline CliResult run_grainwave(const std::string& args, bool merge_stderr = true,
+                               const std::string& prefix = "") {
+  const std::string command = prefix + (prefix.empty() ? "" : " ") + "'" + GRAINWAVE_EXE + "' " +
+                              args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return {-1, ""};
   std::string out;

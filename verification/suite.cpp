@@ -1,5 +1,7 @@
 #include "verification/suite.hpp"
 
+#include <sched.h>
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -192,10 +194,18 @@ bool SuiteResult::all_passed() const {
   return true;
 }
 
+// The cores this process may run on: its affinity mask (taskset, a cgroup's cpuset), which
+// std::thread::hardware_concurrency ignores (it counts the machine's).
+int available_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
 SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
   namespace fs = std::filesystem;
-  const int cores =
-      options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()));
+  const int cores = options.threads > 0 ? options.threads : available_cores();
   const int workers = std::clamp(int(suite.cases.size()), 1, cores);
   const int threads_per_case = std::max(1, cores / workers);
   fs::create_directories(options.out_dir);

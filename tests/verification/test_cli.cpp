@@ -1,6 +1,9 @@
 // The `grainwave` executable: --version names the linked libraries; bad usage exits 2.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/cli_support.hpp"
@@ -83,4 +86,17 @@ TEST(Cli, ThreadsSpinBrieflyUnlessTheUserSaysOtherwise) {
   EXPECT_NE(spin.find("GOMP_SPINCOUNT = '1000'"), std::string::npos) << spin;
   // Kept: OMP_DISPLAY_ENV itself (the verbose table is there at all) and any other variable.
   EXPECT_NE(display("OMP_NUM_THREADS=1").find("OMP_NUM_THREADS = '1'"), std::string::npos);
+}
+
+// verify splits the cores it was given, not the machine's: under `taskset -c 0` one thread in all
+// (issue 25: cases side by side with threads each must not oversubscribe).
+TEST(Cli, VerifyUsesTheCoresOfItsAffinityMask) {
+  const std::string dir = ::testing::TempDir() + "grainwave-test-affinity";
+  std::system(("rm -rf '" + dir + "'").c_str());
+  const Result r = grainwave::testing::run_grainwave("verify contact-laws --out '" + dir + "'",
+                                                     true, "taskset -c 0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream manifest(dir + "/manifest.json");
+  const nlohmann::json m = nlohmann::json::parse(manifest);
+  EXPECT_EQ(m.at("threads").get<int>(), 1);
 }
