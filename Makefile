@@ -7,7 +7,7 @@ JOBS ?= $(shell nproc)
 WERROR := $(if $(CI),ON,OFF)
 RESULTS ?= results
 
-.PHONY: all setup build build-asan verify test test-asan format format-check bench clean
+.PHONY: all setup build build-asan verify test test-asan format format-check bench docs clean
 
 all: build
 
@@ -60,6 +60,11 @@ format:
 
 format-check:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror && echo "format: clean"
+
+# The documents generated from the code (a test fails when a committed one is not what the code
+# does): the case-file key reference.
+docs: build
+	build/release/grainwave keys --out docs/case-keys.md
 
 bench: setup build/bench/build.ninja
 	cmake --build --preset bench -j $(JOBS)

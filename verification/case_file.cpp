@@ -34,6 +34,19 @@ const Bounds kProbeFrequency{1e3, 50e6};
 const Bounds kServoSpeed{1e-9, 100.0};
 // The quasi-static time step with density scaling: up to 1 ms.
 const Bounds kScaledStep{0.0, 1e-3, true, false};
+// Stress rates up to 1 TPa/s (1 GPa in a millisecond: a shock, not a rock-mechanics test); slow
+// ones are caught by the step budget (numerics.max_steps_per_segment) before they run.
+constexpr double kMaxStressRate = 1e12;
+// Strain rates up to 1e4 /s in magnitude (a split Hopkinson bar's); negative on an axis of a
+// general segment (extension).
+const Bounds kPathStrainRate{0.0, 1e4, true, false};
+const Bounds kAxisStrainRate{-1e4, 1e4};
+// Contact stiffnesses up to 1e13 N/m, the laws' bound (law.normal_stiffness).
+const Bounds kStiffness{0.0, 1e13, true, false};
+// Simulated time of a hold: up to a day (quasi-static runs last milliseconds to seconds).
+const Bounds kHoldTime{0.0, 86400.0, true, false};
+// Imported boxes within a kilometre of the origin.
+const Bounds kBoxCorner{-1e3, 1e3};
 
 std::string trim(std::string s) {
   const auto b = s.find_first_not_of(" \t");
@@ -43,6 +56,7 @@ std::string trim(std::string s) {
 
 // "500 MPa/s", "5 MPa/ms": a stress per time, in Pa/s.
 double stress_rate(const ConfigSection& s, const std::string& key) {
+  s.document(key, "stress rate (stress / time, e.g. 500 MPa/s)", "in (0, 1 TPa/s]");
   const std::string text = s.text(key);
   const auto slash = text.rfind('/');
   if (slash == std::string::npos)
@@ -53,7 +67,8 @@ double stress_rate(const ConfigSection& s, const std::string& key) {
     const double stress = parse_quantity(trim(text.substr(0, slash)), Dimension::pressure);
     const double time = parse_quantity("1 " + trim(text.substr(slash + 1)), Dimension::time);
     const double rate = stress / time;
-    if (!(rate > 0.0) || !std::isfinite(rate)) s.fail(key, "must be > 0, got '" + text + "'");
+    if (!(rate > 0.0) || !(rate <= kMaxStressRate))
+      s.fail(key, "must be in (0, 1 TPa/s], got '" + text + "'");
     return rate;
   } catch (const UnitError& e) {
     s.fail(key, e.what());
@@ -63,6 +78,8 @@ double stress_rate(const ConfigSection& s, const std::string& key) {
 }  // namespace
 
 double read_strain_rate(const ConfigSection& s, const std::string& key, Bounds bounds) {
+  s.document(key, "strain rate (a number per time, e.g. 0.2 /s)",
+             bounds.describe_if_bounded().empty() ? "" : bounds.describe() + " /s");
   const std::string text = s.text(key);
   const auto slash = text.rfind('/');
   double rate = 0.0;
@@ -96,10 +113,10 @@ Variant read_law(const ConfigSection& s, const std::vector<std::string>& allowed
         using L = typename std::decay_t<decltype(choice)>::Law;
         auto& p = choice.params;
         if constexpr (std::is_same_v<L, dem::LinearLaw>) {
-          p.normal_stiffness = s.quantity("normal_stiffness", Dimension::stiffness,
-                                          p.normal_stiffness, Bounds{0.0, 1e13, true, false});
+          p.normal_stiffness =
+              s.quantity("normal_stiffness", Dimension::stiffness, p.normal_stiffness, kStiffness);
           p.shear_stiffness = s.quantity("shear_stiffness", Dimension::stiffness, p.shear_stiffness,
-                                         Bounds::non_negative());
+                                         Bounds{0.0, kStiffness.hi});
           p.friction_coefficient = s.quantity("friction_coefficient", Dimension::dimensionless,
                                               p.friction_coefficient, Bounds::non_negative());
           p.restitution = s.quantity("restitution", Dimension::dimensionless, p.restitution,
@@ -126,10 +143,17 @@ Variant read_law(const ConfigSection& s, const std::vector<std::string>& allowed
 
 }  // namespace
 
-dem::WallLaw stiff_platen() {
+dem::WallLaw stiff_platen(double size_ratio) {
   dem::LawChoice<dem::LinearLaw> platen;  // frictionless, undamped
-  platen.params.normal_stiffness = kStiffPlatenStiffness;
+  platen.params.normal_stiffness = kStiffPlatenStiffness * size_ratio;
   return platen;
+}
+
+double grain_size_ratio(const dem::GenesisParams& g) {
+  const dem::GenesisParams defaults;
+  const double ratio = (g.radius_min + g.radius_max) / (defaults.radius_min + defaults.radius_max);
+  // "0.40 mm" parses to within an ulp of 0.40e-3: the default grains keep their values exactly.
+  return std::abs(ratio - 1.0) < 1e-9 ? 1.0 : ratio;
 }
 
 namespace {
@@ -137,12 +161,13 @@ namespace {
 // An axis of a general segment: `hold` (plates still), {strain_rate: ..} or {stress: ..,
 // stress_rate: ..}.
 dem::AxisProgram read_axis(const ConfigSection& segment, const char* axis) {
+  segment.document(axis, "hold, or a section {strain_rate} or {stress, stress_rate}");
   if (!segment.is_section(axis)) {
     if (segment.choice(axis, {"hold"}) == "hold") return dem::AxisProgram::hold();
   }
   const ConfigSection s = segment.section(axis);
   if (s.has("strain_rate")) {
-    const double rate = read_strain_rate(s, "strain_rate", Bounds{});
+    const double rate = read_strain_rate(s, "strain_rate", kAxisStrainRate);
     s.reject_unknown_keys();
     return dem::AxisProgram::strain(rate);
   }
@@ -151,6 +176,9 @@ dem::AxisProgram read_axis(const ConfigSection& segment, const char* axis) {
   s.reject_unknown_keys();
   return dem::AxisProgram::hold_stress(stress, rate);
 }
+
+void read_general_stops(const ConfigSection& s, dem::Segment& seg);
+void refuse_unreachable_cycles(const ConfigSection& s, const dem::Segment& seg);
 
 std::vector<dem::Cycle> read_cycles(const ConfigSection& s) {
   std::vector<dem::Cycle> out;
@@ -170,15 +198,23 @@ std::vector<dem::Cycle> read_cycles(const ConfigSection& s) {
   return out;
 }
 
-void read_stops(const ConfigSection& s, dem::Segment& seg) {
+// The stops of a segment. The triaxial and uniaxial-strain paths build their own segments and take
+// the strain and stress stops only; until_time, until_steps and until_quiet, which they would drop,
+// are then unknown keys (issue 25: they were accepted and ignored).
+void read_stops(const ConfigSection& s, dem::Segment& seg, bool general) {
   if (s.has("until_strain"))
     seg.until_strain = s.quantity("until_strain", Dimension::dimensionless, kLabStrain);
   if (s.has("until_stress"))
     seg.until_stress = s.quantity("until_stress", Dimension::pressure, kLabStress);
   if (s.has("past_peak_strain"))
     seg.past_peak_strain = s.quantity("past_peak_strain", Dimension::dimensionless, kLabStrain);
-  if (s.has("until_time"))
-    seg.until_time = s.quantity("until_time", Dimension::time, Bounds::positive());
+  seg.cycles = read_cycles(s);
+  if (general) read_general_stops(s, seg);
+  refuse_unreachable_cycles(s, seg);
+}
+
+void read_general_stops(const ConfigSection& s, dem::Segment& seg) {
+  if (s.has("until_time")) seg.until_time = s.quantity("until_time", Dimension::time, kHoldTime);
   if (s.has("until_steps")) seg.until_steps = s.integer("until_steps", 1, 1'000'000'000'000L);
   if (auto q = s.optional_section("until_quiet")) {
     if (q->has("unbalanced_force_ratio") == q->has("kinetic_energy_ratio"))
@@ -193,7 +229,9 @@ void read_stops(const ConfigSection& s, dem::Segment& seg) {
           q->quantity("kinetic_energy_ratio", Dimension::dimensionless, Bounds::open_unit());
     q->reject_unknown_keys();
   }
-  seg.cycles = read_cycles(s);
+}
+
+void refuse_unreachable_cycles(const ConfigSection& s, const dem::Segment& seg) {
   // A cycle the segment ends before would never run (issue 25: it was accepted silently).
   for (std::size_t k = 0; k < seg.cycles.size(); ++k) {
     const dem::Cycle& c = seg.cycles[k];
@@ -215,12 +253,13 @@ void read_path(const ConfigSection& s, CaseSpec& c) {
   if (c.path_type == "general") {
     for (const ConfigSection& g : s.sections("segments")) {
       dem::Segment seg;
+      g.document("name", "text", "", "segment-N (N its place in the list, from 0)");
       seg.name = g.text("name", "segment-" + std::to_string(c.segments.size()));
       const char* axes[3] = {"x", "y", "z"};
       for (int a = 0; a < 3; ++a) seg.axes[a] = read_axis(g, axes[a]);
       const std::string drive = g.choice("drive_axis", {"x", "y", "z"}, "z");
       seg.drive_axis = drive[0] - 'x';
-      read_stops(g, seg);
+      read_stops(g, seg, true);
       const bool strain_controlled = std::any_of(seg.axes.begin(), seg.axes.end(), [](auto& a) {
         return a.mode == dem::AxisMode::strain_rate;
       });
@@ -242,9 +281,9 @@ void read_path(const ConfigSection& s, CaseSpec& c) {
   if (c.path_type == "hydrostatic") {
     c.segments = {dem::hydrostatic_segment(stress, rate)};
   } else {
-    const double srate = read_strain_rate(s, "strain_rate", Bounds::positive());
+    const double srate = read_strain_rate(s, "strain_rate", kPathStrainRate);
     dem::Segment seg;
-    read_stops(s, seg);
+    read_stops(s, seg, false);
     if (std::isnan(seg.until_strain) && std::isnan(seg.past_peak_strain))
       s.fail("until_strain", "give until_strain or past_peak_strain (axial strain of the loading)");
     if (c.path_type == "triaxial") {
@@ -283,8 +322,8 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
     if (s.has("density"))
       c.import_density = s.quantity("density", Dimension::density, kGrainDensity);
     if (auto box = s.optional_section("box")) {
-      const auto lo = box->quantity_list("lo", Dimension::length);
-      const auto hi = box->quantity_list("hi", Dimension::length);
+      const auto lo = box->quantity_list("lo", Dimension::length, kBoxCorner);
+      const auto hi = box->quantity_list("hi", Dimension::length, kBoxCorner);
       if (lo.size() != 3) box->fail("lo", "needs three lengths [x, y, z]");
       if (hi.size() != 3) box->fail("hi", "needs three lengths [x, y, z]");
       AxisBox b;
@@ -310,10 +349,11 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
   g.aspect = s.quantity("aspect", Dimension::dimensionless, g.aspect, Bounds{0.1, 20.0});
   g.density = s.quantity("density", Dimension::density, g.density, kGrainDensity);
   g.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, 1L << 62));
+  g.normal_stiffness *= grain_size_ratio(g);
   if (auto gen = s.optional_section("genesis")) {
     g.stress = gen->quantity("stress", Dimension::pressure, g.stress, kLabStress);
-    g.normal_stiffness = gen->quantity("normal_stiffness", Dimension::stiffness, g.normal_stiffness,
-                                       Bounds::positive());
+    g.normal_stiffness =
+        gen->quantity("normal_stiffness", Dimension::stiffness, g.normal_stiffness, kStiffness);
     g.friction =
         gen->quantity("friction", Dimension::dimensionless, g.friction, Bounds::non_negative());
     g.tune_friction = gen->flag("tune_friction", g.tune_friction);
@@ -323,7 +363,7 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
         static_cast<int>(gen->integer("floater_iterations", g.floater_iterations, 0, 100));
     // compaction_stress 0 and timestep_scale 1: the literal recipe (σ_0 alone, true masses).
     g.compaction_stress = gen->quantity("compaction_stress", Dimension::pressure,
-                                        g.compaction_stress, Bounds::non_negative());
+                                        g.compaction_stress, Bounds{0.0, kLabStress.hi});
     g.timestep_scale = gen->quantity("timestep_scale", Dimension::dimensionless, g.timestep_scale,
                                      Bounds{1.0, 4.0});
     gen->reject_unknown_keys();
@@ -351,9 +391,12 @@ std::string describe_genesis(const dem::GenesisParams& g) {
 void read_probes(const ConfigSection& s, CaseSpec& c) {
   c.probe_line = s.line();
   c.probe_every = static_cast<int>(s.integer("every", 1, 0, 1'000'000));
+  s.document("from_segment", "whole number: the first probed segment's place in the path",
+             "in [0, segments - 1]", "0");
   c.probe_from_segment =
       static_cast<int>(s.integer("from_segment", 0, 0, static_cast<long>(c.segments.size()) - 1));
   dem::ProbeOptions& p = c.probe.probe;
+  s.document("axes", "each of x, y, z at most once (e.g. z, xyz)", "", "z");
   const std::string axes = s.text("axes", "z");
   p.axes.clear();
   for (char ch : axes) {
@@ -383,7 +426,7 @@ void read_probes(const ConfigSection& s, CaseSpec& c) {
   c.write_probe_traces = s.flag("traces", c.write_probe_traces);
   c.elastic_tangent = s.flag("elastic_tangent", c.elastic_tangent);
   c.stiffness.boundary_layer = s.quantity("elastic_boundary_layer", Dimension::length,
-                                          c.stiffness.boundary_layer, Bounds::non_negative());
+                                          c.stiffness.boundary_layer, Bounds{0.0, 1.0});
   s.reject_unknown_keys();
 }
 
@@ -411,6 +454,8 @@ std::vector<std::string> path_types() {
 CaseSpec read_case(const ConfigSection& root) {
   CaseSpec c;
   c.file = root.file();
+  root.document("name", "text: letters, digits, '.', '_', '-'", "1 to 100 characters",
+                "the file's name without .yaml");
   c.name = root.text("name", std::filesystem::path(root.file()).stem().string());
   if (root.has("name"))
     if (const std::string problem = case_name_problem(c.name); !problem.empty())
@@ -427,7 +472,9 @@ CaseSpec read_case(const ConfigSection& root) {
     c.pair_law = read_law<dem::PairLaw>(*law, pair_names, default_law);
   else
     c.pair_law = dem::law_by_name<dem::PairLaw>(default_law);
-  const dem::WallLaw platen = stiff_platen();
+  const double size_ratio =
+      c.source == CaseSpec::Source::generate ? grain_size_ratio(c.genesis) : 1.0;
+  const dem::WallLaw platen = stiff_platen(size_ratio);
   c.wall_law = platen;
   if (auto wall = root.optional_section("wall_law"))
     c.wall_law = read_law<dem::WallLaw>(*wall, wall_names, "linear", &platen);
@@ -457,6 +504,7 @@ CaseSpec read_case(const ConfigSection& root) {
     c.stages.every = 1e6;
   }
 
+  c.scaled_timestep *= size_ratio;
   if (auto n = root.optional_section("numerics")) {
     c.local_damping = n->quantity("local_damping", Dimension::dimensionless, c.local_damping,
                                   Bounds{0.0, 1.0, false, true});
@@ -473,7 +521,7 @@ CaseSpec read_case(const ConfigSection& root) {
     c.moduli_strain_window = n->quantity("moduli_strain_window", Dimension::dimensionless,
                                          c.moduli_strain_window, Bounds::positive());
     c.moduli_stress_window = n->quantity("moduli_stress_window", Dimension::pressure,
-                                         c.moduli_stress_window, Bounds::positive());
+                                         c.moduli_stress_window, kLabStress);
     c.strain_measure = n->choice("strain_measure", {"interior", "plates"}, "interior") == "plates"
                            ? CaseSpec::StrainMeasure::plates
                            : CaseSpec::StrainMeasure::interior;

@@ -144,8 +144,17 @@ struct CaseSpec {
 // 0.4–0.6 mm from 1 to 30 MPa, ~5e6 N/m for Hertz–Mindlin quartz), so the plates' approach is
 // ≤ 0.05 µm per newton. Stiffer still would shorten the true-mass time step of the wave probes
 // (the wall contact adds to the stiffness of the spheres touching it).
-inline constexpr double kStiffPlatenStiffness = 1e8;  // N/m
-dem::WallLaw stiff_platen();
+// For other grains than 0.4–0.6 mm it scales with their size (grain_size_ratio).
+inline constexpr double kStiffPlatenStiffness = 1e8;  // N/m, at the default grains
+dem::WallLaw stiff_platen(double size_ratio = 1.0);
+
+// The nominal mean radius of the grains genesis makes over that of its defaults (0.4–0.6 mm),
+// which the defaults of stiffnesses (N/m) and time steps (s) were chosen for. A specimen of
+// other grains is the same mechanical problem scaled in size: contact stiffnesses at equal
+// moduli and stresses go as the size (k ~ E r), and so do the critical time steps
+// (sqrt(m / k) ~ r sqrt(rho / E)). Defaults that stayed fixed made a 2–3 um specimen fail
+// genesis (issue 25). 1 for imports, whose grains are known only when the file is read.
+double grain_size_ratio(const dem::GenesisParams& g);
 
 // Whether a segment's axis is stress-controlled (servo) rather than strain-controlled.
 inline bool stress_axis(const dem::Segment& s, int axis) {

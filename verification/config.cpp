@@ -38,15 +38,81 @@ bool Bounds::contains(double v) const {
   return above && below;
 }
 
+std::string Bounds::describe_if_bounded() const {
+  return std::isfinite(lo) || std::isfinite(hi) ? describe() : "";
+}
+
 std::string Bounds::describe() const {
+  return describe_in(Dimension::dimensionless);
+}
+
+std::string Bounds::describe_in(Dimension d) const {
+  const auto number = [d](double v) {
+    return d == Dimension::dimensionless ? format_number(v) : format_quantity(v, d);
+  };
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
-    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
-           format_number(hi) + (hi_open ? ")" : "]");
+    return std::string("in ") + (lo_open ? "(" : "[") + number(lo) + ", " + number(hi) +
+           (hi_open ? ")" : "]");
   }
-  if (has_lo) return (lo_open ? "> " : ">= ") + format_number(lo);
-  if (has_hi) return (hi_open ? "< " : "<= ") + format_number(hi);
+  if (has_lo) return (lo_open ? "> " : ">= ") + number(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + number(hi);
   return "any number";
+}
+
+void KeyRecorder::note(KeyUse use) {
+  if (seen_.insert(use.path).second) uses_.push_back(std::move(use));
+}
+
+namespace {
+
+// "path.segments.0.x" -> "path.segments[].x": one entry for all items of a list.
+std::string generic_path(const std::string& path) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t dot = std::min(path.find('.', start), path.size());
+    const std::string part = path.substr(start, dot - start);
+    const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+    out += index ? "[]" : (out.empty() ? "" : ".") + part;
+    start = dot + 1;
+  }
+  return out;
+}
+
+std::string quantity_kind(Dimension d) {
+  if (d == Dimension::dimensionless) return "number";
+  return std::string(dimension_name(d)) + " (" + unit_symbols(d) + ")";
+}
+
+std::string bounded_in(const Bounds& b, Dimension d) {
+  return b.describe_if_bounded().empty() ? "" : b.describe_in(d);
+}
+
+std::string with_unit(double v, Dimension d) {
+  if (std::isnan(v)) return "";  // optional, not set by default
+  return std::isfinite(v) ? format_quantity(v, d) : format_number(v);
+}
+
+}  // namespace
+
+void ConfigSection::note(std::string_view key, std::string value, std::string bounds,
+                         std::string fallback) const {
+  if (!recorder_) return;
+  const std::string where = generic_path(path(key));
+  const bool required = fallback.empty() && !recorder_->probed(where);
+  recorder_->note({where, std::move(value), std::move(bounds), std::move(fallback), required});
+}
+
+void ConfigSection::document(std::string_view key, const std::string& value,
+                             const std::string& bounds, const std::string& fallback) const {
+  note(key, value, bounds, fallback);
+}
+
+ConfigSection ConfigSection::child(YAML::Node node, std::string prefix) const {
+  ConfigSection c(std::move(node), file_, std::move(prefix));
+  c.recorder_ = recorder_;
+  return c;
 }
 
 ConfigSection::ConfigSection(YAML::Node node, std::shared_ptr<const std::string> file,
@@ -114,6 +180,7 @@ ConfigSection ConfigSection::load_file(const std::string& path) {
 
 bool ConfigSection::has(std::string_view key) const {
   asked_->insert(std::string(key));
+  if (recorder_) recorder_->probe(generic_path(path(key)));
   return static_cast<bool>(node_[std::string(key)]);
 }
 
@@ -157,6 +224,11 @@ YAML::Node ConfigSection::scalar(std::string_view key) const {
 }
 
 double ConfigSection::quantity(std::string_view key, Dimension d, Bounds bounds) const {
+  note(key, quantity_kind(d), bounded_in(bounds, d), "");
+  return quantity_value(key, d, bounds);
+}
+
+double ConfigSection::quantity_value(std::string_view key, Dimension d, Bounds bounds) const {
   const std::string text = scalar(key).Scalar();
   double v = 0.0;
   try {
@@ -173,12 +245,14 @@ double ConfigSection::quantity(std::string_view key, Dimension d, Bounds bounds)
 
 double ConfigSection::quantity(std::string_view key, Dimension d, double fallback,
                                Bounds bounds) const {
+  note(key, quantity_kind(d), bounded_in(bounds, d), with_unit(fallback, d));
   if (!has(key)) return fallback;
-  return quantity(key, d, bounds);
+  return quantity_value(key, d, bounds);
 }
 
 std::vector<double> ConfigSection::quantity_list(std::string_view key, Dimension d,
                                                  Bounds bounds) const {
+  note(key, "list of " + quantity_kind(d), bounded_in(bounds, d), "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
   if (!n) fail(key, "missing (required)");
@@ -202,7 +276,20 @@ std::vector<double> ConfigSection::quantity_list(std::string_view key, Dimension
   return out;
 }
 
+namespace {
+
+std::string integer_bounds(long lo, long hi) {
+  return "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+}  // namespace
+
 long ConfigSection::integer(std::string_view key, long lo, long hi) const {
+  note(key, "whole number", integer_bounds(lo, hi), "");
+  return integer_value(key, lo, hi);
+}
+
+long ConfigSection::integer_value(std::string_view key, long lo, long hi) const {
   const std::string text = scalar(key).Scalar();
   long v = 0;
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -217,11 +304,13 @@ long ConfigSection::integer(std::string_view key, long lo, long hi) const {
 }
 
 long ConfigSection::integer(std::string_view key, long fallback, long lo, long hi) const {
+  note(key, "whole number", integer_bounds(lo, hi), std::to_string(fallback));
   if (!has(key)) return fallback;
-  return integer(key, lo, hi);
+  return integer_value(key, lo, hi);
 }
 
 bool ConfigSection::flag(std::string_view key, bool fallback) const {
+  note(key, "flag (true, false)", "", fallback ? "true" : "false");
   if (!has(key)) return fallback;
   const std::string text = scalar(key).Scalar();
   if (text == "true" || text == "yes" || text == "on") return true;
@@ -230,17 +319,25 @@ bool ConfigSection::flag(std::string_view key, bool fallback) const {
 }
 
 std::string ConfigSection::text(std::string_view key) const {
+  note(key, "text", "", "");
   return scalar(key).Scalar();
 }
 
 std::string ConfigSection::text(std::string_view key, std::string fallback) const {
+  note(key, "text", "", fallback.empty() ? "\"\"" : fallback);
   if (!has(key)) return fallback;
-  return text(key);
+  return scalar(key).Scalar();
 }
 
 std::string ConfigSection::choice(std::string_view key,
                                   const std::vector<std::string>& allowed) const {
-  const std::string v = text(key);
+  note(key, "one of " + join(allowed), "", "");
+  return choice_value(key, allowed);
+}
+
+std::string ConfigSection::choice_value(std::string_view key,
+                                        const std::vector<std::string>& allowed) const {
+  const std::string v = scalar(key).Scalar();
   for (const std::string& a : allowed) {
     if (a == v) return v;
   }
@@ -249,16 +346,18 @@ std::string ConfigSection::choice(std::string_view key,
 
 std::string ConfigSection::choice(std::string_view key, const std::vector<std::string>& allowed,
                                   std::string fallback) const {
+  note(key, "one of " + join(allowed), "", fallback);
   if (!has(key)) return fallback;
-  return choice(key, allowed);
+  return choice_value(key, allowed);
 }
 
 ConfigSection ConfigSection::section(std::string_view key) const {
+  note(key, "section", "", "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
   if (!n) fail(key, "missing (required section)");
   if (!n.IsMap()) fail(key, "expected a section of `key: value` entries");
-  return ConfigSection(n, file_, path(key));
+  return child(n, path(key));
 }
 
 std::optional<ConfigSection> ConfigSection::optional_section(std::string_view key) const {
@@ -267,6 +366,7 @@ std::optional<ConfigSection> ConfigSection::optional_section(std::string_view ke
 }
 
 std::vector<ConfigSection> ConfigSection::sections(std::string_view key) const {
+  note(key, "list of sections", "", "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
   if (!n) fail(key, "missing (required list)");
@@ -277,7 +377,7 @@ std::vector<ConfigSection> ConfigSection::sections(std::string_view key) const {
       throw ConfigError(*file_, n[i].Mark().line + 1, path(key) + "." + std::to_string(i),
                         "expected a section of `key: value` entries");
     }
-    out.push_back(ConfigSection(n[i], file_, path(key) + "." + std::to_string(i)));
+    out.push_back(child(n[i], path(key) + "." + std::to_string(i)));
   }
   return out;
 }

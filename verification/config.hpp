@@ -44,7 +44,32 @@ struct Bounds {
   static Bounds non_negative() { return {0.0, std::numeric_limits<double>::infinity()}; }
   static Bounds open_unit() { return {0.0, 1.0, true, true}; }
   bool contains(double v) const;
-  std::string describe() const;  // "> 0", "in (0, 1)", ...
+  std::string describe() const;                // "> 0", "in (0, 1)", ...
+  std::string describe_if_bounded() const;     // describe(), or "" for any number
+  std::string describe_in(Dimension d) const;  // with units: "in [1 um, 10 cm]"
+};
+
+// What a parse function asked a ConfigSection for, key by key: the case-file key reference is
+// generated from these (verification/key_reference.hpp), so it says what the reader does.
+struct KeyUse {
+  std::string path;      // dotted, list items as "[]": "path.segments[].x.stress"
+  std::string value;     // "pressure (Pa, kPa, MPa, GPa; ...)", "whole number", "one of a, b", ...
+  std::string bounds;    // "in (0, 1e+09]" ("" where any value of the kind goes)
+  std::string fallback;  // the default, in SI, with its unit ("" if none)
+  bool required = false;
+};
+
+// Collects the KeyUses of one reading, the first ask of each key only.
+class KeyRecorder {
+ public:
+  void note(KeyUse use);
+  void probe(const std::string& path) { probed_.insert(path); }
+  bool probed(const std::string& path) const { return probed_.count(path) != 0; }
+  const std::vector<KeyUse>& uses() const { return uses_; }
+
+ private:
+  std::vector<KeyUse> uses_;
+  std::set<std::string> seen_, probed_;
 };
 
 class ConfigSection {
@@ -76,6 +101,13 @@ class ConfigSection {
   // Throws for the first key of this section that no call above asked for.
   void reject_unknown_keys() const;
 
+  // From now on every ask of this section and of the sections it hands out is noted there.
+  void record_keys_to(std::shared_ptr<KeyRecorder> recorder) { recorder_ = std::move(recorder); }
+  // For keys a parse function reads as text and interprets itself (rates, axis lists): what the
+  // reference says of them, noted before the text is read.
+  void document(std::string_view key, const std::string& value, const std::string& bounds = "",
+                const std::string& fallback = "") const;
+
   // The section re-emitted as YAML (canonical form), e.g. to hash what a case was run with.
   std::string dump() const;
   // The keys present in the file, in file order (for sections keyed by user names).
@@ -89,11 +121,19 @@ class ConfigSection {
  private:
   ConfigSection(YAML::Node node, std::shared_ptr<const std::string> file, std::string prefix);
   YAML::Node scalar(std::string_view key) const;  // the key's node, which must be a scalar
+  double quantity_value(std::string_view key, Dimension dimension, Bounds bounds) const;
+  long integer_value(std::string_view key, long lo, long hi) const;
+  std::string choice_value(std::string_view key, const std::vector<std::string>& allowed) const;
+  ConfigSection child(YAML::Node node, std::string prefix) const;
+  // Notes an ask with the recorder, if any (required: no default and no has() before it).
+  void note(std::string_view key, std::string value, std::string bounds,
+            std::string fallback) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;
   std::string prefix_;
   std::shared_ptr<std::set<std::string>> asked_;
+  std::shared_ptr<KeyRecorder> recorder_;
 };
 
 }  // namespace grainwave::verification

@@ -7,6 +7,8 @@
 //     a_k: 2.0e5          # 1/m
 //     s_t: 4 MPa          # units accepted where the table's unit is Pa
 //     moment_at_failure: keep
+#include <fmt/core.h>
+
 #include <span>
 #include <string>
 #include <vector>
@@ -24,14 +26,19 @@ void read_law_parameters(const ConfigSection& section,
                          std::span<const dem::ParameterInfo<Params>> table, Params& params) {
   using Kind = typename dem::ParameterInfo<Params>::Kind;
   for (const auto& info : table) {
-    if (!section.has(info.name)) continue;
+    // Each key with the current value as its default: absent keys keep it, and the key reference
+    // (verification/key_reference.hpp) lists every parameter with it.
     switch (info.kind) {
       case Kind::real: {
         const std::string unit = info.unit;
         const Dimension d = unit == "Pa" ? Dimension::pressure : Dimension::dimensionless;
+        if (unit != "Pa" && unit != "-")  // read as a bare number in this SI unit
+          section.document(info.name, "number, in " + unit, ">= 0",
+                           fmt::format("{:g} {}", params.*info.real, unit));
         // Moduli and strengths above 10 TPa (eight times diamond's modulus) are no grain's.
-        params.*info.real = section.quantity(
-            info.name, d, d == Dimension::pressure ? Bounds{0.0, 1e13} : Bounds::non_negative());
+        params.*info.real =
+            section.quantity(info.name, d, params.*info.real,
+                             d == Dimension::pressure ? Bounds{0.0, 1e13} : Bounds::non_negative());
         break;
       }
       case Kind::flag:
@@ -39,7 +46,8 @@ void read_law_parameters(const ConfigSection& section,
         break;
       case Kind::choice: {
         const std::vector<std::string> names(info.choices.begin(), info.choices.end());
-        const std::string value = section.choice(info.name, names);
+        const std::string value =
+            section.choice(info.name, names, names.at(info.get_choice(params)));
         for (std::size_t i = 0; i < names.size(); ++i) {
           if (names[i] == value) info.set_choice(params, static_cast<int>(i));
         }

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace grainwave::verification {
@@ -83,15 +84,40 @@ std::string_view dimension_name(Dimension d) {
   return "dimensionless";
 }
 
-std::string allowed_units(Dimension d) {
+std::string unit_symbols(Dimension d) {
   auto [units, n] = units_of(d);
-  if (d == Dimension::dimensionless) return "a plain number";
   std::string s;
   for (std::size_t i = 0; i < n; ++i) {
     if (i) s += ", ";
     s += units[i].symbol;
   }
-  return s + " (a bare number is SI)";
+  return s;
+}
+
+std::string allowed_units(Dimension d) {
+  if (d == Dimension::dimensionless) return "a plain number";
+  return unit_symbols(d) + " (a bare number is SI)";
+}
+
+std::string format_quantity(double si, Dimension d) {
+  // The unit in which the number reads best: from 1 to below 1000, else as close to it as can be.
+  auto awkwardness = [](double x) {
+    const double l = std::log10(x);
+    return l < 0.0 ? -l : l < 3.0 ? 0.0 : l - 2.0;
+  };
+  auto [units, n] = units_of(d);
+  const Unit* best = units;  // SI
+  for (std::size_t i = 1; si != 0.0 && i < n; ++i)
+    if (awkwardness(std::abs(si) / units[i].to_si) < awkwardness(std::abs(si) / best->to_si))
+      best = units + i;
+  std::array<char, 64> text{};
+  std::snprintf(text.data(), text.size(), "%.6g", si / best->to_si);
+  return best->symbol.empty() ? std::string(text.data())
+                              : std::string(text.data()) + " " + std::string(best->symbol);
+}
+
+std::string si_unit(Dimension d) {
+  return std::string(units_of(d).first[0].symbol);
 }
 
 double parse_quantity(std::string_view text, Dimension d) {

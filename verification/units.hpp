@@ -30,6 +30,13 @@ double parse_quantity(std::string_view text, Dimension dimension);
 
 // The unit symbols accepted for a dimension, e.g. "Pa, kPa, MPa, GPa" (for messages and help).
 std::string allowed_units(Dimension dimension);
+// The same symbols alone ("Pa, kPa, MPa, GPa"); "" for dimensionless.
+std::string unit_symbols(Dimension dimension);
+// The SI unit's symbol ("Pa", "kg/m3"); "" for dimensionless.
+std::string si_unit(Dimension dimension);
+// A value in SI written in the unit of its dimension that gives it 1 to 999, to six digits:
+// 4e-4 m -> "400 um", 1e8 Pa -> "100 MPa", 6e5 Hz -> "600 kHz", 0 Pa -> "0 Pa".
+std::string format_quantity(double si, Dimension dimension);
 
 std::string_view dimension_name(Dimension dimension);
 

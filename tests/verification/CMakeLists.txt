@@ -17,6 +17,7 @@ grainwave_test(FILE test_probe_amplitude.cpp LABELS verification LIBS grainwave:
 target_compile_definitions(verification_test_probe_amplitude PRIVATE
   GRAINWAVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 grainwave_test(FILE test_case_file.cpp LABELS unit LIBS grainwave::verification)
+grainwave_test(FILE test_grain_size_defaults.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_case_run.cpp LABELS regression LIBS grainwave::verification)
 grainwave_test(FILE test_case_rate.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_stress_path_case.cpp LABELS regression LIBS grainwave::verification)
@@ -40,3 +41,6 @@ grainwave_test(FILE test_folder_lock.cpp LABELS unit LIBS grainwave::verificatio
 target_compile_definitions(verification_test_folder_lock PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>"
   GRAINWAVE_CASES_DIR="${PROJECT_SOURCE_DIR}/verification/cases")
 add_dependencies(verification_test_folder_lock grainwave)
+grainwave_test(FILE test_key_reference.cpp LABELS unit LIBS grainwave::verification)
+target_compile_definitions(verification_test_key_reference PRIVATE
+  GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
