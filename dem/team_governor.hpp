@@ -52,11 +52,11 @@ class TeamGovernor {
 
   bool adaptive_ = true;
   int requested_ = 0;
-  int current_ = 0;     // the team kept
-  int trial_ = 0;       // the team of the trial window
+  int current_ = 0;       // the team kept
+  int trial_ = 0;         // the team of the trial window
   bool try_down_ = true;  // which way the next trial goes where both are possible
   Phase phase_ = Phase::run;
-  int run_left_ = 0;    // typical steps of the run phase still to go
+  int run_left_ = 0;  // typical steps of the run phase still to go
   int gap_ = kFirstGap;
   int window_steps_ = 0;  // typical steps in the window so far
   double window_seconds_ = 0.0;

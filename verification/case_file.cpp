@@ -526,6 +526,7 @@ CaseSpec read_case(const ConfigSection& root) {
                            ? CaseSpec::StrainMeasure::plates
                            : CaseSpec::StrainMeasure::interior;
     c.strain_measure_line = n->line("strain_measure");  // the section's if not given
+    c.strain_measure_given = n->has("strain_measure");
     c.gauge_margin_diameters = n->quantity("gauge_margin_diameters", Dimension::dimensionless,
                                            c.gauge_margin_diameters, Bounds::non_negative());
     // The run budget: a segment needing more steps is refused before it runs, one that takes

@@ -110,7 +110,8 @@ struct CaseSpec {
   // inside every plate), or the plate positions. Both are recorded when the interior allows.
   enum class StrainMeasure { interior, plates } strain_measure = StrainMeasure::interior;
   double gauge_margin_diameters = 2.0;
-  int strain_measure_line = 1;  // where it is (or would be) set, for run-time errors
+  int strain_measure_line = 1;        // where it is (or would be) set, for run-time errors
+  bool strain_measure_given = false;  // in the file, not the default
   // Dynamic probes: none when probe_every == 0; only at stages of segments >= probe_from_segment
   // (e.g. 1: the triaxial loading, not the hydrostatic approach to its confinement).
   int probe_every = 0;

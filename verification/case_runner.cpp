@@ -657,7 +657,11 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   } catch (const std::invalid_argument& e) {
     if (interior)
       throw ConfigError(spec.file, spec.strain_measure_line, "numerics.strain_measure",
-                        std::string(e.what()) + " (allowed: interior, plates)");
+                        std::string(e.what()) +
+                            (spec.strain_measure_given
+                                 ? " (allowed: interior, plates)"
+                                 : "; interior is the default: set `numerics: {strain_measure: "
+                                   "plates}` to fit the moduli on the plates' strain"));
     // plates: a specimen without an interior records the plates' strain only (gauge columns NaN)
   }
   dem::StressPath path(spec.segments, spec.stages, controls);

@@ -277,3 +277,26 @@ probes: {every: 1, axes: z, p_frequency: 300 kHz, s_frequency: 200 kHz}
                            // have no relaxed state to measure)
   std::filesystem::remove_all(dir);
 }
+
+// A specimen too small for the interior gauge: the refusal says whether the interior strain was
+// the file's choice or the default, and how to choose the plates (issue 25: it named a key the
+// file did not have without saying so).
+TEST(CaseRun, NoInteriorIsRefusedSayingWhetherInteriorWasTheDefault) {
+  const auto dir = fresh_dir("grainwave-test-case-run-no-interior");
+  const std::string small =
+      "name: small\nspecimen: {count: 200, seed: 3}\n"
+      "path: {type: hydrostatic, stress: 2 MPa, stress_rate: 1000 MPa/s}\n";
+  for (const bool given : {false, true}) {
+    const CaseSpec spec = read_case(ConfigSection::load_string(
+        small + (given ? "numerics: {strain_measure: interior}\n" : ""), "small.yaml"));
+    try {
+      run_case(spec, one_thread_options(dir, given ? "given" : "default"));
+      ADD_FAILURE() << "ran without an interior";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "numerics.strain_measure");
+      const std::string what = e.what();
+      EXPECT_EQ(what.find("interior is the default") != std::string::npos, !given) << what;
+      EXPECT_EQ(what.find("(allowed: interior, plates)") != std::string::npos, given) << what;
+    }
+  }
+}

@@ -18,14 +18,15 @@ namespace dem = grainwave::dem;
 namespace {
 
 CaseSpec parse(const std::string& specimen, const std::string& extra = "") {
-  return read_case(ConfigSection::load_string("name: s\nspecimen: {count: 300, porosity: 0.42, "
-                                              "seed: 5" +
-                                                  specimen +
-                                                  "}\n"
-                                                  "path: {type: hydrostatic, stress: 2 MPa, "
-                                                  "stress_rate: 500 MPa/s}\n" +
-                                                  extra,
-                                              "s.yaml"));
+  return read_case(
+      ConfigSection::load_string("name: s\nspecimen: {count: 300, porosity: 0.42, "
+                                 "seed: 5" +
+                                     specimen +
+                                     "}\n"
+                                     "path: {type: hydrostatic, stress: 2 MPa, "
+                                     "stress_rate: 500 MPa/s}\n" +
+                                     extra,
+                                 "s.yaml"));
 }
 
 double platen_stiffness(const CaseSpec& c) {
@@ -54,9 +55,10 @@ TEST(GrainSizeDefaults, StiffnessesAndTimeStepGoAsTheGrainSize) {
 }
 
 TEST(GrainSizeDefaults, ValuesGivenInTheFileWin) {
-  const CaseSpec c = parse(", radius_min: 2 um, radius_max: 3 um, genesis: {normal_stiffness: 3e6 N/m}",
-                           "wall_law: {name: linear, normal_stiffness: 2e8 N/m}\n"
-                           "numerics: {scaled_timestep: 2 us}\n");
+  const CaseSpec c =
+      parse(", radius_min: 2 um, radius_max: 3 um, genesis: {normal_stiffness: 3e6 N/m}",
+            "wall_law: {name: linear, normal_stiffness: 2e8 N/m}\n"
+            "numerics: {scaled_timestep: 2 us}\n");
   EXPECT_EQ(c.genesis.normal_stiffness, 3e6);
   EXPECT_EQ(platen_stiffness(c), 2e8);
   EXPECT_EQ(c.scaled_timestep, 2e-6);
@@ -73,8 +75,9 @@ TEST(GrainSizeDefaults, AMicronSpecimenPacksLikeTheDefaultOne) {
     std::vector<double> porosity, coordination;
   } mm, um;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    for (auto [sample, radii] : {std::pair{&mm, ""}, std::pair{&um, ", radius_min: 2 um, "
-                                                                     "radius_max: 3 um"}}) {
+    for (auto [sample, radii] : {std::pair{&mm, ""}, std::pair{&um,
+                                                               ", radius_min: 2 um, "
+                                                               "radius_max: 3 um"}}) {
       CaseSpec c = parse(radii);
       c.genesis.seed = seed;
       c.genesis.threads = 1;

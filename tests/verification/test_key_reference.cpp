@@ -74,7 +74,8 @@ TEST(KeyReference, EveryDimensionalQuantityIsBoundedOnBothSides) {
     bool dimensional = false;
     for (const char* kind : {"length", "pressure", "time", "frequency", "density", "velocity",
                              "stiffness", "stress rate", "strain rate"})
-      dimensional = dimensional || v.rfind(kind, 0) == 0 || v.rfind(std::string("list of ") + kind, 0) == 0;
+      dimensional =
+          dimensional || v.rfind(kind, 0) == 0 || v.rfind(std::string("list of ") + kind, 0) == 0;
     if (!dimensional) continue;
     ++quantities;
     EXPECT_TRUE(k.use.bounds.rfind("in [", 0) == 0 || k.use.bounds.rfind("in (", 0) == 0)

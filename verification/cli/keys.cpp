@@ -30,8 +30,8 @@ const Registration kKeys{
         f << md;
         f.close();
         if (!f) throw UsageError(*out + ": cannot write the key reference");
-        fmt::print("keys: {} keys -> {}\n",
-                   grainwave::verification::case_key_reference().size(), *out);
+        fmt::print("keys: {} keys -> {}\n", grainwave::verification::case_key_reference().size(),
+                   *out);
         return 0;
       };
     }};
