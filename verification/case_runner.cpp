@@ -661,7 +661,8 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                             (spec.strain_measure_given
                                  ? " (allowed: interior, plates)"
                                  : "; interior is the default: set `numerics: {strain_measure: "
-                                   "plates}` to fit the moduli on the plates' strain"));
+                                   "plates}` to fit the moduli on the plates' strain (allowed: "
+                                   "interior, plates)"));
     // plates: a specimen without an interior records the plates' strain only (gauge columns NaN)
   }
   dem::StressPath path(spec.segments, spec.stages, controls);

@@ -296,7 +296,7 @@ TEST(CaseRun, NoInteriorIsRefusedSayingWhetherInteriorWasTheDefault) {
       EXPECT_EQ(e.key(), "numerics.strain_measure");
       const std::string what = e.what();
       EXPECT_EQ(what.find("interior is the default") != std::string::npos, !given) << what;
-      EXPECT_EQ(what.find("(allowed: interior, plates)") != std::string::npos, given) << what;
+      EXPECT_NE(what.find("(allowed: interior, plates)"), std::string::npos) << what;
     }
   }
 }
