@@ -77,6 +77,25 @@ PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y, 
   return fit;
 }
 
+SampleMean sample_mean(std::span<const double> values, double confidence) {
+  SampleMean m;
+  m.n = static_cast<int>(values.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (m.n == 0) return {0, nan, nan, nan, nan};
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  m.mean = sum / m.n;
+  if (m.n < 2) return {m.n, m.mean, nan, nan, nan};
+  double ss = 0.0;
+  for (double v : values) ss += (v - m.mean) * (v - m.mean);
+  m.sd = std::sqrt(ss / (m.n - 1));
+  const double half =
+      gsl_cdf_tdist_Pinv(0.5 + 0.5 * confidence, m.n - 1.0) * m.sd / std::sqrt(double(m.n));
+  m.low = m.mean - half;
+  m.high = m.mean + half;
+  return m;
+}
+
 double inverse_p_from_moduli(double k_static, double k_dynamic) {
   return 3.0 * k_static * k_dynamic / (k_dynamic - k_static);
 }

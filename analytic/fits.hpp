@@ -36,6 +36,15 @@ struct PowerLawFit {
 PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y,
                           double confidence = 0.95);
 
+// The mean of a sample with its standard deviation and the two-sided Student-t confidence
+// interval of the mean (seed ensembles: each member an independent specimen). n < 2: sd and the
+// interval are NaN.
+struct SampleMean {
+  int n = 0;
+  double mean = 0.0, sd = 0.0, low = 0.0, high = 0.0;
+};
+SampleMean sample_mean(std::span<const double> values, double confidence = 0.95);
+
 // Eq (24) solved for 1/P: 3 K_static K_dynamic / (K_dynamic − K_static). The hydrostatic
 // 1/P–σ_m line is then fit_linear(σ_m, 1/P): intercept 1/P_0, slope P_1, R².
 double inverse_p_from_moduli(double k_static, double k_dynamic);

@@ -635,11 +635,28 @@ ReportSummary render_results_report(const fs::path& dir) {
             {"check", "case", "quantity", "measured", "expected", "result", "meaning"},
             {},
             {}};
+    // The members of seed ensembles: each specimen's own value, reported, not deciding.
+    Table members{"Seed-ensemble members (not gating: the ensemble checks above decide)",
+                  {"check", "member", "measured", "expected", "alone"},
+                  {},
+                  {}};
     for (const auto& c : checks) {
       const bool ok = c.pass();
+      if (!c.gating) {
+        members.rows.push_back(
+            {c.id, c.case_name, fmt_value(c.measured), c.expectation(), ok ? "pass" : "fail"});
+        members.row_classes.push_back(ok ? "pass" : "fail");
+        continue;
+      }
       summary.checks++;
       if (!ok) summary.failed_checks++;
-      t.rows.push_back({c.id, c.case_name, c.quantity, fmt_value(c.measured), c.expectation(),
+      const std::string measured =
+          c.ensemble
+              ? fmt::format("{} ± {} (mean ± sd of {}; 95 % [{}, {}])", fmt_value(c.measured),
+                            fmt_value(c.ensemble->sd), c.ensemble->values.size(),
+                            fmt_value(c.ensemble->low), fmt_value(c.ensemble->high))
+              : fmt_value(c.measured);
+      t.rows.push_back({c.id, c.case_name, c.quantity, measured, c.expectation(),
                         ok ? "pass" : "FAIL", c.detail});
       t.row_classes.push_back(ok ? "pass" : "fail");
     }
@@ -648,6 +665,7 @@ ReportSummary render_results_report(const fs::path& dir) {
         Paragraph{fmt::format("{} checks, {} passed, {} failed.", summary.checks,
                               summary.checks - summary.failed_checks, summary.failed_checks)});
     s.blocks.push_back(t);
+    if (!members.rows.empty()) s.blocks.push_back(members);
     doc.sections.push_back(std::move(s));
   }
 

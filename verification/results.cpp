@@ -52,6 +52,16 @@ std::string read_text_file(const std::filesystem::path& file) {
 }
 
 bool Check::pass() const {
+  if (!ensemble) return value_passes(measured);
+  for (double v : ensemble->values)
+    if (!std::isfinite(v)) return false;  // a member that measured nothing fails the ensemble
+  if (ensemble->rule == Ensemble::Rule::interval)
+    return value_passes(ensemble->low) && value_passes(ensemble->high);
+  return value_passes(measured);
+}
+
+bool Check::value_passes(double value) const {
+  const double measured = value;
   if (!std::isfinite(measured)) return false;
   switch (kind) {
     case Kind::relative:
@@ -80,6 +90,52 @@ std::string Check::expectation() const {
   return "";
 }
 
+namespace {
+
+nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json ensemble_json(const Check& c) {
+  if (!c.ensemble) return nullptr;
+  const Check::Ensemble& e = *c.ensemble;
+  nlohmann::json values = nlohmann::json::array();
+  for (double v : e.values) values.push_back(finite_or_null(v));
+  return {{"rule", e.rule == Check::Ensemble::Rule::interval ? "interval" : "mean"},
+          {"n", e.values.size()},
+          {"sd", finite_or_null(e.sd)},
+          {"ci95", {finite_or_null(e.low), finite_or_null(e.high)}},
+          {"values", values},
+          {"members", e.members}};
+}
+
+double number_or_nan(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+
+std::shared_ptr<const Check::Ensemble> ensemble_from_json(const nlohmann::json& j) {
+  if (!j.contains("ensemble") || j.at("ensemble").is_null()) return nullptr;
+  const nlohmann::json& e = j.at("ensemble");
+  Check::Ensemble out;
+  const std::string rule = e.at("rule").get<std::string>();
+  if (rule != "mean" && rule != "interval")
+    throw std::runtime_error("ensemble rule '" + rule + "' (allowed: mean, interval)");
+  out.rule = rule == "interval" ? Check::Ensemble::Rule::interval : Check::Ensemble::Rule::mean;
+  for (const auto& v : e.at("values")) out.values.push_back(number_or_nan(v));
+  out.members = e.at("members").get<std::vector<std::string>>();
+  if (out.members.size() != out.values.size())
+    throw std::runtime_error("ensemble: " + std::to_string(out.values.size()) + " values for " +
+                             std::to_string(out.members.size()) + " members");
+  out.sd = number_or_nan(e.at("sd"));
+  if (!e.at("ci95").is_array() || e.at("ci95").size() != 2)
+    throw std::runtime_error("ensemble ci95: expected two numbers");
+  out.low = number_or_nan(e.at("ci95")[0]);
+  out.high = number_or_nan(e.at("ci95")[1]);
+  return std::make_shared<const Check::Ensemble>(std::move(out));
+}
+
+}  // namespace
+
 nlohmann::json to_json(const Check& c) {
   // NaN is not JSON: a measurement that failed to come out is written as null.
   nlohmann::json measured = std::isfinite(c.measured) ? nlohmann::json(c.measured) : nullptr;
@@ -92,7 +148,9 @@ nlohmann::json to_json(const Check& c) {
           {"tolerance", c.tolerance},
           {"pass", c.pass()},
           {"expectation", c.expectation()},
-          {"detail", c.detail}};
+          {"detail", c.detail},
+          {"gating", c.gating},
+          {"ensemble", ensemble_json(c)}};
 }
 
 Check check_from_json(const nlohmann::json& j) {
@@ -107,6 +165,8 @@ Check check_from_json(const nlohmann::json& j) {
     c.kind = kind_from(j.at("kind").get<std::string>());
     c.tolerance = j.at("tolerance").get<double>();
     c.detail = j.value("detail", "");
+    c.gating = j.value("gating", true);
+    c.ensemble = ensemble_from_json(j);
     return c;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("malformed check entry: ") + e.what());

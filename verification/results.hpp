@@ -3,11 +3,13 @@
 // `reports` reads. Column names carry their units (`sigma_z_MPa`, `E_static_GPa`).
 //
 //   DIR/manifest.json        provenance: version, commit, suite, seeds, threads, timings
-//   DIR/checks.json          [{id, case, quantity, measured, expected, tolerance, pass, detail}]
+//   DIR/checks.json          [{id, case, quantity, measured, expected, tolerance, pass, detail,
+//                              gating, ensemble: {rule, n, sd, ci95, values, members}}]
 //   DIR/<case>/stages.csv    one row per stage
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -25,8 +27,25 @@ struct Check {
   enum class Kind { relative, absolute, at_least, at_most } kind = Kind::relative;
   double tolerance = 0.0;
   std::string detail;  // a sentence saying what the check means
+  // A check decided on a seed ensemble (SuiteOptions::seeds): `measured` is the mean over the
+  // members, each an independently generated specimen; the members' own checks are listed
+  // beside it with gating false.
+  struct Ensemble {
+    enum class Rule {
+      mean,
+      interval
+    } rule = Rule::mean;                     // what must pass: the mean, or both
+                                             // ends of its 95 % interval
+    std::vector<double> values;              // per member; NaN: not measured
+    std::vector<std::string> members;        // the members' case names
+    double sd = 0.0, low = 0.0, high = 0.0;  // spread, 95 % interval of the mean
+  };
+  // Shared, not optional: GCC 12 warns of a maybe-uninitialized std::optional copy in -O3.
+  std::shared_ptr<const Ensemble> ensemble = nullptr;
+  bool gating = true;  // false: reported, but does not decide the run (an ensemble's member)
   bool pass() const;
-  std::string expectation() const;  // "2739 ± 1 %", "≥ 0.95", ...
+  bool value_passes(double value) const;  // `value` against the expectation
+  std::string expectation() const;        // "2739 ± 1 %", "≥ 0.95", ...
 };
 
 nlohmann::json to_json(const Check& check);

@@ -1,6 +1,7 @@
 #include "verification/suite.hpp"
 
 #include <sched.h>
+#include <yaml-cpp/yaml.h>
 
 #include <fmt/core.h>
 
@@ -14,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -69,8 +71,66 @@ CheckSpec parse_check(const ConfigSection& c, const CaseKind& kind) {
     s.expected = c.quantity(lo ? "at_least" : "at_most", Dimension::dimensionless);
     s.tolerance = 0.0;
   }
+  s.ensemble_rule = c.choice("ensemble", {"mean", "interval"}, "mean") == "interval"
+                        ? Check::Ensemble::Rule::interval
+                        : Check::Ensemble::Rule::mean;
   c.reject_unknown_keys();
   return s;
+}
+
+const CaseKind& kind_named(const std::string& name) {
+  return *std::find_if(case_kinds().begin(), case_kinds().end(),
+                       [&](const CaseKind& k) { return k.name == name; });
+}
+
+// One case of a suite. `check_lines` (every check id of the suite so far, with its line) refuses
+// an id given twice.
+SuiteCase parse_case(const ConfigSection& c, const std::vector<std::string>& kind_names,
+                     std::map<std::string, int>* check_lines) {
+  SuiteCase sc;
+  sc.name = c.text("name");
+  if (const std::string problem = case_name_problem(sc.name); !problem.empty())
+    c.fail("name", problem);
+  sc.kind = c.choice("kind", kind_names);
+  sc.seed = static_cast<std::uint64_t>(c.integer("seed", 1, 0, std::numeric_limits<long>::max()));
+  const CaseKind& kind = kind_named(sc.kind);
+  for (const ConfigSection& check : c.sections("checks")) {
+    sc.checks.push_back(parse_check(check, kind));
+    if (!check_lines) continue;
+    const auto [at, fresh] = check_lines->emplace(sc.checks.back().id, check.line("id"));
+    if (!fresh)
+      check.fail("id", "duplicate check id '" + at->first + "' (first at line " +
+                           std::to_string(at->second) + ")");
+  }
+  sc.run = kind.prepare(c);
+  sc.expected_seconds = kind.expected_seconds;
+  sc.warms_up = kind.warms_up;
+  sc.note = kind.note;
+  c.reject_unknown_keys();
+  sc.config_text = c.dump();
+  return sc;
+}
+
+std::vector<std::string> sorted_kind_names() {
+  std::vector<std::string> names;
+  for (const CaseKind& k : case_kinds()) names.push_back(k.name);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The generated specimen of a case's YAML (at the case level or in its `case` section): a handle
+// into the tree, so that setting its seed sets the case's. None for exact cases and imports.
+std::optional<YAML::Node> generated_specimen(const YAML::Node& c) {
+  const YAML::Node case_section = c["case"];  // const lookups: no key is added
+  for (const YAML::Node& holder : {c, case_section}) {
+    if (!holder || !holder.IsMap()) continue;  // `!`: a missing key's node is invalid
+    const YAML::Node specimen = holder["specimen"];
+    if (!specimen || !specimen.IsMap()) continue;
+    const YAML::Node source = specimen["source"];
+    if (source && source.IsScalar() && source.Scalar() == "import") return std::nullopt;
+    return specimen;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -119,37 +179,16 @@ Suite parse_suite(const ConfigSection& root) {
   suite.name = root.text("suite");
   suite.description = root.text("description", "");
   suite.source = root.file();
-  std::vector<std::string> kind_names;
-  for (const CaseKind& k : case_kinds()) kind_names.push_back(k.name);
-  std::sort(kind_names.begin(), kind_names.end());
+  suite.seeds = static_cast<int>(root.integer("seeds", 1, 1, 100));
+  const std::vector<std::string> kind_names = sorted_kind_names();
   std::vector<std::string> seen;
   std::map<std::string, int> check_lines;  // every check id of the suite, with its line
   for (const ConfigSection& c : root.sections("cases")) {
-    SuiteCase sc;
-    sc.name = c.text("name");
-    if (const std::string problem = case_name_problem(sc.name); !problem.empty())
-      c.fail("name", problem);
+    SuiteCase sc = parse_case(c, kind_names, &check_lines);
     if (std::find(seen.begin(), seen.end(), sc.name) != seen.end()) {
       c.fail("name", "duplicate case name '" + sc.name + "'");
     }
     seen.push_back(sc.name);
-    sc.kind = c.choice("kind", kind_names);
-    sc.seed = static_cast<std::uint64_t>(c.integer("seed", 1, 0, std::numeric_limits<long>::max()));
-    const CaseKind& kind = *std::find_if(case_kinds().begin(), case_kinds().end(),
-                                         [&](const CaseKind& k) { return k.name == sc.kind; });
-    for (const ConfigSection& check : c.sections("checks")) {
-      sc.checks.push_back(parse_check(check, kind));
-      const auto [at, fresh] = check_lines.emplace(sc.checks.back().id, check.line("id"));
-      if (!fresh)
-        check.fail("id", "duplicate check id '" + at->first + "' (first at line " +
-                             std::to_string(at->second) + ")");
-    }
-    sc.run = kind.prepare(c);
-    sc.expected_seconds = kind.expected_seconds;
-    sc.warms_up = kind.warms_up;
-    sc.note = kind.note;
-    c.reject_unknown_keys();
-    sc.config_text = c.dump();
     suite.cases.push_back(std::move(sc));
   }
   std::map<std::string, std::string> kinds;
@@ -157,6 +196,38 @@ Suite parse_suite(const ConfigSection& root) {
   suite.comparisons = parse_comparisons(root, kinds);
   root.reject_unknown_keys();
   return suite;
+}
+
+Suite expand_seed_ensembles(const Suite& suite, int seeds) {
+  if (seeds <= 1) return suite;
+  Suite out = suite;
+  out.seeds = seeds;
+  out.cases.clear();
+  const std::vector<std::string> kind_names = sorted_kind_names();
+  for (const SuiteCase& sc : suite.cases) {
+    const YAML::Node base = YAML::Load(sc.config_text);
+    const std::optional<YAML::Node> specimen = generated_specimen(base);
+    if (!specimen) {
+      out.cases.push_back(sc);
+      continue;
+    }
+    const YAML::Node given = (*specimen)["seed"];
+    const std::uint64_t first = given && given.IsScalar() ? given.as<std::uint64_t>() : 1;
+    for (int k = 0; k < seeds; ++k) {
+      YAML::Node member = YAML::Clone(base);
+      const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
+      member["name"] = sc.name + ".seed" + std::to_string(seed);
+      YAML::Node member_specimen = *generated_specimen(member);
+      member_specimen["seed"] = seed;
+      const ConfigSection section =
+          ConfigSection::load_string(YAML::Dump(member), suite.source + " (" + sc.name + ", seed " +
+                                                             std::to_string(seed) + ")");
+      SuiteCase m = parse_case(section, kind_names, nullptr);
+      m.ensemble_of = sc.name;
+      out.cases.push_back(std::move(m));
+    }
+  }
+  return out;
 }
 
 Suite load_suite_file(const std::filesystem::path& file) {
@@ -189,7 +260,7 @@ bool SuiteResult::all_passed() const {
     if (!c.completed && !c.skipped) return false;
   }
   for (const auto& c : checks) {
-    if (!c.pass()) return false;
+    if (c.gating && !c.pass()) return false;
   }
   return true;
 }
@@ -203,8 +274,10 @@ int available_cores() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
+SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
   namespace fs = std::filesystem;
+  const Suite suite =
+      expand_seed_ensembles(base_suite, options.seeds > 0 ? options.seeds : base_suite.seeds);
   const int cores = options.threads > 0 ? options.threads : available_cores();
   const int workers = std::clamp(int(suite.cases.size()), 1, cores);
   const int threads_per_case = std::max(1, cores / workers);
@@ -341,8 +414,10 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
   std::map<std::string, std::string> failed;
   for (const CaseResult& r : result.cases)
     if (!r.completed) failed[r.name] = r.error;
-  for (Check& c : evaluate_comparisons(suite.comparisons, options.out_dir, failed))
+  for (Check& c : evaluate_comparisons(ensemble_comparisons(suite.comparisons, suite),
+                                       options.out_dir, failed))
     result.checks.push_back(std::move(c));
+  if (suite.seeds > 1) result.checks = decide_on_ensembles(result.checks, suite);
   write_checks(options.out_dir / "checks.json", result.checks);
 
   const double total =
@@ -352,6 +427,7 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
     cases.push_back({{"name", suite.cases[i].name},
                      {"kind", suite.cases[i].kind},
                      {"seed", suite.cases[i].seed},
+                     {"ensemble_of", suite.cases[i].ensemble_of},
                      {"completed", result.cases[i].completed},
                      {"skipped", result.cases[i].skipped ? result.cases[i].error : ""},
                      {"resumed", result.cases[i].resumed},
@@ -364,6 +440,7 @@ SuiteResult run_suite(const Suite& suite, const SuiteOptions& options) {
                                        {"version", GRAINWAVE_VERSION_STRING},
                                        {"commit", git_commit()},
                                        {"threads", cores},
+                                       {"seeds", suite.seeds},
                                        {"pair_kernels", dem::pair_kernels_in_use()},
                                        {"started", started},
                                        {"wall_seconds", total},

@@ -110,6 +110,8 @@ struct CheckSpec {
   std::string id, quantity, detail;
   Check::Kind kind = Check::Kind::relative;
   double expected = 0.0, tolerance = 0.0;
+  // On a seed ensemble (`ensemble:` mean | interval): what must pass.
+  Check::Ensemble::Rule ensemble_rule = Check::Ensemble::Rule::mean;
 };
 
 struct SuiteCase {
@@ -121,13 +123,30 @@ struct SuiteCase {
   bool warms_up = false;
   std::function<std::string(const std::string& quantity, const Measurements&)> note;
   std::string config_text;  // the case's YAML, for its hash (resume)
+  // A member of a seed ensemble: the case it was made from ("" if none).
+  std::string ensemble_of;
 };
 
 struct Suite {
   std::string name, description, source;
+  // Specimens per case with a generated specimen (`seeds:`, verify --seeds): see seed_ensembles.
+  int seeds = 1;
   std::vector<SuiteCase> cases;
   std::vector<ComparisonSpec> comparisons;  // checks across cases (cross_case_checks.hpp)
 };
+
+// Seed ensembles (issue 20): with seeds N > 1, every case with a generated specimen runs on N
+// specimens, seeds s, s + 1, ..., s + N - 1 (s the case's own specimen seed), as member cases
+// named <case>.seed<seed>; exact cases and imports run once. Each check of such a case, and
+// each comparison across such cases (member k with member k), is then decided on the members
+// together: one gating check with their mean, spread and 95 % interval (Check::Ensemble), the
+// members' own checks listed beside it, not gating.
+Suite expand_seed_ensembles(const Suite& suite, int seeds);
+// Member checks (gating, from cases that are ensemble members) into ensemble checks.
+std::vector<Check> decide_on_ensembles(const std::vector<Check>& checks, const Suite& expanded);
+// The comparisons of an expanded suite: one per member index where a compared case is seeded.
+std::vector<ComparisonSpec> ensemble_comparisons(const std::vector<ComparisonSpec>& comparisons,
+                                                 const Suite& expanded);
 
 // Parses and validates a suite. Throws ConfigError naming file, line and key.
 Suite parse_suite(const ConfigSection& root);
@@ -148,6 +167,8 @@ struct SuiteOptions {
   // case is reported as not completed, and a run with resume continues it. Splits a long suite
   // into sessions (a batch job's time limit).
   int stop_after_stage = -1;
+  // > 0: the seed ensembles' size instead of the suite's `seeds`.
+  int seeds = 0;
 };
 
 struct CaseResult {

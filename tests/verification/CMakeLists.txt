@@ -44,3 +44,4 @@ add_dependencies(verification_test_folder_lock grainwave)
 grainwave_test(FILE test_key_reference.cpp LABELS unit LIBS grainwave::verification)
 target_compile_definitions(verification_test_key_reference PRIVATE
   GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+grainwave_test(FILE test_seed_ensembles.cpp LABELS verification LIBS grainwave::verification)

@@ -44,6 +44,7 @@ const Registration kVerify{
         std::string suite = "quick";
         std::string out;
         int threads = 0;
+        int seeds = 0;
         bool resume = false;
       };
       auto o = std::make_shared<Options>();
@@ -53,6 +54,11 @@ const Registration kVerify{
       sub.add_option("--out", o->out, "results folder (default results/<suite>)");
       sub.add_option("--threads", o->threads, "total threads (default: all cores)")
           ->check(thread_count());
+      sub.add_option("--seeds", o->seeds,
+                     "run every case with a generated specimen on N specimens (seeds s to "
+                     "s + N - 1) and decide its checks on the ensemble (default: the suite's "
+                     "`seeds`, 1)")
+          ->check(CLI::Range(1, 100));
       sub.add_flag("--resume", o->resume,
                    "keep the cases an interrupted run completed and continue the others from "
                    "their last completed stage");
@@ -63,6 +69,7 @@ const Registration kVerify{
                                          : std::filesystem::path(o->out);
         options.threads = o->threads;
         options.resume = o->resume;
+        options.seeds = o->seeds;
         options.terminal = ::isatty(::fileno(stderr)) != 0;
         std::optional<gv::FolderLock> lock;
         try {
@@ -73,16 +80,23 @@ const Registration kVerify{
         fmt::print("verify: suite {} ({} cases) -> {}\n", suite.name, suite.cases.size(),
                    options.out_dir.string());
         const gv::SuiteResult result = gv::run_suite(suite, options);
-        int failed = 0;
+        int failed = 0, gating = 0;
         for (const gv::Check& c : result.checks) {
+          if (!c.gating) continue;  // a member of a seed ensemble: in checks.json and the report
           const bool ok = c.pass();
           failed += !ok;
-          fmt::print("  {} {:<40} {:<22} measured {:<12.6g} expected {}\n", ok ? "pass" : "FAIL",
-                     c.id, c.case_name, c.measured, c.expectation());
+          ++gating;
+          const std::string spread =
+              c.ensemble ? fmt::format(" (mean of {}, sd {:.3g}, 95 % [{:.6g}, {:.6g}])",
+                                       c.ensemble->values.size(), c.ensemble->sd, c.ensemble->low,
+                                       c.ensemble->high)
+                         : "";
+          fmt::print("  {} {:<40} {:<22} measured {:<12.6g} expected {}{}\n", ok ? "pass" : "FAIL",
+                     c.id, c.case_name, c.measured, c.expectation(), spread);
         }
         const auto report = grainwave::reports::render_results_report(options.out_dir);
-        fmt::print("verify: {} of {} checks passed; report {}\n", result.checks.size() - failed,
-                   result.checks.size(), report.html.string());
+        fmt::print("verify: {} of {} checks passed; report {}\n", gating - failed, gating,
+                   report.html.string());
         return result.all_passed() ? 0 : 1;
       };
     }};
