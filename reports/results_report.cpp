@@ -632,9 +632,20 @@ ReportSummary render_results_report(const fs::path& dir) {
       throw ResultsFolderError(e.what());
     }
     Table t{"Cross-checks",
-            {"check", "case", "quantity", "measured", "expected", "result", "meaning"},
+            {"check", "tests", "case", "quantity", "measured", "expected", "result", "meaning"},
             {},
             {}};
+    // Reported beside the checks, never deciding the run (category diagnostic).
+    Table diagnostics{"Diagnostics (reported, not gating)",
+                      {"check", "case", "quantity", "measured", "reference", "within", "meaning"},
+                      {},
+                      {}};
+    std::map<std::string, int> by_category;
+    // Declared deviations (check_category.hpp): failures traced to a limit of the law, first.
+    Table deviations{"Declared deviations",
+                     {"check", "case", "measured", "expected", "status", "reason", "evidence"},
+                     {},
+                     {}};
     // The members of seed ensembles: each specimen's own value, reported, not deciding.
     Table members{"Seed-ensemble members (not gating: the ensemble checks above decide)",
                   {"check", "member", "measured", "expected", "alone"},
@@ -642,6 +653,19 @@ ReportSummary render_results_report(const fs::path& dir) {
                   {}};
     for (const auto& c : checks) {
       const bool ok = c.pass();
+      if (!c.gating && c.category == "diagnostic") {
+        diagnostics.rows.push_back({c.id, c.case_name, c.quantity, fmt_value(c.measured),
+                                    c.expectation(), ok ? "yes" : "no", c.detail});
+        diagnostics.row_classes.push_back("");
+        continue;
+      }
+      if (c.gating && !c.deviation_reason.empty()) {
+        deviations.rows.push_back({c.id, c.case_name, fmt_value(c.measured), c.expectation(),
+                                   ok ? "PASSES: remove the declaration" : "deviates",
+                                   c.deviation_reason, c.deviation_evidence});
+        deviations.row_classes.push_back(ok ? "fail" : "");
+        continue;
+      }
       if (!c.gating) {
         members.rows.push_back(
             {c.id, c.case_name, fmt_value(c.measured), c.expectation(), ok ? "pass" : "fail"});
@@ -650,21 +674,41 @@ ReportSummary render_results_report(const fs::path& dir) {
       }
       summary.checks++;
       if (!ok) summary.failed_checks++;
+      by_category[c.category]++;
       const std::string measured =
           c.ensemble
               ? fmt::format("{} ± {} (mean ± sd of {}; 95 % [{}, {}])", fmt_value(c.measured),
                             fmt_value(c.ensemble->sd), c.ensemble->values.size(),
                             fmt_value(c.ensemble->low), fmt_value(c.ensemble->high))
               : fmt_value(c.measured);
-      t.rows.push_back({c.id, c.case_name, c.quantity, measured, c.expectation(),
-                        ok ? "pass" : "FAIL", c.detail});
+      t.rows.push_back({c.id, c.paragraph.empty() ? c.category : c.category + " " + c.paragraph,
+                        c.case_name, c.quantity, measured, c.expectation(), ok ? "pass" : "FAIL",
+                        c.detail});
       t.row_classes.push_back(ok ? "pass" : "fail");
     }
     Section s{"Summary", {}};
-    s.blocks.push_back(
-        Paragraph{fmt::format("{} checks, {} passed, {} failed.", summary.checks,
-                              summary.checks - summary.failed_checks, summary.failed_checks)});
+    std::string tests;
+    for (const char* category : {"paper", "calibration", "software"})
+      if (by_category.count(category))
+        tests += fmt::format("{}{} {}", tests.empty() ? "" : ", ", by_category[category], category);
+    s.blocks.push_back(Paragraph{fmt::format(
+        "{} checks, {} passed, {} failed{}. A check tests an observation of the paper (its "
+        "paragraph named), a band the parameters were calibrated to, or a property of the "
+        "code (software); diagnostics are reported below and decide nothing.",
+        summary.checks, summary.checks - summary.failed_checks, summary.failed_checks,
+        tests.empty() ? "" : " (" + tests + ")")});
     s.blocks.push_back(t);
+    if (!diagnostics.rows.empty()) s.blocks.push_back(diagnostics);
+    if (!deviations.rows.empty()) {
+      Section d{"Declared deviations", {}};
+      d.blocks.push_back(Paragraph{fmt::format(
+          "{} checks of the paper fail for a reason a study traced to the law as the paper "
+          "writes it; they are declared in the suite file with that reason and its evidence, "
+          "and do not fail the run. One that passes is flagged: its declaration should go.",
+          deviations.rows.size())});
+      d.blocks.push_back(deviations);
+      doc.sections.push_back(std::move(d));
+    }
     if (!members.rows.empty()) s.blocks.push_back(members);
     doc.sections.push_back(std::move(s));
   }

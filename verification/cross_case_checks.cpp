@@ -156,6 +156,7 @@ std::vector<ComparisonSpec> parse_comparisons(
     if (std::find(ids.begin(), ids.end(), s.id) != ids.end())
       c.fail("id", "duplicate comparison id '" + s.id + "'");
     ids.push_back(s.id);
+    s.category = read_check_category(c);
     s.measure = c.choice("measure", kComparisonMeasures);
     s.detail = c.text("detail");
     s.cases = split_names(c.text("cases"));
@@ -299,6 +300,11 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
     c.tolerance = spec.tolerance;
     c.measured = kNaN;
     c.detail = spec.detail;
+    c.category = spec.category.category;
+    c.paragraph = spec.category.paragraph;
+    c.gating = spec.category.gating();
+    c.deviation_reason = spec.category.deviation_reason;
+    c.deviation_evidence = spec.category.deviation_evidence;
     std::string problem;
     for (const std::string& name : spec.cases) {
       if (const auto f = failed.find(name); f != failed.end()) {

@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "analytic/fits.hpp"
+#include "verification/check_category.hpp"
 #include "verification/config.hpp"
 #include "verification/results.hpp"
 
@@ -68,6 +69,7 @@ inline const std::vector<std::string> kComparisonMeasures{"ratio",
 
 struct ComparisonSpec {
   std::string id, measure, quantity, column, at_equal, detail;
+  CheckCategory category;
   std::vector<std::string> cases;
   Check::Kind kind = Check::Kind::at_least;
   double expected = 0.0, tolerance = 0.0;

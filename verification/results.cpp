@@ -150,6 +150,12 @@ nlohmann::json to_json(const Check& c) {
           {"expectation", c.expectation()},
           {"detail", c.detail},
           {"gating", c.gating},
+          {"category", c.category},
+          {"paragraph", c.paragraph},
+          {"deviation", c.deviation_reason.empty()
+                            ? nlohmann::json(nullptr)
+                            : nlohmann::json{{"reason", c.deviation_reason},
+                                             {"evidence", c.deviation_evidence}}},
           {"ensemble", ensemble_json(c)}};
 }
 
@@ -166,6 +172,12 @@ Check check_from_json(const nlohmann::json& j) {
     c.tolerance = j.at("tolerance").get<double>();
     c.detail = j.value("detail", "");
     c.gating = j.value("gating", true);
+    c.category = j.value("category", "software");
+    c.paragraph = j.value("paragraph", "");
+    if (j.contains("deviation") && !j.at("deviation").is_null()) {
+      c.deviation_reason = j.at("deviation").at("reason").get<std::string>();
+      c.deviation_evidence = j.at("deviation").at("evidence").get<std::string>();
+    }
     c.ensemble = ensemble_from_json(j);
     return c;
   } catch (const nlohmann::json::exception& e) {

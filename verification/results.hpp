@@ -27,6 +27,13 @@ struct Check {
   enum class Kind { relative, absolute, at_least, at_most } kind = Kind::relative;
   double tolerance = 0.0;
   std::string detail;  // a sentence saying what the check means
+  // What it tests (verification/check_category.hpp): paper, calibration, software, diagnostic;
+  // for paper, the paragraph ("[74]"). Diagnostic checks are not gating.
+  std::string category = "software", paragraph = "";
+  // A declared deviation (check_category.hpp): its reason and evidence; "" for other checks.
+  std::string deviation_reason = "", deviation_evidence = "";
+  // Whether a failure of this check fails the run: gating and not a declared deviation.
+  bool decides() const { return gating && deviation_reason.empty(); }
   // A check decided on a seed ensemble (SuiteOptions::seeds): `measured` is the mean over the
   // members, each an independently generated specimen; the members' own checks are listed
   // beside it with gating false.

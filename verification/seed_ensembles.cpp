@@ -68,7 +68,7 @@ Check ensemble_check(const std::vector<const Check*>& rows, Check::Ensemble::Rul
       m.low, m.high, missing ? fmt::format("; {} members measured nothing", missing) : "",
       rule == Check::Ensemble::Rule::interval ? "whole interval" : "mean");
   e.ensemble = std::make_shared<const Check::Ensemble>(std::move(ens));
-  e.gating = true;
+  e.gating = rows.front()->category != "diagnostic";
   return e;
 }
 

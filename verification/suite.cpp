@@ -53,6 +53,7 @@ std::string utc_now() {
 CheckSpec parse_check(const ConfigSection& c, const CaseKind& kind) {
   CheckSpec s;
   s.id = c.text("id");
+  s.category = read_check_category(c);
   s.quantity = c.choice("quantity", kind.quantities);
   s.detail = c.text("detail");
   const bool eq = c.has("equals"), lo = c.has("at_least"), hi = c.has("at_most");
@@ -260,7 +261,7 @@ bool SuiteResult::all_passed() const {
     if (!c.completed && !c.skipped) return false;
   }
   for (const auto& c : checks) {
-    if (c.gating && !c.pass()) return false;
+    if (c.decides() && !c.pass()) return false;
   }
   return true;
 }
@@ -404,6 +405,11 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
       c.kind = spec.kind;
       c.tolerance = spec.tolerance;
       c.detail = r.completed ? spec.detail : spec.detail + " (case failed: " + r.error + ")";
+      c.category = spec.category.category;
+      c.paragraph = spec.category.paragraph;
+      c.gating = spec.category.gating();
+      c.deviation_reason = spec.category.deviation_reason;
+      c.deviation_evidence = spec.category.deviation_evidence;
       if (r.completed && sc.note) {
         const std::string note = sc.note(spec.quantity, r.measurements);
         if (!note.empty()) c.detail += " [" + note + "]";

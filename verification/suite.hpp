@@ -11,9 +11,13 @@
 //       ...kind-specific keys...
 //       checks:
 //         - id: contact.normal-error
+//           category: software                 # paper (+ paragraph: "[74]"), calibration,
+//                                              # software, diagnostic (check_category.hpp)
 //           quantity: max_normal_force_error   # a measurement the kind reports
 //           at_most: 2e-3                      # or: equals + relative|absolute, at_least
+//           ensemble: mean                     # with seeds > 1: mean | interval must pass
 //           detail: one sentence saying what it means
+//   seeds: 1                                 # specimens per generated-specimen case
 //   comparisons: [...]                       # checks across cases (cross_case_checks.hpp)
 //
 // Everything is validated before anything runs (unknown keys, bad units, impossible values,
@@ -27,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "verification/check_category.hpp"
 #include "verification/config.hpp"
 #include "verification/cross_case_checks.hpp"
 #include "verification/results.hpp"
@@ -112,6 +117,7 @@ struct CheckSpec {
   double expected = 0.0, tolerance = 0.0;
   // On a seed ensemble (`ensemble:` mean | interval): what must pass.
   Check::Ensemble::Rule ensemble_rule = Check::Ensemble::Rule::mean;
+  CheckCategory category;
 };
 
 struct SuiteCase {

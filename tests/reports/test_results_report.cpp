@@ -63,9 +63,9 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
   EXPECT_NE(html.find("P and S velocities vs mean stress (Fig 18)"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "hydrostatic_velocities.gp"));
   EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "hydrostatic_velocities.csv"));
-  EXPECT_NE(
-      read_text(r.markdown).find("| hydro.r2 | hydrostatic | R2 of 1/P | 0.9 | ≥ 0.95 | FAIL |"),
-      std::string::npos)
+  EXPECT_NE(read_text(r.markdown)
+                .find("| hydro.r2 | software | hydrostatic | R2 of 1/P | 0.9 | ≥ 0.95 | FAIL |"),
+            std::string::npos)
       << read_text(r.markdown);
 }
 
@@ -194,4 +194,39 @@ TEST(ResultsReport, MarksCasesThatDidNotComplete) {
       << html;
   EXPECT_NE(html.find("Case broken — failed, not completed"), std::string::npos) << html;
   EXPECT_EQ(html.find("Case done — "), std::string::npos) << html;
+}
+
+// Declared deviations open the report in their own box, diagnostics have theirs, and neither is
+// counted among the checks; a deviation that passes is flagged.
+TEST(ResultsReport, DeviationsOpenTheReportAndDiagnosticsStandApart) {
+  const fs::path dir = fresh("results_deviations");
+  std::ofstream(dir / "manifest.json") << R"({"suite": "paper"})";
+  gv::Check ok{"a.ok", "a", "q", 1.0, 0.5, gv::Check::Kind::at_least, 0.0, "passes"};
+  gv::Check dev{"a.dev", "a", "q", 0.2, 0.5, gv::Check::Kind::at_least, 0.0, "fails"};
+  dev.category = "paper";
+  dev.paragraph = "[72]";
+  dev.deviation_reason = "the law has no lateral non-elastic strain";
+  dev.deviation_evidence = "frozen-plasticity controls";
+  gv::Check fixed = dev;
+  fixed.id = "a.fixed";
+  fixed.measured = 0.9;
+  gv::Check diag{"a.diag", "a", "q", 0.1, 0.5, gv::Check::Kind::at_least, 0.0, "informative"};
+  diag.category = "diagnostic";
+  diag.gating = false;
+  gv::write_checks(dir / "checks.json", {ok, dev, fixed, diag});
+  const gr::ReportSummary r = gr::render_results_report(dir);
+  EXPECT_EQ(r.checks, 1);
+  EXPECT_EQ(r.failed_checks, 0);
+  const std::string md = read_text(r.markdown);
+  const auto deviations = md.find("## Declared deviations");
+  ASSERT_NE(deviations, std::string::npos) << md;
+  EXPECT_LT(deviations, md.find("## Summary"));
+  EXPECT_NE(md.find("| a.dev | a | 0.2 | ≥ 0.5 | deviates | the law has no lateral"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| a.fixed | a | 0.9 | ≥ 0.5 | PASSES: remove the declaration"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Diagnostics (reported, not gating)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a.diag | a | q | 0.1 |"), std::string::npos) << md;
 }

@@ -37,7 +37,7 @@ std::string stress_path_case(const std::string& name) {
       path: {type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.2 /s,
              until_strain: 0.01}
     checks: [{id: )" +
-         name + R"(.bonds, quantity: bonds, at_least: 0, detail: d}]
+         name + R"(.bonds, category: software, quantity: bonds, at_least: 0, detail: d}]
 )";
 }
 
@@ -46,12 +46,13 @@ std::string suite_text(const std::string& comparisons) {
          stress_path_case("t15") + R"(  - name: loops
     kind: contact-loops
     steps_per_segment: 50
-    checks: [{id: loops.f, quantity: max_normal_force_error, at_most: 1, detail: d}]
+    checks: [{id: loops.f, category: software, quantity: max_normal_force_error, at_most: 1, detail: d}]
 comparisons:
 )" + comparisons;
 }
 
 const char* kRatio = R"(  - id: onset
+    category: software
     measure: ratio
     quantity: crack_onset_axial_strain
     cases: t2, t15

@@ -24,10 +24,10 @@ cases:
     pressure: 15 MPa
     load_steps: 2000
     checks:
-      - {id: b.p, quantity: pressure_relative_error, at_most: 1e-9, detail: exact path}
-      - {id: b.ks, quantity: k_static_relative_error, at_most: 1e-4, detail: loading tangent}
-      - {id: b.kd, quantity: k_dynamic_relative_error, at_most: 1e-5, detail: unloading tangent}
-      - {id: b.f, quantity: bond_failures, at_most: 0, detail: no failure}
+      - {id: b.p, category: software, quantity: pressure_relative_error, at_most: 1e-9, detail: exact path}
+      - {id: b.ks, category: software, quantity: k_static_relative_error, at_most: 1e-4, detail: loading tangent}
+      - {id: b.kd, category: software, quantity: k_dynamic_relative_error, at_most: 1e-5, detail: unloading tangent}
+      - {id: b.f, category: software, quantity: bond_failures, at_most: 0, detail: no failure}
   - name: unbonded
     kind: lattice-hydrostatic
     law: li-fjaer-unbonded
@@ -36,17 +36,17 @@ cases:
     law_parameters:
       p_c: 0.3
     checks:
-      - {id: u.p, quantity: pressure_relative_error, at_most: 2e-3, detail: explicit eq 3}
-      - {id: u.ks, quantity: k_static_relative_error, at_most: 1e-4, detail: loading tangent}
-      - {id: u.kd, quantity: k_dynamic_relative_error, at_most: 1e-5, detail: unloading tangent}
+      - {id: u.p, category: software, quantity: pressure_relative_error, at_most: 2e-3, detail: explicit eq 3}
+      - {id: u.ks, category: software, quantity: k_static_relative_error, at_most: 1e-4, detail: loading tangent}
+      - {id: u.kd, category: software, quantity: k_dynamic_relative_error, at_most: 1e-5, detail: unloading tangent}
   - name: hertz
     kind: lattice-hydrostatic
     law: hertz-mindlin
     youngs_modulus: 70 GPa
     pressure: 15 MPa
     checks:
-      - {id: h.kd, quantity: k_dynamic_relative_error, at_most: 1e-5, detail: unloading tangent}
-      - {id: h.ks, quantity: k_static_relative_error, at_most: 1e-4, detail: elastic}
+      - {id: h.kd, category: software, quantity: k_dynamic_relative_error, at_most: 1e-5, detail: unloading tangent}
+      - {id: h.ks, category: software, quantity: k_static_relative_error, at_most: 1e-4, detail: elastic}
 )";
 
 const char* kScaling = R"(suite: scaling-test
@@ -57,17 +57,17 @@ cases:
     youngs_modulus: 70 GPa
     stresses: [1 MPa, 3 MPa, 10 MPa, 30 MPa]
     checks:
-      - {id: h.vp, quantity: exponent_error, at_most: 0.005, detail: Vp exponent 1/6}
-      - {id: h.vs, quantity: vs_exponent_error, at_most: 0.005, detail: Vs exponent 1/6}
-      - {id: h.k, quantity: k_exponent_error, at_most: 0.01, detail: K exponent 1/3}
-      - {id: h.v, quantity: max_velocity_relative_error, at_most: 0.005, detail: physics.md f}
+      - {id: h.vp, category: software, quantity: exponent_error, at_most: 0.005, detail: Vp exponent 1/6}
+      - {id: h.vs, category: software, quantity: vs_exponent_error, at_most: 0.005, detail: Vs exponent 1/6}
+      - {id: h.k, category: software, quantity: k_exponent_error, at_most: 0.01, detail: K exponent 1/3}
+      - {id: h.v, category: software, quantity: max_velocity_relative_error, at_most: 0.005, detail: physics.md f}
   - name: power-2
     kind: lattice-scaling
     law: power-2
     stresses: [1 MPa, 3 MPa, 10 MPa, 30 MPa]
     checks:
-      - {id: p.vp, quantity: exponent_error, at_most: 0.005, detail: Vp exponent 1/4}
-      - {id: p.k, quantity: k_exponent_error, at_most: 0.01, detail: K exponent 1/2}
+      - {id: p.vp, category: software, quantity: exponent_error, at_most: 0.005, detail: Vp exponent 1/4}
+      - {id: p.k, category: software, quantity: k_exponent_error, at_most: 0.01, detail: K exponent 1/2}
 )";
 
 const char* kWaves = R"(suite: waves-test
@@ -79,9 +79,9 @@ cases:
     transmitter_plane: 40
     receiver_plane: 70
     checks:
-      - {id: w.vp, quantity: vp_relative_error, at_most: 0.01, detail: first peak within 1 %}
-      - {id: w.th, quantity: vp_relative_error_threshold, at_most: 0.01, detail: onset pick}
-      - {id: w.d, quantity: distance_planes, equals: 30, absolute: 1e-6, detail: 30 planes}
+      - {id: w.vp, category: software, quantity: vp_relative_error, at_most: 0.01, detail: first peak within 1 %}
+      - {id: w.th, category: software, quantity: vp_relative_error_threshold, at_most: 0.01, detail: onset pick}
+      - {id: w.d, category: software, quantity: distance_planes, equals: 30, absolute: 1e-6, detail: 30 planes}
 )";
 
 gv::SuiteResult run(const char* text, const std::string& folder) {

@@ -56,7 +56,7 @@ cases:
       strain_slice: {nx: 0}
     rate_factor: 0.5
     checks:
-      - {id: r.i, quantity: inertial_number, at_most: 1e-3, detail: quasi-static}
+      - {id: r.i, category: software, quantity: inertial_number, at_most: 1e-3, detail: quasi-static}
 )";
 
 const std::string kProbeSuite = R"(suite: t
@@ -72,9 +72,9 @@ cases:
       numerics: {scaled_timestep: 1 us, strain_measure: plates}
       probes: {every: 1, axes: z}
     checks:
-      - {id: p.hash, quantity: final_hash_mismatch, equals: 0, absolute: 0, detail: same end}
-      - {id: p.stages, quantity: stage_stress_mismatches, equals: 0, absolute: 0, detail: same}
-      - {id: p.record, quantity: record_mismatches, equals: 0, absolute: 0, detail: same}
+      - {id: p.hash, category: software, quantity: final_hash_mismatch, equals: 0, absolute: 0, detail: same end}
+      - {id: p.stages, category: software, quantity: stage_stress_mismatches, equals: 0, absolute: 0, detail: same}
+      - {id: p.record, category: software, quantity: record_mismatches, equals: 0, absolute: 0, detail: same}
 )";
 
 // Hertz–Mindlin plates: the stiff linear platens do not settle this loose pack under density
@@ -94,7 +94,7 @@ cases:
       stages: {every_strain: 0.001}
       numerics: {scaled_timestep: 1 us, strain_measure: plates}
     checks:
-      - {id: e.balance, quantity: energy_balance_error, at_most: 0.01, detail: closes}
+      - {id: e.balance, category: software, quantity: energy_balance_error, at_most: 0.01, detail: closes}
 )";
 
 }  // namespace

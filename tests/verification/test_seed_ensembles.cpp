@@ -27,6 +27,7 @@ cases:
       numerics: {strain_measure: plates}
     checks:
       - id: pack.bonds
+        category: software
         quantity: bonds
         at_least: 0
         detail: a bond count
@@ -35,6 +36,7 @@ cases:
     steps_per_segment: 200
     checks:
       - id: loops.normal
+        category: software
         quantity: max_normal_force_error
         at_most: 0.05
         detail: coarse steps, loose bound
@@ -77,10 +79,9 @@ TEST(SeedEnsembles, SpecimenCasesBecomeMembersWithConsecutiveSeeds) {
 // mean, 1.1 ± t(0.975, 2) 0.1/sqrt(3) = [0.852, 1.348], does not lie above 1.05.
 TEST(SeedEnsembles, TheEnsembleDecidesAndTheMembersAreListed) {
   gv::Suite s = gv::expand_seed_ensembles(tiny(), 3);
-  const std::vector<gv::Check> rows{member("pack.bonds", "pack.seed7", 1.0),
-                                    member("pack.bonds", "pack.seed8", 1.2),
-                                    member("pack.bonds", "pack.seed9", 1.1),
-                                    member("loops.normal", "loops", 0.01)};
+  const std::vector<gv::Check> rows{
+      member("pack.bonds", "pack.seed7", 1.0), member("pack.bonds", "pack.seed8", 1.2),
+      member("pack.bonds", "pack.seed9", 1.1), member("loops.normal", "loops", 0.01)};
   std::vector<gv::Check> out = gv::decide_on_ensembles(rows, s);
   ASSERT_EQ(out.size(), 5u);
   const gv::Check& e = out[0];
@@ -96,7 +97,8 @@ TEST(SeedEnsembles, TheEnsembleDecidesAndTheMembersAreListed) {
   EXPECT_TRUE(out[4].gating);   // the exact case's check as it was
   EXPECT_FALSE(out[4].ensemble);
 
-  for (int k = 0; k < 3; ++k) s.cases[k].checks[0].ensemble_rule = gv::Check::Ensemble::Rule::interval;
+  for (int k = 0; k < 3; ++k)
+    s.cases[k].checks[0].ensemble_rule = gv::Check::Ensemble::Rule::interval;
   out = gv::decide_on_ensembles(rows, s);
   EXPECT_FALSE(out[0].pass());
 

@@ -32,8 +32,8 @@ cases:
       numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005, strain_measure: plates}
       probes: {every: 2, axes: z, traces: false}
     checks:
-      - {id: t.cracks, quantity: cracks_total, at_least: 1, detail: bonds break}
-      - {id: t.peak, quantity: peak_axial_stress_MPa, at_least: 5, detail: above confinement}
+      - {id: t.cracks, category: software, quantity: cracks_total, at_least: 1, detail: bonds break}
+      - {id: t.peak, category: software, quantity: peak_axial_stress_MPa, at_least: 5, detail: above confinement}
 )";
 
 }  // namespace

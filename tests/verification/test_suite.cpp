@@ -21,6 +21,7 @@ cases:
     steps_per_segment: 200
     checks:
       - id: a.normal
+        category: software
         quantity: max_normal_force_error
         at_most: 0.05
         detail: coarse steps, loose bound
@@ -31,6 +32,7 @@ cases:
       s_t: 4 MPa
     checks:
       - id: b.normal
+        category: software
         quantity: max_normal_force_error
         at_most: 1e-9
         detail: impossible at 50 steps, must fail
@@ -101,4 +103,75 @@ TEST(Suite, RunsCasesEvaluatesChecksAndResumes) {
   EXPECT_TRUE(again.cases[0].resumed);
   EXPECT_TRUE(again.cases[1].resumed);
   EXPECT_EQ(again.checks[0].measured, r.checks[0].measured);  // bitwise
+}
+
+// Every check says what it tests (issue 20): a category from the list, and for an observation
+// of the paper the paragraph.
+TEST(Suite, EveryCheckNamesItsCategoryAndAPaperCheckItsParagraph) {
+  std::string e =
+      error_of(replace(kSuite,
+                       "        category: software\n        quantity: "
+                       "max_normal_force_error\n        at_most: 0.05",
+                       "        quantity: max_normal_force_error\n        at_most: 0.05"));
+  EXPECT_NE(e.find("key 'cases.0.checks.0.category': missing"), std::string::npos) << e;
+  e = error_of(replace(kSuite,
+                       "category: software\n        quantity: max_normal_force_error\n"
+                       "        at_most: 0.05",
+                       "category: lab\n        quantity: max_normal_force_error\n"
+                       "        at_most: 0.05"));
+  EXPECT_NE(e.find("allowed: paper, calibration, software, diagnostic"), std::string::npos) << e;
+  e = error_of(replace(kSuite, "id: a.normal\n        category: software",
+                       "id: a.normal\n        category: paper"));
+  EXPECT_NE(e.find("key 'cases.0.checks.0.paragraph': missing"), std::string::npos) << e;
+  e = error_of(replace(kSuite, "id: a.normal\n        category: software",
+                       "id: a.normal\n        category: paper\n        paragraph: 74"));
+  EXPECT_NE(e.find("the paper's paragraph(s) the check tests"), std::string::npos) << e;
+}
+
+// A diagnostic is reported with its value and decides nothing: b.normal cannot pass, and as a
+// diagnostic the run passes.
+TEST(Suite, ADiagnosticIsReportedAndDoesNotDecideTheRun) {
+  const std::string text = replace(kSuite, "id: b.normal\n        category: software",
+                                   "id: b.normal\n        category: diagnostic");
+  const gv::Suite suite = gv::parse_suite(gv::ConfigSection::load_string(text, "s.yaml"));
+  const fs::path out = fs::path(::testing::TempDir()) / "suite_diagnostic";
+  fs::remove_all(out);
+  const gv::SuiteResult r = gv::run_suite(suite, gv::SuiteOptions{out, 2, false, false});
+  ASSERT_EQ(r.checks.size(), 2u);
+  EXPECT_FALSE(r.checks[1].pass());
+  EXPECT_FALSE(r.checks[1].gating);
+  EXPECT_EQ(r.checks[1].category, "diagnostic");
+  EXPECT_TRUE(r.all_passed());
+  const std::vector<gv::Check> back = gv::read_checks(out / "checks.json");
+  EXPECT_EQ(back[1].category, "diagnostic");
+  EXPECT_FALSE(back[1].gating);
+}
+
+// A declared deviation (check_category.hpp): only a paper check, with reason and evidence; its
+// failure does not fail the run, and it keeps its measured value and verdict.
+TEST(Suite, ADeclaredDeviationIsAPaperCheckWithReasonAndEvidence) {
+  const std::string paper_b = "id: b.normal\n        category: paper\n        paragraph: \"[36]\"";
+  const std::string declared = paper_b +
+                               "\n        expected: deviation\n        reason: the law's limit"
+                               "\n        evidence: the control runs";
+  const std::string text = replace(kSuite, "id: b.normal\n        category: software", declared);
+  const gv::Suite suite = gv::parse_suite(gv::ConfigSection::load_string(text, "s.yaml"));
+  const fs::path out = fs::path(::testing::TempDir()) / "suite_deviation";
+  fs::remove_all(out);
+  const gv::SuiteResult r = gv::run_suite(suite, gv::SuiteOptions{out, 2, false, false});
+  ASSERT_EQ(r.checks.size(), 2u);
+  EXPECT_FALSE(r.checks[1].pass());
+  EXPECT_EQ(r.checks[1].deviation_reason, "the law's limit");
+  EXPECT_FALSE(r.checks[1].decides());
+  EXPECT_TRUE(r.all_passed());
+  EXPECT_EQ(gv::read_checks(out / "checks.json")[1].deviation_evidence, "the control runs");
+
+  // Not on a software check; not without evidence.
+  std::string e = error_of(replace(kSuite, "id: b.normal\n        category: software",
+                                   "id: b.normal\n        category: software\n        expected: "
+                                   "deviation\n        reason: r\n        evidence: e"));
+  EXPECT_NE(e.find("only a paper check can be a declared deviation"), std::string::npos) << e;
+  e = error_of(replace(kSuite, "id: b.normal\n        category: software",
+                       paper_b + "\n        expected: deviation\n        reason: r"));
+  EXPECT_NE(e.find("key 'cases.1.checks.0.evidence': missing"), std::string::npos) << e;
 }

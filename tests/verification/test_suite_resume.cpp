@@ -35,7 +35,7 @@ cases:
       numerics: {scaled_timestep: 1 us, moduli_strain_window: 0.0005, strain_measure: plates}
       probes: {every: 1, from_segment: 1, axes: z, traces: false}
     checks:
-      - {id: s.peak, quantity: peak_axial_stress_MPa, at_least: 2, detail: above confinement}
+      - {id: s.peak, category: software, quantity: peak_axial_stress_MPa, at_least: 2, detail: above confinement}
 )";
 
 std::string file_text(const fs::path& file) {

@@ -81,8 +81,14 @@ const Registration kVerify{
                    options.out_dir.string());
         const gv::SuiteResult result = gv::run_suite(suite, options);
         int failed = 0, gating = 0;
+        std::vector<const gv::Check*> deviations;
         for (const gv::Check& c : result.checks) {
-          if (!c.gating) continue;  // a member of a seed ensemble: in checks.json and the report
+          // Members of seed ensembles and diagnostics: in checks.json and the report only.
+          if (!c.gating) continue;
+          if (!c.deviation_reason.empty()) {
+            deviations.push_back(&c);
+            continue;
+          }
           const bool ok = c.pass();
           failed += !ok;
           ++gating;
@@ -95,7 +101,19 @@ const Registration kVerify{
                      c.id, c.case_name, c.measured, c.expectation(), spread);
         }
         const auto report = grainwave::reports::render_results_report(options.out_dir);
-        fmt::print("verify: {} of {} checks passed; report {}\n", gating - failed, gating,
+        int now_passing = 0;
+        for (const gv::Check* d : deviations) {
+          now_passing += d->pass();
+          fmt::print("  {} {:<40} {:<22} measured {:<12.6g} expected {} ({})\n",
+                     d->pass() ? "PASSES, declared a deviation:" : "deviation", d->id, d->case_name,
+                     d->measured, d->expectation(),
+                     d->pass() ? "remove its declaration" : d->deviation_reason);
+        }
+        fmt::print("verify: {} of {} checks passed{}; report {}\n", gating - failed, gating,
+                   deviations.empty()
+                       ? std::string()
+                       : fmt::format(", {} declared deviations ({} of them now pass)",
+                                     deviations.size(), now_passing),
                    report.html.string());
         return result.all_passed() ? 0 : 1;
       };

@@ -12,20 +12,24 @@ cases:
     steps_per_segment: 2000
     checks:
       - id: contact-laws.normal-force
+        category: software
         quantity: max_normal_force_error
         at_most: 2e-3
         detail: >-
           Largest |F_n(DEM) - F_n(exact)| over the normal loops, relative to the largest force;
           the explicit plastic update is first order in the step, so this is the step's error.
       - id: contact-laws.shear-force
+        category: software
         quantity: max_shear_force_error
         at_most: 1e-9
         detail: At constant overlap the shear laws (eqs 4, 5, 8, 11, 13) are exact per step.
       - id: contact-laws.states
+        category: software
         quantity: state_mismatches
         at_most: 2
         detail: The DEM and the reference agree on the contact state at (nearly) every step.
       - id: contact-laws.all-states
+        category: software
         quantity: states_visited
         equals: 3
         absolute: 0

@@ -24,25 +24,30 @@ cases:
     settle_force_ratio: 1e-5
     checks:
       - id: lattice-waves.vp
+        category: software
         quantity: vp_relative_error
         at_most: 0.01
         detail: >-
           First-peak Vp (the reference picker) within 1 % of V_L = a_c sqrt((k_n + k_t)/(2m)) at
           f/f_c = 0.1 over 30 planes (physics.md §7.4 (f), (h)).
       - id: lattice-waves.vp-threshold
+        category: software
         quantity: vp_relative_error_threshold
         at_most: 0.01
         detail: The threshold (onset) pick within 1 % of V_L.
       - id: lattice-waves.vp-cross-correlation
+        category: software
         quantity: vp_relative_error_cross_correlation
         at_most: 0.01
         detail: The cross-correlation pick within 1 % of V_L.
       - id: lattice-waves.distance
+        category: software
         quantity: distance_planes
         equals: 30
         absolute: 1e-6
         detail: The transducers sit on the planes asked for (travel distance 30 plane spacings).
       - id: lattice-waves.no-slip
+        category: software
         quantity: slip_work
         at_most: 0
         detail: The pulse is linear and elastic; no contact slips.
@@ -74,6 +79,7 @@ cases:
     settle_force_ratio: 1e-5
     checks:
       - id: lattice-waves.probe-regime.phase-velocity
+        category: software
         quantity: phase_velocity_error
         at_most: 0.01
         detail: >-
@@ -84,6 +90,7 @@ cases:
           as the long-wave checks). With the centroid distance the same phase velocity is 6.3 %
           high (phase_velocity_error_centroid): that is how the front face was chosen.
       - id: lattice-waves.probe-regime.first-peak-vs-chain
+        category: software
         quantity: vp_chain_first_peak_error
         at_most: 0.01
         detail: >-
@@ -100,6 +107,7 @@ cases:
           spectrum through the exact dispersion (its own first peak: −0.020). vp_dispersion and
           the chain's vp_dispersion_chain stay in the results.
       - id: lattice-waves.probe-regime.distance
+        category: software
         quantity: distance_planes
         equals: 17
         absolute: 1e-6
@@ -124,6 +132,7 @@ cases:
     settle_force_ratio: 1e-5
     checks:
       - id: lattice-waves.vs
+        category: software
         quantity: vs_relative_error
         at_most: 0.01
         detail: >-
@@ -132,11 +141,13 @@ cases:
           4 of 52 cubes, so the waves diffracted at the transmitter's ends arrive after the first
           peak (+1.7 % on a 36-cube-wide block).
       - id: lattice-waves.s-distance
+        category: software
         quantity: distance_planes
         equals: 30
         absolute: 1e-6
         detail: The transducers sit on the planes asked for (travel distance 30 plane spacings).
       - id: lattice-waves.s-no-slip
+        category: software
         quantity: slip_work
         at_most: 0
         detail: The pulse is linear and elastic; no contact slips.
@@ -149,30 +160,36 @@ cases:
     cells: 3
     checks:
       - id: lattice-hydrostatic.bonded.pressure
+        category: software
         quantity: pressure_relative_error
         at_most: 1e-9
         detail: >-
           P = 2√2 F/d² along the exact path δ = (1 − p_b) d0 ε (eqs 6, 7): the constant plastic
           fraction makes the engine's update exact per step.
       - id: lattice-hydrostatic.bonded.k-static
+        category: software
         quantity: k_static_relative_error
         at_most: 1e-4
         detail: Secant of the last loading step against the exact loading tangent, (1 − p_b) k_n.
       - id: lattice-hydrostatic.bonded.k-dynamic
+        category: software
         quantity: k_dynamic_relative_error
         at_most: 1e-5
         detail: Small elastic unloading step against (2√2/3)(k_n d0/d² + 2F d0/d³).
       - id: lattice-hydrostatic.bonded.k-ratio
+        category: software
         quantity: k_ratio_error
         at_most: 1e-3
         detail: K_static/K_dynamic = 1 − p_b up to the initial-force term 2F/(k_n d).
       - id: lattice-hydrostatic.bonded.physics-md
+        category: software
         quantity: k_dynamic_physics_md_deviation
         at_most: 0.02
         detail: >-
           physics.md's K_dyn = √2 k_n/(3R) drops the geometric factor (d0/d)²(1 + 2F/(k_n d)): it
           is good to this much at 15 MPa.
       - id: lattice-hydrostatic.bonded.no-failure
+        category: software
         quantity: bond_failures
         at_most: 0
         detail: No bond breaks on the way to 15 MPa.
@@ -185,26 +202,31 @@ cases:
     cells: 3
     checks:
       - id: lattice-hydrostatic.unbonded.pressure
+        category: software
         quantity: pressure_relative_error
         at_most: 1e-3
         detail: >-
           P against the exact path dδ/du = 1 − f_p(F) (eq 3, RK4); the engine's explicit update
           takes f_p at the previous step's force, a first-order error in the step.
       - id: lattice-hydrostatic.unbonded.k-static
+        category: software
         quantity: k_static_relative_error
         at_most: 1e-4
         detail: >-
           Secant of the last loading step against the loading tangent (1 − f_p(F)) k_n at the
           step's middle, f_p at the previous force (the explicit eq 3).
       - id: lattice-hydrostatic.unbonded.k-dynamic
+        category: software
         quantity: k_dynamic_relative_error
         at_most: 1e-5
         detail: Small elastic unloading step against (2√2/3)(k_n d0/d² + 2F d0/d³), k_n = 2 sqrt(k_c F).
       - id: lattice-hydrostatic.unbonded.k-ratio
+        category: software
         quantity: k_ratio_error
         at_most: 1e-3
         detail: K_static/K_dynamic = 1 − f_p(F) up to the initial-force term.
       - id: lattice-hydrostatic.unbonded.physics-md
+        category: software
         quantity: k_dynamic_physics_md_deviation
         at_most: 0.02
         detail: physics.md's K_dyn = √2 k_n/(3R) without the geometric factor, at 15 MPa.
@@ -219,18 +241,22 @@ cases:
     cells: 3
     checks:
       - id: lattice-hydrostatic.hertz.pressure
+        category: software
         quantity: pressure_relative_error
         at_most: 1e-9
         detail: P = 2√2 F/d² with the Hertz force at δ = d0 ε.
       - id: lattice-hydrostatic.hertz.k-static
+        category: software
         quantity: k_static_relative_error
         at_most: 1e-4
         detail: Elastic law, so the loading secant is the exact tangent at the step's middle.
       - id: lattice-hydrostatic.hertz.k-dynamic
+        category: software
         quantity: k_dynamic_relative_error
         at_most: 1e-5
         detail: Small unloading step against (2√2/3)(k_n d0/d² + 2F d0/d³), k_n = 2E* a.
       - id: lattice-hydrostatic.hertz.physics-md
+        category: software
         quantity: k_dynamic_physics_md_deviation
         at_most: 0.02
         detail: physics.md's K_dyn = √2 k_n/(3R) without the geometric factor, at 15 MPa.

@@ -37,6 +37,7 @@ cases:
       probes: {every: 1, axes: z}
     checks:
       - id: numerics.hydrostatic-15MPa.plates-match-interior
+        category: software
         quantity: plates_over_interior_volumetric_strain
         equals: 1
         relative: 0.2
@@ -47,6 +48,8 @@ cases:
           0.36 inside) remains and no platen removes it; with the former Hertz–Mindlin plates
           at the grains' E the ratio was 2.4.
       - id: hydrostatic.k-static-below-dynamic
+        category: paper
+        paragraph: "[67], [80]"
         quantity: k_static_below_dynamic_fraction
         equals: 1
         absolute: 0
@@ -54,23 +57,31 @@ cases:
           Paper §5.1: the static bulk modulus (eq 14, local fit of σ_m against ε_v) is below the
           dynamic one (eq 15 from the first-peak Vp and Vs) at every probed stage.
       - id: hydrostatic.no-bond-breaks
+        category: paper
+        paragraph: "[81]"
         quantity: cracks_total
         equals: 0
         absolute: 0
         detail: >-
           Paper §5.1: no bond breaks in the hydrostatic test to 15 MPa.
       - id: hydrostatic.coordination-rises
+        category: paper
+        paragraph: "[66]"
         quantity: coordination_change
         at_least: 0
         detail: >-
           Paper §5.1: the coordination number rises slightly under hydrostatic loading.
       - id: hydrostatic.inverse-p-linear
+        category: paper
+        paragraph: "[80]"
         quantity: inv_p_r_squared
         at_least: 0.95
         detail: >-
           Paper §6, Fig 19: 1/P (eq 24) is linear in σ_m - the premise of Fjær's model (R² of the
           least-squares line over the probed stages).
       - id: hydrostatic.vp-rises
+        category: paper
+        paragraph: "[66]"
         quantity: vp_stress_exponent
         at_least: 0
         detail: >-
@@ -110,6 +121,7 @@ cases:
       probes: {every: 1, axes: z}
     checks:
       - id: numerics.hydrostatic-cycle.plates-match-interior
+        category: software
         quantity: plates_over_interior_volumetric_strain
         equals: 1
         relative: 0.2
@@ -120,6 +132,8 @@ cases:
           0.36 inside) remains and no platen removes it; with the former Hertz–Mindlin plates
           at the grains' E the ratio was 2.4.
       - id: hydrostatic-cycle.unloading-stiffens
+        category: paper
+        paragraph: "[18]"
         quantity: unloading_stiffening
         at_least: 1.3
         detail: >-
@@ -129,6 +143,8 @@ cases:
           virgin value (≤ 0.75 by §4.5, hence a factor ≥ 1.3): mean ratio on unloading over the ratio at
           the last virgin stage before it.
       - id: hydrostatic-cycle.no-bond-breaks
+        category: paper
+        paragraph: "[81]"
         quantity: cracks_total
         equals: 0
         absolute: 0
@@ -157,24 +173,32 @@ cases:
       probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial-2MPa.e-static-vanishes-at-peak
+        category: paper
+        paragraph: "[71], [82]"
         quantity: e_static_at_peak_over_max
         at_most: 0.2
         detail: >-
           Paper §5.2, Figs 12-15: the static Young's modulus (eq 17) falls towards zero at the
           peak stress (at most 20 % of its largest value at the stage nearest the peak).
       - id: triaxial-2MPa.e-dynamic-stays
+        category: paper
+        paragraph: "[71], [82]"
         quantity: e_dynamic_at_peak_over_max
         at_least: 0.5
         detail: >-
           Paper §5.2: the dynamic Young's modulus (eq 19) stays at 50 % or more of its maximum at
           the peak.
       - id: triaxial-2MPa.gap-grows
+        category: paper
+        paragraph: "[71]"
         quantity: e_gap_growth
         at_least: 1
         detail: >-
           Paper §5.2: the E_dynamic - E_static gap at the peak is larger than at the start of the
           deviatoric loading.
       - id: triaxial-2MPa.nu-equal-at-start
+        category: paper
+        paragraph: "[72]"
         quantity: nu_static_over_dynamic_start
         equals: 1
         relative: 0.25
@@ -182,17 +206,22 @@ cases:
           Paper ¶72: ν_static and ν_dynamic are almost equal at the start of the deviatoric loading
           (ratio at the first stage with both, within 25 %).
       - id: triaxial-2MPa.nu-static-exceeds-dynamic
+        category: paper
+        paragraph: "[72]"
         quantity: nu_static_over_dynamic_at_peak
         at_least: 1.5
         detail: >-
           Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
           than the dynamic one (eq 20).
       - id: triaxial-2MPa.cracks
+        category: paper
+        paragraph: "[73]"
         quantity: cracks_total
         at_least: 1
         detail: >-
           Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
       - id: calibration.peak-2MPa
+        category: calibration
         quantity: peak_axial_stress_MPa
         equals: 23
         absolute: 2.5
@@ -201,6 +230,7 @@ cases:
           (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
           not retrievable).
       - id: calibration.e50-2MPa
+        category: calibration
         quantity: E50_GPa
         equals: 5.5
         absolute: 1.5
@@ -209,6 +239,7 @@ cases:
           Castlegate band 5.5 ± 1.5 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
           that model and lab E_50 do not agree well).
       - id: calibration.nu50-2MPa
+        category: calibration
         quantity: nu50
         equals: 0.3
         absolute: 0.05
@@ -238,24 +269,32 @@ cases:
       probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial-5MPa.e-static-vanishes-at-peak
+        category: paper
+        paragraph: "[71], [82]"
         quantity: e_static_at_peak_over_max
         at_most: 0.2
         detail: >-
           Paper §5.2, Figs 12-15: the static Young's modulus (eq 17) falls towards zero at the
           peak stress (at most 20 % of its largest value at the stage nearest the peak).
       - id: triaxial-5MPa.e-dynamic-stays
+        category: paper
+        paragraph: "[71], [82]"
         quantity: e_dynamic_at_peak_over_max
         at_least: 0.5
         detail: >-
           Paper §5.2: the dynamic Young's modulus (eq 19) stays at 50 % or more of its maximum at
           the peak.
       - id: triaxial-5MPa.gap-grows
+        category: paper
+        paragraph: "[71]"
         quantity: e_gap_growth
         at_least: 1
         detail: >-
           Paper §5.2: the E_dynamic - E_static gap at the peak is larger than at the start of the
           deviatoric loading.
       - id: triaxial-5MPa.nu-equal-at-start
+        category: paper
+        paragraph: "[72]"
         quantity: nu_static_over_dynamic_start
         equals: 1
         relative: 0.25
@@ -263,17 +302,22 @@ cases:
           Paper ¶72: ν_static and ν_dynamic are almost equal at the start of the deviatoric loading
           (ratio at the first stage with both, within 25 %).
       - id: triaxial-5MPa.nu-static-exceeds-dynamic
+        category: paper
+        paragraph: "[72]"
         quantity: nu_static_over_dynamic_at_peak
         at_least: 1.5
         detail: >-
           Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
           than the dynamic one (eq 20).
       - id: triaxial-5MPa.cracks
+        category: paper
+        paragraph: "[73]"
         quantity: cracks_total
         at_least: 1
         detail: >-
           Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
       - id: calibration.peak-5MPa
+        category: calibration
         quantity: peak_axial_stress_MPa
         equals: 33
         absolute: 3.5
@@ -282,6 +326,7 @@ cases:
           (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
           not retrievable).
       - id: calibration.e50-5MPa
+        category: calibration
         quantity: E50_GPa
         equals: 6.5
         absolute: 1.5
@@ -290,6 +335,7 @@ cases:
           Castlegate band 6.5 ± 1.5 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
           that model and lab E_50 do not agree well).
       - id: calibration.nu50-5MPa
+        category: calibration
         quantity: nu50
         equals: 0.25
         absolute: 0.05
@@ -319,24 +365,32 @@ cases:
       probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial-15MPa.e-static-vanishes-at-peak
+        category: paper
+        paragraph: "[71], [74], [82]"
         quantity: e_static_at_peak_over_max
         at_most: 0.2
         detail: >-
           Paper §5.2, Figs 12-15: the static Young's modulus (eq 17) falls towards zero at the
           peak stress (at most 20 % of its largest value at the stage nearest the peak).
       - id: triaxial-15MPa.e-dynamic-stays
+        category: paper
+        paragraph: "[71], [74], [82]"
         quantity: e_dynamic_at_peak_over_max
         at_least: 0.5
         detail: >-
           Paper §5.2: the dynamic Young's modulus (eq 19) stays at 50 % or more of its maximum at
           the peak.
       - id: triaxial-15MPa.gap-grows
+        category: paper
+        paragraph: "[71], [74]"
         quantity: e_gap_growth
         at_least: 1
         detail: >-
           Paper §5.2: the E_dynamic - E_static gap at the peak is larger than at the start of the
           deviatoric loading.
       - id: triaxial-15MPa.nu-equal-at-start
+        category: paper
+        paragraph: "[72], [74]"
         quantity: nu_static_over_dynamic_start
         equals: 1
         relative: 0.25
@@ -344,17 +398,22 @@ cases:
           Paper ¶72: ν_static and ν_dynamic are almost equal at the start of the deviatoric loading
           (ratio at the first stage with both, within 25 %).
       - id: triaxial-15MPa.nu-static-exceeds-dynamic
+        category: paper
+        paragraph: "[72], [74]"
         quantity: nu_static_over_dynamic_at_peak
         at_least: 1.5
         detail: >-
           Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
           than the dynamic one (eq 20).
       - id: triaxial-15MPa.cracks
+        category: paper
+        paragraph: "[73], [74]"
         quantity: cracks_total
         at_least: 1
         detail: >-
           Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
       - id: calibration.peak-15MPa
+        category: calibration
         quantity: peak_axial_stress_MPa
         equals: 60
         absolute: 8
@@ -363,6 +422,7 @@ cases:
           (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
           not retrievable).
       - id: calibration.e50-15MPa
+        category: calibration
         quantity: E50_GPa
         equals: 9
         absolute: 2
@@ -371,6 +431,7 @@ cases:
           Castlegate band 9 ± 2 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
           that model and lab E_50 do not agree well).
       - id: calibration.nu50-15MPa
+        category: calibration
         quantity: nu50
         equals: 0.2
         absolute: 0.05
@@ -401,6 +462,8 @@ cases:
       probes: {every: 1, axes: z}
     checks:
       - id: triaxial-cycle.unloading-stiffens
+        category: paper
+        paragraph: "[18]"
         quantity: unloading_stiffening
         at_least: 1.3
         detail: >-
@@ -429,6 +492,7 @@ cases:
       probes: {every: 2, axes: z}
     checks:
       - id: numerics.uniaxial-5MPa.interior-uniaxial-strain
+        category: software
         quantity: uniaxial_lateral_over_axial
         at_most: 0.02
         detail: >-
@@ -437,6 +501,8 @@ cases:
           larger lateral axis), at most 0.02 - the resolution of a lateral gauge in a laboratory
           K0 test. With the former soft plates it was 0.13-0.14.
       - id: uniaxial-5MPa.nu-static-below-dynamic
+        category: paper
+        paragraph: "[79]"
         quantity: nu_uniaxial_static_below_dynamic_fraction
         equals: 1
         absolute: 0
@@ -465,6 +531,7 @@ cases:
       probes: {every: 2, axes: z}
     checks:
       - id: numerics.uniaxial-10MPa.interior-uniaxial-strain
+        category: software
         quantity: uniaxial_lateral_over_axial
         at_most: 0.02
         detail: >-
@@ -473,6 +540,8 @@ cases:
           larger lateral axis), at most 0.02 - the resolution of a lateral gauge in a laboratory
           K0 test. With the former soft plates it was 0.13-0.14.
       - id: uniaxial-10MPa.nu-static-below-dynamic
+        category: paper
+        paragraph: "[79]"
         quantity: nu_uniaxial_static_below_dynamic_fraction
         equals: 1
         absolute: 0
@@ -480,6 +549,8 @@ cases:
           Paper §5.3, Figs 14-15: in uniaxial compaction the static Poisson ratio (eq 21,
           Δσ_h/(Δσ_h + Δσ_v)) is below the dynamic one (eq 20) at every probed compaction stage.
       - id: uniaxial-10MPa.stress-path-bends-over
+        category: paper
+        paragraph: "[77]"
         quantity: sigma_h_slope_late_over_early
         at_most: 0.9
         detail: >-
@@ -511,6 +582,7 @@ cases:
     rate_factor: 0.5
     checks:
       - id: numerics.rate-peak
+        category: software
         quantity: peak_change
         at_most: 0.02
         detail: >-
@@ -518,10 +590,12 @@ cases:
           and at 0.2 /s (density scaling to a 1 us step) reach peak axial stresses within 2 % of
           each other.
       - id: numerics.rate-e50
+        category: software
         quantity: e50_change
         at_most: 0.03
         detail: E_50 of the two runs within 3 % of each other.
       - id: numerics.rate-stress-at-strain
+        category: software
         quantity: stress_at_strain_change
         at_most: 0.02
         detail: >-
@@ -530,6 +604,7 @@ cases:
           ε_z; past the peak, where the stress follows the timing of crack avalanches, the
           difference is reported as stress_at_strain_change_post_peak in case.json).
       - id: numerics.inertial-number
+        category: software
         quantity: inertial_number
         at_most: 1e-3
         detail: >-
@@ -556,6 +631,7 @@ cases:
       probes: {every: 1, axes: z}
     checks:
       - id: numerics.probes-leave-path-unchanged
+        category: software
         quantity: final_hash_mismatch
         equals: 0
         absolute: 0
@@ -564,28 +640,33 @@ cases:
           and the relaxed elastic tangent (dem/elastic_stiffness.hpp) at every stage ends on
           bitwise the same engine state (State hash) as without them.
       - id: numerics.probes-leave-stages-unchanged
+        category: software
         quantity: stage_stress_mismatches
         equals: 0
         absolute: 0
         detail: Every stage's plate stresses and strains are bitwise those of the run without probes.
       - id: numerics.probes-leave-record-unchanged
+        category: software
         quantity: record_mismatches
         equals: 0
         absolute: 0
         detail: So is every sample of the stress-strain record the static moduli are fitted on.
       - id: numerics.probes-fired
+        category: software
         quantity: pulses_arrived
         at_least: 3
         detail: >-
           The comparison covers real probes: pulses were fired and reached the receiver (at least
           the P and both S pulses of one stage).
       - id: numerics.tangents-measured
+        category: software
         quantity: tangents
         at_least: 1
         detail: >-
           The comparison covers the relaxed elastic tangent too: it was measured at a probed
           stage at least (every probed stage whose interior holds enough elements).
       - id: numerics.probes-and-tangents-restore
+        category: software
         quantity: restore_mismatches
         equals: 0
         absolute: 0
@@ -620,6 +701,7 @@ cases:
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
     checks:
       - id: numerics.energy-balance
+        category: software
         quantity: energy_balance_error
         at_most: 0.01
         detail: >-
@@ -628,10 +710,12 @@ cases:
           Δ(kinetic + elastic) + local damping + Coulomb slip + dashpot losses, each accumulated
           by the engine, within 1 % of the work.
       - id: numerics.energy-balance-stages
+        category: software
         quantity: energy_balance_error_max
         at_most: 0.01
         detail: The same at every stage once the walls have done 10 % of the final work.
       - id: numerics.energy-balance-covers-slip
+        category: software
         quantity: friction_fraction
         at_least: 0.01
         detail: Coulomb slip takes a part of the work, so the balance covers the friction term.
@@ -655,6 +739,7 @@ cases:
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us}
     checks:
       - id: numerics.energy-balance-li-fjaer
+        category: software
         quantity: energy_balance_error
         at_most: 0.01
         detail: >-
@@ -664,20 +749,25 @@ cases:
           failures (eq 9), each accumulated by the engine (dem/li_fjaer_law.hpp), within 1 % of
           the work.
       - id: numerics.energy-balance-li-fjaer-stages
+        category: software
         quantity: energy_balance_error_max
         at_most: 0.01
         detail: The same at every stage once the walls have done 10 % of the final work.
       - id: numerics.energy-balance-li-fjaer-covers-plasticity
+        category: software
         quantity: plastic_fraction
         at_least: 0.01
         detail: Plastic work takes a part of the boundary work, so the balance covers it.
       - id: numerics.energy-balance-li-fjaer-covers-cracks
+        category: software
         quantity: cracks
         at_least: 1
         detail: Bonds break on the way, so the balance covers the bond-failure term.
 # Checks across cases (verification/cross_case_checks.hpp: measures, how each is taken).
 comparisons:
   - id: hydrostatic.fjaer-model-fits
+    category: paper
+    paragraph: "[80]"
     measure: fjaer_hydrostatic_fit
     cases: hydrostatic-15MPa
     at_most: 0.05
@@ -687,6 +777,8 @@ comparisons:
       nearly is) reproduces the DEM's compaction: RMS of the volumetric-strain misfit over the largest
       volumetric strain, at most 5 %.
   - id: triaxial.crack-onset-later-with-confinement
+    category: paper
+    paragraph: "[74]"
     measure: ratio
     quantity: crack_onset_axial_strain
     cases: triaxial-2MPa, triaxial-15MPa
@@ -696,6 +788,8 @@ comparisons:
       1 % of the bonds) comes later at 15 MPa than at 2 MPa confinement (0.7 % vs 0.5 % in the
       paper): onset at 15 MPa over onset at 2 MPa.
   - id: triaxial.peak-rises-with-confinement
+    category: paper
+    paragraph: "[57]"
     measure: rising
     quantity: peak_axial_stress_MPa
     cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
@@ -704,6 +798,8 @@ comparisons:
       Paper Fig 8 (physics.md §5.2): the peak axial stress rises with the confining stress (smallest rise
       between successive confinements, MPa).
   - id: triaxial.e50-rises-with-confinement
+    category: paper
+    paragraph: "[57]"
     measure: rising
     quantity: E50_GPa
     cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
@@ -712,6 +808,8 @@ comparisons:
       Paper Fig 9 (physics.md §5.2): E_50 (tangent Young's modulus at 50 % of the peak differential stress)
       rises with the confining stress, in the model as in the lab (smallest rise, GPa).
   - id: triaxial.nu50-falls-with-confinement
+    category: paper
+    paragraph: "[57]"
     measure: falling
     quantity: nu50
     cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
@@ -720,6 +818,8 @@ comparisons:
       Paper Fig 9 (physics.md §5.2): ν_50 falls with the confining stress, in the model as in the lab
       (smallest fall between successive confinements).
   - id: uniaxial.vs-higher-for-higher-initial-stress
+    category: paper
+    paragraph: "[78]"
     measure: ratio_at_equal
     column: Vs_m_s
     at_equal: sigma_z_MPa
@@ -730,6 +830,7 @@ comparisons:
       S-wave velocity (mean Vs(10 MPa start) / Vs(5 MPa start) over the compaction stages at a
       common σ_z, the 5 MPa case interpolated in σ_z).
   - id: calibration.mohr-coulomb-friction-angle
+    category: calibration
     measure: mohr_coulomb_friction_angle_deg
     cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
     equals: 32.5
@@ -739,6 +840,7 @@ comparisons:
       through the three peaks, against the 30-35° of the Castlegate target bands (physics.md
       §5.2), degrees.
   - id: calibration.mohr-coulomb-cohesion
+    category: calibration
     measure: mohr_coulomb_cohesion_MPa
     cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
     equals: 4.5
@@ -747,6 +849,7 @@ comparisons:
       Cross-check 9: cohesion c = UCS/(2 sqrt(N_φ)) of the same fit, against the Castlegate
       estimate (UCS 16.5 ± 1.5 MPa with φ 30-35°: c 3.9-5.2 MPa; physics.md §5.2), MPa.
   - id: fjaer.predicts-triaxial-5MPa
+    category: diagnostic
     measure: fjaer_prediction_error
     cases: hydrostatic-15MPa, triaxial-2MPa, triaxial-5MPa
     at_most: 0.25

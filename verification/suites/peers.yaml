@@ -49,19 +49,23 @@ cases:
     samples: 30
     checks:
       - id: peers.uniaxial-frictionless-lammps.axial-stress
+        category: software
         quantity: stress_difference_axial
         at_most: 0.01
         detail: >-
           Largest |σ_z(lammps) / σ_z(grainwave) − 1| over the path (frictionless grains and plates, z plates in, lateral plates still).
       - id: peers.uniaxial-frictionless-lammps.lateral-stress
+        category: software
         quantity: stress_difference_lateral
         at_most: 0.01
         detail: The same for the lateral plates' mean stress.
       - id: peers.uniaxial-frictionless-lammps.coordination
+        category: software
         quantity: coordination_difference
         at_most: 0.01
         detail: Pair coordination 2C/N of the end positions, the same evaluation for both codes.
       - id: peers.uniaxial-frictionless-lammps.elastic-energy
+        category: software
         quantity: elastic_energy_difference
         at_most: 0.02
         detail: Stored normal (Hertz) energy of the end positions, pairs and plates.
@@ -81,19 +85,23 @@ cases:
     samples: 30
     checks:
       - id: peers.uniaxial-frictionless-liggghts.axial-stress
+        category: software
         quantity: stress_difference_axial
         at_most: 0.01
         detail: >-
           Largest |σ_z(liggghts) / σ_z(grainwave) − 1| over the path (frictionless grains and plates, z plates in, lateral plates still).
       - id: peers.uniaxial-frictionless-liggghts.lateral-stress
+        category: software
         quantity: stress_difference_lateral
         at_most: 0.01
         detail: The same for the lateral plates' mean stress.
       - id: peers.uniaxial-frictionless-liggghts.coordination
+        category: software
         quantity: coordination_difference
         at_most: 0.01
         detail: Pair coordination 2C/N of the end positions, the same evaluation for both codes.
       - id: peers.uniaxial-frictionless-liggghts.elastic-energy
+        category: software
         quantity: elastic_energy_difference
         at_most: 0.02
         detail: Stored normal (Hertz) energy of the end positions, pairs and plates.
@@ -113,19 +121,23 @@ cases:
     samples: 30
     checks:
       - id: peers.uniaxial-frictional-lammps.axial-stress
+        category: software
         quantity: stress_difference_axial
         at_most: 0.05
         detail: >-
           Largest |σ_z(lammps) / σ_z(grainwave) − 1| over the path (grains and plates with friction 0.3).
       - id: peers.uniaxial-frictional-lammps.lateral-stress
+        category: software
         quantity: stress_difference_lateral
         at_most: 0.05
         detail: The same for the lateral plates' mean stress.
       - id: peers.uniaxial-frictional-lammps.coordination
+        category: software
         quantity: coordination_difference
         at_most: 0.03
         detail: Pair coordination 2C/N of the end positions, the same evaluation for both codes.
       - id: peers.uniaxial-frictional-lammps.elastic-energy
+        category: software
         quantity: elastic_energy_difference
         at_most: 0.08
         detail: Stored normal (Hertz) energy of the end positions, pairs and plates.
@@ -145,19 +157,23 @@ cases:
     samples: 30
     checks:
       - id: peers.uniaxial-frictional-liggghts.axial-stress
+        category: software
         quantity: stress_difference_axial
         at_most: 0.02
         detail: >-
           Largest |σ_z(liggghts) / σ_z(grainwave) − 1| over the path (grains and plates with friction 0.3).
       - id: peers.uniaxial-frictional-liggghts.lateral-stress
+        category: software
         quantity: stress_difference_lateral
         at_most: 0.02
         detail: The same for the lateral plates' mean stress.
       - id: peers.uniaxial-frictional-liggghts.coordination
+        category: software
         quantity: coordination_difference
         at_most: 0.02
         detail: Pair coordination 2C/N of the end positions, the same evaluation for both codes.
       - id: peers.uniaxial-frictional-liggghts.elastic-energy
+        category: software
         quantity: elastic_energy_difference
         at_most: 0.04
         detail: Stored normal (Hertz) energy of the end positions, pairs and plates.
@@ -177,19 +193,23 @@ cases:
     samples: 30
     checks:
       - id: peers.isotropic-lammps.axial-stress
+        category: software
         quantity: stress_difference_axial
         at_most: 0.05
         detail: >-
           Largest |σ_z(lammps) / σ_z(grainwave) − 1| over the path (frictional grains (0.3), frictionless plates, all six plates in).
       - id: peers.isotropic-lammps.lateral-stress
+        category: software
         quantity: stress_difference_lateral
         at_most: 0.05
         detail: The same for the lateral plates' mean stress.
       - id: peers.isotropic-lammps.coordination
+        category: software
         quantity: coordination_difference
         at_most: 0.03
         detail: Pair coordination 2C/N of the end positions, the same evaluation for both codes.
       - id: peers.isotropic-lammps.elastic-energy
+        category: software
         quantity: elastic_energy_difference
         at_most: 0.08
         detail: Stored normal (Hertz) energy of the end positions, pairs and plates.
@@ -209,19 +229,23 @@ cases:
     samples: 30
     checks:
       - id: peers.isotropic-liggghts.axial-stress
+        category: software
         quantity: stress_difference_axial
         at_most: 0.02
         detail: >-
           Largest |σ_z(liggghts) / σ_z(grainwave) − 1| over the path (frictional grains (0.3), frictionless plates, all six plates in).
       - id: peers.isotropic-liggghts.lateral-stress
+        category: software
         quantity: stress_difference_lateral
         at_most: 0.02
         detail: The same for the lateral plates' mean stress.
       - id: peers.isotropic-liggghts.coordination
+        category: software
         quantity: coordination_difference
         at_most: 0.02
         detail: Pair coordination 2C/N of the end positions, the same evaluation for both codes.
       - id: peers.isotropic-liggghts.elastic-energy
+        category: software
         quantity: elastic_energy_difference
         at_most: 0.04
         detail: Stored normal (Hertz) energy of the end positions, pairs and plates.

@@ -30,6 +30,7 @@ cases:
       probes: {every: 1, axes: z}
     checks:
       - id: numerics.hydrostatic-15MPa.plates-match-interior
+        category: software
         quantity: plates_over_interior_volumetric_strain
         equals: 1
         relative: 0.2
@@ -40,6 +41,8 @@ cases:
           0.36 inside) remains and no platen removes it; with the former Hertz–Mindlin plates
           at the grains' E the ratio was 2.4.
       - id: hydrostatic.k-static-below-dynamic
+        category: paper
+        paragraph: "[67], [80]"
         quantity: k_static_below_dynamic_fraction
         equals: 1
         absolute: 0
@@ -47,27 +50,36 @@ cases:
           Paper §5.1: the static bulk modulus (eq 14, local fit of σ_m against ε_v) is below the
           dynamic one (eq 15 from the first-peak Vp and Vs) at every probed stage.
       - id: hydrostatic.no-bond-breaks
+        category: paper
+        paragraph: "[81]"
         quantity: cracks_total
         equals: 0
         absolute: 0
         detail: Paper §5.1 - no bond breaks in the hydrostatic test to 15 MPa.
       - id: hydrostatic.coordination-rises
+        category: paper
+        paragraph: "[66]"
         quantity: coordination_change
         at_least: 0
         detail: Paper §5.1 - the coordination number rises slightly under hydrostatic loading.
       - id: hydrostatic.inverse-p-linear
+        category: paper
+        paragraph: "[80]"
         quantity: inv_p_r_squared
         at_least: 0.95
         detail: >-
           Paper §6, Fig 19: 1/P (eq 24) is linear in σ_m - the premise of Fjær's model
           (R² of the least-squares line over the probed stages).
       - id: hydrostatic.vp-rises
+        category: paper
+        paragraph: "[66]"
         quantity: vp_stress_exponent
         at_least: 0
         detail: >-
           Vp rises with stress; the fitted exponent of Vp ∝ σ_m^n is reported beside the lab
           value 1/4 and Hertz's 1/6 (cross-check 3).
       - id: hydrostatic.k-dynamic-vs-affine
+        category: software
         quantity: k_dynamic_affine_deviation
         at_most: 0.3
         detail: >-
@@ -75,6 +87,7 @@ cases:
           stage's own contact list (the law's tangent k_n, bonded contacts with k_b; Walton 1987)
           at every probed stage; the largest |K_dyn/K_affine − 1|.
       - id: hydrostatic.g-affine-above-dynamic
+        category: software
         quantity: g_affine_over_dynamic_min
         at_least: 1
         detail: >-
@@ -104,28 +117,38 @@ cases:
       probes: {every: 2, from_segment: 1, axes: z}
     checks:
       - id: triaxial.e-static-vanishes-at-peak
+        category: paper
+        paragraph: "[71], [82]"
         quantity: e_static_at_peak_over_max
         at_most: 0.2
         detail: >-
           Paper §5.2, Figs 12-15: the static Young's modulus (eq 17) falls towards zero at the
           peak stress (here: at most 20 % of its largest value at the stage nearest the peak).
       - id: triaxial.e-dynamic-stays
+        category: paper
+        paragraph: "[71], [82]"
         quantity: e_dynamic_at_peak_over_max
         at_least: 0.5
         detail: >-
           Paper §5.2: the dynamic Young's modulus (eq 19) stays at 50 % or more of its maximum
           at the peak - waves see the intact grain contacts, the static test the cracking.
       - id: triaxial.gap-grows
+        category: paper
+        paragraph: "[71]"
         quantity: e_gap_growth
         at_least: 1
         detail: The E_dynamic - E_static gap at the peak is larger than at the start of loading.
       - id: triaxial.nu-static-exceeds-dynamic
+        category: paper
+        paragraph: "[72]"
         quantity: nu_static_over_dynamic_at_peak
         at_least: 1.5
         detail: >-
           Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
           than the dynamic one (eq 20).
       - id: triaxial.cracks
+        category: paper
+        paragraph: "[73]"
         quantity: cracks_total
         at_least: 1
         detail: Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
@@ -145,25 +168,30 @@ cases:
     settle_force_ratio: 1e-5
     checks:
       - id: lattice-waves.vp
+        category: software
         quantity: vp_relative_error
         at_most: 0.01
         detail: >-
           First-peak Vp (the reference picker) within 1 % of V_L = a_c sqrt((k_n + k_t)/(2m)) at
           f/f_c = 0.1 over 30 planes (physics.md §7.4 (f), (h)).
       - id: lattice-waves.vp-threshold
+        category: software
         quantity: vp_relative_error_threshold
         at_most: 0.01
         detail: The threshold (onset) pick within 1 % of V_L.
       - id: lattice-waves.vp-cross-correlation
+        category: software
         quantity: vp_relative_error_cross_correlation
         at_most: 0.01
         detail: The cross-correlation pick within 1 % of V_L.
       - id: lattice-waves.distance
+        category: software
         quantity: distance_planes
         equals: 30
         absolute: 1e-6
         detail: The transducers sit on the planes asked for (travel distance 30 plane spacings).
       - id: lattice-waves.no-slip
+        category: software
         quantity: slip_work
         at_most: 0
         detail: The pulse is linear and elastic; no contact slips.
@@ -176,30 +204,36 @@ cases:
     cells: 3
     checks:
       - id: lattice-hydrostatic.bonded.pressure
+        category: software
         quantity: pressure_relative_error
         at_most: 1e-9
         detail: >-
           P = 2√2 F/d² along the exact path δ = (1 − p_b) d0 ε (eqs 6, 7): the constant plastic
           fraction makes the engine's update exact per step.
       - id: lattice-hydrostatic.bonded.k-static
+        category: software
         quantity: k_static_relative_error
         at_most: 1e-4
         detail: Secant of the last loading step against the exact loading tangent, (1 − p_b) k_n.
       - id: lattice-hydrostatic.bonded.k-dynamic
+        category: software
         quantity: k_dynamic_relative_error
         at_most: 1e-5
         detail: Small elastic unloading step against (2√2/3)(k_n d0/d² + 2F d0/d³).
       - id: lattice-hydrostatic.bonded.k-ratio
+        category: software
         quantity: k_ratio_error
         at_most: 1e-3
         detail: K_static/K_dynamic = 1 − p_b up to the initial-force term 2F/(k_n d).
       - id: lattice-hydrostatic.bonded.physics-md
+        category: software
         quantity: k_dynamic_physics_md_deviation
         at_most: 0.02
         detail: >-
           physics.md's K_dyn = √2 k_n/(3R) drops the geometric factor (d0/d)²(1 + 2F/(k_n d)): it
           is good to this much at 15 MPa.
       - id: lattice-hydrostatic.bonded.no-failure
+        category: software
         quantity: bond_failures
         at_most: 0
         detail: No bond breaks on the way to 15 MPa.
@@ -209,20 +243,24 @@ cases:
     steps_per_segment: 2000
     checks:
       - id: contact-laws.normal-force
+        category: software
         quantity: max_normal_force_error
         at_most: 2e-3
         detail: >-
           Largest |F_n(DEM) - F_n(exact)| over the normal loops, relative to the largest force;
           the explicit plastic update is first order in the step, so this is the step's error.
       - id: contact-laws.shear-force
+        category: software
         quantity: max_shear_force_error
         at_most: 1e-9
         detail: At constant overlap the shear laws (eqs 4, 5, 8, 11, 13) are exact per step.
       - id: contact-laws.states
+        category: software
         quantity: state_mismatches
         at_most: 2
         detail: The DEM and the reference agree on the contact state at (nearly) every step.
       - id: contact-laws.all-states
+        category: software
         quantity: states_visited
         equals: 3
         absolute: 0
@@ -253,6 +291,7 @@ cases:
     threads: 2
     checks:
       - id: numerics.thread-count
+        category: software
         quantity: thread_hash_mismatch
         equals: 0
         absolute: 0
@@ -260,6 +299,7 @@ cases:
           The full engine state (positions, velocities, contacts and histories, cracks, walls,
           energies) after 8000 steps is bitwise the same on 1 and on 2 threads.
       - id: numerics.snapshot
+        category: software
         quantity: snapshot_hash_mismatch
         equals: 0
         absolute: 0
@@ -267,11 +307,13 @@ cases:
           A run snapshotted in memory at step 4000 and restored into a fresh simulation ends on
           the state of the uninterrupted run.
       - id: numerics.snapshot-file
+        category: software
         quantity: snapshot_file_hash_mismatch
         equals: 0
         absolute: 0
         detail: The same through a snapshot file.
       - id: numerics.determinism-covers-cracks
+        category: software
         quantity: cracks
         at_least: 1
         detail: Bonds break during the run, so the comparisons cover the crack log and broken contacts.
@@ -306,6 +348,7 @@ cases:
     rate_factor: 0.5
     checks:
       - id: numerics.rate-peak
+        category: software
         quantity: peak_change
         at_most: 0.02
         detail: >-
@@ -313,10 +356,12 @@ cases:
           and at 0.2 /s (density scaling to a 1 us step, as in every triaxial case) reach peak
           axial stresses within 2 % of each other.
       - id: numerics.rate-e50
+        category: software
         quantity: e50_change
         at_most: 0.03
         detail: E_50 of the two runs within 3 % of each other.
       - id: numerics.rate-stress-at-strain
+        category: software
         quantity: stress_at_strain_change
         at_most: 0.02
         detail: >-
@@ -325,6 +370,7 @@ cases:
           ε_z; past the peak, where the stress follows the timing of crack avalanches, the
           difference is reported as stress_at_strain_change_post_peak in case.json).
       - id: numerics.inertial-number
+        category: software
         quantity: inertial_number
         at_most: 1e-3
         detail: >-
@@ -355,6 +401,7 @@ cases:
       probes: {every: 1, axes: z, elastic_boundary_layer: 1 mm}
     checks:
       - id: numerics.probes-leave-path-unchanged
+        category: software
         quantity: final_hash_mismatch
         equals: 0
         absolute: 0
@@ -363,28 +410,33 @@ cases:
           and the relaxed elastic tangent (dem/elastic_stiffness.hpp) at every stage ends on
           bitwise the same engine state (State hash) as without them.
       - id: numerics.probes-leave-stages-unchanged
+        category: software
         quantity: stage_stress_mismatches
         equals: 0
         absolute: 0
         detail: Every stage's plate stresses and strains are bitwise those of the run without probes.
       - id: numerics.probes-leave-record-unchanged
+        category: software
         quantity: record_mismatches
         equals: 0
         absolute: 0
         detail: So is every sample of the stress-strain record the static moduli are fitted on.
       - id: numerics.probes-fired
+        category: software
         quantity: pulses_arrived
         at_least: 3
         detail: >-
           The comparison covers real probes: pulses were fired and reached the receiver (at least
           the P and both S pulses of one stage).
       - id: numerics.tangents-measured
+        category: software
         quantity: tangents
         at_least: 1
         detail: >-
           The comparison covers the relaxed elastic tangent too: it was measured at a probed
           stage at least (every probed stage whose interior holds enough elements).
       - id: numerics.probes-and-tangents-restore
+        category: software
         quantity: restore_mismatches
         equals: 0
         absolute: 0
@@ -419,6 +471,7 @@ cases:
                  scaled_timestep: 1 us}
     checks:
       - id: numerics.energy-balance
+        category: software
         quantity: energy_balance_error
         at_most: 0.01
         detail: >-
@@ -427,10 +480,12 @@ cases:
           local damping + Coulomb slip + dashpot losses, each accumulated by the engine, within
           1 % of the work.
       - id: numerics.energy-balance-stages
+        category: software
         quantity: energy_balance_error_max
         at_most: 0.01
         detail: The same at every stage once the walls have done 10 % of the final work.
       - id: numerics.energy-balance-covers-slip
+        category: software
         quantity: friction_fraction
         at_least: 0.01
         detail: Coulomb slip takes a part of the work, so the balance covers the friction term.
@@ -456,6 +511,7 @@ cases:
                  scaled_timestep: 1 us}
     checks:
       - id: numerics.energy-balance-li-fjaer
+        category: software
         quantity: energy_balance_error
         at_most: 0.01
         detail: >-
@@ -465,20 +521,25 @@ cases:
           failures (eq 9), each accumulated by the engine (dem/li_fjaer_law.hpp), within 1 % of
           the work.
       - id: numerics.energy-balance-li-fjaer-stages
+        category: software
         quantity: energy_balance_error_max
         at_most: 0.01
         detail: The same at every stage once the walls have done 10 % of the final work.
       - id: numerics.energy-balance-li-fjaer-covers-plasticity
+        category: software
         quantity: plastic_fraction
         at_least: 0.01
         detail: Plastic work takes a part of the boundary work, so the balance covers it.
       - id: numerics.energy-balance-li-fjaer-covers-cracks
+        category: software
         quantity: cracks
         at_least: 1
         detail: Bonds break on the way, so the balance covers the bond-failure term.
 # Checks across cases (verification/cross_case_checks.hpp: measures, how each is taken).
 comparisons:
   - id: hydrostatic.fjaer-model-fits
+    category: paper
+    paragraph: "[80]"
     measure: fjaer_hydrostatic_fit
     cases: hydrostatic-15MPa
     at_most: 0.05

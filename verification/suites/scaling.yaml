@@ -85,26 +85,31 @@ cases:
     stresses: [1 MPa, 2 MPa, 3 MPa, 5 MPa, 7 MPa, 10 MPa, 15 MPa, 20 MPa, 30 MPa]
     checks:
       - id: scaling.fcc-hertz.vp-exponent
+        category: software
         quantity: exponent_error
         at_most: 0.005
         detail: >-
           |fitted d ln Vp / d ln σ − 1/6| on the Hertz lattice; what is left is the finite-strain
           (density and geometry) change, O(ε) with ε ≤ 0.6 % at 30 MPa.
       - id: scaling.fcc-hertz.vs-exponent
+        category: software
         quantity: vs_exponent_error
         at_most: 0.005
         detail: The same for Vs (Mindlin no-slip k_t ∝ a, like k_n).
       - id: scaling.fcc-hertz.k-exponent
+        category: software
         quantity: k_exponent_error
         at_most: 0.01
         detail: K_dyn ∝ σ^{1/3} (twice the velocity exponent, so twice its tolerance).
       - id: scaling.fcc-hertz.velocities
+        category: software
         quantity: max_velocity_relative_error
         at_most: 0.005
         detail: >-
           Vp, Vs from the engine's tangent against physics.md §7.4 (f) with the tangent k_n, k_t
           at the overlap; the formula drops the initial-force term F/(k d), 0.2 % at 30 MPa.
       - id: scaling.fcc-hertz.k-dynamic
+        category: software
         quantity: max_k_dynamic_relative_error
         at_most: 1e-5
         detail: K_dyn against the exact hydrostatic tangent (2√2/3)(k_n d0/d² + 2F d0/d³).
@@ -117,23 +122,28 @@ cases:
     stresses: [1 MPa, 2 MPa, 3 MPa, 5 MPa, 7 MPa, 10 MPa, 15 MPa, 20 MPa, 30 MPa]
     checks:
       - id: scaling.fcc-power-2.vp-exponent
+        category: software
         quantity: exponent_error
         at_most: 0.005
         detail: >-
           |fitted d ln Vp / d ln σ − 1/4| on the power-2 lattice (the paper's default k_c).
       - id: scaling.fcc-power-2.vs-exponent
+        category: software
         quantity: vs_exponent_error
         at_most: 0.005
         detail: The same for Vs (k_s = k_c δ / b_ub ∝ δ, like k_n).
       - id: scaling.fcc-power-2.k-exponent
+        category: software
         quantity: k_exponent_error
         at_most: 0.01
         detail: K_dyn ∝ σ^{1/2}.
       - id: scaling.fcc-power-2.velocities
+        category: software
         quantity: max_velocity_relative_error
         at_most: 0.005
         detail: Vp, Vs from the engine's tangent against physics.md §7.4 (f) at the overlap.
       - id: scaling.fcc-power-2.k-dynamic
+        category: software
         quantity: max_k_dynamic_relative_error
         at_most: 1e-5
         detail: K_dyn against the exact hydrostatic tangent (2√2/3)(k_n d0/d² + 2F d0/d³).
@@ -168,23 +178,27 @@ cases:
       probes: {every: 1, axes: z, shear_waves: true, p_frequency: 300 kHz, s_frequency: 200 kHz}
     checks:
       - id: scaling.pack-hertz.all-stages-probed
+        category: software
         quantity: stages_probed
         equals: 6
         absolute: 0
         detail: Every stage (1, 2, 5, 10, 20, 30 MPa) gave an admissible Vp and Vs pick.
       - id: scaling.pack-hertz.coordination-rises
+        category: software
         quantity: coordination_exponent
         at_least: 0
         detail: >-
           The premise of the comparison: the pack's coordination number Z = 2 × pair contacts / N
           rises with stress (new contacts form as the overlaps grow).
       - id: scaling.pack-hertz.vp-above-fixed-z
+        category: software
         quantity: vp_elastic_exponent_above_fixed_z
         at_least: 0
         detail: >-
           The known random-pack result, a long-wave one: the DEM's Vp exponent (of the relaxed
           tangent, sqrt(M_el/ρ)) exceeds the fixed-Z EMT one (1/6), because Z rises with stress.
       - id: scaling.pack-hertz.vp-exponent-vs-emt
+        category: software
         quantity: vp_elastic_exponent_emt_error
         at_most: 0.02
         detail: >-
@@ -194,12 +208,14 @@ cases:
           the Z(σ) correction is expected to leave: the non-affine softening of G, which relaxes
           as Z grows, raises the DEM's exponent further, and through 4G/3 in M it reaches Vp.
       - id: scaling.pack-hertz.vp-emt-tracks-better
+        category: software
         quantity: vp_elastic_exponent_emt_gain
         at_least: 0
         detail: >-
           The EMT with the DEM's Z(σ) is nearer the DEM's (relaxed) Vp exponent than the fixed-Z
           EMT (|n_DEM − n_fixed| − |n_DEM − n_Z(σ)| ≥ 0).
       - id: scaling.pack-hertz.k-exponent-vs-emt
+        category: software
         quantity: k_elastic_exponent_emt_error
         at_most: 0.04
         detail: >-
@@ -208,6 +224,7 @@ cases:
           4/3 Vs²), which subtracts two wave moduli of different regimes: the bulk modulus
           carries no non-affine softening in EMT terms, so Z(σ) should account for it.
       - id: scaling.pack-hertz.vs-exponent-not-below-emt
+        category: software
         quantity: vs_elastic_exponent_minus_emt
         at_least: -0.02
         detail: >-
@@ -215,6 +232,7 @@ cases:
           more than 0.02: the non-affine softening of G lessens as the pack stiffens, so if
           anything the DEM's Vs exponent is the higher.
       - id: scaling.pack-hertz.p-modulus-below-affine
+        category: software
         quantity: p_modulus_over_affine_max
         at_most: 1
         detail: >-
@@ -223,12 +241,14 @@ cases:
           the interior; the largest ratio. The affine (Voigt) field is the stiffest the contacts
           allow and dispersion at the probes' f/f_c lowers the wave modulus further (header).
       - id: scaling.pack-hertz.s-modulus-below-affine
+        category: software
         quantity: s_modulus_over_affine_max
         at_most: 1
         detail: >-
           Cross-check 4: ρVs² ≤ G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) at every stage
           with an admissible S pick (the known non-affine softening of G); the largest ratio.
       - id: scaling.pack-hertz.p-modulus-above-dispersed-relaxed
+        category: software
         quantity: p_modulus_over_dispersed_elastic_min
         at_least: 1
         detail: >-
@@ -236,12 +256,14 @@ cases:
           long-wave P modulus and a pulse centred at f travels no slower than the lattice's
           group velocity of f (the floor of the band whose ceiling is the affine bound above).
       - id: scaling.pack-hertz.s-modulus-above-dispersed-relaxed
+        category: software
         quantity: s_modulus_over_dispersed_elastic_min
         at_least: 1
         detail: >-
           ρVs² ≥ (1 − (f/f_c)²) (1 − (V_el/2fW)²) G_el at every stage with an S pick: as for P,
           times the guide's factor (header: the plates hold the polarization at the walls).
       - id: scaling.pack-hertz.g-affine-above-dynamic
+        category: software
         quantity: g_affine_over_dynamic_min
         at_least: 1
         detail: >-
@@ -275,23 +297,27 @@ cases:
       probes: {every: 1, axes: z, shear_waves: true, p_frequency: 500 kHz, s_frequency: 200 kHz}
     checks:
       - id: scaling.pack-power-2.all-stages-probed
+        category: software
         quantity: stages_probed
         equals: 6
         absolute: 0
         detail: Every stage (1, 2, 5, 10, 20, 30 MPa) gave an admissible Vp and Vs pick.
       - id: scaling.pack-power-2.coordination-rises
+        category: software
         quantity: coordination_exponent
         at_least: 0
         detail: >-
           The premise of the comparison: the pack's coordination number Z = 2 × pair contacts / N
           rises with stress (new contacts form as the overlaps grow).
       - id: scaling.pack-power-2.vp-above-fixed-z
+        category: software
         quantity: vp_elastic_exponent_above_fixed_z
         at_least: 0
         detail: >-
           The known random-pack result, a long-wave one: the DEM's Vp exponent (of the relaxed
           tangent, sqrt(M_el/ρ)) exceeds the fixed-Z EMT one (1/4), because Z rises with stress.
       - id: scaling.pack-power-2.vp-exponent-vs-emt
+        category: software
         quantity: vp_elastic_exponent_emt_error
         at_most: 0.02
         detail: >-
@@ -301,12 +327,14 @@ cases:
           the Z(σ) correction is expected to leave: the non-affine softening of G, which relaxes
           as Z grows, raises the DEM's exponent further, and through 4G/3 in M it reaches Vp.
       - id: scaling.pack-power-2.vp-emt-tracks-better
+        category: software
         quantity: vp_elastic_exponent_emt_gain
         at_least: 0
         detail: >-
           The EMT with the DEM's Z(σ) is nearer the DEM's (relaxed) Vp exponent than the fixed-Z
           EMT (|n_DEM − n_fixed| − |n_DEM − n_Z(σ)| ≥ 0).
       - id: scaling.pack-power-2.k-exponent-vs-emt
+        category: software
         quantity: k_elastic_exponent_emt_error
         at_most: 0.04
         detail: >-
@@ -315,6 +343,7 @@ cases:
           4/3 Vs²), which subtracts two wave moduli of different regimes: the bulk modulus
           carries no non-affine softening in EMT terms, so Z(σ) should account for it.
       - id: scaling.pack-power-2.vs-exponent-not-below-emt
+        category: software
         quantity: vs_elastic_exponent_minus_emt
         at_least: -0.02
         detail: >-
@@ -322,6 +351,7 @@ cases:
           more than 0.02: the non-affine softening of G lessens as the pack stiffens, so if
           anything the DEM's Vs exponent is the higher.
       - id: scaling.pack-power-2.p-modulus-below-affine
+        category: software
         quantity: p_modulus_over_affine_max
         at_most: 1
         detail: >-
@@ -330,12 +360,14 @@ cases:
           the interior; the largest ratio. The affine (Voigt) field is the stiffest the contacts
           allow and dispersion at the probes' f/f_c lowers the wave modulus further (header).
       - id: scaling.pack-power-2.s-modulus-below-affine
+        category: software
         quantity: s_modulus_over_affine_max
         at_most: 1
         detail: >-
           Cross-check 4: ρVs² ≤ G_affine = (1/15V) Σ_c |l_c|² (k_n + 1.5 k_t) at every stage
           with an admissible S pick (the known non-affine softening of G); the largest ratio.
       - id: scaling.pack-power-2.p-modulus-above-dispersed-relaxed
+        category: software
         quantity: p_modulus_over_dispersed_elastic_min
         at_least: 1
         detail: >-
@@ -343,12 +375,14 @@ cases:
           long-wave P modulus and a pulse centred at f travels no slower than the lattice's
           group velocity of f (the floor of the band whose ceiling is the affine bound above).
       - id: scaling.pack-power-2.s-modulus-above-dispersed-relaxed
+        category: software
         quantity: s_modulus_over_dispersed_elastic_min
         at_least: 1
         detail: >-
           ρVs² ≥ (1 − (f/f_c)²) (1 − (V_el/2fW)²) G_el at every stage with an S pick: as for P,
           times the guide's factor (header: the plates hold the polarization at the walls).
       - id: scaling.pack-power-2.g-affine-above-dynamic
+        category: software
         quantity: g_affine_over_dynamic_min
         at_least: 1
         detail: >-
