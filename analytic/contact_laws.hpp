@@ -1,5 +1,5 @@
 #pragma once
-// Contact force laws in closed form, for one pair of spheres (physics.md §1.1–1.2, §3.5).
+// Contact force laws in closed form, for one pair of spheres (docs/theory.md §1.1–1.2, §3.5).
 //
 // Conventions: overlap δ > 0 means the spheres interpenetrate; the normal force is positive in
 // compression; stiffnesses are pair stiffnesses k = dF/dδ (δ = approach of the two centres), the
@@ -37,10 +37,10 @@ double mindlin_tangential_stiffness(const HertzPair& pair, double overlap);  // 
 
 // ---- The paper's power-2 law -----------------------------------------------------------------
 
-// k_c = a_k G_s π r_small² / ((r1 + r2)(1 − ν_s))  [N/m²]; a_k in 1/m (physics.md §1.1).
+// k_c = a_k G_s π r_small² / ((r1 + r2)(1 − ν_s))  [N/m²]; a_k in 1/m (docs/theory.md §1.1).
 double power2_contact_coefficient(double a_k, double grain_shear_modulus, double grain_poisson,
                                   double radius_1, double radius_2);
-// k_b = E_b π r_small² / (r1 + r2)  [N/m] (physics.md §1.2).
+// k_b = E_b π r_small² / (r1 + r2)  [N/m] (docs/theory.md §1.2).
 double bond_stiffness(double bond_modulus, double radius_1, double radius_2);
 
 // Normal force, tangent normal stiffness and incremental shear stiffness at one elastic overlap.

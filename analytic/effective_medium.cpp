@@ -121,7 +121,7 @@ PairStiffness pair_stiffness(const EmtModel& model, const GrainProperties& grain
           [&](const HertzMindlin& m) { return hertz_mindlin(m.shear_factor); },
           [&](const Walton& m) { return hertz_mindlin(m.shear_factor); },
           [&](const Digby& m) {
-            // Digby's S_n, S_τ are twice the pair stiffnesses (physics.md §3.4). S_τ does not
+            // Digby's S_n, S_τ are twice the pair stiffnesses (docs/theory.md §3.4). S_τ does not
             // depend on the force; d ln b / d ln X follows from the cubic (X ∝ F).
             const DigbyGeometry geo = digby_geometry(m, grain, c, phi, pressure);
             const double dd = geo.d * geo.d;
@@ -160,7 +160,7 @@ PairStiffness pair_stiffness(const EmtModel& model, const GrainProperties& grain
       model);
 }
 
-// Closed forms of physics.md §3.2–3.4, written as printed there (the affine route above is the
+// Closed forms of docs/theory.md §3.2–3.4, written as printed there (the affine route above is the
 // independent check used by the tests).
 AffineModuli closed_form_moduli(const EmtModel& model, const GrainProperties& grain, double c,
                                 double phi, double pressure) {

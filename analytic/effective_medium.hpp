@@ -1,6 +1,6 @@
 #pragma once
 // Effective-medium theory (EMT) for dry random packs of spheres under hydrostatic pressure P
-// (physics.md §3). Every model is an affine ("Voigt") average over an isotropic distribution of
+// (docs/theory.md §3). Every model is an affine ("Voigt") average over an isotropic distribution of
 // identical contacts; they differ in the pair stiffnesses:
 //
 //   Hertz–Mindlin (RPH form, §3.2), reduced shear factor f (1 = no slip/rough, 0 = smooth):
@@ -50,7 +50,7 @@ struct GrainProperties {
 class Coordination {
  public:
   static Coordination constant(double c);
-  // C(P) = c0 + c1 (P / p_ref)^m — the jamming form Z − Z_c ∝ P^m (physics.md §3.7: m = 1/4 for
+  // C(P) = c0 + c1 (P / p_ref)^m — the jamming form Z − Z_c ∝ P^m (docs/theory.md §3.7: m = 1/4 for
   // the power-2 law, 1/3 for Hertz).
   static Coordination power_law(double c0, double c1, double reference_pressure, double exponent);
   // Interpolated from a table of (P, C) (see TableInterpolation: clamped outside).
@@ -69,7 +69,7 @@ class Coordination {
 
 struct PackProperties {
   double porosity;            // φ, in (0, 1)
-  Coordination coordination;  // C (RPH notation; Z in physics.md §2)
+  Coordination coordination;  // C (RPH notation; Z in docs/theory.md §2)
 };
 
 // ---- Models ---------------------------------------------------------------------------------
@@ -84,7 +84,7 @@ struct Digby {
   double bond_radius_ratio = 0.0;  // a/R, radius of the initially bonded circles over R
 };
 struct Power2Unbonded {
-  double a_k = 1.5e5;           // 1/m (physics.md §0)
+  double a_k = 1.5e5;           // 1/m (docs/theory.md §0)
   double mean_radius = 0.5e-3;  // m (a_k has units 1/length: only ā_k = a_k R enters)
   double b_ub = 5.0;
 };
@@ -114,7 +114,7 @@ struct EffectiveModuli {
 };
 
 // d ln X / d ln P of the model at one pressure, analytic (including d ln C / d ln P).
-// For power laws these are the constants of physics.md §3.6 (Hertz 1/3, 1/6; power-2 1/2, 1/4).
+// For power laws these are the constants of docs/theory.md §3.6 (Hertz 1/3, 1/6; power-2 1/2, 1/4).
 struct StressExponents {
   double bulk;
   double shear;

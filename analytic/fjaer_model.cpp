@@ -114,10 +114,10 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 enum { kSz, kSx, kEz, kEx };  // state layout
 
-// Memory of one non-elastic term (physics.md §4.4). s_virgin is the level at which virgin
+// Memory of one non-elastic term (docs/theory.md §4.4). s_virgin is the level at which virgin
 // behaviour resumes on reloading: the value of s when the last unloading started from virgin
 // loading. On a virgin branch where s rises monotonically this is the previous maximum of
-// physics.md; past a peak (strain softening, s falling while the leg still loads) it is the
+// docs/theory.md; past a peak (strain softening, s falling while the leg still loads) it is the
 // lower reversal value, where a post-peak reloading curve rejoins the softening branch.
 struct Memory {
   enum class Mode { virgin, unloading, reloading };

@@ -1,5 +1,5 @@
 #pragma once
-// Fjær's elastic / non-elastic model of static vs dynamic moduli (physics.md §4, reconstructed
+// Fjær's elastic / non-elastic model of static vs dynamic moduli (docs/theory.md §4, reconstructed
 // there from Li & Fjær 2012 §1 and §6 and eq 24), integrated along laboratory stress paths.
 //
 // Axisymmetric states: σ_z = σ_1 axial, σ_x = σ_y = σ_3 lateral; compression positive for
@@ -31,7 +31,7 @@
 //   reloading from s_rev:          χ_r = (s − s_rev)/(s_virgin − s_rev), clamped to [0, 1];
 //     virgin again (an event, CVODE root) once s reaches s_virgin.
 // s_virgin is s where the last unloading left virgin loading: the previous maximum of
-// physics.md on a rising branch; on a softening branch the (lower) reversal value, so that a
+// docs/theory.md on a rising branch; on a softening branch the (lower) reversal value, so that a
 // post-peak reloading curve can rejoin it. χ = 0 at every reversal: small oscillations see the
 // dynamic (elastic) moduli.
 //
@@ -61,7 +61,7 @@ class DynamicModuli {
   using Function = std::function<ElasticPair(double sigma_z, double sigma_x)>;
 
   static DynamicModuli constant(double youngs_modulus, double poisson_ratio);
-  // E_d = E_0 + E_1 (σ_m/σ_0)^n, ν_d constant (physics.md §4.3: n = 1/2 for power-2 contacts;
+  // E_d = E_0 + E_1 (σ_m/σ_0)^n, ν_d constant (docs/theory.md §4.3: n = 1/2 for power-2 contacts;
   // §4.5 indicative: E_0 = 3 GPa, E_1 = 2.2 GPa, σ_0 = 1 MPa, ν_d = 0.18).
   static DynamicModuli power_law(double e0, double e1, double sigma0, double exponent,
                                  double poisson_ratio);
@@ -80,7 +80,7 @@ class DynamicModuli {
   Function f_;
 };
 
-// Defaults: the indicative Castlegate values of physics.md §4.5.
+// Defaults: the indicative Castlegate values of docs/theory.md §4.5.
 struct FjaerParameters {
   enum class ReferenceStress { mean, axial };
   double inv_p0 = 1e9;   // 1/P_0 [Pa]

@@ -1,6 +1,6 @@
 #pragma once
 // Exact answers for cubic lattices of identical spheres with nearest-neighbour normal (k_n) and
-// tangential (k_t) springs, rotations free (physics.md §7.4 (e)–(g)).
+// tangential (k_t) springs, rotations free (docs/theory.md §7.4 (e)–(g)).
 //
 //   SC  (edge a = d, 6 neighbours):   C11 = k_n/a,  C12 = 0,  C44 = k_t/(2a)
 //   FCC (edge a_c = √2 d, 12):        C11 = 2(k_n + k_t)/a_c,  C12 = (k_n − k_t)/a_c,
@@ -11,7 +11,7 @@
 //   FCC hydrostatic compression (all 12 contacts alike, affine; d = d0 (1 − ε)):
 //     P = 2√2 F/d²,  K = (1/3) dP/dε = (2√2/3) (k d0/d² + 2 F d0/d³)
 //   with k = dF/du the contact's stiffness along the path (k_n unloading, (1 − f_p) k_n loading);
-//   at d = d0 = 2R and F/(k d) → 0 this is physics.md's K_dyn = √2 k_n/(3R).
+//   at d = d0 = 2R and F/(k d) → 0 this is docs/theory.md's K_dyn = √2 k_n/(3R).
 // Stiffnesses are the tangent values at the current contact force. SI units, compression > 0.
 namespace grainwave::analytic {
 
@@ -29,7 +29,8 @@ CubicElasticConstants fcc_elastic_constants(double normal_stiffness, double shea
 // Mass density of an FCC lattice of particles of mass m at neighbour distance d: 4m/(√2 d)³.
 double fcc_density(double particle_mass, double neighbour_distance);
 
-// [100] waves of an FCC lattice (physics.md §7.4 (f), exact dispersion of the longitudinal one).
+// [100] waves of an FCC lattice (docs/theory.md §7.4 (f), exact dispersion of the longitudinal
+// one).
 struct Fcc100Waves {
   double normal_stiffness, shear_stiffness;  // N/m
   double particle_mass;                      // kg
@@ -44,7 +45,7 @@ struct Fcc100Waves {
   double longitudinal_group_velocity(double frequency) const;
 };
 
-// Hydrostatic FCC compression (physics.md §7.4 (g) with the geometric terms kept).
+// Hydrostatic FCC compression (docs/theory.md §7.4 (g) with the geometric terms kept).
 double fcc_hydrostatic_pressure(double contact_force, double neighbour_distance);
 // K = (1/3) dP/dε at contact stiffness k along the path, force F, reference distance d0 (ε = 0)
 // and current distance d.

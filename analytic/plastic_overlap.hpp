@@ -2,10 +2,10 @@
 // Exact reference for the paper's plastic-overlap laws along a monotonic loading path: the DEM's
 // incremental update (one Δu_n per time step) must converge to this as Δt → 0.
 //
-// Eq (3) (unbonded and broken contacts), read as in physics.md §1.1:
+// Eq (3) (unbonded and broken contacts), read as in docs/theory.md §1.1:
 //     du_{n,p} = f_p(F_n) du_n   for du_n > 0,   f_p(F) = p_b + A / (1 + p_c F),
 //     A = p_a − p_b (default reading) or p_a p_b (the literal alternative reading).
-// Eq (7) (bonded contacts, "explained intent" of physics.md §1.2): f_p = p_b while |F_n| grows,
+// Eq (7) (bonded contacts, "explained intent" of docs/theory.md §1.2): f_p = p_b while |F_n| grows,
 //     0 while it shrinks (for increasing u_n: plastic in compression, elastic in tension).
 // F_n(δ) = k_c δ² + k_b δ for δ > 0 (k_b = 0 for eq 3), F_n = k_b δ for δ ≤ 0, δ = u_n − u_{n,p}.
 //
@@ -15,7 +15,7 @@
 //     u_n − u_n(δ=0) = δ/b + (1 − a/b) arctan(δ sqrt(bc/a)) / sqrt(abc),
 // exposed as overlap_for_elastic_overlap() so the CVODE solution can be checked against it.
 //
-// Gap rule (physics.md §1.1 "open detail"): by default eq (3) acts only while δ > 0; with
+// Gap rule (docs/theory.md §1.1 "open detail"): by default eq (3) acts only while δ > 0; with
 // literal_gap_rule it also acts while a gap is closing (δ ≤ 0, F_n = 0, f_p = f_p(0)).
 // Units: SI; p_c in 1/N.
 #include <span>

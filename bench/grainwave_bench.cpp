@@ -1,4 +1,4 @@
-// grainwave-bench: whole-run engine timings on the standard case of BENCH.md.
+// grainwave-bench: whole-run engine timings on the standard case (bench/README.md).
 //
 //   grainwave-bench engine --law hertz-mindlin --packing FILE --steps 2000 --threads T [--json]
 //                          [--warmup 300] [--bonded] [--kernels vector|scalar]

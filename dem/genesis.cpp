@@ -147,7 +147,7 @@ Simulation linear_simulation(const std::vector<double>& radius, const std::vecto
   sim.controls().local_damping = p.local_damping;
   sim.controls().track_energy = false;
   if (p.timestep_scale > 1.0) {
-    // Density scaling (physics.md §7.3): equilibrium does not depend on the masses. The step is
+    // Density scaling (docs/theory.md §7.3): equilibrium does not depend on the masses. The step is
     // a multiple of the engine's starting estimate for the lightest sphere with six contacts.
     const double r_min = *std::min_element(radius.begin(), radius.end());
     const double m_min = p.density * sphere_volume(r_min);

@@ -1,6 +1,6 @@
 #pragma once
-// Specimen genesis (Li & Fjær 2012 §2; physics.md §1.5, §6.5): a bonded-sphere specimen made the
-// way the paper made it.
+// Specimen genesis (Li & Fjær 2012 §2; docs/theory.md §1.5, §6.5): a bonded-sphere specimen made
+// the way the paper made it.
 //
 //   1. radii uniform in [r_min, r_max]; the square cuboid box (z = long axis, aspect × lateral)
 //      follows from the count and the target porosity: N (4/3)π⟨r³⟩ = (1 − φ) V;
@@ -27,7 +27,7 @@
 //   7. relaxation until every wall is within 1 % of σ_0 and the unbalanced-force ratio is below
 //      `unbalanced_force_ratio`.
 // Equilibrium does not depend on the masses, so every phase runs with density scaling
-// (physics.md §7.3) to `timestep_scale` × the true-mass step (1: true masses). Much above 3 the
+// (docs/theory.md §7.3) to `timestep_scale` × the true-mass step (1: true masses). Much above 3 the
 // scaled masses, updated every few tens of steps, lag the contacts a sphere gains while the
 // packing closes, and it can be shot through a wall.
 // make_bonded_simulation() then switches to the chosen contact law: walls placed just touching
@@ -69,7 +69,7 @@ struct GenesisParams {
   int expansion_stages = 8;
   double expansion_solid_fraction = 0.50;  // solid fraction reached by the radius expansion
   double local_damping = 0.7;
-  // > 1: density scaling (physics.md §7.3) to this × the true-mass starting step (see above).
+  // > 1: density scaling (docs/theory.md §7.3) to this × the true-mass starting step (see above).
   double timestep_scale = 2.0;
   double unbalanced_force_ratio = 1e-2;  // equilibrium criterion (with walls within 1 % of σ_0)
   double wall_step_fraction = 2e-4;      // servo speed cap: this × r_min per step
@@ -81,7 +81,7 @@ struct GenesisParams {
   std::function<void(const std::string&)> progress;
 };
 
-// What genesis reports (physics.md §1.5 "genesis statistics").
+// What genesis reports (docs/theory.md §1.5 "genesis statistics").
 struct GenesisStats {
   double porosity = 0.0;                 // 1 − V_solid / V_box at σ_0
   double coordination = 0.0;             // 2C/N, load-bearing pair contacts at σ_0
@@ -116,7 +116,7 @@ struct Specimen {
 };
 
 // Box edge lengths (lateral, lateral, axial) for N spheres with radii uniform in
-// [r_min, r_max] at porosity φ: N (4/3)π⟨r³⟩ = (1 − φ) aspect L³ (physics.md §2.3).
+// [r_min, r_max] at porosity φ: N (4/3)π⟨r³⟩ = (1 − φ) aspect L³ (docs/theory.md §2.3).
 Vec3 specimen_size(int count, double radius_min, double radius_max, double porosity, double aspect);
 
 // Everything that makes a generated specimen (%.17g) with the generator's version, e.g.

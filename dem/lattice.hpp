@@ -1,6 +1,6 @@
 #pragma once
 // Simple-cubic and face-centred-cubic lattices of identical spheres: the exact verification
-// cases of physics.md §7.4 (e)–(h) (exact answers in analytic/lattice.hpp).
+// cases of docs/theory.md §7.4 (e)–(h) (exact answers in analytic/lattice.hpp).
 //
 // Sites: cube edge a (SC a = d, FCC a_c = √2 d for the nearest-neighbour distance d), cells
 // along x, y, z, the first site at the origin. Every site of a cell is kept, so an FCC block of n
@@ -9,7 +9,7 @@
 // Two ways to load a lattice exactly:
 // - AffineLatticeLoading: every site is moved to (I − ε) x0 (compression positive) and the
 //   forces are evaluated, no dynamics: the stress of the interior is the affine answer to
-//   round-off (static and dynamic moduli from strain increments, physics.md §7.4 (g)).
+//   round-off (static and dynamic moduli from strain increments, docs/theory.md §7.4 (g)).
 // - make_linear_lattice_block: a pre-compressed block of linear springs held by six walls, for
 //   wave probes (§7.4 (f), (h)); its surface particles can get the density that keeps a plane
 //   wave plane (see LinearLatticeBlock::plane_wave_faces).

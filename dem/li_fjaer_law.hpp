@@ -2,7 +2,7 @@
 // The Li & Fjær (2012) contact law for weak sandstones: unbonded, bonded and broken contacts.
 //
 // L. Li & E. Fjær, J. Geophys. Res. 117, B05206 (2012), eqs (1)-(13), as reconstructed in
-// physics.md §1 (every [I] choice below is a switch in Params). Units SI; compression positive:
+// docs/theory.md §1 (every [I] choice below is a switch in Params). Units SI; compression positive:
 // u_n > 0 is overlap, F_n > 0 compression; δ = u_n − u_n,p is the elastic overlap.
 //
 // Geometry of a contact: r_s = min(r_1, r_2), A_b = π r_s² (bond area),
@@ -38,8 +38,8 @@
 //      first order in the step) and applied to the "loading part" of Δu_n, then F_n from δ;
 //   2. shear: stiffness from the new δ, objective F_s rotated by the engine beforehand;
 //   3. moment; 4. bond failure on the new F_n and F_s; on failure the broken-state forces.
-// The returned tangent stiffnesses are the elastic (unloading) ones of physics.md §7.1: they set
-// the critical time step; on plastic loading the normal tangent is lower, (1 − f_p) k_n.
+// The returned tangent stiffnesses are the elastic (unloading) ones of docs/theory.md §7.1: they
+// set the critical time step; on plastic loading the normal tangent is lower, (1 − f_p) k_n.
 //
 // Energy (for the engine's budget). Stored: what the elastic unloading branches at the current
 // plastic overlap give back, U = U_n + |F_s|²/(2 k_s) + |M|²/(2 k_m) with k_s, k_m the current
@@ -64,7 +64,8 @@
 
 namespace grainwave::dem {
 
-// ---- [I] switches of physics.md §1; the first value of each is the recommended default -------
+// ---- [I] switches of docs/theory.md §1; the first value of each is the recommended default
+// -------
 
 // Eq (3), the numerator of the plastic fraction lost in the extraction.
 //   difference: f_p = p_b + (p_a − p_b)/(p_c F_n + 1)   (p_a at first touch → p_b under load)
@@ -120,50 +121,50 @@ inline constexpr std::array<const char*, 2> kChoiceNames<PlasticStrainProjection
 //
 // REAL(name, SI unit, default, tag, meaning), FLAG(name, default, tag, meaning),
 // CHOICE(name, enum type, default value, tag, meaning). Tags: P = stated in the paper (Table 1),
-// I = inferred in physics.md (§0, §1, §2). This list generates the members of
+// I = inferred in docs/theory.md (§0, §1, §2). This list generates the members of
 // LiFjaerLaw::Params and the table LiFjaerLaw::parameters() behind `grainwave params li-fjaer`.
-#define GRAINWAVE_LI_FJAER_PARAMETERS(REAL, FLAG, CHOICE)                                        \
-  REAL(a_k, "1/m", 1.5e5, "I",                                                                   \
-       "grain-contact stiffness constant, eq (1): k_c = a_k G_s pi r_s^2/((r_1+r_2)(1-nu_s)); "  \
-       "a_k r_mean = 75 for r_mean = 0.5 mm (physics.md 2.4)")                                   \
-  REAL(a_kbroken, "1/m", 1.5e5, "I",                                                             \
-       "closed-crack stiffness constant, eq (10): k_cbroken like k_c; default a_k, range 0.3-1 " \
-       "a_k")                                                                                    \
-  REAL(G_s, "Pa", 41e9, "P", "shear modulus of the grain material")                              \
-  REAL(nu_s, "-", 0.1, "P", "Poisson ratio of the grain material")                               \
-  REAL(E_b, "Pa", 4e9, "P", "Young's modulus of the cement: k_b = E_b pi r_s^2/(r_1+r_2)")       \
-  REAL(b_ub, "-", 5.0, "P", "unbonded shear stiffness divisor, eq (4): k_s = k_c delta/b_ub")    \
-  REAL(b_b, "-", 2.0, "P", "bonded shear stiffness divisor, eq (8): k_s = (k_c delta+k_b)/b_b")  \
-  REAL(b_broken, "-", 8.0, "P", "broken shear stiffness divisor, eq (11)")                       \
-  REAL(p_a, "-", 0.9, "P", "plastic fraction at first touch, eq (3)")                            \
-  REAL(p_b, "-", 0.3, "P",                                                                       \
-       "asymptotic plastic fraction, eq (3); constant plastic fraction of bonds, eq (7)")        \
-  REAL(p_c, "1/N", 0.15, "P",                                                                    \
-       "force scale of the plastic fraction, eq (3): transition at 1/p_c (unit inferred)")       \
-  REAL(h_p, "-", 0.1, "P", "plastic fraction of a growing bonded shear increment, eq (8a)")      \
-  REAL(h_w, "-", 0.1, "P", "bending reduction factor of a broken contact, eq (12)")              \
-  REAL(f_ub, "-", 0.3, "P", "friction coefficient of unbonded contacts, eq (5)")                 \
-  REAL(f_broken, "-", 0.1, "P", "friction coefficient of broken contacts, eq (13)")              \
-  REAL(s_t, "Pa", 5e6, "I", "bond tensile strength, eq (9): fails at sigma_n <= -s_t")           \
-  REAL(s_c, "Pa", 200e6, "I",                                                                    \
-       "bond compressive strength, eq (9): fails at sigma_n >= s_c; calibrated (physics.md "     \
-       "5.2)")                                                                                   \
-  REAL(C, "Pa", 9e6, "I",                                                                        \
-       "bond cohesion, eq (9): fails at tau >= C + f_b sigma_n; calibrated (physics.md 5.2)")    \
-  REAL(f_b, "-", 1.0, "I", "bond friction coefficient, eq (9); calibrated (physics.md 5.2)")     \
-  CHOICE(plastic_fraction_reading, PlasticFractionReading, difference, "I",                      \
-         "eq (3) numerator: (p_a - p_b) or the literal p_a p_b")                                 \
-  CHOICE(gap_plasticity, GapPlasticity, loaded_only, "I",                                        \
-         "eq (3) while a gap closes: plastic only where delta > 0, or on every approach")        \
-  CHOICE(bonded_plasticity_condition, BondedPlasticityCondition, magnitude_increasing, "I",      \
-         "eq (7): plastic when |F_n| grows (elastic trial force), or the literal dF_n du_n > 0") \
-  CHOICE(moment_at_failure, MomentAtFailure, reset, "I",                                         \
-         "bending moment when a bond fails (F_n from eq 10, F_s capped by eq 13 in both cases)") \
-  CHOICE(bending_law, BendingLaw, consistent, "I",                                               \
-         "bending laws after eq (8b) and eq (12): dimensionally consistent, or as printed")      \
-  CHOICE(plastic_strain_projection, PlasticStrainProjection, single, "I",                        \
-         "eq (16) diagnostic eps_c,pz: |dz|/dl as printed, or (dz/dl)^2")                        \
-  FLAG(freeze_plasticity, false, "I",                                                            \
+#define GRAINWAVE_LI_FJAER_PARAMETERS(REAL, FLAG, CHOICE)                                         \
+  REAL(a_k, "1/m", 1.5e5, "I",                                                                    \
+       "grain-contact stiffness constant, eq (1): k_c = a_k G_s pi r_s^2/((r_1+r_2)(1-nu_s)); "   \
+       "a_k r_mean = 75 for r_mean = 0.5 mm (docs/theory.md 2.4)")                                \
+  REAL(a_kbroken, "1/m", 1.5e5, "I",                                                              \
+       "closed-crack stiffness constant, eq (10): k_cbroken like k_c; default a_k, range 0.3-1 "  \
+       "a_k")                                                                                     \
+  REAL(G_s, "Pa", 41e9, "P", "shear modulus of the grain material")                               \
+  REAL(nu_s, "-", 0.1, "P", "Poisson ratio of the grain material")                                \
+  REAL(E_b, "Pa", 4e9, "P", "Young's modulus of the cement: k_b = E_b pi r_s^2/(r_1+r_2)")        \
+  REAL(b_ub, "-", 5.0, "P", "unbonded shear stiffness divisor, eq (4): k_s = k_c delta/b_ub")     \
+  REAL(b_b, "-", 2.0, "P", "bonded shear stiffness divisor, eq (8): k_s = (k_c delta+k_b)/b_b")   \
+  REAL(b_broken, "-", 8.0, "P", "broken shear stiffness divisor, eq (11)")                        \
+  REAL(p_a, "-", 0.9, "P", "plastic fraction at first touch, eq (3)")                             \
+  REAL(p_b, "-", 0.3, "P",                                                                        \
+       "asymptotic plastic fraction, eq (3); constant plastic fraction of bonds, eq (7)")         \
+  REAL(p_c, "1/N", 0.15, "P",                                                                     \
+       "force scale of the plastic fraction, eq (3): transition at 1/p_c (unit inferred)")        \
+  REAL(h_p, "-", 0.1, "P", "plastic fraction of a growing bonded shear increment, eq (8a)")       \
+  REAL(h_w, "-", 0.1, "P", "bending reduction factor of a broken contact, eq (12)")               \
+  REAL(f_ub, "-", 0.3, "P", "friction coefficient of unbonded contacts, eq (5)")                  \
+  REAL(f_broken, "-", 0.1, "P", "friction coefficient of broken contacts, eq (13)")               \
+  REAL(s_t, "Pa", 5e6, "I", "bond tensile strength, eq (9): fails at sigma_n <= -s_t")            \
+  REAL(s_c, "Pa", 200e6, "I",                                                                     \
+       "bond compressive strength, eq (9): fails at sigma_n >= s_c; calibrated (docs/theory.md "  \
+       "5.2)")                                                                                    \
+  REAL(C, "Pa", 9e6, "I",                                                                         \
+       "bond cohesion, eq (9): fails at tau >= C + f_b sigma_n; calibrated (docs/theory.md 5.2)") \
+  REAL(f_b, "-", 1.0, "I", "bond friction coefficient, eq (9); calibrated (docs/theory.md 5.2)")  \
+  CHOICE(plastic_fraction_reading, PlasticFractionReading, difference, "I",                       \
+         "eq (3) numerator: (p_a - p_b) or the literal p_a p_b")                                  \
+  CHOICE(gap_plasticity, GapPlasticity, loaded_only, "I",                                         \
+         "eq (3) while a gap closes: plastic only where delta > 0, or on every approach")         \
+  CHOICE(bonded_plasticity_condition, BondedPlasticityCondition, magnitude_increasing, "I",       \
+         "eq (7): plastic when |F_n| grows (elastic trial force), or the literal dF_n du_n > 0")  \
+  CHOICE(moment_at_failure, MomentAtFailure, reset, "I",                                          \
+         "bending moment when a bond fails (F_n from eq 10, F_s capped by eq 13 in both cases)")  \
+  CHOICE(bending_law, BendingLaw, consistent, "I",                                                \
+         "bending laws after eq (8b) and eq (12): dimensionally consistent, or as printed")       \
+  CHOICE(plastic_strain_projection, PlasticStrainProjection, single, "I",                         \
+         "eq (16) diagnostic eps_c,pz: |dz|/dl as printed, or (dz/dl)^2")                         \
+  FLAG(freeze_plasticity, false, "I",                                                             \
        "no u_n,p increments (eqs 3, 7) and no h_p reduction (eq 8a): elastic wave probes")
 
 // One row of a law's parameter table. `Params` is the law's parameter struct.
@@ -172,7 +173,7 @@ struct ParameterInfo {
   enum class Kind : std::uint8_t { real, flag, choice };
   const char* name;
   const char* unit;  // SI unit of a real ("-" if dimensionless); "" for flags and choices
-  const char* tag;   // "P" stated in the paper, "I" inferred (physics.md)
+  const char* tag;   // "P" stated in the paper, "I" inferred (docs/theory.md)
   const char* meaning;
   Kind kind;
   double Params::*real;                  // kind == real
@@ -239,7 +240,7 @@ struct LiFjaerLaw {
     return h.state == State::bonded;
   }
 
-  // Bonding step of specimen genesis (physics.md §1.5): the contact becomes bonded with
+  // Bonding step of specimen genesis (docs/theory.md §1.5): the contact becomes bonded with
   // u_n,p := u_n, so that every force is zero at this moment (also for a small gap, u_n < 0).
   // Which pairs are bonded (gap tolerance) is the engine's choice
   // (Simulation::bond_touching_pairs).

@@ -9,7 +9,7 @@
 //   γ_n   = 2 ζ sqrt(k_n m*),  ζ = −ln e / sqrt(π² + ln² e)
 //
 // so that a head-on impact has coefficient of restitution e (linear spring–dashpot,
-// e = exp(−π ζ / sqrt(1 − ζ²)); physics.md §7.4 (b)). e = 1: no damping. No moment.
+// e = exp(−π ζ / sqrt(1 − ζ²)); docs/theory.md §7.4 (b)). e = 1: no damping. No moment.
 // Units: SI (N/m, N, m). Sign conventions: dem/contact_law.hpp.
 #include <algorithm>
 #include <cmath>
@@ -33,7 +33,7 @@ struct LinearLaw {
   static constexpr const char* kName = "linear";
   static constexpr bool kUsesMoment = false;
 
-  // ζ from e (physics.md §7.4 (b)); 0 for e >= 1.
+  // ζ from e (docs/theory.md §7.4 (b)); 0 for e >= 1.
   static double damping_ratio(double restitution) {
     if (restitution >= 1.0) return 0.0;
     const double l = std::log(restitution);

@@ -131,7 +131,7 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
     require(a >= 0 && a <= 2, "probe axis must be 0 (x), 1 (y) or 2 (z), got " + std::to_string(a));
   require(o.p_frequency > 0.0 && o.s_frequency > 0.0, "pulse frequencies must be > 0");
   require(o.strain_amplitude > 0.0, "strain_amplitude must be > 0");
-  require(o.steps_per_period >= 20, "steps_per_period must be >= 20 (physics.md §7.1), got " +
+  require(o.steps_per_period >= 20, "steps_per_period must be >= 20 (docs/theory.md §7.1), got " +
                                         std::to_string(o.steps_per_period));
   require(o.record_factor >= 1.0, "record_factor must be >= 1");
   require(o.onset_fraction > 0.0 && o.onset_fraction < 1.0, "onset_fraction must be in (0, 1)");

@@ -1,6 +1,6 @@
 #pragma once
-// Dynamic probes: numerical transducers inside the specimen (Li & Fjær 2012 §3; physics.md §1.7,
-// §6.2, §6.7, §7.1) and the elastic tangent check.
+// Dynamic probes: numerical transducers inside the specimen (Li & Fjær 2012 §3; docs/theory.md
+// §1.7, §6.2, §6.7, §7.1) and the elastic tangent check.
 //
 // A probe is non-destructive: it snapshots the simulation, holds every wall where it is (velocity
 // 0), settles the specimen with quasi-static damping and true masses, switches to dynamic mode
@@ -47,7 +47,7 @@ struct TransducerOptions {
   // Slab centres as fractions of the wall-box length along the axis (0 = low wall).
   double transmitter_position = 0.25;
   double receiver_position = 0.75;
-  double slab_thickness = 0.0;  // m; 0: two mean element diameters (physics.md §6.7)
+  double slab_thickness = 0.0;  // m; 0: two mean element diameters (docs/theory.md §6.7)
   double lateral_margin = 0.0;  // m from the lateral walls; 0: one mean element diameter
   // Per global axis (x, y, z): a margin >= 0 here replaces lateral_margin for the walls of that
   // axis (e.g. a plane shear wave in a block wide along its polarization only).
@@ -99,11 +99,11 @@ struct ProbeOptions {
   double p_frequency = 600e3;     // Hz (the paper)
   double s_frequency = 400e3;     // Hz (the paper)
   double strain_amplitude = 1e-5;
-  // Target quality factor of the dynamic phase (physics.md §6.2: Q = 20–50 for dry sandstone at
+  // Target quality factor of the dynamic phase (docs/theory.md §6.2: Q = 20–50 for dry sandstone at
   // ultrasonic frequencies); α = tanh(π / (2Q)). <= 0: no damping (α = 0).
   double quality_factor = 30.0;
   bool freeze_plasticity = true;  // where the pair law has the switch
-  int steps_per_period = 20;      // at least, of each pulse's frequency (physics.md §7.1)
+  int steps_per_period = 20;      // at least, of each pulse's frequency (docs/theory.md §7.1)
   // Settling before the snapshot of the held stage: local damping, true masses, automatic Δt,
   // until the unbalanced-force ratio is below settle_force_ratio (checked every 10 steps).
   double settle_damping = 0.7;
@@ -190,10 +190,10 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& options = {});
 double mean_diameter(const Simulation& sim);
 double specimen_density(const Simulation& sim);
 
-// α = tanh(π / (2Q)) (physics.md §6.2); 0 for Q <= 0 or infinite.
+// α = tanh(π / (2Q)) (docs/theory.md §6.2); 0 for Q <= 0 or infinite.
 double local_damping_for_quality(double quality_factor);
 
-// Elastic tangent check (physics.md §1.7): at the same stage, a tiny static strain increment
+// Elastic tangent check (docs/theory.md §1.7): at the same stage, a tiny static strain increment
 // along `axis` with every wall held and plasticity frozen, relaxed to equilibrium; the tangent
 // stiffnesses are the wall-stress increments over the strain increment of the particles' own
 // affine fit (interior elements only, so wall-contact compliance does not enter). For the P-wave

@@ -752,7 +752,7 @@ void Simulation::do_step(bool integrate) {
     if (timed) thread_busy_seconds_[thread] = wall_seconds() - pass_start;
 #pragma omp barrier
 
-    // 3. Critical time step from the stiffnesses of this force evaluation (physics.md §6.3,
+    // 3. Critical time step from the stiffnesses of this force evaluation (docs/theory.md §6.3,
     // §7.1).
     if (stiffness_step) {
 #pragma omp single
@@ -923,8 +923,8 @@ void Simulation::do_step(bool integrate) {
     const double area =
         (wb.hi[(a + 1) % 3] - wb.lo[(a + 1) % 3]) * (wb.hi[(a + 2) % 3] - wb.lo[(a + 2) % 3]);
     const double error = wall_stress(static_cast<Wall>(w)) - wc.target_stress;
-    // Outward speed G Δσ with G = α_s A / (Σ k_n Δt) (physics.md §6.4); no contacts: full speed.
-    // A dashpot on the wall contacts answers the wall speed within the same step, so each
+    // Outward speed G Δσ with G = α_s A / (Σ k_n Δt) (docs/theory.md §6.4); no contacts: full
+    // speed. A dashpot on the wall contacts answers the wall speed within the same step, so each
     // contact counts with k_n + γ_n/Δt (otherwise the loop gain exceeds 1 and the wall chatters
     // at its velocity cap).
     double outward = st.wall_stiffness[w] > 0.0

@@ -1,5 +1,5 @@
 #pragma once
-// The DEM engine: spheres between six rigid axis-aligned walls (physics.md §6, §7).
+// The DEM engine: spheres between six rigid axis-aligned walls (docs/theory.md §6, §7).
 //
 //   Model       what does not change during a run: radii and densities (by particle id), the
 //               box the walls start on, which walls exist, the pair and wall contact laws, the
@@ -19,7 +19,7 @@
 //   2. contact forces at x_n from v_{n−½}, ω_{n−½}, computed per contact (OpenMP), then
 //      gathered per particle in a fixed order: results are bitwise identical for any thread
 //      count;
-//   3. wall forces, servo velocities (physics.md §6.4);
+//   3. wall forces, servo velocities (docs/theory.md §6.4);
 //   4. Cundall local damping with the on-step velocity estimate, v_{n+½}, x_{n+1} (§6.1–6.2);
 //   5. walls move; time advances; the critical time step is re-estimated periodically (§6.3).
 // A numerical failure (non-finite value, a particle through a wall, time step collapse) throws
@@ -87,7 +87,7 @@ struct WallControl {
   WallMode mode = WallMode::velocity;
   double velocity = 0.0;       // along +axis (m/s); set by the servo in servo mode
   double target_stress = 0.0;  // servo: required stress (Pa, compression > 0)
-  double relaxation = 0.5;     // servo: α_s < 1 (physics.md §6.4)
+  double relaxation = 0.5;     // servo: α_s < 1 (docs/theory.md §6.4)
   double max_velocity = 1.0;   // servo: |velocity| never exceeds this (m/s)
 };
 
@@ -98,7 +98,7 @@ struct Controls {
   double timestep_safety = 0.5;  // automatic Δt = safety × min_i,w sqrt(2 m_i / K_i,w)
   int timestep_interval = 50;    // steps between automatic re-estimates
   double min_timestep = 0.0;     // automatic Δt below this is a failure (0: 1e-4 × first Δt)
-  // Density scaling (quasi-static only, physics.md §7.3): Δt = scaled_timestep and every body
+  // Density scaling (quasi-static only, docs/theory.md §7.3): Δt = scaled_timestep and every body
   // whose own critical step is shorter gets the mass (and inertia) that makes it
   // scaled_timestep / timestep_safety. Off restores the true masses.
   bool density_scaling = false;

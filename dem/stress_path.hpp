@@ -1,5 +1,5 @@
 #pragma once
-// Laboratory stress paths on the six-plate cell (Li & Fjær 2012 §3; physics.md §6.4).
+// Laboratory stress paths on the six-plate cell (Li & Fjær 2012 §3; docs/theory.md §6.4).
 //
 // A path is a list of segments. In a segment every axis is either
 //   stress-controlled: both plates servo-held at a target stress, which ramps from the previous
@@ -99,7 +99,7 @@ bool has_own_stop(const Segment& s);
 
 struct PathControls {
   int sample_interval = 20;          // steps between record samples
-  double servo_relaxation = 0.5;     // α_s of physics.md §6.4
+  double servo_relaxation = 0.5;     // α_s of docs/theory.md §6.4
   double servo_max_velocity = 0.05;  // m/s (a hydrostatic ramp of 1 GPa/s needs ~0.01)
   double settle_tolerance = 0.005;   // all-stress segments: |σ − target| / target
   double settle_unbalanced_ratio = 1e-2;
@@ -279,7 +279,7 @@ double contact_coordination(const Simulation& sim);
 // Δz its z component. 0 for laws without a plastic overlap or without contacts.
 double plastic_deformation_indicator(const Simulation& sim, bool squared = false);
 
-// Inertial number I = ε̇ d̄ sqrt(ρ / P) (physics.md §6.5): ρ the (possibly scaled) density of
+// Inertial number I = ε̇ d̄ sqrt(ρ / P) (docs/theory.md §6.5): ρ the (possibly scaled) density of
 // the elements, P the mean stress; quasi-static when ≪ 1e-3.
 double inertial_number(double strain_rate, double mean_diameter, double density,
                        double mean_stress);

@@ -250,7 +250,7 @@ std::string fmt_value(double v) {
 
 // Figs 8-9 of the paper: peak axial stress, E_50 and ν_50 of the triaxial cases against their
 // confining stress, with the calibration band of each (a check of equals ± tolerance on that
-// case and quantity, e.g. the Castlegate targets of physics.md §5.2) as band limits. Empty when
+// case and quantity, e.g. the Castlegate targets of docs/theory.md §5.2) as band limits. Empty when
 // the folder has fewer than two triaxial cases.
 struct TriaxialPoint {
   std::string name;

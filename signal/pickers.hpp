@@ -53,7 +53,7 @@ double noise_rms(std::span<const double> x);
 // magnitude and 5 x its noise RMS (the first motion).
 int first_motion_polarity(std::span<const double> x);
 
-// The paper's pick (physics.md §6.7): the first peak, refined to sub-sample precision by a
+// The paper's pick (docs/theory.md §6.7): the first peak, refined to sub-sample precision by a
 // parabola through the peak sample and its two neighbours.
 Pick first_peak(std::span<const double> x, double dt, const PickOptions& = {});
 

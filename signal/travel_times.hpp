@@ -4,7 +4,7 @@
 //
 // Single-trace pickers (first peak, threshold, AIC, STA/LTA, envelope peak) give
 // travel time = pick(receiver) - pick(source): for the paper's single-cycle sine source the
-// first-peak rule is t_peak - 1/(4f) (physics.md §6.7). Cross-correlation gives the delay
+// first-peak rule is t_peak - 1/(4f) (docs/theory.md §6.7). Cross-correlation gives the delay
 // directly. With an empty source, the single-trace pickers' receiver times are returned (the
 // source is taken to fire at the first sample) and cross-correlation gives no pick.
 #include <optional>

@@ -2,7 +2,7 @@
 // Source wavelets for wave shots and synthetic tests. Each starts at `onset` (s) and lasts
 // duration(w); it is zero outside [onset, onset + duration].
 //
-//   single-cycle sine (the paper's transducer pulse, physics.md §6.7): sin(2 pi f t'),
+//   single-cycle sine (the paper's transducer pulse, docs/theory.md §6.7): sin(2 pi f t'),
 //                      0 <= t' <= 1/f; first peak at t' = 1/(4f)
 //   Hann tone burst:   cos(2 pi f (t' - D/2)) * 0.5 (1 - cos(2 pi t' / D)), D = cycles / f:
 //                      symmetric about its centre, where it peaks

@@ -2,7 +2,7 @@
 // The affine (Voigt) elastic estimate of a DEM packing from its own contact list: every contact's
 // tangent stiffnesses k_n, k_t (the law's compute() on a copy of the contact's history with no
 // increment: the elastic tangent at the present overlap), branch vector l = x_j − x_i, and the
-// sums of analytic::affine_estimate (Walton 1987; Digby 1981; physics.md §3.5):
+// sums of analytic::affine_estimate (Walton 1987; Digby 1981; docs/theory.md §3.5):
 //
 //   C_ijkl = (1/V) Σ_c |l_c|² [k_n n_i n_j n_k n_l + k_t (δ_ik n_j n_l − n_i n_j n_k n_l)]_sym,
 //   K_affine = C_iijj / 9 = (1/9V) Σ_c k_n |l_c|²,

@@ -11,10 +11,10 @@ namespace grainwave::verification {
 // exact reference (verification/contact_law_check.hpp).
 CaseKind contact_loops_case_kind();
 // lattice-waves: a P shot along [100] through an FCC block of linear springs, every picker vs the
-// exact long-wave velocity (physics.md §7.4 (f), (h)).
+// exact long-wave velocity (docs/theory.md §7.4 (f), (h)).
 CaseKind lattice_waves_case_kind();
 // lattice-hydrostatic: FCC under hydrostatic load, Li–Fjær or Hertz–Mindlin, P, K_static and
-// K_dynamic vs exact (physics.md §7.4 (g)).
+// K_dynamic vs exact (docs/theory.md §7.4 (g)).
 CaseKind lattice_hydrostatic_case_kind();
 // lattice-scaling: FCC from 1 to 30 MPa, log–log slopes of V and K_dyn vs 1/6 (Hertz), 1/4
 // (power-2).

@@ -1,6 +1,6 @@
 #pragma once
 // Runs one case (verification/case_file.hpp): specimen (cached genesis or import), bonding, the
-// stress path, and the measurements of every stage (Li & Fjær 2012 §5; physics.md §1.6):
+// stress path, and the measurements of every stage (Li & Fjær 2012 §5; docs/theory.md §1.6):
 //
 //   DIR/stages.csv    one row per stage: plate and Love–Weber stresses, strains, static tangent
 //                     moduli (eqs 14, 17, 18, 21, 22) from local quadratic fits of the record over

@@ -38,8 +38,10 @@ inline CheckCategory read_check_category(const ConfigSection& c) {
   if (c.has("expected")) {
     (void)c.choice("expected", {"deviation"});
     if (out.category != "paper")
-      c.fail("expected", "only a paper check can be a declared deviation (a limit of the law as "
-                         "the paper writes it); this one is " + out.category);
+      c.fail("expected",
+             "only a paper check can be a declared deviation (a limit of the law as "
+             "the paper writes it); this one is " +
+                 out.category);
     out.deviation_reason = c.text("reason");
     out.deviation_evidence = c.text("evidence");
     if (out.deviation_reason.empty() || out.deviation_evidence.empty())

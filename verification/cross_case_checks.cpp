@@ -446,7 +446,7 @@ analytic::FjaerRecord hydrostatic_record(const StressPathResult& hydrostatic,
 // Starting values for the calibration from the data themselves, so that the model neither
 // collapses (σ_z → 0, outside its domain) before the calibration test's peak nor starts far from
 // the DEM's compliance: 1/P_0, P_1 from the line of eq (24)'s 1/P against σ_m over the
-// hydrostatic stages (physics.md §4.2), D from q = D γ / sqrt(σ_m) = 1 at the calibration peak.
+// hydrostatic stages (docs/theory.md §4.2), D from q = D γ / sqrt(σ_m) = 1 at the calibration peak.
 analytic::FjaerParameters hydrostatic_initial_parameters(const StressPathResult& hydrostatic) {
   namespace c = columns;
   analytic::FjaerParameters p;
@@ -558,7 +558,7 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
     const Deviatoric d = deviatoric_to_peak(calibration);
     // Axial response only: the lateral strain would pull D and β_d towards whatever reproduces
     // the DEM's early ν_static, far below ν_dynamic (¶72; the model's own early ν_static is
-    // ν_d E_s/E_d, physics.md §4.2), at the cost of the σ_z–ε_z curve that is predicted here.
+    // ν_d E_s/E_d, docs/theory.md §4.2), at the cost of the σ_z–ε_z curve that is predicted here.
     for (std::size_t i = 0; i < d.eps_z.size(); ++i)
       triax.observations.push_back({0, d.eps_z[i], d.sigma_z[i], kNaN});
     triax.path = ga::FjaerPath{{d.confining, std::nullopt},
@@ -570,7 +570,7 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
     throw std::runtime_error("a calibration record does not move");
   const std::vector<ga::FjaerRecord> records{hydro, triax};
   FjaerPrediction p;
-  // 1/P_0, P_1, D free; β_d (lateral/axial ratio of term b) stays at physics.md §4.5's 1.5.
+  // 1/P_0, P_1, D free; β_d (lateral/axial ratio of term b) stays at docs/theory.md §4.5's 1.5.
   p.fit = ga::fit_fjaer(
       records, feasible_start(initial_parameters(hydrostatic, calibration), dynamic, records),
       dynamic, {true, true, true, false});

@@ -26,16 +26,16 @@
 //                    segment (servo-held); the detail reports both parameters and UCS
 //   fjaer_prediction_error
 //                    cases [hydrostatic, calibration triaxial, predicted triaxial]: Fjær's model
-//                    (physics.md §4) with the hydrostatic test's dynamic moduli, its 1/P_0, P_1, D
-//                    fitted on the hydrostatic test's strains and the calibration test's σ_z–ε_z
-//                    to its peak (β_d = 1.5, physics.md §4.5), predicts the third
+//                    (docs/theory.md §4) with the hydrostatic test's dynamic moduli, its 1/P_0,
+//                    P_1, D fitted on the hydrostatic test's strains and the calibration test's
+//                    σ_z–ε_z to its peak (β_d = 1.5, docs/theory.md §4.5), predicts the third
 //                    test's E_static (eq 17) up to its peak: RMS(E_model − E_DEM) / max E_DEM;
 //                    stages past the model's collapse (its σ_z → 0 when it peaks much earlier)
 //                    count with E_model = 0
 //   fjaer_hydrostatic_fit
 //                    one hydrostatic case (cross-check 5): Fjær's model with the case's dynamic
 //                    moduli and 1/P_0, P_1 fitted on its (ε_z, ε_h) against σ_m (D at its
-//                    physics.md §4.5 default, β_d = 1.5: no deviatoric strain to fit them on):
+//                    docs/theory.md §4.5 default, β_d = 1.5: no deviatoric strain to fit them on):
 //                    RMS(ε_v,model − ε_v,DEM) over the largest |ε_v,DEM| of the loading stages;
 //                    the detail gives the fitted parameters and the K_static misfit
 //

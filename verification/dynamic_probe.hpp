@@ -8,7 +8,7 @@
 // AxisModuli use admissible picks only: an inadmissible velocity is NaN there, Vs of an axis is
 // the mean of its admissible S polarizations, and a modulus needing a missing velocity is NaN.
 // Vs of an axis is the mean of its two S polarizations (both are kept); the moduli assume
-// isotropy, which a stressed specimen is not (physics.md §1.6), so they are per axis.
+// isotropy, which a stressed specimen is not (docs/theory.md §1.6), so they are per axis.
 // SI units inside; stages.csv values in the units of their column names. Compression positive.
 #include <array>
 #include <filesystem>

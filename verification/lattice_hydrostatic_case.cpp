@@ -1,9 +1,9 @@
 // Case kind `lattice-hydrostatic`: hydrostatic compression of an FCC lattice with the paper's
 // Li–Fjær law (bonded at zero force or unbonded) or Hertz–Mindlin, every site moved affinely
-// (physics.md §7.4 (g)). All 12 contacts of an interior site are alike, so the pressure, the
+// (docs/theory.md §7.4 (g)). All 12 contacts of an interior site are alike, so the pressure, the
 // static (loading) and dynamic (unloading) bulk moduli are exact:
 //   P = 2√2 F/d²,  K = (1/3) dP/dε = (2√2/3)(k d0/d² + 2F d0/d³),  d = d0 (1 − ε)
-// with k = k_n on unloading and (1 − f_p(F)) k_n on loading (analytic/lattice.hpp); physics.md
+// with k = k_n on unloading and (1 − f_p(F)) k_n on loading (analytic/lattice.hpp); docs/theory.md
 // writes K_dyn = √2 k_n/(3R), K_stat = (1 − f_p) K_dyn, which drops the geometric terms.
 //
 //   kind: lattice-hydrostatic
@@ -46,7 +46,7 @@ CaseKind lattice_hydrostatic_case_kind() {
   kind.name = "lattice-hydrostatic";
   kind.summary =
       "FCC lattice under hydrostatic load (Li–Fjær or Hertz–Mindlin): P, K_static, K_dynamic vs "
-      "exact (physics.md 7.4 g)";
+      "exact (docs/theory.md 7.4 g)";
   kind.quantities = {
       "pressure_relative_error",        "k_static_relative_error", "k_dynamic_relative_error",
       "k_dynamic_physics_md_deviation", "k_ratio_error",           "bond_failures"};

@@ -2,10 +2,10 @@
 // power-2 contacts at hydrostatic stresses from 1 to 30 MPa; at each, the long-wave [100]
 // velocities from the engine's own tangent stiffnesses — Vp = sqrt(C11/ρ), Vs = sqrt(C44/ρ),
 // C11 and C44 from small affine uniaxial and shear strain increments of the Love–Weber stress —
-// and K_dyn from a small hydrostatic one. Affine is exact on FCC (physics.md §7.4 (f)), so the
+// and K_dyn from a small hydrostatic one. Affine is exact on FCC (docs/theory.md §7.4 (f)), so the
 // velocities follow F^{(n−1)/(2n)}, i.e. σ^{1/6} (Hertz, n = 3/2) and σ^{1/4} (n = 2), up to
 // the finite-strain terms (density, geometry; O(ε) ≈ 1e-3 here). The log–log slope of V(σ) is
-// fitted and compared with exactly 1/6 or 1/4; the exact column is physics.md §7.4 (f) with
+// fitted and compared with exactly 1/6 or 1/4; the exact column is docs/theory.md §7.4 (f) with
 // the tangent k_n, k_t at the measured overlap and the current cube edge.
 //
 //   kind: lattice-scaling
@@ -37,7 +37,7 @@ namespace {
 
 struct LatticeState {
   double pressure, vp, vs, k_dynamic;          // engine
-  double vp_exact, vs_exact, k_dynamic_exact;  // physics.md §7.4 (f), (g)
+  double vp_exact, vs_exact, k_dynamic_exact;  // docs/theory.md §7.4 (f), (g)
 };
 
 // A fresh lattice (no stored shear forces) at hydrostatic strain ε: these laws are elastic and

@@ -1,5 +1,5 @@
 // Case kind `lattice-waves` (cross-check 2): the transducer method on an FCC block of linear
-// springs along [100] at low f/f_c (physics.md §7.4 (f), (h); §6.7), every picker's velocity
+// springs along [100] at low f/f_c (docs/theory.md §7.4 (f), (h); §6.7), every picker's velocity
 // against the exact long-wave speeds V_L = a_c sqrt((k_n + k_t)/(2m)) (wave: p) or
 // V_T = (a_c/2) sqrt((k_n + k_t)/m) = V_L/√2 (wave: s).
 //
@@ -122,7 +122,7 @@ CaseKind lattice_waves_case_kind() {
   kind.name = "lattice-waves";
   kind.summary =
       "P or S wave shot along [100] through an FCC block of linear springs, every picker vs the "
-      "exact long-wave velocity (physics.md 7.4 f, h)";
+      "exact long-wave velocity (docs/theory.md 7.4 f, h)";
   kind.quantities = {"vp_relative_error",
                      "vs_relative_error",
                      "distance_planes",

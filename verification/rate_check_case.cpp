@@ -1,8 +1,8 @@
 // Case kind `rate-check` (cross-check 10, numerics): is the loading quasi-static? The same case
 // (a generated specimen, its law and numerics, a path ending in a strain-controlled segment such
 // as a triaxial test) run at its strain rate and at `rate_factor` times it; a quasi-static
-// response does not depend on the rate (physics.md §6.5, the paper's own criterion; DEM practice
-// asks for an inertial number I = ε̇ d̄ sqrt(ρ/σ_m) below 1e-3).
+// response does not depend on the rate (docs/theory.md §6.5, the paper's own criterion; DEM
+// practice asks for an inertial number I = ε̇ d̄ sqrt(ρ/σ_m) below 1e-3).
 //
 //   peak_axial_stress_MPa, peak_axial_stress_slow_MPa   peak of the last segment, both rates
 //   peak_change              |peak − peak_slow| / peak_slow

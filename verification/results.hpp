@@ -1,5 +1,5 @@
 #pragma once
-// The results folder (DESIGN.md "Results folder"): the schema that `verification` writes and
+// The results folder: the schema that `verification` writes and
 // `reports` reads. Column names carry their units (`sigma_z_MPa`, `E_static_GPa`).
 //
 //   DIR/manifest.json        provenance: version, commit, suite, seeds, threads, timings

@@ -1,4 +1,4 @@
-// Contact closed forms (physics.md §1.1–1.2, §3.5): Hertz–Mindlin, the paper's power-2 law
+// Contact closed forms (docs/theory.md §1.1–1.2, §3.5): Hertz–Mindlin, the paper's power-2 law
 // unbonded and bonded (eq 6), their tangent stiffnesses and inverses.
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ TEST(Power2Contact, CoefficientsForEqualSpheres) {
   const double a_k = 1.5e5, g = 41e9, nu = 0.1, r = 0.5e-3;
   const double k_c = ga::power2_contact_coefficient(a_k, g, nu, r, r);
   EXPECT_NEAR(k_c, a_k * g * pi * r / (2.0 * (1.0 - nu)), 1e-9 * k_c);
-  EXPECT_NEAR(k_c, 5.37e12, 0.005e12);  // physics.md §7.4(b) example
+  EXPECT_NEAR(k_c, 5.37e12, 0.005e12);  // docs/theory.md §7.4(b) example
   EXPECT_NEAR(ga::bond_stiffness(4e9, r, r), 4e9 * pi * r / 2.0, 1e-6);
   // r_small enters squared, the sum of radii once.
   EXPECT_NEAR(ga::bond_stiffness(4e9, 0.4e-3, 0.6e-3), 4e9 * pi * 0.16e-6 / 1e-3, 1e-6);

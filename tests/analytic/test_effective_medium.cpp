@@ -1,4 +1,4 @@
-// Effective-medium identities of physics.md §3.3–3.6, the general affine average and the
+// Effective-medium identities of docs/theory.md §3.3–3.6, the general affine average and the
 // polydisperse contact-list estimate, and the velocity–stress exponents.
 #include <gtest/gtest.h>
 
@@ -79,7 +79,7 @@ TEST(EffectiveMedium, AffineAverageOfHertzMindlinPairsIsHertzMindlin) {
 
 TEST(EffectiveMedium, DigbyTendsToTheHertzLimitAsTheBondVanishes) {
   // a → 0: b → the Hertz contact radius, so K_D → K_HM, and S_τ ∝ a → 0, so G_D → (3/5)K_HM,
-  // the Walton-smooth value (physics.md does not spell the limit out; derived here). Expanding
+  // the Walton-smooth value (docs/theory.md does not spell the limit out; derived here). Expanding
   // the cubic, d = d0 − a²/(2 d0) + ..., so b² = d² + a² = d0² + O(a⁴): K approaches K_HM at
   // fourth order in a, G (through S_τ ∝ a) at first order.
   const double p = 10e6;
@@ -177,7 +177,7 @@ TEST(EffectiveMedium, ExponentsRecoveredByFitsOnGeneratedCurves) {
 
 TEST(EffectiveMedium, AnalyticLocalExponentsMatchNumericalLogSlopes) {
   // Models that are not power laws (bonded, Digby) and a pressure-dependent coordination number
-  // (Z − Z_c ∝ P^{1/4}, physics.md §3.7).
+  // (Z − Z_c ∝ P^{1/4}, docs/theory.md §3.7).
   const ga::PackProperties varying{0.39, ga::Coordination::power_law(4.5, 1.2, 1e6, 0.25)};
   const std::vector<ga::EmtModel> models{ga::HertzMindlin{}, ga::Digby{0.02}, ga::Power2Unbonded{},
                                          ga::Power2Bonded{}, ga::Walton{0.5}};
@@ -211,7 +211,7 @@ TEST(EffectiveMedium, CoordinationAsAFunctionOfPressure) {
 }
 
 TEST(EffectiveMedium, AffineEstimateOfAnFccContactListIsTheLatticeResult) {
-  // physics.md §7.4(f): C11 = 2(k_n + k_t)/a_c, C12 = (k_n − k_t)/a_c, C44 = (k_n + k_t)/a_c,
+  // docs/theory.md §7.4(f): C11 = 2(k_n + k_t)/a_c, C12 = (k_n − k_t)/a_c, C44 = (k_n + k_t)/a_c,
   // a_c = 2√2 R; example k_n = 1e7, k_t = 3e6, R = 0.5 mm: 18.4, 4.95, 9.19 GPa.
   const double k_n = 1e7, k_t = 3e6, r = 0.5e-3;
   const double a_c = 2.0 * std::sqrt(2.0) * r;

@@ -50,7 +50,7 @@ TEST(Fits, PowerLawExponentConfidenceIntervalHasItsStatedCoverage) {
 }
 
 TEST(Fits, InversePLineFromNoisyData) {
-  // 1/P = 1/P_0 + P_1 σ_m with 1/P_0 = 1 GPa, P_1 = 2300, 2 % noise (physics.md §4.5).
+  // 1/P = 1/P_0 + P_1 σ_m with 1/P_0 = 1 GPa, P_1 = 2300, 2 % noise (docs/theory.md §4.5).
   std::mt19937_64 rng(7);
   std::normal_distribution<double> noise(0.0, 0.02);
   std::vector<double> sigma, inv_p;
@@ -122,7 +122,7 @@ TEST(Fits, MohrCoulombFromPeakStresses) {
 }
 
 TEST(Fits, FjaerParametersFromNoisyStressStrainRecords) {
-  // Synthetic laboratory programme with the physics.md §4.5 indicative model: a hydrostatic
+  // Synthetic laboratory programme with the docs/theory.md §4.5 indicative model: a hydrostatic
   // test to 20 MPa and triaxial tests at 2 and 10 MPa up to 95 % of the peak strain. Noise:
   // 2 microstrain on strains, 0.05 MPa on stresses.
   ga::FjaerParameters truth;

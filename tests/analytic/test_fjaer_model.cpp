@@ -1,4 +1,4 @@
-// Fjær's elastic / non-elastic model on CVODE (physics.md §4): eq (24) along the hydrostatic
+// Fjær's elastic / non-elastic model on CVODE (docs/theory.md §4): eq (24) along the hydrostatic
 // path, the triaxial static modulus with and without term (b), the peak condition D γ = √σ_m,
 // the unload–reload memory, and CVODE against a fine fixed-step RK4.
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@ namespace ga = grainwave::analytic;
 
 namespace {
 
-// physics.md §4.5 indicative values: E_d = 3.0 + 2.2 sqrt(σ_m/MPa) GPa, ν_d = 0.18.
+// docs/theory.md §4.5 indicative values: E_d = 3.0 + 2.2 sqrt(σ_m/MPa) GPa, ν_d = 0.18.
 ga::DynamicModuli castlegate_dynamic() {
   return ga::DynamicModuli::power_law(3e9, 2.2e9, 1e6, 0.5, 0.18);
 }

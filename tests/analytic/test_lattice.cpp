@@ -1,4 +1,4 @@
-// Exact cubic-lattice answers (analytic/lattice.hpp) against the worked example of physics.md
+// Exact cubic-lattice answers (analytic/lattice.hpp) against the worked example of docs/theory.md
 // §7.4 (f) (k_n = 1e7 N/m, k_t = 3e6 N/m, R = 0.5 mm, ρ_s = 3310 kg/m³, d = 2R) and the
 // hydrostatic relations of §7.4 (g).
 #include <gtest/gtest.h>

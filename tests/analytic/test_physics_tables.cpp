@@ -1,5 +1,5 @@
-// The numeric tables of physics.md recomputed from the models: §3.2 (Hertz–Mindlin pack with the
-// paper's grain constants) and §2.4 (a_k calibration and the affine table of the bonded law).
+// The numeric tables of docs/theory.md recomputed from the models: §3.2 (Hertz–Mindlin pack with
+// the paper's grain constants) and §2.4 (a_k calibration and the affine table of the bonded law).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,8 +18,9 @@ const ga::GrainProperties kGrain{41e9, 0.1, 3310.0};  // G_s, ν_s of Table 1
 
 TEST(PhysicsTables, HertzMindlinTableOfSection3_2) {
   // C = 6, φ = 0.39. Printed to two decimals (GPa): allow half a unit of the last digit.
-  // One entry of physics.md is off by one in the last digit: G smooth at 30 MPa is printed 1.01,
-  // but G_smooth = (3/5) K_HM = 0.6 × 1.6744 = 1.0047 GPa, i.e. 1.00. The corrected value is used.
+  // One entry of docs/theory.md is off by one in the last digit: G smooth at 30 MPa is
+  // printed 1.01, but G_smooth = (3/5) K_HM = 0.6 × 1.6744 = 1.0047 GPa, i.e. 1.00. The corrected
+  // value is used.
   struct Row {
     double p_mpa, k, g_rough, g_smooth;
   };
@@ -41,7 +42,7 @@ TEST(PhysicsTables, HertzMindlinTableOfSection3_2) {
 
 TEST(PhysicsTables, BondedAffineTableOfSection2_4) {
   // r̄ = 0.5 mm, Z = 5, a_k = 1.512e5 /m, E_b = 4 GPa, b_b = 2, φ = 0.39, ρ = 2000 kg/m³
-  // (ρ_s = 2000/(1 − 0.39)). 1 % tolerance on every column, as physics.md asks; p_c F and f_p
+  // (ρ_s = 2000/(1 − 0.39)). 1 % tolerance on every column, as docs/theory.md asks; p_c F and f_p
   // (eq 3 at the mean contact force) as well.
   struct Row {
     double p_mpa, k, g, e, vp, vs, pc_f, f_p;

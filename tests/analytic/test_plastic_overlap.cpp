@@ -1,5 +1,5 @@
 // The eq (3) / eq (7) plastic-overlap laws integrated along monotonic loading (CVODE), against
-// the closed form of physics.md (via plastic_overlap.hpp) and against a DEM-style incremental
+// the closed form of docs/theory.md (via plastic_overlap.hpp) and against a DEM-style incremental
 // update, which must converge to it at first order.
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 namespace ga = grainwave::analytic;
 
 namespace {
-// k_c of two 0.5 mm spheres with a_k = 1.5e5 /m, G_s = 41 GPa, ν_s = 0.1 (physics.md §7.4b).
+// k_c of two 0.5 mm spheres with a_k = 1.5e5 /m, G_s = 41 GPa, ν_s = 0.1 (docs/theory.md §7.4b).
 const double kKc = ga::power2_contact_coefficient(1.5e5, 41e9, 0.1, 0.5e-3, 0.5e-3);
 }  // namespace
 

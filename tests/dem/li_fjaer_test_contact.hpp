@@ -1,5 +1,5 @@
 #pragma once
-// The test contact of the Li–Fjær law tests (physics.md §1): unequal radii, a fixed contact
+// The test contact of the Li–Fjær law tests (docs/theory.md §1): unequal radii, a fixed contact
 // frame, the law's constants written out from the formulas, and the kinematics of one step.
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -18,7 +18,7 @@ inline const Vec3 kNormal = Vec3(1.0, 2.0, 2.0) / 3.0;
 inline const Vec3 kShearAxis = Vec3(2.0, 1.0, -2.0) / 3.0;
 inline const Vec3 kBendAxis = kNormal.cross(kShearAxis);
 
-// Contact constants of physics.md §1 for the test radii, written out from the formulas.
+// Contact constants of docs/theory.md §1 for the test radii, written out from the formulas.
 struct Constants {
   double r_s, area, k_c, k_cbroken, k_b;
 };

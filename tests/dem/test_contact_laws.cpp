@@ -1,4 +1,4 @@
-// Two-body verification cases with exact answers (physics.md §7.4 (a), (b)) and objectivity.
+// Two-body verification cases with exact answers (docs/theory.md §7.4 (a), (b)) and objectivity.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,7 +62,7 @@ double sphere_mass() {
 
 }  // namespace
 
-// physics.md §7.4 (a): F = k δ^p, p = 3/2, k = (4/3) E* sqrt(R*):
+// docs/theory.md §7.4 (a): F = k δ^p, p = 3/2, k = (4/3) E* sqrt(R*):
 //   δ_max = ((p+1) m* v² / (2k))^{1/(p+1)},  t_c = (2 δ_max / v) sqrt(π) Γ(1 + 1/(p+1)) / Γ(1/2 +
 //   1/(p+1)).
 TEST(HertzImpact, ContactTimeAndMaxOverlapMatchAnalytic) {
@@ -75,7 +75,7 @@ TEST(HertzImpact, ContactTimeAndMaxOverlapMatchAnalytic) {
   const double delta_max = std::pow((p + 1) * m_star * v * v / (2 * k), 1 / (p + 1));
   const double t_c = 2 * delta_max / v * std::sqrt(std::numbers::pi) *
                      std::tgamma(1 + 1 / (p + 1)) / std::tgamma(0.5 + 1 / (p + 1));
-  EXPECT_NEAR(t_c * v / delta_max, 2.9433, 1e-4);  // the constant quoted in physics.md
+  EXPECT_NEAR(t_c * v / delta_max, 2.9433, 1e-4);  // the constant quoted in docs/theory.md
   const Impact r = run_impact(LawChoice<HertzMindlinLaw>{hm}, v, t_c / 4000);
   EXPECT_NEAR(r.max_overlap / delta_max, 1.0, 2e-4);
   EXPECT_NEAR(r.contact_time / t_c, 1.0, 2e-3);
@@ -91,7 +91,7 @@ TEST(HertzImpact, DampedReboundBelowApproach) {
   EXPECT_LT(r.rebound_speed / 0.5, 0.60);
 }
 
-// physics.md §7.4 (a)/(b): linear spring–dashpot, t_c = π / sqrt(k/m* − (γ/2m*)²), rebound e.
+// docs/theory.md §7.4 (a)/(b): linear spring–dashpot, t_c = π / sqrt(k/m* − (γ/2m*)²), rebound e.
 TEST(LinearImpact, RestitutionAndContactTimeMatchAnalytic) {
   for (double e : {1.0, 0.8, 0.5, 0.2}) {
     LinearLaw::Params lin{1e5, 0.0, 0.0, e};

@@ -97,7 +97,7 @@ TEST(Failure, TimeStepCollapseNamesParticleAndContact) {
   }
 }
 
-// Critical step of physics.md §6.3 for a single linear contact against a wall:
+// Critical step of docs/theory.md §6.3 for a single linear contact against a wall:
 // K = k_n on the normal axis, Δt = safety sqrt(2 m / k_n) (or the rotational limit).
 TEST(TimeStep, AutomaticStepFollowsContactStiffness) {
   Model m;

@@ -1,5 +1,5 @@
-// Whole-engine verification: energy conservation without damping (physics.md §7.4 (j)) and the
-// stress servo of physics.md §6.4 / §7.4 (k).
+// Whole-engine verification: energy conservation without damping (docs/theory.md §7.4 (j)) and the
+// stress servo of docs/theory.md §6.4 / §7.4 (k).
 #include <gtest/gtest.h>
 
 #include <cmath>

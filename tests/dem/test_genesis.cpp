@@ -1,4 +1,4 @@
-// Specimen genesis (physics.md §1.5, §2.3, §6.5): geometry, porosity, bonding at zero force,
+// Specimen genesis (docs/theory.md §1.5, §2.3, §6.5): geometry, porosity, bonding at zero force,
 // floater reduction, steps by phase, the cache description, determinism from the seed.
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ const Specimen& specimen_a() {
 }  // namespace
 
 TEST(Genesis, SpecimenSizeFollowsFromCountAndPorosity) {
-  // physics.md §2.3: 4509 spheres, radii 0.40–0.60 mm, φ = 0.39 → 12.6 × 12.6 × 25.3 mm.
+  // docs/theory.md §2.3: 4509 spheres, radii 0.40–0.60 mm, φ = 0.39 → 12.6 × 12.6 × 25.3 mm.
   const Vec3 size = specimen_size(4509, 0.40e-3, 0.60e-3, 0.39, 2.0);
   EXPECT_NEAR(size[0], 12.6e-3, 0.05e-3);
   EXPECT_NEAR(size[2], 25.3e-3, 0.1e-3);

@@ -1,6 +1,6 @@
 // The lattice builder (dem/lattice.hpp): site counts, neighbour shells, interior, the
 // pre-compressed linear block in equilibrium with its walls, the plane-wave surface densities,
-// and affine loading of a linear FCC lattice against C11 (physics.md §7.4 (f)).
+// and affine loading of a linear FCC lattice against C11 (docs/theory.md §7.4 (f)).
 #include <gtest/gtest.h>
 
 #include <cmath>

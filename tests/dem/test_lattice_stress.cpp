@@ -1,9 +1,9 @@
 // FCC and simple-cubic lattices of linear normal + tangential springs under a homogeneous strain:
-// the Love–Weber stress of the interior equals the affine value (physics.md §7.4 (e), (f)).
+// the Love–Weber stress of the interior equals the affine value (docs/theory.md §7.4 (e), (f)).
 //
 // Two checks per lattice: (1) against the exact affine sum over one site's neighbours, evaluated
 // independently here with the same kinematics (spring lengths from the deformed geometry), to
-// round-off; (2) against the small-strain elastic constants C11, C12, C44 of physics.md, to
+// round-off; (2) against the small-strain elastic constants C11, C12, C44 of docs/theory.md, to
 // O(strain + pre-compression) ≈ 1e-5.
 #include <gtest/gtest.h>
 
@@ -72,7 +72,7 @@ void check_lattice(bool fcc) {
                                                          << sigma << "\nexact\n"
                                                          << exact;
 
-  // (2) Elastic constants (physics.md §7.4 (e): SC; (f): FCC), increment over the pre-stress.
+  // (2) Elastic constants (docs/theory.md §7.4 (e): SC; (f): FCC), increment over the pre-stress.
   const double a = lat.cube_edge;
   const double c11 = fcc ? 2 * (kKn + kKt) / a : kKn / a;
   const double c12 = fcc ? (kKn - kKt) / a : 0.0;

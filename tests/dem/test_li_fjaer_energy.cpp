@@ -1,4 +1,4 @@
-// Energies of the Li–Fjær law (dem/li_fjaer_law.hpp, physics.md §1): the stored elastic energy
+// Energies of the Li–Fjær law (dem/li_fjaer_law.hpp, docs/theory.md §1): the stored elastic energy
 // in closed form for each state (eqs 1, 6, 10, the shear springs of eqs 4, 8, 11, the bending
 // springs after eq 8b and of eq 12), and, on one contact driven through prescribed
 // displacements, work in = stored + dissipated (plastic eqs 3, 7, 8a; Coulomb slip eqs 5, 13;

@@ -1,15 +1,15 @@
 // The Li–Fjær law inside the engine.
 //
-// Hydrostatic compression of an FCC lattice (physics.md §7.4 (g)): all 12 contacts of a site are
-// identical and the motion is affine, so the pressure, the static (loading) and the dynamic
+// Hydrostatic compression of an FCC lattice (docs/theory.md §7.4 (g)): all 12 contacts of a site
+// are identical and the motion is affine, so the pressure, the static (loading) and the dynamic
 // (unloading) bulk moduli are known exactly:
 //   per contact du = d0 dε, on loading dδ = (1 − f_p) du (eq 3 or eq 7), on unloading dδ = du;
 //   P = 2√2 F/d² (d = d0 (1 − ε) the neighbour distance; = F/(√2 R²) at d = 2R),
 //   K_dyn = √2 k_n/(3R), K_stat = (1 − f_p) K_dyn, to the geometric term F/d ≈ 1e-3 k_n.
 // Exactly, with K = (1/3) dP/dε:  K = (2√2/3) (k d0/d² + 2 F d0/d³), k = k_n (unloading) or
-// (1 − f_p) k_n (loading); the tests check the engine against this and it against physics.md.
+// (1 − f_p) k_n (loading); the tests check the engine against this and it against docs/theory.md.
 //
-// Objectivity (physics.md §7.4 (c)): a loaded bond moved as a rigid body keeps its forces.
+// Objectivity (docs/theory.md §7.4 (c)): a loaded bond moved as a rigid body keeps its forces.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -126,7 +126,7 @@ TEST(LiFjaerLattice, BondedFccHydrostaticStaticAndDynamicBulkModuli) {
   const double small = 1e-8;
   const double k_dynamic = (pressure - run.pressure_at(eps_max - small)) / (3 * small);
   EXPECT_NEAR(k_dynamic, exact_bulk_modulus(k_n, force, eps_max), 1e-4 * k_dynamic);
-  // physics.md §7.4 (g), which leaves out the geometric terms (≈ 1e-3 here).
+  // docs/theory.md §7.4 (g), which leaves out the geometric terms (≈ 1e-3 here).
   const double k_dyn_physics = std::sqrt(2.0) * k_n / (3 * kR);
   EXPECT_NEAR(k_dynamic, k_dyn_physics, 3e-3 * k_dyn_physics);
   EXPECT_NEAR(k_static, (1 - p.p_b) * k_dyn_physics, 5e-3 * k_dyn_physics);
@@ -171,7 +171,8 @@ TEST(LiFjaerLattice, UnbondedFccHydrostaticStaticAndDynamicBulkModuli) {
   // ... and the continuous law's (1 − f_p(F)) k_n to first order.
   EXPECT_NEAR(k_static, exact_bulk_modulus((1 - f_p(force)) * k_n, force, eps_max),
               5e-3 * k_static);
-  // physics.md §7.4 (g) leaves out the geometric factor (d0/d)² (1 + 2F/(k d)): 2 % at ε = 0.8 %.
+  // docs/theory.md §7.4 (g) leaves out the geometric factor (d0/d)² (1 + 2F/(k d)): 2 % at ε = 0.8
+  // %.
   const double k_dyn_physics = std::sqrt(2.0) * k_n / (3 * kR);
   EXPECT_NEAR(k_dynamic, k_dyn_physics, 2.5e-2 * k_dyn_physics);
   EXPECT_NEAR(k_static / k_dynamic, 1 - f_p(force), 5e-3);

@@ -1,6 +1,6 @@
 // Bond failure (Li & Fjær 2012 eq 9 and the two criteria before it) exactly at its thresholds,
 // each with its label; what the contact carries into the broken state; Coulomb slip limits of
-// eqs (5) and (13). physics.md §1.3, §7.4 (c).
+// eqs (5) and (13). docs/theory.md §1.3, §7.4 (c).
 #include <gtest/gtest.h>
 
 #include <algorithm>

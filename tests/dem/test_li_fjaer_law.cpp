@@ -1,7 +1,7 @@
-// The Li–Fjær law (physics.md §1, eqs 1-13) driven through prescribed u_n(t), u_s(t), θ(t)
+// The Li–Fjær law (docs/theory.md §1, eqs 1-13) driven through prescribed u_n(t), u_s(t), θ(t)
 // histories and compared step by step with a direct scalar integration of the same equations
 // written here; plus bonding, deletion, the [I] switches, freeze_plasticity, the tangent
-// stiffnesses of §7.1 and objectivity under rigid-body motion (physics.md §7.4 (c)).
+// stiffnesses of §7.1 and objectivity under rigid-body motion (docs/theory.md §7.4 (c)).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-// The parameter table of the Li–Fjær law: Table 1 of the paper ([P]) and physics.md's derived
+// The parameter table of the Li–Fjær law: Table 1 of the paper ([P]) and docs/theory.md's derived
 // defaults ([I], §0, §2.4, §2.5), each declared once with its unit; the table reads and writes
 // the same members the law uses.
 #include <gtest/gtest.h>
@@ -24,7 +24,7 @@ const Info& row(const std::string& name) {
 
 }  // namespace
 
-// Table 1 [P] and physics.md §0 [I]: value, SI unit and tag of every real parameter.
+// Table 1 [P] and docs/theory.md §0 [I]: value, SI unit and tag of every real parameter.
 TEST(LiFjaerParams, Table1AndDerivedDefaultsWithUnits) {
   struct Expected {
     double value;
@@ -53,7 +53,7 @@ TEST(LiFjaerParams, Table1AndDerivedDefaultsWithUnits) {
   }
 }
 
-// Every [I] switch of physics.md §1 with its recommended default (the first value), plus
+// Every [I] switch of docs/theory.md §1 with its recommended default (the first value), plus
 // freeze_plasticity (off by default; the engine turns it on for wave probes).
 TEST(LiFjaerParams, SwitchesWithRecommendedDefaults) {
   const std::map<std::string, std::set<std::string>> switches = {

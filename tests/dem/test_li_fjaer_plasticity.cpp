@@ -1,6 +1,6 @@
 // The plastic overlap laws (Li & Fjær 2012 eqs 3 and 7) against exact integrals: step-size
 // convergence of the incremental update along monotonic loading, and the restitution coefficients
-// of a two-body impact (physics.md §7.4 (b)).
+// of a two-body impact (docs/theory.md §7.4 (b)).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,7 +21,7 @@ using Params = LiFjaerLaw::Params;
 using History = LiFjaerLaw::History;
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kRadius = 0.5e-3;  // two equal spheres (physics.md §7.4 (b))
+constexpr double kRadius = 0.5e-3;  // two equal spheres (docs/theory.md §7.4 (b))
 constexpr double kDensity = 3310.0;
 
 double k_c(const Params& p) {  // equal spheres: k_c = a_k G_s π r / (2 (1 − ν_s))
@@ -183,7 +183,7 @@ double exact_unbonded_restitution(const Params& p, double v) {
 
 }  // namespace
 
-// Eq (3), physics.md §7.4 (b): unbonded restitution e = 0.316, 0.318, 0.355, 0.692 at
+// Eq (3), docs/theory.md §7.4 (b): unbonded restitution e = 0.316, 0.318, 0.355, 0.692 at
 // v = 0.01, 0.1, 1, 10 m/s (r = 0.5 mm, ρ_s = 3310 kg/m³, a_k = 1.5e5 1/m), between the limits
 // sqrt(1 − p_a) and sqrt(1 − p_b).
 TEST(LiFjaerPlasticity, Eq3UnbondedRestitutionOfATwoBodyImpact) {
@@ -200,7 +200,7 @@ TEST(LiFjaerPlasticity, Eq3UnbondedRestitutionOfATwoBodyImpact) {
   }
 }
 
-// Eq (7), physics.md §7.4 (b): a bonded contact without the cement spring (E_b = 0) has the
+// Eq (7), docs/theory.md §7.4 (b): a bonded contact without the cement spring (E_b = 0) has the
 // constant plastic fraction p_b, so e = sqrt(1 − p_b) = 0.837 at every speed.
 TEST(LiFjaerPlasticity, Eq7BondedRestitutionIsSqrtOneMinusPb) {
   Params p;

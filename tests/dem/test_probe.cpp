@@ -1,5 +1,5 @@
 // Dynamic probes (dem/probe.hpp): transducer selection, the pulse, non-destructiveness
-// (Li & Fjær 2012 §3; physics.md §6.2, §6.7, §7.1).
+// (Li & Fjær 2012 §3; docs/theory.md §6.2, §6.7, §7.1).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,7 +37,7 @@ Simulation column() {
 }
 
 TEST(Probe, DampingFromQualityFactor) {
-  // physics.md §6.2: α = tanh(π / (2Q)); Q = 30 → 0.0523; no damping for Q <= 0 or Q = ∞.
+  // docs/theory.md §6.2: α = tanh(π / (2Q)); Q = 30 → 0.0523; no damping for Q <= 0 or Q = ∞.
   EXPECT_NEAR(local_damping_for_quality(30.0), std::tanh(std::numbers::pi / 60.0), 1e-15);
   EXPECT_NEAR(local_damping_for_quality(30.0), 0.05231, 1e-5);
   EXPECT_EQ(local_damping_for_quality(0.0), 0.0);

@@ -1,4 +1,4 @@
-// Laboratory stress paths on a small bonded specimen (physics.md §6.4; paper §3, §5.1).
+// Laboratory stress paths on a small bonded specimen (docs/theory.md §6.4; paper §3, §5.1).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,7 +56,7 @@ TEST(StressPath, RejectsIncompleteSegments) {
 }
 
 TEST(StressPath, InertialNumber) {
-  // I = ε̇ d sqrt(ρ/P) (physics.md §6.5).
+  // I = ε̇ d sqrt(ρ/P) (docs/theory.md §6.5).
   EXPECT_NEAR(inertial_number(0.2, 1e-3, 3310.0, 5e6), 0.2 * 1e-3 * std::sqrt(3310.0 / 5e6), 1e-18);
 }
 

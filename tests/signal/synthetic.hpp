@@ -1,6 +1,6 @@
 #pragma once
 // Synthetic traces with known answers for the signal tests: seeded white noise at a stated SNR,
-// and exact propagation through the 1-D chain dispersion of physics.md §7.4 (d).
+// and exact propagation through the 1-D chain dispersion of docs/theory.md §7.4 (d).
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -26,7 +26,7 @@ inline std::vector<double> with_noise(std::span<const double> x, double snr_db,
   return y;
 }
 
-// 1-D chain of mass m, spring k, spacing a (physics.md §7.4 d): w(q) = w_c |sin(q a / 2)|,
+// 1-D chain of mass m, spring k, spacing a (docs/theory.md §7.4 d): w(q) = w_c |sin(q a / 2)|,
 // w_c = 2 sqrt(k/m), V_0 = a sqrt(k/m).
 struct Chain {
   double mass = 1.0;

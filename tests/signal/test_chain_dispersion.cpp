@@ -1,7 +1,7 @@
-// Picks on a dispersive signal with a known answer: the 1-D chain of physics.md §7.4 (d)
+// Picks on a dispersive signal with a known answer: the 1-D chain of docs/theory.md §7.4 (d)
 // (k = m = a = 1: V_0 = 1, f_c = 1/pi), driven at node 0 by the paper's single-cycle sine.
 //
-// physics.md §7.4 (h): the first-peak pick stays near V_0, above V_phase (not between V_group
+// docs/theory.md §7.4 (h): the first-peak pick stays near V_0, above V_phase (not between V_group
 // and V_phase), and its table gives 0.977 / 0.992 (f/f_c = 0.3), 0.981 / 0.994 (0.5),
 // 0.984 / 0.994 (0.7) at 50 / 200 spacings, with t = t_first peak - 1/(4f); the cross-spectrum
 // phase velocity must follow V_phase(f) in band.
@@ -193,7 +193,7 @@ TEST(SignalChainDispersion, FirstPeakPickStaysNearV0AboveVPhaseAsInTheChainTable
       EXPECT_NEAR(v, expected, 0.003) << "f/f_c " << row.f_over_fc << ", " << spacings;
       // Above V_phase, not between V_group and V_phase - except at f/f_c = 0.3 over 50
       // spacings, where the table itself (0.977) lies between V_group (0.954) and V_phase
-      // (0.985): physics.md's "above V_phase" holds for f/f_c >= 0.5 and at 200 spacings.
+      // (0.985): docs/theory.md's "above V_phase" holds for f/f_c >= 0.5 and at 200 spacings.
       const double v_phase = chain.phase_velocity(shot.f);
       const double v_group = chain.group_velocity(shot.f);
       const bool table_above_phase = expected > v_phase;

@@ -1,7 +1,8 @@
 // Pickers on synthetic traces with known answers: a delayed copy of each wavelet, with seeded
 // white noise at stated SNRs (SNR = 20 log10(peak / noise RMS), noise on the receiver only, the
 // source being the clean drive signal, as in the DEM and in a lab's trigger channel). Sampling:
-// 500 kHz wavelets at dt = 0.1 us, 20 samples per period (the DEM probe's ~24, physics.md §7.1).
+// 500 kHz wavelets at dt = 0.1 us, 20 samples per period (the DEM probe's ~24, docs/theory.md
+// §7.1).
 //
 // What "accuracy" can mean here: the Cramer-Rao bound for a delay estimated from the whole
 // waveform with white noise on one trace is sigma_tau = sigma / sqrt(sum xdot^2); for the

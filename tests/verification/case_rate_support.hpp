@@ -1,5 +1,5 @@
 #pragma once
-// The quasi-static rate check (physics.md §6.5, the paper's own criterion) shared by the small
+// The quasi-static rate check (docs/theory.md §6.5, the paper's own criterion) shared by the small
 // (verification) and the full-size (long) tests: the shipped triaxial numerics (density scaling
 // to a 1 us step) at a strain rate and at half of it.
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // The affine estimate of a packing from its own contact list (verification/affine_contacts.hpp;
-// cross-check 4): on an FCC lattice, where the affine answer is exact (physics.md §7.4 (f)), the
-// engine's contact list gives every contact the law's exact tangent k_n, k_t at its overlap, and
-// the Voigt tensor of the list is the lattice's long-wave C11 = ρ V_L², C44 = ρ V_T² and its bulk
-// modulus K = (2√2/3) k_n / d (§7.4 (g) without the initial-force term). And the pack-scaling
+// cross-check 4): on an FCC lattice, where the affine answer is exact (docs/theory.md §7.4 (f)),
+// the engine's contact list gives every contact the law's exact tangent k_n, k_t at its overlap,
+// and the Voigt tensor of the list is the lattice's long-wave C11 = ρ V_L², C44 = ρ V_T² and its
+// bulk modulus K = (2√2/3) k_n / d (§7.4 (g) without the initial-force term). And the pack-scaling
 // measurements (cross-check 3): DEM data made from the EMT with a rising Z(σ) has no exponent
 // error, its fixed-Z EMT exponent is exactly 1/6 (Hertz) or 1/4 (power-2), and the ratios of
 // check 4 and the rejected stages are what was put in.

@@ -1,4 +1,4 @@
-// Quasi-static check (physics.md §6.5, the paper's own criterion): halving the loading rate of
+// Quasi-static check (docs/theory.md §6.5, the paper's own criterion): halving the loading rate of
 // the shipped triaxial numerics (density scaling to a 1 us step, 0.4 /s; the case
 // verification/cases/triaxial-5MPa-small.yaml) changes the peak stress by < 2 % and E_50 by
 // < 3 %, on a small specimen (the full-size check: test_case_rate_full.cpp, label long). 600

@@ -10,7 +10,7 @@ namespace gv = grainwave::verification;
 using Law = grainwave::dem::LiFjaerLaw;
 
 TEST(ContactLawCheck, Fig6LoopsMatchTheExactReference) {
-  const Law::Params p;  // Table 1 and physics.md defaults
+  const Law::Params p;  // Table 1 and docs/theory.md defaults
   const auto loops = gv::standard_contact_loops(p, 0.5e-3, 2000);
   ASSERT_EQ(loops.size(), 4u);
   for (const auto& loop : loops) {

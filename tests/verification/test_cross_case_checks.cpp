@@ -219,8 +219,8 @@ TEST(CrossCaseChecks, MohrCoulombOfExactPeaks) {
 }
 
 TEST(CrossCaseChecks, FjaerCalibratedOnItsOwnOutputPredictsItsOwnThirdTest) {
-  // "DEM" results written by Fjær's model itself (physics.md §4, parameters off the defaults): a
-  // hydrostatic test with its dynamic moduli, and triaxial tests at 2 and 5 MPa to their peaks.
+  // "DEM" results written by Fjær's model itself (docs/theory.md §4, parameters off the defaults):
+  // a hydrostatic test with its dynamic moduli, and triaxial tests at 2 and 5 MPa to their peaks.
   // Calibrated on the first two, the model must recover the parameters and predict the third test's
   // E_static with (almost) no error.
   ga::FjaerParameters truth;
@@ -265,8 +265,8 @@ TEST(CrossCaseChecks, FjaerCalibratedOnItsOwnOutputPredictsItsOwnThirdTest) {
         << i;
   EXPECT_EQ(p.axial_strain.size(), 20u);
   EXPECT_LT(p.relative_rms_error, 0.01);
-  // At the model's own peak q = D γ / sqrt(σ_m) = 1 (physics.md §4.2): the peak-matched D is the
-  // true one, and so is its prediction.
+  // At the model's own peak q = D γ / sqrt(σ_m) = 1 (docs/theory.md §4.2): the peak-matched D is
+  // the true one, and so is its prediction.
   EXPECT_NEAR(p.peak_matched_d, truth.d, 1e-3 * truth.d);
   EXPECT_LT(p.peak_matched_relative_rms_error, 0.01);
   EXPECT_NEAR(p.peak_axial_stress_model, p.peak_axial_stress_dem, 0.01 * p.peak_axial_stress_dem);

@@ -1,7 +1,7 @@
-// Transducer method on an FCC lattice of linear springs (physics.md §7.4 (f), (h); §6.7): picked
-// P and S velocities along [100] against the exact long-wave speeds at low f/f_c; at higher f/f_c
-// the spectral phase velocity against the exact longitudinal V_phase(f) and the first-peak pick
-// against a reference signal made with the same source and pick rule (exact propagation of the
+// Transducer method on an FCC lattice of linear springs (docs/theory.md §7.4 (f), (h); §6.7):
+// picked P and S velocities along [100] against the exact long-wave speeds at low f/f_c; at higher
+// f/f_c the spectral phase velocity against the exact longitudinal V_phase(f) and the first-peak
+// pick against a reference signal made with the same source and pick rule (exact propagation of the
 // recorded source through the lattice dispersion by FFT), not the group/phase bracket.
 #include <gtest/gtest.h>
 
@@ -33,7 +33,7 @@ double kNaN() {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-// The example lattice of physics.md §7.4 (f): k_n = 1e7 N/m, k_t = 3e6 N/m, R = 0.5 mm,
+// The example lattice of docs/theory.md §7.4 (f): k_n = 1e7 N/m, k_t = 3e6 N/m, R = 0.5 mm,
 // ρ_s = 3310 kg/m³, pre-compressed by an overlap of 1e-4 of the diameter and held by six
 // frictionless linear walls (dem/lattice.hpp); exact speeds from analytic/lattice.hpp.
 struct FccLattice {
@@ -265,10 +265,10 @@ TEST(DynamicProbeLattice, LongWaveSVelocityWithinOnePercent) {
   EXPECT_EQ(m.probe.traces[0].slip_work, 0.0);
 }
 
-// physics.md §7.4 (h): in the dispersive regime the first-peak pick is compared with a reference
-// made with the same source and the same pick rule (the recorded source propagated through the
-// exact dispersion of the leapfrog lattice), not with the group/phase bracket. Measured: −0.09 %
-// at f/f_c = 0.3, +0.22 % at 0.5.
+// docs/theory.md §7.4 (h): in the dispersive regime the first-peak pick is compared with a
+// reference made with the same source and the same pick rule (the recorded source propagated
+// through the exact dispersion of the leapfrog lattice), not with the group/phase bracket.
+// Measured: −0.09 % at f/f_c = 0.3, +0.22 % at 0.5.
 TEST(DynamicProbeLattice, DispersiveFirstPeakMatchesTheSameRuleReference) {
   PLattice& p = PLattice::shared();
   for (double f_ratio : {0.3, 0.5}) {

@@ -60,7 +60,7 @@ cases:
       - {id: h.vp, category: software, quantity: exponent_error, at_most: 0.005, detail: Vp exponent 1/6}
       - {id: h.vs, category: software, quantity: vs_exponent_error, at_most: 0.005, detail: Vs exponent 1/6}
       - {id: h.k, category: software, quantity: k_exponent_error, at_most: 0.01, detail: K exponent 1/3}
-      - {id: h.v, category: software, quantity: max_velocity_relative_error, at_most: 0.005, detail: physics.md f}
+      - {id: h.v, category: software, quantity: max_velocity_relative_error, at_most: 0.005, detail: docs/theory.md f}
   - name: power-2
     kind: lattice-scaling
     law: power-2
@@ -118,7 +118,7 @@ TEST(LatticeCases, HydrostaticLiFjaerAndHertzMatchTheExactModuli) {
   const gv::SuiteResult r = run(kHydrostatic, "lattice_hydrostatic");
   ASSERT_EQ(r.checks.size(), 9u);
   expect_all_pass(r);
-  // Bonded, eq (7): K_static / K_dynamic = 1 − p_b = 0.7 (physics.md §7.4 (g)).
+  // Bonded, eq (7): K_static / K_dynamic = 1 − p_b = 0.7 (docs/theory.md §7.4 (g)).
   const fs::path out = fs::path(::testing::TempDir()) / "lattice_hydrostatic";
   const auto bonded = gv::StageTable::read(out / "bonded" / "moduli.csv");
   EXPECT_NEAR(bonded.column("K_static_GPa")[0] / bonded.column("K_dynamic_GPa")[0], 0.7, 1e-3);

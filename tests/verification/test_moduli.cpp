@@ -10,8 +10,8 @@
 
 namespace gv = grainwave::verification;
 
-// Hand-computed for ρ = 2000 kg/m³, V_p = 2310 m/s, V_s = 1467 m/s (physics.md §2.4, 10 MPa row:
-// K 4.94 GPa, G 4.30 GPa, E 10.0 GPa):
+// Hand-computed for ρ = 2000 kg/m³, V_p = 2310 m/s, V_s = 1467 m/s (docs/theory.md §2.4, 10 MPa
+// row: K 4.94 GPa, G 4.30 GPa, E 10.0 GPa):
 //   K = 2000·2310² − (4/3)·2000·1467² = 10.6722e9 − 5.738904e9 = 4.933296e9 Pa
 //   G = 2000·1467² = 4.304178e9 Pa
 //   E = G (3·2310² − 4·1467²)/(2310² − 1467²) = 4.304178e9 · 7399944/3184011 = 1.0003319e10 Pa

@@ -1,6 +1,6 @@
 // Amplitude independence of the dynamic probe (issue 7; Li & Fjær 2012 §3: the pulse must be
-// small enough that no contact slips or yields, physics.md §6.7): on a bonded random specimen made
-// by genesis (tests/verification/data/genesis-1000-seed7.txt, 1000 spheres at 0.1 MPa) loaded
+// small enough that no contact slips or yields, docs/theory.md §6.7): on a bonded random specimen
+// made by genesis (tests/verification/data/genesis-1000-seed7.txt, 1000 spheres at 0.1 MPa) loaded
 // hydrostatically to 5 MPa with the Li–Fjær law, halving the strain amplitude of the pulse
 // changes the first-peak Vp and both S polarizations by less than 0.5 %.
 #include <gtest/gtest.h>

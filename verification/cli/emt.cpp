@@ -1,5 +1,5 @@
 // `grainwave emt`: effective-medium moduli and velocities of a dry sphere pack versus pressure
-// (analytic/effective_medium.hpp, physics.md §3), for given grain and pack properties.
+// (analytic/effective_medium.hpp, docs/theory.md §3), for given grain and pack properties.
 #include <fmt/core.h>
 
 #include <cmath>
@@ -81,7 +81,7 @@ analytic::EmtModel make_model(const EmtArguments& a) {
     if (!given(a, "--bond-radius-ratio")) {
       throw UsageError(
           "--model digby needs --bond-radius-ratio a/R (radius of the initially bonded contact "
-          "over the grain radius, in [0, 1); physics.md gives no default)");
+          "over the grain radius, in [0, 1); docs/theory.md gives no default)");
     }
     d->bond_radius_ratio =
         quantity("--bond-radius-ratio", a.bond_radius_ratio, Dimension::dimensionless);
@@ -246,8 +246,9 @@ const Registration kEmt{
           ->required();
       sub.add_option("--coordination-gain", a->coordination_gain,
                      "C(P) = C + gain (P / 1 MPa)^exponent (with --coordination-exponent)");
-      sub.add_option("--coordination-exponent", a->coordination_exponent,
-                     "exponent of C(P); physics.md 3.7: 1/4 for power-2, 1/3 for Hertz contacts");
+      sub.add_option(
+          "--coordination-exponent", a->coordination_exponent,
+          "exponent of C(P); docs/theory.md 3.7: 1/4 for power-2, 1/3 for Hertz contacts");
       sub.add_option("--pressure", a->pressure,
                      "effective pressure, e.g. \"10 MPa\" (" + pressure_units + ")")
           ->required();

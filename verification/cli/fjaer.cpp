@@ -1,5 +1,6 @@
 // `grainwave fjaer`: Fjær's elastic / non-elastic model along a laboratory stress path
-// (analytic/fjaer_model.hpp, physics.md §4): stresses, strains, static and dynamic moduli, P, 1/P.
+// (analytic/fjaer_model.hpp, docs/theory.md §4): stresses, strains, static and dynamic moduli, P,
+// 1/P.
 #include <fmt/core.h>
 
 #include <cmath>
@@ -359,7 +360,7 @@ const Registration kFjaer{
       sub.add_flag("--no-term-a", a->no_term_a, "switch off the non-elastic term (a)");
       sub.add_flag("--no-term-b", a->no_term_b, "switch off the non-elastic term (b)");
       sub.add_option("--E0", a->e0,
-                     "E_d = E0 + E1 (sigma_m / 1 MPa)^n: E0 (default 3 GPa, physics.md 4.5)");
+                     "E_d = E0 + E1 (sigma_m / 1 MPa)^n: E0 (default 3 GPa, docs/theory.md 4.5)");
       sub.add_option("--E1", a->e1, "E1 (default 2.2 GPa)");
       sub.add_option("--E-exponent", a->e_exponent, "n (default 0.5)");
       sub.add_option("--nu-d", a->nu_d, "dynamic Poisson ratio (default 0.18)");

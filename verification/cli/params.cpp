@@ -1,5 +1,5 @@
 // `grainwave params [LAW] [--json]`: a contact law's parameter table — name, SI unit, default,
-// tag (P stated in the paper, I inferred in physics.md) and meaning — printed from the law's
+// tag (P stated in the paper, I inferred in docs/theory.md) and meaning — printed from the law's
 // single declaration of its parameters (e.g. GRAINWAVE_LI_FJAER_PARAMETERS).
 #include <fmt/core.h>
 
@@ -72,7 +72,7 @@ std::vector<Row> rows_of(std::span<const dem::ParameterInfo<Params>> table) {
 
 std::vector<LawTable> law_tables() {
   return {{dem::LiFjaerLaw::kName,
-           "Li & Fjaer (2012) contact law: unbonded, bonded and broken contacts (physics.md 1)",
+           "Li & Fjaer (2012) contact law: unbonded, bonded and broken contacts (docs/theory.md 1)",
            rows_of<dem::LiFjaerLaw::Params>(dem::LiFjaerLaw::parameters())}};
 }
 
@@ -97,7 +97,7 @@ void print_text(const LawTable& t) {
                              unit_width, r.value_text, value_width, r.tag, meaning);
   }
   std::cout << "\nunits: SI (case files accept units, e.g. \"5 MPa\"); tags: P stated in the "
-               "paper (Table 1), I inferred in physics.md\n";
+               "paper (Table 1), I inferred in docs/theory.md\n";
 }
 
 nlohmann::ordered_json to_json(const LawTable& t) {

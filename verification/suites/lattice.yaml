@@ -1,4 +1,4 @@
-# The exact lattice cases (physics.md §7.4 (f)–(h)): a P shot through an FCC block of linear
+# The exact lattice cases (docs/theory.md §7.4 (f)–(h)): a P shot through an FCC block of linear
 # springs (cross-check 2) and FCC hydrostatic compression with the paper's law and with
 # Hertz–Mindlin (static and dynamic bulk moduli).
 suite: lattice
@@ -29,7 +29,7 @@ cases:
         at_most: 0.01
         detail: >-
           First-peak Vp (the reference picker) within 1 % of V_L = a_c sqrt((k_n + k_t)/(2m)) at
-          f/f_c = 0.1 over 30 planes (physics.md §7.4 (f), (h)).
+          f/f_c = 0.1 over 30 planes (docs/theory.md §7.4 (f), (h)).
       - id: lattice-waves.vp-threshold
         category: software
         quantity: vp_relative_error_threshold
@@ -137,7 +137,7 @@ cases:
         at_most: 0.01
         detail: >-
           First-peak Vs (polarization y) within 1 % of V_T = (a_c/2) sqrt((k_n + k_t)/m) = V_L/√2
-          at f/f_c = 0.1 over 30 planes (physics.md §7.4 (f), (h)); the receiver spans the middle
+          at f/f_c = 0.1 over 30 planes (docs/theory.md §7.4 (f), (h)); the receiver spans the middle
           4 of 52 cubes, so the waves diffracted at the transmitter's ends arrive after the first
           peak (+1.7 % on a 36-cube-wide block).
       - id: lattice-waves.s-distance
@@ -186,7 +186,7 @@ cases:
         quantity: k_dynamic_physics_md_deviation
         at_most: 0.02
         detail: >-
-          physics.md's K_dyn = √2 k_n/(3R) drops the geometric factor (d0/d)²(1 + 2F/(k_n d)): it
+          docs/theory.md's K_dyn = √2 k_n/(3R) drops the geometric factor (d0/d)²(1 + 2F/(k_n d)): it
           is good to this much at 15 MPa.
       - id: lattice-hydrostatic.bonded.no-failure
         category: software
@@ -229,7 +229,7 @@ cases:
         category: software
         quantity: k_dynamic_physics_md_deviation
         at_most: 0.02
-        detail: physics.md's K_dyn = √2 k_n/(3R) without the geometric factor, at 15 MPa.
+        detail: docs/theory.md's K_dyn = √2 k_n/(3R) without the geometric factor, at 15 MPa.
   - name: fcc-hydrostatic-hertz
     kind: lattice-hydrostatic
     law: hertz-mindlin
@@ -259,4 +259,4 @@ cases:
         category: software
         quantity: k_dynamic_physics_md_deviation
         at_most: 0.02
-        detail: physics.md's K_dyn = √2 k_n/(3R) without the geometric factor, at 15 MPa.
+        detail: docs/theory.md's K_dyn = √2 k_n/(3R) without the geometric factor, at 15 MPa.

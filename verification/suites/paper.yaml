@@ -137,7 +137,7 @@ cases:
         quantity: unloading_stiffening
         at_least: 1.3
         detail: >-
-          Paper ¶18 (Fjær's stress-history rule from laboratory tests, physics.md §4.4; the paper
+          Paper ¶18 (Fjær's stress-history rule from laboratory tests, docs/theory.md §4.4; the paper
           itself runs no cycle): on unloading the non-elastic
           strain drops to zero, so K_static/K_dynamic on the unloading branch rises towards 1 from its
           virgin value (≤ 0.75 by §4.5, hence a factor ≥ 1.3): mean ratio on unloading over the ratio at
@@ -227,7 +227,7 @@ cases:
         absolute: 2.5
         detail: >-
           Cross-check 9: peak axial stress at σ_3 = 2 MPa in the Castlegate target band 23 ± 2.5 MPa
-          (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
+          (docs/theory.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
           not retrievable).
       - id: calibration.e50-2MPa
         category: calibration
@@ -236,7 +236,7 @@ cases:
         absolute: 1.5
         detail: >-
           Figs 8-9: E_50 (tangent at 50 % of the peak differential stress) in the indicative
-          Castlegate band 5.5 ± 1.5 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
+          Castlegate band 5.5 ± 1.5 GPa (docs/theory.md §5.2 [I], order of magnitude; the paper reports
           that model and lab E_50 do not agree well).
       - id: calibration.nu50-2MPa
         category: calibration
@@ -244,7 +244,7 @@ cases:
         equals: 0.3
         absolute: 0.05
         detail: >-
-          Fig 9: ν_50 in the indicative Castlegate band 0.3 ± 0.05 (physics.md §5.2 [I]; the paper
+          Fig 9: ν_50 in the indicative Castlegate band 0.3 ± 0.05 (docs/theory.md §5.2 [I]; the paper
           reports that model and lab ν_50 do not agree well).
   - name: triaxial-5MPa
     kind: stress-path
@@ -323,7 +323,7 @@ cases:
         absolute: 3.5
         detail: >-
           Cross-check 9: peak axial stress at σ_3 = 5 MPa in the Castlegate target band 33 ± 3.5 MPa
-          (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
+          (docs/theory.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
           not retrievable).
       - id: calibration.e50-5MPa
         category: calibration
@@ -332,7 +332,7 @@ cases:
         absolute: 1.5
         detail: >-
           Figs 8-9: E_50 (tangent at 50 % of the peak differential stress) in the indicative
-          Castlegate band 6.5 ± 1.5 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
+          Castlegate band 6.5 ± 1.5 GPa (docs/theory.md §5.2 [I], order of magnitude; the paper reports
           that model and lab E_50 do not agree well).
       - id: calibration.nu50-5MPa
         category: calibration
@@ -340,7 +340,7 @@ cases:
         equals: 0.25
         absolute: 0.05
         detail: >-
-          Fig 9: ν_50 in the indicative Castlegate band 0.25 ± 0.05 (physics.md §5.2 [I]; the paper
+          Fig 9: ν_50 in the indicative Castlegate band 0.25 ± 0.05 (docs/theory.md §5.2 [I]; the paper
           reports that model and lab ν_50 do not agree well).
   - name: triaxial-15MPa
     kind: stress-path
@@ -419,7 +419,7 @@ cases:
         absolute: 8
         detail: >-
           Cross-check 9: peak axial stress at σ_3 = 15 MPa in the Castlegate target band 60 ± 8 MPa
-          (physics.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
+          (docs/theory.md §5.2: Mohr-Coulomb with UCS 16.5 MPa, φ 30-35°; the paper's Fig 8 data are
           not retrievable).
       - id: calibration.e50-15MPa
         category: calibration
@@ -428,7 +428,7 @@ cases:
         absolute: 2
         detail: >-
           Figs 8-9: E_50 (tangent at 50 % of the peak differential stress) in the indicative
-          Castlegate band 9 ± 2 GPa (physics.md §5.2 [I], order of magnitude; the paper reports
+          Castlegate band 9 ± 2 GPa (docs/theory.md §5.2 [I], order of magnitude; the paper reports
           that model and lab E_50 do not agree well).
       - id: calibration.nu50-15MPa
         category: calibration
@@ -436,7 +436,7 @@ cases:
         equals: 0.2
         absolute: 0.05
         detail: >-
-          Fig 9: ν_50 in the indicative Castlegate band 0.2 ± 0.05 (physics.md §5.2 [I]; the paper
+          Fig 9: ν_50 in the indicative Castlegate band 0.2 ± 0.05 (docs/theory.md §5.2 [I]; the paper
           reports that model and lab ν_50 do not agree well).
   - name: triaxial-5MPa-cycle
     kind: stress-path
@@ -467,7 +467,7 @@ cases:
         quantity: unloading_stiffening
         at_least: 1.3
         detail: >-
-          Paper ¶18 (physics.md §4.4): on unloading from 0.4 % axial strain the non-elastic strain
+          Paper ¶18 (docs/theory.md §4.4): on unloading from 0.4 % axial strain the non-elastic strain
           drops to zero, so E_static/E_dynamic on the unloading branch rises towards 1 from its virgin
           value (factor ≥ 1.3, as for the hydrostatic cycle).
   - name: uniaxial-5MPa
@@ -586,7 +586,7 @@ cases:
         quantity: peak_change
         at_most: 0.02
         detail: >-
-          Quasi-static loading (physics.md §6.5): the 5 MPa triaxial test at the suite's 0.4 /s
+          Quasi-static loading (docs/theory.md §6.5): the 5 MPa triaxial test at the suite's 0.4 /s
           and at 0.2 /s (density scaling to a 1 us step) reach peak axial stresses within 2 % of
           each other.
       - id: numerics.rate-e50
@@ -772,7 +772,7 @@ comparisons:
     cases: hydrostatic-15MPa
     at_most: 0.05
     detail: >-
-      Cross-check 5: Fjær's model (physics.md §4) with this test's dynamic moduli and 1/P_0, P_1
+      Cross-check 5: Fjær's model (docs/theory.md §4) with this test's dynamic moduli and 1/P_0, P_1
       fitted on its volumetric strain against σ_m (the model is isotropic, as the interior strain
       nearly is) reproduces the DEM's compaction: RMS of the volumetric-strain misfit over the largest
       volumetric strain, at most 5 %.
@@ -795,7 +795,7 @@ comparisons:
     cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
     at_least: 0
     detail: >-
-      Paper Fig 8 (physics.md §5.2): the peak axial stress rises with the confining stress (smallest rise
+      Paper Fig 8 (docs/theory.md §5.2): the peak axial stress rises with the confining stress (smallest rise
       between successive confinements, MPa).
   - id: triaxial.e50-rises-with-confinement
     category: paper
@@ -805,7 +805,7 @@ comparisons:
     cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
     at_least: 0
     detail: >-
-      Paper Fig 9 (physics.md §5.2): E_50 (tangent Young's modulus at 50 % of the peak differential stress)
+      Paper Fig 9 (docs/theory.md §5.2): E_50 (tangent Young's modulus at 50 % of the peak differential stress)
       rises with the confining stress, in the model as in the lab (smallest rise, GPa).
   - id: triaxial.nu50-falls-with-confinement
     category: paper
@@ -815,7 +815,7 @@ comparisons:
     cases: triaxial-2MPa, triaxial-5MPa, triaxial-15MPa
     at_least: 0
     detail: >-
-      Paper Fig 9 (physics.md §5.2): ν_50 falls with the confining stress, in the model as in the lab
+      Paper Fig 9 (docs/theory.md §5.2): ν_50 falls with the confining stress, in the model as in the lab
       (smallest fall between successive confinements).
   - id: uniaxial.vs-higher-for-higher-initial-stress
     category: paper
@@ -837,7 +837,7 @@ comparisons:
     absolute: 2.5
     detail: >-
       Cross-check 9: friction angle of the least-squares Mohr-Coulomb line σ_1 = UCS + N_φ σ_3
-      through the three peaks, against the 30-35° of the Castlegate target bands (physics.md
+      through the three peaks, against the 30-35° of the Castlegate target bands (docs/theory.md
       §5.2), degrees.
   - id: calibration.mohr-coulomb-cohesion
     category: calibration
@@ -847,14 +847,14 @@ comparisons:
     absolute: 0.7
     detail: >-
       Cross-check 9: cohesion c = UCS/(2 sqrt(N_φ)) of the same fit, against the Castlegate
-      estimate (UCS 16.5 ± 1.5 MPa with φ 30-35°: c 3.9-5.2 MPa; physics.md §5.2), MPa.
+      estimate (UCS 16.5 ± 1.5 MPa with φ 30-35°: c 3.9-5.2 MPa; docs/theory.md §5.2), MPa.
   - id: fjaer.predicts-triaxial-5MPa
     category: diagnostic
     measure: fjaer_prediction_error
     cases: hydrostatic-15MPa, triaxial-2MPa, triaxial-5MPa
     at_most: 0.25
     detail: >-
-      Cross-check 8: Fjær's model (physics.md §4) with the hydrostatic test's dynamic moduli and
+      Cross-check 8: Fjær's model (docs/theory.md §4) with the hydrostatic test's dynamic moduli and
       1/P_0, P_1, D fitted (β_d = 1.5) on the hydrostatic test's strains and the 2 MPa triaxial
       σ_z-ε_z curve to its peak predicts the 5 MPa triaxial E_static curve up to the peak:
       RMS(E_model − E_DEM) over the DEM's largest E_static, at most 25 %.

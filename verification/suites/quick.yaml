@@ -173,7 +173,7 @@ cases:
         at_most: 0.01
         detail: >-
           First-peak Vp (the reference picker) within 1 % of V_L = a_c sqrt((k_n + k_t)/(2m)) at
-          f/f_c = 0.1 over 30 planes (physics.md §7.4 (f), (h)).
+          f/f_c = 0.1 over 30 planes (docs/theory.md §7.4 (f), (h)).
       - id: lattice-waves.vp-threshold
         category: software
         quantity: vp_relative_error_threshold
@@ -230,7 +230,7 @@ cases:
         quantity: k_dynamic_physics_md_deviation
         at_most: 0.02
         detail: >-
-          physics.md's K_dyn = √2 k_n/(3R) drops the geometric factor (d0/d)²(1 + 2F/(k_n d)): it
+          docs/theory.md's K_dyn = √2 k_n/(3R) drops the geometric factor (d0/d)²(1 + 2F/(k_n d)): it
           is good to this much at 15 MPa.
       - id: lattice-hydrostatic.bonded.no-failure
         category: software
@@ -352,7 +352,7 @@ cases:
         quantity: peak_change
         at_most: 0.02
         detail: >-
-          Quasi-static loading (physics.md §6.5): the 5 MPa triaxial test at the suite's 0.4 /s
+          Quasi-static loading (docs/theory.md §6.5): the 5 MPa triaxial test at the suite's 0.4 /s
           and at 0.2 /s (density scaling to a 1 us step, as in every triaxial case) reach peak
           axial stresses within 2 % of each other.
       - id: numerics.rate-e50
@@ -544,7 +544,7 @@ comparisons:
     cases: hydrostatic-15MPa
     at_most: 0.05
     detail: >-
-      Cross-check 5: Fjær's model (physics.md §4) with this test's dynamic moduli and 1/P_0, P_1
+      Cross-check 5: Fjær's model (docs/theory.md §4) with this test's dynamic moduli and 1/P_0, P_1
       fitted on its volumetric strain against σ_m (the model is isotropic, as the interior strain
       nearly is) reproduces the DEM's compaction: RMS of the volumetric-strain misfit over the largest
       volumetric strain, at most 5 %.

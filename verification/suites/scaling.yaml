@@ -106,7 +106,7 @@ cases:
         quantity: max_velocity_relative_error
         at_most: 0.005
         detail: >-
-          Vp, Vs from the engine's tangent against physics.md §7.4 (f) with the tangent k_n, k_t
+          Vp, Vs from the engine's tangent against docs/theory.md §7.4 (f) with the tangent k_n, k_t
           at the overlap; the formula drops the initial-force term F/(k d), 0.2 % at 30 MPa.
       - id: scaling.fcc-hertz.k-dynamic
         category: software
@@ -141,7 +141,7 @@ cases:
         category: software
         quantity: max_velocity_relative_error
         at_most: 0.005
-        detail: Vp, Vs from the engine's tangent against physics.md §7.4 (f) at the overlap.
+        detail: Vp, Vs from the engine's tangent against docs/theory.md §7.4 (f) at the overlap.
       - id: scaling.fcc-power-2.k-dynamic
         category: software
         quantity: max_k_dynamic_relative_error
