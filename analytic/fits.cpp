@@ -77,6 +77,22 @@ PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y, 
   return fit;
 }
 
+double chord_departure(std::span<const double> x, std::span<const double> y) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (x.size() != y.size() || x.size() < 3) return nan;
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    if (x[i] < x[lo]) lo = i;
+    if (x[i] > x[hi]) hi = i;
+  }
+  const double run = x[hi] - x[lo], rise = y[hi] - y[lo];
+  if (!(run > 0.0) || rise == 0.0) return nan;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    worst = std::max(worst, std::abs(y[i] - (y[lo] + rise * (x[i] - x[lo]) / run)));
+  return worst / std::abs(rise);
+}
+
 SampleMean sample_mean(std::span<const double> values, double confidence) {
   SampleMean m;
   m.n = static_cast<int>(values.size());

@@ -36,6 +36,11 @@ struct PowerLawFit {
 PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y,
                           double confidence = 0.95);
 
+// How far a curve is from straight: the largest distance of a point from the chord through the
+// points of smallest and largest x, over the chord's rise (0 for a line; 0.147 for y = sqrt(x)
+// on [1, 15]). NaN for fewer than 3 points or no rise.
+double chord_departure(std::span<const double> x, std::span<const double> y);
+
 // The mean of a sample with its standard deviation and the two-sided Student-t confidence
 // interval of the mean (seed ensembles: each member an independent specimen). n < 2: sd and the
 // interval are NaN.

@@ -13,6 +13,8 @@
 // Quantities (NaN where the path or the probes do not give them):
 //   k_static_below_dynamic_fraction  stages with K_static < K_dynamic / stages with both
 //   inv_p_r_squared, inv_p_slope     the linear fit of 1/P (eq 24) against σ_m (GPa, per MPa)
+//   inv_p_chord_departure            how far 1/P(σ_m) is from straight (analytic chord_departure)
+//   inv_p_stress_exponent            b of 1/P ∝ σ_m^b (1: linear, 0.5: √σ): its curvature
 //   coordination_change              last − first stage (contact coordination)
 //   cracks_total, cracks_tensile, cracks_compressive, cracks_shear, bonds
 //   vp_first, vp_last, vs_first, vs_last  (m/s, reference picker)
@@ -189,10 +191,13 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   m["k_static_below_dynamic_fraction"] = both > 0 ? double(below) / both : kNaN;
   m["inv_p_r_squared"] = kNaN;
   m["inv_p_slope"] = kNaN;
+  m["inv_p_chord_departure"] = analytic::chord_departure(p_x, p_y);
+  m["inv_p_stress_exponent"] = kNaN;
   if (p_x.size() >= 3) {
     const analytic::LinearFit f = analytic::fit_linear(p_x, p_y);
     m["inv_p_r_squared"] = f.r_squared;
     m["inv_p_slope"] = f.slope;
+    m["inv_p_stress_exponent"] = analytic::fit_power_law(p_x, p_y).exponent;
   }
   m["vp_first"] = v_p.empty() ? kNaN : v_p.front();
   m["vp_last"] = v_p.empty() ? kNaN : v_p.back();
@@ -422,6 +427,8 @@ CaseKind stress_path_case_kind() {
   kind.quantities = {"k_static_below_dynamic_fraction",
                      "inv_p_r_squared",
                      "inv_p_slope",
+                     "inv_p_chord_departure",
+                     "inv_p_stress_exponent",
                      "coordination_change",
                      "k_dynamic_affine_deviation",
                      "g_affine_over_dynamic_min",

@@ -181,3 +181,24 @@ TEST(Fits, FjaerParametersFromNoisyStressStrainRecords) {
   EXPECT_NEAR(only_d.values[2], truth.d, 3.0 * only_d.errors[2]);
   EXPECT_TRUE(std::isnan(only_d.errors[0]));
 }
+
+// The straightness measure of the 1/P check (hydrostatic.inverse-p-linear): 0 for a line, and for
+// sqrt(σ) at the paper suite's 1 MPa stages from 1 to 15 MPa, 0.147 (a line's R² there: 0.974).
+TEST(ChordDeparture, ZeroForALineAndLargeForASquareRoot) {
+  std::vector<double> x, line, root, bent;
+  for (int i = 1; i <= 15; ++i) {
+    x.push_back(i * 1e6);
+    line.push_back(2.0 + 3e-6 * i * 1e6);
+    root.push_back(std::sqrt(double(i)));
+    bent.push_back(std::pow(double(i), 0.85));
+  }
+  EXPECT_NEAR(grainwave::analytic::chord_departure(x, line), 0.0, 1e-12);
+  EXPECT_NEAR(grainwave::analytic::chord_departure(x, root), 0.1474, 1e-3);
+  EXPECT_LT(grainwave::analytic::chord_departure(x, bent), 0.05);
+  // Order does not matter: the chord runs between the smallest and largest x.
+  std::vector<double> rx(x.rbegin(), x.rend()), ry(root.rbegin(), root.rend());
+  EXPECT_DOUBLE_EQ(grainwave::analytic::chord_departure(rx, ry),
+                   grainwave::analytic::chord_departure(x, root));
+  EXPECT_TRUE(std::isnan(
+      grainwave::analytic::chord_departure(std::vector<double>{1, 2}, std::vector<double>{1, 2})));
+}

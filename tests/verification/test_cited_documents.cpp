@@ -22,8 +22,7 @@ std::vector<fs::path> project_text_files() {
                           "scripts", "cmake", "docs", ".ci"}) {
     if (!fs::exists(kRoot / dir)) continue;
     for (const auto& e : fs::recursive_directory_iterator(kRoot / dir)) {
-      if (!e.is_regular_file() || e.path().string().find("/corpus/") != std::string::npos)
-        continue;
+      if (!e.is_regular_file() || e.path().string().find("/corpus/") != std::string::npos) continue;
       const std::string ext = e.path().extension().string();
       if (ext == ".cpp" || ext == ".hpp" || ext == ".yaml" || ext == ".md" || ext == ".sh" ||
           ext == ".cmake" || ext == ".py" || ext == ".txt" || ext.empty())
@@ -46,9 +45,9 @@ std::string read_text(const fs::path& p) {
 
 TEST(CitedDocuments, NoFileCitesADocumentOutsideTheRepository) {
   // Spelled in pieces so that this file does not cite them itself.
-  const std::vector<std::string> outside{std::string("physics") + ".md", std::string("DESIGN") + ".md",
-                                         std::string("STYLE") + ".md", std::string("BENCH") + ".md",
-                                         std::string("../") + "shared"};
+  const std::vector<std::string> outside{
+      std::string("physics") + ".md", std::string("DESIGN") + ".md", std::string("STYLE") + ".md",
+      std::string("BENCH") + ".md", std::string("../") + "shared"};
   const auto files = project_text_files();
   EXPECT_GT(files.size(), 100u);
   for (const fs::path& f : files) {

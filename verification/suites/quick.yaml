@@ -65,11 +65,31 @@ cases:
       - id: hydrostatic.inverse-p-linear
         category: paper
         paragraph: "[80]"
+        quantity: inv_p_chord_departure
+        at_most: 0.05
+        detail: >-
+          Paper ¶80, Fig 19: 1/P (eq 24) increases linearly with σ_m - the premise of Fjær's model.
+          Measured as the largest distance of a probed stage's 1/P from the straight line through
+          the first and last, over that line's rise; at most 5 %: over 1-15 MPa a σ^0.85 curve
+          departs by 4.2 %, σ^0.8 by 5.6 % and √σ by 14.7 %, so what a plot like Fig 19 shows as
+          a line passes and a visibly bent curve fails. (The former test, R² ≥ 0.95 of a fitted
+          line, passed a pure √σ curve at 0.974: it could not fail on the shape it was about; it
+          stays below as a diagnostic, beside the fitted exponent.)
+      - id: hydrostatic.inverse-p-r-squared
+        category: diagnostic
         quantity: inv_p_r_squared
         at_least: 0.95
         detail: >-
-          Paper §6, Fig 19: 1/P (eq 24) is linear in σ_m - the premise of Fjær's model
-          (R² of the least-squares line over the probed stages).
+          R² of the least-squares line of 1/P against σ_m over the probed stages (a √σ curve
+          scores 0.974 over 1-15 MPa: reported, not a test of straightness).
+      - id: hydrostatic.inverse-p-exponent
+        category: diagnostic
+        quantity: inv_p_stress_exponent
+        equals: 1
+        absolute: 0.15
+        detail: >-
+          The curvature of 1/P(σ_m): b of a fitted power law 1/P ∝ σ_m^b (1 for the paper's line,
+          0.5 for √σ).
       - id: hydrostatic.vp-rises
         category: paper
         paragraph: "[66]"
