@@ -64,8 +64,7 @@
 
 namespace grainwave::dem {
 
-// ---- [I] switches of docs/theory.md §1; the first value of each is the recommended default
-// -------
+// ---- [I] switches of docs/theory.md §1; the first value of each is the default ------------
 
 // Eq (3), the numerator of the plastic fraction lost in the extraction.
 //   difference: f_p = p_b + (p_a − p_b)/(p_c F_n + 1)   (p_a at first touch → p_b under load)

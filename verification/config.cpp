@@ -237,8 +237,7 @@ double ConfigSection::quantity_value(std::string_view key, Dimension d, Bounds b
     fail(key, e.what());
   }
   if (!bounds.contains(v)) {
-    fail(key, "value '" + text + "' must be " + bounds.describe() +
-                  (d == Dimension::dimensionless ? "" : " (SI)"));
+    fail(key, "value '" + text + "' must be " + bounds.describe_in(d));
   }
   return v;
 }
@@ -269,7 +268,7 @@ std::vector<double> ConfigSection::quantity_list(std::string_view key, Dimension
     }
     if (!bounds.contains(v)) {
       throw ConfigError(*file_, n[i].Mark().line + 1, path(where),
-                        "value '" + text + "' must be " + bounds.describe());
+                        "value '" + text + "' must be " + bounds.describe_in(d));
     }
     out.push_back(v);
   }

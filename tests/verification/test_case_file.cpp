@@ -129,7 +129,7 @@ TEST(CaseFile, NegativeRadiusNamesFileLineAndKey) {
   EXPECT_EQ(e.line(), 4);
   EXPECT_EQ(e.key(), "specimen.radius_min");
   // A grain radius is plausible from 1 µm to 10 cm (issue 25's bounds), so also not below 0.
-  EXPECT_NE(std::string(e.what()).find("must be in [1e-06, 0.1]"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("must be in [1 um, 10 cm]"), std::string::npos) << e.what();
 }
 
 TEST(CaseFile, MinimumRadiusAboveMaximumNamesTheKey) {
