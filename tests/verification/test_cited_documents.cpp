@@ -3,9 +3,9 @@
 // shipped, so nothing may point to them.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,16 +58,33 @@ TEST(CitedDocuments, NoFileCitesADocumentOutsideTheRepository) {
   }
 }
 
+namespace {
+
+// "docs/<name>.md" anywhere in a file, the name of letters, digits, '_', '.', '-'.
+std::vector<std::string> cited_docs(const std::string& text) {
+  std::vector<std::string> out;
+  const auto is_name = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
+  };
+  for (std::size_t at = text.find("docs/"); at != std::string::npos;
+       at = text.find("docs/", at + 5)) {
+    std::size_t end = at + 5;
+    while (end < text.size() && is_name(text[end])) ++end;
+    const std::string name = text.substr(at + 5, end - at - 5);
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, ".md") == 0) out.push_back(name);
+  }
+  return out;
+}
+
+}  // namespace
+
 TEST(CitedDocuments, EveryCitedDocsFileExists) {
-  const std::regex cited(R"(docs/([A-Za-z0-9_.-]+\.md))");
   int citations = 0;
   for (const fs::path& f : project_text_files()) {
-    const std::string text = read_text(f);
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), cited);
-         it != std::sregex_iterator(); ++it) {
+    for (const std::string& name : cited_docs(read_text(f))) {
       ++citations;
-      EXPECT_TRUE(fs::exists(kRoot / "docs" / (*it)[1].str()))
-          << fs::relative(f, kRoot).string() << " cites docs/" << (*it)[1].str();
+      EXPECT_TRUE(fs::exists(kRoot / "docs" / name))
+          << fs::relative(f, kRoot).string() << " cites docs/" << name;
     }
   }
   EXPECT_GT(citations, 100);
