@@ -33,17 +33,6 @@ const std::vector<std::string>& comparable_columns() {
   return names;
 }
 
-std::vector<std::string> split_names(const std::string& text) {
-  std::vector<std::string> out;
-  std::string name;
-  std::istringstream in(text);
-  while (in >> name) {
-    while (!name.empty() && name.back() == ',') name.pop_back();
-    if (!name.empty()) out.push_back(name);
-  }
-  return out;
-}
-
 std::size_t cases_needed(const std::string& measure) {
   if (measure == "ratio" || measure == "difference" || measure == "ratio_at_equal") return 2;
   if (measure == "fjaer_prediction_error") return 3;
@@ -280,6 +269,23 @@ double comparison_value(const ComparisonSpec& spec, const std::vector<StressPath
   throw std::logic_error("unknown comparison measure " + m);
 }
 
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::string name;
+  std::istringstream in(text);
+  while (in >> name) {
+    while (!name.empty() && name.back() == ',') name.pop_back();
+    if (!name.empty()) out.push_back(name);
+  }
+  return out;
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& comparisons,
                                         const std::filesystem::path& results_dir,
                                         const std::map<std::string, std::string>& failed) {
@@ -288,8 +294,7 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
   for (const ComparisonSpec& spec : comparisons) {
     Check c;
     c.id = spec.id;
-    for (const std::string& name : spec.cases)
-      c.case_name += (c.case_name.empty() ? "" : ", ") + name;
+    c.case_name = join_names(spec.cases);
     c.quantity = spec.quantity.empty()              ? spec.measure
                  : spec.measure == "ratio_at_equal" ? spec.measure
                                                     : spec.quantity + " (" + spec.measure + ")";

@@ -90,6 +90,10 @@ struct StressPathResult {
 
 // Evaluates the comparisons from DIR/<case>/; `failed` maps the cases that did not complete to
 // their error. One Check per comparison (case = the case names joined by ", ").
+// The case names of a comparison: "a, b" (its `cases` key; Check::case_name of its check).
+std::vector<std::string> split_names(const std::string& text);
+std::string join_names(const std::vector<std::string>& names);
+
 std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& comparisons,
                                         const std::filesystem::path& results_dir,
                                         const std::map<std::string, std::string>& failed);

@@ -21,23 +21,6 @@ std::map<std::string, std::vector<std::string>> members_by_base(const Suite& exp
   return out;
 }
 
-std::vector<std::string> split_names(const std::string& names) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= names.size()) {
-    const std::size_t comma = std::min(names.find(", ", start), names.size());
-    out.push_back(names.substr(start, comma - start));
-    start = comma + 2;
-  }
-  return out;
-}
-
-std::string join_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 Check ensemble_check(const std::vector<const Check*>& rows, Check::Ensemble::Rule rule,
                      const std::map<std::string, std::string>& base_of) {
   Check e = *rows.front();
