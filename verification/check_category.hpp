@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "verification/config.hpp"
+#include "verification/results.hpp"
 
 namespace grainwave::verification {
 
@@ -22,6 +23,14 @@ struct CheckCategory {
   std::string category, paragraph;
   std::string deviation_reason, deviation_evidence;  // both set for a declared deviation
   bool gating() const { return category != "diagnostic"; }
+  // Onto the check it describes: category, paragraph, gating and the deviation's texts.
+  void apply_to(Check& c) const {
+    c.category = category;
+    c.paragraph = paragraph;
+    c.gating = gating();
+    c.deviation_reason = deviation_reason;
+    c.deviation_evidence = deviation_evidence;
+  }
 };
 
 // `category` (required) and `paragraph` (required for paper, a text such as "[74]").

@@ -305,11 +305,7 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
     c.tolerance = spec.tolerance;
     c.measured = kNaN;
     c.detail = spec.detail;
-    c.category = spec.category.category;
-    c.paragraph = spec.category.paragraph;
-    c.gating = spec.category.gating();
-    c.deviation_reason = spec.category.deviation_reason;
-    c.deviation_evidence = spec.category.deviation_evidence;
+    spec.category.apply_to(c);
     std::string problem;
     for (const std::string& name : spec.cases) {
       if (const auto f = failed.find(name); f != failed.end()) {

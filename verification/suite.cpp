@@ -405,11 +405,7 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
       c.kind = spec.kind;
       c.tolerance = spec.tolerance;
       c.detail = r.completed ? spec.detail : spec.detail + " (case failed: " + r.error + ")";
-      c.category = spec.category.category;
-      c.paragraph = spec.category.paragraph;
-      c.gating = spec.category.gating();
-      c.deviation_reason = spec.category.deviation_reason;
-      c.deviation_evidence = spec.category.deviation_evidence;
+      spec.category.apply_to(c);
       if (r.completed && sc.note) {
         const std::string note = sc.note(spec.quantity, r.measurements);
         if (!note.empty()) c.detail += " [" + note + "]";
