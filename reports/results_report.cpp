@@ -676,11 +676,7 @@ ReportSummary render_results_report(const fs::path& dir) {
       if (!ok) summary.failed_checks++;
       by_category[c.category]++;
       const std::string measured =
-          c.ensemble
-              ? fmt::format("{} ± {} (mean ± sd of {}; 95 % [{}, {}])", fmt_value(c.measured),
-                            fmt_value(c.ensemble->sd), c.ensemble->values.size(),
-                            fmt_value(c.ensemble->low), fmt_value(c.ensemble->high))
-              : fmt_value(c.measured);
+          fmt_value(c.measured) + (c.ensemble ? " (" + c.ensemble_summary() + ")" : "");
       t.rows.push_back({c.id, c.paragraph.empty() ? c.category : c.category + " " + c.paragraph,
                         c.case_name, c.quantity, measured, c.expectation(), ok ? "pass" : "FAIL",
                         c.detail});

@@ -136,6 +136,12 @@ std::shared_ptr<const Check::Ensemble> ensemble_from_json(const nlohmann::json& 
 
 }  // namespace
 
+std::string Check::ensemble_summary() const {
+  if (!ensemble) return "";
+  return fmt::format("mean of {}, sd {:.3g}, 95 % [{:.6g}, {:.6g}]", ensemble->values.size(),
+                     ensemble->sd, ensemble->low, ensemble->high);
+}
+
 nlohmann::json to_json(const Check& c) {
   // NaN is not JSON: a measurement that failed to come out is written as null.
   nlohmann::json measured = std::isfinite(c.measured) ? nlohmann::json(c.measured) : nullptr;

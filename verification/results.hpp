@@ -53,6 +53,8 @@ struct Check {
   bool pass() const;
   bool value_passes(double value) const;  // `value` against the expectation
   std::string expectation() const;        // "2739 ± 1 %", "≥ 0.95", ...
+  // An ensemble check's spread, "mean of 5, sd 0.0051, 95 % [0.978, 0.990]"; "" for others.
+  std::string ensemble_summary() const;
 };
 
 nlohmann::json to_json(const Check& check);

@@ -43,14 +43,13 @@ Check ensemble_check(const std::vector<const Check*>& rows, Check::Ensemble::Rul
   ens.sd = m.sd;
   ens.low = m.low;
   ens.high = m.high;
-  const std::size_t missing = rows.size() - finite.size();
-  e.detail = fmt::format(
-      "{} [seed ensemble of {} specimens: mean {:.6g}, sd {:.3g}, 95 % interval of the mean "
-      "[{:.6g}, {:.6g}]{}; decided on the {}]",
-      rows.front()->detail.substr(0, rows.front()->detail.find(" [")), rows.size(), m.mean, m.sd,
-      m.low, m.high, missing ? fmt::format("; {} members measured nothing", missing) : "",
-      rule == Check::Ensemble::Rule::interval ? "whole interval" : "mean");
   e.ensemble = std::make_shared<const Check::Ensemble>(std::move(ens));
+  const std::size_t missing = rows.size() - finite.size();
+  e.detail = fmt::format("{} [seed ensemble: {}{}; decided on the {}]",
+                         rows.front()->detail.substr(0, rows.front()->detail.find(" [")),
+                         e.ensemble_summary(),
+                         missing ? fmt::format("; {} members measured nothing", missing) : "",
+                         rule == Check::Ensemble::Rule::interval ? "whole interval" : "mean");
   e.gating = rows.front()->category != "diagnostic";
   return e;
 }

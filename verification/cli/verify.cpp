@@ -92,11 +92,7 @@ const Registration kVerify{
           const bool ok = c.pass();
           failed += !ok;
           ++gating;
-          const std::string spread =
-              c.ensemble ? fmt::format(" (mean of {}, sd {:.3g}, 95 % [{:.6g}, {:.6g}])",
-                                       c.ensemble->values.size(), c.ensemble->sd, c.ensemble->low,
-                                       c.ensemble->high)
-                         : "";
+          const std::string spread = c.ensemble ? " (" + c.ensemble_summary() + ")" : "";
           fmt::print("  {} {:<40} {:<22} measured {:<12.6g} expected {}{}\n", ok ? "pass" : "FAIL",
                      c.id, c.case_name, c.measured, c.expectation(), spread);
         }
