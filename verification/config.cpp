@@ -38,8 +38,8 @@ bool Bounds::contains(double v) const {
   return above && below;
 }
 
-std::string Bounds::describe_if_bounded() const {
-  return std::isfinite(lo) || std::isfinite(hi) ? describe() : "";
+std::string Bounds::describe_if_bounded(Dimension d) const {
+  return std::isfinite(lo) || std::isfinite(hi) ? describe_in(d) : "";
 }
 
 std::string Bounds::describe() const {
@@ -85,10 +85,6 @@ std::string quantity_kind(Dimension d) {
   return std::string(dimension_name(d)) + " (" + unit_symbols(d) + ")";
 }
 
-std::string bounded_in(const Bounds& b, Dimension d) {
-  return b.describe_if_bounded().empty() ? "" : b.describe_in(d);
-}
-
 std::string with_unit(double v, Dimension d) {
   if (std::isnan(v)) return "";  // optional, not set by default
   return std::isfinite(v) ? format_quantity(v, d) : format_number(v);
@@ -96,17 +92,12 @@ std::string with_unit(double v, Dimension d) {
 
 }  // namespace
 
-void ConfigSection::note(std::string_view key, std::string value, std::string bounds,
-                         std::string fallback) const {
+void ConfigSection::document(std::string_view key, std::string value, std::string bounds,
+                             std::string fallback) const {
   if (!recorder_) return;
   const std::string where = generic_path(path(key));
   const bool required = fallback.empty() && !recorder_->probed(where);
   recorder_->note({where, std::move(value), std::move(bounds), std::move(fallback), required});
-}
-
-void ConfigSection::document(std::string_view key, const std::string& value,
-                             const std::string& bounds, const std::string& fallback) const {
-  note(key, value, bounds, fallback);
 }
 
 ConfigSection ConfigSection::child(YAML::Node node, std::string prefix) const {
@@ -224,7 +215,7 @@ YAML::Node ConfigSection::scalar(std::string_view key) const {
 }
 
 double ConfigSection::quantity(std::string_view key, Dimension d, Bounds bounds) const {
-  note(key, quantity_kind(d), bounded_in(bounds, d), "");
+  document(key, quantity_kind(d), bounds.describe_if_bounded(d), "");
   return quantity_value(key, d, bounds);
 }
 
@@ -244,14 +235,14 @@ double ConfigSection::quantity_value(std::string_view key, Dimension d, Bounds b
 
 double ConfigSection::quantity(std::string_view key, Dimension d, double fallback,
                                Bounds bounds) const {
-  note(key, quantity_kind(d), bounded_in(bounds, d), with_unit(fallback, d));
+  document(key, quantity_kind(d), bounds.describe_if_bounded(d), with_unit(fallback, d));
   if (!has(key)) return fallback;
   return quantity_value(key, d, bounds);
 }
 
 std::vector<double> ConfigSection::quantity_list(std::string_view key, Dimension d,
                                                  Bounds bounds) const {
-  note(key, "list of " + quantity_kind(d), bounded_in(bounds, d), "");
+  document(key, "list of " + quantity_kind(d), bounds.describe_if_bounded(d), "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
   if (!n) fail(key, "missing (required)");
@@ -284,7 +275,7 @@ std::string integer_bounds(long lo, long hi) {
 }  // namespace
 
 long ConfigSection::integer(std::string_view key, long lo, long hi) const {
-  note(key, "whole number", integer_bounds(lo, hi), "");
+  document(key, "whole number", integer_bounds(lo, hi), "");
   return integer_value(key, lo, hi);
 }
 
@@ -303,13 +294,13 @@ long ConfigSection::integer_value(std::string_view key, long lo, long hi) const 
 }
 
 long ConfigSection::integer(std::string_view key, long fallback, long lo, long hi) const {
-  note(key, "whole number", integer_bounds(lo, hi), std::to_string(fallback));
+  document(key, "whole number", integer_bounds(lo, hi), std::to_string(fallback));
   if (!has(key)) return fallback;
   return integer_value(key, lo, hi);
 }
 
 bool ConfigSection::flag(std::string_view key, bool fallback) const {
-  note(key, "flag (true, false)", "", fallback ? "true" : "false");
+  document(key, "flag (true, false)", "", fallback ? "true" : "false");
   if (!has(key)) return fallback;
   const std::string text = scalar(key).Scalar();
   if (text == "true" || text == "yes" || text == "on") return true;
@@ -318,19 +309,19 @@ bool ConfigSection::flag(std::string_view key, bool fallback) const {
 }
 
 std::string ConfigSection::text(std::string_view key) const {
-  note(key, "text", "", "");
+  document(key, "text", "", "");
   return scalar(key).Scalar();
 }
 
 std::string ConfigSection::text(std::string_view key, std::string fallback) const {
-  note(key, "text", "", fallback.empty() ? "\"\"" : fallback);
+  document(key, "text", "", fallback.empty() ? "\"\"" : fallback);
   if (!has(key)) return fallback;
   return scalar(key).Scalar();
 }
 
 std::string ConfigSection::choice(std::string_view key,
                                   const std::vector<std::string>& allowed) const {
-  note(key, "one of " + join(allowed), "", "");
+  document(key, "one of " + join(allowed), "", "");
   return choice_value(key, allowed);
 }
 
@@ -345,13 +336,13 @@ std::string ConfigSection::choice_value(std::string_view key,
 
 std::string ConfigSection::choice(std::string_view key, const std::vector<std::string>& allowed,
                                   std::string fallback) const {
-  note(key, "one of " + join(allowed), "", fallback);
+  document(key, "one of " + join(allowed), "", fallback);
   if (!has(key)) return fallback;
   return choice_value(key, allowed);
 }
 
 ConfigSection ConfigSection::section(std::string_view key) const {
-  note(key, "section", "", "");
+  document(key, "section", "", "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
   if (!n) fail(key, "missing (required section)");
@@ -365,7 +356,7 @@ std::optional<ConfigSection> ConfigSection::optional_section(std::string_view ke
 }
 
 std::vector<ConfigSection> ConfigSection::sections(std::string_view key) const {
-  note(key, "list of sections", "", "");
+  document(key, "list of sections", "", "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
   if (!n) fail(key, "missing (required list)");

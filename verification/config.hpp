@@ -44,8 +44,9 @@ struct Bounds {
   static Bounds non_negative() { return {0.0, std::numeric_limits<double>::infinity()}; }
   static Bounds open_unit() { return {0.0, 1.0, true, true}; }
   bool contains(double v) const;
-  std::string describe() const;                // "> 0", "in (0, 1)", ...
-  std::string describe_if_bounded() const;     // describe(), or "" for any number
+  std::string describe() const;  // "> 0", "in (0, 1)", ...
+  // describe_in(d), or "" for any number.
+  std::string describe_if_bounded(Dimension d = Dimension::dimensionless) const;
   std::string describe_in(Dimension d) const;  // with units: "in [1 um, 10 cm]"
 };
 
@@ -103,10 +104,11 @@ class ConfigSection {
 
   // From now on every ask of this section and of the sections it hands out is noted there.
   void record_keys_to(std::shared_ptr<KeyRecorder> recorder) { recorder_ = std::move(recorder); }
-  // For keys a parse function reads as text and interprets itself (rates, axis lists): what the
-  // reference says of them, noted before the text is read.
-  void document(std::string_view key, const std::string& value, const std::string& bounds = "",
-                const std::string& fallback = "") const;
+  // Notes what the key takes with the recorder, if any (required: no default and no has()
+  // before it). Every reader calls it; parse functions call it themselves for keys they read as
+  // text and interpret (rates, axis lists), before the text is read: the first note of a key wins.
+  void document(std::string_view key, std::string value, std::string bounds = "",
+                std::string fallback = "") const;
 
   // The section re-emitted as YAML (canonical form), e.g. to hash what a case was run with.
   std::string dump() const;
@@ -125,9 +127,6 @@ class ConfigSection {
   long integer_value(std::string_view key, long lo, long hi) const;
   std::string choice_value(std::string_view key, const std::vector<std::string>& allowed) const;
   ConfigSection child(YAML::Node node, std::string prefix) const;
-  // Notes an ask with the recorder, if any (required: no default and no has() before it).
-  void note(std::string_view key, std::string value, std::string bounds,
-            std::string fallback) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;
