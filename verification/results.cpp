@@ -61,17 +61,16 @@ bool Check::pass() const {
 }
 
 bool Check::value_passes(double value) const {
-  const double measured = value;
-  if (!std::isfinite(measured)) return false;
+  if (!std::isfinite(value)) return false;
   switch (kind) {
     case Kind::relative:
-      return std::abs(measured - expected) <= tolerance * std::abs(expected);
+      return std::abs(value - expected) <= tolerance * std::abs(expected);
     case Kind::absolute:
-      return std::abs(measured - expected) <= tolerance;
+      return std::abs(value - expected) <= tolerance;
     case Kind::at_least:
-      return measured >= expected - tolerance;
+      return value >= expected - tolerance;
     case Kind::at_most:
-      return measured <= expected + tolerance;
+      return value <= expected + tolerance;
   }
   return false;
 }
