@@ -390,6 +390,48 @@ CaseStatus case_status(const fs::path& case_dir) {
 // The curves behind cross-case checks (DIR/comparisons/<check id>.csv, verification/
 // cross_case_checks.hpp): each drawn against its first column, e.g. Fjær's predicted E_static
 // beside the DEM's (cross-check 8).
+// The interpretation study (verification/readings.hpp): each check under each reading, the
+// ensemble's value where there is one, so that which reading reproduces which observation reads
+// off one table.
+std::optional<Section> interpretations_section(const std::vector<verification::Check>& checks) {
+  std::vector<std::string> readings, order;
+  std::map<std::string, std::map<std::string, const verification::Check*>> cell;
+  for (const auto& c : checks) {
+    if (c.reading.empty()) continue;
+    if (std::find(readings.begin(), readings.end(), c.reading) == readings.end())
+      readings.push_back(c.reading);
+    const std::string base = c.id.substr(0, c.id.rfind('@'));
+    if (!cell.count(base)) order.push_back(base);
+    const verification::Check*& slot = cell[base][c.reading];
+    if (!slot || (c.ensemble && !slot->ensemble)) slot = &c;
+  }
+  if (order.empty()) return std::nullopt;
+  Table t{"Each check under each reading", {"check", "tests", "expected"}, {}, {}};
+  for (const std::string& r : readings) t.header.push_back(r);
+  for (const std::string& base : order) {
+    const verification::Check& any = *cell[base].begin()->second;
+    std::vector<std::string> row{
+        base, any.paragraph.empty() ? any.category : any.category + " " + any.paragraph,
+        any.expectation()};
+    for (const std::string& r : readings) {
+      const auto at = cell[base].find(r);
+      row.push_back(at == cell[base].end() ? ""
+                                           : fmt_value(at->second->measured) +
+                                                 (at->second->pass() ? " pass" : " FAIL"));
+    }
+    t.rows.push_back(std::move(row));
+    t.row_classes.push_back("");
+  }
+  Section s{"Interpretations", {}};
+  s.blocks.push_back(Paragraph{fmt::format(
+      "The suite ran every case under {} readings of the paper (the suite file says what each "
+      "sets); each row is one check, each column one reading: the measured value (the seed "
+      "ensemble's mean where there is one) and its verdict. Also in interpretations.csv.",
+      readings.size())});
+  s.blocks.push_back(std::move(t));
+  return s;
+}
+
 std::optional<Section> comparison_curves_section(const fs::path& dir, const fs::path& figure_dir,
                                                  ReportSummary& summary) {
   if (!fs::is_directory(dir)) return std::nullopt;
@@ -707,6 +749,7 @@ ReportSummary render_results_report(const fs::path& dir) {
     }
     if (!members.rows.empty()) s.blocks.push_back(members);
     doc.sections.push_back(std::move(s));
+    if (auto i = interpretations_section(checks)) doc.sections.push_back(std::move(*i));
   }
 
   // One section per case folder (a case.json or a stages.csv), in name order; every table in

@@ -35,7 +35,8 @@ const std::vector<std::string>& comparable_columns() {
 
 std::size_t cases_needed(const std::string& measure) {
   if (measure == "ratio" || measure == "difference" || measure == "ratio_at_equal") return 2;
-  if (measure == "fjaer_prediction_error") return 3;
+  if (measure == "fjaer_prediction_error" || measure == "fjaer_prediction_error_own_moduli")
+    return 3;
   if (measure == "fjaer_hydrostatic_fit") return 1;
   return 0;  // two or more
 }
@@ -173,6 +174,7 @@ std::vector<ComparisonSpec> parse_comparisons(
     if (s.measure == "ratio_at_equal") {
       s.column = c.choice("column", comparable_columns());
       s.at_equal = c.choice("at_equal", comparable_columns());
+      if (c.has("relative_to")) s.relative_to = c.choice("relative_to", comparable_columns());
     }
     const bool eq = c.has("equals"), lo = c.has("at_least"), hi = c.has("at_most");
     if (int(eq) + int(lo) + int(hi) != 1)
@@ -216,6 +218,16 @@ double comparison_value(const ComparisonSpec& spec, const std::vector<StressPath
       step = std::min(step, m == "rising" ? q[i + 1] - q[i] : q[i] - q[i + 1]);
     return std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); }) ? step : kNaN;
   }
+  if (m == "ratio_at_equal" && !spec.relative_to.empty()) {
+    ComparisonSpec other = spec;
+    other.column = spec.relative_to;
+    std::string note_other;
+    const double r = ratio_at_equal(spec, cases[0], cases[1], note);
+    const double r_other = ratio_at_equal(other, cases[0], cases[1], note_other);
+    note = fmt::format("{} ratio {:.4g} ({}); {} ratio {:.4g} ({})", spec.column, r, note,
+                       spec.relative_to, r_other, note_other);
+    return (r - 1.0) / (r_other - 1.0);
+  }
   if (m == "ratio_at_equal") return ratio_at_equal(spec, cases[0], cases[1], note);
   if (m == "mohr_coulomb_friction_angle_deg" || m == "mohr_coulomb_cohesion_MPa") {
     const analytic::MohrCoulombFit f = mohr_coulomb(cases);
@@ -246,8 +258,10 @@ double comparison_value(const ComparisonSpec& spec, const std::vector<StressPath
     }
     return f.relative_rms_error;
   }
-  if (m == "fjaer_prediction_error") {
-    const FjaerPrediction p = predict_triaxial_with_fjaer(cases[0], cases[1], cases[2]);
+  if (m == "fjaer_prediction_error" || m == "fjaer_prediction_error_own_moduli") {
+    const FjaerPrediction p = predict_triaxial_with_fjaer(
+        cases[0], cases[1], cases[2],
+        m == "fjaer_prediction_error" ? PredictionModuli::hydrostatic : PredictionModuli::own);
     const auto& v = p.fit.values;
     note = fmt::format(
         "fit ({}, {} iterations): 1/P_0 {:.3g} GPa, P_1 {:.4g}, D {:.4g} √MPa, β_d {:.3g}; "
@@ -300,12 +314,16 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
                                                     : spec.quantity + " (" + spec.measure + ")";
     if (spec.measure == "ratio_at_equal")
       c.quantity = spec.column + " ratio at equal " + spec.at_equal;
+    if (!spec.relative_to.empty())
+      c.quantity = "(" + spec.column + " ratio − 1)/(" + spec.relative_to +
+                   " ratio − 1) at equal " + spec.at_equal;
     c.expected = spec.expected;
     c.kind = spec.kind;
     c.tolerance = spec.tolerance;
     c.measured = kNaN;
     c.detail = spec.detail;
     spec.category.apply_to(c);
+    c.reading = spec.reading;
     std::string problem;
     for (const std::string& name : spec.cases) {
       if (const auto f = failed.find(name); f != failed.end()) {
@@ -328,7 +346,7 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
         if (!note.empty()) c.detail += " [" + note + "]";
         if (curves) {
           std::filesystem::create_directories(results_dir / "comparisons");
-          curves->write(results_dir / "comparisons" / (spec.id + ".csv"));
+          curves->write(results_dir / "comparisons" / (spec.id + spec.member + ".csv"));
         }
       } catch (const std::exception& e) {
         problem = e.what();
@@ -407,6 +425,31 @@ analytic::DynamicModuli hydrostatic_dynamic_moduli(const StressPathResult& hydro
   }
   if (table_s.size() < 3) throw std::runtime_error("fewer than three probed hydrostatic stages");
   return analytic::DynamicModuli::table(table_s, table_e, table_nu);
+}
+
+// The predicted test's own dynamic moduli against σ_z: its probed stages of the last segment up to
+// the peak (admissible picks; σ_z rising).
+analytic::DynamicModuli own_dynamic_moduli(const StressPathResult& r) {
+  namespace c = columns;
+  if (!r.stages.has_column(c::kEDynamic) || !r.stages.has_column(c::kNuDynamic))
+    throw std::runtime_error("the predicted case has no dynamic moduli (no probes)");
+  const auto sz = r.stages.column(c::kSigmaZ), ez = r.stages.column(c::kEpsZ),
+             ed = r.stages.column(c::kEDynamic), nud = r.stages.column(c::kNuDynamic);
+  const auto& segments = r.summary.at("segments");
+  const double origin =
+      segments.size() > 1 ? segments[segments.size() - 2].at("end_strain")[2].get<double>() : 0.0;
+  const double peak = segments.back().value("peak_axial_strain", 1e300);
+  std::vector<double> s, e, nu;
+  for (std::size_t i : last_segment_rows(r)) {
+    if (ez[i] - origin > peak * (1.0 + 1e-9)) break;
+    if (!std::isfinite(ed[i]) || !std::isfinite(nud[i]) || !admissible_dynamic(nud[i])) continue;
+    if (!s.empty() && sz[i] * kMPa <= s.back()) continue;
+    s.push_back(sz[i] * kMPa);
+    e.push_back(ed[i] * kGPa);
+    nu.push_back(nud[i]);
+  }
+  if (s.size() < 3) throw std::runtime_error("fewer than three probed stages before the peak");
+  return analytic::DynamicModuli::table(s, e, nu, analytic::TableStress::axial);
 }
 
 // The hydrostatic test as a calibration record: strains from its first stage over its loading
@@ -547,7 +590,8 @@ FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic
 
 FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
                                             const StressPathResult& calibration,
-                                            const StressPathResult& target) {
+                                            const StressPathResult& target,
+                                            PredictionModuli moduli) {
   namespace c = columns;
   namespace ga = analytic;
   const ga::DynamicModuli dynamic = hydrostatic_dynamic_moduli(hydrostatic);
@@ -578,6 +622,8 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
 
   // Prediction: the target test's E_static at its stages up to the peak.
   const Deviatoric d = deviatoric_to_peak(target);
+  const ga::DynamicModuli predicting =
+      moduli == PredictionModuli::own ? own_dynamic_moduli(target) : dynamic;
   struct Curve {
     std::vector<double> e;  // at d.eps_z
     int beyond = 0;
@@ -586,7 +632,7 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
   // stress reaches zero (its domain ends) before the DEM's last stages. Those stages count with
   // E_model = 0 (the model specimen has failed), and the detail says how many.
   auto predict = [&](const ga::FjaerParameters& parameters) {
-    const ga::FjaerModel model(parameters, dynamic);
+    const ga::FjaerModel model(parameters, predicting);
     Curve c;
     for (std::size_t reach = d.eps_z.size(); reach > 0 && c.e.empty(); --reach) {
       ga::Leg leg{ga::LegKind::triaxial, d.eps_z[reach - 1]};
@@ -630,7 +676,7 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
   p.relative_rms_error = rms(fitted);
   p.peak_axial_stress_dem = d.peak_stress;
   const ga::TriaxialSummary t =
-      ga::triaxial_summary(ga::FjaerModel(p.fit.parameters, dynamic), d.confining, 0.05);
+      ga::triaxial_summary(ga::FjaerModel(p.fit.parameters, predicting), d.confining, 0.05);
   p.peak_axial_stress_model = t.peak_found ? t.peak.sigma_z : kNaN;
   // The alternative a laboratory would also try: D set by q = 1 at the calibration test's peak
   // (its starting value), 1/P_0 and P_1 as fitted.

@@ -32,6 +32,9 @@
 //                    test's E_static (eq 17) up to its peak: RMS(E_model − E_DEM) / max E_DEM;
 //                    stages past the model's collapse (its σ_z → 0 when it peaks much earlier)
 //                    count with E_model = 0
+//   fjaer_prediction_error_own_moduli
+//                    the same calibration; the prediction runs on the predicted test's own
+//                    E_d(σ_z), ν_d(σ_z) from its probed stages up to its peak
 //   fjaer_hydrostatic_fit
 //                    one hydrostatic case (cross-check 5): Fjær's model with the case's dynamic
 //                    moduli and 1/P_0, P_1 fitted on its (ε_z, ε_h) against σ_m (D at its
@@ -65,12 +68,19 @@ inline const std::vector<std::string> kComparisonMeasures{"ratio",
                                                           "mohr_coulomb_friction_angle_deg",
                                                           "mohr_coulomb_cohesion_MPa",
                                                           "fjaer_hydrostatic_fit",
-                                                          "fjaer_prediction_error"};
+                                                          "fjaer_prediction_error",
+                                                          "fjaer_prediction_error_own_moduli"};
 
 struct ComparisonSpec {
   std::string id, measure, quantity, column, at_equal, detail;
+  // ratio_at_equal with `relative_to` (another column): (R(column) − 1)/(R(relative_to) − 1), how
+  // much more or less one column differs between the cases than the other (¶78: Vp against Vs).
+  std::string relative_to;
   CheckCategory category;
   std::vector<std::string> cases;
+  // The reading it runs under (verification/readings.hpp; "" if none) and, for a seed ensemble's
+  // member k, ".member<k>": the suffix of its curves' file comparisons/<id><suffix>.csv.
+  std::string reading, member;
   Check::Kind kind = Check::Kind::at_least;
   double expected = 0.0, tolerance = 0.0;
 };
@@ -138,8 +148,12 @@ struct FjaerHydrostaticFit {
 };
 FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic);
 
-FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
-                                            const StressPathResult& calibration,
-                                            const StressPathResult& target);
+// The dynamic moduli the prediction runs on: the hydrostatic test's E_d(σ_m), ν_d(σ_m) (those
+// the model was calibrated with), or the predicted test's own, E_d(σ_z), ν_d(σ_z) of its probed
+// stages up to its peak (issue 20: the model fed what the test itself measures).
+enum class PredictionModuli { hydrostatic, own };
+FjaerPrediction predict_triaxial_with_fjaer(
+    const StressPathResult& hydrostatic, const StressPathResult& calibration,
+    const StressPathResult& target, PredictionModuli moduli = PredictionModuli::hydrostatic);
 
 }  // namespace grainwave::verification

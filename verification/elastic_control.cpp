@@ -13,6 +13,7 @@ namespace grainwave::verification {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kUnloadingGapClosed = "unloading_gap_closed";
 
 // A static modulus and the dynamic one it is compared with (the paper's pairs).
 struct RatioPair {
@@ -91,6 +92,43 @@ StageTable control_ratios(const StageTable& case_stages, const StageTable& contr
   return out;
 }
 
+namespace {
+// Fjær's rule (¶18) against the elastic floor: on an unloading branch the static/dynamic ratio
+// r rises from its virgin value r_v towards the control's r_c (what the measurement gives with
+// no plasticity at all); the fraction of that gap closed, (r − r_v)/(r_c − r_v), averaged over
+// the unloading stages (ε_z below the previous stage's). The pair is K, E or H, whichever the
+// stage has (as for unloading_stiffening).
+double unloading_gap_closed(const StageTable& ratios, const StageTable& case_stages) {
+  const auto ez = case_stages.column(columns::kEpsZ);
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> pairs;
+  for (const char* p : {"k", "e", "h"})
+    pairs.emplace_back(ratios.column(std::string(p) + "_ratio"),
+                       ratios.column(std::string(p) + "_ratio_control"));
+  auto pick = [&](std::size_t i) -> std::pair<double, double> {
+    for (const auto& [raw, floor] : pairs)
+      if (std::isfinite(raw[i]) && std::isfinite(floor[i])) return {raw[i], floor[i]};
+    return {kNaN, kNaN};
+  };
+  double virgin = kNaN, sum = 0.0, max_strain = -1e300;
+  int n = 0;
+  bool unloaded = false;
+  for (std::size_t i = 0; i < ez.size(); ++i) {
+    const bool unloads = i > 0 && ez[i] < ez[i - 1];
+    const bool is_virgin = ez[i] >= max_strain;
+    max_strain = std::max(max_strain, ez[i]);
+    unloaded = unloaded || unloads;
+    const auto [r, floor] = pick(i);
+    if (!std::isfinite(r)) continue;
+    if (!unloaded && is_virgin) virgin = r;
+    if (unloads && std::isfinite(virgin)) {
+      sum += finite_ratio(r - virgin, floor - virgin);
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : kNaN;
+}
+}  // namespace
+
 std::map<std::string, double> control_ratio_measurements(const StageTable& ratios,
                                                          const StageTable& case_stages) {
   std::map<std::string, double> m;
@@ -116,6 +154,7 @@ std::map<std::string, double> control_ratio_measurements(const StageTable& ratio
       m[std::string(p.name) + "_ratio" + kinds[k] + "_start"] = start[k];
     }
   }
+  m[kUnloadingGapClosed] = unloading_gap_closed(ratios, case_stages);
   return m;
 }
 
@@ -125,6 +164,7 @@ std::vector<std::string> control_ratio_quantities() {
     for (const char* kind : {"", "_control", "_normalised"})
       for (const char* at : {"_mean", "_start"})
         names.push_back(std::string(p.name) + "_ratio" + kind + at);
+  names.emplace_back(kUnloadingGapClosed);
   return names;
 }
 

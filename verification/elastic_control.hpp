@@ -36,7 +36,9 @@ StageTable control_ratios(const StageTable& case_stages, const StageTable& contr
 // From a ratios table: per pair, the mean over the stages that have all three values and the
 // values at the first such stage of the last segment's stages (raw, control, normalised):
 // k_ratio_mean, k_ratio_control_mean, k_ratio_normalised_mean, e_ratio_start, ... (NaN where
-// no stage has them).
+// no stage has them); and unloading_gap_closed, the mean over unloading stages of the fraction
+// (r − r_v)/(r_c − r_v) of the gap between the virgin ratio r_v and the control's r_c that the
+// case's ratio r closes (Fjær's rule, ¶18: 1).
 std::map<std::string, double> control_ratio_measurements(const StageTable& ratios,
                                                          const StageTable& case_stages);
 

@@ -9,11 +9,16 @@
 //   E50_GPa, E50_slow_GPa, e50_change   likewise for E_50 (tangent at 50 % of the peak
 //                            differential stress)
 //   stress_at_strain_change  largest |σ_z − σ_z,slow| at the strains of the stages of the last
-//                            segment up to the peak (the slow run's record interpolated in ε_z),
-//                            over the slow run's peak
-//   stress_at_strain_change_post_peak  the same over the stages past the peak, where a small
-//                            specimen's stress follows the timing of discrete crack avalanches:
-//                            reported beside the pre-peak figure rather than mixed into it
+//                            segment up to its first softening (the slow run's record
+//                            interpolated in ε_z), over the slow run's peak. The first softening:
+//                            the last stage before the first whose σ_z is below its
+//                            predecessor's, in either run, or the peak if earlier. A small
+//                            specimen's stress drops in discrete crack avalanches from there on,
+//                            often before its largest stress, and their timing is one sample of
+//                            a chaotic process, not a rate effect
+//   stress_at_strain_change_to_peak  the same up to the peak (avalanches before it included)
+//   stress_at_strain_change_post_peak  the same over the stages past the peak: both reported
+//                            beside the hardening figure rather than mixed into it
 //   inertial_number, inertial_number_slow   of the last segment (ρ the scaled density when
 //                            density scaling is on: what the dynamics see)
 //   strain_rate_per_s, strain_rate_slow_per_s, path_seconds (both runs)
@@ -29,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
@@ -70,6 +76,21 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
   if (k == 0 || xs[k] == x) return ys[k];
   const double t = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
   return ys[k - 1] + t * (ys[k] - ys[k - 1]);
+}
+
+// ε_z of the last stage of `segment` before the first whose σ_z is below its predecessor's
+// (+inf if none): where the stress starts to drop in crack avalanches.
+double first_softening_strain(const std::filesystem::path& dir, int segment) {
+  namespace c = columns;
+  const StageTable t = StageTable::read(dir / "stages.csv");
+  const auto seg = t.column("segment"), ez = t.column(c::kEpsZ), sz = t.column(c::kSigmaZ);
+  std::optional<std::size_t> previous;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (seg[i] != segment) continue;
+    if (previous && sz[i] < sz[*previous]) return ez[*previous];
+    previous = i;
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
 // The largest |σ_z(fast) − σ_z(slow)| over the fast run's stages of the last segment with ε_z in
@@ -116,6 +137,7 @@ CaseKind rate_check_case_kind() {
                      "E50_slow_GPa",
                      "e50_change",
                      "stress_at_strain_change",
+                     "stress_at_strain_change_to_peak",
                      "stress_at_strain_change_post_peak",
                      "inertial_number",
                      "inertial_number_slow",
@@ -191,7 +213,13 @@ CaseKind rate_check_case_kind() {
           last_segment > 0 ? number(fast["segments"][last_segment - 1]["end_strain"], 2) : 0.0;
       const double peak_strain = origin + number(a, "peak_axial_strain");
       const double inf = std::numeric_limits<double>::infinity();
+      const double softening =
+          std::min({peak_strain, first_softening_strain(fast_dir, last_segment),
+                    first_softening_strain(slow_dir, last_segment)});
       m["stress_at_strain_change"] =
+          largest_stage_stress_difference(fast_dir, slow_dir, last_segment, -inf, softening) /
+          m["peak_axial_stress_slow_MPa"];
+      m["stress_at_strain_change_to_peak"] =
           largest_stage_stress_difference(fast_dir, slow_dir, last_segment, -inf, peak_strain) /
           m["peak_axial_stress_slow_MPa"];
       m["stress_at_strain_change_post_peak"] =

@@ -157,6 +157,7 @@ nlohmann::json to_json(const Check& c) {
           {"gating", c.gating},
           {"category", c.category},
           {"paragraph", c.paragraph},
+          {"reading", c.reading},
           {"deviation", c.deviation_reason.empty()
                             ? nlohmann::json(nullptr)
                             : nlohmann::json{{"reason", c.deviation_reason},
@@ -179,6 +180,7 @@ Check check_from_json(const nlohmann::json& j) {
     c.gating = j.value("gating", true);
     c.category = j.value("category", "software");
     c.paragraph = j.value("paragraph", "");
+    c.reading = j.value("reading", "");
     if (j.contains("deviation") && !j.at("deviation").is_null()) {
       c.deviation_reason = j.at("deviation").at("reason").get<std::string>();
       c.deviation_evidence = j.at("deviation").at("evidence").get<std::string>();

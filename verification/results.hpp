@@ -30,6 +30,9 @@ struct Check {
   // What it tests (verification/check_category.hpp): paper, calibration, software, diagnostic;
   // for paper, the paragraph ("[74]"). Diagnostic checks are not gating.
   std::string category = "software", paragraph = "";
+  // The [I] reading (suite `readings:`, verification/readings.hpp) the check was run under; "" if
+  // the suite has none. Its id is then "<check>@<reading>".
+  std::string reading = "";
   // A declared deviation (check_category.hpp): its reason and evidence; "" for other checks.
   std::string deviation_reason = "", deviation_evidence = "";
   // Whether a failure of this check fails the run: gating and not a declared deviation.

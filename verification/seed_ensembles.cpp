@@ -70,6 +70,7 @@ std::vector<ComparisonSpec> ensemble_comparisons(const std::vector<ComparisonSpe
     // Member k of every seeded case together (each case has `seeds` members, in seed order).
     for (int k = 0; k < expanded.seeds; ++k) {
       ComparisonSpec m = spec;
+      m.member = ".member" + std::to_string(k + 1);
       for (std::string& c : m.cases)
         if (const auto it = members.find(c); it != members.end()) c = it->second.at(k);
       out.push_back(std::move(m));

@@ -48,6 +48,7 @@
 //   picks,
 //                                    left out of every quantity above)
 //   probe_seconds_mean, path_seconds
+//   and the quantities of verification/observations.hpp
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -63,6 +64,7 @@
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/elastic_control.hpp"
+#include "verification/observations.hpp"
 #include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
 #include "verification/stage_columns.hpp"
@@ -301,6 +303,7 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
       }
   }
   measure_uniaxial_and_cycles(t, rows, m);
+  for (const auto& [name, value] : observation_measurements(t, summary)) m[name] = value;
   m["probe_seconds_mean"] = summary["probes"]["count"].get<int>() > 0
                                 ? summary["probes"]["wall_seconds_mean"].get<double>()
                                 : kNaN;
@@ -462,6 +465,7 @@ CaseKind stress_path_case_kind() {
                      "path_seconds",
                      "plates_over_interior_volumetric_strain",
                      "uniaxial_lateral_over_axial"};
+  for (const std::string& q : observation_quantities()) kind.quantities.push_back(q);
   for (const std::string& q : control_ratio_quantities()) kind.quantities.push_back(q);
   kind.quantities.push_back("elastic_control_failed");
   kind.expected_seconds = 60.0;
@@ -477,6 +481,7 @@ CaseKind stress_path_case_kind() {
       const StageTable stages = StageTable::read(ctx.out_dir / "stages.csv");
       Measurements m = stress_path_measurements(stages, summary);
       for (const auto& [name, value] : boundary_measurements(stages, spec)) m[name] = value;
+      for (const auto& [name, value] : slice_measurements(ctx.out_dir)) m[name] = value;
       if (spec.control == CaseSpec::Control::elastic) {
         for (const auto& [name, value] : run_elastic_control_in_suite(spec, stages, ctx))
           m[name] = value;

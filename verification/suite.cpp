@@ -24,6 +24,7 @@
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
+#include "verification/readings.hpp"
 
 namespace grainwave::verification {
 
@@ -195,8 +196,14 @@ Suite parse_suite(const ConfigSection& root) {
   std::map<std::string, std::string> kinds;
   for (const SuiteCase& sc : suite.cases) kinds[sc.name] = sc.kind;
   suite.comparisons = parse_comparisons(root, kinds);
+  suite.readings = parse_readings(root);
   root.reject_unknown_keys();
+  expand_readings(suite);
   return suite;
+}
+
+SuiteCase parse_suite_case(const std::string& yaml, const std::string& origin) {
+  return parse_case(ConfigSection::load_string(yaml, origin), sorted_kind_names(), nullptr);
 }
 
 Suite expand_seed_ensembles(const Suite& suite, int seeds) {
@@ -204,7 +211,6 @@ Suite expand_seed_ensembles(const Suite& suite, int seeds) {
   Suite out = suite;
   out.seeds = seeds;
   out.cases.clear();
-  const std::vector<std::string> kind_names = sorted_kind_names();
   for (const SuiteCase& sc : suite.cases) {
     const YAML::Node base = YAML::Load(sc.config_text);
     const std::optional<YAML::Node> specimen = generated_specimen(base);
@@ -220,11 +226,11 @@ Suite expand_seed_ensembles(const Suite& suite, int seeds) {
       member["name"] = sc.name + ".seed" + std::to_string(seed);
       YAML::Node member_specimen = *generated_specimen(member);
       member_specimen["seed"] = seed;
-      const ConfigSection section =
-          ConfigSection::load_string(YAML::Dump(member), suite.source + " (" + sc.name + ", seed " +
+      SuiteCase m = parse_suite_case(YAML::Dump(member), suite.source + " (" + sc.name + ", seed " +
                                                              std::to_string(seed) + ")");
-      SuiteCase m = parse_case(section, kind_names, nullptr);
       m.ensemble_of = sc.name;
+      m.reading = sc.reading;
+      for (std::size_t i = 0; i < m.checks.size(); ++i) m.checks[i].id = sc.checks[i].id;
       out.cases.push_back(std::move(m));
     }
   }
@@ -406,6 +412,7 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
       c.tolerance = spec.tolerance;
       c.detail = r.completed ? spec.detail : spec.detail + " (case failed: " + r.error + ")";
       spec.category.apply_to(c);
+      c.reading = sc.reading;
       if (r.completed && sc.note) {
         const std::string note = sc.note(spec.quantity, r.measurements);
         if (!note.empty()) c.detail += " [" + note + "]";
@@ -421,6 +428,7 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
     result.checks.push_back(std::move(c));
   if (suite.seeds > 1) result.checks = decide_on_ensembles(result.checks, suite);
   write_checks(options.out_dir / "checks.json", result.checks);
+  write_readings_table(options.out_dir / "interpretations.csv", result.checks, suite.readings);
 
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();

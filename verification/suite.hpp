@@ -18,6 +18,8 @@
 //           ensemble: mean                     # with seeds > 1: mean | interval must pass
 //           detail: one sentence saying what it means
 //   seeds: 1                                 # specimens per generated-specimen case
+//   readings: [{name, detail, set}]          # every case and comparison once per reading
+//                                            # (verification/readings.hpp)
 //   comparisons: [...]                       # checks across cases (cross_case_checks.hpp)
 //
 // Everything is validated before anything runs (unknown keys, bad units, impossible values,
@@ -131,6 +133,15 @@ struct SuiteCase {
   std::string config_text;  // the case's YAML, for its hash (resume)
   // A member of a seed ensemble: the case it was made from ("" if none).
   std::string ensemble_of;
+  // The reading it runs under (`readings:`, verification/readings.hpp; "" if none).
+  std::string reading;
+};
+
+// An [I] reading of the paper (issue 20's interpretation study): a name, what it means, and the
+// case keys it sets (`set:`, merged into every case's `case:` section; readings.hpp).
+struct Reading {
+  std::string name, detail;
+  std::string set_yaml;  // the `set` map as YAML ("" for the reading that changes nothing)
 };
 
 struct Suite {
@@ -139,6 +150,8 @@ struct Suite {
   int seeds = 1;
   std::vector<SuiteCase> cases;
   std::vector<ComparisonSpec> comparisons;  // checks across cases (cross_case_checks.hpp)
+  // The suite's readings; with any, `cases` and `comparisons` hold one copy per reading.
+  std::vector<Reading> readings;
 };
 
 // Seed ensembles (issue 20): with seeds N > 1, every case with a generated specimen runs on N
@@ -153,6 +166,10 @@ std::vector<Check> decide_on_ensembles(const std::vector<Check>& checks, const S
 // The comparisons of an expanded suite: one per member index where a compared case is seeded.
 std::vector<ComparisonSpec> ensemble_comparisons(const std::vector<ComparisonSpec>& comparisons,
                                                  const Suite& expanded);
+
+// One case of a suite from its YAML (a copy made by a seed ensemble or a reading); `origin`
+// names it in errors ("paper.yaml (triaxial-2MPa, seed 2)"). Throws ConfigError.
+SuiteCase parse_suite_case(const std::string& yaml, const std::string& origin);
 
 // Parses and validates a suite. Throws ConfigError naming file, line and key.
 Suite parse_suite(const ConfigSection& root);

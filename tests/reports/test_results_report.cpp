@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "reports/results_report.hpp"
@@ -229,4 +230,36 @@ TEST(ResultsReport, DeviationsOpenTheReportAndDiagnosticsStandApart) {
       << md;
   EXPECT_NE(md.find("Diagnostics (reported, not gating)"), std::string::npos) << md;
   EXPECT_NE(md.find("| a.diag | a | q | 0.1 |"), std::string::npos) << md;
+}
+
+// A suite with readings (verification/readings.hpp): one table, a row per check and a column per
+// reading, the ensemble's value standing for its members.
+TEST(ResultsReport, InterpretationsTableHasACheckPerRowAndAReadingPerColumn) {
+  const fs::path dir = fresh("results_interpretations");
+  std::ofstream(dir / "manifest.json") << R"({"suite": "interpretations"})";
+  auto check = [](const std::string& reading, double measured) {
+    gv::Check c{"t.onset@" + reading,
+                "t." + reading,
+                "q",
+                measured,
+                1.0,
+                gv::Check::Kind::at_least,
+                0.0,
+                "d"};
+    c.category = "paper";
+    c.paragraph = "[74]";
+    c.reading = reading;
+    return c;
+  };
+  gv::Check member = check("akb-30", 0.2);
+  member.gating = false;  // an ensemble's member: the ensemble check below stands for it
+  gv::Check ensemble = check("akb-30", 1.4);
+  ensemble.ensemble = std::make_shared<const gv::Check::Ensemble>();
+  gv::write_checks(dir / "checks.json", {check("default", 0.5), member, ensemble});
+  const gr::ReportSummary r = gr::render_results_report(dir);
+  const std::string md = read_text(r.markdown);
+  ASSERT_NE(md.find("## Interpretations"), std::string::npos) << md;
+  EXPECT_NE(md.find("| check | tests | expected | default | akb-30 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| t.onset | paper [74] | ≥ 1 | 0.5 FAIL | 1.4 pass |"), std::string::npos)
+      << md;
 }

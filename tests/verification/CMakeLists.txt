@@ -45,6 +45,8 @@ grainwave_test(FILE test_key_reference.cpp LABELS unit LIBS grainwave::verificat
 target_compile_definitions(verification_test_key_reference PRIVATE
   GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 grainwave_test(FILE test_seed_ensembles.cpp LABELS verification LIBS grainwave::verification)
+grainwave_test(FILE test_readings.cpp LABELS verification LIBS grainwave::verification)
+grainwave_test(FILE test_observations.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_cited_documents.cpp LABELS unit LIBS grainwave::verification)
 target_compile_definitions(verification_test_cited_documents PRIVATE
   GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

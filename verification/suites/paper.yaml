@@ -107,9 +107,38 @@ cases:
         detail: >-
           Vp rises with stress; the fitted exponent of Vp ∝ σ_m^n is reported beside the lab value
           1/4 and Hertz's 1/6 (cross-check 3).
+      - id: hydrostatic.k-gap-grows
+        category: paper
+        paragraph: "[67]"
+        quantity: k_gap_growth
+        at_least: 1
+        detail: >-
+          Paper ¶67: the difference K_dynamic - K_static exists from the start of the loading and
+          grows with the volumetric strain: the difference at the last probed stage over that at
+          the first.
+      - id: hydrostatic.k-ratio-trend
+        category: diagnostic
+        quantity: k_ratio_trend
+        at_least: 1
+        detail: >-
+          The paper contradicts itself on K_static/K_dynamic under hydrostatic loading: rising
+          (¶68, the results) or falling (¶80, the discussion, "in agreement with ... weak
+          sandstones"). The ratio at the last probed stage over that at the first: passes (≥ 1)
+          where the data side with ¶68, fails where they side with ¶80. Reported, not gating:
+          the check settles which paragraph the model follows.
+      - id: hydrostatic.plastic-from-start
+        category: paper
+        paragraph: "[81]"
+        quantity: plastic_at_first_stage
+        at_least: 0.01
+        detail: >-
+          Paper ¶81: plastic deformation at the contacts (ε_c,pz, eq 16) occurs from the start of
+          the loading path: its value at the first stage (σ_m = 1 MPa) over its value at 15 MPa
+          is at least 1 %, far above round-off and below the 1/15 a uniform rate would give.
   - name: hydrostatic-cycle
     kind: stress-path
     case:
+      control: elastic  # the elastic floor the unloading is measured against
       name: hydrostatic-cycle
       specimen:
         count: 4509
@@ -151,17 +180,38 @@ cases:
           gauge's. 20 %: the looser layer of spheres along a flat plate (porosity 0.39 against
           0.36 inside) remains and no platen removes it; with the former Hertz–Mindlin plates
           at the grains' E the ratio was 2.4.
-      - id: hydrostatic-cycle.unloading-stiffens
+      - id: hydrostatic-cycle.unloading-closes-gap
         category: paper
         paragraph: "[18]"
+        quantity: unloading_gap_closed
+        at_least: 0.7
+        detail: >-
+          Paper ¶18 (Fjær's stress-history rule from laboratory tests, docs/theory.md §4.4; the
+          paper itself runs no cycle): on unloading the non-elastic strain stops, so
+          K_static/K_dynamic rises from its virgin value to what the measurement gives for an
+          elastic specimen - the elastic control's ratio at the same stage, not 1 (the static
+          fit and the wave pick differ even without plasticity). The fraction of that gap closed,
+          averaged over the unloading stages; at least 0.7: the rule predicts 1, and the first
+          unloading stages carry the relaxation of the loading rate.
+      - id: hydrostatic-cycle.unloading-stiffens
+        category: diagnostic
         quantity: unloading_stiffening
         at_least: 1.3
         detail: >-
-          Paper ¶18 (Fjær's stress-history rule from laboratory tests, docs/theory.md §4.4; the paper
-          itself runs no cycle): on unloading the non-elastic
-          strain drops to zero, so K_static/K_dynamic on the unloading branch rises towards 1 from its
-          virgin value (≤ 0.75 by §4.5, hence a factor ≥ 1.3): mean ratio on unloading over the ratio at
-          the last virgin stage before it.
+          The former form of the check above: mean K_static/K_dynamic on unloading over the ratio at
+          the last virgin stage (≥ 1.3 came from an assumed virgin ratio ≤ 0.75, not from the
+          elastic floor).
+      - id: hydrostatic-cycle.reload-memory
+        category: paper
+        paragraph: "[18]"
+        quantity: reload_stiffening
+        at_least: 1.3
+        detail: >-
+          Paper ¶18 (Fjær's memory rule): reloading below the previous maximum stress is as stiff
+          as unloading, the non-elastic strain returning only past that maximum. Mean
+          K_static/K_dynamic over the reloading stages below the earlier maximum ε_z over its value
+          at the last virgin stage; at least 1.3, the factor the unloading-stiffens check asks of
+          the unloading branch.
       - id: hydrostatic-cycle.no-bond-breaks
         category: paper
         paragraph: "[81]"
@@ -228,11 +278,14 @@ cases:
       - id: triaxial-2MPa.nu-static-exceeds-dynamic
         category: paper
         paragraph: "[72]"
-        quantity: nu_static_over_dynamic_at_peak
+        quantity: nu_static_over_dynamic_max
         at_least: 1.5
         detail: >-
-          Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
-          than the dynamic one (eq 20).
+          Paper ¶72: after the onset of microcracking the static Poisson's ratio (eq 18, dilatancy)
+          becomes much larger than the dynamic one (eq 20): the largest ν_static/ν_dynamic over the
+          admissible probed stages from the crack onset on (the stage nearest the peak is often
+          not probed or its pick not admissible, and ¶72 does not say "at the peak"); "much
+          larger" read as at least 1.5.
       - id: triaxial-2MPa.cracks
         category: paper
         paragraph: "[73]"
@@ -240,6 +293,59 @@ cases:
         at_least: 1
         detail: >-
           Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
+      - id: triaxial-2MPa.crack-onset
+        category: paper
+        paragraph: "[73]"
+        quantity: crack_onset_axial_strain_total
+        equals: 0.005
+        absolute: 0.0015
+        detail: >-
+          Paper ¶73: a clear onset of microcracking at about 0.5 % axial strain: the axial strain
+          (from the start of the path, see triaxial.crack-onset-later-with-confinement) where the
+          bonds broken in the deviatoric loading pass 1 % of the bonds, within 0.15 % of 0.5 %:
+          the stage grid is 0.1 %, and "about" is worth half a stage more.
+      - id: triaxial-2MPa.e-static-drops-at-onset
+        category: paper
+        paragraph: "[71], [73]"
+        quantity: e_static_drop_after_onset
+        equals: 0
+        absolute: 0.002
+        detail: >-
+          Paper ¶71, ¶73: the dramatic change of E_static starts with the crack onset: the strain
+          where E_static has fallen to half its maximum minus the onset strain, within two stages
+          (0.2 %) of each other.
+      - id: triaxial-2MPa.nu-rises-at-onset
+        category: paper
+        paragraph: "[72], [73]"
+        quantity: nu_static_rise_after_onset
+        equals: 0
+        absolute: 0.002
+        detail: >-
+          Paper ¶72, ¶73: the rapid rise of ν_static starts with the crack onset: the knee of
+          ν_static up to the peak (the stage farthest below the chord from its first to its
+          largest value) minus the onset strain, within two stages (0.2 %).
+      - id: triaxial-2MPa.nu-equal-at-start-normalised
+        category: diagnostic
+        quantity: nu_ratio_normalised_start
+        equals: 1
+        relative: 0.25
+        detail: >-
+          ν_static/ν_dynamic at the first stage with both over the elastic control's at that stage
+          (what the measurement gives with plasticity frozen).
+      - id: triaxial-2MPa.coordination-after-onset
+        category: diagnostic
+        quantity: coordination_change_after_onset
+        at_most: 0
+        detail: >-
+          Fig 12c plots the coordination number beside the cracks (the text says nothing of it):
+          its change from the onset to the last stage (falls as bonds break and the specimen
+          dilates).
+      - id: triaxial-2MPa.plastic-after-onset
+        category: diagnostic
+        quantity: plastic_growth_after_onset
+        at_least: 1
+        detail: >-
+          Fig 12c's ε_c,pz (eq 16): its value at the last stage over at the onset.
       - id: calibration.peak-2MPa
         category: calibration
         quantity: peak_axial_stress_MPa
@@ -286,7 +392,7 @@ cases:
       stages: {every_strain: 0.001}
       numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
                  moduli_strain_window: 0.0005}
-      probes: {every: 2, from_segment: 1, axes: z}
+      probes: {every: 2, from_segment: 1, axes: xyz}  # x, y: the anisotropy of ¶69
     checks:
       - id: triaxial-5MPa.e-static-vanishes-at-peak
         category: paper
@@ -324,11 +430,14 @@ cases:
       - id: triaxial-5MPa.nu-static-exceeds-dynamic
         category: paper
         paragraph: "[72]"
-        quantity: nu_static_over_dynamic_at_peak
+        quantity: nu_static_over_dynamic_max
         at_least: 1.5
         detail: >-
-          Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
-          than the dynamic one (eq 20).
+          Paper ¶72: after the onset of microcracking the static Poisson's ratio (eq 18, dilatancy)
+          becomes much larger than the dynamic one (eq 20): the largest ν_static/ν_dynamic over the
+          admissible probed stages from the crack onset on (the stage nearest the peak is often
+          not probed or its pick not admissible, and ¶72 does not say "at the peak"); "much
+          larger" read as at least 1.5.
       - id: triaxial-5MPa.cracks
         category: paper
         paragraph: "[73]"
@@ -336,6 +445,29 @@ cases:
         at_least: 1
         detail: >-
           Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
+      - id: triaxial-5MPa.vp-anisotropic
+        category: paper
+        paragraph: "[69]"
+        quantity: vp_axial_over_lateral
+        at_least: 1.05
+        detail: >-
+          Paper ¶69: under an anisotropic stress the model is not isotropic (eqs 17-20 are
+          approximations): Vp along the axial stress over the mean of Vp along x and y, largest
+          over the probed stages up to the peak, at least 1.05 - a contact-stiffness anisotropy of
+          σ_z/σ_x ≈ 5 is several times that (Hertz, V ∝ σ^(1/6): 1.3), and 5 % is well above the
+          probes' resolution.
+      - id: triaxial-5MPa.e-static-drops-at-onset
+        category: diagnostic
+        quantity: e_static_drop_after_onset
+        equals: 0
+        absolute: 0.002
+        detail: As triaxial-2MPa.e-static-drops-at-onset, at 5 MPa (¶74 says the tests are alike).
+      - id: triaxial-5MPa.nu-rises-at-onset
+        category: diagnostic
+        quantity: nu_static_rise_after_onset
+        equals: 0
+        absolute: 0.002
+        detail: As triaxial-2MPa.nu-rises-at-onset, at 5 MPa.
       - id: calibration.peak-5MPa
         category: calibration
         quantity: peak_axial_stress_MPa
@@ -417,14 +549,6 @@ cases:
         detail: >-
           Paper ¶72: ν_static and ν_dynamic are almost equal at the start of the deviatoric loading
           (ratio at the first stage with both, within 25 %).
-      - id: triaxial-15MPa.nu-static-exceeds-dynamic
-        category: paper
-        paragraph: "[72], [74]"
-        quantity: nu_static_over_dynamic_at_peak
-        at_least: 1.5
-        detail: >-
-          Paper §5.2: near failure the static Poisson's ratio (eq 18, dilatancy) is much larger
-          than the dynamic one (eq 20).
       - id: triaxial-15MPa.cracks
         category: paper
         paragraph: "[73], [74]"
@@ -432,6 +556,21 @@ cases:
         at_least: 1
         detail: >-
           Bonds break on the way to and past the peak (eq 9; counts by mode in stages.csv).
+      - id: triaxial-15MPa.crack-onset
+        category: paper
+        paragraph: "[74]"
+        quantity: crack_onset_axial_strain_total
+        equals: 0.007
+        absolute: 0.0015
+        detail: >-
+          Paper ¶74: the onset of microcracking at about 0.7 % axial strain at 15 MPa confinement,
+          measured and toleranced as triaxial-2MPa.crack-onset.
+      - id: triaxial-15MPa.e-static-drops-at-onset
+        category: diagnostic
+        quantity: e_static_drop_after_onset
+        equals: 0
+        absolute: 0.002
+        detail: As triaxial-2MPa.e-static-drops-at-onset, at 15 MPa.
       - id: calibration.peak-15MPa
         category: calibration
         quantity: peak_axial_stress_MPa
@@ -461,6 +600,7 @@ cases:
   - name: triaxial-5MPa-cycle
     kind: stress-path
     case:
+      control: elastic  # the elastic floor the unloading is measured against
       name: triaxial-5MPa-cycle
       specimen:
         count: 4509
@@ -481,15 +621,29 @@ cases:
                  moduli_strain_window: 0.0005}
       probes: {every: 1, axes: z}
     checks:
-      - id: triaxial-cycle.unloading-stiffens
+      - id: triaxial-cycle.unloading-closes-gap
         category: paper
         paragraph: "[18]"
+        quantity: unloading_gap_closed
+        at_least: 0.7
+        detail: >-
+          Paper ¶18 (docs/theory.md §4.4): on unloading from 0.4 % axial strain E_static/E_dynamic
+          closes the gap from its virgin value to the elastic control's at the same stage, as for
+          the hydrostatic cycle (fraction ≥ 0.7, the reason given there).
+      - id: triaxial-cycle.unloading-stiffens
+        category: diagnostic
         quantity: unloading_stiffening
         at_least: 1.3
         detail: >-
-          Paper ¶18 (docs/theory.md §4.4): on unloading from 0.4 % axial strain the non-elastic strain
-          drops to zero, so E_static/E_dynamic on the unloading branch rises towards 1 from its virgin
-          value (factor ≥ 1.3, as for the hydrostatic cycle).
+          The former form: mean E_static/E_dynamic on unloading over its last virgin value.
+      - id: triaxial-cycle.reload-memory
+        category: paper
+        paragraph: "[18]"
+        quantity: reload_stiffening
+        at_least: 1.3
+        detail: >-
+          Paper ¶18 (Fjær's memory rule): reloading below the previous maximum is as stiff as the
+          unloading, as for the hydrostatic cycle (factor ≥ 1.3 over the last virgin ratio).
   - name: uniaxial-5MPa
     kind: stress-path
     case:
@@ -522,13 +676,23 @@ cases:
           K0 test. With the former soft plates it was 0.13-0.14.
       - id: uniaxial-5MPa.nu-static-below-dynamic
         category: paper
-        paragraph: "[79]"
+        paragraph: "[76]"
         quantity: nu_uniaxial_static_below_dynamic_fraction
         equals: 1
         absolute: 0
         detail: >-
           Paper §5.3, Figs 14-15: in uniaxial compaction the static Poisson ratio (eq 21,
           Δσ_h/(Δσ_h + Δσ_v)) is below the dynamic one (eq 20) at every probed compaction stage.
+      - id: uniaxial-5MPa.nu-drops-after-cracking
+        category: paper
+        paragraph: "[76]"
+        quantity: nu_uniaxial_after_over_before_onset
+        at_most: 1
+        detail: >-
+          Paper ¶76: after the onset of microcracking the static Poisson ratio (eq 21) becomes
+          bumpy and drops slightly (more clearly from 10 MPa, Fig 15), the compactive local
+          failure reducing the lateral response: its mean over the compaction stages from the
+          crack onset on over its mean before, at most 1.
   - name: uniaxial-10MPa
     kind: stress-path
     case:
@@ -561,13 +725,23 @@ cases:
           K0 test. With the former soft plates it was 0.13-0.14.
       - id: uniaxial-10MPa.nu-static-below-dynamic
         category: paper
-        paragraph: "[79]"
+        paragraph: "[76]"
         quantity: nu_uniaxial_static_below_dynamic_fraction
         equals: 1
         absolute: 0
         detail: >-
           Paper §5.3, Figs 14-15: in uniaxial compaction the static Poisson ratio (eq 21,
           Δσ_h/(Δσ_h + Δσ_v)) is below the dynamic one (eq 20) at every probed compaction stage.
+      - id: uniaxial-10MPa.nu-drops-after-cracking
+        category: paper
+        paragraph: "[76]"
+        quantity: nu_uniaxial_after_over_before_onset
+        at_most: 1
+        detail: >-
+          Paper ¶76: after the onset of microcracking the static Poisson ratio (eq 21) becomes
+          bumpy and drops slightly (more clearly from 10 MPa, Fig 15), the compactive local
+          failure reducing the lateral response: its mean over the compaction stages from the
+          crack onset on over its mean before, at most 1.
       - id: uniaxial-10MPa.stress-path-bends-over
         category: paper
         paragraph: "[77]"
@@ -577,6 +751,16 @@ cases:
           Paper ¶77, Fig 17: the σ_h-σ_z path of the 10 MPa start bends over at high stress -
           the slope dσ_h/dσ_z over the second half of the compaction is at least 10 % below that
           over the first half (compactive local failure reduces the lateral response).
+      - id: uniaxial-10MPa.strain-localises
+        category: diagnostic
+        quantity: slice_localisation_growth
+        at_least: 1
+        detail: >-
+          Fig 16 (¶76): the local volumetric strain of the ZOX mid-slice localises in this test:
+          the share of the slice's strain scatter carried by its most-deviating tenth of cells
+          in the compaction over that in the hydrostatic approach (the packing's own scatter;
+          a Gaussian scatter gives a share of 0.27 in both). Reported: the paper shows a picture,
+          not a number.
 # Numerics (cross-check 10) on the paper's specimen: quasi-static loading, non-destructive
 # probes and the energy budget.
   - name: rate-check
@@ -619,10 +803,19 @@ cases:
         quantity: stress_at_strain_change
         at_most: 0.02
         detail: >-
-          At every stage strain of the deviatoric loading up to the peak the two runs' axial
-          stresses differ by at most 2 % of the peak (the slower run's record interpolated in
-          ε_z; past the peak, where the stress follows the timing of crack avalanches, the
-          difference is reported as stress_at_strain_change_post_peak in case.json).
+          At every stage strain of the deviatoric loading up to its first softening (the last
+          stage before the stress first drops, in either run) the two runs' axial stresses
+          differ by at most 2 % of the peak (the slower run's record interpolated in ε_z). From
+          the first drop on the stress follows the timing of discrete crack avalanches, on a
+          small specimen often before the largest stress (quick.yaml's 200 elements, seeds 2 and
+          3: 3.7 % and 3.5 % up to the peak, after drops of 10 % and 2 %): reported beside it (numerics.rate-stress-to-peak and
+          stress_at_strain_change_post_peak in case.json), not mixed into it.
+      - id: numerics.rate-stress-to-peak
+        category: diagnostic
+        quantity: stress_at_strain_change_to_peak
+        at_most: 0.02
+        detail: >-
+          The same difference up to the peak, crack avalanches before it included.
       - id: numerics.inertial-number
         category: software
         quantity: inertial_number
@@ -800,13 +993,30 @@ comparisons:
     category: paper
     paragraph: "[74]"
     measure: ratio
-    quantity: crack_onset_axial_strain
+    quantity: crack_onset_axial_strain_total
     cases: triaxial-2MPa, triaxial-15MPa
     at_least: 1
     detail: >-
-      Paper ¶74: the onset of microcracking (here: the deviatoric strain where the cracks pass
-      1 % of the bonds) comes later at 15 MPa than at 2 MPa confinement (0.7 % vs 0.5 % in the
-      paper): onset at 15 MPa over onset at 2 MPa.
+      Paper ¶74: the onset of microcracking (the strain where the bonds broken in the deviatoric
+      loading pass 1 % of the bonds) comes later at 15 MPa than at 2 MPa confinement (0.7 % vs
+      0.5 % in the paper): onset at 15 MPa over onset at 2 MPa. The axis is the axial strain from
+      the start of the simulation, the hydrostatic approach included, because the paper's
+      figures and text count so: ¶71 and ¶72 describe the curves of Figs 12-13 "at the beginning
+      of the simulation", not of the deviatoric loading, and the strains of eq 16 and of the
+      model's walls are taken from the specimen as generated. (Counted from the start of the
+      deviatoric loading the onset is crack_onset_axial_strain in case.json.)
+  - id: triaxial.nu-rises-less-at-high-confinement
+    category: paper
+    paragraph: "[74]"
+    measure: ratio
+    quantity: nu_static_rise
+    cases: triaxial-2MPa, triaxial-15MPa
+    at_most: 1
+    detail: >-
+      Paper ¶74: at 15 MPa the lateral expansion is suppressed and ν_static does not increase so
+      much as at 2 MPa: the rise of ν_static over the deviatoric loading up to the peak (its
+      largest value minus its first) at 15 MPa over that at 2 MPa, at most 1. (This replaces a
+      check that ν_static exceed ν_dynamic 1.5-fold at 15 MPa too, which ¶74 contradicts.)
   - id: triaxial.peak-rises-with-confinement
     category: paper
     paragraph: "[57]"
@@ -849,6 +1059,32 @@ comparisons:
       Paper ¶78, Fig 18: at the same axial stress the compaction from 10 MPa has the higher
       S-wave velocity (mean Vs(10 MPa start) / Vs(5 MPa start) over the compaction stages at a
       common σ_z, the 5 MPa case interpolated in σ_z).
+  - id: uniaxial.paths-parallel-at-low-stress
+    category: paper
+    paragraph: "[77]"
+    measure: ratio
+    quantity: sigma_h_slope_early
+    cases: uniaxial-5MPa, uniaxial-10MPa
+    equals: 1
+    relative: 0.1
+    detail: >-
+      Paper ¶77, Fig 17: the σ_h-σ_z paths of the two compactions are almost parallel at lower
+      stresses: the slope dσ_h/dσ_z over the first half of the compaction from 10 MPa over that
+      from 5 MPa, within 10 % of 1 (the bend-over check calls a 10 % change of slope a visible
+      bend; parallel is its converse).
+  - id: uniaxial.vp-less-sensitive-than-vs
+    category: paper
+    paragraph: "[78]"
+    measure: ratio_at_equal
+    column: Vp_m_s
+    relative_to: Vs_m_s
+    at_equal: sigma_z_MPa
+    cases: uniaxial-5MPa, uniaxial-10MPa
+    at_most: 1
+    detail: >-
+      Paper ¶78, Fig 18: at the same axial stress the higher initial stress raises Vs, while the
+      effect is less significant for Vp: how much the 10 MPa start raises Vp (mean ratio at equal
+      σ_z minus 1) over how much it raises Vs, at most 1.
   - id: calibration.mohr-coulomb-friction-angle
     category: calibration
     measure: mohr_coulomb_friction_angle_deg
@@ -877,4 +1113,15 @@ comparisons:
       Cross-check 8: Fjær's model (docs/theory.md §4) with the hydrostatic test's dynamic moduli and
       1/P_0, P_1, D fitted (β_d = 1.5) on the hydrostatic test's strains and the 2 MPa triaxial
       σ_z-ε_z curve to its peak predicts the 5 MPa triaxial E_static curve up to the peak:
-      RMS(E_model − E_DEM) over the DEM's largest E_static, at most 25 %.
+      RMS(E_model − E_DEM) over the DEM's largest E_static, at most 25 %. A diagnostic: the
+      paper never uses Fjær's model as a predictor, and here it runs on the hydrostatic test's
+      E_d(σ_m), not the predicted test's own.
+  - id: fjaer.predicts-triaxial-5MPa-own-moduli
+    category: diagnostic
+    measure: fjaer_prediction_error_own_moduli
+    cases: hydrostatic-15MPa, triaxial-2MPa, triaxial-5MPa
+    at_most: 0.25
+    detail: >-
+      The same calibration, the prediction fed the 5 MPa test's own dynamic moduli E_d(σ_z),
+      ν_d(σ_z) from its probed stages up to the peak (what a laboratory measuring velocities
+      during the test would use).

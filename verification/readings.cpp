@@ -1,0 +1,151 @@
+#include "verification/readings.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "verification/atomic_file.hpp"
+
+namespace grainwave::verification {
+namespace {
+
+std::string reading_name_problem(const std::string& name) {
+  const bool safe =
+      !name.empty() && name.size() <= 40 && std::all_of(name.begin(), name.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_';
+      });
+  return safe ? "" : "'" + name + "': a reading's name has 1 to 40 letters, digits, '-' or '_'";
+}
+
+// A map of `set` lands on a map of the case: merged when both name the same thing (or neither
+// names one), replaced when it names another (another law: its keys would not fit).
+bool same_choice(const YAML::Node& target, const YAML::Node& value) {
+  const YAML::Node a = target["name"], b = value["name"];
+  return !b || (a && a.IsScalar() && b.IsScalar() && a.Scalar() == b.Scalar());
+}
+
+void merge_into(YAML::Node target, const YAML::Node& set) {
+  for (const auto& kv : set) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node value = kv.second;
+    const YAML::Node existing = static_cast<const YAML::Node&>(target)[key];
+    if (value.IsMap() && existing && existing.IsMap() && same_choice(existing, value))
+      merge_into(target[key], value);
+    else
+      target[key] = YAML::Clone(value);
+  }
+}
+
+// The case's YAML under a reading: renamed <case>.<reading>, the reading's keys merged in.
+std::string case_under_reading(const SuiteCase& sc, const Reading& r) {
+  YAML::Node c = YAML::Load(sc.config_text);
+  c["name"] = sc.name + "." + r.name;
+  if (!r.set_yaml.empty()) {
+    const YAML::Node set = YAML::Load(r.set_yaml);
+    const YAML::Node holder = static_cast<const YAML::Node&>(c)["case"];
+    if (holder && holder.IsMap())
+      merge_into(c["case"], set);
+    else
+      merge_into(c, set);
+  }
+  return YAML::Dump(c);
+}
+
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+}  // namespace
+
+std::vector<Reading> parse_readings(const ConfigSection& root) {
+  std::vector<Reading> out;
+  if (!root.has("readings")) return out;
+  std::set<std::string> seen;
+  for (const ConfigSection& c : root.sections("readings")) {
+    Reading r;
+    r.name = c.text("name");
+    if (const std::string problem = reading_name_problem(r.name); !problem.empty())
+      c.fail("name", problem);
+    if (!seen.insert(r.name).second) c.fail("name", "duplicate reading '" + r.name + "'");
+    r.detail = c.text("detail");
+    if (c.has("set")) {
+      if (!c.is_section("set")) c.fail("set", "a map of case keys, e.g. {law: {a_kbroken: 45000}}");
+      r.set_yaml = c.section("set").dump();
+    }
+    c.reject_unknown_keys();
+    out.push_back(std::move(r));
+  }
+  if (out.empty()) root.fail("readings", "give at least one reading, or leave the key out");
+  return out;
+}
+
+void expand_readings(Suite& suite) {
+  if (suite.readings.empty()) return;
+  std::vector<SuiteCase> cases;
+  std::vector<ComparisonSpec> comparisons;
+  for (const Reading& r : suite.readings) {
+    for (const SuiteCase& sc : suite.cases) {
+      SuiteCase m = parse_suite_case(case_under_reading(sc, r),
+                                     suite.source + " (" + sc.name + ", reading " + r.name + ")");
+      m.reading = r.name;
+      for (CheckSpec& check : m.checks) check.id += "@" + r.name;
+      cases.push_back(std::move(m));
+    }
+    for (const ComparisonSpec& spec : suite.comparisons) {
+      ComparisonSpec m = spec;
+      m.id += "@" + r.name;
+      m.reading = r.name;
+      for (std::string& c : m.cases) c += "." + r.name;
+      comparisons.push_back(std::move(m));
+    }
+  }
+  suite.cases = std::move(cases);
+  suite.comparisons = std::move(comparisons);
+}
+
+void write_readings_table(const std::filesystem::path& file, const std::vector<Check>& checks,
+                          const std::vector<Reading>& readings) {
+  if (readings.empty()) return;
+  // (check, reading) → the check standing for it: the ensemble's, else the only one.
+  std::vector<std::string> order;
+  std::map<std::string, std::map<std::string, const Check*>> cell;
+  for (const Check& c : checks) {
+    if (c.reading.empty()) continue;
+    const std::string base = c.id.substr(0, c.id.rfind('@'));
+    if (!cell.count(base)) order.push_back(base);
+    const Check*& slot = cell[base][c.reading];
+    if (!slot || (c.ensemble && !slot->ensemble)) slot = &c;
+  }
+  std::string text = "check,category,paragraph,expected";
+  for (const Reading& r : readings) text += "," + r.name + "," + r.name + "_verdict";
+  text += "\n";
+  for (const std::string& base : order) {
+    const Check* any = cell[base].begin()->second;
+    text += fmt::format("{},{},{},{}", csv_cell(base), any->category, csv_cell(any->paragraph),
+                        csv_cell(any->expectation()));
+    for (const Reading& r : readings) {
+      const auto at = cell[base].find(r.name);
+      if (at == cell[base].end()) {
+        text += ",,";
+        continue;
+      }
+      const Check& c = *at->second;
+      text += fmt::format(
+          ",{},{}", std::isfinite(c.measured) ? fmt::format("{:.6g}", c.measured) : std::string(),
+          c.pass() ? "pass" : "fail");
+    }
+    text += "\n";
+  }
+  write_file_atomically(file, text);
+}
+
+}  // namespace grainwave::verification
