@@ -25,6 +25,7 @@
 //   mass_scaling_fraction      each term over W (which terms the check exercised)
 //   cracks                     bond failures over the path
 //   stages, steps
+//   and DIR/<case>/energy.csv: the budget at every stage (write_balances)
 //
 //   kind: energy-balance
 //   case: {...a case file: specimen (generated), law, wall_law, path, stages, numerics...}
@@ -84,6 +85,21 @@ Balance balance_since(const dem::EnergyBudget& start, const dem::EnergyBudget& n
           now.plastic - start.plastic,
           now.bond_failure - start.bond_failure,
           now.mass_scaling - start.mass_scaling};
+}
+
+// DIR/<case>/energy.csv: every term of the budget at every stage (J, from the path's start) and
+// the balance error, so that a failing stage can be read off.
+void write_balances(const std::vector<Balance>& stages, const std::vector<double>& cracks,
+                    const std::filesystem::path& file) {
+  StageTable t({"stage", "boundary_work_J", "kinetic_change_J", "elastic_change_J", "damping_J",
+                "friction_J", "viscous_J", "plastic_J", "bond_failure_J", "mass_scaling_J",
+                "balance_error", "cracks"});
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const Balance& b = stages[i];
+    t.add_row({double(i), b.work, b.kinetic, b.elastic, b.damping, b.friction, b.viscous, b.plastic,
+               b.bond_failure, b.mass_scaling, b.error(), cracks[i]});
+  }
+  t.write(file);
 }
 
 }  // namespace
@@ -149,11 +165,14 @@ CaseKind energy_balance_case_kind() {
       const dem::EnergyBudget start = sim.energy();
       dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
       std::vector<Balance> stages;
+      std::vector<double> cracks;
       path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
         stages.push_back(balance_since(start, s.energy()));
+        cracks.push_back(double(s.crack_log().size()));
         ctx.report(fmt::format("stage {}: balance error {:.2e}", ev.stage, stages.back().error()));
       });
       const Balance end = balance_since(start, sim.energy());
+      write_balances(stages, cracks, ctx.out_dir / "energy.csv");
       double worst = end.error();
       for (const Balance& b : stages)
         if (std::abs(b.work) >= 0.1 * std::abs(end.work) && !(b.error() <= worst))
