@@ -4,6 +4,18 @@
 # check under each reading; the shipped defaults follow from it (docs/theory.md §9 says how).
 # The cases are paper.yaml's, with the same tolerances and reasons (stated there); the checks
 # are the subset the readings can move. Readings change one thing each against the defaults.
+# The rule that turns the table into defaults (fixed before the first full run finished): the
+# reading whose ensemble means pass the most `paper` checks, with every `calibration` check still
+# in its band, becomes the default; a tie keeps the default. A reading that changes what the
+# probes or the platens measure (probes-active, soft-platens) is a measurement choice, not a
+# reading of the law: it is reported, and the measurement issue's arguments decide those.
+# Outcome of the first run (2026-12-24, docs/theory.md §2.4): akb-30 passes 15 of the 17 paper
+# checks here, akb-60 14, the default 12, eq7-literal 11; but with akb-30 the paper suite's
+# Mohr-Coulomb friction angle leaves its band (29.1° against 30-35°) and the 5 MPa
+# ν_static/ν_dynamic falls from 1.76 to 0.85, so it cannot become the default without the
+# recalibration of s_t, s_c, C and f_b (not yet done): the defaults are unchanged. This suite
+# declares no deviation (paper.yaml does, with this table as evidence): under some reading most
+# checks fail by design, and its exit status says only that some did.
 # Cost: 4 cases × 6 readings × 2 seeds, about 45 min on 2 idle cores.
 suite: interpretations
 description: >-

@@ -74,6 +74,22 @@ cases:
       - id: hydrostatic.inverse-p-linear
         category: paper
         paragraph: "[80]"
+        expected: deviation
+        reason: >-
+          Eq 7 makes a constant fraction p_b of every loading increment of a bonded contact's
+          overlap plastic (on a monotonic path both readings of eq 7 agree: |F_n| always grows),
+          so on the bonded contacts that carry the load K_static/K_dynamic does not depend on the
+          stress, and 1/P = 3 K_s K_d/(K_d - K_s) = 3 K_s/(1 - K_s/K_d) grows as the moduli do, as
+          σ^~1/2 for the law's power-2 contacts (docs/theory.md §1.2, §3.6), not linearly. The
+          law as the paper writes it cannot give a straight 1/P(σ_m); Fig 19 shows a trend line
+          through the paper's points, which a √σ curve also fits with R² 0.97.
+        evidence: >-
+          Exact bonded FCC lattice: K_static/K_dynamic = 1 - p_b within 1e-3 (lattice suite,
+          lattice-hydrostatic.bonded.k-ratio), so 1/P follows K_dynamic there. This specimen,
+          seed 1: chord departure 0.113, fitted exponent b = 0.36, R² 0.983. Interpretation study
+          (hydrostatic cycle, 2 specimens): b = 0.51 / 0.42 with the defaults, 0.36 / 0.31 with
+          eq 7 as printed, 0.44 / 0.41 with soft platens; a_kbroken plays no part (no bond
+          breaks): no reading straightens it.
         quantity: inv_p_chord_departure
         at_most: 0.05
         detail: >-
@@ -204,6 +220,19 @@ cases:
       - id: hydrostatic-cycle.reload-memory
         category: paper
         paragraph: "[18]"
+        expected: deviation
+        reason: >-
+          Eq 7 (and eq 3 for unbonded contacts) decides plasticity on the current step alone -
+          plastic whenever |F_n| grows - and keeps no memory of the largest force a contact has
+          carried, so reloading below the previous maximum is as plastic as virgin loading.
+          Fjær's memory rule (¶18, docs/theory.md §4.4) needs such a memory; the law as the paper
+          writes it has none.
+        evidence: >-
+          Interpretation study, 2 specimens: K_static/K_dynamic reloading below the earlier
+          maximum over its virgin value 1.008 with the defaults and with a_kbroken 0.3 and
+          0.6 a_k, 1.007 with eq 7 as printed, 1.000 with soft platens (≥ 1.3 asked). The same
+          cycle's unloading closes 92 % of the gap to the elastic control, so the measurement
+          sees an elastic branch where there is one.
         quantity: reload_stiffening
         at_least: 1.3
         detail: >-
@@ -269,6 +298,22 @@ cases:
       - id: triaxial-2MPa.nu-equal-at-start
         category: paper
         paragraph: "[72]"
+        expected: deviation
+        reason: >-
+          Under deviatoric loading eq 7's plastic overlap accrues on the contacts loaded in
+          compression, mostly along the axis, and no plastic lateral expansion goes with it at
+          small strain, so ν_static = Δε_h/Δε_z starts near ν_dynamic E_static/E_dynamic (as in
+          Fjær's model, docs/theory.md §4.2), not near ν_dynamic. Only the printed reading of
+          eq 7 (every step plastic) passes, and it removes the hysteresis: it fails ¶18's
+          unloading (gap closed -0.001, ≥ 0.7 asked) and ¶74 (ν_static rising 1.37 times more at
+          15 than at 2 MPa). Each reading of the law as printed fails one of the paper's
+          observations.
+        evidence: >-
+          Interpretation study, 2 specimens, 2 MPa: 0.724 with the defaults and with a_kbroken
+          0.3 and 0.6 a_k (the start precedes any crack), 0.572 with probes active, 0.770 with
+          soft platens (a measurement the platen check rejects), 0.785 with eq 7 as printed.
+          The elastic control gives 0.97 at the same stage, so the measurement is not what
+          lowers it; E_static/E_dynamic there is 0.82 (seed 1).
         quantity: nu_static_over_dynamic_start
         equals: 1
         relative: 0.25
@@ -421,6 +466,24 @@ cases:
       - id: triaxial-5MPa.nu-equal-at-start
         category: paper
         paragraph: "[72]"
+        expected: deviation
+        reason: >-
+          Under deviatoric loading eq 7's plastic overlap accrues on the contacts loaded in
+          compression, mostly along the axis, and no plastic lateral expansion goes with it at
+          small strain, so ν_static = Δε_h/Δε_z starts near ν_dynamic E_static/E_dynamic (as in
+          Fjær's model, docs/theory.md §4.2), not near ν_dynamic. Only the printed reading of
+          eq 7 (every step plastic) passes, and it removes the hysteresis: it fails ¶18's
+          unloading (gap closed -0.001, ≥ 0.7 asked) and ¶74 (ν_static rising 1.37 times more at
+          15 than at 2 MPa). Each reading of the law as printed fails one of the paper's
+          observations.
+        evidence: >-
+          At 5 MPa 0.745 (seed 1; ensemble of 5: 0.744 ± 0.032); the mechanism is the 2 MPa
+          one, where the interpretation study, 2 specimens, gave 0.724 with the defaults and
+          with a_kbroken
+          0.3 and 0.6 a_k (the start precedes any crack), 0.572 with probes active, 0.770 with
+          soft platens (a measurement the platen check rejects), 0.785 with eq 7 as printed.
+          The elastic control gives 0.97 at the same stage, so the measurement is not what
+          lowers it; at 2 MPa E_static/E_dynamic there is 0.82 (seed 1).
         quantity: nu_static_over_dynamic_start
         equals: 1
         relative: 0.25

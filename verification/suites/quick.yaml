@@ -65,6 +65,22 @@ cases:
       - id: hydrostatic.inverse-p-linear
         category: paper
         paragraph: "[80]"
+        expected: deviation
+        reason: >-
+          Eq 7 makes a constant fraction p_b of every loading increment of a bonded contact's
+          overlap plastic (on a monotonic path both readings of eq 7 agree: |F_n| always grows),
+          so on the bonded contacts that carry the load K_static/K_dynamic does not depend on the
+          stress, and 1/P = 3 K_s K_d/(K_d - K_s) = 3 K_s/(1 - K_s/K_d) grows as the moduli do, as
+          σ^~1/2 for the law's power-2 contacts (docs/theory.md §1.2, §3.6), not linearly. The
+          law as the paper writes it cannot give a straight 1/P(σ_m); Fig 19 shows a trend line
+          through the paper's points, which a √σ curve also fits with R² 0.97.
+        evidence: >-
+          Exact bonded FCC lattice: K_static/K_dynamic = 1 - p_b within 1e-3 (lattice suite,
+          lattice-hydrostatic.bonded.k-ratio), so 1/P follows K_dynamic there. This specimen,
+          seed 1: chord departure 0.113, fitted exponent b = 0.36, R² 0.983. Interpretation study
+          (hydrostatic cycle, 2 specimens): b = 0.51 / 0.42 with the defaults, 0.36 / 0.31 with
+          eq 7 as printed, 0.44 / 0.41 with soft platens; a_kbroken plays no part (no bond
+          breaks): no reading straightens it.
         quantity: inv_p_chord_departure
         at_most: 0.05
         detail: >-
