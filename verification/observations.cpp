@@ -170,18 +170,8 @@ void measure_path_and_anisotropy(const StageTable& t, const std::vector<std::siz
 
 // Fjær's memory rule (¶18) on the stages of a cycle: reloading below the earlier maximum.
 void measure_reload(const StageTable& t, Measurements& m) {
-  namespace c = columns;
-  const auto ez = t.column(c::kEpsZ), nud = t.column_or_nan(c::kNuDynamic);
-  const std::array<std::pair<std::vector<double>, std::vector<double>>, 3> pairs{
-      {{t.column_or_nan(c::kKStatic), t.column_or_nan(c::kKDynamic)},
-       {t.column_or_nan(c::kEStatic), t.column_or_nan(c::kEDynamic)},
-       {t.column_or_nan(c::kHStatic), t.column_or_nan(c::kHDynamic)}}};
-  auto ratio = [&](std::size_t i) {
-    if (!admissible_dynamic(nud[i])) return kNaN;
-    for (const auto& [s, d] : pairs)
-      if (std::isfinite(s[i]) && std::isfinite(d[i]) && d[i] != 0.0) return s[i] / d[i];
-    return kNaN;
-  };
+  const auto ez = t.column(columns::kEpsZ);
+  const StaticOverDynamic ratio(t);
   double virgin = kNaN, sum = 0.0, max_strain = -1e300;
   int reloading = 0;
   bool unloaded = false;

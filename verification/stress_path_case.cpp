@@ -111,19 +111,9 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
     m["sigma_h_slope_late_over_early"] = finite_ratio(late, early);
   }
 
-  // Static over dynamic modulus per stage: K, E or H, whichever the stage has with its pair.
   const std::size_t n = t.rows();
   const auto ez = t.column(c::kEpsZ);
-  const std::array<std::pair<std::vector<double>, std::vector<double>>, 3> pairs{
-      {{t.column_or_nan(c::kKStatic), t.column_or_nan(c::kKDynamic)},
-       {t.column_or_nan(c::kEStatic), t.column_or_nan(c::kEDynamic)},
-       {t.column_or_nan(c::kHStatic), t.column_or_nan(c::kHDynamic)}}};
-  auto static_over_dynamic = [&](std::size_t i) {
-    if (!admissible(i)) return kNaN;
-    for (const auto& [s, d] : pairs)
-      if (std::isfinite(s[i]) && std::isfinite(d[i]) && d[i] != 0.0) return s[i] / d[i];
-    return kNaN;
-  };
+  const StaticOverDynamic static_over_dynamic(t);
   double virgin_ratio = kNaN, unloading_sum = 0.0, max_strain = -1e300;
   int unloading = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -144,6 +134,19 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
 }
 
 }  // namespace
+
+StaticOverDynamic::StaticOverDynamic(const StageTable& t)
+    : nu_dynamic_(t.column_or_nan(columns::kNuDynamic)),
+      pairs_{{{t.column_or_nan(columns::kKStatic), t.column_or_nan(columns::kKDynamic)},
+              {t.column_or_nan(columns::kEStatic), t.column_or_nan(columns::kEDynamic)},
+              {t.column_or_nan(columns::kHStatic), t.column_or_nan(columns::kHDynamic)}}} {}
+
+double StaticOverDynamic::operator()(std::size_t i) const {
+  if (!admissible_dynamic(nu_dynamic_[i])) return kNaN;
+  for (const auto& [s, d] : pairs_)
+    if (std::isfinite(s[i]) && std::isfinite(d[i]) && d[i] != 0.0) return s[i] / d[i];
+  return kNaN;
+}
 
 bool admissible_dynamic(double nu_dynamic) {
   return !std::isfinite(nu_dynamic) || (nu_dynamic >= 0.0 && nu_dynamic < 0.5);

@@ -1,7 +1,10 @@
 #pragma once
 // The measurements of the `stress-path` case kind (verification/stress_path_case.cpp) from a
 // finished run's stages.csv and summary.json: the quantities its suite checks name.
+#include <array>
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "dem/genesis.hpp"
 #include "verification/case_file.hpp"
@@ -16,6 +19,18 @@ namespace grainwave::verification {
 // A probed stage's dynamic values are kept when its ν_dynamic (eq 20) is in [0, 0.5) (or not
 // measured): outside it the picks give Vs > Vp/√2, no elastic wave.
 bool admissible_dynamic(double nu_dynamic);
+
+// A stage's static over dynamic modulus: K (eqs 14, 15), E (17, 19) or H (22, 23), whichever the
+// stage has with its pair; NaN if none, or if its ν_dynamic is not admissible.
+class StaticOverDynamic {
+ public:
+  explicit StaticOverDynamic(const StageTable& stages);
+  double operator()(std::size_t row) const;
+
+ private:
+  std::vector<double> nu_dynamic_;
+  std::array<std::pair<std::vector<double>, std::vector<double>>, 3> pairs_;
+};
 
 Measurements stress_path_measurements(const StageTable& stages, const nlohmann::json& summary);
 

@@ -312,8 +312,8 @@ cases:
           Interpretation study, 2 specimens, 2 MPa: 0.724 with the defaults and with a_kbroken
           0.3 and 0.6 a_k (the start precedes any crack), 0.572 with probes active, 0.770 with
           soft platens (a measurement the platen check rejects), 0.785 with eq 7 as printed.
-          The elastic control gives 0.97 at the same stage, so the measurement is not what
-          lowers it; E_static/E_dynamic there is 0.82 (seed 1).
+          The elastic controls give 0.97 and 1.60 at the same stage (seeds 1, 2), so the
+          measurement is not what lowers it; E_static/E_dynamic there is 0.82 (seed 1).
         quantity: nu_static_over_dynamic_start
         equals: 1
         relative: 0.25
@@ -482,8 +482,8 @@ cases:
           with a_kbroken
           0.3 and 0.6 a_k (the start precedes any crack), 0.572 with probes active, 0.770 with
           soft platens (a measurement the platen check rejects), 0.785 with eq 7 as printed.
-          The elastic control gives 0.97 at the same stage, so the measurement is not what
-          lowers it; at 2 MPa E_static/E_dynamic there is 0.82 (seed 1).
+          The elastic controls give 0.97 and 1.60 at the same stage (seeds 1, 2), so the
+          measurement is not what lowers it; at 2 MPa E_static/E_dynamic there is 0.82 (seed 1).
         quantity: nu_static_over_dynamic_start
         equals: 1
         relative: 0.25
