@@ -8,6 +8,7 @@
 
 #include "verification/config.hpp"
 #include "verification/stage_columns.hpp"
+#include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
 namespace {
@@ -93,41 +94,42 @@ StageTable control_ratios(const StageTable& case_stages, const StageTable& contr
 }
 
 namespace {
-// Fjær's rule (¶18) against the elastic floor: on an unloading branch the static/dynamic ratio
-// r rises from its virgin value r_v towards the control's r_c (what the measurement gives with
-// no plasticity at all); the fraction of that gap closed, (r − r_v)/(r_c − r_v), averaged over
-// the unloading stages (ε_z below the previous stage's). The pair is K, E or H, whichever the
-// stage has (as for unloading_stiffening).
-double unloading_gap_closed(const StageTable& ratios, const StageTable& case_stages) {
-  const auto ez = case_stages.column(columns::kEpsZ);
-  std::vector<std::pair<std::vector<double>, std::vector<double>>> pairs;
-  for (const char* p : {"k", "e", "h"})
-    pairs.emplace_back(ratios.column(std::string(p) + "_ratio"),
-                       ratios.column(std::string(p) + "_ratio_control"));
-  auto pick = [&](std::size_t i) -> std::pair<double, double> {
-    for (const auto& [raw, floor] : pairs)
-      if (std::isfinite(raw[i]) && std::isfinite(floor[i])) return {raw[i], floor[i]};
-    return {kNaN, kNaN};
-  };
-  double virgin = kNaN, sum = 0.0, max_strain = -1e300;
+// The mean static/dynamic ratio over a table's unloading stages (ε_z below the previous stage's)
+// and the ratio at its last virgin stage before the first of them (ε_z at or above every
+// earlier stage's).
+struct UnloadingRatios {
+  double virgin = kNaN, unloading = kNaN;
+};
+UnloadingRatios unloading_ratios(const StageTable& t) {
+  const auto ez = t.column(columns::kEpsZ);
+  const StaticOverDynamic ratio(t);
+  UnloadingRatios out;
+  double sum = 0.0, max_strain = -1e300;
   int n = 0;
   bool unloaded = false;
   for (std::size_t i = 0; i < ez.size(); ++i) {
     const bool unloads = i > 0 && ez[i] < ez[i - 1];
-    const bool is_virgin = ez[i] >= max_strain;
+    const bool virgin = ez[i] >= max_strain;
     max_strain = std::max(max_strain, ez[i]);
     unloaded = unloaded || unloads;
-    const auto [r, floor] = pick(i);
+    const double r = ratio(i);
     if (!std::isfinite(r)) continue;
-    if (!unloaded && is_virgin) virgin = r;
-    if (unloads && std::isfinite(virgin)) {
-      sum += finite_ratio(r - virgin, floor - virgin);
+    if (!unloaded && virgin) out.virgin = r;
+    if (unloads) {
+      sum += r;
       ++n;
     }
   }
-  return n > 0 ? sum / n : kNaN;
+  if (n > 0) out.unloading = sum / n;
+  return out;
 }
 }  // namespace
+
+double unloading_gap_closed(const StageTable& case_stages, const StageTable& control_stages) {
+  const UnloadingRatios c = unloading_ratios(case_stages);
+  const double floor = unloading_ratios(control_stages).unloading;
+  return finite_ratio(c.unloading - c.virgin, floor - c.virgin);
+}
 
 std::map<std::string, double> control_ratio_measurements(const StageTable& ratios,
                                                          const StageTable& case_stages) {
@@ -154,7 +156,6 @@ std::map<std::string, double> control_ratio_measurements(const StageTable& ratio
       m[std::string(p.name) + "_ratio" + kinds[k] + "_start"] = start[k];
     }
   }
-  m[kUnloadingGapClosed] = unloading_gap_closed(ratios, case_stages);
   return m;
 }
 

@@ -36,13 +36,20 @@ StageTable control_ratios(const StageTable& case_stages, const StageTable& contr
 // From a ratios table: per pair, the mean over the stages that have all three values and the
 // values at the first such stage of the last segment's stages (raw, control, normalised):
 // k_ratio_mean, k_ratio_control_mean, k_ratio_normalised_mean, e_ratio_start, ... (NaN where
-// no stage has them); and unloading_gap_closed, the mean over unloading stages of the fraction
-// (r − r_v)/(r_c − r_v) of the gap between the virgin ratio r_v and the control's r_c that the
-// case's ratio r closes (Fjær's rule, ¶18: 1).
+// no stage has them).
 std::map<std::string, double> control_ratio_measurements(const StageTable& ratios,
                                                          const StageTable& case_stages);
 
-// The names control_ratio_measurements() gives (for the stress-path kind's quantity list).
+// Fjær's rule (¶18) against the elastic floor: on unloading the static/dynamic ratio (K, E or H,
+// stress_path_case.hpp StaticOverDynamic) rises from the case's last virgin value r_v towards
+// what the measurement gives for an elastic specimen. The fraction of that gap its unloading
+// stages close, (r_u − r_v)/(r_c − r_v), r_u and r_c the means over the case's and the control's
+// own unloading stages (each run unloads at its own stages: a cycle at a strain, with stages at
+// stresses, puts them at different stage numbers). NaN without unloading stages.
+double unloading_gap_closed(const StageTable& case_stages, const StageTable& control_stages);
+
+// The names control_ratio_measurements() gives and unloading_gap_closed (for the stress-path
+// kind's quantity list).
 std::vector<std::string> control_ratio_quantities();
 
 }  // namespace grainwave::verification

@@ -419,9 +419,11 @@ Measurements run_elastic_control_in_suite(const CaseSpec& spec, const StageTable
     ctx.note(fmt::format("the elastic control failed ({}); its ratios end there", e.what()));
     m["elastic_control_failed"] = 1.0;
   }
-  const StageTable ratios = control_ratios(stages, StageTable::read(out / "stages.csv"));
+  const StageTable control = StageTable::read(out / "stages.csv");
+  const StageTable ratios = control_ratios(stages, control);
   ratios.write(ctx.out_dir / "ratios.csv");
   for (const auto& [name, value] : control_ratio_measurements(ratios, stages)) m[name] = value;
+  m["unloading_gap_closed"] = unloading_gap_closed(stages, control);
   return m;
 }
 }  // namespace

@@ -134,8 +134,7 @@ TEST(Observations, ReloadingBelowTheEarlierMaximum) {
 }
 
 TEST(Observations, UnloadingClosesTheGapToTheElasticControl) {
-  // Case: virgin ratio 0.6, unloading 0.8 and 0.9; the control (elastic) 0.9 throughout:
-  // fractions (0.8 − 0.6)/(0.9 − 0.6) and 1, mean 5/6.
+  // Case: virgin ratio 0.6, unloading 0.8 and 0.9; the control (elastic) 0.9 throughout.
   gv::StageTable case_stages(
       {c::kStage, "segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kKDynamic});
   gv::StageTable control(
@@ -145,9 +144,16 @@ TEST(Observations, UnloadingClosesTheGapToTheElasticControl) {
     case_stages.add_row({double(i), i < 2 ? 0.0 : 1.0, 1.0, ez[i], ks[i], 1.0});
     control.add_row({double(i), i < 2 ? 0.0 : 1.0, 1.0, ez[i], 0.9, 1.0});
   }
-  const gv::StageTable ratios = gv::control_ratios(case_stages, control);
-  const auto m = gv::control_ratio_measurements(ratios, case_stages);
-  EXPECT_NEAR(m.at("unloading_gap_closed"), 5.0 / 6.0, 1e-12);
+  // (mean 0.85 − 0.6)/(0.9 − 0.6).
+  EXPECT_NEAR(gv::unloading_gap_closed(case_stages, control), 5.0 / 6.0, 1e-12);
+  // The control unloads at other stage numbers (a cycle at a strain, stages at stresses): its own
+  // unloading stages count, wherever they are.
+  gv::StageTable shifted(
+      {c::kStage, "segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kKDynamic});
+  const double ez_control[5] = {0.001, 0.0015, 0.002, 0.0019, 0.0017};
+  for (int i = 0; i < 5; ++i)
+    shifted.add_row({double(i), i < 3 ? 0.0 : 1.0, 1.0, ez_control[i], i < 3 ? 0.95 : 0.9, 1.0});
+  EXPECT_NEAR(gv::unloading_gap_closed(case_stages, shifted), 5.0 / 6.0, 1e-12);
 }
 
 TEST(Observations, StrainLocalisationInTheSlices) {

@@ -466,24 +466,6 @@ cases:
       - id: triaxial-5MPa.nu-equal-at-start
         category: paper
         paragraph: "[72]"
-        expected: deviation
-        reason: >-
-          Under deviatoric loading eq 7's plastic overlap accrues on the contacts loaded in
-          compression, mostly along the axis, and no plastic lateral expansion goes with it at
-          small strain, so ν_static = Δε_h/Δε_z starts near ν_dynamic E_static/E_dynamic (as in
-          Fjær's model, docs/theory.md §4.2), not near ν_dynamic. Only the printed reading of
-          eq 7 (every step plastic) passes, and it removes the hysteresis: it fails ¶18's
-          unloading (gap closed -0.001, ≥ 0.7 asked) and ¶74 (ν_static rising 1.37 times more at
-          15 than at 2 MPa). Each reading of the law as printed fails one of the paper's
-          observations.
-        evidence: >-
-          At 5 MPa 0.745 (seed 1; ensemble of 5: 0.744 ± 0.032); the mechanism is the 2 MPa
-          one, where the interpretation study, 2 specimens, gave 0.724 with the defaults and
-          with a_kbroken
-          0.3 and 0.6 a_k (the start precedes any crack), 0.572 with probes active, 0.770 with
-          soft platens (a measurement the platen check rejects), 0.785 with eq 7 as printed.
-          The elastic controls give 0.97 and 1.60 at the same stage (seeds 1, 2), so the
-          measurement is not what lowers it; at 2 MPa E_static/E_dynamic there is 0.82 (seed 1).
         quantity: nu_static_over_dynamic_start
         equals: 1
         relative: 0.25
