@@ -226,7 +226,7 @@ double comparison_value(const ComparisonSpec& spec, const std::vector<StressPath
     const double r_other = ratio_at_equal(other, cases[0], cases[1], note_other);
     note = fmt::format("{} ratio {:.4g} ({}); {} ratio {:.4g} ({})", spec.column, r, note,
                        spec.relative_to, r_other, note_other);
-    return (r - 1.0) / (r_other - 1.0);
+    return std::abs(r - 1.0) / std::abs(r_other - 1.0);  // "less significant": either sign
   }
   if (m == "ratio_at_equal") return ratio_at_equal(spec, cases[0], cases[1], note);
   if (m == "mohr_coulomb_friction_angle_deg" || m == "mohr_coulomb_cohesion_MPa") {

@@ -73,7 +73,7 @@ inline const std::vector<std::string> kComparisonMeasures{"ratio",
 
 struct ComparisonSpec {
   std::string id, measure, quantity, column, at_equal, detail;
-  // ratio_at_equal with `relative_to` (another column): (R(column) − 1)/(R(relative_to) − 1), how
+  // ratio_at_equal with `relative_to` (another column): |R(column) − 1|/|R(relative_to) − 1|, how
   // much more or less one column differs between the cases than the other (¶78: Vp against Vs).
   std::string relative_to;
   CheckCategory category;

@@ -1128,8 +1128,8 @@ comparisons:
     at_most: 1
     detail: >-
       Paper ¶78, Fig 18: at the same axial stress the higher initial stress raises Vs, while the
-      effect is less significant for Vp: how much the 10 MPa start raises Vp (mean ratio at equal
-      σ_z minus 1) over how much it raises Vs, at most 1.
+      effect is less significant for Vp: how much the 10 MPa start changes Vp (|mean ratio at
+      equal σ_z minus 1|, either sign) over how much it changes Vs, at most 1.
   - id: calibration.mohr-coulomb-friction-angle
     category: calibration
     measure: mohr_coulomb_friction_angle_deg
