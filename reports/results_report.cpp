@@ -16,6 +16,7 @@
 
 #include "reports/document.hpp"
 #include "reports/figure.hpp"
+#include "verification/readings.hpp"
 #include "verification/results.hpp"
 #include "verification/stage_columns.hpp"
 
@@ -394,30 +395,18 @@ CaseStatus case_status(const fs::path& case_dir) {
 // ensemble's value where there is one, so that which reading reproduces which observation reads
 // off one table.
 std::optional<Section> interpretations_section(const std::vector<verification::Check>& checks) {
-  std::vector<std::string> readings, order;
-  std::map<std::string, std::map<std::string, const verification::Check*>> cell;
-  for (const auto& c : checks) {
-    if (c.reading.empty()) continue;
-    if (std::find(readings.begin(), readings.end(), c.reading) == readings.end())
-      readings.push_back(c.reading);
-    const std::string base = c.id.substr(0, c.id.rfind('@'));
-    if (!cell.count(base)) order.push_back(base);
-    const verification::Check*& slot = cell[base][c.reading];
-    if (!slot || (c.ensemble && !slot->ensemble)) slot = &c;
-  }
-  if (order.empty()) return std::nullopt;
+  const verification::ReadingsTable table = verification::readings_table(checks);
+  if (table.checks.empty()) return std::nullopt;
   Table t{"Each check under each reading", {"check", "tests", "expected"}, {}, {}};
-  for (const std::string& r : readings) t.header.push_back(r);
-  for (const std::string& base : order) {
-    const verification::Check& any = *cell[base].begin()->second;
+  for (const std::string& r : table.readings) t.header.push_back(r);
+  for (const std::string& base : table.checks) {
+    const verification::Check& any = *table.cell.at(base).begin()->second;
     std::vector<std::string> row{
         base, any.paragraph.empty() ? any.category : any.category + " " + any.paragraph,
         any.expectation()};
-    for (const std::string& r : readings) {
-      const auto at = cell[base].find(r);
-      row.push_back(at == cell[base].end() ? ""
-                                           : fmt_value(at->second->measured) +
-                                                 (at->second->pass() ? " pass" : " FAIL"));
+    for (const std::string& r : table.readings) {
+      const verification::Check* c = table.at(base, r);
+      row.push_back(c ? fmt_value(c->measured) + (c->pass() ? " pass" : " FAIL") : "");
     }
     t.rows.push_back(std::move(row));
     t.row_classes.push_back("");
@@ -427,7 +416,7 @@ std::optional<Section> interpretations_section(const std::vector<verification::C
       "The suite ran every case under {} readings of the paper (the suite file says what each "
       "sets); each row is one check, each column one reading: the measured value (the seed "
       "ensemble's mean where there is one) and its verdict. Also in interpretations.csv.",
-      readings.size())});
+      table.readings.size())});
   s.blocks.push_back(std::move(t));
   return s;
 }

@@ -315,8 +315,8 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
     if (spec.measure == "ratio_at_equal")
       c.quantity = spec.column + " ratio at equal " + spec.at_equal;
     if (!spec.relative_to.empty())
-      c.quantity = "(" + spec.column + " ratio − 1)/(" + spec.relative_to +
-                   " ratio − 1) at equal " + spec.at_equal;
+      c.quantity = "|" + spec.column + " ratio − 1|/|" + spec.relative_to +
+                   " ratio − 1| at equal " + spec.at_equal;
     c.expected = spec.expected;
     c.kind = spec.kind;
     c.tolerance = spec.tolerance;
@@ -406,50 +406,54 @@ double largest_abs(const std::vector<double>& v) {
   return m;
 }
 
-// Dynamic moduli: the hydrostatic test's probes, interpolated in σ_m — what a laboratory would
-// have measured before the triaxial tests.
-analytic::DynamicModuli hydrostatic_dynamic_moduli(const StressPathResult& hydrostatic) {
+// E_d(σ), ν_d(σ) of a case's probed stages among `rows` (in order): the admissible picks, σ (the
+// stage column `stress`) rising. `which` names the case in the errors ("the hydrostatic case"),
+// `too_few` is the error when fewer than three stages remain.
+analytic::DynamicModuli probed_moduli(const StressPathResult& r,
+                                      const std::vector<std::size_t>& rows, const char* stress,
+                                      analytic::TableStress variable, const std::string& which,
+                                      const std::string& too_few) {
   namespace c = columns;
-  const auto sm = hydrostatic.stages.column(c::kSigmaMean);
-  if (!hydrostatic.stages.has_column(c::kEDynamic) || !hydrostatic.stages.has_column(c::kNuDynamic))
-    throw std::runtime_error("the hydrostatic case has no dynamic moduli (no probes)");
-  const auto ed = hydrostatic.stages.column(c::kEDynamic),
-             nud = hydrostatic.stages.column(c::kNuDynamic);
+  if (!r.stages.has_column(c::kEDynamic) || !r.stages.has_column(c::kNuDynamic))
+    throw std::runtime_error(which + " has no dynamic moduli (no probes)");
+  const auto sigma = r.stages.column(stress), ed = r.stages.column(c::kEDynamic),
+             nud = r.stages.column(c::kNuDynamic);
   std::vector<double> table_s, table_e, table_nu;
-  for (std::size_t i = 0; i < sm.size(); ++i) {
+  for (std::size_t i : rows) {
     if (!std::isfinite(ed[i]) || !std::isfinite(nud[i]) || !admissible_dynamic(nud[i])) continue;
-    if (!table_s.empty() && sm[i] * kMPa <= table_s.back()) continue;
-    table_s.push_back(sm[i] * kMPa);
+    if (!table_s.empty() && sigma[i] * kMPa <= table_s.back()) continue;
+    table_s.push_back(sigma[i] * kMPa);
     table_e.push_back(ed[i] * kGPa);
     table_nu.push_back(nud[i]);
   }
-  if (table_s.size() < 3) throw std::runtime_error("fewer than three probed hydrostatic stages");
-  return analytic::DynamicModuli::table(table_s, table_e, table_nu);
+  if (table_s.size() < 3) throw std::runtime_error(too_few);
+  return analytic::DynamicModuli::table(table_s, table_e, table_nu, variable);
+}
+
+// Dynamic moduli: the hydrostatic test's probes, interpolated in σ_m — what a laboratory would
+// have measured before the triaxial tests.
+analytic::DynamicModuli hydrostatic_dynamic_moduli(const StressPathResult& hydrostatic) {
+  std::vector<std::size_t> rows(hydrostatic.stages.rows());
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
+  return probed_moduli(hydrostatic, rows, columns::kSigmaMean, analytic::TableStress::mean,
+                       "the hydrostatic case", "fewer than three probed hydrostatic stages");
 }
 
 // The predicted test's own dynamic moduli against σ_z: its probed stages of the last segment up to
-// the peak (admissible picks; σ_z rising).
+// the peak.
 analytic::DynamicModuli own_dynamic_moduli(const StressPathResult& r) {
-  namespace c = columns;
-  if (!r.stages.has_column(c::kEDynamic) || !r.stages.has_column(c::kNuDynamic))
-    throw std::runtime_error("the predicted case has no dynamic moduli (no probes)");
-  const auto sz = r.stages.column(c::kSigmaZ), ez = r.stages.column(c::kEpsZ),
-             ed = r.stages.column(c::kEDynamic), nud = r.stages.column(c::kNuDynamic);
+  const auto ez = r.stages.column(columns::kEpsZ);
   const auto& segments = r.summary.at("segments");
   const double origin =
       segments.size() > 1 ? segments[segments.size() - 2].at("end_strain")[2].get<double>() : 0.0;
   const double peak = segments.back().value("peak_axial_strain", 1e300);
-  std::vector<double> s, e, nu;
+  std::vector<std::size_t> rows;
   for (std::size_t i : last_segment_rows(r)) {
     if (ez[i] - origin > peak * (1.0 + 1e-9)) break;
-    if (!std::isfinite(ed[i]) || !std::isfinite(nud[i]) || !admissible_dynamic(nud[i])) continue;
-    if (!s.empty() && sz[i] * kMPa <= s.back()) continue;
-    s.push_back(sz[i] * kMPa);
-    e.push_back(ed[i] * kGPa);
-    nu.push_back(nud[i]);
+    rows.push_back(i);
   }
-  if (s.size() < 3) throw std::runtime_error("fewer than three probed stages before the peak");
-  return analytic::DynamicModuli::table(s, e, nu, analytic::TableStress::axial);
+  return probed_moduli(r, rows, columns::kSigmaZ, analytic::TableStress::axial,
+                       "the predicted case", "fewer than three probed stages before the peak");
 }
 
 // The hydrostatic test as a calibration record: strains from its first stage over its loading

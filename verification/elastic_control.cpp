@@ -93,41 +93,9 @@ StageTable control_ratios(const StageTable& case_stages, const StageTable& contr
   return out;
 }
 
-namespace {
-// The mean static/dynamic ratio over a table's unloading stages (ε_z below the previous stage's)
-// and the ratio at its last virgin stage before the first of them (ε_z at or above every
-// earlier stage's).
-struct UnloadingRatios {
-  double virgin = kNaN, unloading = kNaN;
-};
-UnloadingRatios unloading_ratios(const StageTable& t) {
-  const auto ez = t.column(columns::kEpsZ);
-  const StaticOverDynamic ratio(t);
-  UnloadingRatios out;
-  double sum = 0.0, max_strain = -1e300;
-  int n = 0;
-  bool unloaded = false;
-  for (std::size_t i = 0; i < ez.size(); ++i) {
-    const bool unloads = i > 0 && ez[i] < ez[i - 1];
-    const bool virgin = ez[i] >= max_strain;
-    max_strain = std::max(max_strain, ez[i]);
-    unloaded = unloaded || unloads;
-    const double r = ratio(i);
-    if (!std::isfinite(r)) continue;
-    if (!unloaded && virgin) out.virgin = r;
-    if (unloads) {
-      sum += r;
-      ++n;
-    }
-  }
-  if (n > 0) out.unloading = sum / n;
-  return out;
-}
-}  // namespace
-
 double unloading_gap_closed(const StageTable& case_stages, const StageTable& control_stages) {
-  const UnloadingRatios c = unloading_ratios(case_stages);
-  const double floor = unloading_ratios(control_stages).unloading;
+  const CycleRatios c = cycle_ratios(case_stages);
+  const double floor = cycle_ratios(control_stages).unloading;
   return finite_ratio(c.unloading - c.virgin, floor - c.virgin);
 }
 

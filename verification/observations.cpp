@@ -50,16 +50,6 @@ void measure_bulk_moduli(const StageTable& t, Measurements& m) {
       segment0.empty() ? kNaN : finite_ratio(pz[segment0.front()], pz[segment0.back()]);
 }
 
-// The onset row of the last segment: where the bonds broken in it pass 1 % of the bonds.
-std::optional<std::size_t> onset_row(const StageTable& t, const std::vector<std::size_t>& rows,
-                                     double bonds) {
-  if (rows.empty()) return std::nullopt;
-  const auto cracks = t.column("cracks_total");
-  for (std::size_t i : rows)
-    if (cracks[i] - cracks[rows.front()] >= 0.01 * bonds) return i;
-  return std::nullopt;
-}
-
 // When E_static and ν_static change (¶71, ¶72) and how that lines up with the onset (¶73).
 // ν_static is read up to the peak (`to_peak`): past it a localising specimen's lateral strain
 // is no longer a material's.
@@ -168,29 +158,6 @@ void measure_path_and_anisotropy(const StageTable& t, const std::vector<std::siz
   m["vp_axial_over_lateral"] = largest;
 }
 
-// Fjær's memory rule (¶18) on the stages of a cycle: reloading below the earlier maximum.
-void measure_reload(const StageTable& t, Measurements& m) {
-  const auto ez = t.column(columns::kEpsZ);
-  const StaticOverDynamic ratio(t);
-  double virgin = kNaN, sum = 0.0, max_strain = -1e300;
-  int reloading = 0;
-  bool unloaded = false;
-  for (std::size_t i = 0; i < t.rows(); ++i) {
-    const bool unloads = i > 0 && ez[i] < ez[i - 1];
-    const bool below_max = ez[i] < max_strain;
-    max_strain = std::max(max_strain, ez[i]);
-    unloaded = unloaded || unloads;
-    const double r = ratio(i);
-    if (!std::isfinite(r)) continue;
-    if (!unloaded) virgin = r;
-    if (unloaded && !unloads && below_max) {
-      sum += r;
-      ++reloading;
-    }
-  }
-  m["reload_stiffening"] = reloading > 0 ? finite_ratio(sum / reloading, virgin) : kNaN;
-}
-
 // The share of Σ|ε_v − mean| carried by the tenth of the cells that deviate most.
 double top_decile_share(const StageTable& slice) {
   const auto ev = slice.column("eps_v"), count = slice.column("count");
@@ -235,29 +202,47 @@ Measurements slice_measurements(const std::filesystem::path& case_dir) {
   return m;
 }
 
-Measurements observation_measurements(const StageTable& t, const nlohmann::json& summary) {
+LastSegment last_segment(const StageTable& t, const nlohmann::json& summary) {
+  const nlohmann::json& segments = summary["segments"];
+  const std::size_t k = segments.size() - 1;
+  LastSegment last;
+  last.rows = rows_of_segment(t, double(k));
+  last.origin = k > 0 ? segments[k - 1]["end_strain"][2].get<double>() : 0.0;
+  const nlohmann::json& end = segments[k];
+  if (end.contains("peak_axial_strain") && end["peak_axial_strain"].is_number())
+    last.peak_strain = end["peak_axial_strain"].get<double>();
+  const double bonds = summary["specimen"]["bonds"].get<double>();
+  if (!last.rows.empty()) {
+    const auto cracks = t.column("cracks_total");
+    const double before = cracks[last.rows.front()];
+    for (std::size_t i : last.rows)
+      if (cracks[i] - before >= 0.01 * bonds) {
+        last.onset = i;
+        break;
+      }
+  }
+  return last;
+}
+
+Measurements observation_measurements(const StageTable& t, const LastSegment& last) {
   Measurements m;
   measure_bulk_moduli(t, m);
-  measure_reload(t, m);
-  const nlohmann::json& segments = summary["segments"];
-  const std::vector<std::size_t> rows = rows_of_segment(t, double(segments.size() - 1));
-  const double bonds = summary["specimen"]["bonds"].get<double>();
-  const std::optional<std::size_t> onset = onset_row(t, rows, bonds);
-  const nlohmann::json& last = segments.back();
-  const double peak = last.contains("peak_axial_strain") && last["peak_axial_strain"].is_number()
-                          ? last["peak_axial_strain"].get<double>()
-                          : kNaN;
-  const std::size_t k = segments.size() - 1;
-  const double origin = k > 0 ? segments[k - 1]["end_strain"][2].get<double>() : 0.0;
+  const CycleRatios cycles = cycle_ratios(t);
+  m["reload_stiffening"] = finite_ratio(cycles.reloading, cycles.virgin);
   // The stages up to the peak (all of them where the segment has none).
   const auto ez = t.column(columns::kEpsZ);
   std::vector<std::size_t> to_peak;
-  for (std::size_t i : rows)
-    if (!(ez[i] - origin > peak)) to_peak.push_back(i);
-  measure_modulus_changes(t, rows, to_peak, onset, m);
-  measure_after_onset(t, rows, onset, m);
-  if (!rows.empty()) measure_path_and_anisotropy(t, rows, peak, origin, m);
+  for (std::size_t i : last.rows)
+    if (!(ez[i] - last.origin > last.peak_strain)) to_peak.push_back(i);
+  measure_modulus_changes(t, last.rows, to_peak, last.onset, m);
+  measure_after_onset(t, last.rows, last.onset, m);
+  if (!last.rows.empty())
+    measure_path_and_anisotropy(t, last.rows, last.peak_strain, last.origin, m);
   return m;
+}
+
+Measurements observation_measurements(const StageTable& t, const nlohmann::json& summary) {
+  return observation_measurements(t, last_segment(t, summary));
 }
 
 const std::vector<std::string>& observation_quantities() {

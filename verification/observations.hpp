@@ -31,7 +31,9 @@
 //                                 the first unloading (Fjær's memory rule, ¶18: reloading below
 //                                 the previous maximum is as stiff as unloading)
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,19 @@
 
 namespace grainwave::verification {
 
+// The last segment of a path as the measurements read it: its rows, the ε_z it starts from (the
+// previous segment's end; 0 for the first), its peak's strain counted from there (NaN without a
+// peak) and the crack onset, the first of its rows where the bonds broken in it pass 1 % of the
+// specimen's bonds.
+struct LastSegment {
+  std::vector<std::size_t> rows;
+  double origin = 0.0;
+  double peak_strain = std::numeric_limits<double>::quiet_NaN();
+  std::optional<std::size_t> onset;
+};
+LastSegment last_segment(const StageTable& stages, const nlohmann::json& summary);
+
+Measurements observation_measurements(const StageTable& stages, const LastSegment& last);
 Measurements observation_measurements(const StageTable& stages, const nlohmann::json& summary);
 
 // Strain localisation in the ZOX mid-slice (Fig 16; DIR/strain_slice_<k>_<segment>.csv, one per

@@ -42,10 +42,13 @@ void merge_into(YAML::Node target, const YAML::Node& set) {
   }
 }
 
-// The case's YAML under a reading: renamed <case>.<reading>, the reading's keys merged in.
+// The case's YAML under a reading: renamed <case>.<reading>, its checks <id>@<reading> (so that
+// every later copy of the YAML, e.g. a seed ensemble's member, keeps them), the reading's keys
+// merged in.
 std::string case_under_reading(const SuiteCase& sc, const Reading& r) {
   YAML::Node c = YAML::Load(sc.config_text);
   c["name"] = sc.name + "." + r.name;
+  for (YAML::Node check : c["checks"]) check["id"] = check["id"].as<std::string>() + "@" + r.name;
   if (!r.set_yaml.empty()) {
     const YAML::Node set = YAML::Load(r.set_yaml);
     const YAML::Node holder = static_cast<const YAML::Node&>(c)["case"];
@@ -97,7 +100,6 @@ void expand_readings(Suite& suite) {
       SuiteCase m = parse_suite_case(case_under_reading(sc, r),
                                      suite.source + " (" + sc.name + ", reading " + r.name + ")");
       m.reading = r.name;
-      for (CheckSpec& check : m.checks) check.id += "@" + r.name;
       cases.push_back(std::move(m));
     }
     for (const ComparisonSpec& spec : suite.comparisons) {
@@ -112,36 +114,47 @@ void expand_readings(Suite& suite) {
   suite.comparisons = std::move(comparisons);
 }
 
+ReadingsTable readings_table(const std::vector<Check>& checks) {
+  ReadingsTable t;
+  for (const Check& c : checks) {
+    if (c.reading.empty()) continue;
+    if (std::find(t.readings.begin(), t.readings.end(), c.reading) == t.readings.end())
+      t.readings.push_back(c.reading);
+    const std::string base = c.id.substr(0, c.id.rfind('@'));
+    if (!t.cell.count(base)) t.checks.push_back(base);
+    const Check*& slot = t.cell[base][c.reading];
+    if (!slot || (c.ensemble && !slot->ensemble)) slot = &c;
+  }
+  return t;
+}
+
+const Check* ReadingsTable::at(const std::string& check, const std::string& reading) const {
+  const auto row = cell.find(check);
+  if (row == cell.end()) return nullptr;
+  const auto c = row->second.find(reading);
+  return c == row->second.end() ? nullptr : c->second;
+}
+
 void write_readings_table(const std::filesystem::path& file, const std::vector<Check>& checks,
                           const std::vector<Reading>& readings) {
   if (readings.empty()) return;
-  // (check, reading) → the check standing for it: the ensemble's, else the only one.
-  std::vector<std::string> order;
-  std::map<std::string, std::map<std::string, const Check*>> cell;
-  for (const Check& c : checks) {
-    if (c.reading.empty()) continue;
-    const std::string base = c.id.substr(0, c.id.rfind('@'));
-    if (!cell.count(base)) order.push_back(base);
-    const Check*& slot = cell[base][c.reading];
-    if (!slot || (c.ensemble && !slot->ensemble)) slot = &c;
-  }
+  const ReadingsTable table = readings_table(checks);
   std::string text = "check,category,paragraph,expected";
   for (const Reading& r : readings) text += "," + r.name + "," + r.name + "_verdict";
   text += "\n";
-  for (const std::string& base : order) {
-    const Check* any = cell[base].begin()->second;
+  for (const std::string& base : table.checks) {
+    const Check* any = table.cell.at(base).begin()->second;
     text += fmt::format("{},{},{},{}", csv_cell(base), any->category, csv_cell(any->paragraph),
                         csv_cell(any->expectation()));
     for (const Reading& r : readings) {
-      const auto at = cell[base].find(r.name);
-      if (at == cell[base].end()) {
+      const Check* c = table.at(base, r.name);
+      if (!c) {
         text += ",,";
         continue;
       }
-      const Check& c = *at->second;
       text += fmt::format(
-          ",{},{}", std::isfinite(c.measured) ? fmt::format("{:.6g}", c.measured) : std::string(),
-          c.pass() ? "pass" : "fail");
+          ",{},{}", std::isfinite(c->measured) ? fmt::format("{:.6g}", c->measured) : std::string(),
+          c->pass() ? "pass" : "fail");
     }
     text += "\n";
   }

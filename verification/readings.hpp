@@ -16,6 +16,8 @@
 // reading's cases. A reading is validated with the case it lands on, before anything runs.
 // interpretations.csv then tabulates each check under each reading.
 #include <filesystem>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "verification/config.hpp"
@@ -29,6 +31,16 @@ std::vector<Reading> parse_readings(const ConfigSection& root);
 
 // Every case and comparison of `suite` once per reading of `suite.readings` (none: unchanged).
 void expand_readings(Suite& suite);
+
+// Each check under each reading: the readings in the order their checks first appear, the checks
+// by their id without "@reading" in suite order, and per (check, reading) the check standing for
+// it — the ensemble's where the reading ran on a seed ensemble, else the only one.
+struct ReadingsTable {
+  std::vector<std::string> readings, checks;
+  std::map<std::string, std::map<std::string, const Check*>> cell;
+  const Check* at(const std::string& check, const std::string& reading) const;  // or nullptr
+};
+ReadingsTable readings_table(const std::vector<Check>& checks);  // points into `checks`
 
 // DIR/interpretations.csv: one row per check (its id without "@reading"), with its category,
 // paragraph and expectation, then the measured value and the verdict under each reading, in the

@@ -40,7 +40,8 @@
 //                                    the first of them; M is K (eqs 14, 15), E (17, 19) or H (22,
 //                                    23), whichever the stage has. A stage unloads when its ε_z is
 //                                    below the previous stage's; it is virgin when ε_z is at or
-//                                    above every earlier stage's (Fjær's memory rule, ¶18)
+//                                    above every earlier stage's (Fjær's memory rule, ¶18;
+//                                    cycle_ratios)
 //   k_dynamic_affine_deviation       largest |K_dyn/K_affine − 1| over the probed stages with
 //                                    K_static (all-stress segments; cross-check 4)
 //   g_affine_over_dynamic_min        smallest G_affine/G_dyn over the same stages
@@ -111,26 +112,8 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
     m["sigma_h_slope_late_over_early"] = finite_ratio(late, early);
   }
 
-  const std::size_t n = t.rows();
-  const auto ez = t.column(c::kEpsZ);
-  const StaticOverDynamic static_over_dynamic(t);
-  double virgin_ratio = kNaN, unloading_sum = 0.0, max_strain = -1e300;
-  int unloading = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool unloads = i > 0 && ez[i] < ez[i - 1];
-    const bool virgin = ez[i] >= max_strain;
-    max_strain = std::max(max_strain, ez[i]);
-    const double r = static_over_dynamic(i);
-    if (!std::isfinite(r)) continue;
-    if (unloads) {
-      unloading_sum += r;
-      ++unloading;
-    } else if (virgin && unloading == 0) {
-      virgin_ratio = r;
-    }
-  }
-  m["unloading_stiffening"] =
-      unloading > 0 ? finite_ratio(unloading_sum / unloading, virgin_ratio) : kNaN;
+  const CycleRatios cycles = cycle_ratios(t);
+  m["unloading_stiffening"] = finite_ratio(cycles.unloading, cycles.virgin);
 }
 
 }  // namespace
@@ -148,6 +131,35 @@ double StaticOverDynamic::operator()(std::size_t i) const {
   return kNaN;
 }
 
+CycleRatios cycle_ratios(const StageTable& t) {
+  const auto ez = t.column(columns::kEpsZ);
+  const StaticOverDynamic ratio(t);
+  CycleRatios out;
+  double unloading = 0.0, reloading = 0.0, max_strain = -1e300;
+  int n_unloading = 0, n_reloading = 0;
+  bool unloaded = false;
+  for (std::size_t i = 0; i < ez.size(); ++i) {
+    const bool unloads = i > 0 && ez[i] < ez[i - 1];
+    const bool below_max = ez[i] < max_strain;
+    max_strain = std::max(max_strain, ez[i]);
+    unloaded = unloaded || unloads;
+    const double r = ratio(i);
+    if (!std::isfinite(r)) continue;
+    if (!unloaded) {
+      out.virgin = r;
+    } else if (unloads) {
+      unloading += r;
+      ++n_unloading;
+    } else if (below_max) {
+      reloading += r;
+      ++n_reloading;
+    }
+  }
+  if (n_unloading > 0) out.unloading = unloading / n_unloading;
+  if (n_reloading > 0) out.reloading = reloading / n_reloading;
+  return out;
+}
+
 bool admissible_dynamic(double nu_dynamic) {
   return !std::isfinite(nu_dynamic) || (nu_dynamic >= 0.0 && nu_dynamic < 0.5);
 }
@@ -156,7 +168,6 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   namespace c = columns;
   Measurements m;
   const std::size_t n = t.rows();
-  const auto segment = t.column("segment");
   const auto sm = t.column(c::kSigmaMean), ez = t.column(c::kEpsZ);
   const auto ks = t.column(c::kKStatic), es = t.column(c::kEStatic), nus = t.column(c::kNuStatic);
   auto kd = t.column_or_nan(c::kKDynamic), ed = t.column_or_nan(c::kEDynamic),
@@ -173,7 +184,7 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
     }
   }
   m["dynamic_stages_rejected"] = rejected;
-  const auto cracks = t.column("cracks_total"), coordination = t.column(c::kCoordination);
+  const auto coordination = t.column(c::kCoordination);
 
   // Hydrostatic-type observations (paper §5.1, §6).
   int both = 0, below = 0;
@@ -249,10 +260,8 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   m["peak_differential_stress_MPa"] = value("peak_differential_stress_MPa");
   m["E50_GPa"] = value("E50_GPa");
   m["nu50"] = value("nu50");
-  const double last_segment = double(summary["segments"].size() - 1);
-  std::vector<std::size_t> rows;
-  for (std::size_t i = 0; i < n; ++i)
-    if (segment[i] == last_segment) rows.push_back(i);
+  const LastSegment last_seg = last_segment(t, summary);
+  const std::vector<std::size_t>& rows = last_seg.rows;
   m["e_static_at_peak_over_max"] = kNaN;
   m["e_dynamic_at_peak_over_max"] = kNaN;
   m["e_gap_growth"] = kNaN;
@@ -260,12 +269,10 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   m["nu_static_over_dynamic_at_peak"] = kNaN;
   m["crack_onset_axial_strain"] = kNaN;
   m["crack_onset_axial_strain_total"] = kNaN;
-  const double peak_strain = value("peak_axial_strain");
+  const double peak_strain = last_seg.peak_strain;
   if (!rows.empty() && std::isfinite(peak_strain)) {
-    // Segment strains count from the segment's start: the previous segment's end (0 at the start
-    // of the path).
-    const std::size_t k = summary["segments"].size() - 1;
-    const double origin = k > 0 ? summary["segments"][k - 1]["end_strain"][2].get<double>() : 0.0;
+    // Segment strains count from the segment's start.
+    const double origin = last_seg.origin;
     // The stage nearest the peak among those where `has` holds (probes may skip stages).
     auto nearest_peak = [&](auto has) -> std::optional<std::size_t> {
       std::optional<std::size_t> best;
@@ -297,16 +304,13 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
           break;
         }
     }
-    const double before = cracks[rows.front()];
-    for (std::size_t i : rows)
-      if (cracks[i] - before >= 0.01 * bonds) {
-        m["crack_onset_axial_strain"] = ez[i] - origin;
-        m["crack_onset_axial_strain_total"] = ez[i];
-        break;
-      }
+    if (const auto onset = last_seg.onset) {
+      m["crack_onset_axial_strain"] = ez[*onset] - origin;
+      m["crack_onset_axial_strain_total"] = ez[*onset];
+    }
   }
   measure_uniaxial_and_cycles(t, rows, m);
-  for (const auto& [name, value] : observation_measurements(t, summary)) m[name] = value;
+  for (const auto& [name, value] : observation_measurements(t, last_seg)) m[name] = value;
   m["probe_seconds_mean"] = summary["probes"]["count"].get<int>() > 0
                                 ? summary["probes"]["wall_seconds_mean"].get<double>()
                                 : kNaN;

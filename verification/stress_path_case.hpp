@@ -2,6 +2,7 @@
 // The measurements of the `stress-path` case kind (verification/stress_path_case.cpp) from a
 // finished run's stages.csv and summary.json: the quantities its suite checks name.
 #include <array>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
@@ -31,6 +32,17 @@ class StaticOverDynamic {
   std::vector<double> nu_dynamic_;
   std::array<std::pair<std::vector<double>, std::vector<double>>, 3> pairs_;
 };
+
+// The static/dynamic ratio (StaticOverDynamic) around unload-reload cycles (Fjær's rule, ¶18):
+// at the last stage before the first unloading, averaged over the unloading stages (ε_z below
+// the previous stage's) and over the reloading stages below the largest earlier ε_z; NaN where a
+// path has none of them.
+struct CycleRatios {
+  double virgin = std::numeric_limits<double>::quiet_NaN();
+  double unloading = std::numeric_limits<double>::quiet_NaN();
+  double reloading = std::numeric_limits<double>::quiet_NaN();
+};
+CycleRatios cycle_ratios(const StageTable& stages);
 
 Measurements stress_path_measurements(const StageTable& stages, const nlohmann::json& summary);
 

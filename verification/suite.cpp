@@ -230,7 +230,6 @@ Suite expand_seed_ensembles(const Suite& suite, int seeds) {
                                                              std::to_string(seed) + ")");
       m.ensemble_of = sc.name;
       m.reading = sc.reading;
-      for (std::size_t i = 0; i < m.checks.size(); ++i) m.checks[i].id = sc.checks[i].id;
       out.cases.push_back(std::move(m));
     }
   }
