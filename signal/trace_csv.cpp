@@ -186,7 +186,23 @@ TraceTable read_trace_table(const std::string& path) {
   return table;
 }
 
+double time_column_scale(const TraceTable& table, std::size_t time_column) {
+  const std::string& name = table.names.at(time_column);
+  const std::size_t underscore = name.rfind('_');
+  if (underscore == std::string::npos) return 1.0;
+  const std::string_view suffix = std::string_view(name).substr(underscore + 1);
+  static constexpr std::pair<std::string_view, double> kUnits[] = {
+      {"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"\u00b5s", 1e-6}, {"\u03bcs", 1e-6}, {"ns", 1e-9}};
+  for (const auto& [symbol, seconds] : kUnits)
+    if (suffix == symbol) return seconds;
+  throw TraceFileError(where(table.path, table.header_line) + "time column '" + name +
+                       "': unknown unit suffix '" + std::string(suffix) +
+                       "'; allowed: _s, _ms, _us, _ns (e.g. time_us), or a name without '_' "
+                       "for seconds");
+}
+
 TimeAxis uniform_time_axis(const TraceTable& table, std::size_t time_column) {
+  const double scale = time_column_scale(table, time_column);
   const std::vector<double>& t = table.columns.at(time_column);
   const std::string& name = table.names[time_column];
   for (std::size_t i = 1; i < t.size(); ++i) {
@@ -203,14 +219,14 @@ TimeAxis uniform_time_axis(const TraceTable& table, std::size_t time_column) {
     const double step = t[i] - t[i - 1];
     if (std::abs(step - first) > 0.01 * first) {
       std::ostringstream s;
-      s << where(table.path, table.lines[i]) << "time step " << step << " s (from line "
+      s << where(table.path, table.lines[i]) << "time step " << step << " (from line "
         << table.lines[i - 1] << ") differs from the first step " << first
-        << " s by more than 1 %; traces must be uniformly sampled";
+        << " by more than 1 %; traces must be uniformly sampled";
       throw TraceFileError(s.str());
     }
   }
   const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-  return {t.front(), dt};
+  return {t.front() * scale, dt * scale, scale};
 }
 
 }  // namespace grainwave::signal

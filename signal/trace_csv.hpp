@@ -51,11 +51,17 @@ inline constexpr std::size_t kMinSamples = 4;
 TraceTable read_trace_table(const std::string& path);
 
 // The time column as a uniform axis: strictly increasing, every step within 1 % of the first;
-// dt is the mean step.
+// dt is the mean step. The column's unit is its name's suffix after the last '_' (time_s,
+// time_ms, time_us, time_ns; "µs" too); a name without '_' is read in seconds; any other suffix
+// is refused, so a trace in microseconds is never read as seconds.
 struct TimeAxis {
-  double start;  // s
-  double dt;     // s
+  double start;                   // s
+  double dt;                      // s
+  double seconds_per_unit = 1.0;  // of the column as written
 };
+// Seconds per unit of a time column named `name` (see above); TraceFileError for an unknown
+// suffix, naming the column and the allowed ones.
+double time_column_scale(const TraceTable& table, std::size_t time_column);
 TimeAxis uniform_time_axis(const TraceTable& table, std::size_t time_column);
 
 }  // namespace grainwave::signal

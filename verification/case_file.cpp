@@ -86,6 +86,7 @@ double read_strain_rate(const ConfigSection& s, const std::string& key, Bounds b
   try {
     if (slash == std::string::npos) {
       rate = parse_quantity(text, Dimension::dimensionless);
+      if (rate != 0.0) s.fail(key, "'" + text + "' needs a unit, e.g. '" + text + " /s'");
     } else {
       const std::string head = trim(text.substr(0, slash));
       rate = (head.empty() ? 1.0 : parse_quantity(head, Dimension::dimensionless)) /

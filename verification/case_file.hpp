@@ -162,8 +162,8 @@ inline bool stress_axis(const dem::Segment& s, int axis) {
   return s.axes[axis].mode == dem::AxisMode::stress;
 }
 
-// A strain rate: "0.2 /s", "0.2/s", "2e-4 /ms" or a bare number (1/s); ConfigError if it is not
-// one or is outside `bounds`.
+// A strain rate: "0.2 /s", "0.2/s", "2e-4 /ms", "1 %/min"; a bare number is refused; ConfigError if
+// it is not one or is outside `bounds`.
 double read_strain_rate(const ConfigSection& s, const std::string& key, Bounds bounds);
 
 // Throws ConfigError (file, line, key) for any bad entry, SphereFileError for a bad import.

@@ -30,7 +30,8 @@ ConfigError::ConfigError(const std::string& file, int line, const std::string& k
                          (key.empty() ? "" : "key '" + key + "': ") + what),
       file_(file),
       line_(line),
-      key_(key) {}
+      key_(key),
+      reason_(what) {}
 
 bool Bounds::contains(double v) const {
   const bool above = lo_open ? v > lo : v >= lo;

@@ -27,11 +27,13 @@ class ConfigError : public std::runtime_error {
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& key() const { return key_; }
+  const std::string& reason() const { return reason_; }  // what() without file, line and key
 
  private:
   std::string file_;
   int line_;
   std::string key_;
+  std::string reason_;
 };
 
 // Closed or open numeric bounds, for messages like "must be > 0" or "must be in [0, 1)".
@@ -81,7 +83,7 @@ class ConfigSection {
   bool has(std::string_view key) const;
   // The key is present and holds a section (a map), not a scalar or a list.
   bool is_section(std::string_view key) const;
-  // Quantities with units ("10 MPa"); a bare number is SI.
+  // Quantities with units ("10 MPa"); a bare dimensional number other than 0 is refused.
   double quantity(std::string_view key, Dimension dimension, Bounds bounds = {}) const;
   double quantity(std::string_view key, Dimension dimension, double fallback,
                   Bounds bounds = {}) const;

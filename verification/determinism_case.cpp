@@ -79,8 +79,8 @@ CaseKind determinism_case_kind() {
     if (d.spec.source != CaseSpec::Source::generate)
       c.fail("case", "determinism needs a generated specimen");
     d.stress = c.quantity("stress", Dimension::pressure, d.stress, Bounds::positive());
-    d.strain_rate =
-        c.quantity("strain_rate", Dimension::dimensionless, d.strain_rate, Bounds::positive());
+    if (c.has("strain_rate"))
+      d.strain_rate = read_strain_rate(c, "strain_rate", Bounds::positive());
     d.steps = static_cast<int>(c.integer("steps", d.steps, 2, 10'000'000));
     d.threads = static_cast<int>(c.integer("threads", d.threads, 2, 256));
     return [d](const CaseContext& ctx) -> Measurements {

@@ -4,10 +4,9 @@
 // their allowed values, so a new parameter needs no parsing code.
 //
 //   law_parameters:
-//     a_k: 2.0e5          # 1/m
-//     s_t: 4 MPa          # units accepted where the table's unit is Pa
+//     a_k: 2.0e5 1/m      # every parameter with a unit needs it (the table's SI unit or another)
+//     s_t: 4 MPa
 //     moment_at_failure: keep
-#include <fmt/core.h>
 
 #include <span>
 #include <string>
@@ -19,8 +18,8 @@
 namespace grainwave::verification {
 
 // Reads every key of `section` into `params`; an unknown key, a bad unit or value, or a choice
-// outside the table's names is a ConfigError naming file, line and key. Reals must be finite;
-// those with a unit other than "-" must be >= 0, and those in Pa at most 10 TPa.
+// outside the table's names is a ConfigError naming file, line and key. Reals must be finite and
+// >= 0, and those in Pa at most 10 TPa.
 template <class Params>
 void read_law_parameters(const ConfigSection& section,
                          std::span<const dem::ParameterInfo<Params>> table, Params& params) {
@@ -30,11 +29,7 @@ void read_law_parameters(const ConfigSection& section,
     // (verification/key_reference.hpp) lists every parameter with it.
     switch (info.kind) {
       case Kind::real: {
-        const std::string unit = info.unit;
-        const Dimension d = unit == "Pa" ? Dimension::pressure : Dimension::dimensionless;
-        if (unit != "Pa" && unit != "-")  // read as a bare number in this SI unit
-          section.document(info.name, "number, in " + unit, ">= 0",
-                           fmt::format("{:g} {}", params.*info.real, unit));
+        const Dimension d = dimension_of_si_unit(info.unit);
         // Moduli and strengths above 10 TPa (eight times diamond's modulus) are no grain's.
         params.*info.real =
             section.quantity(info.name, d, params.*info.real,

@@ -67,6 +67,19 @@ std::string csv_cell(const std::string& text) {
   return out + "\"";
 }
 
+// The case under the reading; a key the reading sets that the case refuses is reported at the
+// reading's `set` line in the suite file (the merged YAML's own lines are nobody's).
+SuiteCase case_with_reading(const Suite& suite, const SuiteCase& sc, const Reading& r) {
+  const std::string merged = suite.source + " (" + sc.name + ", reading " + r.name + ")";
+  try {
+    return parse_suite_case(case_under_reading(sc, r), merged);
+  } catch (const ConfigError& e) {
+    if (e.file() != merged || r.set_line == 0) throw;
+    throw ConfigError(suite.source, r.set_line, e.key(),
+                      e.reason() + " (set by reading '" + r.name + "' on case '" + sc.name + "')");
+  }
+}
+
 }  // namespace
 
 std::vector<Reading> parse_readings(const ConfigSection& root) {
@@ -81,8 +94,10 @@ std::vector<Reading> parse_readings(const ConfigSection& root) {
     if (!seen.insert(r.name).second) c.fail("name", "duplicate reading '" + r.name + "'");
     r.detail = c.text("detail");
     if (c.has("set")) {
-      if (!c.is_section("set")) c.fail("set", "a map of case keys, e.g. {law: {a_kbroken: 45000}}");
+      if (!c.is_section("set"))
+        c.fail("set", "a map of case keys, e.g. {law: {a_kbroken: 45000 1/m}}");
       r.set_yaml = c.section("set").dump();
+      r.set_line = c.line("set");
     }
     c.reject_unknown_keys();
     out.push_back(std::move(r));
@@ -97,8 +112,7 @@ void expand_readings(Suite& suite) {
   std::vector<ComparisonSpec> comparisons;
   for (const Reading& r : suite.readings) {
     for (const SuiteCase& sc : suite.cases) {
-      SuiteCase m = parse_suite_case(case_under_reading(sc, r),
-                                     suite.source + " (" + sc.name + ", reading " + r.name + ")");
+      SuiteCase m = case_with_reading(suite, sc, r);
       m.reading = r.name;
       cases.push_back(std::move(m));
     }

@@ -142,6 +142,7 @@ struct SuiteCase {
 struct Reading {
   std::string name, detail;
   std::string set_yaml;  // the `set` map as YAML ("" for the reading that changes nothing)
+  int set_line = 0;      // its line in the suite file, for errors in the keys it sets
 };
 
 struct Suite {

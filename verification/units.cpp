@@ -12,20 +12,77 @@ namespace {
 struct Unit {
   std::string_view symbol;
   double to_si;
+  bool written = true;  // false: read, but never chosen to write a value in
 };
 
-// Symbols are case-sensitive (mm vs Mm, ms vs Ms would be ambiguous otherwise).
-constexpr std::array kLength{Unit{"m", 1.0}, Unit{"cm", 1e-2}, Unit{"mm", 1e-3}, Unit{"um", 1e-6}};
-constexpr std::array kPressure{Unit{"Pa", 1.0}, Unit{"kPa", 1e3}, Unit{"MPa", 1e6},
-                               Unit{"GPa", 1e9}};
-constexpr std::array kTime{Unit{"s", 1.0}, Unit{"ms", 1e-3}, Unit{"us", 1e-6}, Unit{"ns", 1e-9}};
+// Symbols are case-sensitive (mm vs Mm, ms vs Ms would be ambiguous otherwise). The first of
+// each list is the SI unit. Micro is accepted as "u", the micro sign and the Greek mu.
+constexpr std::array kLength{Unit{"m", 1.0},
+                             Unit{"cm", 1e-2},
+                             Unit{"mm", 1e-3},
+                             Unit{"um", 1e-6},
+                             Unit{"\u00b5m", 1e-6, false},
+                             Unit{"\u03bcm", 1e-6, false},
+                             Unit{"nm", 1e-9, false}};
+// psi: lbf/in² = 0.45359237 kg × 9.80665 m/s² / (0.0254 m)².
+constexpr double kPsi = 6894.757293168361;
+constexpr std::array kPressure{Unit{"Pa", 1.0},
+                               Unit{"kPa", 1e3},
+                               Unit{"MPa", 1e6},
+                               Unit{"GPa", 1e9},
+                               Unit{"bar", 1e5, false},
+                               Unit{"psi", kPsi, false},
+                               Unit{"ksi", 1e3 * kPsi, false}};
+constexpr std::array kTime{Unit{"s", 1.0},
+                           Unit{"ms", 1e-3},
+                           Unit{"us", 1e-6},
+                           Unit{"\u00b5s", 1e-6, false},
+                           Unit{"\u03bcs", 1e-6, false},
+                           Unit{"ns", 1e-9},
+                           Unit{"min", 60.0, false},
+                           Unit{"h", 3600.0, false}};
 constexpr std::array kFrequency{Unit{"Hz", 1.0}, Unit{"kHz", 1e3}, Unit{"MHz", 1e6}};
-constexpr std::array kDensity{Unit{"kg/m3", 1.0}, Unit{"kg/m^3", 1.0}, Unit{"g/cm3", 1e3},
-                              Unit{"g/cm^3", 1e3}};
+constexpr std::array kDensity{Unit{"kg/m3", 1.0}, Unit{"kg/m^3", 1.0, false}, Unit{"g/cm3", 1e3},
+                              Unit{"g/cm^3", 1e3, false}};
 constexpr std::array kVelocity{Unit{"m/s", 1.0}, Unit{"km/s", 1e3}, Unit{"mm/s", 1e-3}};
 constexpr std::array kStiffness{Unit{"N/m", 1.0}, Unit{"kN/m", 1e3}, Unit{"MN/m", 1e6},
-                                Unit{"N/mm", 1e3}};
-constexpr std::array kDimensionless{Unit{"", 1.0}};
+                                Unit{"N/mm", 1e3, false}};
+constexpr std::array kInverseLength{Unit{"1/m", 1.0}, Unit{"1/mm", 1e3}, Unit{"1/um", 1e6, false}};
+constexpr std::array kInverseForce{Unit{"1/N", 1.0}, Unit{"1/kN", 1e-3, false},
+                                   Unit{"1/MN", 1e-6, false}};
+constexpr std::array kRootPressure{Unit{"sqrt(Pa)", 1.0}, Unit{"sqrt(MPa)", 1e3},
+                                   Unit{"Pa^0.5", 1.0, false}, Unit{"MPa^0.5", 1e3, false}};
+constexpr std::array kDimensionless{Unit{"", 1.0}, Unit{"%", 1e-2, false},
+                                    Unit{"\u2030", 1e-3, false}};
+
+// The unit a refusal of a bare number suggests: the one a laboratory would write.
+std::string_view example_unit(Dimension d) {
+  switch (d) {
+    case Dimension::length:
+      return "mm";
+    case Dimension::pressure:
+      return "MPa";
+    case Dimension::time:
+      return "us";
+    case Dimension::frequency:
+      return "kHz";
+    case Dimension::density:
+      return "kg/m3";
+    case Dimension::velocity:
+      return "m/s";
+    case Dimension::stiffness:
+      return "N/m";
+    case Dimension::inverse_length:
+      return "1/m";
+    case Dimension::inverse_force:
+      return "1/N";
+    case Dimension::root_pressure:
+      return "sqrt(MPa)";
+    case Dimension::dimensionless:
+      return "";
+  }
+  return "";
+}
 
 template <std::size_t N>
 std::pair<const Unit*, std::size_t> as_span(const std::array<Unit, N>& units) {
@@ -48,6 +105,12 @@ std::pair<const Unit*, std::size_t> units_of(Dimension d) {
       return as_span(kVelocity);
     case Dimension::stiffness:
       return as_span(kStiffness);
+    case Dimension::inverse_length:
+      return as_span(kInverseLength);
+    case Dimension::inverse_force:
+      return as_span(kInverseForce);
+    case Dimension::root_pressure:
+      return as_span(kRootPressure);
     case Dimension::dimensionless:
       return as_span(kDimensionless);
   }
@@ -78,6 +141,12 @@ std::string_view dimension_name(Dimension d) {
       return "velocity";
     case Dimension::stiffness:
       return "stiffness";
+    case Dimension::inverse_length:
+      return "inverse length";
+    case Dimension::inverse_force:
+      return "inverse force";
+    case Dimension::root_pressure:
+      return "square root of pressure";
     case Dimension::dimensionless:
       return "dimensionless";
   }
@@ -85,6 +154,7 @@ std::string_view dimension_name(Dimension d) {
 }
 
 std::string unit_symbols(Dimension d) {
+  if (d == Dimension::dimensionless) return "";
   auto [units, n] = units_of(d);
   std::string s;
   for (std::size_t i = 0; i < n; ++i) {
@@ -95,8 +165,19 @@ std::string unit_symbols(Dimension d) {
 }
 
 std::string allowed_units(Dimension d) {
-  if (d == Dimension::dimensionless) return "a plain number";
-  return unit_symbols(d) + " (a bare number is SI)";
+  if (d == Dimension::dimensionless) return "a plain number, or one with % or \u2030";
+  return unit_symbols(d);
+}
+
+Dimension dimension_of_si_unit(std::string_view si_symbol) {
+  if (si_symbol.empty() || si_symbol == "-") return Dimension::dimensionless;
+  for (Dimension d :
+       {Dimension::length, Dimension::pressure, Dimension::time, Dimension::frequency,
+        Dimension::density, Dimension::velocity, Dimension::stiffness, Dimension::inverse_length,
+        Dimension::inverse_force, Dimension::root_pressure}) {
+    if (units_of(d).first[0].symbol == si_symbol) return d;
+  }
+  throw UnitError("no dimension has the SI unit '" + std::string(si_symbol) + "'");
 }
 
 std::string format_quantity(double si, Dimension d) {
@@ -108,7 +189,8 @@ std::string format_quantity(double si, Dimension d) {
   auto [units, n] = units_of(d);
   const Unit* best = units;  // SI
   for (std::size_t i = 1; si != 0.0 && i < n; ++i)
-    if (awkwardness(std::abs(si) / units[i].to_si) < awkwardness(std::abs(si) / best->to_si))
+    if (units[i].written &&
+        awkwardness(std::abs(si) / units[i].to_si) < awkwardness(std::abs(si) / best->to_si))
       best = units + i;
   std::array<char, 64> text{};
   std::snprintf(text.data(), text.size(), "%.6g", si / best->to_si);
@@ -137,6 +219,11 @@ double parse_quantity(std::string_view text, Dimension d) {
     throw UnitError("'" + std::string(text) + "' is not a finite number");
   }
   const std::string_view symbol = trim(std::string_view(ptr, static_cast<std::size_t>(end - ptr)));
+  if (symbol.empty() && d != Dimension::dimensionless && value != 0.0) {
+    throw UnitError("'" + std::string(text) + "' needs a unit, e.g. '" + std::string(t) + " " +
+                    std::string(example_unit(d)) + "' (" + std::string(dimension_name(d)) + ": " +
+                    allowed_units(d) + ")");
+  }
   if (symbol.empty()) return value;
   auto [units, n] = units_of(d);
   for (std::size_t i = 0; i < n; ++i) {

@@ -1,6 +1,9 @@
 #pragma once
 // Physical quantities given as text with units ("20 MPa", "0.5 mm", "600 kHz"), parsed once into
-// SI. A bare number is taken as already in SI. Used by case files, suites and the command line.
+// SI. A dimensional quantity needs its unit: a bare number is refused (a bare "5" read as 5 Pa
+// once confined a specimen at 5 Pa), except 0, which reads the same in every unit.
+// Dimensionless ones stay bare and also take "%" and "‰". Used by case files, suites and the
+// command line.
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -8,6 +11,8 @@
 namespace grainwave::verification {
 
 // stiffness: a contact's force per overlap (N/m), e.g. the linear law's k_n.
+// inverse_length (1/m): the Li–Fjær a_k; inverse_force (1/N): its p_c; root_pressure (√Pa):
+// the D of Fjær's term (b).
 enum class Dimension {
   dimensionless,
   length,
@@ -16,7 +21,10 @@ enum class Dimension {
   frequency,
   density,
   velocity,
-  stiffness
+  stiffness,
+  inverse_length,
+  inverse_force,
+  root_pressure
 };
 
 // Thrown for text that is not a number with an allowed unit; what() lists the allowed units.
@@ -39,5 +47,9 @@ std::string si_unit(Dimension dimension);
 std::string format_quantity(double si, Dimension dimension);
 
 std::string_view dimension_name(Dimension dimension);
+
+// The dimension whose SI unit is `si_symbol` ("Pa", "1/m", "-" or "" for dimensionless), for
+// parameter tables that state their unit as text; UnitError for a symbol no dimension has.
+Dimension dimension_of_si_unit(std::string_view si_symbol);
 
 }  // namespace grainwave::verification

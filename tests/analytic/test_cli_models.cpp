@@ -2,9 +2,11 @@
 // documented keys, bad input exits 2 with a message naming the problem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "analytic/effective_medium.hpp"
@@ -31,12 +33,16 @@ TEST(CliEmt, JsonMatchesTheLibrary) {
                            " --pressure '1 MPa' --pressure-to '30 MPa' --points 4 --json",
                        false);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json j = nlohmann::json::parse(r.output);
+  const nlohmann::json doc = nlohmann::json::parse(r.output);
+  EXPECT_EQ(doc["schema_version"], 2);
+  EXPECT_EQ(doc["inputs"]["porosity"], 0.39);
+  const nlohmann::json& j = doc["rows"];
   ASSERT_EQ(j.size(), 4u);
   const ga::GrainProperties grain{41e9, 0.1, 2650.0};  // the documented default density
   const ga::PackProperties pack{0.39, ga::Coordination::constant(6.0)};
   for (const auto& row : j) {
-    for (const char* key : {"pressure_Pa", "K_Pa", "G_Pa", "nu", "Vp_m_s", "Vs_m_s"}) {
+    for (const char* key :
+         {"pressure_Pa", "coordination", "K_Pa", "G_Pa", "nu", "Vp_m_s", "Vs_m_s"}) {
       ASSERT_TRUE(row.contains(key)) << key;
     }
     const double p = row["pressure_Pa"].get<double>();
@@ -57,7 +63,7 @@ TEST(CliEmt, EveryModelRunsAndPrintsATable) {
     EXPECT_NE(r.output.find("Vp_m_s"), std::string::npos) << r.output;
   }
   const Result digby =
-      run("emt --model digby" + kPack + " --bond-radius-ratio 0.02 --pressure 1e7");
+      run("emt --model digby" + kPack + " --bond-radius-ratio 0.02 --pressure '10 MPa'");
   EXPECT_EQ(digby.exit_code, 0) << digby.output;
   // Grain bulk modulus instead of the Poisson ratio (quartz 37 / 44 GPa).
   const Result quartz =
@@ -71,23 +77,23 @@ TEST(CliEmt, BadInputExitsTwoWithAClearMessage) {
     std::string args, expect;
   };
   const std::vector<Case> cases{
-      {"emt --model hertz-mindlin --porosity 1.2 --coordination 6 --grain-shear 41e9 "
-       "--grain-poisson 0.1 --pressure 1e6",
+      {"emt --model hertz-mindlin --porosity 1.2 --coordination 6 --grain-shear '41 GPa' "
+       "--grain-poisson 0.1 --pressure '1 MPa'",
        "porosity"},
       {"emt --model hertz-mindlin" + kPack + " --pressure '-1 MPa'", "negative"},
-      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --grain-shear 41e9 "
-       "--grain-poisson 0.5 --pressure 1e6",
+      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --grain-shear '41 GPa' "
+       "--grain-poisson 0.5 --pressure '1 MPa'",
        "Poisson"},
-      {"emt --model hertz" + kPack + " --pressure 1e6", "hertz"},
-      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --pressure 1e6 "
+      {"emt --model hertz" + kPack + " --pressure '1 MPa'", "hertz"},
+      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --pressure '1 MPa' "
        "--grain-poisson 0.1",
        "--grain-shear"},
-      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --grain-shear 41e9 "
-       "--pressure 1e6",
+      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --grain-shear '41 GPa' "
+       "--pressure '1 MPa'",
        "--grain-bulk"},
-      {"emt --model digby" + kPack + " --pressure 1e6", "--bond-radius-ratio"},
+      {"emt --model digby" + kPack + " --pressure '1 MPa'", "--bond-radius-ratio"},
       {"emt --model hertz-mindlin" + kPack + " --pressure '10 mm'", "pressure"},
-      {"emt --model hertz-mindlin" + kPack + " --pressure 1e6 --a-k 1e5", "--a-k"},
+      {"emt --model hertz-mindlin" + kPack + " --pressure '1 MPa' --a-k '1e5 1/m'", "--a-k"},
   };
   for (const Case& c : cases) {
     const Result r = run(c.args);
@@ -104,10 +110,10 @@ TEST(CliFjaer, TriaxialJsonHasPeakAndSummary) {
   ASSERT_EQ(j["peaks"].size(), 1u);
   EXPECT_GT(j["peaks"][0]["sigma_z_Pa"].get<double>(), 5e6);
   EXPECT_GT(j["summary"]["E50_Pa"].get<double>(), 0.0);
-  const auto& last = j["samples"].back();
+  const auto& last = j["rows"].back();
   EXPECT_EQ(last["event"], "peak");
   EXPECT_NEAR(last["q"].get<double>(), 1.0, 1e-6);
-  EXPECT_TRUE(j["samples"][0]["K_static_Pa"].is_null());  // not defined on a triaxial leg
+  EXPECT_TRUE(j["rows"][0]["K_static_Pa"].is_null());  // not defined on a triaxial leg
 }
 
 TEST(CliFjaer, HydrostaticCycleTextAndEmtTable) {
@@ -133,7 +139,7 @@ TEST(CliFjaer, HydrostaticCycleTextAndEmtTable) {
           false);
   ASSERT_EQ(f.exit_code, 0) << f.output;
   const nlohmann::json j = nlohmann::json::parse(f.output);
-  EXPECT_EQ(j["samples"].back()["eps_x"].get<double>(), 0.0);
+  EXPECT_EQ(j["rows"].back()["eps_x"].get<double>(), 0.0);
 }
 
 TEST(CliFjaer, BadInputExitsTwo) {
@@ -141,13 +147,13 @@ TEST(CliFjaer, BadInputExitsTwo) {
     std::string args, expect;
   };
   const std::vector<Case> cases{
-      {"fjaer --path shear --initial-stress 1e6 --to 1e7", "shear"},
-      {"fjaer --path hydrostatic --to 1e7", "--initial-stress"},
-      {"fjaer --path hydrostatic --initial-stress 1e6 --to '10 mm'", "pressure"},
-      {"fjaer --path triaxial --initial-stress 5e6 --to 5%", "stress fell to zero"},
-      {"fjaer --path triaxial --initial-stress 5e6 --to 1% --dynamic-table /no/such/file",
+      {"fjaer --path shear --initial-stress '1 MPa' --to '10 MPa'", "shear"},
+      {"fjaer --path hydrostatic --to '10 MPa'", "--initial-stress"},
+      {"fjaer --path hydrostatic --initial-stress '1 MPa' --to '10 mm'", "pressure"},
+      {"fjaer --path triaxial --initial-stress '5 MPa' --to 5%", "stress fell to zero"},
+      {"fjaer --path triaxial --initial-stress '5 MPa' --to 1% --dynamic-table /no/such/file",
        "cannot open"},
-      {"fjaer --path hydrostatic --initial-stress 1e6 --to 1e7 --stop-at-peak", "strain"},
+      {"fjaer --path hydrostatic --initial-stress '1 MPa' --to '10 MPa' --stop-at-peak", "strain"},
   };
   for (const Case& c : cases) {
     const Result r = run(c.args);
@@ -176,14 +182,14 @@ TEST(CliFjaer, CsvTableOfDynamicModuli) {
       run("fjaer --path triaxial --confining '5 MPa' --to 0.5% --points 5 --json", false);
   ASSERT_EQ(tabled.exit_code, 0) << tabled.output;
   ASSERT_EQ(formula.exit_code, 0) << formula.output;
-  const double a = nlohmann::json::parse(tabled.output)["samples"].back()["sigma_z_Pa"];
-  const double b = nlohmann::json::parse(formula.output)["samples"].back()["sigma_z_Pa"];
+  const double a = nlohmann::json::parse(tabled.output)["rows"].back()["sigma_z_Pa"];
+  const double b = nlohmann::json::parse(formula.output)["rows"].back()["sigma_z_Pa"];
   EXPECT_NEAR(a, b, 1e-4 * b);
   // A header without the needed columns is rejected, naming them.
   const std::string bad = testing::TempDir() + "bad.csv";
   std::ofstream(bad) << "stress,E\n1,2\n";
   const Result r =
-      run("fjaer --path triaxial --confining 5e6 --to 0.5% --dynamic-table '" + bad + "'");
+      run("fjaer --path triaxial --confining '5 MPa' --to 0.5% --dynamic-table '" + bad + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nu_dynamic"), std::string::npos) << r.output;
 }
@@ -213,12 +219,97 @@ TEST(CliFjaer, TableCellsThatAreNotPlainNumbersOrRowsOfAnotherWidthAreRefused) {
 TEST(CliModels, PointCountsBeyondAMillionAreRefused) {
   for (const char* args :
        {"emt --model hertz-mindlin --porosity 0.39 --coordination 5 --grain-shear '41 GPa' "
-        "--grain-poisson 0.1 --pressure 1e6 --pressure-to 3e7 --points 2000000000",
-        "fjaer --path hydrostatic --initial-stress 1e6 --to 1e7 --points 2000000000"}) {
+        "--grain-poisson 0.1 --pressure '1 MPa' --pressure-to '30 MPa' --points 2000000000",
+        "fjaer --path hydrostatic --initial-stress '1 MPa' --to '10 MPa' --points 2000000000"}) {
     const Result r = run(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("--points"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("1000000"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
+  }
+}
+
+// A bare number once meant SI silently: `--pressure 10` was 10 Pa, `--E0 3` 3 Pa (issue 24).
+TEST(CliModels, BareDimensionalNumbersAndOldSpellingsAreRefused) {
+  struct Case {
+    std::string args, expect;
+  };
+  const std::vector<Case> cases{
+      {"emt --model hertz-mindlin --porosity 0.39 --coordination 6 --pressure 10 "
+       "--grain-shear 45 --grain-bulk 36.6",
+       "'45' needs a unit, e.g. '45 MPa'"},
+      {"emt --model hertz-mindlin" + kPack + " --pressure 10", "'10' needs a unit"},
+      {"fjaer --path triaxial --confining '5 MPa' --to 1% --e0 3", "'3' needs a unit"},
+      {"fjaer --path triaxial --confining '5 MPa' --to 1% --d 350", "e.g. '350 sqrt(MPa)'"},
+      {"fjaer --path triaxial --confining '5 MPa' --to 1% --E0 '3 GPa'", "renamed: use --e0"},
+      {"fjaer --path triaxial --confining '5 MPa' --to 1% --inv-P0 '1 GPa'",
+       "renamed: use --inv-p0"},
+      {"fjaer --path triaxial --confining '5 MPa' --to 1% --json --csv", "excludes"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
+  }
+  // The same D in its two spellings gives the same model.
+  const Result a =
+      run("fjaer --path triaxial --confining '5 MPa' --to 0.5% --d '350 sqrt(MPa)' --csv");
+  const Result b =
+      run("fjaer --path triaxial --confining '5 MPa' --to 0.5% --d '3.5e5 sqrt(Pa)' --csv");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  EXPECT_EQ(a.output, b.output);
+}
+
+namespace {
+
+std::vector<std::string> words(const std::string& line, char separator) {
+  std::vector<std::string> out;
+  std::string word;
+  for (char ch : line + separator) {
+    if (ch == separator || (separator == ' ' && ch == ' ')) {
+      if (!word.empty() || separator != ' ') out.push_back(word);
+      word.clear();
+    } else {
+      word += ch;
+    }
+  }
+  return out;
+}
+
+// The first line of `text` that is not a comment.
+std::vector<std::string> header_of(const std::string& text, char separator) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') return words(line, separator);
+  return {};
+}
+
+}  // namespace
+
+// The text, the CSV and the JSON of one command name a column the same way, with the same SI
+// value; every text row has a field per column (a blank event field misaligned pandas).
+TEST(CliModels, TextCsvAndJsonShareColumnNames) {
+  const std::string fjaer = "fjaer --path triaxial --confining '5 MPa' --to 1% --points 4";
+  const std::string emt = "emt --model hertz-mindlin" + kPack + " --pressure '10 MPa'";
+  for (const std::string& command : {fjaer, emt}) {
+    const Result text = run(command, false), csv = run(command + " --csv", false),
+                 json = run(command + " --json", false);
+    ASSERT_EQ(text.exit_code + csv.exit_code + json.exit_code, 0) << command;
+    const std::vector<std::string> csv_columns = header_of(csv.output, ',');
+    const nlohmann::json rows = nlohmann::json::parse(json.output)["rows"];
+    ASSERT_FALSE(rows.empty());
+    ASSERT_EQ(rows[0].size(), csv_columns.size()) << command;
+    for (const std::string& c : csv_columns) EXPECT_TRUE(rows[0].contains(c)) << command << c;
+    const std::vector<std::string> text_columns = header_of(text.output, ' ');
+    for (const std::string& c : text_columns)
+      EXPECT_NE(std::find(csv_columns.begin(), csv_columns.end(), c), csv_columns.end()) << c;
+    std::istringstream lines(text.output);
+    int rows_seen = -1;  // the header is the first non-comment line
+    for (std::string line; std::getline(lines, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      EXPECT_EQ(words(line, ' ').size(), text_columns.size()) << command << "\n" << line;
+      ++rows_seen;
+    }
+    EXPECT_EQ(rows_seen, static_cast<int>(rows.size())) << command;
   }
 }

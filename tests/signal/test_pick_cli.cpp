@@ -41,10 +41,12 @@ TEST(SignalPickCli, PrintsEveryMethodOnAHandWrittenTrace) {
 }
 
 TEST(SignalPickCli, JsonGivesTravelTimeVelocityAndQualityPerMethod) {
-  const Result r = run("'" + kHandTrace + "' --distance 0.012 --json");
+  const Result r = run("'" + kHandTrace + "' --distance '12 mm' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json picks = nlohmann::json::parse(r.output);
-  ASSERT_TRUE(picks.is_array());
+  const nlohmann::json doc = nlohmann::json::parse(r.output);
+  EXPECT_EQ(doc["schema_version"], 2);
+  EXPECT_DOUBLE_EQ(doc["inputs"]["distance_m"].get<double>(), 0.012);
+  const nlohmann::json& picks = doc["rows"];
   ASSERT_EQ(picks.size(), 6u);
   for (const nlohmann::json& p : picks) {
     ASSERT_TRUE(p.contains("method") && p.contains("travel_time_s") && p.contains("quality"));
@@ -60,7 +62,7 @@ TEST(SignalPickCli, SpectralAddsThePhaseVelocityCurve) {
                        "first-peak,cross-correlation");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json out = nlohmann::json::parse(r.output);
-  ASSERT_EQ(out["picks"].size(), 2u);
+  ASSERT_EQ(out["rows"].size(), 2u);
   ASSERT_GT(out["phase_velocity"].size(), 10u);
   for (const nlohmann::json& p : out["phase_velocity"]) {
     EXPECT_NEAR(p["phase_velocity_m_s"].get<double>(), 2000.0, 10.0) << p.dump();
@@ -72,7 +74,7 @@ TEST(SignalPickCli, SpectralAddsThePhaseVelocityCurve) {
 TEST(SignalPickCli, ReceiverAloneGivesArrivalTimesWithoutVelocities) {
   const Result r = run("'" + kHandTrace + "' --source none --receiver receiver --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json picks = nlohmann::json::parse(r.output);
+  const nlohmann::json picks = nlohmann::json::parse(r.output)["rows"];
   EXPECT_NEAR(picks[0]["travel_time_s"].get<double>(), 6.5e-6, 0.02e-6);  // 6 us + 1/(4f)
   EXPECT_TRUE(picks[0]["velocity_m_s"].is_null());
   EXPECT_TRUE(picks[4]["travel_time_s"].is_null());  // cross-correlation needs a source
@@ -98,7 +100,7 @@ TEST(SignalPickCli, BadInputExitsTwoWithAClearMessage) {
       {"'" + one + "'", "cli_one.csv:2: only 1 sample"},
       {"'" + no_signal + "'", "cli_time_only.csv:1: the header has one column"},
       {"'" + kHandTrace + "' --distance '12 parsec'", "--distance"},
-      {"'" + kHandTrace + "' --distance -1", "--distance must be positive"},
+      {"'" + kHandTrace + "' --distance '-1 mm'", "--distance must be positive"},
       {"'" + kHandTrace + "' --method peak", "unknown method 'peak'; allowed: first-peak"},
       {"'" + kHandTrace + "' --spectral", "--spectral needs a source column and --distance"},
   };
@@ -122,7 +124,7 @@ TEST(SignalPickCli, HeaderGivesTheDistanceAndTheVerdicts) {
       write_file("header_fast.csv", header + "# grain_speed: 1900 m/s\n" + body);
   const Result r = run("'" + fast + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const nlohmann::json& p : nlohmann::json::parse(r.output)) {
+  for (const nlohmann::json& p : nlohmann::json::parse(r.output)["rows"]) {
     EXPECT_NEAR(p["velocity_m_s"].get<double>(), 2000.0, 20.0) << p.dump();
     EXPECT_FALSE(p["admissible"].get<bool>()) << p.dump();
     EXPECT_TRUE(contains(p["reason"].get<std::string>(), "above_grain_speed")) << p.dump();
@@ -134,9 +136,36 @@ TEST(SignalPickCli, HeaderGivesTheDistanceAndTheVerdicts) {
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_TRUE(contains(ok.output, "distance 0.012 m (header)")) << ok.output;
   EXPECT_TRUE(contains(ok.output, "stage stage004, pulse P_zz")) << ok.output;
-  EXPECT_TRUE(contains(ok.output, "yes  ok")) << ok.output;
+  EXPECT_TRUE(contains(ok.output, " yes ") && contains(ok.output, " ok\n")) << ok.output;
   const std::string bad = write_file("header_bad.csv", "# pulse: Q_zz\n" + body);
   const Result e = run("'" + bad + "'");
   EXPECT_NE(e.exit_code, 0);
   EXPECT_TRUE(contains(e.output, "header_bad.csv:1: header 'pulse': 'Q_zz'; allowed:")) << e.output;
+}
+
+// A trace in microseconds, named so, gives the same velocities as the same trace in seconds; the
+// CSV has the JSON's columns (issue 24: time_us was read as seconds, 0.0 m/s and exit 0).
+TEST(SignalPickCli, MicrosecondTraceAndCsvOutput) {
+  std::ifstream in(kHandTrace);
+  std::string line, us_text;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      us_text += "time_us,source,receiver\n";
+      header = true;
+      continue;
+    }
+    const std::size_t comma = line.find(',');
+    us_text += std::to_string(std::stod(line.substr(0, comma)) * 1e6) + line.substr(comma) + "\n";
+  }
+  const std::string us = write_file("cli_us.csv", us_text);
+  const Result r = run("'" + us + "' --distance '12 mm' --csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("method,travel_time_s,velocity_m_s,quality,admissible,reason\n", 0), 0u)
+      << r.output;
+  EXPECT_TRUE(contains(r.output, "\nfirst-peak,6")) << r.output;  // 6 us + a quarter period
+  EXPECT_TRUE(contains(r.output, "e-06,")) << r.output;           // written in seconds
+  const Result s = run("'" + kHandTrace + "' --distance '12 mm' --csv");
+  EXPECT_EQ(r.output, s.output);
 }

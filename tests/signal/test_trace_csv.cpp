@@ -119,3 +119,17 @@ TEST(SignalTraceCsv, BadHeaderValuesNameTheirLine) {
   EXPECT_TRUE(contains(error_of("twice.csv", "# dt: 1 s\n# dt: 2 s\nt,r\n0,0\n1,0\n2,1\n3,0\n"),
                        "twice.csv:2: header key 'dt' appears twice (first on line 1)"));
 }
+
+// A trace in microseconds read as seconds gave 0.0 m/s and exit 0 (issue 24): the time column's
+// suffix is its unit, and a suffix that is no time unit is refused.
+TEST(SignalTraceCsv, TimeColumnSuffixIsItsUnit) {
+  const std::string us = write_file("us.csv", "time_us,rcv\n0,0\n0.2,1\n0.4,0\n0.6,0\n");
+  const TimeAxis axis = uniform_time_axis(read_trace_table(us), 0);
+  EXPECT_NEAR(axis.dt, 0.2e-6, 1e-18);
+  EXPECT_DOUBLE_EQ(axis.seconds_per_unit, 1e-6);
+  const std::string ms = write_file("ms.csv", "time_ms,rcv\n1,0\n2,1\n3,0\n4,0\n");
+  EXPECT_NEAR(uniform_time_axis(read_trace_table(ms), 0).start, 1e-3, 1e-15);
+  const std::string e = error_of("min.csv", "time_min,rcv\n0,0\n1,1\n2,0\n3,0\n");
+  EXPECT_TRUE(contains(e, "min.csv:1: time column 'time_min': unknown unit suffix 'min'")) << e;
+  EXPECT_TRUE(contains(e, "_us")) << e;
+}

@@ -34,7 +34,7 @@ cases:
     pressure: 5 MPa
     load_steps: 2000
     law_parameters:
-      p_c: 0.3
+      p_c: 0.3 1/N
     checks:
       - {id: u.p, category: software, quantity: pressure_relative_error, at_most: 2e-3, detail: explicit eq 3}
       - {id: u.ks, category: software, quantity: k_static_relative_error, at_most: 1e-4, detail: loading tangent}
@@ -164,7 +164,7 @@ TEST(LatticeCases, BadKeysAreRefusedWithFileLineAndKey) {
   EXPECT_TRUE(has(e, "s.yaml:16: key 'cases.1.pressure'")) << e;
   e = error_of(kHydrostatic, "law: li-fjaer-bonded", "law: linear");
   EXPECT_TRUE(has(e, "key 'cases.0.law'") && has(e, "li-fjaer-unbonded")) << e;
-  e = error_of(kHydrostatic, "p_c: 0.3", "p_cc: 0.3");
+  e = error_of(kHydrostatic, "p_c: 0.3 1/N", "p_cc: 0.3 1/N");
   EXPECT_TRUE(has(e, "s.yaml:19: key 'cases.1.law_parameters.p_cc': unknown key")) << e;
   // Hertz parameters on a Li–Fjær case, Li–Fjær parameters on a Hertz case.
   e = error_of(kHydrostatic, "    law: li-fjaer-bonded\n",

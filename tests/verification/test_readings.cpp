@@ -1,7 +1,9 @@
 // Readings (verification/readings.hpp): a suite's cases and comparisons once per [I] reading,
 // the reading's keys merged into each case, and the table of each check under each reading.
 #include <gtest/gtest.h>
+
 #include <yaml-cpp/yaml.h>
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -24,7 +26,7 @@ cases:
     case:
       name: pack
       specimen: {count: 200, porosity: 0.42, seed: 7}
-      law: {name: li-fjaer, a_k: 150000}
+      law: {name: li-fjaer, a_k: 150000 1/m}
       wall_law: {name: linear, normal_stiffness: 1e8 N/m}
       path: {type: hydrostatic, stress: 1 MPa, stress_rate: 1000 MPa/s}
     checks:
@@ -66,7 +68,7 @@ const char* kTwoReadings = R"(readings:
   - name: akb-30
     detail: a_kbroken 0.3 a_k, soft platens
     set:
-      law: {a_kbroken: 45000}
+      law: {a_kbroken: 45000 1/m}
       wall_law: {name: hertz-mindlin}
 )";
 
@@ -103,14 +105,14 @@ TEST(Readings, MapsMergeAndAnotherChoiceReplacesItsMap) {
   const YAML::Node read = YAML::Load(s.cases[2].config_text)["case"];
   // Merged: the case's own a_k stays beside the reading's a_kbroken.
   EXPECT_EQ(read["law"]["name"].as<std::string>(), "li-fjaer");
-  EXPECT_EQ(read["law"]["a_k"].as<std::string>(), "150000");
-  EXPECT_EQ(read["law"]["a_kbroken"].as<std::string>(), "45000");
+  EXPECT_EQ(read["law"]["a_k"].as<std::string>(), "150000 1/m");
+  EXPECT_EQ(read["law"]["a_kbroken"].as<std::string>(), "45000 1/m");
   // Replaced: a linear platen's stiffness would not fit a Hertz-Mindlin platen.
   EXPECT_EQ(read["wall_law"]["name"].as<std::string>(), "hertz-mindlin");
   EXPECT_FALSE(read["wall_law"]["normal_stiffness"]);
   // A case without the key gets it.
   const YAML::Node other = YAML::Load(s.cases[3].config_text)["case"];
-  EXPECT_EQ(other["law"]["a_kbroken"].as<std::string>(), "45000");
+  EXPECT_EQ(other["law"]["a_kbroken"].as<std::string>(), "45000 1/m");
 }
 
 TEST(Readings, SeedEnsemblesOfAReadingKeepItsCheckIds) {
@@ -134,7 +136,17 @@ TEST(Readings, BadReadingsAreRefusedBeforeAnythingRuns) {
   const std::string unknown =
       error_of("readings:\n  - {name: a, detail: d, set: {law: {a_kbrokn: 1}}}\n");
   EXPECT_NE(unknown.find("a_kbrokn"), std::string::npos) << unknown;
-  EXPECT_NE(unknown.find("reading a"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("set by reading 'a'"), std::string::npos) << unknown;
+  // A bad value is reported at the reading's own line in the suite file.
+  const std::string reading =
+      "readings:\n  - name: a\n    detail: d\n    set: {law: {a_kbroken: 1}}\n";
+  const std::string text = suite_text(reading);
+  const auto set_line = 1 + std::count(text.begin(), text.begin() + text.rfind("set:"), '\n');
+  const std::string bare = error_of(reading);
+  EXPECT_NE(bare.find("readings.yaml:" + std::to_string(set_line) +
+                      ": key 'case.law.a_kbroken': '1' needs a unit"),
+            std::string::npos)
+      << bare;
   EXPECT_NE(error_of("readings:\n  - {name: a, detail: d, sett: {}}\n").find("sett"),
             std::string::npos);
 }

@@ -41,6 +41,17 @@ inline CLI::Validator thread_count() {
       "THREADS");
 }
 
+// An option's old spelling, kept only to refuse it with the new one: "--E0: renamed: use --e0".
+inline void renamed_option(CLI::App& sub, const std::string& old_name,
+                           const std::string& new_name) {
+  sub.add_option_function<std::string>(old_name,
+                                       [old_name, new_name](const std::string&) {
+                                         throw CLI::ValidationError(old_name,
+                                                                    "renamed: use " + new_name);
+                                       })
+      ->group("");  // hidden from --help
+}
+
 using Action = std::function<int()>;
 using Setup = std::function<Action(CLI::App&)>;
 

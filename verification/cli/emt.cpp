@@ -11,6 +11,7 @@
 
 #include "analytic/effective_medium.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/cli/output_table.hpp"
 #include "verification/units.hpp"
 
 namespace grainwave::cli {
@@ -29,9 +30,9 @@ struct EmtArguments {
   std::string grain_density = "2650 kg/m3";
   std::string shear_factor;
   std::string bond_radius_ratio;
-  std::string a_k = "1.5e5", radius = "0.5 mm", b_ub = "5", bond_modulus = "4 GPa", b_b = "2";
+  std::string a_k = "1.5e5 1/m", radius = "0.5 mm", b_ub = "5", bond_modulus = "4 GPa", b_b = "2";
   bool exponents = false;
-  bool json = false;
+  OutputFormat format = OutputFormat::text;
   CLI::App* app = nullptr;
 };
 
@@ -94,12 +95,12 @@ analytic::EmtModel make_model(const EmtArguments& a) {
     return v;
   };
   if (auto* p = std::get_if<analytic::Power2Unbonded>(&model)) {
-    p->a_k = positive("--a-k", quantity("--a-k", a.a_k, Dimension::dimensionless));
+    p->a_k = positive("--a-k", quantity("--a-k", a.a_k, Dimension::inverse_length));
     p->mean_radius = positive("--radius", quantity("--radius", a.radius, Dimension::length));
     p->b_ub = positive("--b-ub", quantity("--b-ub", a.b_ub, Dimension::dimensionless));
   }
   if (auto* p = std::get_if<analytic::Power2Bonded>(&model)) {
-    p->a_k = positive("--a-k", quantity("--a-k", a.a_k, Dimension::dimensionless));
+    p->a_k = positive("--a-k", quantity("--a-k", a.a_k, Dimension::inverse_length));
     p->mean_radius = positive("--radius", quantity("--radius", a.radius, Dimension::length));
     p->bond_modulus = quantity("--bond-modulus", a.bond_modulus, Dimension::pressure);
     if (p->bond_modulus < 0.0) throw UsageError("--bond-modulus must not be negative");
@@ -173,6 +174,44 @@ std::vector<double> pressures(const EmtArguments& a) {
   return p;
 }
 
+// One row per pressure; the same columns in text, CSV and JSON.
+OutputTable emt_table(const std::vector<analytic::EffectiveModuli>& rows,
+                      const std::vector<analytic::StressExponents>* exponents) {
+  std::vector<std::string> columns{"pressure_Pa", "coordination", "density_kg_m3", "K_Pa",
+                                   "G_Pa",        "nu",           "Vp_m_s",        "Vs_m_s"};
+  if (exponents) columns.insert(columns.end(), {"n_K", "n_G", "n_Vp", "n_Vs"});
+  OutputTable table(columns);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    std::vector<OutputTable::Cell> row{r.pressure,      r.coordination,  r.density, r.bulk_modulus,
+                                       r.shear_modulus, r.poisson_ratio, r.vp,      r.vs};
+    if (exponents) {
+      const auto& e = (*exponents)[i];
+      row.insert(row.end(), {e.bulk, e.shear, e.vp, e.vs});
+    }
+    table.add_row(std::move(row));
+  }
+  return table;
+}
+
+// The inputs: grain and porosity as used (SI), every other given option as written, so a JSON
+// result can be rerun from its own record.
+nlohmann::json emt_inputs(const EmtArguments& a, const analytic::EmtModel& model,
+                          const analytic::GrainProperties& grain,
+                          const analytic::PackProperties& pack) {
+  nlohmann::json in{{"model", analytic::emt_model_name(model)},
+                    {"porosity", pack.porosity},
+                    {"grain_shear_modulus_Pa", grain.shear_modulus},
+                    {"grain_poisson_ratio", grain.poisson_ratio},
+                    {"grain_density_kg_m3", grain.density}};
+  for (const char* option :
+       {"--coordination", "--coordination-gain", "--coordination-exponent", "--shear-factor",
+        "--bond-radius-ratio", "--a-k", "--radius", "--b-ub", "--bond-modulus", "--b-b"}) {
+    if (given(a, option)) in["options"][option] = a.app->get_option(option)->as<std::string>();
+  }
+  return in;
+}
+
 int run_emt(const EmtArguments& a) {
   const analytic::EmtModel model = make_model(a);
   const analytic::GrainProperties grain = make_grain(a);
@@ -187,42 +226,21 @@ int run_emt(const EmtArguments& a) {
     throw UsageError(e.what());
   }
 
-  if (a.json) {
-    nlohmann::json out = nlohmann::json::array();
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const auto& r = rows[i];
-      nlohmann::json row{
-          {"pressure_Pa", r.pressure}, {"K_Pa", r.bulk_modulus}, {"G_Pa", r.shear_modulus},
-          {"nu", r.poisson_ratio},     {"Vp_m_s", r.vp},         {"Vs_m_s", r.vs}};
-      if (a.exponents) {
-        row["exponents"] = {
-            {"K", exps[i].bulk}, {"G", exps[i].shear}, {"Vp", exps[i].vp}, {"Vs", exps[i].vs}};
-      }
-      out.push_back(row);
-    }
+  const OutputTable table = emt_table(rows, a.exponents ? &exps : nullptr);
+  if (a.format == OutputFormat::json) {
+    nlohmann::json out = json_document("emt", emt_inputs(a, model, grain, pack));
+    out["rows"] = table.rows_json();
     std::cout << out.dump(2) << "\n";
-    return 0;
-  }
-  std::cout << fmt::format(
-      "# {}: porosity {:g}, grain G = {:g} GPa, nu = {:.4g}, density {:g} kg/m3{}; pack density "
-      "{:g} kg/m3\n",
-      analytic::emt_model_name(model), pack.porosity, grain.shear_modulus / 1e9,
-      grain.poisson_ratio, grain.density, given(a, "--grain-density") ? "" : " (default)",
-      rows.front().density);
-  std::cout << fmt::format("{:>10} {:>7} {:>9} {:>9} {:>7} {:>9} {:>9}", "P_MPa", "C", "K_GPa",
-                           "G_GPa", "nu", "Vp_m_s", "Vs_m_s");
-  if (a.exponents) std::cout << fmt::format(" {:>7} {:>7} {:>7} {:>7}", "nK", "nG", "nVp", "nVs");
-  std::cout << "\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& r = rows[i];
-    std::cout << fmt::format("{:>10.4g} {:>7.3g} {:>9.4g} {:>9.4g} {:>7.4f} {:>9.1f} {:>9.1f}",
-                             r.pressure / 1e6, r.coordination, r.bulk_modulus / 1e9,
-                             r.shear_modulus / 1e9, r.poisson_ratio, r.vp, r.vs);
-    if (a.exponents) {
-      std::cout << fmt::format(" {:>7.4f} {:>7.4f} {:>7.4f} {:>7.4f}", exps[i].bulk, exps[i].shear,
-                               exps[i].vp, exps[i].vs);
-    }
-    std::cout << "\n";
+  } else if (a.format == OutputFormat::csv) {
+    std::cout << table.csv();
+  } else {
+    std::cout << fmt::format(
+        "# {}: porosity {:g}, grain G = {:g} GPa, nu = {:.4g}, density {:g} kg/m3{}; pack "
+        "density {:g} kg/m3; SI units below\n",
+        analytic::emt_model_name(model), pack.porosity, grain.shear_modulus / 1e9,
+        grain.poisson_ratio, grain.density, given(a, "--grain-density") ? "" : " (default)",
+        rows.front().density);
+    std::cout << table.text();
   }
   return 0;
 }
@@ -267,7 +285,8 @@ const Registration kEmt{
                      "hertz-mindlin: reduced shear factor f, 1 rough (default) to 0 smooth");
       sub.add_option("--bond-radius-ratio", a->bond_radius_ratio,
                      "digby (required): bonded radius over grain radius a/R");
-      sub.add_option("--a-k", a->a_k, "power2, power2-bonded: a_k in 1/m (default 1.5e5)");
+      sub.add_option("--a-k", a->a_k,
+                     "power2, power2-bonded: a_k, an inverse length (default 1.5e5 1/m)");
       sub.add_option(
           "--radius", a->radius,
           "power2, power2-bonded: mean grain radius (default 0.5 mm; a_k carries 1/length)");
@@ -277,9 +296,7 @@ const Registration kEmt{
       sub.add_option("--b-b", a->b_b, "power2-bonded: bond stiffness ratio b_b (default 2)");
       sub.add_flag("--exponents", a->exponents,
                    "also the analytic stress exponents d ln X / d ln P of K, G, Vp, Vs");
-      sub.add_flag("--json", a->json,
-                   "print [{pressure_Pa, K_Pa, G_Pa, nu, Vp_m_s, Vs_m_s}] (with --exponents an "
-                   "\"exponents\" object per row)");
+      add_format_flags(sub, a->format);
       return [a]() { return run_emt(*a); };
     }};
 

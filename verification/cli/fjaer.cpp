@@ -14,6 +14,7 @@
 
 #include "analytic/fjaer_model.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/cli/output_table.hpp"
 #include "verification/units.hpp"
 
 namespace grainwave::cli {
@@ -27,13 +28,14 @@ struct FjaerArguments {
   std::vector<std::string> targets;
   int points = 50;
   bool stop_at_peak = false;
-  std::string inv_p0 = "1 GPa", p1 = "2300", d = "350", beta_d = "1.5", nu_a = "0", kappa_u = "1";
+  std::string inv_p0 = "1 GPa", p1 = "2300", d = "350 sqrt(MPa)", beta_d = "1.5", nu_a = "0",
+              kappa_u = "1";
   std::string sigma_ref = "mean";
   bool no_term_a = false, no_term_b = false;
   std::string e0 = "3 GPa", e1 = "2.2 GPa", e_exponent = "0.5", nu_d = "0.18";
   std::string dynamic_table;
   std::string solver = "cvode";
-  bool json = false;
+  OutputFormat format = OutputFormat::text;
   CLI::App* app = nullptr;
 };
 
@@ -47,14 +49,11 @@ double quantity(const std::string& option, const std::string& text, Dimension d)
 
 // Axial strain as a fraction or in percent ("1.5%").
 double strain(const std::string& text) {
-  std::string t = text;
-  while (!t.empty() && t.back() == ' ') t.pop_back();
-  const bool percent = !t.empty() && t.back() == '%';
-  if (percent) t.pop_back();
-  return quantity("--to", t, Dimension::dimensionless) * (percent ? 0.01 : 1.0);
+  return quantity("--to", text, Dimension::dimensionless);
 }
 
 // A table of dynamic moduli: the JSON `grainwave emt --json` prints, or a CSV with a header
+// (`grainwave emt --csv` prints one)
 // naming the stress, E and ν columns with their units.
 analytic::DynamicModuli read_table(const std::string& file) {
   std::ifstream in(file);
@@ -64,11 +63,11 @@ analytic::DynamicModuli read_table(const std::string& file) {
   const std::string text = buffer.str();
   std::vector<double> stress, e, nu;
   const auto first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '[') {
+  if (first != std::string::npos && text[first] == '{') {
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(text);
-      for (const auto& row : j) {
+      for (const auto& row : j.at("rows")) {
         const double k = row.at("K_Pa").get<double>();
         const double g = row.at("G_Pa").get<double>();
         stress.push_back(row.at("pressure_Pa").get<double>());
@@ -78,7 +77,7 @@ analytic::DynamicModuli read_table(const std::string& file) {
     } catch (const nlohmann::json::exception& ex) {
       throw UsageError("--dynamic-table " + file +
                        ": expected the JSON of `grainwave emt --json` "
-                       "([{pressure_Pa, K_Pa, G_Pa, ...}]): " +
+                       "({\"rows\": [{pressure_Pa, K_Pa, G_Pa, ...}]}): " +
                        ex.what());
     }
   } else {
@@ -94,7 +93,7 @@ analytic::DynamicModuli read_table(const std::string& file) {
       while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
       names.push_back(cell);
     }
-    int is = -1, ie = -1, inu = -1;
+    int is = -1, ie = -1, inu = -1, ik = -1, ig = -1;
     double s_scale = 1.0, e_scale = 1.0;
     for (int i = 0; i < static_cast<int>(names.size()); ++i) {
       const std::string& n = names[static_cast<std::size_t>(i)];
@@ -103,12 +102,15 @@ analytic::DynamicModuli read_table(const std::string& file) {
       if (n == "E_dynamic_Pa") ie = i;
       if (n == "E_dynamic_GPa") ie = i, e_scale = 1e9;
       if (n == "nu_dynamic") inu = i;
+      if (n == "K_Pa") ik = i;  // `grainwave emt --csv`
+      if (n == "G_Pa") ig = i;
     }
-    if (is < 0 || ie < 0 || inu < 0) {
+    const bool from_k_g = (ie < 0 || inu < 0) && ik >= 0 && ig >= 0;
+    if (is < 0 || ((ie < 0 || inu < 0) && !from_k_g)) {
       throw UsageError("--dynamic-table " + file +
                        ": the CSV header needs a stress column (sigma_m_Pa, sigma_m_MPa, "
-                       "pressure_Pa or pressure_MPa), E_dynamic_Pa or E_dynamic_GPa, and "
-                       "nu_dynamic");
+                       "pressure_Pa or pressure_MPa), and E_dynamic_Pa or E_dynamic_GPa with "
+                       "nu_dynamic, or K_Pa with G_Pa (`grainwave emt --csv`)");
     }
     int line_number = 1;
     while (std::getline(lines, line)) {
@@ -139,8 +141,14 @@ analytic::DynamicModuli read_table(const std::string& file) {
         return v * scale;
       };
       stress.push_back(cell(is, s_scale));
-      e.push_back(cell(ie, e_scale));
-      nu.push_back(cell(inu, 1.0));
+      if (from_k_g) {
+        const double k = cell(ik, 1.0), g = cell(ig, 1.0);
+        e.push_back(9.0 * k * g / (3.0 * k + g));
+        nu.push_back((3.0 * k - 2.0 * g) / (2.0 * (3.0 * k + g)));
+      } else {
+        e.push_back(cell(ie, e_scale));
+        nu.push_back(cell(inu, 1.0));
+      }
     }
   }
   try {
@@ -156,8 +164,97 @@ analytic::LegKind leg_kind(const std::string& name) {
   return analytic::LegKind::uniaxial_strain;
 }
 
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+// Spellings before the options became kebab-case, refused with the new name.
+constexpr std::pair<const char*, const char*> kRenamedOptions[] = {
+    {"--inv-P0", "--inv-p0"}, {"--P1", "--p1"}, {"--D", "--d"},
+    {"--E0", "--e0"},         {"--E1", "--e1"}, {"--E-exponent", "--e-exponent"}};
+
+// Every sample, one row; the same columns in the CSV, the JSON and (a subset) the text.
+OutputTable fjaer_table(const analytic::FjaerResult& result) {
+  OutputTable table({"leg",         "event",        "sigma_z_Pa",   "sigma_x_Pa",  "sigma_m_Pa",
+                     "eps_z",       "eps_x",        "eps_v",        "gamma",       "E_dynamic_Pa",
+                     "nu_dynamic",  "K_dynamic_Pa", "H_dynamic_Pa", "K_static_Pa", "E_static_Pa",
+                     "H_static_Pa", "nu_static",    "P_per_Pa",     "inv_P_Pa",    "q",
+                     "chi_a",       "chi_b"});
+  for (const auto& s : result.samples) {
+    table.add_row({static_cast<long long>(s.leg),
+                   std::string(analytic::event_name(s.event)),
+                   s.sigma_z,
+                   s.sigma_x,
+                   s.sigma_m,
+                   s.eps_z,
+                   s.eps_x,
+                   s.eps_v,
+                   s.gamma,
+                   s.e_dynamic,
+                   s.nu_dynamic,
+                   s.k_dynamic,
+                   s.h_dynamic,
+                   s.k_static,
+                   s.e_static,
+                   s.h_static,
+                   s.nu_static,
+                   s.p,
+                   s.inv_p,
+                   s.q,
+                   s.chi_a,
+                   s.chi_b});
+  }
+  return table;
+}
+
+nlohmann::json fjaer_peaks(const analytic::FjaerResult& result) {
+  nlohmann::json peaks = nlohmann::json::array();
+  for (const auto& p : result.peaks) {
+    peaks.push_back({{"leg", p.leg},
+                     {"sigma_z_Pa", p.sigma_z},
+                     {"sigma_x_Pa", p.sigma_x},
+                     {"eps_z", p.eps_z},
+                     {"eps_x", p.eps_x}});
+  }
+  return peaks;
+}
+
+nlohmann::json fjaer_inputs(const FjaerArguments& a, const analytic::FjaerParameters& par,
+                            double start) {
+  return {{"path", a.path},         {"initial_stress_Pa", start},
+          {"targets", a.targets},   {"inv_P0_Pa", par.inv_p0},
+          {"P1", par.p1},           {"D_sqrt_Pa", par.d},
+          {"beta_d", par.beta_d},   {"nu_a", par.nu_a},
+          {"kappa_u", par.kappa_u}, {"sigma_ref", a.sigma_ref},
+          {"term_a", par.term_a},   {"term_b", par.term_b}};
+}
+
+// The text: a header line, the path's own columns (the CSV's names, SI units), then the peaks.
+void print_fjaer_text(const FjaerArguments& a, const analytic::FjaerParameters& par, double start,
+                      analytic::LegKind kind, const OutputTable& table,
+                      const analytic::FjaerResult& result,
+                      const std::optional<analytic::TriaxialSummary>& summary) {
+  std::cout << fmt::format(
+      "# Fjaer model, {} path from {:g} MPa: 1/P0 = {:g} GPa, P1 = {:g}, D = {:g} sqrt(MPa), "
+      "beta_d = {:g}{}{}; SI units below, strains as fractions\n",
+      a.path, start / 1e6, par.inv_p0 / 1e9, par.p1, par.d / 1e3, par.beta_d,
+      par.term_a ? "" : ", term (a) off", par.term_b ? "" : ", term (b) off");
+  std::vector<std::string> shown;
+  if (kind == analytic::LegKind::hydrostatic)
+    shown = {"leg",         "event",    "sigma_m_Pa", "eps_v", "K_dynamic_Pa",
+             "K_static_Pa", "P_per_Pa", "inv_P_Pa",   "chi_a"};
+  else if (kind == analytic::LegKind::triaxial)
+    shown = {"leg",         "event",    "eps_z",      "sigma_z_Pa", "eps_x", "E_dynamic_Pa",
+             "E_static_Pa", "inv_P_Pa", "nu_dynamic", "nu_static",  "q"};
+  else
+    shown = {"leg",         "event",    "eps_z",      "sigma_z_Pa", "sigma_x_Pa", "H_dynamic_Pa",
+             "H_static_Pa", "inv_P_Pa", "nu_dynamic", "nu_static",  "q"};
+  std::cout << table.select(shown).text();
+  for (const auto& p : result.peaks) {
+    std::cout << fmt::format("# peak on leg {}: sigma_z = {:.6g} Pa at eps_z = {:.6g}\n", p.leg,
+                             p.sigma_z, p.eps_z);
+  }
+  if (summary) {
+    std::cout << fmt::format(
+        "# E_50 = {:.6g} Pa, nu_50 = {:.4f} (tangents at half the peak differential stress)\n",
+        summary->e50, summary->nu50);
+  }
 }
 
 int run_fjaer(const FjaerArguments& a) {
@@ -166,9 +263,9 @@ int run_fjaer(const FjaerArguments& a) {
   const bool hydrostatic = kind == analytic::LegKind::hydrostatic;
 
   analytic::FjaerParameters par;
-  par.inv_p0 = quantity("--inv-P0", a.inv_p0, Dimension::pressure);
-  par.p1 = quantity("--P1", a.p1, Dimension::dimensionless);
-  par.d = quantity("--D", a.d, Dimension::dimensionless) * 1e3;  // √MPa → √Pa
+  par.inv_p0 = quantity("--inv-p0", a.inv_p0, Dimension::pressure);
+  par.p1 = quantity("--p1", a.p1, Dimension::dimensionless);
+  par.d = quantity("--d", a.d, Dimension::root_pressure);
   par.beta_d = quantity("--beta-d", a.beta_d, Dimension::dimensionless);
   par.nu_a = quantity("--nu-a", a.nu_a, Dimension::dimensionless);
   par.kappa_u = quantity("--kappa-u", a.kappa_u, Dimension::dimensionless);
@@ -178,19 +275,19 @@ int run_fjaer(const FjaerArguments& a) {
   par.term_b = !a.no_term_b;
 
   const bool formula_given =
-      given("--E0") || given("--E1") || given("--E-exponent") || given("--nu-d");
+      given("--e0") || given("--e1") || given("--e-exponent") || given("--nu-d");
   if (formula_given && given("--dynamic-table")) {
     throw UsageError(
-        "give either the E_d formula (--E0, --E1, --E-exponent, --nu-d) or "
+        "give either the E_d formula (--e0, --e1, --e-exponent, --nu-d) or "
         "--dynamic-table, not both");
   }
   analytic::DynamicModuli dynamic =
       given("--dynamic-table")
           ? read_table(a.dynamic_table)
           : analytic::DynamicModuli::power_law(
-                quantity("--E0", a.e0, Dimension::pressure),
-                quantity("--E1", a.e1, Dimension::pressure), 1e6,
-                quantity("--E-exponent", a.e_exponent, Dimension::dimensionless),
+                quantity("--e0", a.e0, Dimension::pressure),
+                quantity("--e1", a.e1, Dimension::pressure), 1e6,
+                quantity("--e-exponent", a.e_exponent, Dimension::dimensionless),
                 quantity("--nu-d", a.nu_d, Dimension::dimensionless));
 
   const double start = quantity("--initial-stress", a.initial_stress, Dimension::pressure);
@@ -226,100 +323,20 @@ int run_fjaer(const FjaerArguments& a) {
     throw UsageError(e.what());
   }
 
-  if (a.json) {
-    nlohmann::json samples = nlohmann::json::array();
-    for (const auto& s : result.samples) {
-      samples.push_back({{"leg", s.leg},
-                         {"event", analytic::event_name(s.event)},
-                         {"sigma_z_Pa", s.sigma_z},
-                         {"sigma_x_Pa", s.sigma_x},
-                         {"sigma_m_Pa", s.sigma_m},
-                         {"eps_z", s.eps_z},
-                         {"eps_x", s.eps_x},
-                         {"eps_v", s.eps_v},
-                         {"gamma", s.gamma},
-                         {"E_dynamic_Pa", s.e_dynamic},
-                         {"nu_dynamic", s.nu_dynamic},
-                         {"K_dynamic_Pa", s.k_dynamic},
-                         {"H_dynamic_Pa", s.h_dynamic},
-                         {"K_static_Pa", number_or_null(s.k_static)},
-                         {"E_static_Pa", number_or_null(s.e_static)},
-                         {"H_static_Pa", number_or_null(s.h_static)},
-                         {"nu_static", number_or_null(s.nu_static)},
-                         {"P_per_Pa", s.p},
-                         {"inv_P_Pa", s.inv_p},
-                         {"q", s.q},
-                         {"chi_a", s.chi_a},
-                         {"chi_b", s.chi_b}});
-    }
-    nlohmann::json peaks = nlohmann::json::array();
-    for (const auto& p : result.peaks) {
-      peaks.push_back({{"leg", p.leg},
-                       {"sigma_z_Pa", p.sigma_z},
-                       {"sigma_x_Pa", p.sigma_x},
-                       {"eps_z", p.eps_z},
-                       {"eps_x", p.eps_x}});
-    }
-    nlohmann::json out{{"path", a.path},
-                       {"parameters",
-                        {{"inv_P0_Pa", par.inv_p0},
-                         {"P1", par.p1},
-                         {"D_sqrt_Pa", par.d},
-                         {"beta_d", par.beta_d},
-                         {"nu_a", par.nu_a},
-                         {"kappa_u", par.kappa_u},
-                         {"sigma_ref", a.sigma_ref},
-                         {"term_a", par.term_a},
-                         {"term_b", par.term_b}}},
-                       {"samples", samples},
-                       {"peaks", peaks}};
+  const OutputTable table = fjaer_table(result);
+  if (a.format == OutputFormat::json) {
+    nlohmann::json out = json_document("fjaer", fjaer_inputs(a, par, start));
+    out["rows"] = table.rows_json();
+    out["peaks"] = fjaer_peaks(result);
     if (summary) out["summary"] = {{"E50_Pa", summary->e50}, {"nu50", summary->nu50}};
     std::cout << out.dump(2) << "\n";
     return 0;
   }
-
-  std::cout << fmt::format(
-      "# Fjaer model, {} path from {:g} MPa: 1/P0 = {:g} GPa, P1 = {:g}, D = {:g} sqrt(MPa), "
-      "beta_d = {:g}{}{}\n",
-      a.path, start / 1e6, par.inv_p0 / 1e9, par.p1, par.d / 1e3, par.beta_d,
-      par.term_a ? "" : ", term (a) off", par.term_b ? "" : ", term (b) off");
-  auto event = [](const analytic::FjaerSample& s) { return analytic::event_name(s.event); };
-  if (hydrostatic) {
-    std::cout << fmt::format("{:>3} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>6}\n", "leg",
-                             "event", "sigma_MPa", "eps_v_%", "Kd_GPa", "Ks_GPa", "P_1/GPa",
-                             "1/P_GPa", "chi_a");
-    for (const auto& s : result.samples) {
-      std::cout << fmt::format(
-          "{:>3} {:>8} {:>9.4g} {:>9.4f} {:>9.4g} {:>9.4g} {:>9.4g} {:>9.4g} {:>6.3f}\n", s.leg,
-          event(s), s.sigma_m / 1e6, 100 * s.eps_v, s.k_dynamic / 1e9, s.k_static / 1e9, s.p * 1e9,
-          s.inv_p / 1e9, s.chi_a);
-    }
-  } else {
-    const bool triaxial = kind == analytic::LegKind::triaxial;
-    std::cout << fmt::format("{:>3} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7} {:>7} {:>6}\n",
-                             "leg", "event", "eps_z_%", "sz_MPa", triaxial ? "eps_x_%" : "sx_MPa",
-                             triaxial ? "Ed_GPa" : "Hd_GPa", triaxial ? "Es_GPa" : "Hs_GPa",
-                             "1/P_GPa", "nu_d", "nu_s", "q");
-    for (const auto& s : result.samples) {
-      std::cout << fmt::format(
-          "{:>3} {:>8} {:>9.4f} {:>9.4g} {:>9.4g} {:>9.4g} {:>9.4g} {:>9.4g} {:>7.3f} {:>7.3f} "
-          "{:>6.3f}\n",
-          s.leg, event(s), 100 * s.eps_z, s.sigma_z / 1e6,
-          triaxial ? 100 * s.eps_x : s.sigma_x / 1e6, (triaxial ? s.e_dynamic : s.h_dynamic) / 1e9,
-          (triaxial ? s.e_static : s.h_static) / 1e9, s.inv_p / 1e9, s.nu_dynamic, s.nu_static,
-          s.q);
-    }
+  if (a.format == OutputFormat::csv) {
+    std::cout << table.csv();
+    return 0;
   }
-  for (const auto& p : result.peaks) {
-    std::cout << fmt::format("# peak on leg {}: sigma_z = {:.4g} MPa at eps_z = {:.4f} %\n", p.leg,
-                             p.sigma_z / 1e6, 100 * p.eps_z);
-  }
-  if (summary) {
-    std::cout << fmt::format(
-        "# E_50 = {:.4g} GPa, nu_50 = {:.4f} (tangents at half the peak "
-        "differential stress)\n",
-        summary->e50 / 1e9, summary->nu50);
-  }
+  print_fjaer_text(a, par, start, kind, table, result, summary);
   return 0;
 }
 
@@ -349,9 +366,10 @@ const Registration kFjaer{
           ->check(CLI::Range(2, 1'000'000));
       sub.add_flag("--stop-at-peak", a->stop_at_peak,
                    "end a strain-controlled loading leg at its first peak");
-      sub.add_option("--inv-P0", a->inv_p0, "1/P_0, intercept of 1/P (default 1 GPa)");
-      sub.add_option("--P1", a->p1, "P_1, slope of 1/P vs sigma_ref (default 2300)");
-      sub.add_option("--D", a->d, "D of term (b) in sqrt(MPa) (default 350)");
+      sub.add_option("--inv-p0", a->inv_p0, "1/P_0, intercept of 1/P (default 1 GPa)");
+      sub.add_option("--p1", a->p1, "P_1, slope of 1/P vs sigma_ref (default 2300)");
+      sub.add_option("--d", a->d,
+                     "D of term (b), a square root of pressure (default 350 sqrt(MPa))");
       sub.add_option("--beta-d", a->beta_d, "lateral/axial ratio of term (b) (default 1.5)");
       sub.add_option("--nu-a", a->nu_a, "Poisson-like ratio of term (a) (default 0)");
       sub.add_option("--kappa-u", a->kappa_u, "unloading pick-up rate of the memory (default 1)");
@@ -359,10 +377,10 @@ const Registration kFjaer{
           ->check(CLI::IsMember({"mean", "axial"}));
       sub.add_flag("--no-term-a", a->no_term_a, "switch off the non-elastic term (a)");
       sub.add_flag("--no-term-b", a->no_term_b, "switch off the non-elastic term (b)");
-      sub.add_option("--E0", a->e0,
+      sub.add_option("--e0", a->e0,
                      "E_d = E0 + E1 (sigma_m / 1 MPa)^n: E0 (default 3 GPa, docs/theory.md 4.5)");
-      sub.add_option("--E1", a->e1, "E1 (default 2.2 GPa)");
-      sub.add_option("--E-exponent", a->e_exponent, "n (default 0.5)");
+      sub.add_option("--e1", a->e1, "E1 (default 2.2 GPa)");
+      sub.add_option("--e-exponent", a->e_exponent, "n (default 0.5)");
       sub.add_option("--nu-d", a->nu_d, "dynamic Poisson ratio (default 0.18)");
       sub.add_option("--dynamic-table", a->dynamic_table,
                      "E_d, nu_d vs sigma_m from a file instead: the output of `grainwave emt "
@@ -370,9 +388,9 @@ const Registration kFjaer{
                      "pressure_Pa), E_dynamic_GPa (or _Pa), nu_dynamic");
       sub.add_option("--solver", a->solver, "cvode (default) or rk4 (fixed step, cross-check)")
           ->check(CLI::IsMember({"cvode", "rk4"}));
-      sub.add_flag("--json", a->json,
-                   "print {path, parameters, samples: [{leg, event, sigma_z_Pa, ..., chi_b}], "
-                   "peaks, summary}");
+      add_format_flags(sub, a->format);
+      for (const auto& [old_name, new_name] : kRenamedOptions)
+        renamed_option(sub, old_name, new_name);
       return [a]() { return run_fjaer(*a); };
     }};
 

@@ -2,8 +2,10 @@
 // (signal/travel_times.hpp), and optionally the cross-spectrum phase velocity curve.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -15,6 +17,7 @@
 #include "signal/trace_csv.hpp"
 #include "signal/travel_times.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/cli/output_table.hpp"
 #include "verification/dynamic_probe.hpp"
 #include "verification/units.hpp"
 
@@ -28,16 +31,36 @@ struct PickArguments {
   std::string receiver_column;
   std::string distance;
   std::vector<std::string> methods;
-  bool json = false;
+  OutputFormat format = OutputFormat::text;
   bool spectral = false;
 };
 
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 std::string number_or_dash(double v, const char* format) {
   return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : std::string("-");
+}
+
+// One row per picker; the same columns in the text, the CSV and the JSON.
+OutputTable pick_table(const std::vector<signal::Verdict>& verdicts) {
+  OutputTable t({"method", "travel_time_s", "velocity_m_s", "quality", "admissible", "reason"});
+  for (const signal::Verdict& v : verdicts) {
+    const std::string reason = signal::reason_text(v.reasons);
+    t.add_row({std::string(signal::method_name(v.method)), v.travel_time, v.velocity, v.quality,
+               std::string(v.admissible() ? "yes" : "no"), reason.empty() ? "-" : reason});
+  }
+  return t;
+}
+
+// The cross-spectrum curve; with `at_most`, that many bins spread over the band.
+OutputTable phase_table(const signal::PhaseVelocityCurve& curve,
+                        std::size_t at_most = std::numeric_limits<std::size_t>::max()) {
+  OutputTable t({"frequency_Hz", "phase_velocity_m_s", "group_velocity_m_s", "coherence"});
+  const std::size_t rows = std::min(at_most, curve.points.size());
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t i = rows == 1 ? 0 : r * (curve.points.size() - 1) / (rows - 1);
+    const signal::PhaseVelocityPoint& p = curve.points[i];
+    t.add_row({p.frequency, p.phase_velocity, p.group_velocity, p.coherence});
+  }
+  return t;
 }
 
 int run_pick(const PickArguments& args) {
@@ -128,27 +151,23 @@ int run_pick(const PickArguments& args) {
   PhaseVelocityCurve curve;
   if (args.spectral) curve = phase_velocity(source_trace, receiver_trace, axis.dt, distance);
 
-  if (args.json) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const Verdict& v : verdicts) {
-      list.push_back({{"method", std::string(method_name(v.method))},
-                      {"travel_time_s", number_or_null(v.travel_time)},
-                      {"velocity_m_s", number_or_null(v.velocity)},
-                      {"quality", v.quality},
-                      {"admissible", v.admissible()},
-                      {"reason", reason_text(v.reasons)}});
-    }
-    if (!args.spectral) {
-      std::cout << list.dump(2) << "\n";
-      return 0;
-    }
-    nlohmann::json points = nlohmann::json::array();
-    for (const PhaseVelocityPoint& p : curve.points) {
-      points.push_back({{"frequency_Hz", p.frequency},
-                        {"phase_velocity_m_s", p.phase_velocity},
-                        {"coherence", p.coherence}});
-    }
-    std::cout << nlohmann::json{{"picks", list}, {"phase_velocity", points}}.dump(2) << "\n";
+  const OutputTable picks = pick_table(verdicts);
+  const OutputTable phase = phase_table(curve);
+  if (args.format == OutputFormat::json) {
+    nlohmann::json out = json_document(
+        "pick",
+        {{"file", args.file},
+         {"time_column", table.names[time]},
+         {"source_column", source ? table.names[*source] : ""},
+         {"receiver_column", table.names[receiver]},
+         {"distance_m", distance > 0.0 ? nlohmann::json(distance) : nlohmann::json(nullptr)}});
+    out["rows"] = picks.rows_json();
+    if (args.spectral) out["phase_velocity"] = phase.rows_json();
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  if (args.format == OutputFormat::csv) {
+    std::cout << picks.csv();
     return 0;
   }
 
@@ -167,14 +186,7 @@ int run_pick(const PickArguments& args) {
         judged.stage.empty() ? "-" : judged.stage, judged.pulse.empty() ? "-" : judged.pulse,
         number_or_dash(context.frequency, "{:.6g}"), number_or_dash(context.amplitude, "{:.6g}"),
         number_or_dash(context.grain_speed, "{:.1f}"));
-  std::cout << fmt::format("{:<18} {:>16} {:>15} {:>8} {:>10}  {}\n", "method", "travel time (s)",
-                           "velocity (m/s)", "quality", "admissible", "reason");
-  for (const Verdict& v : verdicts) {
-    std::cout << fmt::format("{:<18} {:>16} {:>15} {:>8.4f} {:>10}  {}\n", method_name(v.method),
-                             number_or_dash(v.travel_time, "{:.6e}"),
-                             number_or_dash(v.velocity, "{:.1f}"), v.quality,
-                             v.admissible() ? "yes" : "no", reason_text(v.reasons));
-  }
+  std::cout << picks.text();
   if (args.spectral) {
     if (curve.points.empty()) {
       std::cout << "phase velocity: no band with coherence >= 0.9 and enough amplitude\n";
@@ -185,15 +197,7 @@ int run_pick(const PickArguments& args) {
         "--json):\n",
         curve.points.front().frequency, curve.points.back().frequency, curve.points.size(),
         curve.bulk_delay);
-    std::cout << fmt::format("{:>14} {:>15} {:>15} {:>9}\n", "frequency (Hz)", "V_phase (m/s)",
-                             "V_group (m/s)", "coherence");
-    const std::size_t rows = std::min<std::size_t>(12, curve.points.size());
-    for (std::size_t r = 0; r < rows; ++r) {
-      const std::size_t i = rows == 1 ? 0 : r * (curve.points.size() - 1) / (rows - 1);
-      const PhaseVelocityPoint& p = curve.points[i];
-      std::cout << fmt::format("{:>14.6g} {:>15.1f} {:>15.1f} {:>9.4f}\n", p.frequency,
-                               p.phase_velocity, p.group_velocity, p.coherence);
-    }
+    std::cout << phase_table(curve, 12).text();
   }
   return 0;
 }
@@ -203,7 +207,8 @@ const Registration kPick{
     [](CLI::App& sub) -> Action {
       auto args = std::make_shared<PickArguments>();
       sub.add_option("TRACE.csv", args->file,
-                     "CSV with a header row: a time column in seconds and signal columns")
+                     "CSV with a header row: a time column (its unit the name's suffix: time_s, "
+                     "time_us, ...; seconds without one) and signal columns")
           ->required();
       sub.add_option("--time", args->time_column,
                      "time column, name or 1-based position "
@@ -221,11 +226,7 @@ const Registration kPick{
              "--method", args->methods,
              "pickers to run (repeat or comma-separate; default all): " + signal::method_names())
           ->delimiter(',');
-      sub.add_flag("--json", args->json,
-                   "print [{method, travel_time_s, velocity_m_s, quality, admissible, reason}]; "
-                   "with --spectral "
-                   "{\"picks\": [...], \"phase_velocity\": [{frequency_Hz, phase_velocity_m_s, "
-                   "coherence}]}");
+      add_format_flags(sub, args->format);
       sub.add_flag("--spectral", args->spectral,
                    "also the phase velocity vs frequency from the cross-spectrum (needs a source "
                    "and --distance)");

@@ -30,10 +30,10 @@ readings:
   - name: akb-30
     detail: a_kbroken = 0.3 a_k (45000 1/m), the bottom of the range the paper states for a
       broken contact's stiffness coefficient (docs/theory.md §2.4).
-    set: {law: {a_kbroken: 45000}}
+    set: {law: {a_kbroken: 45000 1/m}}
   - name: akb-60
     detail: a_kbroken = 0.6 a_k (90000 1/m), the middle of that range.
-    set: {law: {a_kbroken: 90000}}
+    set: {law: {a_kbroken: 90000 1/m}}
   - name: eq7-literal
     detail: Eq 7's bonded plasticity condition as printed (ΔF_n Δu_n > 0, every loading increment
       plastic; docs/theory.md §1.2).

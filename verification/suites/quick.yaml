@@ -215,8 +215,8 @@ cases:
     cells: [55, 2, 2]
     radius: 0.5 mm
     density: 3310 kg/m3
-    normal_stiffness: 1e7
-    shear_stiffness: 3e6
+    normal_stiffness: 1e7 N/m
+    shear_stiffness: 3e6 N/m
     precompression: 1e-4
     wall_stiffness_factor: 100
     frequency_ratio: 0.1
@@ -343,7 +343,7 @@ cases:
       numerics: {strain_measure: plates, local_damping: 0.7, density_scaling: true,
                  scaled_timestep: 1 us}
     stress: 5 MPa
-    strain_rate: 2  # 1/s
+    strain_rate: 2 /s
     steps: 8000
     threads: 2
     checks:

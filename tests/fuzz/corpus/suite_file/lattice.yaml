@@ -14,8 +14,8 @@ cases:
     cells: [55, 2, 2]
     radius: 0.5 mm
     density: 3310 kg/m3
-    normal_stiffness: 1e7
-    shear_stiffness: 3e6
+    normal_stiffness: 1e7 N/m
+    shear_stiffness: 3e6 N/m
     precompression: 1e-4
     wall_stiffness_factor: 100
     frequency_ratio: 0.1
@@ -63,8 +63,8 @@ cases:
     cells: [55, 2, 2]
     radius: 0.5 mm
     density: 3310 kg/m3
-    normal_stiffness: 1e7
-    shear_stiffness: 3e6
+    normal_stiffness: 1e7 N/m
+    shear_stiffness: 3e6 N/m
     precompression: 1e-4
     wall_stiffness_factor: 100
     frequency_ratio: 0.6
@@ -113,8 +113,8 @@ cases:
     cells: [40, 52, 2]
     radius: 0.5 mm
     density: 3310 kg/m3
-    normal_stiffness: 1e7
-    shear_stiffness: 3e6
+    normal_stiffness: 1e7 N/m
+    shear_stiffness: 3e6 N/m
     precompression: 1e-4
     wall_stiffness_factor: 1
     frequency_ratio: 0.1
