@@ -19,7 +19,10 @@
 #include <cmath>
 #include <numbers>
 
+#include <span>
+
 #include "dem/contact_law.hpp"
+#include "dem/parameter_table.hpp"
 
 namespace grainwave::dem {
 
@@ -34,6 +37,7 @@ struct HertzMindlinLaw {
     Vec3 shear_force = Vec3::Zero();  // elastic shear force on j (N)
   };
   static constexpr const char* kName = "hertz-mindlin";
+  static std::span<const ParameterInfo<Params>> parameters();  // dem/standard_laws.cpp
   static constexpr bool kUsesMoment = false;
 
   static double effective_modulus(const Params& p) {

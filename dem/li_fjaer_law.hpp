@@ -61,6 +61,7 @@
 #include <span>
 
 #include "dem/contact_law.hpp"
+#include "dem/parameter_table.hpp"
 
 namespace grainwave::dem {
 
@@ -165,22 +166,6 @@ inline constexpr std::array<const char*, 2> kChoiceNames<PlasticStrainProjection
          "eq (16) diagnostic eps_c,pz: |dz|/dl as printed, or (dz/dl)^2")                         \
   FLAG(freeze_plasticity, false, "I",                                                             \
        "no u_n,p increments (eqs 3, 7) and no h_p reduction (eq 8a): elastic wave probes")
-
-// One row of a law's parameter table. `Params` is the law's parameter struct.
-template <class Params>
-struct ParameterInfo {
-  enum class Kind : std::uint8_t { real, flag, choice };
-  const char* name;
-  const char* unit;  // SI unit of a real ("-" if dimensionless); "" for flags and choices
-  const char* tag;   // "P" stated in the paper, "I" inferred (docs/theory.md)
-  const char* meaning;
-  Kind kind;
-  double Params::*real;                  // kind == real
-  bool Params::*flag;                    // kind == flag
-  std::span<const char* const> choices;  // kind == choice: value names, index = enum value
-  int (*get_choice)(const Params&);      // kind == choice
-  void (*set_choice)(Params&, int);      // kind == choice
-};
 
 struct LiFjaerLaw {
   struct Params {

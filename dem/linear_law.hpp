@@ -16,7 +16,10 @@
 #include <numbers>
 #include <utility>
 
+#include <span>
+
 #include "dem/contact_law.hpp"
+#include "dem/parameter_table.hpp"
 
 namespace grainwave::dem {
 
@@ -31,6 +34,7 @@ struct LinearLaw {
     Vec3 shear_force = Vec3::Zero();  // elastic shear force on j (N)
   };
   static constexpr const char* kName = "linear";
+  static std::span<const ParameterInfo<Params>> parameters();  // dem/standard_laws.cpp
   static constexpr bool kUsesMoment = false;
 
   // ζ from e (docs/theory.md §7.4 (b)); 0 for e >= 1.

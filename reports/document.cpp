@@ -1,5 +1,6 @@
 #include "reports/document.hpp"
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -63,14 +64,47 @@ margin:2em auto;padding:0 1em;color:#222}h1{font-size:1.8em}h2{border-bottom:1px
 padding-bottom:.2em;margin-top:2em}table{border-collapse:collapse;margin:1em 0;font-size:.92em}
 th,td{border:1px solid #bbb;padding:.3em .6em;text-align:left}th{background:#eee}
 tr.pass td{background:#eaf7ea}tr.fail td{background:#fbe3e3}figure{margin:1.5em 0}
-figcaption{font-size:.9em;color:#555}.subtitle{color:#666})";
+figcaption{font-size:.9em;color:#555}.subtitle{color:#666}.verdict-pass{color:#1a7f1a}
+.verdict-fail{color:#b00020}nav ul{columns:2;font-size:.92em})";
+
+// The first cell of a table row, linked where the table says.
+std::string md_first_cell(const Table& t, std::size_t r) {
+  const std::string text = md_cell(t.rows[r].empty() ? "" : t.rows[r][0]);
+  return r < t.row_links.size() && !t.row_links[r].empty()
+             ? "[" + text + "](" + t.row_links[r] + ")"
+             : text;
+}
+
+std::string html_cell(const Table& t, std::size_t r, std::size_t c) {
+  const std::string text = html_escape(t.rows[r][c]);
+  if (c != 0 || r >= t.row_links.size() || t.row_links[r].empty()) return text;
+  return "<a href=\"" + html_escape(t.row_links[r]) + "\">" + text + "</a>";
+}
 
 }  // namespace
+
+std::string section_anchor(const std::string& title) {
+  std::string out;
+  for (unsigned char c : title) {
+    if (std::isalnum(c) || c == '-' || c == '_')
+      out += static_cast<char>(std::tolower(c));
+    else if (c == ' ')
+      out += '-';
+  }
+  return out;
+}
 
 std::string to_markdown(const Document& doc, const std::filesystem::path& base) {
   std::string md = "# " + doc.title + "\n\n";
   if (!doc.subtitle.empty()) md += "*" + doc.subtitle + "*\n\n";
-  for (const Section& section : doc.sections) {
+  for (std::size_t i = 0; i < doc.sections.size(); ++i) {
+    const Section& section = doc.sections[i];
+    if (doc.contents && i == doc.contents_after) {
+      md += "## Contents\n\n";
+      for (std::size_t j = doc.contents_after; j < doc.sections.size(); ++j)
+        md += "- [" + doc.sections[j].title + "](#" + section_anchor(doc.sections[j].title) + ")\n";
+      md += "\n";
+    }
     md += "## " + section.title + "\n\n";
     for (const Block& block : section.blocks) {
       if (const auto* p = std::get_if<Paragraph>(&block)) {
@@ -82,9 +116,12 @@ std::string to_markdown(const Document& doc, const std::filesystem::path& base) 
         md += "\n|";
         for (std::size_t i = 0; i < t->header.size(); ++i) md += "---|";
         md += "\n";
-        for (const auto& row : t->rows) {
+        for (std::size_t r = 0; r < t->rows.size(); ++r) {
           md += "|";
-          for (const auto& cell : row) md.append(" ").append(md_cell(cell)).append(" |");
+          for (std::size_t c = 0; c < t->rows[r].size(); ++c)
+            md.append(" ")
+                .append(c == 0 ? md_first_cell(*t, r) : md_cell(t->rows[r][c]))
+                .append(" |");
           md += "\n";
         }
         md += "\n";
@@ -102,8 +139,17 @@ std::string to_html(const Document& doc) {
                   html_escape(doc.title) + "</title><style>" + kStyle + "</style></head><body>\n";
   h += "<h1>" + html_escape(doc.title) + "</h1>\n";
   if (!doc.subtitle.empty()) h += "<p class=\"subtitle\">" + html_escape(doc.subtitle) + "</p>\n";
-  for (const Section& section : doc.sections) {
-    h += "<h2>" + html_escape(section.title) + "</h2>\n";
+  for (std::size_t i = 0; i < doc.sections.size(); ++i) {
+    const Section& section = doc.sections[i];
+    if (doc.contents && i == doc.contents_after) {
+      h += "<nav><h2 id=\"contents\">Contents</h2><ul>\n";
+      for (std::size_t j = doc.contents_after; j < doc.sections.size(); ++j)
+        h += "<li><a href=\"#" + section_anchor(doc.sections[j].title) + "\">" +
+             html_escape(doc.sections[j].title) + "</a></li>\n";
+      h += "</ul></nav>\n";
+    }
+    h += "<h2 id=\"" + section_anchor(section.title) + "\">" + html_escape(section.title) +
+         "</h2>\n";
     for (const Block& block : section.blocks) {
       if (const auto* p = std::get_if<Paragraph>(&block)) {
         h += "<p>" + html_escape(p->text) + "</p>\n";
@@ -116,7 +162,8 @@ std::string to_html(const Document& doc) {
         for (std::size_t r = 0; r < t->rows.size(); ++r) {
           const std::string cls = r < t->row_classes.size() ? t->row_classes[r] : "";
           h += cls.empty() ? "<tr>" : "<tr class=\"" + html_escape(cls) + "\">";
-          for (const auto& c : t->rows[r]) h += "<td>" + html_escape(c) + "</td>";
+          for (std::size_t c = 0; c < t->rows[r].size(); ++c)
+            h += "<td>" + html_cell(*t, r, c) + "</td>";
           h += "</tr>\n";
         }
         h += "</table>\n";

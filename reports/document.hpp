@@ -18,6 +18,8 @@ struct Table {
   std::vector<std::vector<std::string>> rows;
   // Row classes for HTML (e.g. "pass" / "fail"); empty or one per row.
   std::vector<std::string> row_classes;
+  // Where each row's first cell links to ("#case-x", a section_anchor); empty or one per row.
+  std::vector<std::string> row_links{};
 };
 
 struct FigureBlock {
@@ -36,7 +38,15 @@ struct Document {
   std::string title;
   std::string subtitle;  // provenance line: version, commit, date, suite
   std::vector<Section> sections;
+  // Sections listed (linked) under the title, after the first `contents_after` sections.
+  bool contents = true;
+  std::size_t contents_after = 0;
 };
+
+// The anchor of a section title, as GitHub makes it for Markdown headings (lowercase; letters,
+// digits, '-' and '_' kept, spaces to '-', the rest dropped), used as the HTML id too, so one
+// link works in both renderings: "Case triaxial-5MPa" -> "case-triaxial-5mpa".
+std::string section_anchor(const std::string& title);
 
 // Markdown; figures are linked relative to `base` (the folder report.md is written to).
 std::string to_markdown(const Document& doc, const std::filesystem::path& base);

@@ -16,6 +16,7 @@
 
 #include "reports/document.hpp"
 #include "reports/figure.hpp"
+#include "reports/verdict.hpp"
 #include "verification/readings.hpp"
 #include "verification/results.hpp"
 #include "verification/stage_columns.hpp"
@@ -624,6 +625,22 @@ std::optional<Paragraph> control_ratio_sentence(const verification::StageTable& 
       text};
 }
 
+// The case folders in the suite's order (manifest.json: the paper's cases in the paper's order),
+// any the manifest does not list after them by name.
+void order_as_the_suite(std::vector<fs::path>& cases, const nlohmann::json& manifest) {
+  std::map<std::string, std::size_t> rank;
+  if (manifest.is_object() && manifest.contains("cases") && manifest["cases"].is_array())
+    for (const auto& c : manifest["cases"])
+      if (c.is_object() && c.contains("name") && c["name"].is_string())
+        rank.emplace(c["name"].get<std::string>(), rank.size());
+  auto key = [&](const fs::path& p) {
+    const auto it = rank.find(p.filename().string());
+    return std::pair(it == rank.end() ? rank.size() : it->second, p.filename().string());
+  };
+  std::sort(cases.begin(), cases.end(),
+            [&](const fs::path& a, const fs::path& b) { return key(a) < key(b); });
+}
+
 ReportSummary render_results_report(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw ResultsFolderError(dir.string() + ": not a folder");
   const fs::path report_dir = dir / "report";
@@ -744,13 +761,15 @@ ReportSummary render_results_report(const fs::path& dir) {
   // One section per case folder (a case.json or a stages.csv), in name order; every table in
   // it (stages.csv first) gets the figures whose columns it has.
   std::vector<fs::path> cases;
+  // A `grainwave run` folder is its one case; a suite's folder holds one folder per case.
+  const bool one_run = fs::exists(dir / "stages.csv");
+  if (one_run) cases.push_back(fs::canonical(dir));  // named, even when given as "x/"
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.is_directory() &&
-        (fs::exists(entry.path() / "stages.csv") || fs::exists(entry.path() / "case.json"))) {
+    if (!one_run && entry.is_directory() &&
+        (fs::exists(entry.path() / "stages.csv") || fs::exists(entry.path() / "case.json")))
       cases.push_back(entry.path());
-    }
   }
-  std::sort(cases.begin(), cases.end());
+  order_as_the_suite(cases, manifest);
   if (auto s = confinement_section(cases, checks, figure_dir, summary))
     doc.sections.push_back(std::move(*s));
   if (auto s = comparison_curves_section(dir / "comparisons", figure_dir, summary))
@@ -770,12 +789,15 @@ ReportSummary render_results_report(const fs::path& dir) {
     text.back() = '.';
     doc.sections.insert(doc.sections.begin(), Section{"Cases not completed", {Paragraph{text}}});
   }
+  if (!checks.empty()) {
+    doc.sections.insert(doc.sections.begin(), verdict_section(checks, unfinished));
+    doc.contents_after = 1;
+  }
   for (const fs::path& case_dir : cases) {
     const std::string name = case_dir.filename().string();
     const CaseStatus status = case_status(case_dir);
-    Section s{"Case " + name, {}};
+    Section s{case_section_title(name), {}};
     if (status.word != "completed") {
-      s.title += " — " + status.word + ", not completed";
       s.blocks.push_back(Paragraph{fmt::format(
           "This case did not complete ({}{}): what follows is what it wrote before it stopped.",
           status.word, status.reason.empty() ? "" : ": " + status.reason)});

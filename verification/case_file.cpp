@@ -113,30 +113,7 @@ Variant read_law(const ConfigSection& s, const std::vector<std::string>& allowed
       [&](auto& choice) {
         using L = typename std::decay_t<decltype(choice)>::Law;
         auto& p = choice.params;
-        if constexpr (std::is_same_v<L, dem::LinearLaw>) {
-          p.normal_stiffness =
-              s.quantity("normal_stiffness", Dimension::stiffness, p.normal_stiffness, kStiffness);
-          p.shear_stiffness = s.quantity("shear_stiffness", Dimension::stiffness, p.shear_stiffness,
-                                         Bounds{0.0, kStiffness.hi});
-          p.friction_coefficient = s.quantity("friction_coefficient", Dimension::dimensionless,
-                                              p.friction_coefficient, Bounds::non_negative());
-          p.restitution = s.quantity("restitution", Dimension::dimensionless, p.restitution,
-                                     Bounds{0.0, 1.0, true, false});
-          s.reject_unknown_keys();
-        } else if constexpr (std::is_same_v<L, dem::HertzMindlinLaw>) {
-          // From a soft rubber (1 MPa) to eight times diamond (10 TPa).
-          p.youngs_modulus = s.quantity("youngs_modulus", Dimension::pressure, p.youngs_modulus,
-                                        Bounds{1e6, 1e13});
-          p.poisson_ratio = s.quantity("poisson_ratio", Dimension::dimensionless, p.poisson_ratio,
-                                       Bounds{-1.0, 0.5, true, true});
-          p.friction_coefficient = s.quantity("friction_coefficient", Dimension::dimensionless,
-                                              p.friction_coefficient, Bounds::non_negative());
-          p.restitution = s.quantity("restitution", Dimension::dimensionless, p.restitution,
-                                     Bounds{0.0, 1.0, true, false});
-          s.reject_unknown_keys();
-        } else {
-          read_law_parameters(s, L::parameters(), p);  // rejects unknown keys itself
-        }
+        read_law_parameters(s, L::parameters(), p);  // rejects unknown keys itself
       },
       law);
   return law;

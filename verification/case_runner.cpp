@@ -1052,6 +1052,8 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         {"end_strain", {measured(b)[0], measured(b)[1], measured(b)[2]}}};
     if (!stress_axis(seg, seg.drive_axis)) {
       j["peak_differential_stress_MPa"] = su.peak_differential_stress / kMPa;
+      // A maximum on the segment's last sample is no peak: the curve was still rising.
+      j["peak_reached"] = su.peak_sample < su.last_sample;
       j["peak_axial_stress_MPa"] = rec[su.peak_sample].stress[seg.drive_axis] / kMPa;
       j["peak_axial_strain"] =
           measured(rec[su.peak_sample])[seg.drive_axis] - measured(a)[seg.drive_axis];
@@ -1073,6 +1075,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   }
   const dem::GenesisStats& st = specimen.stats;
   nlohmann::json summary = {
+      {"schema_version", kResultsSchemaVersion},
       {"case", spec.name},
       {"case_file", spec.file},
       {"path", spec.path_type},

@@ -1,5 +1,7 @@
 #include "verification/config.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -22,7 +24,36 @@ std::string join(const std::vector<std::string>& items) {
   return s;
 }
 
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min(
+          {row[j] + 1, row[j - 1] + 1, diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
 }  // namespace
+
+std::string closest_of(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = (word.size() <= 5 ? 1 : 2) + 1;  // at_strain/at_stress are 3 apart
+  for (const std::string& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_distance && c != word) best = c, best_distance = d;
+  }
+  return best;
+}
 
 ConfigError::ConfigError(const std::string& file, int line, const std::string& key,
                          const std::string& what)
@@ -206,10 +237,21 @@ void ConfigSection::fail(std::string_view key, const std::string& what) const {
   throw ConfigError(*file_, line(key), key.empty() ? prefix_ : path(key), what);
 }
 
+void ConfigSection::fail_missing(std::string_view key, const std::string& what) const {
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (asked_->count(k) || closest_of(k, {std::string(key)}).empty()) continue;
+    throw ConfigError(*file_, kv.first.Mark().line + 1, path(k),
+                      "unknown key; did you mean '" + std::string(key) + "'? (" + path(key) +
+                          " is " + what + ")");
+  }
+  fail(key, what);
+}
+
 YAML::Node ConfigSection::scalar(std::string_view key) const {
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
-  if (!n) fail(key, "missing (required)");
+  if (!n) fail_missing(key, "missing (required)");
   if (n.IsNull()) fail(key, "has no value");
   if (!n.IsScalar()) fail(key, "expected a single value, not a list or map");
   return n;
@@ -246,7 +288,7 @@ std::vector<double> ConfigSection::quantity_list(std::string_view key, Dimension
   document(key, "list of " + quantity_kind(d), bounds.describe_if_bounded(d), "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
-  if (!n) fail(key, "missing (required)");
+  if (!n) fail_missing(key, "missing (required)");
   if (!n.IsSequence()) fail(key, "expected a list such as [2 MPa, 5 MPa]");
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -332,7 +374,10 @@ std::string ConfigSection::choice_value(std::string_view key,
   for (const std::string& a : allowed) {
     if (a == v) return v;
   }
-  fail(key, "unknown value '" + v + "'; allowed: " + join(allowed));
+  const std::string guess = closest_of(v, allowed);
+  fail(key, "unknown value '" + v + "'; " +
+                (guess.empty() ? "" : "did you mean '" + guess + "'? ") +
+                "allowed: " + join(allowed));
 }
 
 std::string ConfigSection::choice(std::string_view key, const std::vector<std::string>& allowed,
@@ -346,7 +391,7 @@ ConfigSection ConfigSection::section(std::string_view key) const {
   document(key, "section", "", "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
-  if (!n) fail(key, "missing (required section)");
+  if (!n) fail_missing(key, "missing (required section)");
   if (!n.IsMap()) fail(key, "expected a section of `key: value` entries");
   return child(n, path(key));
 }
@@ -360,7 +405,7 @@ std::vector<ConfigSection> ConfigSection::sections(std::string_view key) const {
   document(key, "list of sections", "", "");
   asked_->insert(std::string(key));
   const YAML::Node n = node_[std::string(key)];
-  if (!n) fail(key, "missing (required list)");
+  if (!n) fail_missing(key, "missing (required list)");
   if (!n.IsSequence()) fail(key, "expected a list of sections (`- key: value`)");
   std::vector<ConfigSection> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -388,8 +433,10 @@ void ConfigSection::reject_unknown_keys() const {
     const std::string k = kv.first.Scalar();
     if (!asked_->count(k)) {
       std::vector<std::string> allowed(asked_->begin(), asked_->end());
+      const std::string guess = closest_of(k, allowed);
       throw ConfigError(*file_, kv.first.Mark().line + 1, path(k),
-                        "unknown key; allowed here: " + join(allowed));
+                        "unknown key; " + (guess.empty() ? "" : "did you mean '" + guess + "'? ") +
+                            "allowed here: " + join(allowed));
     }
   }
 }

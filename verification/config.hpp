@@ -36,6 +36,10 @@ class ConfigError : public std::runtime_error {
   std::string reason_;
 };
 
+// The candidate `word` is most likely a typo of: the nearest by edit distance (ignoring case),
+// at most 1 edit away for words of up to 5 letters and 2 for longer ones; "" when none is.
+std::string closest_of(std::string_view word, const std::vector<std::string>& candidates);
+
 // Closed or open numeric bounds, for messages like "must be > 0" or "must be in [0, 1)".
 struct Bounds {
   double lo = -std::numeric_limits<double>::infinity();
@@ -121,6 +125,9 @@ class ConfigSection {
   int line(std::string_view key) const;          // 1-based line of a key (or of the section)
   std::string path(std::string_view key) const;  // dotted key path, e.g. "path.stages.0.rate"
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
+  // A required key that is absent: a present key that is a likely typo of it ("stres" for
+  // "stress") is reported as unknown, at its own line, with the suggestion.
+  [[noreturn]] void fail_missing(std::string_view key, const std::string& what) const;
 
  private:
   ConfigSection(YAML::Node node, std::shared_ptr<const std::string> file, std::string prefix);

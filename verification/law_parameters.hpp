@@ -8,6 +8,7 @@
 //     s_t: 4 MPa
 //     moment_at_failure: keep
 
+#include <algorithm>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,7 +20,7 @@ namespace grainwave::verification {
 
 // Reads every key of `section` into `params`; an unknown key, a bad unit or value, or a choice
 // outside the table's names is a ConfigError naming file, line and key. Reals must be finite and
-// >= 0, and those in Pa at most 10 TPa.
+// in the table's range, and those in Pa at most 10 TPa.
 template <class Params>
 void read_law_parameters(const ConfigSection& section,
                          std::span<const dem::ParameterInfo<Params>> table, Params& params) {
@@ -31,9 +32,9 @@ void read_law_parameters(const ConfigSection& section,
       case Kind::real: {
         const Dimension d = dimension_of_si_unit(info.unit);
         // Moduli and strengths above 10 TPa (eight times diamond's modulus) are no grain's.
-        params.*info.real =
-            section.quantity(info.name, d, params.*info.real,
-                             d == Dimension::pressure ? Bounds{0.0, 1e13} : Bounds::non_negative());
+        const double hi = d == Dimension::pressure ? std::min(info.hi, 1e13) : info.hi;
+        params.*info.real = section.quantity(info.name, d, params.*info.real,
+                                             Bounds{info.lo, hi, info.lo_open, info.hi_open});
         break;
       }
       case Kind::flag:

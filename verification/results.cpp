@@ -195,7 +195,8 @@ Check check_from_json(const nlohmann::json& j) {
 void write_checks(const std::filesystem::path& file, const std::vector<Check>& checks) {
   nlohmann::json all = nlohmann::json::array();
   for (const Check& c : checks) all.push_back(to_json(c));
-  write_file_atomically(file, all.dump(2) + "\n");
+  const nlohmann::json doc{{"schema_version", kResultsSchemaVersion}, {"checks", all}};
+  write_file_atomically(file, doc.dump(2) + "\n");
 }
 
 std::string summary_problem(const nlohmann::json& summary) {
@@ -242,7 +243,10 @@ std::vector<Check> read_checks(const std::filesystem::path& file) {
   } catch (const nlohmann::json::exception& e) {  // syntax, or a number beyond a double
     throw std::runtime_error(file.string() + ": not valid JSON: " + e.what());
   }
-  if (!all.is_array()) throw std::runtime_error(file.string() + ": expected a list of checks");
+  // Since schema 2 the list is under "checks"; a bare list is a folder written before.
+  if (all.is_object() && all.contains("checks")) all = nlohmann::json(all.at("checks"));
+  if (!all.is_array())
+    throw std::runtime_error(file.string() + ": expected {\"checks\": [...]} or a list of checks");
   std::vector<Check> out;
   for (std::size_t i = 0; i < all.size(); ++i) {
     try {

@@ -2,9 +2,12 @@
 // The results folder: the schema that `verification` writes and
 // `reports` reads. Column names carry their units (`sigma_z_MPa`, `E_static_GPa`).
 //
-//   DIR/manifest.json        provenance: version, commit, suite, seeds, threads, timings
-//   DIR/checks.json          [{id, case, quantity, measured, expected, tolerance, pass, detail,
-//                              gating, ensemble: {rule, n, sd, ci95, values, members}}]
+//   DIR/manifest.json        provenance: schema_version, version, commit, command line, CPU,
+//                            suite, seeds, threads, timings
+//   DIR/checks.json          {schema_version, checks: [{id, case, quantity, measured, expected,
+//                            tolerance, pass, detail, gating, ensemble: {rule, n, sd, ci95,
+//                            values, members}}]}
+//   DIR/<case>/summary.json  the case's specimen, segments and numerics, with schema_version
 //   DIR/<case>/stages.csv    one row per stage
 #include <cmath>
 #include <filesystem>
@@ -15,6 +18,10 @@
 #include <vector>
 
 namespace grainwave::verification {
+
+// The version of the results folder's JSON files (manifest, checks, summary); raised when a
+// field changes meaning. 2: checks.json became {schema_version, checks}.
+inline constexpr int kResultsSchemaVersion = 2;
 
 // One cross-check: a measured number against an expectation with a tolerance.
 struct Check {

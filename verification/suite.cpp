@@ -34,6 +34,17 @@ const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
 
 namespace {
 
+// The CPU's model name (Linux /proc/cpuinfo), "" where there is none.
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (!line.starts_with("model name")) continue;
+    const std::size_t colon = line.find(':');
+    return colon == std::string::npos ? "" : line.substr(line.find_first_not_of(' ', colon + 1));
+  }
+  return "";
+}
+
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
@@ -443,11 +454,14 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
                      {"seconds", result.cases[i].seconds}});
   }
   write_file_atomically(options.out_dir / "manifest.json",
-                        nlohmann::json{{"suite", suite.name},
+                        nlohmann::json{{"schema_version", kResultsSchemaVersion},
+                                       {"suite", suite.name},
                                        {"description", suite.description},
                                        {"source", suite.source},
                                        {"version", GRAINWAVE_VERSION_STRING},
                                        {"commit", git_commit()},
+                                       {"command_line", options.command_line},
+                                       {"cpu_model", cpu_model()},
                                        {"threads", cores},
                                        {"seeds", suite.seeds},
                                        {"pair_kernels", dem::pair_kernels_in_use()},

@@ -193,6 +193,7 @@ struct SuiteOptions {
   int stop_after_stage = -1;
   // > 0: the seed ensembles' size instead of the suite's `seeds`.
   int seeds = 0;
+  std::string command_line{};  // recorded in manifest.json
 };
 
 struct CaseResult {

@@ -193,8 +193,10 @@ TEST(ResultsReport, MarksCasesThatDidNotComplete) {
   EXPECT_NE(html.find("cut (incomplete: no summary.json: the run did not finish)"),
             std::string::npos)
       << html;
-  EXPECT_NE(html.find("Case broken — failed, not completed"), std::string::npos) << html;
-  EXPECT_EQ(html.find("Case done — "), std::string::npos) << html;
+  EXPECT_NE(html.find("This case did not complete (failed: No space left on device)"),
+            std::string::npos)
+      << html;
+  EXPECT_EQ(html.find("This case did not complete (completed"), std::string::npos) << html;
 }
 
 // Declared deviations open the report in their own box, diagnostics have theirs, and neither is
@@ -262,4 +264,39 @@ TEST(ResultsReport, InterpretationsTableHasACheckPerRowAndAReadingPerColumn) {
   EXPECT_NE(md.find("| check | tests | expected | default | akb-30 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| t.onset | paper [74] | ≥ 1 | 0.5 FAIL | 1.4 pass |"), std::string::npos)
       << md;
+}
+
+// The report opens on its verdict: the failed checks, each linked to its case's section (one
+// anchor for HTML and Markdown), then the contents; cases follow the suite's order, not the
+// alphabet (issue 24: the failures were rows 6 and 11 of a 47-row table, without links).
+TEST(ResultsReport, OpensOnTheVerdictWithLinksAndContentsInTheSuitesOrder) {
+  const fs::path dir = fresh("results_verdict");
+  std::ofstream(dir / "manifest.json")
+      << R"({"suite": "paper", "cases": [{"name": "zeta"}, {"name": "alpha.seed1"}]})";
+  gv::Check ok{"z.ok", "zeta", "q", 1.0, 0.5, gv::Check::Kind::at_least, 0.0, "passes"};
+  gv::Check bad{"a.bad", "alpha.seed1", "q", 0.2, 0.5, gv::Check::Kind::at_least, 0.0, "fails"};
+  gv::write_checks(dir / "checks.json", {ok, bad});
+  gv::StageTable t({col::kStage, col::kSigmaMean});
+  t.add_row({0.0, 1.0});
+  for (const char* name : {"alpha.seed1", "zeta"}) {
+    t.write(dir / name / "stages.csv");
+    std::ofstream(dir / name / "case.json") << R"({"kind": "stress-path", "status": "completed"})";
+  }
+  const gr::ReportSummary r = gr::render_results_report(dir);
+  const std::string md = read_text(r.markdown);
+  EXPECT_EQ(md.find("## "), md.find("## Verdict")) << md;
+  EXPECT_NE(md.find("FAIL: 1 of 2 gating checks fail."), std::string::npos) << md;
+  EXPECT_NE(md.find("| [a.bad](#case-alphaseed1) | alpha.seed1 | 0.2 |"), std::string::npos) << md;
+  EXPECT_LT(md.find("## Verdict"), md.find("## Contents"));
+  EXPECT_NE(md.find("- [Case zeta](#case-zeta)"), std::string::npos) << md;
+  EXPECT_LT(md.find("## Case zeta"), md.find("## Case alpha.seed1")) << md;
+  const std::string html = read_text(r.html);
+  EXPECT_NE(html.find("<h2 id=\"case-alphaseed1\">Case alpha.seed1</h2>"), std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<a href=\"#case-alphaseed1\">a.bad</a>"), std::string::npos) << html;
+  // All passing: the verdict says so in one line, with no table.
+  gv::write_checks(dir / "checks.json", {ok});
+  const std::string pass = read_text(gr::render_results_report(dir).markdown);
+  EXPECT_NE(pass.find("PASS: all 1 gating checks pass."), std::string::npos) << pass;
+  EXPECT_EQ(pass.find("Failed checks"), std::string::npos) << pass;
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -99,4 +100,73 @@ TEST(Cli, VerifyUsesTheCoresOfItsAffinityMask) {
   std::ifstream manifest(dir + "/manifest.json");
   const nlohmann::json m = nlohmann::json::parse(manifest);
   EXPECT_EQ(m.at("threads").get<int>(), 1);
+}
+
+// Every law has a table (issue 24: `params hertz-mindlin` said there was none, though every
+// example's platens use that law), and the JSON carries a schema version.
+TEST(Cli, ParamsHasATableForEveryLaw) {
+  for (const char* law : {"linear", "hertz-mindlin", "li-fjaer"}) {
+    const Result r = run(std::string("params ") + law);
+    EXPECT_EQ(r.exit_code, 0) << law << r.output;
+    EXPECT_NE(r.output.find("friction"), std::string::npos) << law << r.output;
+  }
+  const Result hm = run("params hertz-mindlin");
+  EXPECT_NE(hm.output.find("youngs_modulus"), std::string::npos) << hm.output;
+  EXPECT_NE(hm.output.find("10 GPa"), std::string::npos) << hm.output;
+  const Result all = run("params --json");
+  ASSERT_EQ(all.exit_code, 0) << all.output;
+  const nlohmann::json j = nlohmann::json::parse(all.output);
+  EXPECT_EQ(j["schema_version"], 2);
+  EXPECT_EQ(j["laws"].size(), 3u);
+}
+
+// A typo in a required key is an unknown key with a suggestion at its own line, not "'path.stress'
+// missing" (issue 24); a typo in an optional key is named with the closest allowed one.
+TEST(Cli, TyposInCaseFilesAreNamedWithTheClosestKey) {
+  const std::string dir = ::testing::TempDir();
+  const std::string typo = dir + "/typo.yaml";
+  std::ofstream(typo) << "name: typo\nspecimen: {count: 200}\npath:\n  type: hydrostatic\n"
+                         "  stres: 5 MPa\n  stress_rate: 100 MPa/s\n";
+  Result r = run("run '" + typo + "' --out '" + dir + "/typo-out'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("typo.yaml:5: key 'path.stres': unknown key; did you mean 'stress'?"),
+            std::string::npos)
+      << r.output;
+  const std::string optional = dir + "/optional.yaml";
+  std::ofstream(optional) << "name: optional\nspecimen: {count: 200, porosty: 0.4}\npath: "
+                             "{type: hydrostatic, stress: 5 MPa, stress_rate: 100 MPa/s}\n";
+  r = run("run '" + optional + "' --out '" + dir + "/optional-out'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("'specimen.porosty': unknown key; did you mean 'porosity'?"),
+            std::string::npos)
+      << r.output;
+  const std::string bare = dir + "/bare.yaml";
+  std::ofstream(bare) << "name: bare\nspecimen: {count: 200}\npath: {type: hydrostatic, "
+                         "stress: 5, stress_rate: 100 MPa/s}\n";
+  r = run("run '" + bare + "' --out '" + dir + "/bare-out'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bare.yaml:3: key 'path.stress': '5' needs a unit, e.g. '5 MPa'"),
+            std::string::npos)
+      << r.output;
+}
+
+// `grainwave run` writes its one-case report, and `grainwave report` renders a run's own folder
+// (issue 24: it refused one, and run wrote no report).
+TEST(Cli, RunWritesAOneCaseReportAndReportTakesARunFolder) {
+  const std::string dir = ::testing::TempDir() + "/cli-run-report";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/tiny.yaml";
+  std::ofstream(file) << "name: tiny\nspecimen: {count: 200, porosity: 0.46, seed: 1, genesis: "
+                         "{unbalanced_force_ratio: 0.02}}\nlaw: {name: li-fjaer}\npath: {type: "
+                         "hydrostatic, stress: 2 MPa, stress_rate: 1000 MPa/s}\nnumerics: "
+                         "{scaled_timestep: 1 us, strain_measure: plates}\n";
+  const Result r = run("run '" + file + "' --out '" + dir + "/out' --cache '" + dir +
+                       "/cache' --threads 1 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("run: report "), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/report/index.html"));
+  const Result again = run("report '" + dir + "/out/'");
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("(1 cases"), std::string::npos) << again.output;
 }

@@ -54,9 +54,11 @@ TEST(Suite, MistakesAreRefusedBeforeAnythingRuns) {
   EXPECT_NE(error_of(replace(kSuite, "    steps_per_segment: 200", "    step_per_segment: 200"))
                 .find("s.yaml:6: key 'cases.0.step_per_segment': unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kSuite, "kind: contact-loops", "kind: contact-loop"))
-                .find("unknown value 'contact-loop'; allowed: contact-loops"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(replace(kSuite, "kind: contact-loops", "kind: contact-loop"))
+          .find(
+              "unknown value 'contact-loop'; did you mean 'contact-loops'? allowed: contact-loops"),
+      std::string::npos);
   EXPECT_NE(error_of(replace(kSuite, "quantity: max_normal_force_error", "quantity: speed"))
                 .find("key 'cases.0.checks.0.quantity': unknown value 'speed'"),
             std::string::npos);

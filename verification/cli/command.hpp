@@ -52,6 +52,9 @@ inline void renamed_option(CLI::App& sub, const std::string& old_name,
       ->group("");  // hidden from --help
 }
 
+// The command line this process was started with, words joined by spaces (for manifests).
+const std::string& invoked_command_line();
+
 using Action = std::function<int()>;
 using Setup = std::function<Action(CLI::App&)>;
 

@@ -27,6 +27,17 @@ Registration::Registration(std::string name, std::string summary, Setup setup) {
   registry().push_back({std::move(name), std::move(summary), std::move(setup)});
 }
 
+namespace {
+std::string& command_line_storage() {
+  static std::string line;
+  return line;
+}
+}  // namespace
+
+const std::string& invoked_command_line() {
+  return command_line_storage();
+}
+
 std::vector<Command> registered_commands() {
   std::vector<Command> commands = registry();
   std::sort(commands.begin(), commands.end(),
@@ -40,6 +51,7 @@ GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
 int main(int argc, char** argv) {
   using namespace grainwave::cli;
+  for (int i = 0; i < argc; ++i) command_line_storage() += (i ? " " : "") + std::string(argv[i]);
   CLI::App app{
       "grainwave — static and dynamic moduli of weak sandstones (Li & Fjaer 2012): a bonded-sphere "
       "DEM engine beside effective-medium and Fjaer-model references.",

@@ -1,6 +1,6 @@
-// `grainwave params [LAW] [--json]`: a contact law's parameter table — name, SI unit, default,
-// tag (P stated in the paper, I inferred in docs/theory.md) and meaning — printed from the law's
-// single declaration of its parameters (e.g. GRAINWAVE_LI_FJAER_PARAMETERS).
+// `grainwave params [LAW] [--json]`: every contact law's parameter table (or one's) — name, SI
+// unit, default, tag (P stated in the paper, I inferred in docs/theory.md) and meaning — printed
+// from the law's single declaration of its parameters (e.g. GRAINWAVE_LI_FJAER_PARAMETERS).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -13,8 +13,11 @@
 #include <utility>
 #include <vector>
 
+#include "dem/hertz_mindlin_law.hpp"
 #include "dem/li_fjaer_law.hpp"
+#include "dem/linear_law.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/cli/output_table.hpp"
 
 namespace grainwave::cli {
 namespace {
@@ -71,9 +74,16 @@ std::vector<Row> rows_of(std::span<const dem::ParameterInfo<Params>> table) {
 }
 
 std::vector<LawTable> law_tables() {
-  return {{dem::LiFjaerLaw::kName,
+  return {{dem::HertzMindlinLaw::kName,
+           "Hertz-Mindlin contacts with Coulomb friction (the default platens' alternative, "
+           "genesis and the peer comparisons)",
+           rows_of<dem::HertzMindlinLaw::Params>(dem::HertzMindlinLaw::parameters())},
+          {dem::LiFjaerLaw::kName,
            "Li & Fjaer (2012) contact law: unbonded, bonded and broken contacts (docs/theory.md 1)",
-           rows_of<dem::LiFjaerLaw::Params>(dem::LiFjaerLaw::parameters())}};
+           rows_of<dem::LiFjaerLaw::Params>(dem::LiFjaerLaw::parameters())},
+          {dem::LinearLaw::kName,
+           "linear spring and Coulomb friction (the default platens, genesis, lattices)",
+           rows_of<dem::LinearLaw::Params>(dem::LinearLaw::parameters())}};
 }
 
 void print_text(const LawTable& t) {
@@ -96,8 +106,9 @@ void print_text(const LawTable& t) {
     std::cout << fmt::format("{:<{}}  {:<{}}  {:<{}}  {:<3}  {}\n", r.name, name_width, r.unit,
                              unit_width, r.value_text, value_width, r.tag, meaning);
   }
-  std::cout << "\nunits: SI (case files accept units, e.g. \"5 MPa\"); tags: P stated in the "
-               "paper (Table 1), I inferred in docs/theory.md\n";
+  std::cout << "\nunits: SI (case files need a unit for each dimensional value, e.g. \"5 MPa\"); "
+               "tags: P stated in the paper (Table 1), I inferred in docs/theory.md, S a standard "
+               "law's parameter\n";
 }
 
 nlohmann::ordered_json to_json(const LawTable& t) {
@@ -132,9 +143,13 @@ int run_params(const ParamsArguments& args) {
     tables = {*it};
   }
   if (args.json) {
-    nlohmann::ordered_json out = nlohmann::ordered_json::array();
-    for (const LawTable& t : tables) out.push_back(to_json(t));
-    std::cout << (args.law.empty() ? out : out[0]).dump(2) << "\n";
+    nlohmann::ordered_json laws = nlohmann::ordered_json::array();
+    for (const LawTable& t : tables) laws.push_back(to_json(t));
+    const nlohmann::ordered_json out{{"schema_version", kJsonSchemaVersion},
+                                     {"command", "params"},
+                                     {"inputs", {{"law", args.law}}},
+                                     {"laws", laws}};
+    std::cout << out.dump(2) << "\n";
   } else {
     for (std::size_t i = 0; i < tables.size(); ++i) {
       if (i > 0) std::cout << "\n";

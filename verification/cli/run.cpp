@@ -13,6 +13,7 @@
 
 #include "dem/byte_stream.hpp"
 #include "dem/simulation.hpp"
+#include "reports/results_report.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/cli/command.hpp"
@@ -24,6 +25,16 @@
 namespace grainwave::cli {
 
 namespace {
+
+// The one-case report beside the results; a report that cannot be made costs no result.
+void print_one_case_report(const std::filesystem::path& out) {
+  try {
+    const grainwave::reports::ReportSummary r = grainwave::reports::render_results_report(out);
+    fmt::print("run: report {} ({} figures)\n", r.html.string(), r.figures);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "run: no report: {}\n", e.what());
+  }
+}
 
 namespace gv = grainwave::verification;
 
@@ -143,9 +154,12 @@ const Registration kRun{
         for (const auto& s : summary["segments"]) {
           std::string extra;
           if (s.contains("peak_differential_stress_MPa"))
-            extra += fmt::format(", peak q {:.4g} MPa at eps {:.4g}",
-                                 s["peak_differential_stress_MPa"].get<double>(),
-                                 s["peak_axial_strain"].get<double>());
+            extra += fmt::format(
+                fmt::runtime(s.value("peak_reached", true)
+                                 ? ", peak q {:.4g} MPa at eps {:.4g}"
+                                 : ", no peak reached (q {:.4g} MPa at the end, eps {:.4g})"),
+                s["peak_differential_stress_MPa"].get<double>(),
+                s["peak_axial_strain"].get<double>());
           if (s.contains("E50_GPa"))
             extra += fmt::format(", E50 {:.4g} GPa, nu50 {:.3f}", s["E50_GPa"].get<double>(),
                                  s["nu50"].get<double>());
@@ -156,8 +170,10 @@ const Registration kRun{
         fmt::print("run: {} cracks; path {:.1f} s, total {:.1f} s\n",
                    summary["cracks_total"].get<int>(), summary["path_seconds"].get<double>(),
                    summary["total_seconds"].get<double>());
-        if (spec.control == gv::CaseSpec::Control::elastic) return run_control(spec, options);
-        return 0;
+        const int status =
+            spec.control == gv::CaseSpec::Control::elastic ? run_control(spec, options) : 0;
+        print_one_case_report(options.out);
+        return status;
       };
     }};
 

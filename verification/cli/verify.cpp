@@ -70,6 +70,7 @@ const Registration kVerify{
         options.threads = o->threads;
         options.resume = o->resume;
         options.seeds = o->seeds;
+        options.command_line = invoked_command_line();
         options.terminal = ::isatty(::fileno(stderr)) != 0;
         std::optional<gv::FolderLock> lock;
         try {
