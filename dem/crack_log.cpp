@@ -1,10 +1,10 @@
 #include "dem/crack_log.hpp"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <tuple>
+
+#include "dem/vtu_writer.hpp"
 
 namespace grainwave::dem {
 
@@ -63,87 +63,44 @@ void CrackLog::clear() {
   counts_ = {};
 }
 
-namespace {
-
-// One <DataArray> of point data, ASCII, one value (or vector) per crack.
-template <class Value>
-void write_array(std::ofstream& out, const char* type, const char* name, int components,
-                 std::span<const Crack> cracks, Value value) {
-  out << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\"";
-  if (components > 1) out << " NumberOfComponents=\"" << components << "\"";
-  out << " format=\"ascii\">\n";
-  for (const Crack& c : cracks) {
-    out << "          ";
-    value(out, c);
-    out << "\n";
-  }
-  out << "        </DataArray>\n";
-}
-
-void write_vector(std::ofstream& out, const Vec3& v) {
-  out << v.x() << " " << v.y() << " " << v.z();
-}
-
-}  // namespace
-
 void write_cracks_vtu(const CrackLog& log, const std::string& path) {
   const std::span<const Crack> cracks = log.cracks();
   const std::size_t n = cracks.size();
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary);
-    if (!out) throw std::runtime_error("cannot write " + temporary);
-    out.precision(17);
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<!-- grainwave crack log: bond failures (Li & Fjaer 2012, eq 9); mode 1 tensile, "
-           "2 compressive, 3 shear; stresses in Pa, compression positive -->\n"
-        << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-           "header_type=\"UInt64\">\n"
-        << "  <UnstructuredGrid>\n"
-        << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
-        << "      <PointData Scalars=\"mode\" Vectors=\"normal\">\n";
-    write_array(out, "Int32", "mode", 1, cracks,
-                [](std::ofstream& o, const Crack& c) { o << static_cast<int>(c.mode); });
-    write_array(out, "Int64", "step", 1, cracks,
-                [](std::ofstream& o, const Crack& c) { o << c.step; });
-    write_array(out, "Float64", "time", 1, cracks,
-                [](std::ofstream& o, const Crack& c) { o << c.time; });
-    write_array(out, "UInt64", "particle_i", 1, cracks,
-                [](std::ofstream& o, const Crack& c) { o << c.particle_i; });
-    write_array(out, "UInt64", "particle_j", 1, cracks,
-                [](std::ofstream& o, const Crack& c) { o << c.particle_j; });
-    write_array(out, "Float64", "normal_stress", 1, cracks,
-                [](std::ofstream& o, const Crack& c) { o << c.normal_stress; });
-    write_array(out, "Float64", "shear_stress", 1, cracks,
-                [](std::ofstream& o, const Crack& c) { o << c.shear_stress; });
-    write_array(out, "Float64", "radius", 1, cracks,
-                [](std::ofstream& o, const Crack& c) { o << c.radius; });
-    write_array(out, "Float64", "normal", 3, cracks,
-                [](std::ofstream& o, const Crack& c) { write_vector(o, c.normal); });
-    out << "      </PointData>\n"
-        << "      <Points>\n";
-    write_array(out, "Float64", "Points", 3, cracks,
-                [](std::ofstream& o, const Crack& c) { write_vector(o, c.position); });
-    out << "      </Points>\n"
-        << "      <Cells>\n"
-        << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i) out << "          " << i << "\n";
-    out << "        </DataArray>\n"
-        << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i) out << "          " << i + 1 << "\n";
-    out << "        </DataArray>\n"
-        << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i) out << "          1\n";  // VTK_VERTEX
-    out << "        </DataArray>\n"
-        << "      </Cells>\n"
-        << "    </Piece>\n"
-        << "  </UnstructuredGrid>\n"
-        << "</VTKFile>\n";
-    if (!out) throw std::runtime_error("cannot write " + temporary);
+  std::vector<Vec3> position(n), normal(n);
+  std::vector<std::int32_t> mode(n);
+  std::vector<std::int64_t> step(n);
+  std::vector<std::uint64_t> particle_i(n), particle_j(n);
+  std::vector<double> time(n), normal_stress(n), shear_stress(n), radius(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Crack& c = cracks[k];
+    position[k] = c.position;
+    normal[k] = c.normal;
+    mode[k] = static_cast<std::int32_t>(c.mode);
+    step[k] = c.step;
+    particle_i[k] = c.particle_i;
+    particle_j[k] = c.particle_j;
+    time[k] = c.time;
+    normal_stress[k] = c.normal_stress;
+    shear_stress[k] = c.shear_stress;
+    radius[k] = c.radius;
   }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw std::runtime_error("cannot rename " + temporary + " to " + path);
+  // ASCII: a run's cracks are few, and the file stays readable as text.
+  VtuWriter vtu(VtuWriter::Encoding::ascii,
+                "grainwave crack log: bond failures (Li & Fjaer 2012, eq 9); mode 1 tensile, "
+                "2 compressive, 3 shear; time in s, stresses in Pa, compression positive, radius "
+                "in m");
+  vtu.set_points(position);
+  vtu.set_vertex_cells();
+  vtu.add_point_array("mode", mode);
+  vtu.add_point_array("step", step);
+  vtu.add_point_array("time", time);
+  vtu.add_point_array("particle_i", particle_i);
+  vtu.add_point_array("particle_j", particle_j);
+  vtu.add_point_array("normal_stress", normal_stress);
+  vtu.add_point_array("shear_stress", shear_stress);
+  vtu.add_point_array("radius", radius);
+  vtu.add_point_array("normal", normal);
+  vtu.write(path);
 }
 
 }  // namespace grainwave::dem

@@ -398,8 +398,8 @@ class Simulation {
   void load_snapshot(const std::filesystem::path& file);  // throws SnapshotError
 
   // --- output -------------------------------------------------------------------------------
-  // VTU of the particles (radius, velocity, spin, coordination, id) and of the contacts as
-  // lines between centres (normal and shear force); ParaView reads both.
+  // VTU of the particles and of the contact network, a line per contact between the centres:
+  // fields, units and bond states in dem/vtu_output.hpp; ParaView and meshio read both.
   void write_particles_vtu(const std::filesystem::path& file) const;
   void write_contacts_vtu(const std::filesystem::path& file) const;
 

@@ -430,6 +430,19 @@ void read_probes(const ConfigSection& s, CaseSpec& c) {
   s.reject_unknown_keys();
 }
 
+// paraview: {every_stages}. Off by default in a suite: a 4509-particle stage is ~1.8 MB.
+void read_paraview(const ConfigSection& root, CaseUse use, CaseSpec& c) {
+  c.paraview_every = use == CaseUse::suite ? 0 : 1;
+  const auto p = root.optional_section("paraview");
+  if (!p) return;
+  p->document("every_stages",
+              "whole number: particles and contacts (.vtu, listed in particles.pvd and "
+              "contacts.pvd) at every n-th stage and at each segment's last; 0: none",
+              "in [0, 1000000]", "1 for grainwave run, 0 in a suite");
+  c.paraview_every = static_cast<int>(p->integer("every_stages", c.paraview_every, 0, 1'000'000));
+  p->reject_unknown_keys();
+}
+
 }  // namespace
 
 std::string case_name_problem(const std::string& name) {
@@ -451,7 +464,7 @@ std::vector<std::string> path_types() {
   return kPathTypes;
 }
 
-CaseSpec read_case(const ConfigSection& root) {
+CaseSpec read_case(const ConfigSection& root, CaseUse use) {
   CaseSpec c;
   c.file = root.file();
   root.document("name", "text: letters, digits, '.', '_', '-'", "1 to 100 characters",
@@ -546,6 +559,7 @@ CaseSpec read_case(const ConfigSection& root) {
                      Bounds::positive());
     sl->reject_unknown_keys();
   }
+  read_paraview(root, use, c);
   root.reject_unknown_keys();
   for (dem::Segment& seg : c.segments) seg.max_steps = c.max_steps_per_segment;
   if (c.control == CaseSpec::Control::elastic) (void)elastic_control_spec(c);  // has the switch?

@@ -36,6 +36,8 @@
 //   numerics: {local_damping: 0.7, density_scaling: true, scaled_timestep: 1 us,
 //              max_steps_per_segment: 50000000, stall_steps: 500000}  # the run budget
 //   strain_slice: {nx: 20, nz: 40, radius_diameters: 2.5}  # Fig 16, per segment; nx: 0 = off
+//   paraview: {every_stages: 1}    # particles and contacts per stage for ParaView (.pvd, .vtu);
+//                                  # 0 = off; default 1 for grainwave run, 0 in a suite
 //   probes:                        # dynamic probes at stages (verification/dynamic_probe.hpp)
 //     every: 1                     # every n-th stage (the stage at a segment's end always)
 //     from_segment: 0              # only in segments from this index on (1: a triaxial's loading)
@@ -128,6 +130,9 @@ struct CaseSpec {
   // Fig 16 strain slice at each segment end (strain_slice: {nx, nz, radius_diameters}); nx 0: off.
   int strain_slice_nx = 20, strain_slice_nz = 40;
   double strain_slice_radius_diameters = 2.5;  // averaging radius in mean element diameters
+  // ParaView files of the particles and the contact network (verification/paraview_output.hpp)
+  // at every paraview_every-th stage and at each segment's end; 0: none.
+  int paraview_every = 1;
   // control: elastic — run the same path with the law's plasticity frozen beside the case, and
   // report each static/dynamic ratio raw and normalised by it (verification/elastic_control.hpp).
   enum class Control { none, elastic } control = Control::none;
@@ -167,7 +172,11 @@ inline bool stress_axis(const dem::Segment& s, int axis) {
 double read_strain_rate(const ConfigSection& s, const std::string& key, Bounds bounds);
 
 // Throws ConfigError (file, line, key) for any bad entry, SphereFileError for a bad import.
-CaseSpec read_case(const ConfigSection& root);
+// Where a case runs: on its own (grainwave run) or as a suite's case, which changes defaults
+// that would multiply disk use over a suite's many cases (paraview: off in a suite).
+enum class CaseUse { run, suite };
+
+CaseSpec read_case(const ConfigSection& root, CaseUse use = CaseUse::run);
 CaseSpec read_case_file(const std::string& path);
 
 // The path types and law names a case accepts (for messages and help).

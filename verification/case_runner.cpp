@@ -22,6 +22,7 @@
 #include "verification/affine_contacts.hpp"
 #include "verification/atomic_file.hpp"
 #include "verification/moduli.hpp"
+#include "verification/paraview_output.hpp"
 #include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
 #include "verification/specimen_export.hpp"
@@ -540,7 +541,8 @@ const std::array<const char*, 5> kEndFiles{"stages.csv", columns::kPicksFile, "r
 int remove_earlier_outputs(const std::filesystem::path& out) {
   namespace fs = std::filesystem;
   std::vector<std::string> files(kEndFiles.begin(), kEndFiles.end());
-  files.insert(files.end(), {"summary.json", "ratios.csv"});  // ratios.csv: grainwave run
+  // ratios.csv: grainwave run's; the .pvd files: the ParaView series (its .vtu in a folder)
+  files.insert(files.end(), {"summary.json", "ratios.csv", kParticlesPvd, kContactsPvd});
   int removed = 0;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(out, ec)) {
@@ -548,7 +550,7 @@ int remove_earlier_outputs(const std::filesystem::path& out) {
     const bool slice =
         name.starts_with("strain_slice_") && (name.ends_with(".csv") || name.ends_with(".vtu"));
     // The elastic control's folder cleans itself when the control starts afresh.
-    const bool folder = name == "traces" && entry.is_directory();
+    const bool folder = (name == "traces" || name == kParaviewFolder) && entry.is_directory();
     if (folder)
       fs::remove_all(entry.path(), ec);
     else if (slice || std::find(files.begin(), files.end(), name) != files.end())
@@ -558,6 +560,16 @@ int remove_earlier_outputs(const std::filesystem::path& out) {
     ++removed;
   }
   return removed;
+}
+
+// The stages of `rows` that have ParaView files, with their times (s).
+std::vector<ParaviewStage> paraview_stages(const std::vector<StageRow>& rows,
+                                           const std::vector<dem::Sample>& record, int every) {
+  std::vector<ParaviewStage> out;
+  for (const StageRow& row : rows)
+    if (paraview_stage(every, row.event.stage, row.event.segment_end))
+      out.push_back({row.event.stage, record[row.event.sample].time});
+  return out;
 }
 
 // Leftovers of checkpoint writes that were killed before their rename.
@@ -757,6 +769,11 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       row.interior_porosity = row.interior_coordination = kNaN;
       row.affine_bulk = row.affine_shear = kNaN;
     }
+    // The state at the stage, before a probe: ParaView's particles and contacts.
+    const bool paraview = paraview_stage(spec.paraview_every, ev.stage, ev.segment_end);
+    if (paraview)
+      for (const std::string& name : write_paraview_stage(s, options.out, ev.stage))
+        run.outputs.emplace_back(name, file_checksum(options.out / name));
     if (spec.probe_every > 0 && ev.segment >= spec.probe_from_segment &&
         (ev.stage % spec.probe_every == 0 || ev.segment_end)) {
       const auto probe_started = Clock::now();
@@ -815,6 +832,9 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       run.slice_box = s.wall_box();
     }
     run.rows.push_back(std::move(row));
+    if (paraview)
+      write_paraview_series(options.out,
+                            paraview_stages(run.rows, path.record(), spec.paraview_every));
     log("stage " + std::to_string(ev.stage) + " (" + ev.segment_spec->name + ")");
   };
   // After each stage: the checkpoint of everything so far, replacing the previous one.
@@ -1118,6 +1138,9 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
         {"wall_seconds_mean", run.probes > 0 ? run.probe_seconds / run.probes : 0.0},
         {"reference_picker", std::string(signal::method_name(spec.reference_picker))}}},
       {"strain_slices", run.slice_files},
+      {"paraview",
+       {{"every_stages", spec.paraview_every},
+        {"stages", paraview_stages(rows, rec, spec.paraview_every).size()}}},
       {"checkpoints",
        {{"count", run.checkpoints},
         {"bytes_last", checkpoints && fs::exists(checkpoint) ? fs::file_size(checkpoint) : 0},
@@ -1140,6 +1163,11 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   // Every output with its size and checksum (summary.json itself aside).
   std::vector<std::pair<std::string, std::uint64_t>> outputs = run.outputs;
   for (const char* name : kEndFiles) outputs.emplace_back(name, file_checksum(options.out / name));
+  // The series again: a resumed case whose last stage came before the interruption.
+  if (spec.paraview_every > 0)
+    for (const std::string& name :
+         write_paraview_series(options.out, paraview_stages(rows, rec, spec.paraview_every)))
+      outputs.emplace_back(name, file_checksum(options.out / name));
   nlohmann::json listed = nlohmann::json::array();
   for (const auto& [name, sum] : outputs)
     listed.push_back({{"file", name},

@@ -11,12 +11,17 @@
 //   DIR/record.csv    the stress–strain record the moduli are fitted on
 //   DIR/traces/       the probes' source and receiver traces, one CSV per pulse and stage
 //   DIR/cracks.vtu    every bond failure (eq 9) of the run
+//   DIR/particles.pvd, DIR/contacts.pvd  ParaView time series (paraview: {every_stages}) of
+//                     DIR/paraview/particles_<stage>.vtu (positions, radii, velocities, forces,
+//                     intact / broken bonds and contacts per particle) and contacts_<stage>.vtu
+//                     (one line per contact: normal and shear force, overlap, bond state);
+//                     verification/paraview_output.hpp
 //   DIR/strain_slice_<segment>_<name>.{vtu,csv}  Fig 16's local volumetric strain in the mid
 //                     ZOX slice over each segment
 //   DIR/final-state.snapshot  the engine's state at the end (grainwave export reads it)
 //   DIR/summary.json  genesis statistics, bonds, cracks by mode, per-segment peak, E_50 / ν_50,
-//                     inertial number, probe count and cost, checkpoint count, size and cost,
-//                     steps, the final engine state hash, wall times
+//                     inertial number, probe count and cost, ParaView stages, checkpoint count,
+//                     size and cost, steps, the final engine state hash, wall times
 //   DIR/checkpoint.bin  while the case runs (RunOptions::config_key set): the state after the
 //                     last completed stage — engine snapshot, stress path, the stages' rows and
 //                     probe results, the case's identity — replaced atomically after every stage,

@@ -75,7 +75,7 @@ CaseKind determinism_case_kind() {
   kind.warms_up = true;
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
     DeterminismSpec d;
-    d.spec = read_case(c.section("case"));
+    d.spec = read_case(c.section("case"), CaseUse::suite);
     if (d.spec.source != CaseSpec::Source::generate)
       c.fail("case", "determinism needs a generated specimen");
     d.stress = c.quantity("stress", Dimension::pressure, d.stress, Bounds::positive());

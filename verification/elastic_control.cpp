@@ -47,6 +47,7 @@ std::string ratio_column(const RatioPair& p, const char* suffix) {
 CaseSpec elastic_control_spec(const CaseSpec& spec) {
   CaseSpec control = spec;
   control.name = spec.name + "-elastic-control";
+  control.paraview_every = 0;  // the twin's particles are the case's to within its plasticity
   bool has_switch = false;
   std::visit(
       [&](auto& choice) {

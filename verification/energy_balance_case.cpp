@@ -144,7 +144,7 @@ CaseKind energy_balance_case_kind() {
         at("mass_scaling_J"));
   };
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
-    const CaseSpec spec = read_case(c.section("case"));
+    const CaseSpec spec = read_case(c.section("case"), CaseUse::suite);
     if (spec.source != CaseSpec::Source::generate)
       c.fail("case", "energy-balance needs a generated specimen (specimen.source: generate)");
     const ConfigSection case_section = c.section("case");

@@ -75,6 +75,7 @@ probes: {every: 1, from_segment: 0, axes: z, shear_waves: true, p_frequency: 600
          background: auto, reference_picker: aic, traces: false, elastic_tangent: true,
          elastic_boundary_layer: 0 m}
 strain_slice: {nx: 20, nz: 40, radius_diameters: 2}
+paraview: {every_stages: 1}
 )"),
       make_exemplar("import", "hertz-mindlin", "hertz-mindlin", "hydrostatic",
                     R"(name: hydrostatic
@@ -95,6 +96,7 @@ stages: {every_stress: 1 MPa}
 numerics: {}
 probes: {}
 strain_slice: {}
+paraview: {}
 )"),
       make_exemplar("generate", "linear", "linear", "uniaxial-strain", R"(name: uniaxial
 specimen: {count: 200, genesis: {}}
@@ -112,6 +114,7 @@ path:
 numerics: {}
 probes: {}
 strain_slice: {}
+paraview: {}
 )"),
       make_exemplar("generate", "li-fjaer", "linear", "general", R"(name: general
 specimen: {count: 200, genesis: {}}
@@ -150,6 +153,7 @@ path:
 numerics: {}
 probes: {}
 strain_slice: {}
+paraview: {}
 )"),
   };
   return all;

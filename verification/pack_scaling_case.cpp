@@ -506,7 +506,7 @@ CaseKind pack_scaling_case_kind() {
   kind.warms_up = true;
   kind.note = pack_scaling_note;
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
-    const CaseSpec spec = read_case(c.section("case"));
+    const CaseSpec spec = read_case(c.section("case"), CaseUse::suite);
     if (spec.probe_every <= 0) c.fail("case", "pack-scaling needs probes (probes: {every: 1})");
     const PackTheory theory = theory_of(spec, c);
     return [spec, theory](const CaseContext& ctx) -> Measurements {

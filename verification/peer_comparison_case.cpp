@@ -204,7 +204,7 @@ Measurements compare(const PeerCase& c, const PeerSetup& s, const PeerRun& gw, c
 PeerCase read_peer_case(const ConfigSection& c) {
   PeerCase p;
   p.peer = c.choice("peer", {"lammps", "liggghts"}) == "lammps" ? Peer::lammps : Peer::liggghts;
-  p.spec = read_case(c.section("case"));
+  p.spec = read_case(c.section("case"), CaseUse::suite);
   if (p.spec.source != CaseSpec::Source::generate || p.spec.bond_pairs)
     c.fail("case", "peer-comparison needs a generated, unbonded specimen (bonds: false)");
   if (p.spec.pair_law.index() != dem::PairLaw(dem::LawChoice<dem::HertzMindlinLaw>{}).index() ||

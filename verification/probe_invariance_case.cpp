@@ -120,7 +120,7 @@ CaseKind probe_invariance_case_kind() {
   kind.expected_seconds = 15.0;
   kind.warms_up = true;
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
-    const CaseSpec spec = read_case(c.section("case"));
+    const CaseSpec spec = read_case(c.section("case"), CaseUse::suite);
     if (spec.source != CaseSpec::Source::generate)
       c.fail("case", "probe-invariance needs a generated specimen (specimen.source: generate)");
     if (spec.probe_every <= 0)

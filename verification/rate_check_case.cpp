@@ -162,7 +162,7 @@ CaseKind rate_check_case_kind() {
   };
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
     RateCheckSpec r;
-    r.spec = read_case(c.section("case"));
+    r.spec = read_case(c.section("case"), CaseUse::suite);
     if (r.spec.source != CaseSpec::Source::generate)
       c.fail("case", "rate-check needs a generated specimen (specimen.source: generate)");
     const dem::Segment& last = r.spec.segments.back();

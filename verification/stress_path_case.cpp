@@ -480,7 +480,7 @@ CaseKind stress_path_case_kind() {
   kind.expected_seconds = 60.0;
   kind.warms_up = true;  // genesis of shared specimens with every core
   kind.prepare = [](const ConfigSection& c) -> CaseRun {
-    const CaseSpec spec = read_case(c.section("case"));
+    const CaseSpec spec = read_case(c.section("case"), CaseUse::suite);
     return [spec](const CaseContext& ctx) -> Measurements {
       if (ctx.warm_up) {  // the specimen, once for every case of the suite that uses it
         if (spec.source == CaseSpec::Source::generate) suite_specimen(spec, ctx);

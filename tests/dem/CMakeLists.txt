@@ -11,6 +11,7 @@ grainwave_test(FILE test_lattice_stress.cpp LABELS verification LIBS grainwave::
 grainwave_test(FILE test_engine_dynamics.cpp LABELS verification LIBS grainwave::dem)
 grainwave_test(FILE test_reproducibility.cpp LABELS unit LIBS grainwave::dem)
 grainwave_test(FILE test_engine_core.cpp LABELS unit LIBS grainwave::dem)
+grainwave_test(FILE test_vtu_writer.cpp LABELS unit LIBS grainwave::dem)
 grainwave_test(FILE test_genesis.cpp LABELS regression LIBS grainwave::dem)
 grainwave_test(FILE test_stress_path.cpp LABELS regression LIBS grainwave::dem)
 grainwave_test(FILE test_probe.cpp LABELS unit LIBS grainwave::dem)

@@ -171,11 +171,13 @@ TEST(Output, VtuAndPvdFilesDescribeParticlesAndContacts) {
   };
   const std::string particles = read(dir / "particles_0.vtu");
   EXPECT_NE(particles.find("NumberOfPoints=\"27\""), std::string::npos);
-  for (const char* name : {"radius", "velocity", "spin", "coordination", "\"id\""})
+  for (const char* name :
+       {"radius_m", "velocity_m_per_s", "spin_rad_per_s", "force_N", "\"id\"", "bonds_intact",
+        "bonds_broken", "contacts_unbonded", "contacts_wall", "contacts_load_bearing"})
     EXPECT_NE(particles.find(name), std::string::npos) << name;
   const std::string contacts = read(dir / "contacts_0.vtu");
-  EXPECT_NE(contacts.find("Name=\"normal_force\""), std::string::npos);
-  EXPECT_NE(contacts.find("Name=\"shear_force\""), std::string::npos);
+  for (const char* name : {"normal_force_N", "shear_force_N", "overlap_m", "state"})
+    EXPECT_NE(contacts.find("Name=\"" + std::string(name) + "\""), std::string::npos) << name;
   const auto cells = "NumberOfCells=\"" + std::to_string(sim.contacts().size()) + "\"";
   EXPECT_NE(contacts.find(cells), std::string::npos);
   EXPECT_NE(read(dir / "particles.pvd").find("file=\"particles_0.vtu\""), std::string::npos);

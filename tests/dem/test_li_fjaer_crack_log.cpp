@@ -137,8 +137,28 @@ TEST(LiFjaerCrackLog, WritesCracksAsVtuVertices) {
   EXPECT_NE(vtu.find("</VTKFile>"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
   std::filesystem::remove(path);
-  EXPECT_THROW(grainwave::dem::write_cracks_vtu(log, "/nonexistent-dir/cracks.vtu"),
+  // A folder that cannot be made (a file is in the way; root could make /nonexistent-dir).
+  const auto blocker = std::filesystem::temp_directory_path() / "grainwave-cracks-blocker";
+  std::ofstream(blocker) << "a file, not a folder";
+  EXPECT_THROW(grainwave::dem::write_cracks_vtu(log, (blocker / "cracks.vtu").string()),
                std::runtime_error);
+  std::filesystem::remove(blocker);
+}
+
+// No crack (a hydrostatic run): a valid VTU with no points, its arrays empty, and the empty
+// set's placeholder cell (dem/vtu_writer.hpp) that meshio and ParaView both read.
+TEST(LiFjaerCrackLog, EmptyLogWritesAValidEmptyVtu) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "grainwave_test_no_cracks.vtu").string();
+  grainwave::dem::write_cracks_vtu(CrackLog{}, path);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string vtu = text.str();
+  EXPECT_NE(vtu.find("NumberOfPoints=\"0\" NumberOfCells=\"1\""), std::string::npos);
+  EXPECT_NE(vtu.find("Name=\"types\" format=\"ascii\">\n2\n"), std::string::npos) << vtu;
+  EXPECT_NE(vtu.find("Name=\"mode\" format=\"ascii\">\n</DataArray>"), std::string::npos);
+  std::filesystem::remove(path);
 }
 
 // Eq (9) inside the engine: a bonded pair pulled apart fails in tension once; the engine logs it

@@ -50,3 +50,6 @@ grainwave_test(FILE test_observations.cpp LABELS verification LIBS grainwave::ve
 grainwave_test(FILE test_cited_documents.cpp LABELS unit LIBS grainwave::verification)
 target_compile_definitions(verification_test_cited_documents PRIVATE
   GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+grainwave_test(FILE test_paraview_output.cpp LABELS regression LIBS grainwave::verification)
+target_compile_definitions(verification_test_paraview_output PRIVATE
+  GRAINWAVE_PARAVIEW_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_paraview_folder.py")
