@@ -192,6 +192,21 @@ TEST(CaseFile, ElasticTangentIsOnByDefaultAndAFlag) {
   EXPECT_EQ(e.line(), static_cast<int>(std::count(text.begin(), text.end(), '\n')));
 }
 
+// paraview.every_stages: every stage for grainwave run, none in a suite's case unless given;
+// 0 switches it off; a negative count or another key is refused naming the key.
+TEST(CaseFile, ParaviewIsEveryStageForARunAndOffInASuite) {
+  const auto suite_case = [](const std::string& text) {
+    return read_case(ConfigSection::load_string(text, "case.yaml"), CaseUse::suite);
+  };
+  EXPECT_EQ(parse(kGood).paraview_every, 1);
+  EXPECT_EQ(suite_case(kGood).paraview_every, 0);
+  EXPECT_EQ(parse(std::string(kGood) + "paraview: {every_stages: 0}\n").paraview_every, 0);
+  EXPECT_EQ(suite_case(std::string(kGood) + "paraview: {every_stages: 5}\n").paraview_every, 5);
+  EXPECT_EQ(error_of(std::string(kGood) + "paraview: {every_stages: -1}\n").key(),
+            "paraview.every_stages");
+  EXPECT_EQ(error_of(std::string(kGood) + "paraview: {every: 2}\n").key(), "paraview.every");
+}
+
 // numerics.strain_measure: the interior gauge by default, the plates on request; anything else
 // is refused naming the allowed values, and the gauge margin must not be negative.
 TEST(CaseFile, StrainMeasureIsInteriorOrPlates) {
