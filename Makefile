@@ -33,8 +33,11 @@ build/bench/build.ninja: | setup
 	$(call forget_other_generator,bench)
 	cmake --preset bench
 
+# The build's Python module (python/, when pybind11 is installed) is made importable by Debian's
+# /usr/bin/python3 (scripts/python-path: a grainwave.pth naming build/release/python).
 build: setup build/release/build.ninja
 	cmake --build --preset release -j $(JOBS)
+	@scripts/python-path build/release
 
 # Only what the sanitizer run needs: the unit-test executables (the unit-tests target).
 build-asan: setup build/asan/build.ninja
