@@ -15,7 +15,8 @@ C++ message, naming file, line and key where there is one.
 """
 
 from ._core import (ConfigError, FolderInUse, SimulationFailure, SphereFileError,
-                    TraceFileError, UnitError, format_quantity, parse_quantity)
+                    TraceFileError, UnitError, __version__, format_quantity, git_commit,
+                    parse_quantity)
 from ._tables import Table, has_pandas, si_name_and_factor, tabulate
 from .cases import Case, Suite, case_yaml, load_case, read_table, run
 from .models import FjaerRun, emt, emt_models, fjaer
@@ -26,7 +27,7 @@ from .signals import (cross_correlation_delay, noise_rms, pick, pick_file, picke
 __all__ = [
     "Case", "ConfigError", "FjaerRun", "FolderInUse", "SimulationFailure", "SphereFileError",
     "Suite", "Table", "TraceFileError", "UnitError", "case_yaml", "cross_correlation_delay",
-    "emt", "emt_models", "fjaer", "format_quantity", "has_pandas", "load_case", "noise_rms",
-    "parse_quantity", "pick", "pick_file", "picker_names", "read_table", "read_traces", "run",
-    "si_name_and_factor", "tabulate", "travel_times", "wavelet",
+    "emt", "emt_models", "fjaer", "format_quantity", "git_commit", "has_pandas", "load_case",
+    "noise_rms", "parse_quantity", "pick", "pick_file", "picker_names", "read_table",
+    "read_traces", "run", "si_name_and_factor", "tabulate", "travel_times", "wavelet",
 ]

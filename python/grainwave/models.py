@@ -49,8 +49,10 @@ class FjaerRun:
         self.summary = result["summary"]
 
     def __repr__(self):
-        rows = len(self.samples)
-        return f"FjaerRun({rows} samples, {len(self.peaks)} peaks, summary={self.summary})"
+        def rows(table):
+            return table.rows if isinstance(table, Table) else len(table)
+        return (f"FjaerRun({rows(self.samples)} samples, {rows(self.peaks)} peaks, "
+                f"summary={self.summary})")
 
 
 def _dynamic_table(table):

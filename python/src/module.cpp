@@ -2,8 +2,15 @@
 // wraps it with keyword defaults, tables and DataFrames; users import that, not this.
 #include "python/src/bindings.hpp"
 
+namespace grainwave::verification {
+const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
+}
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "grainwave's C++ libraries (use the grainwave package, which wraps them)";
+  m.attr("__version__") = GRAINWAVE_VERSION;
+  m.def("git_commit", &grainwave::verification::git_commit,
+        "The commit the module was built from, as `grainwave --version` prints it.");
   grainwave::python::bind_errors(m);
   grainwave::python::bind_units(m);
   grainwave::python::bind_pickers(m);

@@ -33,6 +33,7 @@ def test_without_the_non_elastic_terms_the_static_moduli_are_the_dynamic_ones():
     # Linear elastic: sigma_z - sigma_x = E eps_z.
     np.testing.assert_allclose(s["sigma_z_Pa"] - 5e6, 3e9 * s["eps_z"], rtol=1e-8, atol=1e-3)
     assert len(run.peaks["leg"]) == 0 and run.summary is None
+    assert repr(run).startswith(f"FjaerRun({len(s['eps_z'])} samples, 0 peaks")
 
 
 def test_a_triaxial_loading_is_what_the_command_line_prints(grainwave_binary):

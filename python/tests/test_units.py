@@ -1,5 +1,7 @@
 """Quantities through the project's unit parser; SI columns named after their unit."""
 
+import subprocess
+
 import numpy as np
 import pytest
 
@@ -36,3 +38,9 @@ def test_tables_without_pandas_are_dicts_of_arrays():
     table = gw.tabulate({"a_MPa": np.array([1.0, 2.0])}, frame=False)
     assert isinstance(table, gw.Table)
     assert table.columns == ["a_MPa"] and table.rows == 2
+
+
+def test_the_module_names_the_version_and_commit_the_command_line_prints(grainwave_binary):
+    version = subprocess.run([str(grainwave_binary), "--version"], check=True,
+                             capture_output=True, text=True).stdout.splitlines()[0]
+    assert version == f"grainwave {gw.__version__} (commit {gw.git_commit()})"
