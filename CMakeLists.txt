@@ -16,9 +16,11 @@ option(GRAINWAVE_NATIVE "Optimise for this machine (-march=native), bench preset
 option(GRAINWAVE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRAINWAVE_BUILD_BENCH "Build grainwave-bench" ON)
 option(GRAINWAVE_FUZZ "libFuzzer targets (clang; the fuzz preset, tests/fuzz/README.md)" OFF)
+option(GRAINWAVE_PYTHON "The grainwave Python module (python/), when pybind11 is found" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GrainwaveDependencies)
+include(GrainwavePython)
 include(GrainwaveTargets)
 include(GrainwaveGitInfo)
 
@@ -30,6 +32,10 @@ add_subdirectory(reports)
 if(GRAINWAVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After enable_testing(): the folder registers its pytest run with ctest.
+if(GRAINWAVE_PYTHON_FOUND)
+  add_subdirectory(python)
 endif()
 if(GRAINWAVE_BUILD_BENCH)
   add_subdirectory(bench)
