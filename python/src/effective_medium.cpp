@@ -33,12 +33,12 @@ void set_model_parameters(analytic::EmtModel& model, const std::string& name,
       throw py::value_error("digby needs bond_radius_ratio (a/R, in [0, 1))");
   }
   if (auto* p = std::get_if<analytic::Power2Unbonded>(&model)) {
-    take("a_k", Dimension::dimensionless, p->a_k);
+    take("a_k", Dimension::inverse_length, p->a_k);
     take("radius", Dimension::length, p->mean_radius);
     take("b_ub", Dimension::dimensionless, p->b_ub);
   }
   if (auto* p = std::get_if<analytic::Power2Bonded>(&model)) {
-    take("a_k", Dimension::dimensionless, p->a_k);
+    take("a_k", Dimension::inverse_length, p->a_k);
     take("radius", Dimension::length, p->mean_radius);
     take("bond_modulus", Dimension::pressure, p->bond_modulus);
     take("b_b", Dimension::dimensionless, p->b_b);

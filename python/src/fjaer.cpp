@@ -111,7 +111,7 @@ analytic::FjaerParameters parameters(const py::dict& p) {
   analytic::FjaerParameters par;
   par.inv_p0 = q("inv_P0", Dimension::pressure);
   par.p1 = q("P1", Dimension::dimensionless);
-  par.d = q("D", Dimension::dimensionless);
+  par.d = q("D", Dimension::root_pressure);  // a float is SI: sqrt(Pa)
   par.beta_d = q("beta_d", Dimension::dimensionless);
   par.nu_a = q("nu_a", Dimension::dimensionless);
   par.kappa_u = q("kappa_u", Dimension::dimensionless);

@@ -12,14 +12,24 @@ namespace {
 using verification::Dimension;
 
 constexpr Dimension kDimensions[] = {
-    Dimension::dimensionless, Dimension::length,  Dimension::pressure, Dimension::time,
-    Dimension::frequency,     Dimension::density, Dimension::velocity, Dimension::stiffness};
+    Dimension::dimensionless, Dimension::length,       Dimension::pressure,
+    Dimension::time,          Dimension::frequency,    Dimension::density,
+    Dimension::velocity,      Dimension::stiffness,    Dimension::inverse_length,
+    Dimension::inverse_force, Dimension::root_pressure};
+
+// "inverse length" is also "inverse_length" (a Python identifier's spelling).
+std::string python_name(Dimension d) {
+  std::string name(verification::dimension_name(d));
+  for (char& c : name)
+    if (c == ' ') c = '_';
+  return name;
+}
 
 Dimension dimension_named(const std::string& name) {
   std::string names;
   for (Dimension d : kDimensions) {
-    if (verification::dimension_name(d) == name) return d;
-    names += (names.empty() ? "" : ", ") + std::string(verification::dimension_name(d));
+    if (verification::dimension_name(d) == name || python_name(d) == name) return d;
+    names += (names.empty() ? "" : ", ") + python_name(d);
   }
   throw py::value_error("unknown dimension '" + name + "'; allowed: " + names);
 }

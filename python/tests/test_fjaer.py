@@ -42,9 +42,9 @@ def test_a_triaxial_loading_is_what_the_command_line_prints(grainwave_binary):
         [str(grainwave_binary), "fjaer", "--path", "triaxial", "--confining", "5 MPa",
          "--to", "2%", "--points", "40", "--stop-at-peak", "--json"],
         check=True, capture_output=True, text=True).stdout)
-    assert len(run.samples["sigma_z_Pa"]) == len(cli["samples"])
+    assert len(run.samples["sigma_z_Pa"]) == len(cli["rows"])
     for column in ("sigma_z_Pa", "eps_x", "E_dynamic_Pa", "inv_P_Pa", "chi_b"):
-        expected = [row[column] for row in cli["samples"]]
+        expected = [row[column] for row in cli["rows"]]
         np.testing.assert_allclose(run.samples[column], expected, rtol=1e-12, err_msg=column)
     assert run.peaks["sigma_z_Pa"][0] == pytest.approx(cli["peaks"][0]["sigma_z_Pa"], rel=1e-12)
     assert run.summary["E50_Pa"] == pytest.approx(cli["summary"]["E50_Pa"], rel=1e-12)

@@ -13,7 +13,10 @@ def test_texts_with_units_are_parsed_to_si():
     assert gw.parse_quantity("0.5 mm", "length") == pytest.approx(5e-4)
     assert gw.parse_quantity("600 kHz", "frequency") == 6e5
     assert gw.parse_quantity("2.65 g/cm3", "density") == pytest.approx(2650.0)
-    assert gw.parse_quantity("7", "pressure") == 7.0  # a bare number is SI
+    with pytest.raises(gw.UnitError, match="'7' needs a unit, e.g. '7 MPa'"):
+        gw.parse_quantity("7", "pressure")  # a bare text is refused: floats are the SI route
+    assert gw.parse_quantity("150 1/mm", "inverse_length") == pytest.approx(1.5e5)
+    assert gw.parse_quantity("1.5 %", "dimensionless") == pytest.approx(0.015)
     assert gw.format_quantity(4e-4, "length") == "400 um"
 
 
