@@ -170,3 +170,22 @@ TEST(Cli, RunWritesAOneCaseReportAndReportTakesARunFolder) {
   EXPECT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("(1 cases"), std::string::npos) << again.output;
 }
+
+// A triaxial segment stopped while q still rises has no peak, and `run` says so (issue 24: it
+// printed "peak q 23.51 MPa" for a curve still rising).
+TEST(Cli, RunSaysNoPeakWhenTheCurveStillRises) {
+  const std::string dir = ::testing::TempDir() + "/cli-run-no-peak";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/rising.yaml";
+  std::ofstream(file) << "name: rising\nspecimen: {count: 200, porosity: 0.46, seed: 1, genesis: "
+                         "{unbalanced_force_ratio: 0.02}}\nlaw: {name: li-fjaer}\npath: {type: "
+                         "triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s, "
+                         "until_strain: 0.1 %}\nnumerics: {scaled_timestep: 1 us, strain_measure: "
+                         "plates}\nparaview: {every_stages: 0}\n";
+  const Result r = run("run '" + file + "' --out '" + dir + "/out' --cache '" + dir +
+                       "/cache' --threads 1 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no peak reached (q "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(", peak q "), std::string::npos) << r.output;
+}
