@@ -124,7 +124,8 @@ TEST(SignalPickCli, HeaderGivesTheDistanceAndTheVerdicts) {
       write_file("header_fast.csv", header + "# grain_speed: 1900 m/s\n" + body);
   const Result r = run("'" + fast + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const nlohmann::json& p : nlohmann::json::parse(r.output)["rows"]) {
+  const nlohmann::json doc = nlohmann::json::parse(r.output);  // outlives the loop
+  for (const nlohmann::json& p : doc["rows"]) {
     EXPECT_NEAR(p["velocity_m_s"].get<double>(), 2000.0, 20.0) << p.dump();
     EXPECT_FALSE(p["admissible"].get<bool>()) << p.dump();
     EXPECT_TRUE(contains(p["reason"].get<std::string>(), "above_grain_speed")) << p.dump();
@@ -136,7 +137,7 @@ TEST(SignalPickCli, HeaderGivesTheDistanceAndTheVerdicts) {
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_TRUE(contains(ok.output, "distance 0.012 m (header)")) << ok.output;
   EXPECT_TRUE(contains(ok.output, "stage stage004, pulse P_zz")) << ok.output;
-  EXPECT_TRUE(contains(ok.output, " yes ") && contains(ok.output, " ok\n")) << ok.output;
+  EXPECT_TRUE(contains(ok.output, " true ") && contains(ok.output, " ok\n")) << ok.output;
   const std::string bad = write_file("header_bad.csv", "# pulse: Q_zz\n" + body);
   const Result e = run("'" + bad + "'");
   EXPECT_NE(e.exit_code, 0);

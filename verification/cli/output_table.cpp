@@ -19,6 +19,7 @@ std::string cell_text(const OutputTable::Cell& c, const char* none) {
   if (!has_value(c)) return none;
   if (const double* v = std::get_if<double>(&c)) return fmt::format("{:.6g}", *v);
   if (const long long* n = std::get_if<long long>(&c)) return std::to_string(*n);
+  if (const bool* b = std::get_if<bool>(&c)) return *b ? "true" : "false";
   return std::get<std::string>(c);
 }
 
@@ -108,6 +109,8 @@ nlohmann::json OutputTable::rows_json() const {
         o[columns_[c]] = *v;
       else if (const long long* n = std::get_if<long long>(&cell))
         o[columns_[c]] = *n;
+      else if (const bool* b = std::get_if<bool>(&cell))
+        o[columns_[c]] = *b;
       else
         o[columns_[c]] = std::get<std::string>(cell);
     }

@@ -24,7 +24,8 @@ void add_format_flags(CLI::App& sub, OutputFormat& format);
 
 class OutputTable {
  public:
-  using Cell = std::variant<double, long long, std::string>;  // NaN or "" is "no value"
+  // NaN or "" is "no value"; a bool is true/false in text and CSV, a JSON boolean in JSON.
+  using Cell = std::variant<double, long long, bool, std::string>;
   explicit OutputTable(std::vector<std::string> columns);
   void add_row(std::vector<Cell> row);  // one cell per column
   const std::vector<std::string>& columns() const { return columns_; }

@@ -45,7 +45,7 @@ OutputTable pick_table(const std::vector<signal::Verdict>& verdicts) {
   for (const signal::Verdict& v : verdicts) {
     const std::string reason = signal::reason_text(v.reasons);
     t.add_row({std::string(signal::method_name(v.method)), v.travel_time, v.velocity, v.quality,
-               std::string(v.admissible() ? "yes" : "no"), reason.empty() ? "-" : reason});
+               v.admissible(), reason.empty() ? "-" : reason});
   }
   return t;
 }
