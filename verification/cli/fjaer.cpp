@@ -53,8 +53,7 @@ double strain(const std::string& text) {
 }
 
 // A table of dynamic moduli: the JSON `grainwave emt --json` prints, or a CSV with a header
-// (`grainwave emt --csv` prints one)
-// naming the stress, E and ν columns with their units.
+// naming the stress, E and ν columns (or K and G, as `grainwave emt --csv` prints) with units.
 analytic::DynamicModuli read_table(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw UsageError("--dynamic-table: cannot open '" + file + "'");
