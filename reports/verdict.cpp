@@ -18,8 +18,10 @@ std::string first_case(const std::string& case_names) {
 
 }  // namespace
 
+// (Appended piecewise: GCC 12 -O3 gives a false -Wrestrict on "literal" + std::string.)
 std::string case_section_title(const std::string& case_name) {
-  return "Case " + case_name;
+  std::string title = "Case ";
+  return title.append(case_name);
 }
 
 Section verdict_section(const std::vector<verification::Check>& checks,
@@ -37,7 +39,9 @@ Section verdict_section(const std::vector<verification::Check>& checks,
     if (c.pass()) continue;
     failed.rows.push_back({c.id, c.case_name, value_text(c.measured), c.expectation(), c.detail});
     failed.row_classes.push_back("fail");
-    failed.row_links.push_back("#" + section_anchor(case_section_title(first_case(c.case_name))));
+    std::string link = "#";
+    failed.row_links.push_back(
+        link.append(section_anchor(case_section_title(first_case(c.case_name)))));
   }
   const std::size_t n_failed = failed.rows.size();
   const bool pass = n_failed == 0 && deviations_passing == 0 && unfinished_cases.empty();
