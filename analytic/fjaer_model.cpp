@@ -69,6 +69,12 @@ std::string leg_kind_name(LegKind kind) {
   return "unknown";
 }
 
+std::optional<LegKind> leg_kind_from_name(std::string_view name) {
+  for (LegKind k : {LegKind::hydrostatic, LegKind::triaxial, LegKind::uniaxial_strain})
+    if (leg_kind_name(k) == name) return k;
+  return std::nullopt;
+}
+
 std::string event_name(FjaerEvent event) {
   switch (event) {
     case FjaerEvent::none:

@@ -41,6 +41,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "analytic/effective_medium.hpp"
@@ -96,6 +97,8 @@ struct FjaerParameters {
 
 enum class LegKind { hydrostatic, triaxial, uniaxial_strain };
 std::string leg_kind_name(LegKind kind);
+// The kind leg_kind_name gives `name`; nullopt for any other name.
+std::optional<LegKind> leg_kind_from_name(std::string_view name);
 
 // One monotonic leg: the control variable (σ_m for hydrostatic, ε_z otherwise) goes from its
 // current value to target. Output at `samples` evenly spaced control values after the start, or

@@ -17,9 +17,7 @@ namespace {
 using verification::Dimension;
 
 analytic::LegKind leg_kind(const std::string& name) {
-  if (name == "hydrostatic") return analytic::LegKind::hydrostatic;
-  if (name == "triaxial") return analytic::LegKind::triaxial;
-  if (name == "uniaxial-strain") return analytic::LegKind::uniaxial_strain;
+  if (const auto kind = analytic::leg_kind_from_name(name)) return *kind;
   throw py::value_error("unknown path '" + name +
                         "'; allowed: hydrostatic, triaxial, uniaxial-strain");
 }

@@ -157,10 +157,9 @@ analytic::DynamicModuli read_table(const std::string& file) {
   }
 }
 
+// --path is checked against the three names before this runs.
 analytic::LegKind leg_kind(const std::string& name) {
-  if (name == "hydrostatic") return analytic::LegKind::hydrostatic;
-  if (name == "triaxial") return analytic::LegKind::triaxial;
-  return analytic::LegKind::uniaxial_strain;
+  return analytic::leg_kind_from_name(name).value();
 }
 
 // Spellings before the options became kebab-case, refused with the new name.
