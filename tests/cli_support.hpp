@@ -1,6 +1,6 @@
 #pragma once
-// Runs the `grainwave` executable (GRAINWAVE_EXE, a compile definition of the CLI tests) with
-// arguments through the shell and returns its exit code and output.
+// Runs a shell command, or the `grainwave` executable (GRAINWAVE_EXE, a compile definition of
+// the CLI tests) with arguments, and returns its exit code and output.
 #include <sys/wait.h>
 
 #include <array>
@@ -14,13 +14,11 @@ struct CliResult {
   std::string output;
 };
 
-// stderr is merged into `output` unless merge_stderr is false (then discarded).
-// `prefix` goes before the executable (e.g. "taskset -c 0").
-inline CliResult run_grainwave(const std::string& args, bool merge_stderr = true,
-                               const std::string& prefix = "") {
-  const std::string command = prefix + (prefix.empty() ? "" : " ") + "'" + GRAINWAVE_EXE + "' " +
-                              args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(command.c_str(), "r");
+// Runs `command` through the shell; stderr is merged into `output` unless merge_stderr is false
+// (then discarded).
+inline CliResult run_shell(const std::string& command, bool merge_stderr = true) {
+  const std::string full = command + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(full.c_str(), "r");
   if (!pipe) return {-1, ""};
   std::string out;
   std::array<char, 4096> buffer{};
@@ -28,5 +26,14 @@ inline CliResult run_grainwave(const std::string& args, bool merge_stderr = true
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+#ifdef GRAINWAVE_EXE
+// `prefix` goes before the executable (e.g. "taskset -c 0").
+inline CliResult run_grainwave(const std::string& args, bool merge_stderr = true,
+                               const std::string& prefix = "") {
+  return run_shell(prefix + (prefix.empty() ? "" : " ") + "'" + GRAINWAVE_EXE + "' " + args,
+                   merge_stderr);
+}
+#endif
 
 }  // namespace grainwave::testing

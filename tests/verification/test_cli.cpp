@@ -17,6 +17,20 @@ Result run(const std::string& args) {
   return grainwave::testing::run_grainwave(args);
 }
 
+// `grainwave run` of a 200-element Li–Fjær case along `path` (a YAML map), with `extra` case keys,
+// in the emptied folder `dir` (results in dir/out, specimens in dir/cache), on one thread.
+Result run_small_case(const std::string& dir, const std::string& path, const std::string& extra) {
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/small.yaml";
+  std::ofstream(file) << "name: small\nspecimen: {count: 200, porosity: 0.46, seed: 1, genesis: "
+                         "{unbalanced_force_ratio: 0.02}}\nlaw: {name: li-fjaer}\npath: "
+                      << path << "\nnumerics: {scaled_timestep: 1 us, strain_measure: plates}\n"
+                      << extra;
+  return run("run '" + file + "' --out '" + dir + "/out' --cache '" + dir +
+             "/cache' --threads 1 --quiet");
+}
+
 }  // namespace
 
 TEST(Cli, VersionNamesLinkedLibraries) {
@@ -154,15 +168,8 @@ TEST(Cli, TyposInCaseFilesAreNamedWithTheClosestKey) {
 // (issue 24: it refused one, and run wrote no report).
 TEST(Cli, RunWritesAOneCaseReportAndReportTakesARunFolder) {
   const std::string dir = ::testing::TempDir() + "/cli-run-report";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const std::string file = dir + "/tiny.yaml";
-  std::ofstream(file) << "name: tiny\nspecimen: {count: 200, porosity: 0.46, seed: 1, genesis: "
-                         "{unbalanced_force_ratio: 0.02}}\nlaw: {name: li-fjaer}\npath: {type: "
-                         "hydrostatic, stress: 2 MPa, stress_rate: 1000 MPa/s}\nnumerics: "
-                         "{scaled_timestep: 1 us, strain_measure: plates}\n";
-  const Result r = run("run '" + file + "' --out '" + dir + "/out' --cache '" + dir +
-                       "/cache' --threads 1 --quiet");
+  const Result r =
+      run_small_case(dir, "{type: hydrostatic, stress: 2 MPa, stress_rate: 1000 MPa/s}", "");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("run: report "), std::string::npos) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/report/index.html"));
@@ -175,16 +182,10 @@ TEST(Cli, RunWritesAOneCaseReportAndReportTakesARunFolder) {
 // printed "peak q 23.51 MPa" for a curve still rising).
 TEST(Cli, RunSaysNoPeakWhenTheCurveStillRises) {
   const std::string dir = ::testing::TempDir() + "/cli-run-no-peak";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const std::string file = dir + "/rising.yaml";
-  std::ofstream(file) << "name: rising\nspecimen: {count: 200, porosity: 0.46, seed: 1, genesis: "
-                         "{unbalanced_force_ratio: 0.02}}\nlaw: {name: li-fjaer}\npath: {type: "
-                         "triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, strain_rate: 0.4 /s, "
-                         "until_strain: 0.1 %}\nnumerics: {scaled_timestep: 1 us, strain_measure: "
-                         "plates}\nparaview: {every_stages: 0}\n";
-  const Result r = run("run '" + file + "' --out '" + dir + "/out' --cache '" + dir +
-                       "/cache' --threads 1 --quiet");
+  const Result r = run_small_case(dir,
+                                  "{type: triaxial, stress: 2 MPa, stress_rate: 1000 MPa/s, "
+                                  "strain_rate: 0.4 /s, until_strain: 0.1 %}",
+                                  "paraview: {every_stages: 0}\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no peak reached (q "), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find(", peak q "), std::string::npos) << r.output;

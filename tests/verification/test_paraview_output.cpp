@@ -14,6 +14,7 @@
 #include <set>
 #include <string>
 
+#include "tests/cli_support.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/config.hpp"
@@ -82,17 +83,6 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
-// Runs a command, returning its exit code and merged output.
-std::pair<int, std::string> run_command(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
 // The files of the ParaView output of a results folder, by name relative to it.
 std::set<std::string> paraview_files(const fs::path& out) {
   std::set<std::string> names{gv::kParticlesPvd, gv::kContactsPvd};
@@ -123,7 +113,7 @@ TEST(ParaviewOutput, EveryStageOpensThroughThePvdAndMeshioReadsEveryVtu) {
   const std::string command =
       std::string("/usr/bin/python3 '") + GRAINWAVE_PARAVIEW_CHECK + "' '" + o.out.string() + "' " +
       std::to_string(summary["specimen"]["count"].get<int>()) + " " + std::to_string(stages) + " 0";
-  const auto [code, output] = run_command(command);
+  const auto [code, output] = grainwave::testing::run_shell(command);
   EXPECT_EQ(code, 0) << command << "\n"
                      << output << "(meshio missing? scripts/setup installs python3-meshio)";
 }
