@@ -37,13 +37,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMPa = 1e6, kGPa = 1e9;
 
-// Columns of this runner beyond stage_columns.hpp.
-constexpr const char* kSegment = "segment";
-constexpr const char* kCracksTotal = "cracks_total";
-constexpr const char* kBonds = "bonds";
-constexpr const char* kServoError = "servo_error";
-constexpr const char* kLoadBearingCoordination = "coordination_load_bearing";
-constexpr const char* kProbeSeconds = "probe_wall_seconds";
 constexpr const char* kAxisNames[] = {"x", "y", "z"};
 // The interior columns (porosity, coordination, affine moduli) leave out this many mean element
 // diameters next to every wall, where the packing is layered (verification/affine_contacts.hpp).
@@ -152,22 +145,23 @@ double grain_speed(const dem::PairLaw& law, double density) {
       law);
 }
 
-// "Vs_zx" (propagation z, polarization x) or "Vp_z".
-std::string pulse_column(const dem::PulseDirection& d) {
-  return d.is_p() ? fmt::format("Vp_{}", kAxisNames[d.axis])
-                  : fmt::format("Vs_{}{}", kAxisNames[d.axis], kAxisNames[d.polarization]);
-}
-
 // Per pulse of the probed axes, from the reference picker: the S velocity of each polarization
-// (blank when inadmissible) and every pulse's verdict, 1 admissible / 0 not.
+// (blank when inadmissible) and every pulse's verdict, 1 admissible / 0 not. A P pulse is named
+// by its axis ("Vp_z"), an S pulse by its axis and polarization ("Vs_zx").
 void pulse_cells(const DynamicMeasurement& m, signal::Method reference,
                  std::vector<std::pair<std::string, double>>& cells) {
   for (const PulseMeasurement& pm : m.pulses) {
     const signal::Verdict* v = pm.verdict(reference);
     const bool admissible = v != nullptr && v->admissible();
-    if (!pm.direction.is_p())
-      cells.emplace_back(pulse_column(pm.direction) + "_m_s", admissible ? v->velocity : kNaN);
-    cells.emplace_back(pulse_column(pm.direction) + "_admissible", admissible ? 1.0 : 0.0);
+    const dem::PulseDirection& d = pm.direction;
+    std::string axes = kAxisNames[d.axis];
+    const char* velocity = columns::kVp;
+    if (!d.is_p()) {
+      axes += kAxisNames[d.polarization];
+      velocity = columns::kVs;
+      cells.emplace_back(columns::velocity_along(velocity, axes), admissible ? v->velocity : kNaN);
+    }
+    cells.emplace_back(columns::pulse_admissible(velocity, axes), admissible ? 1.0 : 0.0);
   }
 }
 
@@ -203,42 +197,39 @@ void write_picks(const std::vector<StageRow>& rows, const std::filesystem::path&
 // diagnostics. Every velocity is an admissible one (NaN otherwise); picks.csv has them all.
 std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement& m,
                                                         const CaseSpec& spec) {
+  namespace c = columns;
   std::vector<std::pair<std::string, double>> cells;
   const int primary = primary_axis(spec.probe.probe.axes);
   // The other probed axes: their Vp and Vs from the reference picker (anisotropy).
   for (int a : spec.probe.probe.axes) {
     if (a == primary) continue;
     if (const AxisModuli* am = m.find(a, spec.reference_picker)) {
-      cells.emplace_back(fmt::format("Vp_{}_m_s", kAxisNames[a]), am->vp);
-      cells.emplace_back(fmt::format("Vs_{}_m_s", kAxisNames[a]), am->vs);
+      cells.emplace_back(c::velocity_along(c::kVp, kAxisNames[a]), am->vp);
+      cells.emplace_back(c::velocity_along(c::kVs, kAxisNames[a]), am->vs);
     }
   }
   pulse_cells(m, spec.reference_picker, cells);
   // Probe diagnostics: the residual motion the pulse competes with, and how well the held
   // stage settled (near failure cracking keeps the specimen moving).
-  cells.emplace_back("probe_background_velocity_m_s", m.probe.background_velocity);
-  cells.emplace_back("probe_settle_force_ratio", m.probe.settle_force_ratio);
+  cells.emplace_back(c::kProbeBackgroundVelocity, m.probe.background_velocity);
+  cells.emplace_back(c::kProbeSettleForceRatio, m.probe.settle_force_ratio);
   // The travel distance of the primary axis (centroid planes, what the velocities use) and
   // from the transmitter's front face (dem/probe.hpp: a thick driven slab radiates from it).
   for (const dem::ProbeTrace& t : m.probe.traces)
     if (t.direction.axis == primary && t.direction.is_p()) {
-      cells.emplace_back("probe_distance_m", t.distance);
-      cells.emplace_back("probe_front_distance_m", t.front_distance);
-      cells.emplace_back("probe_centroid_distance_m", t.centroid_distance);
+      cells.emplace_back(c::kProbeDistance, t.distance);
+      cells.emplace_back(c::kProbeFrontDistance, t.front_distance);
+      cells.emplace_back(c::kProbeCentroidDistance, t.centroid_distance);
       break;
     }
   // The S waves' guide widths: the wall spacing along each polarization (dem/probe.hpp).
   for (int a = 0; a < 3; ++a)
-    if (a != primary)
-      cells.emplace_back(fmt::format("probe_box_{}_m", kAxisNames[a]), m.probe.box_size[a]);
+    if (a != primary) cells.emplace_back(c::probe_box(kAxisNames[a]), m.probe.box_size[a]);
   int subtracted = 0;
   for (const dem::ProbeTrace& t : m.probe.traces) subtracted += t.background_subtracted;
-  cells.emplace_back("probe_background_subtracted_pulses", subtracted);
+  cells.emplace_back(c::kProbeBackgroundSubtracted, subtracted);
   for (const PulseMeasurement& pm : m.pulses)
-    cells.emplace_back(
-        fmt::format("wave_strain_{}_{}{}", pm.direction.is_p() ? "P" : "S",
-                    kAxisNames[pm.direction.axis], kAxisNames[pm.direction.polarization]),
-        pm.wave_strain);
+    cells.emplace_back(c::wave_strain(pm.name()), pm.wave_strain);
   return cells;
 }
 
@@ -251,10 +242,10 @@ std::vector<std::pair<std::string, double>> probe_regime_cells(const DynamicMeas
   const AxisModuli* am = m.find(primary_axis(spec.probe.probe.axes), spec.reference_picker);
   if (am == nullptr) return {};
   const double s = mean_diameter / std::sqrt(2.0), pi = std::numbers::pi;
-  return {{"probe_f_over_fc_P", spec.probe.probe.p_frequency * pi * s / am->vp},
-          {"probe_f_over_fc_S", spec.probe.probe.s_frequency * pi * s / am->vs},
-          {"probe_frequency_P_Hz", spec.probe.probe.p_frequency},
-          {"probe_frequency_S_Hz", spec.probe.probe.s_frequency}};
+  return {{columns::kProbeFOverFcP, spec.probe.probe.p_frequency * pi * s / am->vp},
+          {columns::kProbeFOverFcS, spec.probe.probe.s_frequency * pi * s / am->vs},
+          {columns::kProbeFrequencyP, spec.probe.probe.p_frequency},
+          {columns::kProbeFrequencyS, spec.probe.probe.s_frequency}};
 }
 
 // The relaxed elastic stiffness's stages.csv cells (dem/elastic_stiffness.hpp): the moduli along
@@ -268,9 +259,7 @@ std::vector<std::pair<std::string, double>> elastic_cells(const dem::ElasticStif
                                                     {col::kGElastic, m.shear / kGPa},
                                                     {col::kEElastic, m.young / kGPa},
                                                     {col::kNuElastic, m.poisson}};
-  for (int i = 0; i < 6; ++i)
-    cells.emplace_back(col::stiffness_component(i, i), c.stiffness(i, i) / kGPa);
-  for (auto [i, j] : {std::pair{0, 1}, {0, 2}, {1, 2}})
+  for (auto [i, j] : col::kStiffnessComponents)
     cells.emplace_back(col::stiffness_component(i, j), c.stiffness(i, j) / kGPa);
   cells.emplace_back(col::kElasticAsymmetry, c.asymmetry);
   cells.emplace_back(col::kElasticForceRatio, c.force_ratio);
@@ -901,7 +890,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
   std::vector<std::string> base_columns({c::kStage,
                                          c::kTime,
                                          c::kStep,
-                                         kSegment,
+                                         c::kSegment,
                                          c::kSigmaX,
                                          c::kSigmaY,
                                          c::kSigmaZ,
@@ -919,18 +908,18 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                                          c::kHStatic,
                                          c::kNuStaticUniaxial,
                                          c::kCoordination,
-                                         kLoadBearingCoordination,
+                                         c::kCoordinationLoadBearing,
                                          c::kRattlers,
-                                         kBonds,
+                                         c::kBonds,
                                          c::kCracksTensile,
                                          c::kCracksCompressive,
                                          c::kCracksShear,
-                                         kCracksTotal,
+                                         c::kCracksTotal,
                                          c::kPlasticIndicator,
                                          c::kUnbalancedForce,
                                          c::kKineticEnergy,
-                                         kServoError,
-                                         kProbeSeconds,
+                                         c::kServoError,
+                                         c::kProbeSeconds,
                                          c::kPorosity,
                                          c::kPorosityInterior,
                                          c::kCoordinationInterior,
@@ -1036,7 +1025,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
     }
     table.add_row(values);
   }
-  StageTable record({c::kTime, c::kStep, kSegment, c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kEpsX,
+  StageTable record({c::kTime, c::kStep, c::kSegment, c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kEpsX,
                      c::kEpsY, c::kEpsZ, "branch", c::kEpsXPlates, c::kEpsYPlates, c::kEpsZPlates,
                      c::kEpsXInterior, c::kEpsYInterior, c::kEpsZInterior});
   for (std::size_t i = 0; i < n; ++i)

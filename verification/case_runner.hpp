@@ -7,7 +7,8 @@
 //                     ± moduli_strain_window (± moduli_stress_window for eq 21) within the
 //                     stage's segment, coordination, cracks by mode, ε_c,pz (eq 16), servo
 //                     error; with probes: Vp, Vs, dynamic moduli (eqs 15, 19, 20, 23), P and 1/P
-//                     (eq 24), Vp and Vs per picker, wave strains and probe diagnostics
+//                     (eq 24), Vp and Vs per picker, wave strains and probe diagnostics; every
+//                     column in docs/stages-columns.md (verification/column_dictionary.hpp)
 //   DIR/record.csv    the stress–strain record the moduli are fitted on
 //   DIR/traces/       the probes' source and receiver traces, one CSV per pulse and stage
 //   DIR/cracks.vtu    every bond failure (eq 9) of the run

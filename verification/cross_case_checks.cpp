@@ -43,7 +43,7 @@ std::size_t cases_needed(const std::string& measure) {
 
 // Rows of the last segment.
 std::vector<std::size_t> last_segment_rows(const StressPathResult& r) {
-  const auto segment = r.stages.column("segment");
+  const auto segment = r.stages.column(columns::kSegment);
   const double last = double(r.summary.at("segments").size() - 1);
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < segment.size(); ++i)

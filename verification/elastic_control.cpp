@@ -103,7 +103,7 @@ double unloading_gap_closed(const StageTable& case_stages, const StageTable& con
 std::map<std::string, double> control_ratio_measurements(const StageTable& ratios,
                                                          const StageTable& case_stages) {
   std::map<std::string, double> m;
-  const auto segment = case_stages.column("segment");
+  const auto segment = case_stages.column(columns::kSegment);
   const double last_segment = segment.empty() ? 0.0 : segment.back();
   for (const RatioPair& p : kPairs) {
     const auto raw = ratios.column(ratio_column(p, "")),

@@ -20,7 +20,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The rows of one segment, in order.
 std::vector<std::size_t> rows_of_segment(const StageTable& t, double segment) {
-  const auto s = t.column("segment");
+  const auto s = t.column(columns::kSegment);
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s[i] == segment) rows.push_back(i);
@@ -146,8 +146,9 @@ void measure_path_and_anisotropy(const StageTable& t, const std::vector<std::siz
                                                     std::span<const double>(h).first(half))
                                    .slope;
   }
-  const auto vz = t.column_or_nan(c::kVp), vx = t.column_or_nan("Vp_x_m_s"),
-             vy = t.column_or_nan("Vp_y_m_s"), nud = t.column_or_nan(c::kNuDynamic);
+  const auto vz = t.column_or_nan(c::kVp), vx = t.column_or_nan(c::velocity_along(c::kVp, "x")),
+             vy = t.column_or_nan(c::velocity_along(c::kVp, "y")),
+             nud = t.column_or_nan(c::kNuDynamic);
   double largest = kNaN;
   for (std::size_t i : rows) {
     if (std::isfinite(peak_strain) && ez[i] - origin > peak_strain) break;
@@ -213,7 +214,7 @@ LastSegment last_segment(const StageTable& t, const nlohmann::json& summary) {
     last.peak_strain = end["peak_axial_strain"].get<double>();
   const double bonds = summary["specimen"]["bonds"].get<double>();
   if (!last.rows.empty()) {
-    const auto cracks = t.column("cracks_total");
+    const auto cracks = t.column(columns::kCracksTotal);
     const double before = cracks[last.rows.front()];
     for (std::size_t i : last.rows)
       if (cracks[i] - before >= 0.01 * bonds) {

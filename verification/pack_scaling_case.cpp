@@ -165,7 +165,8 @@ ScalingSeries relaxed_series(const StageTable& t, double grain_density) {
 std::vector<double> s_guide_widths(const StageTable& t) {
   std::vector<double> w(t.rows(), 0.0);
   int n = 0;
-  for (const char* name : {"probe_box_x_m", "probe_box_y_m", "probe_box_z_m"}) {
+  for (const char* axis : {"x", "y", "z"}) {
+    const std::string name = columns::probe_box(axis);
     if (!t.has_column(name)) continue;
     const auto c = t.column(name);
     for (std::size_t i = 0; i < t.rows(); ++i) w[i] += c[i];
@@ -190,10 +191,10 @@ void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements
              g_aff = t.column(c::kGAffine), vp = t.column_or_nan(c::kVp),
              vs = t.column_or_nan(c::kVs), nu_dyn = t.column_or_nan(c::kNuDynamic),
              m_el = t.column_or_nan(c::kMElastic), g_el = t.column_or_nan(c::kGElastic),
-             x_p = t.column_or_nan("probe_f_over_fc_P"), x_s = t.column_or_nan("probe_f_over_fc_S"),
-             distance = t.column_or_nan("probe_distance_m"),
-             front = t.column_or_nan("probe_front_distance_m"),
-             f_s = t.column_or_nan("probe_frequency_S_Hz");
+             x_p = t.column_or_nan(c::kProbeFOverFcP), x_s = t.column_or_nan(c::kProbeFOverFcS),
+             distance = t.column_or_nan(c::kProbeDistance),
+             front = t.column_or_nan(c::kProbeFrontDistance),
+             f_s = t.column_or_nan(c::kProbeFrequencyS);
   const std::vector<double> guide = s_guide_widths(t);
   std::vector<double> p_aff, s_aff, p_aff_front, s_aff_front, p_el, s_el, p_disp, s_disp, s_guided;
   for (std::size_t i = 0; i < t.rows(); ++i) {
@@ -246,9 +247,8 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
              g_aff = t.column(c::kGAffine);
   const auto vp = t.column_or_nan(c::kVp), vs = t.column_or_nan(c::kVs),
              k_dyn = t.column_or_nan(c::kKDynamic), g_dyn = t.column_or_nan(c::kGDynamic),
-             nu_dyn = t.column_or_nan(c::kNuDynamic),
-             distance = t.column_or_nan("probe_distance_m"),
-             front_distance = t.column_or_nan("probe_front_distance_m"),
+             nu_dyn = t.column_or_nan(c::kNuDynamic), distance = t.column_or_nan(c::kProbeDistance),
+             front_distance = t.column_or_nan(c::kProbeFrontDistance),
              m_el = t.column_or_nan(c::kMElastic), g_el = t.column_or_nan(c::kGElastic),
              k_el = t.column_or_nan(c::kKElastic);
   ScalingSeries waves;

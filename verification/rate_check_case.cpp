@@ -83,7 +83,7 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
 double first_softening_strain(const std::filesystem::path& dir, int segment) {
   namespace c = columns;
   const StageTable t = StageTable::read(dir / "stages.csv");
-  const auto seg = t.column("segment"), ez = t.column(c::kEpsZ), sz = t.column(c::kSigmaZ);
+  const auto seg = t.column(c::kSegment), ez = t.column(c::kEpsZ), sz = t.column(c::kSigmaZ);
   std::optional<std::size_t> previous;
   for (std::size_t i = 0; i < t.rows(); ++i) {
     if (seg[i] != segment) continue;
@@ -102,9 +102,9 @@ double largest_stage_stress_difference(const std::filesystem::path& fast_dir,
   namespace c = columns;
   const StageTable fast = StageTable::read(fast_dir / "stages.csv");
   const StageTable slow = StageTable::read(slow_dir / "record.csv");
-  const auto fast_segment = fast.column("segment"), fast_ez = fast.column(c::kEpsZ),
+  const auto fast_segment = fast.column(c::kSegment), fast_ez = fast.column(c::kEpsZ),
              fast_sz = fast.column(c::kSigmaZ);
-  const auto slow_segment = slow.column("segment"), slow_ez = slow.column(c::kEpsZ),
+  const auto slow_segment = slow.column(c::kSegment), slow_ez = slow.column(c::kEpsZ),
              slow_sz = slow.column(c::kSigmaZ);
   std::vector<double> ez, sz;
   for (std::size_t i = 0; i < slow.rows(); ++i) {

@@ -8,7 +8,7 @@
 //                            tolerance, pass, detail, gating, ensemble: {rule, n, sd, ci95,
 //                            values, members}}]}
 //   DIR/<case>/summary.json  the case's specimen, segments and numerics, with schema_version
-//   DIR/<case>/stages.csv    one row per stage
+//   DIR/<case>/stages.csv    one row per stage (columns: docs/stages-columns.md)
 #include <cmath>
 #include <filesystem>
 #include <limits>

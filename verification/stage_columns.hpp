@@ -1,9 +1,12 @@
 #pragma once
 // Column names of DIR/<case>/stages.csv — one row per stage of a stress path. The name carries
 // the unit (MPa, GPa, m_s = m/s); strains are plain fractions; compression is positive. Writers
-// and the report use these constants, never spelled-out strings. A column may be absent (no
-// probe on that path) and a cell blank (not measured at that stage).
+// and the report use these constants, never spelled-out strings; the column dictionary
+// (verification/column_dictionary.hpp, docs/stages-columns.md) describes each. A column may be
+// absent (no probe on that path) and a cell blank (not measured at that stage).
+#include <array>
 #include <string>
+#include <utility>
 
 namespace grainwave::verification::columns {
 
@@ -11,6 +14,7 @@ namespace grainwave::verification::columns {
 inline constexpr const char* kStage = "stage";
 inline constexpr const char* kTime = "time_s";
 inline constexpr const char* kStep = "step";
+inline constexpr const char* kSegment = "segment";  // the path segment's place, from 0
 // --- stresses from the plates (force / current area) and from the Love–Weber average
 inline constexpr const char* kSigmaX = "sigma_x_MPa";
 inline constexpr const char* kSigmaY = "sigma_y_MPa";
@@ -50,17 +54,68 @@ inline constexpr const char* kNonElasticCompliance = "P_per_GPa";
 inline constexpr const char* kInverseP = "inv_P_GPa";
 // Velocities per picker: "Vp_m_s@first-peak", "Vs_m_s@cross-correlation", ...
 inline std::string velocity_by_picker(const char* velocity_column, const std::string& picker) {
-  return std::string(velocity_column) + "@" + picker;
+  std::string name(velocity_column);
+  name += '@';
+  name += picker;
+  return name;
 }
+// --- per axis and per pulse of a probe, from the reference picker (blank where not admissible):
+// `axes` is an axis letter or a pulse's propagation axis then polarization ("zx"), `pulse`
+// PulseMeasurement::name() ("P_zz", "S_zx").
+// "Vp_x_m_s", "Vs_y_m_s" (along another probed axis than the primary one), "Vs_zx_m_s".
+inline std::string velocity_along(const char* velocity_column, const std::string& axes) {
+  const std::string v(velocity_column);
+  const std::size_t unit = v.find("_m_s");
+  std::string name = v.substr(0, unit);
+  name += '_';
+  name += axes;
+  name += v.substr(unit);
+  return name;
+}
+// "Vp_z_admissible", "Vs_zx_admissible": 1 if the pulse's pick is admissible, else 0.
+inline std::string pulse_admissible(const char* velocity_column, const std::string& axes) {
+  std::string name = velocity_along(velocity_column, axes);
+  name.replace(name.find("_m_s"), 4, "_admissible");
+  return name;
+}
+// "wave_strain_P_zz": the pulse's peak receiver velocity over its first-peak velocity.
+inline std::string wave_strain(const std::string& pulse) {
+  std::string name = "wave_strain_";
+  name += pulse;
+  return name;
+}
+// "probe_box_x_m": the wall spacing along an axis, an S wave's guide width.
+inline std::string probe_box(const std::string& axis) {
+  std::string name = "probe_box_";
+  name += axis;
+  name += "_m";
+  return name;
+}
+// Probe diagnostics (dem/probe.hpp), and the regime f / f_c of the primary axis' pulses.
+inline constexpr const char* kProbeBackgroundVelocity = "probe_background_velocity_m_s";
+inline constexpr const char* kProbeSettleForceRatio = "probe_settle_force_ratio";
+inline constexpr const char* kProbeDistance = "probe_distance_m";
+inline constexpr const char* kProbeFrontDistance = "probe_front_distance_m";
+inline constexpr const char* kProbeCentroidDistance = "probe_centroid_distance_m";
+inline constexpr const char* kProbeBackgroundSubtracted = "probe_background_subtracted_pulses";
+inline constexpr const char* kProbeFOverFcP = "probe_f_over_fc_P";
+inline constexpr const char* kProbeFOverFcS = "probe_f_over_fc_S";
+inline constexpr const char* kProbeFrequencyP = "probe_frequency_P_Hz";
+inline constexpr const char* kProbeFrequencyS = "probe_frequency_S_Hz";
 // --- micro-scale diagnostics
 inline constexpr const char* kCoordination = "coordination";
+inline constexpr const char* kCoordinationLoadBearing = "coordination_load_bearing";
 inline constexpr const char* kRattlers = "rattlers";
+inline constexpr const char* kBonds = "bonds";
 inline constexpr const char* kCracksTensile = "cracks_tensile";
 inline constexpr const char* kCracksCompressive = "cracks_compressive";
 inline constexpr const char* kCracksShear = "cracks_shear";
+inline constexpr const char* kCracksTotal = "cracks_total";
 inline constexpr const char* kPlasticIndicator = "eps_c_pz";  // eq (16)
 inline constexpr const char* kUnbalancedForce = "unbalanced_force_ratio";
 inline constexpr const char* kKineticEnergy = "kinetic_energy_J";
+inline constexpr const char* kServoError = "servo_error";
+inline constexpr const char* kProbeSeconds = "probe_wall_seconds";
 // --- the packing: porosity of the wall box; porosity, pair coordination and the affine (Voigt)
 // moduli of the contact list inside the box shrunk by two mean diameters on every side
 // (verification/affine_contacts.hpp)
@@ -89,13 +144,21 @@ inline bool is_wall_time(const std::string& name) {
   return name.size() >= suffix.size() &&
          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
-// "C11_GPa" .. "C66_GPa", "C12_GPa": Voigt indices i, j from 0.
-inline std::string stiffness_component(int i, int j) {
-  std::string name = "C11_GPa";
-  name[1] = static_cast<char>('1' + i);
-  name[2] = static_cast<char>('1' + j);
+// "C11_GPa" .. "C66_GPa", "C12_GPa": the Voigt indices as written ("33").
+inline std::string stiffness_component(const std::string& voigt_indices) {
+  std::string name = "C";
+  name += voigt_indices;
+  name += "_GPa";
   return name;
 }
+// The same with Voigt indices i, j from 0.
+inline std::string stiffness_component(int i, int j) {
+  return stiffness_component(std::string{static_cast<char>('1' + i), static_cast<char>('1' + j)});
+}
+// The components stages.csv has, in column order (i, j from 0): C's diagonal, then the normal
+// block's upper triangle.
+inline constexpr std::array<std::pair<int, int>, 9> kStiffnessComponents{
+    {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}, {0, 1}, {0, 2}, {1, 2}}};
 
 // DIR/<case>/picks.csv beside stages.csv: one row per stage, pulse and picker with its verdict
 // (signal/admissibility.hpp). Text columns (pulse, picker, reason): not a numeric table.

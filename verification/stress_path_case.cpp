@@ -361,7 +361,7 @@ Measurements boundary_measurements(const StageTable& t, const CaseSpec& spec) {
   m["uniaxial_lateral_over_axial"] = kNaN;
   const std::size_t n = t.rows();
   if (n == 0 || !t.has_column(c::kEpsXInterior)) return m;
-  const auto segment = t.column("segment");
+  const auto segment = t.column(c::kSegment);
   std::array<std::vector<double>, 3> plates{t.column(c::kEpsXPlates), t.column(c::kEpsYPlates),
                                             t.column(c::kEpsZPlates)};
   std::array<std::vector<double>, 3> gauge{t.column(c::kEpsXInterior), t.column(c::kEpsYInterior),

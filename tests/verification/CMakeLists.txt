@@ -44,6 +44,9 @@ add_dependencies(verification_test_folder_lock grainwave)
 grainwave_test(FILE test_key_reference.cpp LABELS unit LIBS grainwave::verification)
 target_compile_definitions(verification_test_key_reference PRIVATE
   GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+grainwave_test(FILE test_column_dictionary.cpp LABELS regression LIBS grainwave::verification)
+target_compile_definitions(verification_test_column_dictionary PRIVATE
+  GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 grainwave_test(FILE test_seed_ensembles.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_readings.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_observations.cpp LABELS verification LIBS grainwave::verification)

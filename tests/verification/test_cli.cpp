@@ -4,10 +4,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/cli_support.hpp"
+#include "verification/column_dictionary.hpp"
 
 namespace {
 
@@ -57,7 +59,8 @@ TEST(Cli, UnknownSubcommandOrOptionExitsTwoWithUsage) {
   // Also with --help after it, which CLI11 would answer with the top-level help and exit 0.
   r = run("sweep --help");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown command 'sweep' (allowed: emt,"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown command 'sweep' (allowed: columns, emt,"), std::string::npos)
+      << r.output;
 }
 
 TEST(Cli, ThreadCountThatIsNotOneIsRefusedInWords) {
@@ -132,6 +135,20 @@ TEST(Cli, ParamsHasATableForEveryLaw) {
   const nlohmann::json j = nlohmann::json::parse(all.output);
   EXPECT_EQ(j["schema_version"], 2);
   EXPECT_EQ(j["laws"].size(), 3u);
+}
+
+// `grainwave columns` prints the stages.csv column dictionary, and --out writes the same text.
+TEST(Cli, ColumnsPrintsTheDictionaryOrWritesItToAFile) {
+  const std::string md = grainwave::verification::stage_columns_markdown();
+  const Result r = grainwave::testing::run_grainwave("columns", false);  // stdout only
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output, md);
+  const std::string file = ::testing::TempDir() + "/cli-columns.md";
+  const Result out = run("columns --out '" + file + "'");
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  EXPECT_NE(out.output.find(" entries -> "), std::string::npos) << out.output;
+  std::ifstream in(file, std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), md);
 }
 
 // A typo in a required key is an unknown key with a suggestion at its own line, not "'path.stress'
