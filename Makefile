@@ -65,10 +65,11 @@ format-check:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror && echo "format: clean"
 
 # The documents generated from the code (a test fails when a committed one is not what the code
-# does): the case-file key reference and the stages.csv column dictionary.
+# does): the case-file key reference, the stages.csv column dictionary and README's timings.
 docs: build
 	build/release/grainwave keys --out docs/case-keys.md
 	build/release/grainwave columns --out docs/stages-columns.md
+	scripts/readme-timings build/release/grainwave
 
 bench: setup build/bench/build.ninja
 	cmake --build --preset bench -j $(JOBS)

@@ -59,10 +59,13 @@ std::string read_svg(const std::filesystem::path& p) {
   return start == std::string::npos ? svg : svg.substr(start);
 }
 
+// Cells may break anywhere: a long check id or sentence wraps inside its column, so no table
+// widens the page past the window (the browser test checks 1 400 px).
 constexpr const char* kStyle = R"(body{font-family:Helvetica,Arial,sans-serif;max-width:1100px;
 margin:2em auto;padding:0 1em;color:#222}h1{font-size:1.8em}h2{border-bottom:1px solid #ccc;
 padding-bottom:.2em;margin-top:2em}table{border-collapse:collapse;margin:1em 0;font-size:.92em}
-th,td{border:1px solid #bbb;padding:.3em .6em;text-align:left}th{background:#eee}
+th,td{border:1px solid #bbb;padding:.3em .6em;text-align:left;overflow-wrap:anywhere}
+th{background:#eee}table{max-width:100%}figure svg{max-width:100%;height:auto}
 tr.pass td{background:#eaf7ea}tr.fail td{background:#fbe3e3}figure{margin:1.5em 0}
 figcaption{font-size:.9em;color:#555}.subtitle{color:#666}.verdict-pass{color:#1a7f1a}
 .verdict-fail{color:#b00020}nav ul{columns:2;font-size:.92em})";

@@ -32,7 +32,30 @@ std::string csv_header_name(const std::string& s) {
   return out;
 }
 
+// Okabe & Ito's eight colours, told apart with every common colour-vision deficiency.
+constexpr const char* kLineColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                        "#E69F00", "#56B4E9", "#000000", "#F0E442"};
+
+// viridis in eight stops: a sequential palette that is perceptually uniform, readable in grey
+// and by colour-blind readers (a rainbow is none of these).
+constexpr const char* kSequentialPalette =
+    "set palette defined (0 '#440154', 1 '#46327e', 2 '#365c8d', 3 '#277f8e', 4 '#1fa187', "
+    "5 '#4ac16d', 6 '#a0da39', 7 '#fde725')\n";
+
+std::string line_colours() {
+  std::string gp;
+  int type = 1;
+  for (const char* colour : kLineColours)
+    gp += fmt::format("set linetype {} lc rgb '{}' lw 1.5\n", type++, colour);
+  return gp + "set linetype cycle 8\n";
+}
+
 }  // namespace
+
+std::string style::measured(std::size_t points) {
+  if (points <= 40) return "linespoints pt 7 ps 0.6";
+  return fmt::format("linespoints pt 7 ps 0.6 pi {}", (points + 29) / 30);
+}
 
 RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& dir) {
   if (figure.name.empty()) throw std::invalid_argument("render_figure: figure without a name");
@@ -84,6 +107,7 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
   gp += "set terminal svg size 800,520 dynamic enhanced font 'Helvetica,13' background '#ffffff'\n";
   gp += "set output " + quoted(out.svg.filename().string()) + "\n";
   gp += "set datafile separator ','\nset datafile missing ''\n";
+  gp += line_colours();
   gp += "set title " + quoted(figure.title) + " noenhanced\n";
   gp += "set xlabel " + quoted(figure.x_label) + " noenhanced\n";
   gp += "set ylabel " + quoted(figure.y_label) + " noenhanced\n";
@@ -96,12 +120,15 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
   const bool any_map = std::any_of(figure.series.begin(), figure.series.end(),
                                    [](const Series& s) { return !s.colour.empty(); });
   if (any_map) {
-    // gnuplot's rainbow (rgb 33,13,10): a map's low and high ends apart at a glance (Fig 16).
-    gp += "set palette rgb 33,13,10\nset cblabel " + quoted(figure.colour_label) + " noenhanced\n";
+    gp += kSequentialPalette;
+    gp += "set cblabel " + quoted(figure.colour_label) + " noenhanced\n";
   }
   if (figure.equal_axes) gp += "set size ratio -1\n";
   if (figure.log_x) gp += "set logscale x\n";
   if (figure.log_y) gp += "set logscale y\n";
+  if (figure.y_range)
+    gp += fmt::format("set yrange [{:.17g}:{:.17g}]\n", figure.y_range->first,
+                      figure.y_range->second);
   gp += "set grid\nset key outside right top noenhanced\n";
   gp += "plot ";
   for (std::size_t s = 0; s < figure.series.size(); ++s) {

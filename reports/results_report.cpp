@@ -14,222 +14,22 @@
 #include <utility>
 #include <vector>
 
+#include "reports/case_figures.hpp"
 #include "reports/document.hpp"
 #include "reports/figure.hpp"
 #include "reports/verdict.hpp"
 #include "verification/readings.hpp"
 #include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace grainwave::reports {
 namespace fs = std::filesystem;
-namespace col = verification::columns;
 
 namespace {
 
-// A figure of the paper, drawn from whichever of its columns a case has.
-struct FigureRule {
-  const char* stem;
-  const char* title;
-  const char* x;
-  std::vector<const char*> y;
-  std::vector<const char*> y2;  // on the right axis
-  const char* y_label;
-  const char* y2_label;
-  // Set: the rule draws only from the table of this stem, and that table only from such rules
-  // (its columns share names with stages.csv, whose figures it would repeat).
-  const char* table = nullptr;
-  // Set: the figure is drawn only where this column has data (a reference the others are read
-  // against: without it the figure would repeat another).
-  const char* required = nullptr;
-};
-
-const std::vector<FigureRule>& figure_rules() {
-  static const std::vector<FigureRule> rules{
-      // verify peers: both codes' plate stresses on one figure (verification/peer_codes.hpp).
-      {"plates",
-       "Plate stresses of grainwave and the peer code (lines of a colour pair: same plate)",
-       "strain",
-       {"sigma_z_grainwave_MPa", "sigma_z_peer_MPa", "sigma_x_grainwave_MPa", "sigma_x_peer_MPa"},
-       {},
-       "plate stress (MPa)",
-       "",
-       "curves"},
-      {"stress_strain",
-       "Axial stress vs axial and lateral strain (Fig 10)",
-       col::kEpsZ,
-       {col::kSigmaZ},
-       {},
-       "sigma_z (MPa)",
-       ""},
-      {"stress_lateral",
-       "Axial stress vs lateral strain (Fig 10)",
-       col::kEpsX,
-       {col::kSigmaZ},
-       {},
-       "sigma_z (MPa)",
-       ""},
-      {"bulk_moduli",
-       "Mean stress and bulk moduli vs volumetric strain (Fig 11a)",
-       col::kEpsV,
-       {col::kKStatic, col::kKDynamic},
-       {col::kSigmaMean},
-       "K (GPa)",
-       "sigma_m (MPa)"},
-      {"coordination",
-       "Coordination number and eps_c,pz vs volumetric strain (Fig 11b)",
-       col::kEpsV,
-       {col::kCoordination},
-       {col::kPlasticIndicator},
-       "coordination number",
-       "eps_c,pz"},
-      {"young_moduli",
-       "Static and dynamic Young's moduli vs axial strain (Figs 12-15)",
-       col::kEpsZ,
-       {col::kEStatic, col::kEDynamic},
-       {col::kSigmaZ},
-       "E (GPa)",
-       "sigma_z (MPa)"},
-      {"poisson_ratios",
-       "Static and dynamic Poisson ratios vs axial strain (Figs 12-15)",
-       col::kEpsZ,
-       {col::kNuStatic, col::kNuDynamic},
-       {},
-       "Poisson ratio",
-       ""},
-      {"cracks",
-       "Cracks by mode vs axial strain (Figs 12-15)",
-       col::kEpsZ,
-       {col::kCracksTensile, col::kCracksCompressive, col::kCracksShear},
-       {col::kCoordination},
-       "cracks",
-       "coordination number"},
-      {"stress_path",
-       "Horizontal vs axial stress (Fig 17)",
-       col::kSigmaZ,
-       {col::kSigmaX},
-       {},
-       "sigma_h (MPa)",
-       ""},
-      {"velocities",
-       "P and S velocities vs mean stress (Fig 18)",
-       col::kSigmaMean,
-       {col::kVp, col::kVs},
-       {},
-       "velocity (m/s)",
-       ""},
-      // The relaxed elastic reference (dem/elastic_stiffness.hpp) beside the wave moduli (H_dynamic
-      // = ρVp², G_dynamic = ρVs²), the static tangents and the affine estimate.
-      {"elastic_reference_bulk",
-       "Bulk moduli: static, dynamic (waves), relaxed elastic tangent, affine (contact list)",
-       col::kSigmaMean,
-       {col::kKStatic, col::kKDynamic, col::kKElastic, col::kKAffine},
-       {},
-       "K (GPa)",
-       "",
-       nullptr,
-       col::kKElastic},
-      {"elastic_reference_waves",
-       "Wave moduli rho Vp^2, rho Vs^2 against the relaxed elastic M and G",
-       col::kSigmaMean,
-       {col::kHDynamic, col::kMElastic, col::kGDynamic, col::kGElastic},
-       {},
-       "modulus (GPa)",
-       "",
-       nullptr,
-       col::kMElastic},
-      {"inverse_p",
-       "1/P vs mean stress (Fig 19)",
-       col::kSigmaMean,
-       {col::kInverseP},
-       {},
-       "1/P (GPa)",
-       ""},
-      // Single-contact loops of the contact-laws suite (verification/contact_loops_case.cpp).
-      {"normal_force",
-       "Normal force vs normal displacement, DEM law and exact (Fig 6)",
-       "u_n_um",
-       {"F_n_N", "F_n_reference_N"},
-       {},
-       "F_n (N)",
-       ""},
-      {"shear_force",
-       "Shear force vs shear displacement, DEM law and exact",
-       "u_s_um",
-       {"F_s_N", "F_s_reference_N"},
-       {},
-       "F_s (N)",
-       ""},
-      // Exact lattice cases (verification/lattice_*_case.cpp); their y columns are their own, so
-      // these figures appear only for their tables.
-      {"lattice_log_velocities",
-       "log10 V vs log10 sigma_m (lattice scaling; slope = exponent)",
-       "log10_sigma_m_MPa",
-       {"log10_Vp_m_s", "log10_Vp_exact_m_s", "log10_Vs_m_s", "log10_Vs_exact_m_s"},
-       {},
-       "log10 V (m/s)",
-       ""},
-      // Random packs of the scaling suite (verification/pack_scaling_case.cpp): DEM, EMT with the
-      // DEM's own Z(σ), φ(σ), and the fitted lines (slope = the DEM exponent).
-      {"pack_log_velocities",
-       "log10 V vs log10 sigma_m (random pack: DEM, EMT with the DEM's Z, fitted lines)",
-       "log10_sigma_m_MPa",
-       {"log10_Vp_m_s", "log10_Vp_fit_m_s", "log10_Vp_emt_m_s", "log10_Vs_m_s", "log10_Vs_fit_m_s",
-        "log10_Vs_emt_m_s"},
-       {},
-       "log10 V (m/s)",
-       "",
-       "pack_scaling"},
-      {"pack_affine_moduli",
-       "Dynamic and affine (contact-list) moduli vs mean stress (cross-check 4)",
-       col::kSigmaMean,
-       {col::kKDynamic, col::kKAffine, col::kGDynamic, col::kGAffine},
-       {col::kCoordinationInterior},
-       "modulus (GPa)",
-       "coordination number",
-       "pack_scaling"},
-      // The frozen-plasticity control (verification/elastic_control.hpp): each static/dynamic
-      // ratio of the case, of its elastic control at the same stage, and their quotient.
-      {"control_ratios_bulk",
-       "K_static/K_dynamic: the case, its elastic control (plasticity frozen), normalised",
-       col::kSigmaMean,
-       {"k_ratio", "k_ratio_control", "k_ratio_normalised"},
-       {},
-       "K_static / K_dynamic",
-       "",
-       "ratios"},
-      {"control_ratios_deviatoric",
-       "E and nu static/dynamic: the case, its elastic control (plasticity frozen), normalised",
-       col::kEpsZ,
-       {"e_ratio", "e_ratio_control", "e_ratio_normalised", "nu_ratio", "nu_ratio_control",
-        "nu_ratio_normalised", "h_ratio", "h_ratio_control", "h_ratio_normalised"},
-       {},
-       "static / dynamic",
-       "",
-       "ratios"},
-      {"lattice_pressure",
-       "Lattice mean stress vs volumetric strain, DEM and exact",
-       col::kEpsV,
-       {"sigma_m_dem_MPa", "sigma_m_exact_MPa"},
-       {},
-       "sigma_m (MPa)",
-       ""},
-  };
-  return rules;
-}
-
 using verification::read_text_file;
 
-// A case's summary.json, parsed and its shape checked (verification::read_summary); nothing if
-// the case has none.
 std::optional<nlohmann::json> read_summary(const fs::path& case_dir) {
-  const fs::path file = case_dir / "summary.json";
-  if (!fs::exists(file)) return std::nullopt;
-  try {
-    return verification::read_summary(file);
-  } catch (const std::runtime_error& e) {
-    throw ResultsFolderError(e.what());
-  }
+  return read_case_summary(case_dir);
 }
 
 // A results table; a table that does not parse makes the folder not a results folder.
@@ -239,11 +39,6 @@ verification::StageTable read_table(const fs::path& file) {
   } catch (const std::exception& e) {
     throw ResultsFolderError(e.what());
   }
-}
-
-int finite_count(const std::vector<double>& v) {
-  return static_cast<int>(
-      std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
 }
 
 std::string fmt_value(double v) {
@@ -321,9 +116,9 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
     f.title = panel.title;
     f.x_label = "confining stress sigma_3 (MPa)";
     f.y_label = panel.label;
-    Series dem{"DEM", {}, {}, "linespoints", false, {}},
-        low{"band low", {}, {}, "linespoints", false, {}},
-        high{"band high", {}, {}, "linespoints", false, {}};
+    Series dem{"DEM", {}, {}, style::measured(points.size()), false, {}},
+        low{"band low", {}, {}, style::kReference, false, {}},
+        high{"band high", {}, {}, style::kReference, false, {}};
     for (const TriaxialPoint& p : points) {
       if (std::isfinite(p.*panel.value)) {
         dem.x.push_back(p.confining);
@@ -345,11 +140,11 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
       }
     }
     if (dem.x.size() < 2 && low.x.empty()) continue;
-    f.series.push_back(dem);
-    if (!low.x.empty()) {
+    if (!low.x.empty()) {  // the band underneath, the DEM's markers on top
       f.series.push_back(low);
       f.series.push_back(high);
     }
+    f.series.push_back(dem);
     const RenderedFigure r = render_figure(f, figure_dir);
     section.blocks.push_back(FigureBlock{r.svg, panel.title});
     summary.figures++;
@@ -443,154 +238,14 @@ std::optional<Section> comparison_curves_section(const fs::path& dir, const fs::
     f.y_label = names.size() == 2 ? names[1] : "";
     const auto x = table.column(names[0]);
     for (std::size_t k = 1; k < names.size(); ++k)
-      f.series.push_back({names[k], x, table.column(names[k]), "linespoints", false, {}});
+      f.series.push_back(
+          {names[k], x, table.column(names[k]), style::measured(x.size()), false, {}});
     const RenderedFigure r = render_figure(f, figure_dir);
     section.blocks.push_back(
         FigureBlock{r.svg, f.title + " — comparisons/" + file.filename().string()});
     summary.figures++;
   }
   return section;
-}
-
-// Fig 16: the local volumetric strain over the mid ZOX slice of a segment, one point per cell
-// (DIR/<case>/strain_slice_<segment>_<name>.csv, dem/strain_field.hpp), at the segment's end.
-std::optional<FigureBlock> strain_slice_figure(const verification::StageTable& table,
-                                               const std::string& case_name,
-                                               const std::string& stem, const fs::path& figure_dir,
-                                               ReportSummary& summary) {
-  if (!table.has_column("x_m") || !table.has_column("z_m") || !table.has_column(col::kEpsV))
-    return std::nullopt;
-  Series map{
-      col::kEpsV, table.column("x_m"), table.column("z_m"), "points pt 5 ps 0.9 palette", false,
-      {}};
-  for (double& v : map.x) v *= 1e3;
-  for (double& v : map.y) v *= 1e3;
-  map.colour = table.column(col::kEpsV);
-  if (finite_count(map.colour) < 2) return std::nullopt;
-  Figure f;
-  f.name = case_name + "_" + stem;
-  f.title = "Local volumetric strain in the mid ZOX slice (Fig 16): " + stem;
-  f.x_label = "x (mm)";
-  f.y_label = "z (mm)";
-  f.colour_label = "eps_v";
-  f.equal_axes = true;
-  f.series.push_back(std::move(map));
-  const RenderedFigure r = render_figure(f, figure_dir);
-  summary.figures++;
-  return FigureBlock{r.svg, f.title + " — " + case_name + "/" + stem + ".csv"};
-}
-
-// The header of a stress-path case's picks.csv (verification/case_runner.cpp); a lattice case's
-// picks.csv is a numeric table of its own.
-constexpr const char* kVerdictHeader =
-    "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason";
-
-bool is_verdict_file(const fs::path& file) {
-  if (file.filename() != col::kPicksFile) return false;
-  std::ifstream in(file);
-  std::string header;
-  std::getline(in, header);
-  return header == kVerdictHeader;
-}
-
-// picks.csv (the verdict of every pick) in one sentence: how many were admissible, and how
-// often each rule rejected one. Its text columns make it no numeric table.
-std::string picks_sentence(const fs::path& file, const std::string& case_name) {
-  std::istringstream in(read_text_file(file));
-  std::string line;
-  std::getline(in, line);  // the header
-  int picks = 0, rejected = 0;
-  std::map<std::string, int> by_reason;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    ++picks;
-    const std::size_t last = line.rfind(',');
-    const std::size_t admissible =
-        last == std::string::npos || last == 0 ? std::string::npos : line.rfind(',', last - 1);
-    if (admissible == std::string::npos)
-      throw ResultsFolderError(file.string() + ":" + std::to_string(picks + 1) +
-                               ": expected stage,pulse,picker,...,admissible,reason");
-    if (line.substr(admissible + 1, last - admissible - 1) == "1") continue;
-    ++rejected;
-    std::istringstream reasons(line.substr(last + 1));
-    for (std::string r; std::getline(reasons, r, '+');) ++by_reason[r];
-  }
-  std::string s = fmt::format("{}/{}: {} picks, {} inadmissible", case_name,
-                              file.filename().string(), picks, rejected);
-  std::string list;
-  for (const auto& [reason, count] : by_reason)
-    list += fmt::format("{}{} {}", list.empty() ? "" : ", ", reason, count);
-  return s + (list.empty() ? "." : " (" + list + ").");
-}
-
-// Every picker's velocity side by side against the mean stress (stages.csv columns
-// Vp_m_s@<picker>, Vs_m_s@<picker>): where the methods agree, and which one the reference is.
-std::vector<FigureBlock> picker_figures(const verification::StageTable& table,
-                                        const std::string& case_name, const fs::path& figure_dir,
-                                        ReportSummary& summary) {
-  std::vector<FigureBlock> out;
-  if (!table.has_column(col::kSigmaMean)) return out;
-  const auto x = table.column(col::kSigmaMean);
-  for (const auto& [velocity, wave] : {std::pair{col::kVp, "P"}, std::pair{col::kVs, "S"}}) {
-    const std::string prefix = col::velocity_by_picker(velocity, "");
-    Figure f;
-    f.name = case_name + "_pickers_" + wave;
-    f.title = fmt::format("{} velocity by picker vs mean stress", wave);
-    f.x_label = col::kSigmaMean;
-    f.y_label = fmt::format("V{} (m/s)", wave == std::string("P") ? "p" : "s");
-    for (const std::string& name : table.columns()) {
-      if (name.rfind(prefix, 0) != 0) continue;
-      const auto y = table.column(name);
-      if (finite_count(y) < 1) continue;
-      f.series.push_back({name.substr(prefix.size()), x, y, "linespoints", false, {}});
-    }
-    if (f.series.size() < 2) continue;
-    const RenderedFigure r = render_figure(f, figure_dir);
-    summary.figures++;
-    out.push_back(FigureBlock{r.svg, f.title + " — " + case_name + "/stages.csv"});
-  }
-  return out;
-}
-
-// Example traces: the P pulse of the first and of the last probed stage (DIR/<case>/traces/,
-// verification/dynamic_probe.hpp): the prescribed source and the transmitter's actual motion on
-// the left axis, the receiver (a few percent of the source) on the right.
-std::vector<FigureBlock> trace_figures(const fs::path& case_dir, const std::string& case_name,
-                                       const fs::path& figure_dir, ReportSummary& summary) {
-  std::vector<FigureBlock> out;
-  const fs::path folder = case_dir / "traces";
-  if (!fs::is_directory(folder)) return out;
-  std::vector<fs::path> p_traces;
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && entry.path().extension() == ".csv" &&
-        name.find("_P_") != std::string::npos)
-      p_traces.push_back(entry.path());
-  }
-  if (p_traces.empty()) return out;
-  std::sort(p_traces.begin(), p_traces.end());
-  std::vector<fs::path> shown{p_traces.front()};
-  if (p_traces.size() > 1) shown.push_back(p_traces.back());
-  for (const fs::path& file : shown) {
-    const verification::StageTable table = read_table(file);
-    if (!table.has_column("time_s") || !table.has_column("receiver_m_s")) continue;
-    auto x = table.column("time_s");
-    for (double& t : x) t *= 1e6;
-    Figure f;
-    f.name = case_name + "_trace_" + file.stem().string();
-    f.title = "Probe traces, " + file.stem().string();
-    f.x_label = "time (us)";
-    f.y_label = "transmitter velocity (m/s)";
-    f.y2_label = "receiver velocity (m/s)";
-    for (const char* c : {"source_m_s", "transmitter_m_s"})
-      if (table.has_column(c)) f.series.push_back({c, x, table.column(c), "lines", false, {}});
-    f.series.push_back({"receiver_m_s", x, table.column("receiver_m_s"), "lines", true, {}});
-    const RenderedFigure r = render_figure(f, figure_dir);
-    summary.figures++;
-    out.push_back(
-        FigureBlock{r.svg, f.title + " — " + case_name + "/traces/" + file.filename().string()});
-  }
-  return out;
 }
 
 }  // namespace
@@ -746,10 +401,12 @@ ReportSummary render_results_report(const fs::path& dir) {
     if (!deviations.rows.empty()) {
       Section d{"Declared deviations", {}};
       d.blocks.push_back(Paragraph{fmt::format(
-          "{} checks of the paper fail for a reason a study traced to the law as the paper "
-          "writes it; they are declared in the suite file with that reason and its evidence, "
-          "and do not fail the run. One that passes is flagged: its declaration should go.",
-          deviations.rows.size())});
+          "{} of the paper {} for a reason a study traced to the law as the paper "
+          "writes it; each is declared in the suite file with that reason and its evidence, "
+          "and does not fail the run. One that passes is flagged: its declaration should go.",
+          deviations.rows.size() == 1 ? "1 check"
+                                      : fmt::format("{} checks", deviations.rows.size()),
+          deviations.rows.size() == 1 ? "fails" : "fail")});
       d.blocks.push_back(deviations);
       doc.sections.push_back(std::move(d));
     }
@@ -824,57 +481,22 @@ ReportSummary render_results_report(const fs::path& dir) {
         throw ResultsFolderError((case_dir / "case.json").string() + ": " + e.what());
       }
     }
+    const CaseContext context = read_case_context(case_dir);
     for (const fs::path& file : tables) {
       if (is_verdict_file(file)) {
-        s.blocks.push_back(Paragraph{picks_sentence(file, name)});
+        s.blocks.push_back(Paragraph{picks_sentence(context)});
         continue;
       }
       const verification::StageTable table = read_table(file);
       const std::string stem = file.stem().string();
       s.blocks.push_back(
           Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});
-      if (stem.rfind("strain_slice_", 0) == 0) {
-        if (auto b = strain_slice_figure(table, name, stem, figure_dir, summary))
-          s.blocks.push_back(std::move(*b));
-        continue;
-      }
       if (stem == "ratios")
         if (auto p = control_ratio_sentence(table)) s.blocks.push_back(std::move(*p));
-      if (stem == "stages")
-        for (FigureBlock& b : picker_figures(table, name, figure_dir, summary))
-          s.blocks.push_back(std::move(b));
-      const bool claimed =
-          std::any_of(figure_rules().begin(), figure_rules().end(),
-                      [&](const FigureRule& r) { return r.table != nullptr && stem == r.table; });
-      for (const FigureRule& rule : figure_rules()) {
-        if (rule.table ? stem != rule.table : claimed) continue;
-        if (!table.has_column(rule.x)) continue;
-        if (rule.required &&
-            (!table.has_column(rule.required) || finite_count(table.column(rule.required)) < 2))
-          continue;
-        const auto x = table.column(rule.x);
-        Figure f;
-        f.name = stem == "stages" ? name + "_" + rule.stem : name + "_" + stem + "_" + rule.stem;
-        f.title = rule.title;
-        f.x_label = rule.x;
-        f.y_label = rule.y_label;
-        f.y2_label = rule.y2_label;
-        auto add = [&](const char* column, bool right) {
-          if (!table.has_column(column)) return;
-          const auto y = table.column(column);
-          if (finite_count(y) < 2) return;
-          f.series.push_back({column, x, y, "lines", right, {}});
-        };
-        for (const char* c : rule.y) add(c, false);
-        if (f.series.empty()) continue;  // the right axis alone does not make the figure
-        for (const char* c : rule.y2) add(c, true);
-        const RenderedFigure r = render_figure(f, figure_dir);
-        s.blocks.push_back(FigureBlock{
-            r.svg, std::string(rule.title) + " — " + name + "/" + file.filename().string()});
-        summary.figures++;
-      }
+      for (Block& b : table_figures(context, table, stem, figure_dir, summary.figures))
+        s.blocks.push_back(std::move(b));
     }
-    for (FigureBlock& b : trace_figures(case_dir, name, figure_dir, summary))
+    for (Block& b : trace_figures(context, figure_dir, summary.figures))
       s.blocks.push_back(std::move(b));
     doc.sections.push_back(std::move(s));
     summary.cases++;

@@ -193,6 +193,12 @@ Suite parse_suite(const ConfigSection& root) {
   suite.description = root.text("description", "");
   suite.source = root.file();
   suite.seeds = static_cast<int>(root.integer("seeds", 1, 1, 100));
+  if (const auto m = root.optional_section("measured")) {
+    suite.measured = MeasuredRun{m->quantity("wall_time", Dimension::time, Bounds::positive()),
+                                 m->integer("threads", 1, 4096), m->text("cpu"), m->text("commit"),
+                                 m->text("date")};
+    m->reject_unknown_keys();
+  }
   const std::vector<std::string> kind_names = sorted_kind_names();
   std::vector<std::string> seen;
   std::map<std::string, int> check_lines;  // every check id of the suite, with its line

@@ -29,6 +29,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -145,8 +146,17 @@ struct Reading {
   int set_line = 0;      // its line in the suite file, for errors in the keys it sets
 };
 
+// The suite's last measured run (`measured:` in the suite file), copied from that run's
+// manifest.json by scripts/record-timings: what `grainwave list` and README's timing table say.
+struct MeasuredRun {
+  double wall_seconds = 0.0;  // the whole suite, from an empty results folder
+  long threads = 0;
+  std::string cpu, commit, date;  // the manifest's cpu_model, commit, started (its day)
+};
+
 struct Suite {
   std::string name, description, source;
+  std::optional<MeasuredRun> measured;
   // Specimens per case with a generated specimen (`seeds:`, verify --seeds): see seed_ensembles.
   int seeds = 1;
   std::vector<SuiteCase> cases;

@@ -60,14 +60,15 @@ TEST(ConfinementFigures, PointsAndBandsPerTriaxialCase) {
   ASSERT_TRUE(fs::exists(figures / "confinement_e50.svg"));
   ASSERT_TRUE(fs::exists(figures / "confinement_nu50.svg"));
   EXPECT_TRUE(fs::exists(figures / "confinement_peak_stress.gp"));
-  // The DEM points in confinement order, then the bands: 23 ± 2.5 at 2 MPa, 64 ± 12.5 % at 15.
+  // The bands first (drawn underneath): 23 ± 2.5 at 2 MPa, 64 ± 12.5 % at 15; then the DEM
+  // points in confinement order.
   const std::string peak = read_text(figures / "confinement_peak_stress.csv");
   EXPECT_LT(peak.find("21.25"), peak.find("30.5"));
   EXPECT_LT(peak.find("30.5"), peak.find("55.5"));
   EXPECT_NE(peak.find("20.5"), std::string::npos) << peak;
   EXPECT_NE(peak.find("25.5"), std::string::npos) << peak;
   EXPECT_NE(peak.find(",56,"), std::string::npos) << peak;
-  EXPECT_NE(peak.find(",72\n"), std::string::npos) << peak;
+  EXPECT_NE(peak.find(",15,72,"), std::string::npos) << peak;
   const std::string nu = read_text(figures / "confinement_nu50.csv");
   EXPECT_EQ(nu.find("band"), std::string::npos) << nu;  // no band from the at_least check
   const std::string md = read_text(dir / "report" / "report.md");

@@ -1,6 +1,7 @@
 grainwave_test(FILE test_units.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_cli.cpp LABELS unit LIBS grainwave::verification)
-target_compile_definitions(verification_test_cli PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>")
+target_compile_definitions(verification_test_cli PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>"
+  GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(verification_test_cli grainwave)
 grainwave_test(FILE test_moduli.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_sphere_file.cpp LABELS unit LIBS grainwave::verification)

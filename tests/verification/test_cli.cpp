@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "tests/cli_support.hpp"
@@ -42,6 +43,35 @@ TEST(Cli, VersionNamesLinkedLibraries) {
                            "FFTW 3.", "yaml-cpp", "CLI11", "fmt", "gnuplot"}) {
     EXPECT_NE(r.output.find(name), std::string::npos) << name << " missing in:\n" << r.output;
   }
+}
+
+// README's timing table is what the suite files record (scripts/record-timings, make docs).
+TEST(Cli, ReadmeTimingsAreTheSuitesMeasuredRuns) {
+  const Result r = run("list --timings");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(std::string(GRAINWAVE_SOURCE_DIR) + "/README.md");
+  const std::string readme{std::istreambuf_iterator<char>(in), {}};
+  const std::string begin = "<!-- timings -->\n", end = "<!-- /timings -->\n";
+  const auto from = readme.find(begin), to = readme.find(end);
+  ASSERT_TRUE(from != std::string::npos && to != std::string::npos) << "README: no timings block";
+  EXPECT_EQ(readme.substr(from + begin.size(), to - from - begin.size()), r.output)
+      << "README's timings are not the suites' measured runs: run `make docs` and commit it";
+  EXPECT_NE(r.output.find("| `quick` |"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ListSaysWhetherEachSuitesTimeWasMeasured) {
+  const Result r = run("list");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  int suites = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == ' ') continue;
+    ++suites;
+    EXPECT_TRUE(line.find(", measured ") != std::string::npos ||
+                line.find("not yet measured") != std::string::npos)
+        << line;
+  }
+  EXPECT_GE(suites, 7);
 }
 
 TEST(Cli, HelpExitsZero) {

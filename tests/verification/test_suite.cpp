@@ -50,6 +50,29 @@ TEST(Suite, EmbeddedSuitesParse) {
   EXPECT_THROW(gv::load_embedded_suite("no-such-suite"), std::invalid_argument);
 }
 
+// `measured:` (scripts/record-timings): a wall time with its unit, the run's threads and where.
+TEST(Suite, AMeasuredRunIsReadWithItsUnits) {
+  const std::string line =
+      "measured: {wall_time: 2.5 min, threads: 2, cpu: \"AMD EPYC\", commit: \"e362e2f6d45d\", "
+      "date: \"2026-12-25\"}\n";
+  const gv::Suite suite = gv::parse_suite(gv::ConfigSection::load_string(
+      replace(kSuite, "description:", line + "description:"), "s.yaml"));
+  ASSERT_TRUE(suite.measured);
+  EXPECT_EQ(suite.measured->wall_seconds, 150.0);
+  EXPECT_EQ(suite.measured->threads, 2);
+  EXPECT_EQ(suite.measured->cpu, "AMD EPYC");
+  EXPECT_EQ(suite.measured->date, "2026-12-25");
+  EXPECT_FALSE(gv::parse_suite(gv::ConfigSection::load_string(kSuite, "s.yaml")).measured);
+  const std::string bare = replace(line, "2.5 min", "150");
+  EXPECT_NE(error_of(replace(kSuite, "description:", bare + "description:"))
+                .find("key 'measured.wall_time': '150' needs a unit"),
+            std::string::npos)
+      << error_of(replace(kSuite, "description:", bare + "description:"));
+  const std::string typo = replace(line, "threads:", "thread:");
+  EXPECT_NE(error_of(replace(kSuite, "description:", typo + "description:")).find("measured."),
+            std::string::npos);
+}
+
 TEST(Suite, MistakesAreRefusedBeforeAnythingRuns) {
   EXPECT_NE(error_of(replace(kSuite, "    steps_per_segment: 200", "    step_per_segment: 200"))
                 .find("s.yaml:6: key 'cases.0.step_per_segment': unknown key"),

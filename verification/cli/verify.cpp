@@ -3,6 +3,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -33,6 +34,44 @@ gv::Suite load(const std::string& name_or_file) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+}
+
+// "42 s", "4 min 5 s", "1 h 12 min": a wall time as a person says it.
+std::string duration_text(double seconds) {
+  const long s = std::lround(seconds);
+  if (s < 90) return fmt::format("{} s", s);
+  if (s < 3600)
+    return s % 60 ? fmt::format("{} min {} s", s / 60, s % 60) : fmt::format("{} min", s / 60);
+  return fmt::format("{} h {} min", s / 3600, (s % 3600) / 60);
+}
+
+// The suite's measured run if its file records one, else the sum of its cases' estimates.
+std::string run_time(const gv::Suite& s) {
+  if (s.measured)
+    return fmt::format("measured {} with {} threads on {}, {}",
+                       duration_text(s.measured->wall_seconds), s.measured->threads,
+                       s.measured->cpu, s.measured->date);
+  double seconds = 0.0;
+  for (const auto& c : s.cases) seconds += c.expected_seconds;
+  return fmt::format("estimated {} on 2 cores, not yet measured", duration_text(seconds));
+}
+
+// README's timing table: every embedded suite's measured run (scripts/record-timings).
+std::string timing_table() {
+  std::string md =
+      "| suite | wall time, from an empty folder | threads | CPU | commit | measured |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const std::string& name : gv::embedded_suite_names()) {
+    const gv::Suite s = load(name);
+    if (!s.measured) {
+      md += fmt::format("| `{}` | {} | | | | |\n", s.name, run_time(s));
+      continue;
+    }
+    const gv::MeasuredRun& m = *s.measured;
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", s.name, duration_text(m.wall_seconds),
+                      m.threads, m.cpu, m.commit, m.date);
+  }
+  return md;
 }
 
 const Registration kVerify{
@@ -106,12 +145,13 @@ const Registration kVerify{
                      d->measured, d->expectation(),
                      d->pass() ? "remove its declaration" : d->deviation_reason);
         }
-        fmt::print("verify: {} of {} checks passed{}; report {}\n", gating - failed, gating,
-                   deviations.empty()
-                       ? std::string()
-                       : fmt::format(", {} declared deviations ({} of them now pass)",
-                                     deviations.size(), now_passing),
-                   report.html.string());
+        fmt::print(
+            "verify: {} of {} checks passed{}; report {}\n", gating - failed, gating,
+            deviations.empty()
+                ? std::string()
+                : fmt::format(", {} declared deviation{} ({} of them now pass)", deviations.size(),
+                              deviations.size() == 1 ? "" : "s", now_passing),
+            report.html.string());
         return result.all_passed() ? 0 : 1;
       };
     }};
@@ -120,8 +160,11 @@ const Registration kList{
     "list", "list the embedded suites and their cases, with expected run time",
     [](CLI::App& sub) -> Action {
       auto dump = std::make_shared<std::string>();
+      auto timings = std::make_shared<bool>(false);
       sub.add_option("--dump", *dump, "print the YAML of suite NAME (to edit and run as a file)");
-      return [dump]() -> int {
+      sub.add_flag("--timings", *timings,
+                   "print each suite's measured run as a Markdown table (README's timings)");
+      return [dump, timings]() -> int {
         if (!dump->empty()) {
           try {
             std::cout << gv::embedded_suite_text(*dump);
@@ -130,12 +173,14 @@ const Registration kList{
           }
           return 0;
         }
+        if (*timings) {
+          std::cout << timing_table();
+          return 0;
+        }
         for (const std::string& name : gv::embedded_suite_names()) {
           const gv::Suite s = load(name);
-          double seconds = 0.0;
-          for (const auto& c : s.cases) seconds += c.expected_seconds;
-          fmt::print("{}  ({} cases, about {:.0f} s on 2 cores)\n  {}\n", s.name, s.cases.size(),
-                     seconds, s.description);
+          fmt::print("{}  ({} case{}, {})\n  {}\n", s.name, s.cases.size(),
+                     s.cases.size() == 1 ? "" : "s", run_time(s), s.description);
           for (const auto& c : s.cases) {
             fmt::print("    {:<28} {:<18} {} checks\n", c.name, c.kind, c.checks.size());
           }
