@@ -230,22 +230,23 @@ bool is_reference_column(const std::string& name) {
   return false;
 }
 
-// The series' finite points only, so that a measurement at some stages is still one line.
-Series finite_series(const std::string& label, const std::vector<double>& x,
-                     const std::vector<double>& y, bool right) {
-  Series s{label, {}, {}, "", right, {}};
+std::string legend(const std::string& column) {
+  const verification::ColumnInfo* info = verification::describe_stage_column(column);
+  return info && !info->symbol.empty() ? info->symbol : column;
+}
+
+// A column's finite points only, so that a measurement at some stages is still one line;
+// styled by the column's role, labelled by its symbol (or by `label` when given).
+Series finite_series(const std::string& column, const std::vector<double>& x,
+                     const std::vector<double>& y, bool right, const std::string& label = "") {
+  Series s{label.empty() ? legend(column) : label, {}, {}, "", right, {}};
   for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
     if (std::isfinite(x[i]) && std::isfinite(y[i])) {
       s.x.push_back(x[i]);
       s.y.push_back(y[i]);
     }
-  s.style = is_reference_column(label) ? style::kReference : style::measured(s.x.size());
+  s.style = is_reference_column(column) ? style::kReference : style::measured(s.x.size());
   return s;
-}
-
-std::string legend(const std::string& column) {
-  const verification::ColumnInfo* info = verification::describe_stage_column(column);
-  return info && !info->symbol.empty() ? info->symbol : column;
 }
 
 bool drawn_for(const FigureRule& rule, const CaseContext& c) {
@@ -368,7 +369,7 @@ std::optional<Block> rule_figure(const FigureRule& rule, const CaseContext& c,
   f.y2_label = rule.y2_label;
   for (const char* column : rule.y)
     if (table.has_column(column) && finite_count(table.column(column)) >= 2)
-      f.series.push_back(finite_series(legend(column), x, table.column(column), false));
+      f.series.push_back(finite_series(column, x, table.column(column), false));
   if (f.series.empty()) return std::nullopt;  // the right axis alone does not make the figure
   const std::size_t left = f.series.size();
   if (rule.when_zero && all_zero(f, left)) return Paragraph{rule.when_zero};
@@ -391,7 +392,7 @@ std::optional<Block> rule_figure(const FigureRule& rule, const CaseContext& c,
   }
   for (const char* column : rule.y2)
     if (table.has_column(column) && finite_count(table.column(column)) >= 2)
-      f.series.push_back(finite_series(legend(column), x, table.column(column), true));
+      f.series.push_back(finite_series(column, x, table.column(column), true));
   const RenderedFigure r = render_figure(f, figure_dir);
   figures++;
   return FigureBlock{r.svg, f.title + " — " + c.name + "/" + stem + ".csv"};
@@ -439,7 +440,8 @@ std::vector<Block> picker_figures(const verification::StageTable& table, const C
     f.y_label = fmt::format("V{} (m/s)", wave == 'P' ? 'p' : 's');
     for (const std::string& name : table.columns()) {
       if (name.rfind(prefix, 0) != 0 || finite_count(table.column(name)) < 1) continue;
-      f.series.push_back(finite_series(name.substr(prefix.size()), x, table.column(name), false));
+      f.series.push_back(
+          finite_series(name, x, table.column(name), false, name.substr(prefix.size())));
     }
     if (f.series.size() < 2) continue;
     if (auto s = inadmissible_series(c, table, wave, /*any_picker=*/true))

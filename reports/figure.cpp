@@ -104,7 +104,7 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
 
   std::string gp;
   gp += "# " + figure.title + " — data in " + out.csv.filename().string() + "\n";
-  gp += "set terminal svg size 800,520 dynamic enhanced font 'Helvetica,13' background '#ffffff'\n";
+  gp += "set terminal svg size 800,560 dynamic enhanced font 'Helvetica,13' background '#ffffff'\n";
   gp += "set output " + quoted(out.svg.filename().string()) + "\n";
   gp += "set datafile separator ','\nset datafile missing ''\n";
   gp += line_colours();
@@ -129,7 +129,8 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
   if (figure.y_range)
     gp += fmt::format("set yrange [{:.17g}:{:.17g}]\n", figure.y_range->first,
                       figure.y_range->second);
-  gp += "set grid\nset key outside right top noenhanced\n";
+  // The key below the plot: beside it, long labels would take half the width from the data.
+  gp += "set grid\nset key outside bottom center horizontal noenhanced\n";
   gp += "plot ";
   for (std::size_t s = 0; s < figure.series.size(); ++s) {
     const Series& series = figure.series[s];

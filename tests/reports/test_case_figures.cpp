@@ -219,3 +219,18 @@ TEST(CaseFigures, TracesMarkEachPickersArrival) {
   const std::string csv = read_text(dir / "report" / "figures" / "tri_trace_stage000_P_zz.csv");
   EXPECT_NE(csv.find(",10.5"), std::string::npos) << csv;
 }
+
+// The relaxed elastic tangent is a reference the wave moduli are read against: dashed, under
+// the measured markers, though its legend is the symbol and not the column name.
+TEST(CaseFigures, TheElasticTangentIsDrawnAsAReference) {
+  const fs::path dir = fresh("figures_elastic");
+  gv::StageTable t({col::kStage, col::kSigmaMean, col::kKStatic, col::kKDynamic, col::kKElastic});
+  for (int i = 0; i < 4; ++i) t.add_row({double(i), 1.0 + i, 2.0 + i, 3.0 + i, 3.1 + i});
+  t.write(dir / "hydro" / "stages.csv");
+  (void)gr::render_results_report(dir);
+  const std::string gp = script(dir, "hydro_elastic_reference_bulk");
+  const gv::ColumnInfo* elastic = gv::describe_stage_column(col::kKElastic);
+  ASSERT_NE(elastic, nullptr);
+  EXPECT_NE(gp.find("with lines lw 2 dt 2 title '" + elastic->symbol + "'"), std::string::npos)
+      << gp;
+}

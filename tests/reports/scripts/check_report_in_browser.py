@@ -15,7 +15,7 @@ Checks, with their thresholds decided before any report was measured:
   - no blank figure: in the full-page screenshot, at least 0.1 % of each figure's pixels are
     coloured (channel spread > 60 of 255). Axes, grid and text are black or grey; each series is
     drawn in a colour, and a legend-only figure (every series empty) colours at most ~60 px per
-    entry, under 0.1 % of an 800 x 520 figure for six entries.
+    entry, under 0.1 % of an 800 x 560 figure for six entries.
 Exit 0 when all hold; 1 with one line per failure; 2 when Chromium or the report is missing.
 """
 import argparse
