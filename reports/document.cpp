@@ -59,12 +59,10 @@ std::string read_svg(const std::filesystem::path& p) {
   return start == std::string::npos ? svg : svg.substr(start);
 }
 
-// Cells may break anywhere: a long check id or sentence wraps inside its column, so no table
-// widens the page past the window (the browser test checks 1 400 px).
 constexpr const char* kStyle = R"(body{font-family:Helvetica,Arial,sans-serif;max-width:1100px;
 margin:2em auto;padding:0 1em;color:#222}h1{font-size:1.8em}h2{border-bottom:1px solid #ccc;
 padding-bottom:.2em;margin-top:2em}table{border-collapse:collapse;margin:1em 0;font-size:.92em}
-th,td{border:1px solid #bbb;padding:.3em .6em;text-align:left;overflow-wrap:anywhere}
+th,td{border:1px solid #bbb;padding:.3em .6em;text-align:left}
 th{background:#eee}table{max-width:100%}figure svg{max-width:100%;height:auto}
 tr.pass td{background:#eaf7ea}tr.fail td{background:#fbe3e3}figure{margin:1.5em 0}
 figcaption{font-size:.9em;color:#555}.subtitle{color:#666}.verdict-pass{color:#1a7f1a}
@@ -78,8 +76,23 @@ std::string md_first_cell(const Table& t, std::size_t r) {
              : text;
 }
 
+// An escaped cell text in which a long identifier may wrap after '_', '/', '@' and a '.' that
+// follows a letter (plates_over_interior_volumetric_strain, hydrostatic.k-gap-grows; a browser
+// already wraps after '-'), so no table widens the page past the window, while a short word or
+// a number (0.987) never breaks.
+std::string breakable(const std::string& escaped) {
+  std::string out;
+  for (std::size_t i = 0; i < escaped.size(); ++i) {
+    out += escaped[i];
+    const char c = escaped[i];
+    const bool after_letter = i > 0 && std::isalpha(static_cast<unsigned char>(escaped[i - 1]));
+    if (c == '_' || c == '/' || c == '@' || (c == '.' && after_letter)) out += "<wbr>";
+  }
+  return out;
+}
+
 std::string html_cell(const Table& t, std::size_t r, std::size_t c) {
-  const std::string text = html_escape(t.rows[r][c]);
+  const std::string text = breakable(html_escape(t.rows[r][c]));
   if (c != 0 || r >= t.row_links.size() || t.row_links[r].empty()) return text;
   return "<a href=\"" + html_escape(t.row_links[r]) + "\">" + text + "</a>";
 }

@@ -71,8 +71,10 @@ TEST(Report, HtmlIsSelfContainedAndMarkdownLinksFigures) {
   doc.title = "grainwave report";
   doc.subtitle = "grainwave 0.1.0, suite quick";
   gr::Table checks{"Checks", {"id", "measured", "expected", "pass"}, {}, {}};
-  checks.rows = {{"lattice-vp", "2739.1", "2739 ± 1 %", "pass"}, {"a|b", "1", "<2>", "FAIL"}};
-  checks.row_classes = {"pass", "fail"};
+  checks.rows = {{"lattice-vp", "2739.1", "2739 ± 1 %", "pass"},
+                 {"a|b", "1", "<2>", "FAIL"},
+                 {"quick.k_gap_growth", "0.987", "Vp_m_s@first-peak", "pass"}};
+  checks.row_classes = {"pass", "fail", "pass"};
   doc.sections.push_back({"Summary", {gr::Paragraph{"K < 5 & G > 1"}, checks}});
   doc.sections.push_back({"Velocities", {gr::FigureBlock{fig.svg, "Velocities vs stress"}}});
   gr::write_report(doc, dir);
@@ -82,6 +84,11 @@ TEST(Report, HtmlIsSelfContainedAndMarkdownLinksFigures) {
   EXPECT_EQ(html.find("<?xml"), std::string::npos);  // prolog dropped
   EXPECT_NE(html.find("K &lt; 5 &amp; G &gt; 1"), std::string::npos);
   EXPECT_NE(html.find("<tr class=\"fail\"><td>a|b</td>"), std::string::npos);
+  // A long identifier may wrap at its separators (no table wider than the page); a number not.
+  EXPECT_NE(html.find("<td>quick.<wbr>k_<wbr>gap_<wbr>growth</td><td>0.987</td><td>Vp_<wbr>m_"
+                      "<wbr>s@<wbr>first-peak</td>"),
+            std::string::npos)
+      << html;
   const std::string md = read_text(dir / "report.md");
   EXPECT_NE(md.find("| a\\|b | 1 | <2> | FAIL |"), std::string::npos) << md;
   EXPECT_NE(md.find("](figures/velocities.svg)"), std::string::npos) << md;

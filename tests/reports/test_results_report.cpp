@@ -60,7 +60,7 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
   const std::string html = read_text(r.html);
   EXPECT_NE(html.find("grainwave report: quick"), std::string::npos);
   EXPECT_NE(html.find("hydrostatic/picks.csv: 2 rows."), std::string::npos) << html;
-  EXPECT_NE(html.find("<tr class=\"fail\"><td>hydro.r2</td>"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"fail\"><td>hydro.<wbr>r2</td>"), std::string::npos);
   EXPECT_NE(html.find("P and S velocities vs mean stress (Fig 18)"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "hydrostatic_velocities.gp"));
   EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "hydrostatic_velocities.csv"));
@@ -293,7 +293,7 @@ TEST(ResultsReport, OpensOnTheVerdictWithLinksAndContentsInTheSuitesOrder) {
   const std::string html = read_text(r.html);
   EXPECT_NE(html.find("<h2 id=\"case-alphaseed1\">Case alpha.seed1</h2>"), std::string::npos)
       << html;
-  EXPECT_NE(html.find("<a href=\"#case-alphaseed1\">a.bad</a>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<a href=\"#case-alphaseed1\">a.<wbr>bad</a>"), std::string::npos) << html;
   // All passing: the verdict says so in one line, with no table.
   gv::write_checks(dir / "checks.json", {ok});
   const std::string pass = read_text(gr::render_results_report(dir).markdown);
