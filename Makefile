@@ -46,10 +46,14 @@ build-asan: setup build/asan/build.ninja
 # The default verification run: `grainwave verify SUITE` writes results/SUITE/ (manifest.json,
 # checks.json, one folder per case) and the report results/SUITE/report/index.html + report.md.
 # SUITE defaults to quick (the paper's default specimen with probes + the fast exact cases);
-# `grainwave list` names them all.
+# `grainwave list` names them all. Then the report is opened in headless Chromium at 1 400 px
+# and checked (verdict first, links, no overflow, no blank figure; its screenshot is left in
+# report/screenshot-1400px.png), also when a check failed (exit 1), whose report matters most.
 SUITE ?= quick
 verify: build
-	build/release/grainwave verify $(SUITE) --out $(RESULTS)/$(SUITE)
+	@status=0; build/release/grainwave verify $(SUITE) --out $(RESULTS)/$(SUITE) || status=$$?; \
+	if [ $$status -le 1 ]; then /usr/bin/python3 tests/reports/scripts/check_report_in_browser.py \
+	  $(RESULTS)/$(SUITE)/report || exit 1; fi; exit $$status
 
 test: build
 	ctest --preset release -j $(JOBS)
