@@ -36,8 +36,9 @@ gv::Suite load(const std::string& name_or_file) {
   }
 }
 
-// "42 s", "4 min 5 s", "1 h 12 min": a wall time as a person says it.
+// "0.2 s", "42 s", "4 min 5 s", "1 h 12 min": a wall time as a person says it.
 std::string duration_text(double seconds) {
+  if (seconds < 9.95) return fmt::format("{:.1f} s", seconds);
   const long s = std::lround(seconds);
   if (s < 90) return fmt::format("{} s", s);
   if (s < 3600)

@@ -1,6 +1,7 @@
 # Each Li–Fjær contact state through load / unload / reload loops and bond failure: the DEM's
 # incremental law against the exact reference of the same equations (paper Fig 6; cross-check 1).
 suite: contact-laws
+measured: {wall_time: 0.2 s, threads: 2, cpu: "AMD EPYC", commit: "db4afc6551f3", date: "2026-12-25"}
 description: >-
   Li–Fjær contact law on one contact: bonded load/unload into tension/reload, tensile failure,
   the broken contact reloaded and separated, a fresh unbonded contact, unbonded Coulomb slip and

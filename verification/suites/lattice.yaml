@@ -2,6 +2,7 @@
 # springs (cross-check 2) and FCC hydrostatic compression with the paper's law and with
 # Hertz–Mindlin (static and dynamic bulk moduli).
 suite: lattice
+measured: {wall_time: 9.7 s, threads: 2, cpu: "AMD EPYC", commit: "db4afc6551f3", date: "2026-12-25"}
 description: >-
   Exact FCC lattice cases: the transducer method along [100] at f/f_c = 0.1 against the exact
   long-wave P and S velocities (S polarized along y in a block thin along z, whose frictionless

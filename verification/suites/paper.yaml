@@ -9,6 +9,7 @@
 # 0.4 /s (as quick.yaml): at full size halving it changed the 5 MPa peak by 0.1 % and E50 by 0.4 %;
 # the triaxial tests probe their deviatoric loading only (no check reads the approach's probes).
 suite: paper
+measured: {wall_time: 470 s, threads: 2, cpu: "AMD EPYC", commit: "db4afc6551f3", date: "2026-12-25"}
 description: >-
   Li & Fjær (2012) §5 on the default specimen: hydrostatic to 15 MPa, triaxial at 2, 5 and
   15 MPa past the peak, uniaxial compaction from 5 and 10 MPa, unload-reload cycles on the

@@ -28,6 +28,7 @@
 # peers do not write. Stresses: plate force over the plate area, largest relative difference over
 # 30 samples.
 suite: peers
+measured: {wall_time: 30 s, threads: 2, cpu: "AMD EPYC", commit: "db4afc6551f3", date: "2026-12-25"}
 description: >-
   grainwave against LAMMPS and LIGGGHTS on Hertz-Mindlin packings from one start state:
   uniaxial strain with frictionless and frictional plates, an isotropic path; plate stresses,

@@ -4,6 +4,7 @@
 # strain gauge (numerics.strain_measure, dem/strain_gauge.hpp); the 200-element numerics cases
 # have no interior two diameters from every plate and use the plates' strain.
 suite: quick
+measured: {wall_time: 136 s, threads: 2, cpu: "AMD EPYC", commit: "db4afc6551f3", date: "2026-12-25"}
 description: >-
   Li & Fjær (2012) on the default specimen: hydrostatic loading to 15 MPa with P and S probes
   every 1 MPa (paper §5.1, §6) and the 5 MPa triaxial test to 1.5 % axial strain with probes

@@ -64,6 +64,7 @@
 #    This replaces |K_dyn/K_affine − 1| ≤ 0.3: the affine estimate is a one-sided bound, and
 #    K_dyn mixes the two regimes above.
 suite: scaling
+measured: {wall_time: 20 s, threads: 2, cpu: "AMD EPYC", commit: "db4afc6551f3", date: "2026-12-25"}
 description: >-
   FCC lattices of Hertz–Mindlin (E = 70 GPa, ν = 0.2) and power-2 (the Li–Fjær unbonded state
   with p_a = p_b = 0) contacts at hydrostatic stresses from 1 to 30 MPa: long-wave [100] Vp, Vs

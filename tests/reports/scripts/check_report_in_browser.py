@@ -12,7 +12,8 @@ Checks, with their thresholds decided before any report was measured:
     the first 400 px (under the title and the provenance line, above the fold of any screen);
   - every link of the verdict and contents points at an element of the page;
   - no horizontal overflow: the page is no wider than the window, and no figure reaches past it;
-  - no blank figure: in the full-page screenshot, at least 0.1 % of each figure's pixels are
+  - no blank figure: in the full-page screenshot (in tiles of 16 000 px for a long page), at
+    least 0.1 % of each figure's pixels are
     coloured (channel spread > 60 of 255). Axes, grid and text are black or grey; each series is
     drawn in a colour, and a legend-only figure (every series empty) colours at most ~60 px per
     entry, under 0.1 % of an 800 x 560 figure for six entries.
@@ -34,7 +35,9 @@ except ImportError:  # scripts/setup installs python3-pil
 VERDICT_TOP_PX = 400
 COLOURED_FRACTION = 0.001
 COLOUR_SPREAD = 60
-MAX_HEIGHT_PX = 120000  # a screenshot taller than this is refused rather than truncated
+# A page taller than this is screenshot in tiles (the page shifted up by a CSS transform for
+# each): one window of the whole paper report (136 000 px) would be a 570 MB image.
+TILE_PX = 16000
 
 # Runs in the page after load; its result is written into the DOM that --dump-dom prints.
 PROBE = """<script>
@@ -97,13 +100,41 @@ def probe_page(index, width):
     return json.loads(text.replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&"))
 
 
-def coloured_fraction(image, box):
+def coloured_pixels(image, box):
     crop = image.crop(box).convert("RGB")
-    pixels = list(crop.getdata())
-    if not pixels:
-        return 0.0
-    coloured = sum(1 for r, g, b in pixels if max(r, g, b) - min(r, g, b) > COLOUR_SPREAD)
-    return coloured / len(pixels)
+    return sum(1 for r, g, b in crop.getdata() if max(r, g, b) - min(r, g, b) > COLOUR_SPREAD)
+
+
+def screenshot_tiles(index, width, height, screenshot):
+    """The page as (top, image) tiles of at most TILE_PX, the first saved as `screenshot`, the
+    others beside it as NAME-2.png, NAME-3.png, ..."""
+    html = open(index, encoding="utf-8").read()
+    tiles = []
+    for k, top in enumerate(range(0, height, TILE_PX)):
+        name = screenshot if k == 0 else screenshot.replace(".png", f"-{k + 1}.png")
+        page = os.path.join(os.path.dirname(index), ".browser-tile.html")
+        shift = f"<style>body{{transform:translateY(-{top}px)}}</style>"
+        with open(page, "w", encoding="utf-8") as f:
+            f.write(html.replace("</head>", shift + "</head>", 1))
+        try:
+            browser([f"--screenshot={name}", "file://" + os.path.abspath(page)], width,
+                    min(TILE_PX, height - top))
+        finally:
+            os.remove(page)
+        tiles.append((top, Image.open(name)))
+    return tiles
+
+
+def coloured_fraction(tiles, box):
+    """Coloured share of a page rectangle (x0, y0, x1, y1) that may span tiles."""
+    x0, y0, x1, y1 = box
+    coloured = 0
+    for top, image in tiles:
+        a, b = max(y0, top), min(y1, top + image.height)
+        if a < b:
+            coloured += coloured_pixels(image, (x0, a - top, x1, b - top))
+    area = (x1 - x0) * (y1 - y0)
+    return coloured / area if area > 0 else 0.0
 
 
 def check(report_dir, width, screenshot):
@@ -123,12 +154,7 @@ def check(report_dir, width, screenshot):
         failures.append(f"link to #{target}: no such element")
     if page["width"] > width:
         failures.append(f"horizontal overflow: the page is {page['width']} px wide at {width} px")
-    height = page["height"]
-    if height > MAX_HEIGHT_PX:
-        failures.append(f"the page is {height} px tall (> {MAX_HEIGHT_PX}): not screenshot")
-        return failures, page
-    browser([f"--screenshot={screenshot}", "file://" + os.path.abspath(index)], width, height)
-    image = Image.open(screenshot)
+    tiles = screenshot_tiles(index, width, page["height"], screenshot)
     for fig in page["figures"]:
         name = fig["caption"] or f"figure {fig['index']}"
         if fig["x"] + fig["w"] > width + 0.5:
@@ -137,7 +163,7 @@ def check(report_dir, width, screenshot):
             failures.append(f"{name}: not laid out ({fig['w']:.0f} x {fig['h']:.0f} px)")
             continue
         box = (int(fig["x"]), int(fig["y"]), int(fig["x"] + fig["w"]), int(fig["y"] + fig["h"]))
-        share = coloured_fraction(image, box)
+        share = coloured_fraction(tiles, box)
         if share < COLOURED_FRACTION:
             failures.append(f"{name}: blank ({100 * share:.3f} % coloured pixels)")
     return failures, page
