@@ -222,7 +222,7 @@ TEST(Cli, RunWritesAOneCaseReportAndReportTakesARunFolder) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/report/index.html"));
   const Result again = run("report '" + dir + "/out/'");
   EXPECT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_NE(again.output.find("(1 cases"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("(1 case,"), std::string::npos) << again.output;
 }
 
 // A triaxial segment stopped while q still rises has no peak, and `run` says so (issue 24: it

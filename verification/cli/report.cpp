@@ -22,8 +22,8 @@ const grainwave::cli::Registration kReport{
         } catch (const grainwave::reports::ResultsFolderError& e) {
           throw grainwave::cli::UsageError(e.what());
         }
-        fmt::print("report: {} ({} cases, {} figures, {} checks, {} failed)\n", s.html.string(),
-                   s.cases, s.figures, s.checks, s.failed_checks);
+        fmt::print("report: {} ({} case{}, {} figures, {} checks, {} failed)\n", s.html.string(),
+                   s.cases, s.cases == 1 ? "" : "s", s.figures, s.checks, s.failed_checks);
         fmt::print("        {}\n", s.markdown.string());
         return 0;
       };

@@ -118,8 +118,8 @@ const Registration kVerify{
         } catch (const gv::FolderInUse& e) {
           throw UsageError(e.what());
         }
-        fmt::print("verify: suite {} ({} cases) -> {}\n", suite.name, suite.cases.size(),
-                   options.out_dir.string());
+        fmt::print("verify: suite {} ({} case{}) -> {}\n", suite.name, suite.cases.size(),
+                   suite.cases.size() == 1 ? "" : "s", options.out_dir.string());
         const gv::SuiteResult result = gv::run_suite(suite, options);
         int failed = 0, gating = 0;
         std::vector<const gv::Check*> deviations;
