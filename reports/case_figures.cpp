@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "reports/figure.hpp"
@@ -40,6 +41,7 @@ struct FigureRule {
   std::vector<const char*> y2 = {};  // on the right axis
   const char* y_label = "";
   const char* y2_label = "";
+  const char* x_label = nullptr;  // unset: the dictionary's label of `x`
   // Set: the rule draws only from the table of this stem, and that table only from such rules
   // (its columns share names with stages.csv, whose figures it would repeat).
   const char* table = nullptr;
@@ -174,6 +176,7 @@ const std::vector<FigureRule>& figure_rules() {
        .x = "log10_sigma_m_MPa",
        .y = {"log10_Vp_m_s", "log10_Vp_exact_m_s", "log10_Vs_m_s", "log10_Vs_exact_m_s"},
        .y_label = "log10 velocity (m/s)",
+       .x_label = "log10 mean stress σ_m (MPa)",
        .reference_slopes = true},
       // Random packs of the scaling suite (verification/pack_scaling_case.cpp): DEM, EMT with the
       // DEM's own Z(σ), φ(σ), and the fitted lines (slope = the DEM exponent).
@@ -183,6 +186,7 @@ const std::vector<FigureRule>& figure_rules() {
        .y = {"log10_Vp_m_s", "log10_Vp_fit_m_s", "log10_Vp_emt_m_s", "log10_Vs_m_s",
              "log10_Vs_fit_m_s", "log10_Vs_emt_m_s"},
        .y_label = "log10 velocity (m/s)",
+       .x_label = "log10 mean stress σ_m (MPa)",
        .table = "pack_scaling",
        .reference_slopes = true},
       {.stem = "pack_affine_moduli",
@@ -288,12 +292,13 @@ Series fitted_line(const Series& s) {
 std::vector<Series> reference_slopes(const Series& s) {
   const auto [lo, hi] = std::minmax_element(s.x.begin(), s.x.end());
   std::vector<Series> out;
-  for (const auto& [n, name] :
-       {std::pair{1.0 / 6.0, "slope 1/6 (Hertz)"}, std::pair{1.0 / 4.0, "slope 1/4 (power 2)"}})
+  // Black, dotted and dash-dotted: guides, not data, and never one of the series' colours.
+  for (const auto& [n, name, dash] : {std::tuple{1.0 / 6.0, "slope 1/6 (Hertz)", 3},
+                                      std::tuple{1.0 / 4.0, "slope 1/4 (power 2)", 4}})
     out.push_back({name,
                    {*lo, *hi},
                    {s.y.front() + n * (*lo - s.x.front()), s.y.front() + n * (*hi - s.x.front())},
-                   "lines lw 1 dt 3",
+                   fmt::format("lines lw 1.5 dt {} lc rgb '#000000'", dash),
                    false,
                    {}});
   return out;
@@ -364,7 +369,7 @@ std::optional<Block> rule_figure(const FigureRule& rule, const CaseContext& c,
   Figure f;
   f.name = stem == "stages" ? c.name + "_" + rule.stem : c.name + "_" + stem + "_" + rule.stem;
   f.title = rule.title;
-  f.x_label = verification::axis_label(rule.x);
+  f.x_label = rule.x_label ? rule.x_label : verification::axis_label(rule.x);
   f.y_label = rule.y_label;
   f.y2_label = rule.y2_label;
   for (const char* column : rule.y)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <vector>
 
@@ -32,9 +33,10 @@ std::string csv_header_name(const std::string& s) {
   return out;
 }
 
-// Okabe & Ito's eight colours, told apart with every common colour-vision deficiency.
-constexpr const char* kLineColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
-                                        "#E69F00", "#56B4E9", "#000000", "#F0E442"};
+// Okabe & Ito's colours, told apart with every common colour-vision deficiency; their yellow
+// is left out (too faint as a line on white) and their black is kept for guides.
+constexpr const char* kLineColours[] = {"#0072B2", "#D55E00", "#009E73",
+                                        "#CC79A7", "#E69F00", "#56B4E9"};
 
 // viridis in eight stops: a sequential palette that is perceptually uniform, readable in grey
 // and by colour-blind readers (a rainbow is none of these).
@@ -47,7 +49,7 @@ std::string line_colours() {
   int type = 1;
   for (const char* colour : kLineColours)
     gp += fmt::format("set linetype {} lc rgb '{}' lw 1.5\n", type++, colour);
-  return gp + "set linetype cycle 8\n";
+  return gp + fmt::format("set linetype cycle {}\n", std::size(kLineColours));
 }
 
 }  // namespace

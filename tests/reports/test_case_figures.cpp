@@ -155,8 +155,11 @@ TEST(CaseFigures, LogLogVelocitiesCarryTheHertzAndPowerTwoSlopes) {
   write_stage_numbers(dir / "fcc");
   (void)gr::render_results_report(dir);
   const std::string gp = script(dir, "fcc_scaling_lattice_log_velocities");
-  EXPECT_NE(gp.find("title 'slope 1/6 (Hertz)'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("with lines lw 1.5 dt 3 lc rgb '#000000' title 'slope 1/6 (Hertz)'"),
+            std::string::npos)
+      << gp;
   EXPECT_NE(gp.find("title 'slope 1/4 (power 2)'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set xlabel 'log10 mean stress σ_m (MPa)'"), std::string::npos) << gp;
   const std::string csv =
       read_text(dir / "report" / "figures" / "fcc_scaling_lattice_log_velocities.csv");
   // Both lines start on the first DEM point (0, 3) and rise n over the one decade.
