@@ -28,10 +28,6 @@ namespace {
 
 using verification::read_text_file;
 
-std::optional<nlohmann::json> read_summary(const fs::path& case_dir) {
-  return read_case_summary(case_dir);
-}
-
 // A results table; a table that does not parse makes the folder not a results folder.
 verification::StageTable read_table(const fs::path& file) {
   try {
@@ -56,7 +52,7 @@ struct TriaxialPoint {
 
 // What the case's static moduli were fitted on (summary.json's numerics), or nothing.
 std::string strain_measure_sentence(const fs::path& case_dir) {
-  const std::optional<nlohmann::json> summary = read_summary(case_dir);
+  const std::optional<nlohmann::json> summary = read_case_summary(case_dir);
   if (!summary) return "";
   const nlohmann::json& j = *summary;
   if (!j.contains("numerics") || !j["numerics"].contains("strain_measure")) return "";
@@ -73,7 +69,7 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
                                            const fs::path& figure_dir, ReportSummary& summary) {
   std::vector<TriaxialPoint> points;
   for (const fs::path& d : case_dirs) {
-    const std::optional<nlohmann::json> summary = read_summary(d);
+    const std::optional<nlohmann::json> summary = read_case_summary(d);
     if (!summary) continue;
     const nlohmann::json& j = *summary;
     if (j.value("path", "") != "triaxial" || !j.contains("segments") || j["segments"].empty())
