@@ -443,7 +443,9 @@ ReportSummary render_results_report(const fs::path& dir) {
     doc.sections.insert(doc.sections.begin(), Section{"Cases not completed", {Paragraph{text}}});
   }
   if (!checks.empty()) {
-    doc.sections.insert(doc.sections.begin(), verdict_section(checks, unfinished));
+    std::vector<std::string> case_names;
+    for (const fs::path& case_dir : cases) case_names.push_back(case_dir.filename().string());
+    doc.sections.insert(doc.sections.begin(), verdict_section(checks, unfinished, case_names));
     doc.contents_after = 1;
   }
   for (const fs::path& case_dir : cases) {

@@ -16,6 +16,19 @@ std::string first_case(const std::string& case_names) {
   return case_names.substr(0, case_names.find(','));
 }
 
+// The section a check's case links to: the case itself, else the first member of its seed
+// ensemble (<case>.seed<k>), else none ("").
+std::string linked_case(const std::string& case_name, const std::vector<std::string>& names) {
+  const std::string name = first_case(case_name);
+  for (const std::string& n : names)
+    if (n == name) return n;
+  std::string member = name;
+  member.append(".seed");
+  for (const std::string& n : names)
+    if (n.rfind(member, 0) == 0) return n;
+  return "";
+}
+
 }  // namespace
 
 // (Appended piecewise: GCC 12 -O3 gives a false -Wrestrict on "literal" + std::string.)
@@ -25,7 +38,8 @@ std::string case_section_title(const std::string& case_name) {
 }
 
 Section verdict_section(const std::vector<verification::Check>& checks,
-                        const std::vector<std::string>& unfinished_cases) {
+                        const std::vector<std::string>& unfinished_cases,
+                        const std::vector<std::string>& case_names) {
   Table failed{"Failed checks", {"check", "case", "measured", "expected", "meaning"}, {}, {}, {}};
   int gating = 0, deviations = 0, deviations_passing = 0;
   for (const verification::Check& c : checks) {
@@ -39,9 +53,10 @@ Section verdict_section(const std::vector<verification::Check>& checks,
     if (c.pass()) continue;
     failed.rows.push_back({c.id, c.case_name, value_text(c.measured), c.expectation(), c.detail});
     failed.row_classes.push_back("fail");
+    const std::string target = linked_case(c.case_name, case_names);
     std::string link = "#";
     failed.row_links.push_back(
-        link.append(section_anchor(case_section_title(first_case(c.case_name)))));
+        target.empty() ? "" : link.append(section_anchor(case_section_title(target))));
   }
   const std::size_t n_failed = failed.rows.size();
   const bool pass = n_failed == 0 && deviations_passing == 0 && unfinished_cases.empty();

@@ -300,3 +300,20 @@ TEST(ResultsReport, OpensOnTheVerdictWithLinksAndContentsInTheSuitesOrder) {
   EXPECT_NE(pass.find("PASS: all 1 gating checks pass."), std::string::npos) << pass;
   EXPECT_EQ(pass.find("Failed checks"), std::string::npos) << pass;
 }
+
+// A seed ensemble's check names the ensemble, whose sections are its members: the link goes to
+// the first member (the interpretations report had 27 links to no section). A check of a case
+// with no section is listed unlinked.
+TEST(ResultsReport, EnsembleChecksLinkToTheirFirstMemberAndNoLinkPointsNowhere) {
+  const fs::path dir = fresh("results_ensemble_links");
+  gv::Check ensemble{"t.low", "tri.akb-30", "q", 0.2, 0.5, gv::Check::Kind::at_least, 0.0, "x"};
+  gv::Check orphan{"o.low", "gone", "q", 0.2, 0.5, gv::Check::Kind::at_least, 0.0, "x"};
+  gv::write_checks(dir / "checks.json", {ensemble, orphan});
+  gv::StageTable t({col::kStage, col::kSigmaMean});
+  t.add_row({0.0, 1.0});
+  for (const char* name : {"tri.akb-30.seed1", "tri.akb-30.seed2"})
+    t.write(dir / name / "stages.csv");
+  const std::string md = read_text(gr::render_results_report(dir).markdown);
+  EXPECT_NE(md.find("| [t.low](#case-triakb-30seed1) | tri.akb-30 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| o.low | gone |"), std::string::npos) << md;
+}
