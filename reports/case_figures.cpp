@@ -11,6 +11,7 @@
 #include <tuple>
 #include <utility>
 
+#include "analytic/fits.hpp"
 #include "reports/figure.hpp"
 #include "reports/results_report.hpp"
 #include "signal/trace_csv.hpp"
@@ -266,22 +267,14 @@ Series peak_series(const Series& s) {
   return {fmt::format("peak {:.4g} MPa", *top), {s.x[i]}, {s.y[i]}, style::kMarker, false, {}};
 }
 
-// The least-squares line through a series, over its x range, its R² in the legend.
+// The least-squares line through a series (analytic::fit_linear, the fit the 1/P checks use),
+// over its x range, its R² in the legend.
 Series fitted_line(const Series& s) {
-  const double n = static_cast<double>(s.x.size());
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < s.x.size(); ++i) mx += s.x[i] / n, my += s.y[i] / n;
-  double sxx = 0, sxy = 0, syy = 0;
-  for (std::size_t i = 0; i < s.x.size(); ++i) {
-    sxx += (s.x[i] - mx) * (s.x[i] - mx);
-    sxy += (s.x[i] - mx) * (s.y[i] - my);
-    syy += (s.y[i] - my) * (s.y[i] - my);
-  }
-  const double slope = sxy / sxx, r2 = syy > 0 ? sxy * sxy / (sxx * syy) : 1.0;
+  const analytic::LinearFit fit = analytic::fit_linear(s.x, s.y);
   const auto [lo, hi] = std::minmax_element(s.x.begin(), s.x.end());
-  return {fmt::format("least-squares line (R² = {:.3f})", r2),
+  return {fmt::format("least-squares line (R² = {:.3f})", fit.r_squared),
           {*lo, *hi},
-          {my + slope * (*lo - mx), my + slope * (*hi - mx)},
+          {fit.intercept + fit.slope * *lo, fit.intercept + fit.slope * *hi},
           style::kReference,
           false,
           {}};
@@ -476,10 +469,8 @@ std::vector<PickRow> read_pick_rows(const fs::path& file) {
     if (line.empty()) continue;
     const std::vector<std::string> f = split_csv_line(line);
     if (f.size() != 8 || (f[6] != "0" && f[6] != "1"))
-      throw ResultsFolderError(fmt::format(
-          "{}:{}: expected 8 fields stage,pulse,picker,velocity_m_s,travel_time_s,quality,"
-          "admissible (0 or 1),reason",
-          file.string(), number));
+      throw ResultsFolderError(fmt::format("{}:{}: expected 8 fields {} (admissible 0 or 1)",
+                                           file.string(), number, col::kPicksHeader));
     try {
       rows.push_back(
           {std::stoi(f[0]), f[1], f[2], f[3].empty() ? kNaN : std::stod(f[3]), f[6] == "1", f[7]});
@@ -540,6 +531,14 @@ std::optional<nlohmann::json> read_case_summary(const fs::path& case_dir) {
   }
 }
 
+verification::StageTable read_results_table(const fs::path& file) {
+  try {
+    return verification::StageTable::read(file);
+  } catch (const std::exception& e) {
+    throw ResultsFolderError(e.what());
+  }
+}
+
 CaseContext read_case_context(const fs::path& case_dir) {
   CaseContext c;
   c.dir = case_dir;
@@ -569,7 +568,7 @@ bool is_verdict_file(const fs::path& file) {
   std::ifstream in(file);
   std::string header;
   std::getline(in, header);
-  return header == "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason";
+  return header == col::kPicksHeader;
 }
 
 std::string picks_sentence(const CaseContext& c) {
@@ -625,7 +624,7 @@ std::vector<Block> trace_figures(const CaseContext& c, const fs::path& figure_di
   std::vector<fs::path> shown{p_traces.front()};
   if (p_traces.size() > 1) shown.push_back(p_traces.back());
   for (const fs::path& file : shown) {
-    const verification::StageTable table = verification::StageTable::read(file);
+    const verification::StageTable table = read_results_table(file);
     if (!table.has_column("time_s") || !table.has_column("receiver_m_s")) continue;
     auto x = table.column("time_s");
     for (double& t : x) t *= 1e6;

@@ -38,6 +38,10 @@ struct CaseContext {
 // ResultsFolderError naming the file when it is malformed.
 std::optional<nlohmann::json> read_case_summary(const std::filesystem::path& case_dir);
 
+// A results table (verification::StageTable::read); one that does not parse makes the folder
+// not a results folder (ResultsFolderError).
+verification::StageTable read_results_table(const std::filesystem::path& file);
+
 // Throws ResultsFolderError naming file and line for a malformed summary.json or picks.csv.
 CaseContext read_case_context(const std::filesystem::path& case_dir);
 

@@ -28,15 +28,6 @@ namespace {
 
 using verification::read_text_file;
 
-// A results table; a table that does not parse makes the folder not a results folder.
-verification::StageTable read_table(const fs::path& file) {
-  try {
-    return verification::StageTable::read(file);
-  } catch (const std::exception& e) {
-    throw ResultsFolderError(e.what());
-  }
-}
-
 std::string fmt_value(double v) {
   return std::isfinite(v) ? fmt::format("{:.6g}", v) : "—";
 }
@@ -224,7 +215,7 @@ std::optional<Section> comparison_curves_section(const fs::path& dir, const fs::
   std::sort(files.begin(), files.end());
   Section section{"Curves behind the cross-case checks", {}};
   for (const fs::path& file : files) {
-    const verification::StageTable table = read_table(file);
+    const verification::StageTable table = read_results_table(file);
     const auto& names = table.columns();
     if (names.size() < 2) continue;
     Figure f;
@@ -485,7 +476,7 @@ ReportSummary render_results_report(const fs::path& dir) {
         s.blocks.push_back(Paragraph{picks_sentence(context)});
         continue;
       }
-      const verification::StageTable table = read_table(file);
+      const verification::StageTable table = read_results_table(file);
       const std::string stem = file.stem().string();
       s.blocks.push_back(
           Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});

@@ -179,7 +179,8 @@ std::vector<PickRecord> pick_records(const DynamicMeasurement& m) {
 // results report knows the file by this header).
 void write_picks(const std::vector<StageRow>& rows, const std::filesystem::path& file) {
   auto number = [](double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : ""; };
-  std::string s = "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason\n";
+  std::string s = columns::kPicksHeader;
+  s += '\n';
   for (const StageRow& row : rows)
     for (const PickRecord& p : row.picks) {
       const dem::PulseDirection d{p.axis, p.polarization};

@@ -163,5 +163,7 @@ inline constexpr std::array<std::pair<int, int>, 9> kStiffnessComponents{
 // DIR/<case>/picks.csv beside stages.csv: one row per stage, pulse and picker with its verdict
 // (signal/admissibility.hpp). Text columns (pulse, picker, reason): not a numeric table.
 inline constexpr const char* kPicksFile = "picks.csv";
+inline constexpr const char* kPicksHeader =
+    "stage,pulse,picker,velocity_m_s,travel_time_s,quality,admissible,reason";
 
 }  // namespace grainwave::verification::columns

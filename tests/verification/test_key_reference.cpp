@@ -6,11 +6,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 
+#include "tests/file_support.hpp"
 #include "verification/case_file.hpp"
 #include "verification/key_reference.hpp"
 #include "verification/suite.hpp"
@@ -20,12 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using grainwave::testing::read_text;
 
 std::set<std::string> reference_keys() {
   std::set<std::string> keys;

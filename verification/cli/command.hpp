@@ -8,7 +8,10 @@
 // Exit codes: 0 success, 1 a run that failed, 2 bad usage or bad input (throw UsageError).
 #include <CLI/CLI.hpp>
 
+#include <fstream>
 #include <functional>
+#include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,6 +66,30 @@ struct Command {
   std::string summary;
   Setup setup;
 };
+
+// The setup of a command that prints a document generated from the code (`grainwave keys`,
+// `grainwave columns`) or, with --out FILE, writes it there and prints `written(FILE)`. A file
+// that cannot be written is a UsageError naming `what`.
+inline Setup generated_document(std::function<std::string()> text, std::string what,
+                                std::function<std::string(const std::string&)> written) {
+  return [=](CLI::App& sub) -> Action {
+    auto out = std::make_shared<std::string>();
+    sub.add_option("--out", *out, "write it to this file instead of standard output");
+    return [=]() -> int {
+      const std::string md = text();
+      if (out->empty()) {
+        std::cout << md;
+        return 0;
+      }
+      std::ofstream f(*out, std::ios::binary);
+      f << md;
+      f.close();
+      if (!f) throw UsageError(*out + ": cannot write the " + what);
+      std::cout << written(*out) << '\n';
+      return 0;
+    };
+  };
+}
 
 // All registered commands, sorted by name (static registration order is unspecified).
 std::vector<Command> registered_commands();

@@ -81,17 +81,23 @@ def browser(args, width, height):
     return run.stdout
 
 
+def open_altered(index, tag, extra, args, width, height):
+    """Chromium on a copy of the page (beside it, so relative paths hold) with `extra` put
+    before its first `tag`; the copy is removed after."""
+    html = open(index, encoding="utf-8").read()
+    copy = os.path.join(os.path.dirname(index), ".browser-copy.html")
+    with open(copy, "w", encoding="utf-8") as f:
+        f.write(html.replace(tag, extra + tag, 1))
+    try:
+        return browser(args + ["file://" + os.path.abspath(copy)], width, height)
+    finally:
+        os.remove(copy)
+
+
 def probe_page(index, width):
     """Layout facts of the page at this width (probe script appended to a copy of it)."""
-    html = open(index, encoding="utf-8").read()
-    probe_file = os.path.join(os.path.dirname(index), ".browser-probe.html")
-    with open(probe_file, "w", encoding="utf-8") as f:
-        f.write(html.replace("</body>", PROBE + "</body>"))
-    try:
-        dom = browser(["--virtual-time-budget=10000", "--dump-dom",
-                       "file://" + os.path.abspath(probe_file)], width, 1000)
-    finally:
-        os.remove(probe_file)
+    dom = open_altered(index, "</body>", PROBE, ["--virtual-time-budget=10000", "--dump-dom"],
+                       width, 1000)
     start = dom.find('<pre id="grainwave-probe">')
     if start < 0:
         sys.exit("check_report_in_browser: the page's probe did not run")
@@ -107,19 +113,12 @@ def coloured_pixels(image, box):
 def screenshot_tiles(index, width, height, screenshot):
     """The page as (top, image) tiles of at most TILE_PX, the first saved as `screenshot`, the
     others beside it as NAME-2.png, NAME-3.png, ..."""
-    html = open(index, encoding="utf-8").read()
     tiles = []
     for k, top in enumerate(range(0, height, TILE_PX)):
         name = screenshot if k == 0 else screenshot.replace(".png", f"-{k + 1}.png")
-        page = os.path.join(os.path.dirname(index), ".browser-tile.html")
         shift = f"<style>body{{transform:translateY(-{top}px)}}</style>"
-        with open(page, "w", encoding="utf-8") as f:
-            f.write(html.replace("</head>", shift + "</head>", 1))
-        try:
-            browser([f"--screenshot={name}", "file://" + os.path.abspath(page)], width,
-                    min(TILE_PX, height - top))
-        finally:
-            os.remove(page)
+        open_altered(index, "</head>", shift, [f"--screenshot={name}"], width,
+                     min(TILE_PX, height - top))
         tiles.append((top, Image.open(name)))
     return tiles
 
