@@ -543,8 +543,9 @@ CaseContext read_case_context(const fs::path& case_dir) {
   CaseContext c;
   c.dir = case_dir;
   c.name = case_dir.filename().string();
-  if (const auto summary = read_case_summary(case_dir)) {
-    const nlohmann::json& j = *summary;  // its shape checked: path a text, segments maps
+  c.summary = read_case_summary(case_dir);
+  if (c.summary) {
+    const nlohmann::json& j = *c.summary;  // its shape checked: path a text, segments maps
     c.path_type = j.value("path", "");
     const auto probes = j.find("probes");
     if (probes != j.end() && probes->is_object() && probes->contains("reference_picker") &&

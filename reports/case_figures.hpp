@@ -32,6 +32,7 @@ struct CaseContext {
   std::string reference_picker = "first-peak";  // the picker of Vp_m_s, Vs_m_s
   bool peak_reached = false;                    // the last segment reached its peak
   std::vector<PickRow> picks;                   // empty without a verdict picks.csv
+  std::optional<nlohmann::json> summary;        // summary.json, its shape checked; or none
 };
 
 // The case's summary.json, its shape checked; nothing if the case has none. Throws

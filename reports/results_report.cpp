@@ -42,8 +42,7 @@ struct TriaxialPoint {
 };
 
 // What the case's static moduli were fitted on (summary.json's numerics), or nothing.
-std::string strain_measure_sentence(const fs::path& case_dir) {
-  const std::optional<nlohmann::json> summary = read_case_summary(case_dir);
+std::string strain_measure_sentence(const std::optional<nlohmann::json>& summary) {
   if (!summary) return "";
   const nlohmann::json& j = *summary;
   if (!j.contains("numerics") || !j["numerics"].contains("strain_measure")) return "";
@@ -55,14 +54,13 @@ std::string strain_measure_sentence(const fs::path& case_dir) {
       n.value("gauge_elements", 0), n.value("gauge_margin_mm", 0.0));
 }
 
-std::optional<Section> confinement_section(const std::vector<fs::path>& case_dirs,
+std::optional<Section> confinement_section(const std::vector<CaseContext>& cases,
                                            const std::vector<verification::Check>& checks,
                                            const fs::path& figure_dir, ReportSummary& summary) {
   std::vector<TriaxialPoint> points;
-  for (const fs::path& d : case_dirs) {
-    const std::optional<nlohmann::json> summary = read_case_summary(d);
-    if (!summary) continue;
-    const nlohmann::json& j = *summary;
+  for (const CaseContext& c : cases) {
+    if (!c.summary) continue;
+    const nlohmann::json& j = *c.summary;
     if (j.value("path", "") != "triaxial" || !j.contains("segments") || j["segments"].empty())
       continue;
     const auto& last = j["segments"].back();
@@ -72,7 +70,7 @@ std::optional<Section> confinement_section(const std::vector<fs::path>& case_dir
     };
     if (!last.contains("end_stress_MPa")) continue;
     const auto& s = last["end_stress_MPa"];
-    points.push_back({d.filename().string(), 0.5 * (s[0].get<double>() + s[1].get<double>()),
+    points.push_back({c.name, 0.5 * (s[0].get<double>() + s[1].get<double>()),
                       number("peak_axial_stress_MPa"), number("E50_GPa"), number("nu50")});
   }
   if (points.size() < 2) return std::nullopt;
@@ -414,15 +412,22 @@ ReportSummary render_results_report(const fs::path& dir) {
       cases.push_back(entry.path());
   }
   order_as_the_suite(cases, manifest);
-  if (auto s = confinement_section(cases, checks, figure_dir, summary))
+  // What each case folder says of itself, read once.
+  std::vector<CaseContext> contexts;
+  std::vector<CaseStatus> statuses;
+  for (const fs::path& case_dir : cases) {
+    contexts.push_back(read_case_context(case_dir));
+    statuses.push_back(case_status(case_dir));
+  }
+  if (auto s = confinement_section(contexts, checks, figure_dir, summary))
     doc.sections.push_back(std::move(*s));
   if (auto s = comparison_curves_section(dir / "comparisons", figure_dir, summary))
     doc.sections.push_back(std::move(*s));
   // Cases that did not complete, named at the top: their tables below are partial.
   std::vector<std::string> unfinished;
-  for (const fs::path& case_dir : cases)
-    if (const CaseStatus st = case_status(case_dir); st.word != "completed")
-      unfinished.push_back(case_dir.filename().string() + " (" + st.word +
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (const CaseStatus& st = statuses[i]; st.word != "completed")
+      unfinished.push_back(contexts[i].name + " (" + st.word +
                            (st.reason.empty() ? "" : ": " + st.reason) + ")");
   if (!unfinished.empty()) {
     std::string text = fmt::format(
@@ -435,13 +440,15 @@ ReportSummary render_results_report(const fs::path& dir) {
   }
   if (!checks.empty()) {
     std::vector<std::string> case_names;
-    for (const fs::path& case_dir : cases) case_names.push_back(case_dir.filename().string());
+    for (const CaseContext& c : contexts) case_names.push_back(c.name);
     doc.sections.insert(doc.sections.begin(), verdict_section(checks, unfinished, case_names));
     doc.contents_after = 1;
   }
-  for (const fs::path& case_dir : cases) {
-    const std::string name = case_dir.filename().string();
-    const CaseStatus status = case_status(case_dir);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path& case_dir = cases[i];
+    const CaseContext& context = contexts[i];
+    const std::string& name = context.name;
+    const CaseStatus& status = statuses[i];
     Section s{case_section_title(name), {}};
     if (status.word != "completed") {
       s.blocks.push_back(Paragraph{fmt::format(
@@ -464,13 +471,12 @@ ReportSummary render_results_report(const fs::path& dir) {
                                        record.value("seed", 0), record.value("status", "?"),
                                        record.value("seconds", 0.0));
         if (!record.value("error", "").empty()) text += " Error: " + record.value("error", "");
-        text += strain_measure_sentence(case_dir);
+        text += strain_measure_sentence(context.summary);
         s.blocks.push_back(Paragraph{text});
       } catch (const nlohmann::json::exception& e) {
         throw ResultsFolderError((case_dir / "case.json").string() + ": " + e.what());
       }
     }
-    const CaseContext context = read_case_context(case_dir);
     for (const fs::path& file : tables) {
       if (is_verdict_file(file)) {
         s.blocks.push_back(Paragraph{picks_sentence(context)});
