@@ -1,7 +1,8 @@
 # Thin wrapper over scripts/setup, the CMake presets and ctest. The two commands of the README:
 #   make verify   setup, release build, the default verification run (writes results/)
-#   make test     setup, release build, every CI test (unit, regression, verification), then the
-#                 unit tests again under AddressSanitizer + UBSan
+#   make test     setup, release build, every CI test (unit, regression, verification), the unit
+#                 tests again on the scalar passes (GRAINWAVE_PAIR_KERNELS=scalar), then once
+#                 more under AddressSanitizer + UBSan
 JOBS ?= $(shell nproc)
 # CI (CI=true in the environment) builds with -Werror.
 WERROR := $(if $(CI),ON,OFF)
@@ -57,6 +58,7 @@ verify: build
 
 test: build
 	ctest --preset release -j $(JOBS)
+	ctest --preset release-scalar -j $(JOBS)
 	$(MAKE) --no-print-directory test-asan
 
 test-asan: build-asan

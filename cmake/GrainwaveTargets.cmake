@@ -3,6 +3,10 @@ include_guard(GLOBAL)
 
 add_library(grainwave_options INTERFACE)
 target_compile_options(grainwave_options INTERFACE -Wall -Wextra -Wpedantic)
+# No fused multiply-add unless the code asks for one: GCC's default (-ffp-contract=fast) fuses
+# where its optimiser sees a multiply feeding an add, so the AVX-512 kernels (and any -march
+# build) rounded differently at -O1 and -O3 (tests/golden: the state hashes moved).
+target_compile_options(grainwave_options INTERFACE -ffp-contract=off)
 if(GRAINWAVE_WERROR)
   target_compile_options(grainwave_options INTERFACE -Werror)
 endif()

@@ -3,6 +3,7 @@
 # Every executable with unit tests (grainwave_test adds them): what the sanitizer preset builds.
 add_custom_target(unit-tests)
 add_subdirectory(dem)
+add_subdirectory(golden)
 add_subdirectory(analytic)
 add_subdirectory(signal)
 add_subdirectory(verification)
