@@ -274,6 +274,8 @@ struct Coordination {
   int wall_contacts = 0;
 };
 
+struct ParticleStepArrays;  // dem/batch_kernels.hpp
+
 class Simulation {
  public:
   // positions by particle id. Throws std::invalid_argument for a bad model or position.
@@ -415,7 +417,28 @@ class Simulation {
   void deserialize(const unsigned char* data, std::size_t size);
   void estimate_timestep_now();
   void apply_true_masses();
+  // The step (dem/simulation_step.cpp): do_step runs these phases in this order.
+  struct StepPlan;
   void do_step(bool integrate);
+  StepPlan plan_step(bool integrate);
+  ParticleStepArrays particle_step_arrays(const StepPlan& plan);
+  void run_force_and_motion(const StepPlan& plan);
+  void contact_pass(const StepPlan& plan);
+  void size_particles_for_step(const StepPlan& plan);
+  double critical_step_of(int i, const StepPlan& plan);
+  void integrate_thread_block(const StepPlan& plan, const ParticleStepArrays& arrays);
+  ChunkMotion sum_chunk_motion(int n) const;
+  void record_pass_cracks();
+  void sum_wall_loads();
+  void drive_servos();
+  double next_timestep(const StepPlan& plan, int& stiffest);
+  double move_walls(const StepPlan& plan);
+  void book_energy(int chunks);
+  void advance_clock(double next_dt, double max_disp2, double max_wall);
+  [[noreturn]] void throw_non_finite(int bad, std::int64_t step, double time) const;
+  [[noreturn]] void throw_escaped(int escaped, std::int64_t step, double time) const;
+  [[noreturn]] void throw_timestep_collapse(int stiffest, double next_dt, std::int64_t step,
+                                            double time) const;
   // The vector kernels are switched on and this CPU runs them (each kernel adds its own terms).
   bool kernels_available() const;
   // pair_owner_, wall_owner_, incoming_position_ from State::pair_start, wall_start and
