@@ -1,6 +1,7 @@
 #include "dem/probe.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -119,7 +120,9 @@ Transducers make_transducers(const Simulation& sim, const TransducerOptions& o) 
   return t;
 }
 
-ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
+namespace {
+
+void check_probe_options(const ProbeOptions& o) {
   require(!o.axes.empty(), "no probe axis given");
   require(o.compressional_waves || o.shear_waves, "neither P nor S pulses asked for");
   for (int a : o.axes)
@@ -136,7 +139,198 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
   require(o.record_factor >= 1.0, "record_factor must be >= 1");
   require(o.onset_fraction > 0.0 && o.onset_fraction < 1.0, "onset_fraction must be in (0, 1)");
   require(o.min_velocity > 0.0, "min_velocity must be > 0");
+}
 
+// What every pulse of a probe shares: the transducer groups, the amplitudes v0 = ε d̄ π f, the
+// time steps and the held state the pulses start from.
+struct ProbeSetup {
+  std::vector<std::array<int, 2>> groups;  // per axis: transmitter, receiver
+  double p_amplitude = 0.0, s_amplitude = 0.0;
+  double p_timestep = 0.0, s_timestep = 0.0;
+  double settle_force_ratio = 0.0;
+};
+
+// The receivers are quiet when none drifts along a polarization faster than background_fraction
+// of that pulse's amplitude: the automatic criterion for the silent twin. Settling a few hundred
+// steps longer is cheaper than a twin, which doubles the cost of every record it serves.
+bool receivers_quiet(const Simulation& sim, const ProbeOptions& o, const ProbeSetup& setup) {
+  for (std::size_t ai = 0; ai < o.axes.size(); ++ai) {
+    const Vec3 v = sim.mean_velocity(setup.groups[ai][1]);
+    for (int b = 0; b < 3; ++b) {
+      const bool is_p = b == o.axes[ai];
+      if (is_p ? !o.compressional_waves
+               : !o.shear_waves || (o.shear_polarization >= 0 && b != o.shear_polarization))
+        continue;
+      if (std::abs(v[b]) > o.background_fraction * (is_p ? setup.p_amplitude : setup.s_amplitude))
+        return false;
+    }
+  }
+  return true;
+}
+
+// Settles the held stage and sizes each pulse's Δt: steps_per_period of its own period, never
+// above the true-mass critical step (the S pulse's longer period then needs fewer steps).
+void settle_held_stage(Simulation& sim, const ProbeOptions& o, ProbeSetup& setup,
+                       ProbeResult& result) {
+  const bool settle_quiet =
+      o.subtract_background == BackgroundSubtraction::automatic && o.settle_quiet_steps > 0;
+  auto quiet = [&] { return receivers_quiet(sim, o, setup); };
+  const SettleOutcome settled = settle(
+      sim, o.settle_damping, o.settle_min_steps, o.settle_max_steps, o.settle_force_ratio,
+      settle_quiet ? std::function<bool()>(quiet) : std::function<bool()>(), o.settle_quiet_steps);
+  result.settle_steps = settled.steps;
+  result.settle_force_ratio = settled.force_ratio;
+  setup.settle_force_ratio = settled.force_ratio;
+  result.settle_quiet = quiet();
+  result.critical_timestep = sim.state().dt;
+  double total_mass = 0.0;
+  for (int id = 0; id < static_cast<int>(sim.size()); ++id) total_mass += sim.mass(id);
+  result.background_velocity = std::sqrt(2.0 * sim.kinetic_energy() / total_mass);
+  setup.p_timestep = std::min(result.critical_timestep, 1.0 / (o.p_frequency * o.steps_per_period));
+  setup.s_timestep = std::min(result.critical_timestep, 1.0 / (o.s_frequency * o.steps_per_period));
+  result.timestep = !o.shear_waves           ? setup.p_timestep
+                    : !o.compressional_waves ? setup.s_timestep
+                                             : std::min(setup.p_timestep, setup.s_timestep);
+}
+
+// The silent twin: the held state without the pulse, stepped in lockstep, its transmitter held
+// at rest while the pulse lasts (hold_period). Both S pulses of an axis hold it equally long, so
+// one twin and its record serve both (the record is extended when the second is longer).
+struct SilentTwin {
+  std::optional<Simulation> sim;
+  double hold_period = 0.0;
+  bool held = false;
+  std::vector<Vec3> receiver;     // its receiver mean velocity at every step
+  std::vector<Vec3> transmitter;  // its transmitter mean velocity at every step
+
+  // A fresh twin of `pulsed` unless this one holds its transmitter for `period` already.
+  void start(const Simulation& pulsed, double period) {
+    if (sim && hold_period == period) return;
+    sim.emplace(pulsed);
+    hold_period = period;
+    held = false;
+    receiver.clear();
+    transmitter.clear();
+  }
+
+  // The twin's receiver velocity at step k (stepping it on first use; its transmitter's velocity
+  // at that step is then transmitter[k]).
+  Vec3 background(int k, double dt, int transmitter_group, int receiver_group, int& steps) {
+    while (static_cast<int>(receiver.size()) <= k) {
+      const double t = (receiver.size() + 0.5) * dt;
+      // The twin's transmitter is held at rest meanwhile: both systems then carry the same
+      // constraints, and their difference is exactly the response to the pulse (linear limit);
+      // a free twin transmitter would leave its drift out of the pulsed one.
+      if (t < hold_period) {
+        sim->prescribe_velocity(transmitter_group, Vec3::Zero());
+        held = true;
+      } else if (held) {
+        sim->release_group(transmitter_group);
+        held = false;
+      }
+      sim->step();
+      ++steps;
+      receiver.push_back(sim->mean_velocity(receiver_group));
+      transmitter.push_back(sim->mean_velocity(transmitter_group));
+    }
+    return receiver[k];
+  }
+};
+
+// The pulse directions of axis a: P, then S along the asked polarizations.
+std::vector<PulseDirection> pulse_directions(const ProbeOptions& o, int a) {
+  std::vector<PulseDirection> directions;
+  if (o.compressional_waves) directions.push_back({a, a});
+  if (o.shear_waves)
+    for (int k : {1, 2})
+      if (o.shear_polarization < 0 || o.shear_polarization == other_axis(a, k))
+        directions.push_back({a, other_axis(a, k)});
+  return directions;
+}
+
+// One pulse from the held state: the transmitter driven by a single sine cycle, the receiver
+// recorded until the arrival's record_factor or, if it never arrives, min_velocity's.
+ProbeTrace record_pulse(Simulation& sim, const ProbeOptions& o, const ProbeSetup& setup,
+                        const Transducers& td, std::array<int, 2> group, PulseDirection dir,
+                        SilentTwin& twin, ProbeResult& result) {
+  Controls& c = sim.controls();
+  c.local_damping = result.local_damping;
+  c.density_scaling = false;
+  c.fixed_timestep = dir.is_p() ? setup.p_timestep : setup.s_timestep;
+  c.track_energy = o.track_slip;
+  ProbeTrace tr;
+  tr.direction = dir;
+  tr.frequency = dir.is_p() ? o.p_frequency : o.s_frequency;
+  tr.amplitude = dir.is_p() ? setup.p_amplitude : setup.s_amplitude;
+  tr.dt = c.fixed_timestep;
+  tr.distance = td.distance;
+  tr.front_distance = td.front_distance;
+  tr.centroid_distance = td.centroid_distance;
+  tr.onset_time = std::numeric_limits<double>::quiet_NaN();
+  tr.contacts_before = sim.contact_count();
+  const double slip_before = sim.energy().friction;
+  const auto [transmitter, receiver] = group;
+  const int cross_a = other_axis(dir.polarization, 1), cross_b = other_axis(dir.polarization, 2);
+  const double period = 1.0 / tr.frequency;
+  const double omega = 2.0 * kPi * tr.frequency;
+  const double onset_level = o.onset_fraction * tr.amplitude;
+  // A strongly attenuated arrival may never reach onset_level: the record then ends as if the
+  // wave had arrived at min_velocity.
+  const double slowest_record = o.record_factor * tr.distance / o.min_velocity + 2.0 * period;
+  const double drift = std::abs(sim.mean_velocity(receiver)[dir.polarization]);
+  tr.background_subtracted = o.subtract_background == BackgroundSubtraction::always ||
+                             (o.subtract_background == BackgroundSubtraction::automatic &&
+                              (!(setup.settle_force_ratio <= o.settle_force_ratio) ||
+                               drift > o.background_fraction * tr.amplitude));
+  if (tr.background_subtracted) twin.start(sim, period);
+  bool prescribed = false;
+  for (int k = 0; k < o.max_record_steps; ++k) {
+    // Leapfrog: the velocity set for this step is v_{k+½}, at (k + ½) Δt.
+    const double t_mid = (k + 0.5) * tr.dt;
+    double v_source = 0.0;
+    if (t_mid < period) {
+      v_source = tr.amplitude * std::sin(omega * t_mid);
+      Vec3 v = Vec3::Zero();
+      v[dir.polarization] = v_source;
+      sim.prescribe_velocity(transmitter, v);
+      prescribed = true;
+    } else if (prescribed) {
+      sim.release_group(transmitter);
+      prescribed = false;
+    }
+    sim.step();
+    Vec3 v_rx = sim.mean_velocity(receiver);
+    double v_tx = sim.mean_velocity(transmitter)[dir.polarization];
+    if (tr.background_subtracted) {
+      const Vec3 v_bg = twin.background(k, tr.dt, transmitter, receiver, result.silent_twin_steps);
+      tr.receiver_background.push_back(v_bg[dir.polarization]);
+      v_rx -= v_bg;
+      v_tx -= twin.transmitter[k][dir.polarization];
+    }
+    tr.source.push_back(v_source);
+    tr.transmitter.push_back(v_tx);
+    tr.receiver.push_back(v_rx[dir.polarization]);
+    tr.receiver_cross_a.push_back(v_rx[cross_a]);
+    tr.receiver_cross_b.push_back(v_rx[cross_b]);
+    tr.peak_receiver_velocity =
+        std::max(tr.peak_receiver_velocity, std::abs(v_rx[dir.polarization]));
+    if (std::isnan(tr.onset_time) && std::abs(v_rx[dir.polarization]) >= onset_level)
+      tr.onset_time = t_mid;
+    const double elapsed = (k + 1) * tr.dt;
+    if (!std::isnan(tr.onset_time) && elapsed >= o.record_factor * tr.onset_time + 2.0 * period)
+      break;
+    if (elapsed >= slowest_record) break;
+  }
+  if (prescribed) sim.release_group(transmitter);
+  tr.contacts_after = sim.contact_count();
+  tr.slip_work = sim.energy().friction - slip_before;
+  return tr;
+}
+
+}  // namespace
+
+ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
+  check_probe_options(o);
   ProbeResult result;
   result.quality_factor = o.quality_factor;
   result.local_damping = local_damping_for_quality(o.quality_factor);
@@ -150,186 +344,27 @@ ProbeResult probe(Simulation& sim, const ProbeOptions& o) {
   result.plasticity_frozen = o.freeze_plasticity && set_freeze_plasticity(sim, true);
 
   // Transducers of the held stage, as groups of the (restored-afterwards) state.
-  std::vector<std::array<int, 2>> groups;
+  ProbeSetup setup;
   for (int a : o.axes) {
     TransducerOptions to = o.transducers;
     to.axis = a;
     result.transducers.push_back(make_transducers(sim, to));
-    groups.push_back({sim.define_group(result.transducers.back().transmitter),
-                      sim.define_group(result.transducers.back().receiver)});
+    setup.groups.push_back({sim.define_group(result.transducers.back().transmitter),
+                            sim.define_group(result.transducers.back().receiver)});
   }
-
-  // Pulse amplitudes: v0 = ε d̄ π f.
-  const double p_amplitude = o.strain_amplitude * diameter * kPi * o.p_frequency;
-  const double s_amplitude = o.strain_amplitude * diameter * kPi * o.s_frequency;
-  // The receivers are quiet when none drifts along a polarization faster than background_fraction
-  // of that pulse's amplitude: the automatic criterion for the silent twin below. Settling a few
-  // hundred steps longer is cheaper than a twin, which doubles the cost of every record it serves.
-  auto receivers_quiet = [&] {
-    for (std::size_t ai = 0; ai < o.axes.size(); ++ai) {
-      const Vec3 v = sim.mean_velocity(groups[ai][1]);
-      for (int b = 0; b < 3; ++b) {
-        const bool is_p = b == o.axes[ai];
-        if (is_p ? !o.compressional_waves
-                 : !o.shear_waves || (o.shear_polarization >= 0 && b != o.shear_polarization))
-          continue;
-        if (std::abs(v[b]) > o.background_fraction * (is_p ? p_amplitude : s_amplitude))
-          return false;
-      }
-    }
-    return true;
-  };
-  const bool settle_quiet =
-      o.subtract_background == BackgroundSubtraction::automatic && o.settle_quiet_steps > 0;
-  const SettleOutcome settled =
-      settle(sim, o.settle_damping, o.settle_min_steps, o.settle_max_steps, o.settle_force_ratio,
-             settle_quiet ? std::function<bool()>(receivers_quiet) : std::function<bool()>(),
-             o.settle_quiet_steps);
-  result.settle_steps = settled.steps;
-  result.settle_force_ratio = settled.force_ratio;
-  result.settle_quiet = receivers_quiet();
-  result.critical_timestep = sim.state().dt;
-  double total_mass = 0.0;
-  for (int id = 0; id < static_cast<int>(sim.size()); ++id) total_mass += sim.mass(id);
-  result.background_velocity = std::sqrt(2.0 * sim.kinetic_energy() / total_mass);
-  // Each pulse gets its own Δt: steps_per_period of its own period, never above the true-mass
-  // critical step (the S pulse's longer period then needs fewer steps).
-  const double p_timestep =
-      std::min(result.critical_timestep, 1.0 / (o.p_frequency * o.steps_per_period));
-  const double s_timestep =
-      std::min(result.critical_timestep, 1.0 / (o.s_frequency * o.steps_per_period));
-  result.timestep = !o.shear_waves           ? p_timestep
-                    : !o.compressional_waves ? s_timestep
-                                             : std::min(p_timestep, s_timestep);
+  setup.p_amplitude = o.strain_amplitude * diameter * kPi * o.p_frequency;
+  setup.s_amplitude = o.strain_amplitude * diameter * kPi * o.s_frequency;
+  settle_held_stage(sim, o, setup, result);
   const Snapshot held = sim.snapshot();
-
-  // The silent twin: the held state without the pulse, stepped in lockstep, its transmitter held
-  // at rest while the pulse lasts (hold_period). Both S pulses of an axis hold it equally long,
-  // so one twin and its record serve both (the record is extended when the second is longer).
-  struct SilentTwin {
-    std::optional<Simulation> sim;
-    double hold_period = 0.0;
-    bool held = false;
-    std::vector<Vec3> receiver;     // its receiver mean velocity at every step
-    std::vector<Vec3> transmitter;  // its transmitter mean velocity at every step
-  };
 
   bool first = true;
   for (std::size_t ai = 0; ai < o.axes.size(); ++ai) {
-    const int a = o.axes[ai];
-    std::vector<PulseDirection> directions;
-    if (o.compressional_waves) directions.push_back({a, a});
-    if (o.shear_waves)
-      for (int k : {1, 2})
-        if (o.shear_polarization < 0 || o.shear_polarization == other_axis(a, k))
-          directions.push_back({a, other_axis(a, k)});
     SilentTwin twin;
-    for (const PulseDirection& dir : directions) {
+    for (const PulseDirection& dir : pulse_directions(o, o.axes[ai])) {
       if (!first) sim.restore(held);
       first = false;
-      Controls& c = sim.controls();
-      c.local_damping = result.local_damping;
-      c.density_scaling = false;
-      c.fixed_timestep = dir.is_p() ? p_timestep : s_timestep;
-      c.track_energy = o.track_slip;
-
-      ProbeTrace tr;
-      tr.direction = dir;
-      tr.frequency = dir.is_p() ? o.p_frequency : o.s_frequency;
-      tr.amplitude = dir.is_p() ? p_amplitude : s_amplitude;
-      tr.dt = c.fixed_timestep;
-      tr.distance = result.transducers[ai].distance;
-      tr.front_distance = result.transducers[ai].front_distance;
-      tr.centroid_distance = result.transducers[ai].centroid_distance;
-      tr.onset_time = std::numeric_limits<double>::quiet_NaN();
-      tr.contacts_before = sim.contact_count();
-      const double slip_before = sim.energy().friction;
-      const int transmitter = groups[ai][0], receiver = groups[ai][1];
-      const int cross_a = other_axis(dir.polarization, 1),
-                cross_b = other_axis(dir.polarization, 2);
-      const double period = 1.0 / tr.frequency;
-      const double omega = 2.0 * kPi * tr.frequency;
-      const double onset_level = o.onset_fraction * tr.amplitude;
-      // A strongly attenuated arrival may never reach onset_level: the record then ends as if
-      // the wave had arrived at min_velocity.
-      const double slowest_record = o.record_factor * tr.distance / o.min_velocity + 2.0 * period;
-      bool prescribed = false;
-      const double drift = std::abs(sim.mean_velocity(receiver)[dir.polarization]);
-      tr.background_subtracted = o.subtract_background == BackgroundSubtraction::always ||
-                                 (o.subtract_background == BackgroundSubtraction::automatic &&
-                                  (!(settled.force_ratio <= o.settle_force_ratio) ||
-                                   drift > o.background_fraction * tr.amplitude));
-      if (tr.background_subtracted && !(twin.sim && twin.hold_period == period)) {
-        twin.sim.emplace(sim);
-        twin.hold_period = period;
-        twin.held = false;
-        twin.receiver.clear();
-        twin.transmitter.clear();
-      }
-      // The twin's receiver velocity at step k (stepping it on first use; its transmitter's
-      // velocity at that step is then twin.transmitter[k]).
-      auto background = [&](int k) {
-        while (static_cast<int>(twin.receiver.size()) <= k) {
-          const double t = (twin.receiver.size() + 0.5) * tr.dt;
-          // The twin's transmitter is held at rest meanwhile: both systems then carry the same
-          // constraints, and their difference is exactly the response to the pulse (linear
-          // limit); a free twin transmitter would leave its drift out of the pulsed one.
-          if (t < period) {
-            twin.sim->prescribe_velocity(transmitter, Vec3::Zero());
-            twin.held = true;
-          } else if (twin.held) {
-            twin.sim->release_group(transmitter);
-            twin.held = false;
-          }
-          twin.sim->step();
-          ++result.silent_twin_steps;
-          twin.receiver.push_back(twin.sim->mean_velocity(receiver));
-          twin.transmitter.push_back(twin.sim->mean_velocity(transmitter));
-        }
-        return twin.receiver[k];
-      };
-
-      for (int k = 0; k < o.max_record_steps; ++k) {
-        // Leapfrog: the velocity set for this step is v_{k+½}, at (k + ½) Δt.
-        const double t_mid = (k + 0.5) * tr.dt;
-        double v_source = 0.0;
-        if (t_mid < period) {
-          v_source = tr.amplitude * std::sin(omega * t_mid);
-          Vec3 v = Vec3::Zero();
-          v[dir.polarization] = v_source;
-          sim.prescribe_velocity(transmitter, v);
-          prescribed = true;
-        } else if (prescribed) {
-          sim.release_group(transmitter);
-          prescribed = false;
-        }
-        sim.step();
-        Vec3 v_rx = sim.mean_velocity(receiver);
-        double v_tx = sim.mean_velocity(transmitter)[dir.polarization];
-        if (tr.background_subtracted) {
-          const Vec3 v_bg = background(k);
-          tr.receiver_background.push_back(v_bg[dir.polarization]);
-          v_rx -= v_bg;
-          v_tx -= twin.transmitter[k][dir.polarization];
-        }
-        tr.source.push_back(v_source);
-        tr.transmitter.push_back(v_tx);
-        tr.receiver.push_back(v_rx[dir.polarization]);
-        tr.receiver_cross_a.push_back(v_rx[cross_a]);
-        tr.receiver_cross_b.push_back(v_rx[cross_b]);
-        tr.peak_receiver_velocity =
-            std::max(tr.peak_receiver_velocity, std::abs(v_rx[dir.polarization]));
-        if (std::isnan(tr.onset_time) && std::abs(v_rx[dir.polarization]) >= onset_level)
-          tr.onset_time = t_mid;
-        const double elapsed = (k + 1) * tr.dt;
-        if (!std::isnan(tr.onset_time) && elapsed >= o.record_factor * tr.onset_time + 2.0 * period)
-          break;
-        if (elapsed >= slowest_record) break;
-      }
-      if (prescribed) sim.release_group(transmitter);
-      tr.contacts_after = sim.contact_count();
-      tr.slip_work = sim.energy().friction - slip_before;
-      result.traces.push_back(std::move(tr));
+      result.traces.push_back(
+          record_pulse(sim, o, setup, result.transducers[ai], setup.groups[ai], dir, twin, result));
     }
   }
   return result;  // the guard restores the law and the state of the call

@@ -281,34 +281,229 @@ void order_as_the_suite(std::vector<fs::path>& cases, const nlohmann::json& mani
             [&](const fs::path& a, const fs::path& b) { return key(a) < key(b); });
 }
 
+namespace {
+
+// manifest.json's run description, put in the document's title and subtitle; empty if absent.
+nlohmann::json read_manifest(const fs::path& dir, Document& doc) {
+  const fs::path manifest_file = dir / "manifest.json";
+  nlohmann::json manifest;
+  if (!fs::exists(manifest_file)) return manifest;
+  try {
+    manifest = nlohmann::json::parse(read_text_file(manifest_file));
+  } catch (const nlohmann::json::exception& e) {
+    throw ResultsFolderError(manifest_file.string() + ": not valid JSON: " + e.what());
+  }
+  std::vector<std::string> parts;
+  for (const char* key : {"suite", "version", "commit", "threads", "seed", "started"}) {
+    if (manifest.contains(key)) {
+      const auto& v = manifest[key];
+      parts.push_back(std::string(key) + " " + (v.is_string() ? v.get<std::string>() : v.dump()));
+    }
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i) doc.subtitle += (i ? ", " : "") + parts[i];
+  if (manifest.contains("suite") && manifest["suite"].is_string()) {
+    doc.title += ": " + manifest["suite"].get<std::string>();
+  }
+  return manifest;
+}
+
+// The checks sorted into the report's tables: gating checks, diagnostics, declared deviations,
+// seed-ensemble members.
+struct CheckTables {
+  Table gating{"Cross-checks",
+               {"check", "tests", "case", "quantity", "measured", "expected", "result", "meaning"},
+               {},
+               {}};
+  // Reported beside the checks, never deciding the run (category diagnostic).
+  Table diagnostics{"Diagnostics (reported, not gating)",
+                    {"check", "case", "quantity", "measured", "reference", "within", "meaning"},
+                    {},
+                    {}};
+  // Declared deviations (check_category.hpp): failures traced to a limit of the law, first.
+  Table deviations{"Declared deviations",
+                   {"check", "case", "measured", "expected", "status", "reason", "evidence"},
+                   {},
+                   {}};
+  // The members of seed ensembles: each specimen's own value, reported, not deciding.
+  Table members{"Seed-ensemble members (not gating: the ensemble checks above decide)",
+                {"check", "member", "measured", "expected", "alone"},
+                {},
+                {}};
+  std::map<std::string, int> by_category;  // gating checks
+};
+
+CheckTables sort_checks(const std::vector<verification::Check>& checks, ReportSummary& summary) {
+  CheckTables t;
+  for (const auto& c : checks) {
+    const bool ok = c.pass();
+    if (!c.gating && c.category == "diagnostic") {
+      t.diagnostics.rows.push_back({c.id, c.case_name, c.quantity, fmt_value(c.measured),
+                                    c.expectation(), ok ? "yes" : "no", c.detail});
+      t.diagnostics.row_classes.push_back("");
+    } else if (c.gating && !c.deviation_reason.empty()) {
+      t.deviations.rows.push_back({c.id, c.case_name, fmt_value(c.measured), c.expectation(),
+                                   ok ? "PASSES: remove the declaration" : "deviates",
+                                   c.deviation_reason, c.deviation_evidence});
+      t.deviations.row_classes.push_back(ok ? "fail" : "");
+    } else if (!c.gating) {
+      t.members.rows.push_back(
+          {c.id, c.case_name, fmt_value(c.measured), c.expectation(), ok ? "pass" : "fail"});
+      t.members.row_classes.push_back(ok ? "pass" : "fail");
+    } else {
+      summary.checks++;
+      if (!ok) summary.failed_checks++;
+      t.by_category[c.category]++;
+      const std::string measured =
+          fmt_value(c.measured) + (c.ensemble ? " (" + c.ensemble_summary() + ")" : "");
+      t.gating.rows.push_back(
+          {c.id, c.paragraph.empty() ? c.category : c.category + " " + c.paragraph, c.case_name,
+           c.quantity, measured, c.expectation(), ok ? "pass" : "FAIL", c.detail});
+      t.gating.row_classes.push_back(ok ? "pass" : "fail");
+    }
+  }
+  return t;
+}
+
+// The checks' sections: the summary with every table, the declared deviations, the readings.
+void add_check_sections(const std::vector<verification::Check>& checks, Document& doc,
+                        ReportSummary& summary) {
+  CheckTables t = sort_checks(checks, summary);
+  Section s{"Summary", {}};
+  std::string tests;
+  for (const char* category : {"paper", "calibration", "software"})
+    if (t.by_category.count(category))
+      tests += fmt::format("{}{} {}", tests.empty() ? "" : ", ", t.by_category[category], category);
+  s.blocks.push_back(Paragraph{fmt::format(
+      "{} checks, {} passed, {} failed{}. A check tests an observation of the paper (its "
+      "paragraph named), a band the parameters were calibrated to, or a property of the "
+      "code (software); diagnostics are reported below and decide nothing.",
+      summary.checks, summary.checks - summary.failed_checks, summary.failed_checks,
+      tests.empty() ? "" : " (" + tests + ")")});
+  s.blocks.push_back(t.gating);
+  if (!t.diagnostics.rows.empty()) s.blocks.push_back(t.diagnostics);
+  if (!t.deviations.rows.empty()) {
+    const std::size_t n = t.deviations.rows.size();
+    Section d{"Declared deviations", {}};
+    d.blocks.push_back(Paragraph{fmt::format(
+        "{} of the paper {} for a reason a study traced to the law as the paper "
+        "writes it; each is declared in the suite file with that reason and its evidence, "
+        "and does not fail the run. One that passes is flagged: its declaration should go.",
+        n == 1 ? "1 check" : fmt::format("{} checks", n), n == 1 ? "fails" : "fail")});
+    d.blocks.push_back(t.deviations);
+    doc.sections.push_back(std::move(d));
+  }
+  if (!t.members.rows.empty()) s.blocks.push_back(t.members);
+  doc.sections.push_back(std::move(s));
+  if (auto i = interpretations_section(checks)) doc.sections.push_back(std::move(*i));
+}
+
+// The case folders (a case.json or a stages.csv), in the suite's order. A `grainwave run` folder
+// is its one case; a suite's folder holds one folder per case.
+std::vector<fs::path> case_folders(const fs::path& dir, const nlohmann::json& manifest) {
+  std::vector<fs::path> cases;
+  const bool one_run = fs::exists(dir / "stages.csv");
+  if (one_run) cases.push_back(fs::canonical(dir));  // named, even when given as "x/"
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (!one_run && entry.is_directory() &&
+        (fs::exists(entry.path() / "stages.csv") || fs::exists(entry.path() / "case.json")))
+      cases.push_back(entry.path());
+  }
+  order_as_the_suite(cases, manifest);
+  return cases;
+}
+
+// "Cases not completed", named at the top (their tables below are partial); returns them.
+std::vector<std::string> add_unfinished_section(const std::vector<CaseContext>& contexts,
+                                                const std::vector<CaseStatus>& statuses,
+                                                Document& doc) {
+  std::vector<std::string> unfinished;
+  for (std::size_t i = 0; i < contexts.size(); ++i)
+    if (const CaseStatus& st = statuses[i]; st.word != "completed")
+      unfinished.push_back(contexts[i].name + " (" + st.word +
+                           (st.reason.empty() ? "" : ": " + st.reason) + ")");
+  if (unfinished.empty()) return unfinished;
+  std::string text = fmt::format(
+      "{} of {} cases did not complete; their results below are "
+      "partial or missing:",
+      unfinished.size(), contexts.size());
+  for (const std::string& u : unfinished) text += " " + u + ";";
+  text.back() = '.';
+  doc.sections.insert(doc.sections.begin(), Section{"Cases not completed", {Paragraph{text}}});
+  return unfinished;
+}
+
+// The case's CSV tables, stages.csv first, then by name.
+std::vector<fs::path> case_tables(const fs::path& case_dir) {
+  std::vector<fs::path> tables;
+  for (const auto& entry : fs::directory_iterator(case_dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".csv")
+      tables.push_back(entry.path());
+  }
+  std::sort(tables.begin(), tables.end(), [](const fs::path& a, const fs::path& b) {
+    const bool sa = a.filename() == "stages.csv", sb = b.filename() == "stages.csv";
+    return sa != sb ? sa : a < b;
+  });
+  return tables;
+}
+
+// The sentence of a case.json (a case kind's own record), if the folder has one.
+std::optional<Paragraph> case_record_sentence(const fs::path& case_dir,
+                                              const CaseContext& context) {
+  if (!fs::exists(case_dir / "case.json")) return std::nullopt;
+  try {
+    const auto record = nlohmann::json::parse(read_text_file(case_dir / "case.json"));
+    std::string text = fmt::format("Kind {}, seed {}, {}, {:.1f} s.", record.value("kind", "?"),
+                                   record.value("seed", 0), record.value("status", "?"),
+                                   record.value("seconds", 0.0));
+    if (!record.value("error", "").empty()) text += " Error: " + record.value("error", "");
+    text += strain_measure_sentence(context.summary);
+    return Paragraph{text};
+  } catch (const nlohmann::json::exception& e) {
+    throw ResultsFolderError((case_dir / "case.json").string() + ": " + e.what());
+  }
+}
+
+// One case's section: its status, record, every table with the figures its columns allow, and
+// the probe traces.
+Section case_section(const fs::path& case_dir, const CaseContext& context, const CaseStatus& status,
+                     const fs::path& figure_dir, ReportSummary& summary) {
+  const std::string& name = context.name;
+  Section s{case_section_title(name), {}};
+  if (status.word != "completed") {
+    s.blocks.push_back(Paragraph{fmt::format(
+        "This case did not complete ({}{}): what follows is what it wrote before it stopped.",
+        status.word, status.reason.empty() ? "" : ": " + status.reason)});
+  }
+  if (auto p = case_record_sentence(case_dir, context)) s.blocks.push_back(std::move(*p));
+  for (const fs::path& file : case_tables(case_dir)) {
+    if (is_verdict_file(file)) {
+      s.blocks.push_back(Paragraph{picks_sentence(context)});
+      continue;
+    }
+    const verification::StageTable table = read_results_table(file);
+    const std::string stem = file.stem().string();
+    s.blocks.push_back(
+        Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});
+    if (stem == "ratios")
+      if (auto p = control_ratio_sentence(table)) s.blocks.push_back(std::move(*p));
+    for (Block& b : table_figures(context, table, stem, figure_dir, summary.figures))
+      s.blocks.push_back(std::move(b));
+  }
+  for (Block& b : trace_figures(context, figure_dir, summary.figures))
+    s.blocks.push_back(std::move(b));
+  return s;
+}
+
+}  // namespace
+
 ReportSummary render_results_report(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw ResultsFolderError(dir.string() + ": not a folder");
   const fs::path report_dir = dir / "report";
   const fs::path figure_dir = report_dir / "figures";
   ReportSummary summary;
-
   Document doc;
   doc.title = "grainwave report";
-  const fs::path manifest_file = dir / "manifest.json";
-  nlohmann::json manifest;
-  if (fs::exists(manifest_file)) {
-    try {
-      manifest = nlohmann::json::parse(read_text_file(manifest_file));
-    } catch (const nlohmann::json::exception& e) {
-      throw ResultsFolderError(manifest_file.string() + ": not valid JSON: " + e.what());
-    }
-    std::vector<std::string> parts;
-    for (const char* key : {"suite", "version", "commit", "threads", "seed", "started"}) {
-      if (manifest.contains(key)) {
-        const auto& v = manifest[key];
-        parts.push_back(std::string(key) + " " + (v.is_string() ? v.get<std::string>() : v.dump()));
-      }
-    }
-    for (std::size_t i = 0; i < parts.size(); ++i) doc.subtitle += (i ? ", " : "") + parts[i];
-    if (manifest.contains("suite") && manifest["suite"].is_string()) {
-      doc.title += ": " + manifest["suite"].get<std::string>();
-    }
-  }
+  const nlohmann::json manifest = read_manifest(dir, doc);
 
   // Checks first: what was expected, what came out.
   const fs::path checks_file = dir / "checks.json";
@@ -319,101 +514,12 @@ ReportSummary render_results_report(const fs::path& dir) {
     } catch (const std::runtime_error& e) {
       throw ResultsFolderError(e.what());
     }
-    Table t{"Cross-checks",
-            {"check", "tests", "case", "quantity", "measured", "expected", "result", "meaning"},
-            {},
-            {}};
-    // Reported beside the checks, never deciding the run (category diagnostic).
-    Table diagnostics{"Diagnostics (reported, not gating)",
-                      {"check", "case", "quantity", "measured", "reference", "within", "meaning"},
-                      {},
-                      {}};
-    std::map<std::string, int> by_category;
-    // Declared deviations (check_category.hpp): failures traced to a limit of the law, first.
-    Table deviations{"Declared deviations",
-                     {"check", "case", "measured", "expected", "status", "reason", "evidence"},
-                     {},
-                     {}};
-    // The members of seed ensembles: each specimen's own value, reported, not deciding.
-    Table members{"Seed-ensemble members (not gating: the ensemble checks above decide)",
-                  {"check", "member", "measured", "expected", "alone"},
-                  {},
-                  {}};
-    for (const auto& c : checks) {
-      const bool ok = c.pass();
-      if (!c.gating && c.category == "diagnostic") {
-        diagnostics.rows.push_back({c.id, c.case_name, c.quantity, fmt_value(c.measured),
-                                    c.expectation(), ok ? "yes" : "no", c.detail});
-        diagnostics.row_classes.push_back("");
-        continue;
-      }
-      if (c.gating && !c.deviation_reason.empty()) {
-        deviations.rows.push_back({c.id, c.case_name, fmt_value(c.measured), c.expectation(),
-                                   ok ? "PASSES: remove the declaration" : "deviates",
-                                   c.deviation_reason, c.deviation_evidence});
-        deviations.row_classes.push_back(ok ? "fail" : "");
-        continue;
-      }
-      if (!c.gating) {
-        members.rows.push_back(
-            {c.id, c.case_name, fmt_value(c.measured), c.expectation(), ok ? "pass" : "fail"});
-        members.row_classes.push_back(ok ? "pass" : "fail");
-        continue;
-      }
-      summary.checks++;
-      if (!ok) summary.failed_checks++;
-      by_category[c.category]++;
-      const std::string measured =
-          fmt_value(c.measured) + (c.ensemble ? " (" + c.ensemble_summary() + ")" : "");
-      t.rows.push_back({c.id, c.paragraph.empty() ? c.category : c.category + " " + c.paragraph,
-                        c.case_name, c.quantity, measured, c.expectation(), ok ? "pass" : "FAIL",
-                        c.detail});
-      t.row_classes.push_back(ok ? "pass" : "fail");
-    }
-    Section s{"Summary", {}};
-    std::string tests;
-    for (const char* category : {"paper", "calibration", "software"})
-      if (by_category.count(category))
-        tests += fmt::format("{}{} {}", tests.empty() ? "" : ", ", by_category[category], category);
-    s.blocks.push_back(Paragraph{fmt::format(
-        "{} checks, {} passed, {} failed{}. A check tests an observation of the paper (its "
-        "paragraph named), a band the parameters were calibrated to, or a property of the "
-        "code (software); diagnostics are reported below and decide nothing.",
-        summary.checks, summary.checks - summary.failed_checks, summary.failed_checks,
-        tests.empty() ? "" : " (" + tests + ")")});
-    s.blocks.push_back(t);
-    if (!diagnostics.rows.empty()) s.blocks.push_back(diagnostics);
-    if (!deviations.rows.empty()) {
-      Section d{"Declared deviations", {}};
-      d.blocks.push_back(Paragraph{fmt::format(
-          "{} of the paper {} for a reason a study traced to the law as the paper "
-          "writes it; each is declared in the suite file with that reason and its evidence, "
-          "and does not fail the run. One that passes is flagged: its declaration should go.",
-          deviations.rows.size() == 1 ? "1 check"
-                                      : fmt::format("{} checks", deviations.rows.size()),
-          deviations.rows.size() == 1 ? "fails" : "fail")});
-      d.blocks.push_back(deviations);
-      doc.sections.push_back(std::move(d));
-    }
-    if (!members.rows.empty()) s.blocks.push_back(members);
-    doc.sections.push_back(std::move(s));
-    if (auto i = interpretations_section(checks)) doc.sections.push_back(std::move(*i));
+    add_check_sections(checks, doc, summary);
   }
 
-  // One section per case folder (a case.json or a stages.csv), in name order; every table in
-  // it (stages.csv first) gets the figures whose columns it has.
-  std::vector<fs::path> cases;
-  // A `grainwave run` folder is its one case; a suite's folder holds one folder per case.
-  const bool one_run = fs::exists(dir / "stages.csv");
-  if (one_run) cases.push_back(fs::canonical(dir));  // named, even when given as "x/"
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (!one_run && entry.is_directory() &&
-        (fs::exists(entry.path() / "stages.csv") || fs::exists(entry.path() / "case.json")))
-      cases.push_back(entry.path());
-  }
-  order_as_the_suite(cases, manifest);
-  // What each case folder says of itself, read once.
-  std::vector<CaseContext> contexts;
+  // One section per case folder; every table in it gets the figures whose columns it has.
+  const std::vector<fs::path> cases = case_folders(dir, manifest);
+  std::vector<CaseContext> contexts;  // what each case folder says of itself, read once
   std::vector<CaseStatus> statuses;
   for (const fs::path& case_dir : cases) {
     contexts.push_back(read_case_context(case_dir));
@@ -423,21 +529,7 @@ ReportSummary render_results_report(const fs::path& dir) {
     doc.sections.push_back(std::move(*s));
   if (auto s = comparison_curves_section(dir / "comparisons", figure_dir, summary))
     doc.sections.push_back(std::move(*s));
-  // Cases that did not complete, named at the top: their tables below are partial.
-  std::vector<std::string> unfinished;
-  for (std::size_t i = 0; i < cases.size(); ++i)
-    if (const CaseStatus& st = statuses[i]; st.word != "completed")
-      unfinished.push_back(contexts[i].name + " (" + st.word +
-                           (st.reason.empty() ? "" : ": " + st.reason) + ")");
-  if (!unfinished.empty()) {
-    std::string text = fmt::format(
-        "{} of {} cases did not complete; their results below are "
-        "partial or missing:",
-        unfinished.size(), cases.size());
-    for (const std::string& u : unfinished) text += " " + u + ";";
-    text.back() = '.';
-    doc.sections.insert(doc.sections.begin(), Section{"Cases not completed", {Paragraph{text}}});
-  }
+  const std::vector<std::string> unfinished = add_unfinished_section(contexts, statuses, doc);
   if (!checks.empty()) {
     std::vector<std::string> case_names;
     for (const CaseContext& c : contexts) case_names.push_back(c.name);
@@ -445,62 +537,13 @@ ReportSummary render_results_report(const fs::path& dir) {
     doc.contents_after = 1;
   }
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    const fs::path& case_dir = cases[i];
-    const CaseContext& context = contexts[i];
-    const std::string& name = context.name;
-    const CaseStatus& status = statuses[i];
-    Section s{case_section_title(name), {}};
-    if (status.word != "completed") {
-      s.blocks.push_back(Paragraph{fmt::format(
-          "This case did not complete ({}{}): what follows is what it wrote before it stopped.",
-          status.word, status.reason.empty() ? "" : ": " + status.reason)});
-    }
-    std::vector<fs::path> tables;
-    for (const auto& entry : fs::directory_iterator(case_dir)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".csv")
-        tables.push_back(entry.path());
-    }
-    std::sort(tables.begin(), tables.end(), [](const fs::path& a, const fs::path& b) {
-      const bool sa = a.filename() == "stages.csv", sb = b.filename() == "stages.csv";
-      return sa != sb ? sa : a < b;
-    });
-    if (fs::exists(case_dir / "case.json")) {
-      try {
-        const auto record = nlohmann::json::parse(read_text_file(case_dir / "case.json"));
-        std::string text = fmt::format("Kind {}, seed {}, {}, {:.1f} s.", record.value("kind", "?"),
-                                       record.value("seed", 0), record.value("status", "?"),
-                                       record.value("seconds", 0.0));
-        if (!record.value("error", "").empty()) text += " Error: " + record.value("error", "");
-        text += strain_measure_sentence(context.summary);
-        s.blocks.push_back(Paragraph{text});
-      } catch (const nlohmann::json::exception& e) {
-        throw ResultsFolderError((case_dir / "case.json").string() + ": " + e.what());
-      }
-    }
-    for (const fs::path& file : tables) {
-      if (is_verdict_file(file)) {
-        s.blocks.push_back(Paragraph{picks_sentence(context)});
-        continue;
-      }
-      const verification::StageTable table = read_results_table(file);
-      const std::string stem = file.stem().string();
-      s.blocks.push_back(
-          Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});
-      if (stem == "ratios")
-        if (auto p = control_ratio_sentence(table)) s.blocks.push_back(std::move(*p));
-      for (Block& b : table_figures(context, table, stem, figure_dir, summary.figures))
-        s.blocks.push_back(std::move(b));
-    }
-    for (Block& b : trace_figures(context, figure_dir, summary.figures))
-      s.blocks.push_back(std::move(b));
-    doc.sections.push_back(std::move(s));
+    doc.sections.push_back(case_section(cases[i], contexts[i], statuses[i], figure_dir, summary));
     summary.cases++;
   }
   if (summary.cases == 0 && summary.checks == 0) {
     throw ResultsFolderError(dir.string() +
                              ": not a results folder (no checks.json and no <case>/stages.csv)");
   }
-
   write_report(doc, report_dir);
   summary.html = report_dir / "index.html";
   summary.markdown = report_dir / "report.md";
