@@ -164,44 +164,53 @@ bool admissible_dynamic(double nu_dynamic) {
   return !std::isfinite(nu_dynamic) || (nu_dynamic >= 0.0 && nu_dynamic < 0.5);
 }
 
-Measurements stress_path_measurements(const StageTable& t, const nlohmann::json& summary) {
+namespace {
+
+// The stages.csv columns the measurements read, the dynamic ones of inadmissible probes blanked.
+struct PathColumns {
+  std::vector<double> sm, ez, ks, es, nus, kd, ed, nud, vp, vs, inv_p, coordination;
+  int rejected = 0;  // stages whose dynamic values were left out
+};
+
+PathColumns path_columns(const StageTable& t) {
   namespace c = columns;
-  Measurements m;
-  const std::size_t n = t.rows();
-  const auto sm = t.column(c::kSigmaMean), ez = t.column(c::kEpsZ);
-  const auto ks = t.column(c::kKStatic), es = t.column(c::kEStatic), nus = t.column(c::kNuStatic);
-  auto kd = t.column_or_nan(c::kKDynamic), ed = t.column_or_nan(c::kEDynamic),
-       nud = t.column_or_nan(c::kNuDynamic), vp = t.column_or_nan(c::kVp),
-       vs = t.column_or_nan(c::kVs), inv_p = t.column_or_nan(c::kInverseP);
+  PathColumns p{t.column(c::kSigmaMean),       t.column(c::kEpsZ),
+                t.column(c::kKStatic),         t.column(c::kEStatic),
+                t.column(c::kNuStatic),        t.column_or_nan(c::kKDynamic),
+                t.column_or_nan(c::kEDynamic), t.column_or_nan(c::kNuDynamic),
+                t.column_or_nan(c::kVp),       t.column_or_nan(c::kVs),
+                t.column_or_nan(c::kInverseP), t.column(c::kCoordination)};
   // A probe whose picks give ν_dynamic outside [0, 0.5) (Vs above Vp/√2; near failure the
   // cracking specimen's own motion can beat the pulse) measured no elastic wave: its dynamic
   // values are left out of every quantity and counted.
-  int rejected = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!admissible_dynamic(nud[i])) {
-      ++rejected;
-      kd[i] = ed[i] = nud[i] = vp[i] = vs[i] = inv_p[i] = kNaN;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (!admissible_dynamic(p.nud[i])) {
+      ++p.rejected;
+      p.kd[i] = p.ed[i] = p.nud[i] = p.vp[i] = p.vs[i] = p.inv_p[i] = kNaN;
     }
   }
-  m["dynamic_stages_rejected"] = rejected;
-  const auto coordination = t.column(c::kCoordination);
+  return p;
+}
 
-  // Hydrostatic-type observations (paper §5.1, §6).
+// Hydrostatic-type observations (paper §5.1, §6): K_static below K_dynamic, 1/P against σ_m,
+// the velocities' stress exponents, the coordination's change.
+void measure_hydrostatic(const PathColumns& p, Measurements& m) {
+  const std::size_t n = p.sm.size();
   int both = 0, below = 0;
   std::vector<double> p_x, p_y, v_sigma, v_p, v_s;
   for (std::size_t i = 0; i < n; ++i) {
-    if (std::isfinite(ks[i]) && std::isfinite(kd[i])) {
+    if (std::isfinite(p.ks[i]) && std::isfinite(p.kd[i])) {
       ++both;
-      below += ks[i] < kd[i];
+      below += p.ks[i] < p.kd[i];
     }
-    if (std::isfinite(inv_p[i]) && inv_p[i] > 0.0) {
-      p_x.push_back(sm[i]);
-      p_y.push_back(inv_p[i]);
+    if (std::isfinite(p.inv_p[i]) && p.inv_p[i] > 0.0) {
+      p_x.push_back(p.sm[i]);
+      p_y.push_back(p.inv_p[i]);
     }
-    if (std::isfinite(vp[i]) && std::isfinite(vs[i]) && sm[i] > 0.0) {
-      v_sigma.push_back(sm[i]);
-      v_p.push_back(vp[i]);
-      v_s.push_back(vs[i]);
+    if (std::isfinite(p.vp[i]) && std::isfinite(p.vs[i]) && p.sm[i] > 0.0) {
+      v_sigma.push_back(p.sm[i]);
+      v_p.push_back(p.vp[i]);
+      v_s.push_back(p.vs[i]);
     }
   }
   m["k_static_below_dynamic_fraction"] = both > 0 ? double(below) / both : kNaN;
@@ -225,31 +234,95 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
     m["vp_stress_exponent"] = analytic::fit_power_law(v_sigma, v_p).exponent;
     m["vs_stress_exponent"] = analytic::fit_power_law(v_sigma, v_s).exponent;
   }
-  m["coordination_change"] = n > 0 ? coordination.back() - coordination.front() : kNaN;
-  // Cross-check 4: the probed moduli against the affine estimate of each stage's contact list
-  // (verification/affine_contacts.hpp), on the stages with K_static (all-stress segments).
-  {
-    const auto k_aff = t.column_or_nan(c::kKAffine), g_aff = t.column_or_nan(c::kGAffine),
-               gd = t.column_or_nan(c::kGDynamic);
-    double worst = kNaN, g_min = kNaN;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(ks[i])) continue;
-      const double k_ratio = finite_ratio(kd[i], k_aff[i]);
-      if (std::isfinite(k_ratio) && !(std::abs(k_ratio - 1.0) <= worst))
-        worst = std::abs(k_ratio - 1.0);
-      const double g_ratio = std::isfinite(kd[i]) ? finite_ratio(g_aff[i], gd[i]) : kNaN;
-      if (std::isfinite(g_ratio) && !(g_ratio >= g_min)) g_min = g_ratio;
-    }
-    m["k_dynamic_affine_deviation"] = worst;
-    m["g_affine_over_dynamic_min"] = g_min;
+  m["coordination_change"] = n > 0 ? p.coordination.back() - p.coordination.front() : kNaN;
+}
+
+// Cross-check 4: the probed moduli against the affine estimate of each stage's contact list
+// (verification/affine_contacts.hpp), on the stages with K_static (all-stress segments).
+void measure_affine_agreement(const StageTable& t, const PathColumns& p, Measurements& m) {
+  namespace c = columns;
+  const auto k_aff = t.column_or_nan(c::kKAffine), g_aff = t.column_or_nan(c::kGAffine),
+             gd = t.column_or_nan(c::kGDynamic);
+  double worst = kNaN, g_min = kNaN;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (!std::isfinite(p.ks[i])) continue;
+    const double k_ratio = finite_ratio(p.kd[i], k_aff[i]);
+    if (std::isfinite(k_ratio) && !(std::abs(k_ratio - 1.0) <= worst))
+      worst = std::abs(k_ratio - 1.0);
+    const double g_ratio = std::isfinite(p.kd[i]) ? finite_ratio(g_aff[i], gd[i]) : kNaN;
+    if (std::isfinite(g_ratio) && !(g_ratio >= g_min)) g_min = g_ratio;
   }
+  m["k_dynamic_affine_deviation"] = worst;
+  m["g_affine_over_dynamic_min"] = g_min;
+}
+
+// Deviatoric observations at the last segment's peak (paper §5.2, §5.3): E's decline, the gap
+// between static and dynamic, ν's ratio, the crack onset.
+void measure_at_peak(const PathColumns& p, const LastSegment& last_seg, Measurements& m) {
+  const std::vector<std::size_t>& rows = last_seg.rows;
+  const auto &ez = p.ez, &es = p.es, &ed = p.ed, &nus = p.nus, &nud = p.nud;
+  m["e_static_at_peak_over_max"] = kNaN;
+  m["e_dynamic_at_peak_over_max"] = kNaN;
+  m["e_gap_growth"] = kNaN;
+  m["nu_static_over_dynamic_start"] = kNaN;
+  m["nu_static_over_dynamic_at_peak"] = kNaN;
+  m["crack_onset_axial_strain"] = kNaN;
+  m["crack_onset_axial_strain_total"] = kNaN;
+  const double peak_strain = last_seg.peak_strain;
+  if (rows.empty() || !std::isfinite(peak_strain)) return;
+  // Segment strains count from the segment's start.
+  const double origin = last_seg.origin;
+  // The stage nearest the peak among those where `has` holds (probes may skip stages).
+  auto nearest_peak = [&](auto has) -> std::optional<std::size_t> {
+    std::optional<std::size_t> best;
+    for (std::size_t i : rows)
+      if (has(i) && (!best || std::abs(ez[i] - origin - peak_strain) <
+                                  std::abs(ez[*best] - origin - peak_strain)))
+        best = i;
+    return best;
+  };
+  auto all_finite = [&](std::size_t i) {
+    return std::isfinite(es[i]) && std::isfinite(ed[i]) && std::isfinite(nus[i]) &&
+           std::isfinite(nud[i]);
+  };
+  double es_max = -1.0, ed_max = -1.0;
+  for (std::size_t i : rows) {
+    if (std::isfinite(es[i])) es_max = std::max(es_max, es[i]);
+    if (std::isfinite(ed[i])) ed_max = std::max(ed_max, ed[i]);
+  }
+  if (auto i = nearest_peak([&](std::size_t k) { return std::isfinite(es[k]); }); i && es_max > 0)
+    m["e_static_at_peak_over_max"] = es[*i] / es_max;
+  if (auto i = nearest_peak([&](std::size_t k) { return std::isfinite(ed[k]); }); i && ed_max > 0)
+    m["e_dynamic_at_peak_over_max"] = ed[*i] / ed_max;
+  if (auto pk = nearest_peak(all_finite)) {
+    m["nu_static_over_dynamic_at_peak"] = finite_ratio(nus[*pk], nud[*pk]);
+    for (std::size_t i : rows)
+      if (all_finite(i)) {
+        m["e_gap_growth"] = finite_ratio(ed[*pk] - es[*pk], ed[i] - es[i]);
+        m["nu_static_over_dynamic_start"] = finite_ratio(nus[i], nud[i]);
+        break;
+      }
+  }
+  if (const auto onset = last_seg.onset) {
+    m["crack_onset_axial_strain"] = ez[*onset] - origin;
+    m["crack_onset_axial_strain_total"] = ez[*onset];
+  }
+}
+
+}  // namespace
+
+Measurements stress_path_measurements(const StageTable& t, const nlohmann::json& summary) {
+  Measurements m;
+  const PathColumns p = path_columns(t);
+  m["dynamic_stages_rejected"] = p.rejected;
+  measure_hydrostatic(p, m);
+  measure_affine_agreement(t, p, m);
   const nlohmann::json& by_mode = summary["cracks_by_mode"];
   m["cracks_total"] = summary["cracks_total"].get<double>();
   m["cracks_tensile"] = by_mode["tensile"].get<double>();
   m["cracks_compressive"] = by_mode["compressive"].get<double>();
   m["cracks_shear"] = by_mode["shear"].get<double>();
-  const double bonds = summary["specimen"]["bonds"].get<double>();
-  m["bonds"] = bonds;
+  m["bonds"] = summary["specimen"]["bonds"].get<double>();
 
   // Deviatoric observations on the last segment (paper §5.2, §5.3).
   const nlohmann::json& last = summary["segments"].back();
@@ -261,55 +334,8 @@ Measurements stress_path_measurements(const StageTable& t, const nlohmann::json&
   m["E50_GPa"] = value("E50_GPa");
   m["nu50"] = value("nu50");
   const LastSegment last_seg = last_segment(t, summary);
-  const std::vector<std::size_t>& rows = last_seg.rows;
-  m["e_static_at_peak_over_max"] = kNaN;
-  m["e_dynamic_at_peak_over_max"] = kNaN;
-  m["e_gap_growth"] = kNaN;
-  m["nu_static_over_dynamic_start"] = kNaN;
-  m["nu_static_over_dynamic_at_peak"] = kNaN;
-  m["crack_onset_axial_strain"] = kNaN;
-  m["crack_onset_axial_strain_total"] = kNaN;
-  const double peak_strain = last_seg.peak_strain;
-  if (!rows.empty() && std::isfinite(peak_strain)) {
-    // Segment strains count from the segment's start.
-    const double origin = last_seg.origin;
-    // The stage nearest the peak among those where `has` holds (probes may skip stages).
-    auto nearest_peak = [&](auto has) -> std::optional<std::size_t> {
-      std::optional<std::size_t> best;
-      for (std::size_t i : rows)
-        if (has(i) && (!best || std::abs(ez[i] - origin - peak_strain) <
-                                    std::abs(ez[*best] - origin - peak_strain)))
-          best = i;
-      return best;
-    };
-    auto all_finite = [&](std::size_t i) {
-      return std::isfinite(es[i]) && std::isfinite(ed[i]) && std::isfinite(nus[i]) &&
-             std::isfinite(nud[i]);
-    };
-    double es_max = -1.0, ed_max = -1.0;
-    for (std::size_t i : rows) {
-      if (std::isfinite(es[i])) es_max = std::max(es_max, es[i]);
-      if (std::isfinite(ed[i])) ed_max = std::max(ed_max, ed[i]);
-    }
-    if (auto i = nearest_peak([&](std::size_t k) { return std::isfinite(es[k]); }); i && es_max > 0)
-      m["e_static_at_peak_over_max"] = es[*i] / es_max;
-    if (auto i = nearest_peak([&](std::size_t k) { return std::isfinite(ed[k]); }); i && ed_max > 0)
-      m["e_dynamic_at_peak_over_max"] = ed[*i] / ed_max;
-    if (auto p = nearest_peak(all_finite)) {
-      m["nu_static_over_dynamic_at_peak"] = finite_ratio(nus[*p], nud[*p]);
-      for (std::size_t i : rows)
-        if (all_finite(i)) {
-          m["e_gap_growth"] = finite_ratio(ed[*p] - es[*p], ed[i] - es[i]);
-          m["nu_static_over_dynamic_start"] = finite_ratio(nus[i], nud[i]);
-          break;
-        }
-    }
-    if (const auto onset = last_seg.onset) {
-      m["crack_onset_axial_strain"] = ez[*onset] - origin;
-      m["crack_onset_axial_strain_total"] = ez[*onset];
-    }
-  }
-  measure_uniaxial_and_cycles(t, rows, m);
+  measure_at_peak(p, last_seg, m);
+  measure_uniaxial_and_cycles(t, last_seg.rows, m);
   for (const auto& [name, value] : observation_measurements(t, last_seg)) m[name] = value;
   m["probe_seconds_mean"] = summary["probes"]["count"].get<int>() > 0
                                 ? summary["probes"]["wall_seconds_mean"].get<double>()

@@ -297,122 +297,102 @@ int available_cores() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
-  namespace fs = std::filesystem;
-  const Suite suite =
-      expand_seed_ensembles(base_suite, options.seeds > 0 ? options.seeds : base_suite.seeds);
-  const int cores = options.threads > 0 ? options.threads : available_cores();
-  const int workers = std::clamp(int(suite.cases.size()), 1, cores);
-  const int threads_per_case = std::max(1, cores / workers);
-  fs::create_directories(options.out_dir);
-  Progress progress(options.terminal);
-  const auto suite_start = std::chrono::steady_clock::now();
-  const std::string started = utc_now();
+namespace {
 
-  SuiteResult result;
-  result.cases.resize(suite.cases.size());
-  // Warm-up: shared inputs (a specimen several cases use) made once, with every core. A failure
-  // here is not reported: the case's own run meets it again and reports it.
-  for (const SuiteCase& sc : suite.cases) {
-    if (!sc.warms_up) continue;
-    const fs::path dir = options.out_dir / sc.name;
-    fs::create_directories(dir);
-    CaseContext ctx{dir, cores, sc.seed, &progress, sc.name, true};
-    try {
-      progress.update(sc.name, "preparing");
-      sc.run(ctx);
-    } catch (const std::exception&) {
-    }
+// A case completed earlier with the same configuration hash (case.json): its measurements, and
+// no second run. False when there is none or its record is unreadable (the case runs again).
+bool resume_completed_case(const std::filesystem::path& record, const std::string& hash,
+                           CaseResult& r) {
+  if (!std::filesystem::exists(record)) return false;
+  try {
+    std::ifstream in(record);
+    const auto j = nlohmann::json::parse(in);
+    if (j.at("status") != "completed" || j.at("hash") != hash) return false;
+    for (const auto& [k, v] : j.at("measurements").items())
+      r.measurements[k] = v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+    r.completed = r.resumed = true;
+    r.seconds = j.value("seconds", 0.0);
+    return true;
+  } catch (const std::exception&) {
+    return false;
   }
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < suite.cases.size(); i = next++) {
-      const SuiteCase& sc = suite.cases[i];
-      CaseResult& r = result.cases[i];
-      r.name = sc.name;
-      const fs::path dir = options.out_dir / sc.name;
-      const fs::path record = dir / "case.json";
-      const std::string hash = hex(fnv1a(suite.name + "|" + sc.config_text));
-      // Resume: a case completed earlier with the same configuration is not run again.
-      if (options.resume && fs::exists(record)) {
-        try {
-          std::ifstream in(record);
-          const auto j = nlohmann::json::parse(in);
-          if (j.at("status") == "completed" && j.at("hash") == hash) {
-            for (const auto& [k, v] : j.at("measurements").items()) {
-              r.measurements[k] =
-                  v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
-            }
-            r.completed = r.resumed = true;
-            r.seconds = j.value("seconds", 0.0);
-            progress.line(fmt::format("[{}] completed earlier, resumed", sc.name));
-            continue;
-          }
-        } catch (const std::exception&) {
-          // An unreadable record means the case runs again.
-        }
-      }
-      fs::create_directories(dir);
-      CaseContext ctx{dir,
-                      threads_per_case,
-                      sc.seed,
-                      &progress,
-                      sc.name,
-                      false,
-                      options.resume,
-                      fmt::format("{}-seed{}", hash, sc.seed),
-                      options.stop_after_stage};
-      const auto start = std::chrono::steady_clock::now();
-      bool interrupted = false;
-      try {
-        progress.update(sc.name, "running");
-        r.measurements = sc.run(ctx);
-        r.completed = true;
-      } catch (const CaseSkipped& e) {  // cannot run here (a peer not installed): no checks
-        r.error = e.what();
-        r.skipped = true;
-        progress.line(fmt::format("[{}] {}", sc.name, r.error));
-      } catch (const CaseInterrupted& e) {  // SuiteOptions::stop_after_stage: not a failure
-        r.error = e.what();
-        interrupted = true;
-        progress.line(fmt::format("[{}] {}", sc.name, r.error));
-      } catch (const std::exception& e) {
-        r.error = e.what();
-        progress.line(fmt::format("[{}] FAILED: {}", sc.name, r.error));
-      }
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      nlohmann::json m = nlohmann::json::object();
-      for (const auto& [k, v] : r.measurements)
-        m[k] = std::isfinite(v) ? nlohmann::json(v) : nullptr;
-      write_file_atomically(record, nlohmann::json{{"case", sc.name},
-                                                   {"kind", sc.kind},
-                                                   {"seed", sc.seed},
-                                                   {"hash", hash},
-                                                   {"status", r.completed   ? "completed"
-                                                              : r.skipped   ? "skipped"
-                                                              : interrupted ? "interrupted"
-                                                                            : "failed"},
-                                                   {"error", r.error},
-                                                   {"seconds", r.seconds},
-                                                   {"threads", threads_per_case},
-                                                   {"measurements", m}}
-                                            .dump(2) +
-                                        "\n");
-      if (r.completed) {
-        progress.line(fmt::format("[{}] done in {:.1f} s", sc.name, r.seconds));
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  progress.finish();
+}
 
-  // Checks, in suite order; a case that did not complete fails its checks (measured = NaN).
+// DIR/case.json: the case's status, measurements and cost.
+void write_case_record(const std::filesystem::path& record, const SuiteCase& sc,
+                       const CaseResult& r, const std::string& hash, bool interrupted,
+                       int threads) {
+  nlohmann::json m = nlohmann::json::object();
+  for (const auto& [k, v] : r.measurements) m[k] = std::isfinite(v) ? nlohmann::json(v) : nullptr;
+  const char* status = r.completed   ? "completed"
+                       : r.skipped   ? "skipped"
+                       : interrupted ? "interrupted"
+                                     : "failed";
+  write_file_atomically(record, nlohmann::json{{"case", sc.name},
+                                               {"kind", sc.kind},
+                                               {"seed", sc.seed},
+                                               {"hash", hash},
+                                               {"status", status},
+                                               {"error", r.error},
+                                               {"seconds", r.seconds},
+                                               {"threads", threads},
+                                               {"measurements", m}}
+                                        .dump(2) +
+                                    "\n");
+}
+
+// Runs one case of the suite into DIR/<case>/ (or takes its earlier result with resume).
+void run_suite_case(const Suite& suite, const SuiteCase& sc, const SuiteOptions& options,
+                    int threads, Progress& progress, CaseResult& r) {
+  namespace fs = std::filesystem;
+  r.name = sc.name;
+  const fs::path dir = options.out_dir / sc.name;
+  const fs::path record = dir / "case.json";
+  const std::string hash = hex(fnv1a(suite.name + "|" + sc.config_text));
+  if (options.resume && resume_completed_case(record, hash, r)) {
+    progress.line(fmt::format("[{}] completed earlier, resumed", sc.name));
+    return;
+  }
+  fs::create_directories(dir);
+  CaseContext ctx{dir,
+                  threads,
+                  sc.seed,
+                  &progress,
+                  sc.name,
+                  false,
+                  options.resume,
+                  fmt::format("{}-seed{}", hash, sc.seed),
+                  options.stop_after_stage};
+  const auto start = std::chrono::steady_clock::now();
+  bool interrupted = false;
+  try {
+    progress.update(sc.name, "running");
+    r.measurements = sc.run(ctx);
+    r.completed = true;
+  } catch (const CaseSkipped& e) {  // cannot run here (a peer not installed): no checks
+    r.error = e.what();
+    r.skipped = true;
+    progress.line(fmt::format("[{}] {}", sc.name, r.error));
+  } catch (const CaseInterrupted& e) {  // SuiteOptions::stop_after_stage: not a failure
+    r.error = e.what();
+    interrupted = true;
+    progress.line(fmt::format("[{}] {}", sc.name, r.error));
+  } catch (const std::exception& e) {
+    r.error = e.what();
+    progress.line(fmt::format("[{}] FAILED: {}", sc.name, r.error));
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_case_record(record, sc, r, hash, interrupted, threads);
+  if (r.completed) progress.line(fmt::format("[{}] done in {:.1f} s", sc.name, r.seconds));
+}
+
+// The checks of every case, in suite order; a case that did not complete fails its checks
+// (measured = NaN). Skipped cases have none.
+std::vector<Check> case_checks(const Suite& suite, const std::vector<CaseResult>& results) {
+  std::vector<Check> checks;
   for (std::size_t i = 0; i < suite.cases.size(); ++i) {
     const SuiteCase& sc = suite.cases[i];
-    const CaseResult& r = result.cases[i];
+    const CaseResult& r = results[i];
     if (r.skipped) continue;
     for (const CheckSpec& spec : sc.checks) {
       Check c;
@@ -433,21 +413,15 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
         const std::string note = sc.note(spec.quantity, r.measurements);
         if (!note.empty()) c.detail += " [" + note + "]";
       }
-      result.checks.push_back(c);
+      checks.push_back(c);
     }
   }
-  std::map<std::string, std::string> failed;
-  for (const CaseResult& r : result.cases)
-    if (!r.completed) failed[r.name] = r.error;
-  for (Check& c : evaluate_comparisons(ensemble_comparisons(suite.comparisons, suite),
-                                       options.out_dir, failed))
-    result.checks.push_back(std::move(c));
-  if (suite.seeds > 1) result.checks = decide_on_ensembles(result.checks, suite);
-  write_checks(options.out_dir / "checks.json", result.checks);
-  write_readings_table(options.out_dir / "interpretations.csv", result.checks, suite.readings);
+  return checks;
+}
 
-  const double total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
+// DIR/manifest.json: what ran, where, with what, and how long each case took.
+void write_manifest(const Suite& suite, const SuiteOptions& options, const SuiteResult& result,
+                    int cores, const std::string& started, double total) {
   nlohmann::json cases = nlohmann::json::array();
   for (std::size_t i = 0; i < suite.cases.size(); ++i) {
     cases.push_back({{"name", suite.cases[i].name},
@@ -476,6 +450,64 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
                                        {"cases", cases}}
                                 .dump(2) +
                             "\n");
+}
+
+// Warm-up: shared inputs (a specimen several cases use) made once, with every core. A failure
+// here is not reported: the case's own run meets it again and reports it.
+void warm_up(const Suite& suite, const SuiteOptions& options, int cores, Progress& progress) {
+  for (const SuiteCase& sc : suite.cases) {
+    if (!sc.warms_up) continue;
+    const std::filesystem::path dir = options.out_dir / sc.name;
+    std::filesystem::create_directories(dir);
+    CaseContext ctx{dir, cores, sc.seed, &progress, sc.name, true};
+    try {
+      progress.update(sc.name, "preparing");
+      sc.run(ctx);
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+}  // namespace
+
+SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
+  const Suite suite =
+      expand_seed_ensembles(base_suite, options.seeds > 0 ? options.seeds : base_suite.seeds);
+  const int cores = options.threads > 0 ? options.threads : available_cores();
+  const int workers = std::clamp(int(suite.cases.size()), 1, cores);
+  const int threads_per_case = std::max(1, cores / workers);
+  std::filesystem::create_directories(options.out_dir);
+  Progress progress(options.terminal);
+  const auto suite_start = std::chrono::steady_clock::now();
+  const std::string started = utc_now();
+
+  SuiteResult result;
+  result.cases.resize(suite.cases.size());
+  warm_up(suite, options, cores, progress);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < suite.cases.size(); i = next++)
+      run_suite_case(suite, suite.cases[i], options, threads_per_case, progress, result.cases[i]);
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+
+  result.checks = case_checks(suite, result.cases);
+  std::map<std::string, std::string> failed;
+  for (const CaseResult& r : result.cases)
+    if (!r.completed) failed[r.name] = r.error;
+  for (Check& c : evaluate_comparisons(ensemble_comparisons(suite.comparisons, suite),
+                                       options.out_dir, failed))
+    result.checks.push_back(std::move(c));
+  if (suite.seeds > 1) result.checks = decide_on_ensembles(result.checks, suite);
+  write_checks(options.out_dir / "checks.json", result.checks);
+  write_readings_table(options.out_dir / "interpretations.csv", result.checks, suite.readings);
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();
+  write_manifest(suite, options, result, cores, started, total);
   return result;
 }
 
