@@ -24,6 +24,7 @@ include(GrainwavePython)
 include(GrainwaveTargets)
 include(GrainwaveGitInfo)
 
+add_subdirectory(common)
 add_subdirectory(dem)
 add_subdirectory(analytic)
 add_subdirectory(signal)

@@ -12,11 +12,10 @@
 #include <stdexcept>
 
 #include "analytic/gsl_error_guard.hpp"
+#include "common/nan.hpp"
 
 namespace grainwave::analytic {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);

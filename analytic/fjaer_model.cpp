@@ -13,6 +13,7 @@
 #include "analytic/cvode_integrator.hpp"
 #include "analytic/gsl_error_guard.hpp"
 #include "analytic/table_interpolation.hpp"
+#include "common/nan.hpp"
 
 namespace grainwave::analytic {
 
@@ -117,7 +118,6 @@ FjaerPath FjaerPath::uniaxial_strain(double start, std::vector<double> targets, 
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 enum { kSz, kSx, kEz, kEx };  // state layout
 
 // Memory of one non-elastic term (docs/theory.md §4.4). s_virgin is the level at which virgin

@@ -13,6 +13,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "common/hash.hpp"
 #include "dem/simulation.hpp"
 #include "dem/thread_waiting.hpp"
 
@@ -92,11 +94,8 @@ double cpu_seconds() {
 // builds whose runs are bitwise identical in the motion, even if the contact storage changed
 // (state_hash covers the whole State, contact histories included).
 unsigned long long motion_hash(const grainwave::dem::Simulation& sim) {
-  unsigned long long h = 0xcbf29ce484222325ull;
-  auto add = [&](const Vec3& v) {
-    const auto* b = reinterpret_cast<const unsigned char*>(v.data());
-    for (std::size_t k = 0; k < sizeof(double) * 3; ++k) h = (h ^ b[k]) * 0x100000001b3ull;
-  };
+  std::uint64_t h = grainwave::common::kFnv1aBasis;
+  auto add = [&](const Vec3& v) { h = grainwave::common::fnv1a(h, v.data(), 3 * sizeof(double)); };
   for (int id = 0; id < static_cast<int>(sim.size()); ++id) {
     add(sim.position(id));
     add(sim.velocity(id));

@@ -10,6 +10,7 @@
 
 #include <Eigen/LU>
 
+#include "common/nan.hpp"
 #include "dem/probe.hpp"
 #include "dem/probe_support.hpp"
 #include "dem/strain_gauge.hpp"
@@ -17,7 +18,6 @@
 namespace grainwave::dem {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Voigt index of each shear component: (b, c) of 3 + k is the pair of axes other than k.
 constexpr std::array<std::array<int, 2>, 3> kShearAxes{{{1, 2}, {0, 2}, {0, 1}}};
 // The gauge's least-squares fit needs a few dozen elements to average out non-affine motion.

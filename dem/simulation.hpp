@@ -37,6 +37,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/byte_stream.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/crack_log.hpp"
 #include "dem/law_registry.hpp"
@@ -224,11 +225,9 @@ class SimulationFailure : public std::runtime_error {
   static constexpr std::int32_t kNoPartner = -100;
 };
 
-// A snapshot file or buffer that is corrupt, of another format version, or of another model.
-class SnapshotError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// A snapshot file or buffer that is corrupt, of another format version, or of another model
+// (the error of common/byte_stream.hpp's reader, which every saved state is read with).
+using SnapshotError = common::CorruptData;
 
 // An in-memory snapshot: the same bytes as a snapshot file.
 struct Snapshot {

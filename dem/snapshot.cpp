@@ -11,7 +11,7 @@
 #include <fstream>
 #include <type_traits>
 
-#include "dem/byte_stream.hpp"
+#include "dem/byte_stream_vec3.hpp"
 #include "dem/law_registry.hpp"
 #include "dem/simulation.hpp"
 
@@ -160,7 +160,7 @@ std::uint64_t Model::hash() const {
 
 void Simulation::serialize(std::vector<unsigned char>& out) const {
   const State& st = state_;
-  ByteWriter w(out);
+  common::ByteWriter w(out);
   w.put_vector(st.id);
   w.put_vector(st.index_of);
   w.put_vector(st.position);
@@ -274,7 +274,7 @@ void Simulation::serialize(std::vector<unsigned char>& out) const {
 }
 
 void Simulation::deserialize(const unsigned char* data, std::size_t size) {
-  ByteReader r(data, size);
+  common::ByteReader r(data, size);
   State st;
   r.get_vector(st.id);
   r.get_vector(st.index_of);
@@ -478,7 +478,7 @@ Payload checked_payload(const Snapshot& snapshot) {
     throw SnapshotError("not a grainwave snapshot (bad magic bytes)");
   if (b.size() < header + sizeof(std::uint64_t))
     throw SnapshotError("snapshot is truncated (shorter than its header)");
-  ByteReader r(b.data() + kMagicSize, header - kMagicSize);
+  common::ByteReader r(b.data() + kMagicSize, header - kMagicSize);
   const auto version = r.get<std::uint32_t>();
   const auto model_hash = r.get<std::uint64_t>();
   const auto payload = r.get<std::uint64_t>();
@@ -498,7 +498,7 @@ Payload checked_payload(const Snapshot& snapshot) {
 
 // Skips a law's history array (name, then count + elements) without knowing the model.
 template <class Variant>
-void skip_history(ByteReader& r) {
+void skip_history(common::ByteReader& r) {
   const std::string name = r.get_string();
   Variant law;
   try {
@@ -529,7 +529,7 @@ void Simulation::restore(const Snapshot& snapshot) {
 
 SnapshotSpheres read_snapshot_spheres(const Snapshot& snapshot) {
   const Payload p = checked_payload(snapshot);
-  ByteReader r(p.data, p.size);
+  common::ByteReader r(p.data, p.size);
   const auto id = r.get_vector<std::int32_t>();
   r.get_vector<std::int32_t>();  // index_of
   const auto position = r.get_vector<Vec3>();

@@ -13,13 +13,13 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "common/atomic_file.hpp"
+#include "common/nan.hpp"
 #include "dem/vtu_output.hpp"
 
 namespace grainwave::dem {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void bad_option(const char* name, const std::string& rule, double value) {
   std::ostringstream os;
@@ -383,7 +383,7 @@ void write_strain_slice_vtu(const StrainSlice& slice, const std::filesystem::pat
   os << "<DataArray type=\"Int32\" Name=\"count\" format=\"ascii\">\n";
   for (const StrainCell& c : slice.cells) os << c.count << '\n';
   os << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  write_file_atomically(path, os.str());
+  common::write_file_atomically(path, os.str());
 }
 
 void write_strain_slice_csv(const StrainSlice& slice, const std::filesystem::path& path) {
@@ -404,7 +404,7 @@ void write_strain_slice_csv(const StrainSlice& slice, const std::filesystem::pat
          << csv_number(c.strain(1, 2)) << ',' << csv_number(c.volumetric_strain_finite) << ','
          << csv_number(c.d2min) << '\n';
     }
-  write_file_atomically(path, os.str());
+  common::write_file_atomically(path, os.str());
 }
 
 }  // namespace grainwave::dem

@@ -66,7 +66,7 @@ Eigen::Matrix3d StrainGauge::strain(const Simulation& now) const {
   return -0.5 * (gradient + gradient.transpose());
 }
 
-void StrainGauge::save(ByteWriter& w) const {
+void StrainGauge::save(common::ByteWriter& w) const {
   w.put_size(ids_.size());
   for (std::size_t n = 0; n < ids_.size(); ++n) {
     w.put<std::int32_t>(ids_[n]);
@@ -75,7 +75,7 @@ void StrainGauge::save(ByteWriter& w) const {
   }
 }
 
-StrainGauge StrainGauge::load(ByteReader& r) {
+StrainGauge StrainGauge::load(common::ByteReader& r) {
   StrainGauge g;
   const std::size_t n = r.get_size(4 + sizeof(Vec3) + 8);
   for (std::size_t k = 0; k < n; ++k) {

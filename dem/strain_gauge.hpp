@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include "dem/byte_stream.hpp"
+#include "dem/byte_stream_vec3.hpp"
 #include "dem/simulation.hpp"
 
 namespace grainwave::dem {
@@ -41,9 +41,9 @@ class StrainGauge {
   // The normal components ε_xx, ε_yy, ε_zz: what the record keeps beside the plate strains.
   Vec3 normal_strain(const Simulation& now) const { return strain(now).diagonal(); }
 
-  void save(ByteWriter& w) const;
+  void save(common::ByteWriter& w) const;
   // Throws SnapshotError for corrupt data.
-  static StrainGauge load(ByteReader& r);
+  static StrainGauge load(common::ByteReader& r);
 
  private:
   void finish();  // X̄ and Y⁻¹ from reference_ and weights_

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/byte_stream.hpp"
+#include "dem/byte_stream_vec3.hpp"
 
 namespace grainwave::dem {
 
@@ -455,7 +455,7 @@ namespace {
 // 2: interior strain gauge; 3: energy switch; 4: stall detection
 constexpr std::uint32_t kPathStateVersion = 4;
 
-void put_summary(ByteWriter& w, const SegmentSummary& s) {
+void put_summary(common::ByteWriter& w, const SegmentSummary& s) {
   w.put_string(s.name);
   w.put_size(s.first_sample);
   w.put_size(s.last_sample);
@@ -467,7 +467,7 @@ void put_summary(ByteWriter& w, const SegmentSummary& s) {
   w.put(s.wall_seconds);
 }
 
-SegmentSummary get_summary(ByteReader& r) {
+SegmentSummary get_summary(common::ByteReader& r) {
   SegmentSummary s;
   s.name = r.get_string();
   s.first_sample = r.get<std::uint64_t>();
@@ -481,14 +481,14 @@ SegmentSummary get_summary(ByteReader& r) {
   return s;
 }
 
-void put_reversal(ByteWriter& w, const Reversal& v) {
+void put_reversal(common::ByteWriter& w, const Reversal& v) {
   w.put<std::int32_t>(v.segment);
   w.put_size(v.unload_start);
   w.put_size(v.reload_start);
   w.put_size(v.reload_end);
 }
 
-Reversal get_reversal(ByteReader& r) {
+Reversal get_reversal(common::ByteReader& r) {
   Reversal v;
   v.segment = r.get<std::int32_t>();
   v.unload_start = r.get<std::uint64_t>();
@@ -497,7 +497,7 @@ Reversal get_reversal(ByteReader& r) {
   return v;
 }
 
-Branch get_branch(ByteReader& r) {
+Branch get_branch(common::ByteReader& r) {
   const auto b = r.get<std::uint8_t>();
   if (b > static_cast<std::uint8_t>(Branch::reloading))
     throw SnapshotError("stress path state is corrupt (branch " + std::to_string(b) + ")");
@@ -508,7 +508,7 @@ Branch get_branch(ByteReader& r) {
 
 std::vector<unsigned char> StressPath::save_state() const {
   std::vector<unsigned char> out;
-  ByteWriter w(out);
+  common::ByteWriter w(out);
   w.put(kPathStateVersion);
   w.put_size(segments_.size());
   w.put_size(record_.size());
@@ -552,7 +552,7 @@ std::vector<unsigned char> StressPath::save_state() const {
 }
 
 void StressPath::restore_state(const std::vector<unsigned char>& bytes) {
-  ByteReader r(bytes.data(), bytes.size());
+  common::ByteReader r(bytes.data(), bytes.size());
   auto corrupt = [](const std::string& what) {
     throw SnapshotError("stress path state is corrupt (" + what + ")");
   };

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <variant>
 
+#include "common/atomic_file.hpp"
 #include "dem/simulation.hpp"
 #include "dem/vtu_writer.hpp"
 #if defined(GRAINWAVE_WITH_LI_FJAER)
@@ -159,7 +160,7 @@ void write_pvd(const std::filesystem::path& pvd_file, const std::vector<PvdEntry
     os << "<DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\"" << e.file
        << "\"/>\n";
   os << "</Collection>\n</VTKFile>\n";
-  write_file_atomically(pvd_file, os.str());
+  common::write_file_atomically(pvd_file, os.str());
 }
 
 PvdSeries::PvdSeries(std::filesystem::path pvd_file) : file_(std::move(pvd_file)) {}

@@ -17,8 +17,6 @@
 #include <utility>
 #include <vector>
 
-#include "dem/atomic_file.hpp"
-
 namespace grainwave::dem {
 
 // The `state` cell data of the contact network.

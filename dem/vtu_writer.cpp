@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "dem/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace grainwave::dem {
 
@@ -213,7 +213,7 @@ std::string VtuWriter::text() const {
 }
 
 void VtuWriter::write(const std::filesystem::path& file) const {
-  write_file_atomically(file, text());
+  common::write_file_atomically(file, text());
 }
 
 }  // namespace grainwave::dem

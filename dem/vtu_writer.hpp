@@ -49,7 +49,7 @@ class VtuWriter {
 
   // The whole .vtu document.
   std::string text() const;
-  // Writes it atomically (dem/atomic_file.hpp); throws std::runtime_error naming the file.
+  // Writes it atomically (common/atomic_file.hpp); throws std::runtime_error naming the file.
   void write(const std::filesystem::path& file) const;
 
  private:

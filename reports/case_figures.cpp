@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "analytic/fits.hpp"
+#include "common/nan.hpp"
 #include "reports/figure.hpp"
 #include "reports/results_report.hpp"
 #include "signal/trace_csv.hpp"
@@ -24,8 +25,6 @@ namespace fs = std::filesystem;
 namespace col = verification::columns;
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The path types of verification/case_file.cpp a figure is drawn for.
 constexpr const char* kHydrostatic = "hydrostatic";

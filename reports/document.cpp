@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace grainwave::reports {
 namespace {
@@ -193,8 +193,8 @@ std::string to_html(const Document& doc) {
 }
 
 void write_report(const Document& doc, const std::filesystem::path& dir) {
-  verification::write_file_atomically(dir / "index.html", to_html(doc));
-  verification::write_file_atomically(dir / "report.md", to_markdown(doc, dir));
+  common::write_file_atomically(dir / "index.html", to_html(doc));
+  common::write_file_atomically(dir / "report.md", to_markdown(doc, dir));
 }
 
 }  // namespace grainwave::reports

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/atomic_file.hpp"
 #include "reports/dependencies.hpp"
-#include "verification/atomic_file.hpp"
 #include "verification/program.hpp"
 
 namespace grainwave::reports {
@@ -145,8 +145,8 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
   }
   gp += "\n";
 
-  verification::write_file_atomically(out.csv, csv);
-  verification::write_file_atomically(out.script, gp);
+  common::write_file_atomically(out.csv, csv);
+  common::write_file_atomically(out.script, gp);
 
   // gnuplot runs in the figure folder so the script's relative paths work when re-run by hand.
   const ProgramOutput run = run_program({gnuplot_path(), out.script.filename().string()}, dir);

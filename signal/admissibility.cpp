@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/nan.hpp"
 #include "signal/spectra.hpp"
 
 namespace grainwave::signal {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 constexpr std::pair<Reason, const char*> kReasonNames[] = {
     {kNoPick, "no_pick"},

@@ -6,13 +6,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/nan.hpp"
 #include "signal/fft.hpp"
 #include "signal/spectra.hpp"
 
 namespace grainwave::signal {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void require_positive_dt(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) {

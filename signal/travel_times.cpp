@@ -4,12 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "common/nan.hpp"
 #include "signal/admissibility.hpp"
 
 namespace grainwave::signal {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Pick single_trace_pick(Method method, std::span<const double> x, double dt,
                        const PickOptions& options) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "common/hash.hpp"
 #include "verification/elastic_control.hpp"
 #include "verification/law_parameters.hpp"
 
@@ -349,15 +350,6 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
   s.reject_unknown_keys();
 }
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 // Everything that makes a generated specimen, with the generator's version (dem/genesis.hpp).
 std::string describe_genesis(const dem::GenesisParams& g) {
   return dem::genesis_description(g);
@@ -548,7 +540,7 @@ CaseSpec read_case(const ConfigSection& root, CaseUse use) {
     // The file itself is hashed by the cache when it is read; here its name.
     c.specimen_description = "import " + c.import_file;
   }
-  c.specimen_hash = fnv1a(c.specimen_description);
+  c.specimen_hash = common::fnv1a(common::kStoredHashBasis, c.specimen_description);
   return c;
 }
 

@@ -15,12 +15,13 @@
 #include <type_traits>
 #include <variant>
 
-#include "dem/byte_stream.hpp"
+#include "common/atomic_file.hpp"
+#include "common/hash.hpp"
+#include "dem/byte_stream_vec3.hpp"
 #include "dem/elastic_stiffness.hpp"
 #include "dem/probe.hpp"
 #include "dem/strain_field.hpp"
 #include "verification/affine_contacts.hpp"
-#include "verification/atomic_file.hpp"
 #include "verification/moduli.hpp"
 #include "verification/paraview_output.hpp"
 #include "verification/results.hpp"
@@ -190,7 +191,7 @@ void write_picks(const std::vector<StageRow>& rows, const std::filesystem::path&
                        number(p.velocity), number(p.travel_time), number(p.quality),
                        p.reasons == 0 ? 1 : 0, signal::reason_text(p.reasons));
     }
-  write_file_atomically(file, s);
+  common::write_file_atomically(file, s);
 }
 
 // A probe's stages.csv cells that do not depend on K_static, in column order after
@@ -332,7 +333,7 @@ auto moduli_scalars(Moduli& m) {
                     &m.shear, &m.young, &m.poisson,           &m.oedometric};
 }
 
-void put_row(dem::ByteWriter& w, const StageRow& r) {
+void put_row(common::ByteWriter& w, const StageRow& r) {
   w.put<std::int32_t>(r.event.stage);
   w.put<std::int32_t>(r.event.segment);
   w.put_size(r.event.sample);
@@ -364,7 +365,7 @@ void put_row(dem::ByteWriter& w, const StageRow& r) {
   }
 }
 
-StageRow get_row(dem::ByteReader& r) {
+StageRow get_row(common::ByteReader& r) {
   StageRow row;
   row.event.stage = r.get<std::int32_t>();
   row.event.segment = r.get<std::int32_t>();
@@ -411,7 +412,7 @@ std::vector<unsigned char> encode_checkpoint(const CheckpointIdentity& id, const
                                              const dem::Snapshot& snapshot) {
   std::vector<unsigned char> out;
   out.reserve(snapshot.bytes.size() + path_state.size() + 4096);
-  dem::ByteWriter w(out);
+  common::ByteWriter w(out);
   for (std::size_t i = 0; i < kCheckpointMagicSize; ++i) w.put(kCheckpointMagic[i]);
   w.put(kCheckpointVersion);
   w.put_string(id.config_key);
@@ -438,7 +439,7 @@ std::vector<unsigned char> encode_checkpoint(const CheckpointIdentity& id, const
   for (const StageRow& row : run.rows) put_row(w, row);
   w.put_bytes(path_state);
   w.put_bytes(snapshot.bytes);
-  w.put(dem::fnv1a_bytes(out.data(), out.size()));
+  w.put(common::fnv1a(common::kStoredHashBasis, out.data(), out.size()));
   return out;
 }
 
@@ -450,9 +451,9 @@ Checkpoint decode_checkpoint(const std::vector<unsigned char>& bytes) {
   const std::size_t body = bytes.size() - sizeof(std::uint64_t);
   std::uint64_t checksum;
   std::memcpy(&checksum, bytes.data() + body, sizeof checksum);
-  if (checksum != dem::fnv1a_bytes(bytes.data(), body))
+  if (checksum != common::fnv1a(common::kStoredHashBasis, bytes.data(), body))
     throw dem::SnapshotError("checksum mismatch: the file is truncated or corrupt");
-  dem::ByteReader r(bytes.data() + kCheckpointMagicSize, body - kCheckpointMagicSize);
+  common::ByteReader r(bytes.data() + kCheckpointMagicSize, body - kCheckpointMagicSize);
   const auto version = r.get<std::uint32_t>();
   if (version != kCheckpointVersion)
     throw dem::SnapshotError(fmt::format("checkpoint format version {}; this build reads {}",
@@ -506,7 +507,7 @@ std::string identity_mismatch(const CheckpointIdentity& found, const CheckpointI
 
 std::uint64_t file_checksum(const std::filesystem::path& file) {
   const std::vector<unsigned char> bytes = read_bytes(file);
-  return dem::fnv1a_bytes(bytes.data(), bytes.size());
+  return common::fnv1a(common::kStoredHashBasis, bytes.data(), bytes.size());
 }
 
 // What a resume would lack: the first output of the earlier sessions that is gone or changed.
@@ -837,7 +838,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
       run.total_seconds = total_seconds();
       const std::vector<unsigned char> bytes =
           encode_checkpoint(identity, run, path.save_state(), s.snapshot());
-      write_file_atomically(
+      common::write_file_atomically(
           checkpoint, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
       const double write_seconds = seconds_since(write_started);
       run.checkpoint_seconds += write_seconds;
@@ -1167,7 +1168,7 @@ nlohmann::json run_case(const CaseSpec& spec, const RunOptions& options) {
                       {"bytes", fs::file_size(options.out / name)},
                       {"fnv1a", fmt::format("{:016x}", sum)}});
   summary["outputs"] = listed;
-  write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  common::write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
   if (failure) throw *failure;
   // Completed: the results are all written, the checkpoint is no longer needed.
   if (checkpoints) {

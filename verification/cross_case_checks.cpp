@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "analytic/fjaer_model.hpp"
+#include "common/nan.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
@@ -18,7 +19,6 @@ namespace grainwave::verification {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMPa = 1e6, kGPa = 1e9;
 
 // The stage columns a ratio_at_equal comparison may name.

@@ -8,7 +8,8 @@
 
 #include <fmt/core.h>
 
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
+#include "common/nan.hpp"
 #include "verification/moduli.hpp"
 #include "verification/results.hpp"
 #include "verification/stage_columns.hpp"
@@ -16,7 +17,6 @@
 namespace grainwave::verification {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const char* kAxisNames[] = {"x", "y", "z"};
 
 double raw_velocity_of(const PulseMeasurement* p, signal::Method method) {
@@ -262,7 +262,7 @@ std::vector<std::filesystem::path> write_traces(const DynamicMeasurement& m,
     const std::string name = stage + "_" + (tr.direction.is_p() ? "P" : "S") + "_" +
                              kAxisNames[tr.direction.axis] + kAxisNames[tr.direction.polarization] +
                              ".csv";
-    write_file_atomically(
+    common::write_file_atomically(
         folder / name, trace_header_text(m.pulses.at(i), tr, m, stage, stresses) + table.to_csv());
     files.push_back(folder / name);
   }

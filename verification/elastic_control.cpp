@@ -6,6 +6,7 @@
 #include <map>
 #include <variant>
 
+#include "common/nan.hpp"
 #include "verification/config.hpp"
 #include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
@@ -13,7 +14,6 @@
 namespace grainwave::verification {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kUnloadingGapClosed = "unloading_gap_closed";
 
 // A static modulus and the dynamic one it is compared with (the paper's pairs).

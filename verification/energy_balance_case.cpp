@@ -41,6 +41,7 @@
 #include <limits>
 #include <variant>
 
+#include "common/nan.hpp"
 #include "dem/law_registry.hpp"
 #include "dem/stress_path.hpp"
 #include "verification/case_file.hpp"
@@ -51,8 +52,6 @@
 namespace grainwave::verification {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 template <class Variant>
 bool has_elastic_energy(const Variant& law) {

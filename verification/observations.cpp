@@ -10,13 +10,12 @@
 #include <span>
 
 #include "analytic/fits.hpp"
+#include "common/nan.hpp"
 #include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The rows of one segment, in order.
 std::vector<std::size_t> rows_of_segment(const StageTable& t, double segment) {

@@ -29,6 +29,7 @@
 #include <variant>
 
 #include "analytic/effective_medium.hpp"
+#include "common/nan.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -42,7 +43,6 @@ namespace grainwave::verification {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kLabExponent = 0.25;  // Vp ∝ σ^{1/4}: dry sands and weak sandstones (§3.7)
 
 struct PackTheory {

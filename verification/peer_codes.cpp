@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "verification/program.hpp"
 
 namespace grainwave::verification {
@@ -206,7 +206,8 @@ void write_inputs(Peer peer, const PeerSetup& s, const std::filesystem::path& di
   write_exported_specimen(s.start,
                           peer == Peer::lammps ? ExportFormat::lammps : ExportFormat::liggghts,
                           dir / "specimen.data");
-  write_file_atomically(dir / "in.peer", peer == Peer::lammps ? kLammpsInput : kLiggghtsInput);
+  common::write_file_atomically(dir / "in.peer",
+                                peer == Peer::lammps ? kLammpsInput : kLiggghtsInput);
   if (peer != Peer::liggghts) return;
   const AxisBox& box = s.start.spheres.box;
   double r_max = 0.0;
@@ -214,8 +215,8 @@ void write_inputs(Peer peer, const PeerSetup& s, const std::filesystem::path& di
   const char* names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
   for (int w = 0; w < 6; ++w) {
     const double at = w % 2 == 0 ? box.lo[w / 2] : box.hi[w / 2];
-    write_file_atomically(dir / (std::string(names[w]) + ".stl"),
-                          plate_stl(w / 2, at, box, 2.0 * r_max));
+    common::write_file_atomically(dir / (std::string(names[w]) + ".stl"),
+                                  plate_stl(w / 2, at, box, 2.0 * r_max));
   }
 }
 
@@ -254,7 +255,7 @@ PeerRun run_peer(Peer peer, const PeerSetup& setup, const std::filesystem::path&
   const ProgramOutput out = run_program(argv, dir);
   PeerRun run;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  write_file_atomically(dir / "screen.peer", out.text);
+  common::write_file_atomically(dir / "screen.peer", out.text);
   const std::string tail =
       out.text.size() > 2000 ? out.text.substr(out.text.size() - 2000) : out.text;
   if (out.status != 0)

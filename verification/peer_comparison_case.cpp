@@ -30,8 +30,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/atomic_file.hpp"
 #include "dem/strain_field.hpp"
-#include "verification/atomic_file.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -184,7 +184,7 @@ Measurements compare(const PeerCase& c, const PeerSetup& s, const PeerRun& gw, c
         fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", c.strain_rate * t,
                     g[0] / 1e6, g[1] / 1e6, g[2] / 1e6, p[0] / 1e6, p[1] / 1e6, p[2] / 1e6);
   }
-  write_file_atomically(dir / "curves.csv", csv);
+  common::write_file_atomically(dir / "curves.csv", csv);
   const EndState ge = end_state(s, gw), pe = end_state(s, peer);
   return {{"stress_difference_axial", axial},
           {"stress_difference_lateral", lateral},

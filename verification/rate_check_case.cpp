@@ -36,6 +36,7 @@
 #include <limits>
 #include <optional>
 
+#include "common/nan.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -46,8 +47,6 @@
 namespace grainwave::verification {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct RateCheckSpec {
   CaseSpec spec;

@@ -10,7 +10,7 @@
 #include <map>
 #include <set>
 
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace grainwave::verification {
 namespace {
@@ -172,7 +172,7 @@ void write_readings_table(const std::filesystem::path& file, const std::vector<C
     }
     text += "\n";
   }
-  write_file_atomically(file, text);
+  common::write_file_atomically(file, text);
 }
 
 }  // namespace grainwave::verification

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace grainwave::verification {
 namespace {
@@ -196,7 +196,7 @@ void write_checks(const std::filesystem::path& file, const std::vector<Check>& c
   nlohmann::json all = nlohmann::json::array();
   for (const Check& c : checks) all.push_back(to_json(c));
   const nlohmann::json doc{{"schema_version", kResultsSchemaVersion}, {"checks", all}};
-  write_file_atomically(file, doc.dump(2) + "\n");
+  common::write_file_atomically(file, doc.dump(2) + "\n");
 }
 
 std::string summary_problem(const nlohmann::json& summary) {
@@ -377,7 +377,7 @@ StageTable StageTable::read(const std::filesystem::path& file) {
 }
 
 void StageTable::write(const std::filesystem::path& file) const {
-  write_file_atomically(file, to_csv());
+  common::write_file_atomically(file, to_csv());
 }
 
 }  // namespace grainwave::verification

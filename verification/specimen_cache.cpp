@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "dem/byte_stream.hpp"
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
+#include "common/hash.hpp"
 #include "verification/sphere_file.hpp"
 
 namespace grainwave::verification {
@@ -30,8 +30,7 @@ dem::Vec3 vec(const nlohmann::json& j) {
 std::string checksum(const std::string& text) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx",
-                static_cast<unsigned long long>(dem::fnv1a_bytes(
-                    reinterpret_cast<const unsigned char*>(text.data()), text.size())));
+                static_cast<unsigned long long>(common::fnv1a(common::kStoredHashBasis, text)));
   return buf;
 }
 
@@ -78,8 +77,8 @@ void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t has
                       {"size_m", vec(st.size)},
                       {"spheres_fnv1a", checksum(spheres.str())}};
   // Spheres first: an entry counts as present only once its genesis.json exists.
-  write_file_atomically(dir / "specimen.txt", spheres.str());
-  write_file_atomically(dir / "genesis.json", j.dump(2) + "\n");
+  common::write_file_atomically(dir / "specimen.txt", spheres.str());
+  common::write_file_atomically(dir / "genesis.json", j.dump(2) + "\n");
 }
 
 std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& cache,

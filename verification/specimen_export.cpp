@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/results.hpp"
 
@@ -162,7 +162,7 @@ std::vector<std::filesystem::path> write_exported_specimen(const ExportedSpecime
   if (format == ExportFormat::xyzr)
     write_sphere_file(file.string(), specimen.spheres, specimen.density);
   else
-    write_file_atomically(file, lammps_data(specimen, format == ExportFormat::lammps));
+    common::write_file_atomically(file, lammps_data(specimen, format == ExportFormat::lammps));
   return {file};
 }
 

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <utility>
 
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace grainwave::verification {
 namespace {
@@ -270,7 +270,7 @@ void write_sphere_file(const std::string& path, const SphereSet& set, double den
       os << ' ' << set.spin[i][0] << ' ' << set.spin[i][1] << ' ' << set.spin[i][2];
     os << '\n';
   }
-  write_file_atomically(path, os.str());
+  common::write_file_atomically(path, os.str());
 }
 
 }  // namespace grainwave::verification

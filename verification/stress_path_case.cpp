@@ -61,6 +61,7 @@
 #include <vector>
 
 #include "analytic/fits.hpp"
+#include "common/nan.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -74,8 +75,6 @@
 namespace grainwave::verification {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Stages of the last segment of a uniaxial-strain path (eq 21 vs eq 20, the σ_h–σ_z path) and of
 // unload–reload cycles anywhere on the path.

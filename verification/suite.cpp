@@ -19,8 +19,9 @@
 #include <sstream>
 #include <thread>
 
+#include "common/atomic_file.hpp"
+#include "common/hash.hpp"
 #include "dem/batch_kernels.hpp"
-#include "verification/atomic_file.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -43,12 +44,6 @@ std::string cpu_model() {
     return colon == std::string::npos ? "" : line.substr(line.find_first_not_of(' ', colon + 1));
   }
   return "";
-}
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
 }
 
 std::string hex(std::uint64_t v) {
@@ -332,7 +327,8 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
       r.name = sc.name;
       const fs::path dir = options.out_dir / sc.name;
       const fs::path record = dir / "case.json";
-      const std::string hash = hex(fnv1a(suite.name + "|" + sc.config_text));
+      const std::string hash =
+          hex(common::fnv1a(common::kStoredHashBasis, suite.name + "|" + sc.config_text));
       // Resume: a case completed earlier with the same configuration is not run again.
       if (options.resume && fs::exists(record)) {
         try {
@@ -384,20 +380,20 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
       nlohmann::json m = nlohmann::json::object();
       for (const auto& [k, v] : r.measurements)
         m[k] = std::isfinite(v) ? nlohmann::json(v) : nullptr;
-      write_file_atomically(record, nlohmann::json{{"case", sc.name},
-                                                   {"kind", sc.kind},
-                                                   {"seed", sc.seed},
-                                                   {"hash", hash},
-                                                   {"status", r.completed   ? "completed"
-                                                              : r.skipped   ? "skipped"
-                                                              : interrupted ? "interrupted"
-                                                                            : "failed"},
-                                                   {"error", r.error},
-                                                   {"seconds", r.seconds},
-                                                   {"threads", threads_per_case},
-                                                   {"measurements", m}}
-                                            .dump(2) +
-                                        "\n");
+      common::write_file_atomically(record, nlohmann::json{{"case", sc.name},
+                                                           {"kind", sc.kind},
+                                                           {"seed", sc.seed},
+                                                           {"hash", hash},
+                                                           {"status", r.completed   ? "completed"
+                                                                      : r.skipped   ? "skipped"
+                                                                      : interrupted ? "interrupted"
+                                                                                    : "failed"},
+                                                           {"error", r.error},
+                                                           {"seconds", r.seconds},
+                                                           {"threads", threads_per_case},
+                                                           {"measurements", m}}
+                                                    .dump(2) +
+                                                "\n");
       if (r.completed) {
         progress.line(fmt::format("[{}] done in {:.1f} s", sc.name, r.seconds));
       }
@@ -459,23 +455,23 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
                      {"resumed", result.cases[i].resumed},
                      {"seconds", result.cases[i].seconds}});
   }
-  write_file_atomically(options.out_dir / "manifest.json",
-                        nlohmann::json{{"schema_version", kResultsSchemaVersion},
-                                       {"suite", suite.name},
-                                       {"description", suite.description},
-                                       {"source", suite.source},
-                                       {"version", GRAINWAVE_VERSION_STRING},
-                                       {"commit", git_commit()},
-                                       {"command_line", options.command_line},
-                                       {"cpu_model", cpu_model()},
-                                       {"threads", cores},
-                                       {"seeds", suite.seeds},
-                                       {"pair_kernels", dem::pair_kernels_in_use()},
-                                       {"started", started},
-                                       {"wall_seconds", total},
-                                       {"cases", cases}}
-                                .dump(2) +
-                            "\n");
+  common::write_file_atomically(options.out_dir / "manifest.json",
+                                nlohmann::json{{"schema_version", kResultsSchemaVersion},
+                                               {"suite", suite.name},
+                                               {"description", suite.description},
+                                               {"source", suite.source},
+                                               {"version", GRAINWAVE_VERSION_STRING},
+                                               {"commit", git_commit()},
+                                               {"command_line", options.command_line},
+                                               {"cpu_model", cpu_model()},
+                                               {"threads", cores},
+                                               {"seeds", suite.seeds},
+                                               {"pair_kernels", dem::pair_kernels_in_use()},
+                                               {"started", started},
+                                               {"wall_seconds", total},
+                                               {"cases", cases}}
+                                        .dump(2) +
+                                    "\n");
   return result;
 }
 

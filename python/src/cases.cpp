@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/byte_stream.hpp"
+#include "common/hash.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/yaml_from_python.hpp"
 #include "verification/case_file.hpp"
@@ -40,9 +40,7 @@ gv::CaseSpec read_spec(const CaseText& c) {
 
 // The checkpoint key of `grainwave run`: the case text's hash.
 std::string config_key(const std::string& text) {
-  return fmt::format(
-      "case-file-{:016x}",
-      dem::fnv1a_bytes(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
+  return fmt::format("case-file-{:016x}", common::fnv1a(common::kStoredHashBasis, text));
 }
 
 // Messages go to the Python callable `log` (None: nowhere), under the GIL that the run itself

@@ -1,5 +1,4 @@
 grainwave_test(FILE test_dependencies.cpp LABELS unit LIBS grainwave::dem)
-grainwave_test(FILE test_atomic_file.cpp LABELS unit LIBS grainwave::dem)
 grainwave_test(FILE test_team_governor.cpp LABELS unit LIBS grainwave::dem)
 grainwave_test(FILE test_li_fjaer_law.cpp LABELS unit LIBS grainwave::dem)
 grainwave_test(FILE test_li_fjaer_failure.cpp LABELS unit LIBS grainwave::dem)

@@ -86,9 +86,9 @@ TEST(StrainGauge, StateRoundTripsBitwise) {
   Simulation sim(p.model, p.positions);
   const StrainGauge gauge(sim, 2e-3);
   std::vector<unsigned char> bytes;
-  ByteWriter w(bytes);
+  grainwave::common::ByteWriter w(bytes);
   gauge.save(w);
-  ByteReader r(bytes.data(), bytes.size());
+  grainwave::common::ByteReader r(bytes.data(), bytes.size());
   const StrainGauge back = StrainGauge::load(r);
   EXPECT_EQ(r.remaining(), 0u);
   EXPECT_EQ(back.size(), gauge.size());
@@ -100,7 +100,7 @@ TEST(StrainGauge, StateRoundTripsBitwise) {
   for (int i = 0; i < 9; ++i) EXPECT_EQ(a.data()[i], b.data()[i]);
   // Truncated data is a SnapshotError.
   bytes.resize(bytes.size() - 5);
-  ByteReader cut(bytes.data(), bytes.size());
+  grainwave::common::ByteReader cut(bytes.data(), bytes.size());
   EXPECT_THROW(StrainGauge::load(cut), SnapshotError);
 }
 

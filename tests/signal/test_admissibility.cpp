@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "common/nan.hpp"
 #include "signal/admissibility.hpp"
 #include "signal/travel_times.hpp"
 #include "signal/wavelets.hpp"
@@ -23,7 +24,7 @@ constexpr std::size_t kSamples = 1024;
 constexpr double kDelay = 200 * kDt;
 constexpr double kDistance = 0.04;  // m: 2000 m/s
 constexpr double kGain = 0.3;       // receiver / source amplitude
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using grainwave::kNaN;
 
 std::vector<double> pulse_at(double onset, double amplitude, std::size_t samples = kSamples) {
   std::vector<double> x =

@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "analytic/fjaer_model.hpp"
+#include "common/nan.hpp"
 #include "tests/verification/suite_test_support.hpp"
 #include "verification/cross_case_checks.hpp"
 #include "verification/stage_columns.hpp"
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using grainwave::kNaN;
 
 std::string stress_path_case(const std::string& name) {
   return "  - name: " + name + R"(

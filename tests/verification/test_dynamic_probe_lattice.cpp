@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "analytic/lattice.hpp"
+#include "common/nan.hpp"
 #include "dem/lattice.hpp"
 #include "dem/probe.hpp"
 #include "signal/fft.hpp"
@@ -29,9 +30,7 @@ namespace gv = grainwave::verification;
 namespace gs = grainwave::signal;
 namespace ga = grainwave::analytic;
 constexpr double kPi = std::numbers::pi;
-double kNaN() {
-  return std::numeric_limits<double>::quiet_NaN();
-}
+using grainwave::kNaN;
 
 // The example lattice of docs/theory.md §7.4 (f): k_n = 1e7 N/m, k_t = 3e6 N/m, R = 0.5 mm,
 // ρ_s = 3310 kg/m³, pre-compressed by an overlap of 1e-4 of the diameter and held by six
@@ -208,7 +207,7 @@ TEST(DynamicProbeLattice, LongWavePVelocityWithinOnePercent) {
   const auto& pulse = m.pulses[0];
   EXPECT_NEAR(pulse.distance, 30 * p.lat.plane_spacing(), 1e-3 * p.lat.plane_spacing());
   const double exact = p.lat.v_longitudinal();
-  print_row(0.1, pulse, exact, kNaN());
+  print_row(0.1, pulse, exact, kNaN);
   const auto* first = pulse.pick(gs::Method::first_peak);
   ASSERT_NE(first, nullptr);
   EXPECT_NEAR(first->velocity / exact, 1.0, 0.01);
@@ -258,7 +257,7 @@ TEST(DynamicProbeLattice, LongWaveSVelocityWithinOnePercent) {
   EXPECT_LT(m.probe.transducers[0].receiver.size(), m.probe.transducers[0].transmitter.size() / 5);
   const double exact = lat.v_transverse();
   EXPECT_NEAR(exact, lat.v_longitudinal() / std::sqrt(2.0), 1e-9 * exact);
-  print_row(0.1, pulse, exact, kNaN());
+  print_row(0.1, pulse, exact, kNaN);
   const auto* first = pulse.pick(gs::Method::first_peak);
   ASSERT_NE(first, nullptr);
   EXPECT_NEAR(first->velocity / exact, 1.0, 0.01);

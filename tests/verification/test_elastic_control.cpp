@@ -6,6 +6,7 @@
 #include <limits>
 #include <variant>
 
+#include "common/nan.hpp"
 #include "verification/config.hpp"
 #include "verification/elastic_control.hpp"
 #include "verification/stage_columns.hpp"
@@ -15,7 +16,7 @@ namespace col = grainwave::verification::columns;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using grainwave::kNaN;
 
 // Stages with K (all-stress) rows in segment 0 and E, ν rows in segment 1.
 gv::StageTable stages(double k_static, double e_static, double nu_static) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 
+#include "common/nan.hpp"
 #include "verification/cross_case_checks.hpp"
 #include "verification/elastic_control.hpp"
 #include "verification/observations.hpp"
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using grainwave::kNaN;
 
 const std::vector<std::string> kColumns{
     "segment",     c::kSigmaX,           c::kSigmaY,       c::kSigmaZ,     c::kEpsZ,

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/nan.hpp"
 #include "verification/results.hpp"
 #include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
@@ -17,7 +18,7 @@ namespace c = grainwave::verification::columns;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using grainwave::kNaN;
 
 // Segment 0: hydrostatic at σ_m = 1, 2, 3 MPa; segment 1: triaxial, peak 0.004 into the segment
 // (which starts at ε_z = 0.003), probes at every other stage.

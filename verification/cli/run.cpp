@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "dem/byte_stream.hpp"
+#include "common/hash.hpp"
 #include "dem/simulation.hpp"
 #include "reports/results_report.hpp"
 #include "verification/case_file.hpp"
@@ -122,9 +122,8 @@ const Registration kRun{
           std::ifstream in(o->file, std::ios::binary);
           const std::string text{std::istreambuf_iterator<char>(in),
                                  std::istreambuf_iterator<char>()};
-          options.config_key = fmt::format(
-              "case-file-{:016x}",
-              dem::fnv1a_bytes(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
+          options.config_key =
+              fmt::format("case-file-{:016x}", common::fnv1a(common::kStoredHashBasis, text));
         }
         if (!o->quiet) options.log = [](const std::string& m) { fmt::print(stderr, "  {}\n", m); };
         options.announce = [](const std::string& m) { fmt::print(stderr, "run: {}\n", m); };

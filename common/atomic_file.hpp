@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <string_view>
 
-namespace grainwave::dem {
+namespace grainwave::common {
 
 // Writes `content` to `path` atomically, creating parent folders. Throws std::runtime_error
 // naming the path on failure (the temporary file is removed).
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
-}  // namespace grainwave::dem
+}  // namespace grainwave::common

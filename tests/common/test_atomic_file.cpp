@@ -1,4 +1,4 @@
-// Atomic result files (dem/atomic_file.hpp): the content lands whole, parent folders are made,
+// Atomic result files (common/atomic_file.hpp): the content lands whole, parent folders are made,
 // a failure names the path and leaves no temporary file behind.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "dem/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "tests/file_support.hpp"
 
 namespace {
@@ -20,9 +20,9 @@ TEST(AtomicFile, WritesTheWholeContentAndReplacesTheOldFile) {
   const fs::path dir = fs::temp_directory_path() / "grainwave-test-atomic-file";
   fs::remove_all(dir);
   const fs::path file = dir / "a" / "b" / "table.csv";
-  grainwave::dem::write_file_atomically(file, "x,y\n1,2\n");
+  grainwave::common::write_file_atomically(file, "x,y\n1,2\n");
   EXPECT_EQ(read_text(file), "x,y\n1,2\n");
-  grainwave::dem::write_file_atomically(file, "x\n");
+  grainwave::common::write_file_atomically(file, "x\n");
   EXPECT_EQ(read_text(file), "x\n");
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(file.parent_path())) ++entries;
@@ -37,7 +37,7 @@ TEST(AtomicFile, FailureNamesThePathAndLeavesNoTemporary) {
   const fs::path target = dir / "occupied";
   fs::create_directories(target / "child");  // a non-empty folder cannot be renamed over
   try {
-    grainwave::dem::write_file_atomically(target, "data");
+    grainwave::common::write_file_atomically(target, "data");
     FAIL() << "expected std::runtime_error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("occupied"), std::string::npos) << e.what();

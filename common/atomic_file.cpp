@@ -1,4 +1,4 @@
-#include "dem/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace grainwave::dem {
+namespace grainwave::common {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   if (path.has_parent_path()) {
@@ -40,4 +40,4 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   }
 }
 
-}  // namespace grainwave::dem
+}  // namespace grainwave::common

@@ -2,26 +2,40 @@
 // Plain binary writing and reading of saved states (engine snapshots, the stress path's state
 // between stages, the case runner's checkpoints): values by their bytes (little-endian, as written
 // by this machine), arrays and strings as a u64 count followed by their elements. Doubles
-// round-trip bitwise. A reader that runs past the end of its data throws SnapshotError: a truncated
+// round-trip bitwise. A reader that runs past the end of its data throws CorruptData: a truncated
 // or corrupt file.
+//
+// Values go by their bytes when they are trivially copyable, or when a layer declares a type
+// copyable by its bytes (kCopyableByBytes<T>; dem/byte_stream_vec3.hpp does so for Vec3).
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
 
-#include "dem/simulation.hpp"
+namespace grainwave::common {
 
-namespace grainwave::dem {
+// Saved data that cannot be read back: truncated, corrupt, of another format version or of
+// another model (dem::SnapshotError is this type).
+class CorruptData : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// True for types whose value is exactly their bytes. A layer may specialise it for a type that
+// is not formally trivially copyable but is plain data (Eigen's fixed-size vectors).
+template <class T>
+inline constexpr bool kCopyableByBytes = std::is_trivially_copyable_v<T>;
 
 class ByteWriter {
  public:
   explicit ByteWriter(std::vector<unsigned char>& out) : out_(out) {}
   template <class T>
   void put(const T& value) {
-    static_assert(std::is_trivially_copyable_v<T> || std::is_same_v<T, Vec3>);
+    static_assert(kCopyableByBytes<T>, "not a type copyable by its bytes");
     append(&value, sizeof(T));
   }
   void put_bool(bool b) { put<std::uint8_t>(b ? 1 : 0); }
@@ -34,7 +48,7 @@ class ByteWriter {
     put_size(bytes.size());
     append(bytes.data(), bytes.size());
   }
-  // Vectors of plain elements (doubles, Vec3s) by their bytes.
+  // Vectors of plain elements (doubles, Vec3s, the engine's law histories) by their bytes.
   template <class T>
   void put_vector(const std::vector<T>& v) {
     put_size(v.size());
@@ -58,6 +72,7 @@ class ByteReader {
   ByteReader(const unsigned char* data, std::size_t size) : data_(data), size_(size) {}
   template <class T>
   T get() {
+    static_assert(kCopyableByBytes<T>, "not a type copyable by its bytes");
     need(sizeof(T));
     T value;
     std::memcpy(static_cast<void*>(&value), data_ + pos_, sizeof(T));
@@ -69,7 +84,7 @@ class ByteReader {
   std::size_t get_size(std::size_t element_size = 1) {
     const auto n = get<std::uint64_t>();
     if (n > remaining() / std::max<std::size_t>(element_size, 1))
-      throw SnapshotError("truncated or corrupt data (a count larger than the data)");
+      throw CorruptData("truncated or corrupt data (a count larger than the data)");
     return static_cast<std::size_t>(n);
   }
   std::string get_string() {
@@ -107,18 +122,11 @@ class ByteReader {
 
  private:
   void need(std::size_t n) const {
-    if (n > size_ - pos_) throw SnapshotError("truncated or corrupt data (unexpected end)");
+    if (n > size_ - pos_) throw CorruptData("truncated or corrupt data (unexpected end)");
   }
   const unsigned char* data_;
   std::size_t size_;
   std::size_t pos_ = 0;
 };
 
-// FNV-1a over the bytes: a checksum that any changed byte changes.
-inline std::uint64_t fnv1a_bytes(const unsigned char* data, std::size_t size,
-                                 std::uint64_t h = 1469598103934665603ull) {
-  for (std::size_t i = 0; i < size; ++i) h = (h ^ data[i]) * 1099511628211ull;
-  return h;
-}
-
-}  // namespace grainwave::dem
+}  // namespace grainwave::common
