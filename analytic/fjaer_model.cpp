@@ -58,6 +58,8 @@ DynamicModuli DynamicModuli::table(std::span<const double> stress, std::span<con
 
 // ---- Paths ------------------------------------------------------------------------------------
 
+namespace {
+
 std::string leg_kind_name(LegKind kind) {
   switch (kind) {
     case LegKind::hydrostatic:
@@ -69,6 +71,8 @@ std::string leg_kind_name(LegKind kind) {
   }
   return "unknown";
 }
+
+}  // namespace
 
 std::optional<LegKind> leg_kind_from_name(std::string_view name) {
   for (LegKind k : {LegKind::hydrostatic, LegKind::triaxial, LegKind::uniaxial_strain})

@@ -96,8 +96,7 @@ struct FjaerParameters {
 };
 
 enum class LegKind { hydrostatic, triaxial, uniaxial_strain };
-std::string leg_kind_name(LegKind kind);
-// The kind leg_kind_name gives `name`; nullopt for any other name.
+// The kind named `name` ("hydrostatic", "triaxial", "uniaxial-strain"); nullopt for any other.
 std::optional<LegKind> leg_kind_from_name(std::string_view name);
 
 // One monotonic leg: the control variable (σ_m for hydrostatic, ε_z otherwise) goes from its

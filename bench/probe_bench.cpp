@@ -66,7 +66,6 @@ bool load_spheres(const std::filesystem::path& file, dem::Specimen& s) {
   return !s.radius.empty();
 }
 
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 dem::Simulation make_bonded(const dem::Specimen& specimen, int threads) {
   double r_min = std::numeric_limits<double>::infinity();
   for (double r : specimen.radius) r_min = std::min(r_min, r);
@@ -104,17 +103,12 @@ dem::Simulation genesis_specimen(double stress, int threads, const std::string& 
   if (!cache.empty()) sim.save_snapshot(cache);
   return sim;
 }
-#endif
 
 }  // namespace
 
 GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
 int main(int argc, char** argv) {
-#if !defined(GRAINWAVE_WITH_LI_FJAER)
-  std::fprintf(stderr, "grainwave-probe-bench needs the Li-Fjaer law (GRAINWAVE_WITH_LI_FJAER)\n");
-  return 2;
-#else
   int threads = 2, repeats = 3, build_steps = 3000, settle_quiet_steps = -1;
   double stress = 5e6, onset_fraction = -1.0;
   std::string kind = "genesis", cache;
@@ -194,5 +188,4 @@ int main(int argc, char** argv) {
   std::printf("one P + two S probes: median %.3f s, min %.3f s (%d repeats, %d threads)\n",
               seconds[seconds.size() / 2], seconds.front(), repeats, threads);
   return 0;
-#endif
 }

@@ -69,12 +69,6 @@ if(GRAINWAVE_BUILD_TESTS)
   endif()
   include(GoogleTest)
 endif()
-if(GRAINWAVE_BUILD_BENCH)
-  find_package(benchmark CONFIG QUIET)
-  if(NOT benchmark_FOUND)
-    grainwave_missing("Google Benchmark" libbenchmark-dev)
-  endif()
-endif()
 
 # The versions actually linked, for `grainwave --version` (runtime versions are queried too).
 set(GRAINWAVE_DEP_VERSIONS

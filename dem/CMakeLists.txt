@@ -2,12 +2,6 @@ grainwave_module(NAME dem LIBS grainwave::common Eigen3::Eigen OpenMP::OpenMP_CX
 # sqrt/log need not set errno in the engine: lets the compiler emit sqrt inline and hoist
 # loop-invariant maths out of the contact loop (results are unchanged: IEEE sqrt either way).
 target_compile_options(grainwave_dem PRIVATE -fno-math-errno)
-# The Li–Fjær law (dem/li_fjaer_law.hpp) is registered in the engine unless switched off (an
-# engine-only build with the linear and Hertz–Mindlin laws).
-option(GRAINWAVE_WITH_LI_FJAER "Register the Li-Fjaer law (dem/li_fjaer_law.hpp) in the engine" ON)
-if(GRAINWAVE_WITH_LI_FJAER)
-  target_compile_definitions(grainwave_dem PUBLIC GRAINWAVE_WITH_LI_FJAER=1)
-endif()
 # The AVX-512 kernels carry `#pragma GCC target`, which clang (the fuzz preset) does not honour:
 # there the same target features come from the command line, for these files only (the CPU is
 # still checked at run time before they are called).

@@ -4,8 +4,6 @@
 
 namespace grainwave::dem {
 
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 GRAINWAVE_CONTACT_PASS_PAIR_LAW(, LiFjaerLaw)
-#endif
 
 }  // namespace grainwave::dem

@@ -23,6 +23,14 @@ constexpr std::array<std::array<int, 2>, 3> kShearAxes{{{1, 2}, {0, 2}, {0, 1}}}
 // The gauge's least-squares fit needs a few dozen elements to average out non-affine motion.
 constexpr std::size_t kMinInteriorParticles = 20;
 
+// The axis wall w bounds, and whether it is that axis's high side (dem/simulation.hpp's Wall).
+int wall_axis(Wall w) {
+  return static_cast<int>(w) / 2;
+}
+bool wall_is_max(Wall w) {
+  return static_cast<int>(w) % 2 == 1;
+}
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("elastic_stiffness: " + what);
 }

@@ -15,10 +15,8 @@
 
 #include "dem/contact_law.hpp"
 #include "dem/hertz_mindlin_law.hpp"
-#include "dem/linear_law.hpp"
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 #include "dem/li_fjaer_law.hpp"
-#endif
+#include "dem/linear_law.hpp"
 
 namespace grainwave::dem {
 
@@ -30,12 +28,8 @@ struct LawChoice {
 };
 
 // Laws usable between two particles.
-using PairLaw = std::variant<LawChoice<LinearLaw>, LawChoice<HertzMindlinLaw>
-#if defined(GRAINWAVE_WITH_LI_FJAER)
-                             ,
-                             LawChoice<LiFjaerLaw>
-#endif
-                             >;
+using PairLaw =
+    std::variant<LawChoice<LinearLaw>, LawChoice<HertzMindlinLaw>, LawChoice<LiFjaerLaw>>;
 // Laws usable between a particle and a wall (radius_j = +∞).
 using WallLaw = std::variant<LawChoice<LinearLaw>, LawChoice<HertzMindlinLaw>>;
 

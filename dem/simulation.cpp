@@ -15,9 +15,7 @@ namespace grainwave::dem {
 // Compiled in dem/contact_pass_<law>.cpp.
 GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, LinearLaw)
 GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, HertzMindlinLaw)
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, LiFjaerLaw)
-#endif
 
 namespace {
 
@@ -431,10 +429,8 @@ bool Simulation::kernels_available() const {
 bool Simulation::pair_kernel_vectorized() const {
   if (!kernels_available()) return false;
   if (std::holds_alternative<LawChoice<HertzMindlinLaw>>(model_.pair_law)) return true;
-#if defined(GRAINWAVE_WITH_LI_FJAER)
   if (const auto* law = std::get_if<LawChoice<LiFjaerLaw>>(&model_.pair_law))
     return li_fjaer_batch_applies(LiFjaerLaw::prepare(law->params));
-#endif
   return false;
 }
 

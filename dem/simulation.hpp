@@ -48,12 +48,6 @@ namespace grainwave::dem {
 // The six walls; wall w bounds axis w/2, at the low side for even w.
 enum class Wall : int { x_min = 0, x_max = 1, y_min = 2, y_max = 3, z_min = 4, z_max = 5 };
 inline constexpr int kWallCount = 6;
-inline int wall_axis(Wall w) {
-  return static_cast<int>(w) / 2;
-}
-inline bool wall_is_max(Wall w) {
-  return static_cast<int>(w) % 2 == 1;
-}
 
 struct Box {
   Vec3 lo = Vec3::Zero();

@@ -664,7 +664,6 @@ std::vector<Segment> uniaxial_strain_path(double initial_stress, double stress_r
 
 BondCounts count_bonds(const Simulation& sim) {
   BondCounts out;
-#if defined(GRAINWAVE_WITH_LI_FJAER)
   const State& st = sim.state();
   if (const auto* h = std::get_if<HistoryArray<LiFjaerLaw>>(&st.pair_history)) {
     for (std::size_t k = 0; k < h->history.size(); ++k) {
@@ -682,9 +681,6 @@ BondCounts count_bonds(const Simulation& sim) {
       }
     }
   }
-#else
-  (void)sim;
-#endif
   return out;
 }
 
@@ -696,7 +692,6 @@ double contact_coordination(const Simulation& sim) {
 }
 
 double plastic_deformation_indicator(const Simulation& sim, bool squared) {
-#if defined(GRAINWAVE_WITH_LI_FJAER)
   const State& st = sim.state();
   const auto* h = std::get_if<HistoryArray<LiFjaerLaw>>(&st.pair_history);
   if (!h) return 0.0;
@@ -714,11 +709,6 @@ double plastic_deformation_indicator(const Simulation& sim, bool squared) {
       ++n;
     }
   return n > 0 ? sum / double(n) : 0.0;
-#else
-  (void)sim;
-  (void)squared;
-  return 0.0;
-#endif
 }
 
 double inertial_number(double strain_rate, double mean_diameter, double density,

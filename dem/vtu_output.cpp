@@ -6,11 +6,9 @@
 #include <variant>
 
 #include "common/atomic_file.hpp"
+#include "dem/li_fjaer_law.hpp"
 #include "dem/simulation.hpp"
 #include "dem/vtu_writer.hpp"
-#if defined(GRAINWAVE_WITH_LI_FJAER)
-#include "dem/li_fjaer_law.hpp"
-#endif
 
 namespace grainwave::dem {
 
@@ -19,17 +17,12 @@ namespace {
 // The state of every contact of Simulation::contacts(), in its order: the same walk over the
 // particles' pair slots, then their wall slots.
 std::vector<ContactState> contact_states(const State& st) {
-#if defined(GRAINWAVE_WITH_LI_FJAER)
   const auto* bonds = std::get_if<HistoryArray<LiFjaerLaw>>(&st.pair_history);
-#endif
   auto pair_state = [&](int k) {
-#if defined(GRAINWAVE_WITH_LI_FJAER)
     if (bonds) {
       if (bonds->history[k].state == LiFjaerLaw::State::bonded) return ContactState::bonded;
       if (bonds->history[k].state == LiFjaerLaw::State::broken) return ContactState::broken;
     }
-#endif
-    (void)k;
     return ContactState::unbonded;
   };
   std::vector<ContactState> out;

@@ -133,13 +133,9 @@ double grain_speed(const dem::PairLaw& law, double density) {
           const auto& p = choice.params;
           return signal::p_wave_speed(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio)),
                                       p.poisson_ratio, density);
-        }
-#if defined(GRAINWAVE_WITH_LI_FJAER)
-        else if constexpr (std::is_same_v<Law, dem::LiFjaerLaw>) {
+        } else if constexpr (std::is_same_v<Law, dem::LiFjaerLaw>) {
           return signal::p_wave_speed(choice.params.G_s, choice.params.nu_s, density);
-        }
-#endif
-        else {
+        } else {
           return kNaN;  // linear springs: no grain material
         }
       },

@@ -125,7 +125,6 @@ TEST(ElasticStiffness, FccLatticeGivesItsExactConstants) {
   EXPECT_NEAR(m.poisson, exact.c12 / (exact.c11 + exact.c12), 2e-3);
 }
 
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 // On a bonded random specimen (Li–Fjær, plasticity switch): the call leaves the state bitwise as
 // it was (and the law's parameters), the continuation equals a twin's, and the relaxed moduli
 // are those of a stable elastic solid (positive K, G, M; 0 < ν < 0.5; M > K).
@@ -154,7 +153,6 @@ TEST(ElasticStiffness, NonDestructiveOnABondedSpecimen) {
   b.run(100);
   EXPECT_EQ(a.state_hash(), b.state_hash());
 }
-#endif
 
 TEST(ElasticStiffness, RejectsBadOptions) {
   const Lattice lattice =

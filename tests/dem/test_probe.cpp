@@ -265,7 +265,6 @@ TEST(Probe, BadOptionsAreRejected) {
   EXPECT_THROW(probe(sim, o), std::invalid_argument);
 }
 
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 TEST(Probe, LeavesNoTraceAndTheLoadingPathIsUnchanged) {
   // Two identical specimens under servo loading; one is probed (all three axes, plasticity
   // frozen, then the tangent check) between two loading legs. The states must be bitwise equal.
@@ -291,6 +290,5 @@ TEST(Probe, LeavesNoTraceAndTheLoadingPathIsUnchanged) {
   b.run(100);
   EXPECT_EQ(a.state_hash(), b.state_hash());
 }
-#endif
 
 }  // namespace

@@ -3,15 +3,13 @@
 // genesis module: spheres with radii uniform in [0.4, 0.6] mm on a jittered simple-cubic lattice
 // of spacing 1 mm (filled x fastest, then y, then z, up to `count` elements), every pair within
 // 0.02 mm of touching bonded with the Li–Fjær law at zero force (u_n,p := u_n, docs/theory.md
-// §1.5), then confined by six servo plates to `stress` and settled (α = 0.7). Needs the Li–Fjær law
-// in the registry (GRAINWAVE_WITH_LI_FJAER).
+// §1.5), then confined by six servo plates to `stress` and settled (α = 0.7).
 #include <algorithm>
 #include <random>
 #include <vector>
 
 #include "dem/simulation.hpp"
 
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 namespace grainwave::dem::probe_testing {
 
 inline Simulation bonded_specimen(int nx, int ny, int nz, int count, double stress,
@@ -51,4 +49,3 @@ inline Simulation bonded_specimen(int nx, int ny, int nz, int count, double stre
 }
 
 }  // namespace grainwave::dem::probe_testing
-#endif

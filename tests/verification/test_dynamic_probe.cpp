@@ -18,7 +18,6 @@
 #include "verification/results.hpp"
 #include "verification/stage_columns.hpp"
 
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 namespace {
 
 namespace gv = grainwave::verification;
@@ -206,4 +205,3 @@ TEST(DynamicProbe, TransmitterTraceIsThePulseThenTheFreeMotion) {
 }
 
 }  // namespace
-#endif

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -71,11 +70,6 @@ struct FccLattice {
   }
 };
 
-double env(const char* name, double fallback) {
-  const char* v = std::getenv(name);
-  return v ? std::atof(v) : fallback;
-}
-
 // First-peak velocity of a reference receiver signal: the recorded source propagated n planes
 // through the exact [100] longitudinal dispersion of the leapfrog-integrated lattice,
 // (2/Δt) sin(ωΔt/2) = ω_c sin(q s / 2), by FFT (evanescent above the cut-off).
@@ -110,40 +104,6 @@ struct Geometry {
   int planes;
   double margin_cubes;
 };
-
-gv::DynamicMeasurement shoot(const FccLattice& lat, Simulation& sim, const Geometry& g,
-                             double frequency, bool shear) {
-  const double lo = sim.model().box.lo[0], hi = sim.model().box.hi[0];
-  const double s = lat.plane_spacing();
-  gv::DynamicProbeOptions o;
-  o.probe.axes = {0};
-  o.probe.shear_waves = shear;
-  o.probe.p_frequency = frequency;
-  o.probe.s_frequency = frequency;
-  o.probe.quality_factor = 0.0;  // α = 0
-  o.probe.settle_force_ratio = env("SETTLE", 1e-4);
-  o.probe.settle_max_steps = 100000;
-  o.probe.transducers.transmitter_position = (g.first_plane * s - lo) / (hi - lo);
-  o.probe.transducers.receiver_position = ((g.first_plane + g.planes) * s - lo) / (hi - lo);
-  o.probe.transducers.slab_thickness = 0.5 * s;  // one (100) plane
-  o.probe.transducers.lateral_margin = g.margin_cubes * lat.cube();
-  if (env("MARGINZ", -1) >= 0) o.probe.transducers.axis_margin[2] = env("MARGINZ", 0) * lat.cube();
-  if (env("RMARGINY", -1) >= 0)
-    o.probe.transducers.receiver_axis_margin[1] = env("RMARGINY", 0) * lat.cube();
-  o.probe.compressional_waves = env("P", 1) != 0;
-  o.probe.record_factor = env("RECORD", 3.0);
-  return gv::measure_dynamic(sim, o);
-}
-
-// Single-cycle sine source sampled like the probe's, for reference-only tables.
-std::vector<double> sine_source(double f, double dt, int n) {
-  std::vector<double> x(n, 0.0);
-  for (int k = 0; k < n; ++k) {
-    const double t = (k + 0.5) * dt;
-    if (t < 1.0 / f) x[k] = std::sin(2.0 * kPi * f * t);
-  }
-  return x;
-}
 
 }  // namespace
 
@@ -315,87 +275,5 @@ TEST(DynamicProbeLattice, SpectralPhaseVelocityFollowsVPhase) {
     std::printf("  f/f_c %.2f: spectral phase velocity, largest deviation from V_phase %.2f %%\n",
                 f_ratio, 100.0 * worst);
     EXPECT_GE(compared, 3);
-  }
-}
-
-TEST(DynamicProbeLattice, Explore) {
-  if (!std::getenv("GRAINWAVE_PROBE_EXPLORE")) GTEST_SKIP() << "set GRAINWAVE_PROBE_EXPLORE";
-  FccLattice lat;
-  lat.wall_stiffness_factor = env("KW", 1.0);
-  // Reference-only: first-peak pick / V0 against distance and f/f_c.
-  for (double ratio : {0.05, 0.1, 0.15, 0.2, 0.3, 0.5}) {
-    std::printf("ref f/fc=%.2f:", ratio);
-    const double f = ratio * lat.f_c();
-    const double dt = 1.0 / (f * 40);
-    for (int planes : {10, 19, 30, 50, 100, 200}) {
-      const int n = int((planes * lat.plane_spacing() / lat.v_longitudinal() + 4.0 / f) / dt);
-      const auto src = sine_source(f, dt, n);
-      std::printf(" %d:%.4f", planes,
-                  reference_first_peak_velocity(lat, src, dt, planes * lat.plane_spacing()) /
-                      lat.v_longitudinal());
-    }
-    std::printf("\n");
-  }
-  const Geometry g{int(env("NX", 16)),   int(env("NY", 4)),      int(env("NZ", 4)),
-                   int(env("FIRST", 8)), int(env("PLANES", 19)), env("MARGIN", 0.5)};
-  const bool shear = env("SHEAR", 0) != 0;
-  const int pol = int(env("POL", 0));
-  Simulation sim = lat.build(g.nx, g.ny, g.nz, pol, {false, env("CY", 1) != 0, env("CZ", 1) != 0});
-  sim.set_threads(2);
-  std::printf("N=%zu f_c=%.4g VL=%.2f VT=%.2f\n", sim.size(), lat.f_c(), lat.v_longitudinal(),
-              lat.v_transverse());
-  {
-    sim.evaluate_forces();
-    const auto cs = sim.contacts();
-    double fmin = 1e30, fmax = -1e30, omin = 1e30, omax = -1e30;
-    int pairs = 0;
-    for (const auto& c : cs)
-      if (c.id_j >= 0) {
-        ++pairs;
-        fmin = std::min(fmin, c.normal_force);
-        fmax = std::max(fmax, c.normal_force);
-        omin = std::min(omin, c.overlap);
-        omax = std::max(omax, c.overlap);
-      }
-    std::printf("contacts %d pairs, Fn %.4g..%.4g overlap %.4g..%.4g\n", pairs, fmin, fmax, omin,
-                omax);
-  }
-  if (env("TANGENT", 0) != 0) {
-    grainwave::dem::TangentOptions t;
-    t.axis = 0;
-    const auto r = grainwave::dem::elastic_tangent(sim, t);
-    std::printf(
-        "tangent: eps=%.4g wall_eps=%.4g C=%.4g %.4g %.4g exact C11=%.4g C12=%.4g steps=%d "
-        "ratio=%.3g\n",
-        r.strain, r.wall_strain, r.stiffness[0], r.stiffness[1], r.stiffness[2],
-        2 * (lat.kn + lat.kt) / lat.cube(), (lat.kn - lat.kt) / lat.cube(), r.relax_steps,
-        r.force_ratio);
-  }
-  for (double ratio : {env("R1", 0.1), env("R2", 0.3), env("R3", 0.5)}) {
-    if (ratio <= 0) continue;
-    auto m = shoot(lat, sim, g, ratio * lat.f_c(), shear);
-    if (std::getenv("DUMP")) gv::write_traces(m, std::getenv("DUMP"), "dump");
-    for (auto& p : m.pulses) {
-      const double v0 = p.direction.is_p() ? lat.v_longitudinal() : lat.v_transverse();
-      std::printf("f/fc=%.2f pol=%d L=%.4g n=%zu:", ratio, p.direction.polarization, p.distance,
-                  m.probe.traces[0].receiver.size());
-      for (auto& t : p.picks)
-        std::printf(" %s=%.4f", std::string(gs::method_name(t.method)).c_str(), t.velocity / v0);
-      if (p.direction.is_p()) {
-        const auto& tr = m.probe.traces[0];
-        std::printf(" ref=%.4f Vph=%.4f Vgr=%.4f",
-                    reference_first_peak_velocity(lat, tr.source, tr.dt, tr.distance) / v0,
-                    lat.v_phase_longitudinal(ratio * lat.f_c()) / v0,
-                    lat.v_group_longitudinal(ratio * lat.f_c()) / v0);
-        for (auto& q : p.phase.points)
-          if (std::abs(q.frequency / (ratio * lat.f_c()) - 1.0) < 0.03)
-            std::printf(" [spec f=%.3g %.4f exact %.4f]", q.frequency, q.phase_velocity / v0,
-                        lat.v_phase_longitudinal(q.frequency) / v0);
-      }
-      std::printf("\n");
-    }
-    std::printf("dt=%.3g settle=%d ratio=%.2g bg=%.3g v0=%.3g\n", m.probe.timestep,
-                m.probe.settle_steps, m.probe.settle_force_ratio, m.probe.background_velocity,
-                m.probe.traces[0].amplitude);
   }
 }

@@ -16,7 +16,6 @@
 #include "verification/dynamic_probe.hpp"
 #include "verification/sphere_file.hpp"
 
-#if defined(GRAINWAVE_WITH_LI_FJAER)
 namespace {
 
 namespace gv = grainwave::verification;
@@ -99,4 +98,3 @@ TEST(ProbeAmplitude, HalvingTheAmplitudeChangesVelocitiesByLessThanHalfAPercent)
   }
   EXPECT_TRUE(full.probe.plasticity_frozen);
 }
-#endif
