@@ -23,8 +23,10 @@ constexpr char kMagic[] = "GRAINWAVE-SNAPSHOT";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 // 2: the crack log; 3: Hertz–Mindlin and linear histories without the unused moment (24 B less
 // per contact slot), so a version-2 file of those laws would be misread: refused by version;
-// 4: the plastic and bond-failure energy accumulators.
-constexpr std::uint32_t kFormatVersion = 5;
+// 4: the plastic and bond-failure energy accumulators; 5: the mass-scaling energy; 6: the model
+// hash takes the laws' parameters field by field (parameter_bytes), no longer by their bytes
+// with a padding byte (a Li–Fjær model's hash changed; the payload did not).
+constexpr std::uint32_t kFormatVersion = 6;
 
 // Arrays of Eigen vectors and law histories are copied by their bytes: they are plain doubles
 // (Eigen::Vector3d is three doubles without padding), though not formally trivially copyable.
@@ -52,6 +54,32 @@ std::uint64_t hash_bytes(const unsigned char* data, std::size_t size,
 template <class T>
 void hash_value(std::uint64_t& h, const T& v) {
   h = hash_bytes(reinterpret_cast<const unsigned char*>(&v), sizeof(T), h);
+}
+
+// A law's parameters field by field, in its parameter table's order: a real as its 8 bytes, a
+// flag as one byte, a choice as its index (i32). The struct's padding never enters, so two
+// parameter sets equal field by field give equal bytes. For the laws whose Params are plain
+// doubles (linear, Hertz–Mindlin) these are the struct's bytes, so their model hashes are those
+// of earlier builds.
+template <class Law>
+std::vector<unsigned char> parameter_bytes(const typename Law::Params& p) {
+  using Info = ParameterInfo<typename Law::Params>;
+  std::vector<unsigned char> out;
+  common::ByteWriter w(out);
+  for (const Info& info : Law::parameters()) {
+    switch (info.kind) {
+      case Info::Kind::real:
+        w.put(p.*info.real);
+        break;
+      case Info::Kind::flag:
+        w.put_bool(p.*info.flag);
+        break;
+      case Info::Kind::choice:
+        w.put<std::int32_t>(info.get_choice(p));
+        break;
+    }
+  }
+  return out;
 }
 
 // A CSR start array over n rows and `count` entries: 0 first, non-decreasing, count last.
@@ -148,8 +176,8 @@ std::uint64_t Model::hash() const {
           using L = typename std::decay_t<decltype(c)>::Law;
           const std::string_view name = L::kName;
           h = hash_bytes(reinterpret_cast<const unsigned char*>(name.data()), name.size(), h);
-          // Parameter structs of plain doubles (the laws' Params) hash by their bytes.
-          hash_value(h, c.params);
+          const std::vector<unsigned char> params = parameter_bytes<L>(c.params);
+          h = hash_bytes(params.data(), params.size(), h);
         },
         law);
   };
@@ -483,8 +511,12 @@ Payload checked_payload(const Snapshot& snapshot) {
   const auto model_hash = r.get<std::uint64_t>();
   const auto payload = r.get<std::uint64_t>();
   if (version != kFormatVersion)
-    throw SnapshotError("snapshot format version " + std::to_string(version) +
-                        "; this build reads version " + std::to_string(kFormatVersion));
+    throw SnapshotError(
+        "snapshot format version " + std::to_string(version) + "; this build reads version " +
+        std::to_string(kFormatVersion) +
+        (version < kFormatVersion
+             ? " only (an older build wrote it: snapshots are not converted, make it again)"
+             : " only (a newer build wrote it)"));
   if (payload != b.size() - header - sizeof(std::uint64_t))
     throw SnapshotError("snapshot is truncated or has extra bytes (payload " +
                         std::to_string(payload) + " bytes, file holds " +
