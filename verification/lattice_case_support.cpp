@@ -12,10 +12,12 @@ LatticeLaw read_lattice_law(const ConfigSection& c, const std::vector<std::strin
   LatticeLaw law;
   law.name = c.choice("law", allowed);
   if (law.name == "hertz-mindlin") {
+    // Defaults: the law's own (dem/hertz_mindlin_law.hpp), as for a case file's law section.
     dem::HertzMindlinLaw::Params p;
-    p.youngs_modulus = c.quantity("youngs_modulus", Dimension::pressure, 70e9, Bounds::positive());
-    p.poisson_ratio =
-        c.quantity("poisson_ratio", Dimension::dimensionless, 0.2, Bounds{-1.0, 0.5, true, true});
+    p.youngs_modulus =
+        c.quantity("youngs_modulus", Dimension::pressure, p.youngs_modulus, Bounds::positive());
+    p.poisson_ratio = c.quantity("poisson_ratio", Dimension::dimensionless, p.poisson_ratio,
+                                 Bounds{-1.0, 0.5, true, true});
     p.friction_coefficient = 10.0;  // no slip in the small increments
     law.pair_law = dem::LawChoice<dem::HertzMindlinLaw>{p};
     const double shear_modulus = p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio));

@@ -46,7 +46,7 @@ constexpr std::array kDensity{Unit{"kg/m3", 1.0}, Unit{"kg/m^3", 1.0, false}, Un
                               Unit{"g/cm^3", 1e3, false}};
 constexpr std::array kVelocity{Unit{"m/s", 1.0}, Unit{"km/s", 1e3}, Unit{"mm/s", 1e-3}};
 constexpr std::array kStiffness{Unit{"N/m", 1.0}, Unit{"kN/m", 1e3}, Unit{"MN/m", 1e6},
-                                Unit{"N/mm", 1e3, false}};
+                                Unit{"GN/m", 1e9}, Unit{"N/mm", 1e3, false}};
 constexpr std::array kInverseLength{Unit{"1/m", 1.0}, Unit{"1/mm", 1e3}, Unit{"1/um", 1e6, false}};
 constexpr std::array kInverseForce{Unit{"1/N", 1.0}, Unit{"1/kN", 1e-3, false},
                                    Unit{"1/MN", 1e-6, false}};

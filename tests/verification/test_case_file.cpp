@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <variant>
 
 #include "verification/case_file.hpp"
 #include "verification/config.hpp"
@@ -154,6 +155,41 @@ TEST(CaseFile, BadRatesAndLawParametersAreRejected) {
   EXPECT_EQ(error_of(replace(kGood, "s_t: 4 MPa", "s_t: 4 mm")).key(), "law.s_t");
   EXPECT_EQ(error_of(replace(kGood, "name: li-fjaer", "name: glue")).key(), "law.name");
   EXPECT_EQ(error_of(replace(kGood, "  until_strain: 0.01\n", "")).key(), "path.until_strain");
+}
+
+// The linear law's stiffnesses are stiffnesses (N/m, kN/m, MN/m, GN/m), read through its
+// parameter table; a bare number is refused like any dimensional value (youngs_modulus alike),
+// except 0, the same in every unit.
+TEST(CaseFile, LinearLawStiffnessesAreForcePerLength) {
+  using grainwave::dem::LawChoice;
+  using grainwave::dem::LinearLaw;
+  const std::string linear = replace(kGood, "  name: li-fjaer\n  s_t: 4 MPa\n",
+                                     "  name: linear\n  normal_stiffness: 2 MN/m\n"
+                                     "  shear_stiffness: 500 kN/m\n"
+                                     "wall_law: {name: linear, normal_stiffness: 0.1 GN/m}\n");
+  const CaseSpec c = parse(linear);
+  const auto& law = std::get<LawChoice<LinearLaw>>(c.pair_law);
+  EXPECT_DOUBLE_EQ(law.params.normal_stiffness, 2e6);
+  EXPECT_DOUBLE_EQ(law.params.shear_stiffness, 5e5);
+  EXPECT_DOUBLE_EQ(std::get<LawChoice<LinearLaw>>(c.wall_law).params.normal_stiffness, 1e8);
+  EXPECT_DOUBLE_EQ(std::get<LawChoice<LinearLaw>>(parse(replace(linear, "500 kN/m", "0")).pair_law)
+                       .params.shear_stiffness,
+                   0.0);
+
+  const ConfigError bare = error_of(replace(linear, "2 MN/m", "2e6"));
+  EXPECT_EQ(bare.key(), "law.normal_stiffness");
+  EXPECT_NE(bare.reason().find("'2e6' needs a unit, e.g. '2e6 N/m'"), std::string::npos)
+      << bare.what();
+  const ConfigError pressure = error_of(replace(linear, "2 MN/m", "2 MPa"));
+  EXPECT_EQ(pressure.key(), "law.normal_stiffness");
+  EXPECT_NE(pressure.reason().find("unknown stiffness unit 'MPa'"), std::string::npos)
+      << pressure.what();
+  // As a modulus is: a bare Young's modulus is refused the same way.
+  const ConfigError modulus = error_of(replace(kGood, "  name: li-fjaer\n  s_t: 4 MPa\n",
+                                               "  name: hertz-mindlin\n  youngs_modulus: 70e9\n"));
+  EXPECT_EQ(modulus.key(), "law.youngs_modulus");
+  EXPECT_NE(modulus.reason().find("'70e9' needs a unit, e.g. '70e9 MPa'"), std::string::npos)
+      << modulus.what();
 }
 
 TEST(CaseFile, ProbesSectionIsReadAndBadEntriesAreRejected) {

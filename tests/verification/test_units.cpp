@@ -19,6 +19,7 @@ TEST(Units, ParsesPrefixedUnitsToSI) {
   EXPECT_DOUBLE_EQ(parse_quantity("2.5 km/s", Dimension::velocity), 2500.0);
   EXPECT_DOUBLE_EQ(parse_quantity("2 MN/m", Dimension::stiffness), 2e6);
   EXPECT_DOUBLE_EQ(parse_quantity("3 N/mm", Dimension::stiffness), 3e3);
+  EXPECT_DOUBLE_EQ(parse_quantity("0.1 GN/m", Dimension::stiffness), 1e8);
   EXPECT_THROW(parse_quantity("2 MPa", Dimension::stiffness), UnitError);
   EXPECT_DOUBLE_EQ(parse_quantity("3310 kg/m3", Dimension::density), 3310.0);
   EXPECT_DOUBLE_EQ(parse_quantity("1e-7 s", Dimension::time), 1e-7);
