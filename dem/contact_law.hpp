@@ -11,7 +11,7 @@
 //   static bool persists(const History&);    // keep the contact while the gap is open (bonds)
 // and nothing virtual: the engine picks the law once per run (templates), never per contact.
 //
-// Optional hooks, detected at compile time (dem/law_traits.hpp); a law without them still works:
+// Optional hooks, detected at compile time (dem/law_registry.hpp); a law without them still works:
 //   static void bond(History&, const ContactKinematics&);   // Simulation::bond_touching_pairs():
 //       install a bond on a pair whose gap is within the tolerance (specimen genesis)
 //   static double elastic_energy(const ContactKinematics&, const Params&, const History&);

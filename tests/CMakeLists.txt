@@ -15,3 +15,9 @@ add_test(NAME NoShell.BinaryImportsNoShellCall
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:grainwave>
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_no_shell.cmake)
 set_tests_properties(NoShell.BinaryImportsNoShellCall PROPERTIES LABELS unit)
+
+# Comments and documents name only files that exist (tests/hygiene/check_file_references.py).
+add_test(NAME Hygiene.file_references
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hygiene/check_file_references.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Hygiene.file_references PROPERTIES LABELS regression)

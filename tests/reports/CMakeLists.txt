@@ -5,7 +5,8 @@ grainwave_test(FILE test_confinement_figures.cpp LABELS unit LIBS grainwave::rep
 grainwave_test(FILE test_program.cpp LABELS unit LIBS grainwave::reports)
 
 # A small real suite's report opened in headless Chromium at 1 400 px: verdict first, links
-# resolve, no horizontal overflow, no blank figure (scripts/check_report_in_browser.py).
+# resolve, no horizontal overflow, no blank figure
+# (tests/reports/scripts/check_report_in_browser.py).
 add_test(NAME Reports.browser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_report_in_browser.py
     --run-suite ${CMAKE_CURRENT_SOURCE_DIR}/data/browser-suite.yaml
