@@ -170,8 +170,8 @@ GW_AVX512_INLINE void store3(const Interleave& t, const RunMask& m, double* base
 // a lane not in contact holds +0, which subtracts exactly (x − (+0) = x for every x, −0
 // included). A branch on the lane's contact, or on whether the particle changed (to keep its sums
 // in registers meanwhile), is mispredicted often enough to cost 7–9 % of a Hertz–Mindlin step
-// each (bench/README.md); the store-to-load forwarding between a particle's consecutive slots
-// costs less.
+// each (bench/NOTES.md, third session); the store-to-load forwarding between a particle's
+// consecutive slots costs less.
 GW_AVX512_INLINE void subtract_lane(double* force, double* torque, int particle,
                                     const double (&f)[3][8], const double (&t)[3][8], int l) {
   double* const fo = force + 3 * particle;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One LIGGGHTS run of the standard engine benchmark (bench/README.md) on one core, for
-# interleaved comparisons with grainwave-bench (bench/README.md, "Against a peer").
+# interleaved comparisons with grainwave-bench (bench/README.md, "Comparing builds").
 # Usage: bench/peers/run_liggghts.sh N        N = 4500 or 50000
 # Needs the Debian package liggghts (LIGGGHTS-PUBLIC 3.8.0: apt-get install liggghts) and python3.
 # Env: PACKINGS (default bench/data, shipped with the repository), OUT (work folder, default
