@@ -13,6 +13,7 @@
 #include "analytic/cvode_integrator.hpp"
 #include "analytic/gsl_error_guard.hpp"
 #include "analytic/table_interpolation.hpp"
+#include "common/nan.hpp"
 
 namespace grainwave::analytic {
 
@@ -57,6 +58,8 @@ DynamicModuli DynamicModuli::table(std::span<const double> stress, std::span<con
 
 // ---- Paths ------------------------------------------------------------------------------------
 
+namespace {
+
 std::string leg_kind_name(LegKind kind) {
   switch (kind) {
     case LegKind::hydrostatic:
@@ -68,6 +71,8 @@ std::string leg_kind_name(LegKind kind) {
   }
   return "unknown";
 }
+
+}  // namespace
 
 std::optional<LegKind> leg_kind_from_name(std::string_view name) {
   for (LegKind k : {LegKind::hydrostatic, LegKind::triaxial, LegKind::uniaxial_strain})
@@ -117,7 +122,6 @@ FjaerPath FjaerPath::uniaxial_strain(double start, std::vector<double> targets, 
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 enum { kSz, kSx, kEz, kEx };  // state layout
 
 // Memory of one non-elastic term (docs/theory.md §4.4). s_virgin is the level at which virgin

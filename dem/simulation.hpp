@@ -37,6 +37,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/byte_stream.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/crack_log.hpp"
 #include "dem/law_registry.hpp"
@@ -47,12 +48,6 @@ namespace grainwave::dem {
 // The six walls; wall w bounds axis w/2, at the low side for even w.
 enum class Wall : int { x_min = 0, x_max = 1, y_min = 2, y_max = 3, z_min = 4, z_max = 5 };
 inline constexpr int kWallCount = 6;
-inline int wall_axis(Wall w) {
-  return static_cast<int>(w) / 2;
-}
-inline bool wall_is_max(Wall w) {
-  return static_cast<int>(w) % 2 == 1;
-}
 
 struct Box {
   Vec3 lo = Vec3::Zero();
@@ -224,11 +219,9 @@ class SimulationFailure : public std::runtime_error {
   static constexpr std::int32_t kNoPartner = -100;
 };
 
-// A snapshot file or buffer that is corrupt, of another format version, or of another model.
-class SnapshotError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// A snapshot file or buffer that is corrupt, of another format version, or of another model
+// (the error of common/byte_stream.hpp's reader, which every saved state is read with).
+using SnapshotError = common::CorruptData;
 
 // An in-memory snapshot: the same bytes as a snapshot file.
 struct Snapshot {

@@ -5,11 +5,10 @@
 #include <sstream>
 #include <variant>
 
+#include "common/atomic_file.hpp"
+#include "dem/li_fjaer_law.hpp"
 #include "dem/simulation.hpp"
 #include "dem/vtu_writer.hpp"
-#if defined(GRAINWAVE_WITH_LI_FJAER)
-#include "dem/li_fjaer_law.hpp"
-#endif
 
 namespace grainwave::dem {
 
@@ -18,17 +17,12 @@ namespace {
 // The state of every contact of Simulation::contacts(), in its order: the same walk over the
 // particles' pair slots, then their wall slots.
 std::vector<ContactState> contact_states(const State& st) {
-#if defined(GRAINWAVE_WITH_LI_FJAER)
   const auto* bonds = std::get_if<HistoryArray<LiFjaerLaw>>(&st.pair_history);
-#endif
   auto pair_state = [&](int k) {
-#if defined(GRAINWAVE_WITH_LI_FJAER)
     if (bonds) {
       if (bonds->history[k].state == LiFjaerLaw::State::bonded) return ContactState::bonded;
       if (bonds->history[k].state == LiFjaerLaw::State::broken) return ContactState::broken;
     }
-#endif
-    (void)k;
     return ContactState::unbonded;
   };
   std::vector<ContactState> out;
@@ -159,7 +153,7 @@ void write_pvd(const std::filesystem::path& pvd_file, const std::vector<PvdEntry
     os << "<DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\"" << e.file
        << "\"/>\n";
   os << "</Collection>\n</VTKFile>\n";
-  write_file_atomically(pvd_file, os.str());
+  common::write_file_atomically(pvd_file, os.str());
 }
 
 PvdSeries::PvdSeries(std::filesystem::path pvd_file) : file_(std::move(pvd_file)) {}

@@ -2,6 +2,7 @@
 # numbers), verification (vs analytic results), long (kept out of CI).
 # Every executable with unit tests (grainwave_test adds them): what the sanitizer preset builds.
 add_custom_target(unit-tests)
+add_subdirectory(common)
 add_subdirectory(dem)
 add_subdirectory(golden)
 add_subdirectory(analytic)
@@ -15,3 +16,9 @@ add_test(NAME NoShell.BinaryImportsNoShellCall
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DBINARY=$<TARGET_FILE:grainwave>
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_no_shell.cmake)
 set_tests_properties(NoShell.BinaryImportsNoShellCall PROPERTIES LABELS unit)
+
+# Comments and documents name only files that exist (tests/hygiene/check_file_references.py).
+add_test(NAME Hygiene.file_references
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hygiene/check_file_references.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Hygiene.file_references PROPERTIES LABELS regression)

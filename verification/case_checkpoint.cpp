@@ -5,7 +5,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "dem/byte_stream.hpp"
+#include "common/hash.hpp"
+#include "dem/byte_stream_vec3.hpp"
 #include "verification/case_run_parts.hpp"
 
 namespace grainwave::verification::case_parts {
@@ -40,7 +41,7 @@ auto moduli_scalars(Moduli& m) {
                     &m.shear, &m.young, &m.poisson,           &m.oedometric};
 }
 
-void put_row(dem::ByteWriter& w, const StageRow& r) {
+void put_row(common::ByteWriter& w, const StageRow& r) {
   w.put<std::int32_t>(r.event.stage);
   w.put<std::int32_t>(r.event.segment);
   w.put_size(r.event.sample);
@@ -72,7 +73,7 @@ void put_row(dem::ByteWriter& w, const StageRow& r) {
   }
 }
 
-StageRow get_row(dem::ByteReader& r) {
+StageRow get_row(common::ByteReader& r) {
   StageRow row;
   row.event.stage = r.get<std::int32_t>();
   row.event.segment = r.get<std::int32_t>();
@@ -121,7 +122,7 @@ std::vector<unsigned char> encode_checkpoint(const CheckpointIdentity& id, const
                                              const dem::Snapshot& snapshot) {
   std::vector<unsigned char> out;
   out.reserve(snapshot.bytes.size() + path_state.size() + 4096);
-  dem::ByteWriter w(out);
+  common::ByteWriter w(out);
   for (std::size_t i = 0; i < kCheckpointMagicSize; ++i) w.put(kCheckpointMagic[i]);
   w.put(kCheckpointVersion);
   w.put_string(id.config_key);
@@ -148,7 +149,7 @@ std::vector<unsigned char> encode_checkpoint(const CheckpointIdentity& id, const
   for (const StageRow& row : run.rows) put_row(w, row);
   w.put_bytes(path_state);
   w.put_bytes(snapshot.bytes);
-  w.put(dem::fnv1a_bytes(out.data(), out.size()));
+  w.put(common::fnv1a(common::kStoredHashBasis, out.data(), out.size()));
   return out;
 }
 
@@ -160,9 +161,9 @@ Checkpoint decode_checkpoint(const std::vector<unsigned char>& bytes) {
   const std::size_t body = bytes.size() - sizeof(std::uint64_t);
   std::uint64_t checksum;
   std::memcpy(&checksum, bytes.data() + body, sizeof checksum);
-  if (checksum != dem::fnv1a_bytes(bytes.data(), body))
+  if (checksum != common::fnv1a(common::kStoredHashBasis, bytes.data(), body))
     throw dem::SnapshotError("checksum mismatch: the file is truncated or corrupt");
-  dem::ByteReader r(bytes.data() + kCheckpointMagicSize, body - kCheckpointMagicSize);
+  common::ByteReader r(bytes.data() + kCheckpointMagicSize, body - kCheckpointMagicSize);
   const auto version = r.get<std::uint32_t>();
   if (version != kCheckpointVersion)
     throw dem::SnapshotError(fmt::format("checkpoint format version {}; this build reads {}",
@@ -216,7 +217,7 @@ std::string identity_mismatch(const CheckpointIdentity& found, const CheckpointI
 
 std::uint64_t file_checksum(const std::filesystem::path& file) {
   const std::vector<unsigned char> bytes = read_bytes(file);
-  return dem::fnv1a_bytes(bytes.data(), bytes.size());
+  return common::fnv1a(common::kStoredHashBasis, bytes.data(), bytes.size());
 }
 
 // What a resume would lack: the first output of the earlier sessions that is gone or changed.

@@ -8,7 +8,7 @@
 
 #include "dem/crack_log.hpp"
 #include "dem/genesis.hpp"
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "verification/case_run_parts.hpp"
 #include "verification/moduli.hpp"
 #include "verification/results.hpp"
@@ -436,7 +436,7 @@ nlohmann::json write_case_results(const CaseEnd& e) {
                       {"bytes", fs::file_size(options.out / name)},
                       {"fnv1a", fmt::format("{:016x}", sum)}});
   summary["outputs"] = listed;
-  write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
+  common::write_file_atomically(options.out / "summary.json", summary.dump(2) + "\n");
   return summary;
 }
 

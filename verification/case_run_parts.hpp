@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/nan.hpp"
 #include "dem/elastic_stiffness.hpp"
 #include "dem/simulation.hpp"
 #include "dem/stress_path.hpp"
@@ -27,7 +28,6 @@
 
 namespace grainwave::verification::case_parts {
 
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 inline constexpr double kMPa = 1e6, kGPa = 1e9;
 inline constexpr const char* kAxisNames[] = {"x", "y", "z"};
 

@@ -17,12 +17,11 @@
 #include <type_traits>
 #include <variant>
 
-#include "dem/byte_stream.hpp"
 #include "dem/elastic_stiffness.hpp"
 #include "dem/probe.hpp"
 #include "dem/strain_field.hpp"
 #include "verification/affine_contacts.hpp"
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "verification/case_run_parts.hpp"
 #include "verification/moduli.hpp"
 #include "verification/paraview_output.hpp"
@@ -80,11 +79,9 @@ double grain_speed(const dem::PairLaw& law, double density) {
           return signal::p_wave_speed(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio)),
                                       p.poisson_ratio, density);
         }
-#if defined(GRAINWAVE_WITH_LI_FJAER)
         else if constexpr (std::is_same_v<Law, dem::LiFjaerLaw>) {
           return signal::p_wave_speed(choice.params.G_s, choice.params.nu_s, density);
         }
-#endif
         else {
           return kNaN;  // linear springs: no grain material
         }
@@ -453,7 +450,7 @@ void CaseRun::after_stage(dem::Simulation& s) {
     run_.total_seconds = total_seconds();
     const std::vector<unsigned char> bytes =
         encode_checkpoint(identity_, run_, path_->save_state(), s.snapshot());
-    write_file_atomically(
+    common::write_file_atomically(
         checkpoint_, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
     const double write_seconds = seconds_since(write_started);
     run_.checkpoint_seconds += write_seconds;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "verification/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "verification/case_run_parts.hpp"
 
 namespace grainwave::verification::case_parts {
@@ -58,7 +58,7 @@ void write_picks(const std::vector<StageRow>& rows, const std::filesystem::path&
                        number(p.velocity), number(p.travel_time), number(p.quality),
                        p.reasons == 0 ? 1 : 0, signal::reason_text(p.reasons));
     }
-  write_file_atomically(file, s);
+  common::write_file_atomically(file, s);
 }
 
 // A probe's stages.csv cells that do not depend on K_static, in column order after

@@ -19,8 +19,9 @@
 #include <sstream>
 #include <thread>
 
+#include "common/atomic_file.hpp"
+#include "common/hash.hpp"
 #include "dem/batch_kernels.hpp"
-#include "verification/atomic_file.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -43,12 +44,6 @@ std::string cpu_model() {
     return colon == std::string::npos ? "" : line.substr(line.find_first_not_of(' ', colon + 1));
   }
   return "";
-}
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
 }
 
 std::string hex(std::uint64_t v) {
@@ -328,7 +323,7 @@ void write_case_record(const std::filesystem::path& record, const SuiteCase& sc,
                        : r.skipped   ? "skipped"
                        : interrupted ? "interrupted"
                                      : "failed";
-  write_file_atomically(record, nlohmann::json{{"case", sc.name},
+  common::write_file_atomically(record, nlohmann::json{{"case", sc.name},
                                                {"kind", sc.kind},
                                                {"seed", sc.seed},
                                                {"hash", hash},
@@ -348,7 +343,7 @@ void run_suite_case(const Suite& suite, const SuiteCase& sc, const SuiteOptions&
   r.name = sc.name;
   const fs::path dir = options.out_dir / sc.name;
   const fs::path record = dir / "case.json";
-  const std::string hash = hex(fnv1a(suite.name + "|" + sc.config_text));
+  const std::string hash = hex(common::fnv1a(common::kStoredHashBasis, suite.name + "|" + sc.config_text));
   if (options.resume && resume_completed_case(record, hash, r)) {
     progress.line(fmt::format("[{}] completed earlier, resumed", sc.name));
     return;
@@ -433,7 +428,7 @@ void write_manifest(const Suite& suite, const SuiteOptions& options, const Suite
                      {"resumed", result.cases[i].resumed},
                      {"seconds", result.cases[i].seconds}});
   }
-  write_file_atomically(options.out_dir / "manifest.json",
+  common::write_file_atomically(options.out_dir / "manifest.json",
                         nlohmann::json{{"schema_version", kResultsSchemaVersion},
                                        {"suite", suite.name},
                                        {"description", suite.description},
