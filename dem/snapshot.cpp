@@ -301,9 +301,25 @@ void Simulation::serialize(std::vector<unsigned char>& out) const {
   w.put_vector(wall_kn_);
 }
 
-void Simulation::deserialize(const unsigned char* data, std::size_t size) {
-  common::ByteReader r(data, size);
-  State st;
+namespace {
+
+// A law's histories, after the name it was written with (which must be this model's law).
+template <class HistoryVariant>
+void read_histories(common::ByteReader& r, HistoryVariant& histories, const char* role) {
+  std::visit(
+      [&](auto& a) {
+        using L = typename std::decay_t<decltype(a)>::Law;
+        const std::string name = r.get_string();
+        if (name != L::kName)
+          throw SnapshotError(std::string("snapshot was written with ") + role + " law '" + name +
+                              "', this model uses '" + L::kName + "'");
+        r.get_vector(a.history);
+      },
+      histories);
+}
+
+// Particles and the pair contacts, in serialize()'s order.
+void read_particles_and_pairs(common::ByteReader& r, State& st) {
   r.get_vector(st.id);
   r.get_vector(st.index_of);
   r.get_vector(st.position);
@@ -321,34 +337,10 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
   r.get_vector(st.pair_j);
   r.get_vector(st.pair_active);
   r.get_vector(st.pair_overlap);
-  st.pair_history = state_.pair_history;  // the model's law
-  std::visit(
-      [&](auto& a) {
-        using L = typename std::decay_t<decltype(a)>::Law;
-        const std::string name = r.get_string();
-        if (name != L::kName)
-          throw SnapshotError("snapshot was written with pair law '" + name +
-                              "', this model uses '" + L::kName + "'");
-        r.get_vector(a.history);
-      },
-      st.pair_history);
-  r.get_vector(st.incoming_start);
-  r.get_vector(st.incoming_slot);
-  r.get_vector(st.wall_start);
-  r.get_vector(st.wall_of);
-  r.get_vector(st.wall_active);
-  r.get_vector(st.wall_overlap);
-  st.wall_history = state_.wall_history;
-  std::visit(
-      [&](auto& a) {
-        using L = typename std::decay_t<decltype(a)>::Law;
-        const std::string name = r.get_string();
-        if (name != L::kName)
-          throw SnapshotError("snapshot was written with wall law '" + name +
-                              "', this model uses '" + L::kName + "'");
-        r.get_vector(a.history);
-      },
-      st.wall_history);
+}
+
+// The walls and their controls, the strain reference, time, controls and the energy budget.
+void read_walls_clock_and_energy(common::ByteReader& r, State& st) {
   for (int k = 0; k < kWallCount; ++k) {
     st.wall_position[k] = r.get<double>();
     st.wall_reference_position[k] = r.get<double>();
@@ -390,6 +382,10 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
   e.bond_failure = r.get<double>();
   e.boundary_work = r.get<double>();
   e.mass_scaling = r.get<double>();
+}
+
+// The particle groups and the crack log.
+void read_groups_and_cracks(common::ByteReader& r, State& st) {
   const auto groups = r.get<std::uint64_t>();
   if (groups > r.remaining()) throw SnapshotError("snapshot is truncated or corrupt (group count)");
   st.groups.resize(groups);
@@ -417,6 +413,44 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
     k.shear_stress = r.get<double>();
     st.cracks.record(k);
   }
+}
+
+// Every array has the size the model and the contact lists say.
+bool sizes_match(const State& st, std::size_t n, std::size_t force_j, std::size_t torque_j,
+                 std::size_t wall_force, std::size_t wall_kn) {
+  const std::size_t pairs = st.pair_j.size(), walls = st.wall_of.size();
+  return st.id.size() == n && st.index_of.size() == n && st.position.size() == n &&
+         st.velocity.size() == n && st.spin.size() == n && st.force.size() == n &&
+         st.torque.size() == n && st.reference_position.size() == n && st.radius.size() == n &&
+         st.mass.size() == n && st.inverse_mass.size() == n && st.inverse_inertia.size() == n &&
+         st.group_of.size() == n && st.pair_start.size() == n + 1 &&
+         st.incoming_start.size() == n + 1 && st.wall_start.size() == n + 1 &&
+         st.pair_active.size() == pairs && st.pair_overlap.size() == pairs &&
+         st.incoming_slot.size() == pairs && st.wall_active.size() == walls &&
+         st.wall_overlap.size() == walls && force_j == pairs && torque_j == pairs &&
+         wall_force == walls && wall_kn == walls &&
+         std::visit([&](const auto& a) { return a.history.size() == pairs; }, st.pair_history) &&
+         std::visit([&](const auto& a) { return a.history.size() == walls; }, st.wall_history);
+}
+
+}  // namespace
+
+void Simulation::deserialize(const unsigned char* data, std::size_t size) {
+  common::ByteReader r(data, size);
+  State st;
+  read_particles_and_pairs(r, st);
+  st.pair_history = state_.pair_history;  // the model's law
+  read_histories(r, st.pair_history, "pair");
+  r.get_vector(st.incoming_start);
+  r.get_vector(st.incoming_slot);
+  r.get_vector(st.wall_start);
+  r.get_vector(st.wall_of);
+  r.get_vector(st.wall_active);
+  r.get_vector(st.wall_overlap);
+  st.wall_history = state_.wall_history;
+  read_histories(r, st.wall_history, "wall");
+  read_walls_clock_and_energy(r, st);
+  read_groups_and_cracks(r, st);
   std::vector<Vec3> force_j, torque_j, wall_force;
   std::vector<double> wall_kn;
   r.get_vector(force_j);
@@ -424,25 +458,12 @@ void Simulation::deserialize(const unsigned char* data, std::size_t size) {
   r.get_vector(wall_force);
   r.get_vector(wall_kn);
   if (r.remaining() != 0) throw SnapshotError("snapshot has trailing data (corrupt)");
-  // Consistency with the model.
-  const std::size_t n = model_.size();
-  const std::size_t pairs = st.pair_j.size(), walls = st.wall_of.size();
-  const bool ok =
-      st.id.size() == n && st.index_of.size() == n && st.position.size() == n &&
-      st.velocity.size() == n && st.spin.size() == n && st.force.size() == n &&
-      st.torque.size() == n && st.reference_position.size() == n && st.radius.size() == n &&
-      st.mass.size() == n && st.inverse_mass.size() == n && st.inverse_inertia.size() == n &&
-      st.group_of.size() == n && st.pair_start.size() == n + 1 &&
-      st.incoming_start.size() == n + 1 && st.wall_start.size() == n + 1 &&
-      st.pair_active.size() == pairs && st.pair_overlap.size() == pairs &&
-      st.incoming_slot.size() == pairs && st.wall_active.size() == walls &&
-      st.wall_overlap.size() == walls && force_j.size() == pairs && torque_j.size() == pairs &&
-      wall_force.size() == walls && wall_kn.size() == walls &&
-      std::visit([&](const auto& a) { return a.history.size() == pairs; }, st.pair_history) &&
-      std::visit([&](const auto& a) { return a.history.size() == walls; }, st.wall_history);
-  if (!ok) throw SnapshotError("snapshot does not match this model (array sizes differ)");
+  if (!sizes_match(st, model_.size(), force_j.size(), torque_j.size(), wall_force.size(),
+                   wall_kn.size()))
+    throw SnapshotError("snapshot does not match this model (array sizes differ)");
   if (const std::string why = structural_problem(st); !why.empty())
     throw SnapshotError("snapshot is corrupt: " + why);
+  const std::size_t pairs = st.pair_j.size(), walls = st.wall_of.size();
   state_ = std::move(st);
   wall_force_on_wall_ = std::move(wall_force);
   wall_kn_ = std::move(wall_kn);

@@ -22,3 +22,9 @@ add_test(NAME Hygiene.file_references
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hygiene/check_file_references.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Hygiene.file_references PROPERTIES LABELS regression)
+
+# Hygiene: no source file over 800 lines and no function over 150 outside tests (Universal Ctags).
+add_test(NAME Hygiene.sizes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hygiene/check_sizes.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Hygiene.sizes PROPERTIES LABELS regression)

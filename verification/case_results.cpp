@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/atomic_file.hpp"
 #include "dem/crack_log.hpp"
 #include "dem/genesis.hpp"
-#include "common/atomic_file.hpp"
 #include "verification/case_run_parts.hpp"
 #include "verification/moduli.hpp"
 #include "verification/results.hpp"

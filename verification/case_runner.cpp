@@ -17,11 +17,11 @@
 #include <type_traits>
 #include <variant>
 
+#include "common/atomic_file.hpp"
 #include "dem/elastic_stiffness.hpp"
 #include "dem/probe.hpp"
 #include "dem/strain_field.hpp"
 #include "verification/affine_contacts.hpp"
-#include "common/atomic_file.hpp"
 #include "verification/case_run_parts.hpp"
 #include "verification/moduli.hpp"
 #include "verification/paraview_output.hpp"
@@ -78,11 +78,9 @@ double grain_speed(const dem::PairLaw& law, double density) {
           const auto& p = choice.params;
           return signal::p_wave_speed(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio)),
                                       p.poisson_ratio, density);
-        }
-        else if constexpr (std::is_same_v<Law, dem::LiFjaerLaw>) {
+        } else if constexpr (std::is_same_v<Law, dem::LiFjaerLaw>) {
           return signal::p_wave_speed(choice.params.G_s, choice.params.nu_s, density);
-        }
-        else {
+        } else {
           return kNaN;  // linear springs: no grain material
         }
       },

@@ -324,16 +324,16 @@ void write_case_record(const std::filesystem::path& record, const SuiteCase& sc,
                        : interrupted ? "interrupted"
                                      : "failed";
   common::write_file_atomically(record, nlohmann::json{{"case", sc.name},
-                                               {"kind", sc.kind},
-                                               {"seed", sc.seed},
-                                               {"hash", hash},
-                                               {"status", status},
-                                               {"error", r.error},
-                                               {"seconds", r.seconds},
-                                               {"threads", threads},
-                                               {"measurements", m}}
-                                        .dump(2) +
-                                    "\n");
+                                                       {"kind", sc.kind},
+                                                       {"seed", sc.seed},
+                                                       {"hash", hash},
+                                                       {"status", status},
+                                                       {"error", r.error},
+                                                       {"seconds", r.seconds},
+                                                       {"threads", threads},
+                                                       {"measurements", m}}
+                                                .dump(2) +
+                                            "\n");
 }
 
 // Runs one case of the suite into DIR/<case>/ (or takes its earlier result with resume).
@@ -343,7 +343,8 @@ void run_suite_case(const Suite& suite, const SuiteCase& sc, const SuiteOptions&
   r.name = sc.name;
   const fs::path dir = options.out_dir / sc.name;
   const fs::path record = dir / "case.json";
-  const std::string hash = hex(common::fnv1a(common::kStoredHashBasis, suite.name + "|" + sc.config_text));
+  const std::string hash =
+      hex(common::fnv1a(common::kStoredHashBasis, suite.name + "|" + sc.config_text));
   if (options.resume && resume_completed_case(record, hash, r)) {
     progress.line(fmt::format("[{}] completed earlier, resumed", sc.name));
     return;
@@ -429,22 +430,22 @@ void write_manifest(const Suite& suite, const SuiteOptions& options, const Suite
                      {"seconds", result.cases[i].seconds}});
   }
   common::write_file_atomically(options.out_dir / "manifest.json",
-                        nlohmann::json{{"schema_version", kResultsSchemaVersion},
-                                       {"suite", suite.name},
-                                       {"description", suite.description},
-                                       {"source", suite.source},
-                                       {"version", GRAINWAVE_VERSION_STRING},
-                                       {"commit", git_commit()},
-                                       {"command_line", options.command_line},
-                                       {"cpu_model", cpu_model()},
-                                       {"threads", cores},
-                                       {"seeds", suite.seeds},
-                                       {"pair_kernels", dem::pair_kernels_in_use()},
-                                       {"started", started},
-                                       {"wall_seconds", total},
-                                       {"cases", cases}}
-                                .dump(2) +
-                            "\n");
+                                nlohmann::json{{"schema_version", kResultsSchemaVersion},
+                                               {"suite", suite.name},
+                                               {"description", suite.description},
+                                               {"source", suite.source},
+                                               {"version", GRAINWAVE_VERSION_STRING},
+                                               {"commit", git_commit()},
+                                               {"command_line", options.command_line},
+                                               {"cpu_model", cpu_model()},
+                                               {"threads", cores},
+                                               {"seeds", suite.seeds},
+                                               {"pair_kernels", dem::pair_kernels_in_use()},
+                                               {"started", started},
+                                               {"wall_seconds", total},
+                                               {"cases", cases}}
+                                        .dump(2) +
+                                    "\n");
 }
 
 // Warm-up: shared inputs (a specimen several cases use) made once, with every core. A failure
