@@ -33,14 +33,6 @@ const std::vector<std::string>& comparable_columns() {
   return names;
 }
 
-std::size_t cases_needed(const std::string& measure) {
-  if (measure == "ratio" || measure == "difference" || measure == "ratio_at_equal") return 2;
-  if (measure == "fjaer_prediction_error" || measure == "fjaer_prediction_error_own_moduli")
-    return 3;
-  if (measure == "fjaer_hydrostatic_fit") return 1;
-  return 0;  // two or more
-}
-
 // Rows of the last segment.
 std::vector<std::size_t> last_segment_rows(const StressPathResult& r) {
   const auto segment = r.stages.column(columns::kSegment);
@@ -130,7 +122,144 @@ analytic::MohrCoulombFit mohr_coulomb(const std::vector<StressPathResult>& cases
   return analytic::fit_mohr_coulomb(s3, s1);
 }
 
+// ---- the measures ---------------------------------------------------------------------------
+
+// ratio, difference, rising, falling: one stress-path quantity of each case, in list order.
+double quantity_measure(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
+                        std::string& note, std::optional<StageTable>*) {
+  const std::string& m = spec.measure;
+  std::vector<double> q;
+  for (const StressPathResult& r : cases) q.push_back(quantity_of(r, spec.quantity));
+  for (std::size_t i = 0; i < q.size(); ++i)
+    note += fmt::format("{}{} = {:.5g}", i ? ", " : "", spec.cases[i], q[i]);
+  if (m == "ratio") return q[1] / q[0];
+  if (m == "difference") return q[1] - q[0];
+  double step = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < q.size(); ++i)
+    step = std::min(step, m == "rising" ? q[i + 1] - q[i] : q[i] - q[i + 1]);
+  return std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); }) ? step : kNaN;
+}
+
+// ratio_at_equal, and with relative_to how much less the column's ratio departs from 1 than
+// relative_to's does.
+double ratio_at_equal_measure(const ComparisonSpec& spec,
+                              const std::vector<StressPathResult>& cases, std::string& note,
+                              std::optional<StageTable>*) {
+  if (spec.relative_to.empty()) return ratio_at_equal(spec, cases[0], cases[1], note);
+  ComparisonSpec other = spec;
+  other.column = spec.relative_to;
+  std::string note_other;
+  const double r = ratio_at_equal(spec, cases[0], cases[1], note);
+  const double r_other = ratio_at_equal(other, cases[0], cases[1], note_other);
+  note = fmt::format("{} ratio {:.4g} ({}); {} ratio {:.4g} ({})", spec.column, r, note,
+                     spec.relative_to, r_other, note_other);
+  return std::abs(r - 1.0) / std::abs(r_other - 1.0);  // "less significant": either sign
+}
+
+// The Mohr–Coulomb envelope through the cases' peaks: friction angle (°) or cohesion (MPa).
+double mohr_coulomb_measure(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
+                            std::string& note, std::optional<StageTable>*) {
+  const analytic::MohrCoulombFit f = mohr_coulomb(cases);
+  note = fmt::format(
+      "fit over {} peaks: cohesion {:.3g} ± {:.2g} MPa, friction angle {:.3g} ± {:.2g}°, UCS "
+      "{:.3g} MPa, N_phi {:.3g}, R² {:.4f}",
+      f.n, f.cohesion / kMPa, f.cohesion_error / kMPa, f.friction_angle * 180.0 / std::numbers::pi,
+      f.friction_angle_error * 180.0 / std::numbers::pi, f.ucs / kMPa, f.n_phi, f.r_squared);
+  return spec.measure == "mohr_coulomb_cohesion_MPa" ? f.cohesion / kMPa
+                                                     : f.friction_angle * 180.0 / std::numbers::pi;
+}
+
+// Fjær's model fitted on a hydrostatic case: the relative RMS error of the fit.
+double fjaer_hydrostatic_measure(const ComparisonSpec&, const std::vector<StressPathResult>& cases,
+                                 std::string& note, std::optional<StageTable>* curves) {
+  const FjaerHydrostaticFit f = fit_fjaer_on_hydrostatic(cases[0]);
+  const auto& v = f.fit.values;
+  const auto& e = f.fit.errors;
+  note = fmt::format(
+      "fit ({}, {} iterations) over {} stages: 1/P_0 {:.3g} ± {:.2g} GPa, P_1 {:.4g} ± {:.2g}; "
+      "K_static RMS misfit {:.3g} of the DEM's",
+      f.fit.status, f.fit.iterations, f.sigma_m.size(), v[0] / kGPa, e[0] / kGPa, v[1], e[1],
+      f.k_static_relative_rms);
+  if (curves) {
+    // K_static: the volumetric strains agree within the line width; their slopes show the misfit.
+    StageTable t({"sigma_m_MPa", "K_static_DEM_GPa", "K_static_Fjaer_GPa"});
+    for (std::size_t i = 0; i < f.sigma_m.size(); ++i)
+      t.add_row({f.sigma_m[i] / kMPa, f.k_static_dem[i] / kGPa, f.k_static_model[i] / kGPa});
+    *curves = std::move(t);
+  }
+  return f.relative_rms_error;
+}
+
+// Fjær's model calibrated on two cases predicting the third's triaxial E_static.
+double fjaer_prediction_measure(const ComparisonSpec& spec,
+                                const std::vector<StressPathResult>& cases, std::string& note,
+                                std::optional<StageTable>* curves) {
+  const FjaerPrediction p = predict_triaxial_with_fjaer(cases[0], cases[1], cases[2],
+                                                        spec.measure == "fjaer_prediction_error"
+                                                            ? PredictionModuli::hydrostatic
+                                                            : PredictionModuli::own);
+  const auto& v = p.fit.values;
+  note = fmt::format(
+      "fit ({}, {} iterations): 1/P_0 {:.3g} GPa, P_1 {:.4g}, D {:.4g} √MPa, β_d {:.3g}; "
+      "predicted peak σ_z {:.4g} MPa vs DEM {:.4g} MPa; {} stages, {} past the model's collapse "
+      "(σ_z → 0) counted with E_model = 0; with D set by q = 1 at the calibration peak ({:.4g} "
+      "√MPa) instead the error is {:.3g}",
+      p.fit.status, p.fit.iterations, v[0] / kGPa, v[1], v[2] / std::sqrt(kMPa), v[3],
+      p.peak_axial_stress_model / kMPa, p.peak_axial_stress_dem / kMPa, p.axial_strain.size(),
+      p.stages_beyond_model, p.peak_matched_d / std::sqrt(kMPa), p.peak_matched_relative_rms_error);
+  if (curves) {
+    StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
+    for (std::size_t i = 0; i < p.axial_strain.size(); ++i)
+      t.add_row({p.axial_strain[i], p.e_static_dem[i] / kGPa, p.e_static_model[i] / kGPa});
+    *curves = std::move(t);
+  }
+  return p.relative_rms_error;
+}
+
+enum class MeasureReads { quantity, columns, nothing };
+
+// Every comparison measure: its name, how many cases it compares (0: two or more), what its
+// spec names, and how it is computed. A new measure is one entry here.
+struct ComparisonMeasure {
+  const char* name;
+  std::size_t cases;
+  MeasureReads reads;
+  double (*value)(const ComparisonSpec&, const std::vector<StressPathResult>&, std::string& note,
+                  std::optional<StageTable>* curves);
+};
+
+const std::vector<ComparisonMeasure>& comparison_measures() {
+  using R = MeasureReads;
+  static const std::vector<ComparisonMeasure> table{
+      {"ratio", 2, R::quantity, quantity_measure},
+      {"difference", 2, R::quantity, quantity_measure},
+      {"rising", 0, R::quantity, quantity_measure},
+      {"falling", 0, R::quantity, quantity_measure},
+      {"ratio_at_equal", 2, R::columns, ratio_at_equal_measure},
+      {"mohr_coulomb_friction_angle_deg", 0, R::nothing, mohr_coulomb_measure},
+      {"mohr_coulomb_cohesion_MPa", 0, R::nothing, mohr_coulomb_measure},
+      {"fjaer_hydrostatic_fit", 1, R::nothing, fjaer_hydrostatic_measure},
+      {"fjaer_prediction_error", 3, R::nothing, fjaer_prediction_measure},
+      {"fjaer_prediction_error_own_moduli", 3, R::nothing, fjaer_prediction_measure}};
+  return table;
+}
+
+const ComparisonMeasure& measure_named(const std::string& name) {
+  for (const ComparisonMeasure& m : comparison_measures())
+    if (name == m.name) return m;
+  throw std::logic_error("unknown comparison measure " + name);
+}
+
 }  // namespace
+
+const std::vector<std::string>& comparison_measure_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const ComparisonMeasure& m : comparison_measures()) out.emplace_back(m.name);
+    return out;
+  }();
+  return names;
+}
 
 // ---- parsing -------------------------------------------------------------------------------
 
@@ -147,7 +276,8 @@ std::vector<ComparisonSpec> parse_comparisons(
       c.fail("id", "duplicate comparison id '" + s.id + "'");
     ids.push_back(s.id);
     s.category = read_check_category(c);
-    s.measure = c.choice("measure", kComparisonMeasures);
+    s.measure = c.choice("measure", comparison_measure_names());
+    const ComparisonMeasure& measure = measure_named(s.measure);
     s.detail = c.text("detail");
     s.cases = split_names(c.text("cases"));
     for (const std::string& name : s.cases) {
@@ -161,17 +291,15 @@ std::vector<ComparisonSpec> parse_comparisons(
         c.fail("cases", "case '" + name + "' is of kind " + it->second +
                             "; comparisons take stress-path cases");
     }
-    const std::size_t need = cases_needed(s.measure);
+    const std::size_t need = measure.cases;
     if (need > 0 && s.cases.size() != need)
       c.fail("cases",
              fmt::format("measure {} compares exactly {} cases (\"cases: a, b\"), {} given",
                          s.measure, need, s.cases.size()));
     if (need == 0 && s.cases.size() < 2)
       c.fail("cases", "measure " + s.measure + " needs two or more cases (\"cases: a, b, c\")");
-    if (s.measure == "ratio" || s.measure == "difference" || s.measure == "rising" ||
-        s.measure == "falling")
-      s.quantity = c.choice("quantity", quantities);
-    if (s.measure == "ratio_at_equal") {
+    if (measure.reads == MeasureReads::quantity) s.quantity = c.choice("quantity", quantities);
+    if (measure.reads == MeasureReads::columns) {
       s.column = c.choice("column", comparable_columns());
       s.at_equal = c.choice("at_equal", comparable_columns());
       if (c.has("relative_to")) s.relative_to = c.choice("relative_to", comparable_columns());
@@ -205,82 +333,7 @@ StressPathResult StressPathResult::read(const std::filesystem::path& case_dir) {
 
 double comparison_value(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
                         std::string& note, std::optional<StageTable>* curves) {
-  const std::string& m = spec.measure;
-  if (m == "ratio" || m == "difference" || m == "rising" || m == "falling") {
-    std::vector<double> q;
-    for (const StressPathResult& r : cases) q.push_back(quantity_of(r, spec.quantity));
-    for (std::size_t i = 0; i < q.size(); ++i)
-      note += fmt::format("{}{} = {:.5g}", i ? ", " : "", spec.cases[i], q[i]);
-    if (m == "ratio") return q[1] / q[0];
-    if (m == "difference") return q[1] - q[0];
-    double step = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < q.size(); ++i)
-      step = std::min(step, m == "rising" ? q[i + 1] - q[i] : q[i] - q[i + 1]);
-    return std::all_of(q.begin(), q.end(), [](double v) { return std::isfinite(v); }) ? step : kNaN;
-  }
-  if (m == "ratio_at_equal" && !spec.relative_to.empty()) {
-    ComparisonSpec other = spec;
-    other.column = spec.relative_to;
-    std::string note_other;
-    const double r = ratio_at_equal(spec, cases[0], cases[1], note);
-    const double r_other = ratio_at_equal(other, cases[0], cases[1], note_other);
-    note = fmt::format("{} ratio {:.4g} ({}); {} ratio {:.4g} ({})", spec.column, r, note,
-                       spec.relative_to, r_other, note_other);
-    return std::abs(r - 1.0) / std::abs(r_other - 1.0);  // "less significant": either sign
-  }
-  if (m == "ratio_at_equal") return ratio_at_equal(spec, cases[0], cases[1], note);
-  if (m == "mohr_coulomb_friction_angle_deg" || m == "mohr_coulomb_cohesion_MPa") {
-    const analytic::MohrCoulombFit f = mohr_coulomb(cases);
-    note = fmt::format(
-        "fit over {} peaks: cohesion {:.3g} ± {:.2g} MPa, friction angle {:.3g} ± {:.2g}°, UCS "
-        "{:.3g} MPa, N_phi {:.3g}, R² {:.4f}",
-        f.n, f.cohesion / kMPa, f.cohesion_error / kMPa,
-        f.friction_angle * 180.0 / std::numbers::pi,
-        f.friction_angle_error * 180.0 / std::numbers::pi, f.ucs / kMPa, f.n_phi, f.r_squared);
-    return m == "mohr_coulomb_cohesion_MPa" ? f.cohesion / kMPa
-                                            : f.friction_angle * 180.0 / std::numbers::pi;
-  }
-  if (m == "fjaer_hydrostatic_fit") {
-    const FjaerHydrostaticFit f = fit_fjaer_on_hydrostatic(cases[0]);
-    const auto& v = f.fit.values;
-    const auto& e = f.fit.errors;
-    note = fmt::format(
-        "fit ({}, {} iterations) over {} stages: 1/P_0 {:.3g} ± {:.2g} GPa, P_1 {:.4g} ± {:.2g}; "
-        "K_static RMS misfit {:.3g} of the DEM's",
-        f.fit.status, f.fit.iterations, f.sigma_m.size(), v[0] / kGPa, e[0] / kGPa, v[1], e[1],
-        f.k_static_relative_rms);
-    if (curves) {
-      // K_static: the volumetric strains agree within the line width; their slopes show the misfit.
-      StageTable t({"sigma_m_MPa", "K_static_DEM_GPa", "K_static_Fjaer_GPa"});
-      for (std::size_t i = 0; i < f.sigma_m.size(); ++i)
-        t.add_row({f.sigma_m[i] / kMPa, f.k_static_dem[i] / kGPa, f.k_static_model[i] / kGPa});
-      *curves = std::move(t);
-    }
-    return f.relative_rms_error;
-  }
-  if (m == "fjaer_prediction_error" || m == "fjaer_prediction_error_own_moduli") {
-    const FjaerPrediction p = predict_triaxial_with_fjaer(
-        cases[0], cases[1], cases[2],
-        m == "fjaer_prediction_error" ? PredictionModuli::hydrostatic : PredictionModuli::own);
-    const auto& v = p.fit.values;
-    note = fmt::format(
-        "fit ({}, {} iterations): 1/P_0 {:.3g} GPa, P_1 {:.4g}, D {:.4g} √MPa, β_d {:.3g}; "
-        "predicted peak σ_z {:.4g} MPa vs DEM {:.4g} MPa; {} stages, {} past the model's collapse "
-        "(σ_z → 0) counted with E_model = 0; with D set by q = 1 at the calibration peak ({:.4g} "
-        "√MPa) instead the error is {:.3g}",
-        p.fit.status, p.fit.iterations, v[0] / kGPa, v[1], v[2] / std::sqrt(kMPa), v[3],
-        p.peak_axial_stress_model / kMPa, p.peak_axial_stress_dem / kMPa, p.axial_strain.size(),
-        p.stages_beyond_model, p.peak_matched_d / std::sqrt(kMPa),
-        p.peak_matched_relative_rms_error);
-    if (curves) {
-      StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
-      for (std::size_t i = 0; i < p.axial_strain.size(); ++i)
-        t.add_row({p.axial_strain[i], p.e_static_dem[i] / kGPa, p.e_static_model[i] / kGPa});
-      *curves = std::move(t);
-    }
-    return p.relative_rms_error;
-  }
-  throw std::logic_error("unknown comparison measure " + m);
+  return measure_named(spec.measure).value(spec, cases, note, curves);
 }
 
 std::vector<std::string> split_names(const std::string& text) {

@@ -6,7 +6,7 @@
 //
 //   comparisons:
 //     - id: triaxial.crack-onset-later
-//       measure: ratio                  # see kComparisonMeasures below
+//       measure: ratio                  # see comparison_measure_names() below
 //       quantity: crack_onset_axial_strain
 //       cases: [triaxial-2MPa, triaxial-15MPa]
 //       at_least: 1                     # or equals + relative|absolute, at_most (as case checks)
@@ -60,16 +60,8 @@
 
 namespace grainwave::verification {
 
-inline const std::vector<std::string> kComparisonMeasures{"ratio",
-                                                          "difference",
-                                                          "rising",
-                                                          "falling",
-                                                          "ratio_at_equal",
-                                                          "mohr_coulomb_friction_angle_deg",
-                                                          "mohr_coulomb_cohesion_MPa",
-                                                          "fjaer_hydrostatic_fit",
-                                                          "fjaer_prediction_error",
-                                                          "fjaer_prediction_error_own_moduli"};
+// The measures a comparison may name (the table in verification/cross_case_checks.cpp).
+const std::vector<std::string>& comparison_measure_names();
 
 struct ComparisonSpec {
   std::string id, measure, quantity, column, at_equal, detail;
