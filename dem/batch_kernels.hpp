@@ -128,7 +128,7 @@ template <bool kEnergy, bool kStiffness>
 void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinLaw::Prepared& law,
                               int first, int last, ChunkSums& sums);
 
-// The step's gather and leapfrog of the particles (dem/simulation.cpp, Simulation::do_step 4.).
+// The step's gather and leapfrog of the particles (dem/simulation_step.cpp, phase 4).
 struct ParticleStepArrays {
   double* position;                  // 3 per particle: x_n in, x_{n+1} out
   double* velocity;                  // 3 per particle: v_{n−½} in, v_{n+½} out
@@ -147,8 +147,8 @@ struct ParticleStepArrays {
   double low[3], high[3];  // escape bounds (±∞ where no wall)
 };
 // Particles [first, last): adds to force/torque the j-side forces and torques of their incoming
-// slots (in incoming order), integrates them as the scalar loop of do_step does, and updates
-// `sums` (dem/simulation.hpp). Call only if batch_kernels_supported().
+// slots (in incoming order), integrates them as particle_step_scalar (dem/simulation_step.cpp)
+// does, and updates `sums` (dem/simulation.hpp). Call only if batch_kernels_supported().
 template <bool kEnergy>
 void particle_step_batch(const ParticleStepArrays& a, int first, int last, ChunkMotion& sums);
 

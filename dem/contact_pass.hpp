@@ -1,8 +1,8 @@
 #pragma once
 // The contact pass's definition (declared in dem/simulation_kernels.hpp), included only by
 // dem/contact_pass_<law>.cpp: an in-class (implicitly inline) definition was instantiated again
-// in simulation.cpp for inlining, although the explicit instances exist (27 s of the release
-// build's compiles). simulation.cpp calls the instances; a call per step costs nothing.
+// in the step's file for inlining, although the explicit instances exist (27 s of the release
+// build's compiles). dem/simulation_step.cpp calls the instances; a call per step costs nothing.
 #include <vector>
 
 #include "dem/batch_kernels.hpp"

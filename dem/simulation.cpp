@@ -12,11 +12,6 @@
 
 namespace grainwave::dem {
 
-// Compiled in dem/contact_pass_<law>.cpp.
-GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, LinearLaw)
-GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, HertzMindlinLaw)
-GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, LiFjaerLaw)
-
 namespace {
 
 double sphere_mass(double radius, double density) {

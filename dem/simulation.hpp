@@ -128,7 +128,7 @@ struct ChunkSums {
   double elastic = 0, friction = 0, viscous = 0, plastic = 0, bond_failure = 0;
 };
 
-// One chunk's share of the integration (the scalar loop of do_step, or particle_step_batch).
+// One chunk's share of the integration (particle_step_scalar or particle_step_batch).
 struct ChunkMotion {
   double kinetic = 0.0;    // with energies, in particle order
   double damping = 0.0;    // −(work of the local damping), with energies

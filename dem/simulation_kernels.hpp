@@ -1,5 +1,6 @@
 #pragma once
-// Internal to the engine (included by simulation.cpp only): the law-specific kernels.
+// Internal to the engine (included by the engine's step, neighbour list, snapshot and contact
+// pass files only): the law-specific kernels.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -194,8 +195,8 @@ struct Kernels {
 // contact_pass is the flattened hot loop: the costliest code of the engine to compile (minutes
 // under the sanitizers). Each pair law's instances live in their own translation unit
 // (dem/contact_pass_<law>.cpp, the definition from dem/contact_pass.hpp), declared extern in
-// simulation.cpp, so a parallel build compiles them side by side instead of in one serial
-// simulation.cpp.
+// dem/simulation_step.cpp (the step calls them), so a parallel build compiles them side by side
+// instead of in one serial file.
 #define GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, ENERGY, STIFFNESS)          \
   PREFIX template void Kernels<PL, WL>::contact_pass<ENERGY, STIFFNESS>(            \
       Simulation&, const PL::Params&, const WL::Params&, std::vector<PL::History>&, \

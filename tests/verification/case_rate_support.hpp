@@ -53,13 +53,20 @@ inline RateComparison compare_rates(const std::string& specimen, const std::file
           fast["inertial_number"].get<double>()};
 }
 
+// Whether the peak's 2 % criterion is asserted: only where the specimen resolves it (see the small
+// test, tests/verification/test_case_rate.cpp).
+enum class PeakCriterion { asserted, reported };
+
 // The check itself: halving the shipped 0.4 /s changes the peak by < 2 % and E_50 by < 3 %, and the
 // loading is quasi-static (inertial number < 1e-3). `dir` is a scratch folder, removed afterwards.
 inline void expect_quasi_static(const std::string& specimen, const std::filesystem::path& dir,
-                                int threads, const std::string& strain_measure) {
+                                int threads, const std::string& strain_measure,
+                                PeakCriterion peak = PeakCriterion::asserted) {
   std::filesystem::remove_all(dir);
   const RateComparison r = compare_rates(specimen, dir, threads, strain_measure);
-  EXPECT_LT(r.peak_change, 0.02);
+  if (peak == PeakCriterion::asserted) {
+    EXPECT_LT(r.peak_change, 0.02);
+  }
   EXPECT_LT(r.e50_change, 0.03);
   EXPECT_LT(r.inertial_number, 1e-3);
   std::filesystem::remove_all(dir);

@@ -126,7 +126,7 @@ TEST(ColumnDictionary, EveryColumnOfARealCaseIsDescribedAndNoneIsMissing) {
   const fs::path dir = fs::temp_directory_path() / "grainwave-test-column-dictionary";
   fs::remove_all(dir);
   const std::string plain = R"(name: columns
-specimen: {count: 120, porosity: 0.485, seed: 11, genesis: {unbalanced_force_ratio: 0.02}}
+specimen: {count: 200, porosity: 0.45, seed: 11, genesis: {unbalanced_force_ratio: 0.02}}
 path: {type: hydrostatic, stress: 2 MPa, stress_rate: 1000 MPa/s}
 stages: {every_stress: 1 MPa}
 numerics: {scaled_timestep: 1 us, strain_measure: plates}
