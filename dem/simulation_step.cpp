@@ -63,6 +63,17 @@ std::pair<double, double> wall_onset_stiffness(const WallLaw& law) {
       law);
 }
 
+// Calls f(k, j) for every pair slot k of particle i, with j the other particle's index: the
+// slots i owns, then those where it is j (incoming, in slot order).
+template <class F>
+void for_each_pair_slot(const State& st, const std::vector<std::int32_t>& pair_owner, int i, F f) {
+  for (int k = st.pair_start[i]; k < st.pair_start[i + 1]; ++k) f(k, st.pair_j[k]);
+  for (int q = st.incoming_start[i]; q < st.incoming_start[i + 1]; ++q) {
+    const int k = st.incoming_slot[q];
+    f(k, pair_owner[k]);
+  }
+}
+
 int sign(double v) {
   return (v > 0.0) - (v < 0.0);
 }
@@ -474,16 +485,10 @@ double Simulation::critical_step_of(int i, const StepPlan& plan) {
       kr[a] += (ks * l * l + kb) * (1.0 - n2);
     }
   };
-  for (int k = st.pair_start[i]; k < st.pair_start[i + 1]; ++k)
+  for_each_pair_slot(st, pair_owner_, i, [&](int k, int j) {
     if (pair_kn_[k] > 0.0 || pair_kt_[k] > 0.0)
-      add((st.position[st.pair_j[k]] - st.position[i]).normalized(), pair_kn_[k], pair_kt_[k],
-          pair_kb_[k]);
-  for (int q = st.incoming_start[i]; q < st.incoming_start[i + 1]; ++q) {
-    const int k = st.incoming_slot[q];
-    if (pair_kn_[k] > 0.0 || pair_kt_[k] > 0.0)
-      add((st.position[pair_owner_[k]] - st.position[i]).normalized(), pair_kn_[k], pair_kt_[k],
-          pair_kb_[k]);
-  }
+      add((st.position[j] - st.position[i]).normalized(), pair_kn_[k], pair_kt_[k], pair_kb_[k]);
+  });
   for (int k = st.wall_start[i]; k < st.wall_start[i + 1]; ++k) {
     Vec3 nrm = Vec3::Zero();
     nrm[st.wall_of[k] >> 1] = 1.0;
@@ -659,12 +664,9 @@ void Simulation::throw_non_finite(int bad, std::int64_t step, double time) const
   const State& st = state_;
   // Name a contact with a non-finite force if there is one.
   std::int32_t other = SimulationFailure::kNoPartner;
-  for (int k = st.pair_start[bad]; k < st.pair_start[bad + 1]; ++k)
-    if (!pair_force_on_j(k).allFinite()) other = st.id[st.pair_j[k]];
-  for (int q = st.incoming_start[bad]; q < st.incoming_start[bad + 1]; ++q) {
-    const int k = st.incoming_slot[q];
-    if (!pair_force_on_j(k).allFinite()) other = st.id[pair_owner_[k]];
-  }
+  for_each_pair_slot(st, pair_owner_, bad, [&](int k, int j) {
+    if (!pair_force_on_j(k).allFinite()) other = st.id[j];
+  });
   for (int k = st.wall_start[bad]; k < st.wall_start[bad + 1]; ++k)
     if (!wall_force_on_wall_[k].allFinite()) other = -1 - st.wall_of[k];
   std::string msg = format_failure("non-finite position/velocity", step, time);
@@ -695,12 +697,9 @@ void Simulation::throw_timestep_collapse(int stiffest, double next_dt, std::int6
   // The stiffest contact of the limiting particle.
   double k_max = -1.0;
   std::int32_t other = SimulationFailure::kNoPartner;
-  for (int k = st.pair_start[stiffest]; k < st.pair_start[stiffest + 1]; ++k)
-    if (pair_kn_[k] > k_max) k_max = pair_kn_[k], other = st.id[st.pair_j[k]];
-  for (int q = st.incoming_start[stiffest]; q < st.incoming_start[stiffest + 1]; ++q) {
-    const int k = st.incoming_slot[q];
-    if (pair_kn_[k] > k_max) k_max = pair_kn_[k], other = st.id[pair_owner_[k]];
-  }
+  for_each_pair_slot(st, pair_owner_, stiffest, [&](int k, int j) {
+    if (pair_kn_[k] > k_max) k_max = pair_kn_[k], other = st.id[j];
+  });
   std::ostringstream os;
   os.precision(6);
   os << format_failure("time step collapse", step, time) << ": critical step " << next_dt

@@ -9,6 +9,7 @@
 #include "common/atomic_file.hpp"
 #include "dem/crack_log.hpp"
 #include "dem/genesis.hpp"
+#include "dem/probe.hpp"
 #include "verification/case_run_parts.hpp"
 #include "verification/moduli.hpp"
 #include "verification/results.hpp"
@@ -333,7 +334,7 @@ nlohmann::json case_summary(const CaseEnd& e, const Series& s) {
   double mass = 0.0;
   for (std::size_t id = 0; id < sim.size(); ++id) mass += sim.mass(static_cast<int>(id));
   const double effective_density = mass / solid_volume(specimen.radius);
-  const double mean_diameter = mean_specimen_diameter(specimen.radius);
+  const double mean_diameter = dem::mean_diameter(sim);
   const nlohmann::json segments = segment_summaries(e, s, mean_diameter, effective_density);
   const dem::GenesisStats& st = specimen.stats;
   nlohmann::json summary = {

@@ -97,16 +97,11 @@ struct Checkpoint {
   dem::Snapshot snapshot;
 };
 
-// The specimen's solid volume Σ 4/3 π r³ (m³) and mean diameter (m).
+// The specimen's solid volume Σ 4/3 π r³ (m³).
 inline double solid_volume(const std::vector<double>& radius) {
   double solid = 0.0;
   for (double r : radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   return solid;
-}
-inline double mean_specimen_diameter(const std::vector<double>& radius) {
-  double r_sum = 0.0;
-  for (double r : radius) r_sum += r;
-  return 2.0 * r_sum / double(radius.size());
 }
 
 // ---- stage cells (verification/case_stage_cells.cpp) ----------------------------------------
