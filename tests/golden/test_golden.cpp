@@ -131,13 +131,22 @@ void shake(Simulation& sim, unsigned seed, double speed, double spin) {
 
 const HertzMindlinLaw::Params kWallHertz{10e9, 0.2, 0.3, 0.5};
 
-Simulation linear_pack(bool vector_kernels) {
-  gt::Pack p = gt::jittered_lattice(4, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 5, 0.0);
-  p.model.pair_law = LawChoice<LinearLaw>{{2e6, 1e6, 0.4, 0.6}};
-  p.model.wall_law = LawChoice<LinearLaw>{{4e6, 2e6, 0.3, 0.6}};
+// The pack's simulation with these laws, a 0.02 mm skin and the chosen pair-kernel path.
+Simulation pack_simulation(gt::Pack p, const PairLaw& pair, const WallLaw& wall,
+                           bool vector_kernels) {
+  p.model.pair_law = pair;
+  p.model.wall_law = wall;
   p.model.skin = 0.02e-3;
   Simulation sim(p.model, p.positions);
   sim.set_vector_kernels(vector_kernels);
+  return sim;
+}
+
+Simulation linear_pack(bool vector_kernels) {
+  Simulation sim =
+      pack_simulation(gt::jittered_lattice(4, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 5, 0.0),
+                      LawChoice<LinearLaw>{{2e6, 1e6, 0.4, 0.6}},
+                      LawChoice<LinearLaw>{{4e6, 2e6, 0.3, 0.6}}, vector_kernels);
   shake(sim, 3, 0.3, 200.0);
   sim.controls().local_damping = 0.1;
   sim.set_wall_servo(Wall::x_max, 1e5, 0.5, 0.5);
@@ -145,12 +154,10 @@ Simulation linear_pack(bool vector_kernels) {
 }
 
 Simulation hertz_mindlin_pack(bool vector_kernels) {
-  gt::Pack p = gt::jittered_lattice(5, 1.95e-3, 0.9e-3, 1.0e-3, 0.05e-3, 23, 0.0);
-  p.model.pair_law = LawChoice<HertzMindlinLaw>{{10e9, 0.2, 0.3, 0.5}};
-  p.model.wall_law = LawChoice<HertzMindlinLaw>{kWallHertz};
-  p.model.skin = 0.02e-3;
-  Simulation sim(p.model, p.positions);
-  sim.set_vector_kernels(vector_kernels);
+  Simulation sim =
+      pack_simulation(gt::jittered_lattice(5, 1.95e-3, 0.9e-3, 1.0e-3, 0.05e-3, 23, 0.0),
+                      LawChoice<HertzMindlinLaw>{{10e9, 0.2, 0.3, 0.5}},
+                      LawChoice<HertzMindlinLaw>{kWallHertz}, vector_kernels);
   shake(sim, 9, 0.5, 200.0);
   sim.controls().local_damping = 0.1;
   sim.set_wall_servo(Wall::z_max, 2e5, 0.5, 0.5);
@@ -159,12 +166,9 @@ Simulation hertz_mindlin_pack(bool vector_kernels) {
 }
 
 Simulation li_fjaer_pack(bool vector_kernels, const LiFjaerLaw::Params& law, unsigned seed) {
-  gt::Pack p = gt::jittered_lattice(5, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 31, 0.0);
-  p.model.pair_law = LawChoice<LiFjaerLaw>{law};
-  p.model.wall_law = LawChoice<HertzMindlinLaw>{kWallHertz};
-  p.model.skin = 0.02e-3;
-  Simulation sim(p.model, p.positions);
-  sim.set_vector_kernels(vector_kernels);
+  Simulation sim = pack_simulation(
+      gt::jittered_lattice(5, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 31, 0.0),
+      LawChoice<LiFjaerLaw>{law}, LawChoice<HertzMindlinLaw>{kWallHertz}, vector_kernels);
   sim.bond_touching_pairs(0.01e-3);
   shake(sim, seed, 0.6, 600.0);
   sim.controls().local_damping = 0.05;
@@ -184,12 +188,10 @@ LiFjaerLaw::Params literal_readings() {
 // The whole engine quasi-statically: six servo plates squeeze a bonded pack under density
 // scaling and local damping (automatic Δt, mass scaling, neighbour rebuilds, crack log).
 Simulation servo_compaction(bool vector_kernels) {
-  gt::Pack p = gt::jittered_lattice(6, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 41, 0.01e-3);
-  p.model.pair_law = LawChoice<LiFjaerLaw>{LiFjaerLaw::Params{}};
-  p.model.wall_law = LawChoice<HertzMindlinLaw>{kWallHertz};
-  p.model.skin = 0.02e-3;
-  Simulation sim(p.model, p.positions);
-  sim.set_vector_kernels(vector_kernels);
+  Simulation sim =
+      pack_simulation(gt::jittered_lattice(6, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 41, 0.01e-3),
+                      LawChoice<LiFjaerLaw>{LiFjaerLaw::Params{}},
+                      LawChoice<HertzMindlinLaw>{kWallHertz}, vector_kernels);
   sim.bond_touching_pairs(0.01e-3);
   sim.controls().local_damping = 0.7;
   sim.controls().density_scaling = true;
