@@ -1,12 +1,12 @@
 # Thin wrapper over scripts/setup, the CMake presets and ctest. The two commands of the README:
-#   make verify   setup, release build, the default verification run (writes results/)
+#   make verify   setup, release build, the default verification run (writes runs/)
 #   make test     setup, release build, every CI test (unit, regression, verification), the unit
 #                 tests again on the scalar passes (GRAINWAVE_PAIR_KERNELS=scalar), then once
 #                 more under AddressSanitizer + UBSan
 JOBS ?= $(shell nproc)
 # CI (CI=true in the environment) builds with -Werror.
 WERROR := $(if $(CI),ON,OFF)
-RESULTS ?= results
+RESULTS ?= runs
 
 .PHONY: all setup build build-asan verify test test-asan format format-check bench docs clean
 
@@ -44,8 +44,8 @@ build: setup build/release/build.ninja
 build-asan: setup build/asan/build.ninja
 	cmake --build --preset asan -j $(JOBS) --target unit-tests
 
-# The default verification run: `grainwave verify SUITE` writes results/SUITE/ (manifest.json,
-# checks.json, one folder per case) and the report results/SUITE/report/index.html + report.md.
+# The default verification run: `grainwave verify SUITE` writes runs/SUITE/ (manifest.json,
+# checks.json, one folder per case) and the report runs/SUITE/report/index.html + report.md.
 # SUITE defaults to quick (the paper's default specimen with probes + the fast exact cases);
 # `grainwave list` names them all. Then the report is opened in headless Chromium at 1 400 px
 # and checked (verdict first, links, no overflow, no blank figure; its screenshot is left in

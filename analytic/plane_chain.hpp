@@ -2,7 +2,7 @@
 // The exact reference of a plane P wave along [100] through an FCC lattice: the chain of (100)
 // planes (one particle per plane and cross-section site, mass m, and between neighbouring planes
 // a spring k_p = 2(k_n + k_t): each particle's four neighbours in the next plane at 45°), driven
-// and read as the transducers do (dem/probe.hpp) — the transmitter planes moved together with the
+// and read as the transducers do (lab/probe.hpp) — the transmitter planes moved together with the
 // single-cycle sine velocity for one period and then released, the receiver planes' mean velocity
 // recorded — and integrated with the engine's leapfrog at its Δt. A lattice block whose lateral
 // walls hold the cross-section is this chain exactly for such a wave, so a picker's velocity on

@@ -1,4 +1,4 @@
-// Cost of specimen genesis (dem/genesis.hpp) phase by phase:
+// Cost of specimen genesis (lab/genesis.hpp) phase by phase:
 //   grainwave-genesis-bench [--threads T] [--KEY VALUE ...]
 // KEY is a GenesisParams field (count, porosity, seed, unbalanced_force_ratio, local_damping,
 // initial_radius_factor, expansion_stages, floater_iterations, ...; --help lists them). Defaults:
@@ -16,8 +16,8 @@
 #include <map>
 #include <string>
 
-#include "dem/genesis.hpp"
-#include "dem/thread_waiting.hpp"
+#include "dem/engine/thread_waiting.hpp"
+#include "lab/genesis.hpp"
 
 namespace {
 
@@ -32,7 +32,7 @@ double cpu_seconds() {
 GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
 int main(int argc, char** argv) {
-  grainwave::dem::GenesisParams p;
+  grainwave::lab::GenesisParams p;
   auto real = [](double& field) { return [&field](const char* v) { field = std::atof(v); }; };
   auto integer = [](int& field) { return [&field](const char* v) { field = std::atoi(v); }; };
   std::map<std::string, std::function<void(const char*)>> options = {
@@ -80,8 +80,8 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   };
   try {
-    const grainwave::dem::Specimen s = grainwave::dem::generate_specimen(p);
-    const grainwave::dem::GenesisStats& st = s.stats;
+    const grainwave::lab::Specimen s = grainwave::lab::generate_specimen(p);
+    const grainwave::lab::GenesisStats& st = s.stats;
     std::printf(
         "{\"count\": %d, \"threads\": %d, \"steps\": %lld, \"wall_seconds\": %.1f, "
         "\"cpu_seconds\": %.1f, \"phase_steps\": [%lld, %lld, %lld, %lld, %lld], \"porosity\": "

@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "common/hash.hpp"
-#include "dem/simulation.hpp"
-#include "dem/thread_waiting.hpp"
+#include "dem/engine/simulation.hpp"
+#include "dem/engine/thread_waiting.hpp"
 
 namespace {
 

@@ -1,17 +1,17 @@
-// Wall and CPU cost of one dynamic probe (P + two S pulses along z, dem/probe.hpp defaults) at
+// Wall and CPU cost of one dynamic probe (P + two S pulses along z, lab/probe.hpp defaults) at
 // 4509 elements:
 //
 //   grainwave-probe-bench [--threads N] [--repeats R] [--stress PA]
 //                         [--specimen genesis|stand-in] [--cache FILE] [--build-steps S]
 //                         [--settle-quiet-steps N] [--onset-fraction F]
 //
-// genesis (default): the paper's default specimen (dem::GenesisParams defaults, 4509 elements, the
+// genesis (default): the paper's default specimen (lab::GenesisParams defaults, 4509 elements, the
 // specimen of the quick suite), bonded with the Li–Fjær law, Hertz–Mindlin walls, taken along the
 // hydrostatic path (1000 MPa/s, α = 0.7, density scaling at 1 µs, as the case runner does) to
 // --stress (default 5 MPa); the probe fires at that stage. --cache FILE keeps the loaded state
 // (FILE.spheres: the genesis specimen; FILE: a snapshot after the path), so repeated runs skip
 // genesis and the path.
-// stand-in: the jittered-lattice specimen of tests/dem/test_probe_specimen.hpp (radii 0.4–0.6 mm,
+// stand-in: the jittered-lattice specimen of tests/lab/test_probe_specimen.hpp (radii 0.4–0.6 mm,
 // bonded at zero force, servo-confined for --build-steps steps). It is a poor acoustic medium
 // (coordination 3.2, never reaches its servo stress, rattlers keep an RMS speed above the pulse
 // amplitude, the arrival never reaches the onset level), kept for comparison with earlier figures.
@@ -30,21 +30,22 @@
 #include <string>
 #include <vector>
 
-#include "dem/genesis.hpp"
-#include "dem/probe.hpp"
-#include "dem/stress_path.hpp"
-#include "dem/thread_waiting.hpp"
-#include "tests/dem/test_probe_specimen.hpp"
+#include "dem/engine/thread_waiting.hpp"
+#include "lab/genesis.hpp"
+#include "lab/probe.hpp"
+#include "lab/stress_path.hpp"
+#include "tests/lab/test_probe_specimen.hpp"
 
 namespace {
 
 namespace dem = grainwave::dem;
+namespace lab = grainwave::lab;
 
 double cpu_seconds() {
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
-void save_spheres(const dem::Specimen& s, const std::filesystem::path& file) {
+void save_spheres(const lab::Specimen& s, const std::filesystem::path& file) {
   std::ofstream out(file);
   out.precision(17);
   out << s.density << ' ' << s.box.lo.transpose() << ' ' << s.box.hi.transpose() << '\n';
@@ -52,7 +53,7 @@ void save_spheres(const dem::Specimen& s, const std::filesystem::path& file) {
     out << s.position[i].transpose() << ' ' << s.radius[i] << '\n';
 }
 
-bool load_spheres(const std::filesystem::path& file, dem::Specimen& s) {
+bool load_spheres(const std::filesystem::path& file, lab::Specimen& s) {
   std::ifstream in(file);
   if (!in) return false;
   in >> s.density >> s.box.lo[0] >> s.box.lo[1] >> s.box.lo[2] >> s.box.hi[0] >> s.box.hi[1] >>
@@ -66,12 +67,12 @@ bool load_spheres(const std::filesystem::path& file, dem::Specimen& s) {
   return !s.radius.empty();
 }
 
-dem::Simulation make_bonded(const dem::Specimen& specimen, int threads) {
+dem::Simulation make_bonded(const lab::Specimen& specimen, int threads) {
   double r_min = std::numeric_limits<double>::infinity();
   for (double r : specimen.radius) r_min = std::min(r_min, r);
   int bonds = 0;
   dem::Simulation sim =
-      dem::make_bonded_simulation(specimen, dem::LawChoice<dem::LiFjaerLaw>{},
+      lab::make_bonded_simulation(specimen, dem::LawChoice<dem::LiFjaerLaw>{},
                                   dem::LawChoice<dem::HertzMindlinLaw>{}, 1e-6 * r_min, &bonds);
   sim.set_threads(threads);
   return sim;
@@ -80,12 +81,12 @@ dem::Simulation make_bonded(const dem::Specimen& specimen, int threads) {
 // The default specimen at `stress` on the hydrostatic path, as a case file with the quick suite's
 // specimen, law and numerics would load it.
 dem::Simulation genesis_specimen(double stress, int threads, const std::string& cache) {
-  dem::Specimen specimen;
+  lab::Specimen specimen;
   const std::filesystem::path spheres = cache.empty() ? "" : cache + ".spheres";
   if (cache.empty() || !load_spheres(spheres, specimen)) {
-    dem::GenesisParams g;
+    lab::GenesisParams g;
     g.threads = threads;
-    specimen = dem::generate_specimen(g);
+    specimen = lab::generate_specimen(g);
     if (!cache.empty()) save_spheres(specimen, spheres);
   }
   dem::Simulation sim = make_bonded(specimen, threads);
@@ -97,8 +98,8 @@ dem::Simulation genesis_specimen(double stress, int threads, const std::string& 
   sim.controls().track_energy = false;
   sim.controls().density_scaling = true;
   sim.controls().scaled_timestep = 1e-6;
-  dem::StressPath path({dem::hydrostatic_segment(stress, 1e9)},
-                       {dem::StageRule::Measure::stress, stress});
+  lab::StressPath path({lab::hydrostatic_segment(stress, 1e9)},
+                       {lab::StageRule::Measure::stress, stress});
   path.run(sim);
   if (!cache.empty()) sim.save_snapshot(cache);
   return sim;
@@ -154,14 +155,14 @@ int main(int argc, char** argv) {
       "%.1f s)\n",
       kind.c_str(), sim.size(), sim.contact_count(), sim.wall_stresses().mean() / 1e6,
       sim.unbalanced_force_ratio(), build);
-  dem::ProbeOptions options;  // z axis, P 600 kHz + S 400 kHz (both polarizations)
+  lab::ProbeOptions options;  // z axis, P 600 kHz + S 400 kHz (both polarizations)
   if (settle_quiet_steps >= 0) options.settle_quiet_steps = settle_quiet_steps;
   if (onset_fraction > 0.0) options.onset_fraction = onset_fraction;
   std::vector<double> seconds;
   for (int r = 0; r < repeats; ++r) {
     const auto start = clock::now();
     const double cpu0 = cpu_seconds();
-    const dem::ProbeResult result = dem::probe(sim, options);
+    const lab::ProbeResult result = lab::probe(sim, options);
     seconds.push_back(std::chrono::duration<double>(clock::now() - start).count());
     const double cpu = cpu_seconds() - cpu0;
     std::size_t record_steps = 0;

@@ -1,4 +1,4 @@
-// Wall cost of one local strain slice (dem/strain_field.hpp, the paper's Fig 16):
+// Wall cost of one local strain slice (lab/strain_field.hpp, the paper's Fig 16):
 //   grainwave-strain-bench [--particles N] [--nx NX] [--nz NZ] [--radius-mm R] [--repeats K]
 // Defaults: the paper's specimen (4509 elements, radii 0.40–0.60 mm, box 12.6 × 12.6 × 25.2 mm,
 // porosity ≈ 0.39), a 40 × 80 grid, R = 2.5 mm. Positions are uniform random (seed 1; the fit's
@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "dem/strain_field.hpp"
-#include "dem/thread_waiting.hpp"
+#include "dem/engine/thread_waiting.hpp"
+#include "lab/strain_field.hpp"
 
 GRAINWAVE_BOUNDED_THREAD_SPINNING();
 
@@ -74,14 +74,14 @@ int main(int argc, char** argv) {
   box.lo = Vec3::Zero();
   box.hi = Vec3(side, side, 2 * side);
   try {
-    const grainwave::dem::StrainSliceOptions options =
-        grainwave::dem::zox_mid_slice(box, nx, nz, radius);
+    const grainwave::lab::StrainSliceOptions options =
+        grainwave::lab::zox_mid_slice(box, nx, nz, radius);
     std::vector<double> seconds;
     double mean_count = 0.0;
     for (int k = 0; k < repeats; ++k) {
       const auto start = std::chrono::steady_clock::now();
-      const grainwave::dem::StrainSlice slice =
-          grainwave::dem::local_strain_slice(reference, current, r, options);
+      const grainwave::lab::StrainSlice slice =
+          grainwave::lab::local_strain_slice(reference, current, r, options);
       seconds.push_back(
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       mean_count = 0.0;

@@ -25,7 +25,20 @@ endif()
 if(GRAINWAVE_NATIVE)
   target_compile_options(grainwave_options INTERFACE -march=native)
 endif()
-target_include_directories(grainwave_options INTERFACE ${PROJECT_SOURCE_DIR})
+
+# grainwave_include_root(TARGET SCOPE NAME): NAME's include root, build/include/NAME, holding one
+# link, NAME -> the folder NAME of the sources. A file sees "x/y.hpp" only for the libraries its
+# target links (their roots come with them), so a wrong-way include (dem including lab, reports
+# including the engine) fails to build. tests/hygiene/check_layers.py checks the same rules over
+# the include graph, and the Layering tests build a wrong-way include to see it fail.
+function(grainwave_include_root target scope name)
+  set(root ${PROJECT_BINARY_DIR}/include/${name})
+  if(NOT IS_SYMLINK ${root}/${name})
+    file(MAKE_DIRECTORY ${root})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${name} ${root}/${name} SYMBOLIC)
+  endif()
+  target_include_directories(${target} ${scope} ${root})
+endfunction()
 
 # grainwave_module(NAME dem LIBS ...): library grainwave_<NAME> (alias grainwave::<NAME>) from
 # every .cpp in the module folder (top level and subfolders), headers included as "<NAME>/x.hpp".
@@ -35,7 +48,13 @@ function(grainwave_module)
   add_library(grainwave_${M_NAME} STATIC ${sources})
   add_library(grainwave::${M_NAME} ALIAS grainwave_${M_NAME})
   target_link_libraries(grainwave_${M_NAME} PUBLIC grainwave_options ${M_LIBS})
+  grainwave_include_root(grainwave_${M_NAME} PUBLIC ${M_NAME})
 endfunction()
+
+# The tests' own helpers, included as "tests/<folder>/x.hpp" (tests may use every layer; the
+# probe bench borrows their specimen).
+add_library(grainwave_test_headers INTERFACE)
+grainwave_include_root(grainwave_test_headers INTERFACE tests)
 
 # One precompiled header for every test executable: GoogleTest, nlohmann/json, Eigen, fmt and
 # the standard headers the tests use. They take ~4 s of parsing per test file (a third to a half
@@ -45,7 +64,8 @@ endfunction()
 if(GRAINWAVE_BUILD_TESTS)
   add_library(grainwave_test_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/test_pch.cpp)
   add_library(grainwave_test_pch_deps INTERFACE)
-  target_link_libraries(grainwave_test_pch_deps INTERFACE grainwave_options GTest::gtest
+  target_link_libraries(grainwave_test_pch_deps INTERFACE grainwave_options grainwave_test_headers
+                        GTest::gtest
                         nlohmann_json::nlohmann_json Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
   target_compile_options(grainwave_test_pch_deps INTERFACE -Winvalid-pch)
   target_link_libraries(grainwave_test_pch PRIVATE grainwave_test_pch_deps)

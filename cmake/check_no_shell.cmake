@@ -1,6 +1,6 @@
 # ctest -P script: the binary BINARY imports none of the C library calls that start a shell
 # (popen, system) or search PATH for a program to exec; external programs start with
-# posix_spawn and an argument vector (verification/program.hpp). NM: the toolchain's nm.
+# posix_spawn and an argument vector (common/program.hpp). NM: the toolchain's nm.
 execute_process(COMMAND ${NM} -D --undefined-only ${BINARY}
                 RESULT_VARIABLE status OUTPUT_VARIABLE symbols ERROR_VARIABLE error)
 if(NOT status EQUAL 0)

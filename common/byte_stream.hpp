@@ -6,7 +6,7 @@
 // or corrupt file.
 //
 // Values go by their bytes when they are trivially copyable, or when a layer declares a type
-// copyable by its bytes (kCopyableByBytes<T>; dem/byte_stream_vec3.hpp does so for Vec3).
+// copyable by its bytes (kCopyableByBytes<T>; dem/engine/byte_stream_vec3.hpp does so for Vec3).
 #include <algorithm>
 #include <cstdint>
 #include <cstring>

@@ -6,6 +6,6 @@ target_compile_options(grainwave_dem PRIVATE -fno-math-errno)
 # there the same target features come from the command line, for these files only (the CPU is
 # still checked at run time before they are called).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  set_source_files_properties(batch_hertz_mindlin.cpp batch_li_fjaer.cpp batch_particle_step.cpp
+  set_source_files_properties(simd/batch_hertz_mindlin.cpp simd/batch_li_fjaer.cpp simd/batch_particle_step.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx512bw")
 endif()

@@ -4,7 +4,7 @@
 Notebook-style: each "# %%" starts a cell (VS Code, Spyder and Jupytext run them one by one);
 the whole file runs as a script too:
 
-    /usr/bin/python3 examples/python_tour.py [OUT]      # default OUT: results/python-tour
+    /usr/bin/python3 examples/python_tour.py [OUT]      # default OUT: runs/python-tour
 
 It needs the module built (make build; README "Python"). Every input carries its units or is SI;
 every output is SI, the unit in the column name. About 3 s (2.6 s of CPU, most of it the DEM
@@ -21,7 +21,7 @@ import numpy as np
 
 import grainwave as gw
 
-out = Path(sys.argv[1] if len(sys.argv) > 1 else "results/python-tour")
+out = Path(sys.argv[1] if len(sys.argv) > 1 else "runs/python-tour")
 started = time.monotonic()
 print(f"grainwave module: {gw.__file__}; pandas: {gw.has_pandas()}")
 

@@ -10,11 +10,12 @@ set(package_dir ${GRAINWAVE_PYTHON_DIR}/grainwave)
 set_target_properties(grainwave_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(grainwave_python PRIVATE grainwave_options grainwave::verification)
+grainwave_include_root(grainwave_python PRIVATE python)
 target_compile_definitions(grainwave_python PRIVATE GRAINWAVE_VERSION="${PROJECT_VERSION}")
 # The static libraries it links go into a shared object: position-independent code for them
 # (the executables and tests keep their flags).
-set_target_properties(grainwave_common grainwave_dem grainwave_analytic grainwave_signal
-                      grainwave_verification
+set_target_properties(grainwave_common grainwave_results grainwave_dem grainwave_lab
+                      grainwave_analytic grainwave_signal grainwave_verification
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/grainwave/*.py)

@@ -11,18 +11,17 @@
 #include <tuple>
 #include <utility>
 
-#include "analytic/fits.hpp"
 #include "common/nan.hpp"
 #include "reports/figure.hpp"
+#include "reports/line_fit.hpp"
 #include "reports/results_report.hpp"
-#include "signal/trace_csv.hpp"
-#include "verification/column_dictionary.hpp"
-#include "verification/dynamic_probe.hpp"
-#include "verification/stage_columns.hpp"
+#include "results/column_dictionary.hpp"
+#include "results/stage_columns.hpp"
+#include "results/trace_header.hpp"
 
 namespace grainwave::reports {
 namespace fs = std::filesystem;
-namespace col = verification::columns;
+namespace col = results::columns;
 
 namespace {
 
@@ -131,7 +130,7 @@ void add_stage_rules(std::vector<FigureRule>& rules) {
         .x = col::kSigmaMean,
         .y = {col::kVp, col::kVs},
         .y_label = "velocity (m/s)"},
-       // The relaxed elastic reference (dem/elastic_stiffness.hpp) beside the wave moduli
+       // The relaxed elastic reference (lab/elastic_stiffness.hpp) beside the wave moduli
        // (H_dynamic = ρVp², G_dynamic = ρVs²), the static tangents and the affine estimate.
        {.stem = "elastic_reference_bulk",
         .title = "Bulk moduli: static, dynamic (waves), relaxed elastic tangent, affine",
@@ -259,7 +258,7 @@ bool is_reference_column(const std::string& name) {
 }
 
 std::string legend(const std::string& column) {
-  const verification::ColumnInfo* info = verification::describe_stage_column(column);
+  const results::ColumnInfo* info = results::describe_stage_column(column);
   return info && !info->symbol.empty() ? info->symbol : column;
 }
 
@@ -290,10 +289,10 @@ Series peak_series(const Series& s) {
   return {fmt::format("peak {:.4g} MPa", *top), {s.x[i]}, {s.y[i]}, style::kMarker, false, {}};
 }
 
-// The least-squares line through a series (analytic::fit_linear, the fit the 1/P checks use),
+// The least-squares line through a series (the fit the 1/P checks use, reports/line_fit.hpp),
 // over its x range, its R² in the legend.
 Series fitted_line(const Series& s) {
-  const analytic::LinearFit fit = analytic::fit_linear(s.x, s.y);
+  const LineFit fit = fit_line(s.x, s.y);
   const auto [lo, hi] = std::minmax_element(s.x.begin(), s.x.end());
   return {fmt::format("least-squares line (R² = {:.3f})", fit.r_squared),
           {*lo, *hi},
@@ -322,7 +321,7 @@ std::vector<Series> reference_slopes(const Series& s) {
 
 // The reference picker's (or every picker's) inadmissible picks of one wave at the table's
 // stages: measured, judged not to be the wave, shown as flagged points, never part of a curve.
-std::optional<Series> inadmissible_series(const CaseContext& c, const verification::StageTable& t,
+std::optional<Series> inadmissible_series(const CaseContext& c, const results::StageTable& t,
                                           char wave, bool any_picker = false) {
   if (!t.has_column(col::kStage) || !t.has_column(col::kSigmaMean)) return std::nullopt;
   std::map<int, double> stress;
@@ -375,7 +374,7 @@ bool all_zero(const Figure& f, std::size_t series) {
 
 // One rule on one table: the figure, a sentence instead of it, or nothing.
 std::optional<Block> rule_figure(const FigureRule& rule, const CaseContext& c,
-                                 const verification::StageTable& table, const std::string& stem,
+                                 const results::StageTable& table, const std::string& stem,
                                  const fs::path& figure_dir, int& figures) {
   if (!table.has_column(rule.x) || !drawn_for(rule, c)) return std::nullopt;
   if (rule.required &&
@@ -385,7 +384,7 @@ std::optional<Block> rule_figure(const FigureRule& rule, const CaseContext& c,
   Figure f;
   f.name = stem == "stages" ? c.name + "_" + rule.stem : c.name + "_" + stem + "_" + rule.stem;
   f.title = rule.title;
-  f.x_label = rule.x_label ? rule.x_label : verification::axis_label(rule.x);
+  f.x_label = rule.x_label ? rule.x_label : results::axis_label(rule.x);
   f.y_label = rule.y_label;
   f.y2_label = rule.y2_label;
   for (const char* column : rule.y)
@@ -420,10 +419,10 @@ std::optional<Block> rule_figure(const FigureRule& rule, const CaseContext& c,
 }
 
 // Fig 16: the local volumetric strain over the mid ZOX slice of a segment, one point per cell
-// (DIR/<case>/strain_slice_<segment>_<name>.csv, dem/strain_field.hpp), at the segment's end.
-std::optional<Block> strain_slice_figure(const verification::StageTable& table,
-                                         const CaseContext& c, const std::string& stem,
-                                         const fs::path& figure_dir, int& figures) {
+// (DIR/<case>/strain_slice_<segment>_<name>.csv, lab/strain_field.hpp), at the segment's end.
+std::optional<Block> strain_slice_figure(const results::StageTable& table, const CaseContext& c,
+                                         const std::string& stem, const fs::path& figure_dir,
+                                         int& figures) {
   if (!table.has_column("x_m") || !table.has_column("z_m") || !table.has_column(col::kEpsV))
     return std::nullopt;
   Series map{col::kEpsV, table.column("x_m"),     table.column("z_m"), "points pt 5 ps 0.9 palette",
@@ -447,7 +446,7 @@ std::optional<Block> strain_slice_figure(const verification::StageTable& table,
 // Every picker's velocity side by side against the mean stress (stages.csv columns
 // Vp_m_s@<picker>, Vs_m_s@<picker>) and every picker's inadmissible picks flagged: where the
 // methods agree, and which one the reference is.
-std::vector<Block> picker_figures(const verification::StageTable& table, const CaseContext& c,
+std::vector<Block> picker_figures(const results::StageTable& table, const CaseContext& c,
                                   const fs::path& figure_dir, int& figures) {
   std::vector<Block> out;
   if (!table.has_column(col::kSigmaMean)) return out;
@@ -457,7 +456,7 @@ std::vector<Block> picker_figures(const verification::StageTable& table, const C
     Figure f;
     f.name = fmt::format("{}_pickers_{}", c.name, wave);
     f.title = fmt::format("{} velocity by picker vs mean stress", wave);
-    f.x_label = verification::axis_label(col::kSigmaMean);
+    f.x_label = results::axis_label(col::kSigmaMean);
     f.y_label = fmt::format("V{} (m/s)", wave == 'P' ? 'p' : 's');
     for (const std::string& name : table.columns()) {
       if (name.rfind(prefix, 0) != 0 || finite_count(table.column(name)) < 1) continue;
@@ -484,7 +483,7 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 
 std::vector<PickRow> read_pick_rows(const fs::path& file) {
-  std::istringstream in(verification::read_text_file(file));
+  std::istringstream in(results::read_text_file(file));
   std::string line;
   std::getline(in, line);  // the header
   std::vector<PickRow> rows;
@@ -515,27 +514,17 @@ double value_at(const std::vector<double>& time, const std::vector<double>& v, d
   return v[i - 1] + w * (v[i] - v[i - 1]);
 }
 
-// Each picker's arrival on the receiver trace, judged from the file as the stage judged it
-// (verification::judge_trace): filled where admissible, open where not.
+// Each picker's arrival on the receiver trace, as the stage picked and judged it (the trace's
+// header, results/trace_header.hpp): filled where admissible, open where not.
 std::vector<Series> pick_markers(const fs::path& file, const std::vector<double>& time_us,
                                  const std::vector<double>& receiver) {
-  const signal::TraceTable table = signal::read_trace_table(file.string());
-  const signal::TimeAxis axis = signal::uniform_time_axis(table, table.column("time_s", "time"));
-  const verification::TraceJudgement j = verification::judge_trace(
-      table, table.columns[table.column("source_m_s", "source")],
-      table.columns[table.column("receiver_m_s", "receiver")], axis.dt, 0.0);
   std::vector<Series> out;
-  for (const signal::TravelTime& pick : j.picks) {
-    if (!std::isfinite(pick.receiver_time)) continue;  // cross-correlation: a delay, no arrival
-    const auto v = std::find_if(j.verdicts.begin(), j.verdicts.end(),
-                                [&](const signal::Verdict& d) { return d.method == pick.method; });
-    const bool admissible = v != j.verdicts.end() && v->admissible();
-    const double t = (axis.start + pick.receiver_time) * 1e6;
-    out.push_back({fmt::format("{} pick{}", signal::method_name(pick.method),
-                               admissible ? "" : " (inadmissible)"),
+  for (const results::TracePick& pick : results::trace_picks(file)) {
+    const double t = pick.arrival_s * 1e6;
+    out.push_back({fmt::format("{} pick{}", pick.picker, pick.admissible ? "" : " (inadmissible)"),
                    {t},
                    {value_at(time_us, receiver, t)},
-                   admissible ? "points pt 7 ps 1.4" : style::kFlagged,
+                   pick.admissible ? "points pt 7 ps 1.4" : style::kFlagged,
                    true,
                    {}});
   }
@@ -548,15 +537,15 @@ std::optional<nlohmann::json> read_case_summary(const fs::path& case_dir) {
   const fs::path file = case_dir / "summary.json";
   if (!fs::exists(file)) return std::nullopt;
   try {
-    return verification::read_summary(file);
+    return results::read_summary(file);
   } catch (const std::runtime_error& e) {
     throw ResultsFolderError(e.what());
   }
 }
 
-verification::StageTable read_results_table(const fs::path& file) {
+results::StageTable read_results_table(const fs::path& file) {
   try {
-    return verification::StageTable::read(file);
+    return results::StageTable::read(file);
   } catch (const std::exception& e) {
     throw ResultsFolderError(e.what());
   }
@@ -611,7 +600,7 @@ std::string picks_sentence(const CaseContext& c) {
                      rejected, list.empty() ? "." : " (" + list + ").");
 }
 
-std::vector<Block> table_figures(const CaseContext& c, const verification::StageTable& table,
+std::vector<Block> table_figures(const CaseContext& c, const results::StageTable& table,
                                  const std::string& stem, const fs::path& figure_dir,
                                  int& figures) {
   std::vector<Block> out;
@@ -648,7 +637,7 @@ std::vector<Block> trace_figures(const CaseContext& c, const fs::path& figure_di
   std::vector<fs::path> shown{p_traces.front()};
   if (p_traces.size() > 1) shown.push_back(p_traces.back());
   for (const fs::path& file : shown) {
-    const verification::StageTable table = read_results_table(file);
+    const results::StageTable table = read_results_table(file);
     if (!table.has_column("time_s") || !table.has_column("receiver_m_s")) continue;
     auto x = table.column("time_s");
     for (double& t : x) t *= 1e6;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "reports/document.hpp"
-#include "verification/results.hpp"
+#include "results/results_folder.hpp"
 
 namespace grainwave::reports {
 
@@ -39,9 +39,9 @@ struct CaseContext {
 // ResultsFolderError naming the file when it is malformed.
 std::optional<nlohmann::json> read_case_summary(const std::filesystem::path& case_dir);
 
-// A results table (verification::StageTable::read); one that does not parse makes the folder
+// A results table (results::StageTable::read); one that does not parse makes the folder
 // not a results folder (ResultsFolderError).
-verification::StageTable read_results_table(const std::filesystem::path& file);
+results::StageTable read_results_table(const std::filesystem::path& file);
 
 // Throws ResultsFolderError naming file and line for a malformed summary.json or picks.csv.
 CaseContext read_case_context(const std::filesystem::path& case_dir);
@@ -54,7 +54,7 @@ std::string picks_sentence(const CaseContext& c);
 
 // The figures (and the sentences that replace an empty one) of one table of the case:
 // stages.csv, record.csv, a strain slice, a loop, ... `figures` counts those rendered.
-std::vector<Block> table_figures(const CaseContext& c, const verification::StageTable& table,
+std::vector<Block> table_figures(const CaseContext& c, const results::StageTable& table,
                                  const std::string& stem, const std::filesystem::path& figure_dir,
                                  int& figures);
 

@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "common/atomic_file.hpp"
+#include "common/program.hpp"
 #include "reports/dependencies.hpp"
-#include "verification/program.hpp"
 
 namespace grainwave::reports {
-using verification::ProgramOutput;
-using verification::run_program;
+using common::ProgramOutput;
+using common::run_program;
 namespace {
 
 // gnuplot strings are single-quoted; a quote inside is doubled.
@@ -149,7 +149,8 @@ RenderedFigure render_figure(const Figure& figure, const std::filesystem::path& 
   common::write_file_atomically(out.script, gp);
 
   // gnuplot runs in the figure folder so the script's relative paths work when re-run by hand.
-  const ProgramOutput run = run_program({gnuplot_path(), out.script.filename().string()}, dir);
+  const common::ProgramOutput run =
+      common::run_program({gnuplot_path(), out.script.filename().string()}, dir);
   if (run.status != 0 || !std::filesystem::exists(out.svg)) {
     throw std::runtime_error("gnuplot failed on " + out.script.string() + ": " + run.text);
   }

@@ -18,15 +18,15 @@
 #include "reports/document.hpp"
 #include "reports/figure.hpp"
 #include "reports/verdict.hpp"
-#include "verification/readings.hpp"
-#include "verification/results.hpp"
+#include "results/readings_table.hpp"
+#include "results/results_folder.hpp"
 
 namespace grainwave::reports {
 namespace fs = std::filesystem;
 
 namespace {
 
-using verification::read_text_file;
+using results::read_text_file;
 
 std::string fmt_value(double v) {
   return std::isfinite(v) ? fmt::format("{:.6g}", v) : "—";
@@ -55,7 +55,7 @@ std::string strain_measure_sentence(const std::optional<nlohmann::json>& summary
 }
 
 std::optional<Section> confinement_section(const std::vector<CaseContext>& cases,
-                                           const std::vector<verification::Check>& checks,
+                                           const std::vector<results::Check>& checks,
                                            const fs::path& figure_dir, ReportSummary& summary) {
   std::vector<TriaxialPoint> points;
   for (const CaseContext& c : cases) {
@@ -109,12 +109,11 @@ std::optional<Section> confinement_section(const std::vector<CaseContext>& cases
         dem.x.push_back(p.confining);
         dem.y.push_back(p.*panel.value);
       }
-      for (const verification::Check& c : checks) {
+      for (const results::Check& c : checks) {
         if (c.case_name != p.name || c.quantity != panel.quantity) continue;
-        if (c.kind != verification::Check::Kind::absolute &&
-            c.kind != verification::Check::Kind::relative)
+        if (c.kind != results::Check::Kind::absolute && c.kind != results::Check::Kind::relative)
           continue;
-        const double half = c.kind == verification::Check::Kind::absolute
+        const double half = c.kind == results::Check::Kind::absolute
                                 ? c.tolerance
                                 : c.tolerance * std::abs(c.expected);
         low.x.push_back(p.confining);
@@ -155,12 +154,12 @@ struct CaseStatus {
 CaseStatus case_status(const fs::path& case_dir) {
   try {
     if (fs::exists(case_dir / "case.json")) {
-      const auto record = nlohmann::json::parse(read_text_file(case_dir / "case.json"));
+      const auto record = nlohmann::json::parse(results::read_text_file(case_dir / "case.json"));
       return {record.value("status", "incomplete"), record.value("error", "")};
     }
     if (!fs::exists(case_dir / "summary.json"))
       return {"incomplete", "no summary.json: the run did not finish"};
-    const nlohmann::json summary = verification::read_summary(case_dir / "summary.json");
+    const nlohmann::json summary = results::read_summary(case_dir / "summary.json");
     if (summary.contains("failure") && summary["failure"].is_string())
       return {"failed", summary["failure"].get<std::string>()};
     return {"completed", ""};
@@ -175,18 +174,18 @@ CaseStatus case_status(const fs::path& case_dir) {
 // The interpretation study (verification/readings.hpp): each check under each reading, the
 // ensemble's value where there is one, so that which reading reproduces which observation reads
 // off one table.
-std::optional<Section> interpretations_section(const std::vector<verification::Check>& checks) {
-  const verification::ReadingsTable table = verification::readings_table(checks);
+std::optional<Section> interpretations_section(const std::vector<results::Check>& checks) {
+  const results::ReadingsTable table = results::readings_table(checks);
   if (table.checks.empty()) return std::nullopt;
   Table t{"Each check under each reading", {"check", "tests", "expected"}, {}, {}};
   for (const std::string& r : table.readings) t.header.push_back(r);
   for (const std::string& base : table.checks) {
-    const verification::Check& any = *table.cell.at(base).begin()->second;
+    const results::Check& any = *table.cell.at(base).begin()->second;
     std::vector<std::string> row{
         base, any.paragraph.empty() ? any.category : any.category + " " + any.paragraph,
         any.expectation()};
     for (const std::string& r : table.readings) {
-      const verification::Check* c = table.at(base, r);
+      const results::Check* c = table.at(base, r);
       row.push_back(c ? fmt_value(c->measured) + (c->pass() ? " pass" : " FAIL") : "");
     }
     t.rows.push_back(std::move(row));
@@ -213,7 +212,7 @@ std::optional<Section> comparison_curves_section(const fs::path& dir, const fs::
   std::sort(files.begin(), files.end());
   Section section{"Curves behind the cross-case checks", {}};
   for (const fs::path& file : files) {
-    const verification::StageTable table = read_results_table(file);
+    const results::StageTable table = read_results_table(file);
     const auto& names = table.columns();
     if (names.size() < 2) continue;
     Figure f;
@@ -237,7 +236,7 @@ std::optional<Section> comparison_curves_section(const fs::path& dir, const fs::
 
 // The mean of each static/dynamic ratio over the stages of ratios.csv that have it: the case's,
 // its elastic control's (the measurement floor), and the case's normalised by the control's.
-std::optional<Paragraph> control_ratio_sentence(const verification::StageTable& ratios) {
+std::optional<Paragraph> control_ratio_sentence(const results::StageTable& ratios) {
   std::string text;
   for (const char* pair : {"k", "e", "nu", "h", "nu_uniaxial"}) {
     const std::string base = std::string(pair) + "_ratio";
@@ -289,7 +288,7 @@ nlohmann::json read_manifest(const fs::path& dir, Document& doc) {
   nlohmann::json manifest;
   if (!fs::exists(manifest_file)) return manifest;
   try {
-    manifest = nlohmann::json::parse(read_text_file(manifest_file));
+    manifest = nlohmann::json::parse(results::read_text_file(manifest_file));
   } catch (const nlohmann::json::exception& e) {
     throw ResultsFolderError(manifest_file.string() + ": not valid JSON: " + e.what());
   }
@@ -332,7 +331,7 @@ struct CheckTables {
   std::map<std::string, int> by_category;  // gating checks
 };
 
-CheckTables sort_checks(const std::vector<verification::Check>& checks, ReportSummary& summary) {
+CheckTables sort_checks(const std::vector<results::Check>& checks, ReportSummary& summary) {
   CheckTables t;
   for (const auto& c : checks) {
     const bool ok = c.pass();
@@ -365,7 +364,7 @@ CheckTables sort_checks(const std::vector<verification::Check>& checks, ReportSu
 }
 
 // The checks' sections: the summary with every table, the declared deviations, the readings.
-void add_check_sections(const std::vector<verification::Check>& checks, Document& doc,
+void add_check_sections(const std::vector<results::Check>& checks, Document& doc,
                         ReportSummary& summary) {
   CheckTables t = sort_checks(checks, summary);
   Section s{"Summary", {}};
@@ -451,7 +450,7 @@ std::optional<Paragraph> case_record_sentence(const fs::path& case_dir,
                                               const CaseContext& context) {
   if (!fs::exists(case_dir / "case.json")) return std::nullopt;
   try {
-    const auto record = nlohmann::json::parse(read_text_file(case_dir / "case.json"));
+    const auto record = nlohmann::json::parse(results::read_text_file(case_dir / "case.json"));
     std::string text = fmt::format("Kind {}, seed {}, {}, {:.1f} s.", record.value("kind", "?"),
                                    record.value("seed", 0), record.value("status", "?"),
                                    record.value("seconds", 0.0));
@@ -480,7 +479,7 @@ Section case_section(const fs::path& case_dir, const CaseContext& context, const
       s.blocks.push_back(Paragraph{picks_sentence(context)});
       continue;
     }
-    const verification::StageTable table = read_results_table(file);
+    const results::StageTable table = read_results_table(file);
     const std::string stem = file.stem().string();
     s.blocks.push_back(
         Paragraph{fmt::format("{}/{}: {} rows.", name, file.filename().string(), table.rows())});
@@ -507,10 +506,10 @@ ReportSummary render_results_report(const fs::path& dir) {
 
   // Checks first: what was expected, what came out.
   const fs::path checks_file = dir / "checks.json";
-  std::vector<verification::Check> checks;
+  std::vector<results::Check> checks;
   if (fs::exists(checks_file)) {
     try {
-      checks = verification::read_checks(checks_file);
+      checks = results::read_checks(checks_file);
     } catch (const std::runtime_error& e) {
       throw ResultsFolderError(e.what());
     }

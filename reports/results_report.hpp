@@ -1,5 +1,5 @@
 #pragma once
-// Renders a results folder (verification/results.hpp) into DIR/report/index.html + report.md
+// Renders a results folder (results/results_folder.hpp) into DIR/report/index.html + report.md
 // with figures/*.svg (+ the .csv and .gp behind each), so `grainwave report DIR` works on any
 // stored run. Reads files only.
 #include <filesystem>

@@ -37,12 +37,12 @@ std::string case_section_title(const std::string& case_name) {
   return title.append(case_name);
 }
 
-Section verdict_section(const std::vector<verification::Check>& checks,
+Section verdict_section(const std::vector<results::Check>& checks,
                         const std::vector<std::string>& unfinished_cases,
                         const std::vector<std::string>& case_names) {
   Table failed{"Failed checks", {"check", "case", "measured", "expected", "meaning"}, {}, {}, {}};
   int gating = 0, deviations = 0, deviations_passing = 0;
-  for (const verification::Check& c : checks) {
+  for (const results::Check& c : checks) {
     if (!c.gating) continue;
     if (!c.deviation_reason.empty()) {
       ++deviations;

@@ -5,14 +5,14 @@
 #include <vector>
 
 #include "reports/document.hpp"
-#include "verification/results.hpp"
+#include "results/results_folder.hpp"
 
 namespace grainwave::reports {
 
 // `case_names`: the case sections the report has. A check of a seed ensemble names the
 // ensemble ("triaxial-2MPa"), whose sections are its members ("triaxial-2MPa.seed1", ...): its
 // link goes to the first member. A check whose case has no section is listed without a link.
-Section verdict_section(const std::vector<verification::Check>& checks,
+Section verdict_section(const std::vector<results::Check>& checks,
                         const std::vector<std::string>& unfinished_cases,
                         const std::vector<std::string>& case_names);
 

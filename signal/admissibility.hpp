@@ -49,7 +49,7 @@ struct AdmissibilityOptions {
   // The receiver's wave strain over the transmitted one, v_peak / v0 for any velocity, must lie
   // in [min, max]. Max 2: a linear passive medium does not amplify a plane wave; the largest
   // gain of its particle velocity is the doubling at a free surface, and the receiver is inside
-  // the specimen. Min 0.01: the probe's own onset level (dem::ProbeOptions::onset_fraction,
+  // the specimen. Min 0.01: the probe's own onset level (lab::ProbeOptions::onset_fraction,
   // 1 % of v0); below it the arrival is not distinguished from the held specimen's motion.
   double wave_strain_max_ratio = 2.0;
   double wave_strain_min_ratio = 0.01;

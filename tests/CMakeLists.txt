@@ -3,13 +3,16 @@
 # Every executable with unit tests (grainwave_test adds them): what the sanitizer preset builds.
 add_custom_target(unit-tests)
 add_subdirectory(common)
+add_subdirectory(results)
 add_subdirectory(dem)
+add_subdirectory(lab)
 add_subdirectory(golden)
 add_subdirectory(analytic)
 add_subdirectory(signal)
 add_subdirectory(verification)
 add_subdirectory(reports)
 add_subdirectory(fuzz)
+add_subdirectory(layering)
 
 # No shell anywhere in the product (issue 25): the binary's imported calls are checked.
 add_test(NAME NoShell.BinaryImportsNoShellCall

@@ -8,7 +8,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "dem/law_registry.hpp"
+#include "dem/contact/law_registry.hpp"
 
 namespace grainwave::verification {
 

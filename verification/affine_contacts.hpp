@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "analytic/effective_medium.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 
 namespace grainwave::verification {
 

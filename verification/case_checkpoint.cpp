@@ -6,7 +6,7 @@
 #include <iterator>
 
 #include "common/hash.hpp"
-#include "dem/byte_stream_vec3.hpp"
+#include "dem/engine/byte_stream_vec3.hpp"
 #include "verification/case_run_parts.hpp"
 
 namespace grainwave::verification::case_parts {
@@ -257,7 +257,7 @@ int remove_earlier_outputs(const std::filesystem::path& out) {
 
 // The stages of `rows` that have ParaView files, with their times (s).
 std::vector<ParaviewStage> paraview_stages(const std::vector<StageRow>& rows,
-                                           const std::vector<dem::Sample>& record, int every) {
+                                           const std::vector<lab::Sample>& record, int every) {
   std::vector<ParaviewStage> out;
   for (const StageRow& row : rows)
     if (paraview_stage(every, row.event.stage, row.event.segment_end))

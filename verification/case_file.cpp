@@ -128,8 +128,8 @@ dem::WallLaw stiff_platen(double size_ratio) {
   return platen;
 }
 
-double grain_size_ratio(const dem::GenesisParams& g) {
-  const dem::GenesisParams defaults;
+double grain_size_ratio(const lab::GenesisParams& g) {
+  const lab::GenesisParams defaults;
   const double ratio = (g.radius_min + g.radius_max) / (defaults.radius_min + defaults.radius_max);
   // "0.40 mm" parses to within an ulp of 0.40e-3: the default grains keep their values exactly.
   return std::abs(ratio - 1.0) < 1e-9 ? 1.0 : ratio;
@@ -139,31 +139,31 @@ namespace {
 
 // An axis of a general segment: `hold` (plates still), {strain_rate: ..} or {stress: ..,
 // stress_rate: ..}.
-dem::AxisProgram read_axis(const ConfigSection& segment, const char* axis) {
+lab::AxisProgram read_axis(const ConfigSection& segment, const char* axis) {
   segment.document(axis, "hold, or a section {strain_rate} or {stress, stress_rate}");
   if (!segment.is_section(axis)) {
-    if (segment.choice(axis, {"hold"}) == "hold") return dem::AxisProgram::hold();
+    if (segment.choice(axis, {"hold"}) == "hold") return lab::AxisProgram::hold();
   }
   const ConfigSection s = segment.section(axis);
   if (s.has("strain_rate")) {
     const double rate = read_strain_rate(s, "strain_rate", kAxisStrainRate);
     s.reject_unknown_keys();
-    return dem::AxisProgram::strain(rate);
+    return lab::AxisProgram::strain(rate);
   }
   const double stress = s.quantity("stress", Dimension::pressure, Bounds{0.0, kLabStress.hi});
   const double rate = s.has("stress_rate") ? stress_rate(s, "stress_rate") : 0.0;
   s.reject_unknown_keys();
-  return dem::AxisProgram::hold_stress(stress, rate);
+  return lab::AxisProgram::hold_stress(stress, rate);
 }
 
-void read_general_stops(const ConfigSection& s, dem::Segment& seg);
-void refuse_unreachable_cycles(const ConfigSection& s, const dem::Segment& seg);
+void read_general_stops(const ConfigSection& s, lab::Segment& seg);
+void refuse_unreachable_cycles(const ConfigSection& s, const lab::Segment& seg);
 
-std::vector<dem::Cycle> read_cycles(const ConfigSection& s) {
-  std::vector<dem::Cycle> out;
+std::vector<lab::Cycle> read_cycles(const ConfigSection& s) {
+  std::vector<lab::Cycle> out;
   if (!s.has("cycles")) return out;
   for (const ConfigSection& c : s.sections("cycles")) {
-    dem::Cycle cycle;
+    lab::Cycle cycle;
     if (c.has("at_strain") == c.has("at_stress"))
       c.fail("at_strain", "give exactly one of at_strain, at_stress");
     if (c.has("at_strain"))
@@ -180,7 +180,7 @@ std::vector<dem::Cycle> read_cycles(const ConfigSection& s) {
 // The stops of a segment. The triaxial and uniaxial-strain paths build their own segments and take
 // the strain and stress stops only; until_time, until_steps and until_quiet, which they would drop,
 // are then unknown keys (issue 25: they were accepted and ignored).
-void read_stops(const ConfigSection& s, dem::Segment& seg, bool general) {
+void read_stops(const ConfigSection& s, lab::Segment& seg, bool general) {
   if (s.has("until_strain"))
     seg.until_strain = s.quantity("until_strain", Dimension::dimensionless, kLabStrain);
   if (s.has("until_stress"))
@@ -192,7 +192,7 @@ void read_stops(const ConfigSection& s, dem::Segment& seg, bool general) {
   refuse_unreachable_cycles(s, seg);
 }
 
-void read_general_stops(const ConfigSection& s, dem::Segment& seg) {
+void read_general_stops(const ConfigSection& s, lab::Segment& seg) {
   if (s.has("until_time")) seg.until_time = s.quantity("until_time", Dimension::time, kHoldTime);
   if (s.has("until_steps")) seg.until_steps = s.integer("until_steps", 1, 1'000'000'000'000L);
   if (auto q = s.optional_section("until_quiet")) {
@@ -210,10 +210,10 @@ void read_general_stops(const ConfigSection& s, dem::Segment& seg) {
   }
 }
 
-void refuse_unreachable_cycles(const ConfigSection& s, const dem::Segment& seg) {
+void refuse_unreachable_cycles(const ConfigSection& s, const lab::Segment& seg) {
   // A cycle the segment ends before would never run (issue 25: it was accepted silently).
   for (std::size_t k = 0; k < seg.cycles.size(); ++k) {
-    const dem::Cycle& c = seg.cycles[k];
+    const lab::Cycle& c = seg.cycles[k];
     if (!std::isnan(c.at_strain) && !std::isnan(seg.until_strain) &&
         c.at_strain >= seg.until_strain)
       s.fail("cycles", fmt::format("cycle {} at_strain {} is not before the segment's until_strain "
@@ -231,7 +231,7 @@ void read_path(const ConfigSection& s, CaseSpec& c) {
   c.path_type = s.choice("type", kPathTypes);
   if (c.path_type == "general") {
     for (const ConfigSection& g : s.sections("segments")) {
-      dem::Segment seg;
+      lab::Segment seg;
       g.document("name", "text", "", "segment-N (N its place in the list, from 0)");
       seg.name = g.text("name", "segment-" + std::to_string(c.segments.size()));
       const char* axes[3] = {"x", "y", "z"};
@@ -240,13 +240,13 @@ void read_path(const ConfigSection& s, CaseSpec& c) {
       seg.drive_axis = drive[0] - 'x';
       read_stops(g, seg, true);
       const bool strain_controlled = std::any_of(seg.axes.begin(), seg.axes.end(), [](auto& a) {
-        return a.mode == dem::AxisMode::strain_rate;
+        return a.mode == lab::AxisMode::strain_rate;
       });
-      if (strain_controlled && !dem::has_own_stop(seg))
+      if (strain_controlled && !lab::has_own_stop(seg))
         g.fail("until_strain",
                "a strain-controlled or hold segment needs a stop (allowed: until_strain, "
                "until_stress, past_peak_strain, until_time, until_steps, until_quiet)");
-      if (!seg.cycles.empty() && seg.axes[seg.drive_axis].mode != dem::AxisMode::strain_rate)
+      if (!seg.cycles.empty() && seg.axes[seg.drive_axis].mode != lab::AxisMode::strain_rate)
         g.fail("cycles", "unload-reload cycles need a strain-controlled drive axis");
       g.reject_unknown_keys();
       c.segments.push_back(seg);
@@ -258,18 +258,18 @@ void read_path(const ConfigSection& s, CaseSpec& c) {
   const double stress = s.quantity("stress", Dimension::pressure, kLabStress);
   const double rate = stress_rate(s, "stress_rate");
   if (c.path_type == "hydrostatic") {
-    c.segments = {dem::hydrostatic_segment(stress, rate)};
+    c.segments = {lab::hydrostatic_segment(stress, rate)};
   } else {
     const double srate = read_strain_rate(s, "strain_rate", kPathStrainRate);
-    dem::Segment seg;
+    lab::Segment seg;
     read_stops(s, seg, false);
     if (std::isnan(seg.until_strain) && std::isnan(seg.past_peak_strain))
       s.fail("until_strain", "give until_strain or past_peak_strain (axial strain of the loading)");
     if (c.path_type == "triaxial") {
-      c.segments = dem::triaxial_path(stress, rate, srate, seg.until_strain, seg.past_peak_strain);
+      c.segments = lab::triaxial_path(stress, rate, srate, seg.until_strain, seg.past_peak_strain);
       c.confining_stress = stress;
     } else {
-      c.segments = dem::uniaxial_strain_path(stress, rate, srate, seg.until_strain);
+      c.segments = lab::uniaxial_strain_path(stress, rate, srate, seg.until_strain);
       c.segments[1].past_peak_strain = seg.past_peak_strain;
     }
     c.segments[1].until_stress = seg.until_stress;
@@ -287,9 +287,9 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
   c.bond_pairs = s.flag("bonds", !imported);
   const char* platens = imported && !c.bond_pairs ? "box" : "touching";
   c.platens = s.choice("platens", {"touching", "box"}, platens) == "box"
-                  ? dem::PlatenPlacement::box
-                  : dem::PlatenPlacement::touching;
-  if (c.platens == dem::PlatenPlacement::box && c.bond_pairs)
+                  ? lab::PlatenPlacement::box
+                  : lab::PlatenPlacement::touching;
+  if (c.platens == lab::PlatenPlacement::box && c.bond_pairs)
     s.fail(s.has("platens") ? "platens" : "bonds",
            "platens: box keeps the specimen's plate load, which pairs bonded at zero force cannot "
            "carry; set bonds: false, or platens: touching (allowed: touching, box)");
@@ -317,7 +317,7 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
     s.reject_unknown_keys();
     return;
   }
-  dem::GenesisParams& g = c.genesis;
+  lab::GenesisParams& g = c.genesis;
   g.count = static_cast<int>(s.integer("count", g.count, 2, 10'000'000));
   g.radius_min = s.quantity("radius_min", Dimension::length, g.radius_min, kGrainRadius);
   g.radius_max = s.quantity("radius_max", Dimension::length, g.radius_max, kGrainRadius);
@@ -350,9 +350,9 @@ void read_specimen(const ConfigSection& s, CaseSpec& c) {
   s.reject_unknown_keys();
 }
 
-// Everything that makes a generated specimen, with the generator's version (dem/genesis.hpp).
-std::string describe_genesis(const dem::GenesisParams& g) {
-  return dem::genesis_description(g);
+// Everything that makes a generated specimen, with the generator's version (lab/genesis.hpp).
+std::string describe_genesis(const lab::GenesisParams& g) {
+  return lab::genesis_description(g);
 }
 
 // probes: {every, from_segment, axes, shear_waves, p_frequency, s_frequency, strain_amplitude,
@@ -365,7 +365,7 @@ void read_probes(const ConfigSection& s, CaseSpec& c) {
              "in [0, segments - 1]", "0");
   c.probe_from_segment =
       static_cast<int>(s.integer("from_segment", 0, 0, static_cast<long>(c.segments.size()) - 1));
-  dem::ProbeOptions& p = c.probe.probe;
+  lab::ProbeOptions& p = c.probe.probe;
   s.document("axes", "each of x, y, z at most once (e.g. z, xyz)", "", "z");
   const std::string axes = s.text("axes", "z");
   p.axes.clear();
@@ -386,9 +386,9 @@ void read_probes(const ConfigSection& s, CaseSpec& c) {
                                 Bounds::non_negative());
   p.freeze_plasticity = s.flag("freeze_plasticity", p.freeze_plasticity);
   const std::string background = s.choice("background", {"auto", "always", "never"}, "auto");
-  p.subtract_background = background == "always"  ? dem::BackgroundSubtraction::always
-                          : background == "never" ? dem::BackgroundSubtraction::never
-                                                  : dem::BackgroundSubtraction::automatic;
+  p.subtract_background = background == "always"  ? lab::BackgroundSubtraction::always
+                          : background == "never" ? lab::BackgroundSubtraction::never
+                                                  : lab::BackgroundSubtraction::automatic;
   std::vector<std::string> pickers;
   for (signal::Method m : signal::kAllMethods) pickers.emplace_back(signal::method_name(m));
   c.reference_picker = *signal::parse_method(
@@ -475,15 +475,15 @@ CaseSpec read_case(const ConfigSection& root, CaseUse use) {
     if (st->has("every_strain") == st->has("every_stress"))
       st->fail("every_strain", "give exactly one of every_strain, every_stress");
     if (st->has("every_strain")) {
-      c.stages.measure = dem::StageRule::Measure::strain;
+      c.stages.measure = lab::StageRule::Measure::strain;
       c.stages.every = st->quantity("every_strain", Dimension::dimensionless, kLabStrain);
     } else {
-      c.stages.measure = dem::StageRule::Measure::stress;
+      c.stages.measure = lab::StageRule::Measure::stress;
       c.stages.every = st->quantity("every_stress", Dimension::pressure, kLabStress);
     }
     st->reject_unknown_keys();
   } else if (c.path_type == "hydrostatic") {
-    c.stages.measure = dem::StageRule::Measure::stress;
+    c.stages.measure = lab::StageRule::Measure::stress;
     c.stages.every = 1e6;
   }
 
@@ -531,7 +531,7 @@ CaseSpec read_case(const ConfigSection& root, CaseUse use) {
   }
   read_paraview(root, use, c);
   root.reject_unknown_keys();
-  for (dem::Segment& seg : c.segments) seg.max_steps = c.max_steps_per_segment;
+  for (lab::Segment& seg : c.segments) seg.max_steps = c.max_steps_per_segment;
   if (c.control == CaseSpec::Control::elastic) (void)elastic_control_spec(c);  // has the switch?
 
   if (c.source == CaseSpec::Source::generate) {

@@ -51,7 +51,7 @@
 //     background: auto             # subtract a silent twin's receiver drift: auto|always|never
 //     reference_picker: first-peak  # the picker of Vp, Vs and the moduli columns
 //     traces: true                 # write traces/<stage>_<P|S>_<axes>.csv
-//     elastic_tangent: true        # the relaxed 6×6 stiffness too (dem/elastic_stiffness.hpp)
+//     elastic_tangent: true        # the relaxed 6×6 stiffness too (lab/elastic_stiffness.hpp)
 //     elastic_boundary_layer: 0 mm  # its clamped layer's depth; 0: 1.5 mean diameters
 //
 // A general path lists segments; each axis x, y, z is {stress: .., stress_rate: ..},
@@ -66,9 +66,9 @@
 #include <string>
 #include <vector>
 
-#include "dem/elastic_stiffness.hpp"
-#include "dem/genesis.hpp"
-#include "dem/stress_path.hpp"
+#include "lab/elastic_stiffness.hpp"
+#include "lab/genesis.hpp"
+#include "lab/stress_path.hpp"
 #include "verification/config.hpp"
 #include "verification/dynamic_probe.hpp"
 #include "verification/sphere_file.hpp"
@@ -80,13 +80,13 @@ struct CaseSpec {
   std::string file;
   // Specimen.
   enum class Source { generate, import } source = Source::generate;
-  dem::GenesisParams genesis;
+  lab::GenesisParams genesis;
   std::string import_file;               // resolved relative to the case file
   std::optional<AxisBox> import_box;     // else from the file header or the spheres
   std::optional<double> import_density;  // else the file header's, else 3310 kg/m³
   // specimen.platens: touching (genesis: no wall force at the start) or box (the specimen's box:
   // an imported packing keeps the stresses it was left at). Default: box for unbonded imports.
-  dem::PlatenPlacement platens = dem::PlatenPlacement::touching;
+  lab::PlatenPlacement platens = lab::PlatenPlacement::touching;
   // Laws.
   dem::PairLaw pair_law;
   dem::WallLaw wall_law;
@@ -94,10 +94,10 @@ struct CaseSpec {
   bool bond_pairs = true;            // specimen.bonds: false leaves the pack unbonded
   // Path.
   std::string path_type;
-  std::vector<dem::Segment> segments;
+  std::vector<lab::Segment> segments;
   double confining_stress = 0.0;  // σ_h for E_50 / ν_50 (triaxial)
-  dem::StageRule stages;
-  dem::PathControls path_controls;
+  lab::StageRule stages;
+  lab::PathControls path_controls;
   // numerics.max_steps_per_segment (grainwave run --max-steps overrides it): every segment's
   // budget; numerics.stall_steps is path_controls.stall_steps.
   std::int64_t max_steps_per_segment = 50'000'000;
@@ -108,7 +108,7 @@ struct CaseSpec {
   double moduli_strain_window = 5e-4;  // half window of the local fits in strain
   double moduli_stress_window = 1e6;   // half window in stress (eq 21)
   // The strain the static moduli are fitted on (numerics.strain_measure): the interior gauge of
-  // dem/strain_gauge.hpp (default; the elements at least gauge_margin_diameters mean diameters
+  // lab/strain_gauge.hpp (default; the elements at least gauge_margin_diameters mean diameters
   // inside every plate), or the plate positions. Both are recorded when the interior allows.
   enum class StrainMeasure { interior, plates } strain_measure = StrainMeasure::interior;
   double gauge_margin_diameters = 2.0;
@@ -122,11 +122,11 @@ struct CaseSpec {
   DynamicProbeOptions probe;
   signal::Method reference_picker = signal::Method::first_peak;
   bool write_probe_traces = true;
-  // At every probed stage also the relaxed elastic stiffness (dem/elastic_stiffness.hpp): the
+  // At every probed stage also the relaxed elastic stiffness (lab/elastic_stiffness.hpp): the
   // reference the wave and static moduli are compared with (probes: {elastic_tangent: false}
   // skips it).
   bool elastic_tangent = true;
-  dem::StiffnessOptions stiffness;
+  lab::StiffnessOptions stiffness;
   // Fig 16 strain slice at each segment end (strain_slice: {nx, nz, radius_diameters}); nx 0: off.
   int strain_slice_nx = 20, strain_slice_nz = 40;
   double strain_slice_radius_diameters = 2.5;  // averaging radius in mean element diameters
@@ -160,11 +160,11 @@ dem::WallLaw stiff_platen(double size_ratio = 1.0);
 // moduli and stresses go as the size (k ~ E r), and so do the critical time steps
 // (sqrt(m / k) ~ r sqrt(rho / E)). Defaults that stayed fixed made a 2–3 um specimen fail
 // genesis (issue 25). 1 for imports, whose grains are known only when the file is read.
-double grain_size_ratio(const dem::GenesisParams& g);
+double grain_size_ratio(const lab::GenesisParams& g);
 
 // Whether a segment's axis is stress-controlled (servo) rather than strain-controlled.
-inline bool stress_axis(const dem::Segment& s, int axis) {
-  return s.axes[axis].mode == dem::AxisMode::stress;
+inline bool stress_axis(const lab::Segment& s, int axis) {
+  return s.axes[axis].mode == lab::AxisMode::stress;
 }
 
 // A strain rate: "0.2 /s", "0.2/s", "2e-4 /ms", "1 %/min"; a bare number is refused; ConfigError if

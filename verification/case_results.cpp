@@ -7,12 +7,12 @@
 #include <cmath>
 
 #include "common/atomic_file.hpp"
-#include "dem/crack_log.hpp"
-#include "dem/genesis.hpp"
-#include "dem/probe.hpp"
+#include "dem/engine/crack_log.hpp"
+#include "lab/genesis.hpp"
+#include "lab/probe.hpp"
+#include "results/results_folder.hpp"
 #include "verification/case_run_parts.hpp"
 #include "verification/moduli.hpp"
-#include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
 
 namespace grainwave::verification::case_parts {
@@ -21,7 +21,7 @@ namespace {
 
 // The contiguous run of samples around `i` in the same segment and branch: local fits never mix
 // a loading and an unloading branch.
-std::pair<std::size_t, std::size_t> branch_range(const std::vector<dem::Sample>& rec,
+std::pair<std::size_t, std::size_t> branch_range(const std::vector<lab::Sample>& rec,
                                                  std::size_t i) {
   std::size_t first = i, last = i + 1;
   while (first > 0 && rec[first - 1].segment == rec[i].segment &&
@@ -48,11 +48,11 @@ struct Series {
   std::vector<double> ex, ey, ez, ev, eh, sx, sy, sz, sm, sh;
 };
 
-const dem::Vec3& measured_strain(const dem::Sample& s, bool interior) {
+const dem::Vec3& measured_strain(const lab::Sample& s, bool interior) {
   return interior ? s.gauge_strain : s.strain;
 }
 
-Series measured_series(const std::vector<dem::Sample>& rec, bool interior) {
+Series measured_series(const std::vector<lab::Sample>& rec, bool interior) {
   const std::size_t n = rec.size();
   Series s;
   for (auto* v : {&s.ex, &s.ey, &s.ez, &s.ev, &s.eh, &s.sx, &s.sy, &s.sz, &s.sm, &s.sh})
@@ -79,10 +79,10 @@ struct StaticModuli {
   double K = kNaN, E = kNaN, nu = kNaN, H = kNaN, nu_u = kNaN;
 };
 
-StaticModuli static_moduli(const CaseSpec& spec, const std::vector<dem::Sample>& rec,
+StaticModuli static_moduli(const CaseSpec& spec, const std::vector<lab::Sample>& rec,
                            const Series& s, const StageRow& row) {
   const std::size_t i = row.event.sample;
-  const dem::Segment& seg = *row.event.segment_spec;
+  const lab::Segment& seg = *row.event.segment_spec;
   const auto range = branch_range(rec, i);
   const double w = spec.moduli_strain_window;
   StaticModuli m;
@@ -104,7 +104,7 @@ StaticModuli static_moduli(const CaseSpec& spec, const std::vector<dem::Sample>&
 
 // The stages.csv columns every case has, in order (the probes' follow them).
 std::vector<std::string> base_columns() {
-  namespace c = columns;
+  namespace c = results::columns;
   return std::vector<std::string>({c::kStage,
                                    c::kTime,
                                    c::kStep,
@@ -152,7 +152,7 @@ std::vector<std::string> base_columns() {
 }
 
 // A stage's values of base_columns().
-std::vector<double> base_values(const StageRow& row, const std::vector<dem::Sample>& rec,
+std::vector<double> base_values(const StageRow& row, const std::vector<lab::Sample>& rec,
                                 const Series& s, const StaticModuli& m) {
   const std::size_t i = row.event.sample;
   return {double(row.event.stage),
@@ -203,7 +203,7 @@ std::vector<double> base_values(const StageRow& row, const std::vector<dem::Samp
 
 // stages.csv: a row per stage, the base columns and then every probe column in first-seen
 // order (named by the measurement: per picker, per axis).
-StageTable stage_table(const CaseEnd& e, const Series& s) {
+results::StageTable stage_table(const CaseEnd& e, const Series& s) {
   const CaseSpec& spec = e.spec;
   const auto& rec = e.path.record();
   const std::vector<std::string> base = base_columns();
@@ -231,7 +231,7 @@ StageTable stage_table(const CaseEnd& e, const Series& s) {
   }
   std::vector<std::string> all_columns = base;
   all_columns.insert(all_columns.end(), dynamic_columns.begin(), dynamic_columns.end());
-  StageTable table(all_columns);
+  results::StageTable table(all_columns);
   for (std::size_t r = 0; r < base_rows.size(); ++r) {
     std::vector<double> values = base_rows[r];
     values.resize(all_columns.size(), kNaN);
@@ -245,12 +245,13 @@ StageTable stage_table(const CaseEnd& e, const Series& s) {
 }
 
 // record.csv: every sample of the path.
-StageTable record_table(const std::vector<dem::Sample>& rec, const Series& s) {
-  namespace c = columns;
+results::StageTable record_table(const std::vector<lab::Sample>& rec, const Series& s) {
+  namespace c = results::columns;
   const std::size_t n = rec.size();
-  StageTable record({c::kTime, c::kStep, c::kSegment, c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kEpsX,
-                     c::kEpsY, c::kEpsZ, "branch", c::kEpsXPlates, c::kEpsYPlates, c::kEpsZPlates,
-                     c::kEpsXInterior, c::kEpsYInterior, c::kEpsZInterior});
+  results::StageTable record({c::kTime, c::kStep, c::kSegment, c::kSigmaX, c::kSigmaY, c::kSigmaZ,
+                              c::kEpsX, c::kEpsY, c::kEpsZ, "branch", c::kEpsXPlates,
+                              c::kEpsYPlates, c::kEpsZPlates, c::kEpsXInterior, c::kEpsYInterior,
+                              c::kEpsZInterior});
   for (std::size_t i = 0; i < n; ++i)
     record.add_row({rec[i].time, double(rec[i].step), double(rec[i].segment), s.sx[i] / kMPa,
                     s.sy[i] / kMPa, s.sz[i] / kMPa, s.ex[i], s.ey[i], s.ez[i],
@@ -264,15 +265,15 @@ StageTable record_table(const std::vector<dem::Sample>& rec, const Series& s) {
 nlohmann::json segment_summaries(const CaseEnd& e, const Series& s, double mean_diameter,
                                  double effective_density) {
   const CaseSpec& spec = e.spec;
-  const dem::StressPath& path = e.path;
+  const lab::StressPath& path = e.path;
   const auto& rec = path.record();
   const double w = spec.moduli_strain_window;
   nlohmann::json segments = nlohmann::json::array();
   for (std::size_t k = 0; k < path.summaries().size(); ++k) {
-    const dem::SegmentSummary& su = path.summaries()[k];
-    const dem::Segment& seg = spec.segments[k];
-    const dem::Sample& a = rec[su.first_sample];
-    const dem::Sample& b = rec[su.last_sample];
+    const lab::SegmentSummary& su = path.summaries()[k];
+    const lab::Segment& seg = spec.segments[k];
+    const lab::Sample& a = rec[su.first_sample];
+    const lab::Sample& b = rec[su.last_sample];
     double rate = 0.0;
     if (b.time > a.time)
       for (int ax = 0; ax < 3; ++ax)
@@ -283,7 +284,7 @@ nlohmann::json segment_summaries(const CaseEnd& e, const Series& s, double mean_
         {"wall_seconds", su.wall_seconds},
         {"strain_rate_per_s", rate},
         {"inertial_number",
-         dem::inertial_number(rate, mean_diameter, effective_density, b.mean_stress())},
+         lab::inertial_number(rate, mean_diameter, effective_density, b.mean_stress())},
         {"max_servo_error", su.max_servo_error},
         {"end_stress_MPa", {b.stress[0] / kMPa, b.stress[1] / kMPa, b.stress[2] / kMPa}},
         {"end_strain",
@@ -319,9 +320,9 @@ nlohmann::json case_summary(const CaseEnd& e, const Series& s) {
   namespace fs = std::filesystem;
   const CaseSpec& spec = e.spec;
   const RunOptions& options = e.options;
-  const dem::Specimen& specimen = e.specimen;
+  const lab::Specimen& specimen = e.specimen;
   dem::Simulation& sim = e.sim;
-  const dem::StressPath& path = e.path;
+  const lab::StressPath& path = e.path;
   const RunnerState& run = e.run;
   const auto& rec = path.record();
   const std::vector<StageRow>& rows = run.rows;
@@ -334,11 +335,11 @@ nlohmann::json case_summary(const CaseEnd& e, const Series& s) {
   double mass = 0.0;
   for (std::size_t id = 0; id < sim.size(); ++id) mass += sim.mass(static_cast<int>(id));
   const double effective_density = mass / solid_volume(specimen.radius);
-  const double mean_diameter = dem::mean_diameter(sim);
+  const double mean_diameter = lab::mean_diameter(sim);
   const nlohmann::json segments = segment_summaries(e, s, mean_diameter, effective_density);
-  const dem::GenesisStats& st = specimen.stats;
+  const lab::GenesisStats& st = specimen.stats;
   nlohmann::json summary = {
-      {"schema_version", kResultsSchemaVersion},
+      {"schema_version", results::kResultsSchemaVersion},
       {"case", spec.name},
       {"case_file", spec.file},
       {"path", spec.path_type},
@@ -349,7 +350,7 @@ nlohmann::json case_summary(const CaseEnd& e, const Series& s) {
         {"from_cache", run.specimen_from_cache},
         {"count", specimen.radius.size()},
         {"density_kg_m3", specimen.density},
-        {"platens", specimen.platens == dem::PlatenPlacement::box ? "box" : "touching"},
+        {"platens", specimen.platens == lab::PlatenPlacement::box ? "box" : "touching"},
         {"porosity", st.porosity},
         {"coordination", st.coordination},
         {"mechanical_coordination", st.mechanical_coordination},
@@ -372,7 +373,7 @@ nlohmann::json case_summary(const CaseEnd& e, const Series& s) {
         {"gauge_margin_mm", gauge_margin * 1e3},
         {"gauge_elements", path.gauge().size()}}},
       {"segments", segments},
-      {"bonds_at_end", dem::count_bonds(sim).bonded},
+      {"bonds_at_end", lab::count_bonds(sim).bonded},
       {"cracks_total", sim.crack_log().size()},
       {"cracks_by_mode",
        {{"tensile", sim.crack_log().counts().tensile},
@@ -404,7 +405,7 @@ nlohmann::json case_summary(const CaseEnd& e, const Series& s) {
 
 nlohmann::json write_case_results(const CaseEnd& e) {
   namespace fs = std::filesystem;
-  namespace c = columns;
+  namespace c = results::columns;
   const CaseSpec& spec = e.spec;
   const RunOptions& options = e.options;
   dem::Simulation& sim = e.sim;
@@ -412,8 +413,8 @@ nlohmann::json write_case_results(const CaseEnd& e) {
   const std::vector<StageRow>& rows = run.rows;
   const auto& rec = e.path.record();
   const Series s = measured_series(rec, e.interior);
-  const StageTable table = stage_table(e, s);
-  const StageTable record = record_table(rec, s);
+  const results::StageTable table = stage_table(e, s);
+  const results::StageTable record = record_table(rec, s);
   nlohmann::json summary = case_summary(e, s);
   if (e.failure) summary["failure"] = e.failure->what();
   std::filesystem::create_directories(options.out);
@@ -421,7 +422,7 @@ nlohmann::json write_case_results(const CaseEnd& e) {
   write_picks(rows, options.out / c::kPicksFile);
   record.write(options.out / "record.csv");
   dem::write_cracks_vtu(sim.crack_log(), (options.out / "cracks.vtu").string());
-  // The end state, for `grainwave export` and for inspection (dem/snapshot.cpp).
+  // The end state, for `grainwave export` and for inspection (dem/engine/snapshot.cpp).
   sim.save_snapshot(options.out / kFinalStateFile);
   // Every output with its size and checksum (summary.json itself aside).
   std::vector<std::pair<std::string, std::uint64_t>> outputs = run.outputs;

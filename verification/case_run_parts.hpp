@@ -18,13 +18,13 @@
 #include <nlohmann/json.hpp>
 
 #include "common/nan.hpp"
-#include "dem/elastic_stiffness.hpp"
-#include "dem/simulation.hpp"
-#include "dem/stress_path.hpp"
+#include "dem/engine/simulation.hpp"
+#include "lab/elastic_stiffness.hpp"
+#include "lab/stress_path.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/dynamic_probe.hpp"
 #include "verification/paraview_output.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace grainwave::verification::case_parts {
 
@@ -33,7 +33,7 @@ inline constexpr const char* kAxisNames[] = {"x", "y", "z"};
 
 // The files a completed case ends with besides summary.json (the traces and strain slices are
 // written while the path runs).
-inline constexpr std::array<const char*, 5> kEndFiles{"stages.csv", columns::kPicksFile,
+inline constexpr std::array<const char*, 5> kEndFiles{"stages.csv", results::columns::kPicksFile,
                                                       "record.csv", "cracks.vtu", kFinalStateFile};
 
 // One pick of a probe, judged (picks.csv).
@@ -45,7 +45,7 @@ struct PickRecord {
 
 // What the end of the run needs of a stage: plain values (a checkpoint carries them).
 struct StageRow {
-  dem::StageEvent event;
+  lab::StageEvent event;
   dem::Vec3 internal_normal = dem::Vec3::Zero();  // Love–Weber stress, diagonal (Pa)
   double coordination = 0, load_bearing = 0, rattlers = 0, bonds = 0, plastic = 0, unbalanced = 0,
          kinetic = 0;
@@ -117,7 +117,7 @@ std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement
 std::vector<std::pair<std::string, double>> probe_regime_cells(const DynamicMeasurement& m,
                                                                const CaseSpec& spec,
                                                                double mean_diameter);
-std::vector<std::pair<std::string, double>> elastic_cells(const dem::ElasticStiffness& c,
+std::vector<std::pair<std::string, double>> elastic_cells(const lab::ElasticStiffness& c,
                                                           int primary, double seconds);
 
 // ---- checkpoint and outputs (verification/case_checkpoint.cpp) ------------------------------
@@ -138,7 +138,7 @@ std::string missing_or_changed_output(const RunnerState& run, const std::filesys
 int remove_earlier_outputs(const std::filesystem::path& out);
 // The stages of `rows` that have ParaView files, with their times (s).
 std::vector<ParaviewStage> paraview_stages(const std::vector<StageRow>& rows,
-                                           const std::vector<dem::Sample>& record, int every);
+                                           const std::vector<lab::Sample>& record, int every);
 // Leftovers of checkpoint writes that were killed before their rename.
 void remove_checkpoint_temporaries(const std::filesystem::path& out);
 
@@ -148,9 +148,9 @@ void remove_checkpoint_temporaries(const std::filesystem::path& out);
 struct CaseEnd {
   const CaseSpec& spec;
   const RunOptions& options;
-  const dem::Specimen& specimen;
+  const lab::Specimen& specimen;
   dem::Simulation& sim;
-  const dem::StressPath& path;
+  const lab::StressPath& path;
   const RunnerState& run;
   int bonds;
   bool interior;        // moduli on the interior gauge's strain (else the plates')

@@ -18,17 +18,17 @@
 #include <variant>
 
 #include "common/atomic_file.hpp"
-#include "dem/elastic_stiffness.hpp"
-#include "dem/probe.hpp"
-#include "dem/strain_field.hpp"
+#include "lab/elastic_stiffness.hpp"
+#include "lab/probe.hpp"
+#include "lab/strain_field.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/affine_contacts.hpp"
 #include "verification/case_run_parts.hpp"
 #include "verification/moduli.hpp"
 #include "verification/paraview_output.hpp"
-#include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
 #include "verification/specimen_export.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace grainwave::verification {
 
@@ -42,11 +42,11 @@ namespace {
 // diameters next to every wall, where the packing is layered (verification/affine_contacts.hpp).
 constexpr double kInteriorMarginDiameters = 2.0;
 
-dem::Specimen import_specimen(const CaseSpec& spec) {
+lab::Specimen import_specimen(const CaseSpec& spec) {
   const SphereSet set = read_sphere_file(spec.import_file, spec.import_box);
   if (const std::string problem = packing_problem(set); !problem.empty())
     throw SphereFileError(spec.import_file + ": " + problem);
-  dem::Specimen s = specimen_of(set, spec.import_density.value_or(set.density.value_or(3310.0)));
+  lab::Specimen s = specimen_of(set, spec.import_density.value_or(set.density.value_or(3310.0)));
   s.platens = spec.platens;
   return s;
 }
@@ -93,14 +93,14 @@ std::filesystem::path checkpoint_file(const std::filesystem::path& out) {
   return out / "checkpoint.bin";
 }
 
-dem::Simulation case_simulation(const dem::Specimen& specimen, const CaseSpec& spec, int threads,
+dem::Simulation case_simulation(const lab::Specimen& specimen, const CaseSpec& spec, int threads,
                                 int* bonds) {
   double r_min = std::numeric_limits<double>::infinity();
   for (double r : specimen.radius) r_min = std::min(r_min, r);
   // A negative gap tolerance bonds nothing: the law's unbonded pack.
   const double gap = spec.bond_pairs ? spec.bond_gap_tolerance * r_min : -1.0;
   dem::Simulation sim =
-      dem::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law, gap, bonds);
+      lab::make_bonded_simulation(specimen, spec.pair_law, spec.wall_law, gap, bonds);
   sim.set_threads(threads);
   sim.controls().local_damping = spec.local_damping;
   sim.controls().track_energy = false;
@@ -175,11 +175,11 @@ class CaseRun {
   void prepare_path();
   bool resume_from_checkpoint();
   std::optional<dem::SimulationFailure> run_path(bool resumed);
-  void record_stage(dem::Simulation& s, const dem::StageEvent& ev);
+  void record_stage(dem::Simulation& s, const lab::StageEvent& ev);
   void measure_packing(StageRow& row, dem::Simulation& s) const;
-  void probe_stage(StageRow& row, dem::Simulation& s, const dem::StageEvent& ev);
+  void probe_stage(StageRow& row, dem::Simulation& s, const lab::StageEvent& ev);
   void add_elastic_tangent(StageRow& row, dem::Simulation& s, int stage) const;
-  void write_strain_slice(dem::Simulation& s, const dem::StageEvent& ev);
+  void write_strain_slice(dem::Simulation& s, const lab::StageEvent& ev);
   void after_stage(dem::Simulation& s);
 
   const CaseSpec& spec_;
@@ -189,11 +189,11 @@ class CaseRun {
   const Clock::time_point started_ = Clock::now();
   Clock::time_point path_started_ = started_;
   double path_seconds_before_ = 0.0, total_seconds_before_ = 0.0;
-  dem::Specimen specimen_;
+  lab::Specimen specimen_;
   double solid_ = 0.0;  // the specimen's solid volume (m³)
   int bonds_ = 0;
   std::optional<dem::Simulation> sim_;
-  std::optional<dem::StressPath> path_;
+  std::optional<lab::StressPath> path_;
   DynamicProbeOptions probe_options_;
   bool interior_ = false;      // moduli on the interior gauge's strain
   double gauge_margin_ = 0.0;  // m
@@ -205,7 +205,7 @@ class CaseRun {
 void CaseRun::prepare_specimen() {
   bool generated = false;
   if (spec_.source == CaseSpec::Source::generate) {
-    dem::GenesisParams g = spec_.genesis;
+    lab::GenesisParams g = spec_.genesis;
     g.threads = options_.threads;
     g.progress = [this](const std::string& m) { log(m); };
     specimen_ = cached_specimen(options_.cache, spec_.specimen_hash, spec_.specimen_description, g,
@@ -226,16 +226,16 @@ void CaseRun::prepare_path() {
   dem::Simulation& sim = *sim_;
   // Fig 16: the local volumetric strain of each segment in the mid ZOX slice, relative to the
   // segment's start (reference positions and box taken there).
-  run_.slice_reference = dem::positions_by_id(sim);
+  run_.slice_reference = lab::positions_by_id(sim);
   run_.slice_box = sim.wall_box();
-  slice_radius_ = spec_.strain_slice_radius_diameters * dem::mean_diameter(sim);
-  // The interior strain gauge (dem/strain_gauge.hpp): the strain the moduli are fitted on by
+  slice_radius_ = spec_.strain_slice_radius_diameters * lab::mean_diameter(sim);
+  // The interior strain gauge (lab/strain_gauge.hpp): the strain the moduli are fitted on by
   // default; recorded beside the plate strains whenever the interior is large enough.
-  dem::PathControls controls = spec_.path_controls;
-  gauge_margin_ = spec_.gauge_margin_diameters * dem::mean_diameter(sim);
+  lab::PathControls controls = spec_.path_controls;
+  gauge_margin_ = spec_.gauge_margin_diameters * lab::mean_diameter(sim);
   interior_ = spec_.strain_measure == CaseSpec::StrainMeasure::interior;
   try {
-    (void)dem::StrainGauge(sim, gauge_margin_);  // does the specimen have such an interior?
+    (void)lab::StrainGauge(sim, gauge_margin_);  // does the specimen have such an interior?
     controls.gauge_margin = gauge_margin_;
   } catch (const std::invalid_argument& e) {
     if (interior_)
@@ -251,7 +251,7 @@ void CaseRun::prepare_path() {
   path_.emplace(spec_.segments, spec_.stages, controls);
   probe_options_ = spec_.probe;
   probe_options_.grain_speed = grain_speed(spec_.pair_law, specimen_.density);
-  refuse_unresolvable_frequency(spec_, probe_options_.grain_speed, dem::mean_diameter(sim));
+  refuse_unresolvable_frequency(spec_, probe_options_.grain_speed, lab::mean_diameter(sim));
   identity_ = {options_.config_key, sim.state_hash(), sim.model().hash(),
                fmt::format("grainwave {} ({})", GRAINWAVE_VERSION_STRING, git_commit())};
 }
@@ -283,7 +283,7 @@ bool CaseRun::resume_from_checkpoint() {
       return false;
     }
     // Restored into copies first: an error leaves this run's fresh start untouched.
-    dem::StressPath restored_path = *path_;
+    lab::StressPath restored_path = *path_;
     restored_path.restore_state(c.path_state);
     for (const StageRow& row : c.runner.rows)
       if (row.event.segment < 0 ||
@@ -309,7 +309,7 @@ bool CaseRun::resume_from_checkpoint() {
 // A numerical failure ends the path, not the results: the stages measured up to it are written
 // (summary.json says where it failed), then the failure is rethrown and the checkpoint kept.
 std::optional<dem::SimulationFailure> CaseRun::run_path(bool resumed) {
-  auto on_stage = [this](dem::Simulation& s, const dem::StageEvent& ev) { record_stage(s, ev); };
+  auto on_stage = [this](dem::Simulation& s, const lab::StageEvent& ev) { record_stage(s, ev); };
   auto on_after = [this](dem::Simulation& s) { after_stage(s); };
   try {
     if (resumed)
@@ -324,7 +324,7 @@ std::optional<dem::SimulationFailure> CaseRun::run_path(bool resumed) {
   return std::nullopt;
 }
 
-void CaseRun::record_stage(dem::Simulation& s, const dem::StageEvent& ev) {
+void CaseRun::record_stage(dem::Simulation& s, const lab::StageEvent& ev) {
   StageRow row;
   row.event = ev;
   measure_packing(row, s);
@@ -348,19 +348,19 @@ void CaseRun::record_stage(dem::Simulation& s, const dem::StageEvent& ev) {
 // the interior's (a specimen too small for the margin, a few diameters wide, has none: NaN).
 void CaseRun::measure_packing(StageRow& row, dem::Simulation& s) const {
   row.internal_normal = s.love_weber_stress().diagonal();
-  row.coordination = dem::contact_coordination(s);
+  row.coordination = lab::contact_coordination(s);
   const dem::Coordination z = s.coordination(2);
   row.load_bearing = z.mean;
   row.rattlers = z.rattlers;
-  row.bonds = dem::count_bonds(s).bonded;
-  row.plastic = dem::plastic_deformation_indicator(s);
+  row.bonds = lab::count_bonds(s).bonded;
+  row.plastic = lab::plastic_deformation_indicator(s);
   row.unbalanced = s.unbalanced_force_ratio();
   row.kinetic = s.kinetic_energy();
   row.cracks = s.crack_log().counts();
   const dem::Box box = s.wall_box();
   const double box_volume = (box.hi - box.lo).prod();
   row.porosity = 1.0 - solid_ / box_volume;
-  const double margin = kInteriorMarginDiameters * dem::mean_diameter(s);
+  const double margin = kInteriorMarginDiameters * lab::mean_diameter(s);
   if ((box.hi - box.lo).minCoeff() > 2.0 * margin) {
     const InteriorPacking interior = measure_interior(s, margin);
     row.interior_porosity = interior.porosity;
@@ -375,7 +375,7 @@ void CaseRun::measure_packing(StageRow& row, dem::Simulation& s) const {
 
 // The wave probes at a stage (verification/dynamic_probe.hpp), their traces if asked for, and
 // the relaxed elastic tangent beside them.
-void CaseRun::probe_stage(StageRow& row, dem::Simulation& s, const dem::StageEvent& ev) {
+void CaseRun::probe_stage(StageRow& row, dem::Simulation& s, const lab::StageEvent& ev) {
   namespace fs = std::filesystem;
   const auto probe_started = Clock::now();
   const DynamicMeasurement m = measure_dynamic(s, probe_options_);
@@ -383,7 +383,7 @@ void CaseRun::probe_stage(StageRow& row, dem::Simulation& s, const dem::StageEve
   run_.probe_seconds += row.probe_seconds;
   ++run_.probes;
   std::size_t record_steps = 0;
-  for (const dem::ProbeTrace& t : m.probe.traces) record_steps += t.receiver.size();
+  for (const lab::ProbeTrace& t : m.probe.traces) record_steps += t.receiver.size();
   log(
       fmt::format("stage {}: probe {:.2f} s (settle {} steps, {} pulses, {} record steps, "
                   "dt {:.3g} s)",
@@ -398,7 +398,7 @@ void CaseRun::probe_stage(StageRow& row, dem::Simulation& s, const dem::StageEve
   row.probed = true;
   row.moduli = m.moduli;
   row.probe_cells = probe_cells(m, spec_);
-  for (auto& cell : probe_regime_cells(m, spec_, dem::mean_diameter(s)))
+  for (auto& cell : probe_regime_cells(m, spec_, lab::mean_diameter(s)))
     row.probe_cells.push_back(std::move(cell));
   row.picks = pick_records(m);
   add_elastic_tangent(row, s, ev.stage);
@@ -407,13 +407,13 @@ void CaseRun::probe_stage(StageRow& row, dem::Simulation& s, const dem::StageEve
 void CaseRun::add_elastic_tangent(StageRow& row, dem::Simulation& s, int stage) const {
   if (!spec_.elastic_tangent) return;
   // A specimen a few diameters wide has no interior beyond the clamped layer: no columns.
-  const std::string unfit = dem::elastic_stiffness_unfit(s, spec_.stiffness);
+  const std::string unfit = lab::elastic_stiffness_unfit(s, spec_.stiffness);
   if (!unfit.empty()) {
     log(fmt::format("stage {}: no elastic tangent ({})", stage, unfit));
     return;
   }
   const auto tangent_started = Clock::now();
-  const dem::ElasticStiffness c = dem::elastic_stiffness(s, spec_.stiffness);
+  const lab::ElasticStiffness c = lab::elastic_stiffness(s, spec_.stiffness);
   const double seconds = seconds_since(tangent_started);
   log(fmt::format("stage {}: elastic tangent {:.2f} s ({} relaxation steps, force ratio {:.2g}{})",
                   stage, seconds, c.relax_steps, c.force_ratio,
@@ -423,18 +423,18 @@ void CaseRun::add_elastic_tangent(StageRow& row, dem::Simulation& s, int stage) 
 }
 
 // Fig 16's strain slice of the segment just ended; the next segment's reference is taken here.
-void CaseRun::write_strain_slice(dem::Simulation& s, const dem::StageEvent& ev) {
-  const dem::StrainSlice slice =
-      dem::local_strain_slice(run_.slice_reference, s,
-                              dem::zox_mid_slice(run_.slice_box, spec_.strain_slice_nx,
+void CaseRun::write_strain_slice(dem::Simulation& s, const lab::StageEvent& ev) {
+  const lab::StrainSlice slice =
+      lab::local_strain_slice(run_.slice_reference, s,
+                              lab::zox_mid_slice(run_.slice_box, spec_.strain_slice_nx,
                                                  spec_.strain_slice_nz, slice_radius_));
   const std::string stem = fmt::format("strain_slice_{}_{}", ev.segment, ev.segment_spec->name);
-  dem::write_strain_slice_vtu(slice, options_.out / (stem + ".vtu"));
-  dem::write_strain_slice_csv(slice, options_.out / (stem + ".csv"));
+  lab::write_strain_slice_vtu(slice, options_.out / (stem + ".vtu"));
+  lab::write_strain_slice_csv(slice, options_.out / (stem + ".csv"));
   run_.slice_files.push_back(stem + ".csv");
   for (const char* ext : {".vtu", ".csv"})
     run_.outputs.emplace_back(stem + ext, file_checksum(options_.out / (stem + ext)));
-  run_.slice_reference = dem::positions_by_id(s);
+  run_.slice_reference = lab::positions_by_id(s);
   run_.slice_box = s.wall_box();
 }
 

@@ -8,7 +8,7 @@
 //                     stage's segment, coordination, cracks by mode, ε_c,pz (eq 16), servo
 //                     error; with probes: Vp, Vs, dynamic moduli (eqs 15, 19, 20, 23), P and 1/P
 //                     (eq 24), Vp and Vs per picker, wave strains and probe diagnostics; every
-//                     column in docs/stages-columns.md (verification/column_dictionary.hpp)
+//                     column in docs/stages-columns.md (results/column_dictionary.hpp)
 //   DIR/record.csv    the stress–strain record the moduli are fitted on
 //   DIR/traces/       the probes' source and receiver traces, one CSV per pulse and stage
 //   DIR/cracks.vtu    every bond failure (eq 9) of the run
@@ -40,7 +40,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "verification/case_file.hpp"
 
 namespace grainwave::verification {
@@ -81,7 +81,7 @@ class CaseInterrupted : public std::runtime_error {
 // bonded (make_bonded_simulation) or, with specimen.bonds false, as an unbonded pack with the same
 // walls and skin, the pairs left in the law's unbonded state (a Li–Fjær pack with p_a = p_b = 0 is
 // the paper's power-2 law, eq 1). `bonds` (if given) receives the number of bonded pairs.
-dem::Simulation case_simulation(const dem::Specimen& specimen, const CaseSpec& spec, int threads,
+dem::Simulation case_simulation(const lab::Specimen& specimen, const CaseSpec& spec, int threads,
                                 int* bonds = nullptr);
 
 // Returns the summary (also written to DIR/summary.json). Throws on a failed run (the checkpoint

@@ -19,15 +19,16 @@ void pulse_cells(const DynamicMeasurement& m, signal::Method reference,
   for (const PulseMeasurement& pm : m.pulses) {
     const signal::Verdict* v = pm.verdict(reference);
     const bool admissible = v != nullptr && v->admissible();
-    const dem::PulseDirection& d = pm.direction;
+    const lab::PulseDirection& d = pm.direction;
     std::string axes = kAxisNames[d.axis];
-    const char* velocity = columns::kVp;
+    const char* velocity = results::columns::kVp;
     if (!d.is_p()) {
       axes += kAxisNames[d.polarization];
-      velocity = columns::kVs;
-      cells.emplace_back(columns::velocity_along(velocity, axes), admissible ? v->velocity : kNaN);
+      velocity = results::columns::kVs;
+      cells.emplace_back(results::columns::velocity_along(velocity, axes),
+                         admissible ? v->velocity : kNaN);
     }
-    cells.emplace_back(columns::pulse_admissible(velocity, axes), admissible ? 1.0 : 0.0);
+    cells.emplace_back(results::columns::pulse_admissible(velocity, axes), admissible ? 1.0 : 0.0);
   }
 }
 
@@ -47,11 +48,11 @@ std::vector<PickRecord> pick_records(const DynamicMeasurement& m) {
 // results report knows the file by this header).
 void write_picks(const std::vector<StageRow>& rows, const std::filesystem::path& file) {
   auto number = [](double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : ""; };
-  std::string s = columns::kPicksHeader;
+  std::string s = results::columns::kPicksHeader;
   s += '\n';
   for (const StageRow& row : rows)
     for (const PickRecord& p : row.picks) {
-      const dem::PulseDirection d{p.axis, p.polarization};
+      const lab::PulseDirection d{p.axis, p.polarization};
       s += fmt::format("{},{}_{}{},{},{},{},{},{},{}\n", row.event.stage, d.is_p() ? "P" : "S",
                        kAxisNames[d.axis], kAxisNames[d.polarization],
                        signal::method_name(static_cast<signal::Method>(p.method)),
@@ -66,7 +67,7 @@ void write_picks(const std::vector<StageRow>& rows, const std::filesystem::path&
 // diagnostics. Every velocity is an admissible one (NaN otherwise); picks.csv has them all.
 std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement& m,
                                                         const CaseSpec& spec) {
-  namespace c = columns;
+  namespace c = results::columns;
   std::vector<std::pair<std::string, double>> cells;
   const int primary = primary_axis(spec.probe.probe.axes);
   // The other probed axes: their Vp and Vs from the reference picker (anisotropy).
@@ -83,19 +84,19 @@ std::vector<std::pair<std::string, double>> probe_cells(const DynamicMeasurement
   cells.emplace_back(c::kProbeBackgroundVelocity, m.probe.background_velocity);
   cells.emplace_back(c::kProbeSettleForceRatio, m.probe.settle_force_ratio);
   // The travel distance of the primary axis (centroid planes, what the velocities use) and
-  // from the transmitter's front face (dem/probe.hpp: a thick driven slab radiates from it).
-  for (const dem::ProbeTrace& t : m.probe.traces)
+  // from the transmitter's front face (lab/probe.hpp: a thick driven slab radiates from it).
+  for (const lab::ProbeTrace& t : m.probe.traces)
     if (t.direction.axis == primary && t.direction.is_p()) {
       cells.emplace_back(c::kProbeDistance, t.distance);
       cells.emplace_back(c::kProbeFrontDistance, t.front_distance);
       cells.emplace_back(c::kProbeCentroidDistance, t.centroid_distance);
       break;
     }
-  // The S waves' guide widths: the wall spacing along each polarization (dem/probe.hpp).
+  // The S waves' guide widths: the wall spacing along each polarization (lab/probe.hpp).
   for (int a = 0; a < 3; ++a)
     if (a != primary) cells.emplace_back(c::probe_box(kAxisNames[a]), m.probe.box_size[a]);
   int subtracted = 0;
-  for (const dem::ProbeTrace& t : m.probe.traces) subtracted += t.background_subtracted;
+  for (const lab::ProbeTrace& t : m.probe.traces) subtracted += t.background_subtracted;
   cells.emplace_back(c::kProbeBackgroundSubtracted, subtracted);
   for (const PulseMeasurement& pm : m.pulses)
     cells.emplace_back(c::wave_strain(pm.name()), pm.wave_strain);
@@ -111,18 +112,18 @@ std::vector<std::pair<std::string, double>> probe_regime_cells(const DynamicMeas
   const AxisModuli* am = m.find(primary_axis(spec.probe.probe.axes), spec.reference_picker);
   if (am == nullptr) return {};
   const double s = mean_diameter / std::sqrt(2.0), pi = std::numbers::pi;
-  return {{columns::kProbeFOverFcP, spec.probe.probe.p_frequency * pi * s / am->vp},
-          {columns::kProbeFOverFcS, spec.probe.probe.s_frequency * pi * s / am->vs},
-          {columns::kProbeFrequencyP, spec.probe.probe.p_frequency},
-          {columns::kProbeFrequencyS, spec.probe.probe.s_frequency}};
+  return {{results::columns::kProbeFOverFcP, spec.probe.probe.p_frequency * pi * s / am->vp},
+          {results::columns::kProbeFOverFcS, spec.probe.probe.s_frequency * pi * s / am->vs},
+          {results::columns::kProbeFrequencyP, spec.probe.probe.p_frequency},
+          {results::columns::kProbeFrequencyS, spec.probe.probe.s_frequency}};
 }
 
-// The relaxed elastic stiffness's stages.csv cells (dem/elastic_stiffness.hpp): the moduli along
+// The relaxed elastic stiffness's stages.csv cells (lab/elastic_stiffness.hpp): the moduli along
 // the primary axis, the diagonal and the normal block of C, and the cost.
-std::vector<std::pair<std::string, double>> elastic_cells(const dem::ElasticStiffness& c,
+std::vector<std::pair<std::string, double>> elastic_cells(const lab::ElasticStiffness& c,
                                                           int primary, double seconds) {
-  namespace col = columns;
-  const dem::ElasticModuli m = c.along(primary);
+  namespace col = results::columns;
+  const lab::ElasticModuli m = c.along(primary);
   std::vector<std::pair<std::string, double>> cells{{col::kMElastic, m.p_wave / kGPa},
                                                     {col::kKElastic, m.bulk / kGPa},
                                                     {col::kGElastic, m.shear / kGPa},

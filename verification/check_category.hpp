@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "results/results_folder.hpp"
 #include "verification/config.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::verification {
 
@@ -24,7 +24,7 @@ struct CheckCategory {
   std::string deviation_reason, deviation_evidence;  // both set for a declared deviation
   bool gating() const { return category != "diagnostic"; }
   // Onto the check it describes: category, paragraph, gating and the deviation's texts.
-  void apply_to(Check& c) const {
+  void apply_to(results::Check& c) const {
     c.category = category;
     c.paragraph = paragraph;
     c.gating = gating();

@@ -1,5 +1,5 @@
 #pragma once
-// Cross-check 1 of the verification suites: the DEM's Li–Fjær law (dem/li_fjaer_law.hpp, an
+// Cross-check 1 of the verification suites: the DEM's Li–Fjær law (dem/laws/li_fjaer_law.hpp, an
 // incremental update per time step) driven through load / unload / reload loops and bond failure
 // on one contact, against an exact reference of the same equations built from the analytic
 // module (CVODE solution of eq 3 / eq 7 on plastic loading, closed forms elsewhere). This is the
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/li_fjaer_law.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 
 namespace grainwave::verification {
 

@@ -10,10 +10,10 @@
 #include <algorithm>
 #include <limits>
 
+#include "results/results_folder.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/contact_law_check.hpp"
 #include "verification/law_parameters.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::verification {
 
@@ -46,8 +46,8 @@ CaseKind contact_loops_case_kind() {
         err = std::max(err, loop.max_relative_force_error);
         m["state_mismatches"] += loop.state_mismatches;
         // One table per loop, in µm and N, for the Fig 6 figures.
-        StageTable t({normal ? "u_n_um" : "u_s_um", normal ? "F_n_N" : "F_s_N",
-                      normal ? "F_n_reference_N" : "F_s_reference_N", "u_np_um", "state"});
+        results::StageTable t({normal ? "u_n_um" : "u_s_um", normal ? "F_n_N" : "F_s_N",
+                               normal ? "F_n_reference_N" : "F_s_reference_N", "u_np_um", "state"});
         for (const auto& s : loop.samples) {
           t.add_row({1e6 * s.displacement, s.force, s.reference_force, 1e6 * s.plastic_overlap,
                      double(s.state)});

@@ -11,8 +11,8 @@
 
 #include "analytic/fjaer_model.hpp"
 #include "common/nan.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_kinds.hpp"
-#include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
@@ -23,7 +23,7 @@ constexpr double kMPa = 1e6, kGPa = 1e9;
 
 // The stage columns a ratio_at_equal comparison may name.
 const std::vector<std::string>& comparable_columns() {
-  namespace c = columns;
+  namespace c = results::columns;
   static const std::vector<std::string> names{
       c::kSigmaX,      c::kSigmaY,   c::kSigmaZ,   c::kSigmaMean, c::kEpsX,
       c::kEpsY,        c::kEpsZ,     c::kEpsV,     c::kVp,        c::kVs,
@@ -35,7 +35,7 @@ const std::vector<std::string>& comparable_columns() {
 
 // Rows of the last segment.
 std::vector<std::size_t> last_segment_rows(const StressPathResult& r) {
-  const auto segment = r.stages.column(columns::kSegment);
+  const auto segment = r.stages.column(results::columns::kSegment);
   const double last = double(r.summary.at("segments").size() - 1);
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < segment.size(); ++i)
@@ -75,8 +75,9 @@ std::pair<std::vector<double>, std::vector<double>> sorted_pairs(const StressPat
     throw std::runtime_error("stages.csv has no column " +
                              (r.stages.has_column(x_column) ? y_column : x_column));
   const auto xs = r.stages.column(x_column), ys = r.stages.column(y_column);
-  const auto nud = r.stages.has_column(columns::kNuDynamic) ? r.stages.column(columns::kNuDynamic)
-                                                            : std::vector<double>(xs.size(), kNaN);
+  const auto nud = r.stages.has_column(results::columns::kNuDynamic)
+                       ? r.stages.column(results::columns::kNuDynamic)
+                       : std::vector<double>(xs.size(), kNaN);
   std::vector<std::pair<double, double>> p;
   for (std::size_t i : last_segment_rows(r))
     if (std::isfinite(xs[i]) && std::isfinite(ys[i]) && admissible_dynamic(nud[i]))
@@ -126,7 +127,7 @@ analytic::MohrCoulombFit mohr_coulomb(const std::vector<StressPathResult>& cases
 
 // ratio, difference, rising, falling: one stress-path quantity of each case, in list order.
 double quantity_measure(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
-                        std::string& note, std::optional<StageTable>*) {
+                        std::string& note, std::optional<results::StageTable>*) {
   const std::string& m = spec.measure;
   std::vector<double> q;
   for (const StressPathResult& r : cases) q.push_back(quantity_of(r, spec.quantity));
@@ -144,7 +145,7 @@ double quantity_measure(const ComparisonSpec& spec, const std::vector<StressPath
 // relative_to's does.
 double ratio_at_equal_measure(const ComparisonSpec& spec,
                               const std::vector<StressPathResult>& cases, std::string& note,
-                              std::optional<StageTable>*) {
+                              std::optional<results::StageTable>*) {
   if (spec.relative_to.empty()) return ratio_at_equal(spec, cases[0], cases[1], note);
   ComparisonSpec other = spec;
   other.column = spec.relative_to;
@@ -158,7 +159,7 @@ double ratio_at_equal_measure(const ComparisonSpec& spec,
 
 // The Mohr–Coulomb envelope through the cases' peaks: friction angle (°) or cohesion (MPa).
 double mohr_coulomb_measure(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
-                            std::string& note, std::optional<StageTable>*) {
+                            std::string& note, std::optional<results::StageTable>*) {
   const analytic::MohrCoulombFit f = mohr_coulomb(cases);
   note = fmt::format(
       "fit over {} peaks: cohesion {:.3g} ± {:.2g} MPa, friction angle {:.3g} ± {:.2g}°, UCS "
@@ -171,7 +172,7 @@ double mohr_coulomb_measure(const ComparisonSpec& spec, const std::vector<Stress
 
 // Fjær's model fitted on a hydrostatic case: the relative RMS error of the fit.
 double fjaer_hydrostatic_measure(const ComparisonSpec&, const std::vector<StressPathResult>& cases,
-                                 std::string& note, std::optional<StageTable>* curves) {
+                                 std::string& note, std::optional<results::StageTable>* curves) {
   const FjaerHydrostaticFit f = fit_fjaer_on_hydrostatic(cases[0]);
   const auto& v = f.fit.values;
   const auto& e = f.fit.errors;
@@ -182,7 +183,7 @@ double fjaer_hydrostatic_measure(const ComparisonSpec&, const std::vector<Stress
       f.k_static_relative_rms);
   if (curves) {
     // K_static: the volumetric strains agree within the line width; their slopes show the misfit.
-    StageTable t({"sigma_m_MPa", "K_static_DEM_GPa", "K_static_Fjaer_GPa"});
+    results::StageTable t({"sigma_m_MPa", "K_static_DEM_GPa", "K_static_Fjaer_GPa"});
     for (std::size_t i = 0; i < f.sigma_m.size(); ++i)
       t.add_row({f.sigma_m[i] / kMPa, f.k_static_dem[i] / kGPa, f.k_static_model[i] / kGPa});
     *curves = std::move(t);
@@ -193,7 +194,7 @@ double fjaer_hydrostatic_measure(const ComparisonSpec&, const std::vector<Stress
 // Fjær's model calibrated on two cases predicting the third's triaxial E_static.
 double fjaer_prediction_measure(const ComparisonSpec& spec,
                                 const std::vector<StressPathResult>& cases, std::string& note,
-                                std::optional<StageTable>* curves) {
+                                std::optional<results::StageTable>* curves) {
   const FjaerPrediction p = predict_triaxial_with_fjaer(cases[0], cases[1], cases[2],
                                                         spec.measure == "fjaer_prediction_error"
                                                             ? PredictionModuli::hydrostatic
@@ -208,7 +209,7 @@ double fjaer_prediction_measure(const ComparisonSpec& spec,
       p.peak_axial_stress_model / kMPa, p.peak_axial_stress_dem / kMPa, p.axial_strain.size(),
       p.stages_beyond_model, p.peak_matched_d / std::sqrt(kMPa), p.peak_matched_relative_rms_error);
   if (curves) {
-    StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
+    results::StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
     for (std::size_t i = 0; i < p.axial_strain.size(); ++i)
       t.add_row({p.axial_strain[i], p.e_static_dem[i] / kGPa, p.e_static_model[i] / kGPa});
     *curves = std::move(t);
@@ -225,7 +226,7 @@ struct ComparisonMeasure {
   std::size_t cases;
   MeasureReads reads;
   double (*value)(const ComparisonSpec&, const std::vector<StressPathResult>&, std::string& note,
-                  std::optional<StageTable>* curves);
+                  std::optional<results::StageTable>* curves);
 };
 
 const std::vector<ComparisonMeasure>& comparison_measures() {
@@ -311,11 +312,11 @@ std::vector<ComparisonSpec> parse_comparisons(
       s.expected = c.quantity("equals", Dimension::dimensionless);
       const bool rel = c.has("relative"), abs = c.has("absolute");
       if (rel == abs) c.fail("equals", "give exactly one tolerance: relative or absolute");
-      s.kind = rel ? Check::Kind::relative : Check::Kind::absolute;
+      s.kind = rel ? results::Check::Kind::relative : results::Check::Kind::absolute;
       s.tolerance = c.quantity(rel ? "relative" : "absolute", Dimension::dimensionless,
                                Bounds::non_negative());
     } else {
-      s.kind = lo ? Check::Kind::at_least : Check::Kind::at_most;
+      s.kind = lo ? results::Check::Kind::at_least : results::Check::Kind::at_most;
       s.expected = c.quantity(lo ? "at_least" : "at_most", Dimension::dimensionless);
     }
     c.reject_unknown_keys();
@@ -327,12 +328,12 @@ std::vector<ComparisonSpec> parse_comparisons(
 // ---- evaluation ----------------------------------------------------------------------------
 
 StressPathResult StressPathResult::read(const std::filesystem::path& case_dir) {
-  nlohmann::json summary = read_summary(case_dir / "summary.json");
-  return {StageTable::read(case_dir / "stages.csv"), std::move(summary)};
+  nlohmann::json summary = results::read_summary(case_dir / "summary.json");
+  return {results::StageTable::read(case_dir / "stages.csv"), std::move(summary)};
 }
 
 double comparison_value(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
-                        std::string& note, std::optional<StageTable>* curves) {
+                        std::string& note, std::optional<results::StageTable>* curves) {
   return measure_named(spec.measure).value(spec, cases, note, curves);
 }
 
@@ -353,13 +354,13 @@ std::string join_names(const std::vector<std::string>& names) {
   return out;
 }
 
-std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& comparisons,
-                                        const std::filesystem::path& results_dir,
-                                        const std::map<std::string, std::string>& failed) {
-  std::vector<Check> out;
+std::vector<results::Check> evaluate_comparisons(const std::vector<ComparisonSpec>& comparisons,
+                                                 const std::filesystem::path& results_dir,
+                                                 const std::map<std::string, std::string>& failed) {
+  std::vector<results::Check> out;
   std::map<std::string, StressPathResult> loaded;
   for (const ComparisonSpec& spec : comparisons) {
-    Check c;
+    results::Check c;
     c.id = spec.id;
     c.case_name = join_names(spec.cases);
     c.quantity = spec.quantity.empty()              ? spec.measure
@@ -394,7 +395,7 @@ std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& compa
           cases.push_back(it->second);
         }
         std::string note;
-        std::optional<StageTable> curves;
+        std::optional<results::StageTable> curves;
         c.measured = comparison_value(spec, cases, note, &curves);
         if (!note.empty()) c.detail += " [" + note + "]";
         if (curves) {
@@ -424,7 +425,7 @@ struct Deviatoric {
 
 // The deviatoric (last) segment of a triaxial case up to and including its peak.
 Deviatoric deviatoric_to_peak(const StressPathResult& r) {
-  namespace c = columns;
+  namespace c = results::columns;
   const auto& segments = r.summary.at("segments");
   if (segments.size() < 2) throw std::runtime_error("not a triaxial case (one segment)");
   const auto& last = segments.back();
@@ -466,7 +467,7 @@ analytic::DynamicModuli probed_moduli(const StressPathResult& r,
                                       const std::vector<std::size_t>& rows, const char* stress,
                                       analytic::TableStress variable, const std::string& which,
                                       const std::string& too_few) {
-  namespace c = columns;
+  namespace c = results::columns;
   if (!r.stages.has_column(c::kEDynamic) || !r.stages.has_column(c::kNuDynamic))
     throw std::runtime_error(which + " has no dynamic moduli (no probes)");
   const auto sigma = r.stages.column(stress), ed = r.stages.column(c::kEDynamic),
@@ -488,14 +489,14 @@ analytic::DynamicModuli probed_moduli(const StressPathResult& r,
 analytic::DynamicModuli hydrostatic_dynamic_moduli(const StressPathResult& hydrostatic) {
   std::vector<std::size_t> rows(hydrostatic.stages.rows());
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
-  return probed_moduli(hydrostatic, rows, columns::kSigmaMean, analytic::TableStress::mean,
+  return probed_moduli(hydrostatic, rows, results::columns::kSigmaMean, analytic::TableStress::mean,
                        "the hydrostatic case", "fewer than three probed hydrostatic stages");
 }
 
 // The predicted test's own dynamic moduli against σ_z: its probed stages of the last segment up to
 // the peak.
 analytic::DynamicModuli own_dynamic_moduli(const StressPathResult& r) {
-  const auto ez = r.stages.column(columns::kEpsZ);
+  const auto ez = r.stages.column(results::columns::kEpsZ);
   const auto& segments = r.summary.at("segments");
   const double origin =
       segments.size() > 1 ? segments[segments.size() - 2].at("end_strain")[2].get<double>() : 0.0;
@@ -505,7 +506,7 @@ analytic::DynamicModuli own_dynamic_moduli(const StressPathResult& r) {
     if (ez[i] - origin > peak * (1.0 + 1e-9)) break;
     rows.push_back(i);
   }
-  return probed_moduli(r, rows, columns::kSigmaZ, analytic::TableStress::axial,
+  return probed_moduli(r, rows, results::columns::kSigmaZ, analytic::TableStress::axial,
                        "the predicted case", "fewer than three probed stages before the peak");
 }
 
@@ -518,7 +519,7 @@ analytic::DynamicModuli own_dynamic_moduli(const StressPathResult& r) {
 // gauge's are nearly isotropic (ε_x, ε_y, ε_z within 2 %), and ε_v serves both measures.
 analytic::FjaerRecord hydrostatic_record(const StressPathResult& hydrostatic,
                                          std::vector<std::size_t>* rows = nullptr) {
-  namespace c = columns;
+  namespace c = results::columns;
   namespace ga = analytic;
   const auto sm = hydrostatic.stages.column(c::kSigmaMean);
   const auto ez = hydrostatic.stages.column(c::kEpsZ), ex = hydrostatic.stages.column(c::kEpsX),
@@ -549,7 +550,7 @@ analytic::FjaerRecord hydrostatic_record(const StressPathResult& hydrostatic,
 // the DEM's compliance: 1/P_0, P_1 from the line of eq (24)'s 1/P against σ_m over the
 // hydrostatic stages (docs/theory.md §4.2), D from q = D γ / sqrt(σ_m) = 1 at the calibration peak.
 analytic::FjaerParameters hydrostatic_initial_parameters(const StressPathResult& hydrostatic) {
-  namespace c = columns;
+  namespace c = results::columns;
   analytic::FjaerParameters p;
   const auto sm = hydrostatic.stages.column(c::kSigmaMean);
   const auto ks = hydrostatic.stages.column(c::kKStatic);
@@ -600,7 +601,7 @@ analytic::FjaerParameters feasible_start(analytic::FjaerParameters p,
 }
 
 FjaerHydrostaticFit fit_fjaer_on_hydrostatic(const StressPathResult& hydrostatic) {
-  namespace c = columns;
+  namespace c = results::columns;
   namespace ga = analytic;
   const ga::DynamicModuli dynamic = hydrostatic_dynamic_moduli(hydrostatic);
   std::vector<std::size_t> rows;  // the stage of each observation
@@ -649,7 +650,7 @@ FjaerPrediction predict_triaxial_with_fjaer(const StressPathResult& hydrostatic,
                                             const StressPathResult& calibration,
                                             const StressPathResult& target,
                                             PredictionModuli moduli) {
-  namespace c = columns;
+  namespace c = results::columns;
   namespace ga = analytic;
   const ga::DynamicModuli dynamic = hydrostatic_dynamic_moduli(hydrostatic);
   // Calibration record 1: the hydrostatic test.

@@ -54,9 +54,9 @@
 #include <vector>
 
 #include "analytic/fits.hpp"
+#include "results/results_folder.hpp"
 #include "verification/check_category.hpp"
 #include "verification/config.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::verification {
 
@@ -73,7 +73,7 @@ struct ComparisonSpec {
   // The reading it runs under (verification/readings.hpp; "" if none) and, for a seed ensemble's
   // member k, ".member<k>": the suffix of its curves' file comparisons/<id><suffix>.csv.
   std::string reading, member;
-  Check::Kind kind = Check::Kind::at_least;
+  results::Check::Kind kind = results::Check::Kind::at_least;
   double expected = 0.0, tolerance = 0.0;
 };
 
@@ -85,7 +85,7 @@ std::vector<ComparisonSpec> parse_comparisons(const ConfigSection& root,
 
 // One finished `stress-path` case as stored in its results folder.
 struct StressPathResult {
-  StageTable stages;
+  results::StageTable stages;
   nlohmann::json summary;
   static StressPathResult read(const std::filesystem::path& case_dir);
 };
@@ -96,15 +96,15 @@ struct StressPathResult {
 std::vector<std::string> split_names(const std::string& text);
 std::string join_names(const std::vector<std::string>& names);
 
-std::vector<Check> evaluate_comparisons(const std::vector<ComparisonSpec>& comparisons,
-                                        const std::filesystem::path& results_dir,
-                                        const std::map<std::string, std::string>& failed);
+std::vector<results::Check> evaluate_comparisons(const std::vector<ComparisonSpec>& comparisons,
+                                                 const std::filesystem::path& results_dir,
+                                                 const std::map<std::string, std::string>& failed);
 
 // The measure of one comparison on loaded cases (in the comparison's order); `note` receives the
 // numbers behind it (for the check's detail), `curves` (if given) the table behind it, if any.
 // Throws std::runtime_error when it cannot be taken.
 double comparison_value(const ComparisonSpec& spec, const std::vector<StressPathResult>& cases,
-                        std::string& note, std::optional<StageTable>* curves = nullptr);
+                        std::string& note, std::optional<results::StageTable>* curves = nullptr);
 
 // Cross-check 8: Fjær's model calibrated on a hydrostatic test and a triaxial test of the DEM,
 // predicting another triaxial test's E_static curve.

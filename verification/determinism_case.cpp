@@ -1,6 +1,6 @@
 // Case kind `determinism` (cross-check 10, numerics): the engine's reproducibility promises
-// (dem/simulation.hpp) checked on a small specimen of a case file under a load that breaks bonds
-// — lateral walls servo-held at `stress`, the axial walls closing at `strain_rate`:
+// (dem/engine/simulation.hpp) checked on a small specimen of a case file under a load that breaks
+// bonds — lateral walls servo-held at `stress`, the axial walls closing at `strain_rate`:
 //
 //   thread_hash_mismatch         the full State hash after `steps` steps on 1 thread and on
 //                                `threads` threads differ (1) or not (0): results are bitwise
@@ -40,11 +40,11 @@ struct DeterminismSpec {
 };
 
 // A fresh simulation of the specimen under the load of the check.
-dem::Simulation loaded_simulation(const DeterminismSpec& d, const dem::Specimen& specimen,
+dem::Simulation loaded_simulation(const DeterminismSpec& d, const lab::Specimen& specimen,
                                   int threads) {
   double r_min = std::numeric_limits<double>::infinity();
   for (double r : specimen.radius) r_min = std::min(r_min, r);
-  dem::Simulation sim = dem::make_bonded_simulation(specimen, d.spec.pair_law, d.spec.wall_law,
+  dem::Simulation sim = lab::make_bonded_simulation(specimen, d.spec.pair_law, d.spec.wall_law,
                                                     d.spec.bond_gap_tolerance * r_min, nullptr);
   sim.set_threads(threads);
   sim.controls().local_damping = d.spec.local_damping;
@@ -84,7 +84,7 @@ CaseKind determinism_case_kind() {
     d.steps = static_cast<int>(c.integer("steps", d.steps, 2, 10'000'000));
     d.threads = static_cast<int>(c.integer("threads", d.threads, 2, 256));
     return [d](const CaseContext& ctx) -> Measurements {
-      const dem::Specimen specimen = suite_specimen(d.spec, ctx);
+      const lab::Specimen specimen = suite_specimen(d.spec, ctx);
       if (ctx.warm_up) return {};
       const int half = d.steps / 2;
 

@@ -10,9 +10,9 @@
 
 #include "common/atomic_file.hpp"
 #include "common/nan.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/moduli.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace grainwave::verification {
 namespace {
@@ -39,7 +39,7 @@ double mean_of_finite(double a, double b) {
 }
 
 // The trace's context for the admissibility rules, with what the probe knows.
-signal::PulseContext pulse_context(const dem::ProbeTrace& tr,
+signal::PulseContext pulse_context(const lab::ProbeTrace& tr,
                                    const signal::TravelTimeOptions& travel_times,
                                    double grain_speed) {
   signal::PulseContext c = signal::trace_context(tr.source, tr.receiver, tr.dt, travel_times);
@@ -75,7 +75,7 @@ void judge_pulses(std::vector<PulseMeasurement>& pulses,
 // (record end less the arrival time), with a half-cosine taper over the half arrival time before
 // (a sharp cut leaves a ±0.5 % ripple in V(f)), so that the receiver record holds the response to
 // nearly all of it; the pulse's own duration sets the record-end trim of the band.
-signal::PhaseVelocityCurve spectral_phase_velocity(const dem::ProbeTrace& tr,
+signal::PhaseVelocityCurve spectral_phase_velocity(const lab::ProbeTrace& tr,
                                                    signal::PhaseVelocityOptions options) {
   std::vector<double> near = tr.transmitter.empty() ? tr.source : tr.transmitter;
   if (!tr.transmitter.empty() && std::isfinite(tr.onset_time)) {
@@ -119,10 +119,10 @@ const AxisModuli* DynamicMeasurement::find(int axis, signal::Method method) cons
   return nullptr;
 }
 
-DynamicMeasurement analyse_probe(dem::ProbeResult probe, const DynamicProbeOptions& options) {
+DynamicMeasurement analyse_probe(lab::ProbeResult probe, const DynamicProbeOptions& options) {
   DynamicMeasurement out;
   out.density = probe.density;
-  for (const dem::ProbeTrace& tr : probe.traces) {
+  for (const lab::ProbeTrace& tr : probe.traces) {
     PulseMeasurement pm;
     pm.direction = tr.direction;
     pm.frequency = tr.frequency;
@@ -174,13 +174,13 @@ DynamicMeasurement analyse_probe(dem::ProbeResult probe, const DynamicProbeOptio
 }
 
 DynamicMeasurement measure_dynamic(dem::Simulation& sim, const DynamicProbeOptions& options) {
-  return analyse_probe(dem::probe(sim, options.probe), options);
+  return analyse_probe(lab::probe(sim, options.probe), options);
 }
 
 std::vector<std::pair<std::string, double>> dynamic_stage_values(const DynamicMeasurement& m,
                                                                  int axis, signal::Method reference,
                                                                  std::optional<double> k_static) {
-  namespace c = columns;
+  namespace c = results::columns;
   std::vector<std::pair<std::string, double>> v;
   const AxisModuli* ref = m.find(axis, reference);
   if (ref == nullptr) return v;
@@ -214,10 +214,10 @@ void header_line(std::string& out, const std::string& key, double value, const c
   out += fmt::format("# {}: {:.17g}{}{}\n", key, value, *unit ? " " : "", unit);
 }
 
-std::string trace_header_text(const PulseMeasurement& pm, const dem::ProbeTrace& tr,
+std::string trace_header_text(const PulseMeasurement& pm, const lab::ProbeTrace& tr,
                               const DynamicMeasurement& m, const std::string& stage,
                               const std::array<double, 3>& stresses) {
-  namespace h = trace_header;
+  namespace h = results::trace_header;
   std::string s = fmt::format("# grainwave probe trace\n# {}: {}\n# {}: {}\n", h::kStage, stage,
                               h::kPulse, pm.name());
   header_line(s, h::kDistance, tr.distance, "m");
@@ -235,6 +235,13 @@ std::string trace_header_text(const PulseMeasurement& pm, const dem::ProbeTrace&
           if (v.admissible())
             header_line(s, h::p_velocity(std::string(signal::method_name(v.method))), v.velocity,
                         "m/s");
+  // Where each picker put the arrival, on the file's time axis (sample k at (k + 1/2) Δt).
+  for (std::size_t k = 0; k < pm.picks.size() && k < pm.verdicts.size(); ++k) {
+    const std::string name(signal::method_name(pm.picks[k].method));
+    header_line(s, h::arrival(name), 0.5 * tr.dt + pm.picks[k].receiver_time, "s");
+    if (std::isfinite(pm.picks[k].receiver_time))
+      header_line(s, h::admissible(name), pm.verdicts[k].admissible() ? 1.0 : 0.0, "");
+  }
   return s;
 }
 
@@ -248,13 +255,14 @@ std::vector<std::filesystem::path> write_traces(const DynamicMeasurement& m,
   const std::filesystem::path folder = dir / "traces";
   std::filesystem::create_directories(folder);
   for (std::size_t i = 0; i < m.probe.traces.size(); ++i) {
-    const dem::ProbeTrace& tr = m.probe.traces[i];
+    const lab::ProbeTrace& tr = m.probe.traces[i];
     // receiver_background_m_s: the silent twin's drift already subtracted from receiver_m_s
     // (0 where the probe did not subtract one).
     // transmitter_m_s after receiver_m_s: `grainwave pick` takes the two columns after the time
     // as source and receiver.
-    StageTable table({"time_s", "source_m_s", "receiver_m_s", "transmitter_m_s",
-                      "receiver_cross_a_m_s", "receiver_cross_b_m_s", "receiver_background_m_s"});
+    results::StageTable table({"time_s", "source_m_s", "receiver_m_s", "transmitter_m_s",
+                               "receiver_cross_a_m_s", "receiver_cross_b_m_s",
+                               "receiver_background_m_s"});
     for (std::size_t k = 0; k < tr.receiver.size(); ++k)
       table.add_row({(k + 0.5) * tr.dt, tr.source[k], tr.receiver[k], tr.transmitter[k],
                      tr.receiver_cross_a[k], tr.receiver_cross_b[k],
@@ -273,13 +281,13 @@ namespace {
 
 // The header's pulse name: P_<axis><axis> or S_<axis><axis>.
 std::string header_pulse(const signal::TraceTable& table) {
-  const signal::HeaderEntry* e = table.header_entry(trace_header::kPulse);
+  const signal::HeaderEntry* e = table.header_entry(results::trace_header::kPulse);
   if (e == nullptr) return "";
   const std::string& v = e->value;
   auto axis = [](char c) { return c == 'x' || c == 'y' || c == 'z'; };
   if (v.size() != 4 || (v[0] != 'P' && v[0] != 'S') || v[1] != '_' || !axis(v[2]) || !axis(v[3]))
     throw signal::TraceFileError(table.path + ":" + std::to_string(e->line) + ": header '" +
-                                 trace_header::kPulse + "': '" + v +
+                                 results::trace_header::kPulse + "': '" + v +
                                  "'; allowed: P_<axis><axis> or S_<axis><axis>, axes x, y, z "
                                  "(e.g. S_zx)");
   return v;
@@ -291,7 +299,7 @@ TraceJudgement judge_trace(const signal::TraceTable& table, std::span<const doub
                            std::span<const double> receiver, double dt, double distance,
                            signal::TravelTimeOptions options,
                            const signal::AdmissibilityOptions& admissibility) {
-  namespace h = trace_header;
+  namespace h = results::trace_header;
   constexpr double kUnknown = signal::PulseContext::kUnknown;
   TraceJudgement out;
   out.pulse = header_pulse(table);

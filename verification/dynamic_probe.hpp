@@ -1,5 +1,5 @@
 #pragma once
-// Dynamic probe of one stage, measured: the engine's raw traces (dem/probe.hpp) turned into
+// Dynamic probe of one stage, measured: the engine's raw traces (lab/probe.hpp) turned into
 // travel times and velocities by every picker of the signal module, the spectral phase velocity,
 // and the dynamic moduli of Li & Fjær (2012) (eqs 15, 19, 20, 23, and 24 where K_static is known;
 // verification/moduli.hpp) with ρ = the specimen density (true masses over the box volume).
@@ -19,7 +19,8 @@
 #include <utility>
 #include <vector>
 
-#include "dem/probe.hpp"
+#include "lab/probe.hpp"
+#include "results/trace_header.hpp"
 #include "signal/admissibility.hpp"
 #include "signal/spectra.hpp"
 #include "signal/trace_csv.hpp"
@@ -29,7 +30,7 @@ namespace grainwave::verification {
 
 // One pulse, picked.
 struct PulseMeasurement {
-  dem::PulseDirection direction;
+  lab::PulseDirection direction;
   double frequency = 0.0;                 // Hz
   double distance = 0.0;                  // m
   std::vector<signal::TravelTime> picks;  // one per method of the options
@@ -61,7 +62,7 @@ struct AxisModuli {
 };
 
 struct DynamicMeasurement {
-  dem::ProbeResult probe;
+  lab::ProbeResult probe;
   std::vector<PulseMeasurement> pulses;  // order of probe.traces
   std::vector<AxisModuli> moduli;        // per axis, per method
   double density = 0.0;                  // kg/m³
@@ -69,7 +70,7 @@ struct DynamicMeasurement {
 };
 
 struct DynamicProbeOptions {
-  dem::ProbeOptions probe;
+  lab::ProbeOptions probe;
   signal::TravelTimeOptions travel_times;
   signal::PhaseVelocityOptions phase_velocity;
   signal::AdmissibilityOptions admissibility;
@@ -81,9 +82,9 @@ struct DynamicProbeOptions {
 // Probes the simulation (non-destructively) and analyses the traces.
 DynamicMeasurement measure_dynamic(dem::Simulation& sim, const DynamicProbeOptions& options = {});
 // Analysis of already recorded traces.
-DynamicMeasurement analyse_probe(dem::ProbeResult probe, const DynamicProbeOptions& options = {});
+DynamicMeasurement analyse_probe(lab::ProbeResult probe, const DynamicProbeOptions& options = {});
 
-// stages.csv cells of a measurement (verification/stage_columns.hpp): Vp, Vs and the moduli of
+// stages.csv cells of a measurement (results/stage_columns.hpp): Vp, Vs and the moduli of
 // `axis` from the `reference` picker, Vp/Vs per picker, and P (eq 24) if k_static (Pa) is given.
 std::vector<std::pair<std::string, double>> dynamic_stage_values(
     const DynamicMeasurement& m, int axis = 2,
@@ -103,24 +104,6 @@ inline constexpr std::array<double, 3> kUnknownStresses{std::numeric_limits<doub
 std::vector<std::filesystem::path> write_traces(
     const DynamicMeasurement& m, const std::filesystem::path& dir, const std::string& stage,
     const std::array<double, 3>& stresses = kUnknownStresses);
-
-// A trace header's numbers, as `grainwave pick` reads them back (signal::TraceTable::header).
-namespace trace_header {
-inline constexpr const char* kStage = "stage";
-inline constexpr const char* kPulse = "pulse";  // P_zz, S_zx, ...
-inline constexpr const char* kDistance = "distance";
-inline constexpr const char* kFrontDistance = "front_distance";
-inline constexpr const char* kFrequency = "frequency";
-inline constexpr const char* kDt = "dt";
-inline constexpr const char* kAmplitude = "amplitude";
-inline constexpr const char* kGrainSpeed = "grain_speed";
-inline constexpr const char* kPeakReceiverVelocity = "peak_receiver_velocity";
-inline constexpr const char* kSigma[] = {"sigma_x", "sigma_y", "sigma_z"};
-// "p_velocity@first-peak": the same axis' admissible P velocity by that picker (S traces).
-inline std::string p_velocity(const std::string& picker) {
-  return "p_velocity@" + picker;
-}
-}  // namespace trace_header
 
 // A trace file judged from its own header as its stage judged it (what `grainwave pick` prints):
 // the header's distance (unless `distance` > 0 replaces it, and then its front distance too),

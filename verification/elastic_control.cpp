@@ -7,8 +7,8 @@
 #include <variant>
 
 #include "common/nan.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/config.hpp"
-#include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
@@ -24,17 +24,18 @@ struct RatioPair {
 };
 
 constexpr std::array<RatioPair, 5> kPairs{{
-    {"k", columns::kKStatic, columns::kKDynamic},                     // eqs 14 / 15
-    {"e", columns::kEStatic, columns::kEDynamic},                     // eqs 17 / 19
-    {"nu", columns::kNuStatic, columns::kNuDynamic},                  // eqs 18 / 20
-    {"h", columns::kHStatic, columns::kHDynamic},                     // eqs 22 / 23
-    {"nu_uniaxial", columns::kNuStaticUniaxial, columns::kNuDynamic}  // eqs 21 / 20
+    {"k", results::columns::kKStatic, results::columns::kKDynamic},     // eqs 14 / 15
+    {"e", results::columns::kEStatic, results::columns::kEDynamic},     // eqs 17 / 19
+    {"nu", results::columns::kNuStatic, results::columns::kNuDynamic},  // eqs 18 / 20
+    {"h", results::columns::kHStatic, results::columns::kHDynamic},     // eqs 22 / 23
+    {"nu_uniaxial", results::columns::kNuStaticUniaxial,
+     results::columns::kNuDynamic}  // eqs 21 / 20
 }};
 
-std::vector<double> pair_ratios(const StageTable& t, const RatioPair& p) {
+std::vector<double> pair_ratios(const results::StageTable& t, const RatioPair& p) {
   const auto s = t.column_or_nan(p.static_column), d = t.column_or_nan(p.dynamic_column);
   std::vector<double> r(t.rows());
-  for (std::size_t i = 0; i < r.size(); ++i) r[i] = finite_ratio(s[i], d[i]);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = results::finite_ratio(s[i], d[i]);
   return r;
 }
 
@@ -64,46 +65,50 @@ CaseSpec elastic_control_spec(const CaseSpec& spec) {
   return control;
 }
 
-StageTable control_ratios(const StageTable& case_stages, const StageTable& control_stages) {
-  std::vector<std::string> names{columns::kStage, columns::kSigmaMean, columns::kEpsZ};
+results::StageTable control_ratios(const results::StageTable& case_stages,
+                                   const results::StageTable& control_stages) {
+  std::vector<std::string> names{results::columns::kStage, results::columns::kSigmaMean,
+                                 results::columns::kEpsZ};
   for (const RatioPair& p : kPairs)
     for (const char* suffix : {"", "_control", "_normalised"})
       names.push_back(ratio_column(p, suffix));
-  StageTable out(names);
+  results::StageTable out(names);
   // The control's row of each stage number.
   std::map<double, std::size_t> control_row;
-  const auto control_stage = control_stages.column(columns::kStage);
+  const auto control_stage = control_stages.column(results::columns::kStage);
   for (std::size_t i = 0; i < control_stage.size(); ++i) control_row[control_stage[i]] = i;
   std::vector<std::vector<double>> case_ratio, control_ratio;
   for (const RatioPair& p : kPairs) {
     case_ratio.push_back(pair_ratios(case_stages, p));
     control_ratio.push_back(pair_ratios(control_stages, p));
   }
-  const auto stage = case_stages.column(columns::kStage);
-  const auto sm = case_stages.column(columns::kSigmaMean), ez = case_stages.column(columns::kEpsZ);
+  const auto stage = case_stages.column(results::columns::kStage);
+  const auto sm = case_stages.column(results::columns::kSigmaMean),
+             ez = case_stages.column(results::columns::kEpsZ);
   for (std::size_t i = 0; i < stage.size(); ++i) {
     std::vector<double> row{stage[i], sm[i], ez[i]};
     const auto at = control_row.find(stage[i]);
     for (std::size_t k = 0; k < kPairs.size(); ++k) {
       const double raw = case_ratio[k][i];
       const double floor = at == control_row.end() ? kNaN : control_ratio[k][at->second];
-      row.insert(row.end(), {raw, floor, finite_ratio(raw, floor)});
+      row.insert(row.end(), {raw, floor, results::finite_ratio(raw, floor)});
     }
     out.add_row(row);
   }
   return out;
 }
 
-double unloading_gap_closed(const StageTable& case_stages, const StageTable& control_stages) {
+double unloading_gap_closed(const results::StageTable& case_stages,
+                            const results::StageTable& control_stages) {
   const CycleRatios c = cycle_ratios(case_stages);
   const double floor = cycle_ratios(control_stages).unloading;
-  return finite_ratio(c.unloading - c.virgin, floor - c.virgin);
+  return results::finite_ratio(c.unloading - c.virgin, floor - c.virgin);
 }
 
-std::map<std::string, double> control_ratio_measurements(const StageTable& ratios,
-                                                         const StageTable& case_stages) {
+std::map<std::string, double> control_ratio_measurements(const results::StageTable& ratios,
+                                                         const results::StageTable& case_stages) {
   std::map<std::string, double> m;
-  const auto segment = case_stages.column(columns::kSegment);
+  const auto segment = case_stages.column(results::columns::kSegment);
   const double last_segment = segment.empty() ? 0.0 : segment.back();
   for (const RatioPair& p : kPairs) {
     const auto raw = ratios.column(ratio_column(p, "")),

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "results/results_folder.hpp"
 #include "verification/case_file.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::verification {
 
@@ -31,14 +31,15 @@ CaseSpec elastic_control_spec(const CaseSpec& spec);
 
 // The ratios table of a case's stages against its control's (columns: stage, sigma_m_MPa,
 // eps_z, then <pair>_ratio, <pair>_ratio_control, <pair>_ratio_normalised per pair).
-StageTable control_ratios(const StageTable& case_stages, const StageTable& control_stages);
+results::StageTable control_ratios(const results::StageTable& case_stages,
+                                   const results::StageTable& control_stages);
 
 // From a ratios table: per pair, the mean over the stages that have all three values and the
 // values at the first such stage of the last segment's stages (raw, control, normalised):
 // k_ratio_mean, k_ratio_control_mean, k_ratio_normalised_mean, e_ratio_start, ... (NaN where
 // no stage has them).
-std::map<std::string, double> control_ratio_measurements(const StageTable& ratios,
-                                                         const StageTable& case_stages);
+std::map<std::string, double> control_ratio_measurements(const results::StageTable& ratios,
+                                                         const results::StageTable& case_stages);
 
 // Fjær's rule (¶18) against the elastic floor: on unloading the static/dynamic ratio (K, E or H,
 // stress_path_case.hpp StaticOverDynamic) rises from the case's last virgin value r_v towards
@@ -46,7 +47,8 @@ std::map<std::string, double> control_ratio_measurements(const StageTable& ratio
 // stages close, (r_u − r_v)/(r_c − r_v), r_u and r_c the means over the case's and the control's
 // own unloading stages (each run unloads at its own stages: a cycle at a strain, with stages at
 // stresses, puts them at different stage numbers). NaN without unloading stages.
-double unloading_gap_closed(const StageTable& case_stages, const StageTable& control_stages);
+double unloading_gap_closed(const results::StageTable& case_stages,
+                            const results::StageTable& control_stages);
 
 // The names control_ratio_measurements() gives and unloading_gap_closed (for the stress-path
 // kind's quantity list).

@@ -32,7 +32,7 @@
 //
 // Laws with stored elastic energy (elastic_energy(): hertz-mindlin, linear, li-fjaer) for pairs
 // and walls; another would leave its stored energy out, so the kind refuses it. The Li–Fjær
-// law's energies: dem/li_fjaer_law.hpp (its incremental shear and bending springs, whose
+// law's energies: dem/laws/li_fjaer_law.hpp (its incremental shear and bending springs, whose
 // stiffness follows δ, are not exactly conservative: part of the residual).
 #include <fmt/core.h>
 
@@ -42,8 +42,8 @@
 #include <variant>
 
 #include "common/nan.hpp"
-#include "dem/law_registry.hpp"
-#include "dem/stress_path.hpp"
+#include "dem/contact/law_registry.hpp"
+#include "lab/stress_path.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -90,9 +90,9 @@ Balance balance_since(const dem::EnergyBudget& start, const dem::EnergyBudget& n
 // the balance error, so that a failing stage can be read off.
 void write_balances(const std::vector<Balance>& stages, const std::vector<double>& cracks,
                     const std::filesystem::path& file) {
-  StageTable t({"stage", "boundary_work_J", "kinetic_change_J", "elastic_change_J", "damping_J",
-                "friction_J", "viscous_J", "plastic_J", "bond_failure_J", "mass_scaling_J",
-                "balance_error", "cracks"});
+  results::StageTable t({"stage", "boundary_work_J", "kinetic_change_J", "elastic_change_J",
+                         "damping_J", "friction_J", "viscous_J", "plastic_J", "bond_failure_J",
+                         "mass_scaling_J", "balance_error", "cracks"});
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const Balance& b = stages[i];
     t.add_row({double(i), b.work, b.kinetic, b.elastic, b.damping, b.friction, b.viscous, b.plastic,
@@ -156,16 +156,16 @@ CaseKind energy_balance_case_kind() {
                         "energy-balance needs a wall law with stored elastic energy "
                         "(allowed: hertz-mindlin, linear, li-fjaer)");
     return [spec](const CaseContext& ctx) -> Measurements {
-      const dem::Specimen specimen = suite_specimen(spec, ctx);
+      const lab::Specimen specimen = suite_specimen(spec, ctx);
       if (ctx.warm_up) return {};
       dem::Simulation sim = case_simulation(specimen, spec, ctx.threads);
       sim.controls().track_energy = true;
       sim.step();  // walls at rest: the initial elastic energy is evaluated, no work done
       const dem::EnergyBudget start = sim.energy();
-      dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
+      lab::StressPath path(spec.segments, spec.stages, spec.path_controls);
       std::vector<Balance> stages;
       std::vector<double> cracks;
-      path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
+      path.run(sim, [&](dem::Simulation& s, const lab::StageEvent& ev) {
         stages.push_back(balance_since(start, s.energy()));
         cracks.push_back(double(s.crack_log().size()));
         ctx.report(fmt::format("stage {}: balance error {:.2e}", ev.stage, stages.back().error()));

@@ -12,7 +12,7 @@ LatticeLaw read_lattice_law(const ConfigSection& c, const std::vector<std::strin
   LatticeLaw law;
   law.name = c.choice("law", allowed);
   if (law.name == "hertz-mindlin") {
-    // Defaults: the law's own (dem/hertz_mindlin_law.hpp), as for a case file's law section.
+    // Defaults: the law's own (dem/laws/hertz_mindlin_law.hpp), as for a case file's law section.
     dem::HertzMindlinLaw::Params p;
     p.youngs_modulus =
         c.quantity("youngs_modulus", Dimension::pressure, p.youngs_modulus, Bounds::positive());
@@ -61,7 +61,7 @@ LatticeLaw read_lattice_law(const ConfigSection& c, const std::vector<std::strin
   return law;
 }
 
-dem::Simulation make_lattice_simulation(const dem::Lattice& lattice, double radius, double density,
+dem::Simulation make_lattice_simulation(const lab::Lattice& lattice, double radius, double density,
                                         const dem::PairLaw& law) {
   dem::Model m;
   m.radius.assign(lattice.sites.size(), radius);

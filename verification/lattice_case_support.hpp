@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "analytic/contact_laws.hpp"
-#include "dem/lattice.hpp"
-#include "dem/law_registry.hpp"
+#include "dem/contact/law_registry.hpp"
+#include "lab/lattice.hpp"
 #include "verification/config.hpp"
 
 namespace grainwave::verification {
@@ -35,7 +35,7 @@ LatticeLaw read_lattice_law(const ConfigSection& c, const std::vector<std::strin
                             double radius);
 
 // Every site a sphere of `radius` (density ρ_s), pair law `law`, no walls.
-dem::Simulation make_lattice_simulation(const dem::Lattice& lattice, double radius, double density,
+dem::Simulation make_lattice_simulation(const lab::Lattice& lattice, double radius, double density,
                                         const dem::PairLaw& law);
 
 // Least-squares slope of ln y against ln x (NaN with fewer than two positive points).

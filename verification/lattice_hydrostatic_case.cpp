@@ -19,10 +19,10 @@
 #include <limits>
 
 #include "analytic/lattice.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/lattice_case_support.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace grainwave::verification {
 
@@ -60,11 +60,11 @@ CaseKind lattice_hydrostatic_case_kind() {
         read_lattice_law(c, {"hertz-mindlin", "li-fjaer-bonded", "li-fjaer-unbonded"}, radius);
     return [=](const CaseContext& ctx) -> Measurements {
       const double d0 = 2.0 * radius;  // spheres exactly touching at ε = 0
-      const dem::Lattice lattice =
-          dem::make_lattice({dem::CubicLattice::face_centred_cubic, {cells, cells, cells}, d0});
+      const lab::Lattice lattice =
+          lab::make_lattice({lab::CubicLattice::face_centred_cubic, {cells, cells, cells}, d0});
       // The density plays no part: nothing is integrated, every site is placed.
       dem::Simulation sim = make_lattice_simulation(lattice, radius, 2650.0, law.pair_law);
-      dem::AffineLatticeLoading loading(sim, lattice, lattice.interior(lattice.cube_edge));
+      lab::AffineLatticeLoading loading(sim, lattice, lattice.interior(lattice.cube_edge));
       if (law.bonded) sim.bond_touching_pairs(1e-9 * radius);
 
       // Increments sized so that `steps` of them reach the target with the smallest plastic
@@ -74,7 +74,7 @@ CaseKind lattice_hydrostatic_case_kind() {
           law.overlap_for_force(f_target) / (d0 * (1.0 - law.plastic_fraction(f_target)));
       const double de = strain_estimate / steps;
       ctx.report(fmt::format("loading to {:.3g} MPa", 1e-6 * target));
-      StageTable table({columns::kEpsV, "sigma_m_dem_MPa", "sigma_m_exact_MPa"});
+      results::StageTable table({results::columns::kEpsV, "sigma_m_dem_MPa", "sigma_m_exact_MPa"});
       double pressure = 0.0, previous = 0.0, strain = 0.0, delta_exact = 0.0;
       int step = 0;
       while (pressure < target) {
@@ -114,8 +114,9 @@ CaseKind lattice_hydrostatic_case_kind() {
       const double k_dynamic_physics = std::sqrt(2.0) * k_n / (3.0 * radius);
       const double ratio_exact = 1.0 - law.plastic_fraction(force);
 
-      StageTable moduli({columns::kSigmaMean, columns::kKStatic, columns::kKDynamic,
-                         "K_static_exact_GPa", "K_dynamic_exact_GPa"});
+      results::StageTable moduli({results::columns::kSigmaMean, results::columns::kKStatic,
+                                  results::columns::kKDynamic, "K_static_exact_GPa",
+                                  "K_dynamic_exact_GPa"});
       moduli.add_row({1e-6 * pressure, 1e-9 * k_static, 1e-9 * k_dynamic, 1e-9 * k_static_exact,
                       1e-9 * k_dynamic_exact});
       moduli.write(ctx.out_dir / "moduli.csv");

@@ -26,10 +26,10 @@
 #include <stdexcept>
 
 #include "analytic/lattice.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/lattice_case_support.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace grainwave::verification {
 
@@ -43,19 +43,19 @@ struct LatticeState {
 // A fresh lattice (no stored shear forces) at hydrostatic strain ε: these laws are elastic and
 // path-independent along a hydrostatic path.
 struct Probe {
-  const dem::Lattice& lattice;
+  const lab::Lattice& lattice;
   const LatticeLaw& law;
   double radius, density;
 
   double pressure(double strain) const {
     dem::Simulation sim = make_lattice_simulation(lattice, radius, density, law.pair_law);
-    dem::AffineLatticeLoading loading(sim, lattice, lattice.interior(lattice.cube_edge));
+    lab::AffineLatticeLoading loading(sim, lattice, lattice.interior(lattice.cube_edge));
     return loading.pressure_at(strain);
   }
 
   LatticeState measure(double strain) const {
     dem::Simulation sim = make_lattice_simulation(lattice, radius, density, law.pair_law);
-    dem::AffineLatticeLoading loading(sim, lattice, lattice.interior(lattice.cube_edge));
+    lab::AffineLatticeLoading loading(sim, lattice, lattice.interior(lattice.cube_edge));
     const Eigen::Matrix3d base = strain * Eigen::Matrix3d::Identity();
     const Eigen::Matrix3d s0 = loading.stress_at(base);
     const double small = 1e-9;
@@ -134,13 +134,14 @@ CaseKind lattice_scaling_case_kind() {
     // V ∝ σ^{(n−1)/(2n)}, K ∝ σ^{(n−1)/n}.
     const double exponent = law.name == "hertz-mindlin" ? 1.0 / 6.0 : 1.0 / 4.0;
     return [=](const CaseContext& ctx) -> Measurements {
-      const dem::Lattice lattice = dem::make_lattice(
-          {dem::CubicLattice::face_centred_cubic, {cells, cells, cells}, 2.0 * radius});
+      const lab::Lattice lattice = lab::make_lattice(
+          {lab::CubicLattice::face_centred_cubic, {cells, cells, cells}, 2.0 * radius});
       const Probe probe{lattice, law, radius, density};
-      StageTable table({columns::kSigmaMean, columns::kVp, columns::kVs, columns::kKDynamic,
-                        "Vp_exact_m_s", "Vs_exact_m_s", "K_dynamic_exact_GPa", "eps",
-                        "log10_sigma_m_MPa", "log10_Vp_m_s", "log10_Vp_exact_m_s", "log10_Vs_m_s",
-                        "log10_Vs_exact_m_s"});
+      results::StageTable table({results::columns::kSigmaMean, results::columns::kVp,
+                                 results::columns::kVs, results::columns::kKDynamic, "Vp_exact_m_s",
+                                 "Vs_exact_m_s", "K_dynamic_exact_GPa", "eps", "log10_sigma_m_MPa",
+                                 "log10_Vp_m_s", "log10_Vp_exact_m_s", "log10_Vs_m_s",
+                                 "log10_Vs_exact_m_s"});
       std::vector<double> p, vp, vs, k;
       double worst_velocity = 0.0, worst_k = 0.0;
       for (double target : stresses) {

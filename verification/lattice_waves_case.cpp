@@ -3,7 +3,7 @@
 // against the exact long-wave speeds V_L = a_c sqrt((k_n + k_t)/(2m)) (wave: p) or
 // V_T = (a_c/2) sqrt((k_n + k_t)/m) = V_L/√2 (wave: s).
 //
-// The block (dem/lattice.hpp): cells[0] cubes along x, pre-compressed, held by six walls
+// The block (lab/lattice.hpp): cells[0] cubes along x, pre-compressed, held by six walls
 // k_wall = wall_stiffness_factor × k_n; one-plane transducers on (100) planes
 // `transmitter_plane` and `receiver_plane`, no damping (α = 0).
 //
@@ -57,10 +57,10 @@
 
 #include "analytic/lattice.hpp"
 #include "analytic/plane_chain.hpp"
-#include "dem/lattice.hpp"
+#include "lab/lattice.hpp"
+#include "results/results_folder.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/dynamic_probe.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::verification {
 
@@ -90,7 +90,7 @@ double phase_velocity_error(const signal::PhaseVelocityCurve& curve,
 // The first-peak velocity of the same shot on the exact plane chain (analytic/plane_chain.hpp):
 // the engine's Δt, pulse and record length, the slabs' planes (centres within ±(planes − 0.5)
 // s/2 of the slab's plane) and the travel distance the probe used.
-double chain_first_peak_velocity(const dem::ProbeTrace& trace, const analytic::Fcc100Waves& exact,
+double chain_first_peak_velocity(const lab::ProbeTrace& trace, const analytic::Fcc100Waves& exact,
                                  int planes, int transmitter, int receiver, int slab_planes,
                                  const DynamicProbeOptions& o) {
   analytic::PlaneChainPulse chain;
@@ -152,7 +152,7 @@ CaseKind lattice_waves_case_kind() {
         cells[a] = static_cast<int>(v[a]);
       }
     }
-    dem::LinearLatticeBlock block;
+    lab::LinearLatticeBlock block;
     block.radius = c.quantity("radius", Dimension::length, 0.5e-3, Bounds::positive());
     block.density = c.quantity("density", Dimension::density, 3310.0, Bounds::positive());
     block.normal_stiffness =
@@ -181,9 +181,9 @@ CaseKind lattice_waves_case_kind() {
               : 0.0;
     return [=](const CaseContext& ctx) -> Measurements {
       const double d = 2.0 * block.radius * (1.0 - precompression);
-      const dem::Lattice lattice =
-          dem::make_lattice({dem::CubicLattice::face_centred_cubic, cells, d});
-      dem::Simulation sim = dem::make_linear_lattice_block(lattice, block);
+      const lab::Lattice lattice =
+          lab::make_lattice({lab::CubicLattice::face_centred_cubic, cells, d});
+      dem::Simulation sim = lab::make_linear_lattice_block(lattice, block);
       sim.set_threads(ctx.threads);
       const double r = block.radius;
       const double mass = 4.0 / 3.0 * std::numbers::pi * r * r * r * block.density;
@@ -222,8 +222,9 @@ CaseKind lattice_waves_case_kind() {
       Measurements out{{"distance_planes", pulse.distance / s},
                        {"wave_strain", pulse.wave_strain},
                        {"slip_work", pulse.slip_work}};
-      StageTable picks(shear ? std::vector<std::string>{"picker", "Vs_m_s", "Vs_exact_m_s"}
-                             : std::vector<std::string>{"picker", "Vp_m_s", "Vp_exact_m_s"});
+      results::StageTable picks(shear
+                                    ? std::vector<std::string>{"picker", "Vs_m_s", "Vs_exact_m_s"}
+                                    : std::vector<std::string>{"picker", "Vp_m_s", "Vp_exact_m_s"});
       for (signal::Method method : signal::kAllMethods) {
         const auto* pick = pulse.pick(method);
         const double v = pick ? pick->velocity : std::numeric_limits<double>::quiet_NaN();

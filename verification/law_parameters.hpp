@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/li_fjaer_law.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 #include "verification/config.hpp"
 
 namespace grainwave::verification {

@@ -11,15 +11,15 @@
 
 #include "analytic/fits.hpp"
 #include "common/nan.hpp"
-#include "verification/stage_columns.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
 namespace {
 
 // The rows of one segment, in order.
-std::vector<std::size_t> rows_of_segment(const StageTable& t, double segment) {
-  const auto s = t.column(columns::kSegment);
+std::vector<std::size_t> rows_of_segment(const results::StageTable& t, double segment) {
+  const auto s = t.column(results::columns::kSegment);
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s[i] == segment) rows.push_back(i);
@@ -28,8 +28,8 @@ std::vector<std::size_t> rows_of_segment(const StageTable& t, double segment) {
 
 // Hydrostatic-type observations over every stage with both bulk moduli (¶67, ¶68 vs ¶80) and
 // the plastic indicator of the first segment (¶81).
-void measure_bulk_moduli(const StageTable& t, Measurements& m) {
-  namespace c = columns;
+void measure_bulk_moduli(const results::StageTable& t, Measurements& m) {
+  namespace c = results::columns;
   const auto ks = t.column_or_nan(c::kKStatic), kd = t.column_or_nan(c::kKDynamic),
              nud = t.column_or_nan(c::kNuDynamic);
   std::optional<std::size_t> first, last;
@@ -40,22 +40,22 @@ void measure_bulk_moduli(const StageTable& t, Measurements& m) {
     }
   m["k_ratio_trend"] = m["k_gap_growth"] = kNaN;
   if (first && last && *last != *first) {
-    m["k_ratio_trend"] = finite_ratio(ks[*last] / kd[*last], ks[*first] / kd[*first]);
-    m["k_gap_growth"] = finite_ratio(kd[*last] - ks[*last], kd[*first] - ks[*first]);
+    m["k_ratio_trend"] = results::finite_ratio(ks[*last] / kd[*last], ks[*first] / kd[*first]);
+    m["k_gap_growth"] = results::finite_ratio(kd[*last] - ks[*last], kd[*first] - ks[*first]);
   }
   const auto pz = t.column_or_nan(c::kPlasticIndicator);
   const auto segment0 = rows_of_segment(t, 0.0);
   m["plastic_at_first_stage"] =
-      segment0.empty() ? kNaN : finite_ratio(pz[segment0.front()], pz[segment0.back()]);
+      segment0.empty() ? kNaN : results::finite_ratio(pz[segment0.front()], pz[segment0.back()]);
 }
 
 // When E_static and ν_static change (¶71, ¶72) and how that lines up with the onset (¶73).
 // ν_static is read up to the peak (`to_peak`): past it a localising specimen's lateral strain
 // is no longer a material's.
-void measure_modulus_changes(const StageTable& t, const std::vector<std::size_t>& rows,
+void measure_modulus_changes(const results::StageTable& t, const std::vector<std::size_t>& rows,
                              const std::vector<std::size_t>& to_peak,
                              std::optional<std::size_t> onset, Measurements& m) {
-  namespace c = columns;
+  namespace c = results::columns;
   const auto ez = t.column(c::kEpsZ), es = t.column_or_nan(c::kEStatic),
              nus = t.column_or_nan(c::kNuStatic);
   for (const char* k : {"e_static_drop_strain", "nu_static_rise_strain", "nu_static_rise",
@@ -99,9 +99,9 @@ void measure_modulus_changes(const StageTable& t, const std::vector<std::size_t>
 
 // From the onset on: ν_s/ν_d at its largest (¶72), coordination and ε_c,pz (Figs 12c, 13c), and
 // ν_static of eq 21 in uniaxial compaction (¶76).
-void measure_after_onset(const StageTable& t, const std::vector<std::size_t>& rows,
+void measure_after_onset(const results::StageTable& t, const std::vector<std::size_t>& rows,
                          std::optional<std::size_t> onset, Measurements& m) {
-  namespace c = columns;
+  namespace c = results::columns;
   const auto nus = t.column_or_nan(c::kNuStatic), nud = t.column_or_nan(c::kNuDynamic),
              nuu = t.column_or_nan(c::kNuStaticUniaxial), z = t.column_or_nan(c::kCoordination),
              pz = t.column_or_nan(c::kPlasticIndicator);
@@ -121,16 +121,16 @@ void measure_after_onset(const StageTable& t, const std::vector<std::size_t>& ro
   }
   m["nu_static_over_dynamic_max"] = largest;
   m["coordination_change_after_onset"] = z[rows.back()] - z[*onset];
-  m["plastic_growth_after_onset"] = finite_ratio(pz[rows.back()], pz[*onset]);
+  m["plastic_growth_after_onset"] = results::finite_ratio(pz[rows.back()], pz[*onset]);
   if (n_after > 0 && n_before > 0)
     m["nu_uniaxial_after_over_before_onset"] = (after / n_after) / (before / n_before);
 }
 
 // dσ_h/dσ_z over the first half of the last segment (¶77) and Vp's anisotropy up to the peak
 // (¶69; probes along x and y give Vp_x_m_s, Vp_y_m_s).
-void measure_path_and_anisotropy(const StageTable& t, const std::vector<std::size_t>& rows,
+void measure_path_and_anisotropy(const results::StageTable& t, const std::vector<std::size_t>& rows,
                                  double peak_strain, double origin, Measurements& m) {
-  namespace c = columns;
+  namespace c = results::columns;
   const auto sx = t.column_or_nan(c::kSigmaX), sy = t.column_or_nan(c::kSigmaY),
              sz = t.column_or_nan(c::kSigmaZ), ez = t.column(c::kEpsZ);
   std::vector<double> h, z;
@@ -152,14 +152,14 @@ void measure_path_and_anisotropy(const StageTable& t, const std::vector<std::siz
   for (std::size_t i : rows) {
     if (std::isfinite(peak_strain) && ez[i] - origin > peak_strain) break;
     const double lateral = 0.5 * (vx[i] + vy[i]);
-    const double r = admissible_dynamic(nud[i]) ? finite_ratio(vz[i], lateral) : kNaN;
+    const double r = admissible_dynamic(nud[i]) ? results::finite_ratio(vz[i], lateral) : kNaN;
     if (std::isfinite(r) && !(r <= largest)) largest = r;
   }
   m["vp_axial_over_lateral"] = largest;
 }
 
 // The share of Σ|ε_v − mean| carried by the tenth of the cells that deviate most.
-double top_decile_share(const StageTable& slice) {
+double top_decile_share(const results::StageTable& slice) {
   const auto ev = slice.column("eps_v"), count = slice.column("count");
   std::vector<double> dev;
   double mean = 0.0;
@@ -177,7 +177,7 @@ double top_decile_share(const StageTable& slice) {
     all += dev[i];
     if (i < dev.size() / 10) top += dev[i];
   }
-  return finite_ratio(top, all);
+  return results::finite_ratio(top, all);
 }
 
 }  // namespace
@@ -195,14 +195,14 @@ Measurements slice_measurements(const std::filesystem::path& case_dir) {
     }
   }
   if (slices.size() < 2) return m;
-  const double first = top_decile_share(StageTable::read(slices.begin()->second));
-  const double last = top_decile_share(StageTable::read(slices.rbegin()->second));
+  const double first = top_decile_share(results::StageTable::read(slices.begin()->second));
+  const double last = top_decile_share(results::StageTable::read(slices.rbegin()->second));
   m["slice_localisation"] = last;
-  m["slice_localisation_growth"] = finite_ratio(last, first);
+  m["slice_localisation_growth"] = results::finite_ratio(last, first);
   return m;
 }
 
-LastSegment last_segment(const StageTable& t, const nlohmann::json& summary) {
+LastSegment last_segment(const results::StageTable& t, const nlohmann::json& summary) {
   const nlohmann::json& segments = summary["segments"];
   const std::size_t k = segments.size() - 1;
   LastSegment last;
@@ -213,7 +213,7 @@ LastSegment last_segment(const StageTable& t, const nlohmann::json& summary) {
     last.peak_strain = end["peak_axial_strain"].get<double>();
   const double bonds = summary["specimen"]["bonds"].get<double>();
   if (!last.rows.empty()) {
-    const auto cracks = t.column(columns::kCracksTotal);
+    const auto cracks = t.column(results::columns::kCracksTotal);
     const double before = cracks[last.rows.front()];
     for (std::size_t i : last.rows)
       if (cracks[i] - before >= 0.01 * bonds) {
@@ -224,13 +224,13 @@ LastSegment last_segment(const StageTable& t, const nlohmann::json& summary) {
   return last;
 }
 
-Measurements observation_measurements(const StageTable& t, const LastSegment& last) {
+Measurements observation_measurements(const results::StageTable& t, const LastSegment& last) {
   Measurements m;
   measure_bulk_moduli(t, m);
   const CycleRatios cycles = cycle_ratios(t);
-  m["reload_stiffening"] = finite_ratio(cycles.reloading, cycles.virgin);
+  m["reload_stiffening"] = results::finite_ratio(cycles.reloading, cycles.virgin);
   // The stages up to the peak (all of them where the segment has none).
-  const auto ez = t.column(columns::kEpsZ);
+  const auto ez = t.column(results::columns::kEpsZ);
   std::vector<std::size_t> to_peak;
   for (std::size_t i : last.rows)
     if (!(ez[i] - last.origin > last.peak_strain)) to_peak.push_back(i);
@@ -241,7 +241,7 @@ Measurements observation_measurements(const StageTable& t, const LastSegment& la
   return m;
 }
 
-Measurements observation_measurements(const StageTable& t, const nlohmann::json& summary) {
+Measurements observation_measurements(const results::StageTable& t, const nlohmann::json& summary) {
   return observation_measurements(t, last_segment(t, summary));
 }
 

@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "verification/results.hpp"
+#include "results/results_folder.hpp"
 #include "verification/suite.hpp"
 
 namespace grainwave::verification {
@@ -52,10 +52,11 @@ struct LastSegment {
   double peak_strain = std::numeric_limits<double>::quiet_NaN();
   std::optional<std::size_t> onset;
 };
-LastSegment last_segment(const StageTable& stages, const nlohmann::json& summary);
+LastSegment last_segment(const results::StageTable& stages, const nlohmann::json& summary);
 
-Measurements observation_measurements(const StageTable& stages, const LastSegment& last);
-Measurements observation_measurements(const StageTable& stages, const nlohmann::json& summary);
+Measurements observation_measurements(const results::StageTable& stages, const LastSegment& last);
+Measurements observation_measurements(const results::StageTable& stages,
+                                      const nlohmann::json& summary);
 
 // Strain localisation in the ZOX mid-slice (Fig 16; DIR/strain_slice_<k>_<segment>.csv, one per
 // segment, each the segment's own strain): the share of Σ|ε_v − mean ε_v| over the slice's cells

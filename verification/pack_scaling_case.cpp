@@ -30,13 +30,13 @@
 
 #include "analytic/effective_medium.hpp"
 #include "common/nan.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/lattice_case_support.hpp"
 #include "verification/pack_scaling_case.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
@@ -140,8 +140,8 @@ void compare_exponents(const ScalingSeries& d, const EmtSeries& e, const std::st
 
 // The relaxed tangent's series (every stage with M_elastic, G_elastic, K_elastic): velocities
 // sqrt(M_el/ρ), sqrt(G_el/ρ) with ρ = (1 − φ) ρ_s of the interior, the region C is measured in.
-ScalingSeries relaxed_series(const StageTable& t, double grain_density) {
-  namespace c = columns;
+ScalingSeries relaxed_series(const results::StageTable& t, double grain_density) {
+  namespace c = results::columns;
   ScalingSeries d;
   if (!t.has_column(c::kMElastic)) return d;
   const auto sm = t.column(c::kSigmaMean), z = t.column(c::kCoordinationInterior),
@@ -162,11 +162,11 @@ ScalingSeries relaxed_series(const StageTable& t, double grain_density) {
 
 // The S waves' guide width per stage: the mean wall spacing across the probe axis (the
 // probe_box_*_m cells; NaN where the stage has none).
-std::vector<double> s_guide_widths(const StageTable& t) {
+std::vector<double> s_guide_widths(const results::StageTable& t) {
   std::vector<double> w(t.rows(), 0.0);
   int n = 0;
   for (const char* axis : {"x", "y", "z"}) {
-    const std::string name = columns::probe_box(axis);
+    const std::string name = results::columns::probe_box(axis);
     if (!t.has_column(name)) continue;
     const auto c = t.column(name);
     for (std::size_t i = 0; i < t.rows(); ++i) w[i] += c[i];
@@ -185,8 +185,8 @@ double s_guide_factor(double shear_velocity, double frequency, double width) {
   return std::isfinite(q) ? std::max(0.0, 1.0 - q * q) : kNaN;
 }
 
-void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements& m) {
-  namespace c = columns;
+void wave_modulus_bounds(const results::StageTable& t, double grain_density, Measurements& m) {
+  namespace c = results::columns;
   const auto phi = t.column(c::kPorosityInterior), k_aff = t.column(c::kKAffine),
              g_aff = t.column(c::kGAffine), vp = t.column_or_nan(c::kVp),
              vs = t.column_or_nan(c::kVs), nu_dyn = t.column_or_nan(c::kNuDynamic),
@@ -236,10 +236,11 @@ void wave_modulus_bounds(const StageTable& t, double grain_density, Measurements
   m["s_guide_factor_min"] = finite_min(s_guided);
 }
 
-Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtModel& model,
+Measurements pack_scaling_measurements(const results::StageTable& t,
+                                       const analytic::EmtModel& model,
                                        const analytic::GrainProperties& grain,
                                        const std::filesystem::path& csv) {
-  namespace c = columns;
+  namespace c = results::columns;
   // Z and φ of the interior (two diameters from every wall), where the probe's wave runs and
   // the affine sums are taken; the box averages are in stages.csv beside them.
   const auto sm = t.column(c::kSigmaMean), z = t.column(c::kCoordinationInterior),
@@ -308,29 +309,29 @@ Measurements pack_scaling_measurements(const StageTable& t, const analytic::EmtM
   wave_modulus_bounds(t, grain.density, m);
 
   // The table behind the log V – log σ figure (with the fitted lines through the centroids).
-  StageTable out({c::kSigmaMean,
-                  c::kCoordinationInterior,
-                  c::kPorosityInterior,
-                  c::kVp,
-                  c::kVs,
-                  "Vp_emt_m_s",
-                  "Vs_emt_m_s",
-                  "Vp_emt_fixed_z_m_s",
-                  "Vs_emt_fixed_z_m_s",
-                  c::kKDynamic,
-                  c::kKAffine,
-                  c::kGDynamic,
-                  c::kGAffine,
-                  c::kMElastic,
-                  c::kKElastic,
-                  c::kGElastic,
-                  "log10_sigma_m_MPa",
-                  "log10_Vp_m_s",
-                  "log10_Vs_m_s",
-                  "log10_Vp_emt_m_s",
-                  "log10_Vs_emt_m_s",
-                  "log10_Vp_fit_m_s",
-                  "log10_Vs_fit_m_s"});
+  results::StageTable out({c::kSigmaMean,
+                           c::kCoordinationInterior,
+                           c::kPorosityInterior,
+                           c::kVp,
+                           c::kVs,
+                           "Vp_emt_m_s",
+                           "Vs_emt_m_s",
+                           "Vp_emt_fixed_z_m_s",
+                           "Vs_emt_fixed_z_m_s",
+                           c::kKDynamic,
+                           c::kKAffine,
+                           c::kGDynamic,
+                           c::kGAffine,
+                           c::kMElastic,
+                           c::kKElastic,
+                           c::kGElastic,
+                           "log10_sigma_m_MPa",
+                           "log10_Vp_m_s",
+                           "log10_Vs_m_s",
+                           "log10_Vp_emt_m_s",
+                           "log10_Vs_emt_m_s",
+                           "log10_Vp_fit_m_s",
+                           "log10_Vs_fit_m_s"});
   auto centroid = [&](const std::vector<double>& y) {
     double lx = 0.0, ly = 0.0;
     for (std::size_t k = 0; k < s.size(); ++k) {
@@ -515,8 +516,9 @@ CaseKind pack_scaling_case_kind() {
         return {};
       }
       run_case_in_suite(spec, ctx);
-      return pack_scaling_measurements(StageTable::read(ctx.out_dir / "stages.csv"), theory.model,
-                                       theory.grain, ctx.out_dir / "pack_scaling.csv");
+      return pack_scaling_measurements(results::StageTable::read(ctx.out_dir / "stages.csv"),
+                                       theory.model, theory.grain,
+                                       ctx.out_dir / "pack_scaling.csv");
     };
   };
   return kind;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "analytic/effective_medium.hpp"
-#include "verification/results.hpp"
+#include "results/results_folder.hpp"
 #include "verification/suite.hpp"
 
 namespace grainwave::verification {
@@ -17,7 +17,8 @@ namespace grainwave::verification {
 // the polarization (the stiff plates): 1 − (V / 2fW)², 0 below the guide's cut-off V / 2W.
 double s_guide_factor(double shear_velocity, double frequency, double width);
 
-Measurements pack_scaling_measurements(const StageTable& stages, const analytic::EmtModel& model,
+Measurements pack_scaling_measurements(const results::StageTable& stages,
+                                       const analytic::EmtModel& model,
                                        const analytic::GrainProperties& grain,
                                        const std::filesystem::path& csv);
 
@@ -27,7 +28,7 @@ Measurements pack_scaling_measurements(const StageTable& stages, const analytic:
 // p_/s_modulus_over_affine_max (and _front_max, the path from the transmitter's front face),
 // _over_elastic_min/max and _over_dispersed_elastic_min (over (1 − (f/f_c)²) × the relaxed, and
 // for S also × s_guide_factor; s_guide_factor_min reports the smallest).
-void wave_modulus_bounds(const StageTable& stages, double grain_density,
+void wave_modulus_bounds(const results::StageTable& stages, double grain_density,
                          Measurements& measurements);
 
 // The numbers behind a check of `quantity` (both exponents and the lab value 1/4, the ratio

@@ -2,7 +2,7 @@
 
 #include <fmt/core.h>
 
-#include "dem/vtu_output.hpp"
+#include "dem/engine/vtu_output.hpp"
 
 namespace grainwave::verification {
 

@@ -2,7 +2,7 @@
 // A case's ParaView files (case file `paraview: {every_stages: N}`, verification/case_file.hpp):
 //
 //   DIR/particles.pvd, DIR/contacts.pvd   the time series (stage times in s): open these
-//   DIR/paraview/particles_<stage>.vtu    the particles at the stage (dem/vtu_output.hpp)
+//   DIR/paraview/particles_<stage>.vtu    the particles at the stage (dem/engine/vtu_output.hpp)
 //   DIR/paraview/contacts_<stage>.vtu     the contact network at the stage
 //
 // written at every N-th stage and at each segment's last, the .pvd files rewritten after each
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 
 namespace grainwave::verification {
 

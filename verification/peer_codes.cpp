@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
-#include "verification/program.hpp"
+#include "common/program.hpp"
 
 namespace grainwave::verification {
 
@@ -252,7 +252,7 @@ PeerRun run_peer(Peer peer, const PeerSetup& setup, const std::filesystem::path&
   const std::vector<std::string> vars = variables(peer, setup);
   argv.insert(argv.end(), vars.begin(), vars.end());
   const auto started = std::chrono::steady_clock::now();
-  const ProgramOutput out = run_program(argv, dir);
+  const common::ProgramOutput out = common::run_program(argv, dir);
   PeerRun run;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   common::write_file_atomically(dir / "screen.peer", out.text);

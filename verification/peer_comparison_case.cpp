@@ -31,7 +31,7 @@
 #include <filesystem>
 
 #include "common/atomic_file.hpp"
-#include "dem/strain_field.hpp"
+#include "lab/strain_field.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -55,19 +55,19 @@ const dem::HertzMindlinLaw::Params& hm(const auto& law) {
 }
 
 // Step 1: the specimen along the case's path and settled, as an exported specimen.
-ExportedSpecimen start_state(const PeerCase& c, const dem::Specimen& specimen, int threads) {
+ExportedSpecimen start_state(const PeerCase& c, const lab::Specimen& specimen, int threads) {
   dem::Simulation sim = case_simulation(specimen, c.spec, threads, nullptr);
-  dem::Segment settle;
+  lab::Segment settle;
   settle.name = "settle";
-  settle.axes = {dem::AxisProgram::hold(), dem::AxisProgram::hold(), dem::AxisProgram::hold()};
+  settle.axes = {lab::AxisProgram::hold(), lab::AxisProgram::hold(), lab::AxisProgram::hold()};
   settle.quiet_force_ratio = 1e-4;
   settle.max_steps = 2'000'000;
-  std::vector<dem::Segment> segments = c.spec.segments;
+  std::vector<lab::Segment> segments = c.spec.segments;
   segments.push_back(settle);
-  dem::StressPath path(segments, c.spec.stages, c.spec.path_controls);
+  lab::StressPath path(segments, c.spec.stages, c.spec.path_controls);
   path.run(sim);
-  dem::Specimen settled = specimen;
-  settled.position = dem::positions_by_id(sim);
+  lab::Specimen settled = specimen;
+  settled.position = lab::positions_by_id(sim);
   settled.box = sim.wall_box();
   ExportedSpecimen e;
   e.spheres = spheres_of(settled);
@@ -99,10 +99,10 @@ PeerSetup peer_setup(const PeerCase& c, const ExportedSpecimen& start) {
 
 // Step 2 in grainwave: the same plate motion, forces sampled as the peers sample theirs.
 PeerRun grainwave_run(const PeerCase& c, const PeerSetup& s, int threads) {
-  dem::Specimen start = specimen_of(s.start.spheres, s.start.density);
-  start.platens = dem::PlatenPlacement::box;
+  lab::Specimen start = specimen_of(s.start.spheres, s.start.density);
+  start.platens = lab::PlatenPlacement::box;
   dem::Simulation sim =
-      dem::make_bonded_simulation(start, c.spec.pair_law, c.spec.wall_law, -1.0, nullptr, s.skin);
+      lab::make_bonded_simulation(start, c.spec.pair_law, c.spec.wall_law, -1.0, nullptr, s.skin);
   sim.set_threads(threads);
   sim.controls().local_damping = 0.0;
   sim.controls().density_scaling = false;
@@ -126,7 +126,7 @@ PeerRun grainwave_run(const PeerCase& c, const PeerSetup& s, int threads) {
     run.wall_force.push_back(f);
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  for (const dem::Vec3& x : dem::positions_by_id(sim)) run.position.push_back({x[0], x[1], x[2]});
+  for (const dem::Vec3& x : lab::positions_by_id(sim)) run.position.push_back({x[0], x[1], x[2]});
   run.radius = start.radius;
   return run;
 }
@@ -252,7 +252,7 @@ CaseKind peer_comparison_case_kind() {
                         "scripts/setup --peers installs it)",
                         peer_name(p.peer), peer_package(p.peer)));
       }
-      const dem::Specimen specimen = suite_specimen(p.spec, ctx);
+      const lab::Specimen specimen = suite_specimen(p.spec, ctx);
       if (ctx.warm_up) return {};
       ctx.report("start state");
       const PeerSetup setup = peer_setup(p, start_state(p, specimen, ctx.threads));

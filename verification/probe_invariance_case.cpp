@@ -1,8 +1,8 @@
 // Case kind `probe-invariance` (cross-check 10, numerics): the dynamic probes are
-// non-destructive (dem/probe.hpp). A case's stress path is run twice on its specimen with its law
-// and numerics — once with the engine probes (dem::probe: settle, P and S pulses, restore) at the
+// non-destructive (lab/probe.hpp). A case's stress path is run twice on its specimen with its law
+// and numerics — once with the engine probes (lab::probe: settle, P and S pulses, restore) at the
 // probed stages of the case's `probes` section, each followed by the relaxed elastic tangent
-// (dem/elastic_stiffness.hpp) where the case measures it, once without — and the two runs must
+// (lab/elastic_stiffness.hpp) where the case measures it, once without — and the two runs must
 // not differ:
 //
 //   final_hash_mismatch      the full State hash at the end of the path differs (1) or not (0)
@@ -11,7 +11,7 @@
 //   record_mismatches        samples of the stress–strain record (every sample_interval steps)
 //                            that differ in any bit, plus the difference in their number
 //   restore_mismatches       probes and tangents whose State hash after is not the one before
-//                            (the promise of dem::probe and dem::elastic_stiffness themselves)
+//                            (the promise of lab::probe and lab::elastic_stiffness themselves)
 //   probes, pulses           probes fired and pulses recorded
 //   pulses_arrived           pulses whose receiver reached its onset level (the probes really
 //                            shook the specimen)
@@ -28,9 +28,9 @@
 #include <limits>
 #include <vector>
 
-#include "dem/elastic_stiffness.hpp"
-#include "dem/probe.hpp"
-#include "dem/stress_path.hpp"
+#include "lab/elastic_stiffness.hpp"
+#include "lab/probe.hpp"
+#include "lab/stress_path.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -42,7 +42,7 @@ namespace {
 
 struct PathRun {
   std::vector<std::array<double, 6>> stages;  // plate stresses and strains at each stage
-  std::vector<dem::Sample> record;
+  std::vector<lab::Sample> record;
   std::uint64_t final_hash = 0;
   std::int64_t steps = 0;
   int probes = 0, pulses = 0, pulses_arrived = 0, restore_mismatches = 0, tangents = 0;
@@ -51,19 +51,19 @@ struct PathRun {
 // The relaxed elastic tangent of a probed stage, as the case runner measures it (case_file.hpp:
 // probes.elastic_tangent): counts it and whether it left the State hash as it found it.
 void measure_tangent(dem::Simulation& s, const CaseSpec& spec, PathRun& out) {
-  if (!spec.elastic_tangent || !dem::elastic_stiffness_unfit(s, spec.stiffness).empty()) return;
+  if (!spec.elastic_tangent || !lab::elastic_stiffness_unfit(s, spec.stiffness).empty()) return;
   const std::uint64_t before = s.state_hash();
-  dem::elastic_stiffness(s, spec.stiffness);
+  lab::elastic_stiffness(s, spec.stiffness);
   out.restore_mismatches += s.state_hash() != before;
   ++out.tangents;
 }
 
-PathRun run_path(const CaseSpec& spec, const dem::Specimen& specimen, int threads, bool probe,
+PathRun run_path(const CaseSpec& spec, const lab::Specimen& specimen, int threads, bool probe,
                  const CaseContext& ctx) {
   dem::Simulation sim = case_simulation(specimen, spec, threads);
-  dem::StressPath path(spec.segments, spec.stages, spec.path_controls);
+  lab::StressPath path(spec.segments, spec.stages, spec.path_controls);
   PathRun out;
-  path.run(sim, [&](dem::Simulation& s, const dem::StageEvent& ev) {
+  path.run(sim, [&](dem::Simulation& s, const lab::StageEvent& ev) {
     const dem::Vec3 stress = s.wall_stresses(), strain = s.wall_strain();
     out.stages.push_back({stress[0], stress[1], stress[2], strain[0], strain[1], strain[2]});
     if (!probe || spec.probe_every <= 0 || ev.segment < spec.probe_from_segment ||
@@ -71,10 +71,10 @@ PathRun run_path(const CaseSpec& spec, const dem::Specimen& specimen, int thread
       return;
     ctx.report(fmt::format("stage {}: probe", ev.stage));
     const std::uint64_t before = s.state_hash();
-    const dem::ProbeResult result = dem::probe(s, spec.probe.probe);
+    const lab::ProbeResult result = lab::probe(s, spec.probe.probe);
     out.restore_mismatches += s.state_hash() != before;
     ++out.probes;
-    for (const dem::ProbeTrace& t : result.traces) {
+    for (const lab::ProbeTrace& t : result.traces) {
       ++out.pulses;
       out.pulses_arrived += std::isfinite(t.onset_time);
     }
@@ -126,7 +126,7 @@ CaseKind probe_invariance_case_kind() {
     if (spec.probe_every <= 0)
       c.fail("case", "probe-invariance needs probes (case.probes.every >= 1)");
     return [spec](const CaseContext& ctx) -> Measurements {
-      const dem::Specimen specimen = suite_specimen(spec, ctx);
+      const lab::Specimen specimen = suite_specimen(spec, ctx);
       if (ctx.warm_up) return {};
       ctx.report("path with probes");
       const PathRun probed = run_path(spec, specimen, ctx.threads, true, ctx);
@@ -137,7 +137,7 @@ CaseKind probe_invariance_case_kind() {
             return std::memcmp(a.data(), b.data(), sizeof(a)) == 0;
           });
       const double record_mismatches =
-          mismatches(probed.record, plain.record, [](const dem::Sample& a, const dem::Sample& b) {
+          mismatches(probed.record, plain.record, [](const lab::Sample& a, const lab::Sample& b) {
             return a.step == b.step && std::memcmp(&a.time, &b.time, sizeof(double)) == 0 &&
                    same_bits(a.stress, b.stress) && same_bits(a.strain, b.strain) &&
                    a.segment == b.segment && a.branch == b.branch;

@@ -37,11 +37,11 @@
 #include <optional>
 
 #include "common/nan.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
@@ -80,8 +80,8 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
 // ε_z of the last stage of `segment` before the first whose σ_z is below its predecessor's
 // (+inf if none): where the stress starts to drop in crack avalanches.
 double first_softening_strain(const std::filesystem::path& dir, int segment) {
-  namespace c = columns;
-  const StageTable t = StageTable::read(dir / "stages.csv");
+  namespace c = results::columns;
+  const results::StageTable t = results::StageTable::read(dir / "stages.csv");
   const auto seg = t.column(c::kSegment), ez = t.column(c::kEpsZ), sz = t.column(c::kSigmaZ);
   std::optional<std::size_t> previous;
   for (std::size_t i = 0; i < t.rows(); ++i) {
@@ -98,9 +98,9 @@ double first_softening_strain(const std::filesystem::path& dir, int segment) {
 double largest_stage_stress_difference(const std::filesystem::path& fast_dir,
                                        const std::filesystem::path& slow_dir, int last_segment,
                                        double from, double to) {
-  namespace c = columns;
-  const StageTable fast = StageTable::read(fast_dir / "stages.csv");
-  const StageTable slow = StageTable::read(slow_dir / "record.csv");
+  namespace c = results::columns;
+  const results::StageTable fast = results::StageTable::read(fast_dir / "stages.csv");
+  const results::StageTable slow = results::StageTable::read(slow_dir / "record.csv");
   const auto fast_segment = fast.column(c::kSegment), fast_ez = fast.column(c::kEpsZ),
              fast_sz = fast.column(c::kSigmaZ);
   const auto slow_segment = slow.column(c::kSegment), slow_ez = slow.column(c::kEpsZ),
@@ -164,8 +164,8 @@ CaseKind rate_check_case_kind() {
     r.spec = read_case(c.section("case"), CaseUse::suite);
     if (r.spec.source != CaseSpec::Source::generate)
       c.fail("case", "rate-check needs a generated specimen (specimen.source: generate)");
-    const dem::Segment& last = r.spec.segments.back();
-    if (last.axes[last.drive_axis].mode != dem::AxisMode::strain_rate ||
+    const lab::Segment& last = r.spec.segments.back();
+    if (last.axes[last.drive_axis].mode != lab::AxisMode::strain_rate ||
         !(last.axes[last.drive_axis].strain_rate > 0.0))
       c.fail("case",
              "rate-check needs a path whose last segment is strain-controlled on its "
@@ -178,9 +178,9 @@ CaseKind rate_check_case_kind() {
         return {};
       }
       CaseSpec slow = r.spec;
-      for (dem::Segment& s : slow.segments)
-        for (dem::AxisProgram& a : s.axes)
-          if (a.mode == dem::AxisMode::strain_rate) a.strain_rate *= r.rate_factor;
+      for (lab::Segment& s : slow.segments)
+        for (lab::AxisProgram& a : s.axes)
+          if (a.mode == lab::AxisMode::strain_rate) a.strain_rate *= r.rate_factor;
       const std::filesystem::path fast_dir = ctx.out_dir / "rate-1";
       const std::filesystem::path slow_dir = ctx.out_dir / fmt::format("rate-{:g}", r.rate_factor);
       auto run = [&](const CaseSpec& spec, const std::filesystem::path& dir) {

@@ -128,40 +128,20 @@ void expand_readings(Suite& suite) {
   suite.comparisons = std::move(comparisons);
 }
 
-ReadingsTable readings_table(const std::vector<Check>& checks) {
-  ReadingsTable t;
-  for (const Check& c : checks) {
-    if (c.reading.empty()) continue;
-    if (std::find(t.readings.begin(), t.readings.end(), c.reading) == t.readings.end())
-      t.readings.push_back(c.reading);
-    const std::string base = c.id.substr(0, c.id.rfind('@'));
-    if (!t.cell.count(base)) t.checks.push_back(base);
-    const Check*& slot = t.cell[base][c.reading];
-    if (!slot || (c.ensemble && !slot->ensemble)) slot = &c;
-  }
-  return t;
-}
-
-const Check* ReadingsTable::at(const std::string& check, const std::string& reading) const {
-  const auto row = cell.find(check);
-  if (row == cell.end()) return nullptr;
-  const auto c = row->second.find(reading);
-  return c == row->second.end() ? nullptr : c->second;
-}
-
-void write_readings_table(const std::filesystem::path& file, const std::vector<Check>& checks,
+void write_readings_table(const std::filesystem::path& file,
+                          const std::vector<results::Check>& checks,
                           const std::vector<Reading>& readings) {
   if (readings.empty()) return;
-  const ReadingsTable table = readings_table(checks);
+  const results::ReadingsTable table = results::readings_table(checks);
   std::string text = "check,category,paragraph,expected";
   for (const Reading& r : readings) text += "," + r.name + "," + r.name + "_verdict";
   text += "\n";
   for (const std::string& base : table.checks) {
-    const Check* any = table.cell.at(base).begin()->second;
+    const results::Check* any = table.cell.at(base).begin()->second;
     text += fmt::format("{},{},{},{}", csv_cell(base), any->category, csv_cell(any->paragraph),
                         csv_cell(any->expectation()));
     for (const Reading& r : readings) {
-      const Check* c = table.at(base, r.name);
+      const results::Check* c = table.at(base, r.name);
       if (!c) {
         text += ",,";
         continue;

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "results/readings_table.hpp"
 #include "verification/config.hpp"
-#include "verification/results.hpp"
 #include "verification/suite.hpp"
 
 namespace grainwave::verification {
@@ -32,21 +32,12 @@ std::vector<Reading> parse_readings(const ConfigSection& root);
 // Every case and comparison of `suite` once per reading of `suite.readings` (none: unchanged).
 void expand_readings(Suite& suite);
 
-// Each check under each reading: the readings in the order their checks first appear, the checks
-// by their id without "@reading" in suite order, and per (check, reading) the check standing for
-// it — the ensemble's where the reading ran on a seed ensemble, else the only one.
-struct ReadingsTable {
-  std::vector<std::string> readings, checks;
-  std::map<std::string, std::map<std::string, const Check*>> cell;
-  const Check* at(const std::string& check, const std::string& reading) const;  // or nullptr
-};
-ReadingsTable readings_table(const std::vector<Check>& checks);  // points into `checks`
-
 // DIR/interpretations.csv: one row per check (its id without "@reading"), with its category,
 // paragraph and expectation, then the measured value and the verdict under each reading, in the
 // suite's order. The ensemble check stands for its members. Nothing is written when no check
 // has a reading.
-void write_readings_table(const std::filesystem::path& file, const std::vector<Check>& checks,
+void write_readings_table(const std::filesystem::path& file,
+                          const std::vector<results::Check>& checks,
                           const std::vector<Reading>& readings);
 
 }  // namespace grainwave::verification

@@ -43,7 +43,7 @@ std::filesystem::path specimen_cache_entry(const std::filesystem::path& cache, s
 }
 
 void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
-                           const std::string& description, const dem::Specimen& s) {
+                           const std::string& description, const lab::Specimen& s) {
   const auto dir = specimen_cache_entry(cache, hash);
   std::ostringstream spheres;
   spheres << "# grainwave specimen: x y z r (m); box lo " << g17(s.box.lo[0]) << ' '
@@ -52,7 +52,7 @@ void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t has
   for (std::size_t i = 0; i < s.radius.size(); ++i)
     spheres << g17(s.position[i][0]) << ' ' << g17(s.position[i][1]) << ' ' << g17(s.position[i][2])
             << ' ' << g17(s.radius[i]) << '\n';
-  const dem::GenesisStats& st = s.stats;
+  const lab::GenesisStats& st = s.stats;
   nlohmann::json j = {{"description", description},
                       {"count", s.radius.size()},
                       {"density", s.density},
@@ -81,7 +81,7 @@ void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t has
   common::write_file_atomically(dir / "genesis.json", j.dump(2) + "\n");
 }
 
-std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& cache,
+std::optional<lab::Specimen> load_cached_specimen(const std::filesystem::path& cache,
                                                   std::uint64_t hash,
                                                   const std::string& description,
                                                   std::string* why) {
@@ -89,7 +89,7 @@ std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& c
   std::ifstream meta(dir / "genesis.json");
   std::ifstream spheres_file(dir / "specimen.txt", std::ios::binary);
   if (!meta || !spheres_file) return std::nullopt;
-  auto unusable = [&](const std::string& what) -> std::optional<dem::Specimen> {
+  auto unusable = [&](const std::string& what) -> std::optional<lab::Specimen> {
     if (why) *why = "specimen cache entry " + dir.string() + " " + what;
     return std::nullopt;
   };
@@ -100,11 +100,11 @@ std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& c
       return unusable("was made by another description (a hash collision)");
     if (j.value("spheres_fnv1a", std::string()) != checksum(text))
       return unusable("does not match its checksum (edited or damaged, or of an older build)");
-    dem::Specimen s;
+    lab::Specimen s;
     s.density = j.at("density").get<double>();
     s.box.lo = vec(j.at("box_lo"));
     s.box.hi = vec(j.at("box_hi"));
-    dem::GenesisStats& st = s.stats;
+    lab::GenesisStats& st = s.stats;
     st.porosity = j.at("porosity").get<double>();
     st.coordination = j.at("coordination").get<double>();
     st.mechanical_coordination = j.at("mechanical_coordination").get<double>();
@@ -136,8 +136,8 @@ std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& c
   }
 }
 
-dem::Specimen cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
-                              const std::string& description, const dem::GenesisParams& params,
+lab::Specimen cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
+                              const std::string& description, const lab::GenesisParams& params,
                               bool* generated,
                               const std::function<void(const std::string&)>& announce) {
   std::string why;
@@ -146,7 +146,7 @@ dem::Specimen cached_specimen(const std::filesystem::path& cache, std::uint64_t 
     return *s;
   }
   if (!why.empty() && announce) announce(why + ": generating it again");
-  dem::Specimen s = dem::generate_specimen(params);
+  lab::Specimen s = lab::generate_specimen(params);
   store_cached_specimen(cache, hash, description, s);
   if (generated) *generated = true;
   return s;

@@ -16,7 +16,7 @@
 #include <optional>
 #include <string>
 
-#include "dem/genesis.hpp"
+#include "lab/genesis.hpp"
 
 namespace grainwave::verification {
 
@@ -24,18 +24,18 @@ std::filesystem::path specimen_cache_entry(const std::filesystem::path& cache, s
 
 // nullopt if there is no usable entry; `why` (if given) then says what was wrong with one that
 // exists (empty when there is none).
-std::optional<dem::Specimen> load_cached_specimen(const std::filesystem::path& cache,
+std::optional<lab::Specimen> load_cached_specimen(const std::filesystem::path& cache,
                                                   std::uint64_t hash,
                                                   const std::string& description,
                                                   std::string* why = nullptr);
 
 void store_cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
-                           const std::string& description, const dem::Specimen& specimen);
+                           const std::string& description, const lab::Specimen& specimen);
 
 // The cached specimen, or a freshly generated one (then stored). `generated` tells which; an
 // entry that was there but not usable is reported through `announce` before it is replaced.
-dem::Specimen cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
-                              const std::string& description, const dem::GenesisParams& params,
+lab::Specimen cached_specimen(const std::filesystem::path& cache, std::uint64_t hash,
+                              const std::string& description, const lab::GenesisParams& params,
                               bool* generated = nullptr,
                               const std::function<void(const std::string&)>& announce = {});
 

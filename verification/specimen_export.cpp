@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "results/results_folder.hpp"
 #include "verification/case_runner.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::verification {
 
@@ -18,7 +18,7 @@ namespace {
 const std::vector<std::string> kFormats{"xyzr", "lammps", "liggghts"};
 
 SphereSet snapshot_spheres(const dem::SnapshotSpheres& s) {
-  dem::Specimen specimen;
+  lab::Specimen specimen;
   specimen.position = s.position;
   specimen.radius = s.radius;
   specimen.velocity = s.velocity;
@@ -39,7 +39,7 @@ double density_of_masses(const dem::SnapshotSpheres& s) {
 }
 
 double run_folder_density(const std::filesystem::path& dir) {
-  const nlohmann::json summary = read_summary(dir / "summary.json");
+  const nlohmann::json summary = results::read_summary(dir / "summary.json");
   const nlohmann::json specimen = summary.value("specimen", nlohmann::json::object());
   if (!specimen.is_object() || !specimen.contains("density_kg_m3") ||
       !specimen["density_kg_m3"].is_number())
@@ -79,8 +79,8 @@ std::string lammps_data(const ExportedSpecimen& e, bool lammps) {
 
 }  // namespace
 
-dem::Specimen specimen_of(const SphereSet& set, double density) {
-  dem::Specimen s;
+lab::Specimen specimen_of(const SphereSet& set, double density) {
+  lab::Specimen s;
   s.density = density;
   for (std::size_t i = 0; i < set.size(); ++i) {
     s.position.emplace_back(set.x[i], set.y[i], set.z[i]);
@@ -92,12 +92,12 @@ dem::Specimen specimen_of(const SphereSet& set, double density) {
     s.box.lo[a] = set.box.lo[a];
     s.box.hi[a] = set.box.hi[a];
   }
-  s.stats.porosity = dem::porosity(s.radius, s.box);
+  s.stats.porosity = lab::porosity(s.radius, s.box);
   s.stats.size = s.box.hi - s.box.lo;
   return s;
 }
 
-SphereSet spheres_of(const dem::Specimen& specimen) {
+SphereSet spheres_of(const lab::Specimen& specimen) {
   SphereSet out;
   for (std::size_t i = 0; i < specimen.radius.size(); ++i) {
     out.x.push_back(specimen.position[i][0]);

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "dem/genesis.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
+#include "lab/genesis.hpp"
 #include "verification/sphere_file.hpp"
 
 namespace grainwave::verification {
@@ -34,8 +34,8 @@ struct ExportedSpecimen {
 
 // A sphere set as a specimen of that density (positions, radii, velocities, spins, box; the
 // porosity and size of the box in its statistics), and back (at rest when it has no motion).
-dem::Specimen specimen_of(const SphereSet& set, double density);
-SphereSet spheres_of(const dem::Specimen& specimen);
+lab::Specimen specimen_of(const SphereSet& set, double density);
+SphereSet spheres_of(const lab::Specimen& specimen);
 
 // The end state of a `grainwave run` folder (its final-state.snapshot, and the true density from
 // its summary.json), or a snapshot file (the density from its masses, which needs true masses:

@@ -62,14 +62,14 @@
 
 #include "analytic/fits.hpp"
 #include "common/nan.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/elastic_control.hpp"
 #include "verification/observations.hpp"
-#include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
-#include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace grainwave::verification {
@@ -78,9 +78,9 @@ namespace {
 
 // Stages of the last segment of a uniaxial-strain path (eq 21 vs eq 20, the σ_h–σ_z path) and of
 // unload–reload cycles anywhere on the path.
-void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::size_t>& last_rows,
-                                 Measurements& m) {
-  namespace c = columns;
+void measure_uniaxial_and_cycles(const results::StageTable& t,
+                                 const std::vector<std::size_t>& last_rows, Measurements& m) {
+  namespace c = results::columns;
   const auto nus = t.column_or_nan(c::kNuStaticUniaxial), nud = t.column_or_nan(c::kNuDynamic);
   auto admissible = [&](std::size_t i) { return admissible_dynamic(nud[i]); };
   int both = 0, below = 0;
@@ -108,20 +108,23 @@ void measure_uniaxial_and_cycles(const StageTable& t, const std::vector<std::siz
     const std::span<const double> zs(z), hs(h);
     const double early = analytic::fit_linear(zs.first(half), hs.first(half)).slope;
     const double late = analytic::fit_linear(zs.subspan(second), hs.subspan(second)).slope;
-    m["sigma_h_slope_late_over_early"] = finite_ratio(late, early);
+    m["sigma_h_slope_late_over_early"] = results::finite_ratio(late, early);
   }
 
   const CycleRatios cycles = cycle_ratios(t);
-  m["unloading_stiffening"] = finite_ratio(cycles.unloading, cycles.virgin);
+  m["unloading_stiffening"] = results::finite_ratio(cycles.unloading, cycles.virgin);
 }
 
 }  // namespace
 
-StaticOverDynamic::StaticOverDynamic(const StageTable& t)
-    : nu_dynamic_(t.column_or_nan(columns::kNuDynamic)),
-      pairs_{{{t.column_or_nan(columns::kKStatic), t.column_or_nan(columns::kKDynamic)},
-              {t.column_or_nan(columns::kEStatic), t.column_or_nan(columns::kEDynamic)},
-              {t.column_or_nan(columns::kHStatic), t.column_or_nan(columns::kHDynamic)}}} {}
+StaticOverDynamic::StaticOverDynamic(const results::StageTable& t)
+    : nu_dynamic_(t.column_or_nan(results::columns::kNuDynamic)),
+      pairs_{{{t.column_or_nan(results::columns::kKStatic),
+               t.column_or_nan(results::columns::kKDynamic)},
+              {t.column_or_nan(results::columns::kEStatic),
+               t.column_or_nan(results::columns::kEDynamic)},
+              {t.column_or_nan(results::columns::kHStatic),
+               t.column_or_nan(results::columns::kHDynamic)}}} {}
 
 double StaticOverDynamic::operator()(std::size_t i) const {
   if (!admissible_dynamic(nu_dynamic_[i])) return kNaN;
@@ -130,8 +133,8 @@ double StaticOverDynamic::operator()(std::size_t i) const {
   return kNaN;
 }
 
-CycleRatios cycle_ratios(const StageTable& t) {
-  const auto ez = t.column(columns::kEpsZ);
+CycleRatios cycle_ratios(const results::StageTable& t) {
+  const auto ez = t.column(results::columns::kEpsZ);
   const StaticOverDynamic ratio(t);
   CycleRatios out;
   double unloading = 0.0, reloading = 0.0, max_strain = -1e300;
@@ -171,8 +174,8 @@ struct PathColumns {
   int rejected = 0;  // stages whose dynamic values were left out
 };
 
-PathColumns path_columns(const StageTable& t) {
-  namespace c = columns;
+PathColumns path_columns(const results::StageTable& t) {
+  namespace c = results::columns;
   PathColumns p{t.column(c::kSigmaMean),       t.column(c::kEpsZ),
                 t.column(c::kKStatic),         t.column(c::kEStatic),
                 t.column(c::kNuStatic),        t.column_or_nan(c::kKDynamic),
@@ -238,17 +241,17 @@ void measure_hydrostatic(const PathColumns& p, Measurements& m) {
 
 // Cross-check 4: the probed moduli against the affine estimate of each stage's contact list
 // (verification/affine_contacts.hpp), on the stages with K_static (all-stress segments).
-void measure_affine_agreement(const StageTable& t, const PathColumns& p, Measurements& m) {
-  namespace c = columns;
+void measure_affine_agreement(const results::StageTable& t, const PathColumns& p, Measurements& m) {
+  namespace c = results::columns;
   const auto k_aff = t.column_or_nan(c::kKAffine), g_aff = t.column_or_nan(c::kGAffine),
              gd = t.column_or_nan(c::kGDynamic);
   double worst = kNaN, g_min = kNaN;
   for (std::size_t i = 0; i < t.rows(); ++i) {
     if (!std::isfinite(p.ks[i])) continue;
-    const double k_ratio = finite_ratio(p.kd[i], k_aff[i]);
+    const double k_ratio = results::finite_ratio(p.kd[i], k_aff[i]);
     if (std::isfinite(k_ratio) && !(std::abs(k_ratio - 1.0) <= worst))
       worst = std::abs(k_ratio - 1.0);
-    const double g_ratio = std::isfinite(p.kd[i]) ? finite_ratio(g_aff[i], gd[i]) : kNaN;
+    const double g_ratio = std::isfinite(p.kd[i]) ? results::finite_ratio(g_aff[i], gd[i]) : kNaN;
     if (std::isfinite(g_ratio) && !(g_ratio >= g_min)) g_min = g_ratio;
   }
   m["k_dynamic_affine_deviation"] = worst;
@@ -294,11 +297,11 @@ void measure_at_peak(const PathColumns& p, const LastSegment& last_seg, Measurem
   if (auto i = nearest_peak([&](std::size_t k) { return std::isfinite(ed[k]); }); i && ed_max > 0)
     m["e_dynamic_at_peak_over_max"] = ed[*i] / ed_max;
   if (auto pk = nearest_peak(all_finite)) {
-    m["nu_static_over_dynamic_at_peak"] = finite_ratio(nus[*pk], nud[*pk]);
+    m["nu_static_over_dynamic_at_peak"] = results::finite_ratio(nus[*pk], nud[*pk]);
     for (std::size_t i : rows)
       if (all_finite(i)) {
-        m["e_gap_growth"] = finite_ratio(ed[*pk] - es[*pk], ed[i] - es[i]);
-        m["nu_static_over_dynamic_start"] = finite_ratio(nus[i], nud[i]);
+        m["e_gap_growth"] = results::finite_ratio(ed[*pk] - es[*pk], ed[i] - es[i]);
+        m["nu_static_over_dynamic_start"] = results::finite_ratio(nus[i], nud[i]);
         break;
       }
   }
@@ -310,7 +313,7 @@ void measure_at_peak(const PathColumns& p, const LastSegment& last_seg, Measurem
 
 }  // namespace
 
-Measurements stress_path_measurements(const StageTable& t, const nlohmann::json& summary) {
+Measurements stress_path_measurements(const results::StageTable& t, const nlohmann::json& summary) {
   Measurements m;
   const PathColumns p = path_columns(t);
   m["dynamic_stages_rejected"] = p.rejected;
@@ -349,8 +352,8 @@ std::filesystem::path suite_specimen_cache(const CaseContext& ctx) {
 }
 }  // namespace
 
-dem::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx) {
-  dem::GenesisParams g = spec.genesis;
+lab::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx) {
+  lab::GenesisParams g = spec.genesis;
   g.threads = ctx.threads;
   g.progress = [&ctx](const std::string& message) { ctx.report(message); };
   return cached_specimen(suite_specimen_cache(ctx), spec.specimen_hash, spec.specimen_description,
@@ -379,8 +382,8 @@ namespace {
 //   uniaxial_lateral_over_axial  |Δε_lateral / Δε_axial| of the interior over every segment whose
 //       lateral plates are fixed (the larger lateral axis; increments from the segment's start,
 //       taken at its last stage: the secant of the whole compaction); the worst such segment
-Measurements boundary_measurements(const StageTable& t, const CaseSpec& spec) {
-  namespace c = columns;
+Measurements boundary_measurements(const results::StageTable& t, const CaseSpec& spec) {
+  namespace c = results::columns;
   Measurements m;
   m["plates_over_interior_volumetric_strain"] = kNaN;
   m["uniaxial_lateral_over_axial"] = kNaN;
@@ -397,22 +400,22 @@ Measurements boundary_measurements(const StageTable& t, const CaseSpec& spec) {
       if (segment[i] == double(k)) last = i;
     return last;
   };
-  auto all_stress = [&](const dem::Segment& seg) {
+  auto all_stress = [&](const lab::Segment& seg) {
     return std::all_of(seg.axes.begin(), seg.axes.end(),
-                       [](const dem::AxisProgram& a) { return a.mode == dem::AxisMode::stress; });
+                       [](const lab::AxisProgram& a) { return a.mode == lab::AxisMode::stress; });
   };
   for (std::size_t k = 0; k < spec.segments.size(); ++k) {
     if (!all_stress(spec.segments[k])) continue;
     if (const auto i = last_row_of(k)) {
       const double ev_plates = plates[0][*i] + plates[1][*i] + plates[2][*i];
       const double ev_gauge = gauge[0][*i] + gauge[1][*i] + gauge[2][*i];
-      m["plates_over_interior_volumetric_strain"] = finite_ratio(ev_plates, ev_gauge);
+      m["plates_over_interior_volumetric_strain"] = results::finite_ratio(ev_plates, ev_gauge);
     }
     break;
   }
   double worst = kNaN;
   for (std::size_t k = 0; k < spec.segments.size(); ++k) {
-    const dem::Segment& seg = spec.segments[k];
+    const lab::Segment& seg = spec.segments[k];
     const int a = seg.drive_axis;
     bool lateral_fixed = !stress_axis(seg, a);
     for (int b = 0; b < 3; ++b)
@@ -424,7 +427,7 @@ Measurements boundary_measurements(const StageTable& t, const CaseSpec& spec) {
     double lateral = 0.0;
     for (int b = 0; b < 3; ++b)
       if (b != a) lateral = std::max(lateral, std::abs(increment(b)));
-    const double r = std::abs(finite_ratio(lateral, increment(a)));
+    const double r = std::abs(results::finite_ratio(lateral, increment(a)));
     if (std::isfinite(r) && !(r <= worst)) worst = r;
   }
   m["uniaxial_lateral_over_axial"] = worst;
@@ -433,7 +436,7 @@ Measurements boundary_measurements(const StageTable& t, const CaseSpec& spec) {
 
 // The case's frozen-plasticity control in DIR/<case>/elastic-control/ (its own checkpoints under
 // its own configuration key), and DIR/<case>/ratios.csv of the case against it.
-Measurements run_elastic_control_in_suite(const CaseSpec& spec, const StageTable& stages,
+Measurements run_elastic_control_in_suite(const CaseSpec& spec, const results::StageTable& stages,
                                           const CaseContext& ctx) {
   CaseContext control_ctx = ctx;
   if (!ctx.config_key.empty()) control_ctx.config_key = ctx.config_key + "/elastic-control";
@@ -448,8 +451,8 @@ Measurements run_elastic_control_in_suite(const CaseSpec& spec, const StageTable
     ctx.note(fmt::format("the elastic control failed ({}); its ratios end there", e.what()));
     m["elastic_control_failed"] = 1.0;
   }
-  const StageTable control = StageTable::read(out / "stages.csv");
-  const StageTable ratios = control_ratios(stages, control);
+  const results::StageTable control = results::StageTable::read(out / "stages.csv");
+  const results::StageTable ratios = control_ratios(stages, control);
   ratios.write(ctx.out_dir / "ratios.csv");
   for (const auto& [name, value] : control_ratio_measurements(ratios, stages)) m[name] = value;
   m["unloading_gap_closed"] = unloading_gap_closed(stages, control);
@@ -512,7 +515,7 @@ CaseKind stress_path_case_kind() {
         return {};
       }
       const nlohmann::json summary = run_case_in_suite(spec, ctx);
-      const StageTable stages = StageTable::read(ctx.out_dir / "stages.csv");
+      const results::StageTable stages = results::StageTable::read(ctx.out_dir / "stages.csv");
       Measurements m = stress_path_measurements(stages, summary);
       for (const auto& [name, value] : boundary_measurements(stages, spec)) m[name] = value;
       for (const auto& [name, value] : slice_measurements(ctx.out_dir)) m[name] = value;

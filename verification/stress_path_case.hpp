@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "dem/genesis.hpp"
+#include "lab/genesis.hpp"
+#include "results/results_folder.hpp"
 #include "verification/case_file.hpp"
-#include "verification/results.hpp"
 #include "verification/suite.hpp"
 
 namespace grainwave::verification {
@@ -25,7 +25,7 @@ bool admissible_dynamic(double nu_dynamic);
 // stage has with its pair; NaN if none, or if its ν_dynamic is not admissible.
 class StaticOverDynamic {
  public:
-  explicit StaticOverDynamic(const StageTable& stages);
+  explicit StaticOverDynamic(const results::StageTable& stages);
   double operator()(std::size_t row) const;
 
  private:
@@ -42,16 +42,17 @@ struct CycleRatios {
   double unloading = std::numeric_limits<double>::quiet_NaN();
   double reloading = std::numeric_limits<double>::quiet_NaN();
 };
-CycleRatios cycle_ratios(const StageTable& stages);
+CycleRatios cycle_ratios(const results::StageTable& stages);
 
-Measurements stress_path_measurements(const StageTable& stages, const nlohmann::json& summary);
+Measurements stress_path_measurements(const results::StageTable& stages,
+                                      const nlohmann::json& summary);
 
 // What every case kind built on run_case() shares: the suite's specimen cache (DIR/specimens,
 // beside the case folders, so cases with the same specimen generate it once), the specimen of a
 // generated CaseSpec from it (made with the context's threads and progress if missing), and the
 // run of the case into ctx.out_dir (or `out`, e.g. a folder inside it) with that cache
 // (run_case()'s summary).
-dem::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx);
+lab::Specimen suite_specimen(const CaseSpec& spec, const CaseContext& ctx);
 nlohmann::json run_case_in_suite(const CaseSpec& spec, const CaseContext& ctx,
                                  const std::filesystem::path& out = {});
 

@@ -21,7 +21,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/hash.hpp"
-#include "dem/batch_kernels.hpp"
+#include "dem/engine/kernel_choice.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -72,16 +72,16 @@ CheckSpec parse_check(const ConfigSection& c, const CaseKind& kind) {
     s.expected = c.quantity("equals", Dimension::dimensionless);
     const bool rel = c.has("relative"), abs = c.has("absolute");
     if (rel == abs) c.fail("equals", "give exactly one tolerance: relative or absolute");
-    s.kind = rel ? Check::Kind::relative : Check::Kind::absolute;
+    s.kind = rel ? results::Check::Kind::relative : results::Check::Kind::absolute;
     s.tolerance = c.quantity(rel ? "relative" : "absolute", Dimension::dimensionless, nonneg);
   } else {
-    s.kind = lo ? Check::Kind::at_least : Check::Kind::at_most;
+    s.kind = lo ? results::Check::Kind::at_least : results::Check::Kind::at_most;
     s.expected = c.quantity(lo ? "at_least" : "at_most", Dimension::dimensionless);
     s.tolerance = 0.0;
   }
   s.ensemble_rule = c.choice("ensemble", {"mean", "interval"}, "mean") == "interval"
-                        ? Check::Ensemble::Rule::interval
-                        : Check::Ensemble::Rule::mean;
+                        ? results::Check::Ensemble::Rule::interval
+                        : results::Check::Ensemble::Rule::mean;
   c.reject_unknown_keys();
   return s;
 }
@@ -384,14 +384,15 @@ void run_suite_case(const Suite& suite, const SuiteCase& sc, const SuiteOptions&
 
 // The checks of every case, in suite order; a case that did not complete fails its checks
 // (measured = NaN). Skipped cases have none.
-std::vector<Check> case_checks(const Suite& suite, const std::vector<CaseResult>& results) {
-  std::vector<Check> checks;
+std::vector<results::Check> case_checks(const Suite& suite,
+                                        const std::vector<CaseResult>& results) {
+  std::vector<results::Check> checks;
   for (std::size_t i = 0; i < suite.cases.size(); ++i) {
     const SuiteCase& sc = suite.cases[i];
     const CaseResult& r = results[i];
     if (r.skipped) continue;
     for (const CheckSpec& spec : sc.checks) {
-      Check c;
+      results::Check c;
       c.id = spec.id;
       c.case_name = sc.name;
       c.quantity = spec.quantity;
@@ -430,7 +431,7 @@ void write_manifest(const Suite& suite, const SuiteOptions& options, const Suite
                      {"seconds", result.cases[i].seconds}});
   }
   common::write_file_atomically(options.out_dir / "manifest.json",
-                                nlohmann::json{{"schema_version", kResultsSchemaVersion},
+                                nlohmann::json{{"schema_version", results::kResultsSchemaVersion},
                                                {"suite", suite.name},
                                                {"description", suite.description},
                                                {"source", suite.source},
@@ -495,11 +496,11 @@ SuiteResult run_suite(const Suite& base_suite, const SuiteOptions& options) {
   std::map<std::string, std::string> failed;
   for (const CaseResult& r : result.cases)
     if (!r.completed) failed[r.name] = r.error;
-  for (Check& c : evaluate_comparisons(ensemble_comparisons(suite.comparisons, suite),
-                                       options.out_dir, failed))
+  for (results::Check& c : evaluate_comparisons(ensemble_comparisons(suite.comparisons, suite),
+                                                options.out_dir, failed))
     result.checks.push_back(std::move(c));
   if (suite.seeds > 1) result.checks = decide_on_ensembles(result.checks, suite);
-  write_checks(options.out_dir / "checks.json", result.checks);
+  results::write_checks(options.out_dir / "checks.json", result.checks);
   write_readings_table(options.out_dir / "interpretations.csv", result.checks, suite.readings);
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - suite_start).count();

@@ -34,10 +34,10 @@
 #include <string>
 #include <vector>
 
+#include "results/results_folder.hpp"
 #include "verification/check_category.hpp"
 #include "verification/config.hpp"
 #include "verification/cross_case_checks.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::verification {
 
@@ -116,10 +116,10 @@ const std::vector<CaseKind>& case_kinds();
 
 struct CheckSpec {
   std::string id, quantity, detail;
-  Check::Kind kind = Check::Kind::relative;
+  results::Check::Kind kind = results::Check::Kind::relative;
   double expected = 0.0, tolerance = 0.0;
   // On a seed ensemble (`ensemble:` mean | interval): what must pass.
-  Check::Ensemble::Rule ensemble_rule = Check::Ensemble::Rule::mean;
+  results::Check::Ensemble::Rule ensemble_rule = results::Check::Ensemble::Rule::mean;
   CheckCategory category;
 };
 
@@ -173,7 +173,8 @@ struct Suite {
 // members' own checks listed beside it, not gating.
 Suite expand_seed_ensembles(const Suite& suite, int seeds);
 // Member checks (gating, from cases that are ensemble members) into ensemble checks.
-std::vector<Check> decide_on_ensembles(const std::vector<Check>& checks, const Suite& expanded);
+std::vector<results::Check> decide_on_ensembles(const std::vector<results::Check>& checks,
+                                                const Suite& expanded);
 // The comparisons of an expanded suite: one per member index where a compared case is seeded.
 std::vector<ComparisonSpec> ensemble_comparisons(const std::vector<ComparisonSpec>& comparisons,
                                                  const Suite& expanded);
@@ -218,7 +219,7 @@ struct CaseResult {
 
 struct SuiteResult {
   std::vector<CaseResult> cases;
-  std::vector<Check> checks;
+  std::vector<results::Check> checks;
   bool all_passed() const;
 };
 

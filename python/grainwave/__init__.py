@@ -1,7 +1,7 @@
 """grainwave: bonded-DEM workbench for rock physics (Li & Fjær 2012), from Python.
 
     import grainwave as gw
-    case = gw.run({...} or "case.yaml", out="results/my-case")   # as `grainwave run`
+    case = gw.run({...} or "case.yaml", out="runs/my-case")   # as `grainwave run`
     case.stages            # stages.csv in SI (DataFrame with pandas, else dict of arrays)
     gw.emt("hertz-mindlin", "10 MPa", porosity=0.36, coordination=9,
            grain_shear="44 GPa", grain_poisson=0.08)

@@ -1,4 +1,4 @@
-"""Cases and results folders (verification/case_runner.hpp, verification/results.hpp).
+"""Cases and results folders (verification/case_runner.hpp, results/results_folder.hpp).
 
 A case is what ``grainwave run`` takes (verification/cases/*.yaml, docs/case-keys.md): a dict,
 a YAML text, or a path to a YAML file. Dimensional values carry units ("5 MPa"). Results are
@@ -40,11 +40,11 @@ def case_yaml(case):
     return _core.case_yaml(case)
 
 
-def run(case, out=None, *, cache="results/specimens", threads=0, resume=False, max_steps=0,
+def run(case, out=None, *, cache="runs/specimens", threads=0, resume=False, max_steps=0,
         log=None):
     """Runs a case as ``grainwave run`` does and returns its Case (the results folder).
 
-    out: the results folder (default results/<case name>); cache: the specimen cache folder
+    out: the results folder (default runs/<case name>); cache: the specimen cache folder
     (the CLI's default); threads: engine threads (0: all cores); resume: continue from the
     folder's checkpoint; max_steps: every segment's step budget (0: the case's); log: a callable
     receiving the progress messages. A failed run raises SimulationFailure (a RuntimeError); its

@@ -11,12 +11,12 @@
 #include "common/hash.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/yaml_from_python.hpp"
+#include "results/results_folder.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/config.hpp"
 #include "verification/elastic_control.hpp"
 #include "verification/folder_lock.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::python {
 
@@ -30,7 +30,7 @@ struct CaseText {
 };
 
 CaseText case_text(const std::string& text, const std::string& file, const std::string& name) {
-  if (!file.empty()) return {gv::read_text_file(file), file};
+  if (!file.empty()) return {grainwave::results::read_text_file(file), file};
   return {text, name};
 }
 
@@ -80,8 +80,8 @@ void run_elastic_control(const gv::CaseSpec& spec, gv::RunOptions options) {
   } catch (const dem::SimulationFailure& e) {
     if (options.announce) options.announce("the elastic control failed: " + std::string(e.what()));
   }
-  gv::control_ratios(gv::StageTable::read(case_out / "stages.csv"),
-                     gv::StageTable::read(options.out / "stages.csv"))
+  gv::control_ratios(grainwave::results::StageTable::read(case_out / "stages.csv"),
+                     grainwave::results::StageTable::read(options.out / "stages.csv"))
       .write(case_out / "ratios.csv");
 }
 
@@ -94,7 +94,7 @@ std::string run(const std::string& text, const std::string& file, const std::str
     for (auto& segment : spec.segments) segment.max_steps = max_steps;
   gv::RunOptions options;
   options.out =
-      out.empty() ? std::filesystem::path("results") / spec.name : std::filesystem::path(out);
+      out.empty() ? std::filesystem::path("runs") / spec.name : std::filesystem::path(out);
   options.cache = cache;
   options.threads = threads;
   options.resume = resume;
@@ -134,7 +134,7 @@ void bind_cases(py::module_& m) {
       "Reads and checks a case without running it (ConfigError names file, line and key).");
   m.def("run_case", &run, py::arg("text"), py::arg("file"), py::arg("name"), py::arg("out"),
         py::arg("cache"), py::arg("threads"), py::arg("resume"), py::arg("max_steps"),
-        py::arg("log"), "Runs a case into `out` (default results/<name>); returns the folder.");
+        py::arg("log"), "Runs a case into `out` (default runs/<name>); returns the folder.");
 }
 
 }  // namespace grainwave::python

@@ -2,7 +2,7 @@
 // (a case file's key, a unit, a sphere or trace file) is a ValueError subclass, a run that fails
 // or a folder another run holds a RuntimeError subclass. std::invalid_argument and
 // std::domain_error (the analytic models' refusals) are ValueError by pybind11's own rule.
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "python/src/bindings.hpp"
 #include "signal/trace_csv.hpp"
 #include "verification/config.hpp"

@@ -90,7 +90,7 @@ verification::TraceJudgement judge_arrays(const py::object& source, const py::ob
   return verification::judge_trace(no_header, s, r, step, d, options);
 }
 
-// The CLI's column choice (verification/cli/pick.cpp): time first, then source and receiver.
+// The CLI's column choice (app/pick.cpp): time first, then source and receiver.
 verification::TraceJudgement judge_file(const std::string& path, const std::string& time_column,
                                         const std::string& source_column,
                                         const std::string& receiver_column,

@@ -1,4 +1,4 @@
-// Reading what runs wrote (verification/results.hpp): stage tables (stages.csv, record.csv,
+// Reading what runs wrote (results/results_folder.hpp): stage tables (stages.csv, record.csv,
 // ratios.csv), a case's summary.json, a suite's checks.json, and trace files — each through the
 // reader the reports use, so a malformed file fails here as it fails there.
 
@@ -6,18 +6,16 @@
 #include <vector>
 
 #include "python/src/bindings.hpp"
+#include "results/results_folder.hpp"
 #include "signal/trace_csv.hpp"
-#include "verification/results.hpp"
 
 namespace grainwave::python {
 
 namespace {
 
-namespace gv = grainwave::verification;
-
 // {column: array}, in the file's column order; blank cells are NaN.
 py::dict stage_table(const std::string& file) {
-  const gv::StageTable table = gv::StageTable::read(file);
+  const grainwave::results::StageTable table = grainwave::results::StageTable::read(file);
   py::dict out;
   for (const std::string& name : table.columns()) out[py::str(name)] = to_array(table.column(name));
   return out;
@@ -39,7 +37,8 @@ py::dict trace_table(const std::string& file) {
 // The checks as checks.json holds them, once read and checked entry by entry.
 std::string checks_json(const std::string& file) {
   nlohmann::json list = nlohmann::json::array();
-  for (const gv::Check& c : gv::read_checks(file)) list.push_back(gv::to_json(c));
+  for (const grainwave::results::Check& c : grainwave::results::read_checks(file))
+    list.push_back(grainwave::results::to_json(c));
   return list.dump();
 }
 
@@ -51,7 +50,8 @@ void bind_results(py::module_& m) {
   m.def("read_trace_table", &trace_table, py::arg("file"),
         "A trace CSV: {columns: {name: array}, header: {key: (value, unit)}}.");
   m.def(
-      "read_summary", [](const std::string& file) { return gv::read_summary(file).dump(); },
+      "read_summary",
+      [](const std::string& file) { return grainwave::results::read_summary(file).dump(); },
       py::arg("file"), "A case's summary.json, checked, as JSON text.");
   m.def("read_checks", &checks_json, py::arg("file"),
         "A suite's checks.json, checked entry by entry, as JSON text.");

@@ -3,7 +3,7 @@
 #include <random>
 #include <vector>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 
 namespace grainwave::dem::testing {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <numbers>
 
-#include "dem/li_fjaer_law.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 
 namespace grainwave::dem::li_fjaer_testing {
 

@@ -1,11 +1,10 @@
-// The AVX-512 pair, wall and particle kernels (dem/batch_kernels.hpp) against the scalar contact
-// pass and integration: the same forces, torques, histories, energies, cracks and time steps to
-// round-off. Hertz–Mindlin on a
-// shaken pack between walls (one of them servo-driven) where contacts form, slide, break and
-// rebuild, and on a pair whose contact plane
-// turns fast enough for the rotation's exact rescaling branch; Li–Fjær on a bonded pack shaken
-// until bonds fail in all three modes' neighbourhood, so unbonded, bonded and broken contacts, new
-// contacts and failures (the scalar hand-back) all occur. Thread-count identity of the kernels:
+// The AVX-512 pair, wall and particle kernels (dem/simd/batch_kernels.hpp) against the scalar
+// contact pass and integration: the same forces, torques, histories, energies, cracks and time
+// steps to round-off. Hertz–Mindlin on a shaken pack between walls (one of them servo-driven) where
+// contacts form, slide, break and rebuild, and on a pair whose contact plane turns fast enough for
+// the rotation's exact rescaling branch; Li–Fjær on a bonded pack shaken until bonds fail in all
+// three modes' neighbourhood, so unbonded, bonded and broken contacts, new contacts and failures
+// (the scalar hand-back) all occur. Thread-count identity of the kernels:
 // tests/dem/test_reproducibility.cpp (Hertz–Mindlin packs) and the Li–Fjær test below.
 #include <gtest/gtest.h>
 
@@ -16,8 +15,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "dem/batch_kernels.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
+#include "dem/simd/batch_kernels.hpp"
 #include "dem_test_support.hpp"
 
 using namespace grainwave::dem;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "dem_test_support.hpp"
 
 using namespace grainwave::dem;

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Core>
 
-#include "dem/dependencies.hpp"
+#include "dem/engine/dependencies.hpp"
 
 TEST(DemDependencies, NamesEigenVersionFromHeaders) {
   const std::string expected = "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +

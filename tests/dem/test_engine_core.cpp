@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "dem/simulation.hpp"
-#include "dem/vtu_output.hpp"
+#include "dem/engine/simulation.hpp"
+#include "dem/engine/vtu_output.hpp"
 #include "dem_test_support.hpp"
 
 using namespace grainwave::dem;

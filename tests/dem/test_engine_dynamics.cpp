@@ -6,7 +6,7 @@
 #include <numeric>
 #include <random>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "dem_test_support.hpp"
 
 using namespace grainwave::dem;

@@ -10,11 +10,12 @@
 #include <cmath>
 #include <vector>
 
-#include "dem/lattice.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "dem_test_support.hpp"
+#include "lab/lattice.hpp"
 
 using namespace grainwave::dem;
+using namespace grainwave::lab;
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "dem/crack_log.hpp"
-#include "dem/li_fjaer_law.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/crack_log.hpp"
+#include "dem/engine/simulation.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 
 namespace {
 
@@ -146,7 +146,7 @@ TEST(LiFjaerCrackLog, WritesCracksAsVtuVertices) {
 }
 
 // No crack (a hydrostatic run): a valid VTU with no points, its arrays empty, and the empty
-// set's placeholder cell (dem/vtu_writer.hpp) that meshio and ParaView both read.
+// set's placeholder cell (dem/engine/vtu_writer.hpp) that meshio and ParaView both read.
 TEST(LiFjaerCrackLog, EmptyLogWritesAValidEmptyVtu) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "grainwave_test_no_cracks.vtu").string();

@@ -1,6 +1,6 @@
-// Energies of the Li–Fjær law (dem/li_fjaer_law.hpp, docs/theory.md §1): the stored elastic energy
-// in closed form for each state (eqs 1, 6, 10, the shear springs of eqs 4, 8, 11, the bending
-// springs after eq 8b and of eq 12), and, on one contact driven through prescribed
+// Energies of the Li–Fjær law (dem/laws/li_fjaer_law.hpp, docs/theory.md §1): the stored elastic
+// energy in closed form for each state (eqs 1, 6, 10, the shear springs of eqs 4, 8, 11, the
+// bending springs after eq 8b and of eq 12), and, on one contact driven through prescribed
 // displacements, work in = stored + dissipated (plastic eqs 3, 7, 8a; Coulomb slip eqs 5, 13;
 // bond failure eq 9), with the work integrated by the trapezoidal rule.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-#include "dem/li_fjaer_law.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 #include "tests/dem/li_fjaer_test_contact.hpp"
 
 namespace {

@@ -18,11 +18,12 @@
 #include <numbers>
 #include <vector>
 
-#include "dem/lattice.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "dem_test_support.hpp"
+#include "lab/lattice.hpp"
 
 using namespace grainwave::dem;
+using namespace grainwave::lab;
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/li_fjaer_law.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 #include "tests/dem/li_fjaer_test_contact.hpp"
 
 namespace {

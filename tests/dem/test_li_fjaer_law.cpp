@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-#include "dem/li_fjaer_law.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 #include "tests/dem/li_fjaer_test_contact.hpp"
 
 namespace {

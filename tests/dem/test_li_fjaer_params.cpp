@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "dem/li_fjaer_law.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 
 namespace {
 

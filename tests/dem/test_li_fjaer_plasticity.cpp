@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "dem/li_fjaer_law.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 
 namespace {
 

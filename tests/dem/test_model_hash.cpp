@@ -1,5 +1,5 @@
-// The model hash takes each law's parameters field by field (dem/snapshot.cpp): the padding of
-// a Params struct never enters, every field does, and the laws whose Params are plain doubles
+// The model hash takes each law's parameters field by field (dem/engine/snapshot.cpp): the padding
+// of a Params struct never enters, every field does, and the laws whose Params are plain doubles
 // keep the hash they had when it hashed the struct's bytes.
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <variant>
 #include <vector>
 
-#include "dem/law_registry.hpp"
-#include "dem/simulation.hpp"
+#include "dem/contact/law_registry.hpp"
+#include "dem/engine/simulation.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 
 using namespace grainwave::dem;
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <random>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "dem_test_support.hpp"
 
 using namespace grainwave::dem;
@@ -63,8 +63,8 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStateHashes) {
   EXPECT_NE(a.state_hash(), b.state_hash());
 }
 
-// The team governor tries a smaller team now and then (dem/team_governor.hpp): the steps of its
-// trials, and the move of the split between teams, leave the state the one-thread run's.
+// The team governor tries a smaller team now and then (dem/engine/team_governor.hpp): the steps of
+// its trials, and the move of the split between teams, leave the state the one-thread run's.
 TEST(Determinism, TeamTrialsLeaveTheOneThreadState) {
   Simulation one = shaken_pack(1), two = shaken_pack(2);
   one.set_adaptive_team(false);

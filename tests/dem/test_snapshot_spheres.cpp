@@ -2,10 +2,11 @@
 // of the snapshot layout, held here to what the engine itself restores.
 #include <gtest/gtest.h>
 
-#include "dem/genesis.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
+#include "lab/genesis.hpp"
 
 using namespace grainwave::dem;
+using namespace grainwave::lab;
 
 TEST(SnapshotSpheres, ReadsWhatTheEngineHoldsByIdWithThePlates) {
   Specimen s;

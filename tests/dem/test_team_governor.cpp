@@ -1,9 +1,9 @@
-// The team governor (dem/team_governor.hpp): measured step times choose the team.
+// The team governor (dem/engine/team_governor.hpp): measured step times choose the team.
 #include <gtest/gtest.h>
 
 #include <functional>
 
-#include "dem/team_governor.hpp"
+#include "dem/engine/team_governor.hpp"
 
 using grainwave::dem::TeamGovernor;
 

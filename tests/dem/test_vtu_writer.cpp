@@ -1,5 +1,5 @@
-// The VTU files of the engine (dem/vtu_writer.hpp, dem/vtu_output.hpp): binary arrays decode to
-// the values written, the particle file carries every documented field per particle, the
+// The VTU files of the engine (dem/engine/vtu_writer.hpp, dem/engine/vtu_output.hpp): binary arrays
+// decode to the values written, the particle file carries every documented field per particle, the
 // contact network one line per contact with its bond state, and an empty set (no contacts) is
 // a valid file with the placeholder cell.
 #include <gtest/gtest.h>
@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "dem/li_fjaer_law.hpp"
-#include "dem/simulation.hpp"
-#include "dem/vtu_output.hpp"
-#include "dem/vtu_writer.hpp"
+#include "dem/engine/simulation.hpp"
+#include "dem/engine/vtu_output.hpp"
+#include "dem/engine/vtu_writer.hpp"
+#include "dem/laws/li_fjaer_law.hpp"
 #include "dem_test_support.hpp"
 
 using namespace grainwave::dem;

@@ -2,23 +2,24 @@
 // an edited checkpoint would be) restored into a small bonded Li–Fjær model and stepped, and read
 // by read_snapshot_spheres — documented errors SnapshotError (restore, read) and
 // SimulationFailure (a restored state that cannot be integrated).
-#include "dem/genesis.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
+#include "lab/genesis.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 namespace {
 
 namespace gd = grainwave::dem;
+namespace lab = grainwave::lab;
 
 // Eight spheres of 0.5 mm on a 2×2×2 grid, just touching, bonded; plates touching them.
 gd::Simulation small_model() {
-  gd::Specimen s;
+  lab::Specimen s;
   for (int i = 0; i < 8; ++i) {
     s.position.emplace_back(0.5e-3 + 1e-3 * (i & 1), 0.5e-3 + 1e-3 * ((i >> 1) & 1),
                             0.5e-3 + 1e-3 * ((i >> 2) & 1));
     s.radius.push_back(0.5e-3);
   }
-  gd::Simulation sim = gd::make_bonded_simulation(
+  gd::Simulation sim = lab::make_bonded_simulation(
       s, gd::LawChoice<gd::LiFjaerLaw>{}, gd::LawChoice<gd::HertzMindlinLaw>{}, 1e-9, nullptr);
   sim.set_threads(1);
   return sim;

@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "dem/batch_kernels.hpp"
-#include "dem/simulation.hpp"
-#include "dem_test_support.hpp"
+#include "dem/engine/simulation.hpp"
+#include "dem/simd/batch_kernels.hpp"
 #include "fmt/core.h"
+#include "tests/dem/dem_test_support.hpp"
 
 using namespace grainwave::dem;
 namespace gt = grainwave::dem::testing;

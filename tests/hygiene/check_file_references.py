@@ -5,14 +5,14 @@ Usage: check_file_references.py REPO_ROOT
 
 Scans every tracked source, build and documentation file (.cpp, .hpp, .cmake, CMakeLists.txt,
 .md, .yaml, .py) for path-like references that start at one of the repository's top-level
-folders and end in a file extension ("dem/contact_law.hpp", "docs/theory.md",
+folders and end in a file extension ("dem/contact/contact_law.hpp", "docs/theory.md",
 "tests/fuzz/README.md", "common/atomic_file.{hpp,cpp}", "common/hash.hpp/.cpp",
 "tests/dem/test_*.cpp") and prints FILE:LINE: PATH for each that names no file of the tree
 (the files git tracks: a new file counts once it is added). Exit status 1 if any does.
 
 Not checked, because they are legitimately not files of the repository:
   - paths under folders that are not top-level folders of the repository: build outputs
-    (build/release/..., generated at build time), results folders of runs (results/...),
+    (build/release/..., generated at build time), results folders of runs (runs/...),
     temporary and user paths (/tmp/..., OLD/grainwave-bench);
   - a path that continues another one ("build/release/python/x.py", "/work/x/dem/y.hpp"): only
     the whole path says what it names;

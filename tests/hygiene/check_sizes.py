@@ -15,9 +15,9 @@ MAX_FILE_LINES = 800
 MAX_FUNCTION_LINES = 150
 # (path, function): the length it may not exceed, and why it is still long.
 ALLOWED = {
-    ("dem/contact_pass.hpp", "contact_pass"): (
+    ("dem/contact/contact_pass.hpp", "contact_pass"): (
         325, "the scalar contact pass: split when each law is written once over lanes"),
-    ("dem/batch_li_fjaer.cpp", "li_fjaer_pair_batch"): (
+    ("dem/simd/batch_li_fjaer.cpp", "li_fjaer_pair_batch"): (
         259, "the AVX-512 Li-Fjaer kernel: goes with the law written once over lanes"),
 }
 

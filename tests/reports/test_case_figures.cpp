@@ -9,15 +9,15 @@
 #include <string>
 
 #include "reports/results_report.hpp"
+#include "results/column_dictionary.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
+#include "results/trace_header.hpp"
 #include "tests/file_support.hpp"
-#include "verification/column_dictionary.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace fs = std::filesystem;
 namespace gr = grainwave::reports;
-namespace gv = grainwave::verification;
-namespace col = grainwave::verification::columns;
+namespace col = grainwave::results::columns;
 using grainwave::testing::read_text;
 
 namespace {
@@ -32,13 +32,13 @@ fs::path fresh(const std::string& name) {
 // A stress-path case folder: stages.csv with the columns every path writes, summary.json naming
 // the path type (and whether the last segment reached its peak).
 void write_case(const fs::path& dir, const std::string& path_type, bool peak_reached) {
-  gv::StageTable t({col::kStage,       col::kSigmaZ,        col::kSigmaX,
-                    col::kSigmaMean,   col::kEpsX,          col::kEpsZ,
-                    col::kEpsV,        col::kKStatic,       col::kKDynamic,
-                    col::kEStatic,     col::kEDynamic,      col::kNuStatic,
-                    col::kNuDynamic,   col::kCracksTensile, col::kCracksCompressive,
-                    col::kCracksShear, col::kCoordination,  col::kVp,
-                    col::kVs,          col::kInverseP});
+  grainwave::results::StageTable t({col::kStage,       col::kSigmaZ,        col::kSigmaX,
+                                    col::kSigmaMean,   col::kEpsX,          col::kEpsZ,
+                                    col::kEpsV,        col::kKStatic,       col::kKDynamic,
+                                    col::kEStatic,     col::kEDynamic,      col::kNuStatic,
+                                    col::kNuDynamic,   col::kCracksTensile, col::kCracksCompressive,
+                                    col::kCracksShear, col::kCoordination,  col::kVp,
+                                    col::kVs,          col::kInverseP});
   for (int i = 0; i < 6; ++i) {
     const double s = 1.0 + i;
     const double peak_shape = path_type == "triaxial" ? 10.0 - (i - 4) * (i - 4) : 2.0 * s;
@@ -72,7 +72,7 @@ void write_case(const fs::path& dir, const std::string& path_type, bool peak_rea
 
 // The least a case folder has (a report takes a folder with a stages.csv for a case).
 void write_stage_numbers(const fs::path& dir) {
-  gv::StageTable t({col::kStage});
+  grainwave::results::StageTable t({col::kStage});
   t.add_row({0.0});
   t.write(dir / "stages.csv");
 }
@@ -120,7 +120,7 @@ TEST(CaseFigures, HumanAxisLabelsColourBlindColoursAndAFittedLine) {
   write_case(dir / "hydro", "hydrostatic", false);
   (void)gr::render_results_report(dir);
   const std::string gp = script(dir, "hydro_velocities");
-  const std::string label = gv::axis_label(col::kSigmaMean);
+  const std::string label = grainwave::results::axis_label(col::kSigmaMean);
   EXPECT_NE(label, col::kSigmaMean);
   EXPECT_NE(gp.find("set xlabel '" + label + "'"), std::string::npos) << gp;
   EXPECT_NE(gp.find("set linetype 1 lc rgb '#0072B2'"), std::string::npos) << gp;
@@ -134,7 +134,7 @@ TEST(CaseFigures, HumanAxisLabelsColourBlindColoursAndAFittedLine) {
 
 TEST(CaseFigures, ReferencesAreDashedLinesUnderTheMeasuredMarkers) {
   const fs::path dir = fresh("figures_reference");
-  gv::StageTable loop({"u_n_um", "F_n_N", "F_n_reference_N"});
+  grainwave::results::StageTable loop({"u_n_um", "F_n_N", "F_n_reference_N"});
   for (int i = 0; i < 100; ++i) loop.add_row({0.01 * i, 2.0 * i, 2.0 * i});
   loop.write(dir / "loops" / "loop1.csv");
   write_stage_numbers(dir / "loops");
@@ -149,7 +149,7 @@ TEST(CaseFigures, ReferencesAreDashedLinesUnderTheMeasuredMarkers) {
 
 TEST(CaseFigures, LogLogVelocitiesCarryTheHertzAndPowerTwoSlopes) {
   const fs::path dir = fresh("figures_slopes");
-  gv::StageTable t({"log10_sigma_m_MPa", "log10_Vp_m_s", "log10_Vp_exact_m_s"});
+  grainwave::results::StageTable t({"log10_sigma_m_MPa", "log10_Vp_m_s", "log10_Vp_exact_m_s"});
   for (int i = 0; i < 5; ++i) t.add_row({0.25 * i, 3.0 + 0.25 * i / 6.0, 3.0 + 0.25 * i / 6.0});
   t.write(dir / "fcc" / "scaling.csv");
   write_stage_numbers(dir / "fcc");
@@ -189,7 +189,7 @@ TEST(CaseFigures, InadmissiblePicksAreFlaggedPointsNotPartOfTheCurve) {
 
 TEST(CaseFigures, StrainSliceUsesASequentialColourBlindPalette) {
   const fs::path dir = fresh("figures_palette");
-  gv::StageTable slice({"x_m", "z_m", col::kEpsV});
+  grainwave::results::StageTable slice({"x_m", "z_m", col::kEpsV});
   for (int i = 0; i < 9; ++i) slice.add_row({1e-3 * (i % 3), 1e-3 * (i / 3), 1e-3 * i});
   slice.write(dir / "tri" / "strain_slice_0_hydrostatic.csv");
   write_stage_numbers(dir / "tri");
@@ -201,7 +201,7 @@ TEST(CaseFigures, StrainSliceUsesASequentialColourBlindPalette) {
 
 TEST(CaseFigures, TracesMarkEachPickersArrival) {
   const fs::path dir = fresh("figures_trace_picks");
-  gv::StageTable trace({"time_s", "source_m_s", "receiver_m_s"});
+  grainwave::results::StageTable trace({"time_s", "source_m_s", "receiver_m_s"});
   const double dt = 1e-7, f = 5e5;
   for (int k = 0; k < 400; ++k) {
     const double t = k * dt;
@@ -211,28 +211,44 @@ TEST(CaseFigures, TracesMarkEachPickersArrival) {
     };
     trace.add_row({t, 0.01 * pulse(0.0), 1e-4 * pulse(1e-5)});
   }
-  trace.write(dir / "tri" / "traces" / "stage000_P_zz.csv");
-  gv::StageTable stages({col::kStage, col::kSigmaMean});
+  // The header as the probe writes it (verification/dynamic_probe.cpp): the first peak of the
+  // receiver's sine at 10 us + a quarter period, admissible; a threshold pick judged not.
+  namespace h = grainwave::results::trace_header;
+  const std::string header = "# " + h::arrival("first-peak") + ": 1.05e-05 s\n# " +
+                             h::admissible("first-peak") + ": 1\n# " + h::arrival("threshold") +
+                             ": 9.8e-06 s\n# " + h::admissible("threshold") + ": 0\n";
+  const fs::path file = dir / "tri" / "traces" / "stage000_P_zz.csv";
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << header << trace.to_csv();
+  trace.write(dir / "tri" / "traces" / "stage001_P_zz.csv");  // no arrivals recorded
+  grainwave::results::StageTable stages({col::kStage, col::kSigmaMean});
   stages.add_row({0.0, 1.0});
   stages.write(dir / "tri" / "stages.csv");
   (void)gr::render_results_report(dir);
   const std::string gp = script(dir, "tri_trace_stage000_P_zz");
   EXPECT_NE(gp.find("title 'first-peak pick'"), std::string::npos) << gp;
-  // The first peak of the receiver's sine: 10 us + a quarter period (0.5 us).
+  EXPECT_NE(gp.find("title 'threshold pick (inadmissible)'"), std::string::npos) << gp;
   const std::string csv = read_text(dir / "report" / "figures" / "tri_trace_stage000_P_zz.csv");
   EXPECT_NE(csv.find(",10.5"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",9.7"), std::string::npos) << csv;  // 9.8 us, as printed
+  const std::string plain = script(dir, "tri_trace_stage001_P_zz");
+  EXPECT_EQ(plain.find(" pick'"), std::string::npos)
+      << "nothing recorded, nothing marked: " << plain;
+  EXPECT_EQ(plain.find("(inadmissible)"), std::string::npos) << plain;
 }
 
 // The relaxed elastic tangent is a reference the wave moduli are read against: dashed, under
 // the measured markers, though its legend is the symbol and not the column name.
 TEST(CaseFigures, TheElasticTangentIsDrawnAsAReference) {
   const fs::path dir = fresh("figures_elastic");
-  gv::StageTable t({col::kStage, col::kSigmaMean, col::kKStatic, col::kKDynamic, col::kKElastic});
+  grainwave::results::StageTable t(
+      {col::kStage, col::kSigmaMean, col::kKStatic, col::kKDynamic, col::kKElastic});
   for (int i = 0; i < 4; ++i) t.add_row({double(i), 1.0 + i, 2.0 + i, 3.0 + i, 3.1 + i});
   t.write(dir / "hydro" / "stages.csv");
   (void)gr::render_results_report(dir);
   const std::string gp = script(dir, "hydro_elastic_reference_bulk");
-  const gv::ColumnInfo* elastic = gv::describe_stage_column(col::kKElastic);
+  const grainwave::results::ColumnInfo* elastic =
+      grainwave::results::describe_stage_column(col::kKElastic);
   ASSERT_NE(elastic, nullptr);
   EXPECT_NE(gp.find("with lines lw 2 dt 2 title '" + elastic->symbol + "'"), std::string::npos)
       << gp;

@@ -8,12 +8,11 @@
 #include <sstream>
 
 #include "reports/results_report.hpp"
+#include "results/results_folder.hpp"
 #include "tests/file_support.hpp"
-#include "verification/results.hpp"
 
 namespace fs = std::filesystem;
 namespace gr = grainwave::reports;
-namespace gv = grainwave::verification;
 
 namespace {
 
@@ -46,14 +45,16 @@ TEST(ConfinementFigures, PointsAndBandsPerTriaxialCase) {
   fs::create_directories(dir / "h");
   std::ofstream(dir / "h" / "case.json") << R"({"kind": "stress-path", "status": "completed"})";
   std::ofstream(dir / "h" / "summary.json") << R"({"path": "hydrostatic", "segments": [{}]})";
-  gv::write_checks(
+  grainwave::results::write_checks(
       dir / "checks.json",
-      {{"peak-2", "t2", "peak_axial_stress_MPa", 21.25, 23, gv::Check::Kind::absolute, 2.5, "band"},
-       {"peak-15", "t15", "peak_axial_stress_MPa", 55.5, 64, gv::Check::Kind::relative, 0.125,
+      {{"peak-2", "t2", "peak_axial_stress_MPa", 21.25, 23,
+        grainwave::results::Check::Kind::absolute, 2.5, "band"},
+       {"peak-15", "t15", "peak_axial_stress_MPa", 55.5, 64,
+        grainwave::results::Check::Kind::relative, 0.125, "band"},
+       {"e50-5", "t5", "E50_GPa", 6.75, 6.5, grainwave::results::Check::Kind::absolute, 1.5,
         "band"},
-       {"e50-5", "t5", "E50_GPa", 6.75, 6.5, gv::Check::Kind::absolute, 1.5, "band"},
        // an at_least check is a bound, not a band
-       {"nu-5", "t5", "nu50", 0.27, 0.1, gv::Check::Kind::at_least, 0, "bound"}});
+       {"nu-5", "t5", "nu50", 0.27, 0.1, grainwave::results::Check::Kind::at_least, 0, "bound"}});
   const gr::ReportSummary r = gr::render_results_report(dir);
   const fs::path figures = dir / "report" / "figures";
   ASSERT_TRUE(fs::exists(figures / "confinement_peak_stress.svg"));
@@ -81,7 +82,7 @@ TEST(ConfinementFigures, NoneWithFewerThanTwoTriaxialCases) {
   const fs::path dir = fs::path(::testing::TempDir()) / "confinement_one";
   fs::remove_all(dir);
   triaxial_case(dir, "t5", 5, 30.5, 6.75, 0.27);
-  gv::write_checks(dir / "checks.json", {});
+  grainwave::results::write_checks(dir / "checks.json", {});
   gr::render_results_report(dir);
   EXPECT_FALSE(fs::exists(dir / "report" / "figures" / "confinement_peak_stress.svg"));
   fs::remove_all(dir);
@@ -91,9 +92,10 @@ TEST(ComparisonCurves, EachCsvDrawnAgainstItsFirstColumn) {
   const fs::path dir = fs::path(::testing::TempDir()) / "comparison_curves";
   fs::remove_all(dir);
   fs::create_directories(dir / "comparisons");
-  gv::write_checks(dir / "checks.json", {{"fjaer.predicts", "h, t2, t5", "fjaer_prediction_error",
-                                          0.1, 0.25, gv::Check::Kind::at_most, 0, "predicts"}});
-  gv::StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
+  grainwave::results::write_checks(
+      dir / "checks.json", {{"fjaer.predicts", "h, t2, t5", "fjaer_prediction_error", 0.1, 0.25,
+                             grainwave::results::Check::Kind::at_most, 0, "predicts"}});
+  grainwave::results::StageTable t({"eps_z_deviatoric", "E_static_DEM_GPa", "E_static_Fjaer_GPa"});
   t.add_row({0.001, 5.0, 5.5});
   t.add_row({0.002, 3.0, 3.25});
   t.write(dir / "comparisons" / "fjaer.predicts.csv");

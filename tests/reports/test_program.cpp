@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "common/program.hpp"
 #include "reports/dependencies.hpp"
 #include "reports/figure.hpp"
-#include "verification/program.hpp"
 
 namespace gr = grainwave::reports;
-namespace gv = grainwave::verification;
+namespace gc = grainwave::common;
 namespace fs = std::filesystem;
 
 namespace {
@@ -37,24 +37,24 @@ gr::Figure small_figure(const std::string& name) {
 
 TEST(RunProgram, PassesArgumentsVerbatim) {
   const std::string hostile = "a'b \"c\" $(touch x) `y` ; z\nw é";
-  const gv::ProgramOutput out = gv::run_program({"/bin/echo", hostile});
+  const gc::ProgramOutput out = gc::run_program({"/bin/echo", hostile});
   EXPECT_EQ(out.status, 0);
   EXPECT_EQ(out.text, hostile + "\n");
 }
 
 TEST(RunProgram, RunsInTheGivenFolderAndReportsExitCodes) {
   const fs::path dir = fresh_dir("cwd $x 'q'");
-  const gv::ProgramOutput pwd = gv::run_program({"/bin/pwd"}, dir);
+  const gc::ProgramOutput pwd = gc::run_program({"/bin/pwd"}, dir);
   EXPECT_EQ(pwd.status, 0);
   EXPECT_EQ(fs::path(pwd.text.substr(0, pwd.text.size() - 1)), fs::canonical(dir));
-  EXPECT_EQ(gv::run_program({"/bin/false"}).status, 1);
+  EXPECT_EQ(gc::run_program({"/bin/false"}).status, 1);
 }
 
 TEST(RunProgram, AProgramThatCannotStartSaysSo) {
-  const gv::ProgramOutput out = gv::run_program({"/nonexistent/gnuplot", "x"});
+  const gc::ProgramOutput out = gc::run_program({"/nonexistent/gnuplot", "x"});
   EXPECT_EQ(out.status, -1);
   EXPECT_NE(out.text.find("/nonexistent/gnuplot"), std::string::npos) << out.text;
-  EXPECT_EQ(gv::run_program({"/bin/pwd"}, "/nonexistent/folder").status, -1);
+  EXPECT_EQ(gc::run_program({"/bin/pwd"}, "/nonexistent/folder").status, -1);
 }
 
 // Each folder name below ran a command through the old `cd '…' && gnuplot '…'` line.

@@ -6,14 +6,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/program.hpp"
 #include "reports/dependencies.hpp"
 #include "reports/document.hpp"
 #include "reports/figure.hpp"
 #include "tests/file_support.hpp"
-#include "verification/program.hpp"
 
 namespace gr = grainwave::reports;
-namespace gv = grainwave::verification;
 namespace fs = std::filesystem;
 
 namespace {
@@ -54,7 +53,7 @@ TEST(Figure, WritesCsvScriptAndSvg) {
   EXPECT_NE(svg.find("Vp DEM"), std::string::npos);
   // The script re-renders by hand from its own folder.
   fs::remove(r.svg);
-  ASSERT_EQ(gv::run_program({gr::gnuplot_path(), "velocities.gp"}, dir).status, 0);
+  ASSERT_EQ(grainwave::common::run_program({gr::gnuplot_path(), "velocities.gp"}, dir).status, 0);
   EXPECT_TRUE(fs::exists(r.svg));
 }
 

@@ -9,14 +9,13 @@
 #include <sstream>
 
 #include "reports/results_report.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "tests/file_support.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace fs = std::filesystem;
 namespace gr = grainwave::reports;
-namespace gv = grainwave::verification;
-namespace col = grainwave::verification::columns;
+namespace col = grainwave::results::columns;
 
 namespace {
 
@@ -34,20 +33,21 @@ fs::path fresh(const std::string& name) {
 TEST(ResultsReport, RendersChecksCasesAndFigures) {
   const fs::path dir = fresh("results_ok");
   std::ofstream(dir / "manifest.json") << R"({"suite": "quick", "version": "0.1.0", "threads": 2})";
-  gv::write_checks(dir / "checks.json",
-                   {{"hydro.kstat-lt-kdyn", "hydrostatic", "K_static/K_dynamic", 0.7, 1.0,
-                     gv::Check::Kind::at_most, 0.0, "static below dynamic"},
-                    {"hydro.r2", "hydrostatic", "R2 of 1/P", 0.90, 0.95, gv::Check::Kind::at_least,
-                     0.0, "1/P linear in sigma_m"}});
-  gv::StageTable t({col::kStage, col::kSigmaMean, col::kEpsV, col::kKStatic, col::kKDynamic,
-                    col::kVp, col::kVs});
+  grainwave::results::write_checks(
+      dir / "checks.json",
+      {{"hydro.kstat-lt-kdyn", "hydrostatic", "K_static/K_dynamic", 0.7, 1.0,
+        grainwave::results::Check::Kind::at_most, 0.0, "static below dynamic"},
+       {"hydro.r2", "hydrostatic", "R2 of 1/P", 0.90, 0.95,
+        grainwave::results::Check::Kind::at_least, 0.0, "1/P linear in sigma_m"}});
+  grainwave::results::StageTable t({col::kStage, col::kSigmaMean, col::kEpsV, col::kKStatic,
+                                    col::kKDynamic, col::kVp, col::kVs});
   for (int i = 0; i < 5; ++i) {
     const double s = 1.0 + 3.0 * i;
     t.add_row({double(i), s, 1e-4 * s, 2.0 + 0.2 * s, 3.0 + 0.25 * s, 1400 + 70 * s, 900 + 45 * s});
   }
   t.write(dir / "hydrostatic" / "stages.csv");
   // A numeric picks.csv (a lattice case's) is a table like any other, not a verdict file.
-  gv::StageTable picks({"picker", col::kVp, "Vp_exact_m_s"});
+  grainwave::results::StageTable picks({"picker", col::kVp, "Vp_exact_m_s"});
   picks.add_row({0.0, 2000.0, 2010.0});
   picks.add_row({1.0, 2005.0, 2010.0});
   picks.write(dir / "hydrostatic" / col::kPicksFile);
@@ -75,11 +75,11 @@ TEST(ResultsReport, RendersChecksCasesAndFigures) {
 TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
   const fs::path dir = fresh("results_maps");
   const fs::path c = dir / "triaxial";
-  gv::StageTable stages({col::kStage, col::kSigmaMean,
-                         col::velocity_by_picker(col::kVp, "first-peak"),
-                         col::velocity_by_picker(col::kVp, "threshold"),
-                         col::velocity_by_picker(col::kVs, "first-peak"),
-                         col::velocity_by_picker(col::kVs, "threshold")});
+  grainwave::results::StageTable stages({col::kStage, col::kSigmaMean,
+                                         col::velocity_by_picker(col::kVp, "first-peak"),
+                                         col::velocity_by_picker(col::kVp, "threshold"),
+                                         col::velocity_by_picker(col::kVs, "first-peak"),
+                                         col::velocity_by_picker(col::kVs, "threshold")});
   for (int i = 0; i < 4; ++i)
     stages.add_row(
         {double(i), 5.0 + i, 2000.0 + 10 * i, 2050.0 + 10 * i, 1200.0 + 5 * i, 1250.0 + 5 * i});
@@ -90,13 +90,14 @@ TEST(ResultsReport, DrawsStrainSlicePickersAndTraces) {
          "0,P_zz,first-peak,2000,1e-5,0.99,1,ok\n"
          "0,S_zx,first-peak,8149,2e-6,0,0,above_grain_speed+pickers_disagree\n"
          "0,S_zy,first-peak,,,0,0,no_pick\n";
-  gv::StageTable slice({"x_m", "z_m", col::kEpsV, "count"});
+  grainwave::results::StageTable slice({"x_m", "z_m", col::kEpsV, "count"});
   for (int ix = 0; ix < 4; ++ix)
     for (int iz = 0; iz < 6; ++iz)
       slice.add_row({0.5e-3 * ix, 0.5e-3 * iz, 1e-3 * (ix + iz), 20.0});
   slice.write(c / "strain_slice_1_triaxial.csv");
   for (const char* stage : {"stage002", "stage004", "stage003"}) {
-    gv::StageTable trace({"time_s", "source_m_s", "receiver_m_s", "transmitter_m_s"});
+    grainwave::results::StageTable trace(
+        {"time_s", "source_m_s", "receiver_m_s", "transmitter_m_s"});
     for (int k = 0; k < 50; ++k)
       trace.add_row({1e-7 * (k + 0.5), k < 10 ? 0.01 * std::sin(0.6 * k) : 0.0,
                      k > 20 ? 1e-4 * std::sin(0.5 * (k - 20)) : 0.0,
@@ -157,8 +158,9 @@ TEST(ResultsReport, RefusesMisshapenSummaries) {
       {R"({"numerics": {"gauge_elements": "many"}})", "numerics.gauge_elements"}};
   for (const auto& [summary, key] : cases) {
     const fs::path dir = fresh("results_misshapen");
-    gv::write_checks(dir / "checks.json",
-                     {{"a.b", "tri", "q", 1.0, 1.0, gv::Check::Kind::at_most, 0.0, "a check"}});
+    grainwave::results::write_checks(
+        dir / "checks.json",
+        {{"a.b", "tri", "q", 1.0, 1.0, grainwave::results::Check::Kind::at_most, 0.0, "a check"}});
     fs::create_directories(dir / "tri");
     std::ofstream(dir / "tri" / "case.json")
         << R"({"kind": "stress-path", "seed": 1, "status": "completed", "seconds": 1.0})";
@@ -178,8 +180,8 @@ TEST(ResultsReport, RefusesMisshapenSummaries) {
 TEST(ResultsReport, MarksCasesThatDidNotComplete) {
   const fs::path dir = fresh("results_unfinished");
   std::ofstream(dir / "manifest.json") << R"({"suite": "quick", "version": "0.1.0", "threads": 2})";
-  gv::write_checks(dir / "checks.json", {});
-  gv::StageTable t({col::kStage, col::kSigmaMean});
+  grainwave::results::write_checks(dir / "checks.json", {});
+  grainwave::results::StageTable t({col::kStage, col::kSigmaMean});
   t.add_row({0.0, 1.0});
   for (const char* name : {"done", "broken", "cut"}) t.write(dir / name / "stages.csv");
   std::ofstream(dir / "done" / "case.json") << R"({"kind": "stress-path", "status": "completed"})";
@@ -204,19 +206,22 @@ TEST(ResultsReport, MarksCasesThatDidNotComplete) {
 TEST(ResultsReport, DeviationsOpenTheReportAndDiagnosticsStandApart) {
   const fs::path dir = fresh("results_deviations");
   std::ofstream(dir / "manifest.json") << R"({"suite": "paper"})";
-  gv::Check ok{"a.ok", "a", "q", 1.0, 0.5, gv::Check::Kind::at_least, 0.0, "passes"};
-  gv::Check dev{"a.dev", "a", "q", 0.2, 0.5, gv::Check::Kind::at_least, 0.0, "fails"};
+  grainwave::results::Check ok{
+      "a.ok", "a", "q", 1.0, 0.5, grainwave::results::Check::Kind::at_least, 0.0, "passes"};
+  grainwave::results::Check dev{
+      "a.dev", "a", "q", 0.2, 0.5, grainwave::results::Check::Kind::at_least, 0.0, "fails"};
   dev.category = "paper";
   dev.paragraph = "[72]";
   dev.deviation_reason = "the law has no lateral non-elastic strain";
   dev.deviation_evidence = "frozen-plasticity controls";
-  gv::Check fixed = dev;
+  grainwave::results::Check fixed = dev;
   fixed.id = "a.fixed";
   fixed.measured = 0.9;
-  gv::Check diag{"a.diag", "a", "q", 0.1, 0.5, gv::Check::Kind::at_least, 0.0, "informative"};
+  grainwave::results::Check diag{
+      "a.diag", "a", "q", 0.1, 0.5, grainwave::results::Check::Kind::at_least, 0.0, "informative"};
   diag.category = "diagnostic";
   diag.gating = false;
-  gv::write_checks(dir / "checks.json", {ok, dev, fixed, diag});
+  grainwave::results::write_checks(dir / "checks.json", {ok, dev, fixed, diag});
   const gr::ReportSummary r = gr::render_results_report(dir);
   EXPECT_EQ(r.checks, 1);
   EXPECT_EQ(r.failed_checks, 0);
@@ -240,24 +245,24 @@ TEST(ResultsReport, InterpretationsTableHasACheckPerRowAndAReadingPerColumn) {
   const fs::path dir = fresh("results_interpretations");
   std::ofstream(dir / "manifest.json") << R"({"suite": "interpretations"})";
   auto check = [](const std::string& reading, double measured) {
-    gv::Check c{"t.onset@" + reading,
-                "t." + reading,
-                "q",
-                measured,
-                1.0,
-                gv::Check::Kind::at_least,
-                0.0,
-                "d"};
+    grainwave::results::Check c{"t.onset@" + reading,
+                                "t." + reading,
+                                "q",
+                                measured,
+                                1.0,
+                                grainwave::results::Check::Kind::at_least,
+                                0.0,
+                                "d"};
     c.category = "paper";
     c.paragraph = "[74]";
     c.reading = reading;
     return c;
   };
-  gv::Check member = check("akb-30", 0.2);
+  grainwave::results::Check member = check("akb-30", 0.2);
   member.gating = false;  // an ensemble's member: the ensemble check below stands for it
-  gv::Check ensemble = check("akb-30", 1.4);
-  ensemble.ensemble = std::make_shared<const gv::Check::Ensemble>();
-  gv::write_checks(dir / "checks.json", {check("default", 0.5), member, ensemble});
+  grainwave::results::Check ensemble = check("akb-30", 1.4);
+  ensemble.ensemble = std::make_shared<const grainwave::results::Check::Ensemble>();
+  grainwave::results::write_checks(dir / "checks.json", {check("default", 0.5), member, ensemble});
   const gr::ReportSummary r = gr::render_results_report(dir);
   const std::string md = read_text(r.markdown);
   ASSERT_NE(md.find("## Interpretations"), std::string::npos) << md;
@@ -273,10 +278,13 @@ TEST(ResultsReport, OpensOnTheVerdictWithLinksAndContentsInTheSuitesOrder) {
   const fs::path dir = fresh("results_verdict");
   std::ofstream(dir / "manifest.json")
       << R"({"suite": "paper", "cases": [{"name": "zeta"}, {"name": "alpha.seed1"}]})";
-  gv::Check ok{"z.ok", "zeta", "q", 1.0, 0.5, gv::Check::Kind::at_least, 0.0, "passes"};
-  gv::Check bad{"a.bad", "alpha.seed1", "q", 0.2, 0.5, gv::Check::Kind::at_least, 0.0, "fails"};
-  gv::write_checks(dir / "checks.json", {ok, bad});
-  gv::StageTable t({col::kStage, col::kSigmaMean});
+  grainwave::results::Check ok{
+      "z.ok", "zeta", "q", 1.0, 0.5, grainwave::results::Check::Kind::at_least, 0.0, "passes"};
+  grainwave::results::Check bad{"a.bad", "alpha.seed1", "q",
+                                0.2,     0.5,           grainwave::results::Check::Kind::at_least,
+                                0.0,     "fails"};
+  grainwave::results::write_checks(dir / "checks.json", {ok, bad});
+  grainwave::results::StageTable t({col::kStage, col::kSigmaMean});
   t.add_row({0.0, 1.0});
   for (const char* name : {"alpha.seed1", "zeta"}) {
     t.write(dir / name / "stages.csv");
@@ -295,7 +303,7 @@ TEST(ResultsReport, OpensOnTheVerdictWithLinksAndContentsInTheSuitesOrder) {
       << html;
   EXPECT_NE(html.find("<a href=\"#case-alphaseed1\">a.<wbr>bad</a>"), std::string::npos) << html;
   // All passing: the verdict says so in one line, with no table.
-  gv::write_checks(dir / "checks.json", {ok});
+  grainwave::results::write_checks(dir / "checks.json", {ok});
   const std::string pass = read_text(gr::render_results_report(dir).markdown);
   EXPECT_NE(pass.find("PASS: all 1 gating checks pass."), std::string::npos) << pass;
   EXPECT_EQ(pass.find("Failed checks"), std::string::npos) << pass;
@@ -306,10 +314,12 @@ TEST(ResultsReport, OpensOnTheVerdictWithLinksAndContentsInTheSuitesOrder) {
 // with no section is listed unlinked.
 TEST(ResultsReport, EnsembleChecksLinkToTheirFirstMemberAndNoLinkPointsNowhere) {
   const fs::path dir = fresh("results_ensemble_links");
-  gv::Check ensemble{"t.low", "tri.akb-30", "q", 0.2, 0.5, gv::Check::Kind::at_least, 0.0, "x"};
-  gv::Check orphan{"o.low", "gone", "q", 0.2, 0.5, gv::Check::Kind::at_least, 0.0, "x"};
-  gv::write_checks(dir / "checks.json", {ensemble, orphan});
-  gv::StageTable t({col::kStage, col::kSigmaMean});
+  grainwave::results::Check ensemble{
+      "t.low", "tri.akb-30", "q", 0.2, 0.5, grainwave::results::Check::Kind::at_least, 0.0, "x"};
+  grainwave::results::Check orphan{
+      "o.low", "gone", "q", 0.2, 0.5, grainwave::results::Check::Kind::at_least, 0.0, "x"};
+  grainwave::results::write_checks(dir / "checks.json", {ensemble, orphan});
+  grainwave::results::StageTable t({col::kStage, col::kSigmaMean});
   t.add_row({0.0, 1.0});
   for (const char* name : {"tri.akb-30.seed1", "tri.akb-30.seed2"})
     t.write(dir / name / "stages.csv");

@@ -8,7 +8,6 @@ grainwave_test(FILE test_sphere_file.cpp LABELS unit LIBS grainwave::verificatio
 target_compile_definitions(verification_test_sphere_file PRIVATE
   GRAINWAVE_BENCH_DATA="${PROJECT_SOURCE_DIR}/bench/data")
 grainwave_test(FILE test_config.cpp LABELS unit LIBS grainwave::verification)
-grainwave_test(FILE test_results.cpp LABELS unit LIBS grainwave::verification)
 grainwave_test(FILE test_contact_law_check.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_dynamic_probe_lattice.cpp LABELS verification LIBS grainwave::verification)
 grainwave_test(FILE test_suite.cpp LABELS unit LIBS grainwave::verification)

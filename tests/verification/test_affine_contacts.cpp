@@ -17,15 +17,16 @@
 #include "analytic/contact_laws.hpp"
 #include "analytic/effective_medium.hpp"
 #include "analytic/lattice.hpp"
-#include "dem/lattice.hpp"
+#include "lab/lattice.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/affine_contacts.hpp"
 #include "verification/lattice_case_support.hpp"
 #include "verification/pack_scaling_case.hpp"
-#include "verification/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace ga = grainwave::analytic;
 namespace gd = grainwave::dem;
+namespace lab = grainwave::lab;
 namespace gv = grainwave::verification;
 
 namespace {
@@ -33,8 +34,8 @@ namespace {
 constexpr double kRadius = 0.5e-3, kDensity = 2650.0;
 
 struct LatticeFixture {
-  gd::Lattice lattice =
-      gd::make_lattice({gd::CubicLattice::face_centred_cubic, {4, 4, 4}, 2.0 * kRadius});
+  lab::Lattice lattice =
+      lab::make_lattice({lab::CubicLattice::face_centred_cubic, {4, 4, 4}, 2.0 * kRadius});
 };
 
 // The lattice compressed by ε on every axis, the engine's contact list, and the analytic pair
@@ -42,7 +43,7 @@ struct LatticeFixture {
 void expect_exact_affine(const gd::PairLaw& law, const ga::ContactResponse& exact, double strain) {
   LatticeFixture f;
   gd::Simulation sim = gv::make_lattice_simulation(f.lattice, kRadius, kDensity, law);
-  gd::AffineLatticeLoading loading(sim, f.lattice, f.lattice.interior(f.lattice.cube_edge));
+  lab::AffineLatticeLoading loading(sim, f.lattice, f.lattice.interior(f.lattice.cube_edge));
   ASSERT_GT(loading.pressure_at(strain), 0.0);
   const double d = f.lattice.geometry.neighbour_distance * (1.0 - strain);
   const auto contacts = gv::pair_contact_stiffnesses(sim);
@@ -125,7 +126,7 @@ TEST(AffineContacts, InteriorOfAnFccBlockIsTheBulk) {
   // sphere has its 12 neighbours, the porosity is FCC's 1 − π/(3√2) and the affine bulk modulus
   // is (2√2/3) k_n/d.
   LatticeFixture f;
-  f.lattice = gd::make_lattice({gd::CubicLattice::face_centred_cubic, {6, 6, 6}, 2.0 * kRadius});
+  f.lattice = lab::make_lattice({lab::CubicLattice::face_centred_cubic, {6, 6, 6}, 2.0 * kRadius});
   gd::Model m;
   m.radius.assign(f.lattice.sites.size(), kRadius);
   m.density.assign(f.lattice.sites.size(), kDensity);
@@ -138,7 +139,7 @@ TEST(AffineContacts, InteriorOfAnFccBlockIsTheBulk) {
   m.pair_law = gd::LawChoice<gd::HertzMindlinLaw>{p};
   m.skin = 0.05 * kRadius;
   gd::Simulation sim(m, f.lattice.sites);
-  gd::AffineLatticeLoading loading(sim, f.lattice, f.lattice.interior(f.lattice.cube_edge));
+  lab::AffineLatticeLoading loading(sim, f.lattice, f.lattice.interior(f.lattice.cube_edge));
   const double strain = 2e-4;
   ASSERT_GT(loading.pressure_at(strain), 0.0);
   const gv::InteriorPacking in = gv::measure_interior(sim, a);
@@ -157,14 +158,14 @@ namespace {
 
 // A stages table whose DEM columns are the EMT's own with Z(σ) = 5 + 0.6 ln(σ/1 MPa) and a
 // falling porosity: the DEM "is" the EMT with its own Z(σ).
-gv::StageTable emt_stages(const ga::EmtModel& model, const ga::GrainProperties& grain,
-                          bool with_failed_pick) {
-  namespace c = gv::columns;
+grainwave::results::StageTable emt_stages(const ga::EmtModel& model,
+                                          const ga::GrainProperties& grain, bool with_failed_pick) {
+  namespace c = grainwave::results::columns;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  gv::StageTable t({c::kSigmaMean, c::kCoordinationInterior, c::kPorosityInterior, c::kKAffine,
-                    c::kGAffine, c::kVp, c::kVs, c::kKDynamic, c::kGDynamic, c::kNuDynamic,
-                    "probe_distance_m", "probe_front_distance_m", c::kMElastic, c::kKElastic,
-                    c::kGElastic});
+  grainwave::results::StageTable t(
+      {c::kSigmaMean, c::kCoordinationInterior, c::kPorosityInterior, c::kKAffine, c::kGAffine,
+       c::kVp, c::kVs, c::kKDynamic, c::kGDynamic, c::kNuDynamic, "probe_distance_m",
+       "probe_front_distance_m", c::kMElastic, c::kKElastic, c::kGElastic});
   for (double s : {1.0, 2.0, 5.0, 10.0, 20.0, 30.0}) {
     const double z = 5.0 + 0.6 * std::log(s), phi = 0.40 - 0.002 * std::log(s);
     const ga::EffectiveModuli e =
@@ -206,7 +207,7 @@ TEST(PackScaling, EmtDataHasNoExponentErrorAndFixedZGivesTheTheory) {
   // From the transmitter's front face the path is 0.9 of the centroid one: moduli × 0.81.
   EXPECT_NEAR(m.at("k_dynamic_over_affine_front_max"), 1.2 * 0.81, 1e-12);
   EXPECT_NEAR(m.at("g_affine_over_dynamic_front_min"), 2.0 / 0.81, 1e-12);
-  const gv::StageTable out = gv::StageTable::read(csv);
+  const grainwave::results::StageTable out = grainwave::results::StageTable::read(csv);
   EXPECT_EQ(out.rows(), 6u);
   EXPECT_TRUE(out.has_column("log10_Vp_emt_m_s"));
   // The relaxed tangent's exponents are the EMT's (its stage at 40 MPa has no tangent).
@@ -230,11 +231,12 @@ TEST(PackScaling, WaveModuliAgainstTheAffineBoundAndTheRelaxedTangent) {
   // ρ = (1 − 0.4) × 2500 = 1500 kg/m³ of the interior. Stage 1: ρVp² 1.5 GPa over M_affine 2
   // and M_el 1; stage 2: 6 over 5 and 5; stage 3 (ν_dyn 0.6) is no wave; stage 4 has a P pick
   // only.
-  namespace c = gv::columns;
+  namespace c = grainwave::results::columns;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  gv::StageTable t({c::kPorosityInterior, c::kKAffine, c::kGAffine, c::kVp, c::kVs, c::kNuDynamic,
-                    c::kMElastic, c::kGElastic, "probe_f_over_fc_P", "probe_f_over_fc_S",
-                    "probe_distance_m", "probe_front_distance_m"});
+  grainwave::results::StageTable t({c::kPorosityInterior, c::kKAffine, c::kGAffine, c::kVp, c::kVs,
+                                    c::kNuDynamic, c::kMElastic, c::kGElastic, "probe_f_over_fc_P",
+                                    "probe_f_over_fc_S", "probe_distance_m",
+                                    "probe_front_distance_m"});
   t.add_row({0.4, 1.0, 0.75, 1000.0, 500.0, 0.33, 1.0, 0.25, 0.6, 0.8, 0.01, 0.009});
   t.add_row({0.4, 3.0, 1.5, 2000.0, 1000.0, 0.33, 5.0, 1.2, 0.5, 0.6, 0.01, 0.009});
   t.add_row({0.4, 1.0, 1.0, 9000.0, 8000.0, 0.6, 1.0, 1.0, 0.5, 0.5, 0.01, 0.009});
@@ -264,11 +266,11 @@ TEST(PackScaling, ShearFloorCarriesTheGuideOfTheHeldWalls) {
   EXPECT_EQ(gv::s_guide_factor(1000.0, 4e4, 0.01), 0.0);
   // ρ = 1500 kg/m³; G_el 1.5 GPa: V_el = 1000 m/s. Stage 1: guide 0.01 × 0.01 m at 100 kHz
   // (factor 0.75), ρVs² 0.375 GPa over 0.64 × 0.75 × 1.5; stage 2: below the cut-off.
-  namespace c = gv::columns;
-  gv::StageTable t({c::kPorosityInterior, c::kKAffine, c::kGAffine, c::kVp, c::kVs, c::kNuDynamic,
-                    c::kMElastic, c::kGElastic, "probe_f_over_fc_P", "probe_f_over_fc_S",
-                    "probe_distance_m", "probe_front_distance_m", "probe_frequency_S_Hz",
-                    "probe_box_x_m", "probe_box_y_m"});
+  namespace c = grainwave::results::columns;
+  grainwave::results::StageTable t(
+      {c::kPorosityInterior, c::kKAffine, c::kGAffine, c::kVp, c::kVs, c::kNuDynamic, c::kMElastic,
+       c::kGElastic, "probe_f_over_fc_P", "probe_f_over_fc_S", "probe_distance_m",
+       "probe_front_distance_m", "probe_frequency_S_Hz", "probe_box_x_m", "probe_box_y_m"});
   t.add_row(
       {0.4, 3.0, 2.0, 2000.0, 500.0, 0.33, 5.0, 1.5, 0.5, 0.6, 0.01, 0.01, 1e5, 0.012, 0.008});
   t.add_row({0.4, 3.0, 2.0, 2000.0, 100.0, 0.33, 5.0, 1.5, 0.5, 0.6, 0.01, 0.01, 4e4, 0.01, 0.01});
@@ -293,11 +295,11 @@ TEST(PackScaling, PowerTwoFixedZExponentIsOneQuarter) {
 TEST(StressPathAffineCheck, KAndGAgainstTheContactListOnAllStressStages) {
   // Cross-check 4 on a stress-path case: only stages with K_static (all-stress segments) and a
   // probe count; a stage rejected for its ν_dynamic is left out.
-  namespace c = gv::columns;
+  namespace c = grainwave::results::columns;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  gv::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic, c::kNuStatic,
-                    c::kCoordination, "cracks_total", c::kKDynamic, c::kGDynamic, c::kNuDynamic,
-                    c::kKAffine, c::kGAffine});
+  grainwave::results::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic,
+                                    c::kNuStatic, c::kCoordination, "cracks_total", c::kKDynamic,
+                                    c::kGDynamic, c::kNuDynamic, c::kKAffine, c::kGAffine});
   t.add_row({0, 1.0, 0.001, 1.0, nan, nan, 5.0, 0, 2.0, 1.0, 0.25, 2.5, 1.5});  // 0.8, 1.5
   t.add_row({0, 2.0, 0.002, 1.2, nan, nan, 5.1, 0, 3.0, 1.2, 0.25, 2.4, 1.5});  // 1.25, 1.25
   t.add_row({0, 3.0, 0.003, 1.4, nan, nan, 5.2, 0, 9.0, 9.0, 0.45, 1.0, 1.0});  // (probe ok)
@@ -311,7 +313,7 @@ TEST(StressPathAffineCheck, KAndGAgainstTheContactListOnAllStressStages) {
   const gv::Measurements m = gv::stress_path_measurements(t, summary);
   EXPECT_NEAR(m.at("k_dynamic_affine_deviation"), 8.0, 1e-12);  // stage 3: 9 / 1
   EXPECT_NEAR(m.at("g_affine_over_dynamic_min"), 1.0 / 9.0, 1e-12);
-  t = gv::StageTable(t.columns());
+  t = grainwave::results::StageTable(t.columns());
   t.add_row({0, 1.0, 0.001, 1.0, nan, nan, 5.0, 0, 2.0, 1.0, 0.25, 2.5, 1.5});
   t.add_row({0, 2.0, 0.002, 1.2, nan, nan, 5.1, 0, 3.0, 1.2, 0.25, 2.4, 1.5});
   const gv::Measurements two = gv::stress_path_measurements(t, summary);

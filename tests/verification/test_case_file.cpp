@@ -10,6 +10,7 @@
 #include "verification/config.hpp"
 
 using namespace grainwave::verification;
+using namespace grainwave::results;
 
 namespace {
 
@@ -98,7 +99,7 @@ TEST(CaseFile, ReadsHydrostaticUniaxialAndGeneralPaths) {
   h = replace(h, "  cycles:\n    - at_strain: 0.004\n      unload_by: 1 MPa\n", "");
   EXPECT_EQ(parse(h).segments.size(), 1u);
   const CaseSpec u = parse(replace(kGood, "type: triaxial", "type: uniaxial-strain"));
-  EXPECT_EQ(u.segments[1].axes[0].mode, grainwave::dem::AxisMode::strain_rate);
+  EXPECT_EQ(u.segments[1].axes[0].mode, grainwave::lab::AxisMode::strain_rate);
   EXPECT_EQ(u.segments[1].axes[0].strain_rate, 0.0);
   const std::string general = R"(specimen: {count: 100}
 path:
@@ -275,8 +276,8 @@ path:
     - {name: settle, x: hold, y: hold, z: hold, until_time: 2 ms, until_steps: 5000,
        until_quiet: {kinetic_energy_ratio: 1e-6}}
 )";
-  const grainwave::dem::Segment s = parse(hold).segments.at(0);
-  EXPECT_EQ(s.axes[0].mode, grainwave::dem::AxisMode::strain_rate);
+  const grainwave::lab::Segment s = parse(hold).segments.at(0);
+  EXPECT_EQ(s.axes[0].mode, grainwave::lab::AxisMode::strain_rate);
   EXPECT_EQ(s.axes[2].strain_rate, 0.0);
   EXPECT_DOUBLE_EQ(s.until_time, 2e-3);
   EXPECT_EQ(s.until_steps, 5000);

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/config.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace gv = grainwave::verification;
 namespace fs = std::filesystem;
@@ -111,7 +111,7 @@ void expect_same_stages(const fs::path& a, const fs::path& b) {
     for (const std::string& name : names) {
       const std::size_t qa = std::min(la.find(',', pa), la.size()),
                         qb = std::min(lb.find(',', pb), lb.size());
-      if (!gv::columns::is_wall_time(name)) {
+      if (!grainwave::results::columns::is_wall_time(name)) {
         EXPECT_EQ(la.substr(pa, qa - pa), lb.substr(pb, qb - pb)) << "row " << row << " " << name;
       }
       pa = qa + 1;
@@ -152,7 +152,8 @@ TEST(CaseResume, StoppedAndResumedRunWritesTheUninterruptedResults) {
   // Where to stop: the hydrostatic segment's last stage (the path between segments), a probed
   // stage of the loading (the engine restored from the probe's snapshot) and the unprobed one
   // after it.
-  const gv::StageTable stages = gv::StageTable::read(whole / "stages.csv");
+  const grainwave::results::StageTable stages =
+      grainwave::results::StageTable::read(whole / "stages.csv");
   const auto segment = stages.column("segment"), probe = stages.column("probe_wall_seconds");
   int segment_end = -1, probed = -1;
   for (std::size_t i = 0; i < stages.rows(); ++i) {

@@ -8,13 +8,14 @@
 #include <sstream>
 #include <string>
 
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/config.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 using namespace grainwave::verification;
+using namespace grainwave::results;
 
 namespace {
 
@@ -176,7 +177,7 @@ numerics: {scaled_timestep: 1 us, strain_measure: plates}
 }
 
 // numerics.strain_measure: interior (the default) fits the static moduli on the interior strain
-// gauge (dem/strain_gauge.hpp) and keeps the plates' strains beside it; a specimen with no
+// gauge (lab/strain_gauge.hpp) and keeps the plates' strains beside it; a specimen with no
 // interior is refused naming file, line, key and the allowed values.
 TEST(CaseRun, InteriorStrainGaugeFeedsTheModuliAndTheWallLayersShowInThePlates) {
   const auto dir = fresh_dir("grainwave-test-case-run-gauge");
@@ -235,7 +236,7 @@ numerics: {scaled_timestep: 1 us, gauge_margin_diameters: 1}
   std::filesystem::remove_all(dir);
 }
 
-// The relaxed elastic tangent (dem/elastic_stiffness.hpp) at every probed stage of a specimen with
+// The relaxed elastic tangent (lab/elastic_stiffness.hpp) at every probed stage of a specimen with
 // an interior beyond its clamped layer: the columns are there, finite and consistent with C.
 TEST(CaseRun, ProbedStagesCarryTheRelaxedElasticTangent) {
   const auto dir = fresh_dir("grainwave-test-case-run-tangent");

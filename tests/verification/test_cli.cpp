@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "results/column_dictionary.hpp"
 #include "tests/cli_support.hpp"
-#include "verification/column_dictionary.hpp"
 
 namespace {
 
@@ -107,7 +107,7 @@ TEST(Cli, ThreadCountThatIsNotOneIsRefusedInWords) {
   }
 }
 
-// Idle OpenMP threads spin briefly, then sleep, by default (dem/thread_waiting.hpp: long
+// Idle OpenMP threads spin briefly, then sleep, by default (dem/engine/thread_waiting.hpp: long
 // spinning falls off a cliff on a busy machine); a user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT
 // wins, and the rest of the environment reaches the program unchanged.
 TEST(Cli, ThreadsSpinBrieflyUnlessTheUserSaysOtherwise) {
@@ -169,7 +169,7 @@ TEST(Cli, ParamsHasATableForEveryLaw) {
 
 // `grainwave columns` prints the stages.csv column dictionary, and --out writes the same text.
 TEST(Cli, ColumnsPrintsTheDictionaryOrWritesItToAFile) {
-  const std::string md = grainwave::verification::stage_columns_markdown();
+  const std::string md = grainwave::results::stage_columns_markdown();
   const Result r = grainwave::testing::run_grainwave("columns", false);  // stdout only
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.output, md);

@@ -1,4 +1,4 @@
-// The stages.csv column dictionary (verification/column_dictionary.hpp, docs/stages-columns.md):
+// The stages.csv column dictionary (results/column_dictionary.hpp, docs/stages-columns.md):
 // the committed document is the generated one, patterns resolve, labels are short, every unit is
 // the one its name carries, and a real probed case writes no column the dictionary does not
 // describe and every column it should.
@@ -10,14 +10,17 @@
 #include <string>
 #include <utility>
 
+#include "results/column_dictionary.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
+#include "signal/travel_times.hpp"
 #include "tests/file_support.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
-#include "verification/column_dictionary.hpp"
 #include "verification/config.hpp"
-#include "verification/results.hpp"
 
 using namespace grainwave::verification;
+using namespace grainwave::results;
 namespace fs = std::filesystem;
 
 namespace {
@@ -36,6 +39,16 @@ std::string unit_of_name(std::string name) {
 }
 
 }  // namespace
+
+// The schema spells the pickers as the signal module names them (the schema cannot ask it: it is
+// below that layer), in the same order.
+TEST(ColumnDictionary, PickerNamesAreTheSignalModulesMethods) {
+  namespace gs = grainwave::signal;
+  const auto& names = grainwave::results::columns::kPickerNames;
+  ASSERT_EQ(std::size(names), std::size(gs::kAllMethods));
+  for (std::size_t i = 0; i < std::size(names); ++i)
+    EXPECT_EQ(names[i], gs::method_name(gs::kAllMethods[i])) << i;
+}
 
 TEST(ColumnDictionary, TheCommittedDocumentIsTheGeneratedOne) {
   const std::string committed =

@@ -14,14 +14,14 @@
 
 #include "analytic/fjaer_model.hpp"
 #include "common/nan.hpp"
+#include "results/stage_columns.hpp"
 #include "tests/verification/suite_test_support.hpp"
 #include "verification/cross_case_checks.hpp"
-#include "verification/stage_columns.hpp"
 #include "verification/suite.hpp"
 
 namespace gv = grainwave::verification;
 namespace ga = grainwave::analytic;
-namespace c = grainwave::verification::columns;
+namespace c = grainwave::results::columns;
 namespace fs = std::filesystem;
 
 namespace {
@@ -73,9 +73,9 @@ struct Row {
 gv::StressPathResult triaxial(double confining, const std::vector<Row>& rows, double peak,
                               double e50, double nu50, double peak_strain, double origin_z = 0.002,
                               double origin_h = 0.002) {
-  gv::StageTable t({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean, c::kEpsX,
-                    c::kEpsY, c::kEpsZ, c::kKStatic, c::kEStatic, c::kNuStatic, c::kCoordination,
-                    "cracks_total", c::kVs});
+  grainwave::results::StageTable t({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean,
+                                    c::kEpsX, c::kEpsY, c::kEpsZ, c::kKStatic, c::kEStatic,
+                                    c::kNuStatic, c::kCoordination, "cracks_total", c::kVs});
   t.add_row({0, confining, confining, confining, confining, origin_h, origin_h, origin_z, 1.0, kNaN,
              kNaN, 5.0, 0, kNaN});
   for (const Row& r : rows)
@@ -119,7 +119,7 @@ TEST(CrossCaseChecks, ParsedWithTheSuite) {
   EXPECT_EQ(s.measure, "ratio");
   EXPECT_EQ(s.quantity, "crack_onset_axial_strain");
   EXPECT_EQ(s.cases, (std::vector<std::string>{"t2", "t15"}));
-  EXPECT_EQ(s.kind, gv::Check::Kind::at_least);
+  EXPECT_EQ(s.kind, grainwave::results::Check::Kind::at_least);
   EXPECT_EQ(s.expected, 1.0);
   // Every embedded suite still parses (the paper suite has comparisons).
   EXPECT_FALSE(gv::load_embedded_suite("paper").comparisons.empty());
@@ -232,9 +232,10 @@ TEST(CrossCaseChecks, FjaerCalibratedOnItsOwnOutputPredictsItsOwnThirdTest) {
   const ga::DynamicModuli dynamic = ga::DynamicModuli::power_law(3e9, 2.2e9, 1e6, 0.5, 0.18);
   const ga::FjaerModel model(truth, dynamic);
 
-  gv::StageTable h({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean, c::kEpsX,
-                    c::kEpsY, c::kEpsZ, c::kKStatic, c::kEStatic, c::kNuStatic, c::kCoordination,
-                    "cracks_total", c::kEDynamic, c::kNuDynamic});
+  grainwave::results::StageTable h({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean,
+                                    c::kEpsX, c::kEpsY, c::kEpsZ, c::kKStatic, c::kEStatic,
+                                    c::kNuStatic, c::kCoordination, "cracks_total", c::kEDynamic,
+                                    c::kNuDynamic});
   const ga::ElasticPair d0 = dynamic(1e6, 1e6);
   h.add_row(
       {0, 1, 1, 1, 1, 0, 0, 0, kNaN, kNaN, kNaN, 5, 0, d0.youngs_modulus / 1e9, d0.poisson_ratio});
@@ -302,8 +303,9 @@ TEST(CrossCaseChecks, FjaerFittedOnAnAnisotropicHydrostaticTestRecoversItsParame
   truth.p1 = 2600.0;
   const ga::DynamicModuli dynamic = ga::DynamicModuli::power_law(3e9, 2.2e9, 1e6, 0.5, 0.18);
   const ga::FjaerModel model(truth, dynamic);
-  gv::StageTable h({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean, c::kEpsX,
-                    c::kEpsY, c::kEpsZ, c::kKStatic, c::kEDynamic, c::kNuDynamic});
+  grainwave::results::StageTable h({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean,
+                                    c::kEpsX, c::kEpsY, c::kEpsZ, c::kKStatic, c::kEDynamic,
+                                    c::kNuDynamic});
   const ga::ElasticPair d0 = dynamic(1e6, 1e6);
   h.add_row({0, 1, 1, 1, 1, 0, 0, 0, kNaN, d0.youngs_modulus / 1e9, d0.poisson_ratio});
   for (const ga::FjaerSample& s : model.run(ga::FjaerPath::hydrostatic(1e6, {15e6}, 14)).samples) {

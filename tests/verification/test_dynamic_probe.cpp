@@ -4,6 +4,7 @@
 // (Amplitude independence is checked on a genesis specimen: test_probe_amplitude.cpp.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,12 +12,12 @@
 #include <map>
 #include <string>
 
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "signal/trace_csv.hpp"
-#include "tests/dem/test_probe_specimen.hpp"
+#include "tests/lab/test_probe_specimen.hpp"
 #include "verification/dynamic_probe.hpp"
 #include "verification/moduli.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace {
 
@@ -63,7 +64,7 @@ TEST(DynamicProbe, StageValuesAreTheModuliOfThePickedVelocities) {
   std::map<std::string, double> v(values.begin(), values.end());
   const gv::AxisModuli* a = m.find(2, gs::Method::first_peak);
   ASSERT_NE(a, nullptr);
-  namespace c = gv::columns;
+  namespace c = grainwave::results::columns;
   const double rho = m.density;
   // Equal, or both NaN (no admissible pick).
   auto same = [](double x, double y) {
@@ -150,6 +151,23 @@ TEST(DynamicProbe, TraceHeaderReproducesTheStageVerdicts) {
       EXPECT_EQ(got.reasons, want.reasons) << what << ": " << gs::reason_text(got.reasons) << " vs "
                                            << gs::reason_text(want.reasons);
     }
+    // The header's arrivals (what the report marks) are the picks on the file's own time axis.
+    const std::vector<grainwave::results::TracePick> marks =
+        grainwave::results::trace_picks(files[i]);
+    std::size_t arrivals = 0;
+    for (const gs::TravelTime& pick : j.picks) {
+      if (!std::isfinite(pick.receiver_time)) continue;
+      const std::string name(gs::method_name(pick.method));
+      ASSERT_LT(arrivals, marks.size()) << name;
+      EXPECT_EQ(marks[arrivals].picker, name);
+      EXPECT_NEAR(marks[arrivals].arrival_s, axis.start + pick.receiver_time, 1e-12 * axis.dt)
+          << name;
+      const auto v = std::find_if(j.verdicts.begin(), j.verdicts.end(),
+                                  [&](const gs::Verdict& d) { return d.method == pick.method; });
+      EXPECT_EQ(marks[arrivals].admissible, v->admissible()) << name;
+      ++arrivals;
+    }
+    EXPECT_EQ(arrivals, marks.size());
   }
   // A bad header value names its line.
   {
@@ -177,7 +195,7 @@ TEST(DynamicProbe, TracesAreWrittenPerPulse) {
   EXPECT_EQ(files[0].filename(), "stage003_P_zz.csv");
   EXPECT_EQ(files[1].filename(), "stage003_S_zx.csv");
   EXPECT_EQ(files[2].filename(), "stage003_S_zy.csv");
-  const gv::StageTable t = gv::StageTable::read(files[0]);
+  const grainwave::results::StageTable t = grainwave::results::StageTable::read(files[0]);
   EXPECT_EQ(t.rows(), m.probe.traces[0].receiver.size());
   const auto receiver = t.column("receiver_m_s");
   EXPECT_EQ(receiver[10], m.probe.traces[0].receiver[10]);
@@ -189,7 +207,7 @@ TEST(DynamicProbe, TracesAreWrittenPerPulse) {
 // its free motion once released (not zero: its neighbours keep moving).
 TEST(DynamicProbe, TransmitterTraceIsThePulseThenTheFreeMotion) {
   const gv::DynamicMeasurement& m = reference();
-  for (const grainwave::dem::ProbeTrace& tr : m.probe.traces) {
+  for (const grainwave::lab::ProbeTrace& tr : m.probe.traces) {
     ASSERT_EQ(tr.transmitter.size(), tr.source.size());
     const double period = 1.0 / tr.frequency;
     double after = 0.0;

@@ -15,8 +15,8 @@
 
 #include "analytic/lattice.hpp"
 #include "common/nan.hpp"
-#include "dem/lattice.hpp"
-#include "dem/probe.hpp"
+#include "lab/lattice.hpp"
+#include "lab/probe.hpp"
 #include "signal/fft.hpp"
 #include "signal/pickers.hpp"
 #include "verification/dynamic_probe.hpp"
@@ -33,7 +33,7 @@ using grainwave::kNaN;
 
 // The example lattice of docs/theory.md §7.4 (f): k_n = 1e7 N/m, k_t = 3e6 N/m, R = 0.5 mm,
 // ρ_s = 3310 kg/m³, pre-compressed by an overlap of 1e-4 of the diameter and held by six
-// frictionless linear walls (dem/lattice.hpp); exact speeds from analytic/lattice.hpp.
+// frictionless linear walls (lab/lattice.hpp); exact speeds from analytic/lattice.hpp.
 struct FccLattice {
   double radius = 0.5e-3;
   double density = 3310.0;
@@ -55,9 +55,9 @@ struct FccLattice {
   // nx × ny × nz cubes; lateral surfaces marked in `corrected` get the plane-wave density
   // correction for waves along x polarized along `polarization`.
   Simulation build(int nx, int ny, int nz, int polarization, std::array<bool, 3> corrected) const {
-    const grainwave::dem::Lattice lattice = grainwave::dem::make_lattice(
-        {grainwave::dem::CubicLattice::face_centred_cubic, {nx, ny, nz}, neighbour_distance()});
-    grainwave::dem::LinearLatticeBlock block;
+    const grainwave::lab::Lattice lattice = grainwave::lab::make_lattice(
+        {grainwave::lab::CubicLattice::face_centred_cubic, {nx, ny, nz}, neighbour_distance()});
+    grainwave::lab::LinearLatticeBlock block;
     block.radius = radius;
     block.density = density;
     block.normal_stiffness = kn;
@@ -66,7 +66,7 @@ struct FccLattice {
     block.propagation_axis = 0;
     block.polarization = polarization;
     block.plane_wave_faces = corrected;
-    return grainwave::dem::make_linear_lattice_block(lattice, block);
+    return grainwave::lab::make_linear_lattice_block(lattice, block);
   }
 };
 

@@ -7,22 +7,22 @@
 #include <variant>
 
 #include "common/nan.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/config.hpp"
 #include "verification/elastic_control.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace gv = grainwave::verification;
-namespace col = grainwave::verification::columns;
+namespace col = grainwave::results::columns;
 
 namespace {
 
 using grainwave::kNaN;
 
 // Stages with K (all-stress) rows in segment 0 and E, ν rows in segment 1.
-gv::StageTable stages(double k_static, double e_static, double nu_static) {
-  gv::StageTable t({col::kStage, "segment", col::kSigmaMean, col::kEpsZ, col::kKStatic,
-                    col::kKDynamic, col::kEStatic, col::kEDynamic, col::kNuStatic,
-                    col::kNuDynamic});
+grainwave::results::StageTable stages(double k_static, double e_static, double nu_static) {
+  grainwave::results::StageTable t({col::kStage, "segment", col::kSigmaMean, col::kEpsZ,
+                                    col::kKStatic, col::kKDynamic, col::kEStatic, col::kEDynamic,
+                                    col::kNuStatic, col::kNuDynamic});
   t.add_row({0, 0, 1.0, 0.001, k_static, 4.0, kNaN, kNaN, kNaN, kNaN});
   t.add_row({1, 0, 2.0, 0.002, 2.0 * k_static, 8.0, kNaN, kNaN, kNaN, kNaN});
   t.add_row({2, 1, 3.0, 0.003, kNaN, kNaN, e_static, 10.0, nu_static, 0.25});
@@ -68,14 +68,14 @@ TEST(ElasticControl, ALawWithoutPlasticityIsRefusedAtItsKey) {
 TEST(ElasticControl, RatiosAreMatchedByStageAndNormalised) {
   // Case: K_s 2 (of K_d 4, 8), E_s 5 and 2.5 (of 10), ν_s 0.2, 0.4 (of 0.25).
   // Control: K_s 3, E_s 8 and 4, ν_s 0.2 and 0.4 — and it lacks stage 3.
-  gv::StageTable control = stages(3.0, 8.0, 0.2);
-  gv::StageTable control_short(control.columns());
+  grainwave::results::StageTable control = stages(3.0, 8.0, 0.2);
+  grainwave::results::StageTable control_short(control.columns());
   for (int i = 0; i < 3; ++i) {
     std::vector<double> row;
     for (const auto& c : control.columns()) row.push_back(control.column(c)[i]);
     control_short.add_row(row);
   }
-  const gv::StageTable r = gv::control_ratios(stages(2.0, 5.0, 0.2), control_short);
+  const grainwave::results::StageTable r = gv::control_ratios(stages(2.0, 5.0, 0.2), control_short);
   ASSERT_EQ(r.rows(), 4u);
   EXPECT_DOUBLE_EQ(r.column("k_ratio")[0], 0.5);
   EXPECT_DOUBLE_EQ(r.column("k_ratio_control")[0], 0.75);

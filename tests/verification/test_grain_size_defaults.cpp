@@ -8,11 +8,14 @@
 #include <tuple>
 #include <vector>
 
-#include "dem/genesis.hpp"
+#include "lab/genesis.hpp"
 #include "verification/case_file.hpp"
 #include "verification/config.hpp"
 
+namespace lab = grainwave::lab;
+
 using namespace grainwave::verification;
+using namespace grainwave::results;
 namespace dem = grainwave::dem;
 
 namespace {
@@ -39,7 +42,7 @@ TEST(GrainSizeDefaults, DefaultGrainsKeepTheirValuesExactly) {
   for (const std::string& radii : {std::string(), std::string(", radius_min: 0.40 mm, "
                                                               "radius_max: 0.60 mm")}) {
     const CaseSpec c = parse(radii);
-    EXPECT_EQ(c.genesis.normal_stiffness, dem::GenesisParams{}.normal_stiffness) << radii;
+    EXPECT_EQ(c.genesis.normal_stiffness, lab::GenesisParams{}.normal_stiffness) << radii;
     EXPECT_EQ(platen_stiffness(c), kStiffPlatenStiffness) << radii;
     EXPECT_EQ(c.scaled_timestep, 1e-6) << radii;
   }
@@ -49,7 +52,7 @@ TEST(GrainSizeDefaults, StiffnessesAndTimeStepGoAsTheGrainSize) {
   const CaseSpec c = parse(", radius_min: 2 um, radius_max: 3 um");
   const double ratio = 2.5e-6 / 0.5e-3;
   EXPECT_DOUBLE_EQ(grain_size_ratio(c.genesis), ratio);
-  EXPECT_DOUBLE_EQ(c.genesis.normal_stiffness, ratio * dem::GenesisParams{}.normal_stiffness);
+  EXPECT_DOUBLE_EQ(c.genesis.normal_stiffness, ratio * lab::GenesisParams{}.normal_stiffness);
   EXPECT_DOUBLE_EQ(platen_stiffness(c), ratio * kStiffPlatenStiffness);
   EXPECT_DOUBLE_EQ(c.scaled_timestep, ratio * 1e-6);
 }
@@ -81,7 +84,7 @@ TEST(GrainSizeDefaults, AMicronSpecimenPacksLikeTheDefaultOne) {
       CaseSpec c = parse(radii);
       c.genesis.seed = seed;
       c.genesis.threads = 1;
-      const dem::Specimen s = dem::generate_specimen(c.genesis);
+      const lab::Specimen s = lab::generate_specimen(c.genesis);
       sample->porosity.push_back(s.stats.porosity);
       sample->coordination.push_back(s.stats.coordination);
     }

@@ -8,14 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "results/results_folder.hpp"
 #include "tests/file_support.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/config.hpp"
-#include "verification/results.hpp"
 #include "verification/sphere_file.hpp"
 
 using namespace grainwave::verification;
+using namespace grainwave::results;
 
 namespace {
 
@@ -73,7 +74,7 @@ TEST(ImportState, DefaultsAreUnbondedOnTheBoxWithAStartStage) {
   const CaseSpec spec = import_case(
       "path: {type: general, segments: [{x: hold, y: hold, z: hold, until_steps: 1000}]}\n");
   EXPECT_FALSE(spec.bond_pairs);
-  EXPECT_EQ(spec.platens, grainwave::dem::PlatenPlacement::box);
+  EXPECT_EQ(spec.platens, grainwave::lab::PlatenPlacement::box);
   EXPECT_TRUE(spec.stages.at_start);
   EXPECT_EQ(spec.segments[0].until_steps, 1000);
 }

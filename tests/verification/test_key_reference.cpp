@@ -15,6 +15,7 @@
 #include "verification/suite.hpp"
 
 using namespace grainwave::verification;
+using namespace grainwave::results;
 namespace fs = std::filesystem;
 
 namespace {

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "verification/results.hpp"
+#include "results/results_folder.hpp"
 #include "verification/suite.hpp"
 
 namespace gv = grainwave::verification;
@@ -120,10 +120,10 @@ TEST(LatticeCases, HydrostaticLiFjaerAndHertzMatchTheExactModuli) {
   expect_all_pass(r);
   // Bonded, eq (7): K_static / K_dynamic = 1 − p_b = 0.7 (docs/theory.md §7.4 (g)).
   const fs::path out = fs::path(::testing::TempDir()) / "lattice_hydrostatic";
-  const auto bonded = gv::StageTable::read(out / "bonded" / "moduli.csv");
+  const auto bonded = grainwave::results::StageTable::read(out / "bonded" / "moduli.csv");
   EXPECT_NEAR(bonded.column("K_static_GPa")[0] / bonded.column("K_dynamic_GPa")[0], 0.7, 1e-3);
   EXPECT_GE(bonded.column("sigma_m_MPa")[0], 15.0);
-  const auto hertz = gv::StageTable::read(out / "hertz" / "moduli.csv");
+  const auto hertz = grainwave::results::StageTable::read(out / "hertz" / "moduli.csv");
   EXPECT_NEAR(hertz.column("K_static_GPa")[0] / hertz.column("K_dynamic_GPa")[0], 1.0, 1e-3);
   EXPECT_TRUE(fs::exists(out / "unbonded" / "loading.csv"));
 }
@@ -135,7 +135,7 @@ TEST(LatticeCases, ScalingExponentsAreOneSixthAndOneQuarter) {
   const fs::path out = fs::path(::testing::TempDir()) / "lattice_scaling";
   for (const auto& [name, exponent] :
        {std::pair<std::string, double>{"hertz", 1.0 / 6.0}, {"power-2", 0.25}}) {
-    const auto t = gv::StageTable::read(out / name / "scaling.csv");
+    const auto t = grainwave::results::StageTable::read(out / name / "scaling.csv");
     const auto sigma = t.column("sigma_m_MPa");
     ASSERT_EQ(sigma.size(), 4u);
     EXPECT_NEAR(sigma.front(), 1.0, 1e-6);  // the stresses asked for

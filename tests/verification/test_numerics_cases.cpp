@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include "results/results_folder.hpp"
 #include "suite_test_support.hpp"
-#include "verification/results.hpp"
 #include "verification/suite.hpp"
 
 namespace gv = grainwave::verification;
@@ -37,7 +37,8 @@ gv::CaseResult run_one(const std::string& text) {
   const gv::Suite suite = gv::parse_suite(gv::ConfigSection::load_string(text, "s.yaml"));
   gv::SuiteResult r = gv::run_suite(suite, gv::SuiteOptions{suite_folder(), 1, false, false});
   EXPECT_EQ(r.cases.size(), 1u);
-  for (const gv::Check& c : r.checks) EXPECT_TRUE(c.pass()) << c.id << ": " << c.measured;
+  for (const grainwave::results::Check& c : r.checks)
+    EXPECT_TRUE(c.pass()) << c.id << ": " << c.measured;
   return r.cases.at(0);
 }
 

@@ -9,14 +9,14 @@
 #include <limits>
 
 #include "common/nan.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/cross_case_checks.hpp"
 #include "verification/elastic_control.hpp"
 #include "verification/observations.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 
 namespace gv = grainwave::verification;
-namespace c = grainwave::verification::columns;
+namespace c = grainwave::results::columns;
 namespace fs = std::filesystem;
 
 namespace {
@@ -33,8 +33,8 @@ struct Row {
   double segment, sx, sz, ez, ks, kd, es, ed, nus, nud, nuu, z, cracks, pz, vp, vpx;
 };
 
-gv::StageTable table(const std::vector<Row>& rows) {
-  gv::StageTable t(kColumns);
+grainwave::results::StageTable table(const std::vector<Row>& rows) {
+  grainwave::results::StageTable t(kColumns);
   for (const Row& r : rows)
     t.add_row({r.segment, r.sx, r.sx, r.sz, r.ez, r.ks, r.kd, r.es, r.ed, r.nus, r.nud, r.nuu, r.z,
                r.cracks, r.pz, r.vp, r.vpx, r.vpx});
@@ -49,7 +49,7 @@ nlohmann::json summary(int segments, double origin, double peak) {
 }
 
 // A hydrostatic loading: K_s/K_d 0.5 → 0.4 while K_d − K_s grows 1 → 3; ε_c,pz 1e-5 → 2e-4.
-gv::StageTable hydrostatic() {
+grainwave::results::StageTable hydrostatic() {
   std::vector<Row> rows;
   const double ks[3] = {1.0, 1.5, 2.0}, kd[3] = {2.0, 3.5, 5.0}, pz[3] = {1e-5, 1e-4, 2e-4};
   for (int i = 0; i < 3; ++i)
@@ -60,7 +60,7 @@ gv::StageTable hydrostatic() {
 
 // A triaxial test: approach to ε_z = 0.001 (segment 0), then the deviatoric loading with the
 // peak 0.004 into it (ε_z = 0.005). Bonds 1000: the onset (10 broken in the segment) at ε_z 0.004.
-gv::StageTable triaxial() {
+grainwave::results::StageTable triaxial() {
   struct T {
     double ez, sz, es, ed, nus, nud, z, cracks, pz, vp, vpx;
   };
@@ -136,9 +136,9 @@ TEST(Observations, ReloadingBelowTheEarlierMaximum) {
 
 TEST(Observations, UnloadingClosesTheGapToTheElasticControl) {
   // Case: virgin ratio 0.6, unloading 0.8 and 0.9; the control (elastic) 0.9 throughout.
-  gv::StageTable case_stages(
+  grainwave::results::StageTable case_stages(
       {c::kStage, "segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kKDynamic});
-  gv::StageTable control(
+  grainwave::results::StageTable control(
       {c::kStage, "segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kKDynamic});
   const double ez[4] = {0.001, 0.002, 0.0018, 0.0016}, ks[4] = {0.7, 0.6, 0.8, 0.9};
   for (int i = 0; i < 4; ++i) {
@@ -149,7 +149,7 @@ TEST(Observations, UnloadingClosesTheGapToTheElasticControl) {
   EXPECT_NEAR(gv::unloading_gap_closed(case_stages, control), 5.0 / 6.0, 1e-12);
   // The control unloads at other stage numbers (a cycle at a strain, stages at stresses): its own
   // unloading stages count, wherever they are.
-  gv::StageTable shifted(
+  grainwave::results::StageTable shifted(
       {c::kStage, "segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kKDynamic});
   const double ez_control[5] = {0.001, 0.0015, 0.002, 0.0019, 0.0017};
   for (int i = 0; i < 5; ++i)
@@ -180,7 +180,7 @@ TEST(Observations, StrainLocalisationInTheSlices) {
 // ¶78 as one number: how much more the higher initial stress raises Vs than Vp at equal σ_z.
 TEST(Observations, VpAgainstVsSensitivityToTheInitialStress) {
   auto result = [](double vp_factor, double vs_factor) {
-    gv::StageTable t({"segment", c::kSigmaZ, c::kVp, c::kVs, c::kNuDynamic});
+    grainwave::results::StageTable t({"segment", c::kSigmaZ, c::kVp, c::kVs, c::kNuDynamic});
     for (double s : {10.0, 20.0, 30.0, 40.0})
       t.add_row({1, s, vp_factor * (1000 + 10 * s), vs_factor * (500 + 5 * s), 0.2});
     return gv::StressPathResult{t, summary(2, 0.001, kNaN)};

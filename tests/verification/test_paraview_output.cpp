@@ -14,12 +14,12 @@
 #include <set>
 #include <string>
 
+#include "results/results_folder.hpp"
 #include "tests/cli_support.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_runner.hpp"
 #include "verification/config.hpp"
 #include "verification/paraview_output.hpp"
-#include "verification/results.hpp"
 
 namespace gv = grainwave::verification;
 namespace fs = std::filesystem;
@@ -96,7 +96,7 @@ std::set<std::string> paraview_files(const fs::path& out) {
 TEST(ParaviewOutput, EveryStageOpensThroughThePvdAndMeshioReadsEveryVtu) {
   const gv::RunOptions o = options("run");
   const nlohmann::json summary = gv::run_case(spec_with(), o);
-  const std::size_t stages = gv::StageTable::read(o.out / "stages.csv").rows();
+  const std::size_t stages = grainwave::results::StageTable::read(o.out / "stages.csv").rows();
   ASSERT_GE(stages, 8u);
   EXPECT_EQ(summary["paraview"]["every_stages"].get<int>(), 1);
   EXPECT_EQ(summary["paraview"]["stages"].get<std::size_t>(), stages);
@@ -133,7 +133,7 @@ TEST(ParaviewOutput, ResumedRunWritesTheSameFilesAndListsEveryStageOnce) {
   EXPECT_EQ(paraview_files(parts.out), files);
   for (const std::string& name : files)
     EXPECT_EQ(file_text(parts.out / name), file_text(whole.out / name)) << name;
-  const std::size_t stages = gv::StageTable::read(parts.out / "stages.csv").rows();
+  const std::size_t stages = grainwave::results::StageTable::read(parts.out / "stages.csv").rows();
   EXPECT_EQ(occurrences(file_text(parts.out / gv::kContactsPvd), "<DataSet "), stages);
   EXPECT_EQ(files.size(), 2 + 2 * stages);
 }
@@ -141,7 +141,7 @@ TEST(ParaviewOutput, ResumedRunWritesTheSameFilesAndListsEveryStageOnce) {
 TEST(ParaviewOutput, EveryThirdStageAndSegmentEndsOrNone) {
   const gv::RunOptions third = options("third");
   const nlohmann::json summary = gv::run_case(spec_with("paraview: {every_stages: 3}\n"), third);
-  const std::size_t stages = gv::StageTable::read(third.out / "stages.csv").rows();
+  const std::size_t stages = grainwave::results::StageTable::read(third.out / "stages.csv").rows();
   // Stages 0, 3, 6, … and the last (the segment's end).
   const std::size_t expected = (stages - 1) / 3 + 1 + ((stages - 1) % 3 == 0 ? 0 : 1);
   EXPECT_EQ(summary["paraview"]["stages"].get<std::size_t>(), expected);

@@ -11,8 +11,8 @@
 #include <limits>
 #include <string>
 
-#include "dem/genesis.hpp"
-#include "dem/stress_path.hpp"
+#include "lab/genesis.hpp"
+#include "lab/stress_path.hpp"
 #include "verification/dynamic_probe.hpp"
 #include "verification/sphere_file.hpp"
 
@@ -21,6 +21,7 @@ namespace {
 namespace gv = grainwave::verification;
 namespace gs = grainwave::signal;
 namespace dem = grainwave::dem;
+namespace lab = grainwave::lab;
 
 // The specimen bonded at zero force and taken to 5 MPa the way `grainwave run` does (α = 0.7,
 // density scaling to a 1 µs step, HM walls).
@@ -28,7 +29,7 @@ dem::Simulation& loaded_specimen() {
   static dem::Simulation sim = [] {
     const gv::SphereSet spheres =
         gv::read_sphere_file(std::string(GRAINWAVE_TEST_DATA_DIR) + "/genesis-1000-seed7.txt");
-    dem::Specimen specimen;
+    lab::Specimen specimen;
     specimen.radius = spheres.r;
     for (std::size_t i = 0; i < spheres.r.size(); ++i)
       specimen.position.emplace_back(spheres.x[i], spheres.y[i], spheres.z[i]);
@@ -36,7 +37,7 @@ dem::Simulation& loaded_specimen() {
     const double r_min = *std::min_element(spheres.r.begin(), spheres.r.end());
     int bonds = 0;
     dem::Simulation s =
-        dem::make_bonded_simulation(specimen, dem::LawChoice<dem::LiFjaerLaw>{},
+        lab::make_bonded_simulation(specimen, dem::LawChoice<dem::LiFjaerLaw>{},
                                     dem::LawChoice<dem::HertzMindlinLaw>{}, 1e-6 * r_min, &bonds);
     EXPECT_GT(bonds, 2000);
     s.set_threads(2);
@@ -44,10 +45,10 @@ dem::Simulation& loaded_specimen() {
     s.controls().track_energy = false;
     s.controls().density_scaling = true;
     s.controls().scaled_timestep = 1e-6;
-    dem::StageRule stages;
-    stages.measure = dem::StageRule::Measure::stress;
+    lab::StageRule stages;
+    stages.measure = lab::StageRule::Measure::stress;
     stages.every = 5e6;
-    dem::StressPath path({dem::hydrostatic_segment(5e6, 1e9)}, stages);
+    lab::StressPath path({lab::hydrostatic_segment(5e6, 1e9)}, stages);
     path.run(s);
     return s;
   }();

@@ -153,14 +153,14 @@ TEST(Readings, BadReadingsAreRefusedBeforeAnythingRuns) {
 
 TEST(Readings, TheTableHasOneRowPerCheckAndAColumnPerReading) {
   const gv::Suite s = parse(kTwoReadings);
-  std::vector<gv::Check> checks;
+  std::vector<grainwave::results::Check> checks;
   for (const char* r : {"default", "akb-30"}) {
-    gv::Check c;
+    grainwave::results::Check c;
     c.id = std::string("pack.bonds@") + r;
     c.reading = r;
     c.category = "paper";
     c.paragraph = "[74]";
-    c.kind = gv::Check::Kind::at_least;
+    c.kind = grainwave::results::Check::Kind::at_least;
     c.expected = 1.0;
     c.measured = std::string(r) == "default" ? 2.0 : 0.5;
     checks.push_back(c);

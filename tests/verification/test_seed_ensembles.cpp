@@ -46,14 +46,14 @@ gv::Suite tiny() {
   return gv::parse_suite(gv::ConfigSection::load_string(kSuite, "seeded.yaml"));
 }
 
-gv::Check member(const std::string& id, const std::string& name, double measured) {
-  gv::Check c;
+grainwave::results::Check member(const std::string& id, const std::string& name, double measured) {
+  grainwave::results::Check c;
   c.id = id;
   c.case_name = name;
   c.quantity = "q";
   c.measured = measured;
   c.expected = 1.05;
-  c.kind = gv::Check::Kind::at_least;
+  c.kind = grainwave::results::Check::Kind::at_least;
   c.detail = "d";
   return c;
 }
@@ -79,12 +79,12 @@ TEST(SeedEnsembles, SpecimenCasesBecomeMembersWithConsecutiveSeeds) {
 // mean, 1.1 ± t(0.975, 2) 0.1/sqrt(3) = [0.852, 1.348], does not lie above 1.05.
 TEST(SeedEnsembles, TheEnsembleDecidesAndTheMembersAreListed) {
   gv::Suite s = gv::expand_seed_ensembles(tiny(), 3);
-  const std::vector<gv::Check> rows{
+  const std::vector<grainwave::results::Check> rows{
       member("pack.bonds", "pack.seed7", 1.0), member("pack.bonds", "pack.seed8", 1.2),
       member("pack.bonds", "pack.seed9", 1.1), member("loops.normal", "loops", 0.01)};
-  std::vector<gv::Check> out = gv::decide_on_ensembles(rows, s);
+  std::vector<grainwave::results::Check> out = gv::decide_on_ensembles(rows, s);
   ASSERT_EQ(out.size(), 5u);
-  const gv::Check& e = out[0];
+  const grainwave::results::Check& e = out[0];
   ASSERT_TRUE(e.ensemble);
   EXPECT_EQ(e.case_name, "pack");
   EXPECT_TRUE(e.gating);
@@ -98,26 +98,27 @@ TEST(SeedEnsembles, TheEnsembleDecidesAndTheMembersAreListed) {
   EXPECT_FALSE(out[4].ensemble);
 
   for (int k = 0; k < 3; ++k)
-    s.cases[k].checks[0].ensemble_rule = gv::Check::Ensemble::Rule::interval;
+    s.cases[k].checks[0].ensemble_rule = grainwave::results::Check::Ensemble::Rule::interval;
   out = gv::decide_on_ensembles(rows, s);
   EXPECT_FALSE(out[0].pass());
 
   // A member that measured nothing fails the ensemble.
-  std::vector<gv::Check> with_nan = rows;
+  std::vector<grainwave::results::Check> with_nan = rows;
   with_nan[1].measured = std::numeric_limits<double>::quiet_NaN();
-  for (int k = 0; k < 3; ++k) s.cases[k].checks[0].ensemble_rule = gv::Check::Ensemble::Rule::mean;
+  for (int k = 0; k < 3; ++k)
+    s.cases[k].checks[0].ensemble_rule = grainwave::results::Check::Ensemble::Rule::mean;
   EXPECT_FALSE(gv::decide_on_ensembles(with_nan, s)[0].pass());
 }
 
 TEST(SeedEnsembles, EnsembleChecksRoundTripThroughChecksJson) {
   const gv::Suite s = gv::expand_seed_ensembles(tiny(), 3);
-  const std::vector<gv::Check> out = gv::decide_on_ensembles(
+  const std::vector<grainwave::results::Check> out = gv::decide_on_ensembles(
       {member("pack.bonds", "pack.seed7", 1.0), member("pack.bonds", "pack.seed8", 1.2),
        member("pack.bonds", "pack.seed9", 1.1)},
       s);
   const fs::path file = fs::path(::testing::TempDir()) / "ensemble-checks.json";
-  gv::write_checks(file, out);
-  const std::vector<gv::Check> back = gv::read_checks(file);
+  grainwave::results::write_checks(file, out);
+  const std::vector<grainwave::results::Check> back = grainwave::results::read_checks(file);
   ASSERT_EQ(back.size(), out.size());
   ASSERT_TRUE(back[0].ensemble);
   EXPECT_EQ(back[0].ensemble->values, out[0].ensemble->values);
@@ -137,7 +138,7 @@ TEST(SeedEnsembles, ASuiteRunsEachSpecimenAndDecidesOnTheEnsemble) {
   for (const char* m : {"pack.seed7", "pack.seed8", "pack.seed9", "loops"})
     EXPECT_TRUE(fs::exists(out / m / "case.json")) << m;
   ASSERT_GE(r.checks.size(), 5u);
-  const gv::Check& e = r.checks[0];
+  const grainwave::results::Check& e = r.checks[0];
   ASSERT_TRUE(e.ensemble);
   double sum = 0.0;
   for (int k = 1; k <= 3; ++k) {

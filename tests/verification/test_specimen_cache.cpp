@@ -12,11 +12,12 @@
 
 namespace gv = grainwave::verification;
 namespace gd = grainwave::dem;
+namespace lab = grainwave::lab;
 
 namespace {
 
-gd::Specimen two_spheres() {
-  gd::Specimen s;
+lab::Specimen two_spheres() {
+  lab::Specimen s;
   s.position = {{1e-3, 1e-3, 1e-3}, {2e-3, 1e-3, 1e-3}};
   s.radius = {0.5e-3, 0.5e-3};
   s.box.lo = gd::Vec3::Zero();

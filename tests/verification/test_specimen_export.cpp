@@ -10,13 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "common/program.hpp"
 #include "tests/file_support.hpp"
 #include "verification/peer_codes.hpp"
-#include "verification/program.hpp"
 #include "verification/specimen_export.hpp"
 #include "verification/sphere_file.hpp"
 
 using namespace grainwave::verification;
+using namespace grainwave::common;
 
 namespace {
 

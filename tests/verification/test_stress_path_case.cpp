@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "verification/results.hpp"
+#include "results/results_folder.hpp"
 #include "verification/suite.hpp"
 
 namespace gv = grainwave::verification;
@@ -68,7 +68,8 @@ TEST(StressPathCase, SmallTriaxialRunsMeasuresAndCachesItsSpecimen) {
   EXPECT_GT(m.at("crack_onset_axial_strain"), 0.0);
   EXPECT_TRUE(std::isnan(m.at("inv_p_r_squared")) || m.at("inv_p_r_squared") <= 1.0);
   ASSERT_EQ(r.checks.size(), 2u);
-  for (const gv::Check& c : r.checks) EXPECT_TRUE(c.pass()) << c.id << ": " << c.measured;
+  for (const grainwave::results::Check& c : r.checks)
+    EXPECT_TRUE(c.pass()) << c.id << ": " << c.measured;
   EXPECT_TRUE(fs::exists(out / "small-triaxial" / "stages.csv"));
   EXPECT_TRUE(fs::exists(out / "small-triaxial" / "cracks.vtu"));
   EXPECT_FALSE(fs::is_empty(out / "specimens"));

@@ -9,12 +9,12 @@
 #include <limits>
 
 #include "common/nan.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/stress_path_case.hpp"
 
 namespace gv = grainwave::verification;
-namespace c = grainwave::verification::columns;
+namespace c = grainwave::results::columns;
 
 namespace {
 
@@ -22,10 +22,10 @@ using grainwave::kNaN;
 
 // Segment 0: hydrostatic at σ_m = 1, 2, 3 MPa; segment 1: triaxial, peak 0.004 into the segment
 // (which starts at ε_z = 0.003), probes at every other stage.
-gv::StageTable synthetic() {
-  gv::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic, c::kNuStatic,
-                    c::kCoordination, "cracks_total", c::kKDynamic, c::kEDynamic, c::kNuDynamic,
-                    c::kVp, c::kVs, c::kInverseP});
+grainwave::results::StageTable synthetic() {
+  grainwave::results::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic,
+                                    c::kNuStatic, c::kCoordination, "cracks_total", c::kKDynamic,
+                                    c::kEDynamic, c::kNuDynamic, c::kVp, c::kVs, c::kInverseP});
   for (double s : {1.0, 2.0, 3.0}) {
     const double ks = 0.8 + 0.2 * s, kd = s < 3.0 ? 2.5 + 0.5 * s : 1.3;  // the last: K_d < K_s
     t.add_row({0, s, 0.001 * s, ks, kNaN, kNaN, 4.9 + 0.1 * s, 0, kd, kNaN, kNaN,
@@ -90,8 +90,8 @@ TEST(StressPathMeasurements, TriaxialObservationsAtThePeak) {
 }
 
 TEST(StressPathMeasurements, WithoutProbesTheDynamicQuantitiesAreNaN) {
-  gv::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic, c::kNuStatic,
-                    c::kCoordination, "cracks_total"});
+  grainwave::results::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic,
+                                    c::kNuStatic, c::kCoordination, "cracks_total"});
   t.add_row({0, 1.0, 0.001, 1.0, kNaN, kNaN, 5.0, 0});
   t.add_row({0, 2.0, 0.002, 1.2, kNaN, kNaN, 5.1, 0});
   nlohmann::json s = summary();
@@ -110,9 +110,10 @@ TEST(StressPathMeasurements, UniaxialStrainPoissonRatiosAndTheBendOver) {
   // Compaction stages (segment 1): σ_h rises at 0.5 per MPa of σ_z over the first three stages
   // and at 0.25 over the last three (the middle one is in both halves): the path bends over,
   // late/early = 0.5. ν_static (eq 21) is below ν_dynamic at two of the three probed stages.
-  gv::StageTable t({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean, c::kEpsZ,
-                    c::kKStatic, c::kEStatic, c::kNuStatic, c::kNuStaticUniaxial, c::kNuDynamic,
-                    c::kCoordination, "cracks_total"});
+  grainwave::results::StageTable t({"segment", c::kSigmaX, c::kSigmaY, c::kSigmaZ, c::kSigmaMean,
+                                    c::kEpsZ, c::kKStatic, c::kEStatic, c::kNuStatic,
+                                    c::kNuStaticUniaxial, c::kNuDynamic, c::kCoordination,
+                                    "cracks_total"});
   t.add_row({0, 10, 10, 10, 10, 0.003, 1, kNaN, kNaN, kNaN, kNaN, 5, 0});
   struct R {
     double sz, sh, nus, nud;
@@ -131,8 +132,8 @@ TEST(StressPathMeasurements, UnloadingStiffeningOnAHydrostaticAndATriaxialCycle)
   // Hydrostatic cycle (K pairs): virgin ratios 0.4, 0.5, 0.6, unloading 0.9 and 0.96, reloading
   // 0.95 (below the previous ε_z maximum: not virgin), virgin again 0.65. Stiffening =
   // mean(0.9, 0.96) / 0.6 (the last virgin stage before the unloading).
-  gv::StageTable h({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kKDynamic, c::kEStatic,
-                    c::kNuStatic, c::kCoordination, "cracks_total"});
+  grainwave::results::StageTable h({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kKDynamic,
+                                    c::kEStatic, c::kNuStatic, c::kCoordination, "cracks_total"});
   struct R {
     double segment, ez, ratio;
   };
@@ -148,8 +149,8 @@ TEST(StressPathMeasurements, UnloadingStiffeningOnAHydrostaticAndATriaxialCycle)
 
   // Triaxial cycle inside one segment (E pairs; the stage without a probe is skipped):
   // virgin 0.5 then 0.45 (last before unloading), unloading 0.9, reload, virgin.
-  gv::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic, c::kEDynamic,
-                    c::kNuStatic, c::kCoordination, "cracks_total"});
+  grainwave::results::StageTable t({"segment", c::kSigmaMean, c::kEpsZ, c::kKStatic, c::kEStatic,
+                                    c::kEDynamic, c::kNuStatic, c::kCoordination, "cracks_total"});
   for (const R& r : {R{1, 0.001, 0.5}, R{1, 0.002, 0.45}, R{1, 0.003, kNaN}, R{1, 0.0022, 0.9},
                      R{1, 0.0031, 0.4}})
     t.add_row({r.segment, 10, r.ez, kNaN, 4 * r.ratio, 4, 0.2, 5, 0});
@@ -161,7 +162,7 @@ TEST(StressPathMeasurements, ProbesWithInadmissiblePoissonRatiosAreLeftOut) {
   // A failed pick after the peak (Vs > Vp: ν_dynamic = 2, E_dynamic = 100 GPa) would make the
   // largest E_dynamic 100 and the peak's ratio 0.06; left out, the answers of the synthetic
   // table stand and the rejection is counted.
-  gv::StageTable t = synthetic();
+  grainwave::results::StageTable t = synthetic();
   t.add_row({1, 10.0, 0.0085, kNaN, -1.5, 0.8, 5.3, 50, 3.0, 100.0, 2.0, 900.0, 1200.0, kNaN});
   const gv::Measurements m = gv::stress_path_measurements(t, summary());
   EXPECT_DOUBLE_EQ(m.at("e_dynamic_at_peak_over_max"), 0.75);

@@ -1,4 +1,4 @@
-// StressPath::save_state / restore_state / resume (dem/stress_path.hpp): a path stopped after a
+// StressPath::save_state / restore_state / resume (lab/stress_path.hpp): a path stopped after a
 // stage and continued in fresh objects from its saved state and an engine snapshot ends bitwise
 // where the uninterrupted path ends — stopped at a segment's end, inside an unload–reload cycle
 // and on a loading stage — with the same later stages. Corrupt or foreign states are refused.
@@ -8,10 +8,11 @@
 #include <cstring>
 #include <vector>
 
-#include "dem/genesis.hpp"
-#include "dem/stress_path.hpp"
+#include "lab/genesis.hpp"
+#include "lab/stress_path.hpp"
 
 using namespace grainwave::dem;
+using namespace grainwave::lab;
 
 namespace {
 

@@ -167,7 +167,8 @@ TEST(Suite, ADiagnosticIsReportedAndDoesNotDecideTheRun) {
   EXPECT_FALSE(r.checks[1].gating);
   EXPECT_EQ(r.checks[1].category, "diagnostic");
   EXPECT_TRUE(r.all_passed());
-  const std::vector<gv::Check> back = gv::read_checks(out / "checks.json");
+  const std::vector<grainwave::results::Check> back =
+      grainwave::results::read_checks(out / "checks.json");
   EXPECT_EQ(back[1].category, "diagnostic");
   EXPECT_FALSE(back[1].gating);
 }
@@ -189,7 +190,8 @@ TEST(Suite, ADeclaredDeviationIsAPaperCheckWithReasonAndEvidence) {
   EXPECT_EQ(r.checks[1].deviation_reason, "the law's limit");
   EXPECT_FALSE(r.checks[1].decides());
   EXPECT_TRUE(r.all_passed());
-  EXPECT_EQ(gv::read_checks(out / "checks.json")[1].deviation_evidence, "the control runs");
+  EXPECT_EQ(grainwave::results::read_checks(out / "checks.json")[1].deviation_evidence,
+            "the control runs");
 
   // Not on a software check; not without evidence.
   std::string e = error_of(replace(kSuite, "id: b.normal\n        category: software",

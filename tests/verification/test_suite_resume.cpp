@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "results/results_folder.hpp"
+#include "results/stage_columns.hpp"
 #include "verification/case_runner.hpp"
-#include "verification/results.hpp"
-#include "verification/stage_columns.hpp"
 #include "verification/suite.hpp"
 
 namespace gv = grainwave::verification;
@@ -57,7 +57,8 @@ TEST(SuiteResume, StoppedCaseContinuesFromItsCheckpointAndMatchesTheWholeRun) {
   const gv::Suite suite = gv::parse_suite(gv::ConfigSection::load_string(kSuite, "s.yaml"));
   const gv::SuiteResult whole = gv::run_suite(suite, suite_options(root / "whole", false));
   ASSERT_TRUE(whole.cases[0].completed) << whole.cases[0].error;
-  const gv::StageTable stages = gv::StageTable::read(root / "whole" / "small" / "stages.csv");
+  const grainwave::results::StageTable stages =
+      grainwave::results::StageTable::read(root / "whole" / "small" / "stages.csv");
   const int stop = 2;
   ASSERT_GT(int(stages.rows()), stop + 2);
 
@@ -83,11 +84,12 @@ TEST(SuiteResume, StoppedCaseContinuesFromItsCheckpointAndMatchesTheWholeRun) {
 
   EXPECT_EQ(file_text(root / "whole" / "small" / "record.csv"),
             file_text(parts / "small" / "record.csv"));
-  const gv::StageTable again = gv::StageTable::read(parts / "small" / "stages.csv");
+  const grainwave::results::StageTable again =
+      grainwave::results::StageTable::read(parts / "small" / "stages.csv");
   ASSERT_EQ(again.rows(), stages.rows());
   ASSERT_EQ(again.columns(), stages.columns());
   for (const std::string& name : stages.columns()) {
-    if (gv::columns::is_wall_time(name)) continue;
+    if (grainwave::results::columns::is_wall_time(name)) continue;
     const auto a = stages.column(name), b = again.column(name);
     for (std::size_t i = 0; i < a.size(); ++i)
       EXPECT_TRUE(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))) << name << " " << i;

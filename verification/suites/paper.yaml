@@ -895,8 +895,8 @@ cases:
         equals: 0
         absolute: 0
         detail: >-
-          Probes are non-destructive (dem/probe.hpp): the 5 MPa triaxial path with P and S probes
-          and the relaxed elastic tangent (dem/elastic_stiffness.hpp) at every stage ends on
+          Probes are non-destructive (lab/probe.hpp): the 5 MPa triaxial path with P and S probes
+          and the relaxed elastic tangent (lab/elastic_stiffness.hpp) at every stage ends on
           bitwise the same engine state (State hash) as without them.
       - id: numerics.probes-leave-stages-unchanged
         category: software
@@ -931,7 +931,7 @@ cases:
         absolute: 0
         detail: >-
           Every probe and every tangent hands the simulation back with the State hash it found
-          (the promise of dem::probe and dem::elastic_stiffness, checked where it is made).
+          (the promise of lab::probe and lab::elastic_stiffness, checked where it is made).
   - name: energy-balance-hertz-mindlin
     kind: energy-balance
     case:
@@ -1005,7 +1005,7 @@ cases:
           The paper's specimen with the paper's law, hydrostatic to 5 MPa and triaxial to
           1 % axial strain: the work of the walls equals Δ(kinetic + stored) + local
           damping + Coulomb slip + plastic work (eqs 3, 7, 8a) + the energy released by bond
-          failures (eq 9), each accumulated by the engine (dem/li_fjaer_law.hpp), within 1 % of
+          failures (eq 9), each accumulated by the engine (dem/laws/li_fjaer_law.hpp), within 1 % of
           the work.
       - id: numerics.energy-balance-li-fjaer-stages
         category: software

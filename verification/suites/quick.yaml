@@ -1,7 +1,7 @@
 # The default of `make verify`: the paper's default specimen (4509 elements) through the
 # hydrostatic path to 15 MPa and the triaxial path at 5 MPa past the peak, with the transducers
 # at stages (cross-checks 5 and 6), beside the fast exact cases. Static moduli use the interior
-# strain gauge (numerics.strain_measure, dem/strain_gauge.hpp); the 200-element numerics cases
+# strain gauge (numerics.strain_measure, lab/strain_gauge.hpp); the 200-element numerics cases
 # have no interior two diameters from every plate and use the plates' strain.
 suite: quick
 measured: {wall_time: 136 s, threads: 2, cpu: "AMD EPYC", commit: "db4afc6551f3", date: "2026-12-25"}
@@ -474,8 +474,8 @@ cases:
         equals: 0
         absolute: 0
         detail: >-
-          Probes are non-destructive (dem/probe.hpp): the 2 MPa triaxial path with P and S probes
-          and the relaxed elastic tangent (dem/elastic_stiffness.hpp) at every stage ends on
+          Probes are non-destructive (lab/probe.hpp): the 2 MPa triaxial path with P and S probes
+          and the relaxed elastic tangent (lab/elastic_stiffness.hpp) at every stage ends on
           bitwise the same engine state (State hash) as without them.
       - id: numerics.probes-leave-stages-unchanged
         category: software
@@ -510,7 +510,7 @@ cases:
         absolute: 0
         detail: >-
           Every probe and every tangent hands the simulation back with the State hash it found
-          (the promise of dem::probe and dem::elastic_stiffness, checked where it is made).
+          (the promise of lab::probe and lab::elastic_stiffness, checked where it is made).
   - name: energy-balance-hertz-mindlin
     kind: energy-balance
     case:
@@ -586,7 +586,7 @@ cases:
           The 200-element bonded specimen with the paper's law, hydrostatic to 5 MPa and triaxial to
           1.2 % axial strain: the work of the walls equals Δ(kinetic + stored) + local
           damping + Coulomb slip + plastic work (eqs 3, 7, 8a) + the energy released by bond
-          failures (eq 9), each accumulated by the engine (dem/li_fjaer_law.hpp), within 1 % of
+          failures (eq 9), each accumulated by the engine (dem/laws/li_fjaer_law.hpp), within 1 % of
           the work.
       - id: numerics.energy-balance-li-fjaer-stages
         category: software

@@ -1,0 +1,129 @@
+#pragma once
+// Hertz–Mindlin contact law with Mindlin no-slip tangential stiffness, Coulomb friction and
+// optional viscous damping from a restitution coefficient (Tsuji et al. 1992 form, as in
+// LIGGGHTS `model hertz` / `tangential history`). Both bodies are of one material (E, ν), walls
+// too; a wall is passed with radius_j = +∞ (R* = r_i).
+//
+//   E* = E / (2 (1 − ν²)),   G* = E / (4 (2 − ν)(1 + ν)),   R* = r_i r_j / (r_i + r_j)
+//   a  = sqrt(R* u_n)                                          (contact radius)
+//   F_n = (4/3) E* sqrt(R*) u_n^{3/2} + γ_n v_n                (v_n approach velocity)
+//   k_n = dF_n/du_n = 2 E* a ,   k_t = 8 G* a                  (Mindlin no-slip, tangent)
+//   ΔF_s^el = −k_t Δu_s ;   F_s = F_s^el − γ_t v_t ;   |F_s| ≤ μ max(F_n, 0)
+//   γ_{n,t} = −2 sqrt(5/6) β sqrt(k_{n,t} m*),   β = ln e / sqrt(ln² e + π²)
+//
+// On slip the total shear force is scaled to the Coulomb limit and the stored elastic part is set
+// to the scaled total plus the dashpot part (LIGGGHTS convention), so sliding does not let the
+// spring wind up. e >= 1 disables damping. No moment (no rolling resistance).
+// Units: SI. Sign conventions: dem/contact/contact_law.hpp.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <span>
+
+#include "dem/contact/contact_law.hpp"
+#include "dem/laws/parameter_table.hpp"
+
+namespace grainwave::dem {
+
+struct HertzMindlinLaw {
+  struct Params {
+    double youngs_modulus = 10e9;     // E (Pa), particles and walls
+    double poisson_ratio = 0.2;       // ν
+    double friction_coefficient = 0;  // μ
+    double restitution = 1.0;         // e in (0, 1]; 1 = undamped
+  };
+  struct History {
+    Vec3 shear_force = Vec3::Zero();  // elastic shear force on j (N)
+  };
+  static constexpr const char* kName = "hertz-mindlin";
+  static std::span<const ParameterInfo<Params>> parameters();  // dem/laws/standard_laws.cpp
+  static constexpr bool kUsesMoment = false;
+
+  static double effective_modulus(const Params& p) {
+    return p.youngs_modulus / (2.0 * (1.0 - p.poisson_ratio * p.poisson_ratio));
+  }
+  static double effective_shear_modulus(const Params& p) {
+    return p.youngs_modulus / (4.0 * (2.0 - p.poisson_ratio) * (1.0 + p.poisson_ratio));
+  }
+  static double effective_radius(double ri, double rj) {
+    return std::isinf(rj) ? ri : ri * rj / (ri + rj);
+  }
+  // −2 sqrt(5/6) β, the factor in front of sqrt(k m*).
+  static double damping_factor(double restitution) {
+    if (restitution >= 1.0) return 0.0;
+    const double l = std::log(restitution);
+    const double beta = l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
+    return -2.0 * std::sqrt(5.0 / 6.0) * beta;
+  }
+
+  // Constants of a run, derived once per step by the engine (optional `prepare` hook), so the
+  // per-contact work has no log or division by material constants.
+  struct Prepared {
+    double e_star, g_star, damping, friction;
+    double shear_damping_ratio;  // γ_t / γ_n = sqrt(k_t / k_n) = sqrt(4 G* / E*)
+  };
+  static Prepared prepare(const Params& p) {
+    const double e = effective_modulus(p), g = effective_shear_modulus(p);
+    return {e, g, damping_factor(p.restitution), p.friction_coefficient, std::sqrt(4.0 * g / e)};
+  }
+
+  static ContactResponse compute(const ContactKinematics& kin, const Params& p, History& h) {
+    return compute(kin, prepare(p), h);
+  }
+
+  static ContactResponse compute(const ContactKinematics& kin, const Prepared& p, History& h) {
+    ContactResponse r;
+    if (kin.overlap <= 0.0) {
+      r.delete_contact = true;
+      return r;
+    }
+    const double r_star = effective_radius(kin.radius_i, kin.radius_j);
+    const double a = std::sqrt(r_star * kin.overlap);
+    const double kn = 2.0 * p.e_star * a;
+    const double kt = 8.0 * p.g_star * a;
+    double gamma_n = 0.0, gamma_t = 0.0;
+    if (p.damping > 0.0) {
+      // sqrt(k_n m*) = (c u_n)^{1/4} with c = (2 E* m*)² R*: two square roots of u_n in a row
+      // rather than one after the other with k_n in between (a shorter dependency chain).
+      const double two_e_m = 2.0 * p.e_star * kin.effective_mass;
+      gamma_n = p.damping * std::sqrt(std::sqrt(two_e_m * two_e_m * r_star * kin.overlap));
+      gamma_t = p.shear_damping_ratio * gamma_n;
+    }
+    // (4/3) E* sqrt(R*) u^{3/2} = (2/3) k_n u
+    const double fn = (2.0 / 3.0) * kn * kin.overlap + gamma_n * kin.normal_velocity;
+    Vec3 fs_el = h.shear_force - kt * kin.shear_increment;
+    Vec3 fs = fs_el - gamma_t * kin.shear_velocity;
+    const double limit = p.friction * std::max(fn, 0.0);
+    const double fs_norm2 = fs.squaredNorm();
+    if (fs_norm2 > limit * limit) {
+      const double fs_norm = std::sqrt(fs_norm2);
+      r.friction_dissipation = (fs_norm - limit) * limit / kt;
+      fs *= limit / fs_norm;
+      fs_el = fs + gamma_t * kin.shear_velocity;
+    }
+    h.shear_force = fs_el;
+    r.normal_force = fn;
+    r.force_on_j = fn * kin.normal + fs;
+    r.normal_stiffness = kn;
+    r.shear_stiffness = kt;
+    r.normal_damping = gamma_n;
+    r.viscous_dissipation = (gamma_n * kin.normal_velocity * kin.normal_velocity +
+                             gamma_t * kin.shear_velocity.squaredNorm()) *
+                            kin.dt;
+    return r;
+  }
+
+  static bool persists(const History&) { return false; }
+
+  // (8/15) E* sqrt(R*) u^{5/2} + |F_s|² / (2 k_t)
+  static double elastic_energy(const ContactKinematics& kin, const Params& p, const History& h) {
+    if (kin.overlap <= 0.0) return 0.0;
+    const double a = std::sqrt(effective_radius(kin.radius_i, kin.radius_j) * kin.overlap);
+    const double kt = 8.0 * effective_shear_modulus(p) * a;
+    return (8.0 / 15.0) * effective_modulus(p) * a * kin.overlap * kin.overlap +
+           0.5 * h.shear_force.squaredNorm() / kt;
+  }
+};
+
+}  // namespace grainwave::dem

@@ -1,0 +1,7 @@
+grainwave_test(FILE test_genesis.cpp LABELS regression LIBS grainwave::lab)
+grainwave_test(FILE test_stress_path.cpp LABELS regression LIBS grainwave::lab)
+grainwave_test(FILE test_probe.cpp LABELS unit LIBS grainwave::lab)
+grainwave_test(FILE test_elastic_stiffness.cpp LABELS unit LIBS grainwave::lab grainwave::analytic)
+grainwave_test(FILE test_strain_field.cpp LABELS unit LIBS grainwave::lab)
+grainwave_test(FILE test_strain_gauge.cpp LABELS unit LIBS grainwave::lab)
+grainwave_test(FILE test_lattice.cpp LABELS unit LIBS grainwave::lab)

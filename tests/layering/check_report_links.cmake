@@ -1,0 +1,10 @@
+# LIBS, DEPS: the link libraries of grainwave_reports and of grainwave_results (';'-lists).
+foreach(lib IN LISTS LIBS DEPS)
+  if(lib MATCHES "grainwave::(dem|lab|analytic|signal|verification)|grainwave_(dem|lab|analytic|signal|verification)")
+    message(FATAL_ERROR "the report links ${lib}: it may link only grainwave::results (and common)")
+  endif()
+endforeach()
+if(NOT LIBS MATCHES "grainwave::results")
+  message(FATAL_ERROR "the report does not link grainwave::results: ${LIBS}")
+endif()
+message(STATUS "grainwave_reports links: ${LIBS}; grainwave_results links: ${DEPS}")
