@@ -22,6 +22,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GrainwaveDependencies)
 include(GrainwavePython)
 include(GrainwaveTargets)
+include(GrainwaveLaws)
 include(GrainwaveGitInfo)
 
 # The layers, bottom up (docs/ARCHITECTURE.md): each links only those before it.

@@ -15,9 +15,7 @@
 
 #include "app/command.hpp"
 #include "app/output_table.hpp"
-#include "dem/laws/hertz_mindlin_law.hpp"
-#include "dem/laws/li_fjaer_law.hpp"
-#include "dem/laws/linear_law.hpp"
+#include "dem/contact/law_registry.hpp"
 
 namespace grainwave::cli {
 namespace {
@@ -73,17 +71,19 @@ std::vector<Row> rows_of(std::span<const dem::ParameterInfo<Params>> table) {
   return rows;
 }
 
+// Every law of the law table (dem/laws/laws.cmake), pair and wall laws once each, by name.
 std::vector<LawTable> law_tables() {
-  return {{dem::HertzMindlinLaw::kName,
-           "Hertz-Mindlin contacts with Coulomb friction (the default platens' alternative, "
-           "genesis and the peer comparisons)",
-           rows_of<dem::HertzMindlinLaw::Params>(dem::HertzMindlinLaw::parameters())},
-          {dem::LiFjaerLaw::kName,
-           "Li & Fjaer (2012) contact law: unbonded, bonded and broken contacts (docs/theory.md 1)",
-           rows_of<dem::LiFjaerLaw::Params>(dem::LiFjaerLaw::parameters())},
-          {dem::LinearLaw::kName,
-           "linear spring and Coulomb friction (the default platens, genesis, lattices)",
-           rows_of<dem::LinearLaw::Params>(dem::LinearLaw::parameters())}};
+  std::vector<LawTable> tables;
+  auto add = [&]<class L>() {
+    for (const LawTable& t : tables)
+      if (t.law == L::kName) return;
+    tables.push_back({L::kName, L::kSummary, rows_of<typename L::Params>(L::parameters())});
+  };
+  dem::for_each_law<dem::PairLaw>(add);
+  dem::for_each_law<dem::WallLaw>(add);
+  std::sort(tables.begin(), tables.end(),
+            [](const LawTable& a, const LawTable& b) { return a.law < b.law; });
+  return tables;
 }
 
 void print_text(const LawTable& t) {

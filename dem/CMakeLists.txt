@@ -1,4 +1,5 @@
 grainwave_module(NAME dem LIBS grainwave::common Eigen3::Eigen OpenMP::OpenMP_CXX)
+grainwave_generate_laws(grainwave_dem)
 # sqrt/log need not set errno in the engine: lets the compiler emit sqrt inline and hoist
 # loop-invariant maths out of the contact loop (results are unchanged: IEEE sqrt either way).
 target_compile_options(grainwave_dem PRIVATE -fno-math-errno)

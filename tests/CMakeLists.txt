@@ -31,3 +31,9 @@ add_test(NAME Hygiene.sizes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hygiene/check_sizes.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Hygiene.sizes PROPERTIES LABELS regression)
+
+# The places the law table generates name no law themselves (README "Adding a contact law").
+add_test(NAME Hygiene.law_registration
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hygiene/check_law_registration.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Hygiene.law_registration PROPERTIES LABELS regression)

@@ -63,6 +63,16 @@ bool has_elastic_energy(const Variant& law) {
       law);
 }
 
+// "(allowed: a, b)": the laws of Variant that store elastic energy.
+template <class Variant>
+std::string laws_with_elastic_energy() {
+  std::string allowed;
+  for (const std::string& name :
+       dem::law_names<Variant>([]<class L>() { return dem::LawWithElasticEnergy<L>; }))
+    allowed += (allowed.empty() ? "" : ", ") + name;
+  return "(allowed: " + allowed + ")";
+}
+
 struct Balance {
   double work = 0, kinetic = 0, elastic = 0, damping = 0, friction = 0, viscous = 0, plastic = 0,
          bond_failure = 0, mass_scaling = 0;
@@ -148,13 +158,11 @@ CaseKind energy_balance_case_kind() {
       c.fail("case", "energy-balance needs a generated specimen (specimen.source: generate)");
     const ConfigSection case_section = c.section("case");
     if (!has_elastic_energy(spec.pair_law))
-      case_section.fail("law",
-                        "energy-balance needs a pair law with stored elastic energy "
-                        "(allowed: hertz-mindlin, linear, li-fjaer)");
+      case_section.fail("law", "energy-balance needs a pair law with stored elastic energy " +
+                                   laws_with_elastic_energy<dem::PairLaw>());
     if (!has_elastic_energy(spec.wall_law))
-      case_section.fail("wall_law",
-                        "energy-balance needs a wall law with stored elastic energy "
-                        "(allowed: hertz-mindlin, linear, li-fjaer)");
+      case_section.fail("wall_law", "energy-balance needs a wall law with stored elastic energy " +
+                                        laws_with_elastic_energy<dem::WallLaw>());
     return [spec](const CaseContext& ctx) -> Measurements {
       const lab::Specimen specimen = suite_specimen(spec, ctx);
       if (ctx.warm_up) return {};

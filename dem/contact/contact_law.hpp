@@ -7,6 +7,7 @@
 //       (no `moment` in a law with kUsesMoment = false: a slot's history is read and written
 //       every step, so a field that is always zero only costs memory traffic)
 //   static constexpr const char* kName;      // registry name, e.g. "hertz-mindlin"
+//   static constexpr const char* kSummary;   // one line for `grainwave params`
 //   static ContactResponse compute(const ContactKinematics&, const Params&, History&);
 //   static bool persists(const History&);    // keep the contact while the gap is open (bonds)
 // and nothing virtual: the engine picks the law once per run (templates), never per contact.

@@ -1,9 +1,9 @@
 #pragma once
 // The contact pass's definition (declared in dem/engine/simulation_kernels.hpp), included only by
-// dem/contact_pass_<law>.cpp: an in-class (implicitly inline) definition was instantiated again
-// in the step's file for inlining, although the explicit instances exist (27 s of the release
-// build's compiles). dem/engine/simulation_step.cpp calls the instances; a call per step costs
-// nothing.
+// the generated contact_pass_<Law>.cpp (cmake/GrainwaveLaws.cmake): an in-class (implicitly inline)
+// definition was instantiated again in the step's file for inlining, although the explicit
+// instances exist (27 s of the release build's compiles). dem/engine/simulation_step.cpp calls the
+// instances; a call per step costs nothing.
 #include <vector>
 
 #include "dem/engine/simulation_kernels.hpp"

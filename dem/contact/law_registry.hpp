@@ -1,10 +1,12 @@
 #pragma once
 // Contact-law registry: name → law, chosen once per run, dispatched at compile time.
 //
-// A PairLaw / WallLaw value is a std::variant of LawChoice<Law>; the engine visits it once per
-// step (outside the contact loop) and runs a kernel instantiated for that law, so there is no
-// virtual or indirect call per contact. Optional hooks of a law (dem/contact/contact_law.hpp) are
-// detected here with requires-expressions.
+// The laws are those of the law table (dem/laws/laws.cmake; the build writes it out as
+// dem/law_table.hpp in build/<preset>/generated/include). A PairLaw / WallLaw value is a
+// std::variant of LawChoice<Law>; the engine visits it once per step (outside the contact loop) and
+// runs a kernel instantiated for that law, so there is no virtual or indirect call per contact.
+// Optional hooks of a law (dem/contact/contact_law.hpp) are detected here with
+// requires-expressions.
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -14,9 +16,7 @@
 #include <vector>
 
 #include "dem/contact/contact_law.hpp"
-#include "dem/laws/hertz_mindlin_law.hpp"
-#include "dem/laws/li_fjaer_law.hpp"
-#include "dem/laws/linear_law.hpp"
+#include "dem/law_table.hpp"
 
 namespace grainwave::dem {
 
@@ -27,11 +27,12 @@ struct LawChoice {
   typename L::Params params{};
 };
 
-// Laws usable between two particles.
-using PairLaw =
-    std::variant<LawChoice<LinearLaw>, LawChoice<HertzMindlinLaw>, LawChoice<LiFjaerLaw>>;
-// Laws usable between a particle and a wall (radius_j = +∞).
-using WallLaw = std::variant<LawChoice<LinearLaw>, LawChoice<HertzMindlinLaw>>;
+template <class... Laws>
+using LawVariantOf = std::variant<LawChoice<Laws>...>;
+// Laws usable between two particles (PAIRS in the table), in table order.
+using PairLaw = LawVariantOf<GRAINWAVE_PAIR_LAW_TYPES>;
+// Laws usable between a particle and a wall (WALLS; radius_j = +∞).
+using WallLaw = LawVariantOf<GRAINWAVE_WALL_LAW_TYPES>;
 
 // --- optional hooks ---------------------------------------------------------------------------
 template <class L>
@@ -81,15 +82,29 @@ void swap_history_sides(typename L::History& h) {
   }
 }
 
-// --- names ------------------------------------------------------------------------------------
-template <class Variant>
-std::vector<std::string> law_names() {
-  std::vector<std::string> names;
+// --- the laws of a variant, and their names ----------------------------------------------------
+// f.template operator()<L>() for each law L of Variant, in table order.
+template <class Variant, class F>
+void for_each_law(F&& f) {
   [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (names.emplace_back(std::variant_alternative_t<I, Variant>::Law::kName), ...);
+    (f.template operator()<typename std::variant_alternative_t<I, Variant>::Law>(), ...);
   }
   (std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+
+// The names of the laws L of Variant for which keep.template operator()<L>() is true (all by
+// default), for choices and the allowed-name messages.
+template <class Variant, class Keep>
+std::vector<std::string> law_names(Keep keep) {
+  std::vector<std::string> names;
+  for_each_law<Variant>([&]<class L>() {
+    if (keep.template operator()<L>()) names.emplace_back(L::kName);
+  });
   return names;
+}
+template <class Variant>
+std::vector<std::string> law_names() {
+  return law_names<Variant>([]<class>() { return true; });
 }
 
 // The law registered under `name`, with default parameters; std::invalid_argument naming the

@@ -12,7 +12,7 @@ namespace grainwave::dem {
 
 namespace {
 
-using OldContact = Kernels<LinearLaw, LinearLaw>::OldContact;
+using OldContact = PassSupport::OldContact;
 
 // A cell grid over the particles' bounding box (particles may sit outside absent walls).
 struct CellGrid {
@@ -345,7 +345,7 @@ void Simulation::rebuild_neighbours() {
   pair_load_j_.assign(6 * st.pair_j.size(), 0.0);
   wall_force_on_wall_.assign(st.wall_of.size(), Vec3::Zero());
   wall_kn_.assign(st.wall_of.size(), 0.0);
-  Kernels<LinearLaw, LinearLaw>::size_stiffness_scratch(*this);
+  PassSupport::size_stiffness_scratch(*this);
 
   st.reference_position = st.position;
   st.wall_reference_position = st.wall_position;

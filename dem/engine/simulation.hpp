@@ -407,6 +407,7 @@ class Simulation {
  private:
   template <class PL, class WL>
   friend struct Kernels;
+  friend struct PassSupport;
   void serialize(std::vector<unsigned char>& out) const;
   void deserialize(const unsigned char* data, std::size_t size);
   void estimate_timestep_now();

@@ -64,11 +64,9 @@ inline void rotate_with_contact(Vec3& f, const Vec3& n, const Vec3& d, double in
   f = g * scale;
 }
 
-template <class PL, class WL>
-struct Kernels {
-  using PH = typename PL::History;
-  using WH = typename WL::History;
-
+// What the passes share whatever the laws: the team size, the stiffness scratch, the contacts a
+// rebuild carries over.
+struct PassSupport {
   // Threads for a loop over `chunks` chunks: never more threads than chunks (results do not
   // depend on the count, and idle threads only cost synchronisation).
   static int thread_count(const Simulation& s, int chunks) {
@@ -82,18 +80,6 @@ struct Kernels {
 #endif
   }
 
-  // Contact forces of every pair and wall contact at the current positions. Writes the force
-  // and torque on j per pair slot, the i-side resultant into State::force/torque, per wall slot
-  // the force on the wall and k_n. Each thread takes its Simulation::thread_block; no barrier at
-  // the end: the caller has one.
-  // Defined in dem/contact/contact_pass.hpp, compiled per pair law in dem/contact_pass_<law>.cpp.
-  template <bool kEnergy, bool kStiffness>
-  GRAINWAVE_FLATTEN static void contact_pass(Simulation& s, const typename PL::Params& pair_params,
-                                             const typename WL::Params& wall_params,
-                                             std::vector<PH>& ph, std::vector<WH>& wh,
-                                             std::vector<ChunkSums>& sums);
-
-  // --- rebuild support --------------------------------------------------------------------
   static void size_stiffness_scratch(Simulation& s) {
     // The tangent stiffnesses per slot (24 B per pair) are written and read only on the steps that
     // re-estimate the time step; with a fixed Δt and no density scaling they are not held at all.
@@ -117,6 +103,27 @@ struct Kernels {
     bool i_is_a;  // the stored orientation had i = id_a
     bool keep;    // persists(): keep even out of neighbour range
   };
+};
+
+template <class PL, class WL>
+struct Kernels {
+  using PH = typename PL::History;
+  using WH = typename WL::History;
+
+  // Contact forces of every pair and wall contact at the current positions. Writes the force
+  // and torque on j per pair slot, the i-side resultant into State::force/torque, per wall slot
+  // the force on the wall and k_n. Each thread takes its Simulation::thread_block; no barrier at
+  // the end: the caller has one.
+  // Defined in dem/contact/contact_pass.hpp, compiled per pair law in the generated
+  // contact_pass_<Law>.cpp.
+  template <bool kEnergy, bool kStiffness>
+  GRAINWAVE_FLATTEN static void contact_pass(Simulation& s, const typename PL::Params& pair_params,
+                                             const typename WL::Params& wall_params,
+                                             std::vector<PH>& ph, std::vector<WH>& wh,
+                                             std::vector<ChunkSums>& sums);
+
+  // --- rebuild support --------------------------------------------------------------------
+  using OldContact = PassSupport::OldContact;
 
   static void collect_old_pairs(const State& st, const std::vector<PH>& ph,
                                 std::vector<OldContact>& out) {
@@ -194,7 +201,8 @@ struct Kernels {
 
 // contact_pass is the flattened hot loop: the costliest code of the engine to compile (minutes
 // under the sanitizers). Each pair law's instances live in their own translation unit
-// (dem/contact_pass_<law>.cpp, the definition from dem/contact/contact_pass.hpp), declared extern
+// (contact_pass_<Law>.cpp, generated from the law table by cmake/GrainwaveLaws.cmake; the
+// definition is dem/contact/contact_pass.hpp), declared extern
 // in dem/engine/simulation_step.cpp (the step calls them), so a parallel build compiles them side
 // by side instead of in one serial file.
 #define GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, ENERGY, STIFFNESS)          \
@@ -206,9 +214,8 @@ struct Kernels {
   GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, true, false) \
   GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, false, true) \
   GRAINWAVE_CONTACT_PASS_INSTANCE(PREFIX, PL, WL, false, false)
-// Every wall law of WallLaw (dem/contact/law_registry.hpp) for pair law PL.
-#define GRAINWAVE_CONTACT_PASS_PAIR_LAW(PREFIX, PL)      \
-  GRAINWAVE_CONTACT_PASS_WALL_LAW(PREFIX, PL, LinearLaw) \
-  GRAINWAVE_CONTACT_PASS_WALL_LAW(PREFIX, PL, HertzMindlinLaw)
+// Every wall law of the law table (dem/laws/laws.cmake) for pair law PL.
+#define GRAINWAVE_CONTACT_PASS_PAIR_LAW(PREFIX, PL) \
+  GRAINWAVE_WALL_LAWS(GRAINWAVE_CONTACT_PASS_WALL_LAW, PREFIX, PL)
 
 }  // namespace grainwave::dem

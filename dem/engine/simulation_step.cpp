@@ -11,10 +11,8 @@
 
 namespace grainwave::dem {
 
-// Compiled in dem/contact_pass_<law>.cpp.
-GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, LinearLaw)
-GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, HertzMindlinLaw)
-GRAINWAVE_CONTACT_PASS_PAIR_LAW(extern, LiFjaerLaw)
+// Compiled in the generated contact_pass_<Law>.cpp, one per pair law of the law table.
+GRAINWAVE_PAIR_LAWS(GRAINWAVE_CONTACT_PASS_PAIR_LAW, extern)
 
 namespace {
 
@@ -348,7 +346,7 @@ Simulation::StepPlan Simulation::plan_step(bool integrate) {
     particle_critical_dt_.resize(plan.n);
     // Allocates only on the first such step after the controls switched to an automatic Δt.
     if (pair_kn_.size() != st.pair_j.size() || wall_kt_.size() != st.wall_of.size())
-      Kernels<LinearLaw, LinearLaw>::size_stiffness_scratch(*this);
+      PassSupport::size_stiffness_scratch(*this);
   }
   plan.dt = st.dt;
   plan.alpha = ctl.local_damping;
@@ -397,8 +395,7 @@ ParticleStepArrays Simulation::particle_step_arrays(const StepPlan& plan) {
 // none of them.
 void Simulation::run_force_and_motion(const StepPlan& plan) {
   const ParticleStepArrays arrays = particle_step_arrays(plan);
-  const int threads =
-      team_governor_.team(Kernels<LinearLaw, LinearLaw>::thread_count(*this, plan.chunks));
+  const int threads = team_governor_.team(PassSupport::thread_count(*this, plan.chunks));
   use_thread_split(threads, plan.chunks);
   const double region_start = wall_seconds();
 #pragma omp parallel num_threads(threads)

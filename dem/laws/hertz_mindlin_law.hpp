@@ -37,7 +37,10 @@ struct HertzMindlinLaw {
     Vec3 shear_force = Vec3::Zero();  // elastic shear force on j (N)
   };
   static constexpr const char* kName = "hertz-mindlin";
-  static std::span<const ParameterInfo<Params>> parameters();  // dem/laws/standard_laws.cpp
+  static constexpr const char* kSummary =
+      "Hertz-Mindlin contacts with Coulomb friction (the default platens' alternative, genesis "
+      "and the peer comparisons)";
+  static std::span<const ParameterInfo<Params>> parameters();  // dem/laws/hertz_mindlin_law.cpp
   static constexpr bool kUsesMoment = false;
 
   static double effective_modulus(const Params& p) {

@@ -196,6 +196,8 @@ struct LiFjaerLaw {
                 "History must have no implicit padding");
 
   static constexpr const char* kName = "li-fjaer";
+  static constexpr const char* kSummary =
+      "Li & Fjaer (2012) contact law: unbonded, bonded and broken contacts (docs/theory.md 1)";
 
   // The constants of a run, derived from Params once (the engine's optional `prepare` hook), so
   // that a contact costs one division. Stiffness and strength factors multiply r_s² or

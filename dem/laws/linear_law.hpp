@@ -13,6 +13,7 @@
 // Units: SI (N/m, N, m). Sign conventions: dem/contact/contact_law.hpp.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -34,7 +35,9 @@ struct LinearLaw {
     Vec3 shear_force = Vec3::Zero();  // elastic shear force on j (N)
   };
   static constexpr const char* kName = "linear";
-  static std::span<const ParameterInfo<Params>> parameters();  // dem/laws/standard_laws.cpp
+  static constexpr const char* kSummary =
+      "linear spring and Coulomb friction (the default platens, genesis, lattices)";
+  static std::span<const ParameterInfo<Params>> parameters();  // below
   static constexpr bool kUsesMoment = false;
 
   // ζ from e (docs/theory.md §7.4 (b)); 0 for e >= 1.
@@ -104,5 +107,24 @@ struct LinearLaw {
     return e;
   }
 };
+
+// The keys a case file's `law:` / `wall_law:` section takes, and what `grainwave params` prints.
+inline std::span<const ParameterInfo<LinearLaw::Params>> LinearLaw::parameters() {
+  using P = Params;
+  static const ParameterInfo<P> table[] = {
+      real_parameter("normal_stiffness", "N/m", &P::normal_stiffness, "normal spring stiffness k_n",
+                     0.0, kMaxContactStiffness, true),
+      real_parameter("shear_stiffness", "N/m", &P::shear_stiffness,
+                     "shear spring stiffness k_s (0: frictionless contacts carry no shear)", 0.0,
+                     kMaxContactStiffness),
+      real_parameter("friction_coefficient", "-", &P::friction_coefficient,
+                     "Coulomb friction coefficient mu", 0.0,
+                     std::numeric_limits<double>::infinity()),
+      real_parameter("restitution", "-", &P::restitution,
+                     "coefficient of restitution e of a head-on impact (1: undamped)", 0.0, 1.0,
+                     true),
+  };
+  return table;
+}
 
 }  // namespace grainwave::dem

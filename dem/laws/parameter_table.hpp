@@ -9,6 +9,9 @@
 
 namespace grainwave::dem {
 
+// Contact stiffnesses and moduli above 10 TPa (eight times diamond's modulus) are no grain's.
+inline constexpr double kMaxContactStiffness = 1e13;
+
 // One row of a law's parameter table. `Params` is the law's parameter struct.
 template <class Params>
 struct ParameterInfo {

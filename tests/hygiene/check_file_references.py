@@ -16,6 +16,7 @@ Not checked, because they are legitimately not files of the repository:
     temporary and user paths (/tmp/..., OLD/grainwave-bench);
   - a path that continues another one ("build/release/python/x.py", "/work/x/dem/y.hpp"): only
     the whole path says what it names;
+  - the headers the build generates (GENERATED below);
   - paths with a placeholder ("<suite>", "$D", "{name}" (a brace group without a comma), "...").
 """
 
@@ -35,6 +36,9 @@ BRACE = r"\{[A-Za-z0-9_.,+-]+\}"
 SEGMENT = r"[A-Za-z0-9_.*+-]*(?:" + BRACE + r"[A-Za-z0-9_.*+-]*)*"
 EXTENSION = r"\.(?:[A-Za-z*]|" + BRACE + r")(?:[A-Za-z0-9_*]|" + BRACE + r")*"
 NOT_AFTER = r"(?<![A-Za-z0-9_./$<>{}~-])"
+# Files the build writes into build/<preset>/generated/include, named by the sources that include
+# them (the law table's code, cmake/GrainwaveLaws.cmake).
+GENERATED = {"dem/law_table.hpp"}
 PLACEHOLDER = re.compile(r"<|>|\$|\.\.\.|…|\{[^{},]*\}")
 
 
@@ -95,7 +99,7 @@ def main():
                 if PLACEHOLDER.search(ref):
                     continue
                 for path in expand(ref):
-                    if not exists(path, file_set, folders):
+                    if path not in GENERATED and not exists(path, file_set, folders):
                         stale.append(f"{name}:{number}: {path}")
     for s in stale:
         print(s)

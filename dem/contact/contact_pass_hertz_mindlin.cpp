@@ -1,9 +1,0 @@
-// The contact pass of the engine for pair law HertzMindlinLaw, every wall law (see
-// GRAINWAVE_CONTACT_PASS_PAIR_LAW in dem/engine/simulation_kernels.hpp).
-#include "dem/contact/contact_pass.hpp"
-
-namespace grainwave::dem {
-
-GRAINWAVE_CONTACT_PASS_PAIR_LAW(, HertzMindlinLaw)
-
-}  // namespace grainwave::dem
