@@ -57,3 +57,7 @@ target_compile_definitions(verification_test_cited_documents PRIVATE
 grainwave_test(FILE test_paraview_output.cpp LABELS regression LIBS grainwave::verification)
 target_compile_definitions(verification_test_paraview_output PRIVATE
   GRAINWAVE_PARAVIEW_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_paraview_folder.py")
+grainwave_test(FILE test_sweep_spec.cpp LABELS unit LIBS grainwave::verification)
+grainwave_test(FILE test_sweep.cpp LABELS verification LIBS grainwave::verification grainwave::reports)
+target_compile_definitions(verification_test_sweep PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>")
+add_dependencies(verification_test_sweep grainwave)

@@ -1,0 +1,349 @@
+#include "verification/sweep.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "common/atomic_file.hpp"
+#include "common/hash.hpp"
+#include "dem/simulation.hpp"
+#include "verification/case_runner.hpp"
+#include "verification/results.hpp"
+#include "verification/specimen_cache.hpp"
+#include "verification/suite.hpp"
+
+namespace grainwave::verification {
+
+// Defined in verification/suite.cpp: the cores of this process's affinity mask.
+int available_cores();
+const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
+
+namespace {
+
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+// Cells appended one by one (GCC 12 at -O3 warns falsely on "literal" + std::string).
+void append_csv_row(std::string& text, const std::vector<std::string>& cells) {
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) text += ',';
+    text += csv_cell(cells[i]);
+  }
+  text += '\n';
+}
+
+std::string number(double v) {
+  return std::isfinite(v) ? fmt::format("{}", v) : std::string();
+}
+
+// A number, a flag or a text of the summary at `path` ("" when absent).
+std::string json_cell(const nlohmann::json& j) {
+  if (j.is_boolean()) return j.get<bool>() ? "true" : "false";
+  if (j.is_number_integer()) return std::to_string(j.get<long long>());
+  if (j.is_number()) return number(j.get<double>());
+  if (j.is_string()) return j.get<std::string>();
+  return {};
+}
+
+// The last segment with a peak (the triaxial or uniaxial-strain loading), or null.
+const nlohmann::json* loading_segment(const nlohmann::json& summary) {
+  if (!summary.is_object() || !summary.contains("segments")) return nullptr;
+  const nlohmann::json& segments = summary["segments"];
+  for (auto it = segments.rbegin(); it != segments.rend(); ++it)
+    if (it->contains("peak_differential_stress_MPa")) return &*it;
+  return nullptr;
+}
+
+SweepQuantity from_summary(std::string column, std::initializer_list<const char*> path) {
+  std::vector<const char*> keys(path);
+  return {std::move(column), [keys](const nlohmann::json& s) {
+            const nlohmann::json* j = &s;
+            for (const char* key : keys) {
+              if (!j->is_object() || !j->contains(key)) return std::string();
+              j = &(*j)[key];
+            }
+            return json_cell(*j);
+          }};
+}
+
+SweepQuantity from_loading(std::string column, const char* key) {
+  return {std::move(column), [key](const nlohmann::json& s) {
+            const nlohmann::json* seg = loading_segment(s);
+            return seg && seg->contains(key) ? json_cell((*seg)[key]) : std::string();
+          }};
+}
+
+// The run's value of a swept key: its override, else the base case's text.
+std::string value_of(const SweepRun& run, const SweptKey& key) {
+  for (const SweepOverride& o : run.overrides)
+    if (o.key == key.key) return o.value;
+  return key.base_value;
+}
+
+const char* status_name(SweepRunResult::Status s) {
+  switch (s) {
+    case SweepRunResult::Status::completed:
+      return "completed";
+    case SweepRunResult::Status::failed:
+      return "failed";
+    default:
+      return "pending";
+  }
+}
+
+}  // namespace
+
+int SweepResult::failed() const {
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const SweepRunResult& r) {
+    return r.status != SweepRunResult::Status::completed;
+  }));
+}
+
+const std::vector<SweepQuantity>& sweep_quantities() {
+  static const std::vector<SweepQuantity> quantities{
+      from_summary("spheres", {"specimen", "count"}),
+      from_summary("porosity_genesis", {"specimen", "porosity"}),
+      from_summary("coordination_genesis", {"specimen", "coordination"}),
+      from_summary("bonds", {"specimen", "bonds"}),
+      from_summary("bonds_at_end", {"bonds_at_end"}),
+      from_summary("cracks_total", {"cracks_total"}),
+      from_summary("cracks_tensile", {"cracks_by_mode", "tensile"}),
+      from_summary("cracks_compressive", {"cracks_by_mode", "compressive"}),
+      from_summary("cracks_shear", {"cracks_by_mode", "shear"}),
+      from_loading("peak_differential_stress_MPa", "peak_differential_stress_MPa"),
+      from_loading("peak_axial_stress_MPa", "peak_axial_stress_MPa"),
+      from_loading("peak_axial_strain", "peak_axial_strain"),
+      from_loading("peak_reached", "peak_reached"),
+      from_loading("E50_GPa", "E50_GPa"),
+      from_loading("nu50", "nu50"),
+      from_summary("steps", {"steps"}),
+      from_summary("final_state_hash", {"final_state_hash"}),
+      from_summary("path_wall_s", {"path_seconds"}),
+      from_summary("total_wall_s", {"total_seconds"}),
+  };
+  return quantities;
+}
+
+std::string sweep_csv(const SweepSpec& spec, const std::vector<SweepRunResult>& runs) {
+  std::vector<std::string> header{"run"};
+  for (const SweptKey& k : spec.keys) {
+    header.push_back(k.key);
+    if (!k.si_unit.empty()) header.push_back(k.key + "_" + k.si_unit);
+  }
+  for (const char* c : {"status", "resumed", "error", "folder"}) header.emplace_back(c);
+  for (const SweepQuantity& q : sweep_quantities()) header.push_back(q.column);
+  std::string text;
+  append_csv_row(text, header);
+  for (std::size_t i = 0; i < spec.runs.size(); ++i) {
+    const SweepRun& run = spec.runs[i];
+    const SweepRunResult& r = runs[i];
+    std::vector<std::string> row{run.name};
+    for (const SweptKey& k : spec.keys) {
+      const std::string value = value_of(run, k);
+      row.push_back(value);
+      if (!k.si_unit.empty()) row.push_back(value.empty() ? "" : number(k.in_si(value)));
+    }
+    row.insert(row.end(), {status_name(r.status), r.resumed ? "true" : "false", r.error, run.name});
+    const bool measured = r.status == SweepRunResult::Status::completed;
+    for (const SweepQuantity& q : sweep_quantities())
+      row.push_back(measured ? q.read(r.summary) : "");
+    append_csv_row(text, row);
+  }
+  return text;
+}
+
+nlohmann::json completed_run_summary(const std::filesystem::path& run_dir,
+                                     const std::string& case_yaml) {
+  try {
+    std::ifstream yaml(run_dir / "run.yaml", std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(yaml), std::istreambuf_iterator<char>()};
+    if (!yaml || text != case_yaml || !std::filesystem::exists(run_dir / "summary.json"))
+      return nullptr;
+    nlohmann::json summary = read_summary(run_dir / "summary.json");
+    if (!summary.is_object() || summary.contains("failure")) return nullptr;
+    return summary;
+  } catch (const std::exception&) {
+    return nullptr;  // unreadable: the run runs again
+  }
+}
+
+namespace {
+
+// One writer of OUT/sweep.csv for the runs that end concurrently.
+class SweepTable {
+ public:
+  SweepTable(const SweepSpec& spec, std::filesystem::path file, std::size_t runs)
+      : spec_(spec), file_(std::move(file)), results_(runs) {}
+  void update(std::size_t i, const SweepRunResult& r) {
+    std::lock_guard lock(mutex_);
+    results_[i] = r;
+    common::write_file_atomically(file_, sweep_csv(spec_, results_));
+  }
+  std::vector<SweepRunResult> results() const { return results_; }
+
+ private:
+  const SweepSpec& spec_;
+  std::filesystem::path file_;
+  std::mutex mutex_;
+  std::vector<SweepRunResult> results_;
+};
+
+void write_runs_csv(const SweepSpec& spec, const std::filesystem::path& file) {
+  std::vector<std::string> header{"run"};
+  for (const SweptKey& k : spec.keys) header.push_back(k.key);
+  std::string text;
+  append_csv_row(text, header);
+  for (const SweepRun& run : spec.runs) {
+    std::vector<std::string> row{run.name};
+    for (const SweptKey& k : spec.keys) row.push_back(value_of(run, k));
+    append_csv_row(text, row);
+  }
+  common::write_file_atomically(file, text);
+}
+
+// Each specimen the runs need, generated once with every core before the runs share them (the
+// runs would otherwise each make it, at once). A failure is left for the run to report.
+void warm_up_specimens(const SweepSpec& spec, const std::vector<bool>& to_run,
+                       const std::filesystem::path& cache, int cores, Progress& progress) {
+  std::set<std::uint64_t> done;
+  for (std::size_t i = 0; i < spec.runs.size(); ++i) {
+    const CaseSpec& c = spec.runs[i].spec;
+    if (!to_run[i] || c.source != CaseSpec::Source::generate) continue;
+    if (!done.insert(c.specimen_hash).second) continue;
+    if (load_cached_specimen(cache, c.specimen_hash, c.specimen_description)) continue;
+    dem::GenesisParams g = c.genesis;
+    g.threads = cores;
+    g.progress = [&](const std::string& m) { progress.update(spec.runs[i].name, m); };
+    try {
+      progress.update(spec.runs[i].name, "specimen");
+      cached_specimen(cache, c.specimen_hash, c.specimen_description, g, nullptr,
+                      [&](const std::string& m) { progress.line(m); });
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+struct RunContext {
+  const SweepSpec& spec;
+  const SweepOptions& options;
+  std::filesystem::path cache;
+  int threads = 1;
+  Progress& progress;
+  SweepTable& table;
+};
+
+// One run into OUT/<run>/: its run.yaml, then the case. A failure is recorded, not thrown.
+void run_one(const RunContext& ctx, std::size_t i) {
+  const SweepRun& run = ctx.spec.runs[i];
+  const std::filesystem::path dir = ctx.options.out / run.name;
+  SweepRunResult r;
+  r.name = run.name;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    common::write_file_atomically(dir / "run.yaml", run.case_yaml);
+    RunOptions options;
+    options.out = dir;
+    options.cache = ctx.cache;
+    options.threads = ctx.threads;
+    options.log = [&](const std::string& m) { ctx.progress.update(run.name, m); };
+    options.announce = [&](const std::string& m) { ctx.progress.line("[" + run.name + "] " + m); };
+    options.config_key =
+        fmt::format("sweep-run-{:016x}", common::fnv1a(common::kStoredHashBasis, run.case_yaml));
+    options.resume = ctx.options.resume;
+    CaseSpec spec = run.spec;
+    spec.file = (dir / "run.yaml").string();
+    ctx.progress.update(run.name, "running");
+    r.summary = run_case(spec, options);
+    r.status = SweepRunResult::Status::completed;
+  } catch (const std::exception& e) {
+    r.status = SweepRunResult::Status::failed;
+    r.error = e.what();
+    ctx.progress.line(fmt::format("[{}] FAILED: {}", run.name, r.error));
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (r.status == SweepRunResult::Status::completed)
+    ctx.progress.line(fmt::format("[{}] done in {:.1f} s", run.name, r.seconds));
+  ctx.table.update(i, r);
+}
+
+void write_sweep_json(const SweepSpec& spec, const SweepOptions& options, const SweepResult& result,
+                      int cores, double seconds) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const SweepRunResult& r : result.runs)
+    runs.push_back({{"run", r.name},
+                    {"status", status_name(r.status)},
+                    {"resumed", r.resumed},
+                    {"error", r.error},
+                    {"seconds", r.seconds}});
+  const nlohmann::json j{{"sweep", spec.name},
+                         {"description", spec.description},
+                         {"spec", spec.file},
+                         {"case", spec.case_file},
+                         {"version", GRAINWAVE_VERSION_STRING},
+                         {"commit", git_commit()},
+                         {"command_line", options.command_line},
+                         {"cores", cores},
+                         {"jobs", result.jobs},
+                         {"threads_per_run", result.threads_per_run},
+                         {"wall_seconds", seconds},
+                         {"runs", runs}};
+  common::write_file_atomically(options.out / "sweep.json", j.dump(2) + "\n");
+}
+
+}  // namespace
+
+SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
+  namespace fs = std::filesystem;
+  const auto start = std::chrono::steady_clock::now();
+  fs::create_directories(options.out);
+  const fs::path cache = options.cache.empty() ? options.out / "specimens" : options.cache;
+  write_runs_csv(spec, options.out / "runs.csv");
+  SweepTable table(spec, options.out / "sweep.csv", spec.runs.size());
+  std::vector<bool> to_run(spec.runs.size(), true);
+  for (std::size_t i = 0; i < spec.runs.size() && options.resume; ++i) {
+    nlohmann::json summary =
+        completed_run_summary(options.out / spec.runs[i].name, spec.runs[i].case_yaml);
+    if (summary.is_null()) continue;
+    to_run[i] = false;
+    table.update(i, {spec.runs[i].name, SweepRunResult::Status::completed, true, "", 0.0,
+                     std::move(summary)});
+  }
+  const int pending = static_cast<int>(std::count(to_run.begin(), to_run.end(), true));
+  const int cores = options.threads > 0 ? options.threads : available_cores();
+  SweepResult result;
+  result.jobs = std::clamp(options.jobs > 0 ? options.jobs : cores, 1, std::max(1, pending));
+  result.threads_per_run = std::max(1, cores / result.jobs);
+  Progress progress(options.terminal);
+  warm_up_specimens(spec, to_run, cache, cores, progress);
+
+  const RunContext ctx{spec, options, cache, result.threads_per_run, progress, table};
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < spec.runs.size(); i = next++)
+      if (to_run[i]) run_one(ctx, i);
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < result.jobs; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+  result.runs = table.results();
+  write_sweep_json(spec, options, result, cores,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return result;
+}
+
+}  // namespace grainwave::verification
