@@ -17,6 +17,7 @@
 #include "common/hash.hpp"
 #include "dem/simulation.hpp"
 #include "verification/case_runner.hpp"
+#include "verification/elastic_control.hpp"
 #include "verification/results.hpp"
 #include "verification/specimen_cache.hpp"
 #include "verification/suite.hpp"
@@ -165,12 +166,15 @@ std::string sweep_csv(const SweepSpec& spec, const std::vector<SweepRunResult>& 
   return text;
 }
 
-nlohmann::json completed_run_summary(const std::filesystem::path& run_dir,
-                                     const std::string& case_yaml) {
+nlohmann::json completed_run_summary(const std::filesystem::path& run_dir, const SweepRun& run) {
   try {
     std::ifstream yaml(run_dir / "run.yaml", std::ios::binary);
     const std::string text{std::istreambuf_iterator<char>(yaml), std::istreambuf_iterator<char>()};
-    if (!yaml || text != case_yaml || !std::filesystem::exists(run_dir / "summary.json"))
+    if (!yaml || text != run.case_yaml || !std::filesystem::exists(run_dir / "summary.json"))
+      return nullptr;
+    // With its elastic control, the run ends with ratios.csv.
+    if (run.spec.control == CaseSpec::Control::elastic &&
+        !std::filesystem::exists(run_dir / "ratios.csv"))
       return nullptr;
     nlohmann::json summary = read_summary(run_dir / "summary.json");
     if (!summary.is_object() || summary.contains("failure")) return nullptr;
@@ -236,6 +240,23 @@ void warm_up_specimens(const SweepSpec& spec, const std::vector<bool>& to_run,
   }
 }
 
+// control: elastic (verification/elastic_control.hpp), as `grainwave run` runs it: the case's
+// frozen-plasticity twin in OUT/<run>/elastic-control/ and OUT/<run>/ratios.csv. A control that
+// fails numerically still has its stages up to the failure, where the ratios end.
+void run_elastic_control(const CaseSpec& spec, RunOptions options, Progress& progress) {
+  const std::filesystem::path dir = options.out;
+  options.out = dir / kElasticControlFolder;
+  options.config_key += "/elastic-control";
+  try {
+    run_case(elastic_control_spec(spec), options);
+  } catch (const dem::SimulationFailure& e) {
+    progress.line(fmt::format("[{}] the elastic control failed ({}); its ratios end there",
+                              spec.name, e.what()));
+  }
+  control_ratios(StageTable::read(dir / "stages.csv"), StageTable::read(options.out / "stages.csv"))
+      .write(dir / "ratios.csv");
+}
+
 struct RunContext {
   const SweepSpec& spec;
   const SweepOptions& options;
@@ -267,6 +288,8 @@ void run_one(const RunContext& ctx, std::size_t i) {
     spec.file = (dir / "run.yaml").string();
     ctx.progress.update(run.name, "running");
     r.summary = run_case(spec, options);
+    if (spec.control == CaseSpec::Control::elastic)
+      run_elastic_control(spec, options, ctx.progress);
     r.status = SweepRunResult::Status::completed;
   } catch (const std::exception& e) {
     r.status = SweepRunResult::Status::failed;
@@ -314,8 +337,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   SweepTable table(spec, options.out / "sweep.csv", spec.runs.size());
   std::vector<bool> to_run(spec.runs.size(), true);
   for (std::size_t i = 0; i < spec.runs.size() && options.resume; ++i) {
-    nlohmann::json summary =
-        completed_run_summary(options.out / spec.runs[i].name, spec.runs[i].case_yaml);
+    nlohmann::json summary = completed_run_summary(options.out / spec.runs[i].name, spec.runs[i]);
     if (summary.is_null()) continue;
     to_run[i] = false;
     table.update(i, {spec.runs[i].name, SweepRunResult::Status::completed, true, "", 0.0,

@@ -8,7 +8,9 @@
 //                         value as the spec gives it (the base case's where a set leaves it out)
 //   OUT/<run>/run.yaml    the run's case file (the base with its overrides; `grainwave run` of it
 //                         repeats the run), and the case's results beside it (stages.csv,
-//                         summary.json, ...; verification/case_runner.hpp)
+//                         summary.json, ...; verification/case_runner.hpp); with `control:
+//                         elastic`, its elastic-control/ and ratios.csv as `grainwave run` makes
+//                         them (verification/elastic_control.hpp)
 //   OUT/sweep.csv         one row per run, rewritten as each run ends (sweep_csv below)
 //   OUT/sweep.json        what ran: the spec, the command line, version, cores, per-run status
 //   OUT/specimens/        the specimen cache (each specimen generated once, with every core)
@@ -67,8 +69,8 @@ const std::vector<SweepQuantity>& sweep_quantities();
 // (reports/sweep_report.hpp) reads the swept keys as the columns between `run` and `status`.
 std::string sweep_csv(const SweepSpec& spec, const std::vector<SweepRunResult>& runs);
 
-// A run folder's complete result for this run.yaml text: its summary.json, or null.
-nlohmann::json completed_run_summary(const std::filesystem::path& run_dir,
-                                     const std::string& case_yaml);
+// A run folder's complete result for this run: its summary.json (without a failure, beside the
+// same run.yaml, and with ratios.csv where the case runs its elastic control), or null.
+nlohmann::json completed_run_summary(const std::filesystem::path& run_dir, const SweepRun& run);
 
 }  // namespace grainwave::verification

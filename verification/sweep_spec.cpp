@@ -389,6 +389,9 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& file) {
   SweepSpec spec;
   spec.file = file;
   spec.name = root.text("sweep", std::filesystem::path(file).stem().string());
+  if (root.has("sweep"))  // the default results folder is results/<name>
+    if (const std::string problem = case_name_problem(spec.name); !problem.empty())
+      root.fail("sweep", "the sweep's name names its results folder: " + problem);
   spec.description = root.text("description", "");
   SpecParts parts;
   read_base(root, parts, spec.case_file);

@@ -87,9 +87,10 @@ TEST(Cli, UnknownSubcommandOrOptionExitsTwoWithUsage) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--no-such-option"), std::string::npos) << r.output;
   // Also with --help after it, which CLI11 would answer with the top-level help and exit 0.
-  r = run("sweep --help");
+  r = run("no-such-command --help");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown command 'sweep' (allowed: columns, emt,"), std::string::npos)
+  EXPECT_NE(r.output.find("unknown command 'no-such-command' (allowed: columns, emt,"),
+            std::string::npos)
       << r.output;
 }
 

@@ -160,6 +160,21 @@ TEST(Sweep, FailingRunIsRecordedAndTheOthersComplete) {
   fs::remove_all(out);
 }
 
+// `control: elastic` runs the case's frozen-plasticity twin as `grainwave run` does, and a run
+// is complete only with its ratios.
+TEST(Sweep, ElasticControlRunsBesideTheCase) {
+  const fs::path out = fresh_dir("grainwave_sweep_control");
+  const gv::SweepSpec spec =
+      gv::parse_sweep_spec(spec_text("sets:\n  - {control: elastic}\n"), "tiny.yaml");
+  ASSERT_EQ(sweep(spec, out, 1).failed(), 0);
+  EXPECT_TRUE(fs::exists(out / "run-0001" / "elastic-control" / "stages.csv"));
+  EXPECT_TRUE(fs::exists(out / "run-0001" / "ratios.csv"));
+  EXPECT_FALSE(gv::completed_run_summary(out / "run-0001", spec.runs[0]).is_null());
+  fs::remove(out / "run-0001" / "ratios.csv");
+  EXPECT_TRUE(gv::completed_run_summary(out / "run-0001", spec.runs[0]).is_null());
+  fs::remove_all(out);
+}
+
 // `grainwave sweep`: a bad spec is refused with its file, line and key, exit code 2, and no
 // folder made; --check prints the runs.
 TEST(Sweep, CommandRefusesABadSpecBeforeAnythingRuns) {

@@ -171,6 +171,20 @@ TEST(SweepSpec, SpecMistakesAreRefusedWithTheirLine) {
             "section of keys");
 }
 
+TEST(SweepSpec, NameMustBeAFolderName) {
+  std::string text = spec_text("seeds: 2\n");
+  text.replace(0, text.find('\n'), "sweep: ../up");
+  try {
+    gv::parse_sweep_spec(text, "spec.yaml");
+    FAIL() << "a name climbing out of results/ was accepted";
+  } catch (const gv::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "spec.yaml:1: key 'sweep': the sweep's name names its results folder: '../up': a "
+              "case name is a folder name: letters, digits, '.', '_' and '-' only, not starting "
+              "with '.' or '-'");
+  }
+}
+
 TEST(SweepSpec, ListItemsAreReachedByTheirIndex) {
   const std::string general =
       "sweep: general\n"
