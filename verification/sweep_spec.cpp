@@ -195,6 +195,19 @@ void refuse_keys_given_twice(const ConfigSection& root, const SpecParts& parts) 
     root.fail("seeds", "sets give specimen.seed too: give the seeds there or here, not both");
 }
 
+// A sweep of more runs than this is a typo (a grid of ten keys), not a plan: refused before
+// its runs are made (each holds its case file and the case read from it).
+constexpr double kMaxRuns = 100'000;
+
+void refuse_too_many_runs(const ConfigSection& root, const SpecParts& parts) {
+  double runs = std::max<std::size_t>(parts.sets.size(), 1);
+  for (const KeyValues& axis : parts.grid) runs *= static_cast<double>(axis.values.size());
+  runs *= static_cast<double>(std::max<std::size_t>(parts.seeds.size(), 1));
+  if (runs > kMaxRuns)
+    root.fail(parts.grid.empty() ? "sets" : "grid",
+              fmt::format("{:.0f} runs: a sweep has at most {:.0f}", runs, kMaxRuns));
+}
+
 }  // namespace
 
 std::string sweep_run_name(std::size_t index, std::size_t count) {
@@ -404,6 +417,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& file) {
               "a sweep needs parameters: give grid, sets or seeds (allowed keys: sweep, "
               "description, case, grid, sets, seeds)");
   refuse_keys_given_twice(root, parts);
+  refuse_too_many_runs(root, parts);
 
   const auto combinations = combine(parts);
   auto recorder = std::make_shared<KeyRecorder>();

@@ -166,6 +166,10 @@ TEST(SweepSpec, SpecMistakesAreRefusedWithTheirLine) {
   EXPECT_EQ(refusal("description: nothing varies\n"),
             "spec.yaml:1: a sweep needs parameters: give grid, sets or seeds (allowed keys: "
             "sweep, description, case, grid, sets, seeds)");
+  EXPECT_EQ(refusal("grid:\n  law.C: [1 MPa, 2 MPa, 3 MPa, 4 MPa, 5 MPa, 6 MPa, 7 MPa, 8 MPa, 9 "
+                    "MPa, 10 MPa]\n  law.f_b: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, "
+                    "1.5]\nseeds: 1000\n"),
+            "spec.yaml:9: key 'grid': 110000 runs: a sweep has at most 100000");
   EXPECT_EQ(refusal("grid:\n  path.stress.x: [1 MPa]\n"),
             "spec.yaml:9: key 'path.stress.x': 'path.stress' holds a value in the case, not a "
             "section of keys");
