@@ -191,9 +191,14 @@ class SweepTable {
  public:
   SweepTable(const SweepSpec& spec, std::filesystem::path file, std::size_t runs)
       : spec_(spec), file_(std::move(file)), results_(runs) {}
-  void update(std::size_t i, const SweepRunResult& r) {
+  // The run's result, and the table rewritten with it (unless more are to come at once).
+  void update(std::size_t i, SweepRunResult r, bool write = true) {
     std::lock_guard lock(mutex_);
-    results_[i] = r;
+    results_[i] = std::move(r);
+    if (write) common::write_file_atomically(file_, sweep_csv(spec_, results_));
+  }
+  void write() {
+    std::lock_guard lock(mutex_);
     common::write_file_atomically(file_, sweep_csv(spec_, results_));
   }
   std::vector<SweepRunResult> results() const { return results_; }
@@ -340,9 +345,12 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     nlohmann::json summary = completed_run_summary(options.out / spec.runs[i].name, spec.runs[i]);
     if (summary.is_null()) continue;
     to_run[i] = false;
-    table.update(i, {spec.runs[i].name, SweepRunResult::Status::completed, true, "", 0.0,
-                     std::move(summary)});
+    table.update(
+        i,
+        {spec.runs[i].name, SweepRunResult::Status::completed, true, "", 0.0, std::move(summary)},
+        false);
   }
+  table.write();  // every run pending or taken, before any runs
   const int pending = static_cast<int>(std::count(to_run.begin(), to_run.end(), true));
   const int cores = options.threads > 0 ? options.threads : available_cores();
   SweepResult result;
