@@ -4,6 +4,8 @@
 // exit code 2 before anything runs.
 #include <gtest/gtest.h>
 
+#include <fmt/core.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -172,6 +174,50 @@ TEST(Sweep, ElasticControlRunsBesideTheCase) {
   EXPECT_FALSE(gv::completed_run_summary(out / "run-0001", spec.runs[0]).is_null());
   fs::remove(out / "run-0001" / "ratios.csv");
   EXPECT_TRUE(gv::completed_run_summary(out / "run-0001", spec.runs[0]).is_null());
+  fs::remove_all(out);
+}
+
+// The report from a sweep.csv alone: a figure per headline quantity and swept parameter, one
+// series group per value of the other parameter, and over the seeds their mean, min and max.
+TEST(Sweep, ReportPlotsEachParameterWithTheSeedSpread) {
+  const fs::path out = fresh_dir("grainwave_sweep_report");
+  fs::create_directories(out);
+  std::string csv =
+      "run,law.C,law.C_Pa,path.stress,path.stress_Pa,specimen.seed,specimen.seed_1,status,"
+      "resumed,error,folder,peak_differential_stress_MPa,E50_GPa\n";
+  int run = 0;
+  for (int c : {4, 9})
+    for (int stress : {2, 5})
+      for (int seed : {1, 2}) {
+        ++run;  // q = C + stress + seed (MPa): the seeds' mean is C + stress + 1.5
+        csv += fmt::format(
+            "run-{0:04d},{1} MPa,{1}000000,{2} MPa,{2}000000,{3},{3},completed,"
+            "false,,run-{0:04d},{4},{5}\n",
+            run, c, stress, seed, c + stress + seed, 0.5 * c);
+      }
+  csv +=
+      "run-0009,9 MPa,9000000,5 MPa,5000000,3,3,failed,false,\"diverged, at step 7\","
+      "run-0009,,\n";
+  std::ofstream(out / "sweep.csv") << csv;
+  const auto report = grainwave::reports::render_sweep_report(out / "sweep.csv", out / "report");
+  EXPECT_EQ(report.runs, 9);
+  EXPECT_EQ(report.completed, 8);
+  EXPECT_EQ(report.figures, 4);  // 2 quantities x 2 parameters; the seed is the spread
+  const std::string figure =
+      read(out / "report" / "figures" / "peak_differential_stress_MPa_vs_law_C.csv");
+  const std::string header = figure.substr(0, figure.find('\n'));
+  for (const char* series :
+       {"path.stress = 2 MPa: mean over seeds y", "path.stress = 5 MPa: min over seeds y",
+        "path.stress = 5 MPa: max over seeds y"})
+    EXPECT_NE(header.find(series), std::string::npos) << series << " in " << header;
+  // Series in order: per group min, max, each run, mean; the mean of stress 2 at C = 4 and 9.
+  EXPECT_NE(figure.find("\n4,7,4,8,4,7,4,7.5,"), std::string::npos) << figure;
+  EXPECT_NE(figure.find("\n9,12,9,13,4,8,9,12.5,"), std::string::npos) << figure;
+  const std::string md = read(report.markdown);
+  EXPECT_NE(md.find("| law.C = 9 MPa, path.stress = 5 MPa | 2 | 15.5 [15, 16] | 4.5 [4.5, 4.5] |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("diverged, at step 7"), std::string::npos);
   fs::remove_all(out);
 }
 
