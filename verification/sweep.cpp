@@ -284,7 +284,10 @@ void run_one(const RunContext& ctx, std::size_t i) {
     options.out = dir;
     options.cache = ctx.cache;
     options.threads = ctx.threads;
-    options.log = [&](const std::string& m) { ctx.progress.update(run.name, m); };
+    if (!ctx.options.quiet)
+      options.log = [&](const std::string& m) { ctx.progress.update(run.name, m); };
+    else
+      options.log = [](const std::string&) {};
     options.announce = [&](const std::string& m) { ctx.progress.line("[" + run.name + "] " + m); };
     options.config_key =
         fmt::format("sweep-run-{:016x}", common::fnv1a(common::kStoredHashBasis, run.case_yaml));

@@ -35,6 +35,7 @@ struct SweepOptions {
   int jobs = 0;                 // runs at once; 0: as many as cores allow (one core each at least)
   bool resume = false;
   bool terminal = false;  // progress as one updating line
+  bool quiet = false;     // no per-stage progress (the runs' ends and failures still)
   std::string command_line{};
 };
 

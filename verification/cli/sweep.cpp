@@ -1,5 +1,5 @@
-// `grainwave sweep SPEC.yaml [--out DIR] [--resume] [--jobs N] [--threads N] [--check]`: one
-// case file run once per parameter set (verification/sweep_spec.hpp), every run in its own
+// `grainwave sweep SPEC.yaml [--out DIR] [--resume] [--jobs N] [--threads N] [--check] [--quiet]`:
+// one case file run once per parameter set (verification/sweep_spec.hpp), every run in its own
 // folder, sweep.csv with a row per run, and the report of the sweep's figures.
 #include <unistd.h>
 
@@ -51,7 +51,7 @@ const Registration kSweep{
       struct Options {
         std::string file, out, cache;
         int threads = 0, jobs = 0;
-        bool resume = false, check = false;
+        bool resume = false, check = false, quiet = false;
       };
       auto o = std::make_shared<Options>();
       sub.add_option("SPEC", o->file, "sweep spec (.yaml; verification/sweep_spec.hpp)")
@@ -67,6 +67,7 @@ const Registration kSweep{
                    "keep the runs an earlier sweep completed, run the others (continuing from "
                    "their last stage checkpoint)");
       sub.add_flag("--check", o->check, "validate the spec and every run, print the runs, stop");
+      sub.add_flag("--quiet", o->quiet, "no per-stage progress lines");
       return [o]() -> int {
         gv::SweepSpec spec;
         try {
@@ -92,6 +93,7 @@ const Registration kSweep{
         options.jobs = o->jobs;
         options.resume = o->resume;
         options.terminal = ::isatty(::fileno(stderr)) != 0;
+        options.quiet = o->quiet;
         options.command_line = invoked_command_line();
         std::optional<gv::FolderLock> lock;
         try {
