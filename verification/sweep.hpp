@@ -66,7 +66,8 @@ const std::vector<SweepQuantity>& sweep_quantities();
 
 // OUT/sweep.csv's text. Columns: `run`; for each swept key its value as given (`law.s_c`) and,
 // where the key is a number, in SI (`law.s_c_Pa`, `_1` for a plain number); `status` (pending,
-// completed, failed); `resumed`; `error`; `folder`; then sweep_quantities(). The report
+// completed, failed); `resumed`; `error`; `folder`; then sweep_quantities(), for completed runs
+// only (a failed run's summary.json ends where it failed: its folder keeps it). The report
 // (reports/sweep_report.hpp) reads the swept keys as the columns between `run` and `status`.
 std::string sweep_csv(const SweepSpec& spec, const std::vector<SweepRunResult>& runs);
 
