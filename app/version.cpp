@@ -10,10 +10,7 @@
 #include "dem/engine/dependencies.hpp"
 #include "reports/dependencies.hpp"
 #include "signal/dependencies.hpp"
-
-namespace grainwave::verification {
-const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
-}
+#include "verification/build_info.hpp"
 
 namespace grainwave::cli {
 

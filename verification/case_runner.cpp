@@ -24,6 +24,7 @@
 #include "results/results_folder.hpp"
 #include "results/stage_columns.hpp"
 #include "verification/affine_contacts.hpp"
+#include "verification/build_info.hpp"
 #include "verification/case_run_parts.hpp"
 #include "verification/moduli.hpp"
 #include "verification/paraview_output.hpp"
@@ -31,8 +32,6 @@
 #include "verification/specimen_export.hpp"
 
 namespace grainwave::verification {
-
-const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
 
 using namespace case_parts;
 

@@ -22,6 +22,7 @@
 #include "common/atomic_file.hpp"
 #include "common/hash.hpp"
 #include "dem/engine/kernel_choice.hpp"
+#include "verification/build_info.hpp"
 #include "verification/case_file.hpp"
 #include "verification/case_kinds.hpp"
 #include "verification/case_runner.hpp"
@@ -31,7 +32,6 @@ namespace grainwave::verification {
 
 // Generated at build time from verification/suites/*.yaml (cmake/EmbedSuites.cmake).
 const std::vector<std::pair<std::string, std::string>>& embedded_suite_table();
-const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
 
 namespace {
 
@@ -283,8 +283,6 @@ bool SuiteResult::all_passed() const {
   return true;
 }
 
-// The cores this process may run on: its affinity mask (taskset, a cgroup's cpuset), which
-// std::thread::hardware_concurrency ignores (it counts the machine's).
 int available_cores() {
   cpu_set_t set;
   CPU_ZERO(&set);

@@ -1,10 +1,7 @@
 // grainwave._core: the C++ libraries bound for Python. The package grainwave (python/grainwave/)
 // wraps it with keyword defaults, tables and DataFrames; users import that, not this.
 #include "python/src/bindings.hpp"
-
-namespace grainwave::verification {
-const char* git_commit();  // generated at build time (cmake/WriteGitInfo.cmake)
-}
+#include "verification/build_info.hpp"
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "grainwave's C++ libraries (use the grainwave package, which wraps them)";
