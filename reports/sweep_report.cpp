@@ -15,6 +15,7 @@
 
 #include "reports/document.hpp"
 #include "reports/figure.hpp"
+#include "results/csv_text.hpp"
 
 namespace grainwave::reports {
 namespace fs = std::filesystem;
@@ -23,42 +24,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kSeedKey = "specimen.seed";
-
-// RFC 4180 cells: quoted where they hold a comma, a quote or a line break.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::vector<std::string> row;
-  std::string cell;
-  bool quoted = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char ch = text[i];
-    if (quoted) {
-      if (ch == '"' && i + 1 < text.size() && text[i + 1] == '"')
-        cell += '"', ++i;
-      else if (ch == '"')
-        quoted = false;
-      else
-        cell += ch;
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      row.push_back(std::move(cell));
-      cell.clear();
-    } else if (ch == '\n') {
-      row.push_back(std::move(cell));
-      cell.clear();
-      rows.push_back(std::move(row));
-      row.clear();
-    } else if (ch != '\r') {
-      cell += ch;
-    }
-  }
-  if (!cell.empty() || !row.empty()) {
-    row.push_back(std::move(cell));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
 
 double to_number(const std::string& text) {
   if (text.empty()) return kNaN;
@@ -108,7 +73,7 @@ SweepTable read_sweep_table(const fs::path& sweep_csv) {
   std::ifstream in(sweep_csv, std::ios::binary);
   if (!in) throw SweepTableError(sweep_csv.string() + ": cannot open the sweep's table");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  auto rows = parse_csv(text);
+  auto rows = results::parse_csv(text);
   if (rows.empty() || rows[0].empty() || rows[0][0] != "run")
     throw SweepTableError(sweep_csv.string() + ": not a sweep's table (no `run` column first)");
   SweepTable t;

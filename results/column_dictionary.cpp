@@ -184,10 +184,8 @@ void add_strain_measures(std::vector<Entry>& e) {
 
 // The probe's velocities and dynamic moduli along the primary axis, ρ the specimen density.
 void add_dynamic_moduli(std::vector<Entry>& e) {
-  std::string names;
-  for (const char* picker : c::kPickerNames)
-    names += (names.empty() ? "" : ", ") + std::string(picker);
-  const std::string pickers = cat(cat(" from one picker (", names), ").");
+  const std::string pickers =
+      cat(cat(" from one picker (", fmt::format("{}", fmt::join(c::kPickerNames, ", "))), ").");
   add(e, P::probed,
       {
           {c::kVp, "m/s", "Vp", "P velocity", "P-wave velocity along the primary axis."},

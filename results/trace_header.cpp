@@ -1,7 +1,8 @@
 #include "results/trace_header.hpp"
 
-#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace grainwave::results {
@@ -29,7 +30,7 @@ double header_number(const std::string& value, const std::filesystem::path& file
 TracePick& pick_named(std::vector<TracePick>& picks, const std::string& picker) {
   for (TracePick& p : picks)
     if (p.picker == picker) return p;
-  picks.push_back({picker, 0.0, false});
+  picks.push_back({picker, std::numeric_limits<double>::quiet_NaN(), false});
   return picks.back();
 }
 
@@ -39,23 +40,19 @@ std::vector<TracePick> trace_picks(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   const std::string arrival = trace_header::arrival(""), admissible = trace_header::admissible("");
-  std::vector<TracePick> picks;
-  std::vector<std::string> with_arrival;
+  std::vector<TracePick> picks;  // arrival NaN until its line is read
   std::string line, key, value;
   for (int number = 1; std::getline(in, line) && !line.empty() && line[0] == '#'; ++number) {
     if (!header_entry(line, key, value)) continue;
     if (key.rfind(arrival, 0) == 0) {
       pick_named(picks, key.substr(arrival.size())).arrival_s = header_number(value, file, number);
-      with_arrival.push_back(key.substr(arrival.size()));
     } else if (key.rfind(admissible, 0) == 0) {
       pick_named(picks, key.substr(admissible.size())).admissible =
           header_number(value, file, number) == 1.0;
     }
   }
   // A verdict without an arrival marks nothing.
-  std::erase_if(picks, [&](const TracePick& p) {
-    return std::find(with_arrival.begin(), with_arrival.end(), p.picker) == with_arrival.end();
-  });
+  std::erase_if(picks, [](const TracePick& p) { return std::isnan(p.arrival_s); });
   return picks;
 }
 

@@ -35,6 +35,7 @@
 // law's energies: dem/laws/li_fjaer_law.hpp (its incremental shear and bending springs, whose
 // stiffness follows δ, are not exactly conservative: part of the residual).
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -66,11 +67,9 @@ bool has_elastic_energy(const Variant& law) {
 // "(allowed: a, b)": the laws of Variant that store elastic energy.
 template <class Variant>
 std::string laws_with_elastic_energy() {
-  std::string allowed;
-  for (const std::string& name :
-       dem::law_names<Variant>([]<class L>() { return dem::LawWithElasticEnergy<L>; }))
-    allowed += (allowed.empty() ? "" : ", ") + name;
-  return "(allowed: " + allowed + ")";
+  const auto names =
+      dem::law_names<Variant>([]<class L>() { return dem::LawWithElasticEnergy<L>; });
+  return fmt::format("(allowed: {})", fmt::join(names, ", "));
 }
 
 struct Balance {

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "common/atomic_file.hpp"
+#include "results/csv_text.hpp"
 
 namespace grainwave::verification {
 namespace {
@@ -58,13 +59,6 @@ std::string case_under_reading(const SuiteCase& sc, const Reading& r) {
       merge_into(c, set);
   }
   return YAML::Dump(c);
-}
-
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
 }
 
 // The case under the reading; a key the reading sets that the case refuses is reported at the
@@ -138,8 +132,8 @@ void write_readings_table(const std::filesystem::path& file,
   text += "\n";
   for (const std::string& base : table.checks) {
     const results::Check* any = table.cell.at(base).begin()->second;
-    text += fmt::format("{},{},{},{}", csv_cell(base), any->category, csv_cell(any->paragraph),
-                        csv_cell(any->expectation()));
+    text += fmt::format("{},{},{},{}", results::csv_cell(base), any->category,
+                        results::csv_cell(any->paragraph), results::csv_cell(any->expectation()));
     for (const Reading& r : readings) {
       const results::Check* c = table.at(base, r.name);
       if (!c) {

@@ -16,6 +16,7 @@
 #include "common/atomic_file.hpp"
 #include "common/hash.hpp"
 #include "dem/engine/simulation.hpp"
+#include "results/csv_text.hpp"
 #include "results/results_folder.hpp"
 #include "verification/build_info.hpp"
 #include "verification/case_runner.hpp"
@@ -27,18 +28,11 @@ namespace grainwave::verification {
 
 namespace {
 
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
-
 // Cells appended one by one (GCC 12 at -O3 warns falsely on "literal" + std::string).
 void append_csv_row(std::string& text, const std::vector<std::string>& cells) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i) text += ',';
-    text += csv_cell(cells[i]);
+    text += results::csv_cell(cells[i]);
   }
   text += '\n';
 }
