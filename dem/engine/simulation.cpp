@@ -50,7 +50,7 @@ void Model::validate() const {
 
 Simulation::Simulation(Model model, const std::vector<Vec3>& positions) : model_(std::move(model)) {
   model_.validate();
-  vector_kernels_ = vector_kernels_from_environment();
+  kernel_isa_ = kernel_isa_from_environment();
   const std::size_t n = model_.size();
   if (positions.size() != n)
     throw std::invalid_argument("Simulation: " + std::to_string(positions.size()) +
@@ -110,20 +110,29 @@ void Simulation::apply_true_masses() {
   }
 }
 
-bool Simulation::kernels_available() const {
-  return vector_kernels_ && batch_kernels_supported();
+void Simulation::set_kernel_isa(KernelIsa isa) {
+  if (!kernel_isa_supported(isa))
+    throw std::invalid_argument(std::string("kernels '") + kernel_isa_name(isa) +
+                                "': this CPU does not run them");
+  kernel_isa_ = isa;
+}
+
+bool Simulation::particle_kernel_vectorized() const {
+  return kernel_isa_ == KernelIsa::avx512;
 }
 
 bool Simulation::pair_kernel_vectorized() const {
-  if (!kernels_available()) return false;
-  if (std::holds_alternative<LawChoice<HertzMindlinLaw>>(model_.pair_law)) return true;
-  if (const auto* law = std::get_if<LawChoice<LiFjaerLaw>>(&model_.pair_law))
-    return li_fjaer_batch_applies(LiFjaerLaw::prepare(law->params));
-  return false;
+  if (kernel_isa_ == KernelIsa::scalar) return false;
+  return std::visit(
+      [](const auto& law) { return kLanePairs<typename std::decay_t<decltype(law)>::Law>; },
+      model_.pair_law);
 }
 
 bool Simulation::wall_kernel_vectorized() const {
-  return kernels_available() && std::holds_alternative<LawChoice<HertzMindlinLaw>>(model_.wall_law);
+  return kernel_isa_ != KernelIsa::scalar &&
+         std::visit(
+             [](const auto& law) { return kLaneWalls<typename std::decay_t<decltype(law)>::Law>; },
+             model_.wall_law);
 }
 
 void Simulation::index_slot_owners() {

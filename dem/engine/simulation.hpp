@@ -41,6 +41,7 @@
 #include "dem/contact/contact_law.hpp"
 #include "dem/contact/law_registry.hpp"
 #include "dem/engine/crack_log.hpp"
+#include "dem/engine/kernel_choice.hpp"
 #include "dem/engine/team_governor.hpp"
 
 namespace grainwave::dem {
@@ -126,6 +127,11 @@ struct GroupState {
 // Per-chunk partial sums of the contact pass (energy bookkeeping).
 struct ChunkSums {
   double elastic = 0, friction = 0, viscous = 0, plastic = 0, bond_failure = 0;
+  ChunkSums& operator+=(const ChunkSums& o) {
+    elastic += o.elastic, friction += o.friction, viscous += o.viscous, plastic += o.plastic;
+    bond_failure += o.bond_failure;
+    return *this;
+  }
 };
 
 // One chunk's share of the integration (particle_step_scalar or particle_step_batch).
@@ -295,17 +301,22 @@ class Simulation {
   int threads() const { return threads_; }
   void set_adaptive_team(bool on) { team_governor_.set_adaptive(on); }
   const TeamGovernor& team_governor() const { return team_governor_; }
-  // Hertz–Mindlin and Li–Fjær pair contacts, Hertz–Mindlin wall contacts and the particles'
-  // gather and leapfrog through the AVX-512 batch kernels (dem/simd/batch_kernels.hpp) where the
-  // CPU has them (default on). Off: the scalar pass. The two differ in round-off only; each is
-  // bitwise the same for any thread count. The default comes from the environment
-  // (GRAINWAVE_PAIR_KERNELS, dem/simd/batch_kernels.hpp).
-  void set_vector_kernels(bool on) { vector_kernels_ = on; }
-  bool vector_kernels() const { return vector_kernels_; }
-  // The pair contacts run through an AVX-512 kernel: vector kernels on, a CPU that has them, and
-  // a pair law with a kernel (Li–Fjær: the recommended switches, li_fjaer_batch_applies()).
+  // The instruction set of the passes (dem/engine/kernel_choice.hpp): Hertz–Mindlin and Li–Fjær
+  // pairs and Hertz–Mindlin walls through the lane passes of AVX2 or AVX-512, the particles'
+  // gather and leapfrog through an AVX-512 kernel (dem/simd/batch_kernels.hpp), all bit for bit
+  // the scalar code's results; the scalar pass otherwise. Each is bitwise the same for any thread
+  // count. The default comes from the
+  // environment (GRAINWAVE_PAIR_KERNELS). Throws std::invalid_argument for a kit this CPU does not
+  // run.
+  void set_kernel_isa(KernelIsa isa);
+  KernelIsa kernel_isa() const { return kernel_isa_; }
+  // On: the widest kit this CPU runs; off: the scalar pass.
+  void set_vector_kernels(bool on) { kernel_isa_ = on ? best_kernel_isa() : KernelIsa::scalar; }
+  bool vector_kernels() const { return kernel_isa_ != KernelIsa::scalar; }
+  // The pair contacts run through a vector pass: a vector kit, and a pair law with a lane pass
+  // (Hertz–Mindlin, Li–Fjær).
   bool pair_kernel_vectorized() const;
-  // The wall contacts do: vector kernels on, a CPU that has them, a Hertz–Mindlin wall law.
+  // The wall contacts do: a vector kit and a Hertz–Mindlin wall law.
   bool wall_kernel_vectorized() const;
 
   // Advance. Throws SimulationFailure.
@@ -435,7 +446,7 @@ class Simulation {
   [[noreturn]] void throw_timestep_collapse(int stiffest, double next_dt, std::int64_t step,
                                             double time) const;
   // The vector kernels are switched on and this CPU runs them (each kernel adds its own terms).
-  bool kernels_available() const;
+  bool particle_kernel_vectorized() const;  // the AVX-512 gather and leapfrog
   // pair_owner_, wall_owner_, incoming_position_ from State::pair_start, wall_start and
   // incoming_slot
   void index_slot_owners();
@@ -443,7 +454,7 @@ class Simulation {
   Model model_;
   State state_;
   int threads_ = 0;
-  bool vector_kernels_ = true;
+  KernelIsa kernel_isa_ = KernelIsa::scalar;
   // Scratch of the step (not state: rewritten every step).
   // Force and torque on j of each pair slot, 6 doubles at the slot's place in the incoming lists
   // (incoming_position_), so that the gather reads each particle's in one run.

@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "dem/contact/lanes.hpp"
 #include "dem/engine/simulation.hpp"
 
 #ifdef _OPENMP
@@ -14,6 +15,9 @@
 #endif
 
 namespace grainwave::dem {
+
+struct PairSlotArrays;
+struct WallSlotArrays;
 
 // The contact pass is flattened (every call inlined into the loop) for speed. The sanitizer
 // build leaves it unflattened: instrumented and flattened, the Li–Fjær pass alone takes ~3 CPU
@@ -30,38 +34,13 @@ namespace grainwave::dem {
 // was 1/18 of the work.
 inline constexpr int kChunk = 128;
 
-// Rotates a stored contact vector (shear force or bending moment) with the contact frame:
-// projection onto the new contact plane, then the rigid spin `twist` (rad) about the normal;
-// the magnitude is kept, so a rigid-body rotation of the pair changes no force magnitude.
-// n = d / |d| with inv_dist = 1 / |d|: f · n is taken as (f · d) / |d|, so it does not wait for n.
+// Rotates a stored contact vector (shear force or bending moment) with the contact frame: the
+// lanes' rotation (dem/contact/contact_frame_lanes.hpp) on one contact.
 inline void rotate_with_contact(Vec3& f, const Vec3& n, const Vec3& d, double inv_dist,
                                 double twist) {
-  const double mag2 = f.squaredNorm();
-  if (mag2 == 0.0) return;
-  // The reciprocal depends on the stored vector only, so the division runs while the contact's
-  // geometry is still being computed, off the chain normal → g → scale → force → Coulomb test.
-  const double inv_mag2 = 1.0 / mag2;
-  const double f_n = f.dot(d) * inv_dist;
-  Vec3 g = f - f_n * n;
-  g += twist * n.cross(g);
-  // Rescale to the old magnitude: sqrt(mag2 / g2) with q = g2 / mag2. For a unit n, n × g ⊥ g and
-  // |n × g| = |g|, so g2 = (mag2 − f_n²)(1 + twist²): q is known without waiting for g. q differs
-  // from 1 by O(θ²) per step, so 1.5 − q/2 (one Newton step of 1/sqrt q from 1) is exact to
-  // O((q − 1)²) ≈ 1e-16; far from 1 (a contact plane turned by more than ~1e-4 rad in one step)
-  // take the sqrt of the q of the computed g.
-  const double q = (1.0 - f_n * f_n * inv_mag2) * (1.0 + twist * twist);
-  double scale;
-  if (std::abs(q - 1.0) < 1e-8) {
-    scale = 1.5 - 0.5 * q;
-  } else {
-    const double g2 = g.squaredNorm();
-    if (!(g2 > 0.0)) {
-      f.setZero();
-      return;
-    }
-    scale = 1.0 / std::sqrt(g2 * inv_mag2);
-  }
-  f = g * scale;
+  using namespace lanes::scalar;
+  f = vec3_of(
+      lanes::scalar::rotate_with_contact(lanes_of(f), lanes_of(n), lanes_of(d), inv_dist, twist));
 }
 
 // What the passes share whatever the laws: the team size, the stiffness scratch, the contacts a
@@ -95,6 +74,12 @@ struct PassSupport {
     s.wall_kt_.assign(walls, 0.0);
     if (!needed) s.wall_kt_.shrink_to_fit();
   }
+
+  // What the vector passes read and write, as raw arrays (defined in
+  // dem/contact/contact_pass.hpp); `history` is the law's History array as doubles.
+  static PairSlotArrays pair_slot_arrays(Simulation& s, double* history);
+  static WallSlotArrays wall_slot_arrays(Simulation& s, double* history,
+                                         const double* wall_velocity);
 
   // A contact that must survive the rebuild, keyed by the ids of its two bodies.
   struct OldContact {

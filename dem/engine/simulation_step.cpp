@@ -350,7 +350,7 @@ Simulation::StepPlan Simulation::plan_step(bool integrate) {
   }
   plan.dt = st.dt;
   plan.alpha = ctl.local_damping;
-  plan.particles_batched = integrate && kernels_available();
+  plan.particles_batched = integrate && particle_kernel_vectorized();
   return plan;
 }
 

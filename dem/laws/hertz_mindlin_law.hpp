@@ -22,6 +22,7 @@
 #include <span>
 
 #include "dem/contact/contact_law.hpp"
+#include "dem/contact/lanes.hpp"
 #include "dem/laws/parameter_table.hpp"
 
 namespace grainwave::dem {
@@ -75,58 +76,55 @@ struct HertzMindlinLaw {
     return compute(kin, prepare(p), h);
   }
 
-  static ContactResponse compute(const ContactKinematics& kin, const Prepared& p, History& h) {
-    ContactResponse r;
-    if (kin.overlap <= 0.0) {
-      r.delete_contact = true;
-      return r;
-    }
-    const double r_star = effective_radius(kin.radius_i, kin.radius_j);
-    const double a = std::sqrt(r_star * kin.overlap);
-    const double kn = 2.0 * p.e_star * a;
-    const double kt = 8.0 * p.g_star * a;
-    double gamma_n = 0.0, gamma_t = 0.0;
-    if (p.damping > 0.0) {
-      // sqrt(k_n m*) = (c u_n)^{1/4} with c = (2 E* m*)² R*: two square roots of u_n in a row
-      // rather than one after the other with k_n in between (a shorter dependency chain).
-      const double two_e_m = 2.0 * p.e_star * kin.effective_mass;
-      gamma_n = p.damping * std::sqrt(std::sqrt(two_e_m * two_e_m * r_star * kin.overlap));
-      gamma_t = p.shear_damping_ratio * gamma_n;
-    }
-    // (4/3) E* sqrt(R*) u^{3/2} = (2/3) k_n u
-    const double fn = (2.0 / 3.0) * kn * kin.overlap + gamma_n * kin.normal_velocity;
-    Vec3 fs_el = h.shear_force - kt * kin.shear_increment;
-    Vec3 fs = fs_el - gamma_t * kin.shear_velocity;
-    const double limit = p.friction * std::max(fn, 0.0);
-    const double fs_norm2 = fs.squaredNorm();
-    if (fs_norm2 > limit * limit) {
-      const double fs_norm = std::sqrt(fs_norm2);
-      r.friction_dissipation = (fs_norm - limit) * limit / kt;
-      fs *= limit / fs_norm;
-      fs_el = fs + gamma_t * kin.shear_velocity;
-    }
-    h.shear_force = fs_el;
-    r.normal_force = fn;
-    r.force_on_j = fn * kin.normal + fs;
-    r.normal_stiffness = kn;
-    r.shear_stiffness = kt;
-    r.normal_damping = gamma_n;
-    r.viscous_dissipation = (gamma_n * kin.normal_velocity * kin.normal_velocity +
-                             gamma_t * kin.shear_velocity.squaredNorm()) *
-                            kin.dt;
-    return r;
-  }
+  // The law's equations over lanes (dem/laws/hertz_mindlin_lanes.hpp), on one contact.
+  static ContactResponse compute(const ContactKinematics& kin, const Prepared& p, History& h);
 
   static bool persists(const History&) { return false; }
 
   // (8/15) E* sqrt(R*) u^{5/2} + |F_s|² / (2 k_t)
+  static double elastic_energy(const ContactKinematics& kin, const Prepared& p, const History& h);
   static double elastic_energy(const ContactKinematics& kin, const Params& p, const History& h) {
-    if (kin.overlap <= 0.0) return 0.0;
-    const double a = std::sqrt(effective_radius(kin.radius_i, kin.radius_j) * kin.overlap);
-    const double kt = 8.0 * effective_shear_modulus(p) * a;
-    return (8.0 / 15.0) * effective_modulus(p) * a * kin.overlap * kin.overlap +
-           0.5 * h.shear_force.squaredNorm() / kt;
+    return elastic_energy(kin, prepare(p), h);
   }
 };
+
+namespace lanes::scalar {
+#include "dem/laws/hertz_mindlin_lanes.hpp"
+}  // namespace lanes::scalar
+
+inline ContactResponse HertzMindlinLaw::compute(const ContactKinematics& kin, const Prepared& p,
+                                                History& h) {
+  using namespace lanes::scalar;
+  ContactResponse r;
+  if (kin.overlap <= 0.0) {
+    r.delete_contact = true;
+    return r;
+  }
+  const HertzMindlinContact c{effective_radius(kin.radius_i, kin.radius_j),
+                              kin.overlap,
+                              kin.normal_velocity,
+                              lanes_of(kin.normal),
+                              lanes_of(kin.shear_velocity),
+                              lanes_of(kin.shear_increment),
+                              lanes_of(h.shear_force)};
+  const HertzMindlinResult out =
+      hertz_mindlin<true>(p, true, c, kin.dt, [&] { return kin.effective_mass; });
+  h.shear_force = vec3_of(out.shear_force);
+  r.normal_force = out.normal_force;
+  r.force_on_j = vec3_of(out.force);
+  r.normal_stiffness = out.kn;
+  r.shear_stiffness = out.kt;
+  r.normal_damping = out.gamma_n;
+  r.friction_dissipation = out.friction_work;
+  r.viscous_dissipation = out.viscous_work;
+  return r;
+}
+
+inline double HertzMindlinLaw::elastic_energy(const ContactKinematics& kin, const Prepared& p,
+                                              const History& h) {
+  if (kin.overlap <= 0.0) return 0.0;
+  return lanes::scalar::hertz_mindlin_energy(p, effective_radius(kin.radius_i, kin.radius_j),
+                                             kin.overlap, lanes::scalar::lanes_of(h.shear_force));
+}
 
 }  // namespace grainwave::dem

@@ -59,8 +59,10 @@
 #include <cstdint>
 #include <numbers>
 #include <span>
+#include <utility>
 
 #include "dem/contact/contact_law.hpp"
+#include "dem/contact/lanes.hpp"
 #include "dem/laws/parameter_table.hpp"
 
 namespace grainwave::dem {
@@ -277,90 +279,73 @@ inline LiFjaerLaw::Prepared LiFjaerLaw::prepare(const Params& p) {
           p.bending_law == BendingLaw::literal};
 }
 
+namespace lanes::scalar {
+#include "dem/laws/li_fjaer_lanes.hpp"
+}  // namespace lanes::scalar
+
 namespace li_fjaer_detail {
 
-// Eq (3) for an unbonded or broken contact: the plastic overlap increment of the step, with the
-// force of the previous step. Under `loaded_only` the plastic part is that of the increment that
-// happens at δ > 0: clamp(u_n − u_n,p, 0, Δu_n) (all of Δu_n once the contact is loaded).
-inline double grain_plastic_increment(double overlap, double overlap_increment,
-                                      const LiFjaerLaw::History& h, const LiFjaerLaw::Prepared& p) {
-  if (p.freeze_plasticity || overlap_increment <= 0.0) return 0.0;
-  const double loaded_part = p.literal_gap_plasticity
-                                 ? overlap_increment
-                                 : std::min(overlap_increment, overlap - h.plastic_overlap);
-  if (loaded_part <= 0.0) return 0.0;
-  return (p.p_b + p.fraction_numerator / (p.p_c * h.normal_force + 1.0)) * loaded_part;
+using lanes::scalar::lanes_of;
+using lanes::scalar::vec3_of;
+inline lanes::scalar::LiFjaerSlot slot_of(const LiFjaerLaw::History& h) {
+  return {lanes_of(h.shear_force),
+          lanes_of(h.moment),
+          h.plastic_overlap,
+          h.normal_force,
+          h.state == LiFjaerLaw::State::bonded,
+          h.state == LiFjaerLaw::State::broken};
 }
-
-// Eq (6): the bonded normal force at elastic overlap δ.
-inline double bonded_normal_force(double delta, double k_c, double k_b) {
-  return delta > 0.0 ? (k_c * delta + k_b) * delta : k_b * delta;
+// r_s² and r_s²/(r_1 + r_2), the factors of A_b, k_c, k_cbroken and k_b; a wall (r_2 = +∞)
+// counts as a grain of the particle's own radius.
+inline std::pair<double, double> contact_areas(const ContactKinematics& k) {
+  const double r_small = std::min(k.radius_i, k.radius_j);
+  const double r_sum = std::isfinite(k.radius_j) ? k.radius_i + k.radius_j : 2.0 * k.radius_i;
+  const double r_small2 = r_small * r_small;
+  return {r_small2, r_small2 / r_sum};
 }
-
-// Eq (7): the plastic overlap increment of a bonded contact. The trial force is the elastic
-// force with u_n,p unchanged; |F_n| grows if it has the sign of the previous force (or that was
-// zero) and a larger magnitude; a step that crosses zero is plastic only beyond zero (δ_trial).
-inline double bond_plastic_increment(double delta_trial, double overlap_increment, double k_c,
-                                     double k_b, const LiFjaerLaw::History& h,
-                                     const LiFjaerLaw::Prepared& p) {
-  if (p.freeze_plasticity) return 0.0;
-  if (p.literal_bonded_condition) return p.p_b * overlap_increment;
-  const double trial_force = bonded_normal_force(delta_trial, k_c, k_b);
-  const double old_force = h.normal_force;
-  if (old_force * trial_force < 0.0) return p.p_b * delta_trial;
-  return std::abs(trial_force) > std::abs(old_force) ? p.p_b * overlap_increment : 0.0;
-}
-
-// Bending stiffness dM/dθ of a bond (after eq 8b) and of a closed broken contact (eq 12).
-inline double bond_bending_stiffness(double r_small2, double k_b, const LiFjaerLaw::Prepared& p) {
-  return p.literal_bending ? 0.25 * std::numbers::pi * r_small2 * r_small2 * k_b
-                           : 0.25 * r_small2 * k_b;
-}
-inline double crack_bending_stiffness(double r_small2, double k_cbroken, double delta_plus,
-                                      const LiFjaerLaw::Prepared& p) {
-  return p.literal_bending ? 0.25 * std::numbers::pi * p.h_w * r_small2 * r_small2 * k_cbroken
-                           : 0.25 * p.h_w * r_small2 * k_cbroken * delta_plus;
-}
-
-// Stored elastic energy of a contact (see the header): the integral of its elastic unloading
-// branches at the current plastic overlap.
 inline double stored_energy(double overlap, double r_small2, double area_per_length,
                             const LiFjaerLaw::Prepared& p, const LiFjaerLaw::History& h) {
-  const double delta = overlap - h.plastic_overlap;
-  const double delta_plus = std::max(delta, 0.0);
-  double normal = 0.0, shear_stiffness = 0.0, bending_stiffness = 0.0;
-  if (h.state == LiFjaerLaw::State::bonded) {
-    const double k_c = p.grain_stiffness * area_per_length;
-    const double k_b = p.bond_stiffness * area_per_length;
-    normal = k_c * delta_plus * delta_plus * delta_plus / 3.0 + 0.5 * k_b * delta * delta;
-    shear_stiffness = (k_c * delta_plus + k_b) * p.inv_b_b;
-    bending_stiffness = bond_bending_stiffness(r_small2, k_b, p);
-  } else {
-    const bool broken = h.state == LiFjaerLaw::State::broken;
-    const double k_grain = (broken ? p.crack_stiffness : p.grain_stiffness) * area_per_length;
-    normal = k_grain * delta_plus * delta_plus * delta_plus / 3.0;
-    shear_stiffness = k_grain * delta_plus * (broken ? p.inv_b_broken : p.inv_b_ub);
-    if (broken && delta >= 0.0)
-      bending_stiffness = crack_bending_stiffness(r_small2, k_grain, delta_plus, p);
-  }
-  double energy = normal;
-  if (shear_stiffness > 0.0) energy += 0.5 * h.shear_force.squaredNorm() / shear_stiffness;
-  if (bending_stiffness > 0.0) energy += 0.5 * h.moment.squaredNorm() / bending_stiffness;
-  return energy;
+  return lanes::scalar::li_fjaer_stored_energy(p, overlap, r_small2, area_per_length, slot_of(h));
 }
 
-// Eqs (5) and (13): rescale F_s to at most `limit` (≥ 0), direction kept. Returns the work
-// dissipated by the slip, limit × (|F_s trial| − limit)/k_s (0 without a shear stiffness).
-inline double coulomb_slip(Vec3& shear_force, double limit, double shear_stiffness = 0.0) {
-  const double squared = shear_force.squaredNorm();
-  if (squared <= limit * limit) return 0.0;
-  const double magnitude = std::sqrt(squared);
-  shear_force *= limit / magnitude;
-  return shear_stiffness > 0.0 ? limit * (magnitude - limit) / shear_stiffness : 0.0;
+// Eq (9) made a bonded contact broken this step (state, F_s and M after the bonded step): broken
+// at once, F_n from eq (10), F_s kept but capped by eq (13), M per the switch and eq (12) (zero
+// while the crack is open). Returns F_n.
+inline double break_bond(const ContactKinematics& k, const LiFjaerLaw::Prepared& p,
+                         LiFjaerLaw::History& h, const lanes::scalar::LiFjaerResult& step,
+                         double r_small2, double area_per_length, ContactResponse& out) {
+  const double bonded_energy = stored_energy(k.overlap, r_small2, area_per_length, p, h);
+  const double bond_area = std::numbers::pi * r_small2;
+  out.failure_normal_stress = h.normal_force / bond_area;
+  out.failure_shear_stress = std::sqrt(h.shear_force.squaredNorm()) / bond_area;
+  h.state = LiFjaerLaw::State::broken;
+  const double k_cbroken = p.crack_stiffness * area_per_length;
+  const double delta_plus = step.delta_plus;
+  const double normal_force = k_cbroken * delta_plus * delta_plus;
+  lanes::scalar::V3 shear = lanes_of(h.shear_force);
+  lanes::scalar::li_fjaer_coulomb_slip(true, shear, p.f_broken * normal_force, 0.0);
+  h.shear_force = vec3_of(shear);
+  if (!p.keep_moment || step.delta < 0.0) h.moment.setZero();
+  out.normal_stiffness = 2.0 * k_cbroken * delta_plus;
+  out.shear_stiffness = k_cbroken * delta_plus * p.inv_b_broken;
+  out.bending_stiffness = lanes::scalar::li_fjaer_crack_bending(p, r_small2, k_cbroken, delta_plus);
+  if (k.overlap < 0.0) {
+    // The crack opened past contact in the same step: the contact goes, the crack stays.
+    h = LiFjaerLaw::History{};
+    out.delete_contact = true;
+    out.bond_failure_energy = bonded_energy;
+    return 0.0;
+  }
+  h.normal_force = normal_force;
+  out.bond_failure_energy =
+      bonded_energy - stored_energy(k.overlap, r_small2, area_per_length, p, h);
+  return normal_force;
 }
 
 }  // namespace li_fjaer_detail
 
+// The step over lanes (dem/laws/li_fjaer_lanes.hpp) on one contact, then a failing bond's
+// transition to the broken state.
 inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Prepared& p,
                                            History& h) {
   using namespace li_fjaer_detail;
@@ -372,121 +357,33 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
     out.delete_contact = true;
     return out;
   }
-
-  // Contact geometry: r_s² and r_s²/(r_1 + r_2), the factors of A_b, k_c, k_cbroken and k_b.
-  const double r_small = std::min(k.radius_i, k.radius_j);
-  const double r_sum = std::isfinite(k.radius_j) ? k.radius_i + k.radius_j : 2.0 * k.radius_i;
-  const double r_small2 = r_small * r_small;
-  const double area_per_length = r_small2 / r_sum;
-
-  double normal_force = 0.0;
-  if (h.state == State::bonded) {
-    const double k_c = p.grain_stiffness * area_per_length;
-    const double k_b = p.bond_stiffness * area_per_length;
-
-    // Eqs (6), (7): plastic overlap, then the bonded normal force.
-    const double delta_trial = k.overlap - h.plastic_overlap;
-    const double plastic_increment =
-        bond_plastic_increment(delta_trial, k.overlap_increment, k_c, k_b, h, p);
-    h.plastic_overlap += plastic_increment;
-    const double delta = k.overlap - h.plastic_overlap;
-    const double delta_plus = std::max(delta, 0.0);
-    normal_force = bonded_normal_force(delta, k_c, k_b);
-    out.plastic_dissipation = 0.5 * (h.normal_force + normal_force) * plastic_increment;
-
-    // Eqs (8a), (8b): the shear increment, reduced by (1 − h_p) while |F_s| grows.
-    const double shear_stiffness = (k_c * delta_plus + k_b) * p.inv_b_b;
-    Vec3 shear_increment = -shear_stiffness * k.shear_increment;
-    if ((h.shear_force + shear_increment).squaredNorm() > h.shear_force.squaredNorm()) {
-      shear_increment *= p.shear_growth_factor;
-      // Eq (8a): the part h_p Δu_s of the displacement that loads no spring is plastic slip.
-      const Vec3 old_shear = h.shear_force;
-      h.shear_force += shear_increment;
-      out.plastic_dissipation -=
-          0.5 * (old_shear + h.shear_force).dot(k.shear_increment) * (1.0 - p.shear_growth_factor);
-    } else {
-      h.shear_force += shear_increment;
-    }
-
-    // Bond bending moment (after eq 8b).
-    const double bending_stiffness = bond_bending_stiffness(r_small2, k_b, p);
-    h.moment -= bending_stiffness * k.bend_increment;
-
-    out.normal_stiffness = delta > 0.0 ? 2.0 * k_c * delta + k_b : k_b;
-    out.shear_stiffness = shear_stiffness;
-    out.bending_stiffness = bending_stiffness;
-
-    // Eq (9): bond failure on the average stresses, compared as forces on A_b = π r_s².
-    const double shear_squared = h.shear_force.squaredNorm();
-    const double shear_strength = p.cohesion * r_small2 + p.f_b * normal_force;
-    if (normal_force <= -p.tensile_strength * r_small2) {
-      out.failure = BondFailure::tensile;
-    } else if (normal_force >= p.compressive_strength * r_small2) {
-      out.failure = BondFailure::compressive;
-    } else if (shear_strength <= 0.0 || shear_squared >= shear_strength * shear_strength) {
-      out.failure = BondFailure::shear;
-    }
-
-    if (out.failure != BondFailure::none) [[unlikely]] {
-      const double bonded_energy = stored_energy(k.overlap, r_small2, area_per_length, p, h);
-      const double bond_area = std::numbers::pi * r_small2;
-      out.failure_normal_stress = normal_force / bond_area;
-      out.failure_shear_stress = std::sqrt(shear_squared) / bond_area;
-      h.state = State::broken;
-      // Broken at once: F_n from eq (10), F_s kept but capped by eq (13), M per the switch and
-      // eq (12) (zero while the crack is open).
-      const double k_cbroken = p.crack_stiffness * area_per_length;
-      normal_force = k_cbroken * delta_plus * delta_plus;
-      coulomb_slip(h.shear_force, p.f_broken * normal_force);
-      if (!p.keep_moment || delta < 0.0) h.moment.setZero();
-      out.normal_stiffness = 2.0 * k_cbroken * delta_plus;
-      out.shear_stiffness = k_cbroken * delta_plus * p.inv_b_broken;
-      out.bending_stiffness = crack_bending_stiffness(r_small2, k_cbroken, delta_plus, p);
-      if (k.overlap < 0.0) {
-        // The crack opened past contact in the same step: the contact goes, the crack stays.
-        h = History{};
-        out.delete_contact = true;
-        out.normal_force = 0.0;
-        out.bond_failure_energy = bonded_energy;
-        return out;
-      }
-      out.bond_failure_energy =
-          bonded_energy - stored_energy(k.overlap, r_small2, area_per_length, p, h);
-    }
-  } else {
-    const bool broken = h.state == State::broken;
-    // k_c (eq 1) or k_cbroken (eq 10)
-    const double k_grain = (broken ? p.crack_stiffness : p.grain_stiffness) * area_per_length;
-
-    // Eqs (3), (1)/(10): plastic overlap, then the quadratic normal force.
-    const double plastic_increment = grain_plastic_increment(k.overlap, k.overlap_increment, h, p);
-    h.plastic_overlap += plastic_increment;
-    const double delta = k.overlap - h.plastic_overlap;
-    const double delta_plus = std::max(delta, 0.0);
-    normal_force = k_grain * delta_plus * delta_plus;
-    out.plastic_dissipation = 0.5 * (h.normal_force + normal_force) * plastic_increment;
-
-    // Eqs (4)/(11) and the Coulomb limits (5)/(13).
-    const double shear_stiffness = k_grain * delta_plus * (broken ? p.inv_b_broken : p.inv_b_ub);
-    h.shear_force -= shear_stiffness * k.shear_increment;
-    out.friction_dissipation =
-        coulomb_slip(h.shear_force, (broken ? p.f_broken : p.f_ub) * normal_force, shear_stiffness);
-
-    // Eq (12) for a broken contact; an unbonded contact carries no moment.
-    double bending_stiffness = 0.0;
-    if (broken && delta >= 0.0) {
-      bending_stiffness = crack_bending_stiffness(r_small2, k_grain, delta_plus, p);
-      h.moment -= bending_stiffness * k.bend_increment;
-    } else {
-      h.moment.setZero();
-    }
-
-    out.normal_stiffness = 2.0 * k_grain * delta_plus;
-    out.shear_stiffness = shear_stiffness;
-    out.bending_stiffness = bending_stiffness;
+  const auto [r_small2, area_per_length] = contact_areas(k);
+  const lanes::scalar::LiFjaerContact contact{k.overlap,
+                                              k.overlap_increment,
+                                              r_small2,
+                                              area_per_length,
+                                              lanes_of(k.normal),
+                                              lanes_of(k.shear_increment),
+                                              lanes_of(k.bend_increment)};
+  lanes::scalar::LiFjaerSlot slot = slot_of(h);
+  const lanes::scalar::LiFjaerResult step = lanes::scalar::li_fjaer(p, true, contact, slot);
+  h.shear_force = vec3_of(slot.shear_force);
+  h.moment = vec3_of(slot.moment);
+  h.plastic_overlap = slot.plastic_overlap;
+  h.normal_force = slot.normal_force;
+  out.normal_stiffness = step.kn;
+  out.shear_stiffness = step.ks;
+  out.bending_stiffness = step.kbend;
+  out.plastic_dissipation = step.plastic_work;
+  out.friction_dissipation = step.friction_work;
+  double normal_force = slot.normal_force;
+  if (step.tensile | step.compressive | step.shear) [[unlikely]] {
+    out.failure = step.tensile       ? BondFailure::tensile
+                  : step.compressive ? BondFailure::compressive
+                                     : BondFailure::shear;
+    normal_force = break_bond(k, p, h, step, r_small2, area_per_length, out);
+    if (out.delete_contact) return out;
   }
-
-  h.normal_force = normal_force;
   out.normal_force = normal_force;
   out.force_on_j = normal_force * k.normal + h.shear_force;
   out.moment_on_j = h.moment;
@@ -495,10 +392,8 @@ inline ContactResponse LiFjaerLaw::compute(const ContactKinematics& k, const Pre
 
 inline double LiFjaerLaw::elastic_energy(const ContactKinematics& k, const Prepared& p,
                                          const History& h) {
-  const double r_small = std::min(k.radius_i, k.radius_j);
-  const double r_sum = std::isfinite(k.radius_j) ? k.radius_i + k.radius_j : 2.0 * k.radius_i;
-  const double r_small2 = r_small * r_small;
-  return li_fjaer_detail::stored_energy(k.overlap, r_small2, r_small2 / r_sum, p, h);
+  const auto [r_small2, area_per_length] = li_fjaer_detail::contact_areas(k);
+  return li_fjaer_detail::stored_energy(k.overlap, r_small2, area_per_length, p, h);
 }
 
 }  // namespace grainwave::dem

@@ -1,32 +1,25 @@
 #pragma once
-// Pair contacts eight at a time (AVX-512), for the engine's contact pass: Hertz–Mindlin
-// (dem/simd/batch_hertz_mindlin.cpp) and Li–Fjær (dem/simd/batch_li_fjaer.cpp); Hertz–Mindlin wall
-// contacts (dem/simd/batch_hertz_mindlin.cpp); and the step's gather and integration eight
-// particles at a time (dem/simd/batch_particle_step.cpp).
+// The engine's vector kernels, for its contact pass and step (private to dem/).
 //
-// The same equations as the laws' compute() (dem/laws/hertz_mindlin_law.hpp,
-// dem/laws/li_fjaer_law.hpp) and the pass's geometry and objective rotation
-// (dem/contact/contact_pass.hpp, rotate_with_contact), written over eight pair slots in AVX-512
-// registers with masks instead of branches. The scalar pass spends ~290 instructions per
-// Hertz–Mindlin contact in code that no compiler vectorises (3-vectors, branches); here the slots
-// of a particle chunk are taken in slot order, eight per batch whatever particle owns them, and the
-// i-side resultants are summed slot by slot in the scalar pass's order.
+// The pair and wall passes: the lane passes (dem/simd/hertz_mindlin_pass.hpp,
+// dem/simd/li_fjaer_pass.hpp), the laws' and the contact frame's own lane code compiled per vector
+// kit (AVX2: dem/simd/pass_avx2.cpp, AVX-512: dem/simd/pass_avx512.cpp), bitwise the scalar pass
+// (dem/contact/lanes.hpp says how). Rare Li–Fjær slots go back to the scalar pass through
+// ScalarPairSlot: a contact that starts this step and a bond that fails this step (crack log,
+// failure energy, the broken state's forces). Which slots those are depends on the slot's own
+// data only.
 //
-// Every slot is computed the same way in whichever lane it falls (the tail of a chunk is a masked
-// batch, not a scalar loop), and chunks do not depend on the thread count: results are bitwise
-// the same for any number of threads. They are not bitwise those of the scalar pass (other
-// rounding: roots and divisions from Newton-refined estimates, multiplies and adds where the
-// scalar code may fuse, and the reverse); tests/dem/test_batch_kernels.cpp holds them to it
-// within round-off.
+// The step's gather and integration (dem/simd/batch_particle_step.cpp): an AVX-512 kernel written
+// apart from the scalar step, in the same operations and order (bitwise the same: tests/golden/).
 //
-// Rare slots go back to the scalar pass through ScalarPairSlot: in the Li–Fjær kernel a contact
-// that starts this step and a bond that fails this step (crack log, failure energy, the broken
-// state's forces). Which slots those are depends on the slot's own data only, so this keeps the
-// thread-count independence.
+// In every kernel the slots of a particle chunk are taken in slot order, a register's width at a
+// time whatever particle owns them (the tail of a chunk is a masked batch, not a scalar loop), and
+// the i-side resultants are summed slot by slot in the scalar pass's order; chunks do not depend
+// on the thread count, so results are bitwise the same for any number of threads.
 //
-// Compiled for AVX-512 F/DQ/VL/BW in any build (a target pragma in the kernels' files); the
-// engine calls them only when the CPU has those (batch_kernels_supported()) and
-// Simulation::set_vector_kernels() has not switched them off.
+// Compiled for their instruction sets in any build (a target pragma in the kernels' files); the
+// engine calls them only when the CPU has those (kernel_isa_supported()) and the Simulation's
+// kit (Simulation::set_kernel_isa) is theirs.
 #include <cstdint>
 
 #include "dem/engine/kernel_choice.hpp"
@@ -37,6 +30,13 @@ namespace grainwave::dem {
 
 struct ChunkSums;
 struct ChunkMotion;
+
+// How far ahead the pair kernels prefetch their slot streams (active flags, overlaps, histories,
+// partners, owners). At 50 000 spheres the hardware prefetchers did not keep up with them: the
+// load of the active flags alone held 6 % of the Hertz–Mindlin kernel's samples, 4.4 ns a
+// particle-step against 0.2 at 4 500. Interleaved: Hertz–Mindlin 50 000 1.05–1.09× (five sets;
+// 128 and 256 alike, 512 less), 4 500 within ±2 %; Li–Fjær bonded 50 000 1.7×, 4 500 1.055×.
+inline constexpr int kSlotsAhead = 256;
 
 // What the pair slots of a chunk read and write, as raw arrays. Vec3 arrays are 3 doubles per
 // element (Eigen::Vector3d has no padding).
@@ -73,17 +73,6 @@ struct ScalarPairSlot {
   void (*run)(void* context, int slot, int particle);
 };
 
-// Hertz–Mindlin: History = the stored elastic shear force (3 doubles per slot); the law's
-// constants as HertzMindlinLaw::prepare() derives them.
-
-// Pair contacts of particles [first, last): writes force/torque of those particles (the i-side
-// sums of their pair slots, from zero), force_j/torque_j, histories, activity and overlap of
-// their slots, the stiffnesses with kStiffness, and adds the chunk's stored elastic energy and
-// dissipation to `sums` with kEnergy. Call only if batch_kernels_supported().
-template <bool kEnergy, bool kStiffness>
-void hertz_mindlin_pair_batch(const PairSlotArrays& a, const HertzMindlinLaw::Prepared& law,
-                              int first, int last, ChunkSums& sums);
-
 // What the wall slots of a chunk read and write. A wall is a plane at wall_position[w] normal to
 // axis w / 2, facing the box (its outward normal, from the particle to the wall: −e for w even, +e
 // for w odd), translating at wall_velocity[w] along that axis; radius +∞, so R* = r_i, m* = m_i.
@@ -109,13 +98,49 @@ struct WallSlotArrays {
   double dt;
 };
 
-// Hertz–Mindlin wall contacts of particles [first, last), after their pair contacts: subtracts
-// each slot's force and torque from force/torque (in slot order, as the scalar pass), writes
-// force_on_wall, histories, activity, overlap and stiffnesses of their wall slots, and adds the
-// energies to `sums` with kEnergy. Call only if batch_kernels_supported().
-template <bool kEnergy, bool kStiffness>
-void hertz_mindlin_wall_batch(const WallSlotArrays& a, const HertzMindlinLaw::Prepared& law,
-                              int first, int last, ChunkSums& sums);
+// The lane passes (dem/simd/hertz_mindlin_pass.hpp, dem/simd/li_fjaer_pass.hpp), one copy per
+// vector kit (dem/simd/pass_avx512.cpp, dem/simd/pass_avx2.cpp); call a kit's only if the CPU has
+// its instructions (kernel_isa_supported). The law's constants as its prepare() derives them;
+// History as the law's History per slot, as doubles (Hertz–Mindlin: the stored elastic shear
+// force, 3; Li–Fjær: 9).
+//
+// pairs (Hertz–Mindlin, Li–Fjær): the pair contacts of particles [first, last). Write
+// force/torque of those particles (the i-side sums of their pair slots, from zero), the loads on
+// j, histories, activity and overlap of their slots, the stiffnesses with kStiffness, and add the
+// chunk's stored elastic energy and dissipation to `sums` with kEnergy; Li–Fjær's hands new
+// contacts and failing bonds to `scalar` in their slot's turn (Hertz–Mindlin's needs none).
+// walls (Hertz–Mindlin): their wall contacts, after their pair contacts: subtracts each slot's
+// force and torque from force/torque (in slot order, as the scalar pass), writes force_on_wall,
+// histories, activity, overlap and stiffnesses of their wall slots, adds the energies.
+#define GW_DECLARE_LANE_PASSES(kit)                                                                \
+  namespace lanes::kit {                                                                           \
+  template <bool kEnergy, bool kStiffness>                                                         \
+  void pairs(const PairSlotArrays& a, const HertzMindlinLaw::Prepared& law, ScalarPairSlot scalar, \
+             int first, int last, ChunkSums& sums);                                                \
+  template <bool kEnergy, bool kStiffness>                                                         \
+  void pairs(const PairSlotArrays& a, const LiFjaerLaw::Prepared& law, ScalarPairSlot scalar,      \
+             int first, int last, ChunkSums& sums);                                                \
+  template <bool kEnergy, bool kStiffness>                                                         \
+  void walls(const WallSlotArrays& a, const HertzMindlinLaw::Prepared& law, int first, int last,   \
+             ChunkSums& sums);                                                                     \
+  }
+GW_DECLARE_LANE_PASSES(avx512)
+GW_DECLARE_LANE_PASSES(avx2)
+#undef GW_DECLARE_LANE_PASSES
+
+// A law has a lane pass for its pairs or walls: an overload of pairs() or walls() above for its
+// prepared constants. The engine asks this, never the law's name.
+template <class Law>
+inline constexpr bool kLanePairs = requires(const PairSlotArrays& a,
+                                            const typename Law::Prepared& p, ScalarPairSlot s,
+                                            ChunkSums& sums) {
+  lanes::avx512::pairs<false, false>(a, p, s, 0, 0, sums);
+};
+template <class Law>
+inline constexpr bool kLaneWalls = requires(const WallSlotArrays& a,
+                                            const typename Law::Prepared& p, ChunkSums& sums) {
+  lanes::avx512::walls<false, false>(a, p, 0, 0, sums);
+};
 
 // The step's gather and leapfrog of the particles (dem/engine/simulation_step.cpp, phase 4).
 struct ParticleStepArrays {
@@ -141,14 +166,5 @@ struct ParticleStepArrays {
 // if batch_kernels_supported().
 template <bool kEnergy>
 void particle_step_batch(const ParticleStepArrays& a, int first, int last, ChunkMotion& sums);
-
-// Li–Fjær: History = LiFjaerLaw::History (9 doubles per slot: F_s, M, u_n,p, F_n, and the state
-// in the low byte of the last). The kernel follows the recommended switches of the law's
-// Params; li_fjaer_batch_applies() says whether a parameter set uses only those (others take the
-// scalar pass).
-bool li_fjaer_batch_applies(const LiFjaerLaw::Prepared& law);
-template <bool kEnergy, bool kStiffness>
-void li_fjaer_pair_batch(const PairSlotArrays& a, const LiFjaerLaw::Prepared& law,
-                         ScalarPairSlot scalar, int first, int last, ChunkSums& sums);
 
 }  // namespace grainwave::dem

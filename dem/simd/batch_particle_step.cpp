@@ -7,7 +7,7 @@
 #include "dem/simd/batch_kernels.hpp"
 
 // Everything below is AVX-512 code whatever the build's -march (see
-// dem/simd/batch_hertz_mindlin.cpp).
+// dem/simd/pass_avx512.cpp).
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw")
 #pragma GCC diagnostic ignored "-Wpsabi"

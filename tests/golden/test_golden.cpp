@@ -1,11 +1,11 @@
 // Golden tests: small runs of each contact law and of the whole engine, replayed against values
 // stored in tests/golden/data/ (tests/golden/README.md: what is stored, the tolerances, how to
-// regenerate). Each case runs once per pair-kernel path this host has (the scalar pass always,
-// the AVX-512 kernels where the CPU has them) and must give
-//   - the stored state hash of that path, bit for bit (when the file has one for it), and
+// regenerate). Each case runs once per kernel path this host has (the scalar pass always, the
+// AVX2 and AVX-512 kits where the CPU has them) and must give
+//   - the stored state hash of that path, bit for bit (when the file has one for it), and the
+//     scalar path's hash of the same run (every path is the same code: dem/contact/lanes.hpp);
 //   - the stored forces, torques, motion, contact forces, histories, wall loads and energies
-//     within the case's stated tolerance: round-off for the scalar path, the measured
-//     scalar/vector agreement class for a vector path.
+//     within the case's stated tolerance (a libm's last bits).
 // The stored values come from the scalar path.
 #include <gtest/gtest.h>
 
@@ -114,9 +114,8 @@ struct GoldenCase {
   std::string name;
   std::string what;
   std::int64_t steps;
-  double scalar_tolerance;  // relative to each channel's largest magnitude
-  double vector_tolerance;
-  std::function<Simulation(bool vector_kernels)> build;
+  double tolerance;  // relative to each channel's largest magnitude
+  std::function<Simulation(KernelIsa kernels)> build;
 };
 
 // Random velocities and spins (seeded) so that contacts load, slide and come and go.
@@ -133,31 +132,31 @@ const HertzMindlinLaw::Params kWallHertz{10e9, 0.2, 0.3, 0.5};
 
 // The pack's simulation with these laws, a 0.02 mm skin and the chosen pair-kernel path.
 Simulation pack_simulation(gt::Pack p, const PairLaw& pair, const WallLaw& wall,
-                           bool vector_kernels) {
+                           KernelIsa kernels) {
   p.model.pair_law = pair;
   p.model.wall_law = wall;
   p.model.skin = 0.02e-3;
   Simulation sim(p.model, p.positions);
-  sim.set_vector_kernels(vector_kernels);
+  sim.set_kernel_isa(kernels);
   return sim;
 }
 
-Simulation linear_pack(bool vector_kernels) {
+Simulation linear_pack(KernelIsa kernels) {
   Simulation sim =
       pack_simulation(gt::jittered_lattice(4, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 5, 0.0),
                       LawChoice<LinearLaw>{{2e6, 1e6, 0.4, 0.6}},
-                      LawChoice<LinearLaw>{{4e6, 2e6, 0.3, 0.6}}, vector_kernels);
+                      LawChoice<LinearLaw>{{4e6, 2e6, 0.3, 0.6}}, kernels);
   shake(sim, 3, 0.3, 200.0);
   sim.controls().local_damping = 0.1;
   sim.set_wall_servo(Wall::x_max, 1e5, 0.5, 0.5);
   return sim;
 }
 
-Simulation hertz_mindlin_pack(bool vector_kernels) {
+Simulation hertz_mindlin_pack(KernelIsa kernels) {
   Simulation sim =
       pack_simulation(gt::jittered_lattice(5, 1.95e-3, 0.9e-3, 1.0e-3, 0.05e-3, 23, 0.0),
                       LawChoice<HertzMindlinLaw>{{10e9, 0.2, 0.3, 0.5}},
-                      LawChoice<HertzMindlinLaw>{kWallHertz}, vector_kernels);
+                      LawChoice<HertzMindlinLaw>{kWallHertz}, kernels);
   shake(sim, 9, 0.5, 200.0);
   sim.controls().local_damping = 0.1;
   sim.set_wall_servo(Wall::z_max, 2e5, 0.5, 0.5);
@@ -165,10 +164,10 @@ Simulation hertz_mindlin_pack(bool vector_kernels) {
   return sim;
 }
 
-Simulation li_fjaer_pack(bool vector_kernels, const LiFjaerLaw::Params& law, unsigned seed) {
-  Simulation sim = pack_simulation(
-      gt::jittered_lattice(5, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 31, 0.0),
-      LawChoice<LiFjaerLaw>{law}, LawChoice<HertzMindlinLaw>{kWallHertz}, vector_kernels);
+Simulation li_fjaer_pack(KernelIsa kernels, const LiFjaerLaw::Params& law, unsigned seed) {
+  Simulation sim =
+      pack_simulation(gt::jittered_lattice(5, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 31, 0.0),
+                      LawChoice<LiFjaerLaw>{law}, LawChoice<HertzMindlinLaw>{kWallHertz}, kernels);
   sim.bond_touching_pairs(0.01e-3);
   shake(sim, seed, 0.6, 600.0);
   sim.controls().local_damping = 0.05;
@@ -187,11 +186,10 @@ LiFjaerLaw::Params literal_readings() {
 
 // The whole engine quasi-statically: six servo plates squeeze a bonded pack under density
 // scaling and local damping (automatic Δt, mass scaling, neighbour rebuilds, crack log).
-Simulation servo_compaction(bool vector_kernels) {
-  Simulation sim =
-      pack_simulation(gt::jittered_lattice(6, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 41, 0.01e-3),
-                      LawChoice<LiFjaerLaw>{LiFjaerLaw::Params{}},
-                      LawChoice<HertzMindlinLaw>{kWallHertz}, vector_kernels);
+Simulation servo_compaction(KernelIsa kernels) {
+  Simulation sim = pack_simulation(
+      gt::jittered_lattice(6, 1.95e-3, 0.95e-3, 1.0e-3, 0.05e-3, 41, 0.01e-3),
+      LawChoice<LiFjaerLaw>{LiFjaerLaw::Params{}}, LawChoice<HertzMindlinLaw>{kWallHertz}, kernels);
   sim.bond_touching_pairs(0.01e-3);
   sim.controls().local_damping = 0.7;
   sim.controls().density_scaling = true;
@@ -201,25 +199,24 @@ Simulation servo_compaction(bool vector_kernels) {
   return sim;
 }
 
-// Tolerances decided before the values were stored. Scalar: the same code on the same
-// arithmetic reproduces bitwise; 1e-12 allows only a libm's last-bit differences. Vector: the
-// AVX-512 kernels round differently (tests/dem/test_batch_kernels.cpp holds them to 1e-9 of
-// positions and 1e-6 of velocities after 400 shaken steps); these runs are shorter, 1e-7.
+// Tolerances decided before the values were stored: the same code on the same arithmetic
+// reproduces bitwise, and every path is the same code (the lane passes, dem/contact/lanes.hpp);
+// 1e-12 allows only a libm's last-bit differences on another machine.
 std::vector<GoldenCase> golden_cases() {
   return {
       {"linear-pack", "64 spheres, linear law for pairs and plates, shaken, one servo plate", 150,
-       1e-12, 1e-7, linear_pack},
+       1e-12, linear_pack},
       {"hertz-mindlin-pack", "125 spheres, Hertz-Mindlin, shaken, servo plate, prescribed group",
-       150, 1e-12, 1e-7, hertz_mindlin_pack},
+       150, 1e-12, hertz_mindlin_pack},
       {"li-fjaer-bonded-pack",
        "125 bonded spheres, Li-Fjaer recommended readings, shaken until bonds fail", 200, 1e-12,
-       1e-7, [](bool v) { return li_fjaer_pack(v, LiFjaerLaw::Params{}, 13); }},
+       [](KernelIsa k) { return li_fjaer_pack(k, LiFjaerLaw::Params{}, 13); }},
       {"li-fjaer-literal-readings",
        "125 bonded spheres, Li-Fjaer with every [I] switch on its literal reading, shaken", 200,
-       1e-12, 1e-7, [](bool v) { return li_fjaer_pack(v, literal_readings(), 17); }},
+       1e-12, [](KernelIsa k) { return li_fjaer_pack(k, literal_readings(), 17); }},
       {"engine-servo-compaction",
        "216 bonded spheres squeezed by six servo plates (3/3/8 MPa), density scaling, damping",
-       1500, 1e-12, 1e-7, servo_compaction},
+       1500, 1e-12, servo_compaction},
   };
 }
 
@@ -240,14 +237,12 @@ struct PathRun {
 
 std::vector<PathRun> run_every_path(const GoldenCase& gc) {
   std::vector<PathRun> runs;
-  for (bool vector : {false, true}) {
-    if (vector && !batch_kernels_supported()) continue;
-    Simulation sim = gc.build(vector);
+  for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::avx2, KernelIsa::avx512}) {
+    if (!kernel_isa_supported(isa)) continue;
+    Simulation sim = gc.build(isa);
     sim.set_threads(2);
     sim.run(gc.steps);
-    // Named here, not by pair_kernels_in_use(): that follows GRAINWAVE_PAIR_KERNELS, which the
-    // explicit set_vector_kernels() of each case overrides.
-    runs.push_back({vector ? "avx512" : "scalar", record(sim), sim.state_hash()});
+    runs.push_back({kernel_isa_name(isa), record(sim), sim.state_hash()});
   }
   return runs;
 }
@@ -259,7 +254,7 @@ void write_golden(const GoldenCase& gc, const std::vector<PathRun>& runs) {
   j["case"] = gc.name;
   j["what"] = gc.what;
   j["steps"] = gc.steps;
-  j["tolerance"] = {{"scalar", gc.scalar_tolerance}, {"vector", gc.vector_tolerance}};
+  j["tolerance"] = gc.tolerance;
   j["state_hash"] =
       old.is_object() && old.contains("state_hash") ? old["state_hash"] : json::object();
   for (const PathRun& r : runs) j["state_hash"][r.path] = fmt::format("{:016x}", r.hash);
@@ -322,12 +317,14 @@ TEST_P(Golden, EveryPathReplaysTheStoredRun) {
   ASSERT_EQ(stored.at("steps").get<std::int64_t>(), gc.steps);
   const Channels want = stored.at("channels").get<Channels>();
   for (const PathRun& r : runs) {
-    const bool scalar = r.path == "scalar";
+    // Every kit runs the same lane code (dem/contact/lanes.hpp) and the scalar step's
+    // operations: the scalar path's run to the bit, whatever the laws.
+    EXPECT_EQ(r.hash, runs.front().hash) << "the " << r.path << " path left the scalar path's run";
     if (stored.at("state_hash").contains(r.path)) {
       EXPECT_EQ(fmt::format("{:016x}", r.hash), stored["state_hash"][r.path].get<std::string>())
           << r.path << " path: the state hash moved";
     }
-    expect_channels(want, r.channels, scalar ? gc.scalar_tolerance : gc.vector_tolerance, r.path);
+    expect_channels(want, r.channels, gc.tolerance, r.path);
   }
 }
 
@@ -343,7 +340,7 @@ TEST(GoldenCoverage, TheCasesExerciseSlidingFailuresAndTheServo) {
   const std::vector<GoldenCase> cases = golden_cases();
   for (const GoldenCase& gc : cases) {
     SCOPED_TRACE(gc.name);
-    Simulation sim = gc.build(false);
+    Simulation sim = gc.build(KernelIsa::scalar);
     sim.run(gc.steps);
     EXPECT_GT(sim.contact_count(), 20);
     EXPECT_GT(sim.energy().friction + sim.energy().plastic, 0.0) << "no contact slid or yielded";

@@ -14,12 +14,7 @@ from pathlib import Path
 MAX_FILE_LINES = 800
 MAX_FUNCTION_LINES = 150
 # (path, function): the length it may not exceed, and why it is still long.
-ALLOWED = {
-    ("dem/contact/contact_pass.hpp", "contact_pass"): (
-        325, "the scalar contact pass: split when each law is written once over lanes"),
-    ("dem/simd/batch_li_fjaer.cpp", "li_fjaer_pair_batch"): (
-        259, "the AVX-512 Li-Fjaer kernel: goes with the law written once over lanes"),
-}
+ALLOWED = {}  # none left (issue 23: the last two went with the lane passes)
 
 
 def tracked_sources(root):
