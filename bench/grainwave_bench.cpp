@@ -1,14 +1,14 @@
 // grainwave-bench: whole-run engine timings on the standard case (bench/README.md).
 //
 //   grainwave-bench engine --law hertz-mindlin --packing FILE --steps 2000 --threads T [--json]
-//                          [--warmup 300] [--bonded] [--kernels vector|scalar]
+//                          [--warmup 300] [--bonded] [--kernels vector|scalar|avx2|avx512]
 //
 // Reads a packing (`# L <edge> N <count> ...` then `x y z r` per line), builds six fixed walls on
 // the box faces, density 2650 kg/m³, Hertz–Mindlin E = 10 GPa, ν = 0.2, μ = 0.3, e = 0.5 for
 // particles and walls, dt = 2e-7 s, skin 0.1 mm, no damping, no gravity. Warm-up steps are
-// untimed; the figure is N × steps / seconds of the timed steps only. `--kernels scalar` times the
-// scalar contact pass where an AVX-512 pair kernel would run (Simulation::
-// set_vector_kernels); the JSON's `kernels` says which pass ran the pairs.
+// untimed; the figure is N × steps / seconds of the timed steps only. `--kernels` picks the passes
+// (Simulation::set_kernel_isa; vector: the widest kit the CPU runs, the default); the JSON's
+// `kernels` says which pass ran the pairs.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -107,7 +107,7 @@ unsigned long long motion_hash(const grainwave::dem::Simulation& sim) {
 int usage(const char* msg) {
   std::cerr << "grainwave-bench: " << msg << "\n"
             << "usage: grainwave-bench engine --law NAME --packing FILE [--steps 2000] "
-               "[--threads 1] [--warmup 300] [--bonded] [--kernels vector|scalar] "
+               "[--threads 1] [--warmup 300] [--bonded] [--kernels vector|scalar|avx2|avx512] "
                "[--team adaptive|fixed] [--json]\n";
   return 2;
 }
@@ -122,7 +122,8 @@ int main(int argc, char** argv) {
   std::string law = "hertz-mindlin", packing_file;
   long steps = 2000, warmup = 300;
   int threads = 1;
-  bool json = false, bonded = false, vector_kernels = true, adaptive_team = true;
+  bool json = false, bonded = false, adaptive_team = true;
+  KernelIsa kernels = best_kernel_isa();
   for (int a = 2; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> std::string {
@@ -146,9 +147,12 @@ int main(int argc, char** argv) {
         bonded = true;
       else if (arg == "--kernels") {
         const std::string k = value();
-        if (k != "vector" && k != "scalar")
-          return usage(("--kernels " + k + ": allowed values are vector, scalar").c_str());
-        vector_kernels = k == "vector";
+        bool known = k == "vector";
+        for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::avx2, KernelIsa::avx512})
+          if (k == kernel_isa_name(isa)) kernels = isa, known = true;
+        if (!known)
+          return usage(("--kernels " + k + ": allowed values are vector, scalar, avx2, avx512")
+                           .c_str());
       } else if (arg == "--team") {
         const std::string t = value();
         if (t != "adaptive" && t != "fixed")
@@ -178,7 +182,7 @@ int main(int argc, char** argv) {
     Simulation sim(std::move(model), p.centre);
     p = Packing{};  // the file's copy is not engine memory: keep it out of peak_rss_bytes
     sim.set_threads(threads);
-    sim.set_vector_kernels(vector_kernels);
+    sim.set_kernel_isa(kernels);
     sim.set_adaptive_team(adaptive_team);
     sim.controls().fixed_timestep = 2e-7;
     sim.controls().track_energy = false;
@@ -203,7 +207,8 @@ int main(int argc, char** argv) {
     const double cpp = sim.contacts_per_particle();
     const long rebuilds = static_cast<long>(sim.state().rebuilds - rebuilds_before);
     // Which pass computed the pair contacts.
-    const char* kernels = sim.pair_kernel_vectorized() ? "avx512" : "scalar";
+    const char* pair_kernels =
+        sim.pair_kernel_vectorized() ? kernel_isa_name(sim.kernel_isa()) : "scalar";
     // The team the governor ended on, and its trials over warm-up and timed steps.
     const TeamGovernor& team = sim.team_governor();
     if (json) {
@@ -217,7 +222,7 @@ int main(int argc, char** argv) {
           "\"team_at_end\": %d, \"team_trials\": %ld, \"team_moves\": %ld}\n",
           law.c_str(), bonded ? "true" : "false", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss, double(sim.state_bytes()) / n, double(rss - rss_before) / n, rebuilds,
-          cpu, static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), kernels,
+          cpu, static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), pair_kernels,
           adaptive_team ? "adaptive" : "fixed", team.current(), team.trials(), team.moves());
     } else {
       std::printf(
@@ -227,7 +232,7 @@ int main(int argc, char** argv) {
           "the end, %ld trials, %ld moves)\n",
           law.c_str(), bonded ? " (bonded)" : "", static_cast<long>(n), steps, threads, seconds,
           rate, cpp, rss / 1e6, double(sim.state_bytes()) / n, rebuilds, cpu,
-          static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), kernels,
+          static_cast<unsigned long long>(sim.state_hash()), motion_hash(sim), pair_kernels,
           adaptive_team ? "adaptive" : "fixed", team.current(), team.trials(), team.moves());
     }
   } catch (const std::exception& e) {

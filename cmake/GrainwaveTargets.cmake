@@ -23,7 +23,9 @@ if(GRAINWAVE_FUZZ)
   target_link_options(grainwave_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(GRAINWAVE_NATIVE)
-  target_compile_options(grainwave_options INTERFACE -march=native)
+  # GRAINWAVE_NATIVE_FLAGS: the bench-avx2 preset adds -mno-avx512f, an AVX2 machine's build.
+  separate_arguments(native_flags UNIX_COMMAND "${GRAINWAVE_NATIVE_FLAGS}")
+  target_compile_options(grainwave_options INTERFACE ${native_flags})
 endif()
 
 # grainwave_include_root(TARGET SCOPE NAME): NAME's include root, build/include/NAME, holding one
