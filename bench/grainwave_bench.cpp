@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
         for (KernelIsa isa : {KernelIsa::scalar, KernelIsa::avx2, KernelIsa::avx512})
           if (k == kernel_isa_name(isa)) kernels = isa, known = true;
         if (!known)
-          return usage(("--kernels " + k + ": allowed values are vector, scalar, avx2, avx512")
-                           .c_str());
+          return usage(
+              ("--kernels " + k + ": allowed values are vector, scalar, avx2, avx512").c_str());
       } else if (arg == "--team") {
         const std::string t = value();
         if (t != "adaptive" && t != "fixed")

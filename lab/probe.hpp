@@ -6,11 +6,11 @@
 // 0), settles the specimen with quasi-static damping and true masses, switches to dynamic mode
 // (local damping α = tanh(π / (2Q)) from a target Q, true masses, never density scaling, a fixed
 // Δt of at least steps_per_period steps per period of each pulse and at most the critical step,
-// freeze_plasticity on where the pair law has it), fires one single-cycle sine velocity pulse per
-// direction and records the source velocity and the receiver's mean velocity at every step, then
-// restores the snapshot: the loading path is bitwise the same with and without probes. Picking is
-// not done here (the engine records raw traces; verification/dynamic_probe.hpp calls the signal
-// module).
+// the freeze_plasticity control on where the pair law has plastic increments), fires one
+// single-cycle sine velocity pulse per direction and records the source velocity and the receiver's
+// mean velocity at every step, then restores the snapshot: the loading path is bitwise the same
+// with and without probes. Picking is not done here (the engine records raw traces;
+// verification/dynamic_probe.hpp calls the signal module).
 //
 // Transducers: all elements whose centres lie in two slabs normal to the propagation axis (the
 // transmitter and the receiver), inside the specimen, and farther than lateral_margin from the
@@ -178,7 +178,7 @@ struct ProbeResult {
   // Wall-to-wall size of the box at the held stage (m): the plates hold the displacement normal
   // to them, so an S wave polarized along x travels in a guide of width box_size[0].
   std::array<double, 3> box_size{};
-  bool plasticity_frozen = false;  // the pair law had freeze_plasticity and it was set
+  bool plasticity_frozen = false;  // the pair law has plastic increments, and they were frozen
 };
 
 // Fires the probes and restores the simulation to its state at the call (bitwise: same

@@ -1,28 +1,16 @@
 #include "lab/probe_support.hpp"
 
-#include <variant>
-
 namespace grainwave::lab::detail {
 
 using dem::Controls;
 using dem::kWallCount;
-using dem::PairLaw;
 using dem::Simulation;
 using dem::Wall;
 
 bool set_freeze_plasticity(Simulation& sim, bool on) {
-  PairLaw law = sim.model().pair_law;
-  bool has_switch = false;
-  std::visit(
-      [&](auto& choice) {
-        if constexpr (requires { choice.params.freeze_plasticity; }) {
-          has_switch = true;
-          choice.params.freeze_plasticity = on;
-        }
-      },
-      law);
-  if (has_switch) sim.set_pair_law(law);
-  return has_switch;
+  if (!sim.plasticity_can_freeze()) return false;
+  sim.controls().freeze_plasticity = on;
+  return true;
 }
 
 void hold_walls(Simulation& sim) {

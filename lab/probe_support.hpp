@@ -1,31 +1,27 @@
 #pragma once
 // Helpers shared by the non-destructive measurements of a stage (lab/probe.hpp,
-// lab/elastic_stiffness.hpp): the pair law's plasticity switch, a guard that puts the simulation
-// back, held walls and the quasi-static settle. Not a public API of the engine.
+// lab/elastic_stiffness.hpp): the plasticity control, a guard that puts the simulation back,
+// held walls and the quasi-static settle. Not a public API of the engine.
 #include <functional>
 
 #include "dem/engine/simulation.hpp"
 
 namespace grainwave::lab::detail {
 
-// Sets freeze_plasticity on the pair law if it has the switch; returns whether it has.
+// Sets the freeze_plasticity control (dem::Controls) if the pair law has plastic increments to
+// freeze; returns whether it has.
 bool set_freeze_plasticity(dem::Simulation& sim, bool on);
 
-// Puts the simulation back where it was: the pair law first (the snapshot checks the model hash).
+// Puts the simulation back where it was: its whole State, controls included.
 class RestoreGuard {
  public:
-  explicit RestoreGuard(dem::Simulation& sim)
-      : sim_(sim), law_(sim.model().pair_law), snapshot_(sim.snapshot()) {}
+  explicit RestoreGuard(dem::Simulation& sim) : sim_(sim), snapshot_(sim.snapshot()) {}
   RestoreGuard(const RestoreGuard&) = delete;
   RestoreGuard& operator=(const RestoreGuard&) = delete;
-  ~RestoreGuard() {
-    sim_.set_pair_law(law_);
-    sim_.restore(snapshot_);
-  }
+  ~RestoreGuard() { sim_.restore(snapshot_); }
 
  private:
   dem::Simulation& sim_;
-  dem::PairLaw law_;
   dem::Snapshot snapshot_;
 };
 

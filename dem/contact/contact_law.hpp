@@ -23,6 +23,8 @@
 //   static constexpr bool kUsesMoment;  // false: History has no moment, M = 0 (default true)
 //   static Prepared prepare(const Params&);  // with compute(kin, const Prepared&, History&):
 //       constants derived once per step rather than once per contact
+//   static void freeze_plasticity(Prepared&);  // Controls::freeze_plasticity: the law's
+//       plastic increments off for the step (elastic wave probes); without it the control is moot
 //
 // Life of a contact: it starts (History{} value-initialised) on the first step the spheres
 // overlap (or when bond() is called on it); while persists(history) is true it is kept even with

@@ -63,6 +63,22 @@ auto prepared_params(const typename L::Params& p) {
     return p;
 }
 
+// Optional `static void freeze_plasticity(Prepared&)`: the law's plastic increments off, for the
+// steps run with Controls::freeze_plasticity (elastic wave probes; the Model stays as it is).
+template <class L>
+concept LawWithPlasticityFreeze = LawWithPrepare<L> && requires(typename L::Prepared& p) {
+  L::freeze_plasticity(p);
+};
+// The constants a step runs with: the law's prepared Params, frozen where the control says so.
+template <class L>
+auto prepared_for_step(const typename L::Params& p, bool freeze_plasticity) {
+  auto prepared = prepared_params<L>(p);
+  if constexpr (LawWithPlasticityFreeze<L>) {
+    if (freeze_plasticity) L::freeze_plasticity(prepared);
+  }
+  return prepared;
+}
+
 template <class L>
 constexpr bool law_uses_moment() {
   if constexpr (requires { L::kUsesMoment; })

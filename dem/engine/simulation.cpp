@@ -117,6 +117,14 @@ void Simulation::set_kernel_isa(KernelIsa isa) {
   kernel_isa_ = isa;
 }
 
+bool Simulation::plasticity_can_freeze() const {
+  return std::visit(
+      [](const auto& law) {
+        return LawWithPlasticityFreeze<typename std::decay_t<decltype(law)>::Law>;
+      },
+      model_.pair_law);
+}
+
 bool Simulation::particle_kernel_vectorized() const {
   return kernel_isa_ == KernelIsa::avx512;
 }

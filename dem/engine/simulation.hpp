@@ -100,6 +100,10 @@ struct Controls {
   bool density_scaling = false;
   double scaled_timestep = 0.0;
   bool track_energy = true;  // energy budget every step (costs ~10 %)
+  // No plastic increments in the laws that have them (Li–Fjær eqs 3, 7 and 8a's h_p), as their
+  // own freeze_plasticity parameter would: elastic wave probes, while the Model stays as it was
+  // built (Simulation::plasticity_can_freeze()).
+  bool freeze_plasticity = false;
 };
 
 // Energies at the last force evaluation (J); dissipation and work are cumulative.
@@ -281,15 +285,8 @@ class Simulation {
   Simulation(Model model, const std::vector<Vec3>& positions);
 
   const Model& model() const { return model_; }
-  // Replaces the pair law's parameters; the law itself must stay the same, so contact histories
-  // stay valid (e.g. freeze_plasticity during a wave probe, lab/probe.hpp). Model::hash() changes
-  // with them: restore() a snapshot only after setting them back. std::invalid_argument for
-  // another law.
-  void set_pair_law(const PairLaw& law) {
-    if (law.index() != model_.pair_law.index())
-      throw std::invalid_argument("set_pair_law: the pair law cannot change during a run");
-    model_.pair_law = law;
-  }
+  // The pair law has plastic increments that Controls::freeze_plasticity switches off.
+  bool plasticity_can_freeze() const;
   const State& state() const { return state_; }
   std::size_t size() const { return model_.size(); }
 

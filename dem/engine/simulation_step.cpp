@@ -222,6 +222,7 @@ void Simulation::estimate_timestep_now() {
   std::visit(
       [&](const auto& pl) {
         using L = typename std::decay_t<decltype(pl)>::Law;
+        const auto law = prepared_for_step<L>(pl.params, st.controls.freeze_plasticity);
         for (std::size_t i = 0; i < st.id.size(); ++i) {
           typename L::History h{};
           ContactKinematics kin;
@@ -235,7 +236,7 @@ void Simulation::estimate_timestep_now() {
           kin.radius_i = kin.radius_j = st.radius[i];
           kin.effective_mass = 0.5 * st.mass[i];
           kin.dt = 1e-9;
-          const ContactResponse resp = L::compute(kin, pl.params, h);
+          const ContactResponse resp = L::compute(kin, law, h);
           const double k = 6.0 * std::max(resp.normal_stiffness, resp.shear_stiffness);
           if (k > 0.0) dt = std::min(dt, std::sqrt(2.0 * st.mass[i] / k));
         }

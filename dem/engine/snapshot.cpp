@@ -25,8 +25,9 @@ constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 // per contact slot), so a version-2 file of those laws would be misread: refused by version;
 // 4: the plastic and bond-failure energy accumulators; 5: the mass-scaling energy; 6: the model
 // hash takes the laws' parameters field by field (parameter_bytes), no longer by their bytes
-// with a padding byte (a Li–Fjær model's hash changed; the payload did not).
-constexpr std::uint32_t kFormatVersion = 6;
+// with a padding byte (a Li–Fjær model's hash changed; the payload did not); 7: the
+// freeze_plasticity control (the probes no longer change the Model's pair law).
+constexpr std::uint32_t kFormatVersion = 7;
 
 // Arrays of Eigen vectors and law histories are copied by their bytes: they are plain doubles
 // (Eigen::Vector3d is three doubles without padding), though not formally trivially copyable.
@@ -259,6 +260,7 @@ void Simulation::serialize(std::vector<unsigned char>& out) const {
   w.put(static_cast<std::uint8_t>(c.density_scaling));
   w.put(c.scaled_timestep);
   w.put(static_cast<std::uint8_t>(c.track_energy));
+  w.put(static_cast<std::uint8_t>(c.freeze_plasticity));
   const EnergyBudget& e = st.energy;
   w.put(e.kinetic);
   w.put(e.elastic);
@@ -372,6 +374,7 @@ void read_walls_clock_and_energy(common::ByteReader& r, State& st) {
   c.density_scaling = r.get<std::uint8_t>() != 0;
   c.scaled_timestep = r.get<double>();
   c.track_energy = r.get<std::uint8_t>() != 0;
+  c.freeze_plasticity = r.get<std::uint8_t>() != 0;
   EnergyBudget& e = st.energy;
   e.kinetic = r.get<double>();
   e.elastic = r.get<double>();

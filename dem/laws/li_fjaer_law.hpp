@@ -217,6 +217,12 @@ struct LiFjaerLaw {
         literal_bending;
   };
   static Prepared prepare(const Params& p);
+  // Controls::freeze_plasticity: as if Params::freeze_plasticity were set, for the steps of a
+  // probe (the Model and its hash stay as they are).
+  static void freeze_plasticity(Prepared& p) {
+    p.freeze_plasticity = true;
+    p.shear_growth_factor = 1.0;
+  }
 
   static ContactResponse compute(const ContactKinematics& k, const Params& p, History& h) {
     return compute(k, prepare(p), h);

@@ -242,6 +242,30 @@ TEST(LiFjaerLanes, BitwiseTheSameForOneAndTwoThreadsAndFrozenPlasticityStaysFroz
   EXPECT_EQ(frozen.energy().plastic, 0.0);
 }
 
+// The probes freeze plasticity through the control, the Model unchanged: the same run as with
+// the law's own parameter.
+TEST(LiFjaerLanes, TheFreezeControlActsAsTheFreezeParameter) {
+  Simulation by_parameter = shaken_bonded(best_kernel_isa(), true);
+  Simulation by_control = shaken_bonded(best_kernel_isa(), false);
+  ASSERT_TRUE(by_control.plasticity_can_freeze());
+  const std::uint64_t model_hash = by_control.model().hash();
+  by_control.controls().freeze_plasticity = true;
+  by_parameter.run(200);
+  by_control.run(200);
+  EXPECT_EQ(by_control.energy().plastic, 0.0);
+  ASSERT_GT(by_parameter.energy().friction, 0.0);
+  EXPECT_EQ(by_parameter.energy().friction, by_control.energy().friction);
+  EXPECT_EQ(by_parameter.crack_log().size(), by_control.crack_log().size());
+  for (int id = 0; id < static_cast<int>(by_control.size()); ++id) {
+    ASSERT_EQ(by_parameter.position(id), by_control.position(id)) << "particle " << id;
+    ASSERT_EQ(by_parameter.velocity(id), by_control.velocity(id)) << "particle " << id;
+  }
+  EXPECT_EQ(by_control.model().hash(), model_hash);
+  // Without plasticity to freeze the control is moot, and the probes say so.
+  Simulation hertz = shaken(KernelIsa::scalar);
+  EXPECT_FALSE(hertz.plasticity_can_freeze());
+}
+
 TEST(PairKernels, TheEnvironmentChoosesAndABadValueIsRefusedWithTheAllowedValues) {
   auto made = [] {
     Model m;

@@ -112,18 +112,19 @@ TEST(ModelHash, StandardLawTablesCoverTheirParams) {
   EXPECT_EQ(HertzMindlinLaw::parameters().size() * sizeof(double), sizeof(HertzMindlinLaw::Params));
 }
 
-// The model hash changed with format 6 (a Li–Fjær model's): a snapshot of an older format is
-// refused by its version, saying an older build wrote it, not as one of another model.
+// The model hash changed with format 6 (a Li–Fjær model's), the payload with 7 (the
+// freeze_plasticity control): a snapshot of an older format is refused by its version, saying an
+// older build wrote it, not as one of another model.
 TEST(ModelHash, ASnapshotOfAnOlderFormatIsRefusedByItsVersion) {
   Snapshot s = seal_snapshot(std::vector<unsigned char>(64, 0), li_fjaer_model().hash());
-  ASSERT_EQ(s.bytes[18], 6);  // the format version follows the 18-byte magic
-  s.bytes[18] = 5;
+  ASSERT_EQ(s.bytes[18], 7);  // the format version follows the 18-byte magic
+  s.bytes[18] = 6;
   try {
     (void)snapshot_payload(s);
     FAIL() << "expected SnapshotError";
   } catch (const SnapshotError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("snapshot format version 5; this build reads version 6"), std::string::npos)
+    EXPECT_NE(what.find("snapshot format version 6; this build reads version 7"), std::string::npos)
         << what;
     EXPECT_NE(what.find("an older build wrote it"), std::string::npos) << what;
   }
