@@ -216,19 +216,19 @@ void write_runs_csv(const SweepSpec& spec, const std::filesystem::path& file) {
 
 // Each specimen the runs need, generated once with every core before the runs share them (the
 // runs would otherwise each make it, at once). A failure is left for the run to report.
-void warm_up_specimens(const SweepSpec& spec, const std::vector<bool>& to_run,
+void warm_up_specimens(const std::vector<SweepRun>& runs, const std::vector<bool>& to_run,
                        const std::filesystem::path& cache, int cores, Progress& progress) {
   std::set<std::uint64_t> done;
-  for (std::size_t i = 0; i < spec.runs.size(); ++i) {
-    const CaseSpec& c = spec.runs[i].spec;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const CaseSpec& c = runs[i].spec;
     if (!to_run[i] || c.source != CaseSpec::Source::generate) continue;
     if (!done.insert(c.specimen_hash).second) continue;
     if (load_cached_specimen(cache, c.specimen_hash, c.specimen_description)) continue;
     lab::GenesisParams g = c.genesis;
     g.threads = cores;
-    g.progress = [&](const std::string& m) { progress.update(spec.runs[i].name, m); };
+    g.progress = [&](const std::string& m) { progress.update(runs[i].name, m); };
     try {
-      progress.update(spec.runs[i].name, "specimen");
+      progress.update(runs[i].name, "specimen");
       cached_specimen(cache, c.specimen_hash, c.specimen_description, g, nullptr,
                       [&](const std::string& m) { progress.line(m); });
     } catch (const std::exception&) {
@@ -255,17 +255,18 @@ void run_elastic_control(const CaseSpec& spec, RunOptions options, Progress& pro
 }
 
 struct RunContext {
-  const SweepSpec& spec;
+  const std::vector<SweepRun>& runs;
   const SweepOptions& options;
   std::filesystem::path cache;
   int threads = 1;
   Progress& progress;
-  SweepTable& table;
+  const std::function<void(std::size_t, const SweepRunResult&)>& ended;
+  std::mutex& mutex;  // of `ended`
 };
 
 // One run into OUT/<run>/: its run.yaml, then the case. A failure is recorded, not thrown.
 void run_one(const RunContext& ctx, std::size_t i) {
-  const SweepRun& run = ctx.spec.runs[i];
+  const SweepRun& run = ctx.runs[i];
   const std::filesystem::path dir = ctx.options.out / run.name;
   SweepRunResult r;
   r.name = run.name;
@@ -299,7 +300,8 @@ void run_one(const RunContext& ctx, std::size_t i) {
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (r.status == SweepRunResult::Status::completed)
     ctx.progress.line(fmt::format("[{}] done in {:.1f} s", run.name, r.seconds));
-  ctx.table.update(i, r);
+  std::lock_guard lock(ctx.mutex);
+  ctx.ended(i, r);
 }
 
 void write_sweep_json(const SweepSpec& spec, const SweepOptions& options, const SweepResult& result,
@@ -328,36 +330,40 @@ void write_sweep_json(const SweepSpec& spec, const SweepOptions& options, const 
 
 }  // namespace
 
-SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
+SweepResult run_sweep_runs(const std::vector<SweepRun>& runs, const SweepOptions& options,
+                           const SweepRunHooks& hooks) {
   namespace fs = std::filesystem;
-  const auto start = std::chrono::steady_clock::now();
-  fs::create_directories(options.out);
   const fs::path cache = options.cache.empty() ? options.out / "specimens" : options.cache;
-  write_runs_csv(spec, options.out / "runs.csv");
-  SweepTable table(spec, options.out / "sweep.csv", spec.runs.size());
-  std::vector<bool> to_run(spec.runs.size(), true);
-  for (std::size_t i = 0; i < spec.runs.size() && options.resume; ++i) {
-    nlohmann::json summary = completed_run_summary(options.out / spec.runs[i].name, spec.runs[i]);
+  SweepResult result;
+  result.runs.resize(runs.size());
+  std::vector<bool> to_run(runs.size(), true);
+  for (std::size_t i = 0; i < runs.size() && options.resume; ++i) {
+    nlohmann::json summary = completed_run_summary(options.out / runs[i].name, runs[i]);
     if (summary.is_null()) continue;
     to_run[i] = false;
-    table.update(
-        i,
-        {spec.runs[i].name, SweepRunResult::Status::completed, true, "", 0.0, std::move(summary)},
-        false);
+    result.runs[i] = {runs[i].name,      SweepRunResult::Status::completed, true, "", 0.0,
+                      std::move(summary)};
+    if (hooks.taken) hooks.taken(i, result.runs[i]);
   }
-  table.write();  // every run pending or taken, before any runs
+  if (hooks.before_runs) hooks.before_runs();
   const int pending = static_cast<int>(std::count(to_run.begin(), to_run.end(), true));
   const int cores = options.threads > 0 ? options.threads : available_cores();
-  SweepResult result;
   result.jobs = std::clamp(options.jobs > 0 ? options.jobs : cores, 1, std::max(1, pending));
   result.threads_per_run = std::max(1, cores / result.jobs);
+  if (pending == 0) return result;
   Progress progress(options.terminal);
-  warm_up_specimens(spec, to_run, cache, cores, progress);
+  warm_up_specimens(runs, to_run, cache, cores, progress);
 
-  const RunContext ctx{spec, options, cache, result.threads_per_run, progress, table};
+  std::mutex mutex;
+  const std::function<void(std::size_t, const SweepRunResult&)> ended =
+      [&](std::size_t i, const SweepRunResult& r) {
+        result.runs[i] = r;
+        if (hooks.ended) hooks.ended(i, r);
+      };
+  const RunContext ctx{runs, options, cache, result.threads_per_run, progress, ended, mutex};
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < spec.runs.size(); i = next++)
+    for (std::size_t i = next++; i < runs.size(); i = next++)
       if (to_run[i]) run_one(ctx, i);
   };
   std::vector<std::thread> pool;
@@ -365,7 +371,20 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   worker();
   for (auto& t : pool) t.join();
   progress.finish();
-  result.runs = table.results();
+  return result;
+}
+
+SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  std::filesystem::create_directories(options.out);
+  write_runs_csv(spec, options.out / "runs.csv");
+  SweepTable table(spec, options.out / "sweep.csv", spec.runs.size());
+  SweepRunHooks hooks;
+  hooks.taken = [&](std::size_t i, const SweepRunResult& r) { table.update(i, r, false); };
+  hooks.before_runs = [&] { table.write(); };  // every run pending or taken, before any runs
+  hooks.ended = [&](std::size_t i, const SweepRunResult& r) { table.update(i, r); };
+  SweepResult result = run_sweep_runs(spec.runs, options, hooks);
+  const int cores = options.threads > 0 ? options.threads : available_cores();
   write_sweep_json(spec, options, result, cores,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return result;

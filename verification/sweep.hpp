@@ -56,6 +56,20 @@ struct SweepResult {
 
 SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options);
 
+// What run_sweep_runs tells as it goes; each is called one call at a time.
+struct SweepRunHooks {
+  std::function<void(std::size_t, const SweepRunResult&)> taken;  // a resumed run, before any runs
+  std::function<void()> before_runs;                              // after those
+  std::function<void(std::size_t, const SweepRunResult&)> ended;  // a run that ran
+};
+// The runs, each into options.out / run.name (a name may hold '/', a folder below), several at
+// once as run_sweep runs them, the specimens they need generated first into the cache; with
+// options.resume a run whose folder holds its complete result (completed_run_summary) is taken,
+// not run. What run_sweep and `grainwave calibrate` (verification/calibrate.hpp) run a batch by;
+// writes nothing beside the runs' folders.
+SweepResult run_sweep_runs(const std::vector<SweepRun>& runs, const SweepOptions& options,
+                           const SweepRunHooks& hooks = {});
+
 // The summary quantities of sweep.csv: column name (with its unit) and how to read it from a
 // case's summary.json. The peak, E50 and ν50 are the last deviatoric segment's.
 struct SweepQuantity {

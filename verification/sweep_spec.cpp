@@ -30,9 +30,7 @@ struct KeyValues {
 
 // The parsed spec before its runs are read.
 struct SpecParts {
-  std::string base_text;                         // the case file's YAML
-  std::string base_folder;                       // where its relative paths start
-  CaseSpec base;                                 // the base case, read on its own
+  SweepBase base;
   std::vector<std::vector<SweepOverride>> sets;  // each a list of overrides
   std::vector<KeyValues> grid;
   std::vector<SweepOverride> seeds;  // specimen.seed overrides, one per seed
@@ -46,8 +44,10 @@ std::vector<std::string> split_key(const std::string& key) {
   return parts;
 }
 
+}  // namespace
+
 // A key's form: sections and keys joined by '.', each a case-file name or a list index.
-std::string key_problem(const std::string& key) {
+std::string sweep_key_problem(const std::string& key) {
   const auto parts = split_key(key);
   const bool named = !parts.empty() && std::all_of(parts.begin(), parts.end(), [](auto& p) {
     return !p.empty() && std::all_of(p.begin(), p.end(), [](char ch) {
@@ -60,6 +60,8 @@ std::string key_problem(const std::string& key) {
   if (key == "name") return "the run's name is its folder (run-0001, ...): not a sweep key";
   return {};
 }
+
+namespace {
 
 // One value of a grid list or a set: a scalar, as the case file would take it.
 SweepOverride scalar_value(const YAML::Node& node, const std::string& key, const std::string& file,
@@ -79,7 +81,7 @@ std::vector<KeyValues> read_grid(const ConfigSection& root, const YAML::Node& ra
   const ConfigSection g = root.section("grid");
   for (const std::string& key : g.keys()) {
     (void)g.has(key);
-    if (const std::string problem = key_problem(key); !problem.empty()) g.fail(key, problem);
+    if (const std::string problem = sweep_key_problem(key); !problem.empty()) g.fail(key, problem);
     const YAML::Node values = raw["grid"][key];
     KeyValues axis{key, g.line(key), {}};
     if (values.IsSequence()) {
@@ -103,7 +105,8 @@ std::vector<std::vector<SweepOverride>> read_sets(const ConfigSection& root) {
   for (const ConfigSection& s : root.sections("sets")) {
     std::vector<SweepOverride> set;
     for (const std::string& key : s.keys()) {
-      if (const std::string problem = key_problem(key); !problem.empty()) s.fail(key, problem);
+      if (const std::string problem = sweep_key_problem(key); !problem.empty())
+        s.fail(key, problem);
       set.push_back({key, s.text(key), s.line(key)});
     }
     if (set.empty()) s.fail("", "a set needs at least one key: value");
@@ -147,29 +150,6 @@ std::vector<SweepOverride> read_seeds(const ConfigSection& root, const YAML::Nod
   for (long k = 0; k < count; ++k)
     seeds.push_back({"specimen.seed", std::to_string(base_seed + std::uint64_t(k)), line});
   return seeds;
-}
-
-// The base case: a file (relative to the spec) or inline, read on its own first so that its own
-// mistakes are reported at its own lines.
-void read_base(const ConfigSection& root, SpecParts& parts, std::string& case_file) {
-  namespace fs = std::filesystem;
-  root.document("case", "a case file (relative to the spec) or an inline case section");
-  if (root.is_section("case")) {
-    const ConfigSection inline_case = root.section("case");
-    parts.base = read_case(inline_case, CaseUse::suite);
-    parts.base_text = inline_case.dump();
-    parts.base_folder = fs::path(root.file()).parent_path().string();
-    return;
-  }
-  fs::path file = root.text("case");
-  if (file.is_relative()) file = fs::path(root.file()).parent_path() / file;
-  case_file = file.lexically_normal().string();
-  std::error_code ec;
-  if (!fs::is_regular_file(case_file, ec))
-    root.fail("case", "'" + root.text("case") + "': no such case file (" + case_file + ")");
-  parts.base = read_case(ConfigSection::load_file(case_file), CaseUse::suite);
-  parts.base_text = results::read_text_file(case_file);
-  parts.base_folder = fs::path(case_file).parent_path().string();
 }
 
 // A key given by two of grid, sets and seeds would be set twice in a run.
@@ -295,19 +275,47 @@ const SweepOverride* override_of(const SweepRun& run, const std::string& error_k
   return nullptr;
 }
 
-// The run's case file from the base, read by the case-file reader; its refusals are reported
-// at the spec's line of the value that caused them.
-void read_run(SweepRun& run, const SpecParts& parts, const std::string& spec_file,
-              const std::shared_ptr<KeyRecorder>& recorder) {
-  YAML::Node root = YAML::Load(parts.base_text);
+}  // namespace
+
+SweepBase read_sweep_base(const ConfigSection& root, std::string_view key) {
+  namespace fs = std::filesystem;
+  SweepBase base;
+  root.document(key, "a case file (relative to the spec) or an inline case section");
+  if (root.is_section(key)) {
+    const ConfigSection inline_case = root.section(key);
+    base.spec = read_case(inline_case, CaseUse::suite);
+    base.text = inline_case.dump();
+    base.folder = fs::path(root.file()).parent_path().string();
+    return base;
+  }
+  fs::path file = root.text(key);
+  if (file.is_relative()) file = fs::path(root.file()).parent_path() / file;
+  base.file = file.lexically_normal().string();
+  std::error_code ec;
+  if (!fs::is_regular_file(base.file, ec))
+    root.fail(key, "'" + root.text(key) + "': no such case file (" + base.file + ")");
+  base.spec = read_case(ConfigSection::load_file(base.file), CaseUse::suite);
+  base.text = results::read_text_file(base.file);
+  base.folder = fs::path(base.file).parent_path().string();
+  return base;
+}
+
+SweepRun make_sweep_run(const SweepBase& base, std::string name,
+                        std::vector<SweepOverride> overrides, const std::string& spec_file,
+                        const std::shared_ptr<KeyRecorder>& recorder,
+                        const std::string& case_name) {
+  SweepRun run;
+  run.name = std::move(name);
+  run.overrides = std::move(overrides);
+  YAML::Node root = YAML::Load(base.text);
   for (const SweepOverride& o : run.overrides) set_key(root, split_key(o.key), 0, o, spec_file);
-  root["name"] = run.name;
-  anchor_import_file(root, parts.base_folder);
+  root["name"] = case_name.empty() ? run.name : case_name;
+  anchor_import_file(root, base.folder);
   run.case_yaml = YAML::Dump(root) + "\n";
   const std::string origin = spec_file + " (" + run.name + ")";
   try {
     ConfigSection section = ConfigSection::load_string(run.case_yaml, origin);
-    section.record_keys_to(recorder);
+    if (recorder) section.record_keys_to(recorder);
     run.spec = read_case(section, CaseUse::suite);
   } catch (const ConfigError& e) {
     if (e.file() != origin) throw;
@@ -315,10 +323,13 @@ void read_run(SweepRun& run, const SpecParts& parts, const std::string& spec_fil
     const int line = o ? o->line : (run.overrides.empty() ? 1 : run.overrides.front().line);
     throw ConfigError(spec_file, line, e.key(), e.reason() + " (" + describe_overrides(run) + ")");
   }
+  return run;
 }
 
+namespace {
+
 // What the case-file reader reads a key as (KeyUse::value), as a numeric column's unit.
-SweptKey swept_key(const std::string& key, const KeyRecorder& recorder) {
+SweptKey read_swept_key(const std::string& key, const KeyRecorder& recorder) {
   SweptKey k;
   k.key = key;
   std::string generic;
@@ -372,6 +383,13 @@ std::string base_value(const std::string& base_text, const std::string& key) {
 
 }  // namespace
 
+SweptKey swept_key(const std::string& key, const KeyRecorder& recorder,
+                   const std::string& base_text) {
+  SweptKey k = read_swept_key(key, recorder);
+  k.base_value = base_value(base_text, key);
+  return k;
+}
+
 double SweptKey::in_si(const std::string& value) const {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   try {
@@ -401,10 +419,11 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& file) {
       root.fail("sweep", "the sweep's name names its results folder: " + problem);
   spec.description = root.text("description", "");
   SpecParts parts;
-  read_base(root, parts, spec.case_file);
+  parts.base = read_sweep_base(root, "case");
+  spec.case_file = parts.base.file;
   parts.sets = read_sets(root);
   parts.grid = read_grid(root, raw);
-  parts.seeds = read_seeds(root, raw, parts.base.genesis.seed);
+  parts.seeds = read_seeds(root, raw, parts.base.spec.genesis.seed);
   root.reject_unknown_keys();
   if (parts.sets.empty() && parts.grid.empty() && parts.seeds.size() < 2)
     root.fail("",
@@ -417,18 +436,13 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& file) {
   auto recorder = std::make_shared<KeyRecorder>();
   std::vector<std::string> keys;
   for (std::size_t i = 0; i < combinations.size(); ++i) {
-    SweepRun run;
-    run.name = sweep_run_name(i, combinations.size());
-    run.overrides = combinations[i];
-    for (const SweepOverride& o : run.overrides)
+    for (const SweepOverride& o : combinations[i])
       if (std::find(keys.begin(), keys.end(), o.key) == keys.end()) keys.push_back(o.key);
-    read_run(run, parts, file, recorder);
-    spec.runs.push_back(std::move(run));
+    spec.runs.push_back(make_sweep_run(parts.base, sweep_run_name(i, combinations.size()),
+                                       combinations[i], file, recorder));
   }
-  for (const std::string& key : keys) {
-    spec.keys.push_back(swept_key(key, *recorder));
-    spec.keys.back().base_value = base_value(parts.base_text, key);
-  }
+  for (const std::string& key : keys)
+    spec.keys.push_back(swept_key(key, *recorder, parts.base.text));
   return spec;
 }
 

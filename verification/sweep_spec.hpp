@@ -24,7 +24,9 @@
 // A run's bad key or value is reported at the spec's line that gives it:
 //   "spec.yaml:7: key 'law.s_c': value '-1 MPa' must be > 0 (run-0003: law.s_c = -1 MPa)".
 // Suites (`grainwave verify`) are not sweep targets: only case files.
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "verification/case_file.hpp"
@@ -65,6 +67,35 @@ struct SweepSpec {
   std::vector<SweptKey> keys;  // every key a run overrides, in first-given order
   std::vector<SweepRun> runs;
 };
+
+// The parts of a sweep spec that calibrate (verification/calibrate_spec.hpp) shares.
+
+// "" for a key of the right form (sections and keys joined by '.', list items by index), else
+// what is wrong with it.
+std::string sweep_key_problem(const std::string& key);
+
+// A case that runs are made from: its YAML text, the folder its relative paths start in, its file
+// ("" for an inline case), and the case read on its own (its own mistakes at its own lines).
+struct SweepBase {
+  std::string text, folder, file;
+  CaseSpec spec;
+};
+// `key` of `root`: a case file relative to the spec file, or an inline case section.
+SweepBase read_sweep_base(const ConfigSection& root, std::string_view key);
+
+// The run `name` (its folder below the results folder; it may hold '/') of the base with
+// `overrides` (dotted keys, each with the spec's line), its case read by the case-file reader,
+// whose refusals are reported at the spec's line of the value that caused them. The case's own
+// name is `case_name` ("": `name`). The recorder, if any, notes what the reader read each key as.
+SweepRun make_sweep_run(const SweepBase& base, std::string name,
+                        std::vector<SweepOverride> overrides, const std::string& spec_file,
+                        const std::shared_ptr<KeyRecorder>& recorder = nullptr,
+                        const std::string& case_name = "");
+
+// A key's values as numbers (SweptKey), from what the reader read it as in runs recorded by
+// `recorder`, and the base case's text for it.
+SweptKey swept_key(const std::string& key, const KeyRecorder& recorder,
+                   const std::string& base_text);
 
 // "run-0001": the run's name from its place (from 1); wider past 9999 runs.
 std::string sweep_run_name(std::size_t index, std::size_t count);

@@ -1,5 +1,5 @@
 foreach(test dependencies contact_laws plastic_overlap effective_medium physics_tables fjaer_model
-        fits)
+        fits least_squares)
   grainwave_test(FILE test_${test}.cpp LABELS unit LIBS grainwave::analytic)
 endforeach()
 

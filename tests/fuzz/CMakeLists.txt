@@ -2,7 +2,7 @@
 # libFuzzer executable fuzz_<target>; in every other build it is linked with regression_main.cpp
 # and run by ctest on its stored inputs: the seed corpus and every crash fuzzing found.
 set(fuzz_targets case_file suite_file sphere_file trace_csv results_folder snapshot path_state
-  sweep_spec)
+  sweep_spec calibrate_spec)
 add_custom_target(fuzz-targets)
 foreach(t ${fuzz_targets})
   if(GRAINWAVE_FUZZ)

@@ -60,3 +60,8 @@ grainwave_test(FILE test_sweep_spec.cpp LABELS unit LIBS grainwave::verification
 grainwave_test(FILE test_sweep.cpp LABELS verification LIBS grainwave::verification grainwave::reports)
 target_compile_definitions(verification_test_sweep PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>")
 add_dependencies(verification_test_sweep grainwave)
+grainwave_test(FILE test_calibrate_spec.cpp LABELS unit LIBS grainwave::verification)
+grainwave_test(FILE test_calibrate.cpp LABELS verification LIBS grainwave::verification grainwave::reports)
+target_compile_definitions(verification_test_calibrate PRIVATE GRAINWAVE_EXE="$<TARGET_FILE:grainwave>"
+  GRAINWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(verification_test_calibrate grainwave)

@@ -1,0 +1,89 @@
+#pragma once
+// Bounded nonlinear least squares: minimise χ² = Σ r_k(p)² over parameters p with lo ≤ p ≤ hi,
+// for residuals that are expensive, noisy in p and best evaluated several points at once (each
+// point a batch of simulations). Nothing here knows what the residuals are.
+//
+// The optimiser is GSL's trust-region solver (gsl_multifit_nlinear; Levenberg–Marquardt or
+// dogleg) on unbounded variables t, each parameter p = lo + (hi − lo)(1 + sin t)/2: every t maps
+// into the bounds, so the solver needs none, and a bound is reached smoothly (dp/dt → 0 there).
+// The Jacobian is ours, by forward differences in p with a step that is a fixed fraction of each
+// parameter's bound range (backwards where the step would leave the range): the n steps of one
+// Jacobian are handed to the evaluator as one batch (the centre is the point the solver has just
+// evaluated, and is not evaluated again: every point is evaluated once, cached by its exact
+// value). A fixed, large step (a few % of the range rather than √ε) is what a noisy objective
+// needs: the difference then measures the trend over the step, not the noise between two
+// neighbouring points. The Jacobian in t is the one in p times dp/dt.
+//
+// Stopping (tested in p, so that a parameter near its range's middle — t ≈ 0 — is not held to a
+// relative test on t): an accepted step, or a trial step the shrinking trust region proposes,
+// smaller than xtol × the bound range in every parameter (the trial is then not evaluated: on a
+// noisy objective the region shrinks around a minimum of the noise's size, and evaluating ever
+// closer points only measures the noise); a relative χ² decrease below ftol on an accepted step;
+// GSL's gradient test with gtol; or the evaluation budget spent (no new point is evaluated past
+// max_evaluations).
+//
+// Uncertainty: the covariance of p is (J^T J)^-1 with J = ∂r/∂p (the residuals are normalised by
+// their 1σ, so this is the covariance for errors of the size the σ claim), multiplied by the
+// reduced χ² = χ²/(n − m) when there are more residuals n than parameters m (the σ then checked
+// against the scatter the fit leaves); with n = m it is left unscaled and said so.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace grainwave::analytic {
+
+struct BoundedParameter {
+  std::string name;
+  double start = 0.0, lo = 0.0, hi = 1.0;  // lo < start < hi
+};
+
+// One batch: the points to evaluate, and why (a trial step or a Jacobian's differences).
+struct ResidualBatch {
+  std::vector<std::vector<double>> points;
+  enum class Purpose { trial, jacobian } purpose = Purpose::trial;
+};
+// Each point's residuals (r_k, normalised), in the batch's order. An exception stops the fit and
+// is rethrown by bounded_least_squares.
+using BatchEvaluator = std::function<std::vector<std::vector<double>>(const ResidualBatch&)>;
+
+struct LeastSquaresOptions {
+  enum class Method { levenberg_marquardt, dogleg } method = Method::levenberg_marquardt;
+  int max_evaluations = 50;  // distinct points evaluated, the start and every difference included
+  double xtol = 1e-3;        // step test, relative to each parameter's bound range
+  double ftol = 1e-4;        // relative χ² decrease of an accepted step
+  double gtol = 1e-6;        // GSL's gradient test
+  double fd_step = 0.05;     // forward-difference step, relative to each bound range
+};
+
+struct LeastSquaresResult {
+  std::vector<double> parameters;  // the best point (the solver's last accepted)
+  std::vector<double> residuals;   // there
+  double chi_square = 0.0;
+  int dof = 0;  // residuals − parameters
+  // ∂r_k/∂p_j at the best point (rows: residuals), by the differences above.
+  std::vector<std::vector<double>> jacobian;
+  // Where it was taken: the best point, or the last point with one when the budget ran out
+  // between the best point's acceptance and its Jacobian.
+  std::vector<double> jacobian_point;
+  std::vector<std::vector<double>> covariance;  // of p, scaled as said above
+  std::vector<double> uncertainty;              // √diagonal; +inf where J^T J is singular
+  bool covariance_scaled = false;               // by the reduced χ² (dof > 0)
+  std::vector<bool> at_bound;                   // within xtol × range of lo or hi
+  int evaluations = 0, iterations = 0;
+  enum class Stop { step, chi_square, gradient, max_evaluations, no_progress } stop = Stop::step;
+  std::string reason;  // the stop in words
+  bool converged() const {
+    return stop == Stop::step || stop == Stop::chi_square || stop == Stop::gradient;
+  }
+};
+
+// Throws std::invalid_argument for bad bounds, starts or options, or fewer residuals than
+// parameters; rethrows what the evaluator throws.
+LeastSquaresResult bounded_least_squares(const std::vector<BoundedParameter>& parameters,
+                                         std::size_t residual_count, const BatchEvaluator& evaluate,
+                                         const LeastSquaresOptions& options = {});
+
+// "step", "chi-square", "gradient", "max-evaluations", "no-progress".
+const char* stop_name(LeastSquaresResult::Stop stop);
+
+}  // namespace grainwave::analytic
