@@ -170,8 +170,80 @@ void validate(const std::vector<BoundedParameter>& parameters, std::size_t n,
             "parameter '" + p.name + "' needs lo < start < hi");
   require(o.fd_step > 0.0 && o.fd_step <= 0.5, "fd_step must be in (0, 0.5]");
   require(o.xtol > 0.0 && o.ftol >= 0.0 && o.gtol >= 0.0, "tolerances must be > 0");
-  require(o.max_evaluations >= static_cast<int>(parameters.size()) + 1,
-          "max_evaluations must allow the start and its Jacobian (parameters + 1)");
+  require(o.max_evaluations >= 1, "max_evaluations must be >= 1");
+}
+
+// The solver's iterations until a stop (out.stop, out.reason, out.iterations).
+void iterate(Fit& fit, gsl_multifit_nlinear_workspace* work, LeastSquaresResult& out) {
+  const LeastSquaresOptions& options = fit.options;
+  const std::size_t m = fit.parameters.size();
+  double chi2 = chi_square_of(fit.residuals.at(fit.to_p(gsl_multifit_nlinear_position(work))));
+  for (;;) {
+    const Point before = fit.to_p(gsl_multifit_nlinear_position(work));
+    const int status = gsl_multifit_nlinear_iterate(work);
+    if (fit.error) std::rethrow_exception(fit.error);
+    const Point after = fit.to_p(gsl_multifit_nlinear_position(work));
+    if (fit.small_trial) {
+      out.stop = LeastSquaresResult::Stop::step;
+      out.reason = "the trust region shrank below xtol x each bound range without a better point";
+      break;
+    }
+    if (fit.budget_spent) {
+      out.stop = LeastSquaresResult::Stop::max_evaluations;
+      out.reason =
+          "the evaluation budget (" + std::to_string(options.max_evaluations) + ") is spent";
+      break;
+    }
+    if (status != GSL_SUCCESS) {
+      out.stop = LeastSquaresResult::Stop::no_progress;
+      out.reason =
+          std::string("the trust region found no better point (GSL: ") + gsl_strerror(status) + ")";
+      break;
+    }
+    ++out.iterations;
+    const double chi2_after = chi_square_of(fit.residuals.at(after));
+    bool small_step = true;
+    for (std::size_t j = 0; j < m; ++j)
+      small_step = small_step && std::abs(after[j] - before[j]) <= options.xtol * fit.range(j);
+    int info = 0;
+    gsl_multifit_nlinear_test(1e-300, options.gtol, 0.0, &info, work);
+    if (small_step) {
+      out.stop = LeastSquaresResult::Stop::step;
+      out.reason = "every parameter moved less than xtol x its bound range";
+    } else if (chi2 - chi2_after <= options.ftol * chi2) {
+      out.stop = LeastSquaresResult::Stop::chi_square;
+      out.reason = "chi-square fell by less than ftol (relative)";
+    } else if (info == 2) {
+      out.stop = LeastSquaresResult::Stop::gradient;
+      out.reason = "the gradient is below gtol";
+    }
+    chi2 = chi2_after;
+    if (!out.reason.empty()) break;
+  }
+}
+
+// The best point's residuals, χ², Jacobian, covariance and bounds.
+void finish(const Fit& fit, std::size_t residual_count, LeastSquaresResult& out) {
+  const std::size_t m = fit.parameters.size();
+  const LeastSquaresOptions& options = fit.options;
+  out.residuals = fit.residuals.at(out.parameters);
+  out.chi_square = chi_square_of(out.residuals);
+  out.dof = static_cast<int>(residual_count) - static_cast<int>(m);
+  out.evaluations = fit.evaluations();
+  const auto j = fit.jacobian.find(out.parameters);
+  if (j != fit.jacobian.end()) {
+    out.jacobian = j->second;
+    out.jacobian_point = out.parameters;
+  } else if (!fit.last_jacobian_point.empty()) {
+    out.jacobian = fit.jacobian.at(fit.last_jacobian_point);
+    out.jacobian_point = fit.last_jacobian_point;
+  }
+  fill_covariance(out);
+  for (std::size_t i = 0; i < m; ++i) {
+    const double tol = options.xtol * fit.range(i);
+    out.at_bound.push_back(out.parameters[i] - fit.parameters[i].lo <= tol ||
+                           fit.parameters[i].hi - out.parameters[i] <= tol);
+  }
 }
 
 }  // namespace
@@ -218,69 +290,20 @@ LeastSquaresResult bounded_least_squares(const std::vector<BoundedParameter>& pa
       gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &settings, residual_count, m),
       &gsl_multifit_nlinear_free);
   require(work != nullptr, "cannot allocate the GSL workspace");
-  int status = gsl_multifit_nlinear_init(t0.get(), &fdf, work.get());
+  const int status = gsl_multifit_nlinear_init(t0.get(), &fdf, work.get());
   if (fit.error) std::rethrow_exception(fit.error);
-  if (status != GSL_SUCCESS) throw std::runtime_error("bounded_least_squares: the start failed");
-
   LeastSquaresResult out;
-  double chi2 =
-      chi_square_of(fit.residuals.at(fit.to_p(gsl_multifit_nlinear_position(work.get()))));
-  for (;;) {
-    const Point before = fit.to_p(gsl_multifit_nlinear_position(work.get()));
-    status = gsl_multifit_nlinear_iterate(work.get());
-    if (fit.error) std::rethrow_exception(fit.error);
-    const Point after = fit.to_p(gsl_multifit_nlinear_position(work.get()));
-    if (fit.small_trial) {
-      out.stop = LeastSquaresResult::Stop::step;
-      out.reason = "the trust region shrank below xtol x each bound range without a better point";
-      break;
-    }
-    if (fit.budget_spent) {
-      out.stop = LeastSquaresResult::Stop::max_evaluations;
-      out.reason =
-          "the evaluation budget (" + std::to_string(options.max_evaluations) + ") is spent";
-      break;
-    }
-    if (status != GSL_SUCCESS) {
-      out.stop = LeastSquaresResult::Stop::no_progress;
-      out.reason =
-          std::string("the trust region found no better point (GSL: ") + gsl_strerror(status) + ")";
-      break;
-    }
-    ++out.iterations;
-    const double chi2_after = chi_square_of(fit.residuals.at(after));
-    bool small_step = true;
-    for (std::size_t j = 0; j < m; ++j)
-      small_step = small_step && std::abs(after[j] - before[j]) <= options.xtol * fit.range(j);
-    int info = 0;
-    gsl_multifit_nlinear_test(1e-300, options.gtol, 0.0, &info, work.get());
-    if (small_step) {
-      out.stop = LeastSquaresResult::Stop::step;
-      out.reason = "every parameter moved less than xtol x its bound range";
-    } else if (chi2 - chi2_after <= options.ftol * chi2) {
-      out.stop = LeastSquaresResult::Stop::chi_square;
-      out.reason = "chi-square fell by less than ftol (relative)";
-    } else if (info == 2) {
-      out.stop = LeastSquaresResult::Stop::gradient;
-      out.reason = "the gradient is below gtol";
-    }
-    chi2 = chi2_after;
-    if (!out.reason.empty()) break;
+  if (fit.budget_spent) {  // a budget below m + 1: the start alone, no Jacobian
+    out.stop = LeastSquaresResult::Stop::max_evaluations;
+    out.reason = "the evaluation budget (" + std::to_string(options.max_evaluations) +
+                 ") ends before the start's Jacobian";
+    out.parameters = fit.to_p(t0.get());
+  } else {
+    if (status != GSL_SUCCESS) throw std::runtime_error("bounded_least_squares: the start failed");
+    iterate(fit, work.get(), out);
+    out.parameters = fit.to_p(gsl_multifit_nlinear_position(work.get()));
   }
-  out.parameters = fit.to_p(gsl_multifit_nlinear_position(work.get()));
-  out.residuals = fit.residuals.at(out.parameters);
-  out.chi_square = chi_square_of(out.residuals);
-  out.dof = static_cast<int>(residual_count) - static_cast<int>(m);
-  out.evaluations = fit.evaluations();
-  const auto j = fit.jacobian.find(out.parameters);
-  out.jacobian = j != fit.jacobian.end() ? j->second : fit.jacobian.at(fit.last_jacobian_point);
-  out.jacobian_point = j != fit.jacobian.end() ? out.parameters : fit.last_jacobian_point;
-  fill_covariance(out);
-  for (std::size_t i = 0; i < m; ++i) {
-    const double tol = options.xtol * fit.range(i);
-    out.at_bound.push_back(out.parameters[i] - parameters[i].lo <= tol ||
-                           parameters[i].hi - out.parameters[i] <= tol);
-  }
+  finish(fit, residual_count, out);
   return out;
 }
 

@@ -85,9 +85,11 @@ const Registration kCalibrate{
       sub.add_option("--threads", o->threads, "cores in all (default: all cores)")
           ->check(thread_count());
       sub.add_option("--cache", o->cache, "specimen cache folder (default OUT/specimens)");
-      sub.add_option("--max-evaluations", o->max_evaluations,
-                     "stop after this many evaluations (default: the spec's optimiser)")
-          ->check(CLI::Range(2, 100000));
+      sub.add_option(
+             "--max-evaluations", o->max_evaluations,
+             "stop after this many evaluations (default: the spec's optimiser; 1: the start "
+             "alone, to check that it runs and what an evaluation costs)")
+          ->check(CLI::Range(1, 100000));
       sub.add_flag("--resume", o->resume,
                    "read the runs an earlier calibration completed (same case, same parameter "
                    "values) instead of running them: a stopped calibration continues");

@@ -193,3 +193,22 @@ TEST(LeastSquares, RefusesBadInputAndPassesTheEvaluatorsErrorOn) {
   };
   EXPECT_THROW(ga::bounded_least_squares({{"A", 3.0, 0.5, 20.0}}, 12, failing), std::runtime_error);
 }
+
+// A budget below the start and its Jacobian (`grainwave calibrate --max-evaluations 1`): the
+// start alone, said so, its uncertainty unknown (infinite).
+TEST(LeastSquares, ABudgetOfOneEvaluatesTheStartAlone) {
+  Recorder rec{decay_residuals, {}};
+  ga::LeastSquaresOptions o;
+  o.max_evaluations = 1;
+  const ga::LeastSquaresResult r = ga::bounded_least_squares(
+      {{"A", 3.0, 0.5, 20.0}, {"lambda", 0.6, 0.1, 10.0}, {"c", 0.5, -5.0, 5.0}}, 12,
+      rec.evaluator(), o);
+  EXPECT_EQ(r.stop, ga::LeastSquaresResult::Stop::max_evaluations);
+  EXPECT_EQ(r.evaluations, 1);
+  ASSERT_EQ(rec.batches.size(), 1u);
+  EXPECT_EQ(r.parameters, rec.batches[0].points[0]);
+  EXPECT_NEAR(r.parameters[0], 3.0, 1e-12);
+  EXPECT_EQ(r.residuals, decay_residuals(r.parameters));
+  EXPECT_TRUE(std::isinf(r.uncertainty[0]));
+  EXPECT_TRUE(r.jacobian.empty());
+}

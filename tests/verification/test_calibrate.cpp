@@ -166,3 +166,73 @@ TEST(Calibrate, CommandRefusesABadSpecAndPrintsItsHelp) {
     EXPECT_NE(help.output.find(option), std::string::npos) << option << " in " << help.output;
   fs::remove_all(dir);
 }
+
+// The synthetic recovery (issue 21's done-when): targets made by grainwave itself on the small
+// triaxial case (verification/cases/triaxial-5MPa-small.yaml, 200 elements) at known parameters
+// — the bond cohesion C = 9 MPa and friction f_b = 1.0 — peak axial stress, E50 and ν50 at 2 and
+// 5 MPa confinement; then both fitted from a start 40 % and 35 % off (C 5.4 MPa, f_b 0.65).
+//
+// Decided before the fit was run, from a sweep of this case (C 5-13 MPa, f_b 0.6-1.4, both
+// confinements): the quantities jitter between neighbouring parameter values by about ±0.4 MPa
+// (peaks), ±0.02 GPa (E50) and ±0.003 (ν50) — discrete bond failures in a 200-element specimen —
+// and the targets' σ are those jitters (0.5 MPa, 0.03 GPa, 0.003), so that χ² ≈ 1 per target is
+// what the noise alone gives. Sensitivities near the truth: per MPa of C, peaks +1.3-1.5 MPa, E50
+// +0.06-0.11 GPa, ν50 +0.01-0.02; per unit of f_b, peaks +5-10 MPa, ν50 +0.05, E50 nearly flat
+// (E50 at 2 MPa pins C, the peaks f_b). One quantity alone resolves C to ~0.3 MPa and f_b to
+// ~0.06; six of them better, but the noise makes local minima within a few of those of the truth.
+// Tolerance: 10 % of each true value (0.9 MPa, 0.1), ~3x the single-quantity resolution, while the
+// start is 4x that far off. The difference step is 10 % of each range (C 1.7 MPa, f_b 0.12): the
+// changes it makes are 2-6 x the jitter for the quantities that carry each parameter (5 % gives
+// ~1x for f_b). At most 36 evaluations of 2 runs (~2.5 s each, two at a time on 2 cores).
+TEST(Calibrate, SyntheticTargetsRecoverTheCohesionAndFriction) {
+  const fs::path out = fresh_dir("grainwave_calibrate_recovery");
+  const std::string small_case =
+      (fs::path(GRAINWAVE_SOURCE_DIR) / "verification" / "cases" / "triaxial-5MPa-small.yaml")
+          .string();
+  auto spec_with = [&](const std::vector<std::string>& values) {
+    std::string text =
+        "calibrate: recovery\n"
+        "parameters:\n"
+        "  law.C: {start: 5.4 MPa, min: 3 MPa, max: 20 MPa}\n"
+        "  law.f_b: {start: 0.65, min: 0.4, max: 1.6}\n"
+        "targets:\n";
+    const char* tests[] = {"triaxial-2MPa", "triaxial-5MPa"};
+    for (int t = 0; t < 2; ++t)
+      text += fmt::format(
+          "  {}:\n    case: '{}'\n    overrides: {{path.stress: {} MPa}}\n"
+          "    peak_axial_stress: {{value: {} Pa, sigma: 0.5 MPa}}\n"
+          "    E50: {{value: {} Pa, sigma: 0.03 GPa}}\n"
+          "    nu50: {{value: {}, sigma: 0.003}}\n",
+          tests[t], small_case, t == 0 ? 2 : 5, values[3 * t], values[3 * t + 1],
+          values[3 * t + 2]);
+    return text + "optimiser: {max_evaluations: 36, fd_step: 0.1, xtol: 0.005, ftol: 0.001}\n";
+  };
+  // The targets: the two tests run at the true parameters.
+  const gv::CalibrateSpec placeholder =
+      gv::parse_calibrate_spec(spec_with({"1", "1", "0.3", "1", "1", "0.3"}), "recovery.yaml");
+  gv::SweepOptions truth_options;
+  truth_options.out = out / "truth";
+  truth_options.cache = kCache;
+  truth_options.threads = 2;
+  truth_options.quiet = true;
+  const gv::SweepResult truth =
+      gv::run_sweep_runs(placeholder.runs_at({9e6, 1.0}, ""), truth_options);
+  ASSERT_EQ(truth.failed(), 0);
+  std::vector<std::string> values;
+  for (const gv::CalibrateTarget& t : placeholder.targets) {
+    const double v = gv::target_model_value(t, truth.runs[t.test].summary);
+    ASSERT_TRUE(std::isfinite(v)) << t.label;
+    values.push_back(fmt::format("{}", v));
+  }
+  const gv::CalibrateSpec spec = gv::parse_calibrate_spec(spec_with(values), "recovery.yaml");
+  const gv::CalibrateResult r = calibrate(spec, out / "fit", 2);
+  const auto& f = r.fit;
+  fmt::print("recovery: C {} ± {} MPa, f_b {} ± {} after {} evaluations ({}: {}), chi2 {}\n",
+             f.parameters[0] / 1e6, f.uncertainty[0] / 1e6, f.parameters[1], f.uncertainty[1],
+             r.evaluations.size(), grainwave::analytic::stop_name(f.stop), f.reason, f.chi_square);
+  EXPECT_NEAR(f.parameters[0], 9e6, 0.9e6);
+  EXPECT_NEAR(f.parameters[1], 1.0, 0.1);
+  EXPECT_TRUE(std::isfinite(f.uncertainty[0]) && std::isfinite(f.uncertainty[1]));
+  EXPECT_LE(r.evaluations.size(), 36u);
+  fs::remove_all(out);
+}
