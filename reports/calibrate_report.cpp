@@ -46,11 +46,20 @@ std::string cell(double v, const char* format = "{:.4g}") {
   return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : "—";
 }
 
-// A value in SI as a person reads it: pressures in MPa.
-std::string shown(double si, const std::string& unit) {
-  if (unit == "Pa") return cell(si / 1e6, "{:.5g}") + " MPa";
-  if (unit == "Pa/s") return cell(si / 1e6, "{:.5g}") + " MPa/s";
-  return cell(si, "{:.5g}") + (unit == "1" ? "" : " " + unit);
+// The unit a person reads a value of SI unit `si` in, near `reference`: pressures in MPa, or
+// GPa from 1 GPa on (a modulus).
+struct Display {
+  std::string unit;
+  double per_si = 1.0;
+};
+Display display(const std::string& si, double reference) {
+  if (si == "Pa") return std::abs(reference) >= 1e9 ? Display{"GPa", 1e-9} : Display{"MPa", 1e-6};
+  if (si == "Pa/s") return {"MPa/s", 1e-6};
+  return {si == "1" ? "" : si, 1.0};
+}
+
+std::string shown(double si, const Display& d) {
+  return cell(si * d.per_si, "{:.5g}") + (d.unit.empty() ? "" : " " + d.unit);
 }
 
 struct Evaluations {
@@ -97,7 +106,7 @@ Section result_section(const nlohmann::json& j) {
           {},
           {}};
   for (const nlohmann::json& p : j.value("parameters", nlohmann::json::array())) {
-    const std::string unit = p.value("si_unit", "1");
+    const Display unit = display(p.value("si_unit", "1"), number_of(p, "max_si"));
     t.rows.push_back({p.value("key", ""), p.value("start", ""), p.value("min", ""),
                       p.value("max", ""), shown(number_of(p, "value_si"), unit),
                       shown(number_of(p, "uncertainty_si"), unit),
@@ -113,7 +122,7 @@ Section misfit_section(const nlohmann::json& j) {
           {},
           {}};
   for (const nlohmann::json& e : j.value("targets", nlohmann::json::array())) {
-    const std::string unit = e.value("si_unit", "1");
+    const Display unit = display(e.value("si_unit", "1"), number_of(e, "value_si"));
     const double r = number_of(e, "normalised_residual");
     t.rows.push_back({e.value("target", ""), shown(number_of(e, "model_si"), unit),
                       shown(number_of(e, "value_si"), unit), shown(number_of(e, "sigma_si"), unit),
@@ -143,17 +152,20 @@ FigureBlock chi_square_figure(const Evaluations& e, const fs::path& figures) {
   return FigureBlock{render_figure(f, figures).svg, f.title};
 }
 
-FigureBlock parameter_figure(const Evaluations& e, int column, const fs::path& figures) {
-  const std::string name = e.header[column];
+// A parameter's value at every evaluation; `p` is its calibrate.json entry.
+FigureBlock parameter_figure(const Evaluations& e, int column, const nlohmann::json& p,
+                             const fs::path& figures) {
+  const std::string name = p.value("key", e.header[column]);
+  const Display d = display(p.value("si_unit", "1"), number_of(p, "max_si"));
   Figure f;
   f.name = "path_" + std::to_string(column);
   f.title = name + " per evaluation";
   f.x_label = "evaluation";
-  f.y_label = name;
+  f.y_label = name + (d.unit.empty() ? "" : " (" + d.unit + ")");
   Series s{name, {}, {}, style::measured(e.rows.size()), false, {}};
   const std::vector<double> v = e.values(column);
   for (std::size_t i = 0; i < v.size(); ++i)
-    if (std::isfinite(v[i])) s.x.push_back(i + 1), s.y.push_back(v[i]);
+    if (std::isfinite(v[i])) s.x.push_back(i + 1), s.y.push_back(v[i] * d.per_si);
   f.series = {s};
   return FigureBlock{render_figure(f, figures).svg, f.title};
 }
@@ -187,9 +199,10 @@ CalibrateReportSummary render_calibrate_report(const fs::path& folder, const fs:
   summary.evaluations = static_cast<int>(e.rows.size());
   Document doc;
   doc.title = "Calibration " + j.value("calibrate", std::string("?"));
+  const std::string description = j.value("description", "");
   doc.subtitle =
-      fmt::format("{}; grainwave {} ({}); {}", j.value("description", ""), j.value("version", ""),
-                  j.value("commit", ""), j.value("command_line", ""));
+      fmt::format("{}grainwave {} ({}); {}", description.empty() ? "" : description + "; ",
+                  j.value("version", ""), j.value("commit", ""), j.value("command_line", ""));
   fs::create_directories(dir / "figures");
   doc.sections.push_back(result_section(j));
   doc.sections.push_back(misfit_section(j));
@@ -198,9 +211,10 @@ CalibrateReportSummary render_calibrate_report(const fs::path& folder, const fs:
     history.blocks.push_back(chi_square_figure(e, dir / "figures"));
     ++summary.figures;
     // The parameter columns: between `purpose` and the first target's.
-    const std::size_t parameters = j.value("parameters", nlohmann::json::array()).size();
-    for (std::size_t c = 2; c < 2 + parameters && c < e.header.size(); ++c) {
-      history.blocks.push_back(parameter_figure(e, static_cast<int>(c), dir / "figures"));
+    const nlohmann::json parameters = j.value("parameters", nlohmann::json::array());
+    for (std::size_t c = 2; c < 2 + parameters.size() && c < e.header.size(); ++c) {
+      history.blocks.push_back(
+          parameter_figure(e, static_cast<int>(c), parameters[c - 2], dir / "figures"));
       ++summary.figures;
     }
   }
