@@ -69,6 +69,22 @@ struct Calibration {
     std::fflush(stdout);
   }
 
+  // A peak targeted on a curve still rising at the loading's end is its last sample: said so.
+  void warn_of_unreached_peak(const std::string& where, std::size_t test,
+                              const SweepRunResult& run) const {
+    if (run.status != SweepRunResult::Status::completed) return;
+    const bool peak_targeted =
+        std::any_of(spec.targets.begin(), spec.targets.end(), [&](const CalibrateTarget& t) {
+          return t.test == test && t.quantity->name.starts_with("peak");
+        });
+    for (const SweepQuantity& q : sweep_quantities())
+      if (q.column == "peak_reached" && peak_targeted && q.read(run.summary) == "false")
+        fmt::print(stderr,
+                   "calibrate: {}: the loading's curve was still rising at its end: its peak is "
+                   "the last sample (a longer path.until_strain reaches the peak)\n",
+                   where);
+  }
+
   // One batch: every point's runs at once; each point's residuals, in order.
   std::vector<std::vector<double>> evaluate(const analytic::ResidualBatch& batch) {
     std::vector<SweepRun> runs;
@@ -105,6 +121,8 @@ struct Calibration {
         r_k.push_back((v - t.value) / t.sigma);
       }
       for (std::size_t i = 0; i < spec.tests.size(); ++i) {
+        warn_of_unreached_peak(e.name + "/" + spec.tests[i].name, i,
+                               r.runs[k * spec.tests.size() + i]);
         const bool taken = r.runs[k * spec.tests.size() + i].resumed;
         e.runs_taken += taken;
         runs_taken += taken;

@@ -192,7 +192,6 @@ class SweepTable {
     std::lock_guard lock(mutex_);
     common::write_file_atomically(file_, sweep_csv(spec_, results_));
   }
-  std::vector<SweepRunResult> results() const { return results_; }
 
  private:
   const SweepSpec& spec_;
