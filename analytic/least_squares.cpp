@@ -4,6 +4,7 @@
 #include <gsl/gsl_multifit_nlinear.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -36,23 +37,36 @@ struct Fit {
   std::exception_ptr error;
 
   double range(std::size_t j) const { return parameters[j].hi - parameters[j].lo; }
+  Point t0;  // the start in t, which maps to the start values exactly (not to within rounding)
   Point to_p(const gsl_vector* t) const {
     Point p(parameters.size());
-    for (std::size_t j = 0; j < p.size(); ++j)
-      p[j] = parameters[j].lo + range(j) * (1.0 + std::sin(gsl_vector_get(t, j))) / 2.0;
+    bool start = true;
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      start = start && gsl_vector_get(t, j) == t0[j];
+      p[j] = parameters[j].lo + range(j) * (1.0 + std::tanh(gsl_vector_get(t, j))) / 2.0;
+    }
+    if (start)
+      for (std::size_t j = 0; j < p.size(); ++j) p[j] = parameters[j].start;
     return p;
   }
   double dp_dt(std::size_t j, const gsl_vector* t) const {
-    return range(j) * std::cos(gsl_vector_get(t, j)) / 2.0;
+    const double c = std::cosh(gsl_vector_get(t, j));
+    return range(j) / (2.0 * c * c);
   }
   int evaluations() const { return static_cast<int>(residuals.size()); }
-  // A trial within xtol × range of the current point in every parameter (not the point itself:
-  // the solver evaluates that first, at its start).
+  std::vector<Point> rejected;  // the trials since the last accepted step
+  bool near(const Point& a, const Point& b) const {
+    for (std::size_t j = 0; j < a.size(); ++j)
+      if (std::abs(a[j] - b[j]) > options.xtol * range(j)) return false;
+    return true;
+  }
+  // A trial within xtol × range, in every parameter, of the current point or of a trial already
+  // rejected from it (not the current point itself: the solver evaluates that first).
   bool is_small_step(const Point& p) const {
     if (last_jacobian_point.empty() || p == last_jacobian_point) return false;
-    for (std::size_t j = 0; j < p.size(); ++j)
-      if (std::abs(p[j] - last_jacobian_point[j]) > options.xtol * range(j)) return false;
-    return true;
+    if (near(p, last_jacobian_point)) return true;
+    return std::any_of(rejected.begin(), rejected.end(),
+                       [&](const Point& r) { return near(p, r); });
   }
 
   // Evaluates the points not yet evaluated, as one batch; false when they exceed the budget.
@@ -93,6 +107,7 @@ int residual_callback(const gsl_vector* t, void* data, gsl_vector* f) {
       return GSL_EMAXITER;
     }
     if (!fit.ensure({p}, ResidualBatch::Purpose::trial)) return GSL_EMAXITER;
+    fit.rejected.push_back(p);  // until the solver accepts it (its Jacobian clears the list)
     const Point& r = fit.residuals.at(p);
     for (std::size_t k = 0; k < r.size(); ++k) gsl_vector_set(f, k, r[k]);
     return GSL_SUCCESS;
@@ -128,6 +143,7 @@ int jacobian_callback(const gsl_vector* t, void* data, gsl_matrix* jt) {
     }
     fit.jacobian[p] = std::move(jp);
     fit.last_jacobian_point = p;
+    fit.rejected.clear();
     return GSL_SUCCESS;
   } catch (...) {
     fit.error = std::current_exception();
@@ -185,7 +201,9 @@ void iterate(Fit& fit, gsl_multifit_nlinear_workspace* work, LeastSquaresResult&
     const Point after = fit.to_p(gsl_multifit_nlinear_position(work));
     if (fit.small_trial) {
       out.stop = LeastSquaresResult::Stop::step;
-      out.reason = "the trust region shrank below xtol x each bound range without a better point";
+      out.reason =
+          "the trust region's next trial came within xtol x each bound range of the current point "
+          "or of a trial already rejected: no better point beyond that";
       break;
     }
     if (fit.budget_spent) {
@@ -240,7 +258,7 @@ void finish(const Fit& fit, std::size_t residual_count, LeastSquaresResult& out)
   }
   fill_covariance(out);
   for (std::size_t i = 0; i < m; ++i) {
-    const double tol = options.xtol * fit.range(i);
+    const double tol = std::max(options.xtol, 1e-3) * fit.range(i);
     out.at_bound.push_back(out.parameters[i] - fit.parameters[i].lo <= tol ||
                            fit.parameters[i].hi - out.parameters[i] <= tol);
   }
@@ -268,12 +286,14 @@ LeastSquaresResult bounded_least_squares(const std::vector<BoundedParameter>& pa
                                          const LeastSquaresOptions& options) {
   validate(parameters, residual_count, options);
   const std::size_t m = parameters.size();
-  Fit fit{parameters, residual_count, evaluate, options, {}, {}, {}, false, false, nullptr};
+  Fit fit{parameters, residual_count, evaluate, options, {}, {}, {}, false, false, nullptr, {}, {}};
   using Vector = std::unique_ptr<gsl_vector, decltype(&gsl_vector_free)>;
   Vector t0(gsl_vector_alloc(m), &gsl_vector_free);
-  for (std::size_t j = 0; j < m; ++j)
-    gsl_vector_set(t0.get(), j,
-                   std::asin(2.0 * (parameters[j].start - parameters[j].lo) / fit.range(j) - 1.0));
+  for (std::size_t j = 0; j < m; ++j) {
+    fit.t0.push_back(
+        std::atanh(2.0 * (parameters[j].start - parameters[j].lo) / fit.range(j) - 1.0));
+    gsl_vector_set(t0.get(), j, fit.t0[j]);
+  }
   gsl_multifit_nlinear_fdf fdf{};
   fdf.f = residual_callback;
   fdf.df = jacobian_callback;

@@ -4,8 +4,13 @@
 // point a batch of simulations). Nothing here knows what the residuals are.
 //
 // The optimiser is GSL's trust-region solver (gsl_multifit_nlinear; Levenberg–Marquardt or
-// dogleg) on unbounded variables t, each parameter p = lo + (hi − lo)(1 + sin t)/2: every t maps
-// into the bounds, so the solver needs none, and a bound is reached smoothly (dp/dt → 0 there).
+// dogleg) on unbounded variables t, each parameter p = lo + (hi − lo)(1 + tanh t)/2: every t maps
+// into the bounds, so the solver needs none, and a bound is approached smoothly (dp/dt → 0
+// there). The map is monotonic: a step too long for the bounds ends near the bound it points to
+// (p = lo + (hi − lo)(1 + sin t)/2, the other usual choice, folds such a step back into the range:
+// a one-parameter calibration whose first step overshot its lower bound then spent three trials,
+// the trust region shrinking, within 0.01 MPa of one another). The start t0 maps to the start
+// values exactly.
 // The Jacobian is ours, by forward differences in p with a step that is a fixed fraction of each
 // parameter's bound range (backwards where the step would leave the range): the n steps of one
 // Jacobian are handed to the evaluator as one batch (the centre is the point the solver has just
@@ -15,12 +20,14 @@
 // neighbouring points. The Jacobian in t is the one in p times dp/dt.
 //
 // Stopping (tested in p, so that a parameter near its range's middle — t ≈ 0 — is not held to a
-// relative test on t): an accepted step, or a trial step the shrinking trust region proposes,
-// smaller than xtol × the bound range in every parameter (the trial is then not evaluated: on a
-// noisy objective the region shrinks around a minimum of the noise's size, and evaluating ever
-// closer points only measures the noise); a relative χ² decrease below ftol on an accepted step;
-// GSL's gradient test with gtol; or the evaluation budget spent (no new point is evaluated past
-// max_evaluations).
+// relative test on t): an accepted step smaller than xtol × the bound range in every parameter,
+// or a trial step the shrinking trust region proposes within that of the current point or of a
+// trial already rejected from it (the trial is then not evaluated: on a noisy objective the
+// region shrinks around a minimum of the noise's size, and points closer than that only sample
+// the noise — Levenberg–Marquardt's first rejections barely shorten its step, and two DEM
+// trials 90 Pa of cohesion apart gave χ² 12.4 and 10.3); a relative χ² decrease below ftol on an
+// accepted step; GSL's gradient test with gtol; or the evaluation budget spent (no new point is
+// evaluated past max_evaluations).
 //
 // Uncertainty: the covariance of p is (J^T J)^-1 with J = ∂r/∂p (the residuals are normalised by
 // their 1σ, so this is the covariance for errors of the size the σ claim), multiplied by the
@@ -68,7 +75,8 @@ struct LeastSquaresResult {
   std::vector<std::vector<double>> covariance;  // of p, scaled as said above
   std::vector<double> uncertainty;              // √diagonal; +inf where J^T J is singular
   bool covariance_scaled = false;               // by the reduced χ² (dof > 0)
-  std::vector<bool> at_bound;                   // within xtol × range of lo or hi
+  // Within max(xtol, 0.001) × range of lo or hi: the fit pressed against that bound.
+  std::vector<bool> at_bound;
   int evaluations = 0, iterations = 0;
   enum class Stop { step, chi_square, gradient, max_evaluations, no_progress } stop = Stop::step;
   std::string reason;  // the stop in words

@@ -220,7 +220,7 @@ void write_calibrate_json(const CalibrateSpec& spec, const CalibrateOptions& opt
                      {"xtol_of_range", spec.optimiser.xtol},
                      {"ftol", spec.optimiser.ftol},
                      {"gtol", spec.optimiser.gtol},
-                     {"bounds", "p = min + (max - min)(1 + sin t)/2"}}},
+                     {"bounds", "p = min + (max - min)(1 + tanh t)/2"}}},
                    {"parameters", parameters_json(spec, r)},
                    {"targets", targets_json(spec, r)}};
   if (fitted) {

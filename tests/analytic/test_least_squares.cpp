@@ -71,8 +71,9 @@ TEST(LeastSquares, RecoversAnExponentialDecayWithTheBoundsInactive) {
 
 // Rosenbrock, r = (10 (y − x²), 1 − x), minimum (1, 1); with x ≤ 0.5 the minimum is on the bound
 // at (0.5, 0.25) (y = x² zeroes the first residual for any x, leaving (1 − x)², least at the
-// largest x allowed), χ² = 0.25. The transform approaches a bound as t → π/2, quadratically in
-// p: 1e-4 in x is what a step test of 1e-8 of the range leaves there, with margin.
+// largest x allowed), χ² = 0.25. The transform approaches a bound as t → ∞, the distance
+// shrinking like e^(-2t): the steps toward it shrink with it, and 1e-4 in x is a distance the
+// solver covers in a few steps of t ~ 1 before a step test of 1e-8 of the range stops it.
 TEST(LeastSquares, StopsOnAnActiveBoundOfRosenbrocksValley) {
   Recorder rec{[](const std::vector<double>& p) {
                  return std::vector<double>{10.0 * (p[1] - p[0] * p[0]), 1.0 - p[0]};
