@@ -157,23 +157,26 @@ double chi_square_of(const Point& r) {
   return s;
 }
 
-// (J^T J)^-1, scaled by χ²/dof where dof > 0; +inf variances where J^T J is singular.
-void fill_covariance(LeastSquaresResult& out) {
+// (J^T J)^-1, scaled by χ²/dof where dof > 0; +inf variances where J^T J is singular. Solved in
+// units of each parameter's range (u = p / range), so that parameters of unlike sizes (a
+// strength in Pa beside a friction coefficient: columns 1e-8 and 10) do not make J^T J look
+// singular to the rank test.
+void fill_covariance(LeastSquaresResult& out, const std::vector<double>& ranges) {
   const std::size_t n = out.jacobian.size(), m = out.parameters.size();
   Eigen::MatrixXd j(n, m);
   for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t i = 0; i < m; ++i) j(k, i) = out.jacobian[k][i];
+    for (std::size_t i = 0; i < m; ++i) j(k, i) = out.jacobian[k][i] * ranges[i];
   const Eigen::MatrixXd jtj = j.transpose() * j;
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(jtj);
   out.covariance.assign(m, Point(m, std::numeric_limits<double>::infinity()));
   out.uncertainty.assign(m, std::numeric_limits<double>::infinity());
   out.covariance_scaled = out.dof > 0;
-  if (!lu.isInvertible()) return;
+  if (n == 0 || !lu.isInvertible()) return;
   const double scale = out.dof > 0 ? out.chi_square / out.dof : 1.0;
   const Eigen::MatrixXd c = lu.inverse() * scale;
   for (std::size_t a = 0; a < m; ++a) {
-    for (std::size_t b = 0; b < m; ++b) out.covariance[a][b] = c(a, b);
-    out.uncertainty[a] = std::sqrt(std::max(0.0, c(a, a)));
+    for (std::size_t b = 0; b < m; ++b) out.covariance[a][b] = c(a, b) * ranges[a] * ranges[b];
+    out.uncertainty[a] = std::sqrt(std::max(0.0, c(a, a))) * ranges[a];
   }
 }
 
@@ -256,7 +259,9 @@ void finish(const Fit& fit, std::size_t residual_count, LeastSquaresResult& out)
     out.jacobian = fit.jacobian.at(fit.last_jacobian_point);
     out.jacobian_point = fit.last_jacobian_point;
   }
-  fill_covariance(out);
+  std::vector<double> ranges;
+  for (std::size_t i = 0; i < m; ++i) ranges.push_back(fit.range(i));
+  fill_covariance(out, ranges);
   for (std::size_t i = 0; i < m; ++i) {
     const double tol = std::max(options.xtol, 1e-3) * fit.range(i);
     out.at_bound.push_back(out.parameters[i] - fit.parameters[i].lo <= tol ||
@@ -322,6 +327,12 @@ LeastSquaresResult bounded_least_squares(const std::vector<BoundedParameter>& pa
     if (status != GSL_SUCCESS) throw std::runtime_error("bounded_least_squares: the start failed");
     iterate(fit, work.get(), out);
     out.parameters = fit.to_p(gsl_multifit_nlinear_position(work.get()));
+    // The budget can end between a better trial and its Jacobian, the solver still at the point
+    // before: the best is the least χ² of that point and the trials evaluated since.
+    if (out.stop == LeastSquaresResult::Stop::max_evaluations)
+      for (const Point& p : fit.rejected)
+        if (chi_square_of(fit.residuals.at(p)) < chi_square_of(fit.residuals.at(out.parameters)))
+          out.parameters = p;
   }
   finish(fit, residual_count, out);
   return out;

@@ -63,8 +63,10 @@ struct LeastSquaresOptions {
 };
 
 struct LeastSquaresResult {
-  std::vector<double> parameters;  // the best point (the solver's last accepted)
-  std::vector<double> residuals;   // there
+  // The best point: the solver's last accepted; at a budget stop, the least χ² of that point and
+  // the trials evaluated after it (the budget may end before a better trial's Jacobian).
+  std::vector<double> parameters;
+  std::vector<double> residuals;  // there
   double chi_square = 0.0;
   int dof = 0;  // residuals − parameters
   // ∂r_k/∂p_j at the best point (rows: residuals), by the differences above.

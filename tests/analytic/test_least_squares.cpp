@@ -166,6 +166,17 @@ TEST(LeastSquares, BatchesAreOneTrialOrOneJacobianAndTheBudgetHolds) {
   }
   EXPECT_EQ(total, r.evaluations);
   EXPECT_LE(r.evaluations, 12);
+  // The best point is no worse than any trial evaluated after the last Jacobian (the budget may
+  // end between a better trial and its Jacobian).
+  auto chi2 = [](const std::vector<double>& p) {
+    double c = 0.0;
+    for (double v : decay_residuals(p)) c += v * v;
+    return c;
+  };
+  for (auto b = rec.batches.rbegin(); b != rec.batches.rend(); ++b) {
+    if (b->purpose == ga::ResidualBatch::Purpose::jacobian) break;
+    EXPECT_LE(r.chi_square, chi2(b->points[0]));
+  }
   // Replayed, the same points in the same order: the driver is deterministic.
   Recorder again{decay_residuals, {}};
   (void)ga::bounded_least_squares(
@@ -212,4 +223,39 @@ TEST(LeastSquares, ABudgetOfOneEvaluatesTheStartAlone) {
   EXPECT_EQ(r.residuals, decay_residuals(r.parameters));
   EXPECT_TRUE(std::isinf(r.uncertainty[0]));
   EXPECT_TRUE(r.jacobian.empty());
+}
+
+// Parameters of unlike sizes — a modulus in Pa beside a dimensionless exponent, Jacobian columns
+// ~1e-9 and ~1 — still give the covariance (the rank test works in units of each range): the
+// line y = a x^b at a = 2 GPa, b = 0.5 with 2 % noise, against the same fit in GPa.
+TEST(LeastSquares, CovarianceOfParametersOfUnlikeSizes) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::vector<double> x, y;
+  for (int i = 1; i <= 8; ++i) {
+    x.push_back(i);
+    y.push_back(2.0 * std::sqrt(double(i)) * (1.0 + noise(rng)));  // in GPa
+  }
+  auto fit = [&](double unit) {
+    Recorder rec{[&, unit](const std::vector<double>& p) {
+                   std::vector<double> r;
+                   for (std::size_t i = 0; i < x.size(); ++i)
+                     r.push_back((p[0] / unit * std::pow(x[i], p[1]) - y[i]) / 0.04);
+                   return r;
+                 },
+                 {}};
+    ga::LeastSquaresOptions o;
+    o.xtol = 1e-10;
+    o.ftol = 0.0;
+    o.max_evaluations = 300;
+    return ga::bounded_least_squares(
+        {{"a", 1.0 * unit, 0.1 * unit, 10.0 * unit}, {"b", 0.3, 0.0, 2.0}}, x.size(),
+        rec.evaluator(), o);
+  };
+  const ga::LeastSquaresResult pa = fit(1e9), gpa = fit(1.0);
+  ASSERT_TRUE(std::isfinite(pa.uncertainty[0]));
+  ASSERT_TRUE(std::isfinite(pa.uncertainty[1]));
+  EXPECT_NEAR(pa.parameters[0] / 1e9, gpa.parameters[0], 1e-6);
+  EXPECT_NEAR(pa.uncertainty[0] / 1e9, gpa.uncertainty[0], 1e-3 * gpa.uncertainty[0]);
+  EXPECT_NEAR(pa.uncertainty[1], gpa.uncertainty[1], 1e-3 * gpa.uncertainty[1]);
 }
