@@ -10,9 +10,10 @@
 # 5.5 +- 1.5, 6.5 +- 1.5, 9 +- 2 GPa; nu50 0.30, 0.25, 0.20 +- 0.05. No target here needed the
 # stated-5 % fallback: the docs give every uncertainty.
 #
-# Cost: one evaluation is the three tests, run at once on 2 cores (one core each, the third
-# after); a Jacobian is three evaluations run as one batch of nine runs. README "Calibration"
-# gives the measured time of one evaluation; a calibration of ~25 evaluations takes hours.
+# Cost (README "Calibration", measured on 2 shared cores): one evaluation is the three tests, two
+# at a time, about 2 min (each run ~1 min on one core; the first evaluation also generates the
+# specimen: 167 s); a Jacobian is three evaluations run as one batch of nine runs, ~6 min; the
+# budget of 40 evaluations about an hour, more when trial steps are rejected.
 #
 #   grainwave calibrate examples/calibrate-castlegate.yaml --out runs/castlegate
 #   grainwave calibrate examples/calibrate-castlegate.yaml --out runs/castlegate --resume

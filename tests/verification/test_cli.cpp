@@ -89,7 +89,7 @@ TEST(Cli, UnknownSubcommandOrOptionExitsTwoWithUsage) {
   // Also with --help after it, which CLI11 would answer with the top-level help and exit 0.
   r = run("no-such-command --help");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown command 'no-such-command' (allowed: columns, emt,"),
+  EXPECT_NE(r.output.find("unknown command 'no-such-command' (allowed: calibrate, columns, emt,"),
             std::string::npos)
       << r.output;
 }
