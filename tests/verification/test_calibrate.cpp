@@ -188,7 +188,8 @@ TEST(Calibrate, CommandRefusesABadSpecAndPrintsItsHelp) {
 // ends on a valley of χ² ≈ 1.4-4 where a larger C trades for a smaller f_b (both raise the peaks;
 // E50 and ν50 hardly tell them apart): C 9.33 ± 0.29 MPa, f_b 0.885 ± 0.158 (Levenberg-Marquardt,
 // 17 evaluations) and C 9.42 ± 0.09 MPa, f_b 0.861 ± 0.022 (dogleg, 29), both outside 10 % in f_b
-// and the second's σ too small (the covariance is the valley's noise-made local curvature); a
+// and the second's σ too small (the covariance is the valley's noise-made local curvature; both
+// before the stop on trials near rejected ones, analytic/least_squares.hpp); a
 // third test at 15 MPa (noisier, ±2-3 MPa peaks) made it worse: the trust region collapsed at χ²
 // 528. On this specimen f_b is not determined to 10 % by these quantities; C is.
 TEST(Calibrate, SyntheticTargetsRecoverTheCohesion) {
