@@ -463,8 +463,8 @@ class Simulation {
   Vec3 pair_torque_on_j(std::size_t k) const {
     return Vec3::Map(pair_load_j_.data() + 6 * static_cast<std::size_t>(incoming_position_[k]) + 3);
   }
-  std::vector<std::int32_t> pair_owner_;  // particle i of each pair slot (the batch kernels)
-  std::vector<std::int32_t> wall_owner_;  // particle of each wall slot (the batch kernels)
+  std::vector<std::int32_t> pair_owner_;  // particle i of each pair slot (the vector passes)
+  std::vector<std::int32_t> wall_owner_;  // particle of each wall slot (the vector passes)
   std::vector<Vec3> wall_force_on_wall_;
   std::vector<double> wall_kn_;
   std::vector<double> pair_kn_, pair_kt_, pair_kb_, wall_kt_;
