@@ -18,6 +18,7 @@ struct HertzMindlinResult {
   V3 shear_force;  // the new stored elastic shear force
   Lane normal_force, kn, kt, gamma_n;
   Lane friction_work, viscous_work;  // with kEnergy only (zero otherwise)
+  Lane contact_radius;               // a = sqrt(R* u_n), for the stored energy
 };
 
 // `contact`: the lanes holding a contact (the others compute what they compute, and take no
@@ -29,6 +30,7 @@ inline HertzMindlinResult hertz_mindlin(const HertzMindlinLaw::Prepared& p, Mask
   const Lane zero = splat(0.0);
   HertzMindlinResult r;
   const Lane a = sqrt(c.r_star * c.overlap);
+  r.contact_radius = a;
   r.kn = splat(2.0 * p.e_star) * a;
   r.kt = splat(8.0 * p.g_star) * a;
   Lane gamma_t = zero;
@@ -67,11 +69,10 @@ inline HertzMindlinResult hertz_mindlin(const HertzMindlinLaw::Prepared& p, Mask
   return r;
 }
 
-// The stored elastic energy (8/15) E* sqrt(R*) u^{5/2} + |F_s|² / (2 k_t), of the new history.
-inline Lane hertz_mindlin_energy(const HertzMindlinLaw::Prepared& p, Lane r_star, Lane overlap,
-                                 const V3& shear_force) {
-  const Lane a = sqrt(r_star * overlap);
-  const Lane kt = splat(8.0 * p.g_star) * a;
-  return splat(8.0 / 15.0 * p.e_star) * a * overlap * overlap +
+// The stored elastic energy (8/15) E* sqrt(R*) u^{5/2} + |F_s|² / (2 k_t) of the new history,
+// from the step's contact radius a and k_t (HertzMindlinResult).
+inline Lane hertz_mindlin_energy(const HertzMindlinLaw::Prepared& p, Lane contact_radius, Lane kt,
+                                 Lane overlap, const V3& shear_force) {
+  return splat(8.0 / 15.0 * p.e_star) * contact_radius * overlap * overlap +
          splat(0.5) * dot(shear_force, shear_force) / kt;
 }

@@ -123,8 +123,9 @@ inline ContactResponse HertzMindlinLaw::compute(const ContactKinematics& kin, co
 inline double HertzMindlinLaw::elastic_energy(const ContactKinematics& kin, const Prepared& p,
                                               const History& h) {
   if (kin.overlap <= 0.0) return 0.0;
-  return lanes::scalar::hertz_mindlin_energy(p, effective_radius(kin.radius_i, kin.radius_j),
-                                             kin.overlap, lanes::scalar::lanes_of(h.shear_force));
+  const double a = std::sqrt(effective_radius(kin.radius_i, kin.radius_j) * kin.overlap);
+  return lanes::scalar::hertz_mindlin_energy(p, a, 8.0 * p.g_star * a, kin.overlap,
+                                             lanes::scalar::lanes_of(h.shear_force));
 }
 
 }  // namespace grainwave::dem

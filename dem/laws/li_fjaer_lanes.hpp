@@ -21,6 +21,7 @@ struct LiFjaerSlot {
 };
 struct LiFjaerResult {
   Lane delta, delta_plus;            // δ = u_n − u_n,p and δ⁺ after the step
+  Lane k_grain, k_b;                 // k_c (or k_cbroken) and k_b of the contact
   Lane kn, ks, kbend;                // tangent stiffnesses (elastic: docs/theory.md §7.1)
   Lane plastic_work, friction_work;  // eqs (3), (7), (8a); eqs (5), (13)
   Mask tensile, compressive, shear;  // eq (9) on bonded lanes, in that priority
@@ -87,18 +88,30 @@ inline Lane li_fjaer_coulomb_slip(Mask m, V3& shear_force, Lane limit, Lane shea
                      limit * (magnitude - limit) / shear_stiffness);
 }
 
-// The stored elastic energy (the elastic unloading branches at the current plastic overlap) of
-// the history h at overlap u_n.
+// The stored elastic energy (the elastic unloading branches at the current plastic overlap),
+// from δ, δ⁺, the stiffnesses k_grain (k_c or k_cbroken), k_b, k_s and k_m of the contact and
+// its history: U_n + |F_s|²/(2 k_s) + |M|²/(2 k_m).
+inline Lane li_fjaer_energy(Lane delta, Lane delta_plus, Lane k_grain, Lane k_b,
+                            Lane shear_stiffness, Lane bending_stiffness, const LiFjaerSlot& h) {
+  const Lane zero = splat(0.0), three = splat(3.0), half = splat(0.5);
+  const Lane cube = k_grain * delta_plus * delta_plus * delta_plus;
+  Lane energy = select(h.bonded, cube / three + half * k_b * delta * delta, cube / three);
+  energy = select(shear_stiffness > zero,
+                  energy + half * dot(h.shear_force, h.shear_force) / shear_stiffness, energy);
+  energy = select(bending_stiffness > zero,
+                  energy + half * dot(h.moment, h.moment) / bending_stiffness, energy);
+  return energy;
+}
+
+// The same of the history h at overlap u_n, its stiffnesses derived from the contact.
 inline Lane li_fjaer_stored_energy(const LiFjaerLaw::Prepared& p, Lane overlap, Lane r_small2,
                                    Lane area_per_length, const LiFjaerSlot& h) {
-  const Lane zero = splat(0.0), three = splat(3.0), half = splat(0.5);
+  const Lane zero = splat(0.0);
   const Lane delta = overlap - h.plastic_overlap;
   const Lane delta_plus = max(delta, zero);
   const Lane k_c = splat(p.grain_stiffness) * area_per_length;
   const Lane k_b = splat(p.bond_stiffness) * area_per_length;
   const Lane k_grain = select(h.broken, splat(p.crack_stiffness) * area_per_length, k_c);
-  const Lane cube = k_grain * delta_plus * delta_plus * delta_plus;
-  const Lane normal = select(h.bonded, cube / three + half * k_b * delta * delta, cube / three);
   const Lane shear_stiffness =
       select(h.bonded, (k_c * delta_plus + k_b) * splat(p.inv_b_b),
              k_grain * delta_plus * select(h.broken, splat(p.inv_b_broken), splat(p.inv_b_ub)));
@@ -106,12 +119,7 @@ inline Lane li_fjaer_stored_energy(const LiFjaerLaw::Prepared& p, Lane overlap, 
   const Lane bending_stiffness =
       select(h.bonded, li_fjaer_bond_bending(p, r_small2, k_b),
              zero_unless(bent_crack, li_fjaer_crack_bending(p, r_small2, k_grain, delta_plus)));
-  Lane energy = normal;
-  energy = select(shear_stiffness > zero,
-                  energy + half * dot(h.shear_force, h.shear_force) / shear_stiffness, energy);
-  energy = select(bending_stiffness > zero,
-                  energy + half * dot(h.moment, h.moment) / bending_stiffness, energy);
-  return energy;
+  return li_fjaer_energy(delta, delta_plus, k_grain, k_b, shear_stiffness, bending_stiffness, h);
 }
 
 // One step of the lanes in `live` (contacts that go on: bonded, or unbonded and broken with
@@ -126,6 +134,8 @@ inline LiFjaerResult li_fjaer(const LiFjaerLaw::Prepared& p, Mask live, const Li
   const Lane k_c = splat(p.grain_stiffness) * c.area_per_length;
   const Lane k_b = splat(p.bond_stiffness) * c.area_per_length;
   const Lane k_grain = select(h.broken, splat(p.crack_stiffness) * c.area_per_length, k_c);
+  r.k_grain = k_grain;
+  r.k_b = k_b;
 
   // Plastic overlap: eq (7) bonded, eq (3) unbonded and broken; then δ and F_n (eqs 6, 1, 10).
   Lane increment = zero;

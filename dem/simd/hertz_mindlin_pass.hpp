@@ -47,7 +47,8 @@ inline HertzMindlinResult hertz_mindlin_lanes(const HertzMindlinLaw::Prepared& l
   r.shear_force = zero_unless(contact, r.shear_force);
   elastic = splat(0.0);
   if constexpr (kEnergy) {
-    elastic = zero_unless(contact, hertz_mindlin_energy(law, c.r_star, c.overlap, r.shear_force));
+    elastic = zero_unless(
+        contact, hertz_mindlin_energy(law, r.contact_radius, r.kt, c.overlap, r.shear_force));
     r.viscous_work = zero_unless(contact, r.viscous_work);
   }
   return r;
@@ -56,8 +57,7 @@ inline HertzMindlinResult hertz_mindlin_lanes(const HertzMindlinLaw::Prepared& l
 template <bool kEnergy, bool kStiffness>
 void hertz_mindlin_pairs(const PairSlotArrays& a, const HertzMindlinLaw::Prepared& law, int first,
                          int last, ChunkSums& sums) {
-  for (int i = first; i < last; ++i)
-    for (int c = 0; c < 3; ++c) a.force[3 * i + c] = a.torque[3 * i + c] = 0.0;
+  zero_owner_sums(a, first, last);
   const int k_end = a.pair_start[last];
   const Lane zero = splat(0.0), one = splat(1.0), half = splat(0.5), dt = splat(a.dt);
   const RecordLayout layout = record_layout();
@@ -69,26 +69,23 @@ void hertz_mindlin_pairs(const PairSlotArrays& a, const HertzMindlinLaw::Prepare
       for (int h = 0; h < 3 * kWidth; h += 8) prefetch(a.history + 3 * k + h);
       prefetch(a.pair_j + k), prefetch(a.pair_owner + k);
     }
-    const int count = k_end - kb < kWidth ? k_end - kb : kWidth;
-    const Mask lanes = first_lanes(count);
-    const Index vi = load_index(lanes, a.pair_owner + kb), vj = load_index(lanes, a.pair_j + kb);
-    const Index i3 = times3(vi), j3 = times3(vj);
-    const V3 d = gather3(lanes, j3, a.position) - gather3(lanes, i3, a.position);
-    const Lane dist2 = dot(d, d);
-    const Lane ri = gather(lanes, vi, a.radius), rj = gather(lanes, vj, a.radius);
-    const Lane rsum = ri + rj;
-    const Mask was_active = load_flags(lanes, a.pair_active + kb);
-    const Mask candidate = was_active | (lanes & (dist2 < rsum * rsum));
+    const PairBatch b = load_pair_batch(a, kb, k_end);
+    const int count = b.count;
+    const Mask lanes = b.lanes, was_active = b.was_active;
+    const Index vi = b.vi, vj = b.vj, i3 = b.i3, j3 = b.j3;
+    const V3 d = b.d;
+    const Lane ri = b.ri, rj = b.rj, rsum = b.rsum;
+    const Mask candidate = was_active | b.touching;
     const Records3 records = records3(layout, count);
     double* const hist = a.history + 3 * kb;
 
     Mask contact = candidate & !candidate;
     Lane u = zero;
-    HertzMindlinResult r{zero_vector(), zero_vector(), zero, zero, zero, zero, zero, zero};
+    HertzMindlinResult r{zero_vector(), zero_vector(), zero, zero, zero, zero, zero, zero, zero};
     Lane elastic = zero;
     V3 torque_j = zero_vector(), torque_i = zero_vector();
     if (any(candidate)) {
-      const Lane dist = sqrt(dist2);
+      const Lane dist = sqrt(b.dist2);
       const Lane inv_dist = one / dist;
       const V3 n = inv_dist * d;
       u = rsum - dist;
@@ -154,7 +151,7 @@ void hertz_mindlin_walls(const WallSlotArrays& a, const HertzMindlinLaw::Prepare
     const Mask contact = lanes & (u > zero);
     const Records3 records = records3(layout, count);
     double* const hist = a.history + 3 * kb;
-    HertzMindlinResult r{zero_vector(), zero_vector(), zero, zero, zero, zero, zero, zero};
+    HertzMindlinResult r{zero_vector(), zero_vector(), zero, zero, zero, zero, zero, zero, zero};
     Lane elastic = zero;
     V3 torque_i = zero_vector();
     if (any(contact)) {

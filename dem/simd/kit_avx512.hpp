@@ -79,21 +79,11 @@ GW_LANE_INLINE Mask operator!(Mask a) {
 GW_LANE_INLINE bool any(Mask m) {
   return m.m != 0;
 }
-GW_LANE_INLINE bool lane_set(Mask m, int l) {
-  return (m.m >> l) & 1;
-}
 GW_LANE_INLINE int bits_of(Mask m) {  // bit l: lane l
   return m.m;
 }
 GW_LANE_INLINE Lane select(Mask m, Lane yes, Lane no) {
   return {_mm512_mask_blend_pd(m.m, no.v, yes.v)};
-}
-// std::min(a, b) = b < a ? b : a and std::max(a, b) = a < b ? b : a, zero signs included
-GW_LANE_INLINE Lane min(Lane a, Lane b) {
-  return select(b < a, b, a);
-}
-GW_LANE_INLINE Lane max(Lane a, Lane b) {
-  return select(a < b, b, a);
 }
 
 #include "dem/contact/lane_vec3.hpp"
@@ -131,10 +121,6 @@ GW_LANE_INLINE Mask equal(Index a, int b) {
 GW_LANE_INLINE Lane gather(Mask m, Index idx, const double* base) {
   return {_mm512_mask_i32gather_pd(_mm512_setzero_pd(), m.m, idx, base, 8)};
 }
-// Element idx3 / 3 of an array of 3-vectors (idx3 = 3 idx).
-GW_LANE_INLINE V3 gather3(Mask m, Index idx3, const double* base) {
-  return {gather(m, idx3, base), gather(m, idx3, base + 1), gather(m, idx3, base + 2)};
-}
 GW_LANE_INLINE Lane load(Mask m, const double* p) {
   return {_mm512_maskz_loadu_pd(m.m, p)};
 }
@@ -152,14 +138,9 @@ GW_LANE_INLINE void store_flags(Mask m, std::uint8_t* p, Mask value) {
 GW_LANE_INLINE void spill(Lane a, double* out) {
   _mm512_store_pd(out, a.v);
 }
-GW_LANE_INLINE void spill(const V3& a, double (&out)[3][kWidth]) {
-  spill(a.x, out[0]);
-  spill(a.y, out[1]);
-  spill(a.z, out[2]);
-}
-GW_LANE_INLINE void prefetch(const void* p) {
-  _mm_prefetch(static_cast<const char*>(p), _MM_HINT_T0);
-}
+
+// What every vector kit says in the same words (min, max, gather3, spill of a V3, prefetch).
+#include "dem/simd/kit_common.hpp"
 
 // Three-double records of lanes 0 .. count − 1 (p: 3 count doubles, record l of lane l) to and
 // from three registers, by permutes and contiguous masked moves instead of stride-3 gathers and

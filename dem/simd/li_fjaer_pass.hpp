@@ -28,13 +28,14 @@ struct LiFjaerLanesOut {
 // The live lanes of a batch: kinematics, history, the law, the loads and the energy.
 template <bool kEnergy>
 inline void li_fjaer_live_lanes(const PairSlotArrays& a, const LiFjaerLaw::Prepared& law, int kb,
-                                Mask lanes, Index i3, Index j3, const V3& d, Lane ri, Lane rj,
-                                Lane rsum, Lane inv_dist, LiFjaerLanesOut& o) {
+                                const PairBatch& b, Lane inv_dist, LiFjaerLanesOut& o) {
   const Lane half = splat(0.5), dt = splat(a.dt);
+  const V3& d = b.d;
+  const Lane ri = b.ri, rj = b.rj;
   const V3 n = inv_dist * d;
   const Lane li = ri - half * o.u, lj = rj - half * o.u;
-  const V3 vi = gather3(o.live, i3, a.velocity), vj = gather3(o.live, j3, a.velocity);
-  const V3 wi = gather3(o.live, i3, a.spin), wj = gather3(o.live, j3, a.spin);
+  const V3 vi = gather3(o.live, b.i3, a.velocity), vj = gather3(o.live, b.j3, a.velocity);
+  const V3 wi = gather3(o.live, b.i3, a.spin), wj = gather3(o.live, b.j3, a.spin);
   // Velocity of j's contact point relative to i's; twist and bending increments.
   const V3 vrel = vj - vi - cross(lj * wj + li * wi, n);
   const Lane vn = dot(vrel, n);
@@ -52,9 +53,9 @@ inline void li_fjaer_live_lanes(const PairSlotArrays& a, const LiFjaerLaw::Prepa
   const Lane r_small = min(ri, rj);
   const Lane r_small2 = r_small * r_small;
   const LiFjaerContact c{o.u,
-                         o.u - load(lanes, a.pair_overlap + kb),
+                         o.u - load(b.lanes, a.pair_overlap + kb),
                          r_small2,
-                         r_small2 / rsum,
+                         r_small2 / b.rsum,
                          n,
                          dt * vt,
                          dtheta - dot(dtheta, n) * n};
@@ -64,8 +65,9 @@ inline void li_fjaer_live_lanes(const PairSlotArrays& a, const LiFjaerLaw::Prepa
   const V3 nxf = cross(n, o.force);
   o.torque_j = o.h.moment - lj * nxf;
   o.torque_i = li * nxf + o.h.moment;
-  if constexpr (kEnergy)
-    o.elastic = li_fjaer_stored_energy(law, o.u, c.r_small2, c.area_per_length, o.h);
+  if constexpr (kEnergy)  // from the step's stiffnesses (lanes that fail go to the scalar pass)
+    o.elastic =
+        li_fjaer_energy(o.r.delta, o.r.delta_plus, o.r.k_grain, o.r.k_b, o.r.ks, o.r.kbend, o.h);
 }
 
 // The owners' sums and the chunk's energies in slot order, as the scalar pass adds them: a slot
@@ -105,8 +107,7 @@ template <bool kEnergy, bool kStiffness>
 void li_fjaer_pairs(const PairSlotArrays& a, const LiFjaerLaw::Prepared& law, ScalarPairSlot scalar,
                     int first, int last, ChunkSums& sums) {
   constexpr int kH = kLiFjaerHistoryDoubles;
-  for (int i = first; i < last; ++i)
-    for (int c = 0; c < 3; ++c) a.force[3 * i + c] = a.torque[3 * i + c] = 0.0;
+  zero_owner_sums(a, first, last);
   const int k_end = a.pair_start[last];
   const Lane zero = splat(0.0), one = splat(1.0);
   const unsigned bonded_code = static_cast<unsigned>(LiFjaerLaw::State::bonded);
@@ -121,35 +122,27 @@ void li_fjaer_pairs(const PairSlotArrays& a, const LiFjaerLaw::Prepared& law, Sc
       prefetch(a.pair_j + k);
       prefetch(a.pair_owner + k);
     }
-    const int count = k_end - kb < kWidth ? k_end - kb : kWidth;
-    const Mask lanes = first_lanes(count);
-    const Index vi = load_index(lanes, a.pair_owner + kb), vj = load_index(lanes, a.pair_j + kb);
-    const Index i3 = times3(vi), j3 = times3(vj);
-    const V3 d = gather3(lanes, j3, a.position) - gather3(lanes, i3, a.position);
-    const Lane dist2 = dot(d, d);
-    const Lane ri = gather(lanes, vi, a.radius), rj = gather(lanes, vj, a.radius);
-    const Lane rsum = ri + rj;
-    const Mask was_active = load_flags(lanes, a.pair_active + kb);
-    const Mask touching = lanes & (dist2 < rsum * rsum);
+    const PairBatch b = load_pair_batch(a, kb, k_end);
+    const int count = b.count;
+    const Mask lanes = b.lanes, was_active = b.was_active;
     double* const hist = a.history + kH * kb;
 
     LiFjaerLanesOut o;
     o.live = lanes & !lanes;
-    o.to_scalar = touching & !was_active;  // a contact that starts now: a fresh history
+    o.to_scalar = b.touching & !was_active;  // a contact that starts now: a fresh history
     o.force = o.torque_j = o.torque_i = zero_vector();
     o.h = {zero_vector(), zero_vector(), zero, zero, o.live, o.live};
-    o.r = {zero, zero, zero, zero, zero, zero, zero, o.live, o.live, o.live};
+    o.r = {zero, zero, zero, zero, zero, zero, zero, zero, zero, o.live, o.live, o.live};
     o.u = o.elastic = zero;
     if (any(was_active)) {
       const Mask bonded = word_byte_is(was_active, hist + 8, kH, bonded_code);
       o.h.bonded = bonded;
       o.h.broken = word_byte_is(was_active, hist + 8, kH, broken_code);
-      const Lane dist = sqrt(dist2);
-      o.u = rsum - dist;
+      const Lane dist = sqrt(b.dist2);
+      o.u = b.rsum - dist;
       // A bond persists with an open gap; an unbonded or broken pair with u <= 0 ends.
       o.live = was_active & (bonded | (o.u > zero));
-      if (any(o.live))
-        li_fjaer_live_lanes<kEnergy>(a, law, kb, lanes, i3, j3, d, ri, rj, rsum, one / dist, o);
+      if (any(o.live)) li_fjaer_live_lanes<kEnergy>(a, law, kb, b, one / dist, o);
     }
 
     // Stores of every slot the scalar pass does not take; ended and idle slots get zeros.
