@@ -14,6 +14,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "app/command_input.hpp"
 #include "reports/calibrate_report.hpp"
 #include "verification/calibrate.hpp"
 #include "verification/config.hpp"
@@ -96,14 +97,7 @@ const Registration kCalibrate{
       sub.add_flag("--check", o->check, "validate the spec and every test's case, print, stop");
       sub.add_flag("--quiet", o->quiet, "no per-stage progress lines");
       return [o]() -> int {
-        gv::CalibrateSpec spec;
-        try {
-          spec = gv::load_calibrate_spec(o->file);
-        } catch (const gv::ConfigError& e) {
-          throw UsageError(e.what());
-        } catch (const std::invalid_argument& e) {
-          throw UsageError(o->file + ": " + e.what());
-        }
+        const gv::CalibrateSpec spec = read_input(o->file, gv::load_calibrate_spec);
         fmt::print("calibrate: {} ({} parameter{}, {} target{} from {} test{})\n", spec.name,
                    spec.parameters.size(), spec.parameters.size() == 1 ? "" : "s",
                    spec.targets.size(), spec.targets.size() == 1 ? "" : "s", spec.tests.size(),
@@ -125,11 +119,7 @@ const Registration kCalibrate{
         options.max_evaluations = o->max_evaluations;
         std::fflush(stdout);
         std::optional<gv::FolderLock> lock;
-        try {
-          lock.emplace(options.runs.out);
-        } catch (const gv::FolderInUse& e) {
-          throw UsageError(e.what());
-        }
+        lock_results_folder(lock, options.runs.out);
         gv::CalibrateResult result;
         try {
           result = gv::run_calibrate(spec, options);

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "app/command_input.hpp"
 #include "common/hash.hpp"
 #include "dem/engine/simulation.hpp"
 #include "reports/results_report.hpp"
@@ -95,14 +96,7 @@ const Registration kRun{
                      "numerics.max_steps_per_segment, 50000000)")
           ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
       return [o]() -> int {
-        gv::CaseSpec spec;
-        try {
-          spec = gv::read_case_file(o->file);
-        } catch (const gv::ConfigError& e) {
-          throw UsageError(e.what());
-        } catch (const std::invalid_argument& e) {
-          throw UsageError(o->file + ": " + e.what());
-        }
+        gv::CaseSpec spec = read_input(o->file, gv::read_case_file);
         if (o->max_steps > 0)
           for (auto& segment : spec.segments) segment.max_steps = o->max_steps;
         gv::RunOptions options;
@@ -112,11 +106,7 @@ const Registration kRun{
         options.threads = o->threads;
         options.resume = o->resume;
         std::optional<gv::FolderLock> lock;
-        try {
-          lock.emplace(options.out);
-        } catch (const gv::FolderInUse& e) {
-          throw UsageError(e.what());
-        }
+        lock_results_folder(lock, options.out);
         // The case file's text is the configuration a checkpoint must belong to (the specimen
         // and bonds are checked by the runner).
         {

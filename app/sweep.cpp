@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "app/command_input.hpp"
 #include "reports/sweep_report.hpp"
 #include "verification/config.hpp"
 #include "verification/folder_lock.hpp"
@@ -69,14 +70,7 @@ const Registration kSweep{
       sub.add_flag("--check", o->check, "validate the spec and every run, print the runs, stop");
       sub.add_flag("--quiet", o->quiet, "no per-stage progress lines");
       return [o]() -> int {
-        gv::SweepSpec spec;
-        try {
-          spec = gv::load_sweep_spec(o->file);
-        } catch (const gv::ConfigError& e) {
-          throw UsageError(e.what());
-        } catch (const std::invalid_argument& e) {
-          throw UsageError(o->file + ": " + e.what());
-        }
+        const gv::SweepSpec spec = read_input(o->file, gv::load_sweep_spec);
         fmt::print("sweep: {} ({} run{}) of {}\n", spec.name, spec.runs.size(),
                    spec.runs.size() == 1 ? "" : "s",
                    spec.case_file.empty() ? "an inline case" : spec.case_file);
@@ -96,11 +90,7 @@ const Registration kSweep{
         options.quiet = o->quiet;
         options.command_line = invoked_command_line();
         std::optional<gv::FolderLock> lock;
-        try {
-          lock.emplace(options.out);
-        } catch (const gv::FolderInUse& e) {
-          throw UsageError(e.what());
-        }
+        lock_results_folder(lock, options.out);
         const gv::SweepResult result = gv::run_sweep(spec, options);
         int resumed = 0;
         for (const gv::SweepRunResult& r : result.runs) resumed += r.resumed;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "app/command_input.hpp"
 #include "reports/results_report.hpp"
 #include "verification/config.hpp"
 #include "verification/folder_lock.hpp"
@@ -113,11 +114,7 @@ const Registration kVerify{
         options.command_line = invoked_command_line();
         options.terminal = ::isatty(::fileno(stderr)) != 0;
         std::optional<gv::FolderLock> lock;
-        try {
-          lock.emplace(options.out_dir);
-        } catch (const gv::FolderInUse& e) {
-          throw UsageError(e.what());
-        }
+        lock_results_folder(lock, options.out_dir);
         fmt::print("verify: suite {} ({} case{}) -> {}\n", suite.name, suite.cases.size(),
                    suite.cases.size() == 1 ? "" : "s", options.out_dir.string());
         const gv::SuiteResult result = gv::run_suite(suite, options);
